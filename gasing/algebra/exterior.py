@@ -1,0 +1,143 @@
+"""Coordinate exterior algebra over any commutative ring: the engine's fast path.
+
+A screw is a tuple of N ring elements (N = 6 in space, 3 in the plane); a blade is a
+dict mapping sorted 0-based index tuples to coefficients. The dual by the
+pseudoscalar's inverse (Eq. 13) has the closed form used here:
+
+    (e_Q) I^{-1} = sgn(Q, R) · (-1)^{a(N-1) + a(a-1)/2} · e_R,   R = complement of Q, a = |R|,
+
+so the dual of the wedge of ``N-1`` vectors is their signed cofactor vector
+``D_k = (-1)^k · minor_k`` (0-based k), and ``x · D = det[x, v_1, ..., v_{N-1}]``.
+galgebra checks every one of these formulas in the tests.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+__all__ = [
+    "permutation_sign",
+    "det",
+    "minors",
+    "wedge_vectors",
+    "complement",
+    "wedge",
+    "cofactor_vector",
+    "dot",
+    "dual_sign",
+]
+
+
+def permutation_sign(seq):
+    """Sign of the permutation that sorts ``seq`` (0 if an entry repeats)."""
+    seq = list(seq)
+    sign = 1
+    for i in range(len(seq)):
+        for j in range(i + 1, len(seq)):
+            if seq[i] > seq[j]:
+                sign = -sign
+            elif seq[i] == seq[j]:
+                return 0
+    return sign
+
+
+def det(rows, zero=0):
+    """Determinant of a square matrix of ring elements.
+
+    Laplace expansion along the rows with memoised minors (exact, no division), which
+    for the small matrices here (N <= 6, sparse polynomial entries) beats Bareiss.
+    """
+    n = len(rows)
+    if n == 0:
+        return 1
+    if any(len(r) != n for r in rows):
+        raise ValueError("det of a non-square matrix")
+    cache = {}
+
+    def minor(row, cols):
+        # determinant of rows[row:] restricted to the columns ``cols``
+        if row == n:
+            return 1
+        key = (row, cols)
+        if key in cache:
+            return cache[key]
+        total = zero
+        r = rows[row]
+        for pos, col in enumerate(cols):
+            entry = r[col]
+            if not entry:
+                continue
+            sub = minor(row + 1, cols[:pos] + cols[pos + 1 :])
+            if not sub:
+                continue
+            term = entry * sub
+            total = total + term if pos % 2 == 0 else total - term
+        cache[key] = total
+        return total
+
+    return minor(0, tuple(range(n)))
+
+
+def minors(rows, zero=0):
+    """All maximal minors of a k x N matrix: ``{sorted column tuple: minor}``."""
+    k = len(rows)
+    n = len(rows[0]) if rows else 0
+    out = {}
+    for cols in itertools.combinations(range(n), k):
+        out[cols] = det([[r[c] for c in cols] for r in rows], zero)
+    return out
+
+
+def wedge_vectors(rows, zero=0):
+    """The blade ``v_1 ^ ... ^ v_k`` in coordinates (its Plücker coordinates)."""
+    return {cols: m for cols, m in minors(rows, zero).items() if m}
+
+
+def dual_sign(n, q):
+    """Sign s with ``e_Q I^{-1} = s · e_R`` for sorted Q, R = complement."""
+    r = tuple(i for i in range(n) if i not in q)
+    a = len(r)
+    return permutation_sign(tuple(q) + r) * (-1) ** (a * (n - 1) + a * (a - 1) // 2), r
+
+
+def complement(blade, n):
+    """The dual ``A I^{-1}`` (Eq. 13) of a blade in coordinates."""
+    out = {}
+    for q, coeff in blade.items():
+        s, r = dual_sign(n, q)
+        out[r] = coeff if s > 0 else -coeff
+    return out
+
+
+def wedge(a, b):
+    """Outer product of two blades (or any multivectors of one grade) in coordinates."""
+    out = {}
+    for i, ca in a.items():
+        for j, cb in b.items():
+            if set(i) & set(j):
+                continue
+            s = permutation_sign(i + j)
+            key = tuple(sorted(i + j))
+            term = ca * cb if s > 0 else -(ca * cb)
+            out[key] = out[key] + term if key in out else term
+    return {k: v for k, v in out.items() if v}
+
+
+def cofactor_vector(rows, zero=0):
+    """The dual ``(v_1 ^ ... ^ v_{N-1}) I^{-1}`` of N-1 vectors: ``(-1)^k minor_k``."""
+    n = len(rows) + 1
+    out = []
+    for k in range(n):
+        cols = tuple(c for c in range(n) if c != k)
+        m = det([[r[c] for c in cols] for r in rows], zero)
+        out.append(m if k % 2 == 0 else -m)
+    return tuple(out)
+
+
+def dot(u, v, zero=0):
+    """Euclidean inner product of two coordinate vectors."""
+    total = zero
+    for a, b in zip(u, v):
+        if a and b:
+            total = total + a * b
+    return total

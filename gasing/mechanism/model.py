@@ -1,0 +1,464 @@
+"""The mechanism model: joints, legs, the platform pose chain, the motion subspace.
+
+A mechanism is described the way the paper treats it (Sec. 3):
+
+* the platform pose is a chain of elementary motions in named configuration
+  variables; its jointed elements form the *generating leg* (leg 1 of the four-bar,
+  the RRPRR leg of the 5-dof manipulator), whose joint screws are the chain's axes
+  moved by the motions before them (Eq. 9);
+* every other leg is anchored at base points and platform points, so its screws
+  follow the pose;
+* each joint is ``active`` (driven), ``passive``, or ``dummy`` (driven but locked,
+  added so that a leg has full mobility);
+* U and S joints are two and three intersecting revolutes;
+* a restricting subspace makes a mechanism planar (``e1 ^ e2 ^ e6``, Eqs. 16-17);
+* design parameters are sympy symbols with default values; loop-closure equations
+  are recorded where a leg imposes them.
+
+Everything here is a small frozen value that validates itself on construction.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from ..errors import MechanismError
+
+__all__ = [
+    "ROLES",
+    "KINDS",
+    "FRAMES",
+    "Cross",
+    "LEG",
+    "Joint",
+    "Revolute",
+    "Prismatic",
+    "Translate",
+    "Rotate",
+    "Leg",
+    "Variable",
+    "Distance",
+    "Mechanism",
+    "symbol",
+]
+
+ROLES = ("active", "passive", "dummy")
+KINDS = ("R", "P", "U", "S")
+FRAMES = ("base", "platform")
+SUBSPACES = ("spatial", "planar")
+
+
+def symbol(name):
+    """The sympy symbol gasing uses for a variable or parameter name (real)."""
+    return sp.Symbol(name, real=True)
+
+
+def _vector(value, what):
+    if isinstance(value, str):
+        raise MechanismError(f"{what}: expected 3 numbers or expressions, got {value!r}")
+    try:
+        items = tuple(value)
+    except TypeError:
+        raise MechanismError(f"{what}: expected 3 numbers or expressions, got {value!r}") from None
+    if len(items) != 3:
+        raise MechanismError(f"{what}: expected 3 numbers, got {len(items)}")
+    out = []
+    for c in items:
+        if isinstance(c, str):
+            raise MechanismError(f"{what}: component {c!r} is a string; pass sympy expressions")
+        out.append(sp.nsimplify(c, rational=True) if isinstance(c, float) else sp.sympify(c))
+    return tuple(out)
+
+
+class _LegDirection:
+    """The direction from a leg's base anchor to its platform anchor."""
+
+    def __repr__(self):
+        return "LEG"
+
+
+LEG = _LegDirection()
+
+
+@dataclass(frozen=True)
+class Cross:
+    """An axis given as the cross product of two axes (each a 3-vector or ``LEG``)."""
+
+    first: object
+    second: object
+
+    def __post_init__(self):
+        object.__setattr__(self, "first", _axis(self.first, "Cross.first"))
+        object.__setattr__(self, "second", _axis(self.second, "Cross.second"))
+
+
+def _axis(value, what):
+    if value is LEG or isinstance(value, Cross):
+        return value
+    return _vector(value, what)
+
+
+@dataclass(frozen=True)
+class Joint:
+    """A joint of an anchored leg.
+
+    Parameters
+    ----------
+    kind : {"R", "P", "U", "S"}
+    name : str
+        The paper's label, e.g. ``"2S1"``.
+    role : {"active", "passive", "dummy"}
+    point : 3-vector, optional
+        A point on the axis (R), the centre (U, S).
+    axis : 3-vector, ``LEG`` or ``Cross``, optional
+        Direction (R, P); for U the pair ``axes`` is used instead.
+    axes : pair of axes, optional
+        The two axes of a U joint.
+    frame : {"base", "platform"}
+        Frame of ``point`` and ``axis``. A platform-frame joint moves with the pose.
+    """
+
+    kind: str
+    name: str
+    role: str = "passive"
+    point: tuple | None = None
+    axis: object = None
+    axes: tuple | None = None
+    frame: str = "base"
+
+    def __post_init__(self):
+        where = f"joint {self.name!r}"
+        if self.kind not in KINDS:
+            raise MechanismError(f"{where}: kind must be one of {', '.join(KINDS)}, got {self.kind!r}")
+        if self.role not in ROLES:
+            raise MechanismError(f"{where}: role must be one of {', '.join(ROLES)}, got {self.role!r}")
+        if self.frame not in FRAMES:
+            raise MechanismError(f"{where}: frame must be 'base' or 'platform', got {self.frame!r}")
+        if self.kind in ("R", "U", "S"):
+            if self.point is None:
+                raise MechanismError(f"{where}: a {self.kind} joint needs a point")
+            object.__setattr__(self, "point", _vector(self.point, f"{where}.point"))
+        elif self.point is not None:
+            object.__setattr__(self, "point", _vector(self.point, f"{where}.point"))
+        if self.kind in ("R", "P"):
+            if self.axis is None:
+                raise MechanismError(f"{where}: a {self.kind} joint needs an axis")
+            object.__setattr__(self, "axis", _axis(self.axis, f"{where}.axis"))
+        if self.kind == "U":
+            if self.axes is None or len(tuple(self.axes)) != 2:
+                raise MechanismError(f"{where}: a U joint needs two axes")
+            object.__setattr__(
+                self, "axes", tuple(_axis(a, f"{where}.axes[{i}]") for i, a in enumerate(self.axes))
+            )
+        if self.kind in ("U", "S") and self.role != "passive":
+            raise MechanismError(f"{where}: a {self.kind} joint can only be passive")
+
+    @property
+    def mobility(self):
+        """Number of elementary screws (1 for R and P, 2 for U, 3 for S)."""
+        return {"R": 1, "P": 1, "U": 2, "S": 3}[self.kind]
+
+
+@dataclass(frozen=True)
+class Revolute:
+    """A revolute joint of the pose chain: rotation by ``variable`` about ``axis``
+    through ``point``, both in the frame reached by the elements before it."""
+
+    variable: sp.Symbol
+    axis: tuple = (0, 0, 1)
+    point: tuple = (0, 0, 0)
+    role: str = "passive"
+    name: str = ""
+
+    def __post_init__(self):
+        if not isinstance(self.variable, sp.Symbol):
+            raise MechanismError(f"revolute {self.name!r}: the variable must be a sympy Symbol")
+        object.__setattr__(self, "axis", _vector(self.axis, f"revolute {self.name!r}.axis"))
+        object.__setattr__(self, "point", _vector(self.point, f"revolute {self.name!r}.point"))
+        if self.role not in ("active", "passive"):
+            raise MechanismError(f"revolute {self.name!r}: role must be 'active' or 'passive'")
+
+
+@dataclass(frozen=True)
+class Prismatic:
+    """A prismatic joint of the pose chain: translation by ``variable`` along ``axis``."""
+
+    variable: sp.Symbol
+    axis: tuple = (0, 0, 1)
+    role: str = "passive"
+    name: str = ""
+
+    def __post_init__(self):
+        if not isinstance(self.variable, sp.Symbol):
+            raise MechanismError(f"prismatic {self.name!r}: the variable must be a sympy Symbol")
+        object.__setattr__(self, "axis", _vector(self.axis, f"prismatic {self.name!r}.axis"))
+        if self.role not in ("active", "passive"):
+            raise MechanismError(f"prismatic {self.name!r}: role must be 'active' or 'passive'")
+
+
+@dataclass(frozen=True)
+class Translate:
+    """A constant translation of the pose chain (a rigid link)."""
+
+    vector: tuple
+
+    def __post_init__(self):
+        object.__setattr__(self, "vector", _vector(self.vector, "translate"))
+
+
+@dataclass(frozen=True)
+class Rotate:
+    """A constant rotation of the pose chain by ``angle`` about ``axis`` (through the origin)."""
+
+    axis: tuple
+    angle: object
+
+    def __post_init__(self):
+        object.__setattr__(self, "axis", _vector(self.axis, "rotate.axis"))
+        object.__setattr__(self, "angle", sp.sympify(self.angle))
+
+
+@dataclass(frozen=True)
+class Leg:
+    """An anchored leg: a serial chain of joints from the base to the platform.
+
+    ``base_anchor`` and ``platform_anchor`` define the ``LEG`` direction; by default
+    the first joint's point and the last joint's point.
+    """
+
+    name: str
+    joints: tuple
+    base_anchor: tuple | None = None
+    platform_anchor: tuple | None = None
+
+    def __post_init__(self):
+        joints = tuple(self.joints)
+        if not joints:
+            raise MechanismError(f"leg {self.name!r}: no joints")
+        for j in joints:
+            if not isinstance(j, Joint):
+                raise MechanismError(f"leg {self.name!r}: {j!r} is not a Joint")
+        names = [j.name for j in joints]
+        if len(set(names)) != len(names):
+            raise MechanismError(f"leg {self.name!r}: repeated joint names {names}")
+        object.__setattr__(self, "joints", joints)
+        if self.base_anchor is not None:
+            object.__setattr__(self, "base_anchor", _vector(self.base_anchor, f"leg {self.name!r}.base_anchor"))
+        if self.platform_anchor is not None:
+            object.__setattr__(
+                self, "platform_anchor", _vector(self.platform_anchor, f"leg {self.name!r}.platform_anchor")
+            )
+        uses_leg = any(_mentions_leg(j) for j in joints)
+        if uses_leg:
+            if self.base_anchor is None:
+                first = joints[0]
+                if first.point is None or first.frame != "base":
+                    raise MechanismError(
+                        f"leg {self.name!r}: an axis along the leg needs a base_anchor "
+                        "(or a first joint with a point in the base frame)"
+                    )
+                object.__setattr__(self, "base_anchor", first.point)
+            if self.platform_anchor is None:
+                last = joints[-1]
+                if last.point is None or last.frame != "platform":
+                    raise MechanismError(
+                        f"leg {self.name!r}: an axis along the leg needs a platform_anchor "
+                        "(or a last joint with a point in the platform frame)"
+                    )
+                object.__setattr__(self, "platform_anchor", last.point)
+
+
+def _mentions_leg(joint):
+    def has(a):
+        if a is LEG:
+            return True
+        if isinstance(a, Cross):
+            return has(a.first) or has(a.second)
+        return False
+
+    return has(joint.axis) or any(has(a) for a in (joint.axes or ()))
+
+
+@dataclass(frozen=True)
+class Distance:
+    """Loop closure ``|platform_point - base_point| = length`` imposed by a rigid link.
+
+    ``platform_point`` is in the platform frame, ``base_point`` in the base frame.
+    """
+
+    label: str
+    base_point: tuple
+    platform_point: tuple
+    length: object
+
+    def __post_init__(self):
+        object.__setattr__(self, "base_point", _vector(self.base_point, f"closure {self.label!r}.base_point"))
+        object.__setattr__(
+            self, "platform_point", _vector(self.platform_point, f"closure {self.label!r}.platform_point")
+        )
+        object.__setattr__(self, "length", sp.sympify(self.length))
+
+
+@dataclass(frozen=True)
+class Variable:
+    """A configuration variable: ``kind`` is ``"angle"`` (revolute) or ``"length"`` (prismatic)."""
+
+    symbol: sp.Symbol
+    kind: str
+
+    def __post_init__(self):
+        if self.kind not in ("angle", "length"):
+            raise MechanismError(f"variable {self.symbol}: kind must be 'angle' or 'length'")
+
+    @property
+    def name(self):
+        return self.symbol.name
+
+
+@dataclass(frozen=True)
+class Mechanism:
+    """A parallel manipulator with limited mobility.
+
+    Parameters
+    ----------
+    name, description : str
+    chain : sequence of Revolute / Prismatic / Translate / Rotate
+        The platform pose, which is the generating leg (named ``chain_leg``).
+    chain_dummies : sequence of Joint
+        Dummy joints completing the generating leg (Eqs. 16, 23-25).
+    legs : sequence of Leg
+        The other legs, anchored at the base and the platform.
+    parameters : dict
+        Design parameter symbol -> default value.
+    subspace : {"spatial", "planar"}
+        ``planar`` restricts motion to the x-y plane (restricting subspace e126).
+    closures : sequence of Distance or (label, expression)
+        Loop-closure equations the legs impose (``expression = 0``).
+    extra_variables : sequence of Variable
+        Configuration variables beyond the chain's (leg-internal ones).
+    """
+
+    name: str
+    chain: tuple
+    legs: tuple = ()
+    chain_dummies: tuple = ()
+    chain_leg: str = "1"
+    parameters: dict = field(default_factory=dict)
+    subspace: str = "spatial"
+    closures: tuple = ()
+    extra_variables: tuple = ()
+    description: str = ""
+
+    def __post_init__(self):
+        object.__setattr__(self, "chain", tuple(self.chain))
+        object.__setattr__(self, "legs", tuple(self.legs))
+        object.__setattr__(self, "chain_dummies", tuple(self.chain_dummies))
+        object.__setattr__(
+            self,
+            "closures",
+            tuple(c if isinstance(c, Distance) else (str(c[0]), sp.sympify(c[1])) for c in self.closures),
+        )
+        object.__setattr__(self, "extra_variables", tuple(self.extra_variables))
+        object.__setattr__(self, "parameters", {sp.sympify(k): sp.sympify(v) for k, v in dict(self.parameters).items()})
+        if self.subspace not in SUBSPACES:
+            raise MechanismError(f"mechanism {self.name!r}: subspace must be 'spatial' or 'planar'")
+        for el in self.chain:
+            if not isinstance(el, (Revolute, Prismatic, Translate, Rotate)):
+                raise MechanismError(f"mechanism {self.name!r}: {el!r} is not a pose-chain element")
+        for d in self.chain_dummies:
+            if not isinstance(d, Joint) or d.role != "dummy":
+                raise MechanismError(f"mechanism {self.name!r}: chain_dummies must be dummy Joints")
+        for leg in self.legs:
+            if not isinstance(leg, Leg):
+                raise MechanismError(f"mechanism {self.name!r}: {leg!r} is not a Leg")
+        leg_names = [self.chain_leg] + [leg.name for leg in self.legs]
+        if len(set(leg_names)) != len(leg_names):
+            raise MechanismError(f"mechanism {self.name!r}: repeated leg names {leg_names}")
+        seen = set()
+        for v in self.variables:
+            if v.symbol in seen:
+                raise MechanismError(f"mechanism {self.name!r}: variable {v.name} is used twice")
+            seen.add(v.symbol)
+        clash = seen & set(self.parameters)
+        if clash:
+            raise MechanismError(
+                f"mechanism {self.name!r}: {', '.join(sorted(s.name for s in clash))} is both a variable and a parameter"
+            )
+        known = seen | set(self.parameters)
+        for where, expr in self._expressions():
+            unknown = sp.sympify(expr).free_symbols - known
+            if unknown:
+                names = ", ".join(sorted(s.name for s in unknown))
+                raise MechanismError(
+                    f"mechanism {self.name!r}: {where} uses {names}, which is neither a variable nor a parameter"
+                )
+
+    @property
+    def variables(self):
+        """Configuration variables, chain order first, then the extra ones."""
+        out = []
+        for el in self.chain:
+            if isinstance(el, Revolute):
+                out.append(Variable(el.variable, "angle"))
+            elif isinstance(el, Prismatic):
+                out.append(Variable(el.variable, "length"))
+        return tuple(out) + self.extra_variables
+
+    @property
+    def dimension(self):
+        """Dimension N of the twist space: 6 in space, 3 in the plane."""
+        return 6 if self.subspace == "spatial" else 3
+
+    def _expressions(self):
+        for i, el in enumerate(self.chain):
+            for attr in ("axis", "point", "vector"):
+                for c in getattr(el, attr, ()) or ():
+                    yield f"chain[{i}].{attr}", c
+            if isinstance(el, Rotate):
+                yield f"chain[{i}].angle", el.angle
+        for leg in self.legs:
+            for j in leg.joints:
+                for c in _joint_components(j):
+                    yield f"leg {leg.name!r} joint {j.name!r}", c
+            for anchor in (leg.base_anchor, leg.platform_anchor):
+                for c in anchor or ():
+                    yield f"leg {leg.name!r} anchor", c
+        for j in self.chain_dummies:
+            for c in _joint_components(j):
+                yield f"dummy {j.name!r}", c
+        for c in self.closures:
+            if isinstance(c, Distance):
+                for e in c.base_point + c.platform_point + (c.length,):
+                    yield f"closure {c.label!r}", e
+            else:
+                yield f"closure {c[0]!r}", c[1]
+
+    def expressions(self):
+        """All geometric expressions (for collecting radicals)."""
+        return [e for _, e in self._expressions()]
+
+    def with_parameters(self, **values):
+        """A copy with some parameter defaults changed."""
+        params = dict(self.parameters)
+        by_name = {p.name: p for p in params}
+        for k, v in values.items():
+            if k not in by_name:
+                raise MechanismError(f"mechanism {self.name!r}: unknown parameter {k!r}")
+            params[by_name[k]] = sp.sympify(v)
+        return Mechanism(**{**self.__dict__, "parameters": params})
+
+
+def _joint_components(j):
+    def flat(a):
+        if a is None or a is LEG:
+            return ()
+        if isinstance(a, Cross):
+            return flat(a.first) + flat(a.second)
+        return tuple(a)
+
+    out = tuple(j.point or ()) + flat(j.axis)
+    for a in j.axes or ():
+        out += flat(a)
+    return out

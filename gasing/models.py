@@ -1,0 +1,134 @@
+"""Canonical mechanisms shared by the tests, the notebooks, the CLI and the docs.
+
+The geometry is exactly DESIGN §4's. Both mechanisms go through the same engine;
+nothing in it knows either of them.
+
+>>> from gasing import models
+>>> m = models.four_bar()
+>>> [v.name for v in m.variables]
+['theta1', 'theta2']
+>>> sorted(p.name for p in m.parameters)
+['a', 'b', 'c', 'd']
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from .errors import MechanismError
+from .mechanism.model import (
+    LEG,
+    Distance,
+    Joint,
+    Leg,
+    Mechanism,
+    Prismatic,
+    Revolute,
+    Translate,
+    symbol,
+)
+
+__all__ = ["four_bar", "rrprr_3sps", "BUNDLED", "bundled"]
+
+
+def four_bar(driven="1S1"):
+    """The four-bar as a 1-dof planar parallel manipulator (Sec. 3.1, Figs. 1-2).
+
+    Leg 1 is the crank ¹S1 at A = (0, 0) and the coupler joint ¹S2 at
+    B = A + a(cos θ1, sin θ1); the coupler is the platform, with
+    C = B + b(cos(θ1+θ2), sin(θ1+θ2)). Leg 2 is the rocker: ²S1 at D = (d, 0), ²S2 at C,
+    with the closure |C - D| = c. Each leg gets one dummy joint (a slider along x) to
+    reach the planar mobility 3. ``driven`` is ``"1S1"`` (the paper) or ``"2S1"``.
+    """
+    if driven not in ("1S1", "2S1"):
+        raise MechanismError(f"four_bar: driven must be '1S1' or '2S1', got {driven!r}")
+    th1, th2 = symbol("theta1"), symbol("theta2")
+    a, b, c, d = (symbol(n) for n in "abcd")
+    z = (0, 0, 1)
+    chain = (
+        Revolute(th1, z, role="active" if driven == "1S1" else "passive", name="1S1"),
+        Translate((a, 0, 0)),
+        Revolute(th2, z, role="passive", name="1S2"),
+    )
+    rocker = Leg(
+        "2",
+        (
+            Joint("R", "2S1", role="active" if driven == "2S1" else "passive", point=(d, 0, 0), axis=z),
+            Joint("R", "2S2", point=(b, 0, 0), axis=z, frame="platform"),
+            Joint("P", "2Sd", role="dummy", axis=(1, 0, 0)),
+        ),
+    )
+    return Mechanism(
+        name="four_bar",
+        description="Four-bar linkage as a 1-dof planar parallel manipulator (Tanev 2008, Sec. 3.1)",
+        chain=chain,
+        chain_dummies=(Joint("P", "1Sd", role="dummy", axis=(1, 0, 0)),),
+        legs=(rocker,),
+        parameters={a: 2, b: 2, c: 2, d: 3},
+        subspace="planar",
+        closures=(Distance("|C - D| = c", (d, 0, 0), (b, 0, 0), c),),
+    )
+
+
+SPS_ANGLES = {"2": 90, "3": 210, "4": 330}
+
+
+def rrprr_3sps():
+    """The 5-dof manipulator with one RRPRR leg and three SPS legs (Sec. 3.2, Figs. 3-4).
+
+    The platform pose is the RRPRR leg itself, Rz(θ1) Rx(θ2) Tz(d3) Rx(θ4) Ry(θ5);
+    ¹S1 (R about z) and ¹S3 (P) are driven, and the leg is completed by a dummy revolute
+    about the platform z axis through the wrist W (the rotation the wrist lacks). SPS leg
+    j (j = 2, 3, 4 at α = 90°, 210°, 330°) runs from r_b (cos α, sin α, 0) in the base to
+    r_p (cos α, sin α, 0) in the platform, modelled as UPS with its P driven.
+    """
+    th1, th2, d3, th4, th5 = (symbol(n) for n in ("theta1", "theta2", "d3", "theta4", "theta5"))
+    r_b, r_p = symbol("r_b"), symbol("r_p")
+    x, y, z = (1, 0, 0), (0, 1, 0), (0, 0, 1)
+    chain = (
+        Revolute(th1, z, role="active", name="1S1"),
+        Revolute(th2, x, name="1S2"),
+        Prismatic(d3, z, role="active", name="1S3"),
+        Revolute(th4, x, name="1S4"),
+        Revolute(th5, y, name="1S5"),
+    )
+    dummy = Joint("R", "1Sd", role="dummy", point=(0, 0, 0), axis=z, frame="platform")
+    legs = []
+    for j, deg in SPS_ANGLES.items():
+        alpha = sp.pi * deg / 180
+        ca, sa = sp.cos(alpha), sp.sin(alpha)
+        legs.append(
+            Leg(
+                j,
+                (
+                    Joint("U", f"{j}U", point=(r_b * ca, r_b * sa, 0), axes=(x, y)),
+                    Joint("P", f"{j}P", role="active", axis=LEG),
+                    Joint("S", f"{j}S", point=(r_p * ca, r_p * sa, 0), frame="platform"),
+                ),
+            )
+        )
+    return Mechanism(
+        name="rrprr_3sps",
+        description="5-dof parallel manipulator, one RRPRR leg and three SPS legs (Tanev 2008, Sec. 3.2)",
+        chain=chain,
+        chain_dummies=(dummy,),
+        legs=tuple(legs),
+        parameters={r_b: 2, r_p: 1},
+        subspace="spatial",
+    )
+
+
+BUNDLED = {
+    "four_bar": four_bar,
+    "rrprr_3sps": rrprr_3sps,
+}
+
+
+def bundled(name):
+    """A bundled mechanism by name."""
+    try:
+        return BUNDLED[name]()
+    except KeyError:
+        raise MechanismError(
+            f"unknown bundled mechanism {name!r}; known: {', '.join(sorted(BUNDLED))}"
+        ) from None

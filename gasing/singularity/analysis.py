@@ -1,0 +1,261 @@
+"""The public result of a derivation: :func:`analyze` and :class:`Analysis`.
+
+>>> import gasing
+>>> an = gasing.analyze(gasing.models.four_bar())
+>>> an.variables
+(theta1, theta2)
+>>> an.condition
+a*sin(theta2) - d*sin(theta1)*cos(theta2) - d*sin(theta2)*cos(theta1)
+>>> [f.kind for f in an.factors]
+['design', 'essential']
+"""
+
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+import sympy as sp
+
+from ..errors import ConfigurationError
+from .derive import derive
+from .factors import factorise, normalise
+from .numeric import Evaluator
+from .numeric import relative_rank_gap
+from .twist import SINGULAR_TOL, check_legs, twist_at, wrench_matrix
+
+__all__ = ["analyze", "Analysis"]
+
+
+def analyze(mechanism, numeric=False):
+    """Derive the closed-form singularity conditions of a mechanism.
+
+    Parameters
+    ----------
+    mechanism : gasing.mechanism.Mechanism
+    numeric : bool
+        Substitute the default parameter values before deriving (faster, smaller).
+    """
+    return Analysis(derive(mechanism, numeric=numeric), numeric=numeric)
+
+
+class Analysis:
+    """Closed-form singularity conditions of one mechanism (Eqs. 15-27).
+
+    Attributes
+    ----------
+    variables : tuple of sympy.Symbol
+        Configuration variables, in the mechanism's order.
+    parameters : dict
+        Design parameter symbol -> default value.
+    condition : sympy.Expr
+        The essential singularity polynomial: constant, design and leg-singularity
+        factors removed; in sin/cos of single variables and the prismatic variables,
+        with no cos squared.
+    factors : tuple of Factor
+        Every factor of the reduced condition, with what it means.
+    reduced : sympy.Expr
+        The reduced condition itself (the wedge of the legs' blades of non-freedom, Eqs. 21/27).
+    constraint : list of sympy.Expr
+        Expressions vanishing together exactly at constraint singularities (Eq. 22).
+    closures : list of (str, sympy.Expr)
+        Loop-closure equations ``expr = 0``.
+    """
+
+    def __init__(self, derivation, numeric=False):
+        self._d = derivation
+        self.numeric = numeric
+        self.mechanism = derivation.mechanism
+        ring = derivation.ring
+        self.variables = tuple(v.symbol for v in self.mechanism.variables)
+        self.parameters = dict(self.mechanism.parameters)
+        self._evaluator = Evaluator(derivation)
+        self.factors, essential = factorise(derivation, self._evaluator)
+        product = ring.one
+        for f, m in essential:
+            product = product * f**m
+        self._condition = ring.reduce(product) if essential else ring.one
+        self.condition = ring.to_expr(self._condition)
+        self.reduced = ring.to_expr(derivation.reduced)
+        constraint = []
+        seen = set()
+        for c in derivation.constraint:
+            if not c:
+                continue
+            c = normalise(ring, c)
+            if c in seen:
+                continue
+            seen.add(c)
+            constraint.append(c)
+        constraint.sort(key=lambda c: (len(c), str(c)))
+        self._constraint = constraint
+        self.constraint = [ring.to_expr(c) for c in constraint]
+        self.closures = [(label, ring.to_expr(c)) for label, c in derivation.closures]
+
+    # -- descriptions ------------------------------------------------------------
+    @property
+    def name(self):
+        return self.mechanism.name
+
+    @property
+    def free_parameters(self):
+        """Parameters left symbolic in the closed form (none when ``numeric``)."""
+        return tuple(self._d.ring.parameters)
+
+    @property
+    def dimension(self):
+        return self._d.dimension
+
+    @property
+    def derivation(self):
+        """The engine's internal record (ring form), for export and verification."""
+        return self._d
+
+    def symbol(self, name):
+        """The sympy symbol of a variable or parameter by name."""
+        for s in self.variables + tuple(self.parameters):
+            if s.name == name:
+                return s
+        raise KeyError(name)
+
+    def terms(self, which="condition"):
+        """Number of terms of the expanded polynomial."""
+        p = {"condition": self._condition, "reduced": self._d.reduced}[which]
+        return len(p)
+
+    def __repr__(self):
+        return (
+            f"<Analysis of {self.name}: condition with {self.terms()} terms in "
+            f"{', '.join(v.name for v in self.variables)}; {len(self.factors)} factors>"
+        )
+
+    def latex(self):
+        """The factored condition, the essential polynomial and the constraint conditions in LaTeX."""
+        from ..export.latex import analysis_latex
+
+        return analysis_latex(self)
+
+    def _repr_latex_(self):
+        return "$" + sp.latex(sp.Eq(self.condition, 0)) + "$"
+
+    # -- numeric -----------------------------------------------------------------
+    def lambdify(self, which="condition"):
+        """A numpy-vectorised function ``f(*variables, **parameters)``, defaults filled in.
+
+        ``which`` is ``"condition"``, ``"reduced"`` or ``"constraint"`` (returns an array
+        stacked along the first axis) or ``"closure"``.
+        """
+        exprs = self._expressions(which)
+        free = self.free_parameters
+        args = list(self.variables) + list(free)
+        fn = sp.lambdify(args, exprs, "numpy", cse=True)
+        defaults = {p.name: float(self.parameters[p]) for p in free}
+        names = [v.name for v in self.variables]
+        stacked = which in ("constraint", "closure")
+
+        def f(*values, **params):
+            if len(values) != len(names):
+                raise TypeError(f"expected {len(names)} configuration values ({', '.join(names)}), got {len(values)}")
+            unknown = set(params) - set(defaults)
+            if unknown:
+                raise TypeError(f"unknown parameter(s) {', '.join(sorted(unknown))}; free: {', '.join(defaults) or 'none'}")
+            p = {**defaults, **params}
+            out = fn(*values, *(p[q.name] for q in free))
+            if stacked:
+                return np.stack(np.broadcast_arrays(*[np.asarray(o, dtype=float) for o in out]))
+            return np.asarray(out, dtype=float) + 0.0 * np.asarray(values[0] if values else 0.0, dtype=float)
+
+        f.__name__ = f"{self.name}_{which}"
+        f.__doc__ = f"{which} of {self.name}: f({', '.join(names)}, **parameters)"
+        return f
+
+    def _expressions(self, which):
+        if which == "condition":
+            return self.condition
+        if which == "reduced":
+            return self.reduced
+        if which == "constraint":
+            return list(self.constraint)
+        if which == "closure":
+            return [c for _, c in self.closures]
+        raise ValueError(f"which must be 'condition', 'reduced', 'constraint' or 'closure', got {which!r}")
+
+    def _config(self, config):
+        out = {}
+        names = {v.name: v for v in self.variables}
+        for k, v in dict(config).items():
+            key = k.name if isinstance(k, sp.Symbol) else str(k)
+            if key in names:
+                out[names[key]] = float(v)
+            elif key in {p.name for p in self.parameters}:
+                if self.numeric:
+                    raise ConfigurationError(f"configuration: parameter {key} was fixed by numeric=True")
+                out[self.symbol(key)] = float(v)
+            else:
+                raise ConfigurationError(
+                    f"configuration: unknown name {key!r}; variables are {', '.join(names)}"
+                )
+        missing = [n for n in names if names[n] not in out]
+        if missing:
+            raise ConfigurationError(f"configuration: no value for {', '.join(missing)}")
+        return out
+
+    def _config_text(self, config):
+        return ", ".join(f"{k.name}={v:.6g}" for k, v in config.items())
+
+    def _check_closure(self, config, tol=1e-6):
+        if not self.closures:
+            return
+        vals = self._evaluator.generator_values(config)
+        for label, c in self._d.closures:
+            r = float(self._evaluator.function(("closure", label), c)(*vals))
+            scale = max(1.0, sum(abs(float(x)) for x in c.coeffs()) )
+            if abs(r) > tol * scale:
+                raise ConfigurationError(
+                    f"configuration {self._config_text(config)} violates the closure {label!r} (residual {r:.3g})"
+                )
+
+    def evaluate(self, config):
+        """``{'singular', 'condition', 'normalized', 'constraint'}`` at a configuration.
+
+        ``normalized`` is the relative smallest singular value of the matrix of the legs'
+        dual spaces (scale-aware, in [0, 1]); ``singular`` compares it with the tolerance.
+        """
+        cfg = self._config(config)
+        self._check_closure(cfg)
+        vals = self._evaluator.generator_values(cfg)
+        cond = float(self._evaluator.function("condition", self._condition)(*vals))
+        screws = self._evaluator.screws(cfg)
+        check_legs(self._d, screws, self._config_text(cfg))
+        gap = relative_rank_gap(wrench_matrix(self._d, screws))
+        constraint = [float(self._evaluator.function(("constraint", i), c)(*vals)) for i, c in enumerate(self._constraint)]
+        return {"singular": gap <= SINGULAR_TOL, "condition": cond, "normalized": gap, "constraint": constraint}
+
+    def is_singular(self, config, tol=SINGULAR_TOL):
+        """Whether a configuration is singular (numeric rank of the legs' dual spaces)."""
+        return self.evaluate(config)["normalized"] <= tol
+
+    def uncontrollable_twist(self, config, tol=SINGULAR_TOL):
+        """The platform twist that runs away uncontrolled at a singular configuration.
+
+        Returns a :class:`~gasing.singularity.twist.Twist`; raises
+        :class:`~gasing.errors.NotSingularError` at a regular configuration.
+        """
+        cfg = self._config(config)
+        self._check_closure(cfg)
+        screws = self._evaluator.screws(cfg)
+        return twist_at(self._d, screws, self._config_text(cfg), tol=tol)
+
+    def screws_at(self, config):
+        """Numeric joint screws of every leg at a configuration: ``{leg: {joint: 6-vector}}``."""
+        from .twist import embed
+
+        cfg = self._config(config)
+        out = {}
+        for leg, s in zip(self._d.legs, self._evaluator.screws(cfg)):
+            out[leg.name] = {n: embed(row, self.dimension) for n, row in zip(leg.names, s)}
+        return out
+
+    @functools.cached_property
+    def essential_factors(self):
+        return tuple(f for f in self.factors if f.kind == "essential")

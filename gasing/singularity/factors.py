@@ -1,0 +1,224 @@
+"""Factoring the reduced condition and saying what each factor means (DESIGN §3).
+
+A factor is
+
+* ``constant`` — a number (including the radicals of the layout);
+* ``design`` — it involves design parameters only: the design is degenerate where it
+  vanishes (a zero radius, a zero link length);
+* ``leg`` — on its zero set some leg's own joint screws are dependent (a leg
+  singularity, e.g. d3 = 0 makes ¹S2 and ¹S4 coincide), found by sampling the zero set
+  and checking each leg's screws numerically (SVD);
+* ``essential`` — the singularity proper: the legs' passive twist systems share a twist.
+"""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sp
+
+from .numeric import real_roots, relative_rank_gap
+
+__all__ = ["Factor", "factorise", "normalise", "sample_zero_set"]
+
+
+@dataclass(frozen=True)
+class Factor:
+    """One factor of the reduced condition."""
+
+    expr: sp.Expr
+    multiplicity: int
+    kind: str
+    meaning: str
+
+    def _repr_latex_(self):
+        m = f"^{{{self.multiplicity}}}" if self.multiplicity > 1 else ""
+        return rf"$\left({sp.latex(self.expr)}\right){m}\ \text{{— {self.kind}: {self.meaning}}}$"
+
+
+def normalise(ring, p):
+    """Primitive over ZZ with a positive leading coefficient: a canonical representative."""
+    if not p:
+        return p
+    _, p = p.clear_denoms()
+    p = p.set_ring(ring.ring) if p.ring != ring.ring else p
+    content = p.content()
+    p = p.quo_ground(content)
+    if p.LC < 0:
+        p = -p
+    return p
+
+
+def _generator_kinds(ring):
+    """Map generator index -> ('angle', θ) | ('length', v) | ('param', p) | ('radical', k)."""
+    kinds = {}
+    i = 0
+    for th in ring.angles:
+        kinds[i] = ("angle", th)
+        kinds[i + 1] = ("angle", th)
+        i += 2
+    for v in ring.lengths:
+        kinds[i] = ("length", v)
+        i += 1
+    for p in ring.parameters:
+        kinds[i] = ("param", p)
+        i += 1
+    for k in ring.radicals:
+        kinds[i] = ("radical", k)
+        i += 1
+    return kinds
+
+
+def _used(p):
+    used = set()
+    for monom in p.itermonoms():
+        used |= {i for i, e in enumerate(monom) if e}
+    return used
+
+
+def partial_evaluate(ring, p, fixed):
+    """Evaluate the generators in ``fixed`` (index -> float); returns {free monomial: coeff}."""
+    out = {}
+    free = [i for i in range(ring.ring.ngens) if i not in fixed]
+    for monom, coeff in p.iterterms():
+        c = float(coeff)
+        for i, v in fixed.items():
+            if monom[i]:
+                c *= v ** monom[i]
+        key = tuple(monom[i] for i in free)
+        out[key] = out.get(key, 0.0) + c
+    return free, out
+
+
+def univariate_in(ring, p, var, fixed_values):
+    """Real roots of ``p`` in one variable (angle: radians in (-π, π]; length: reals),
+    with every other generator fixed to the floats in ``fixed_values`` (index -> value)."""
+    kinds = _generator_kinds(ring)
+    idx = [i for i, k in kinds.items() if k[1] == var]
+    free, terms = partial_evaluate(ring, p, {i: v for i, v in fixed_values.items() if i not in idx})
+    if len(idx) == 1:  # a length: ordinary polynomial
+        deg = max((m[0] for m in terms), default=0)
+        coeffs = [0.0] * (deg + 1)
+        for m, c in terms.items():
+            coeffs[deg - m[0]] += c
+        return list(real_roots(coeffs))
+    # an angle: c = (1-t²)/(1+t²), s = 2t/(1+t²); multiply by (1+t²)^D
+    D = max((m[0] + m[1] for m in terms), default=0)
+    poly = np.poly1d([0.0])
+    one_p, one_m, two_t = np.poly1d([1.0, 0.0, 1.0]), np.poly1d([-1.0, 0.0, 1.0]), np.poly1d([2.0, 0.0])
+    for (ec, es), c in terms.items():
+        poly = poly + c * one_m**ec * two_t**es * one_p ** (D - ec - es)
+    roots = [2 * np.arctan(t) for t in real_roots(poly.coeffs)]
+    # θ = π (t = ∞) is a root when the degree dropped
+    at_pi = sum(c * (-1.0) ** ec * (0.0 if es else 1.0) for (ec, es), c in terms.items())
+    scale = max([abs(c) for c in terms.values()] + [1e-300])
+    if abs(at_pi) <= 1e-9 * scale:
+        roots.append(np.pi)
+    return sorted(roots)
+
+
+def sample_zero_set(ring, p, values, count=4, seed=7):
+    """Up to ``count`` real points on ``p = 0``: (index -> float) generator assignments."""
+    kinds = _generator_kinds(ring)
+    used = _used(p)
+    rng = random.Random(seed)
+    var_gens = [i for i in used if kinds[i][0] in ("angle", "length")]
+    if not var_gens:
+        return []
+    # solve for a length if there is one (lowest degree first), else an angle
+    lengths = sorted({kinds[i][1] for i in var_gens if kinds[i][0] == "length"}, key=str)
+    angles = sorted({kinds[i][1] for i in var_gens if kinds[i][0] == "angle"}, key=str)
+    target = lengths[0] if lengths else angles[0]
+    points = []
+    for _ in range(40):
+        fixed = {}
+        for i, (kind, sym) in kinds.items():
+            if sym == target:
+                continue
+            if kind == "angle":
+                if i not in fixed:
+                    th = rng.uniform(-np.pi, np.pi)
+                    j = [k for k, v in kinds.items() if v[1] == sym]
+                    fixed[j[0]], fixed[j[1]] = np.cos(th), np.sin(th)
+            elif kind == "length":
+                fixed[i] = rng.uniform(0.3, 3.0)
+            elif kind == "param":
+                fixed[i] = float(values.get(sym, rng.uniform(0.5, 3.0)))
+            else:
+                fixed[i] = float(np.sqrt(sym))
+        for r in univariate_in(ring, p, target, fixed):
+            pt = dict(fixed)
+            j = [k for k, v in kinds.items() if v[1] == target]
+            if len(j) == 1:
+                pt[j[0]] = r
+            else:
+                pt[j[0]], pt[j[1]] = np.cos(r), np.sin(r)
+            points.append(pt)
+            break
+        if len(points) >= count:
+            break
+    return points
+
+
+def _leg_degeneracy(derivation, evaluator, points):
+    """The first leg whose real joint screws are dependent at all the sample points."""
+    if not points:
+        return None
+    for j, leg in enumerate(derivation.legs):
+        f = evaluator.function(("leg", j), [list(s) for s in leg.screws])
+        idx = leg.indices("active", "passive")
+        bad = []
+        for pt in points:
+            vals = [pt[i] for i in range(derivation.ring.ring.ngens)]
+            m = np.array(f(*vals), dtype=float)[idx]
+            if relative_rank_gap(m) < 1e-8:
+                s = np.linalg.svd(m.T)[2][-1]
+                bad.append({leg.names[idx[i]] for i in range(len(idx)) if abs(s[i]) > 1e-6})
+            else:
+                break
+        else:
+            joints = sorted(set.union(*bad)) if bad else []
+            return leg.name, joints
+    return None
+
+
+def factorise(derivation, evaluator):
+    """Factor the reduced condition and classify each factor."""
+    ring = derivation.ring
+    const, pairs = derivation.reduced.factor_list()
+    kinds = _generator_kinds(ring)
+    factors = []
+    for f, m in pairs:
+        used = _used(f)
+        used_kinds = {kinds[i][0] for i in used}
+        if used_kinds <= {"radical"}:
+            continue  # part of the constant
+        f = normalise(ring, f)
+        expr = ring.to_expr(f)
+        if used_kinds <= {"radical", "param"}:
+            factors.append((f, Factor(expr, m, "design", f"degenerate design where {sp.sstr(expr)} = 0")))
+            continue
+        params = {p: v for p, v in derivation.mechanism.parameters.items()}
+        leg = _leg_degeneracy(derivation, evaluator, sample_zero_set(ring, f, params))
+        if leg is not None:
+            name, joints = leg
+            what = f"joints {', '.join(joints)} dependent" if joints else "its joint screws dependent"
+            factors.append((f, Factor(expr, m, "leg", f"leg {name} singular ({what})")))
+        else:
+            factors.append(
+                (f, Factor(expr, m, "essential", "singularity: the legs' passive twist systems share a twist (Eq. 15)"))
+            )
+    # Normalisation changed the scalar: the constant is what is left, computed exactly
+    product = ring.one
+    for f, fac in factors:
+        product = product * f**fac.multiplicity
+    ratio = sp.nsimplify(ring.to_expr(derivation.reduced.exquo(product)))
+    out = []
+    if ratio != 1:
+        out.append(Factor(sp.nsimplify(ratio), 1, "constant", "constant"))
+    order = {"constant": 0, "design": 1, "leg": 2, "essential": 3}
+    rest = sorted((fac for _, fac in factors), key=lambda fac: (order[fac.kind], len(str(fac.expr)), str(fac.expr)))
+    essential_polys = [(f, fac.multiplicity) for f, fac in factors if fac.kind == "essential"]
+    return out + rest, essential_polys

@@ -1,0 +1,92 @@
+"""Per-leg screw systems and their duals (Tanev, Eqs. 12-14, 18, 26).
+
+For a leg with (dummy-completed) screws S_1..S_N, the paper's dual of joint k is
+``D_k = (S_1 ^ .. ^ S_{k-1} ^ S_{k+1} ^ .. ^ S_N) I^{-1}`` (Eqs. 12-13). It satisfies
+``S_i · D_k = δ_ik (-1)^(k-1) det S``, i.e. ``D_k = (-1)^(k-1) adj(S) e_k``.
+By Jacobi's complementary-minor theorem the wedge of the duals of a set K of joints is
+
+    D_K = σ_K · det(S)^(|K|-1) · (S_{not K}) I^{-1},      (Eq. 18, Eq. 26)
+
+with a sign σ_K fixed by the positions of K (:func:`jacobi_sign`); the wedge of the
+remaining (passive) screws, dualised, is the leg's *blade of non-freedom*.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..algebra import exterior
+
+__all__ = ["LegSystem", "jacobi_sign", "duals", "joint_rates"]
+
+
+def jacobi_sign(n, positions):
+    """σ with ``D_{k1} ^ ... ^ D_{ka} = σ det(S)^(a-1) (∧_{i∉K} S_i) I^{-1}``.
+
+    ``positions`` are the 0-based positions of the joints in K, in the order of the
+    wedge. Derived at S = identity (both sides are polynomial identities).
+    """
+    positions = tuple(positions)
+    a = len(positions)
+    # D_k = (-1)^k e_k (0-based) at S = I; the wedge of those in the given order:
+    sign_duals = (-1) ** sum(positions) * exterior.permutation_sign(positions)
+    rest = tuple(i for i in range(n) if i not in positions)
+    s_dual, _ = exterior.dual_sign(n, rest)  # e_rest I^{-1} = s_dual e_{sorted K}
+    return sign_duals * s_dual
+
+
+@dataclass
+class LegSystem:
+    """The screws of one leg after expansion (U -> 2, S -> 3) and dummy completion.
+
+    ``screws`` are in the twist space V (6-D, or 3-D for planar mechanisms);
+    ``names`` and ``roles`` run alongside; ``auto_dummies`` counts dummies gasing added.
+    """
+
+    name: str
+    names: list
+    roles: list
+    screws: list
+    auto_dummies: int = 0
+    generating: bool = False
+
+    def indices(self, *roles):
+        return [i for i, r in enumerate(self.roles) if r in roles]
+
+    @property
+    def passive(self):
+        return [self.screws[i] for i in self.indices("passive")]
+
+    @property
+    def actuated(self):
+        """Positions of the active and dummy joints: the duals of Eq. (15)."""
+        return self.indices("active", "dummy")
+
+    @property
+    def real(self):
+        """Screws of the real (non-dummy) joints."""
+        return [self.screws[i] for i in self.indices("active", "passive")]
+
+
+def duals(screws, zero=0):
+    """The paper's duals ``D_k`` of every joint of a full leg (Eq. 13), as coordinate tuples."""
+    n = len(screws)
+    out = []
+    for k in range(n):
+        rest = [screws[i] for i in range(n) if i != k]
+        # (∧ rest) I^{-1}: cofactor vector of the other N-1 screws, in their order
+        out.append(exterior.cofactor_vector(rest, zero))
+    return out
+
+
+def joint_rates(screws, twist):
+    """Joint rates from a platform twist (Eq. 14): ``ω_k = (D_k · V_p) / (D_k · S_k)``."""
+    ds = duals(screws)
+    rates = []
+    for k, (s, d) in enumerate(zip(screws, ds)):
+        num = exterior.dot(d, twist)
+        den = exterior.dot(d, s)
+        if den == 0:
+            raise ZeroDivisionError(f"joint {k}: D_k · S_k = 0, the leg's screws are dependent")
+        rates.append(num / den)
+    return rates

@@ -1,0 +1,113 @@
+"""Numeric evaluation of a derivation: screws, ranks and univariate roots.
+
+Ring elements are turned into numpy functions of the generator values once; a
+configuration ``{variable: value}`` becomes generator values (cos/sin of the angles,
+the lengths, the parameters, the radicals).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import sympy as sp
+
+from ..errors import ConfigurationError
+
+__all__ = ["Evaluator", "relative_rank_gap", "real_roots"]
+
+
+class Evaluator:
+    """Numeric generator values and fast evaluation of ring elements for one derivation."""
+
+    def __init__(self, derivation, parameters=None):
+        self.d = derivation
+        ring = derivation.ring
+        self.ring = ring
+        self.parameters = dict(derivation.mechanism.parameters)
+        for k, v in (parameters or {}).items():
+            self.parameters[k] = v
+        self._cache = {}
+
+    def generator_values(self, config):
+        """Float values of every generator, from ``{symbol: value}`` (angles in radians)."""
+        ring = self.ring
+        vals = []
+        for th in ring.angles:
+            v = _lookup(config, th)
+            vals += [np.cos(v), np.sin(v)]
+        for v in ring.lengths:
+            vals.append(np.asarray(_lookup(config, v), dtype=float))
+        for p in ring.parameters:
+            if p in config or p.name in config:
+                vals.append(np.asarray(_lookup(config, p), dtype=float))
+            else:
+                vals.append(float(self.parameters[p]))
+        for k in ring.radicals:
+            vals.append(math.sqrt(k))
+        return vals
+
+    def function(self, key, elements):
+        """A numpy function of the generator values returning the elements (any nesting of lists)."""
+        if key not in self._cache:
+            syms = self.ring.gen_symbols
+            exprs = _map(lambda p: p.as_expr() if hasattr(p, "as_expr") else sp.sympify(p), elements)
+            self._cache[key] = sp.lambdify(syms, exprs, "numpy")
+        return self._cache[key]
+
+    def screws(self, config):
+        """Numeric screws of every leg (list of arrays, rows = screws) at a configuration."""
+        vals = self.generator_values(config)
+        out = []
+        for j, leg in enumerate(self.d.legs):
+            f = self.function(("leg", j), [list(s) for s in leg.screws])
+            out.append(np.array(f(*vals), dtype=float))
+        return out
+
+    def value(self, key, element, config):
+        return float(self.function(key, element)(*self.generator_values(config)))
+
+
+def _lookup(config, sym):
+    if sym in config:
+        return config[sym]
+    if sym.name in config:
+        return config[sym.name]
+    raise ConfigurationError(f"configuration: no value for {sym.name}")
+
+
+def _map(f, x):
+    if isinstance(x, (list, tuple)):
+        return [_map(f, y) for y in x]
+    return f(x)
+
+
+def relative_rank_gap(matrix):
+    """σ_min / σ_max of a matrix (0 for a rank-deficient square matrix)."""
+    s = np.linalg.svd(np.asarray(matrix, dtype=float), compute_uv=False)
+    if s.size == 0 or s[0] == 0:
+        return 0.0
+    return float(s[-1] / s[0])
+
+
+def complement_basis(rows, tol=1e-10):
+    """Orthonormal basis of the Euclidean orthogonal complement of the row space."""
+    rows = np.atleast_2d(np.asarray(rows, dtype=float))
+    n = rows.shape[1]
+    if rows.shape[0] == 0:
+        return np.eye(n)
+    u, s, vt = np.linalg.svd(rows)
+    rank = int(np.sum(s > tol * max(s[0], 1e-300)))
+    return vt[rank:]
+
+
+def real_roots(coefficients, tol=1e-9):
+    """Real roots of a polynomial given by coefficients (highest degree first)."""
+    c = np.trim_zeros(np.asarray(coefficients, dtype=float), "f")
+    if c.size <= 1:
+        return np.array([])
+    scale = np.max(np.abs(c))
+    c = c / scale
+    roots = np.roots(c)
+    keep = np.abs(roots.imag) <= tol * np.maximum(1.0, np.abs(roots))
+    return np.sort(roots[keep].real)

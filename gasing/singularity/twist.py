@@ -1,0 +1,129 @@
+"""At a configuration: singular or not, and the motion that runs away uncontrolled.
+
+At a singular configuration the duals of the active and dummy joints (Eq. 15) span a
+hyperplane of the twist space; the twist orthogonal to it — equivalently the twist every
+leg can produce with its passive joints alone — is the uncontrollable motion of the
+platform, and its polar is the wrench the manipulator cannot resist (Eq. 14: a dual's
+polar is a reciprocal wrench). Everything here is numeric (numpy SVD) and independent of
+the closed form.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import DegenerateLegError, NotSingularError
+from .numeric import complement_basis, relative_rank_gap
+
+__all__ = ["Twist", "twist_at", "wrench_matrix", "embed"]
+
+#: Relative smallest singular value below which a configuration counts as singular.
+SINGULAR_TOL = 1e-7
+
+
+@dataclass(frozen=True)
+class Twist:
+    """A screw given as (ω; v_O), classified.
+
+    ``kind`` is ``"rotation"`` (zero pitch), ``"translation"`` (ω = 0, pitch inf) or
+    ``"screw"`` (finite non-zero pitch); ``direction`` is the unit axis direction,
+    ``point`` the point of the axis nearest the origin (None for a translation).
+    """
+
+    kind: str
+    pitch: float
+    direction: tuple
+    point: tuple | None
+    screw: tuple
+    wrench: tuple
+    gap: float
+
+    def _repr_latex_(self):
+        d = ", ".join(f"{x:.4g}" for x in self.direction)
+        p = "" if self.point is None else r",\ \text{through } (" + ", ".join(f"{x:.4g}" for x in self.point) + ")"
+        h = r"\infty" if np.isinf(self.pitch) else f"{self.pitch:.4g}"
+        return rf"$\text{{{self.kind}}}:\ h = {h},\ \text{{axis }} ({d}){p}$"
+
+
+def embed(t, n):
+    """A twist-space vector as 6 floats (ω; v_O); planar (ω_z; v_x, v_y) goes in the plane."""
+    t = np.asarray(t, dtype=float)
+    if n == 6:
+        return t
+    return np.array([0.0, 0.0, t[0], t[1], t[2], 0.0])
+
+
+def _normalise_sign(vec, lead):
+    k = int(np.argmax(np.abs(lead)))
+    return -vec if lead[k] < 0 else vec
+
+
+def classify(screw6, scale=1.0):
+    """(kind, pitch, direction, point) of a 6-vector (ω; v_O)."""
+    w, v = screw6[:3], screw6[3:]
+    nw = np.linalg.norm(w)
+    nv = np.linalg.norm(v)
+    if nw <= 1e-9 * max(nv, 1e-300):
+        d = v / nv
+        return "translation", float("inf"), d, None
+    pitch = float(w @ v / nw**2)
+    point = np.cross(w, v) / nw**2
+    d = w / nw
+    kind = "rotation" if abs(pitch) <= 1e-7 * max(scale, np.linalg.norm(point), 1.0) else "screw"
+    return kind, (0.0 if kind == "rotation" else pitch), d, point
+
+
+def wrench_matrix(derivation, leg_screws):
+    """Rows: an orthonormal basis of each leg's dual space (the complement of its passive screws)."""
+    rows = []
+    for leg, s in zip(derivation.legs, leg_screws):
+        passive = s[leg.indices("passive")]
+        rows.append(complement_basis(passive))
+    return np.vstack(rows)
+
+
+def check_legs(derivation, leg_screws, config_text):
+    """Raise if a leg's real joint screws are dependent at this configuration."""
+    for leg, s in zip(derivation.legs, leg_screws):
+        idx = leg.indices("active", "passive")
+        real = s[idx]
+        if real.shape[0] and relative_rank_gap(real) < SINGULAR_TOL and real.shape[0] <= real.shape[1]:
+            _, sv, vt = np.linalg.svd(real.T)
+            null = np.linalg.svd(real.T)[2][-1]
+            involved = [leg.names[idx[i]] for i in range(len(idx)) if abs(null[i]) > 1e-6]
+            raise DegenerateLegError(
+                f"leg {leg.name!r} is itself singular at {config_text}: joint screws "
+                f"{', '.join(involved)} are dependent (a leg singularity; Eq. (15) does not apply)",
+                leg=leg.name,
+                joints=involved,
+            )
+
+
+def twist_at(derivation, leg_screws, config_text, tol=SINGULAR_TOL):
+    """The uncontrollable twist at a configuration (raises :class:`NotSingularError` if regular)."""
+    check_legs(derivation, leg_screws, config_text)
+    w = wrench_matrix(derivation, leg_screws)
+    gap = relative_rank_gap(w)
+    if gap > tol:
+        raise NotSingularError(
+            f"not a singular configuration: {config_text} (relative smallest singular value {gap:.3g} > {tol:g})"
+        )
+    t = np.linalg.svd(w)[2][-1]
+    s6 = embed(t, derivation.dimension)
+    kind, pitch, d, point = classify(s6)
+    s6 = _normalise_sign(s6, d)
+    kind, pitch, d, point = classify(s6)
+    s6 = s6 / (np.linalg.norm(s6[:3]) if kind != "translation" else np.linalg.norm(s6[3:]))
+    wrench = np.concatenate([s6[3:], s6[:3]])
+    wrench = wrench / np.linalg.norm(wrench)
+    return Twist(
+        kind=kind,
+        pitch=pitch,
+        direction=tuple(float(x) for x in d),
+        point=None if point is None else tuple(float(x) for x in point),
+        screw=tuple(float(x) for x in s6),
+        wrench=tuple(float(x) for x in wrench),
+        gap=gap,
+    )
