@@ -25,6 +25,7 @@ __all__ = [
     "coordinates",
     "wedge",
     "dual",
+    "pseudoscalar_inverse",
     "inner",
     "polar",
     "reciprocal",
@@ -56,6 +57,11 @@ def wedge(*blades):
     for b in blades:
         out = out ^ b
     return out
+
+
+def pseudoscalar_inverse():
+    """``I6^{-1} = -e1 e2 e3 e4 e5 e6``."""
+    return g6().I6_inv
 
 
 def dual(blade):

@@ -246,6 +246,12 @@ class Analysis:
         screws = self._evaluator.screws(cfg)
         return twist_at(self._d, screws, self._config_text(cfg), tol=tol)
 
+    def solve(self, variable, fixed=None):
+        """Singular configurations along one variable, the others fixed (see :func:`~gasing.singularity.solve.solve`)."""
+        from .solve import solve
+
+        return solve(self, variable, fixed)
+
     def screws_at(self, config):
         """Numeric joint screws of every leg at a configuration: ``{leg: {joint: 6-vector}}``."""
         from .twist import embed

@@ -1,0 +1,175 @@
+"""Where is the mechanism singular? Real roots of the closed form in one variable.
+
+With every other variable fixed, the essential condition is a polynomial in one length,
+or — through the half-angle substitution c = (1-t²)/(1+t²), s = 2t/(1+t²) — in
+t = tan(θ/2) for an angle; its real roots are isolated with numpy. A mechanism with
+loop closures (the four-bar) leaves one more variable free per closure: the condition
+and the closure are solved together by eliminating the free variable with a resultant.
+Every root returned is checked against the independent numeric test (SVD of the legs'
+dual spaces) and dropped if it fails.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import sympy as sp
+
+from ..errors import ConfigurationError, DegenerateLegError
+from .factors import _generator_kinds, univariate_in
+from .twist import SINGULAR_TOL
+
+__all__ = ["solve"]
+
+def _index(ring, var):
+    kinds = _generator_kinds(ring)
+    return [i for i, k in kinds.items() if k[1] == var]
+
+
+def _fixed_generators(analysis, fixed):
+    """Generator index -> float for the fixed variables, parameters and radicals."""
+    ring = analysis.derivation.ring
+    kinds = _generator_kinds(ring)
+    out = {}
+    for i, (kind, sym) in kinds.items():
+        if kind == "radical":
+            out[i] = float(np.sqrt(sym))
+        elif kind == "param":
+            out[i] = float(fixed.get(sym, analysis.parameters[sym]))
+        elif sym in fixed:
+            v = float(fixed[sym])
+            pair = _index(ring, sym)
+            if kind == "angle":
+                out[pair[0]], out[pair[1]] = np.cos(v), np.sin(v)
+            else:
+                out[i] = v
+    return out
+
+
+def solve(analysis, variable, fixed=None):
+    """Singular configurations along ``variable`` with the other variables fixed.
+
+    Parameters
+    ----------
+    variable : str or sympy.Symbol
+    fixed : dict
+        Values of the other configuration variables (all of them, less one per loop
+        closure), and optionally of free parameters.
+
+    Returns
+    -------
+    list of dict
+        Full configurations ``{name: float}`` sorted by ``variable``, each verified to be
+        singular by the numeric rank test.
+    """
+    fixed = dict(fixed or {})
+    target = analysis.symbol(variable) if isinstance(variable, str) else variable
+    if target not in analysis.variables:
+        raise ConfigurationError(f"solve: {target} is not a configuration variable")
+    fixed_syms = {}
+    for k, v in fixed.items():
+        try:
+            fixed_syms[analysis.symbol(k if isinstance(k, str) else k.name)] = float(v)
+        except KeyError:
+            raise ConfigurationError(f"solve: unknown name {k!r} in fixed") from None
+    d = analysis.derivation
+    ring = d.ring
+    free = [v for v in analysis.variables if v not in fixed_syms and v != target]
+    closures = [c for _, c in d.closures]
+    if len(free) != len(closures):
+        need = len(analysis.variables) - 1 - len(closures)
+        raise ConfigurationError(
+            f"solve: fix {need} of the other variables "
+            f"({', '.join(v.name for v in analysis.variables if v != target)}); "
+            f"{len(fixed_syms)} given"
+        )
+    values = _fixed_generators(analysis, fixed_syms)
+    condition = analysis._condition
+    candidates = []
+    if not closures:
+        for r in univariate_in(ring, condition, target, values):
+            candidates.append({**{k.name: v for k, v in fixed_syms.items()}, target.name: float(r)})
+    elif len(closures) == 1:
+        candidates = _solve_with_closure(analysis, condition, closures[0], target, free[0], fixed_syms, values)
+    else:
+        raise ConfigurationError("solve: more than one loop closure is not supported yet")
+    out = []
+    for cfg in candidates:
+        cfg = {k: (float(np.angle(np.exp(1j * v))) if analysis.symbol(k) in _angles(analysis) else v) for k, v in cfg.items()}
+        try:
+            ev = analysis.evaluate(cfg)
+        except DegenerateLegError:
+            continue
+        except ConfigurationError:
+            continue
+        if ev["normalized"] <= max(SINGULAR_TOL, 1e-6):
+            out.append(cfg)
+    out.sort(key=lambda c: c[target.name])
+    # remove duplicates (a double root found twice)
+    unique = []
+    for c in out:
+        if not any(all(abs(c[k] - u[k]) < 1e-9 for k in c) for u in unique):
+            unique.append(c)
+    return unique
+
+
+def _angles(analysis):
+    return {v.symbol for v in analysis.mechanism.variables if v.kind == "angle"}
+
+
+def _solve_with_closure(analysis, condition, closure, target, other, fixed_syms, values):
+    """Solve {condition = 0, closure = 0} for (target, other) by a resultant."""
+    ring = analysis.derivation.ring
+    t1, t2 = sp.Symbol("_t1"), sp.Symbol("_t2")
+    f = _bivariate(ring, condition, target, other, values, t1, t2)
+    g = _bivariate(ring, closure, target, other, values, t1, t2)
+    res = sp.Poly(sp.resultant(f, g, t2), t1)
+    roots1 = _real_poly_roots(res)
+    out = []
+    is_angle = {v.symbol: v.kind == "angle" for v in analysis.mechanism.variables}
+    for r1 in roots1:
+        v1 = 2 * np.arctan(r1) if is_angle[target] else r1
+        # the other variable: common real roots of f(r1, t2) and g(r1, t2)
+        fr = sp.Poly(f.subs(t1, r1), t2)
+        for r2 in _real_poly_roots(fr):
+            if abs(complex(g.subs({t1: r1, t2: r2}))) > 1e-6 * max(1.0, float(sum(abs(c) for c in sp.Poly(g.subs(t1, r1), t2).coeffs()))):
+                continue
+            v2 = 2 * np.arctan(r2) if is_angle[other] else r2
+            out.append({**{k.name: v for k, v in fixed_syms.items()}, target.name: float(v1), other.name: float(v2)})
+    return out
+
+
+def _real_poly_roots(poly):
+    coeffs = [float(c) for c in poly.all_coeffs()]
+    if len(coeffs) <= 1:
+        return []
+    c = np.trim_zeros(np.array(coeffs), "f")
+    if c.size <= 1:
+        return []
+    roots = np.roots(c / np.max(np.abs(c)))
+    real = roots[np.abs(roots.imag) < 1e-7 * np.maximum(1, np.abs(roots))].real
+    return sorted(set(np.round(real, 12)))
+
+
+def _bivariate(ring, p, a, b, values, ta, tb):
+    """``p`` as a sympy expression in (ta, tb): half-angle tangents for angles."""
+    kinds = _generator_kinds(ring)
+    ia, ib = _index(ring, a), _index(ring, b)
+    deg = {}
+    for idx in (ia, ib):
+        if len(idx) == 2:
+            deg[idx[0]] = max((m[idx[0]] + m[idx[1]] for m in p.itermonoms()), default=0)
+    expr = 0
+    for monom, coeff in p.iterterms():
+        term = sp.Rational(coeff.numerator, coeff.denominator)
+        for i, e in enumerate(monom):
+            if e and i not in ia and i not in ib:
+                v = values[i]
+                term *= (sp.nsimplify(v) if kinds[i][0] in ("param", "radical") else sp.Rational(v)) ** e
+        for idx, t in ((ia, ta), (ib, tb)):
+            if len(idx) == 1:
+                term *= t ** monom[idx[0]]
+            else:
+                ec, es = monom[idx[0]], monom[idx[1]]
+                term *= (1 - t**2) ** ec * (2 * t) ** es * (1 + t**2) ** (deg[idx[0]] - ec - es)
+        expr += term
+    return sp.expand(expr)
