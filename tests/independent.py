@@ -1,0 +1,159 @@
+"""An independent numeric model of the reference mechanisms: plain numpy, no GA, no gasing.
+
+Joint screws are built from DESIGN §4's geometry with rotation matrices; the singularity
+test is the rank of the wrench matrix — for each leg, an orthonormal basis of the
+wrenches reciprocal to its passive joints (SVD), stacked — by SVD.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def rot(axis, t):
+    c, s = np.cos(t), np.sin(t)
+    if axis == "x":
+        return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+    if axis == "y":
+        return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+
+
+def revolute(u, p):
+    u, p = np.asarray(u, float), np.asarray(p, float)
+    return np.concatenate([u, np.cross(p, u)])
+
+
+def prismatic(u):
+    return np.concatenate([np.zeros(3), np.asarray(u, float)])
+
+
+def polar(s):
+    return np.concatenate([s[3:], s[:3]])
+
+
+def reciprocal_basis(twists):
+    """Wrenches (f; τ_O) reciprocal to the given twists (ω; v): (polar of) their Euclidean complement."""
+    m = np.atleast_2d(np.asarray(twists, float))
+    _, s, vt = np.linalg.svd(m)
+    rank = int(np.sum(s > 1e-12 * s[0]))
+    return np.array([polar(v) for v in vt[rank:]])
+
+
+def wrench_gap(passive_per_leg):
+    """σ_min/σ_max of the stacked reciprocal wrenches (0 at a singularity)."""
+    w = np.vstack([reciprocal_basis(p) for p in passive_per_leg])
+    s = np.linalg.svd(w, compute_uv=False)
+    return s[-1] / s[0]
+
+
+# -- four-bar (DESIGN §4) ---------------------------------------------------------------
+
+
+def four_bar_points(t1, t2, a=2.0, b=2.0, d=3.0):
+    A = np.zeros(3)
+    B = np.array([a * np.cos(t1), a * np.sin(t1), 0.0])
+    C = B + b * np.array([np.cos(t1 + t2), np.sin(t1 + t2), 0.0])
+    D = np.array([d, 0.0, 0.0])
+    return A, B, C, D
+
+
+def four_bar_theta2(t1, a=2.0, b=2.0, c=2.0, d=3.0):
+    """The two closure solutions θ2 for a crank angle θ1 (or none)."""
+    B = np.array([a * np.cos(t1), a * np.sin(t1)])
+    D = np.array([d, 0.0])
+    e = D - B
+    L = np.linalg.norm(e)
+    cos_beta = (b * b + L * L - c * c) / (2 * b * L)
+    if abs(cos_beta) > 1:
+        return []
+    beta = np.arccos(cos_beta)
+    phi = np.arctan2(e[1], e[0])
+    return [phi + beta - t1, phi - beta - t1]
+
+
+def four_bar_passive(t1, t2, a=2.0, b=2.0, d=3.0):
+    """Passive twists of leg 1 (¹S2) and leg 2 (²S1, ²S2), in the plane (ω_z; v_x, v_y)."""
+    A, B, C, D = four_bar_points(t1, t2, a, b, d)
+    z = np.array([0, 0, 1.0])
+    planar = lambda s: s[[2, 3, 4]]  # noqa: E731
+    return [
+        np.array([planar(revolute(z, B))]),
+        np.array([planar(revolute(z, D)), planar(revolute(z, C))]),
+    ]
+
+
+def four_bar_passive_driven_2s1(t1, t2, a=2.0, b=2.0, d=3.0):
+    """With ²S1 driven: leg 1 passive ¹S1, ¹S2; leg 2 passive ²S2."""
+    A, B, C, D = four_bar_points(t1, t2, a, b, d)
+    z = np.array([0, 0, 1.0])
+    planar = lambda s: s[[2, 3, 4]]  # noqa: E731
+    return [
+        np.array([planar(revolute(z, A)), planar(revolute(z, B))]),
+        np.array([planar(revolute(z, C))]),
+    ]
+
+
+# -- the 5-dof RRPRR + 3 SPS manipulator (DESIGN §4) -------------------------------------
+
+ALPHAS = np.radians([90.0, 210.0, 330.0])
+
+
+def rrprr_frames(t1, t2, d3, t4, t5):
+    R1 = rot("z", t1)
+    R12 = R1 @ rot("x", t2)
+    W = R12 @ np.array([0, 0, d3])
+    R4 = R12 @ rot("x", t4)
+    Rp = R4 @ rot("y", t5)
+    return R1, R12, R4, Rp, W
+
+
+def rrprr_screws(t1, t2, d3, t4, t5):
+    """The five RRPRR joint screws (ω; v_O)."""
+    R1, R12, R4, Rp, W = rrprr_frames(t1, t2, d3, t4, t5)
+    O = np.zeros(3)
+    return [
+        revolute([0, 0, 1], O),
+        revolute(R1 @ [1, 0, 0], O),
+        prismatic(R12 @ [0, 0, 1]),
+        revolute(R12 @ [1, 0, 0], W),
+        revolute(R4 @ [0, 1, 0], W),
+    ]
+
+
+def sps_points(t1, t2, d3, t4, t5, r_b=2.0, r_p=1.0):
+    _, _, _, Rp, W = rrprr_frames(t1, t2, d3, t4, t5)
+    out = []
+    for a in ALPHAS:
+        u = np.array([np.cos(a), np.sin(a), 0.0])
+        out.append((r_b * u, W + Rp @ (r_p * u)))
+    return out
+
+
+def rrprr_passive(t1, t2, d3, t4, t5, r_b=2.0, r_p=1.0):
+    """Passive twists per leg: RRPRR (¹S2, ¹S4, ¹S5); each SPS leg: the rotations about both ends."""
+    s = rrprr_screws(t1, t2, d3, t4, t5)
+    legs = [np.array([s[1], s[3], s[4]])]
+    eye = np.eye(3)
+    for base, top in sps_points(t1, t2, d3, t4, t5, r_b, r_p):
+        twists = [revolute(e, base) for e in eye] + [revolute(e, top) for e in eye]
+        # rank 5: the twist about the leg's own axis appears at both ends
+        legs.append(np.array(twists))
+    return legs
+
+
+def rrprr_gap(t1, t2, d3, t4, t5, r_b=2.0, r_p=1.0):
+    return wrench_gap(rrprr_passive(t1, t2, d3, t4, t5, r_b, r_p))
+
+
+def rrprr_wrench_det(t1, t2, d3, t4, t5, r_b=2.0, r_p=1.0):
+    """det of the 6x6 matrix [RRPRR reciprocal wrenches (3, SVD) ; the three SPS lines (f; r × f)].
+
+    Used only for its zero set (the SVD basis of the RRPRR leg fixes no sign)."""
+    legs = rrprr_passive(t1, t2, d3, t4, t5, r_b, r_p)
+    w1 = reciprocal_basis(legs[0])
+    lines = []
+    for base, top in sps_points(t1, t2, d3, t4, t5, r_b, r_p):
+        f = top - base
+        lines.append(np.concatenate([f, np.cross(base, f)]))
+    return np.linalg.det(np.vstack([w1, lines]))

@@ -1,0 +1,51 @@
+"""The polynomial ring and its normal form (DESIGN §3)."""
+
+import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from gasing.algebra.ring import TrigRing, radicals_in, unit_circle_point
+
+th1, th2, d = sp.symbols("theta1 theta2 d", real=True)
+a = sp.Symbol("a", real=True)
+R = TrigRing([th1, th2], [d], [a], [3])
+c1, s1 = R.cos[th1], R.sin[th1]
+
+
+def test_normal_form_has_no_cos_squared():
+    p = R.reduce(c1**4 + c1**2 * s1 + R.radical[3] ** 3)
+    for monom in p.itermonoms():
+        assert monom[0] <= 1  # cos θ1
+        assert monom[-1] <= 1  # sqrt(3)
+    assert p == R.reduce(p)  # idempotent
+
+
+@given(st.fractions(min_value=-4, max_value=4, max_denominator=9))
+@settings(max_examples=30, deadline=None)
+def test_normal_form_keeps_values_on_the_circle(t):
+    c, s = unit_circle_point(sp.Rational(t))
+    assert c**2 + s**2 == 1
+    p = (c1 + 2 * s1) ** 5 - c1**3 * R.gen[d]
+    q = R.reduce(p)
+    vals = {R.cos[th1]: c, R.sin[th1]: s, R.cos[th2]: 0, R.sin[th2]: 1, R.gen[d]: 2, R.gen[a]: 3, R.radical[3]: 0}
+    at = lambda x: x.evaluate(list(vals.items()))  # noqa: E731
+    assert at(p) == at(q)
+
+
+def test_from_expr_expands_sums_of_angles():
+    p = R.from_expr(sp.cos(th1 + th2) * a + sp.sqrt(3) / 2)
+    expr = R.to_expr(p)
+    assert sp.simplify(expr - (a * sp.cos(th1 + th2) + sp.sqrt(3) / 2)) == 0
+
+
+def test_from_expr_rejects_non_polynomials():
+    import pytest
+
+    with pytest.raises(ValueError, match="not a polynomial"):
+        R.from_expr(sp.tan(th1))
+    with pytest.raises(ValueError, match="not a polynomial"):
+        R.from_expr(1 / d)
+
+
+def test_radicals_found():
+    assert radicals_in([sp.sqrt(3) / 2, sp.cos(sp.pi * 7 / 6), 1 + sp.sqrt(2)]) == (2, 3)
