@@ -105,11 +105,13 @@ def univariate_in(ring, p, var, fixed_values):
             coeffs[deg - m[0]] += c
         return list(real_roots(coeffs))
     # an angle: c = (1-t²)/(1+t²), s = 2t/(1+t²); multiply by (1+t²)^D
+    P = np.polynomial.polynomial
     D = max((m[0] + m[1] for m in terms), default=0)
-    poly = np.poly1d([0.0])
-    one_p, one_m, two_t = np.poly1d([1.0, 0.0, 1.0]), np.poly1d([-1.0, 0.0, 1.0]), np.poly1d([2.0, 0.0])
+    total = np.zeros(2 * D + 1)
     for (ec, es), c in terms.items():
-        poly = poly + c * one_m**ec * two_t**es * one_p ** (D - ec - es)
+        term = P.polymul(P.polymul(P.polypow([1.0, 0.0, -1.0], ec), P.polypow([0.0, 2.0], es)), P.polypow([1.0, 0.0, 1.0], D - ec - es))
+        total[: len(term)] += float(c) * term
+    poly = np.poly1d(total[::-1])
     roots = [2 * np.arctan(t) for t in real_roots(poly.coeffs)]
     # θ = π (t = ∞) is a root when the degree dropped
     at_pi = sum(c * (-1.0) ** ec * (0.0 if es else 1.0) for (ec, es), c in terms.items())
