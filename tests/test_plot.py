@@ -1,0 +1,366 @@
+"""gasing.export.plot: the data drawn is the mechanism's geometry and gasing's results.
+
+Every assertion is on the numbers behind a picture (points, line ends, contour
+vertices), never on pixels; points are checked against DESIGN §4's formulas.
+"""
+
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+import gasing  # noqa: E402
+from gasing import paper  # noqa: E402
+from gasing.errors import ConfigurationError  # noqa: E402
+from gasing.export import plot  # noqa: E402
+
+RNG = np.random.default_rng(20080625)
+
+
+@pytest.fixture(scope="module")
+def four_bar():
+    return gasing.analyze(gasing.models.four_bar())
+
+
+@pytest.fixture(scope="module")
+def four_bar_numeric():
+    return gasing.analyze(gasing.models.four_bar(), numeric=True)
+
+
+@pytest.fixture(scope="module")
+def five_dof():
+    return gasing.analyze(gasing.models.rrprr_3sps(), numeric=True)
+
+
+@pytest.fixture(autouse=True)
+def _close_figures():
+    yield
+    plt.close("all")
+
+
+def by_gid(ax, gid):
+    found = [a for a in ax.get_children() if a.get_gid() == gid]
+    assert found, f"nothing drawn with gid {gid!r}"
+    return found[0] if len(found) == 1 else found
+
+
+def rot(axis, t):
+    c, s = np.cos(t), np.sin(t)
+    if axis == "x":
+        return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+    if axis == "y":
+        return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+
+
+def four_bar_design(t1, t2, a=2, b=2, d=3):
+    """DESIGN §4: A, B, C, D of the four-bar."""
+    A = np.zeros(3)
+    B = a * np.array([np.cos(t1), np.sin(t1), 0])
+    C = B + b * np.array([np.cos(t1 + t2), np.sin(t1 + t2), 0])
+    return {"A": A, "B": B, "C": C, "D": np.array([d, 0, 0])}
+
+
+def five_dof_design(t1, t2, d3, t4, t5, r_b=2, r_p=1):
+    """DESIGN §4: pose Rz(θ1) Rx(θ2) Tz(d3) Rx(θ4) Ry(θ5); SPS anchors at 90°, 210°, 330°."""
+    R12 = rot("z", t1) @ rot("x", t2)
+    W = R12 @ np.array([0, 0, d3])
+    R = R12 @ rot("x", t4) @ rot("y", t5)
+    out = {"O": np.zeros(3), "W": W}
+    for j, deg in gasing.models.SPS_ANGLES.items():
+        u = np.array([np.cos(np.radians(deg)), np.sin(np.radians(deg)), 0])
+        out[f"B{j}"] = r_b * u
+        out[f"P{j}"] = W + R @ (r_p * u)
+    return out
+
+
+# -- points ---------------------------------------------------------------------------
+def test_four_bar_points_follow_design(four_bar, four_bar_numeric):
+    for _ in range(5):
+        t1, t2 = RNG.uniform(-np.pi, np.pi, 2)
+        want = four_bar_design(t1, t2)
+        for an in (four_bar, four_bar_numeric):
+            got = plot.paper_points(an, {"theta1": t1, "theta2": t2})
+            for k in "ABCD":
+                np.testing.assert_allclose(got[k], want[k], atol=1e-12)
+        got = plot.paper_points(four_bar, {"theta1": t1, "theta2": t2, "a": 1.5, "b": 0.7, "d": 2.5})
+        want = four_bar_design(t1, t2, a=1.5, b=0.7, d=2.5)
+        for k in "ABCD":
+            np.testing.assert_allclose(got[k], want[k], atol=1e-12)
+
+
+def test_five_dof_points_follow_design(five_dof):
+    for _ in range(5):
+        t1, t2, t4, t5 = RNG.uniform(-np.pi, np.pi, 4)
+        d3 = RNG.uniform(0.3, 3)
+        cfg = dict(theta1=t1, theta2=t2, d3=d3, theta4=t4, theta5=t5)
+        got = plot.paper_points(five_dof, cfg)
+        want = five_dof_design(t1, t2, d3, t4, t5)
+        assert set(got) == set(want)
+        for k in want:
+            np.testing.assert_allclose(got[k], want[k], atol=1e-12)
+
+
+def test_joint_points_lie_on_their_screw_axes(four_bar, five_dof):
+    """Each revolute's point p satisfies v_O = p × ω of its screw from screws_at."""
+    for an, cfg in (
+        (four_bar, {"theta1": 0.7, "theta2": -1.1}),
+        (five_dof, dict(theta1=0.3, theta2=-0.8, d3=1.2, theta4=0.5, theta5=-0.4)),
+    ):
+        pts = plot.joint_points(an, cfg)
+        screws = {n: s for leg in an.screws_at(cfg).values() for n, s in leg.items()}
+        checked = 0
+        for name, s in screws.items():
+            joint = name.split(".")[0]
+            if joint in pts and np.linalg.norm(s[:3]) > 0:
+                np.testing.assert_allclose(s[3:], np.cross(pts[joint], s[:3]), atol=1e-12)
+                checked += 1
+        assert checked >= 4
+
+
+def test_joint_axes_are_the_chain_screws(five_dof):
+    cfg = dict(theta1=0.3, theta2=-0.8, d3=1.2, theta4=0.5, theta5=-0.4)
+    axes = plot.joint_axes(five_dof, cfg)
+    assert list(axes) == ["1S1", "1S2", "1S3", "1S4", "1S5"]
+    R12 = rot("z", 0.3) @ rot("x", -0.8)
+    np.testing.assert_allclose(axes["1S1"][1], [0, 0, 1], atol=1e-12)
+    np.testing.assert_allclose(axes["1S2"][1], R12 @ [1, 0, 0], atol=1e-12)
+    np.testing.assert_allclose(axes["1S3"][1], R12 @ [0, 0, 1], atol=1e-12)
+    np.testing.assert_allclose(axes["1S4"][0], R12 @ [0, 0, 1.2], atol=1e-12)
+    # J2 ∥ J4 ⟂ P (DESIGN §4)
+    assert abs(axes["1S2"][1] @ axes["1S4"][1]) == pytest.approx(1)
+    assert abs(axes["1S3"][1] @ axes["1S4"][1]) < 1e-12
+
+
+# -- wrenches and lines -----------------------------------------------------------------
+def test_constraint_forces_run_along_the_four_bar_legs(four_bar):
+    cfg = {"theta1": 1.0, "theta2": -0.84}
+    p = plot.paper_points(four_bar, cfg)
+    w = plot.leg_wrenches(four_bar, cfg)
+    assert [len(w["1"]), len(w["2"])] == [1, 1]
+    for leg, (P, Q) in {"1": ("A", "B"), "2": ("D", "C")}.items():
+        point, u, pitch = plot.force_line(w[leg][0])
+        assert pitch == pytest.approx(0, abs=1e-12)
+        assert plot.line_distance(point, u, p[P], p[Q] - p[P]) < 1e-12
+        assert plot.line_distance(point, u, p[Q], p[P] - p[Q]) < 1e-12
+        # reciprocal to the leg's real joints: f · v_O + m · ω = 0
+        for name, s in four_bar.screws_at(cfg)[leg].items():
+            if not name.endswith("d"):
+                assert abs(w[leg][0][:3] @ s[3:] + w[leg][0][3:] @ s[:3]) < 1e-12
+
+
+def test_sps_wrench_is_the_line_along_the_leg(five_dof):
+    cfg = dict(theta1=0.3, theta2=-0.8, d3=1.2, theta4=0.5, theta5=-0.4)
+    p = plot.paper_points(five_dof, cfg)
+    w = plot.leg_wrenches(five_dof, cfg, roles=("passive",))
+    assert len(w["1"]) == 3  # the blade of non-freedom of the RRPRR leg (Eq. 26)
+    for j in "234":
+        assert len(w[j]) == 1
+        point, u, pitch = plot.force_line(w[j][0])
+        assert pitch == pytest.approx(0, abs=1e-12)
+        assert plot.line_distance(point, u, p[f"B{j}"], p[f"P{j}"] - p[f"B{j}"]) < 1e-12
+        assert abs(abs(u @ (p[f"P{j}"] - p[f"B{j}"])) - np.linalg.norm(p[f"P{j}"] - p[f"B{j}"])) < 1e-12
+
+
+def test_force_line_and_line_distance():
+    f, r = np.array([0.0, 2.0, 0.0]), np.array([1.0, 0.0, 5.0])
+    point, u, pitch = plot.force_line(np.concatenate([f, np.cross(r, f)]))
+    np.testing.assert_allclose(u, [0, 1, 0])
+    np.testing.assert_allclose(point, [1, 0, 5])
+    assert pitch == 0
+    assert plot.line_distance([0, 0, 0], [1, 0, 0], [0, 0, 3], [0, 1, 0]) == pytest.approx(3)
+    assert plot.line_distance([0, 0, 0], [1, 0, 0], [0, 2, 0], [2, 0, 0]) == pytest.approx(2)
+    with pytest.raises(ValueError):
+        plot.force_line([0, 0, 0, 1, 0, 0])
+
+
+def test_closure_configurations_close_the_loop(four_bar):
+    sols = plot.closure_configurations(four_bar, "theta2", {"theta1": 1.0})
+    assert len(sols) == 2  # two assembly modes
+    for cfg in sols:
+        p = plot.paper_points(four_bar, cfg)
+        assert np.linalg.norm(p["C"] - p["D"]) == pytest.approx(2, abs=1e-12)
+    # beyond the dead positions (cos θ1 = -1/4) the default linkage does not close
+    assert plot.closure_configurations(four_bar, "theta2", {"theta1": 2.5}) == []
+    with pytest.raises(ConfigurationError):
+        plot.closure_configurations(four_bar, "theta2", {})
+
+
+# -- planar drawing -----------------------------------------------------------------------
+def cross2(u, v):
+    return u[0] * v[1] - u[1] * v[0]
+
+
+def drawn_pivots(ax):
+    return {k: np.array(by_gid(ax, f"pivot {k}").get_xydata()[0]) for k in "ABCD"}
+
+
+def test_draw_four_bar_fig1b(four_bar):
+    cfg = paper.fig1b_configuration(four_bar)
+    ax = plot.draw_planar(four_bar, cfg)
+    piv = drawn_pivots(ax)
+    # the drawn pivots close the loop and are collinear D, C, B (Fig. 1b)
+    assert np.linalg.norm(piv["C"] - piv["D"]) == pytest.approx(2, abs=1e-9)
+    assert np.linalg.norm(piv["B"] - piv["A"]) == pytest.approx(2, abs=1e-12)
+    assert cross2(piv["C"] - piv["B"], piv["D"] - piv["B"]) == pytest.approx(0, abs=1e-9)
+    link = by_gid(ax, "link AB").get_xydata()
+    np.testing.assert_allclose(link, [piv["A"], piv["B"]])
+    # the constraint forces are drawn along the legs
+    for leg, (P, Q) in {"1": ("A", "B"), "2": ("D", "C")}.items():
+        ends = by_gid(ax, f"force {leg}").get_xydata()
+        for X in (piv[P], piv[Q]):
+            assert abs(cross2(ends[1] - ends[0], X - ends[0])) < 1e-9 * np.linalg.norm(ends[1] - ends[0])
+    # the instantaneous centre drawn is the uncontrollable twist's, here at B
+    centre = by_gid(ax, "centre").get_xydata()[0]
+    tw = four_bar.uncontrollable_twist(cfg)
+    np.testing.assert_allclose(centre, tw.point[:2], atol=1e-12)
+    np.testing.assert_allclose(centre, piv["B"], atol=1e-6)
+
+
+def test_draw_four_bar_regular_has_no_centre(four_bar):
+    cfg = plot.closure_configurations(four_bar, "theta2", {"theta1": 1.0})[0]
+    ax = plot.draw_planar(four_bar, cfg)
+    assert not any(a.get_gid() == "centre" for a in ax.get_children())
+    piv = drawn_pivots(ax)
+    assert np.linalg.norm(piv["C"] - piv["D"]) == pytest.approx(2, abs=1e-9)
+
+
+def test_draw_four_bar_fig2_constraint_forces_coincide(four_bar):
+    cfg = paper.fig2_configuration(four_bar)  # a + b = c + d: c = 1
+    ax = plot.draw_planar(four_bar, cfg)
+    piv = drawn_pivots(ax)
+    assert max(abs(p[1]) for p in piv.values()) < 1e-12  # all four pivots on the x axis
+    assert np.linalg.norm(piv["C"] - piv["D"]) == pytest.approx(cfg["c"])
+    for leg in "12":
+        ends = by_gid(ax, f"force {leg}").get_xydata()
+        np.testing.assert_allclose(ends[:, 1], 0, atol=1e-12)  # both lines are the x axis
+
+
+def test_draw_planar_refuses_an_open_loop(four_bar):
+    with pytest.raises(ConfigurationError):
+        plot.draw_planar(four_bar, {"theta1": 1.0, "theta2": 0.0})
+
+
+# -- spatial drawing ----------------------------------------------------------------------
+def drawn_line(ax, gid):
+    xs, ys, zs = by_gid(ax, gid).get_data_3d()
+    return np.column_stack([xs, ys, zs])
+
+
+def test_draw_five_dof_fig4a_twist_axis(five_dof):
+    cfg = paper.fig4_configurations(five_dof)["a"]
+    ax = plot.draw_spatial(five_dof, cfg, extend_legs=True)
+    tw = five_dof.uncontrollable_twist(cfg)
+    assert tw.kind == "rotation"
+    ends = drawn_line(ax, "twist axis")
+    u = (ends[1] - ends[0]) / np.linalg.norm(ends[1] - ends[0])
+    assert abs(u @ tw.direction) == pytest.approx(1, abs=1e-12)
+    assert plot.line_distance(ends[0], u, tw.point, tw.direction) < 1e-9
+    # the drawn axis is parallel to J2 and J4, perpendicular to P and meets all four legs
+    axes = plot.joint_axes(five_dof, cfg)
+    assert abs(u @ axes["1S2"][1]) == pytest.approx(1) and abs(u @ axes["1S4"][1]) == pytest.approx(1)
+    assert abs(u @ axes["1S3"][1]) < 1e-12
+    p = plot.paper_points(five_dof, cfg)
+    assert plot.line_distance(ends[0], u, p["O"], p["W"] - p["O"]) < 1e-9
+    for j in "234":
+        leg = drawn_line(ax, f"leg {j}")
+        np.testing.assert_allclose(leg, [p[f"B{j}"], p[f"P{j}"]], atol=1e-12)
+        assert plot.line_distance(ends[0], u, leg[0], leg[1] - leg[0]) < 1e-9
+    base = drawn_line(ax, "base")
+    np.testing.assert_allclose(base[:3], [p["B2"], p["B3"], p["B4"]], atol=1e-12)
+    np.testing.assert_allclose(drawn_line(ax, "leg 1")[[0, -1]], [p["O"], p["W"]], atol=1e-12)
+
+
+def test_draw_five_dof_fig4b_general_screw(five_dof):
+    cfg = paper.fig4_configurations(five_dof)["b"]
+    ax = plot.draw_spatial(five_dof, cfg)
+    tw = five_dof.uncontrollable_twist(cfg)
+    assert tw.kind == "screw" and abs(tw.pitch) > 1e-3
+    ends = drawn_line(ax, "twist axis")
+    u = (ends[1] - ends[0]) / np.linalg.norm(ends[1] - ends[0])
+    assert abs(u @ tw.direction) == pytest.approx(1, abs=1e-12)
+    assert plot.line_distance(ends[0], u, tw.point, tw.direction) < 1e-9
+    plat = drawn_line(ax, "platform")
+    p = plot.paper_points(five_dof, cfg)
+    np.testing.assert_allclose(plat[:3], [p["P2"], p["P3"], p["P4"]], atol=1e-12)
+
+
+def test_draw_five_dof_regular_has_no_twist_axis(five_dof):
+    cfg = dict(theta1=0.3, theta2=-0.8, d3=1.2, theta4=0.5, theta5=-0.4)
+    assert not five_dof.is_singular(cfg)
+    ax = plot.draw_spatial(five_dof, cfg)
+    assert not any(a.get_gid() == "twist axis" for a in ax.get_children())
+
+
+# -- singular sets ------------------------------------------------------------------------
+def contour_vertices(cs):
+    return np.vstack([p.vertices for p in cs.get_paths() if len(p.vertices)])
+
+
+def test_singular_set_of_the_four_bar(four_bar):
+    sols = four_bar.solve("theta1")
+    ax = plot.plot_singular_set(four_bar, points=sols)
+    cond = four_bar.lambdify("condition")
+    closure = four_bar.lambdify("closure")
+    v = contour_vertices(by_gid(ax, "singular set"))
+    scale = np.abs(cond(*np.meshgrid(np.linspace(-3, 3, 50), np.linspace(-3, 3, 50)))).max()
+    assert len(v) > 100
+    assert np.abs(cond(v[:, 0], v[:, 1])).max() < 1e-3 * scale
+    w = contour_vertices(by_gid(ax, "closure"))
+    assert np.abs(closure(w[:, 0], w[:, 1])).max() < 1e-2
+    marked = by_gid(ax, "points").get_xydata()
+    np.testing.assert_allclose(marked, [[s["theta1"], s["theta2"]] for s in sols])
+    # constraint singular: all four pivots collinear, θ1, θ2 ∈ {0, ±π}; the points where
+    # C = D (leg 2 degenerate, not a constraint singularity) are not marked
+    cs = by_gid(ax, "constraint singular").get_xydata()
+    assert len(cs) >= 4
+    np.testing.assert_allclose(np.sin(cs), 0, atol=1e-9)
+    assert np.abs(four_bar.lambdify("constraint")(cs[:, 0], cs[:, 1])).max() < 1e-9
+
+
+def test_constraint_singular_point_on_the_closure_when_a_plus_b_is_c_plus_d(four_bar):
+    ax = plot.plot_singular_set(four_bar, fixed={"c": 1.0})
+    cs = by_gid(ax, "constraint singular").get_xydata()
+    closure = four_bar.lambdify("closure")
+    on_curve = [p for p in cs if abs(closure(p[0], p[1], c=1.0)[0]) < 1e-9]
+    np.testing.assert_allclose(on_curve, [[0.0, 0.0]], atol=1e-9)
+
+
+def test_slice_of_the_five_dof_singular_set(five_dof):
+    fixed = dict(theta1=0.3, theta4=0.2, theta5=0.4)
+    ax = plot.plot_singular_set(five_dof, "theta2", "d3", fixed=fixed, n=201)
+    v = contour_vertices(by_gid(ax, "singular set"))
+    assert len(v) > 50
+    cond = five_dof.lambdify("condition")
+    vals = cond(fixed["theta1"], v[:, 0], v[:, 1], fixed["theta4"], fixed["theta5"])
+    # at each vertex the exact root along d3 (Analysis.solve) is close by
+    assert np.abs(vals).max() < 1e-2
+    for t2, d3 in v[:: max(1, len(v) // 10)]:
+        roots = [s["d3"] for s in five_dof.solve("d3", {**fixed, "theta2": t2})]
+        assert min(abs(r - d3) for r in roots) < 5e-2
+
+
+def test_plot_singular_set_names_what_is_missing(five_dof):
+    with pytest.raises(ConfigurationError, match="theta5"):
+        plot.plot_singular_set(five_dof, "theta2", "d3", fixed=dict(theta1=0.0, theta4=0.0))
+    with pytest.raises(ConfigurationError):
+        plot.plot_singular_set(five_dof, "theta2", "nope", fixed={})
+
+
+def test_paper_points_only_for_bundled_models(four_bar):
+    class Other:
+        name = "something_else"
+
+    with pytest.raises(ValueError, match="joint_points"):
+        plot.paper_points(Other(), {})
+
+
+def test_missing_matplotlib_is_one_clear_error(monkeypatch, four_bar):
+    monkeypatch.setitem(sys.modules, "matplotlib.pyplot", None)
+    with pytest.raises(ImportError, match=r"pip install 'gasing\[plot\]'"):
+        plot.draw_planar(four_bar, paper.fig1b_configuration(four_bar))
