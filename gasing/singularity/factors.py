@@ -186,10 +186,56 @@ def _leg_degeneracy(derivation, evaluator, points):
     return None
 
 
+def factor_normal_form(ring, p):
+    """Exact factorisation of a normal-form element: ``(constant, [(factor, multiplicity)])``.
+
+    A normal form is linear in every cosine (and every radical). Writing
+    ``f = A x + B`` for such a generator x, any factorisation of f has exactly one
+    factor containing x, and the others divide both A and B: so ``f = h · (f / h)``
+    with ``h = gcd(A, B)``, the cofactor is irreducible, and only h (free of x) is
+    left to factor. A gcd is far cheaper than multivariate factorisation (Wang);
+    what is left without a linear generator goes to sympy's ``factor_list``.
+    """
+    linear = [i for i, j in ring._trig_pairs] + [i for i, _ in ring._radical_index]
+    R = ring.ring
+    factors = []
+    const = R.domain.one
+
+    def rec(f):
+        nonlocal const
+        if f.is_ground:
+            const *= f.LC if f else R.domain.zero
+            return
+        degs = f.degrees()
+        for i in linear:
+            if degs[i] == 1:
+                x = R.gens[i]
+                a, b = f.coeff_wrt(x, 1), f.coeff_wrt(x, 0)
+                h = a.gcd(b) if b else a
+                g = f.exquo(h)
+                factors.append((g, 1))
+                rec(h)
+                return
+        c, pairs = f.factor_list()
+        const *= c
+        factors.extend(pairs)
+
+    rec(p)
+    # merge repeated factors (a sympy factor_list never repeats; a monomial split may)
+    merged = {}
+    for f, m in factors:
+        c, f = f.primitive()
+        if f.LC < 0:
+            f, c = -f, -c
+        const *= c**m
+        merged[f] = merged.get(f, 0) + m
+    return const, list(merged.items())
+
+
 def factorise(derivation, evaluator):
     """Factor the reduced condition and classify each factor."""
     ring = derivation.ring
-    const, pairs = derivation.reduced.factor_list()
+    const, pairs = factor_normal_form(ring, derivation.reduced)
     kinds = _generator_kinds(ring)
     factors = []
     for f, m in pairs:
