@@ -4,7 +4,7 @@ mobility, by geometric algebra (T. K. Tanev, ARK 2008).
 >>> import gasing
 >>> analysis = gasing.analyze(gasing.models.four_bar())
 >>> analysis.condition
-a*sin(theta2) - d*sin(theta1)*cos(theta2) - d*sin(theta2)*cos(theta1)
+-a*sin(theta2) + d*sin(theta1)*cos(theta2) + d*sin(theta2)*cos(theta1)
 """
 
 from importlib.metadata import PackageNotFoundError, version

@@ -5,9 +5,9 @@
 >>> an.variables
 (theta1, theta2)
 >>> an.condition
-a*sin(theta2) - d*sin(theta1)*cos(theta2) - d*sin(theta2)*cos(theta1)
->>> [f.kind for f in an.factors]
-['design', 'essential']
+-a*sin(theta2) + d*sin(theta1)*cos(theta2) + d*sin(theta2)*cos(theta1)
+>>> [(f.kind, f.expr) for f in an.factors][:2]
+[('constant', -1), ('design', b)]
 """
 
 from __future__ import annotations

@@ -48,6 +48,9 @@ def normalise(ring, p):
     p = p.quo_ground(content)
     if p.LC < 0:
         p = -p
+    # the sign sympy prints more naturally (no leading minus), deterministic
+    if ring.to_expr(p).could_extract_minus_sign():
+        p = -p
     return p
 
 
@@ -228,7 +231,7 @@ def factor_normal_form(ring, p):
         if f.LC < 0:
             f, c = -f, -c
         const *= c**m
-        merged[f] = merged.get(f, 0) + m
+        merged[f] = merged.get(f, 0) + m  # the final sign is fixed by normalise()
     return const, list(merged.items())
 
 
