@@ -262,6 +262,85 @@ class Analysis:
             out[leg.name] = {n: embed(row, self.dimension) for n, row in zip(leg.names, s)}
         return out
 
+    # -- per leg (Eqs. 12-14, 18, 26) ---------------------------------------------
+    def _leg(self, leg):
+        for j, sys_ in enumerate(self._d.legs):
+            if sys_.name == str(leg):
+                return j, sys_
+        raise KeyError(f"no leg {leg!r}; legs: {', '.join(s.name for s in self._d.legs)}")
+
+    def _g6(self, v):
+        """A twist-space vector as its 6 G6 coefficients (planar ones embedded in e3, e4, e5)."""
+        ring = self._d.ring
+        v = [ring.to_expr(x) for x in v]
+        return tuple(v) if self.dimension == 6 else (0, 0, v[0], v[1], v[2], 0)
+
+    def joint_names(self, leg):
+        """Names of a leg's elementary screws, in order (dummies last)."""
+        return list(self._leg(leg)[1].names)
+
+    def duals(self, leg):
+        """The paper's duals ``D_k = (∧_{i≠k} S_i) I6^{-1}`` (Eqs. 12-13) of a leg's active and
+        dummy joints, ``{joint: 6 sympy coefficients}``. For a planar mechanism these are the
+        6-D duals with e126 appended (Eq. 16), which coincide with the planar computation."""
+        from ..algebra import exterior
+
+        _, leg_ = self._leg(leg)
+        ring = self._d.ring
+        out = {}
+        for k in leg_.actuated:
+            rest = [s for i, s in enumerate(leg_.screws) if i != k]
+            out[leg_.names[k]] = self._g6([ring.reduce(x) for x in exterior.cofactor_vector(rest, ring.zero)])
+        return out
+
+    def blade_of_nonfreedom(self, leg):
+        """``(scalar, blade)`` with ``∧ D_k = scalar · (∧ passive S_i) I6^{-1}`` (Eqs. 18, 26).
+
+        ``scalar`` is σ det(S)^(a-1) (Jacobi); ``blade`` maps 1-based G6 index tuples to the
+        coefficients of ``(∧ passive) I6^{-1}``.
+        """
+        from ..algebra import exterior
+        from .legs import jacobi_sign
+
+        _, leg_ = self._leg(leg)
+        ring = self._d.ring
+        n = self.dimension
+        a = len(leg_.actuated)
+        det = ring.reduce(exterior.det([list(s) for s in leg_.screws], ring.zero))
+        scalar = ring.to_expr(ring.reduce(jacobi_sign(n, leg_.actuated) * det ** (a - 1)))
+        blade = exterior.complement(exterior.wedge_vectors(leg_.passive, ring.zero), n)
+        shift = 0 if n == 6 else 2  # planar: V = span(e3, e4, e5)
+        out = {tuple(i + 1 + shift for i in k): ring.to_expr(ring.reduce(v)) for k, v in blade.items() if v}
+        return scalar, out
+
+    def wrenches_of_constraint(self, leg):
+        """The wrenches ``C = D~`` (polars) of a leg's dummy joints (Eq. 14), ``{joint: (f; m_O)}``."""
+        _, leg_ = self._leg(leg)
+        duals = self.duals(leg)
+        return {n: d[3:] + d[:3] for n, d in duals.items() if leg_.roles[leg_.names.index(n)] == "dummy"}
+
+    def joint_rates(self, config, twist):
+        """Joint rates of every leg for a platform twist (ω; v_O) at a configuration (Eq. 14).
+
+        Returns ``{leg: {joint: rate}}``; dummy joints get zero rate exactly when the twist is
+        one the mechanism can make.
+        """
+        from .legs import joint_rates as rates
+        from .twist import embed
+
+        cfg = self._config(config)
+        twist = np.asarray(twist, dtype=float)
+        if twist.shape != (6,):
+            raise ConfigurationError("joint_rates: the twist needs 6 components (ω; v_O)")
+        if self.dimension == 3:
+            if np.any(np.abs(twist[[0, 1, 5]]) > 1e-12 * max(1.0, np.abs(twist).max())):
+                raise ConfigurationError("joint_rates: a planar twist has ω_x = ω_y = v_z = 0")
+            twist = twist[[2, 3, 4]]
+        out = {}
+        for leg_, s in zip(self._d.legs, self._evaluator.screws(cfg)):
+            out[leg_.name] = dict(zip(leg_.names, (float(r) for r in rates([list(r) for r in s], list(twist)))))
+        return out
+
     @functools.cached_property
     def essential_factors(self):
         return tuple(f for f in self.factors if f.kind == "essential")
