@@ -241,6 +241,18 @@ def test_draw_four_bar_fig2_constraint_forces_coincide(four_bar):
         np.testing.assert_allclose(ends[:, 1], 0, atol=1e-12)  # both lines are the x axis
 
 
+def test_driven_joint_is_marked(four_bar):
+    cfg = paper.fig1b_configuration(four_bar)
+    ax = plot.draw_planar(four_bar, cfg)
+    assert [a.get_gid() for a in ax.get_children() if (a.get_gid() or "").startswith("driven")] == ["driven A"]
+    driven2 = gasing.analyze(gasing.models.four_bar(driven="2S1"))
+    ax = plot.draw_planar(driven2, cfg)
+    ring = by_gid(ax, "driven D").get_xydata()[0]
+    np.testing.assert_allclose(ring, [3, 0])
+    # Fig. 1b is regular with 2S1 driven: no centre of an uncontrollable twist
+    assert not any(a.get_gid() == "centre" for a in ax.get_children())
+
+
 def test_draw_planar_refuses_an_open_loop(four_bar):
     with pytest.raises(ConfigurationError):
         plot.draw_planar(four_bar, {"theta1": 1.0, "theta2": 0.0})
@@ -271,6 +283,13 @@ def test_draw_five_dof_fig4a_twist_axis(five_dof):
         leg = drawn_line(ax, f"leg {j}")
         np.testing.assert_allclose(leg, [p[f"B{j}"], p[f"P{j}"]], atol=1e-12)
         assert plot.line_distance(ends[0], u, leg[0], leg[1] - leg[0]) < 1e-9
+    # the points where the drawn axis meets the leg lines: one per leg, all on the axis
+    xs, ys, zs = by_gid(ax, "twist meets legs").get_data_3d()
+    meets = np.column_stack([xs, ys, zs])
+    assert len(meets) == 4
+    for m in meets:
+        assert plot.line_distance(m, u, ends[0], u) < 1e-9
+    np.testing.assert_allclose(meets, [[0, 0, 2 * cfg["d3"]]] * 4, atol=1e-9)  # r_b / (r_b - r_p) = 2
     base = drawn_line(ax, "base")
     np.testing.assert_allclose(base[:3], [p["B2"], p["B3"], p["B4"]], atol=1e-12)
     np.testing.assert_allclose(drawn_line(ax, "leg 1")[[0, -1]], [p["O"], p["W"]], atol=1e-12)

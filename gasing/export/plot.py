@@ -229,6 +229,15 @@ def line_distance(p, u, q, v):
     return float(abs((q - p) @ n) / np.linalg.norm(n))
 
 
+def _closest_point(p, u, q, v):
+    """The point of the line (p, u) closest to the line (q, v) (lines not parallel)."""
+    w = p - q
+    a, b, c, d, e = u @ u, u @ v, v @ v, u @ w, v @ w
+    den = a * c - b * b
+    t = (b * e - c * d) / den if abs(den) > 1e-15 else 0.0
+    return p + t * u
+
+
 def closure_configurations(analysis, free, fixed, n=1441):
     """Configurations on the loop closure with every variable but ``free`` fixed.
 
@@ -307,6 +316,21 @@ def _segment(ax, p, q, gid, planar=True, **style):
     return line
 
 
+def _clip(p, u, lo, hi):
+    """The segment of the line p + t u inside the box [lo, hi] (None if it misses the box)."""
+    t0, t1 = -np.inf, np.inf
+    for k in range(3):
+        if abs(u[k]) < 1e-12:
+            if not lo[k] <= p[k] <= hi[k]:
+                return None
+            continue
+        a, b = sorted(((lo[k] - p[k]) / u[k], (hi[k] - p[k]) / u[k]))
+        t0, t1 = max(t0, a), min(t1, b)
+    if t0 >= t1:
+        return None
+    return p + t0 * u, p + t1 * u
+
+
 def _twist_text(tw):
     if tw.kind == "rotation":
         return "pure rotation (pitch h = 0)"
@@ -316,6 +340,10 @@ def _twist_text(tw):
 
 
 # -- planar mechanisms (Figs. 1-2) -------------------------------------------------
+def _driven_joints(analysis):
+    return {n for leg in analysis.derivation.legs for i, n in enumerate(leg.names) if leg.roles[i] == "active"}
+
+
 def _leg_chains(analysis, points):
     """Joint-point polylines of each leg, base to platform: {leg: [joint names]}."""
     mech = analysis.mechanism
@@ -363,11 +391,16 @@ def draw_planar(analysis, config, ax=None, forces=True, twist="auto", title=None
                      solid_capstyle="round")
     for p, q in zip(tops, tops[1:]):
         _segment(ax, pts[p], pts[q], "platform", color="tab:orange", lw=6, zorder=2, solid_capstyle="round")
-    for n in {n for c in chains.values() for n in c}:
+    driven = _driven_joints(analysis)
+    for n in sorted({n for c in chains.values() for n in c}):
         ground_pivot = n in bases
         (m,) = ax.plot(*pts[n][:2], marker="^" if ground_pivot else "o", ms=11 if ground_pivot else 9,
                        color="k" if ground_pivot else "white", mec="k", mew=1.5, zorder=5, ls="none")
         m.set_gid(f"pivot {label(n)}")
+        if n in driven:
+            (r,) = ax.plot(*pts[n][:2], marker="o", ms=22, mfc="none", mec="tab:red", mew=2, zorder=4, ls="none",
+                           label="driven joint")
+            r.set_gid(f"driven {label(n)}")
         if labels:
             ax.annotate(label(n), pts[n][:2], xytext=(7, 7), textcoords="offset points", fontsize=12, zorder=6)
     wrenches = leg_wrenches(analysis, config)
@@ -386,7 +419,10 @@ def draw_planar(analysis, config, ax=None, forces=True, twist="auto", title=None
                                 arrowprops=dict(arrowstyle="-|>", color="tab:red", lw=2.2, mutation_scale=18), zorder=4)
             arrow.set_gid(f"force arrow {leg}")
             if labels:
-                ax.annotate(f"$^{{{leg}}}C_d$", foot[:2] + 0.25 * size * u[:2], xytext=(6, -14), textcoords="offset points",
+                normal = np.array([u[1], -u[0]])
+                if normal @ (foot[:2] - scene.mean(axis=0)) < 0:  # label on the outer side of the leg
+                    normal = -normal
+                ax.annotate(f"$^{{{leg}}}C_d$", foot[:2], xytext=tuple(18 * normal - (6, 6)), textcoords="offset points",
                             color="tab:red", fontsize=12)
     singular = ev["singular"]
     if twist == "auto":
@@ -402,9 +438,10 @@ def draw_planar(analysis, config, ax=None, forces=True, twist="auto", title=None
         title = f"{analysis.name}: {state} ({_config_text(analysis, config)})"
     ax.set_title(title, fontsize=10)
     ax.set_aspect("equal")
-    lo, hi = scene.min(axis=0) - 0.35 * size, scene.max(axis=0) + 0.35 * size
-    ax.set_xlim(lo[0], hi[0])
-    ax.set_ylim(lo[1], hi[1])
+    mid = 0.5 * (scene.min(axis=0) + scene.max(axis=0))
+    half = np.maximum(0.5 * np.ptp(scene, axis=0) + 0.35 * size, [0.0, 0.4 * size])
+    ax.set_xlim(mid[0] - half[0], mid[0] + half[0])
+    ax.set_ylim(mid[1] - half[1], mid[1] + half[1])
     ax.grid(True, alpha=0.3)
     return ax
 
@@ -440,7 +477,8 @@ def draw_spatial(analysis, config, ax=None, twist="auto", axes=True, extend_legs
     the axis of the uncontrollable twist and states its kind and pitch in the title.
 
     Gids: ``"base"``, ``"platform"``, ``"leg <name>"``, ``"axis <joint>"``,
-    ``"wrench line <leg>"``, ``"leg line <leg>"``, ``"twist axis"``, ``"point <label>"``.
+    ``"wrench line <leg>"``, ``"leg line <leg>"``, ``"twist axis"``, ``"twist meets legs"``
+    (where the twist axis crosses the lines of the legs), ``"point <label>"``.
     """
     ev = analysis.evaluate(config)
     ax = _axes(ax, projection="3d")
@@ -460,6 +498,7 @@ def draw_spatial(analysis, config, ax=None, twist="auto", axes=True, extend_legs
     lo, hi = scene.min(axis=0), scene.max(axis=0)
     centre = 0.5 * (lo + hi)
     size = float((hi - lo).max()) or 1.0
+    box = centre - 0.55 * size, centre + 0.55 * size
     for gid, loop_names, colour in (("base", base, "0.35"), ("platform", top, "tab:orange")):
         if len(loop_names) >= 2:
             loop = [pts[n] for n in loop_names] + [pts[loop_names[0]]]
@@ -483,35 +522,43 @@ def draw_spatial(analysis, config, ax=None, twist="auto", axes=True, extend_legs
     if axes:
         half = 0.22 * size
         for k, (n, (p, u)) in enumerate(chain_axes.items()):
-            prismatic = n not in pts
-            if prismatic:
+            if n not in pts:  # prismatic: its axis is the leg itself
                 tip = 0.5 * (path[0] + path[-1])
             else:
                 _segment(ax, p - half * u, p + half * u, f"axis {n}", planar=False, color="darkgreen", lw=1.3, ls="-.")
-                tip = p + half * u
+                tip = max((p - half * u, p + half * u), key=lambda q: np.linalg.norm(q - centre))
             if labels:
                 ax.text(*tip, f" J{k + 1}", color="darkgreen", fontsize=8)
-    if extend_legs:
-        for leg, ws in leg_wrenches(analysis, config, roles=("passive",)).items():
-            if leg == mech.chain_leg or len(ws) != 1:
-                continue
+    lines = {}  # the lines of the legs: wrenches along the anchored legs, the P axis of the chain
+    for leg, ws in leg_wrenches(analysis, config, roles=("passive",)).items():
+        if leg != mech.chain_leg and len(ws) == 1:
             p, u, _ = force_line(ws[0])
-            foot = p + u * ((centre - p) @ u)
-            _segment(ax, foot - size * u, foot + size * u, f"wrench line {leg}", planar=False, color="tab:blue",
-                     lw=0.8, ls=":")
-        for n, (p, u) in chain_axes.items():
-            if n not in pts:  # the prismatic joint: the line of the generating leg
-                foot = p + u * ((centre - p) @ u)
-                _segment(ax, foot - size * u, foot + size * u, f"leg line {mech.chain_leg}", planar=False,
-                         color="tab:green", lw=0.8, ls=":")
+            lines[f"wrench line {leg}"] = (p, u)
+    for n, (p, u) in chain_axes.items():
+        if n not in pts:
+            lines[f"leg line {mech.chain_leg}"] = (p, u)
+    if extend_legs:
+        for gid, (p, u) in lines.items():
+            seg = _clip(p, u, *box)
+            if seg is not None:
+                colour = "tab:green" if gid.startswith("leg line") else "tab:blue"
+                _segment(ax, seg[0], seg[1], gid, planar=False, color=colour, lw=0.8, ls=":")
     text = ""
     if tw is not None:
         text = "uncontrollable twist: " + _twist_text(tw)
         if tw.point is not None:
             p, u = np.asarray(tw.point), np.asarray(tw.direction)
-            foot = p + u * ((centre - p) @ u)
-            _segment(ax, foot - 0.75 * size * u, foot + 0.75 * size * u, "twist axis", planar=False, color="tab:red",
-                     lw=2.5)
+            seg = _clip(p, u, *box)
+            if seg is not None:
+                _segment(ax, seg[0], seg[1], "twist axis", planar=False, color="tab:red", lw=2.5)
+            meets = []
+            for gid, (q, v) in lines.items():
+                if line_distance(p, u, q, v) <= 1e-9 * size:
+                    meets.append(_closest_point(p, u, q, v))
+            if meets:
+                xs, ys, zs = np.array(meets).T
+                (m,) = ax.plot(xs, ys, zs, ls="none", marker="o", ms=7, mfc="none", mec="tab:red", mew=2)
+                m.set_gid("twist meets legs")
     for n, p in pts.items():
         (m,) = ax.plot([p[0]], [p[1]], [p[2]], marker="o", color="k", ms=3, ls="none")
         m.set_gid(f"point {label(n)}")

@@ -1,0 +1,439 @@
+"""Write the notebooks from their cell sources, execute them, save the README pictures.
+
+    python notebooks/build.py              # write + execute both notebooks, save figures/
+    python notebooks/build.py --no-execute # write the sources only (outputs empty)
+    python notebooks/build.py --check      # exit 1 if a committed notebook's sources differ
+
+The notebooks are thin: every cell calls gasing (``gasing.paper``, ``gasing.export.plot``,
+the :class:`~gasing.Analysis` API) and shows its results. The build is deterministic:
+cell ids are fixed, execution timings are not recorded, and the pictures are the PNG
+outputs of the cells tagged in their metadata (``{"gasing": {"figure": "<name>.png"}}``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import base64
+import sys
+from pathlib import Path
+
+import nbformat
+
+HERE = Path(__file__).resolve().parent
+FIGURES = HERE / "figures"
+KERNEL = {"display_name": "Python 3", "language": "python", "name": "python3"}
+
+
+def md(text):
+    return ("markdown", text.strip("\n"), None)
+
+
+def code(text, figure=None):
+    return ("code", text.strip("\n"), figure)
+
+
+# -- 01: Sec. 3.1 -------------------------------------------------------------------------
+FOUR_BAR = [
+    md(r"""
+# Sec. 3.1 — the four-bar mechanism as a one-dof parallel manipulator
+
+T. K. Tanev, *Geometric Algebra Approach to Singularity of Parallel Manipulators with Limited
+Mobility*, ARK 2008, Sec. 3.1, Figs. 1–2. The four-bar is a planar parallel manipulator with two
+RR legs and the coupler as its moving platform; the crank joint ¹S1 is driven and each leg gets
+one dummy joint so that it has full planar mobility. Every formula and number below is produced
+by gasing — nothing is typed by hand.
+
+Geometry (DESIGN §4): ¹S1 at A = (0, 0), ¹S2 at B = A + a(cos θ1, sin θ1), the coupler
+BC = b at angle θ1 + θ2, ²S1 at D = (d, 0), ²S2 at C, closure |C − D| = c;
+a = b = c = 2, d = 3 by default.
+"""),
+    code(r"""
+import matplotlib.pyplot as plt
+import sympy as sp
+from IPython.display import display
+
+import gasing
+from gasing import paper
+from gasing.export import plot
+
+analysis = gasing.analyze(gasing.models.four_bar())
+equations = {eq.number: eq for eq in paper.equations(analysis)}
+for leg in analysis.derivation.legs:
+    print(f"leg {leg.name}:", ", ".join(f"{n} ({r})" for n, r in zip(leg.names, leg.roles)))
+analysis
+"""),
+    md(r"""
+## The duals of the driven and dummy joints
+
+**Eq. (16)** — the duals of the driven joint ¹S1 and the dummy joint ¹Sd of leg 1: each is the
+dual (in G6) of the wedge of the leg's other screws with the restricting subspace
+e126 = e1 ∧ e2 ∧ e6.
+"""),
+    code(r"""
+equations["16"]
+"""),
+    md(r"""
+**Eq. (17)** — the dual of the dummy joint ²Sd of leg 2 (its only actuated joint).
+"""),
+    code(r"""
+equations["17"]
+"""),
+    md(r"""
+## The blade of non-freedom of leg 1
+
+**Eq. (18)** — the wedge of the two duals of leg 1 is a scalar c = ¹D1 · ¹S1 times the dual of
+¹S2 ∧ e126. gasing computes both sides and compares them exactly.
+"""),
+    code(r"""
+eq = equations["18"]
+display(eq)
+print(eq.title, "— holds exactly:", eq.holds)
+"""),
+    md(r"""
+## The condition for singularity
+
+**Eq. (19)** — the wedge of all three duals (¹D1, ¹Dd, ²Dd) vanishes at a singularity.
+"""),
+    code(r"""
+equations["19"]
+"""),
+    md(r"""
+**Eq. (20)** — the paper's chain of equalities reducing Eq. (19); gasing evaluates each member with
+galgebra's geometric product in G6 and reports whether each equality holds.
+"""),
+    code(r"""
+eq = equations["20"]
+display(eq)
+print("first equality:", eq.value["first_equality"], "| second equality:", eq.value["second_equality"])
+"""),
+    md(r"""
+**Eq. (21)** — the condition in the passive joints only: ²S1 ∧ ²S2 ∧ ¹S2 = 0, the three parallel
+axes at D, C, B lie in one plane, i.e. D, C and B are collinear (Fig. 1b). It is gasing's reduced
+condition: up to the design factor b it is `analysis.condition`, whose factors are listed below.
+"""),
+    code(r"""
+eq = equations["21"]
+display(eq)
+display(sp.factor(eq.value / analysis.condition))
+for factor in analysis.factors:
+    display(factor)
+"""),
+    md(r"""
+## The condition for constraint singularity
+
+**Eq. (22)** — the wedge of the dummy duals alone: ¹Dd ∧ ²Dd = 0 when the constraint forces
+¹Cd (along AB) and ²Cd (along DC) coincide, i.e. all four pivots are collinear (Fig. 2). Its
+coefficients are `analysis.constraint`, all vanishing together.
+"""),
+    code(r"""
+display(equations["22"])
+analysis.constraint
+"""),
+    md(r"""
+## The singular set in the (θ1, θ2) plane
+
+Red: the zero set of Eq. (21) (`analysis.lambdify("condition")`); blue: the loop closure
+(`lambdify("closure")`); black dots: `analysis.solve("theta1")`, the singular configurations on the
+closure curve — the crank's two dead positions, D, C, B collinear; purple squares: the
+constraint-singular points of Eq. (22) (`lambdify("constraint")` all zero), where all four pivots lie
+on the x axis (θ1, θ2 ∈ {0, π}).
+
+For the default linkage (left) no constraint-singular point lies on the closure curve: four pivots on
+one line need a ± b ± c ± d = 0 for some signs, and 2, 2, 2, 3 allow none. With c = 1 (right),
+a + b = c + d and the closure curve passes through θ1 = θ2 = 0 — a double point of the curve,
+where the linkage can change branch: the constraint singularity of Fig. 2.
+"""),
+    code(r"""
+fig2 = paper.fig2_configuration(analysis)  # {"theta1": 0, "theta2": 0, "c": 1}
+c1 = {"c": fig2["c"]}
+fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))
+plot.plot_singular_set(analysis, points=analysis.solve("theta1"), ax=axes[0])
+axes[0].set_title("a = b = c = 2, d = 3")
+plot.plot_singular_set(analysis, fixed=c1, points=analysis.solve("theta1", fixed=c1), ax=axes[1])
+axes[1].set_title("a = b = 2, c = 1, d = 3 (a + b = c + d)")
+fig.tight_layout()
+analysis.solve("theta1")
+"""),
+    md(r"""
+## Fig. 1a, Fig. 1b and Fig. 2
+
+The linkage at a regular configuration (Fig. 1a: θ1 = 1 rad, the open assembly from
+`plot.closure_configurations`), at the singular one of Fig. 1b (`paper.fig1b_configuration`: D, C, B
+collinear) and at the constraint-singular one of Fig. 2 (`paper.fig2_configuration`: c = 1, all four
+pivots collinear). Red lines: the wrenches of constraint ¹Cd and ²Cd of the two legs
+(`plot.leg_wrenches`, the polars of the duals orthogonal to each leg's joint screws) — pure forces
+along the legs, unique in Fig. 1a and coincident in Fig. 2. Star: the instantaneous centre of the
+uncontrollable twist (`analysis.uncontrollable_twist`) — the platform can turn about B while the
+crank is locked.
+"""),
+    code(r"""
+fig1a = max(plot.closure_configurations(analysis, "theta2", {"theta1": 1.0}), key=lambda c: c["theta2"])
+fig1b = paper.fig1b_configuration(analysis)
+figures = {"Fig. 1a": fig1a, "Fig. 1b": fig1b, "Fig. 2": fig2}
+fig, axes = plt.subplots(1, 3, figsize=(16, 4.6))
+for ax, (name, config) in zip(axes, figures.items()):
+    plot.draw_planar(analysis, config, ax=ax)
+    ax.set_title(f"{name} — {ax.get_title()}", fontsize=10)
+fig.tight_layout()
+""", figure="four_bar.png"),
+    code(r"""
+for name, config in figures.items():
+    print(name, analysis.evaluate(config))
+twist = analysis.uncontrollable_twist(fig1b)
+display(twist)
+print("B =", plot.paper_points(analysis, fig1b)["B"])
+"""),
+    md(r"""
+## Driving ²S1 instead of ¹S1
+
+Eq. (21) involves the passive joints only, so changing the driven joint changes the condition: with
+²S1 driven, the passive joints are ¹S1, ¹S2, ²S2 and the mechanism is singular when A, B, C are
+collinear (sin θ2 = 0). The Fig. 1b configuration is then no longer singular. The constraint
+condition, Eq. (22), involves all the joint axes and does not change: Fig. 2 stays constraint
+singular.
+"""),
+    code(r"""
+driven2 = gasing.analyze(gasing.models.four_bar(driven="2S1"))
+display(sp.Eq(driven2.condition, 0))
+for name, an in (("1S1 driven", analysis), ("2S1 driven", driven2)):
+    print(f"{name}, Fig. 1b:", an.evaluate(fig1b))
+for name, an in (("1S1 driven", analysis), ("2S1 driven", driven2)):
+    print(f"{name}, Fig. 2: ", an.evaluate(fig2))
+print("same constraint conditions:", [sp.simplify(p - q) for p, q in zip(driven2.constraint, analysis.constraint)])
+"""),
+    code(r"""
+fig, axes = plt.subplots(1, 2, figsize=(11, 4.4))
+plot.draw_planar(driven2, fig1b, ax=axes[0])
+axes[0].set_title("2S1 driven, Fig. 1b configuration: " + axes[0].get_title().split(": ", 1)[1], fontsize=10)
+singular2 = paper.fig1b_configuration(driven2)  # the largest-θ1 root of driven2.solve("theta1")
+plot.draw_planar(driven2, singular2, ax=axes[1])
+axes[1].set_title("2S1 driven, A, B, C collinear: " + axes[1].get_title().split(": ", 1)[1], fontsize=10)
+fig.tight_layout()
+"""),
+]
+
+
+# -- 02: Sec. 3.2 -------------------------------------------------------------------------
+RRPRR = [
+    md(r"""
+# Sec. 3.2 — the 5-dof manipulator with one RRPRR leg and three SPS legs
+
+T. K. Tanev, ARK 2008, Sec. 3.2, Figs. 3–4. Leg 1 is R ⟂ R ⟂ P ⟂ R ⟂ R with its base revolute
+¹S1 and its prismatic joint ¹S3 driven, completed by one dummy joint ¹Sd; legs 2, 3, 4 are SPS
+(modelled as UPS, as the paper does) with their P joints driven. The paper gives no dimensions;
+gasing's are DESIGN §4: the platform pose is Rz(θ1) Rx(θ2) Tz(d3) Rx(θ4) Ry(θ5), the SPS legs run
+from r_b(cos α, sin α, 0) to r_p(cos α, sin α, 0) in the platform frame at α = 90°, 210°, 330°, with
+r_b = 2, r_p = 1 (kept symbolic in the formulas).
+"""),
+    code(r"""
+import matplotlib.pyplot as plt
+import numpy as np
+import sympy as sp
+from IPython.display import display
+
+import gasing
+from gasing import paper
+from gasing.export import plot
+
+analysis = gasing.analyze(gasing.models.rrprr_3sps())
+equations = {eq.number: eq for eq in paper.equations(analysis)}
+for leg in analysis.derivation.legs:
+    print(f"leg {leg.name}:", ", ".join(f"{n} ({r})" for n, r in zip(leg.names, leg.roles)))
+analysis
+"""),
+    md(r"""
+## The duals of the RRPRR leg
+
+**Eq. (23)** — the dual of the driven base revolute ¹S1.
+"""),
+    code(r"""
+equations["23"]
+"""),
+    md(r"""
+**Eq. (24)** — the dual of the driven prismatic joint ¹S3.
+"""),
+    code(r"""
+equations["24"]
+"""),
+    md(r"""
+**Eq. (25)** — the dual of the dummy joint ¹Sd; its polar is the wrench of constraint ¹Cd of the leg.
+"""),
+    code(r"""
+equations["25"]
+"""),
+    md(r"""
+## The blade of non-freedom of the RRPRR leg
+
+**Eq. (26)** — D13d = ¹D1 ∧ ¹D3 ∧ ¹Dd is a scalar times the dual of ¹S2 ∧ ¹S4 ∧ ¹S5 (Jacobi's
+complementary-minor theorem). gasing establishes the sign instead of copying it: with the paper's
+ordering and λ = (¹S1·¹D1)(¹Sd·¹Dd), the scalar is −λ.
+"""),
+    code(r"""
+eq = equations["26"]
+display(eq)
+print(eq.title)
+print("D13d / (paper's λ blade):", eq.value["ratio_to_paper"])
+"""),
+    md(r"""
+## The condition for singularity
+
+**Eq. (27)** — the wedge of the RRPRR leg's blade of non-freedom with the duals ²D, ³D, ⁴D of the
+SPS legs (the lines ʲC along the legs) collapses to the 3 × 3 determinant of reciprocal products
+[¹S_i ∘ ʲC], i ∈ {2, 4, 5}, j ∈ {2, 3, 4}. It involves the passive joints only.
+"""),
+    code(r"""
+equations["27"]
+"""),
+    md(r"""
+### The expanded polynomial the paper left out
+
+"The expanded equation is not listed here because of the limited space." Here it is: the factors of
+the reduced condition, what each means, and the essential factor — the singularity proper — in full.
+"""),
+    code(r"""
+print("terms of the essential condition:", analysis.terms(), "| of the reduced condition:", analysis.terms("reduced"))
+print("with r_b = 2, r_p = 1 substituted:", gasing.analyze(gasing.models.rrprr_3sps(), numeric=True).terms(), "terms")
+for factor in analysis.factors:
+    display(factor)
+"""),
+    code(r"""
+sp.Eq(analysis.condition, 0)
+"""),
+    md(r"""
+## Slices of the singular set
+
+The singular set lives in the five joint variables of the RRPRR leg; each panel fixes three of them
+(`plot.plot_singular_set`, contours of `analysis.lambdify("condition")`).
+
+* Left: (θ2, d3) with θ1 = θ4 = θ5 = 0. The vertical line θ2 = 0 is the family of Fig. 4a — singular
+  for every d3.
+* Middle: (θ2, d3) with the other angles of the Fig. 4b configuration (black dot).
+* Right: (θ4, θ5) with θ1 = θ2 = 0, d3 = 1.5; the Fig. 4a configuration is the origin.
+"""),
+    code(r"""
+configs = paper.fig4_configurations(analysis)
+fig4a, fig4b = configs["a"], configs["b"]
+fig, axes = plt.subplots(1, 3, figsize=(17, 4.8))
+plot.plot_singular_set(analysis, "theta2", "d3", fixed=dict(theta1=0.0, theta4=0.0, theta5=0.0), ax=axes[0], points=[fig4a])
+plot.plot_singular_set(analysis, "theta2", "d3", fixed={k: fig4b[k] for k in ("theta1", "theta4", "theta5")},
+                       ax=axes[1], points=[fig4b])
+plot.plot_singular_set(analysis, "theta4", "theta5", fixed=dict(theta1=0.0, theta2=0.0, d3=1.5), ax=axes[2], points=[fig4a])
+fig.tight_layout()
+"""),
+    md(r"""
+## Fig. 4a and Fig. 4b
+
+At θ1 = θ2 = θ4 = θ5 = 0 and any d3 > 0 the three SPS lines meet on the axis of the RRPRR leg; the
+uncontrollable motion (`analysis.uncontrollable_twist`) is a **pure rotation** whose axis is parallel
+to J2 and J4, perpendicular to the P joint, and meets all four legs (Fig. 4a). At the Fig. 4b
+configuration (`paper.fig4_configurations`, a root of `analysis.solve("d3", ...)`) it is a
+**general screw** of finite non-zero pitch. Red: the axis of the uncontrollable twist; dotted: the
+lines of the legs (the wrenches ʲC along the SPS legs and the line of the P joint).
+"""),
+    code(r"""
+fig = plt.figure(figsize=(13, 6.2))
+for k, (name, config) in enumerate((("Fig. 4a", fig4a), ("Fig. 4b", fig4b))):
+    ax = fig.add_subplot(1, 2, k + 1, projection="3d")
+    plot.draw_spatial(analysis, config, ax=ax, extend_legs=True)
+    ax.set_title(f"{name} — {ax.get_title()}", fontsize=9)
+    ax.view_init(elev=18, azim=-62)
+fig.tight_layout()
+""", figure="rrprr_3sps.png"),
+    code(r"""
+twist_a = analysis.uncontrollable_twist(fig4a)
+display(twist_a)
+u = np.array(twist_a.direction)
+joint = plot.joint_axes(analysis, fig4a)
+print("|axis · J2| =", abs(u @ joint["1S2"][1]), " |axis · J4| =", abs(u @ joint["1S4"][1]), " axis · P =", u @ joint["1S3"][1])
+p = plot.paper_points(analysis, fig4a)
+legs = {"1 (O-W)": (p["O"], p["W"])} | {f"{j} (B{j}-P{j})": (p[f"B{j}"], p[f"P{j}"]) for j in "234"}
+for name, (a, b) in legs.items():
+    print(f"distance from the twist axis to leg {name}: {plot.line_distance(twist_a.point, u, a, b - a):.2e}")
+"""),
+    code(r"""
+twist_b = analysis.uncontrollable_twist(fig4b)
+display(twist_b)
+print("Fig. 4b:", {k: round(v, 6) for k, v in fig4b.items()})
+print("kind:", twist_b.kind, "| pitch:", twist_b.pitch, "| singular:", analysis.evaluate(fig4b)["singular"])
+"""),
+]
+
+NOTEBOOKS = {"01_four_bar.ipynb": FOUR_BAR, "02_rrprr_3sps.ipynb": RRPRR}
+
+
+def notebook(cells):
+    """An unexecuted notebook with fixed cell ids."""
+    nb = nbformat.v4.new_notebook()
+    nb.metadata = {"kernelspec": dict(KERNEL), "language_info": {"name": "python"}}
+    for i, (kind, source, figure) in enumerate(cells):
+        if kind == "markdown":
+            cell = nbformat.v4.new_markdown_cell(source)
+        else:
+            cell = nbformat.v4.new_code_cell(source)
+            if figure:
+                cell.metadata["gasing"] = {"figure": figure}
+        cell.id = f"cell-{i:02d}"
+        nb.cells.append(cell)
+    return nb
+
+
+def execute(nb, timeout=300):
+    """Execute a notebook in this directory (in place) and return it."""
+    from nbclient import NotebookClient
+
+    client = NotebookClient(
+        nb,
+        timeout=timeout,
+        kernel_name=KERNEL["name"],
+        record_timing=False,
+        coalesce_streams=True,
+        resources={"metadata": {"path": str(HERE)}},
+    )
+    client.execute()
+    return nb
+
+
+def figures(nb):
+    """``{file name: PNG bytes}`` of the cells tagged as README pictures."""
+    out = {}
+    for cell in nb.cells:
+        name = cell.get("metadata", {}).get("gasing", {}).get("figure")
+        if not name:
+            continue
+        pngs = [o["data"]["image/png"] for o in cell.get("outputs", ()) if "image/png" in o.get("data", {})]
+        if not pngs:
+            raise RuntimeError(f"cell {cell.id} is tagged with figure {name!r} but shows no PNG")
+        out[name] = base64.b64decode(pngs[-1])
+    return out
+
+
+def sources(nb):
+    return [(c.cell_type, c.source) for c in nb.cells]
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--check", action="store_true", help="compare the committed sources with this file")
+    parser.add_argument("--no-execute", action="store_true", help="write the sources without executing")
+    args = parser.parse_args(argv)
+    status = 0
+    for name, cells in NOTEBOOKS.items():
+        path = HERE / name
+        nb = notebook(cells)
+        if args.check:
+            if not path.exists() or sources(nbformat.read(path, as_version=4)) != sources(nb):
+                print(f"{name}: sources differ from notebooks/build.py; run python notebooks/build.py")
+                status = 1
+            continue
+        if not args.no_execute:
+            execute(nb)
+            FIGURES.mkdir(exist_ok=True)
+            for fig, data in figures(nb).items():
+                (FIGURES / fig).write_bytes(data)
+        nbformat.write(nb, path)
+        print(f"wrote {path.relative_to(HERE.parent)}")
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,100 @@
+"""The notebooks: they run top to bottom, name and show every equation (16)-(27), and the
+committed copies are the ones ``notebooks/build.py`` writes, executed, with their pictures."""
+
+import base64
+import importlib.util
+import re
+from pathlib import Path
+
+import nbformat
+import pytest
+
+NOTEBOOKS = Path(__file__).resolve().parent.parent / "notebooks"
+EQUATIONS = {
+    "01_four_bar.ipynb": [str(n) for n in range(16, 23)],
+    "02_rrprr_3sps.ipynb": [str(n) for n in range(23, 28)],
+}
+
+
+def _build():
+    spec = importlib.util.spec_from_file_location("notebooks_build", NOTEBOOKS / "build.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+build = _build()
+
+
+def markdown_text(nb):
+    return "\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
+
+
+def latex_outputs(nb):
+    return "\n".join(
+        o["data"]["text/latex"]
+        for c in nb.cells
+        if c.cell_type == "code"
+        for o in c.outputs
+        if "text/latex" in o.get("data", {})
+    )
+
+
+def problems(nb):
+    """Errors and stderr output of an executed notebook, and code cells that did not run."""
+    out = []
+    for c in nb.cells:
+        if c.cell_type != "code":
+            continue
+        if c.execution_count is None:
+            out.append(f"{c.id}: not executed")
+        for o in c.outputs:
+            if o.output_type == "error":
+                out.append(f"{c.id}: {o.ename}: {o.evalue}")
+            elif o.output_type == "stream" and o.name == "stderr":
+                out.append(f"{c.id}: stderr: {o.text.strip()[:200]}")
+    return out
+
+
+def test_build_covers_both_notebooks():
+    assert set(build.NOTEBOOKS) == set(EQUATIONS)
+
+
+@pytest.mark.parametrize("name", sorted(EQUATIONS))
+def test_every_equation_is_named_in_the_text(name):
+    text = markdown_text(build.notebook(build.NOTEBOOKS[name]))
+    named = set(re.findall(r"Eq\. \((\d+)\)", text))
+    assert set(EQUATIONS[name]) <= named, f"not named: {sorted(set(EQUATIONS[name]) - named)}"
+
+
+@pytest.mark.parametrize("name", sorted(EQUATIONS))
+def test_committed_notebook_is_the_built_one_executed(name):
+    committed = nbformat.read(NOTEBOOKS / name, as_version=4)
+    assert build.sources(committed) == build.sources(build.notebook(build.NOTEBOOKS[name])), (
+        "run python notebooks/build.py"
+    )
+    assert problems(committed) == []
+    shown = set(re.findall(r"\\tag\{(\d+)\}", latex_outputs(committed)))
+    assert set(EQUATIONS[name]) <= shown
+    # the README pictures are the PNG outputs of the tagged cells
+    figures = build.figures(committed)
+    assert len(figures) == 1
+    for fig, data in figures.items():
+        assert (NOTEBOOKS / "figures" / fig).read_bytes() == data
+
+
+@pytest.fixture(scope="module")
+def executed():
+    return {name: build.execute(build.notebook(cells)) for name, cells in build.NOTEBOOKS.items()}
+
+
+@pytest.mark.parametrize("name", sorted(EQUATIONS))
+def test_notebook_runs_top_to_bottom(executed, name):
+    nb = executed[name]
+    assert problems(nb) == []
+    # every equation appears as gasing output, with its number
+    shown = set(re.findall(r"\\tag\{(\d+)\}", latex_outputs(nb)))
+    assert set(EQUATIONS[name]) <= shown, f"not shown: {sorted(set(EQUATIONS[name]) - shown)}"
+    pngs = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs if "image/png" in o.get("data", {})]
+    assert len(pngs) >= 2
+    assert all(base64.b64decode(o["data"]["image/png"])[:8] == b"\x89PNG\r\n\x1a\n" for o in pngs)
