@@ -79,6 +79,13 @@ equations["16"]
 equations["17"]
 """),
     md(r"""
+The wrenches of constraint of the dummy joints are their polars, ¹Cd = ¹D̃d and ²Cd = ²D̃d
+(`analysis.wrenches_of_constraint`): pure forces (f; m_O) with f along AB and along DC.
+"""),
+    code(r"""
+{leg: analysis.wrenches_of_constraint(leg) for leg in ("1", "2")}
+"""),
+    md(r"""
 ## The blade of non-freedom of leg 1
 
 **Eq. (18)** — the wedge of the two duals of leg 1 is a scalar c = ¹D1 · ¹S1 times the dual of
@@ -160,9 +167,9 @@ analysis.solve("theta1")
 The linkage at a regular configuration (Fig. 1a: θ1 = 1 rad, the open assembly from
 `plot.closure_configurations`), at the singular one of Fig. 1b (`paper.fig1b_configuration`: D, C, B
 collinear) and at the constraint-singular one of Fig. 2 (`paper.fig2_configuration`: c = 1, all four
-pivots collinear). Red lines: the wrenches of constraint ¹Cd and ²Cd of the two legs
-(`plot.leg_wrenches`, the polars of the duals orthogonal to each leg's joint screws) — pure forces
-along the legs, unique in Fig. 1a and coincident in Fig. 2. Star: the instantaneous centre of the
+pivots collinear). Red lines: the wrenches of constraint ¹Cd = ¹D̃d and ²Cd = ²D̃d of the two legs
+(`plot.polar_wrenches`: the polars of the dummy duals of Eqs. (16)–(17), evaluated) — pure forces
+along the legs, unique in Fig. 1a and coincident in Fig. 2. Red ring: the driven joint. Star: the instantaneous centre of the
 uncontrollable twist (`analysis.uncontrollable_twist`) — the platform can turn about B while the
 crank is locked.
 """),
@@ -328,7 +335,8 @@ uncontrollable motion (`analysis.uncontrollable_twist`) is a **pure rotation** w
 to J2 and J4, perpendicular to the P joint, and meets all four legs (Fig. 4a). At the Fig. 4b
 configuration (`paper.fig4_configurations`, a root of `analysis.solve("d3", ...)`) it is a
 **general screw** of finite non-zero pitch. Red: the axis of the uncontrollable twist; dotted: the
-lines of the legs (the wrenches ʲC along the SPS legs and the line of the P joint).
+lines of the legs (the wrenches ʲC = ʲD̃ along the SPS legs, `plot.polar_wrenches`, and the line of
+the P joint); red ring: where the twist axis crosses them.
 """),
     code(r"""
 fig = plt.figure(figsize=(13, 6.2))

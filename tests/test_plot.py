@@ -154,6 +154,26 @@ def test_constraint_forces_run_along_the_four_bar_legs(four_bar):
                 assert abs(w[leg][0][:3] @ s[3:] + w[leg][0][3:] @ s[:3]) < 1e-12
 
 
+def same_line(w1, w2):
+    """Two wrenches along the same line (equal up to a non-zero factor)."""
+    w1, w2 = np.asarray(w1) / np.linalg.norm(w1), np.asarray(w2) / np.linalg.norm(w2)
+    return min(np.linalg.norm(w1 - w2), np.linalg.norm(w1 + w2)) < 1e-9
+
+
+def test_polar_wrenches_are_the_paper_duals_and_agree_with_the_numeric_ones(four_bar, five_dof):
+    cfg = {"theta1": 1.0, "theta2": -0.84}
+    polar = plot.polar_wrenches(four_bar, cfg)
+    assert {leg: list(ws) for leg, ws in polar.items()} == {"1": ["1Sd"], "2": ["2Sd"]}
+    numeric = plot.leg_wrenches(four_bar, cfg)
+    for leg, joint in (("1", "1Sd"), ("2", "2Sd")):
+        assert same_line(polar[leg][joint], numeric[leg][0])
+    cfg = dict(theta1=0.3, theta2=-0.8, d3=1.2, theta4=0.5, theta5=-0.4)
+    polar = plot.polar_wrenches(five_dof, cfg, roles=("active",))
+    numeric = plot.leg_wrenches(five_dof, cfg, roles=("passive",))
+    for j in "234":
+        assert same_line(polar[j][f"{j}P"], numeric[j][0])
+
+
 def test_sps_wrench_is_the_line_along_the_leg(five_dof):
     cfg = dict(theta1=0.3, theta2=-0.8, d3=1.2, theta4=0.5, theta5=-0.4)
     p = plot.paper_points(five_dof, cfg)

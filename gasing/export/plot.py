@@ -35,6 +35,7 @@ __all__ = [
     "joint_points",
     "paper_points",
     "joint_axes",
+    "polar_wrenches",
     "leg_wrenches",
     "force_line",
     "line_distance",
@@ -90,15 +91,18 @@ def _values(analysis, config):
     return variables, params
 
 
-def _evaluate_points(analysis, points, config):
-    """Float values, an array (k, 3), of ring-valued 3-D points at a configuration."""
+def _evaluate(analysis, rows, config):
+    """Float values, an array (k, m), of rows of ring elements or sympy expressions in the
+    configuration variables and free parameters, at a configuration."""
     ring = analysis.derivation.ring
     variables, params = _values(analysis, config)
     args = list(analysis.variables) + list(analysis.free_parameters)
-    exprs = [[ring.to_expr(c) if hasattr(c, "as_expr") else sp.sympify(c) for c in p] for p in points]
+    exprs = [[ring.to_expr(c) if hasattr(c, "as_expr") else sp.sympify(c) for c in row] for row in rows]
+    if not exprs:
+        return np.zeros((0, 0))
     fn = sp.lambdify(args, exprs, "numpy")
     values = fn(*[variables[a] if a in variables else params[a] for a in args])
-    return np.array(values, dtype=float).reshape(len(points), 3)
+    return np.array(values, dtype=float).reshape(len(exprs), len(exprs[0]))
 
 
 def joint_points(analysis, config):
@@ -134,7 +138,7 @@ def joint_points(analysis, config):
     zero = d.ring.zero
     names.append("platform")
     elements.append(platform.point((zero, zero, zero)))
-    values = _evaluate_points(analysis, elements, config)
+    values = _evaluate(analysis, elements, config)
     return {n: np.asarray(v, dtype=float) for n, v in zip(names, values)}
 
 
@@ -172,7 +176,7 @@ def joint_axes(analysis, config):
             names.append(el.name or el.variable.name)
             p = el.point if isinstance(el, Revolute) else (0, 0, 0)
             elements.append(prefixes[i].point(kin.vector(p, f"chain[{i}]")))
-    points = _evaluate_points(analysis, elements, config)
+    points = _evaluate(analysis, elements, config)
     screws = analysis.screws_at(config)[mech.chain_leg]
     out = {}
     for n, p in zip(names, points):
@@ -183,10 +187,31 @@ def joint_axes(analysis, config):
 
 
 # -- wrenches ----------------------------------------------------------------------
-def leg_wrenches(analysis, config, roles=("active", "passive")):
-    """Wrenches each leg transmits: the polars of the duals orthogonal to its joint screws.
+def polar_wrenches(analysis, config, roles=("dummy",)):
+    """The wrenches ``(f; m_O)`` that are the polars of the paper's duals, at a configuration.
 
-    For every leg, an orthonormal basis of the wrenches ``(f; m_O)`` reciprocal to the
+    For every leg, the duals :meth:`~gasing.Analysis.duals` of its joints with the given
+    roles (``"dummy"`` and/or ``"active"``) are evaluated and their parts swapped
+    (Eq. 14: ``R_k = D~_k``). With the default, these are the wrenches of constraint
+    ¹Cd, ²Cd of the four-bar (Eqs. 16-17, :meth:`~gasing.Analysis.wrenches_of_constraint`);
+    with ``roles=("active",)`` the dual of an SPS leg's P joint gives the line ʲC along the
+    leg (Eq. 27). Returns ``{leg: {joint: array(6)}}``, legs without such joints left out.
+    """
+    out = {}
+    for leg in analysis.derivation.legs:
+        names = [leg.names[i] for i in leg.indices(*roles)]
+        if not names:
+            continue
+        duals = analysis.duals(leg.name)
+        values = _evaluate(analysis, [duals[n] for n in names], config)
+        out[leg.name] = {n: np.concatenate([v[3:], v[:3]]) for n, v in zip(names, values)}
+    return out
+
+
+def leg_wrenches(analysis, config, roles=("active", "passive")):
+    """Wrenches each leg transmits, computed numerically (SVD) from the joint screws.
+
+    An independent check of :func:`polar_wrenches`. For every leg, an orthonormal basis of the wrenches ``(f; m_O)`` reciprocal to the
     screws of the joints with the given roles, within the mechanism's twist space
     (Eq. 14: a dual's polar is a reciprocal wrench). With the default roles these are
     the leg's wrenches of constraint — ¹Cd and ²Cd of the four-bar (Eqs. 16-17), forces
@@ -293,6 +318,7 @@ def closure_configurations(analysis, free, fixed, n=1441):
 
 def _dependent(rows):
     """Whether wrenches are linearly dependent (the legs' constraints coincide, Eq. 22)."""
+    rows = [r / np.linalg.norm(r) for r in rows if np.any(r)]
     if len(rows) < 2:
         return False
     return relative_rank_gap(np.array(rows)) <= SINGULAR_TOL
@@ -359,7 +385,7 @@ def draw_planar(analysis, config, ax=None, forces=True, twist="auto", title=None
 
     Legs are drawn from their base pivot to their platform pivot, the platform (the
     coupler) between the legs' platform pivots, the ground between the base pivots.
-    ``forces`` draws each leg's wrench of constraint (:func:`leg_wrenches`: ¹Cd, ²Cd)
+    ``forces`` draws each leg's wrench of constraint (:func:`polar_wrenches`: ¹Cd, ²Cd)
     as its line of action with an arrow on the leg; ``twist`` (``"auto"``: when
     singular) marks the instantaneous centre of the uncontrollable twist. The default
     title says whether the configuration is regular, singular or constraint-singular.
@@ -403,10 +429,12 @@ def draw_planar(analysis, config, ax=None, forces=True, twist="auto", title=None
             r.set_gid(f"driven {label(n)}")
         if labels:
             ax.annotate(label(n), pts[n][:2], xytext=(7, 7), textcoords="offset points", fontsize=12, zorder=6)
-    wrenches = leg_wrenches(analysis, config)
-    constraint_singular = _dependent([w for ws in wrenches.values() for w in ws])
+    wrenches = polar_wrenches(analysis, config)
+    constraint_singular = _dependent([w for ws in wrenches.values() for w in ws.values()])
     for k, (leg, ws) in enumerate(wrenches.items() if forces else ()):
-        for i, w in enumerate(ws):
+        for i, w in enumerate(ws.values()):
+            if not np.any(w):
+                continue
             p, u, _ = force_line(w)
             chain = chains.get(leg, [])
             mid = np.mean([pts[n] for n in chain], axis=0) if chain else p
@@ -530,9 +558,9 @@ def draw_spatial(analysis, config, ax=None, twist="auto", axes=True, extend_legs
             if labels:
                 ax.text(*tip, f" J{k + 1}", color="darkgreen", fontsize=8)
     lines = {}  # the lines of the legs: wrenches along the anchored legs, the P axis of the chain
-    for leg, ws in leg_wrenches(analysis, config, roles=("passive",)).items():
-        if leg != mech.chain_leg and len(ws) == 1:
-            p, u, _ = force_line(ws[0])
+    for leg, ws in polar_wrenches(analysis, config, roles=("active", "dummy")).items():
+        if leg != mech.chain_leg and len(ws) == 1 and np.any(next(iter(ws.values()))):
+            p, u, _ = force_line(next(iter(ws.values())))
             lines[f"wrench line {leg}"] = (p, u)
     for n, (p, u) in chain_axes.items():
         if n not in pts:
