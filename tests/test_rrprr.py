@@ -215,3 +215,26 @@ def test_not_singular_raises(rrprr_numeric):
 def test_leg_singularity_is_reported_not_returned(rrprr_numeric):
     with pytest.raises(gasing.DegenerateLegError, match="1S2"):
         rrprr_numeric.uncontrollable_twist(cfg(0.3, 0.2, 0.0, 0.1, 0.2))
+
+
+def test_condition_is_linear_in_d3_and_fig4a_is_where_both_coefficients_vanish(rrprr):
+    roots, leading = rrprr.solve_exact("d3")
+    assert len(roots) == 1
+    (root,) = roots
+    assert sp.cancel(sp.together(sp.expand(rrprr.condition).subs(d3, root))) == 0
+    zero = {th1: 0, th2: 0, th4: 0, th5: 0}
+    assert leading.subs(zero) == 0
+    assert sp.Poly(rrprr.condition, d3).all_coeffs()[1].subs(zero) == 0
+    # the closed-form root agrees with the numeric solver
+    angles = {"theta1": 0.3, "theta2": 0.2, "theta4": 0.2, "theta5": -0.3}
+    (num,) = [c["d3"] for c in gasing.analyze(gasing.models.rrprr_3sps(), numeric=True).solve("d3", angles)]
+    subs = {rrprr.symbol(k): v for k, v in angles.items()} | {r_b: 2, r_p: 1}
+    assert float(root.subs(subs)) == pytest.approx(num, rel=1e-10)
+
+
+def test_dummy_scalar_relates_eq15_to_the_reduced_condition(rrprr_numeric):
+    ring = rrprr_numeric.derivation.ring
+    for pt in verify.rational_points(rrprr_numeric, 3, seed=9):
+        subs = {ring.to_expr(g): v for g, v in pt.items()}
+        scalar = sp.nsimplify(sp.expand(rrprr_numeric.dummy_scalar.subs(subs)))
+        assert sp.expand(scalar - verify.scalar_at(rrprr_numeric, pt)) == 0

@@ -97,6 +97,17 @@ class Analysis:
     def name(self):
         return self.mechanism.name
 
+    @functools.cached_property
+    def dummy_scalar(self):
+        """The scalar relating Eq. (15) to the reduced condition: Π σ_j det(S^j)^(a_j-1) Π g_j.
+
+        It depends on the dummy screws (a *spurious* factor); another dummy choice changes
+        only this scalar. See :mod:`gasing.singularity.verify`.
+        """
+        from .verify import spurious_scalar
+
+        return spurious_scalar(self)
+
     @property
     def free_parameters(self):
         """Parameters left symbolic in the closed form (none when ``numeric``)."""
@@ -251,6 +262,13 @@ class Analysis:
         from .solve import solve
 
         return solve(self, variable, fixed)
+
+    def solve_exact(self, variable):
+        """Closed-form singular values of a length variable: ``(roots, leading)`` (see
+        :func:`~gasing.singularity.solve.solve_exact`)."""
+        from .solve import solve_exact
+
+        return solve_exact(self, variable)
 
     def screws_at(self, config):
         """Numeric joint screws of every leg at a configuration: ``{leg: {joint: 6-vector}}``."""

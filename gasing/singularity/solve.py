@@ -173,3 +173,36 @@ def _bivariate(ring, p, a, b, values, ta, tb):
                 term *= (1 - t**2) ** ec * (2 * t) ** es * (1 + t**2) ** (deg[idx[0]] - ec - es)
         expr += term
     return sp.expand(expr)
+
+
+def solve_exact(analysis, variable):
+    """Closed-form singular values of a prismatic variable, as sympy expressions.
+
+    The essential condition is a polynomial in each length variable; up to degree 2
+    gasing gives its roots in closed form in the other variables (and the parameters). For the
+    5-dof manipulator it is *linear* in d3, so the singular set is the graph
+    ``d3 = -B/A`` over the four angles, and where A = B = 0 (Fig. 4a: all angles zero)
+    every d3 is singular. Returns ``(roots, leading)``: the list of roots and the
+    leading coefficient, whose zero set is where the degree drops.
+    """
+    target = analysis.symbol(variable) if isinstance(variable, str) else variable
+    kinds = {v.symbol: v.kind for v in analysis.mechanism.variables}
+    if kinds.get(target) != "length":
+        raise ConfigurationError(
+            f"solve_exact: {target} is not a length variable (angles: use solve() for numeric roots)"
+        )
+    ring = analysis.derivation.ring
+    x = ring.gen[target]
+    p = analysis._condition
+    degree = p.degree(x)
+    if degree < 1:
+        raise ConfigurationError(f"solve_exact: the condition does not depend on {target}")
+    if degree > 2:
+        raise ConfigurationError(f"solve_exact: degree {degree} in {target}; use solve() for numeric roots")
+    coeffs = [ring.to_expr(p.coeff_wrt(x, k)) for k in range(degree, -1, -1)]
+    if degree == 1:
+        a, b = coeffs
+        return [-b / a], a
+    a, b, c = coeffs
+    disc = sp.sqrt(b**2 - 4 * a * c)
+    return [(-b - disc) / (2 * a), (-b + disc) / (2 * a)], a
