@@ -125,3 +125,25 @@ def test_galgebra_noise_never_reaches_stdout():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert "normalized" not in out.stdout + out.stderr
     assert out.stdout == ""
+
+
+@given(half_t, st.sampled_from(UNIT_AXES), vec3, vec3)
+@settings(max_examples=10, deadline=None)
+def test_revolute_motor_fixes_its_axis_and_composition_is_the_product(t, n, p, x):
+    c, s = unit_circle_point(t)
+    th = sp.atan2(s, c)
+    q = pga.revolute_motor(n, p, th)
+    axis = pga.line(n, p)
+    moved_axis = pga.screw_coordinates(pga.sandwich(q, axis))
+    assert all(sp.simplify(a - b) == 0 for a, b in zip(moved_axis, pga.screw_coordinates(axis)))
+    assert all(sp.simplify(a - b) == 0 for a, b in zip(pga.point_coordinates(pga.sandwich(q, pga.point(p))), p))
+    # Q1 Q2 acts as Q2 first, then Q1
+    q2 = pga.prismatic_motor((1, 2, 2), 3)
+    seq = pga.sandwich(q, pga.sandwich(q2, pga.point(x)))
+    both = pga.sandwich(pga.compose(q, q2), pga.point(x))
+    assert all(sp.simplify(a - b) == 0 for a, b in zip(pga.point_coordinates(seq), pga.point_coordinates(both)))
+
+
+def test_prismatic_motor_moves_along_its_axis():
+    moved = pga.point_coordinates(pga.sandwich(pga.prismatic_motor((0, 3, 4), 10), pga.point((1, 1, 1))))
+    assert moved == (1, 7, 9)

@@ -36,6 +36,9 @@ __all__ = [
     "rotor_half",
     "motor",
     "motor_about_line",
+    "revolute_motor",
+    "prismatic_motor",
+    "compose",
     "reverse",
     "sandwich",
     "to_g6",
@@ -130,6 +133,35 @@ def motor_about_line(n, through, theta):
     """Rotation by θ about the axis ``n`` through the point ``through``: ``T_p R T_{-p}``."""
     p = _vec3(through, "axis point")
     return translator(p) * rotor(n, theta) * translator(tuple(-c for c in p))
+
+
+def revolute_motor(u, through, theta):
+    """The motor of a revolute joint: rotation by θ about the line along ``u`` through a point.
+
+    ``u`` is normalised (it may carry a square root), so any non-zero direction works.
+    """
+    u = sp.Matrix(_vec3(u, "joint axis"))
+    norm = sp.sqrt(u.dot(u))
+    if norm == 0:
+        raise ValueError("joint axis: zero direction")
+    return motor_about_line(tuple(u / norm), through, theta)
+
+
+def prismatic_motor(u, distance):
+    """The motor of a prismatic joint: translation by ``distance`` along ``u`` (normalised)."""
+    u = sp.Matrix(_vec3(u, "joint axis"))
+    norm = sp.sqrt(u.dot(u))
+    if norm == 0:
+        raise ValueError("joint axis: zero direction")
+    return translator(tuple(sp.sympify(distance) * u / norm))
+
+
+def compose(*motors):
+    """The product ``Q1 Q2 ... Qn``: ``Qn`` acts first (Eq. 4: group composition is the geometric product)."""
+    out = pga().scalar(1)
+    for q in motors:
+        out = out * q
+    return out
 
 
 def reverse(mv):
