@@ -1,8 +1,9 @@
 """Pictures of a mechanism at a configuration and of its singular set (Figs. 1, 2, 4).
 
 Everything drawn is derived from gasing: joint points are the mechanism's joint points
-moved by the pose chain (the platform motion of the derivation), joint axes and the
-wrenches along the legs come from the numeric joint screws, the uncontrollable twist
+moved by the pose chain (the platform motion of the derivation), joint axes from the
+numeric joint screws, the wrenches along the legs are the polars of the paper's duals
+(:meth:`~gasing.Analysis.duals`, Eq. 14), the uncontrollable twist
 from :meth:`~gasing.Analysis.uncontrollable_twist`, the curves from
 :meth:`~gasing.Analysis.lambdify`. Nothing here knows the four-bar or the 5-dof
 manipulator except the letters the paper uses for their points (:data:`PAPER_LABELS`).
