@@ -1,0 +1,446 @@
+"""Mechanism spec files: a TOML description read into a :class:`~gasing.mechanism.Mechanism`.
+
+A spec file says in TOML what the Python classes of :mod:`gasing.mechanism.model` say
+in code, key for key: ``name``, ``description``, ``subspace``, ``chain_leg``, the
+``[parameters]`` with their defaults, the pose ``[[chain]]`` (the generating leg), its
+``[[chain_dummies]]``, the anchored ``[[legs]]`` with their ``[[legs.joints]]``, the
+``[[closures]]`` and the ``[extra_variables]``. Values are numbers or strings in the
+safe expression language of :mod:`gasing.mechanism.expr`; nothing in a file is ever
+evaluated as Python.
+
+Every error is a :class:`~gasing.errors.SpecError` whose message names the file and the
+key path, positions counting from 1 in file order::
+
+    four_bar.toml: legs[1].joints[1].axis: expected 3 numbers or expressions, got 2
+
+Unknown keys are errors, so that a typo is never silently ignored.
+
+>>> spec = parse_spec('''
+... name = "slider"
+... [parameters]
+... h = 1
+... [[chain]]
+... kind = "P"
+... variable = "x"
+... axis = [1, 0, 0]
+... role = "active"
+... ''', "slider.toml")
+>>> spec.mechanism.parameters
+{h: 1}
+>>> [v.name for v in spec.mechanism.variables]
+['x']
+>>> parse_spec('name = "x"\\nchian = []', "typo.toml")
+Traceback (most recent call last):
+...
+gasing.errors.SpecError: typo.toml: chian: unknown key; expected one of chain, chain_dummies, chain_leg, closures, description, extra_variables, legs, name, parameters, subspace
+"""
+
+from __future__ import annotations
+
+import keyword
+import math
+import re
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import sympy as sp
+
+from ..errors import DegenerateLegError, GasingError, MechanismError, SpecError
+from . import expr
+from .model import (
+    LEG,
+    SUBSPACES,
+    Cross,
+    Distance,
+    Joint,
+    Leg,
+    Mechanism,
+    Prismatic,
+    Revolute,
+    Rotate,
+    Translate,
+    Variable,
+    symbol,
+)
+
+__all__ = ["Spec", "parse_spec", "read_spec", "NAME_PATTERN"]
+
+#: What a parameter or variable may be called.
+NAME_PATTERN = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
+#: Prefixes gasing's polynomial ring uses for its generators.
+_GENERATOR_PREFIXES = ("cos_", "sin_", "sqrt_")
+
+_TOP_KEYS = (
+    "name", "description", "subspace", "chain_leg", "parameters", "chain",
+    "chain_dummies", "legs", "closures", "extra_variables",
+)
+_CHAIN_KEYS = {
+    "R": ("kind", "name", "variable", "axis", "point", "role"),
+    "P": ("kind", "name", "variable", "axis", "role"),
+    "translate": ("kind", "vector"),
+    "rotate": ("kind", "axis", "angle"),
+}
+_JOINT_KEYS = {
+    "R": ("kind", "name", "role", "frame", "point", "axis"),
+    "P": ("kind", "name", "role", "frame", "axis"),
+    "U": ("kind", "name", "role", "frame", "point", "axes"),
+    "S": ("kind", "name", "role", "frame", "point"),
+}
+_LEG_KEYS = ("name", "joints", "base_anchor", "platform_anchor")
+_DISTANCE_KEYS = ("label", "base_point", "platform_point", "length")
+_EXPRESSION_KEYS = ("label", "expression")
+
+
+@dataclass(frozen=True)
+class Spec:
+    """A mechanism read from a spec file, with where each of its legs was written.
+
+    Attributes
+    ----------
+    mechanism : Mechanism
+    source : str
+        The file as the user named it (for messages).
+    legs : dict
+        Leg name -> key path in the file (``"chain"`` for the generating leg).
+    """
+
+    mechanism: Mechanism
+    source: str
+    legs: dict = field(default_factory=dict)
+
+    def explain(self, error):
+        """A one-line message for an engine error about this mechanism, naming the file
+        and, for a degenerate leg, where that leg is written."""
+        where = self.legs.get(getattr(error, "leg", None)) if isinstance(error, DegenerateLegError) else None
+        return f"{self.source}: {where}: {error}" if where else f"{self.source}: {error}"
+
+
+class _Reader:
+    """Walks the TOML document, keeping the file name for messages."""
+
+    def __init__(self, source):
+        self.source = source
+        self.names = {}  # expression names: parameter and variable symbols
+
+    def error(self, path, message):
+        return SpecError(f"{self.source}: {path}: {message}" if path else f"{self.source}: {message}")
+
+    # -- shapes ------------------------------------------------------------------
+    def table(self, raw, path, allowed, required=()):
+        if not isinstance(raw, dict):
+            raise self.error(path, f"expected a table, got {_describe(raw)}")
+        for key in raw:
+            if key not in allowed:
+                raise self.error(_join(path, key), f"unknown key; expected one of {', '.join(sorted(allowed))}")
+        for key in required:
+            if key not in raw:
+                raise self.error(path, f"missing key {key!r}")
+        return raw
+
+    def array(self, raw, path):
+        if not isinstance(raw, list):
+            raise self.error(path, f"expected an array of tables, got {_describe(raw)}")
+        return raw
+
+    def text(self, raw, path, choices=None):
+        if not isinstance(raw, str):
+            raise self.error(path, f"expected a string, got {_describe(raw)}")
+        if choices is not None and raw not in choices:
+            raise self.error(path, f"expected one of {', '.join(choices)}, got {raw!r}")
+        return raw
+
+    def identifier(self, raw, path):
+        name = self.text(raw, path)
+        if not NAME_PATTERN.match(name):
+            raise self.error(path, f"{name!r} is not a name (a letter, then letters, digits or _)")
+        if name in expr.RESERVED or name == "LEG" or keyword.iskeyword(name):
+            raise self.error(path, f"{name!r} is reserved")
+        if name.startswith(_GENERATOR_PREFIXES):
+            raise self.error(path, f"{name!r}: names beginning with cos_, sin_ or sqrt_ are reserved")
+        return name
+
+    # -- values ------------------------------------------------------------------
+    def value(self, raw, path, names=None):
+        """A number or an expression string -> sympy expression."""
+        if isinstance(raw, bool):
+            raise self.error(path, f"expected a number or an expression, got {_describe(raw)}")
+        if isinstance(raw, int):
+            return sp.Integer(raw)
+        if isinstance(raw, float):
+            if not math.isfinite(raw):
+                raise self.error(path, f"expected a finite number, got {raw}")
+            return sp.Rational(repr(raw))
+        if isinstance(raw, str):
+            try:
+                return expr.parse(raw, self.names if names is None else names)
+            except expr.ExpressionError as e:
+                raise self.error(path, str(e)) from None
+        raise self.error(path, f"expected a number or an expression, got {_describe(raw)}")
+
+    def vector(self, raw, path):
+        if not isinstance(raw, list):
+            raise self.error(path, f"expected 3 numbers or expressions, got {_describe(raw)}")
+        if len(raw) != 3:
+            raise self.error(path, f"expected 3 numbers or expressions, got {len(raw)}")
+        return tuple(self.value(c, f"{path}[{i + 1}]") for i, c in enumerate(raw))
+
+    def axis(self, raw, path):
+        if raw == "LEG":
+            return LEG
+        if isinstance(raw, dict):
+            self.table(raw, path, ("cross",), ("cross",))
+            pair = raw["cross"]
+            if not isinstance(pair, list) or len(pair) != 2:
+                raise self.error(f"{path}.cross", "expected a pair of axes [first, second]")
+            return Cross(self.axis(pair[0], f"{path}.cross[1]"), self.axis(pair[1], f"{path}.cross[2]"))
+        if isinstance(raw, str):
+            raise self.error(path, f'expected 3 numbers or expressions, "LEG" or {{cross = [a, b]}}, got {raw!r}')
+        return self.vector(raw, path)
+
+    def build(self, path, constructor, *args, **kwargs):
+        """Call a model constructor, reporting its MechanismError at ``path``."""
+        try:
+            return constructor(*args, **kwargs)
+        except MechanismError as e:
+            raise self.error(path, str(e)) from None
+
+    # -- the document --------------------------------------------------------------
+    def document(self, doc, default_name):
+        self.table(doc, "", _TOP_KEYS)
+        parameters = self.parameters(doc.get("parameters", {}))
+        chain_raw = self.array(doc.get("chain", []), "chain")
+        if not chain_raw:
+            raise self.error("chain", "the pose chain needs at least one element (the generating leg's joints)")
+        chain_variables = self.chain_variables(chain_raw)
+        extra = self.extra_variables(doc.get("extra_variables", {}), chain_variables)
+        for name, path in {**chain_variables, **{v.name: p for v, p in extra}}.items():
+            if name in self.names:
+                raise self.error(path, f"{name!r} is a parameter; a variable needs another name")
+        for name in chain_variables:
+            self.names[name] = symbol(name)
+        for v, _ in extra:
+            self.names[v.name] = v.symbol
+
+        chain = tuple(self.chain_element(el, f"chain[{i + 1}]") for i, el in enumerate(chain_raw))
+        dummies = tuple(
+            self.joint(j, f"chain_dummies[{i + 1}]", dummy=True)
+            for i, j in enumerate(self.array(doc.get("chain_dummies", []), "chain_dummies"))
+        )
+        chain_leg = str(self.text(doc.get("chain_leg", "1"), "chain_leg"))
+        legs, where = [], {chain_leg: "chain"}
+        for i, raw in enumerate(self.array(doc.get("legs", []), "legs")):
+            path = f"legs[{i + 1}]"
+            leg = self.leg(raw, path)
+            if leg.name in where:
+                raise self.error(_join(path, "name"), f"leg name {leg.name!r} is already used by {where[leg.name]}")
+            where[leg.name] = path
+            legs.append(leg)
+        closures = tuple(
+            self.closure(c, f"closures[{i + 1}]") for i, c in enumerate(self.array(doc.get("closures", []), "closures"))
+        )
+        name = self.text(doc.get("name", default_name), "name")
+        description = self.text(doc.get("description", ""), "description")
+        subspace = self.text(doc.get("subspace", "spatial"), "subspace", SUBSPACES)
+        mechanism = self.build(
+            "",
+            Mechanism,
+            name=name,
+            description=description,
+            chain=chain,
+            chain_dummies=dummies,
+            chain_leg=chain_leg,
+            legs=tuple(legs),
+            parameters=parameters,
+            subspace=subspace,
+            closures=closures,
+            extra_variables=tuple(v for v, _ in extra),
+        )
+        return mechanism, where
+
+    def parameters(self, raw):
+        if not isinstance(raw, dict):
+            raise self.error("parameters", f"expected a table name = default, got {_describe(raw)}")
+        out = {}
+        for name, default in raw.items():
+            path = f"parameters.{name}"
+            self.identifier(name, path)
+            # a default is a number: constants only, no names
+            value = self.value(default, path, names={})
+            if not value.is_real:
+                raise self.error(path, f"expected a real number, got {value}")
+            sym = symbol(name)
+            out[sym] = value
+            self.names[name] = sym
+        return out
+
+    def chain_variables(self, chain_raw):
+        found = {}
+        for i, el in enumerate(chain_raw):
+            path = f"chain[{i + 1}]"
+            if isinstance(el, dict) and el.get("kind") in ("R", "P") and "variable" in el:
+                name = self.identifier(el["variable"], f"{path}.variable")
+                if name in found:
+                    raise self.error(f"{path}.variable", f"{name!r} is already the variable of {found[name]}")
+                found[name] = f"{path}.variable"
+        return found
+
+    def extra_variables(self, raw, chain_variables):
+        if not isinstance(raw, dict):
+            raise self.error("extra_variables", f"expected a table name = \"angle\" | \"length\", got {_describe(raw)}")
+        out = []
+        for name, kind in raw.items():
+            path = f"extra_variables.{name}"
+            self.identifier(name, path)
+            if name in chain_variables:
+                raise self.error(path, f"{name!r} is already the variable of {chain_variables[name].rsplit('.', 1)[0]}")
+            kind = self.text(kind, path, ("angle", "length"))
+            out.append((Variable(symbol(name), kind), path))
+        return out
+
+    def chain_element(self, raw, path):
+        if not isinstance(raw, dict):
+            raise self.error(path, f"expected a table, got {_describe(raw)}")
+        if "kind" not in raw:
+            raise self.error(path, f"missing key 'kind' (one of {', '.join(_CHAIN_KEYS)})")
+        kind = self.text(raw["kind"], _join(path, "kind"), tuple(_CHAIN_KEYS))
+        if kind == "R":
+            self.table(raw, path, _CHAIN_KEYS[kind], ("variable",))
+            return self.build(
+                path,
+                Revolute,
+                self.names[raw["variable"]],
+                axis=self.vector(raw.get("axis", [0, 0, 1]), _join(path, "axis")),
+                point=self.vector(raw.get("point", [0, 0, 0]), _join(path, "point")),
+                role=self.text(raw.get("role", "passive"), _join(path, "role"), ("active", "passive")),
+                name=self.text(raw.get("name", ""), _join(path, "name")),
+            )
+        if kind == "P":
+            self.table(raw, path, _CHAIN_KEYS[kind], ("variable",))
+            return self.build(
+                path,
+                Prismatic,
+                self.names[raw["variable"]],
+                axis=self.vector(raw.get("axis", [0, 0, 1]), _join(path, "axis")),
+                role=self.text(raw.get("role", "passive"), _join(path, "role"), ("active", "passive")),
+                name=self.text(raw.get("name", ""), _join(path, "name")),
+            )
+        if kind == "translate":
+            self.table(raw, path, _CHAIN_KEYS[kind], ("vector",))
+            return self.build(path, Translate, self.vector(raw["vector"], _join(path, "vector")))
+        self.table(raw, path, _CHAIN_KEYS[kind], ("axis", "angle"))
+        return self.build(
+            path, Rotate, self.vector(raw["axis"], _join(path, "axis")), self.value(raw["angle"], _join(path, "angle"))
+        )
+
+    def joint(self, raw, path, dummy=False):
+        if not isinstance(raw, dict):
+            raise self.error(path, f"expected a table, got {_describe(raw)}")
+        if "kind" not in raw:
+            raise self.error(path, "missing key 'kind' (one of R, P, U, S)")
+        kind = self.text(raw["kind"], _join(path, "kind"), tuple(_JOINT_KEYS))
+        required = {"R": ("name", "point", "axis"), "P": ("name", "axis"), "U": ("name", "point", "axes"), "S": ("name", "point")}
+        self.table(raw, path, _JOINT_KEYS[kind], required[kind])
+        roles = ("dummy",) if dummy else ("active", "passive", "dummy")
+        role = self.text(raw.get("role", "dummy" if dummy else "passive"), _join(path, "role"), roles)
+        kwargs = {}
+        if "point" in raw:
+            kwargs["point"] = self.vector(raw["point"], _join(path, "point"))
+        if "axis" in raw:
+            kwargs["axis"] = self.axis(raw["axis"], _join(path, "axis"))
+        if "axes" in raw:
+            axes = raw["axes"]
+            if not isinstance(axes, list) or len(axes) != 2:
+                raise self.error(_join(path, "axes"), "expected a pair of axes [first, second]")
+            kwargs["axes"] = tuple(self.axis(a, f"{path}.axes[{i + 1}]") for i, a in enumerate(axes))
+        return self.build(
+            path,
+            Joint,
+            kind,
+            self.text(raw["name"], _join(path, "name")),
+            role=role,
+            frame=self.text(raw.get("frame", "base"), _join(path, "frame"), ("base", "platform")),
+            **kwargs,
+        )
+
+    def leg(self, raw, path):
+        self.table(raw, path, _LEG_KEYS, ("name", "joints"))
+        name = raw["name"]
+        if isinstance(name, int) and not isinstance(name, bool):
+            name = str(name)
+        name = self.text(name, _join(path, "name"))
+        joints = self.array(raw["joints"], _join(path, "joints"))
+        if not joints:
+            raise self.error(_join(path, "joints"), "a leg needs at least one joint")
+        joints = tuple(self.joint(j, f"{path}.joints[{i + 1}]") for i, j in enumerate(joints))
+        anchors = {
+            key: self.vector(raw[key], _join(path, key)) for key in ("base_anchor", "platform_anchor") if key in raw
+        }
+        return self.build(path, Leg, name, joints, **anchors)
+
+    def closure(self, raw, path):
+        if not isinstance(raw, dict):
+            raise self.error(path, f"expected a table, got {_describe(raw)}")
+        if "expression" in raw:
+            self.table(raw, path, _EXPRESSION_KEYS, _EXPRESSION_KEYS)
+            return (self.text(raw["label"], _join(path, "label")), self.value(raw["expression"], _join(path, "expression")))
+        if not any(k in raw for k in _DISTANCE_KEYS[1:]):
+            raise self.error(path, "a closure is either an expression (label, expression) or a distance "
+                             "(label, base_point, platform_point, length)")
+        self.table(raw, path, _DISTANCE_KEYS, _DISTANCE_KEYS)
+        return self.build(
+            path,
+            Distance,
+            self.text(raw["label"], _join(path, "label")),
+            self.vector(raw["base_point"], _join(path, "base_point")),
+            self.vector(raw["platform_point"], _join(path, "platform_point")),
+            self.value(raw["length"], _join(path, "length")),
+        )
+
+
+def _join(path, key):
+    return f"{path}.{key}" if path else key
+
+
+def _describe(raw):
+    if isinstance(raw, bool):
+        return "true" if raw else "false"
+    if isinstance(raw, (int, float)):
+        return f"the number {raw}"
+    if isinstance(raw, str):
+        return f"the string {raw!r}"
+    if isinstance(raw, list):
+        return f"an array of {len(raw)}"
+    if isinstance(raw, dict):
+        return "a table"
+    return type(raw).__name__
+
+
+def parse_spec(text, source="<spec>"):
+    """Read a spec from TOML text; ``source`` names it in messages.
+
+    Raises
+    ------
+    SpecError
+        Malformed TOML, an unknown key, a bad value (naming the key path), or a
+        description the model rejects.
+    """
+    try:
+        doc = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise SpecError(f"{source}: {e}") from None
+    reader = _Reader(source)
+    default_name = Path(source).stem if source and not source.startswith("<") else "mechanism"
+    try:
+        mechanism, where = reader.document(doc, default_name)
+    except SpecError:
+        raise
+    except GasingError as e:  # anything the model raised outside a constructor call
+        raise SpecError(f"{source}: {e}") from None
+    return Spec(mechanism, source, where)
+
+
+def read_spec(path):
+    """Read a spec file (UTF-8 TOML). OSError propagates when the file cannot be read."""
+    path = Path(path)
+    return parse_spec(path.read_text(encoding="utf-8"), str(path))
