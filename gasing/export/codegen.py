@@ -1,0 +1,689 @@
+"""Generated code for the closed forms: a numpy module and a C99 header.
+
+The conditions of an :class:`~gasing.singularity.analysis.Analysis` are polynomials in
+the cosines and sines of the angle variables, the length variables and the free design
+parameters (the engine's normal form, DESIGN §3). Code generation works on exactly that:
+
+1. the cosine and sine of each angle are computed once, at the top of each function —
+   from a single ``tan(θ/2)`` when both are needed (one transcendental call instead of
+   two, accurate to a few ulps everywhere);
+2. each polynomial is put in a greedy multivariate Horner form (the generator occurring
+   in most terms is factored out first; integer contents are pulled out), trying two
+   tie-breaks and keeping the cheaper;
+3. the expression graph of all outputs of a function is hash-consed, so a common
+   subexpression is computed once and named ``_x0, _x1, ...`` in order of evaluation.
+
+Every step is deterministic — sorted polynomial terms, ordered tie-breaks, no set or hash
+iteration — so the generated text is byte-identical on every run, whatever
+``PYTHONHASHSEED``. Every free symbol of the expressions must be a declared argument
+(:class:`CodegenError` names any other). Rendering returns a string; :func:`write` puts
+it in a file.
+
+>>> import gasing
+>>> from gasing.export import codegen
+>>> program = codegen.plan(gasing.analyze(gasing.models.four_bar()))
+>>> program.arguments
+('theta1', 'theta2', 'a', 'b', 'c', 'd')
+>>> program.operations("condition")
+{'add': 1, 'sub': 1, 'mul': 4, 'neg': 0, 'tan': 2, 'sin': 0, 'cos': 0}
+"""
+
+from __future__ import annotations
+
+import keyword
+import math
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import sympy as sp
+
+from ..errors import GasingError
+
+__all__ = ["CodegenError", "Program", "plan", "python_source", "c_source", "header_lines", "write", "BLOCK"]
+
+#: C99 keywords and <math.h> names an argument must not take (it would shadow them).
+C_RESERVED = frozenset(
+    """auto break case char const continue default do double else enum extern float for goto if inline
+    int long register restrict return short signed sizeof static struct switch typedef union unsigned void
+    volatile while cos sin tan sqrt out""".split()
+)
+#: Module-level names of the generated Python.
+PYTHON_RESERVED = frozenset({"BLOCK", "NAME", "VARIABLES", "PARAMETERS", "CLOSURES"})
+
+#: Values per block when the generated numpy code evaluates arrays: the temporaries of a
+#: block stay in cache.
+BLOCK = 8192
+
+#: Deepest inline expression before it is given a name (readability, and Python's limit
+#: on nested parentheses).
+MAX_INLINE_DEPTH = 12
+
+FUNCTIONS = ("condition", "constraint", "closure")
+
+
+class CodegenError(GasingError, ValueError):
+    """Expressions that cannot be turned into code (an undeclared symbol, a bad name)."""
+
+
+# -- expression graph ----------------------------------------------------------------
+
+
+class _Graph:
+    """Hash-consed nodes ``("const", c)``, ``("gen", i)``, ``("neg", a)``, ``(op, a, b)``.
+
+    Constants are non-negative; a sign is a ``neg`` node, folded into ``sub`` where it
+    meets an addition, so ``x - y`` is never written ``x + -1.0*y``.
+    """
+
+    def __init__(self):
+        self.nodes = []
+        self._index = {}
+
+    def _node(self, key):
+        if key not in self._index:
+            self._index[key] = len(self.nodes)
+            self.nodes.append(key)
+        return self._index[key]
+
+    def op(self, n):
+        return self.nodes[n][0]
+
+    def const(self, value):
+        value = float(value)
+        return self.neg(self._node(("const", -value))) if value < 0 else self._node(("const", value))
+
+    def gen(self, i):
+        return self._node(("gen", i))
+
+    def neg(self, a):
+        return self.nodes[a][1] if self.op(a) == "neg" else self._node(("neg", a))
+
+    def _is_one(self, a):
+        return self.nodes[a] == ("const", 1.0)
+
+    def mul(self, a, b):
+        if self.op(a) == "neg":
+            return self.neg(self.mul(self.nodes[a][1], b))
+        if self.op(b) == "neg":
+            return self.neg(self.mul(a, self.nodes[b][1]))
+        if self._is_one(a):
+            return b
+        if self._is_one(b):
+            return a
+        if self.op(b) == "const":  # constants on the left: 2.0*x
+            a, b = b, a
+        return self._node(("mul", a, b))
+
+    def add(self, a, b):
+        neg_a, neg_b = self.op(a) == "neg", self.op(b) == "neg"
+        if neg_a and neg_b:
+            return self.neg(self.add(self.nodes[a][1], self.nodes[b][1]))
+        if neg_b:
+            return self._node(("sub", a, self.nodes[b][1]))
+        if neg_a:
+            return self._node(("sub", b, self.nodes[a][1]))
+        return self._node(("add", a, b))
+
+
+def _content(terms):
+    """The integer content of integer-valued coefficients, signed like them (else 1)."""
+    values = list(terms.values())
+    if len(values) < 2 or not all(v == int(v) and abs(v) < 2**52 for v in values):
+        return 1
+    g = 0
+    for v in values:
+        g = math.gcd(g, int(abs(v)))
+    return -g if all(v < 0 for v in values) else g
+
+
+def _horner(graph, terms, ngens, last_first):
+    """A node for ``{monomial: coefficient}`` in greedy Horner form."""
+    if not terms:
+        return graph.const(0.0)
+    g = _content(terms)
+    if g not in (0, 1):
+        inner = _horner(graph, {m: v / g for m, v in terms.items()}, ngens, last_first)
+        return graph.neg(inner) if g == -1 else graph.mul(graph.const(g), inner)
+    if len(terms) == 1:
+        ((monom, coeff),) = terms.items()
+        node = graph.const(coeff)
+        for i in range(ngens):
+            for _ in range(monom[i]):
+                node = graph.mul(node, graph.gen(i))
+        return node
+    counts = [sum(1 for m in terms if m[i]) for i in range(ngens)]
+    best = max(range(ngens), key=lambda i: (counts[i], i if last_first else -i))
+    with_x, without = {}, {}
+    for monom, coeff in terms.items():
+        if monom[best]:
+            with_x[monom[:best] + (monom[best] - 1,) + monom[best + 1 :]] = coeff
+        else:
+            without[monom] = coeff
+    node = graph.mul(graph.gen(best), _horner(graph, with_x, ngens, last_first))
+    return graph.add(node, _horner(graph, without, ngens, last_first)) if without else node
+
+
+# -- the plan ------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Function:
+    """The evaluation plan of one generated function.
+
+    ``steps`` are the named temporaries ``(name, node)`` in evaluation order, ``outputs``
+    the result nodes, ``nodes`` every arithmetic node evaluated, ``generators`` the
+    generator names the function reads, ``trig`` angle -> (cosine name or None, sine name
+    or None).
+    """
+
+    name: str
+    labels: tuple
+    graph: _Graph = field(repr=False)
+    outputs: tuple = ()
+    steps: tuple = ()
+    nodes: tuple = ()
+    generators: tuple = ()
+    trig: dict = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Program:
+    """What to generate for one analysis (shared by the Python and the C output).
+
+    Attributes
+    ----------
+    name, description : str
+    variables : tuple of str
+        Configuration variables, in the mechanism's order (angles in radians).
+    parameters : dict
+        Free design parameter name -> default (float).
+    fixed : dict
+        Parameters substituted before deriving (a numeric analysis) -> value.
+    generators : tuple of str
+        The polynomial's generators: ``cos_<angle>``, ``sin_<angle>``, lengths, parameters.
+    functions : dict
+        ``"condition"``, ``"constraint"``, ``"closure"`` -> :class:`Function`.
+    notes : tuple of str
+        The factors of the reduced condition left out of ``condition``, with their meaning.
+    """
+
+    name: str
+    description: str
+    variables: tuple
+    parameters: dict
+    fixed: dict
+    generators: tuple
+    functions: dict = field(repr=False)
+    notes: tuple = ()
+
+    @property
+    def identifier(self):
+        """The mechanism's name as a C identifier (prefix of the C functions)."""
+        ident = re.sub(r"\W", "_", self.name.lower(), flags=re.ASCII)
+        return ident if ident[:1].isalpha() else "m_" + ident
+
+    @property
+    def arguments(self):
+        return self.variables + tuple(self.parameters)
+
+    def operations(self, function):
+        """Operations of one evaluation of ``function`` after CSE: add, sub, mul, neg, and
+        the transcendental calls (a tan for each angle needing both its cosine and sine)."""
+        fn = self.functions[function]
+        counts = {"add": 0, "sub": 0, "mul": 0, "neg": 0}
+        for n in fn.nodes:
+            counts[fn.graph.op(n)] += 1
+        counts["tan"] = sum(1 for c, s in fn.trig.values() if c and s)
+        counts["sin"] = sum(1 for c, s in fn.trig.values() if s and not c)
+        counts["cos"] = sum(1 for c, s in fn.trig.values() if c and not s)
+        return counts
+
+    def flops(self, function, trig=True):
+        """Floating-point operations per evaluation after CSE, transcendental calls excluded;
+        with ``trig``, the 8 operations (one a division) turning each tan(θ/2) into cos θ, sin θ."""
+        ops = self.operations(function)
+        return ops["add"] + ops["sub"] + ops["mul"] + ops["neg"] + (8 * ops["tan"] if trig else 0)
+
+
+def _check_names(names, what):
+    for n in names:
+        if not (n.isidentifier() and n.isascii()):
+            raise CodegenError(f"{what} name {n!r} is not an identifier; rename it to generate code")
+        if keyword.iskeyword(n) or n in C_RESERVED or n in PYTHON_RESERVED or n.startswith("_"):
+            raise CodegenError(f"{what} name {n!r} is reserved in the generated Python or C; rename it")
+
+
+def _terms(expr, syms, subs, declared, where):
+    """``{monomial: float}`` of an expression in the generators, after checking its symbols."""
+    expr = sp.sympify(expr)
+    missing = expr.free_symbols - declared
+    if missing:
+        raise CodegenError(
+            f"{where} uses {', '.join(sorted(s.name for s in missing))}, which is not among the declared "
+            f"arguments ({', '.join(sorted(s.name for s in declared))})"
+        )
+    poly_expr = expr.xreplace(subs)
+    leftover = sorted(poly_expr.atoms(sp.Function), key=sp.default_sort_key)
+    if leftover:
+        raise CodegenError(
+            f"{where}: {sp.sstr(leftover[0])} is not the sine or cosine of one angle variable; only "
+            "polynomials in sin/cos of the angles, the lengths and the parameters can be generated"
+        )
+    if not syms:
+        return {(): float(poly_expr.evalf(30))} if poly_expr != 0 else {}
+    out = {}
+    for monom, coeff in sp.Poly(poly_expr, *syms).terms():
+        value = float(sp.sympify(coeff).evalf(30))
+        if value:
+            out[tuple(monom)] = value
+    return out
+
+
+def _schedule(name, labels, graph, outputs, generators, angle_of):
+    """Evaluation order of the nodes the outputs need; name those used twice or nested deep."""
+    uses, order = {}, []
+
+    def visit(n):
+        uses[n] = uses.get(n, 0) + 1
+        if uses[n] > 1:
+            return
+        if graph.op(n) not in ("const", "gen"):
+            for child in graph.nodes[n][1:]:
+                visit(child)
+        order.append(n)
+
+    for n in outputs:
+        visit(n)
+    depth, named = {}, []
+    for n in order:  # children before parents
+        if graph.op(n) in ("const", "gen"):
+            depth[n] = 0
+            continue
+        d = 1 + max(depth[c] for c in graph.nodes[n][1:])
+        if uses[n] > 1 or (d > MAX_INLINE_DEPTH and n not in outputs):
+            named.append(n)
+            d = 0
+        depth[n] = d
+    used_gens = sorted({graph.nodes[n][1] for n in order if graph.op(n) == "gen"})
+    trig = {}
+    for i in used_gens:
+        if i in angle_of:
+            angle, kind = angle_of[i]
+            c, s = trig.get(angle, (None, None))
+            trig[angle] = (generators[i], s) if kind == "cos" else (c, generators[i])
+    return Function(
+        name=name,
+        labels=tuple(labels),
+        graph=graph,
+        outputs=tuple(outputs),
+        steps=tuple((f"_x{k}", n) for k, n in enumerate(named)),
+        nodes=tuple(n for n in order if graph.op(n) not in ("const", "gen")),
+        generators=tuple(generators[i] for i in used_gens),
+        trig=trig,
+    )
+
+
+def plan(analysis, which=FUNCTIONS):
+    """The code-generation plan of an analysis (see :class:`Program`).
+
+    Raises
+    ------
+    CodegenError
+        If an expression uses a symbol that is neither a configuration variable nor a free
+        parameter (naming it), a function other than sin/cos of an angle, or a name that
+        cannot be an argument in Python and C.
+    """
+    mechanism = analysis.mechanism
+    variables = mechanism.variables
+    free = tuple(analysis.free_parameters)
+    _check_names([v.name for v in variables], "variable")
+    _check_names([p.name for p in free], "parameter")
+    syms, subs, angle_of = [], {}, {}
+    for v in variables:
+        if v.kind == "angle":
+            c, s = sp.Symbol(f"cos_{v.name}"), sp.Symbol(f"sin_{v.name}")
+            subs[sp.cos(v.symbol)], subs[sp.sin(v.symbol)] = c, s
+            angle_of[len(syms)], angle_of[len(syms) + 1] = (v.name, "cos"), (v.name, "sin")
+            syms += [c, s]
+    syms += [v.symbol for v in variables if v.kind == "length"] + list(free)
+    generators = tuple(s.name for s in syms)
+    declared = {v.symbol for v in variables} | set(free)
+    sources = {
+        "condition": ([analysis.condition], ["condition"]),
+        "constraint": (list(analysis.constraint), [f"constraint[{i}]" for i in range(len(analysis.constraint))]),
+        "closure": ([c for _, c in analysis.closures], [label for label, _ in analysis.closures]),
+    }
+    functions = {}
+    for name in which:
+        exprs, labels = sources[name]
+        polys = [_terms(e, syms, subs, declared, f"{name} {label!r}") for e, label in zip(exprs, labels)]
+        candidates = []
+        for last_first in (False, True):
+            graph = _Graph()
+            outputs = [_horner(graph, p, len(syms), last_first) for p in polys]
+            candidates.append(_schedule(name, labels, graph, outputs, generators, angle_of))
+        functions[name] = min(candidates, key=lambda f: len(f.nodes))  # first on a tie
+    return Program(
+        name=mechanism.name,
+        description=mechanism.description,
+        variables=tuple(v.name for v in variables),
+        parameters={p.name: float(analysis.parameters[p]) for p in free},
+        fixed={p.name: float(v) for p, v in analysis.parameters.items()} if analysis.numeric else {},
+        generators=generators,
+        functions=functions,
+        notes=tuple(
+            f"({sp.sstr(f.expr)}){'^' + str(f.multiplicity) if f.multiplicity > 1 else ''}: {f.kind}, {f.meaning}"
+            for f in analysis.factors
+            if f.kind != "essential"
+        ),
+    )
+
+
+# -- rendering, shared ---------------------------------------------------------------
+
+
+def _number(value):
+    text = repr(float(value))
+    return text if ("e" in text or "." in text) else text + ".0"
+
+
+def _render(fn, generators, node, names):
+    """Text of a node (valid Python and C): named temporaries by name, the rest inline,
+    parenthesised wherever the grouping differs from left-to-right evaluation, so that
+    Python and C compute the same operations in the same order."""
+    graph = fn.graph
+
+    def text(n, parent=0, right=False):
+        if n in names:
+            return names[n]
+        node_ = graph.nodes[n]
+        op = node_[0]
+        if op == "const":
+            return _number(node_[1])
+        if op == "gen":
+            return generators[node_[1]]
+        if op == "neg":
+            s, prec = f"-{text(node_[1], 3)}", 3
+        elif op == "mul":
+            s, prec = f"{text(node_[1], 2)}*{text(node_[2], 2, right=True)}", 2
+        else:
+            s, prec = f"{text(node_[1], 1)} {'+' if op == 'add' else '-'} {text(node_[2], 1, right=True)}", 1
+        return f"({s})" if prec < parent or (right and prec == parent) else s
+
+    return text(node)
+
+
+def _body(fn, generators, assign):
+    """The temporaries (``assign(name, text)`` lines) and the outputs' texts."""
+    names, lines = {}, []
+    for t, n in fn.steps:
+        lines.append(assign(t, _render(fn, generators, n, names)))
+        names[n] = t
+    return lines, [_render(fn, generators, n, names) for n in fn.outputs]
+
+
+def header_lines(source, command):
+    """The provenance lines every generated file starts with (without comment markers)."""
+    import gasing
+
+    return [
+        f"Generated by gasing {gasing.__version__} with sympy {sp.__version__} from {source}",
+        f"by `{command}`. Do not edit: regenerate.",
+    ]
+
+
+def _doc_lines(program):
+    lines = [f"Singularity conditions of {program.name}" + (f": {program.description}." if program.description else ".")]
+    lines += ["", f"Variables (angles in radians): {', '.join(program.variables)}."]
+    if program.parameters:
+        lines.append("Design parameters (defaults): " + ", ".join(f"{k} = {_number(v)}" for k, v in program.parameters.items()) + ".")
+    if program.fixed:
+        lines.append("Parameters fixed when deriving: " + ", ".join(f"{k} = {_number(v)}" for k, v in program.fixed.items()) + ".")
+    lines += [
+        "",
+        "condition: zero exactly at the singular configurations (the essential factor of the",
+        "reduced condition, Eqs. 21/27); its sign and scale carry no meaning.",
+    ]
+    if program.notes:
+        lines.append("Factors of the reduced condition left out of it:")
+        lines += [f"  {n}" for n in program.notes]
+    if "constraint" in program.functions:
+        k = len(program.functions["constraint"].outputs)
+        lines += [
+            f"constraint: {k} expressions, all zero exactly at the constraint singularities (Eq. 22)."
+            if k
+            else "constraint: none (the mechanism has no dummy joints)."
+        ]
+    if "closure" in program.functions and program.functions["closure"].outputs:
+        lines.append("closure: the loop-closure residuals, zero where the mechanism assembles:")
+        lines += [f"  {label} " for label in program.functions["closure"].labels]
+    return [line.rstrip() for line in lines]
+
+
+def _program(analysis_or_program):
+    return analysis_or_program if isinstance(analysis_or_program, Program) else plan(analysis_or_program)
+
+
+# -- Python --------------------------------------------------------------------------
+
+_PYTHON_HELPERS = '''
+
+def _scalar(*values):
+    for v in values:
+        if not isinstance(v, (float, int)):
+            return False
+    return True
+
+
+def _broadcast(*values):
+    # the arrays broadcast together and flattened; a single value stays a float
+    shape = _np.broadcast_shapes(*(_np.shape(v) for v in values))
+    out = []
+    for v in values:
+        v = _np.asarray(v, dtype=float)
+        out.append(float(v.reshape(-1)[0]) if v.size == 1 else _np.broadcast_to(v, shape).reshape(-1))
+    return out, shape
+
+
+def _blocks(args, size):
+    # BLOCK values at a time keep the kernels' temporaries in cache
+    for start in range(0, size, BLOCK):
+        block = slice(start, start + BLOCK)
+        yield block, [a if isinstance(a, float) else a[block] for a in args]'''
+
+_PYTHON_DOCS = {
+    "condition": "Zero exactly at the singular configurations: a float, or an array of the broadcast shape.",
+    "constraint": "The expressions vanishing together at constraint singularities, stacked along axis 0.",
+    "closure": "The loop-closure residuals, stacked along axis 0 (zero where the mechanism assembles).",
+}
+
+
+def _python_trig(fn, indent, scalar):
+    """Lines computing the cosines and sines a function needs.
+
+    An angle needing both costs one tangent: with t = tan(θ/2), cos θ = (1 - t²)/(1 + t²)
+    and sin θ = 2t/(1 + t²). The scalar path computes the same operations on floats, so
+    a float and an array argument give the same bits.
+    """
+    both = [(v, c, s) for v, (c, s) in fn.trig.items() if c and s]
+    single = [(kind, v, g) for v, (c, s) in fn.trig.items() if not (c and s) for kind, g in (("cos", c), ("sin", s)) if g]
+    lines = []
+    if scalar:
+        groups = [("tan", [(f"_t_{v}", f"0.5*{v}") for v, _, _ in both])]
+        groups += [(kind, [(g, v) for k, v, g in single if k == kind]) for kind in ("cos", "sin")]
+        for kind, group in groups:
+            if group:
+                comma = "," if len(group) == 1 else ""
+                names = ", ".join(g for g, _ in group) + comma
+                args = ", ".join(a for _, a in group) + comma
+                lines.append(f"{indent}{names} = _np.{kind}(({args})).tolist()")
+    else:
+        lines += [f"{indent}_t_{v} = _np.tan(0.5*{v})" for v, _, _ in both]
+        lines += [f"{indent}{g} = _np.{kind}({v})" for kind, v, g in single]
+    for v, c, s in both:
+        lines += [
+            f"{indent}_u = _t_{v}*_t_{v}",
+            f"{indent}_w = 1.0/(1.0 + _u)",
+            f"{indent}{c} = (1.0 - _u)*_w",
+            f"{indent}{s} = (_t_{v} + _t_{v})*_w",
+        ]
+    return lines
+
+
+def _python_function(program, fn):
+    """The kernel (generator values -> outputs) and the public function around it."""
+    single = fn.name == "condition"
+    body, outs = _body(fn, program.generators, lambda t, text: f"    {t} = {text}")
+    kernel = f"_{fn.name}_kernel({', '.join(fn.generators)})"
+    out = ["", "", f"def {kernel}:"] + body
+    out.append(f"    return {outs[0]}" if single else "    return (" + "".join(f"{o}, " for o in outs).rstrip() + ")")
+    keywords = ", ".join(f"{k}={_number(v)}" for k, v in program.parameters.items())
+    arguments = ", ".join(program.arguments)
+    out += ["", "", f"def {fn.name}({', '.join(program.variables)}{', *, ' + keywords if keywords else ''}):"]
+    out.append(f'    """{_PYTHON_DOCS[fn.name]}"""')
+    out.append(f"    if _scalar({arguments}):")
+    out += _python_trig(fn, "        ", scalar=True)
+    out.append(f"        return float({kernel})" if single else f"        return _np.array({kernel}, dtype=float)")
+    out.append(f"    _args, _shape = _broadcast({arguments})")
+    if not fn.outputs:
+        return out + ["    return _np.zeros((0,) + _shape)"]
+    if single:
+        out += ["    _out = _np.empty(_shape)", "    _flat = _out.reshape(-1)"]
+    else:
+        k = len(fn.outputs)
+        out += [f"    _out = _np.empty(({k},) + _shape)", f"    _flat = _out.reshape({k}, -1)"]
+    one = "," if len(program.arguments) == 1 else ""
+    out.append(f"    for _block, ({arguments}{one}) in _blocks(_args, _np.prod(_shape, dtype=int)):")
+    out += _python_trig(fn, "        ", scalar=False)
+    if single:
+        return out + [f"        _flat[_block] = {kernel}", "    return _out if _out.ndim else float(_out)"]
+    return out + [
+        f"        for _k, _v in enumerate({kernel}):",
+        "            _flat[_k, _block] = _v",
+        "    return _out",
+    ]
+
+
+def python_source(analysis_or_program, source="<analysis>", command="gasing derive --format python"):
+    """The text of a Python module that imports nothing but numpy.
+
+    It defines ``NAME``, ``VARIABLES``, ``PARAMETERS`` (name -> default), ``CLOSURES``
+    (labels) and ``condition``, ``constraint``, ``closure``, each called as
+    ``f(*variables, **parameters)`` with floats or arrays (broadcast together).
+    """
+    program = _program(analysis_or_program)
+    doc = _doc_lines(program)
+    out = [f"# {line}" for line in header_lines(source, command)]
+    out += ['"""' + doc[0]] + doc[1:]
+    out += [
+        "",
+        "Every function takes the variables positionally (floats or arrays, broadcast together)",
+        "and the design parameters by keyword. Imports nothing but numpy.",
+        '"""',
+        "",
+        "import numpy as _np",
+        "",
+        f"NAME = {program.name!r}",
+        f"VARIABLES = {tuple(program.variables)!r}",
+        "PARAMETERS = {" + ", ".join(f"{k!r}: {_number(v)}" for k, v in program.parameters.items()) + "}",
+    ]
+    if "closure" in program.functions:
+        out.append(f"CLOSURES = {tuple(program.functions['closure'].labels)!r}")
+    out.append(f"BLOCK = {BLOCK}  # values per block when evaluating arrays")
+    out += _PYTHON_HELPERS.split("\n")
+    for fn in program.functions.values():
+        out += _python_function(program, fn)
+    return "\n".join(out) + "\n"
+
+
+# -- C -------------------------------------------------------------------------------
+
+_C_DOCS = {
+    "condition": "Zero exactly at the singular configurations",
+    "constraint": "The COUNT expressions vanishing together at constraint singularities, written to out",
+    "closure": "The COUNT loop-closure residuals (zero where the mechanism assembles), written to out",
+}
+
+
+def _c_trig(fn):
+    """C lines computing the cosines and sines a function needs (see :func:`_python_trig`)."""
+    lines = []
+    for v, (c, s) in fn.trig.items():
+        if c and s:
+            lines += [
+                f"    const double _t_{v} = tan(0.5*{v});",
+                f"    const double _u_{v} = _t_{v}*_t_{v};",
+                f"    const double _w_{v} = 1.0/(1.0 + _u_{v});",
+                f"    const double {c} = (1.0 - _u_{v})*_w_{v};",
+                f"    const double {s} = (_t_{v} + _t_{v})*_w_{v};",
+            ]
+        else:
+            kind, g = ("cos", c) if c else ("sin", s)
+            lines.append(f"    const double {g} = {kind}({v});")
+    return lines
+
+
+def _c_function(program, fn):
+    ident = program.identifier
+    single = fn.name == "condition"
+    body, results = _body(fn, program.generators, lambda t, text: f"    const double {t} = {text};")
+    returns = "double" if single else "void"
+    out_param = [] if single else [f"double out[{max(len(fn.outputs), 1)}]"]
+    what = _C_DOCS[fn.name].replace("COUNT", f"{ident.upper()}_{fn.name.upper()}_COUNT")
+    kernel = f"{ident}_{fn.name}_trig"
+    out = ["", f"/* {what}; from the cosines and sines of the angles: ({', '.join(fn.generators)}). */"]
+    out.append(f"static inline {returns} {kernel}({', '.join(out_param + [f'double {g}' for g in fn.generators]) or 'void'})")
+    out.append("{")
+    if not single and not fn.outputs:
+        out.append("    (void)out;")
+    out += body
+    out += [f"    return {results[0]};"] if single else [f"    out[{i}] = {r};" for i, r in enumerate(results)]
+    out += ["}", "", f"/* {what}. */"]
+    out.append(f"static inline {returns} {ident}_{fn.name}({', '.join(out_param + [f'double {a}' for a in program.arguments]) or 'void'})")
+    out.append("{")
+    out += [f"    (void){a};" for a in program.arguments if a not in fn.generators and a not in fn.trig]
+    out += _c_trig(fn)
+    call = ", ".join(([] if single else ["out"]) + list(fn.generators))
+    out += [f"    {'return ' if single else ''}{kernel}({call});", "}"]
+    return out
+
+
+def c_source(analysis_or_program, source="<analysis>", command="gasing derive --format c"):
+    """The text of a C99 header of ``static inline`` functions.
+
+    For each of ``condition``, ``constraint`` and ``closure`` there is
+    ``<name>_<what>(...)`` taking the variables and the parameters, and
+    ``<name>_<what>_trig(...)`` taking the cosines and sines of the angles instead (for a
+    controller that has them already); the defaults are ``<NAME>_DEFAULT_<PARAMETER>``.
+    """
+    program = _program(analysis_or_program)
+    ident = program.identifier
+    guard = f"GASING_{ident.upper()}_H"
+    out = ["/*"] + [f" * {line}" for line in header_lines(source, command)] + [" *"]
+    out += [(f" * {line}" if line else " *") for line in _doc_lines(program)]
+    out += [
+        " *",
+        " * C99, angles in radians; link with -lm. An angle whose cosine and sine are both needed",
+        " * costs one tan(): with t = tan(θ/2), cos θ = (1 - t²)/(1 + t²) and sin θ = 2t/(1 + t²).",
+        " */",
+        f"#ifndef {guard}",
+        f"#define {guard}",
+        "",
+        "#include <math.h>",
+        "",
+    ]
+    out += [f"#define {ident.upper()}_DEFAULT_{k.upper()} {_number(v)}" for k, v in program.parameters.items()]
+    out += [
+        f"#define {ident.upper()}_{name.upper()}_COUNT {len(fn.outputs)}"
+        for name, fn in program.functions.items()
+        if name != "condition"
+    ]
+    for fn in program.functions.values():
+        out += _c_function(program, fn)
+    return "\n".join(out + ["", f"#endif /* {guard} */", ""])
+
+
+def write(path, text):
+    """Write generated text to ``path`` (UTF-8, ``\\n`` line ends)."""
+    Path(path).write_text(text, encoding="utf-8", newline="\n")
