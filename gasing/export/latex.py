@@ -1,10 +1,41 @@
-"""LaTeX of an analysis: the factored condition, the essential polynomial, the constraints."""
+"""LaTeX of an analysis: the paper's equations, the factored and the expanded condition.
+
+* :func:`factored_latex` — ``const · f1^m1 · f2^m2 ...`` as one product;
+* :func:`analysis_latex` — an ``align*`` of the reduced, the essential and the
+  constraint conditions (what :meth:`Analysis.latex` shows);
+* :func:`equations_latex` — for a reference mechanism the paper's equations (16)-(22)
+  or (23)-(27) as numbered displays (from :func:`gasing.paper.equations`), then the
+  expanded polynomial with its factors; for any other mechanism the latter only;
+* :func:`document` — the same as a standalone ``article``.
+
+Every expression is printed by a fresh ``sympy.latex`` call; there is no printing state.
+"""
 
 from __future__ import annotations
 
 import sympy as sp
 
-__all__ = ["analysis_latex", "factored_latex"]
+__all__ = ["analysis_latex", "factored_latex", "polynomial_latex", "equations_latex", "document", "text"]
+
+#: Terms of an expanded polynomial per displayed line.
+TERMS_PER_LINE = 3
+
+_TEXT_SPECIALS = {
+    "\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#", "_": r"\_",
+    "{": r"\{", "}": r"\}", "~": r"\textasciitilde{}", "^": r"\textasciicircum{}",
+}
+_TEXT_UNICODE = {
+    "λ": r"$\lambda$", "θ": r"$\theta$", "σ": r"$\sigma$", "α": r"$\alpha$", "π": r"$\pi$",
+    "¹": r"\textsuperscript{1}", "²": r"\textsuperscript{2}", "³": r"\textsuperscript{3}",
+    "⁴": r"\textsuperscript{4}", "ʲ": r"\textsuperscript{j}", "·": r"$\cdot$", "∘": r"$\circ$",
+    "∧": r"$\wedge$", "−": "-", "–": "--", "—": "---", "°": r"$^\circ$", "≤": r"$\leq$",
+    "≥": r"$\geq$", "×": r"$\times$", "§": r"\S{}",
+}
+
+
+def text(s):
+    """Plain text made safe for LaTeX (specials escaped, the usual symbols mapped)."""
+    return "".join(_TEXT_SPECIALS.get(ch, _TEXT_UNICODE.get(ch, ch)) for ch in str(s))
 
 
 def _printer_latex(expr):
@@ -42,4 +73,102 @@ def analysis_latex(analysis):
         label = r"\text{constraint singularity:}\quad" if i == 0 else r"\text{and}\quad"
         lines.append(label + " & " + _printer_latex(c) + " = 0")
     lines.append(r"\end{align*}")
+    return "\n".join(lines)
+
+
+def polynomial_latex(expr, per_line=TERMS_PER_LINE):
+    """An expanded polynomial ``= 0`` as a ``multline*``, ``per_line`` terms a line, in
+    sympy's lexicographic term order."""
+    expr = sp.expand(expr)
+    terms = expr.as_ordered_terms(order="lex") if expr.is_Add else [expr]
+    rows, row = [], []
+    for i, t in enumerate(terms):
+        body = _printer_latex(t)
+        if i and not body.startswith("-"):
+            body = "+ " + body
+        row.append(body)
+        if len(row) == per_line:
+            rows.append(" ".join(row))
+            row = []
+    if row:
+        rows.append(" ".join(row))
+    rows[-1] += " = 0"
+    return "\\begin{multline*}\n" + " \\\\\n".join(rows) + "\n\\end{multline*}"
+
+
+def _paper_equations(analysis):
+    from .. import paper
+
+    try:
+        return paper.equations(analysis)
+    except ValueError:  # not a reference mechanism: no paper equations
+        return ()
+
+
+def equations_latex(analysis):
+    """The paper's equations as numbered displays (reference mechanisms only), then the
+    factored reduced condition, its factors, the expanded essential polynomial and the
+    constraint-singularity conditions."""
+    out = []
+    eqs = _paper_equations(analysis)
+    if eqs:
+        out.append(r"\section*{The paper's equations, computed by gasing}")
+        for eq in eqs:
+            out.append(rf"\subsection*{{Eq.~({eq.number}): {text(eq.title)}}}")
+            out.append("\\begin{equation*}\n" + eq.latex + f"\n\\tag{{{eq.number}}}\n\\end{{equation*}}")
+    out.append(r"\section*{The singularity condition}")
+    out.append("The reduced condition (passive joints only), factored:")
+    out.append("\\begin{equation*}\n" + factored_latex(analysis) + " = 0\n\\end{equation*}")
+    items = []
+    for f in analysis.factors:
+        power = f"^{{{f.multiplicity}}}" if f.multiplicity > 1 else ""
+        expr = _printer_latex(f.expr)
+        if len(expr) > 120:
+            expr = rf"\text{{({len(sp.Add.make_args(sp.expand(f.expr)))} terms, below)}}"
+        items.append(rf"\item ${expr}{power}$ --- {text(f.kind)}: {text(f.meaning)}")
+    out.append("\n".join(["\\begin{itemize}", *items, "\\end{itemize}"]))
+    out.append(f"The essential condition, expanded ({analysis.terms()} terms):")
+    out.append(polynomial_latex(analysis.condition))
+    if analysis.constraint:
+        out.append("Constraint singularity (Eq.~(22)): all of")
+        out += [polynomial_latex(c) for c in analysis.constraint]
+    if analysis.closures:
+        out.append("Loop closures:")
+        for label, c in analysis.closures:
+            out.append(rf"\noindent {text(label)}:")
+            out.append(polynomial_latex(c))
+    return "\n\n".join(out) + "\n"
+
+
+def document(analysis, header=()):
+    """A standalone LaTeX document of :func:`equations_latex`; ``header`` lines become
+    ``%`` comments at the top (provenance)."""
+    m = analysis.mechanism
+    variables = ", ".join(f"${_printer_latex(v)}$" for v in analysis.variables)
+    if analysis.numeric or not analysis.parameters:
+        params = ", ".join(f"${_printer_latex(p)} = {_printer_latex(v)}$" for p, v in analysis.parameters.items())
+        params = f"Parameters substituted: {params}." if params else ""
+    else:
+        params = "Design parameters (symbolic; defaults " + ", ".join(
+            f"${_printer_latex(p)} = {_printer_latex(v)}$" for p, v in analysis.parameters.items()
+        ) + ")."
+    lines = [f"% {line}" for line in header]
+    lines += [
+        r"\documentclass{article}",
+        r"\usepackage{amsmath,amssymb}",
+        r"\usepackage[margin=2cm]{geometry}",
+        rf"\title{{Singularity of {text(m.name)}}}",
+        r"\author{gasing}",
+        r"\date{}",
+        r"\begin{document}",
+        r"\maketitle",
+        "",
+        text(m.description) + ("." if m.description and not m.description.endswith(".") else ""),
+        f"Configuration variables: {variables}. {params}",
+        "",
+        equations_latex(analysis).rstrip("\n"),
+        "",
+        r"\end{document}",
+        "",
+    ]
     return "\n".join(lines)

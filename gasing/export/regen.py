@@ -1,0 +1,97 @@
+"""Regenerate the derived files of a directory of spec files.
+
+For every ``NAME.toml`` in the directory, ``NAME.py`` (numpy module), ``NAME.h`` (C99
+header) and ``NAME.tex`` (standalone LaTeX) are written beside it, each with a header
+naming gasing's and sympy's versions, the spec and this command. The output depends on
+nothing but the specs and those versions: a test regenerates ``derivations/`` into a
+temporary directory and compares the bytes.
+
+Usage::
+
+    python -m gasing.export.regen derivations           # rewrite derivations/*.py, .h, .tex
+    python -m gasing.export.regen derivations --check   # exit 1 if any file would change
+    python -m gasing.export.regen derivations --out /tmp/derived
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from ..mechanism.spec import read_spec
+from ..singularity.analysis import analyze
+from . import codegen, latex
+
+__all__ = ["COMMAND", "derived_files", "regenerate", "stale", "main"]
+
+COMMAND = "python -m gasing.export.regen derivations"
+
+SUFFIXES = (".py", ".h", ".tex")
+
+
+def derived_files(spec_path, label=None):
+    """``{file name: text}`` of the files derived from one spec.
+
+    ``label`` names the spec in the headers (default: ``<directory>/<file>``), so that
+    the text does not depend on where the directory is.
+    """
+    spec_path = Path(spec_path)
+    label = label or f"{spec_path.parent.name}/{spec_path.name}"
+    spec = read_spec(spec_path)
+    analysis = analyze(spec.mechanism)
+    program = codegen.plan(analysis)
+    stem = spec_path.stem
+    return {
+        f"{stem}.py": codegen.python_source(program, label, COMMAND),
+        f"{stem}.h": codegen.c_source(program, label, COMMAND),
+        f"{stem}.tex": latex.document(analysis, codegen.header_lines(label, COMMAND)),
+    }
+
+
+def regenerate(spec_dir, out_dir=None, log=None):
+    """Write the derived files of every spec in ``spec_dir`` to ``out_dir`` (default: the
+    same directory); returns the paths written, in order."""
+    spec_dir = Path(spec_dir)
+    out_dir = Path(out_dir) if out_dir is not None else spec_dir
+    out_dir.mkdir(parents=True, exist_ok=True)
+    written = []
+    for spec_path in sorted(spec_dir.glob("*.toml")):
+        if log:
+            log(f"deriving {spec_path.name}")
+        for name, text in derived_files(spec_path).items():
+            codegen.write(out_dir / name, text)
+            written.append(out_dir / name)
+    return written
+
+
+def stale(spec_dir):
+    """The derived files in ``spec_dir`` that differ from a regeneration (or are missing)."""
+    spec_dir = Path(spec_dir)
+    out = []
+    for spec_path in sorted(spec_dir.glob("*.toml")):
+        for name, text in derived_files(spec_path).items():
+            path = spec_dir / name
+            if not path.exists() or path.read_bytes() != text.encode("utf-8"):
+                out.append(path)
+    return out
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="python -m gasing.export.regen", description=__doc__.split("\n\n")[0])
+    parser.add_argument("spec_dir", nargs="?", default="derivations", help="directory of *.toml specs")
+    parser.add_argument("--out", help="write here instead of beside the specs")
+    parser.add_argument("--check", action="store_true", help="write nothing; exit 1 if a derived file is stale")
+    args = parser.parse_args(argv)
+    if args.check:
+        bad = stale(args.spec_dir)
+        for path in bad:
+            print(f"stale: {path}", file=sys.stderr)
+        return 1 if bad else 0
+    for path in regenerate(args.spec_dir, args.out, log=lambda m: print(m, file=sys.stderr)):
+        print(path)
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
