@@ -24,10 +24,10 @@
 
 #include <math.h>
 
-#define FOUR_BAR_DEFAULT_A 2.0
-#define FOUR_BAR_DEFAULT_B 2.0
-#define FOUR_BAR_DEFAULT_C 2.0
-#define FOUR_BAR_DEFAULT_D 3.0
+#define FOUR_BAR_DEFAULT_a 2.0
+#define FOUR_BAR_DEFAULT_b 2.0
+#define FOUR_BAR_DEFAULT_c 2.0
+#define FOUR_BAR_DEFAULT_d 3.0
 #define FOUR_BAR_CONSTRAINT_COUNT 3
 #define FOUR_BAR_CLOSURE_COUNT 1
 

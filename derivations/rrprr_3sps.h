@@ -24,8 +24,8 @@
 
 #include <math.h>
 
-#define RRPRR_3SPS_DEFAULT_R_B 2.0
-#define RRPRR_3SPS_DEFAULT_R_P 1.0
+#define RRPRR_3SPS_DEFAULT_r_b 2.0
+#define RRPRR_3SPS_DEFAULT_r_p 1.0
 #define RRPRR_3SPS_CONSTRAINT_COUNT 4
 #define RRPRR_3SPS_CLOSURE_COUNT 0
 

@@ -655,7 +655,7 @@ def c_source(analysis_or_program, source="<analysis>", command="gasing derive --
     For each of ``condition``, ``constraint`` and ``closure`` there is
     ``<name>_<what>(...)`` taking the variables and the parameters, and
     ``<name>_<what>_trig(...)`` taking the cosines and sines of the angles instead (for a
-    controller that has them already); the defaults are ``<NAME>_DEFAULT_<PARAMETER>``.
+    controller that has them already); the defaults are ``<NAME>_DEFAULT_<parameter>`` (the parameter as spelled).
     """
     program = _program(analysis_or_program)
     ident = program.identifier
@@ -673,7 +673,7 @@ def c_source(analysis_or_program, source="<analysis>", command="gasing derive --
         "#include <math.h>",
         "",
     ]
-    out += [f"#define {ident.upper()}_DEFAULT_{k.upper()} {_number(v)}" for k, v in program.parameters.items()]
+    out += [f"#define {ident.upper()}_DEFAULT_{k} {_number(v)}" for k, v in program.parameters.items()]
     out += [
         f"#define {ident.upper()}_{name.upper()}_COUNT {len(fn.outputs)}"
         for name, fn in program.functions.items()
