@@ -22,6 +22,7 @@ from .mechanism import (
     LEG,
     Cross,
     Distance,
+    Plane,
     Joint,
     Leg,
     Mechanism,
@@ -43,7 +44,7 @@ except PackageNotFoundError:  # pragma: no cover - running from a source tree
 __all__ = [
     "analyze", "Analysis", "Twist", "models",
     "Mechanism", "Leg", "Joint", "Revolute", "Prismatic", "Translate", "Rotate",
-    "Distance", "Cross", "LEG", "Variable", "symbol",
+    "Distance", "Plane", "Cross", "LEG", "Variable", "symbol",
     "GasingError", "MechanismError", "DegenerateLegError", "SpecError",
     "ConfigurationError", "NotSingularError",
 ]

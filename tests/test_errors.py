@@ -23,7 +23,6 @@ def test_coincident_revolutes_are_a_degenerate_leg():
 
 def test_dependent_dummy_is_reported():
     base = models.four_bar()
-    th1 = gasing.symbol("theta1")
     mech = Mechanism(name="bad", chain=base.chain,
                      chain_dummies=(Joint("R", "1Sd", role="dummy", point=(0, 0, 0), axis=(0, 0, 1)),),
                      legs=base.legs, parameters=base.parameters, subspace="planar")

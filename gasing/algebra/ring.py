@@ -13,9 +13,6 @@ derivation fast and exact: products are sparse-polynomial products over QQ.
 
 from __future__ import annotations
 
-import functools
-from dataclasses import dataclass, field
-from fractions import Fraction
 
 import sympy as sp
 from sympy.polys.orderings import lex
@@ -43,12 +40,6 @@ def radicals_in(exprs):
             elif p.exp == -sp.Rational(1, 2) and p.base.is_Integer and p.base > 0:
                 found.add(int(p.base))
     return tuple(sorted(found))
-
-
-@dataclass(frozen=True)
-class _Gens:
-    names: tuple
-    symbols: tuple
 
 
 class TrigRing:
@@ -117,6 +108,7 @@ class TrigRing:
         for k in self.radicals:
             self._back[sp.Symbol(f"sqrt_{k}")] = sp.sqrt(k)
         self._monomial_cache = {}
+        self._atoms = [self._back[g] for g in self.gen_symbols]
 
     # -- conversion --------------------------------------------------------------
     @property
@@ -155,8 +147,15 @@ class TrigRing:
         )
 
     def to_expr(self, p):
-        """The sympy expression of an element, in cos/sin of the angles."""
-        return p.as_expr().xreplace(self._back)
+        """The sympy expression of an element, in cos/sin of the angles (built term by term)."""
+        if not hasattr(p, "iterterms"):  # a plain number
+            return sp.sympify(p)
+        atoms = self._atoms
+        terms = []
+        for monom, coeff in p.iterterms():
+            factors = [atoms[i] ** e if e > 1 else atoms[i] for i, e in enumerate(monom) if e]
+            terms.append(sp.Mul(sp.Rational(coeff.numerator, coeff.denominator), *factors))
+        return sp.Add(*terms)
 
     # -- normal form -------------------------------------------------------------
     def _reduced_monomial(self, monom):
@@ -199,46 +198,3 @@ class TrigRing:
         for monom, coeff in dirty:
             out += self._reduced_monomial(monom) * coeff
         return out
-
-    # -- evaluation --------------------------------------------------------------
-    def generator_values(self, config, parameters=None, exact=True):
-        """Values of all generators for a configuration ``{symbol: value}``.
-
-        Angles may be given as their value (floats) or, for exact work, as a pair
-        ``(cos, sin)`` of rationals on the unit circle.
-        """
-        parameters = parameters or {}
-        vals = []
-        for th in self.angles:
-            v = config[th]
-            if isinstance(v, tuple):
-                vals += [v[0], v[1]]
-            elif exact:
-                vals += [sp.cos(v), sp.sin(v)]
-            else:
-                vals += [float(np_cos(v)), float(np_sin(v))]
-        for v in self.lengths:
-            vals.append(config[v])
-        for p in self.parameters:
-            vals.append(parameters[p] if p in parameters else config[p])
-        for k in self.radicals:
-            vals.append(sp.sqrt(k) if exact else k**0.5)
-        return vals
-
-    def evaluate(self, p, values):
-        """Evaluate at generator values (a list in generator order)."""
-        if not self.ring.ngens:
-            return p.LC if p else 0
-        return p(*values)
-
-
-def np_cos(x):
-    import math
-
-    return math.cos(float(x))
-
-
-def np_sin(x):
-    import math
-
-    return math.sin(float(x))

@@ -8,6 +8,7 @@ from .model import (
     ROLES,
     Cross,
     Distance,
+    Plane,
     Joint,
     Leg,
     Mechanism,
@@ -20,7 +21,7 @@ from .model import (
 )
 
 __all__ = [
-    "FRAMES", "KINDS", "LEG", "ROLES", "Cross", "Distance", "Joint", "Leg", "Mechanism",
+    "FRAMES", "KINDS", "LEG", "ROLES", "Cross", "Distance", "Plane", "Joint", "Leg", "Mechanism",
     "Prismatic", "Revolute", "Rotate", "Translate", "Variable", "symbol",
     "ElementaryScrew", "Kinematics", "Motion",
 ]

@@ -40,6 +40,7 @@ __all__ = [
     "Leg",
     "Variable",
     "Distance",
+    "Plane",
     "Mechanism",
     "symbol",
 ]
@@ -302,6 +303,21 @@ class Distance:
 
 
 @dataclass(frozen=True)
+class Plane:
+    """Loop closure ``(platform_point - base_point) · normal = 0``: a platform point kept in a
+    base-frame plane (an R-P-S leg keeps its sphere centre in the plane normal to its R axis)."""
+
+    label: str
+    base_point: tuple
+    platform_point: tuple
+    normal: tuple
+
+    def __post_init__(self):
+        for attr in ("base_point", "platform_point", "normal"):
+            object.__setattr__(self, attr, _vector(getattr(self, attr), f"closure {self.label!r}.{attr}"))
+
+
+@dataclass(frozen=True)
 class Variable:
     """A configuration variable: ``kind`` is ``"angle"`` (revolute) or ``"length"`` (prismatic)."""
 
@@ -334,7 +350,7 @@ class Mechanism:
         Design parameter symbol -> default value.
     subspace : {"spatial", "planar"}
         ``planar`` restricts motion to the x-y plane (restricting subspace e126).
-    closures : sequence of Distance or (label, expression)
+    closures : sequence of Distance, Plane or (label, expression)
         Loop-closure equations the legs impose (``expression = 0``).
     extra_variables : sequence of Variable
         Configuration variables beyond the chain's (leg-internal ones).
@@ -358,7 +374,7 @@ class Mechanism:
         object.__setattr__(
             self,
             "closures",
-            tuple(c if isinstance(c, Distance) else (str(c[0]), sp.sympify(c[1])) for c in self.closures),
+            tuple(c if isinstance(c, (Distance, Plane)) else (str(c[0]), sp.sympify(c[1])) for c in self.closures),
         )
         object.__setattr__(self, "extra_variables", tuple(self.extra_variables))
         object.__setattr__(self, "parameters", {sp.sympify(k): sp.sympify(v) for k, v in dict(self.parameters).items()})
@@ -431,6 +447,9 @@ class Mechanism:
         for c in self.closures:
             if isinstance(c, Distance):
                 for e in c.base_point + c.platform_point + (c.length,):
+                    yield f"closure {c.label!r}", e
+            elif isinstance(c, Plane):
+                for e in c.base_point + c.platform_point + c.normal:
                     yield f"closure {c.label!r}", e
             else:
                 yield f"closure {c[0]!r}", c[1]

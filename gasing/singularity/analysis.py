@@ -58,6 +58,8 @@ class Analysis:
         The reduced condition itself (the wedge of the legs' blades of non-freedom, Eqs. 21/27).
     constraint : list of sympy.Expr
         Expressions vanishing together exactly at constraint singularities (Eq. 22).
+    constraint_factors : list of (sympy.Expr, str)
+        Where a leg's own constraint wrenches degenerate.
     closures : list of (str, sympy.Expr)
         Loop-closure equations ``expr = 0``.
     """
@@ -76,7 +78,6 @@ class Analysis:
             product = product * f**m
         self._condition = ring.reduce(product) if essential else ring.one
         self.condition = ring.to_expr(self._condition)
-        self.reduced = ring.to_expr(derivation.reduced)
         constraint = []
         seen = set()
         for c in derivation.constraint:
@@ -89,8 +90,34 @@ class Analysis:
             constraint.append(c)
         constraint.sort(key=lambda c: (len(c), str(c)))
         self._constraint = constraint
-        self.constraint = [ring.to_expr(c) for c in constraint]
         self.closures = [(label, ring.to_expr(c)) for label, c in derivation.closures]
+
+    @functools.cached_property
+    def reduced(self):
+        """The reduced condition itself (Eqs. 21/27), all factors, expanded."""
+        return self._d.ring.to_expr(self._d.reduced)
+
+    @functools.cached_property
+    def constraint(self):
+        """Expressions vanishing together exactly at constraint singularities (Eq. 22).
+
+        The coefficients of the wedge of the legs' primitive constraint wrenches; where a
+        factor of :attr:`constraint_factors` vanishes, a leg's own constraint wrenches
+        degenerate instead.
+        """
+        return [self._d.ring.to_expr(c) for c in self._constraint]
+
+    @functools.cached_property
+    def constraint_factors(self):
+        """Factors split off the legs' constraint wrenches: ``(expr, leg)`` — where one
+        vanishes that leg's constraint wrench system degenerates (a leg singularity)."""
+        ring = self._d.ring
+        out = []
+        for j, h in sorted(self._d.constraint_contents.items()):
+            if h.is_ground:
+                continue
+            out.append((ring.to_expr(normalise(ring, h)), self._d.legs[j].name))
+        return out
 
     # -- descriptions ------------------------------------------------------------
     @property
@@ -344,7 +371,6 @@ class Analysis:
         one the mechanism can make.
         """
         from .legs import joint_rates as rates
-        from .twist import embed
 
         cfg = self._config(config)
         twist = np.asarray(twist, dtype=float)

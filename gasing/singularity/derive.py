@@ -26,6 +26,7 @@ cheap — and reported, so that ``D^j / g_j`` is the line of the wrench (ʲC of 
 
 from __future__ import annotations
 
+import itertools
 import math
 import random
 from dataclasses import dataclass, field
@@ -37,8 +38,8 @@ from ..algebra import exterior
 from ..algebra.ring import TrigRing, radicals_in, unit_circle_point
 from ..errors import DegenerateLegError, MechanismError
 from ..mechanism.kinematics import Kinematics
-from ..mechanism.model import LEG, Cross, Distance
-from .legs import LegSystem, jacobi_sign
+from ..mechanism.model import Distance, Plane
+from .legs import LegSystem
 
 __all__ = ["Derivation", "derive", "PLANAR_COORDINATES"]
 
@@ -59,7 +60,8 @@ class Derivation:
     reduced: object  # ring element: the wedge of the blades of non-freedom / Π g_j
     contents: dict  # leg index -> g_j (ring element) split off that leg's dual
     leg_duals: dict  # leg index -> primitive dual (tuple of ring elements), for a_j = 1 legs
-    constraint: list  # ring elements: coefficients of the wedge of the dummy duals
+    constraint: list  # ring elements: coefficients of the wedge of the dummy duals (primitive)
+    constraint_contents: dict  # leg index -> h_j split off that leg's constraint wrenches
     closures: list  # (label, ring element)
     notes: list = field(default_factory=list)
 
@@ -262,21 +264,39 @@ def _check_legs(mechanism, ring, systems):
         )
 
 
-def _primitive_dual(mechanism, ring, kin, values, leg_index, leg_system):
-    """``D^j = P_j I^{-1}`` split as ``g_j · D_prim`` (Eq. 13, a leg with one dual)."""
-    zero = ring.zero
-    passive_idx = leg_system.indices("passive")
+def _content(values, zero):
+    g = zero
+    for x in values:
+        if x:
+            g = x if not g else g.gcd(x)
+    return g
+
+
+def _split_content(blade, zero, one):
+    """``blade = g · primitive`` with g the gcd of the coefficients."""
+    g = _content(blade.values(), zero)
+    if not g:
+        return blade, one
+    return {k: v.exquo(g) for k, v in blade.items()}, g
+
+
+def _primitive_complement(mechanism, ring, kin, values, leg_index, leg_system, roles=("passive",)):
+    """The leg's blade of non-freedom ``P_j I^{-1}`` split as ``g_j · C_j`` (Eqs. 13, 18).
+
+    ``roles`` selects the screws: the passive ones (the blade of non-freedom), or the real
+    ones, active and passive (the leg's constraint wrenches, the duals of its dummies).
+
+    For an anchored leg the blade is computed on generic symbols for the world
+    coordinates of the leg's platform points — small polynomials, where the gcd is cheap —
+    and the real coordinates are substituted afterwards.
+    """
+    n = mechanism.dimension
+    passive_idx = leg_system.indices(*roles)
     if leg_system.generating:
-        raw = exterior.cofactor_vector([leg_system.screws[i] for i in passive_idx], zero)
-        raw = tuple(ring.reduce(x) for x in raw)
-        g = zero
-        for x in raw:
-            if x:
-                g = x if not g else g.gcd(x)
-        if not g:
-            return raw, ring.one
-        prim = tuple(x.exquo(g) if x else zero for x in raw)
-        return prim, g
+        passive = [leg_system.screws[i] for i in passive_idx]
+        blade = exterior.complement(exterior.wedge_vectors(passive, ring.zero), n)
+        blade = {k: ring.reduce(v) for k, v in blade.items() if v}
+        return _split_content(blade, ring.zero, ring.one)
     leg = mechanism.legs[leg_index - 1]
     # generic symbols for the world coordinates of the leg's platform points; platform
     # directions are moved by the pose (they keep the structure, e.g. planarity)
@@ -300,19 +320,14 @@ def _primitive_dual(mechanism, ring, kin, values, leg_index, leg_system):
     scr = [s for j in leg.joints for s in aux_kin.joint_screws(j, leg, None, pmap.__getitem__, direction)]
     scr = [_restrict(mechanism, leg.name, s.name, s.screw, aux) for s in scr]
     passive = [scr[i] for i in passive_idx]
-    raw = exterior.cofactor_vector(passive, aux.zero)
-    g = aux.zero
-    for x in raw:
-        if x:
-            g = x if not g else g.gcd(x)
-    prim = tuple(x.exquo(g) if x else aux.zero for x in raw) if g else raw
+    blade = exterior.complement(exterior.wedge_vectors(passive, aux.zero), n)
+    blade, g = _split_content({k: v for k, v in blade.items() if v}, aux.zero, aux.one)
     # substitute the real world coordinates of the platform points
     world = []
     for k in keys_p:
         world += list(platform.point(kin.vector(k, f"leg {leg.name!r}")))
-    prim_main = tuple(amap.transfer(x, world) for x in prim)
-    g_main = amap.transfer(g, world) if g else ring.one
-    return prim_main, g_main
+    blade = {k: amap.transfer(v, world) for k, v in blade.items()}
+    return {k: v for k, v in blade.items() if v}, amap.transfer(g, world)
 
 
 class _AuxMap:
@@ -357,56 +372,108 @@ class _AuxMap:
 
 
 def wedge_sign(n, grades_before, a_b, r):
-    """Sign relating ``∧_j (P_j I^{-1})`` (legs in order) to ``det[D^i · P_b,k]``.
+    """Sign relating ``∧_j (P_j I^{-1})`` (legs in order) to ``det M``, M = [c_k · p_i].
 
     The base leg's blade (grade a_b) moves to the front past ``grades_before`` vectors;
     then (P_b I^{-1}) ^ C = (-1)^{(N-r) r} C ^ (P_b I^{-1}) = (-1)^{(N-r) r} (C ⌋ P_b) I^{-1},
-    C ⌋ P_b = (-1)^{r(r-1)/2} det[c_i · p_k], and I^{-1} = (-1)^{N(N-1)/2} I.
+    C ⌋ P_b = (-1)^{r(r-1)/2} det[c_k · p_i], and I^{-1} = (-1)^{N(N-1)/2} I.
     """
     e = a_b * grades_before + (n - r) * r + r * (r - 1) // 2 + n * (n - 1) // 2
     return -1 if e % 2 else 1
 
 
 def reduced_condition(mechanism, ring, kin, values, systems):
+    """The wedge of the legs' blades of non-freedom, without dummies (Eqs. 21, 27).
+
+    With base leg b (the one with most duals) and the other legs' blades C_j, the
+    condition is det M with M = [c_k · p_i] (rows: a basis of each C_j, columns: the
+    passive screws p_i of leg b). By Cauchy-Binet and the generalised Laplace expansion,
+
+        det M = Σ over ordered partitions (G_j) of the columns, |G_j| = a_j:
+                sgn(G) Π_j <C_j, ∧_{i∈G_j} p_i>,
+
+    a sum of products of blade contractions. With single duals (a_j = 1) it is the
+    determinant of reciprocal products of Eq. (27), det[¹S_i ∘ ʲC].
+    """
     n = mechanism.dimension
     zero = ring.zero
     a = [len(s.actuated) for s in systems]
     base = max(range(len(systems)), key=lambda j: (a[j], -j))
-    contents, leg_duals = {}, {}
-    if all(a[j] == 1 for j in range(len(systems)) if j != base):
-        p_base = systems[base].passive
-        rows = []
-        for j, leg in enumerate(systems):
-            if j == base:
+    p_base = systems[base].passive
+    r = len(p_base)
+    contents, leg_duals, blades = {}, {}, []
+    for j, leg in enumerate(systems):
+        if j == base:
+            continue
+        c, g = _primitive_complement(mechanism, ring, kin, values, j, leg)
+        contents[j] = g
+        blades.append((a[j], c))
+        if a[j] == 1:
+            leg_duals[j] = tuple(c.get((i,), zero) for i in range(n))
+    wedges, contractions, memo = {}, {}, {}
+
+    def contraction(k, group):
+        key = (k, group)
+        if key not in contractions:
+            if group not in wedges:
+                wedges[group] = exterior.wedge_vectors([p_base[i] for i in group], zero)
+            w = wedges[group]
+            total = zero
+            for idx, coeff in blades[k][1].items():
+                other = w.get(idx)
+                if other:
+                    total = total + coeff * other
+            contractions[key] = ring.reduce(total)
+        return contractions[key]
+
+    def expand(k, rest):
+        if k == len(blades):
+            return ring.one
+        key = (k, rest)
+        if key in memo:
+            return memo[key]
+        total = zero
+        for group in itertools.combinations(rest, blades[k][0]):
+            c = contraction(k, group)
+            if not c:
                 continue
-            d, g = _primitive_dual(mechanism, ring, kin, values, j, leg)
-            contents[j], leg_duals[j] = g, d
-            rows.append([ring.reduce(exterior.dot(d, p, zero)) for p in p_base])
-        r = len(p_base)
-        value = exterior.det(rows, zero) if rows else ring.one
-        value = wedge_sign(n, base, a[base], r) * ring.reduce(value)
-        return value, base, contents, leg_duals
-    blade = {(): ring.one}
-    for leg in systems:
-        blade = exterior.wedge(blade, exterior.complement(exterior.wedge_vectors(leg.passive, zero), n))
-    return ring.reduce(blade.get(tuple(range(n)), zero)), base, contents, leg_duals
+            remaining = tuple(i for i in rest if i not in group)
+            sub = expand(k + 1, remaining)
+            if not sub:
+                continue
+            term = ring.reduce(c * sub)
+            total = total + term if exterior.permutation_sign(group + remaining) > 0 else total - term
+        memo[key] = total
+        return total
+
+    value = expand(0, tuple(range(r)))
+    grades_before = sum(a[j] for j in range(base))
+    return wedge_sign(n, grades_before, a[base], r) * value, base, contents, leg_duals
 
 
-def constraint_blade(mechanism, ring, systems):
-    """Coefficients of ``∧`` of the dummy duals (Eq. 22), dummy-free up to the legs' det^(q-1)."""
+def constraint_blade(mechanism, ring, kin, values, systems):
+    """Coefficients of the wedge of the dummy duals (Eq. 22), dummy-free.
+
+    Leg by leg, the wedge of the dummy duals is σ det(S^j)^(q_j-1) (∧ real screws) I^{-1};
+    that blade is split as h_j · (primitive blade) like the blades of non-freedom. Returns
+    ``(coefficients, contents)``: the coefficients of the wedge of the primitive blades
+    (they vanish together at a constraint singularity) and ``{leg: h_j}``, whose zero sets
+    are where a leg's own constraint wrenches degenerate.
+    """
     n = mechanism.dimension
-    zero = ring.zero
     blade = {(): ring.one}
+    contents = {}
     any_dummy = False
-    for leg in systems:
-        q = len(leg.indices("dummy"))
-        if not q:
+    for j, leg in enumerate(systems):
+        if not leg.indices("dummy"):
             continue
         any_dummy = True
-        blade = exterior.wedge(blade, exterior.complement(exterior.wedge_vectors(leg.real, zero), n))
+        c, h = _primitive_complement(mechanism, ring, kin, values, j, leg, roles=("active", "passive"))
+        contents[j] = h
+        blade = exterior.wedge(blade, c)
     if not any_dummy:
-        return []
-    return [ring.reduce(blade[k]) for k in sorted(blade)]
+        return [], {}
+    return [ring.reduce(blade[k]) for k in sorted(blade)], contents
 
 
 def closure_equations(mechanism, ring, kin):
@@ -417,6 +484,12 @@ def closure_equations(mechanism, ring, kin):
             b = kin.vector(c.base_point, f"closure {c.label!r}")
             length = kin.convert(c.length, f"closure {c.label!r}")
             expr = sum(((x - y) ** 2 for x, y in zip(p, b)), ring.zero) - length**2
+            out.append((c.label, ring.reduce(expr)))
+        elif isinstance(c, Plane):
+            p = kin.platform.point(kin.vector(c.platform_point, f"closure {c.label!r}"))
+            b = kin.vector(c.base_point, f"closure {c.label!r}")
+            n = kin.vector(c.normal, f"closure {c.label!r}")
+            expr = sum(((x - y) * z for x, y, z in zip(p, b, n)), ring.zero)
             out.append((c.label, ring.reduce(expr)))
         else:
             out.append((c[0], kin.convert(c[1], f"closure {c[0]!r}")))
@@ -436,6 +509,7 @@ def derive(mechanism, numeric=False):
             "mechanism is singular in every configuration (its legs' passive twist systems always "
             "share a twist)"
         )
+    constraint, constraint_contents = constraint_blade(mechanism, ring, kin, values, systems)
     return Derivation(
         mechanism=mechanism,
         ring=ring,
@@ -446,6 +520,7 @@ def derive(mechanism, numeric=False):
         reduced=reduced,
         contents=contents,
         leg_duals=leg_duals,
-        constraint=constraint_blade(mechanism, ring, systems),
+        constraint=constraint,
+        constraint_contents=constraint_contents,
         closures=closure_equations(mechanism, ring, kin),
     )

@@ -46,10 +46,7 @@ def normalise(ring, p):
     p = p.set_ring(ring.ring) if p.ring != ring.ring else p
     content = p.content()
     p = p.quo_ground(content)
-    if p.LC < 0:
-        p = -p
-    # the sign sympy prints more naturally (no leading minus), deterministic
-    if ring.to_expr(p).could_extract_minus_sign():
+    if p.LC < 0:  # deterministic: positive leading coefficient in the ring's lex order
         p = -p
     return p
 

@@ -27,7 +27,6 @@ def jacobi_sign(n, positions):
     wedge. Derived at S = identity (both sides are polynomial identities).
     """
     positions = tuple(positions)
-    a = len(positions)
     # D_k = (-1)^k e_k (0-based) at S = I; the wedge of those in the given order:
     sign_duals = (-1) ** sum(positions) * exterior.permutation_sign(positions)
     rest = tuple(i for i in range(n) if i not in positions)

@@ -90,7 +90,6 @@ def check_legs(derivation, leg_screws, config_text):
         idx = leg.indices("active", "passive")
         real = s[idx]
         if real.shape[0] and relative_rank_gap(real) < SINGULAR_TOL and real.shape[0] <= real.shape[1]:
-            _, sv, vt = np.linalg.svd(real.T)
             null = np.linalg.svd(real.T)[2][-1]
             involved = [leg.names[idx[i]] for i in range(len(idx)) if abs(null[i]) > 1e-6]
             raise DegenerateLegError(
