@@ -460,7 +460,9 @@ def fig2_configuration(analysis):
     """A constraint-singular configuration: all four pivots on the x axis (θ1 = θ2 = 0).
 
     It lies on the closure curve only when a + b = c + d (e.g. c = 1 with a = b = 2, d = 3);
-    the configuration is returned with the parameters that make it so.
+    the configuration is returned with the value of c that makes it so, so pass it to an
+    analysis with symbolic parameters (``numeric=False``), or analyse
+    ``four_bar().with_parameters(c=...)`` and drop ``"c"``.
     """
     p = {s.name: float(v) for s, v in analysis.parameters.items()}
     c = p["a"] + p["b"] - p["d"]

@@ -182,3 +182,19 @@ def test_uncontrollable_twist_of_fig1b_is_about_the_instant_centre(four_bar_nume
     # with the crank locked the coupler can only turn about B
     assert np.allclose(tw.point[:2], B[:2], atol=1e-8)
     assert np.allclose(np.abs(tw.direction), [0, 0, 1])
+
+
+def test_assemble_gives_both_modes_on_the_closure(four_bar_numeric):
+    modes = four_bar_numeric.assemble({"theta1": 0.5})
+    assert len(modes) == 2
+    expected = sorted(ind.four_bar_theta2(0.5))
+    got = sorted(np.angle(np.exp(1j * np.array([m["theta2"] for m in modes]))))
+    assert np.allclose(got, np.angle(np.exp(1j * np.array(expected))), atol=1e-9)
+    for m in modes:
+        ev = four_bar_numeric.evaluate(m)
+        assert not ev["singular"] and not ev["constraint_singular"] and not ev["leg_singular"]
+
+
+def test_evaluate_flags_a_leg_singularity_without_raising(rrprr_numeric):
+    ev = rrprr_numeric.evaluate(dict(theta1=0.3, theta2=0.2, d3=0.0, theta4=0.1, theta5=0.2))
+    assert ev["singular"] and ev["leg_singular"] == [("1", ["1S2", "1S4"])]

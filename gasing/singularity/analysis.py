@@ -22,7 +22,7 @@ from .derive import derive
 from .factors import factorise, normalise
 from .numeric import Evaluator
 from .numeric import relative_rank_gap
-from .twist import SINGULAR_TOL, check_legs, twist_at, wrench_matrix
+from .twist import SINGULAR_TOL, constraint_gap, leg_singularities, twist_at, wrench_matrix
 
 __all__ = ["analyze", "Analysis"]
 
@@ -254,20 +254,32 @@ class Analysis:
                 )
 
     def evaluate(self, config):
-        """``{'singular', 'condition', 'normalized', 'constraint'}`` at a configuration.
+        """The state of the mechanism at a configuration, numerically (SVD).
 
-        ``normalized`` is the relative smallest singular value of the matrix of the legs'
-        dual spaces (scale-aware, in [0, 1]); ``singular`` compares it with the tolerance.
+        Returns a dict: ``singular`` (bool), ``condition`` (the closed form's value),
+        ``normalized`` (relative smallest singular value of the legs' dual spaces, in
+        [0, 1]: scale-aware), ``constraint`` (values of :attr:`constraint`),
+        ``constraint_singular`` (bool: the legs' constraint wrenches are dependent),
+        ``leg_singular`` (list of ``(leg, joints)`` whose own screws are dependent — a leg
+        singularity, where the mechanism is singular too).
         """
         cfg = self._config(config)
         self._check_closure(cfg)
         vals = self._evaluator.generator_values(cfg)
         cond = float(self._evaluator.function("condition", self._condition)(*vals))
         screws = self._evaluator.screws(cfg)
-        check_legs(self._d, screws, self._config_text(cfg))
+        legs = leg_singularities(self._d, screws)
         gap = relative_rank_gap(wrench_matrix(self._d, screws))
+        cgap = constraint_gap(self._d, screws)
         constraint = [float(self._evaluator.function(("constraint", i), c)(*vals)) for i, c in enumerate(self._constraint)]
-        return {"singular": gap <= SINGULAR_TOL, "condition": cond, "normalized": gap, "constraint": constraint}
+        return {
+            "singular": gap <= SINGULAR_TOL or bool(legs),
+            "condition": cond,
+            "normalized": gap,
+            "constraint": constraint,
+            "constraint_singular": cgap is not None and cgap <= SINGULAR_TOL,
+            "leg_singular": legs,
+        }
 
     def is_singular(self, config, tol=SINGULAR_TOL):
         """Whether a configuration is singular (numeric rank of the legs' dual spaces)."""
@@ -283,6 +295,14 @@ class Analysis:
         self._check_closure(cfg)
         screws = self._evaluator.screws(cfg)
         return twist_at(self._d, screws, self._config_text(cfg), tol=tol)
+
+    def assemble(self, fixed):
+        """Configurations satisfying the loop closures with the given variables fixed
+        (regular or not): for the four-bar, ``assemble({"theta1": 0.5})`` gives both
+        assembly modes. See :func:`~gasing.singularity.solve.assemble`."""
+        from .solve import assemble
+
+        return assemble(self, fixed)
 
     def solve(self, variable, fixed=None):
         """Singular configurations along one variable, the others fixed (see :func:`~gasing.singularity.solve.solve`)."""

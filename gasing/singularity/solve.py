@@ -206,3 +206,36 @@ def solve_exact(analysis, variable):
     a, b, c = coeffs
     disc = sp.sqrt(b**2 - 4 * a * c)
     return [(-b - disc) / (2 * a), (-b + disc) / (2 * a)], a
+
+
+def assemble(analysis, fixed):
+    """Configurations that satisfy the loop closures, the variables in ``fixed`` fixed.
+
+    With one closure and one free variable the closure is a polynomial in that variable
+    (its half-angle tangent for an angle) whose real roots are the assembly modes. A
+    mechanism without closures needs every variable fixed and returns that configuration.
+    """
+    fixed_syms = {}
+    for k, v in dict(fixed).items():
+        try:
+            fixed_syms[analysis.symbol(k if isinstance(k, str) else k.name)] = float(v)
+        except KeyError:
+            raise ConfigurationError(f"assemble: unknown name {k!r}") from None
+    closures = [c for _, c in analysis.derivation.closures]
+    free = [v for v in analysis.variables if v not in fixed_syms]
+    if len(free) != len(closures):
+        raise ConfigurationError(
+            f"assemble: {len(closures)} loop closure(s) determine {len(closures)} variable(s); "
+            f"{len(free)} left free ({', '.join(v.name for v in free) or 'none'})"
+        )
+    base = {k.name: v for k, v in fixed_syms.items()}
+    if not closures:
+        return [base]
+    if len(closures) > 1:
+        raise ConfigurationError("assemble: more than one loop closure is not supported yet")
+    ring = analysis.derivation.ring
+    values = _fixed_generators(analysis, fixed_syms)
+    out = []
+    for r in univariate_in(ring, closures[0], free[0], values):
+        out.append({**base, free[0].name: float(r)})
+    return out

@@ -17,7 +17,7 @@ import numpy as np
 from ..errors import DegenerateLegError, NotSingularError
 from .numeric import complement_basis, relative_rank_gap
 
-__all__ = ["Twist", "twist_at", "wrench_matrix", "embed"]
+__all__ = ["Twist", "twist_at", "wrench_matrix", "embed", "leg_singularities", "constraint_gap"]
 
 #: Relative smallest singular value below which a configuration counts as singular.
 SINGULAR_TOL = 1e-7
@@ -41,8 +41,9 @@ class Twist:
     gap: float
 
     def _repr_latex_(self):
-        d = ", ".join(f"{x:.4g}" for x in self.direction)
-        p = "" if self.point is None else r",\ \text{through } (" + ", ".join(f"{x:.4g}" for x in self.point) + ")"
+        d = ", ".join(f"{_clean(x, 1.0):.4g}" for x in self.direction)
+        scale = 1.0 if self.point is None else max(abs(x) for x in self.point)
+        p = "" if self.point is None else r",\ \text{through } (" + ", ".join(f"{_clean(x, scale):.4g}" for x in self.point) + ")"
         h = r"\infty" if np.isinf(self.pitch) else f"{self.pitch:.4g}"
         return rf"$\text{{{self.kind}}}:\ h = {h},\ \text{{axis }} ({d}){p}$"
 
@@ -84,20 +85,43 @@ def wrench_matrix(derivation, leg_screws):
     return np.vstack(rows)
 
 
-def check_legs(derivation, leg_screws, config_text):
-    """Raise if a leg's real joint screws are dependent at this configuration."""
+def leg_singularities(derivation, leg_screws):
+    """``[(leg, joints)]`` for every leg whose real joint screws are dependent here."""
+    out = []
     for leg, s in zip(derivation.legs, leg_screws):
         idx = leg.indices("active", "passive")
         real = s[idx]
-        if real.shape[0] and relative_rank_gap(real) < SINGULAR_TOL and real.shape[0] <= real.shape[1]:
+        if real.shape[0] and real.shape[0] <= real.shape[1] and relative_rank_gap(real) < SINGULAR_TOL:
             null = np.linalg.svd(real.T)[2][-1]
-            involved = [leg.names[idx[i]] for i in range(len(idx)) if abs(null[i]) > 1e-6]
-            raise DegenerateLegError(
-                f"leg {leg.name!r} is itself singular at {config_text}: joint screws "
-                f"{', '.join(involved)} are dependent (a leg singularity; Eq. (15) does not apply)",
-                leg=leg.name,
-                joints=involved,
-            )
+            out.append((leg.name, [leg.names[idx[i]] for i in range(len(idx)) if abs(null[i]) > 1e-6]))
+    return out
+
+
+def check_legs(derivation, leg_screws, config_text):
+    """Raise if a leg's real joint screws are dependent at this configuration."""
+    for name, joints in leg_singularities(derivation, leg_screws):
+        raise DegenerateLegError(
+            f"leg {name!r} is itself singular at {config_text}: joint screws "
+            f"{', '.join(joints)} are dependent (a leg singularity; Eq. (15) does not apply)",
+            leg=name,
+            joints=joints,
+        )
+
+
+def constraint_gap(derivation, leg_screws):
+    """σ_min/σ_max of the legs' constraint wrenches (duals of the dummies), or None if there are none."""
+    rows = []
+    for leg, s in zip(derivation.legs, leg_screws):
+        if leg.indices("dummy"):
+            rows.append(complement_basis(s[leg.indices("active", "passive")]))
+    if not rows:
+        return None
+    return relative_rank_gap(np.vstack(rows))
+
+
+def _clean(x, scale):
+    """Round numerical noise (relative 1e-12) to zero, for display."""
+    return 0.0 if abs(x) <= 1e-12 * max(scale, 1.0) else x
 
 
 def twist_at(derivation, leg_screws, config_text, tol=SINGULAR_TOL):
