@@ -22,13 +22,14 @@ from .mechanism.model import (
     Joint,
     Leg,
     Mechanism,
+    Plane,
     Prismatic,
     Revolute,
     Translate,
     symbol,
 )
 
-__all__ = ["four_bar", "rrprr_3sps", "BUNDLED", "bundled"]
+__all__ = ["four_bar", "rrprr_3sps", "three_rps", "BUNDLED", "bundled"]
 
 
 def four_bar(driven="1S1"):
@@ -118,9 +119,61 @@ def rrprr_3sps():
     )
 
 
+def three_rps():
+    """The 3-RPS parallel manipulator (Lee and Shah), a design the paper never saw.
+
+    Three legs R-P-S, the P joints driven. Leg j's R joint sits on the base at
+    B_j = r_b (cos α_j, sin α_j, 0), α_j = 90°, 210°, 330°, with its axis tangent to the base
+    circle; the P joint runs along the leg; the S joint is at r_p (cos α_j, sin α_j, 0) in
+    the platform frame. The platform pose is leg 1 itself — R(θ1) about its axis, P(d1)
+    along the leg, the sphere as three revolutes φ1, φ2, φ3 — and legs 2 and 3 close the
+    loops by keeping their sphere centres in the planes normal to their R axes (two
+    closures: 5 variables, 3 dof). Every leg has 5 joints and gets one dummy
+    automatically; each has two duals (its driven P and its dummy).
+    """
+    th1, d1, p1, p2, p3 = (symbol(n) for n in ("theta1", "d1", "phi1", "phi2", "phi3"))
+    r_b, r_p = symbol("r_b"), symbol("r_p")
+    alphas = [sp.pi / 2, sp.pi * 7 / 6, sp.pi * 11 / 6]
+    base = [(r_b * sp.cos(a), r_b * sp.sin(a), 0) for a in alphas]
+    top = [(r_p * sp.cos(a), r_p * sp.sin(a), 0) for a in alphas]
+    axis = [(-sp.sin(a), sp.cos(a), 0) for a in alphas]
+    chain = (
+        Translate(base[0]),
+        Revolute(th1, axis[0], name="1R"),
+        Prismatic(d1, (0, 0, 1), role="active", name="1P"),
+        Revolute(p1, (1, 0, 0), name="1S.1"),
+        Revolute(p2, (0, 1, 0), name="1S.2"),
+        Revolute(p3, (0, 0, 1), name="1S.3"),
+        Translate(tuple(-c for c in top[0])),
+    )
+    legs, closures = [], []
+    for j in (1, 2):
+        name = str(j + 1)
+        legs.append(
+            Leg(
+                name,
+                (
+                    Joint("R", f"{name}R", point=base[j], axis=axis[j]),
+                    Joint("P", f"{name}P", role="active", axis=LEG),
+                    Joint("S", f"{name}S", point=top[j], frame="platform"),
+                ),
+            )
+        )
+        closures.append(Plane(f"sphere {name} in the plane of leg {name}", base[j], top[j], axis[j]))
+    return Mechanism(
+        name="three_rps",
+        description="3-RPS parallel manipulator (3 dof: 2 rotations and a translation), P joints driven",
+        chain=chain,
+        legs=tuple(legs),
+        parameters={r_b: 2, r_p: 1},
+        closures=tuple(closures),
+    )
+
+
 BUNDLED = {
     "four_bar": four_bar,
     "rrprr_3sps": rrprr_3sps,
+    "three_rps": three_rps,
 }
 
 

@@ -157,3 +157,31 @@ def rrprr_wrench_det(t1, t2, d3, t4, t5, r_b=2.0, r_p=1.0):
         f = top - base
         lines.append(np.concatenate([f, np.cross(base, f)]))
     return np.linalg.det(np.vstack([w1, lines]))
+
+
+# -- 3-RPS (gasing.models.three_rps) -----------------------------------------------------
+
+RPS_ALPHAS = np.radians([90.0, 210.0, 330.0])
+
+
+def rot_axis(n, t):
+    n = np.asarray(n, float) / np.linalg.norm(n)
+    K = np.array([[0, -n[2], n[1]], [n[2], 0, -n[0]], [-n[1], n[0], 0]])
+    return np.eye(3) + np.sin(t) * K + (1 - np.cos(t)) * K @ K
+
+
+def three_rps_passive(t1, d1, f1, f2, f3, r_b=2.0, r_p=1.0):
+    """Passive twists per leg: the R joint and all rotations about the sphere centre."""
+    B = [r_b * np.array([np.cos(a), np.sin(a), 0.0]) for a in RPS_ALPHAS]
+    P = [r_p * np.array([np.cos(a), np.sin(a), 0.0]) for a in RPS_ALPHAS]
+    A = [np.array([-np.sin(a), np.cos(a), 0.0]) for a in RPS_ALPHAS]
+    Ra = rot_axis(A[0], t1)
+    centre1 = B[0] + Ra @ np.array([0, 0, d1])
+    Rp = Ra @ rot("x", f1) @ rot("y", f2) @ rot("z", f3)
+    origin = centre1 - Rp @ P[0]
+    eye = np.eye(3)
+    legs = []
+    for j in range(3):
+        centre = origin + Rp @ P[j]
+        legs.append(np.array([revolute(A[j], B[j])] + [revolute(e, centre) for e in eye]))
+    return legs

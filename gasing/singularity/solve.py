@@ -212,8 +212,10 @@ def assemble(analysis, fixed):
     """Configurations that satisfy the loop closures, the variables in ``fixed`` fixed.
 
     With one closure and one free variable the closure is a polynomial in that variable
-    (its half-angle tangent for an angle) whose real roots are the assembly modes. A
-    mechanism without closures needs every variable fixed and returns that configuration.
+    (its half-angle tangent for an angle) whose real roots are the assembly modes; with
+    several, a damped Newton iteration from deterministic starts finds the assembly modes
+    it reaches (not guaranteed to be all of them). A mechanism without closures needs
+    every variable fixed and returns that configuration.
     """
     fixed_syms = {}
     for k, v in dict(fixed).items():
@@ -232,10 +234,50 @@ def assemble(analysis, fixed):
     if not closures:
         return [base]
     if len(closures) > 1:
-        raise ConfigurationError("assemble: more than one loop closure is not supported yet")
+        return _assemble_newton(analysis, fixed_syms, free)
     ring = analysis.derivation.ring
     values = _fixed_generators(analysis, fixed_syms)
     out = []
     for r in univariate_in(ring, closures[0], free[0], values):
         out.append({**base, free[0].name: float(r)})
     return out
+
+
+def _assemble_newton(analysis, fixed_syms, free, starts=48, seed=1):
+    """Several closures: damped Newton from deterministic starts; distinct converged roots."""
+    exprs = [c for _, c in analysis.closures]
+    subs = {**fixed_syms, **{p: v for p, v in analysis.parameters.items() if p not in fixed_syms}}
+    exprs = [e.subs(subs) for e in exprs]
+    jac = [[sp.diff(e, v) for v in free] for e in exprs]
+    f = sp.lambdify(free, exprs, "numpy")
+    J = sp.lambdify(free, jac, "numpy")
+    kinds = {v.symbol: v.kind for v in analysis.mechanism.variables}
+    rng = np.random.default_rng(seed)
+    found = []
+    for _ in range(starts):
+        x = np.array([rng.uniform(-np.pi, np.pi) if kinds[v] == "angle" else rng.uniform(0.2, 3.0) for v in free])
+        for _ in range(60):
+            r = np.array(f(*x), dtype=float)
+            if np.max(np.abs(r)) < 1e-13:
+                break
+            try:
+                step = np.linalg.lstsq(np.array(J(*x), dtype=float), -r, rcond=None)[0]
+            except np.linalg.LinAlgError:
+                break
+            x = x + step * min(1.0, 1.0 / max(1e-12, np.max(np.abs(step))))
+        if np.max(np.abs(np.array(f(*x), dtype=float))) > 1e-10:
+            continue
+        x = np.array([np.angle(np.exp(1j * xi)) if kinds[v] == "angle" else xi for xi, v in zip(x, free)])
+        if not any(_same(x, y, free, kinds) for y in found):
+            found.append(x)
+    base = {k.name: v for k, v in fixed_syms.items()}
+    out = [{**base, **{v.name: float(xi) for v, xi in zip(free, x)}} for x in found]
+    return sorted(out, key=lambda c: tuple(c[v.name] for v in free))
+
+
+def _same(x, y, free, kinds, tol=1e-6):
+    for a, b, v in zip(x, y, free):
+        d = abs(np.angle(np.exp(1j * (a - b)))) if kinds[v] == "angle" else abs(a - b)
+        if d > tol * max(1.0, abs(a)):
+            return False
+    return True
