@@ -21,6 +21,8 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from .exterior import permutation_sign
+
 __all__ = ["PGA", "G6", "pga", "g6"]
 
 
@@ -104,22 +106,10 @@ class G6:
         return _coefficient(self.ga, mv, tuple(i - 1 for i in indices))
 
 
-def _permutation_sign(seq):
-    seq = list(seq)
-    sign = 1
-    for i in range(len(seq)):
-        for j in range(i + 1, len(seq)):
-            if seq[i] > seq[j]:
-                sign = -sign
-            elif seq[i] == seq[j]:
-                return 0
-    return sign
-
-
 def _coefficient(ga, mv, indices):
     """Coefficient of ``mv`` on the blade with the given 0-based basis indices."""
     indices = tuple(indices)
-    sign = _permutation_sign(indices)
+    sign = permutation_sign(indices)
     if sign == 0:
         raise ValueError(f"repeated basis index in {indices}")
     key = tuple(sorted(indices))
