@@ -60,9 +60,9 @@ static inline void four_bar_constraint_trig(double out[3], double cos_theta1, do
 {
     const double _x0 = sin_theta2*b;
     const double _x1 = cos_theta2*b + a;
-    out[0] = a*(sin_theta1*d + _x0);
-    out[1] = sin_theta1*(a*(d*(sin_theta1*_x1 + cos_theta1*sin_theta2*b)));
-    out[2] = a*(d*(sin_theta1*(cos_theta1*_x1 - sin_theta1*sin_theta2*b) + _x0));
+    out[0] = sin_theta1*d + _x0;
+    out[1] = sin_theta1*(d*(sin_theta1*_x1 + cos_theta1*sin_theta2*b));
+    out[2] = d*(sin_theta1*(cos_theta1*_x1 - sin_theta1*sin_theta2*b) + _x0);
 }
 
 /* The FOUR_BAR_CONSTRAINT_COUNT expressions vanishing together at constraint singularities, written to out. */

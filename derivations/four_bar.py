@@ -89,7 +89,7 @@ def condition(theta1, theta2, *, a=2.0, b=2.0, c=2.0, d=3.0):
 def _constraint_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, b, d):
     _x0 = sin_theta2*b
     _x1 = cos_theta2*b + a
-    return (a*(sin_theta1*d + _x0), sin_theta1*(a*(d*(sin_theta1*_x1 + cos_theta1*sin_theta2*b))), a*(d*(sin_theta1*(cos_theta1*_x1 - sin_theta1*sin_theta2*b) + _x0)),)
+    return (sin_theta1*d + _x0, sin_theta1*(d*(sin_theta1*_x1 + cos_theta1*sin_theta2*b)), d*(sin_theta1*(cos_theta1*_x1 - sin_theta1*sin_theta2*b) + _x0),)
 
 
 def constraint(theta1, theta2, *, a=2.0, b=2.0, c=2.0, d=3.0):

@@ -8,7 +8,6 @@ Design parameters (defaults): R = 2.0, r = 0.5, l1 = 1.2, l2 = 1.2.
 condition: zero exactly at the singular configurations (the essential factor of the
 reduced condition, Eqs. 21/27); its sign and scale carry no meaning.
 Factors of the reduced condition left out of it:
-  (-1): constant, constant
   (r): design, degenerate design where r = 0
   (l2): design, degenerate design where l2 = 0
 constraint: none (the mechanism has no dummy joints).
@@ -54,69 +53,69 @@ def _blocks(args, size):
 
 
 def _condition_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta3, sin_theta3, cos_phi2, sin_phi2, cos_phi3, sin_phi3, R, r, l1, l2):
-    _x0 = 20.784609690826528*cos_phi2
+    _x0 = 12.0*sin_phi2
     _x1 = 20.784609690826528*cos_phi3 + 12.0*sin_phi3
-    _x2 = 12.0*sin_phi2
-    _x3 = _x0 + (_x1 - _x2)
-    _x4 = 12.0*cos_phi2
-    _x5 = 20.784609690826528*sin_phi2
-    _x6 = 20.784609690826528*sin_phi3
-    _x7 = 12.0*cos_phi3
-    _x8 = _x4 + (_x5 + (_x6 - _x7))
-    _x9 = cos_theta1*_x3 + (sin_theta1*_x8 - 20.784609690826528)
-    _x10 = 13.856406460551018*sin_phi3
-    _x11 = sin_theta1*_x10
-    _x12 = cos_theta1*(13.856406460551018*cos_phi3)
-    _x13 = 6.928203230275509 - _x11 - _x12
-    _x14 = 13.856406460551018*sin_theta1*cos_phi3
-    _x15 = cos_theta1*_x10
+    _x2 = 20.784609690826528*cos_phi2
+    _x3 = _x0 - _x1 - _x2
+    _x4 = 12.0*cos_phi3
+    _x5 = 20.784609690826528*sin_phi3
+    _x6 = 20.784609690826528*sin_phi2
+    _x7 = 12.0*cos_phi2
+    _x8 = _x4 - _x5 - _x6 - _x7
+    _x9 = cos_theta1*_x3 + (sin_theta1*_x8 + 20.784609690826528)
+    _x10 = cos_theta1*(13.856406460551018*cos_phi3)
+    _x11 = 13.856406460551018*sin_phi3
+    _x12 = sin_theta1*_x11
+    _x13 = _x10 + (_x12 - 6.928203230275509)
+    _x14 = cos_theta1*_x11
+    _x15 = 13.856406460551018*sin_theta1*cos_phi3
     _x16 = _x14 - _x15
     _x17 = 6.928203230275509*sin_phi3
-    _x18 = sin_phi2*_x13 + (cos_phi2*_x16 + _x17)
+    _x18 = sin_phi2*_x13 + (cos_phi2*_x16 - _x17)
     _x19 = 6.928203230275509*cos_phi3
-    _x20 = sin_phi3 - sin_phi2
+    _x20 = sin_phi2 - sin_phi3
     _x21 = 3.4641016151377544*sin_phi2
     _x22 = 3.4641016151377544*sin_phi3
     _x23 = _x21 + _x22
-    _x24 = 5.196152422706632*sin_phi2 + (9.0*cos_phi3 + 5.196152422706632*sin_phi3)
-    _x25 = 9.0*cos_phi2
+    _x24 = 9.0*cos_phi2
+    _x25 = 5.196152422706632*sin_phi2 + (9.0*cos_phi3 + 5.196152422706632*sin_phi3)
     _x26 = _x24 - _x25
-    _x27 = sin_theta1*(sin_theta3*(R*(cos_theta2*_x9 + sin_theta2*(cos_theta1*_x8 + sin_theta1*(_x2 - _x1 - _x0))) + (l1*(cos_theta2*_x18 + sin_theta2*(cos_phi2*(_x12 + (_x11 - 6.928203230275509)) + (sin_phi2*_x16 - _x19))) + (r*(12.0*(cos_theta3*_x20 + sin_theta3*(cos_phi2 - cos_phi3))) + l2*_x23))) + (cos_theta3*(R*(sin_theta2*_x9 + cos_theta2*(cos_theta1*(_x7 - _x6 - _x5 - _x4) + sin_theta1*_x3)) + (l1*(cos_theta2*(cos_phi2*_x13 + (sin_phi2*(_x15 - _x14) + _x19)) + sin_theta2*_x18) + 6.0*(l2*_x20))) + r*_x26))
-    _x28 = cos_phi3 - cos_phi2
+    _x27 = sin_theta1*(sin_theta3*(R*(cos_theta2*_x9 + sin_theta2*(cos_theta1*_x8 + sin_theta1*(_x2 + (_x1 - _x0)))) + (l1*(cos_theta2*_x18 + sin_theta2*(cos_phi2*(6.928203230275509 - _x12 - _x10) + (sin_phi2*_x16 + _x19))) + (r*(12.0*(cos_theta3*_x20 + sin_theta3*(cos_phi3 - cos_phi2))) - l2*_x23))) + (cos_theta3*(R*(sin_theta2*_x9 + cos_theta2*(cos_theta1*(_x7 + (_x6 + (_x5 - _x4))) + sin_theta1*_x3)) + (l1*(cos_theta2*(cos_phi2*_x13 + (sin_phi2*(_x15 - _x14) - _x19)) + sin_theta2*_x18) + 6.0*(l2*_x20))) + r*_x26))
+    _x28 = cos_phi2 - cos_phi3
     _x29 = r*(12.0*(cos_theta3*_x28 + sin_theta3*_x20))
-    _x30 = 6.928203230275509*cos_phi2 + _x19
-    _x31 = 6.928203230275509*sin_phi2
-    _x32 = _x31 + _x17
-    _x33 = 3.4641016151377544*cos_phi3
-    _x34 = l2*(3.4641016151377544*cos_phi2 + _x33)
-    _x35 = 20.784609690826528*sin_theta2
-    _x36 = 6.0*cos_phi3
-    _x37 = 6.0*cos_phi2
-    _x38 = _x36 - 10.392304845413264*sin_phi3 - 10.392304845413264*sin_phi2 - _x37
-    _x39 = 10.392304845413264*cos_phi2
+    _x30 = 20.784609690826528*sin_theta2
+    _x31 = 3.4641016151377544*cos_phi3
+    _x32 = l2*(3.4641016151377544*cos_phi2 + _x31)
+    _x33 = 6.928203230275509*cos_phi2 + _x19
+    _x34 = 6.928203230275509*sin_phi2
+    _x35 = _x34 + _x17
+    _x36 = 6.0*cos_phi2
+    _x37 = 6.0*cos_phi3
+    _x38 = _x36 + (10.392304845413264*sin_phi2 + (10.392304845413264*sin_phi3 - _x37))
+    _x39 = 6.0*sin_phi2
     _x40 = 10.392304845413264*cos_phi3 + 6.0*sin_phi3
-    _x41 = 6.0*sin_phi2
-    _x42 = _x39 + (_x40 - _x41)
-    _x43 = sin_phi2*_x17 - 6.928203230275509 - cos_phi2*_x19
-    _x44 = cos_phi2*_x17 + _x31*cos_phi3
-    _x45 = 20.784609690826528*cos_theta1
-    _x46 = _x41 - _x40 - _x39
+    _x41 = 10.392304845413264*cos_phi2
+    _x42 = _x39 - _x40 - _x41
+    _x43 = cos_phi2*_x19 + (6.928203230275509 - sin_phi2*_x17)
+    _x44 = cos_phi2*_x17 + _x34*cos_phi3
+    _x45 = _x41 + (_x40 - _x39)
+    _x46 = 20.784609690826528*cos_theta1
     _x47 = l2*_x28
-    _x48 = 5.196152422706632*cos_phi2
-    _x49 = 5.196152422706632*cos_phi3
-    _x50 = _x48 + (9.0*sin_phi2 + (_x49 - 9.0*sin_phi3))
+    _x48 = 5.196152422706632*cos_phi3
+    _x49 = 5.196152422706632*cos_phi2
+    _x50 = 9.0*sin_phi3 - _x48 - 9.0*sin_phi2 - _x49
     _x51 = cos_theta1*_x19
-    _x52 = cos_theta1*_x17
-    _x53 = 6.928203230275509*sin_theta1
-    _x54 = sin_phi2 - sin_phi3
-    _x55 = cos_theta3*(6.0*_x54) - sin_theta3*_x23
-    _x56 = sin_theta1*(sin_theta3*(R*(cos_theta1*_x38 + sin_theta1*_x42) + (cos_theta2*(_x29 + _x34) + l1*(cos_phi2*(3.4641016151377544 - sin_theta1*_x17 - _x51) + (sin_phi2*(_x52 - _x53*cos_phi3) + _x33)))) + (cos_theta3*(R*(cos_theta1*_x46 + (sin_theta1*_x38 + 10.392304845413264)) + (l1*(cos_phi2*(_x52 - (sin_theta1*_x19 + 6.0)) + (sin_phi2*(_x51 + _x53*sin_phi3) + _x36)) + 6.0*(cos_theta2*_x47))) + cos_theta2*(r*_x50))) + (cos_theta1*(cos_theta2*(r*(sin_theta3*(12.0*(cos_theta3*_x54 + sin_theta3*_x28)) + (_x25 - _x24)) + l2*_x55) + (l1*_x55 + 10.392304845413264*sin_theta3*R)) + (R*(cos_theta3*_x26 + sin_theta3*(3.0*sin_phi2 - (_x49 + 3.0*sin_phi3) - _x48)) + l1*(cos_theta3*(_x37*sin_phi3 - sin_phi2*(_x36 + _x17)) + sin_theta3*(cos_phi2*_x22 + _x21*cos_phi3))))
-    _x57 = sin_theta2*(_x27 + (sin_theta3*(cos_theta1*(_x29 + (l1*(cos_theta2*_x30 + sin_theta2*_x32) + (_x34 - _x35*R))) + (R*(cos_theta2*_x38 + sin_theta2*_x42) + (l1*(cos_theta2*_x43 - sin_theta2*_x44) - 6.928203230275509*l2))) + (cos_theta3*(cos_theta2*(R*(_x45 + _x46) + l1*(_x44 - cos_theta1*_x32)) + (sin_theta2*(l1*(cos_theta1*_x30 + _x43) + R*_x38) + 6.0*(cos_theta1*_x47))) + r*(cos_theta1*_x50 - 10.392304845413264)))) + _x56
+    _x52 = 6.928203230275509*sin_theta1
+    _x53 = cos_theta1*_x17
+    _x54 = sin_phi3 - sin_phi2
+    _x55 = cos_theta3*(6.0*_x54) + sin_theta3*_x23
+    _x56 = sin_theta1*(sin_theta3*(R*(cos_theta1*_x38 + sin_theta1*_x42) + (cos_theta2*(_x29 - _x32) + l1*(cos_phi2*(_x51 + (sin_theta1*_x17 - 3.4641016151377544)) + (sin_phi2*(_x52*cos_phi3 - _x53) - _x31)))) + (cos_theta3*(R*(cos_theta1*_x45 + (sin_theta1*_x38 - 10.392304845413264)) + (l1*(cos_phi2*(sin_theta1*_x19 + 6.0 - _x53) - (sin_phi2*(_x51 + _x52*sin_phi3) + _x37)) + 6.0*(cos_theta2*_x47))) + cos_theta2*(r*_x50))) + (cos_theta1*(cos_theta2*(r*(sin_theta3*(12.0*(cos_theta3*_x54 + sin_theta3*_x28)) + (_x25 - _x24)) + l2*_x55) + (l1*_x55 - 10.392304845413264*sin_theta3*R)) + (R*(cos_theta3*_x26 + sin_theta3*(_x49 + (_x48 + 3.0*sin_phi3 - 3.0*sin_phi2))) + l1*(cos_theta3*(sin_phi2*(_x37 + _x17) - _x36*sin_phi3) - sin_theta3*(cos_phi2*_x22 + _x21*cos_phi3))))
+    _x57 = sin_theta2*(_x27 + (sin_theta3*(cos_theta1*(_x29 + (_x30*R - _x32 - l1*(cos_theta2*_x33 + sin_theta2*_x35))) + (R*(cos_theta2*_x38 + sin_theta2*_x42) + (l1*(cos_theta2*_x43 + sin_theta2*_x44) + 6.928203230275509*l2))) + (cos_theta3*(cos_theta2*(R*(_x45 - _x46) + l1*(cos_theta1*_x35 - _x44)) + (sin_theta2*(l1*(_x43 - cos_theta1*_x33) + R*_x38) + 6.0*(cos_theta1*_x47))) + r*(cos_theta1*_x50 + 10.392304845413264)))) + _x56
     _x58 = 41.569219381653056*sin_theta1
     _x59 = sin_theta3*(20.784609690826528*r) + 10.392304845413264*l2
     _x60 = cos_theta2*_x59
-    _x61 = _x35*cos_theta3
-    return l1*_x57 + R*(sin_theta1*(sin_theta2*(cos_theta3*(R*(cos_theta1*(41.569219381653056*cos_theta2) - _x58*sin_theta2)) - sin_theta3*(R*(cos_theta1*(41.569219381653056*sin_theta2) + _x58*cos_theta2) + _x59)) + (cos_theta3*(_x60 + 20.784609690826528*sin_theta1*R) + _x45*sin_theta3*R)) + (cos_theta1*(sin_theta3*(_x60 + _x61*r) + 10.392304845413264*sin_theta2*cos_theta3*l2) + sin_theta2*(R*(cos_theta2*(20.784609690826528*sin_theta3) + _x61))))
+    _x61 = _x30*cos_theta3
+    return l1*_x57 + R*(sin_theta1*(sin_theta2*(sin_theta3*(R*(cos_theta1*(41.569219381653056*sin_theta2) + _x58*cos_theta2) + _x59) + cos_theta3*(R*(_x58*sin_theta2 - cos_theta1*(41.569219381653056*cos_theta2)))) - (cos_theta3*(_x60 + 20.784609690826528*sin_theta1*R) + _x46*sin_theta3*R)) - (cos_theta1*(sin_theta3*(_x60 + _x61*r) + 10.392304845413264*sin_theta2*cos_theta3*l2) + sin_theta2*(R*(cos_theta2*(20.784609690826528*sin_theta3) + _x61))))
 
 
 def condition(theta1, theta2, theta3, phi2, phi3, *, R=2.0, r=0.5, l1=1.2, l2=1.2):

@@ -81,9 +81,9 @@ static inline double rrprr_3sps_condition(double theta1, double theta2, double d
 /* The RRPRR_3SPS_CONSTRAINT_COUNT expressions vanishing together at constraint singularities, written to out; from the cosines and sines of the angles: (cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta4, sin_theta4, d3). */
 static inline void rrprr_3sps_constraint_trig(double out[4], double cos_theta1, double sin_theta1, double cos_theta2, double sin_theta2, double cos_theta4, double sin_theta4, double d3)
 {
-    const double _x0 = d3*(sin_theta2*sin_theta4 - cos_theta2*cos_theta4);
-    out[0] = cos_theta1*cos_theta4*d3*d3;
-    out[1] = sin_theta1*cos_theta4*d3*d3;
+    const double _x0 = cos_theta2*cos_theta4 - sin_theta2*sin_theta4;
+    out[0] = cos_theta1*cos_theta4*d3;
+    out[1] = sin_theta1*cos_theta4*d3;
     out[2] = cos_theta1*_x0;
     out[3] = sin_theta1*_x0;
 }

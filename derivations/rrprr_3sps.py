@@ -122,8 +122,8 @@ def condition(theta1, theta2, d3, theta4, theta5, *, r_b=2.0, r_p=1.0):
 
 
 def _constraint_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta4, sin_theta4, d3):
-    _x0 = d3*(sin_theta2*sin_theta4 - cos_theta2*cos_theta4)
-    return (cos_theta1*cos_theta4*d3*d3, sin_theta1*cos_theta4*d3*d3, cos_theta1*_x0, sin_theta1*_x0,)
+    _x0 = cos_theta2*cos_theta4 - sin_theta2*sin_theta4
+    return (cos_theta1*cos_theta4*d3, sin_theta1*cos_theta4*d3, cos_theta1*_x0, sin_theta1*_x0,)
 
 
 def constraint(theta1, theta2, d3, theta4, theta5, *, r_b=2.0, r_p=1.0):

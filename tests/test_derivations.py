@@ -185,3 +185,96 @@ def test_rrprr_fig4a_is_singular():
         sv = np.linalg.svd(reciprocal_matrix(0.0, 0.0, d3, 0.0, 0.0), compute_uv=False)
         assert sv[-1] / sv[0] < 1e-12
     assert abs(m.condition(0.3, 0.2, 1.5, 0.1, -0.2)) > 1e-3
+
+
+# -- 3-RPS (derivations/more): the condition against the six leg forces ---------------------
+
+
+class ThreeRPS:
+    """The 3-RPS of derivations/more/three_rps.toml, by its geometry."""
+
+    r_b, r_p = 2.0, 1.0
+    alphas = np.radians([0.0, 120.0, 240.0])
+
+    def __init__(self):
+        self.B = [self.r_b * np.array([np.cos(a), np.sin(a), 0.0]) for a in self.alphas]
+        self.U = [np.array([-np.sin(a), np.cos(a), 0.0]) for a in self.alphas]
+
+    def centres(self, q):
+        t1, d1, p1, p2, p3 = q
+        R = _Ry(t1) @ _Rz(p1) @ _Rx(p2) @ _Ry(p3)
+        P1 = self.B[0] + _Ry(t1) @ [0.0, 0.0, d1]
+        centre = P1 - R @ [self.r_p, 0.0, 0.0]
+        return [centre + R @ (self.r_p * np.array([np.cos(a), np.sin(a), 0.0])) for a in self.alphas]
+
+    def forces(self, q):
+        """Each leg transmits a force along the leg and one along its R axis, both through P_j."""
+        P = self.centres(q)
+        return np.array([np.r_[f, np.cross(P[j], f)] for j in range(3) for f in (P[j] - self.B[j], self.U[j])])
+
+    def closure(self, q):
+        P = self.centres(q)
+        return np.array([(P[j] - self.B[j]) @ self.U[j] for j in (1, 2)])
+
+    def assemble(self, q, free):
+        """Newton on the two plane closures in the variables ``free``."""
+        q = np.array(q, dtype=float)
+        for _ in range(60):
+            r = self.closure(q)
+            if np.max(np.abs(r)) < 1e-14:
+                return q
+            J = np.empty((2, len(free)))
+            for k, i in enumerate(free):
+                dq = np.zeros(5)
+                dq[i] = 1e-7
+                J[:, k] = (self.closure(q + dq) - r) / 1e-7
+            q[free] += np.linalg.lstsq(J, -r, rcond=None)[0]
+        return None
+
+
+@pytest.fixture(scope="module")
+def three_rps():
+    import gasing
+    from gasing.mechanism.spec import read_spec
+
+    return gasing.analyze(read_spec(DERIVATIONS / "more" / "three_rps.toml").mechanism)
+
+
+def test_three_rps_condition_is_the_force_determinant(three_rps):
+    robot = ThreeRPS()
+    condition = three_rps.lambdify()
+    closure = three_rps.lambdify("closure")
+    rng = np.random.default_rng(13)
+    ratios, on_closure = [], 0
+    for _ in range(300):
+        q = np.r_[rng.uniform(-1, 1), rng.uniform(0.8, 3.0), rng.uniform(-np.pi, np.pi, 3)]
+        if rng.random() < 0.5:  # half of them assembled: the closures solved for ψ1, ψ3
+            q = robot.assemble(q, [2, 4])
+            if q is None:
+                continue
+            assert np.max(np.abs(closure(*q))) < 1e-10
+            on_closure += 1
+        t1, d1, p1, p2, p3 = q
+        ratios.append(condition(*q) * d1 / (np.cos(p2) * np.linalg.det(robot.forces(q))))
+    ratios = np.array(ratios)
+    assert on_closure > 50
+    # equal up to a constant, but for d1 (a leg factor gasing splits off) and cos ψ2, the gimbal
+    # lock of the three revolutes modelling leg 1's S joint: the factorisation works in the
+    # normal-form ring, where c² = 1 - s² hides a factor cos ψ2 (see the spec's header)
+    assert np.ptp(ratios) <= 1e-8 * np.abs(ratios).mean()
+
+
+def test_three_rps_platform_plane_through_a_leg_and_its_axis_is_singular(three_rps):
+    robot = ThreeRPS()
+    condition = three_rps.lambdify()
+    found = 0
+    for guess in ([0.3, 1.5, 0.0, 0.5, np.pi / 2], [-0.2, 2.0, 0.0, 0.2, np.pi / 2], [0.5, 1.2, 0.0, -0.4, -np.pi / 2]):
+        # ψ1 = 0, ψ3 = ±π/2: the platform plane holds leg 1 and its R axis; assemble by θ1, ψ2
+        q = robot.assemble(guess, [0, 3])
+        if q is None:
+            continue
+        sv = np.linalg.svd(robot.forces(q), compute_uv=False)
+        assert sv[-1] / sv[0] < 1e-12
+        assert abs(condition(*q)) < 1e-12 * np.max(np.abs(condition(*(q + 0.1))))
+        found += 1
+    assert found >= 2

@@ -8,7 +8,7 @@ import sympy as sp
 import gasing
 from gasing import models
 from gasing.errors import DegenerateLegError, SpecError
-from gasing.mechanism import LEG, Cross, Distance, Prismatic, Revolute, Rotate, Translate
+from gasing.mechanism import LEG, Cross, Distance, Plane, Prismatic, Revolute, Rotate, Translate
 from gasing.mechanism.spec import parse_spec, read_spec
 
 DERIVATIONS = Path(__file__).resolve().parent.parent / "derivations"
@@ -155,7 +155,8 @@ def _error(text, name="bad.toml"):
         ('variable = "theta2"', 'variable = "cos_x"', "chain[3].variable: 'cos_x': names beginning with cos_"),
         ('kind = "translate"', 'kind = "slide"', "chain[2].kind: expected one of R, P, translate, rotate"),
         ('vector = ["a", 0, 0]', 'vector = "a"', "chain[2].vector: expected 3 numbers or expressions, got the string 'a'"),
-        ('length = "c"', 'length = "c"\nnormal = [0, 0, 1]', "closures[1].normal: unknown key"),
+        ('length = "c"', 'length = "c"\nnormal = [0, 0, 1]', "closures[1].length: unknown key"),
+        ('length = "c"', 'lenght = "c"', "closures[1].lenght: unknown key"),
         ('length = "c"', "", "closures[1]: missing key 'length'"),
         ('kind = "R"\nname = "2S1"', 'kind = "U"\nname = "2S1"', "legs[1].joints[1].axis: unknown key"),
         ('name = "1Sd"', 'name = "1Sd"\nrole = "active"', "chain_dummies[1].role: expected one of dummy"),
@@ -168,6 +169,17 @@ def test_errors_name_the_file_and_the_key_path(old, new, where):
     message = _error(FOUR_BAR.replace(old, new, 1))
     assert message.startswith("bad.toml: ")
     assert where in message
+
+
+def test_plane_closures():
+    m = read_spec(DERIVATIONS / "more" / "three_rps.toml").mechanism
+    r_b, r_p = gasing.symbol("r_b"), gasing.symbol("r_p")
+    planes = m.closures
+    assert [type(c) for c in planes] == [Plane, Plane]
+    c = planes[0]
+    assert c.base_point == (-r_b / 2, sp.sqrt(3) * r_b / 2, 0)
+    assert c.platform_point == (-r_p / 2, sp.sqrt(3) * r_p / 2, 0)
+    assert c.normal == (-sp.sqrt(3) / 2, -sp.Rational(1, 2), 0)
 
 
 def test_model_errors_are_located():

@@ -4,7 +4,7 @@ A spec file says in TOML what the Python classes of :mod:`gasing.mechanism.model
 in code, key for key: ``name``, ``description``, ``subspace``, ``chain_leg``, the
 ``[parameters]`` with their defaults, the pose ``[[chain]]`` (the generating leg), its
 ``[[chain_dummies]]``, the anchored ``[[legs]]`` with their ``[[legs.joints]]``, the
-``[[closures]]`` and the ``[extra_variables]``. Values are numbers or strings in the
+``[[closures]]`` (distance, plane or expression) and the ``[extra_variables]``. Values are numbers or strings in the
 safe expression language of :mod:`gasing.mechanism.expr`; nothing in a file is ever
 evaluated as Python.
 
@@ -56,6 +56,7 @@ from .model import (
     Joint,
     Leg,
     Mechanism,
+    Plane,
     Prismatic,
     Revolute,
     Rotate,
@@ -89,6 +90,7 @@ _JOINT_KEYS = {
 }
 _LEG_KEYS = ("name", "joints", "base_anchor", "platform_anchor")
 _DISTANCE_KEYS = ("label", "base_point", "platform_point", "length")
+_PLANE_KEYS = ("label", "base_point", "platform_point", "normal")
 _EXPRESSION_KEYS = ("label", "expression")
 
 
@@ -384,9 +386,22 @@ class _Reader:
         if "expression" in raw:
             self.table(raw, path, _EXPRESSION_KEYS, _EXPRESSION_KEYS)
             return (self.text(raw["label"], _join(path, "label")), self.value(raw["expression"], _join(path, "expression")))
-        if not any(k in raw for k in _DISTANCE_KEYS[1:]):
-            raise self.error(path, "a closure is either an expression (label, expression) or a distance "
-                             "(label, base_point, platform_point, length)")
+        if "normal" in raw:
+            self.table(raw, path, _PLANE_KEYS, _PLANE_KEYS)
+            return self.build(
+                path,
+                Plane,
+                self.text(raw["label"], _join(path, "label")),
+                self.vector(raw["base_point"], _join(path, "base_point")),
+                self.vector(raw["platform_point"], _join(path, "platform_point")),
+                self.vector(raw["normal"], _join(path, "normal")),
+            )
+        if "length" not in raw and not any(k in raw for k in _DISTANCE_KEYS[1:3]):
+            raise self.error(
+                path,
+                "a closure is an expression (label, expression), a distance (label, base_point, "
+                "platform_point, length) or a plane (label, base_point, platform_point, normal)",
+            )
         self.table(raw, path, _DISTANCE_KEYS, _DISTANCE_KEYS)
         return self.build(
             path,
