@@ -190,25 +190,34 @@ def test_rrprr_fig4a_is_singular():
 # -- 3-RPS (derivations/more): the condition against the six leg forces ---------------------
 
 
+def _about(u, angle):
+    """Rotation by ``angle`` about the unit axis ``u`` (Rodrigues)."""
+    k = np.array([[0, -u[2], u[1]], [u[2], 0, -u[0]], [-u[1], u[0], 0]])
+    return np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * k @ k
+
+
 class ThreeRPS:
-    """The 3-RPS of derivations/more/three_rps.toml, by its geometry."""
+    """The 3-RPS of derivations/more/three_rps.toml (= gasing.models.three_rps()), by its geometry."""
 
     r_b, r_p = 2.0, 1.0
-    alphas = np.radians([0.0, 120.0, 240.0])
+    alphas = np.radians([90.0, 210.0, 330.0])
 
     def __init__(self):
-        self.B = [self.r_b * np.array([np.cos(a), np.sin(a), 0.0]) for a in self.alphas]
+        e = [np.array([np.cos(a), np.sin(a), 0.0]) for a in self.alphas]
+        self.B = [self.r_b * v for v in e]
+        self.T = [self.r_p * v for v in e]
         self.U = [np.array([-np.sin(a), np.cos(a), 0.0]) for a in self.alphas]
 
     def centres(self, q):
         t1, d1, p1, p2, p3 = q
-        R = _Ry(t1) @ _Rz(p1) @ _Rx(p2) @ _Ry(p3)
-        P1 = self.B[0] + _Ry(t1) @ [0.0, 0.0, d1]
-        centre = P1 - R @ [self.r_p, 0.0, 0.0]
-        return [centre + R @ (self.r_p * np.array([np.cos(a), np.sin(a), 0.0])) for a in self.alphas]
+        R1 = _about(self.U[0], t1)
+        R = R1 @ _Rx(p1) @ _Ry(p2) @ _Rz(p3)
+        centre = self.B[0] + R1 @ [0.0, 0.0, d1] - R @ self.T[0]
+        return [centre + R @ t for t in self.T]
 
     def forces(self, q):
-        """Each leg transmits a force along the leg and one along its R axis, both through P_j."""
+        """Each leg transmits a force along the leg and one along its R axis, both through its
+        sphere centre."""
         P = self.centres(q)
         return np.array([np.r_[f, np.cross(P[j], f)] for j in range(3) for f in (P[j] - self.B[j], self.U[j])])
 
@@ -237,7 +246,9 @@ def three_rps():
     import gasing
     from gasing.mechanism.spec import read_spec
 
-    return gasing.analyze(read_spec(DERIVATIONS / "more" / "three_rps.toml").mechanism)
+    spec = read_spec(DERIVATIONS / "more" / "three_rps.toml")
+    assert spec.mechanism == gasing.models.three_rps()
+    return gasing.analyze(spec.mechanism)
 
 
 def test_three_rps_condition_is_the_force_determinant(three_rps):
@@ -248,7 +259,7 @@ def test_three_rps_condition_is_the_force_determinant(three_rps):
     ratios, on_closure = [], 0
     for _ in range(300):
         q = np.r_[rng.uniform(-1, 1), rng.uniform(0.8, 3.0), rng.uniform(-np.pi, np.pi, 3)]
-        if rng.random() < 0.5:  # half of them assembled: the closures solved for ψ1, ψ3
+        if rng.random() < 0.5:  # half of them assembled: the closures solved for φ1, φ3
             q = robot.assemble(q, [2, 4])
             if q is None:
                 continue
@@ -258,9 +269,9 @@ def test_three_rps_condition_is_the_force_determinant(three_rps):
         ratios.append(condition(*q) * d1 / (np.cos(p2) * np.linalg.det(robot.forces(q))))
     ratios = np.array(ratios)
     assert on_closure > 50
-    # equal up to a constant, but for d1 (a leg factor gasing splits off) and cos ψ2, the gimbal
-    # lock of the three revolutes modelling leg 1's S joint: the factorisation works in the
-    # normal-form ring, where c² = 1 - s² hides a factor cos ψ2 (see the spec's header)
+    # equal up to a constant, but for d1 (a leg factor gasing splits off) and cos φ2, the gimbal
+    # lock of the three revolutes modelling leg 1's S joint, which the condition keeps (the
+    # factorisation works in the normal-form ring, where c² = 1 - s² hides a factor cos φ2)
     assert np.ptp(ratios) <= 1e-8 * np.abs(ratios).mean()
 
 
@@ -268,9 +279,9 @@ def test_three_rps_platform_plane_through_a_leg_and_its_axis_is_singular(three_r
     robot = ThreeRPS()
     condition = three_rps.lambdify()
     found = 0
-    for guess in ([0.3, 1.5, 0.0, 0.5, np.pi / 2], [-0.2, 2.0, 0.0, 0.2, np.pi / 2], [0.5, 1.2, 0.0, -0.4, -np.pi / 2]):
-        # ψ1 = 0, ψ3 = ±π/2: the platform plane holds leg 1 and its R axis; assemble by θ1, ψ2
-        q = robot.assemble(guess, [0, 3])
+    for guess in ([0.3, 1.5, np.pi / 2, 0.0, 0.5], [-0.2, 2.0, np.pi / 2, 0.0, 0.2], [0.5, 1.2, -np.pi / 2, 0.0, -0.4]):
+        # φ1 = ±π/2, φ2 = 0: the platform plane holds leg 1 and its R axis; assemble by θ1, φ3
+        q = robot.assemble(guess, [0, 4])
         if q is None:
             continue
         sv = np.linalg.svd(robot.forces(q), compute_uv=False)

@@ -171,15 +171,17 @@ def test_errors_name_the_file_and_the_key_path(old, new, where):
     assert where in message
 
 
-def test_plane_closures():
-    m = read_spec(DERIVATIONS / "more" / "three_rps.toml").mechanism
+def test_plane_closures_and_automatic_dummies():
+    spec = read_spec(DERIVATIONS / "more" / "three_rps.toml")
+    assert spec.mechanism == models.three_rps()
     r_b, r_p = gasing.symbol("r_b"), gasing.symbol("r_p")
-    planes = m.closures
-    assert [type(c) for c in planes] == [Plane, Plane]
-    c = planes[0]
-    assert c.base_point == (-r_b / 2, sp.sqrt(3) * r_b / 2, 0)
-    assert c.platform_point == (-r_p / 2, sp.sqrt(3) * r_p / 2, 0)
-    assert c.normal == (-sp.sqrt(3) / 2, -sp.Rational(1, 2), 0)
+    first, second = spec.mechanism.closures
+    assert isinstance(first, Plane) and isinstance(second, Plane)
+    # α = 210°: B = r_b (cos α, sin α, 0), T = r_p (cos α, sin α, 0), u = (-sin α, cos α, 0)
+    assert first.base_point == (-sp.sqrt(3) * r_b / 2, -r_b / 2, 0)
+    assert first.platform_point == (-sp.sqrt(3) * r_p / 2, -r_p / 2, 0)
+    assert first.normal == (sp.Rational(1, 2), -sp.sqrt(3) / 2, 0)
+    assert spec.mechanism.chain_dummies == ()
 
 
 def test_model_errors_are_located():
