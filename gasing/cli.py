@@ -35,6 +35,9 @@ PROGRESS_DELAY = 0.5
 
 FORMATS = ("text", "latex", "python", "c", "json")
 
+#: Characters beyond which ``derive --format text`` lists an essential factor as "below".
+LONG = 300
+
 _EXAMPLES = """\
 examples:
   gasing list
@@ -240,7 +243,10 @@ def _text(analysis):
     width = max(len(f.kind) for f in analysis.factors) if analysis.factors else 0
     for f in analysis.factors:
         power = f"  (multiplicity {f.multiplicity})" if f.multiplicity > 1 else ""
-        lines.append(f"  {f.kind:<{width}}  {sp.sstr(f.expr)}{power}")
+        body = sp.sstr(f.expr)
+        if f.kind == "essential" and len(body) > LONG:
+            body = f"<{len(sp.Add.make_args(f.expr))} terms, below>"
+        lines.append(f"  {f.kind:<{width}}  {body}{power}")
         if f.kind != "constant":
             lines.append(f"  {'':<{width}}  -> {f.meaning}")
     lines += ["", f"essential condition ({analysis.terms()} terms):", f"  {sp.sstr(analysis.condition)} = 0"]
@@ -284,18 +290,18 @@ def _derive(args, stdout, stderr):
     analysis = _analyze(target, args.numeric, stderr)
     command = _command_line(args)
     try:
-        if args.format == "text":
-            text = _text(analysis)
-        elif args.format == "json":
-            text = _json_derive(analysis, target.source)
-        elif args.format == "latex":
-            with _progress("writing the paper's equations", stderr):
+        with _progress(f"writing {args.format}", stderr):
+            if args.format == "text":
+                text = _text(analysis)
+            elif args.format == "json":
+                text = _json_derive(analysis, target.source)
+            elif args.format == "latex":
                 header = codegen.header_lines(target.source, command)
                 text = latex.document(analysis, header) if args.output else latex.equations_latex(analysis)
-        elif args.format == "python":
-            text = codegen.python_source(analysis, target.source, command)
-        else:
-            text = codegen.c_source(analysis, target.source, command)
+            elif args.format == "python":
+                text = codegen.python_source(analysis, target.source, command)
+            else:
+                text = codegen.c_source(analysis, target.source, command)
     except GasingError as e:
         raise GasingError(target.explain(e)) from None
     _emit(text, args.output, stdout)

@@ -270,13 +270,33 @@ def _terms(expr, syms, subs, declared, where):
             f"{where}: {sp.sstr(leftover[0])} is not the sine or cosine of one angle variable; only "
             "polynomials in sin/cos of the angles, the lengths and the parameters can be generated"
         )
-    if not syms:
-        return {(): float(poly_expr.evalf(30))} if poly_expr != 0 else {}
+    exact = _monomials(poly_expr, {s: i for i, s in enumerate(syms)})
+    if exact is None:  # not a sum of monomials: let sympy expand it
+        exact = dict(sp.Poly(poly_expr, *syms).terms()) if syms else {(): poly_expr}
     out = {}
-    for monom, coeff in sp.Poly(poly_expr, *syms).terms():
+    for monom, coeff in exact.items():
         value = float(sp.sympify(coeff).evalf(30))
         if value:
             out[tuple(monom)] = value
+    return out
+
+
+def _monomials(expr, index):
+    """``{monomial: exact coefficient}`` of an expanded sum of monomials in the generators
+    (the engine's output), read term by term; None if ``expr`` is not of that form."""
+    out = {}
+    for term in sp.Add.make_args(expr):
+        monom, coeff = [0] * len(index), sp.Integer(1)
+        for factor in sp.Mul.make_args(term):
+            base, exp = factor.as_base_exp()
+            if base in index and exp.is_Integer and exp > 0:
+                monom[index[base]] += int(exp)
+            elif factor.free_symbols:
+                return None
+            else:
+                coeff *= factor
+        key = tuple(monom)
+        out[key] = out.get(key, 0) + coeff
     return out
 
 
