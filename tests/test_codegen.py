@@ -191,7 +191,6 @@ print(" ".join(out))
 """
 
 
-@pytest.mark.slow
 def test_byte_identical_whatever_the_hash_seed():
     script = _HASH_SCRIPT.format(path=str(DERIVATIONS / "planar_3rrr.toml"))
     digests = set()
