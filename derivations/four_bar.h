@@ -31,6 +31,14 @@
 #define FOUR_BAR_CONSTRAINT_COUNT 3
 #define FOUR_BAR_CLOSURE_COUNT 1
 
+/* cos θ and sin θ from t = tan(θ/2): one transcendental call for both. */
+static inline void four_bar_cos_sin(double theta, double *c, double *s)
+{
+    const double t = tan(0.5*theta), u = t*t, w = 1.0/(1.0 + u);
+    *c = (1.0 - u)*w;
+    *s = (t + t)*w;
+}
+
 /* Zero exactly at the singular configurations; from the cosines and sines of the angles: (cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, d). */
 static inline double four_bar_condition_trig(double cos_theta1, double sin_theta1, double cos_theta2, double sin_theta2, double a, double d)
 {
@@ -42,16 +50,10 @@ static inline double four_bar_condition(double theta1, double theta2, double a, 
 {
     (void)b;
     (void)c;
-    const double _t_theta1 = tan(0.5*theta1);
-    const double _u_theta1 = _t_theta1*_t_theta1;
-    const double _w_theta1 = 1.0/(1.0 + _u_theta1);
-    const double cos_theta1 = (1.0 - _u_theta1)*_w_theta1;
-    const double sin_theta1 = (_t_theta1 + _t_theta1)*_w_theta1;
-    const double _t_theta2 = tan(0.5*theta2);
-    const double _u_theta2 = _t_theta2*_t_theta2;
-    const double _w_theta2 = 1.0/(1.0 + _u_theta2);
-    const double cos_theta2 = (1.0 - _u_theta2)*_w_theta2;
-    const double sin_theta2 = (_t_theta2 + _t_theta2)*_w_theta2;
+    double cos_theta1, sin_theta1;
+    four_bar_cos_sin(theta1, &cos_theta1, &sin_theta1);
+    double cos_theta2, sin_theta2;
+    four_bar_cos_sin(theta2, &cos_theta2, &sin_theta2);
     return four_bar_condition_trig(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, d);
 }
 
@@ -69,16 +71,10 @@ static inline void four_bar_constraint_trig(double out[3], double cos_theta1, do
 static inline void four_bar_constraint(double out[3], double theta1, double theta2, double a, double b, double c, double d)
 {
     (void)c;
-    const double _t_theta1 = tan(0.5*theta1);
-    const double _u_theta1 = _t_theta1*_t_theta1;
-    const double _w_theta1 = 1.0/(1.0 + _u_theta1);
-    const double cos_theta1 = (1.0 - _u_theta1)*_w_theta1;
-    const double sin_theta1 = (_t_theta1 + _t_theta1)*_w_theta1;
-    const double _t_theta2 = tan(0.5*theta2);
-    const double _u_theta2 = _t_theta2*_t_theta2;
-    const double _w_theta2 = 1.0/(1.0 + _u_theta2);
-    const double cos_theta2 = (1.0 - _u_theta2)*_w_theta2;
-    const double sin_theta2 = (_t_theta2 + _t_theta2)*_w_theta2;
+    double cos_theta1, sin_theta1;
+    four_bar_cos_sin(theta1, &cos_theta1, &sin_theta1);
+    double cos_theta2, sin_theta2;
+    four_bar_cos_sin(theta2, &cos_theta2, &sin_theta2);
     four_bar_constraint_trig(out, cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, b, d);
 }
 
@@ -91,16 +87,10 @@ static inline void four_bar_closure_trig(double out[1], double cos_theta1, doubl
 /* The FOUR_BAR_CLOSURE_COUNT loop-closure residuals (zero where the mechanism assembles), written to out. */
 static inline void four_bar_closure(double out[1], double theta1, double theta2, double a, double b, double c, double d)
 {
-    const double _t_theta1 = tan(0.5*theta1);
-    const double _u_theta1 = _t_theta1*_t_theta1;
-    const double _w_theta1 = 1.0/(1.0 + _u_theta1);
-    const double cos_theta1 = (1.0 - _u_theta1)*_w_theta1;
-    const double sin_theta1 = (_t_theta1 + _t_theta1)*_w_theta1;
-    const double _t_theta2 = tan(0.5*theta2);
-    const double _u_theta2 = _t_theta2*_t_theta2;
-    const double _w_theta2 = 1.0/(1.0 + _u_theta2);
-    const double cos_theta2 = (1.0 - _u_theta2)*_w_theta2;
-    const double sin_theta2 = (_t_theta2 + _t_theta2)*_w_theta2;
+    double cos_theta1, sin_theta1;
+    four_bar_cos_sin(theta1, &cos_theta1, &sin_theta1);
+    double cos_theta2, sin_theta2;
+    four_bar_cos_sin(theta2, &cos_theta2, &sin_theta2);
     four_bar_closure_trig(out, cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, b, c, d);
 }
 

@@ -51,6 +51,13 @@ def _blocks(args, size):
         yield block, [a if isinstance(a, float) else a[block] for a in args]
 
 
+def _cos_sin(t):
+    # cos θ and sin θ from t = tan(θ/2): one transcendental call for both
+    u = t*t
+    w = 1.0/(1.0 + u)
+    return (1.0 - u)*w, (t + t)*w
+
+
 def _condition_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, d):
     return sin_theta2*(cos_theta1*d - a) + sin_theta1*cos_theta2*d
 
@@ -58,30 +65,16 @@ def _condition_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, d):
 def condition(theta1, theta2, *, a=2.0, b=2.0, c=2.0, d=3.0):
     """Zero exactly at the singular configurations: a float, or an array of the broadcast shape."""
     if _scalar(theta1, theta2, a, b, c, d):
-        _t_theta1, _t_theta2 = _np.tan((0.5*theta1, 0.5*theta2)).tolist()
-        _u = _t_theta1*_t_theta1
-        _w = 1.0/(1.0 + _u)
-        cos_theta1 = (1.0 - _u)*_w
-        sin_theta1 = (_t_theta1 + _t_theta1)*_w
-        _u = _t_theta2*_t_theta2
-        _w = 1.0/(1.0 + _u)
-        cos_theta2 = (1.0 - _u)*_w
-        sin_theta2 = (_t_theta2 + _t_theta2)*_w
+        _t = _np.tan((0.5*theta1, 0.5*theta2)).tolist()
+        cos_theta1, sin_theta1 = _cos_sin(_t[0])
+        cos_theta2, sin_theta2 = _cos_sin(_t[1])
         return float(_condition_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, d))
     _args, _shape = _broadcast(theta1, theta2, a, b, c, d)
     _out = _np.empty(_shape)
     _flat = _out.reshape(-1)
     for _block, (theta1, theta2, a, b, c, d) in _blocks(_args, _np.prod(_shape, dtype=int)):
-        _t_theta1 = _np.tan(0.5*theta1)
-        _t_theta2 = _np.tan(0.5*theta2)
-        _u = _t_theta1*_t_theta1
-        _w = 1.0/(1.0 + _u)
-        cos_theta1 = (1.0 - _u)*_w
-        sin_theta1 = (_t_theta1 + _t_theta1)*_w
-        _u = _t_theta2*_t_theta2
-        _w = 1.0/(1.0 + _u)
-        cos_theta2 = (1.0 - _u)*_w
-        sin_theta2 = (_t_theta2 + _t_theta2)*_w
+        cos_theta1, sin_theta1 = _cos_sin(_np.tan(0.5*theta1))
+        cos_theta2, sin_theta2 = _cos_sin(_np.tan(0.5*theta2))
         _flat[_block] = _condition_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, d)
     return _out if _out.ndim else float(_out)
 
@@ -95,30 +88,16 @@ def _constraint_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, b, d):
 def constraint(theta1, theta2, *, a=2.0, b=2.0, c=2.0, d=3.0):
     """The expressions vanishing together at constraint singularities, stacked along axis 0."""
     if _scalar(theta1, theta2, a, b, c, d):
-        _t_theta1, _t_theta2 = _np.tan((0.5*theta1, 0.5*theta2)).tolist()
-        _u = _t_theta1*_t_theta1
-        _w = 1.0/(1.0 + _u)
-        cos_theta1 = (1.0 - _u)*_w
-        sin_theta1 = (_t_theta1 + _t_theta1)*_w
-        _u = _t_theta2*_t_theta2
-        _w = 1.0/(1.0 + _u)
-        cos_theta2 = (1.0 - _u)*_w
-        sin_theta2 = (_t_theta2 + _t_theta2)*_w
+        _t = _np.tan((0.5*theta1, 0.5*theta2)).tolist()
+        cos_theta1, sin_theta1 = _cos_sin(_t[0])
+        cos_theta2, sin_theta2 = _cos_sin(_t[1])
         return _np.array(_constraint_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, b, d), dtype=float)
     _args, _shape = _broadcast(theta1, theta2, a, b, c, d)
     _out = _np.empty((3,) + _shape)
     _flat = _out.reshape(3, -1)
     for _block, (theta1, theta2, a, b, c, d) in _blocks(_args, _np.prod(_shape, dtype=int)):
-        _t_theta1 = _np.tan(0.5*theta1)
-        _t_theta2 = _np.tan(0.5*theta2)
-        _u = _t_theta1*_t_theta1
-        _w = 1.0/(1.0 + _u)
-        cos_theta1 = (1.0 - _u)*_w
-        sin_theta1 = (_t_theta1 + _t_theta1)*_w
-        _u = _t_theta2*_t_theta2
-        _w = 1.0/(1.0 + _u)
-        cos_theta2 = (1.0 - _u)*_w
-        sin_theta2 = (_t_theta2 + _t_theta2)*_w
+        cos_theta1, sin_theta1 = _cos_sin(_np.tan(0.5*theta1))
+        cos_theta2, sin_theta2 = _cos_sin(_np.tan(0.5*theta2))
         for _k, _v in enumerate(_constraint_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, b, d)):
             _flat[_k, _block] = _v
     return _out
@@ -131,30 +110,16 @@ def _closure_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, b, c, d):
 def closure(theta1, theta2, *, a=2.0, b=2.0, c=2.0, d=3.0):
     """The loop-closure residuals, stacked along axis 0 (zero where the mechanism assembles)."""
     if _scalar(theta1, theta2, a, b, c, d):
-        _t_theta1, _t_theta2 = _np.tan((0.5*theta1, 0.5*theta2)).tolist()
-        _u = _t_theta1*_t_theta1
-        _w = 1.0/(1.0 + _u)
-        cos_theta1 = (1.0 - _u)*_w
-        sin_theta1 = (_t_theta1 + _t_theta1)*_w
-        _u = _t_theta2*_t_theta2
-        _w = 1.0/(1.0 + _u)
-        cos_theta2 = (1.0 - _u)*_w
-        sin_theta2 = (_t_theta2 + _t_theta2)*_w
+        _t = _np.tan((0.5*theta1, 0.5*theta2)).tolist()
+        cos_theta1, sin_theta1 = _cos_sin(_t[0])
+        cos_theta2, sin_theta2 = _cos_sin(_t[1])
         return _np.array(_closure_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, b, c, d), dtype=float)
     _args, _shape = _broadcast(theta1, theta2, a, b, c, d)
     _out = _np.empty((1,) + _shape)
     _flat = _out.reshape(1, -1)
     for _block, (theta1, theta2, a, b, c, d) in _blocks(_args, _np.prod(_shape, dtype=int)):
-        _t_theta1 = _np.tan(0.5*theta1)
-        _t_theta2 = _np.tan(0.5*theta2)
-        _u = _t_theta1*_t_theta1
-        _w = 1.0/(1.0 + _u)
-        cos_theta1 = (1.0 - _u)*_w
-        sin_theta1 = (_t_theta1 + _t_theta1)*_w
-        _u = _t_theta2*_t_theta2
-        _w = 1.0/(1.0 + _u)
-        cos_theta2 = (1.0 - _u)*_w
-        sin_theta2 = (_t_theta2 + _t_theta2)*_w
+        cos_theta1, sin_theta1 = _cos_sin(_np.tan(0.5*theta1))
+        cos_theta2, sin_theta2 = _cos_sin(_np.tan(0.5*theta2))
         for _k, _v in enumerate(_closure_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, b, c, d)):
             _flat[_k, _block] = _v
     return _out

@@ -32,6 +32,14 @@
 #define PLANAR_3RRR_CONSTRAINT_COUNT 0
 #define PLANAR_3RRR_CLOSURE_COUNT 2
 
+/* cos θ and sin θ from t = tan(θ/2): one transcendental call for both. */
+static inline void planar_3rrr_cos_sin(double theta, double *c, double *s)
+{
+    const double t = tan(0.5*theta), u = t*t, w = 1.0/(1.0 + u);
+    *c = (1.0 - u)*w;
+    *s = (t + t)*w;
+}
+
 /* Zero exactly at the singular configurations; from the cosines and sines of the angles: (cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta3, sin_theta3, cos_phi2, sin_phi2, cos_phi3, sin_phi3, R, r, l1, l2). */
 static inline double planar_3rrr_condition_trig(double cos_theta1, double sin_theta1, double cos_theta2, double sin_theta2, double cos_theta3, double sin_theta3, double cos_phi2, double sin_phi2, double cos_phi3, double sin_phi3, double R, double r, double l1, double l2)
 {
@@ -103,31 +111,16 @@ static inline double planar_3rrr_condition_trig(double cos_theta1, double sin_th
 /* Zero exactly at the singular configurations. */
 static inline double planar_3rrr_condition(double theta1, double theta2, double theta3, double phi2, double phi3, double R, double r, double l1, double l2)
 {
-    const double _t_theta1 = tan(0.5*theta1);
-    const double _u_theta1 = _t_theta1*_t_theta1;
-    const double _w_theta1 = 1.0/(1.0 + _u_theta1);
-    const double cos_theta1 = (1.0 - _u_theta1)*_w_theta1;
-    const double sin_theta1 = (_t_theta1 + _t_theta1)*_w_theta1;
-    const double _t_theta2 = tan(0.5*theta2);
-    const double _u_theta2 = _t_theta2*_t_theta2;
-    const double _w_theta2 = 1.0/(1.0 + _u_theta2);
-    const double cos_theta2 = (1.0 - _u_theta2)*_w_theta2;
-    const double sin_theta2 = (_t_theta2 + _t_theta2)*_w_theta2;
-    const double _t_theta3 = tan(0.5*theta3);
-    const double _u_theta3 = _t_theta3*_t_theta3;
-    const double _w_theta3 = 1.0/(1.0 + _u_theta3);
-    const double cos_theta3 = (1.0 - _u_theta3)*_w_theta3;
-    const double sin_theta3 = (_t_theta3 + _t_theta3)*_w_theta3;
-    const double _t_phi2 = tan(0.5*phi2);
-    const double _u_phi2 = _t_phi2*_t_phi2;
-    const double _w_phi2 = 1.0/(1.0 + _u_phi2);
-    const double cos_phi2 = (1.0 - _u_phi2)*_w_phi2;
-    const double sin_phi2 = (_t_phi2 + _t_phi2)*_w_phi2;
-    const double _t_phi3 = tan(0.5*phi3);
-    const double _u_phi3 = _t_phi3*_t_phi3;
-    const double _w_phi3 = 1.0/(1.0 + _u_phi3);
-    const double cos_phi3 = (1.0 - _u_phi3)*_w_phi3;
-    const double sin_phi3 = (_t_phi3 + _t_phi3)*_w_phi3;
+    double cos_theta1, sin_theta1;
+    planar_3rrr_cos_sin(theta1, &cos_theta1, &sin_theta1);
+    double cos_theta2, sin_theta2;
+    planar_3rrr_cos_sin(theta2, &cos_theta2, &sin_theta2);
+    double cos_theta3, sin_theta3;
+    planar_3rrr_cos_sin(theta3, &cos_theta3, &sin_theta3);
+    double cos_phi2, sin_phi2;
+    planar_3rrr_cos_sin(phi2, &cos_phi2, &sin_phi2);
+    double cos_phi3, sin_phi3;
+    planar_3rrr_cos_sin(phi3, &cos_phi3, &sin_phi3);
     return planar_3rrr_condition_trig(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta3, sin_theta3, cos_phi2, sin_phi2, cos_phi3, sin_phi3, R, r, l1, l2);
 }
 
@@ -182,31 +175,16 @@ static inline void planar_3rrr_closure_trig(double out[2], double cos_theta1, do
 /* The PLANAR_3RRR_CLOSURE_COUNT loop-closure residuals (zero where the mechanism assembles), written to out. */
 static inline void planar_3rrr_closure(double out[2], double theta1, double theta2, double theta3, double phi2, double phi3, double R, double r, double l1, double l2)
 {
-    const double _t_theta1 = tan(0.5*theta1);
-    const double _u_theta1 = _t_theta1*_t_theta1;
-    const double _w_theta1 = 1.0/(1.0 + _u_theta1);
-    const double cos_theta1 = (1.0 - _u_theta1)*_w_theta1;
-    const double sin_theta1 = (_t_theta1 + _t_theta1)*_w_theta1;
-    const double _t_theta2 = tan(0.5*theta2);
-    const double _u_theta2 = _t_theta2*_t_theta2;
-    const double _w_theta2 = 1.0/(1.0 + _u_theta2);
-    const double cos_theta2 = (1.0 - _u_theta2)*_w_theta2;
-    const double sin_theta2 = (_t_theta2 + _t_theta2)*_w_theta2;
-    const double _t_theta3 = tan(0.5*theta3);
-    const double _u_theta3 = _t_theta3*_t_theta3;
-    const double _w_theta3 = 1.0/(1.0 + _u_theta3);
-    const double cos_theta3 = (1.0 - _u_theta3)*_w_theta3;
-    const double sin_theta3 = (_t_theta3 + _t_theta3)*_w_theta3;
-    const double _t_phi2 = tan(0.5*phi2);
-    const double _u_phi2 = _t_phi2*_t_phi2;
-    const double _w_phi2 = 1.0/(1.0 + _u_phi2);
-    const double cos_phi2 = (1.0 - _u_phi2)*_w_phi2;
-    const double sin_phi2 = (_t_phi2 + _t_phi2)*_w_phi2;
-    const double _t_phi3 = tan(0.5*phi3);
-    const double _u_phi3 = _t_phi3*_t_phi3;
-    const double _w_phi3 = 1.0/(1.0 + _u_phi3);
-    const double cos_phi3 = (1.0 - _u_phi3)*_w_phi3;
-    const double sin_phi3 = (_t_phi3 + _t_phi3)*_w_phi3;
+    double cos_theta1, sin_theta1;
+    planar_3rrr_cos_sin(theta1, &cos_theta1, &sin_theta1);
+    double cos_theta2, sin_theta2;
+    planar_3rrr_cos_sin(theta2, &cos_theta2, &sin_theta2);
+    double cos_theta3, sin_theta3;
+    planar_3rrr_cos_sin(theta3, &cos_theta3, &sin_theta3);
+    double cos_phi2, sin_phi2;
+    planar_3rrr_cos_sin(phi2, &cos_phi2, &sin_phi2);
+    double cos_phi3, sin_phi3;
+    planar_3rrr_cos_sin(phi3, &cos_phi3, &sin_phi3);
     planar_3rrr_closure_trig(out, cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta3, sin_theta3, cos_phi2, sin_phi2, cos_phi3, sin_phi3, R, r, l1, l2);
 }
 

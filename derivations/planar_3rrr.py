@@ -52,6 +52,13 @@ def _blocks(args, size):
         yield block, [a if isinstance(a, float) else a[block] for a in args]
 
 
+def _cos_sin(t):
+    # cos θ and sin θ from t = tan(θ/2): one transcendental call for both
+    u = t*t
+    w = 1.0/(1.0 + u)
+    return (1.0 - u)*w, (t + t)*w
+
+
 def _condition_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta3, sin_theta3, cos_phi2, sin_phi2, cos_phi3, sin_phi3, R, r, l1, l2):
     _x0 = 12.0*sin_phi2
     _x1 = 20.784609690826528*cos_phi3 + 12.0*sin_phi3
@@ -121,57 +128,22 @@ def _condition_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta3
 def condition(theta1, theta2, theta3, phi2, phi3, *, R=2.0, r=0.5, l1=1.2, l2=1.2):
     """Zero exactly at the singular configurations: a float, or an array of the broadcast shape."""
     if _scalar(theta1, theta2, theta3, phi2, phi3, R, r, l1, l2):
-        _t_theta1, _t_theta2, _t_theta3, _t_phi2, _t_phi3 = _np.tan((0.5*theta1, 0.5*theta2, 0.5*theta3, 0.5*phi2, 0.5*phi3)).tolist()
-        _u = _t_theta1*_t_theta1
-        _w = 1.0/(1.0 + _u)
-        cos_theta1 = (1.0 - _u)*_w
-        sin_theta1 = (_t_theta1 + _t_theta1)*_w
-        _u = _t_theta2*_t_theta2
-        _w = 1.0/(1.0 + _u)
-        cos_theta2 = (1.0 - _u)*_w
-        sin_theta2 = (_t_theta2 + _t_theta2)*_w
-        _u = _t_theta3*_t_theta3
-        _w = 1.0/(1.0 + _u)
-        cos_theta3 = (1.0 - _u)*_w
-        sin_theta3 = (_t_theta3 + _t_theta3)*_w
-        _u = _t_phi2*_t_phi2
-        _w = 1.0/(1.0 + _u)
-        cos_phi2 = (1.0 - _u)*_w
-        sin_phi2 = (_t_phi2 + _t_phi2)*_w
-        _u = _t_phi3*_t_phi3
-        _w = 1.0/(1.0 + _u)
-        cos_phi3 = (1.0 - _u)*_w
-        sin_phi3 = (_t_phi3 + _t_phi3)*_w
+        _t = _np.tan((0.5*theta1, 0.5*theta2, 0.5*theta3, 0.5*phi2, 0.5*phi3)).tolist()
+        cos_theta1, sin_theta1 = _cos_sin(_t[0])
+        cos_theta2, sin_theta2 = _cos_sin(_t[1])
+        cos_theta3, sin_theta3 = _cos_sin(_t[2])
+        cos_phi2, sin_phi2 = _cos_sin(_t[3])
+        cos_phi3, sin_phi3 = _cos_sin(_t[4])
         return float(_condition_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta3, sin_theta3, cos_phi2, sin_phi2, cos_phi3, sin_phi3, R, r, l1, l2))
     _args, _shape = _broadcast(theta1, theta2, theta3, phi2, phi3, R, r, l1, l2)
     _out = _np.empty(_shape)
     _flat = _out.reshape(-1)
     for _block, (theta1, theta2, theta3, phi2, phi3, R, r, l1, l2) in _blocks(_args, _np.prod(_shape, dtype=int)):
-        _t_theta1 = _np.tan(0.5*theta1)
-        _t_theta2 = _np.tan(0.5*theta2)
-        _t_theta3 = _np.tan(0.5*theta3)
-        _t_phi2 = _np.tan(0.5*phi2)
-        _t_phi3 = _np.tan(0.5*phi3)
-        _u = _t_theta1*_t_theta1
-        _w = 1.0/(1.0 + _u)
-        cos_theta1 = (1.0 - _u)*_w
-        sin_theta1 = (_t_theta1 + _t_theta1)*_w
-        _u = _t_theta2*_t_theta2
-        _w = 1.0/(1.0 + _u)
-        cos_theta2 = (1.0 - _u)*_w
-        sin_theta2 = (_t_theta2 + _t_theta2)*_w
-        _u = _t_theta3*_t_theta3
-        _w = 1.0/(1.0 + _u)
-        cos_theta3 = (1.0 - _u)*_w
-        sin_theta3 = (_t_theta3 + _t_theta3)*_w
-        _u = _t_phi2*_t_phi2
-        _w = 1.0/(1.0 + _u)
-        cos_phi2 = (1.0 - _u)*_w
-        sin_phi2 = (_t_phi2 + _t_phi2)*_w
-        _u = _t_phi3*_t_phi3
-        _w = 1.0/(1.0 + _u)
-        cos_phi3 = (1.0 - _u)*_w
-        sin_phi3 = (_t_phi3 + _t_phi3)*_w
+        cos_theta1, sin_theta1 = _cos_sin(_np.tan(0.5*theta1))
+        cos_theta2, sin_theta2 = _cos_sin(_np.tan(0.5*theta2))
+        cos_theta3, sin_theta3 = _cos_sin(_np.tan(0.5*theta3))
+        cos_phi2, sin_phi2 = _cos_sin(_np.tan(0.5*phi2))
+        cos_phi3, sin_phi3 = _cos_sin(_np.tan(0.5*phi3))
         _flat[_block] = _condition_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta3, sin_theta3, cos_phi2, sin_phi2, cos_phi3, sin_phi3, R, r, l1, l2)
     return _out if _out.ndim else float(_out)
 
@@ -215,57 +187,22 @@ def _closure_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta3, 
 def closure(theta1, theta2, theta3, phi2, phi3, *, R=2.0, r=0.5, l1=1.2, l2=1.2):
     """The loop-closure residuals, stacked along axis 0 (zero where the mechanism assembles)."""
     if _scalar(theta1, theta2, theta3, phi2, phi3, R, r, l1, l2):
-        _t_theta1, _t_theta2, _t_theta3, _t_phi2, _t_phi3 = _np.tan((0.5*theta1, 0.5*theta2, 0.5*theta3, 0.5*phi2, 0.5*phi3)).tolist()
-        _u = _t_theta1*_t_theta1
-        _w = 1.0/(1.0 + _u)
-        cos_theta1 = (1.0 - _u)*_w
-        sin_theta1 = (_t_theta1 + _t_theta1)*_w
-        _u = _t_theta2*_t_theta2
-        _w = 1.0/(1.0 + _u)
-        cos_theta2 = (1.0 - _u)*_w
-        sin_theta2 = (_t_theta2 + _t_theta2)*_w
-        _u = _t_theta3*_t_theta3
-        _w = 1.0/(1.0 + _u)
-        cos_theta3 = (1.0 - _u)*_w
-        sin_theta3 = (_t_theta3 + _t_theta3)*_w
-        _u = _t_phi2*_t_phi2
-        _w = 1.0/(1.0 + _u)
-        cos_phi2 = (1.0 - _u)*_w
-        sin_phi2 = (_t_phi2 + _t_phi2)*_w
-        _u = _t_phi3*_t_phi3
-        _w = 1.0/(1.0 + _u)
-        cos_phi3 = (1.0 - _u)*_w
-        sin_phi3 = (_t_phi3 + _t_phi3)*_w
+        _t = _np.tan((0.5*theta1, 0.5*theta2, 0.5*theta3, 0.5*phi2, 0.5*phi3)).tolist()
+        cos_theta1, sin_theta1 = _cos_sin(_t[0])
+        cos_theta2, sin_theta2 = _cos_sin(_t[1])
+        cos_theta3, sin_theta3 = _cos_sin(_t[2])
+        cos_phi2, sin_phi2 = _cos_sin(_t[3])
+        cos_phi3, sin_phi3 = _cos_sin(_t[4])
         return _np.array(_closure_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta3, sin_theta3, cos_phi2, sin_phi2, cos_phi3, sin_phi3, R, r, l1, l2), dtype=float)
     _args, _shape = _broadcast(theta1, theta2, theta3, phi2, phi3, R, r, l1, l2)
     _out = _np.empty((2,) + _shape)
     _flat = _out.reshape(2, -1)
     for _block, (theta1, theta2, theta3, phi2, phi3, R, r, l1, l2) in _blocks(_args, _np.prod(_shape, dtype=int)):
-        _t_theta1 = _np.tan(0.5*theta1)
-        _t_theta2 = _np.tan(0.5*theta2)
-        _t_theta3 = _np.tan(0.5*theta3)
-        _t_phi2 = _np.tan(0.5*phi2)
-        _t_phi3 = _np.tan(0.5*phi3)
-        _u = _t_theta1*_t_theta1
-        _w = 1.0/(1.0 + _u)
-        cos_theta1 = (1.0 - _u)*_w
-        sin_theta1 = (_t_theta1 + _t_theta1)*_w
-        _u = _t_theta2*_t_theta2
-        _w = 1.0/(1.0 + _u)
-        cos_theta2 = (1.0 - _u)*_w
-        sin_theta2 = (_t_theta2 + _t_theta2)*_w
-        _u = _t_theta3*_t_theta3
-        _w = 1.0/(1.0 + _u)
-        cos_theta3 = (1.0 - _u)*_w
-        sin_theta3 = (_t_theta3 + _t_theta3)*_w
-        _u = _t_phi2*_t_phi2
-        _w = 1.0/(1.0 + _u)
-        cos_phi2 = (1.0 - _u)*_w
-        sin_phi2 = (_t_phi2 + _t_phi2)*_w
-        _u = _t_phi3*_t_phi3
-        _w = 1.0/(1.0 + _u)
-        cos_phi3 = (1.0 - _u)*_w
-        sin_phi3 = (_t_phi3 + _t_phi3)*_w
+        cos_theta1, sin_theta1 = _cos_sin(_np.tan(0.5*theta1))
+        cos_theta2, sin_theta2 = _cos_sin(_np.tan(0.5*theta2))
+        cos_theta3, sin_theta3 = _cos_sin(_np.tan(0.5*theta3))
+        cos_phi2, sin_phi2 = _cos_sin(_np.tan(0.5*phi2))
+        cos_phi3, sin_phi3 = _cos_sin(_np.tan(0.5*phi3))
         for _k, _v in enumerate(_closure_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta3, sin_theta3, cos_phi2, sin_phi2, cos_phi3, sin_phi3, R, r, l1, l2)):
             _flat[_k, _block] = _v
     return _out

@@ -29,6 +29,14 @@
 #define RRPRR_3SPS_CONSTRAINT_COUNT 4
 #define RRPRR_3SPS_CLOSURE_COUNT 0
 
+/* cos θ and sin θ from t = tan(θ/2): one transcendental call for both. */
+static inline void rrprr_3sps_cos_sin(double theta, double *c, double *s)
+{
+    const double t = tan(0.5*theta), u = t*t, w = 1.0/(1.0 + u);
+    *c = (1.0 - u)*w;
+    *s = (t + t)*w;
+}
+
 /* Zero exactly at the singular configurations; from the cosines and sines of the angles: (cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta4, sin_theta4, cos_theta5, sin_theta5, d3, r_b, r_p). */
 static inline double rrprr_3sps_condition_trig(double cos_theta1, double sin_theta1, double cos_theta2, double sin_theta2, double cos_theta4, double sin_theta4, double cos_theta5, double sin_theta5, double d3, double r_b, double r_p)
 {
@@ -55,26 +63,14 @@ static inline double rrprr_3sps_condition_trig(double cos_theta1, double sin_the
 /* Zero exactly at the singular configurations. */
 static inline double rrprr_3sps_condition(double theta1, double theta2, double d3, double theta4, double theta5, double r_b, double r_p)
 {
-    const double _t_theta1 = tan(0.5*theta1);
-    const double _u_theta1 = _t_theta1*_t_theta1;
-    const double _w_theta1 = 1.0/(1.0 + _u_theta1);
-    const double cos_theta1 = (1.0 - _u_theta1)*_w_theta1;
-    const double sin_theta1 = (_t_theta1 + _t_theta1)*_w_theta1;
-    const double _t_theta2 = tan(0.5*theta2);
-    const double _u_theta2 = _t_theta2*_t_theta2;
-    const double _w_theta2 = 1.0/(1.0 + _u_theta2);
-    const double cos_theta2 = (1.0 - _u_theta2)*_w_theta2;
-    const double sin_theta2 = (_t_theta2 + _t_theta2)*_w_theta2;
-    const double _t_theta4 = tan(0.5*theta4);
-    const double _u_theta4 = _t_theta4*_t_theta4;
-    const double _w_theta4 = 1.0/(1.0 + _u_theta4);
-    const double cos_theta4 = (1.0 - _u_theta4)*_w_theta4;
-    const double sin_theta4 = (_t_theta4 + _t_theta4)*_w_theta4;
-    const double _t_theta5 = tan(0.5*theta5);
-    const double _u_theta5 = _t_theta5*_t_theta5;
-    const double _w_theta5 = 1.0/(1.0 + _u_theta5);
-    const double cos_theta5 = (1.0 - _u_theta5)*_w_theta5;
-    const double sin_theta5 = (_t_theta5 + _t_theta5)*_w_theta5;
+    double cos_theta1, sin_theta1;
+    rrprr_3sps_cos_sin(theta1, &cos_theta1, &sin_theta1);
+    double cos_theta2, sin_theta2;
+    rrprr_3sps_cos_sin(theta2, &cos_theta2, &sin_theta2);
+    double cos_theta4, sin_theta4;
+    rrprr_3sps_cos_sin(theta4, &cos_theta4, &sin_theta4);
+    double cos_theta5, sin_theta5;
+    rrprr_3sps_cos_sin(theta5, &cos_theta5, &sin_theta5);
     return rrprr_3sps_condition_trig(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta4, sin_theta4, cos_theta5, sin_theta5, d3, r_b, r_p);
 }
 
@@ -94,21 +90,12 @@ static inline void rrprr_3sps_constraint(double out[4], double theta1, double th
     (void)theta5;
     (void)r_b;
     (void)r_p;
-    const double _t_theta1 = tan(0.5*theta1);
-    const double _u_theta1 = _t_theta1*_t_theta1;
-    const double _w_theta1 = 1.0/(1.0 + _u_theta1);
-    const double cos_theta1 = (1.0 - _u_theta1)*_w_theta1;
-    const double sin_theta1 = (_t_theta1 + _t_theta1)*_w_theta1;
-    const double _t_theta2 = tan(0.5*theta2);
-    const double _u_theta2 = _t_theta2*_t_theta2;
-    const double _w_theta2 = 1.0/(1.0 + _u_theta2);
-    const double cos_theta2 = (1.0 - _u_theta2)*_w_theta2;
-    const double sin_theta2 = (_t_theta2 + _t_theta2)*_w_theta2;
-    const double _t_theta4 = tan(0.5*theta4);
-    const double _u_theta4 = _t_theta4*_t_theta4;
-    const double _w_theta4 = 1.0/(1.0 + _u_theta4);
-    const double cos_theta4 = (1.0 - _u_theta4)*_w_theta4;
-    const double sin_theta4 = (_t_theta4 + _t_theta4)*_w_theta4;
+    double cos_theta1, sin_theta1;
+    rrprr_3sps_cos_sin(theta1, &cos_theta1, &sin_theta1);
+    double cos_theta2, sin_theta2;
+    rrprr_3sps_cos_sin(theta2, &cos_theta2, &sin_theta2);
+    double cos_theta4, sin_theta4;
+    rrprr_3sps_cos_sin(theta4, &cos_theta4, &sin_theta4);
     rrprr_3sps_constraint_trig(out, cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta4, sin_theta4, d3);
 }
 

@@ -51,6 +51,13 @@ def _blocks(args, size):
         yield block, [a if isinstance(a, float) else a[block] for a in args]
 
 
+def _cos_sin(t):
+    # cos θ and sin θ from t = tan(θ/2): one transcendental call for both
+    u = t*t
+    w = 1.0/(1.0 + u)
+    return (1.0 - u)*w, (t + t)*w
+
+
 def _condition_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta4, sin_theta4, cos_theta5, sin_theta5, d3, r_b, r_p):
     _x0 = sin_theta4*sin_theta2
     _x1 = cos_theta2*cos_theta4
@@ -75,48 +82,20 @@ def _condition_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta4
 def condition(theta1, theta2, d3, theta4, theta5, *, r_b=2.0, r_p=1.0):
     """Zero exactly at the singular configurations: a float, or an array of the broadcast shape."""
     if _scalar(theta1, theta2, d3, theta4, theta5, r_b, r_p):
-        _t_theta1, _t_theta2, _t_theta4, _t_theta5 = _np.tan((0.5*theta1, 0.5*theta2, 0.5*theta4, 0.5*theta5)).tolist()
-        _u = _t_theta1*_t_theta1
-        _w = 1.0/(1.0 + _u)
-        cos_theta1 = (1.0 - _u)*_w
-        sin_theta1 = (_t_theta1 + _t_theta1)*_w
-        _u = _t_theta2*_t_theta2
-        _w = 1.0/(1.0 + _u)
-        cos_theta2 = (1.0 - _u)*_w
-        sin_theta2 = (_t_theta2 + _t_theta2)*_w
-        _u = _t_theta4*_t_theta4
-        _w = 1.0/(1.0 + _u)
-        cos_theta4 = (1.0 - _u)*_w
-        sin_theta4 = (_t_theta4 + _t_theta4)*_w
-        _u = _t_theta5*_t_theta5
-        _w = 1.0/(1.0 + _u)
-        cos_theta5 = (1.0 - _u)*_w
-        sin_theta5 = (_t_theta5 + _t_theta5)*_w
+        _t = _np.tan((0.5*theta1, 0.5*theta2, 0.5*theta4, 0.5*theta5)).tolist()
+        cos_theta1, sin_theta1 = _cos_sin(_t[0])
+        cos_theta2, sin_theta2 = _cos_sin(_t[1])
+        cos_theta4, sin_theta4 = _cos_sin(_t[2])
+        cos_theta5, sin_theta5 = _cos_sin(_t[3])
         return float(_condition_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta4, sin_theta4, cos_theta5, sin_theta5, d3, r_b, r_p))
     _args, _shape = _broadcast(theta1, theta2, d3, theta4, theta5, r_b, r_p)
     _out = _np.empty(_shape)
     _flat = _out.reshape(-1)
     for _block, (theta1, theta2, d3, theta4, theta5, r_b, r_p) in _blocks(_args, _np.prod(_shape, dtype=int)):
-        _t_theta1 = _np.tan(0.5*theta1)
-        _t_theta2 = _np.tan(0.5*theta2)
-        _t_theta4 = _np.tan(0.5*theta4)
-        _t_theta5 = _np.tan(0.5*theta5)
-        _u = _t_theta1*_t_theta1
-        _w = 1.0/(1.0 + _u)
-        cos_theta1 = (1.0 - _u)*_w
-        sin_theta1 = (_t_theta1 + _t_theta1)*_w
-        _u = _t_theta2*_t_theta2
-        _w = 1.0/(1.0 + _u)
-        cos_theta2 = (1.0 - _u)*_w
-        sin_theta2 = (_t_theta2 + _t_theta2)*_w
-        _u = _t_theta4*_t_theta4
-        _w = 1.0/(1.0 + _u)
-        cos_theta4 = (1.0 - _u)*_w
-        sin_theta4 = (_t_theta4 + _t_theta4)*_w
-        _u = _t_theta5*_t_theta5
-        _w = 1.0/(1.0 + _u)
-        cos_theta5 = (1.0 - _u)*_w
-        sin_theta5 = (_t_theta5 + _t_theta5)*_w
+        cos_theta1, sin_theta1 = _cos_sin(_np.tan(0.5*theta1))
+        cos_theta2, sin_theta2 = _cos_sin(_np.tan(0.5*theta2))
+        cos_theta4, sin_theta4 = _cos_sin(_np.tan(0.5*theta4))
+        cos_theta5, sin_theta5 = _cos_sin(_np.tan(0.5*theta5))
         _flat[_block] = _condition_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta4, sin_theta4, cos_theta5, sin_theta5, d3, r_b, r_p)
     return _out if _out.ndim else float(_out)
 
@@ -129,39 +108,18 @@ def _constraint_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta
 def constraint(theta1, theta2, d3, theta4, theta5, *, r_b=2.0, r_p=1.0):
     """The expressions vanishing together at constraint singularities, stacked along axis 0."""
     if _scalar(theta1, theta2, d3, theta4, theta5, r_b, r_p):
-        _t_theta1, _t_theta2, _t_theta4 = _np.tan((0.5*theta1, 0.5*theta2, 0.5*theta4)).tolist()
-        _u = _t_theta1*_t_theta1
-        _w = 1.0/(1.0 + _u)
-        cos_theta1 = (1.0 - _u)*_w
-        sin_theta1 = (_t_theta1 + _t_theta1)*_w
-        _u = _t_theta2*_t_theta2
-        _w = 1.0/(1.0 + _u)
-        cos_theta2 = (1.0 - _u)*_w
-        sin_theta2 = (_t_theta2 + _t_theta2)*_w
-        _u = _t_theta4*_t_theta4
-        _w = 1.0/(1.0 + _u)
-        cos_theta4 = (1.0 - _u)*_w
-        sin_theta4 = (_t_theta4 + _t_theta4)*_w
+        _t = _np.tan((0.5*theta1, 0.5*theta2, 0.5*theta4)).tolist()
+        cos_theta1, sin_theta1 = _cos_sin(_t[0])
+        cos_theta2, sin_theta2 = _cos_sin(_t[1])
+        cos_theta4, sin_theta4 = _cos_sin(_t[2])
         return _np.array(_constraint_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta4, sin_theta4, d3), dtype=float)
     _args, _shape = _broadcast(theta1, theta2, d3, theta4, theta5, r_b, r_p)
     _out = _np.empty((4,) + _shape)
     _flat = _out.reshape(4, -1)
     for _block, (theta1, theta2, d3, theta4, theta5, r_b, r_p) in _blocks(_args, _np.prod(_shape, dtype=int)):
-        _t_theta1 = _np.tan(0.5*theta1)
-        _t_theta2 = _np.tan(0.5*theta2)
-        _t_theta4 = _np.tan(0.5*theta4)
-        _u = _t_theta1*_t_theta1
-        _w = 1.0/(1.0 + _u)
-        cos_theta1 = (1.0 - _u)*_w
-        sin_theta1 = (_t_theta1 + _t_theta1)*_w
-        _u = _t_theta2*_t_theta2
-        _w = 1.0/(1.0 + _u)
-        cos_theta2 = (1.0 - _u)*_w
-        sin_theta2 = (_t_theta2 + _t_theta2)*_w
-        _u = _t_theta4*_t_theta4
-        _w = 1.0/(1.0 + _u)
-        cos_theta4 = (1.0 - _u)*_w
-        sin_theta4 = (_t_theta4 + _t_theta4)*_w
+        cos_theta1, sin_theta1 = _cos_sin(_np.tan(0.5*theta1))
+        cos_theta2, sin_theta2 = _cos_sin(_np.tan(0.5*theta2))
+        cos_theta4, sin_theta4 = _cos_sin(_np.tan(0.5*theta4))
         for _k, _v in enumerate(_constraint_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta4, sin_theta4, d3)):
             _flat[_k, _block] = _v
     return _out

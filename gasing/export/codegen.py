@@ -510,7 +510,14 @@ def _blocks(args, size):
     # BLOCK values at a time keep the kernels' temporaries in cache
     for start in range(0, size, BLOCK):
         block = slice(start, start + BLOCK)
-        yield block, [a if isinstance(a, float) else a[block] for a in args]'''
+        yield block, [a if isinstance(a, float) else a[block] for a in args]
+
+
+def _cos_sin(t):
+    # cos θ and sin θ from t = tan(θ/2): one transcendental call for both
+    u = t*t
+    w = 1.0/(1.0 + u)
+    return (1.0 - u)*w, (t + t)*w'''
 
 _PYTHON_DOCS = {
     "condition": "Zero exactly at the singular configurations: a float, or an array of the broadcast shape.",
@@ -522,32 +529,27 @@ _PYTHON_DOCS = {
 def _python_trig(fn, indent, scalar):
     """Lines computing the cosines and sines a function needs.
 
-    An angle needing both costs one tangent: with t = tan(θ/2), cos θ = (1 - t²)/(1 + t²)
-    and sin θ = 2t/(1 + t²). The scalar path computes the same operations on floats, so
-    a float and an array argument give the same bits.
+    An angle needing both costs one tangent, turned into both by ``_cos_sin``. The scalar
+    path computes the same operations on floats, so a float and an array argument give
+    the same bits.
     """
     both = [(v, c, s) for v, (c, s) in fn.trig.items() if c and s]
     single = [(kind, v, g) for v, (c, s) in fn.trig.items() if not (c and s) for kind, g in (("cos", c), ("sin", s)) if g]
     lines = []
     if scalar:
-        groups = [("tan", [(f"_t_{v}", f"0.5*{v}") for v, _, _ in both])]
-        groups += [(kind, [(g, v) for k, v, g in single if k == kind]) for kind in ("cos", "sin")]
-        for kind, group in groups:
+        if both:
+            halves = ", ".join(f"0.5*{v}" for v, _, _ in both) + ("," if len(both) == 1 else "")
+            lines.append(f"{indent}_t = _np.tan(({halves})).tolist()")
+            lines += [f"{indent}{c}, {s} = _cos_sin(_t[{k}])" for k, (_, c, s) in enumerate(both)]
+        for kind in ("cos", "sin"):
+            group = [(g, v) for k, v, g in single if k == kind]
             if group:
                 comma = "," if len(group) == 1 else ""
                 names = ", ".join(g for g, _ in group) + comma
-                args = ", ".join(a for _, a in group) + comma
-                lines.append(f"{indent}{names} = _np.{kind}(({args})).tolist()")
+                lines.append(f"{indent}{names} = _np.{kind}(({', '.join(v for _, v in group)}{comma})).tolist()")
     else:
-        lines += [f"{indent}_t_{v} = _np.tan(0.5*{v})" for v, _, _ in both]
+        lines += [f"{indent}{c}, {s} = _cos_sin(_np.tan(0.5*{v}))" for v, c, s in both]
         lines += [f"{indent}{g} = _np.{kind}({v})" for kind, v, g in single]
-    for v, c, s in both:
-        lines += [
-            f"{indent}_u = _t_{v}*_t_{v}",
-            f"{indent}_w = 1.0/(1.0 + _u)",
-            f"{indent}{c} = (1.0 - _u)*_w",
-            f"{indent}{s} = (_t_{v} + _t_{v})*_w",
-        ]
     return lines
 
 
@@ -626,18 +628,12 @@ _C_DOCS = {
 }
 
 
-def _c_trig(fn):
+def _c_trig(program, fn):
     """C lines computing the cosines and sines a function needs (see :func:`_python_trig`)."""
     lines = []
     for v, (c, s) in fn.trig.items():
         if c and s:
-            lines += [
-                f"    const double _t_{v} = tan(0.5*{v});",
-                f"    const double _u_{v} = _t_{v}*_t_{v};",
-                f"    const double _w_{v} = 1.0/(1.0 + _u_{v});",
-                f"    const double {c} = (1.0 - _u_{v})*_w_{v};",
-                f"    const double {s} = (_t_{v} + _t_{v})*_w_{v};",
-            ]
+            lines += [f"    double {c}, {s};", f"    {program.identifier}_cos_sin({v}, &{c}, &{s});"]
         else:
             kind, g = ("cos", c) if c else ("sin", s)
             lines.append(f"    const double {g} = {kind}({v});")
@@ -663,7 +659,7 @@ def _c_function(program, fn):
     out.append(f"static inline {returns} {ident}_{fn.name}({', '.join(out_param + [f'double {a}' for a in program.arguments]) or 'void'})")
     out.append("{")
     out += [f"    (void){a};" for a in program.arguments if a not in fn.generators and a not in fn.trig]
-    out += _c_trig(fn)
+    out += _c_trig(program, fn)
     call = ", ".join(([] if single else ["out"]) + list(fn.generators))
     out += [f"    {'return ' if single else ''}{kernel}({call});", "}"]
     return out
@@ -698,6 +694,16 @@ def c_source(analysis_or_program, source="<analysis>", command="gasing derive --
         f"#define {ident.upper()}_{name.upper()}_COUNT {len(fn.outputs)}"
         for name, fn in program.functions.items()
         if name != "condition"
+    ]
+    out += [
+        "",
+        "/* cos θ and sin θ from t = tan(θ/2): one transcendental call for both. */",
+        f"static inline void {ident}_cos_sin(double theta, double *c, double *s)",
+        "{",
+        "    const double t = tan(0.5*theta), u = t*t, w = 1.0/(1.0 + u);",
+        "    *c = (1.0 - u)*w;",
+        "    *s = (t + t)*w;",
+        "}",
     ]
     for fn in program.functions.values():
         out += _c_function(program, fn)
