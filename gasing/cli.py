@@ -64,6 +64,12 @@ class _Parser(argparse.ArgumentParser):
         raise _UsageError(f"{message} (see `{self.prog} --help`)")
 
 
+def _version():
+    from . import __version__
+
+    return __version__
+
+
 def _parser():
     parser = _Parser(
         prog="gasing",
@@ -72,6 +78,7 @@ def _parser():
         epilog=_EXAMPLES,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
+    parser.add_argument("--version", action="version", version=f"gasing {_version()} (sympy {sp.__version__})")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
 

@@ -220,6 +220,11 @@ def test_help_has_examples():
     assert code == 0 and "--format" in out and "examples:" in out
 
 
+def test_version_names_gasing_and_sympy():
+    code, out, _ = run("--version")
+    assert code == 0 and gasing.__version__ in out and sp.__version__ in out
+
+
 def test_progress_goes_to_stderr(monkeypatch):
     monkeypatch.setattr(cli, "PROGRESS_DELAY", 0.0)
     code, out, err = run("derive", "four_bar", "--format", "json")
