@@ -8,8 +8,8 @@ Design parameters (defaults): a = 2.0, b = 2.0, c = 2.0, d = 3.0.
 condition: zero exactly at the singular configurations (the essential factor of the
 reduced condition, Eqs. 21/27); its sign and scale carry no meaning.
 Factors of the reduced condition left out of it:
-  (-1): constant, constant
-  (b): design, degenerate design where b = 0
+  -1  (constant)
+  b  (design: degenerate design where b = 0)
 constraint: 3 expressions, all zero exactly at the constraint singularities (Eq. 22).
 closure: the loop-closure residuals, zero where the mechanism assembles:
   |C - D| = c

@@ -392,12 +392,15 @@ def plan(analysis, which=FUNCTIONS):
         fixed={p.name: float(v) for p, v in analysis.parameters.items()} if analysis.numeric else {},
         generators=generators,
         functions=functions,
-        notes=tuple(
-            f"({sp.sstr(f.expr)}){'^' + str(f.multiplicity) if f.multiplicity > 1 else ''}: {f.kind}, {f.meaning}"
-            for f in analysis.factors
-            if f.kind != "essential"
-        ),
+        notes=tuple(_note(f) for f in analysis.factors if f.kind != "essential"),
     )
+
+
+def _note(factor):
+    expr = sp.sstr(factor.expr)
+    if factor.multiplicity > 1:
+        expr = f"({expr})^{factor.multiplicity}" if len(sp.Add.make_args(factor.expr)) > 1 else f"{expr}^{factor.multiplicity}"
+    return f"{expr}  ({factor.kind})" if factor.kind == "constant" else f"{expr}  ({factor.kind}: {factor.meaning})"
 
 
 # -- rendering, shared ---------------------------------------------------------------
