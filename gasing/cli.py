@@ -43,10 +43,10 @@ examples:
   gasing list
   gasing derive four_bar
   gasing derive rrprr_3sps --format python -o rrprr_3sps.py
-  gasing derive my_robot.toml --format c -o my_robot.h --param r_b=2.5
+  gasing derive derivations/rrprr_3sps.toml --format c -o rrprr_3sps.h --param r_b=2.5
   gasing derive four_bar --format latex -o four_bar.tex
   gasing check rrprr_3sps --at theta1=0 theta2=0 d3=1.5 theta4=0 theta5=0
-  gasing check four_bar --at theta1=pi/3 theta2=-pi/2 c=sqrt(2) --json
+  gasing check four_bar --at theta1=pi/2 theta2=-pi/2 c=sqrt(5) --json
 
 TARGET is a bundled mechanism (see `gasing list`) or a TOML spec file.
 Values are numbers or expressions such as pi/4 or sqrt(2)/2 (angles in radians).
@@ -318,12 +318,15 @@ def _derive(args, stdout, stderr):
 def _twist_json(twist):
     if twist is None:
         return None
+    def floats(v):
+        return [x + 0.0 for x in v]  # + 0.0: no "-0.0"
+
     return {
         "kind": twist.kind,
-        "pitch": None if math.isinf(twist.pitch) else twist.pitch,
-        "direction": list(twist.direction),
-        "point": None if twist.point is None else list(twist.point),
-        "wrench": list(twist.wrench),
+        "pitch": None if math.isinf(twist.pitch) else twist.pitch + 0.0,
+        "direction": floats(twist.direction),
+        "point": None if twist.point is None else floats(twist.point),
+        "wrench": floats(twist.wrench),
     }
 
 

@@ -220,6 +220,18 @@ def test_help_has_examples():
     assert code == 0 and "--format" in out and "examples:" in out
 
 
+def test_the_help_examples_run(tmp_path, monkeypatch):
+    monkeypatch.chdir(DERIVATIONS.parent)
+    examples = [line.split()[1:] for line in cli._EXAMPLES.splitlines() if line.startswith("  gasing ")]
+    assert len(examples) >= 5
+    for argv in examples:
+        if "-o" in argv:
+            i = argv.index("-o") + 1
+            argv[i] = str(tmp_path / argv[i])
+        code, _, err = run(*argv)
+        assert code == 0, (argv, err)
+
+
 def test_version_names_gasing_and_sympy():
     code, out, _ = run("--version")
     assert code == 0 and gasing.__version__ in out and sp.__version__ in out
