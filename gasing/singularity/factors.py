@@ -186,6 +186,30 @@ def _leg_degeneracy(derivation, evaluator, points):
     return None
 
 
+def _extract_cosines(ring, p, factors):
+    """Split off the factors cos θ that the normal form hides.
+
+    In Q[c, s]/(c² + s² - 1), cos θ divides f = A c + B (A, B free of c) iff f vanishes
+    where c = 0, s = ±1, i.e. iff B(s = 1) = B(s = -1) = 0; then B = (1 - s²) B' = c² B'
+    and f = c (A + c B'), again a normal form. (sin θ factors are polynomial factors and
+    are found by the ordinary factorisation.) Typical source: two axes of a leg aligning,
+    like the gimbal lock of a sphere modelled as three revolutes.
+    """
+    R = ring.ring
+    for ic, is_ in ring._trig_pairs:
+        c, s = R.gens[ic], R.gens[is_]
+        while p and p.degree(c) == 1 or (p and p.degree(c) == 0 and p.degree(s) >= 2):
+            a, b = p.coeff_wrt(c, 1), p.coeff_wrt(c, 0)
+            if not b:
+                break  # f = A c: the ordinary factorisation finds c
+            if b.evaluate(s, 1) or b.evaluate(s, -1):
+                break
+            b1 = b.exquo(1 - s**2)
+            factors.append((c, 1))
+            p = ring.reduce(a + c * b1)
+    return p
+
+
 def factor_normal_form(ring, p):
     """Exact factorisation of a normal-form element: ``(constant, [(factor, multiplicity)])``.
 
@@ -220,6 +244,7 @@ def factor_normal_form(ring, p):
         const *= c
         factors.extend(pairs)
 
+    p = _extract_cosines(ring, p, factors)
     rec(p)
     # merge repeated factors (a sympy factor_list never repeats; a monomial split may)
     merged = {}
@@ -261,7 +286,7 @@ def factorise(derivation, evaluator):
     # Normalisation changed the scalar: the constant is what is left, computed exactly
     product = ring.one
     for f, fac in factors:
-        product = product * f**fac.multiplicity
+        product = ring.reduce(product * f**fac.multiplicity)  # products live in the quotient ring
     ratio = sp.nsimplify(ring.to_expr(derivation.reduced.exquo(product)))
     out = []
     if ratio != 1:
