@@ -98,3 +98,25 @@ def test_notebook_runs_top_to_bottom(executed, name):
     pngs = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs if "image/png" in o.get("data", {})]
     assert len(pngs) >= 2
     assert all(base64.b64decode(o["data"]["image/png"])[:8] == b"\x89PNG\r\n\x1a\n" for o in pngs)
+
+
+def text_outputs(nb):
+    """Every text output of every code cell (plain, LaTeX, stdout), in order."""
+    out = []
+    for c in nb.cells:
+        if c.cell_type != "code":
+            continue
+        for o in c.outputs:
+            if o.output_type == "stream":
+                out.append(("stream", o.name, o.text))
+            for key in ("text/plain", "text/latex", "text/markdown"):
+                if key in o.get("data", {}):
+                    out.append((c.source[:40], key, o["data"][key]))
+    return out
+
+
+@pytest.mark.parametrize("name", sorted(EQUATIONS))
+def test_committed_outputs_are_not_stale(executed, name):
+    """The committed notebook shows what gasing computes now (regenerate: python notebooks/build.py)."""
+    committed = nbformat.read(NOTEBOOKS / name, as_version=4)
+    assert text_outputs(committed) == text_outputs(executed[name]), "stale outputs: run python notebooks/build.py"
