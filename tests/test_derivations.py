@@ -9,7 +9,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import sympy as sp
 
+import gasing
 from gasing.export import regen
 
 DERIVATIONS = Path(__file__).resolve().parent.parent / "derivations"
@@ -243,7 +245,6 @@ class ThreeRPS:
 
 @pytest.fixture(scope="module")
 def three_rps():
-    import gasing
     from gasing.mechanism.spec import read_spec
 
     spec = read_spec(DERIVATIONS / "more" / "three_rps.toml")
@@ -265,14 +266,13 @@ def test_three_rps_condition_is_the_force_determinant(three_rps):
                 continue
             assert np.max(np.abs(closure(*q))) < 1e-10
             on_closure += 1
-        t1, d1, p1, p2, p3 = q
-        ratios.append(condition(*q) * d1 / (np.cos(p2) * np.linalg.det(robot.forces(q))))
+        ratios.append(condition(*q) * q[1] / np.linalg.det(robot.forces(q)))
     ratios = np.array(ratios)
     assert on_closure > 50
-    # equal up to a constant, but for d1 (a leg factor gasing splits off) and cos φ2, the gimbal
-    # lock of the three revolutes modelling leg 1's S joint, which the condition keeps (the
-    # factorisation works in the normal-form ring, where c² = 1 - s² hides a factor cos φ2)
+    # equal up to a constant, but for d1: a leg factor gasing splits off (as it does cos φ2, the
+    # gimbal lock of the three revolutes modelling leg 1's S joint, which the forces ignore)
     assert np.ptp(ratios) <= 1e-8 * np.abs(ratios).mean()
+    assert any(f.kind == "leg" and f.expr.has(sp.cos(gasing.symbol("phi2"))) for f in three_rps.factors)
 
 
 def test_three_rps_platform_plane_through_a_leg_and_its_axis_is_singular(three_rps):
