@@ -49,6 +49,12 @@ def _instantiate(terms, values, one):
     return out
 
 
+def _element_label(i, el):
+    """``chain[3] (1S2)``: 1-based, like spec-file key paths, with the joint's name."""
+    name = getattr(el, "name", "") or getattr(el, "variable", "")
+    return f"chain[{i + 1}]" + (f" ({name})" if name else "")
+
+
 class Motion:
     """A rigid motion as its action on screws (6x6) and on points (3x3 rotation + offset)."""
 
@@ -139,7 +145,10 @@ class Kinematics:
         expr = sp.sympify(expr)
         if self.values:
             expr = expr.xreplace(self.values)
-        return self.ring.from_expr(expr, where)
+        try:
+            return self.ring.from_expr(expr, where)
+        except ValueError as err:  # the ring knows nothing of mechanisms: say it as one
+            raise MechanismError(str(err)) from None
 
     def vector(self, v, where):
         return tuple(self.convert(c, where) for c in v)
@@ -176,7 +185,7 @@ class Kinematics:
         return Motion(line, eye.rot, list(vec))
 
     def element_motion(self, i, el):
-        where = f"chain[{i}]"
+        where = _element_label(i, el)
         if isinstance(el, Revolute):
             th = el.variable
             return self.rotation(el.axis, el.point, (self.ring.cos[th], self.ring.sin[th]), where)
@@ -217,7 +226,7 @@ class Kinematics:
         for i, el in enumerate(self.mechanism.chain):
             if isinstance(el, (Translate, Rotate)):
                 continue
-            where = f"chain[{i}] ({el.name or el.variable})"
+            where = _element_label(i, el)
             if isinstance(el, Revolute):
                 n = self.vector(el.axis, where)
                 p = self.vector(el.point, where)

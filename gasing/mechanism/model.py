@@ -431,9 +431,9 @@ class Mechanism:
         for i, el in enumerate(self.chain):
             for attr in ("axis", "point", "vector"):
                 for c in getattr(el, attr, ()) or ():
-                    yield f"chain[{i}].{attr}", c
+                    yield f"chain[{i + 1}].{attr}", c
             if isinstance(el, Rotate):
-                yield f"chain[{i}].angle", el.angle
+                yield f"chain[{i + 1}].angle", el.angle
         for leg in self.legs:
             for j in leg.joints:
                 for c in _joint_components(j):

@@ -19,7 +19,7 @@ import sympy as sp
 
 from ..errors import ConfigurationError
 from .derive import derive
-from .factors import factorise, normalise
+from .factors import Factor, factorise, normalise
 from .numeric import Evaluator
 from .numeric import relative_rank_gap
 from .twist import SINGULAR_TOL, constraint_gap, leg_singularities, twist_at, wrench_matrix
@@ -106,6 +106,20 @@ class Analysis:
         degenerate instead.
         """
         return [self._d.ring.to_expr(c) for c in self._constraint]
+
+    @functools.cached_property
+    def leg_factors(self):
+        """Every leg's own singularities: ``Factor(kind="leg")`` for each factor of the
+        legs' passive-blade contents — the base leg's are also in :attr:`factors`; the
+        other legs' were split off their duals (e.g. a U joint whose fixed axes turn
+        coplanar with its leg) and are not part of the reduced condition."""
+        from .factors import _leg_meaning, leg_factors
+
+        out = []
+        for j, f, m in leg_factors(self._d, self._evaluator):
+            note = "" if j == self._d.base else " — split off the leg's dual, not in the reduced condition"
+            out.append(Factor(self._d.ring.to_expr(f), m, "leg", _leg_meaning(self._d, self._evaluator, j, f, note)))
+        return tuple(out)
 
     @functools.cached_property
     def constraint_factors(self):

@@ -58,7 +58,8 @@ class Derivation:
     legs: list
     base: int
     reduced: object  # ring element: the wedge of the blades of non-freedom / Π g_j
-    contents: dict  # leg index -> g_j (ring element) split off that leg's dual
+    contents: dict  # leg index -> g_j (ring element) split off that leg's blade of non-freedom
+    base_content: object  # gcd of the base leg's passive-blade coordinates (divides ``reduced``)
     leg_duals: dict  # leg index -> primitive dual (tuple of ring elements), for a_j = 1 legs
     constraint: list  # ring elements: coefficients of the wedge of the dummy duals (primitive)
     constraint_contents: dict  # leg index -> h_j split off that leg's constraint wrenches
@@ -160,7 +161,10 @@ def build_ring(mechanism, numeric):
     angles = [v.symbol for v in mechanism.variables if v.kind == "angle"]
     lengths = [v.symbol for v in mechanism.variables if v.kind == "length"]
     params = [] if numeric else list(mechanism.parameters)
-    ring = TrigRing(angles, lengths, params, _collect_radicals(mechanism, values))
+    try:
+        ring = TrigRing(angles, lengths, params, _collect_radicals(mechanism, values))
+    except ValueError as err:
+        raise MechanismError(f"mechanism {mechanism.name!r}: {err}") from None
     return ring, values
 
 
@@ -460,7 +464,6 @@ def constraint_blade(mechanism, ring, kin, values, systems):
     (they vanish together at a constraint singularity) and ``{leg: h_j}``, whose zero sets
     are where a leg's own constraint wrenches degenerate.
     """
-    n = mechanism.dimension
     blade = {(): ring.one}
     contents = {}
     any_dummy = False
@@ -510,6 +513,8 @@ def derive(mechanism, numeric=False):
             "share a twist)"
         )
     constraint, constraint_contents = constraint_blade(mechanism, ring, kin, values, systems)
+    passive_blade = exterior.wedge_vectors(systems[base].passive, ring.zero)
+    base_content = _content([ring.reduce(v) for v in passive_blade.values()], ring.zero) or ring.one
     return Derivation(
         mechanism=mechanism,
         ring=ring,
@@ -519,6 +524,7 @@ def derive(mechanism, numeric=False):
         base=base,
         reduced=reduced,
         contents=contents,
+        base_content=base_content,
         leg_duals=leg_duals,
         constraint=constraint,
         constraint_contents=constraint_contents,

@@ -5,9 +5,10 @@ A factor is
 * ``constant`` — a number (including the radicals of the layout);
 * ``design`` — it involves design parameters only: the design is degenerate where it
   vanishes (a zero radius, a zero link length);
-* ``leg`` — on its zero set some leg's own joint screws are dependent (a leg
-  singularity, e.g. d3 = 0 makes ¹S2 and ¹S4 coincide), found by sampling the zero set
-  and checking each leg's screws numerically (SVD);
+* ``leg`` — on its zero set a leg's own passive screws are dependent (a leg
+  singularity, e.g. d3 = 0 makes ¹S2 and ¹S4 coincide): exactly the factors of the
+  content of the leg's passive blade (the gcd of its Plücker coordinates); the joints
+  involved are named by sampling the zero set and checking the screws (SVD);
 * ``essential`` — the singularity proper: the legs' passive twist systems share a twist.
 """
 
@@ -164,26 +165,50 @@ def sample_zero_set(ring, p, values, count=4, seed=7):
     return points
 
 
-def _leg_degeneracy(derivation, evaluator, points):
-    """The first leg whose real joint screws are dependent at all the sample points."""
-    if not points:
-        return None
-    for j, leg in enumerate(derivation.legs):
-        f = evaluator.function(("leg", j), [list(s) for s in leg.screws])
-        idx = leg.indices("active", "passive")
-        bad = []
-        for pt in points:
-            vals = [pt[i] for i in range(derivation.ring.ring.ngens)]
-            m = np.array(f(*vals), dtype=float)[idx]
-            if relative_rank_gap(m) < 1e-8:
-                s = np.linalg.svd(m.T)[2][-1]
-                bad.append({leg.names[idx[i]] for i in range(len(idx)) if abs(s[i]) > 1e-6})
-            else:
-                break
-        else:
-            joints = sorted(set.union(*bad)) if bad else []
-            return leg.name, joints
-    return None
+def _dependent_joints(derivation, evaluator, leg_index, points):
+    """Names of the joints of one leg that are dependent at sample points of a zero set."""
+    leg = derivation.legs[leg_index]
+    f = evaluator.function(("leg", leg_index), [list(s) for s in leg.screws])
+    idx = leg.indices("active", "passive")
+    names = set()
+    for pt in points:
+        vals = [pt[i] for i in range(derivation.ring.ring.ngens)]
+        m = np.array(f(*vals), dtype=float)[idx]
+        if m.shape[0] <= m.shape[1] and relative_rank_gap(m) < 1e-8:
+            v = np.linalg.svd(m.T)[2][-1]
+            names |= {leg.names[idx[i]] for i in range(len(idx)) if abs(v[i]) > 1e-6}
+    return sorted(names)
+
+
+def _leg_meaning(derivation, evaluator, leg_index, f, note=""):
+    params = dict(derivation.mechanism.parameters)
+    joints = _dependent_joints(derivation, evaluator, leg_index, sample_zero_set(derivation.ring, f, params))
+    what = f"joints {', '.join(joints)} dependent" if joints else "its joint screws dependent"
+    return f"leg {derivation.legs[leg_index].name} singular ({what}){note}"
+
+
+def leg_factors(derivation, evaluator):
+    """The legs' own degeneracies: factors of each leg's passive-blade content g_j.
+
+    For the base leg g_b divides the reduced condition (which is linear in the base
+    blade's Plücker coordinates); for the other legs g_j was split off their duals before
+    the reduced condition was formed. Returns ``[(leg index, poly, multiplicity)]``.
+    """
+    ring = derivation.ring
+    kinds = _generator_kinds(ring)
+    out = []
+    contents = dict(derivation.contents)
+    contents[derivation.base] = derivation.base_content
+    for j in sorted(contents):
+        g = contents[j]
+        if g is None or g.is_ground:
+            continue
+        _, pairs = factor_normal_form(ring, g)
+        for f, m in pairs:
+            if {kinds[i][0] for i in _used(f)} <= {"radical"}:
+                continue
+            out.append((j, normalise(ring, f), m))
+    return out
 
 
 def _extract_cosines(ring, p, factors):
@@ -258,11 +283,21 @@ def factor_normal_form(ring, p):
 
 
 def factorise(derivation, evaluator):
-    """Factor the reduced condition and classify each factor."""
+    """Factor the reduced condition and classify each factor (see the module docstring).
+
+    A factor is a *leg* factor for as many powers as it has in the base leg's
+    passive-blade content (an exact, algebraic test); any further power of the same
+    polynomial is essential — a genuine singularity that coincides with the leg's.
+    """
     ring = derivation.ring
     const, pairs = factor_normal_form(ring, derivation.reduced)
     kinds = _generator_kinds(ring)
+    base_legs = {}
+    for j, f, m in leg_factors(derivation, evaluator):
+        if j == derivation.base:
+            base_legs[f] = m
     factors = []
+    essential_meaning = "singularity: the legs' passive twist systems share a twist (Eq. 15)"
     for f, m in pairs:
         used = _used(f)
         used_kinds = {kinds[i][0] for i in used}
@@ -273,16 +308,12 @@ def factorise(derivation, evaluator):
         if used_kinds <= {"radical", "param"}:
             factors.append((f, Factor(expr, m, "design", f"degenerate design where {sp.sstr(expr)} = 0")))
             continue
-        params = {p: v for p, v in derivation.mechanism.parameters.items()}
-        leg = _leg_degeneracy(derivation, evaluator, sample_zero_set(ring, f, params))
-        if leg is not None:
-            name, joints = leg
-            what = f"joints {', '.join(joints)} dependent" if joints else "its joint screws dependent"
-            factors.append((f, Factor(expr, m, "leg", f"leg {name} singular ({what})")))
-        else:
-            factors.append(
-                (f, Factor(expr, m, "essential", "singularity: the legs' passive twist systems share a twist (Eq. 15)"))
-            )
+        k = min(base_legs.get(f, 0), m)
+        if k:
+            factors.append((f, Factor(expr, k, "leg", _leg_meaning(derivation, evaluator, derivation.base, f))))
+        if m > k:
+            note = " — where leg " + derivation.legs[derivation.base].name + " is also singular" if k else ""
+            factors.append((f, Factor(expr, m - k, "essential", essential_meaning + note)))
     # Normalisation changed the scalar: the constant is what is left, computed exactly
     product = ring.one
     for f, fac in factors:
@@ -294,4 +325,6 @@ def factorise(derivation, evaluator):
     order = {"constant": 0, "design": 1, "leg": 2, "essential": 3}
     rest = sorted((fac for _, fac in factors), key=lambda fac: (order[fac.kind], len(str(fac.expr)), str(fac.expr)))
     essential_polys = [(f, fac.multiplicity) for f, fac in factors if fac.kind == "essential"]
+    if any(fac.kind == "leg" for _, fac in factors) and not derivation.base_content:
+        raise AssertionError("leg factor without a base content")
     return out + rest, essential_polys
