@@ -48,3 +48,20 @@ def test_gimbal_lock_of_a_three_revolute_sphere_is_a_leg_factor():
     assert any(f.expr == sp.cos(phi2) and "1S.1" in f.meaning and "1S.3" in f.meaning for f in legs)
     # the essential condition no longer vanishes identically on cos φ2 = 0
     assert sp.expand(an.condition.subs(phi2, sp.pi / 2)) != 0
+
+
+def test_a_leg_factor_with_a_genuine_power_keeps_it_essential():
+    """Swap the sphere's first two axes in the 3-RPS chain: cos φ2 then divides the reduced
+    condition twice — once for the gimbal lock (leg 1's screws), once as a genuine singularity
+    (the platform plane holds leg 1 and its R axis). Only the first power is a leg factor."""
+    from dataclasses import replace
+
+    base = gasing.models.three_rps()
+    chain = list(base.chain)
+    i1 = next(i for i, el in enumerate(chain) if getattr(el, "name", "") == "1S.1")
+    chain[i1], chain[i1 + 1] = replace(chain[i1], axis=(0, 1, 0)), replace(chain[i1 + 1], axis=(1, 0, 0))
+    an = gasing.analyze(replace(base, chain=tuple(chain)), numeric=True)
+    phi2 = gasing.symbol("phi2")
+    cos_factors = {f.kind: f.multiplicity for f in an.factors if f.expr == sp.cos(phi2)}
+    assert cos_factors == {"leg": 1, "essential": 1}
+    assert sp.expand(an.condition.subs(phi2, sp.pi / 2)) == 0
