@@ -33,6 +33,7 @@ from .mechanism import (
     Variable,
     symbol,
 )
+from .mechanism.spec import read_spec
 from .singularity.analysis import Analysis, analyze
 from .singularity.twist import Twist
 
@@ -42,7 +43,7 @@ except PackageNotFoundError:  # pragma: no cover - running from a source tree
     __version__ = "0.1.0"
 
 __all__ = [
-    "analyze", "Analysis", "Twist", "models",
+    "analyze", "Analysis", "Twist", "models", "read_spec",
     "Mechanism", "Leg", "Joint", "Revolute", "Prismatic", "Translate", "Rotate",
     "Distance", "Plane", "Cross", "LEG", "Variable", "symbol",
     "GasingError", "MechanismError", "DegenerateLegError", "SpecError",
