@@ -49,13 +49,7 @@ def by_gid(ax, gid):
     return found[0] if len(found) == 1 else found
 
 
-def rot(axis, t):
-    c, s = np.cos(t), np.sin(t)
-    if axis == "x":
-        return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
-    if axis == "y":
-        return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
-    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+from independent import rot  # noqa: E402  (the independent numpy model's rotation matrices)
 
 
 def four_bar_design(t1, t2, a=2, b=2, d=3):
