@@ -141,12 +141,16 @@ def twist_at(derivation, leg_screws, config_text, tol=SINGULAR_TOL):
     s6 = s6 / (np.linalg.norm(s6[:3]) if kind != "translation" else np.linalg.norm(s6[3:]))
     wrench = np.concatenate([s6[3:], s6[:3]])
     wrench = wrench / np.linalg.norm(wrench)
+    def clean(v):  # round floating-point noise (relative 1e-12) to exact zeros
+        scale = max(float(np.max(np.abs(v))), 1.0)
+        return tuple(_clean(float(x), scale) + 0.0 for x in v)
+
     return Twist(
         kind=kind,
-        pitch=pitch,
-        direction=tuple(float(x) for x in d),
-        point=None if point is None else tuple(float(x) for x in point),
-        screw=tuple(float(x) for x in s6),
-        wrench=tuple(float(x) for x in wrench),
+        pitch=_clean(pitch, 1.0) + 0.0 if np.isfinite(pitch) else pitch,
+        direction=clean(d),
+        point=None if point is None else clean(point),
+        screw=clean(s6),
+        wrench=clean(wrench),
         gap=gap,
     )
