@@ -187,10 +187,6 @@ def equations(analysis):
     )
 
 
-def _g6_equal(a, b):
-    return all(sp.expand(x - y) == 0 for x, y in zip(a, b))
-
-
 def four_bar_equations(analysis):
     """Eqs. (16)-(22) for the four-bar (Sec. 3.1)."""
     d = analysis.derivation

@@ -421,4 +421,5 @@ class Analysis:
 
     @functools.cached_property
     def essential_factors(self):
+        """The essential factors alone (those :attr:`condition` is the product of)."""
         return tuple(f for f in self.factors if f.kind == "essential")

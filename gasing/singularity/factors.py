@@ -292,10 +292,8 @@ def factorise(derivation, evaluator):
     ring = derivation.ring
     const, pairs = factor_normal_form(ring, derivation.reduced)
     kinds = _generator_kinds(ring)
-    base_legs = {}
-    for j, f, m in leg_factors(derivation, evaluator):
-        if j == derivation.base:
-            base_legs[f] = m
+    _, pairs_b = factor_normal_form(ring, derivation.base_content)
+    base_legs = {normalise(ring, f): m for f, m in pairs_b if not {kinds[i][0] for i in _used(f)} <= {"radical"}}
     factors = []
     essential_meaning = "singularity: the legs' passive twist systems share a twist (Eq. 15)"
     for f, m in pairs:
@@ -325,6 +323,4 @@ def factorise(derivation, evaluator):
     order = {"constant": 0, "design": 1, "leg": 2, "essential": 3}
     rest = sorted((fac for _, fac in factors), key=lambda fac: (order[fac.kind], len(str(fac.expr)), str(fac.expr)))
     essential_polys = [(f, fac.multiplicity) for f, fac in factors if fac.kind == "essential"]
-    if any(fac.kind == "leg" for _, fac in factors) and not derivation.base_content:
-        raise AssertionError("leg factor without a base content")
     return out + rest, essential_polys

@@ -64,8 +64,6 @@ class Evaluator:
             out.append(np.array(f(*vals), dtype=float))
         return out
 
-    def value(self, key, element, config):
-        return float(self.function(key, element)(*self.generator_values(config)))
 
 
 def _lookup(config, sym):
