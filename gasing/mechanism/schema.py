@@ -1,0 +1,276 @@
+"""A JSON Schema of the spec format, generated from the reader's own key tables.
+
+The keys come from :mod:`gasing.mechanism.spec` (``_TOP_KEYS``, ``_CHAIN_KEYS``,
+``_JOINT_KEYS``, ``_LEG_KEYS`` and the closure tables); this module says only what each
+key holds (:data:`VALUES`) and which keys a table cannot do without (:data:`REQUIRED`).
+A key the reader accepts that has no entry in :data:`VALUES` is an error here, so the
+schema cannot silently fall behind the reader. ``gasing/spec.schema.json`` is the
+generated file shipped in the package (editors read it: taplo, Even Better TOML); a test
+regenerates it and compares the bytes.
+
+Usage::
+
+    python -m gasing.mechanism.schema            # print the schema
+    python -m gasing.mechanism.schema --write    # rewrite gasing/spec.schema.json
+
+>>> s = schema()
+>>> s["properties"]["subspace"]["enum"]
+['spatial', 'planar']
+>>> sorted(s["definitions"]["closure"]["anyOf"][0]["required"])
+['expression', 'label']
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from . import spec
+from .model import SUBSPACES
+
+__all__ = ["VALUES", "REQUIRED", "SCHEMA_PATH", "schema", "schema_text", "key_tables"]
+
+#: Where the generated schema is shipped.
+SCHEMA_PATH = Path(__file__).resolve().parent.parent / "spec.schema.json"
+
+#: Schema id (a name, not a location: the file is in the package).
+SCHEMA_ID = "https://gasing.invalid/spec.schema.json"
+
+_VALUE = {"$ref": "#/definitions/value"}
+_VECTOR = {"$ref": "#/definitions/vector"}
+_AXIS = {"$ref": "#/definitions/axis"}
+
+
+def _text(description):
+    return {"type": "string", "description": description}
+
+
+#: What each key holds: ``{table: {key: schema fragment}}``; a fragment's description is
+#: the key's documentation in the reference (docs/ and editors' hover text).
+VALUES = {
+    "top": {
+        "name": _text("The mechanism's name (default: the file's stem)."),
+        "description": _text("One line describing the mechanism."),
+        "subspace": {
+            "enum": list(SUBSPACES),
+            "default": "spatial",
+            "description": "The twist space of the platform: spatial (6) or planar (3).",
+        },
+        "chain_leg": {
+            "type": "string",
+            "default": "1",
+            "description": "The name of the generating leg, the one the pose chain describes.",
+        },
+        "parameters": {
+            "type": "object",
+            "description": "Design parameters: name = default value (a number or a constant expression).",
+            "propertyNames": {"pattern": "^[A-Za-z][A-Za-z0-9_]*$"},
+            "additionalProperties": _VALUE,
+        },
+        "chain": {
+            "type": "array",
+            "minItems": 1,
+            "description": "The platform pose chain, base to platform: the generating leg's joints "
+            "(R, P) and fixed motions (translate, rotate).",
+            "items": {"$ref": "#/definitions/chain_element"},
+        },
+        "chain_dummies": {
+            "type": "array",
+            "description": "Dummy (locked) joints completing the generating leg.",
+            "items": {"$ref": "#/definitions/dummy_joint"},
+        },
+        "legs": {
+            "type": "array",
+            "description": "The other legs, each anchored at the base and the platform.",
+            "items": {"$ref": "#/definitions/leg"},
+        },
+        "closures": {
+            "type": "array",
+            "description": "Loop-closure equations: a distance, a plane or an expression equal to zero.",
+            "items": {"$ref": "#/definitions/closure"},
+        },
+        "extra_variables": {
+            "type": "object",
+            "description": "Configuration variables not in the pose chain: name = \"angle\" | \"length\".",
+            "propertyNames": {"pattern": "^[A-Za-z][A-Za-z0-9_]*$"},
+            "additionalProperties": {"enum": ["angle", "length"]},
+        },
+    },
+    "chain": {
+        "kind": {"description": "R (revolute), P (prismatic), translate or rotate."},
+        "name": _text("The joint's name, as the paper writes it (e.g. 1S1)."),
+        "variable": {"type": "string", "pattern": "^[A-Za-z][A-Za-z0-9_]*$",
+                     "description": "The joint variable: an angle (R) or a length (P)."},
+        "axis": {**_VECTOR, "description": "The joint axis (R, P) or rotation axis (rotate), in the frame reached so far."},
+        "point": {**_VECTOR, "description": "A point on the revolute axis (default: the origin of the current frame)."},
+        "role": {"enum": ["active", "passive"], "default": "passive", "description": "Driven (active) or passive."},
+        "vector": {**_VECTOR, "description": "The fixed translation."},
+        "angle": {**_VALUE, "description": "The fixed rotation angle (radians)."},
+    },
+    "joint": {
+        "kind": {"description": "R, P, U or S."},
+        "name": _text("The joint's name (e.g. 2S1)."),
+        "role": {"enum": ["active", "passive", "dummy"], "default": "passive",
+                 "description": "Driven (active), passive, or dummy (locked, completes the leg)."},
+        "frame": {"enum": ["base", "platform"], "default": "base",
+                  "description": "Whether point and axis are fixed in the base or move with the platform."},
+        "point": {**_VECTOR, "description": "The joint's centre or a point on its axis."},
+        "axis": {**_AXIS, "description": "The joint axis: 3 values, \"LEG\" (along the leg) or {cross = [a, b]}."},
+        "axes": {"type": "array", "minItems": 2, "maxItems": 2, "items": _AXIS,
+                 "description": "The two axes of a universal joint, base side first."},
+    },
+    "leg": {
+        "name": {"type": ["string", "integer"], "description": "The leg's name (the paper's leg number)."},
+        "joints": {"type": "array", "minItems": 1, "items": {"$ref": "#/definitions/joint"},
+                   "description": "The leg's joints, base to platform."},
+        "base_anchor": {**_VECTOR, "description": "Where the leg meets the base (default: its first joint's point)."},
+        "platform_anchor": {**_VECTOR,
+                            "description": "Where the leg meets the platform, in the platform frame "
+                            "(default: its last joint's point)."},
+    },
+    "closure": {
+        "label": _text("What the closure says, in words (e.g. |C - D| = c)."),
+        "expression": {**_VALUE, "description": "An expression in the variables and parameters equal to zero."},
+        "base_point": {**_VECTOR, "description": "A point fixed in the base."},
+        "platform_point": {**_VECTOR, "description": "A point fixed in the platform (platform frame)."},
+        "length": {**_VALUE, "description": "The distance between base_point and the moved platform_point."},
+        "normal": {**_VECTOR, "description": "The normal (base frame) of the plane through base_point that "
+                   "contains the moved platform_point."},
+    },
+}
+
+#: Keys a table cannot do without (the reader reports "missing key" otherwise).
+REQUIRED = {
+    "chain": {"R": ("kind", "variable"), "P": ("kind", "variable"), "translate": ("kind", "vector"),
+              "rotate": ("kind", "axis", "angle")},
+    "joint": {"R": ("kind", "name", "point", "axis"), "P": ("kind", "name", "axis"),
+              "U": ("kind", "name", "point", "axes"), "S": ("kind", "name", "point")},
+    "leg": ("name", "joints"),
+    "closure": {"expression": spec._EXPRESSION_KEYS, "distance": spec._DISTANCE_KEYS, "plane": spec._PLANE_KEYS},
+}
+
+
+def key_tables():
+    """The reader's key tables: ``{(table, variant): keys}`` with variant None where a
+    table has one form."""
+    tables = {("top", None): spec._TOP_KEYS, ("leg", None): spec._LEG_KEYS}
+    tables |= {("chain", k): keys for k, keys in spec._CHAIN_KEYS.items()}
+    tables |= {("joint", k): keys for k, keys in spec._JOINT_KEYS.items()}
+    tables |= {
+        ("closure", "expression"): spec._EXPRESSION_KEYS,
+        ("closure", "distance"): spec._DISTANCE_KEYS,
+        ("closure", "plane"): spec._PLANE_KEYS,
+    }
+    return tables
+
+
+def _properties(table, keys, where):
+    out = {}
+    for key in keys:
+        if key not in VALUES[table]:
+            raise KeyError(
+                f"spec key {where}.{key} has no schema entry: say what it holds in "
+                "gasing.mechanism.schema.VALUES and regenerate (python -m gasing.mechanism.schema --write)"
+            )
+        out[key] = dict(VALUES[table][key])
+    return out
+
+
+def _variant(table, kind, keys, required, extra=None):
+    props = _properties(table, keys, f"{table}[{kind}]")
+    if "kind" in props:
+        props["kind"] = {**props["kind"], "const": kind}
+    if extra:
+        for key, value in extra.items():
+            props[key] = {**props[key], **value}
+    return {
+        "title": f"{table} {kind}",
+        "type": "object",
+        "properties": props,
+        "required": list(required),
+        "additionalProperties": False,
+    }
+
+
+def schema():
+    """The JSON Schema (draft-07, which taplo reads) of a spec file, as a dict."""
+    top = _properties("top", spec._TOP_KEYS, "top")
+    chain = [_variant("chain", k, keys, REQUIRED["chain"][k]) for k, keys in spec._CHAIN_KEYS.items()]
+    joints = [_variant("joint", k, keys, REQUIRED["joint"][k]) for k, keys in spec._JOINT_KEYS.items()]
+    dummies = [
+        _variant("joint", k, keys, REQUIRED["joint"][k], {"role": {"enum": ["dummy"], "default": "dummy"}})
+        for k, keys in spec._JOINT_KEYS.items()
+    ]
+    closures = [
+        _variant("closure", v, keys, REQUIRED["closure"][v])
+        for v, keys in (("expression", spec._EXPRESSION_KEYS), ("distance", spec._DISTANCE_KEYS),
+                        ("plane", spec._PLANE_KEYS))
+    ]
+    leg = {
+        "title": "leg",
+        "type": "object",
+        "properties": _properties("leg", spec._LEG_KEYS, "legs[]"),
+        "required": list(REQUIRED["leg"]),
+        "additionalProperties": False,
+    }
+    return {
+        "$schema": "http://json-schema.org/draft-07/schema#",
+        "$id": SCHEMA_ID,
+        "title": "gasing mechanism spec",
+        "description": "A parallel manipulator for gasing (TOML). Generated from gasing.mechanism.spec; "
+        "do not edit: python -m gasing.mechanism.schema --write.",
+        "type": "object",
+        "properties": top,
+        "required": ["chain"],
+        "additionalProperties": False,
+        "definitions": {
+            "value": {
+                "description": "A number or an expression in the safe expression language "
+                "(+ - * / ^, sqrt, sin, cos, tan, pi, the parameters and variables).",
+                "anyOf": [{"type": "number"}, {"type": "string", "minLength": 1}],
+            },
+            "vector": {"type": "array", "minItems": 3, "maxItems": 3, "items": _VALUE},
+            "axis": {
+                "anyOf": [
+                    {"$ref": "#/definitions/vector"},
+                    {"const": "LEG", "description": "Along the leg (base anchor to platform anchor)."},
+                    {
+                        "type": "object",
+                        "properties": {"cross": {"type": "array", "minItems": 2, "maxItems": 2,
+                                                 "items": {"$ref": "#/definitions/axis"}}},
+                        "required": ["cross"],
+                        "additionalProperties": False,
+                        "description": "The cross product of two axes.",
+                    },
+                ]
+            },
+            "chain_element": {"anyOf": chain},
+            "joint": {"anyOf": joints},
+            "dummy_joint": {"anyOf": dummies},
+            "leg": leg,
+            "closure": {"anyOf": closures},
+        },
+    }
+
+
+def schema_text():
+    """The schema as the shipped file's text (sorted keys nowhere: the reader's order)."""
+    return json.dumps(schema(), indent=2, ensure_ascii=False) + "\n"
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="python -m gasing.mechanism.schema", description=__doc__.split("\n\n")[0])
+    parser.add_argument("--write", action="store_true", help=f"rewrite {SCHEMA_PATH.name} in the package")
+    args = parser.parse_args(argv)
+    if args.write:
+        SCHEMA_PATH.write_text(schema_text(), encoding="utf-8", newline="\n")
+        print(SCHEMA_PATH)
+    else:
+        sys.stdout.write(schema_text())
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
