@@ -22,7 +22,7 @@ import sympy as sp
 
 from . import models
 from .errors import GasingError
-from .export import codegen, latex
+from .export import codegen, latex, octave
 from .mechanism import expr as expressions
 from .mechanism.spec import read_spec
 from .singularity.analysis import analyze
@@ -33,7 +33,7 @@ __all__ = ["main"]
 #: Seconds a derivation may take before progress is reported on stderr.
 PROGRESS_DELAY = 0.5
 
-FORMATS = ("text", "latex", "python", "c", "json")
+FORMATS = ("text", "latex", "python", "c", "octave", "json")
 
 #: Characters beyond which ``derive --format text`` lists an essential factor as "below".
 LONG = 300
@@ -45,6 +45,7 @@ examples:
   gasing derive rrprr_3sps --format python -o rrprr_3sps.py
   gasing derive derivations/rrprr_3sps.toml --format c -o rrprr_3sps.h --param r_b=2.5
   gasing derive four_bar --format latex -o four_bar.tex
+  gasing derive four_bar --format octave -o four_bar.m
   gasing check rrprr_3sps --at theta1=0 theta2=0 d3=1.5 theta4=0 theta5=0
   gasing check four_bar --at theta1=pi/2 theta2=-pi/2 c=sqrt(5) --json
 
@@ -89,8 +90,8 @@ def _parser():
         help="derive the singularity conditions",
         description="Derive the singularity conditions of a mechanism: the factored condition, the "
         "constraint-singularity conditions and the loop closures (text, json), the paper's equations "
-        "and the expanded polynomial (latex), or code that imports nothing but numpy (python) or "
-        "a C99 header (c).",
+        "and the expanded polynomial (latex), or code that imports nothing but numpy (python), "
+        "a C99 header (c) or a MATLAB/Octave function file (octave).",
         epilog=_EXAMPLES,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
@@ -307,6 +308,8 @@ def _derive(args, stdout, stderr):
                 text = latex.document(analysis, header) if args.output else latex.equations_latex(analysis)
             elif args.format == "python":
                 text = codegen.python_source(analysis, target.source, command)
+            elif args.format == "octave":
+                text = octave.octave_source(analysis, target.source, command)
             else:
                 text = codegen.c_source(analysis, target.source, command)
     except GasingError as e:

@@ -15,10 +15,15 @@ from __future__ import annotations
 
 import sympy as sp
 
+from . import linebreak
+
 __all__ = ["analysis_latex", "factored_latex", "polynomial_latex", "equations_latex", "document", "text"]
 
-#: Terms of an expanded polynomial per displayed line.
-TERMS_PER_LINE = 3
+#: Terms of an expanded polynomial per displayed line (None: as many as fit the width).
+TERMS_PER_LINE = None
+
+#: Polynomials with more terms than this are not printed; the document says where they are.
+MAX_TERMS = 400
 
 _TEXT_SPECIALS = {
     "\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#", "_": r"\_",
@@ -76,24 +81,43 @@ def analysis_latex(analysis):
     return "\n".join(lines)
 
 
-def polynomial_latex(expr, per_line=TERMS_PER_LINE):
-    """An expanded polynomial ``= 0`` as a ``multline*``, ``per_line`` terms a line, in
-    sympy's lexicographic term order."""
+def _terms_latex(expr):
     expr = sp.expand(expr)
     terms = expr.as_ordered_terms(order="lex") if expr.is_Add else [expr]
-    rows, row = [], []
+    out = []
     for i, t in enumerate(terms):
         body = _printer_latex(t)
-        if i and not body.startswith("-"):
-            body = "+ " + body
-        row.append(body)
-        if len(row) == per_line:
-            rows.append(" ".join(row))
-            row = []
-    if row:
-        rows.append(" ".join(row))
-    rows[-1] += " = 0"
+        out.append(body if not i or body.startswith("-") else "+ " + body)
+    return out
+
+
+def polynomial_latex(expr, per_line=TERMS_PER_LINE):
+    """An expanded polynomial ``= 0`` in sympy's lexicographic term order: a
+    ``multline*`` of lines that fit the page (:mod:`gasing.export.linebreak`), or of
+    ``per_line`` terms a line; an ``equation*`` if it is one line."""
+    terms = _terms_latex(expr)
+    if per_line is None:
+        rows = linebreak.break_lines(" ".join(terms) + " = 0")
+    else:
+        rows = [" ".join(terms[i : i + per_line]) for i in range(0, len(terms), per_line)]
+        rows[-1] += " = 0"
+    if len(rows) == 1:  # one line: a multline* would stretch it over the whole width
+        return "\\begin{equation*}\n" + rows[0] + "\n\\end{equation*}"
     return "\\begin{multline*}\n" + " \\\\\n".join(rows) + "\n\\end{multline*}"
+
+
+def _too_long(expr):
+    # the engine's polynomials are expanded already: count first, expand only if short
+    return len(sp.Add.make_args(expr)) > MAX_TERMS or len(sp.Add.make_args(sp.expand(expr))) > MAX_TERMS
+
+
+def _elsewhere(expr, what):
+    n = len(sp.Add.make_args(expr))  # expanded already (see _too_long)
+    return (
+        rf"{what} has {n} terms, more than {MAX_TERMS}: it is not printed here. "
+        r"\texttt{gasing derive TARGET --format json} gives it as text, "
+        r"\texttt{--format python}, \texttt{c} or \texttt{octave} as code."
+    )
 
 
 def _paper_equations(analysis):
@@ -115,10 +139,10 @@ def equations_latex(analysis):
         out.append(r"\section*{The paper's equations, computed by gasing}")
         for eq in eqs:
             out.append(rf"\subsection*{{Eq.~({eq.number}): {text(eq.title)}}}")
-            out.append("\\begin{equation*}\n" + eq.latex + f"\n\\tag{{{eq.number}}}\n\\end{{equation*}}")
+            out.append(linebreak.display(eq.latex, tag=eq.number))
     out.append(r"\section*{The singularity condition}")
     out.append("The reduced condition (passive joints only), factored:")
-    out.append("\\begin{equation*}\n" + factored_latex(analysis) + " = 0\n\\end{equation*}")
+    out.append(linebreak.display(factored_latex(analysis) + " = 0"))
     items = []
     for f in analysis.factors:
         power = f"^{{{f.multiplicity}}}" if f.multiplicity > 1 else ""
@@ -128,15 +152,21 @@ def equations_latex(analysis):
         items.append(rf"\item ${expr}{power}$ --- {text(f.kind)}: {text(f.meaning)}")
     out.append("\n".join(["\\begin{itemize}", *items, "\\end{itemize}"]))
     out.append(f"The essential condition, expanded ({analysis.terms()} terms):")
-    out.append(polynomial_latex(analysis.condition))
+    out.append(_elsewhere(analysis.condition, "The essential condition") if _too_long(analysis.condition)
+               else polynomial_latex(analysis.condition))
     if analysis.constraint:
         out.append("Constraint singularity (Eq.~(22)): all of")
-        out += [polynomial_latex(c) for c in analysis.constraint]
+        printed = [c for c in analysis.constraint if not _too_long(c)]
+        if printed:
+            out.append(linebreak.block([" ".join(_terms_latex(c)) + " = 0" for c in printed]))
+        for i, c in enumerate(analysis.constraint):
+            if _too_long(c):
+                out.append(_elsewhere(c, f"Constraint condition {i + 1}"))
     if analysis.closures:
         out.append("Loop closures:")
         for label, c in analysis.closures:
             out.append(rf"\noindent {text(label)}:")
-            out.append(polynomial_latex(c))
+            out.append(_elsewhere(c, "This closure") if _too_long(c) else polynomial_latex(c))
     return "\n\n".join(out) + "\n"
 
 
@@ -156,7 +186,8 @@ def document(analysis, header=()):
     lines += [
         r"\documentclass{article}",
         r"\usepackage{amsmath,amssymb}",
-        r"\usepackage[margin=2cm]{geometry}",
+        r"\usepackage[a4paper,margin=2cm]{geometry}",
+        r"\allowdisplaybreaks",
         rf"\title{{Singularity of {text(m.name)}}}",
         r"\author{gasing}",
         r"\date{}",

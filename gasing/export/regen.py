@@ -1,7 +1,7 @@
 """Regenerate the derived files of a directory of spec files.
 
 For every ``NAME.toml`` in the directory, ``NAME.py`` (numpy module), ``NAME.h`` (C99
-header) and ``NAME.tex`` (standalone LaTeX) are written beside it, each with a header
+header), ``NAME.m`` (MATLAB/Octave) and ``NAME.tex`` (standalone LaTeX) are written beside it, each with a header
 naming gasing's and sympy's versions, the spec and this command. The output depends on
 nothing but the specs and those versions: a test regenerates ``derivations/`` into a
 temporary directory and compares the bytes.
@@ -21,13 +21,13 @@ from pathlib import Path
 
 from ..mechanism.spec import read_spec
 from ..singularity.analysis import analyze
-from . import codegen, latex
+from . import codegen, latex, octave
 
 __all__ = ["COMMAND", "derived_files", "regenerate", "stale", "main"]
 
 COMMAND = "python -m gasing.export.regen derivations"
 
-SUFFIXES = (".py", ".h", ".tex")
+SUFFIXES = (".py", ".h", ".m", ".tex")
 
 
 def derived_files(spec_path, label=None):
@@ -45,6 +45,7 @@ def derived_files(spec_path, label=None):
     return {
         f"{stem}.py": codegen.python_source(program, label, COMMAND),
         f"{stem}.h": codegen.c_source(program, label, COMMAND),
+        f"{stem}.m": octave.octave_source(program, label, COMMAND),
         f"{stem}.tex": latex.document(analysis, codegen.header_lines(label, COMMAND)),
     }
 

@@ -1,0 +1,163 @@
+"""Generated MATLAB/Octave code: a ``.m`` function file from the same plan as numpy and C.
+
+The plan of :func:`gasing.export.codegen.plan` (Horner forms, shared subexpressions,
+one ``tan(θ/2)`` per angle needing both its cosine and sine) is written with the
+element-wise operators ``.*``, so every argument may be an array: the arguments broadcast
+together (Octave's automatic broadcasting, MATLAB R2016b and later), and the results have
+the broadcast size. The operations and their order are those of the numpy module.
+
+The file defines one function, named after the mechanism (save it as ``NAME.m``)::
+
+    condition = four_bar(theta1, theta2)                 % parameters at their defaults
+    [condition, constraint, closure] = four_bar(theta1, theta2, a, b, c, d)
+
+``constraint`` and ``closure`` are cell arrays (``1 x K``) of arrays of the broadcast
+size. Free text (the description, the factors' meanings, the closures' labels) appears
+only in comments, escaped by :func:`gasing.export.escape.octave_comment`.
+
+>>> import gasing
+>>> text = octave_source(gasing.analyze(gasing.models.four_bar()))
+>>> text.splitlines()[3]
+'function [condition, constraint, closure] = four_bar(theta1, theta2, a, b, c, d)'
+"""
+
+from __future__ import annotations
+
+import re
+
+from . import codegen
+from .codegen import CodegenError, _number
+from .escape import octave_comment
+
+__all__ = ["octave_source", "OCTAVE_RESERVED"]
+
+#: Octave/MATLAB keywords and the functions the generated code calls: no argument may
+#: take these names.
+OCTAVE_RESERVED = frozenset(
+    """break case catch classdef continue do else elseif end end_try_catch end_unwind_protect endclassdef
+    endenumeration endevents endfor endfunction endif endmethods endparfor endproperties endswitch endwhile
+    enumeration events for function global if methods otherwise parfor persistent properties return spmd
+    switch try until unwind_protect unwind_protect_cleanup while nargin nargout error size zeros tan cos sin
+    cellfun false true""".split()
+)
+#: Names the generated code uses for itself: ``g_...`` helpers and ``tmp_<k>`` temporaries.
+_OWN = re.compile(r"(g_|tmp_)")
+
+
+def _check(program):
+    for name in program.arguments:
+        if name in OCTAVE_RESERVED or _OWN.match(name):
+            raise CodegenError(f"name {name!r} is reserved in the generated Octave code; rename it")
+    if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", program.identifier) or program.identifier in OCTAVE_RESERVED:
+        raise CodegenError(f"{program.identifier!r} cannot name an Octave function; rename the mechanism")
+
+
+def _render(fn, generators, node, names):
+    """Text of a node with element-wise operators, parenthesised like the Python and C
+    text (unary minus binds tighter than ``.*`` in Octave as in Python)."""
+    graph = fn.graph
+
+    def text(n, parent=0, right=False):
+        if n in names:
+            return names[n]
+        op, *args = graph.nodes[n]
+        if op == "const":
+            return _number(args[0])
+        if op == "gen":
+            return generators[args[0]]
+        if op == "neg":
+            s, prec = f"-{text(args[0], 3)}", 3
+        elif op == "mul":
+            s, prec = f"{text(args[0], 2)}.*{text(args[1], 2, right=True)}", 2
+        else:
+            s, prec = f"{text(args[0], 1)} {'+' if op == 'add' else '-'} {text(args[1], 1, right=True)}", 1
+        return f"({s})" if prec < parent or (right and prec == parent) else s
+
+    return text(node)
+
+
+def _trig(fn):
+    lines = []
+    for v, (c, s) in fn.trig.items():
+        if c and s:
+            lines.append(f"  [{c}, {s}] = g_cos_sin({v});")
+        else:
+            kind, g = ("cos", c) if c else ("sin", s)
+            lines.append(f"  {g} = {kind}({v});")
+    return lines
+
+
+def _kernel(program, fn):
+    """A local function computing one of condition, constraint, closure."""
+    names, lines = {}, []
+    for k, (_, n) in enumerate(fn.steps):
+        t = f"tmp_{k}"
+        lines.append(f"  {t} = {_render(fn, program.generators, n, names)};")
+        names[n] = t
+    outs = [_render(fn, program.generators, n, names) for n in fn.outputs]
+    head = f"function out = g_{fn.name}({', '.join(program.arguments)})"
+    if fn.name == "condition":
+        body = [f"  out = {outs[0]};"]
+    else:  # one assignment each: no expression inside a cell literal, where spaces separate
+        body = [f"  out = cell(1, {len(outs)});"] + [f"  out{{{k + 1}}} = {o};" for k, o in enumerate(outs)]
+    unused = [a for a in program.arguments if a not in fn.generators and a not in fn.trig]
+    keep = [f"  % not needed here: {', '.join(unused)}"] if unused else []
+    return ["", head, *keep, *_trig(fn), *lines, *body, "end"]
+
+
+def octave_source(analysis_or_program, source="<analysis>", command="gasing derive --format octave"):
+    """The text of a MATLAB/Octave function file (see the module's documentation)."""
+    program = codegen._program(analysis_or_program)
+    _check(program)
+    ident = program.identifier
+    args = program.arguments
+    nvar = len(program.variables)
+    outputs = [name for name in ("condition", "constraint", "closure") if name in program.functions]
+    doc = codegen._doc_lines(program)
+    out = [f"% {line}" for line in codegen.header_lines(source, command)]
+    out.append("")
+    out.append(f"function [{', '.join(outputs)}] = {ident}({', '.join(args)})")
+    help_lines = [f"{ident.upper()}  {doc[0]}", ""]
+    help_lines += [
+        f"condition = {ident}({', '.join(program.variables)}) evaluates the singularity condition with the",
+        "design parameters at their defaults; any argument may be an array (they broadcast",
+        "together, element-wise). " + (
+            f"[{', '.join(outputs)}] = {ident}({', '.join(args)}) also returns"
+            if len(outputs) > 1 else ""
+        ),
+    ]
+    if len(outputs) > 1:
+        help_lines.append("the other conditions as 1 x K cell arrays of arrays of the broadcast size.")
+    help_lines += doc[1:]
+    for line in help_lines:
+        out += [f"% {piece}".rstrip() for piece in octave_comment(line)]
+    out.append("")
+    out.append(f"  if nargin < {nvar}")
+    out.append(f"    error('{ident}: expected the variables {', '.join(program.variables)}');")
+    out.append("  end")
+    for k, (name, value) in enumerate(program.parameters.items()):
+        out.append(f"  if nargin < {nvar + k + 1}, {name} = {_number(value)}; end")
+    out.append(f"  g_z = zeros(size({' + '.join(args)}));  % the broadcast size")
+    call = f"({', '.join(args)})"
+    for k, name in enumerate(outputs):
+        guard = f"  if nargout > {k}" if k else None
+        if name == "condition":
+            line = f"  condition = g_condition{call} + g_z;"
+        else:
+            line = f"    {name} = cellfun(@(v) v + g_z, g_{name}{call}, 'UniformOutput', false);"
+        out += [guard, line, "  end"] if guard else [line]
+    out.append("end")
+    for name in outputs:
+        out += _kernel(program, program.functions[name])
+    out += [
+        "",
+        "function [c, s] = g_cos_sin(theta)",
+        "  % cos(theta) and sin(theta) from t = tan(theta/2): one transcendental call for both",
+        "  t = tan(0.5.*theta);",
+        "  u = t.*t;",
+        "  w = 1.0./(1.0 + u);",
+        "  c = (1.0 - u).*w;",
+        "  s = (t + t).*w;",
+        "end",
+    ]
+    return "\n".join(out) + "\n"
