@@ -190,6 +190,11 @@ class Analysis:
     def _repr_latex_(self):
         return "$" + sp.latex(sp.Eq(self.condition, 0)) + "$"
 
+    def _repr_html_(self):
+        from ..export.display import analysis_html
+
+        return analysis_html(self)
+
     # -- numeric -----------------------------------------------------------------
     def lambdify(self, which="condition"):
         """A numpy-vectorised function ``f(*variables, **parameters)``, defaults filled in.

@@ -38,6 +38,11 @@ class Factor:
         m = f"^{{{self.multiplicity}}}" if self.multiplicity > 1 else ""
         return rf"$\left({sp.latex(self.expr)}\right){m}\ \text{{— {self.kind}: {self.meaning}}}$"
 
+    def _repr_html_(self):
+        from ..export.display import factor_html
+
+        return factor_html(self)
+
 
 def normalise(ring, p):
     """Primitive over ZZ with a positive leading coefficient: a canonical representative."""

@@ -47,6 +47,11 @@ class Twist:
         h = r"\infty" if np.isinf(self.pitch) else f"{self.pitch:.4g}"
         return rf"$\text{{{self.kind}}}:\ h = {h},\ \text{{axis }} ({d}){p}$"
 
+    def _repr_html_(self):
+        from ..export.display import twist_html
+
+        return twist_html(self)
+
 
 def embed(t, n):
     """A twist-space vector as 6 floats (ω; v_O); planar (ω_z; v_x, v_y) goes in the plane."""

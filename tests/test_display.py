@@ -1,0 +1,82 @@
+"""Rich display in Jupyter: HTML tables that say what the results say, escaped; a PNG
+drawing of a mechanism, at a configuration on its loop closures."""
+
+import html
+
+import pytest
+
+import gasing
+from gasing import models
+from gasing.export import display
+
+
+@pytest.fixture(scope="module")
+def four_bar():
+    return gasing.analyze(models.four_bar())
+
+
+def test_analysis_html_lists_every_factor(four_bar):
+    text = four_bar._repr_html_()
+    assert text.count("<tr>") == 1 + len(four_bar.factors) + 3
+    for f in four_bar.factors:
+        assert html.escape(f.meaning) in text
+    assert f"{four_bar.terms()} terms" in text
+    assert "|C - D| = c" in text
+    assert "3 polynomials" in text
+
+
+def test_long_formulas_are_counted_not_printed():
+    an = gasing.analyze(models.rrprr_3sps())
+    text = an._repr_html_()
+    assert "<i>58 terms</i>" in text and "theta_{5}" not in text.split("<i>58 terms</i>")[0][-20:]
+
+
+def test_free_text_is_escaped(four_bar):
+    evil = models.four_bar()
+    import dataclasses
+
+    evil = dataclasses.replace(evil, description="<script>alert(1)</script> & co")
+    text = display.analysis_html(gasing.analyze(evil))
+    assert "<script>" not in text and "&lt;script&gt;" in text and "&amp; co" in text
+
+
+def test_factor_and_twist_tables(four_bar):
+    f = four_bar.factors[1]
+    assert f._repr_html_().count("<tr>") == 2 and r"\(b\)" in f._repr_html_()
+    an = gasing.analyze(models.rrprr_3sps(), numeric=True)
+    tw = an.uncontrollable_twist({"theta1": 0, "theta2": 0, "d3": 1.5, "theta4": 0, "theta5": 0})
+    text = tw._repr_html_()
+    assert "rotation" in text and "<td>0</td>" in text  # Fig. 4a: a pure rotation, pitch 0
+    assert "(1, 0, 0)" in text or "(-1, 0, 0)" in text  # about a line parallel to x
+    assert "(0, 0, 3)" in text  # through (0, 0, 2 d3)
+
+
+@pytest.mark.parametrize("name", ["four_bar", "rrprr_3sps"])
+def test_configuration_to_draw_is_on_the_closures(name):
+    an = gasing.analyze(models.bundled(name), numeric=True)
+    config = display.mechanism_configuration(an)
+    assert config is not None and set(config) == {v.name for v in an.mechanism.variables}
+    values = {v: config[v.name] for v in an.variables}
+    for label, c in an.closures:
+        assert abs(float(c.subs(values).subs(an.parameters))) < 1e-9, label
+
+
+def test_mechanism_renders_as_png():
+    pytest.importorskip("matplotlib")
+    png = models.four_bar()._repr_png_()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 2000
+    assert png == models.four_bar()._repr_png_()  # deterministic
+
+
+def test_no_png_without_matplotlib(monkeypatch):
+    import builtins
+
+    real = builtins.__import__
+
+    def no_matplotlib(name, *args, **kwargs):
+        if name == "matplotlib" or name.startswith("matplotlib."):
+            raise ImportError(name)
+        return real(name, *args, **kwargs)
+
+    monkeypatch.setattr(builtins, "__import__", no_matplotlib)
+    assert display.drawing_png(gasing.analyze(models.four_bar(), numeric=True)) is None
