@@ -38,7 +38,7 @@ def four_bar(driven="1S1"):
     Leg 1 is the crank ¹S1 at A = (0, 0) and the coupler joint ¹S2 at
     B = A + a(cos θ1, sin θ1); the coupler is the platform, with
     C = B + b(cos(θ1+θ2), sin(θ1+θ2)). Leg 2 is the rocker: ²S1 at D = (d, 0), ²S2 at C,
-    with the closure |C - D| = c. Each leg gets one dummy joint (a slider along x) to
+    with the closure ``|C - D| = c``. Each leg gets one dummy joint (a slider along x) to
     reach the planar mobility 3. ``driven`` is ``"1S1"`` (the paper) or ``"2S1"``.
     """
     if driven not in ("1S1", "2S1"):

@@ -27,7 +27,7 @@ import json
 import sys
 from pathlib import Path
 
-from . import spec
+from . import expr, spec
 from .model import SUBSPACES
 
 __all__ = ["VALUES", "REQUIRED", "SCHEMA_PATH", "schema", "schema_text", "key_tables"]
@@ -227,8 +227,9 @@ def schema():
         "additionalProperties": False,
         "definitions": {
             "value": {
-                "description": "A number or an expression in the safe expression language "
-                "(+ - * / ^, sqrt, sin, cos, tan, pi, the parameters and variables).",
+                "description": "A number or an expression in gasing's safe expression language: "
+                "+ - * / **, " + ", ".join(expr.FUNCTIONS) + ", " + ", ".join(expr.CONSTANTS)
+                + ", the parameters and the variables.",
                 "anyOf": [{"type": "number"}, {"type": "string", "minLength": 1}],
             },
             "vector": {"type": "array", "minItems": 3, "maxItems": 3, "items": _VALUE},
