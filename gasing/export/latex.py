@@ -103,6 +103,8 @@ def polynomial_latex(expr, per_line=TERMS_PER_LINE):
         rows[-1] += " = 0"
     if len(rows) == 1:  # one line: a multline* would stretch it over the whole width
         return "\\begin{equation*}\n" + rows[0] + "\n\\end{equation*}"
+    if per_line is None:  # the middle lines flush left and indented, not centred
+        rows = [rows[0]] + [rf"\shoveleft{{\qquad {row}}}" for row in rows[1:-1]] + [rows[-1]]
     return "\\begin{multline*}\n" + " \\\\\n".join(rows) + "\n\\end{multline*}"
 
 
