@@ -18,7 +18,8 @@
  *   |C3 - B3| = l2
  *
  * C99, angles in radians; link with -lm. An angle whose cosine and sine are both needed
- * costs one tan(): with t = tan(θ/2), cos θ = (1 - t²)/(1 + t²) and sin θ = 2t/(1 + t²).
+ * costs one tan(): with t = tan(theta/2), cos(theta) = (1 - t^2)/(1 + t^2) and
+ * sin(theta) = 2t/(1 + t^2).
  */
 #ifndef GASING_PLANAR_3RRR_H
 #define GASING_PLANAR_3RRR_H
@@ -32,7 +33,7 @@
 #define PLANAR_3RRR_CONSTRAINT_COUNT 0
 #define PLANAR_3RRR_CLOSURE_COUNT 2
 
-/* cos θ and sin θ from t = tan(θ/2): one transcendental call for both. */
+/* cos(theta) and sin(theta) from t = tan(theta/2): one transcendental call for both. */
 static inline void planar_3rrr_cos_sin(double theta, double *c, double *s)
 {
     const double t = tan(0.5*theta), u = t*t, w = 1.0/(1.0 + u);

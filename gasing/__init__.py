@@ -11,12 +11,15 @@ from importlib.metadata import PackageNotFoundError, version
 
 from . import models
 from .errors import (
+    ArgumentTypeError,
     ConfigurationError,
+    DummyInSpanError,
     DegenerateLegError,
     GasingError,
     MechanismError,
     NotSingularError,
     SpecError,
+    UnknownNameError,
 )
 from .mechanism import (
     LEG,
@@ -47,5 +50,5 @@ __all__ = [
     "Mechanism", "Leg", "Joint", "Revolute", "Prismatic", "Translate", "Rotate",
     "Distance", "Plane", "Cross", "LEG", "Variable", "symbol",
     "GasingError", "MechanismError", "DegenerateLegError", "SpecError",
-    "ConfigurationError", "NotSingularError",
+    "ConfigurationError", "NotSingularError", "ArgumentTypeError", "UnknownNameError", "DummyInSpanError",
 ]

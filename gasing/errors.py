@@ -9,11 +9,20 @@ __all__ = [
     "SpecError",
     "NotSingularError",
     "ConfigurationError",
+    "ArgumentTypeError",
+    "UnknownNameError",
+    "DummyInSpanError",
 ]
 
 
 class GasingError(Exception):
-    """Base class: a user-facing, one-line error."""
+    """Base class: a user-facing, one-line error.
+
+    Errors that replace a built-in one gasing used to let through also subclass it
+    (:class:`ArgumentTypeError` is a ``TypeError``, :class:`UnknownNameError` a
+    ``KeyError``, :class:`DummyInSpanError` a ``ZeroDivisionError``), so that code
+    catching the built-in keeps working.
+    """
 
 
 class MechanismError(GasingError, ValueError):
@@ -39,3 +48,26 @@ class ConfigurationError(GasingError, ValueError):
 
 class NotSingularError(ConfigurationError):
     """Asked for the uncontrollable motion at a configuration that is not singular."""
+
+
+class ArgumentTypeError(GasingError, TypeError):
+    """An API argument of the wrong type; the message says what is expected."""
+
+
+class UnknownNameError(GasingError, KeyError):
+    """A variable, parameter or leg name the mechanism does not have; the message lists
+    the known ones. (A ``KeyError`` whose message prints as it reads, unquoted.)"""
+
+    def __str__(self):
+        return str(self.args[0]) if self.args else ""
+
+
+class DummyInSpanError(ConfigurationError, ZeroDivisionError):
+    """At this configuration a leg's dummy screws fall in the span of its joint screws
+    (``D_k · S_k = 0``, the completed leg is degenerate although its real joints are
+    not) and the twist asked about is not one the leg can make: its joint rates are not
+    defined for this choice of dummy screws."""
+
+    def __init__(self, message, leg=None):
+        super().__init__(message)
+        self.leg = leg

@@ -30,26 +30,39 @@ it in a file.
 
 from __future__ import annotations
 
+import contextlib
 import keyword
 import math
+import os
 import re
-from dataclasses import dataclass, field
+import tempfile
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import sympy as sp
 
 from ..errors import GasingError
+from . import escape
 
-__all__ = ["CodegenError", "Program", "plan", "python_source", "c_source", "header_lines", "write", "BLOCK"]
+__all__ = [
+    "CodegenError", "Program", "plan", "python_source", "c_source", "c_definitions", "header_lines", "write", "BLOCK",
+]
 
-#: C99 keywords and <math.h> names an argument must not take (it would shadow them).
-C_RESERVED = frozenset(
+#: Names refused outright (a keyword of C99 or of Python cannot name a variable in the
+#: generated code, and is almost surely a mistake). Other names reserved in the target
+#: language are renamed, see :func:`_renamed`.
+C99_KEYWORDS = frozenset(
     """auto break case char const continue default do double else enum extern float for goto if inline
     int long register restrict return short signed sizeof static struct switch typedef union unsigned void
-    volatile while cos sin tan sqrt out""".split()
+    volatile while""".split()
 )
-#: Module-level names of the generated Python.
-PYTHON_RESERVED = frozenset({"BLOCK", "NAME", "VARIABLES", "PARAMETERS", "CLOSURES"})
+#: Names of the generated Python module itself (and numpy's usual aliases).
+PYTHON_OWN = frozenset(
+    {"BLOCK", "NAME", "VARIABLES", "PARAMETERS", "CLOSURES", "condition", "constraint", "closure", "np", "numpy"}
+)
+#: Names an argument of the generated C or Python takes renamed (a trailing ``_``).
+C_RESERVED = escape.C_RESERVED | {"out"}
+PYTHON_RESERVED = escape.PYTHON_RESERVED | PYTHON_OWN
 
 #: Values per block when the generated numpy code evaluates arrays: the temporaries of a
 #: block stay in cache.
@@ -249,9 +262,14 @@ class Program:
 def _check_names(names, what):
     for n in names:
         if not (n.isidentifier() and n.isascii()):
-            raise CodegenError(f"{what} name {n!r} is not an identifier; rename it to generate code")
-        if keyword.iskeyword(n) or n in C_RESERVED or n in PYTHON_RESERVED or n.startswith("_"):
-            raise CodegenError(f"{what} name {n!r} is reserved in the generated Python or C; rename it")
+            raise CodegenError(
+                f"{what} name {escape.shorten(repr(n))} is not an identifier (ASCII letters, digits, _); "
+                "rename it to generate code"
+            )
+        if keyword.iskeyword(n) or n in C99_KEYWORDS or n.startswith("_"):
+            raise CodegenError(
+                f"{what} name {n!r} is a keyword of the generated Python or C (or starts with _); rename it"
+            )
 
 
 def _terms(expr, syms, subs, declared, where):
@@ -368,6 +386,9 @@ def plan(analysis, which=FUNCTIONS):
             syms += [c, s]
     syms += [v.symbol for v in variables if v.kind == "length"] + list(free)
     generators = tuple(s.name for s in syms)
+    if len(set(generators)) != len(generators):
+        clash = sorted({g for g in generators if generators.count(g) > 1})
+        raise CodegenError(f"{', '.join(clash)} is both a name and the cosine or sine of an angle; rename it")
     declared = {v.symbol for v in variables} | set(free)
     sources = {
         "condition": ([analysis.condition], ["condition"]),
@@ -456,9 +477,15 @@ def header_lines(source, command):
     ]
 
 
-def _doc_lines(program):
+def _doc_lines(program, renamed=None, language=""):
+    """The module docstring's / header comment's lines, as plain text (escaped by the
+    renderer for its format)."""
     lines = [f"Singularity conditions of {program.name}" + (f": {program.description}." if program.description else ".")]
     lines += ["", f"Variables (angles in radians): {', '.join(program.variables)}."]
+    if renamed:
+        lines.append(
+            f"Renamed (reserved in {language}): " + ", ".join(f"{old} -> {new}" for old, new in renamed.items()) + "."
+        )
     if program.parameters:
         lines.append("Design parameters (defaults): " + ", ".join(f"{k} = {_number(v)}" for k, v in program.parameters.items()) + ".")
     if program.fixed:
@@ -486,6 +513,36 @@ def _doc_lines(program):
 
 def _program(analysis_or_program):
     return analysis_or_program if isinstance(analysis_or_program, Program) else plan(analysis_or_program)
+
+
+def _renamed(program, reserved):
+    """The program with every argument and generator that is a reserved name of the target
+    language renamed (a trailing ``_``, see :func:`escape.safe_names`), and the renaming."""
+    names = list(program.arguments) + [g for g in program.generators if g not in program.arguments]
+    mapping = escape.safe_names(names, reserved)
+    changed = {old: new for old, new in mapping.items() if old != new}
+    if not changed:
+        return program, {}
+
+    def r(n):
+        return mapping.get(n, n) if n else n
+
+    functions = {
+        key: replace(
+            fn,
+            generators=tuple(r(g) for g in fn.generators),
+            trig={r(v): (r(c), r(s)) for v, (c, s) in fn.trig.items()},
+        )
+        for key, fn in program.functions.items()
+    }
+    renamed = replace(
+        program,
+        variables=tuple(r(v) for v in program.variables),
+        parameters={r(k): v for k, v in program.parameters.items()},
+        generators=tuple(r(g) for g in program.generators),
+        functions=functions,
+    )
+    return renamed, changed
 
 
 # -- Python --------------------------------------------------------------------------
@@ -597,15 +654,17 @@ def python_source(analysis_or_program, source="<analysis>", command="gasing deri
     (labels) and ``condition``, ``constraint``, ``closure``, each called as
     ``f(*variables, **parameters)`` with floats or arrays (broadcast together).
     """
-    program = _program(analysis_or_program)
-    doc = _doc_lines(program)
-    out = [f"# {line}" for line in header_lines(source, command)]
-    out += ['"""' + doc[0]] + doc[1:]
-    out += [
+    program, renamed = _renamed(_program(analysis_or_program), PYTHON_RESERVED)
+    doc = _doc_lines(program, renamed, "Python")
+    doc += [
         "",
         "Every function takes the variables positionally (floats or arrays, broadcast together)",
         "and the design parameters by keyword. Imports nothing but numpy.",
-        '"""',
+        "",
+    ]
+    out = [f"# {escape.python_comment(line)}" for line in header_lines(source, command)]
+    out += [escape.python_docstring("\n".join(doc))]
+    out += [
         "",
         "import numpy as _np",
         "",
@@ -674,17 +733,26 @@ def c_source(analysis_or_program, source="<analysis>", command="gasing derive --
     For each of ``condition``, ``constraint`` and ``closure`` there is
     ``<name>_<what>(...)`` taking the variables and the parameters, and
     ``<name>_<what>_trig(...)`` taking the cosines and sines of the angles instead (for a
-    controller that has them already); the defaults are ``<NAME>_DEFAULT_<parameter>`` (the parameter as spelled).
+    controller that has them already); the defaults are ``<NAME>_DEFAULT_<parameter>`` (the
+    parameter as spelled), the output counts ``<NAME>_CONSTRAINT_COUNT`` and
+    ``<NAME>_CLOSURE_COUNT``, the include guard ``GASING_<NAME>_H`` and the helper
+    ``<name>_cos_sin`` — nothing else (:func:`c_definitions` lists them). ``<name>`` is the
+    mechanism's name as a C identifier (:attr:`Program.identifier`). An argument named like
+    a C or C++ keyword, a macro or function of ``<math.h>`` or a name of the header itself
+    is renamed with a trailing ``_`` (the header comment says so); free text (name,
+    description, labels, the source and the command) is escaped by :func:`escape.c_comment`.
     """
     program = _program(analysis_or_program)
     ident = program.identifier
     guard = f"GASING_{ident.upper()}_H"
-    out = ["/*"] + [f" * {line}" for line in header_lines(source, command)] + [" *"]
-    out += [(f" * {line}" if line else " *") for line in _doc_lines(program)]
+    program, renamed = _renamed(program, C_RESERVED | set(_c_own_names(program)))
+    comment = header_lines(source, command) + [""] + _doc_lines(program, renamed, "C")
+    out = ["/*"] + [(f" * {escape.c_comment(line)}" if escape.c_comment(line) else " *") for line in comment]
     out += [
         " *",
         " * C99, angles in radians; link with -lm. An angle whose cosine and sine are both needed",
-        " * costs one tan(): with t = tan(θ/2), cos θ = (1 - t²)/(1 + t²) and sin θ = 2t/(1 + t²).",
+        " * costs one tan(): with t = tan(theta/2), cos(theta) = (1 - t^2)/(1 + t^2) and",
+        " * sin(theta) = 2t/(1 + t^2).",
         " */",
         f"#ifndef {guard}",
         f"#define {guard}",
@@ -700,7 +768,7 @@ def c_source(analysis_or_program, source="<analysis>", command="gasing derive --
     ]
     out += [
         "",
-        "/* cos θ and sin θ from t = tan(θ/2): one transcendental call for both. */",
+        "/* cos(theta) and sin(theta) from t = tan(theta/2): one transcendental call for both. */",
         f"static inline void {ident}_cos_sin(double theta, double *c, double *s)",
         "{",
         "    const double t = tan(0.5*theta), u = t*t, w = 1.0/(1.0 + u);",
@@ -713,6 +781,44 @@ def c_source(analysis_or_program, source="<analysis>", command="gasing derive --
     return "\n".join(out + ["", f"#endif /* {guard} */", ""])
 
 
+def c_definitions(analysis_or_program):
+    """``(functions, macros)``: every name :func:`c_source` defines, as its docstring says."""
+    program = _program(analysis_or_program)
+    ident, upper = program.identifier, program.identifier.upper()
+    functions = [f"{ident}_cos_sin"]
+    macros = [f"GASING_{upper}_H"] + [f"{upper}_DEFAULT_{k}" for k in program.parameters]
+    for name in program.functions:
+        functions += [f"{ident}_{name}", f"{ident}_{name}_trig"]
+        if name != "condition":
+            macros.append(f"{upper}_{name.upper()}_COUNT")
+    return tuple(functions), tuple(macros)
+
+
+def _c_own_names(program):
+    """Every name the header defines, which no argument may take."""
+    functions, macros = c_definitions(program)
+    return functions + macros
+
+
 def write(path, text):
-    """Write generated text to ``path`` (UTF-8, ``\\n`` line ends)."""
-    Path(path).write_text(text, encoding="utf-8", newline="\n")
+    """Write generated text to ``path`` (UTF-8, ``\\n`` line ends), atomically: the file
+    appears whole or not at all (a temporary file beside it, then renamed)."""
+    path = Path(path)
+    data = text.encode("utf-8")  # before anything is created: an unencodable text writes nothing
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    except OSError as e:
+        raise OSError(e.errno, e.strerror, str(path)) from None
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # as an ordinary new file (mkstemp makes it 0600)
+        os.replace(tmp, path)
+    except BaseException as e:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        if isinstance(e, OSError):
+            raise OSError(e.errno, e.strerror, str(path)) from None
+        raise

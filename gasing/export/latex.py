@@ -13,33 +13,36 @@ Every expression is printed by a fresh ``sympy.latex`` call; there is no printin
 
 from __future__ import annotations
 
+import re
+
 import sympy as sp
+
+from ..errors import GasingError
+from . import escape
 
 __all__ = ["analysis_latex", "factored_latex", "polynomial_latex", "equations_latex", "document", "text"]
 
 #: Terms of an expanded polynomial per displayed line.
 TERMS_PER_LINE = 3
 
-_TEXT_SPECIALS = {
-    "\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#", "_": r"\_",
-    "{": r"\{", "}": r"\}", "~": r"\textasciitilde{}", "^": r"\textasciicircum{}",
-}
-_TEXT_UNICODE = {
-    "λ": r"$\lambda$", "θ": r"$\theta$", "σ": r"$\sigma$", "α": r"$\alpha$", "π": r"$\pi$",
-    "¹": r"\textsuperscript{1}", "²": r"\textsuperscript{2}", "³": r"\textsuperscript{3}",
-    "⁴": r"\textsuperscript{4}", "ʲ": r"\textsuperscript{j}", "·": r"$\cdot$", "∘": r"$\circ$",
-    "∧": r"$\wedge$", "−": "-", "–": "--", "—": "---", "°": r"$^\circ$", "≤": r"$\leq$",
-    "≥": r"$\geq$", "×": r"$\times$", "§": r"\S{}",
-}
-
-
 def text(s):
-    """Plain text made safe for LaTeX (specials escaped, the usual symbols mapped)."""
-    return "".join(_TEXT_SPECIALS.get(ch, _TEXT_UNICODE.get(ch, ch)) for ch in str(s))
+    """Plain text made safe for LaTeX: every special escaped, the usual symbols mapped,
+    nothing TeX could execute (see :func:`gasing.export.escape.latex_text`)."""
+    return escape.latex_text(s)
+
+
+_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 
 
 def _printer_latex(expr):
-    # a fresh call per expression, no global printing state
+    # a fresh call per expression, no global printing state; sympy prints a symbol's
+    # name as it is, so a name must be a plain identifier (what a spec file allows)
+    for s in sp.sympify(expr).free_symbols:
+        if not _NAME.match(s.name):
+            raise GasingError(
+                f"name {escape.shorten(repr(s.name))} cannot be printed in LaTeX: "
+                "a name is a letter, then letters, digits or _"
+            )
     return sp.latex(expr, order="lex")
 
 
@@ -152,7 +155,7 @@ def document(analysis, header=()):
         params = "Design parameters (symbolic; defaults " + ", ".join(
             f"${_printer_latex(p)} = {_printer_latex(v)}$" for p, v in analysis.parameters.items()
         ) + ")."
-    lines = [f"% {line}" for line in header]
+    lines = [f"% {escape.latex_comment(line)}" for line in header]
     lines += [
         r"\documentclass{article}",
         r"\usepackage{amsmath,amssymb}",
