@@ -1,8 +1,11 @@
 """The ``gasing`` command: argument parsing over the library, nothing else.
 
-Every error is one line on stderr and exit status 2, never a traceback (set
-``GASING_DEBUG=1`` to see one); progress goes to stderr when a derivation takes more
-than a moment; results go to stdout, or to a file with ``-o``.
+Every error is one line on stderr, never a traceback (set ``GASING_DEBUG=1`` to see one),
+and the exit status says what happened (:data:`EXIT_STATUSES`, the same table in
+``gasing --help`` and the README): 0 success, 1 a runtime failure, 2 a usage error, 3 a
+singularity found, 4 undecided. Progress goes to stderr when a derivation takes more than
+a moment; results go to stdout, or to a file with ``-o`` (written whole or not at all:
+nothing is written when the command fails).
 """
 
 from __future__ import annotations
@@ -20,15 +23,34 @@ from pathlib import Path
 
 import sympy as sp
 
-from . import models
+from . import models, values
 from .errors import GasingError
 from .export import codegen, latex
-from .mechanism import expr as expressions
+from .export.escape import one_line, shorten
 from .mechanism.spec import read_spec
 from .singularity.analysis import analyze
 from .singularity.twist import SINGULAR_TOL
 
-__all__ = ["main"]
+__all__ = [
+    "main", "EXIT_OK", "EXIT_FAILURE", "EXIT_USAGE", "EXIT_SINGULAR", "EXIT_UNDECIDED", "EXIT_STATUSES",
+]
+
+#: Exit statuses, the same for every command (scripts can rely on them).
+EXIT_OK = 0
+EXIT_FAILURE = 1
+EXIT_USAGE = 2
+EXIT_SINGULAR = 3
+EXIT_UNDECIDED = 4
+EXIT_STATUSES = (
+    (EXIT_OK, "success (for a verdict: no singularity found)"),
+    (EXIT_FAILURE, "runtime failure: bad spec, degenerate geometry, configuration off a closure"),
+    (EXIT_USAGE, "usage error: unknown command or option, malformed or out-of-range argument"),
+    (EXIT_SINGULAR, "a singularity was found (check --fail-if-singular)"),
+    (EXIT_UNDECIDED, "undecided remains and no singularity was found"),
+)
+
+#: Longest error line (characters); each echoed argument is cut to 200.
+MAX_MESSAGE = 1000
 
 #: Seconds a derivation may take before progress is reported on stderr.
 PROGRESS_DELAY = 0.5
@@ -49,8 +71,11 @@ examples:
   gasing check four_bar --at theta1=pi/2 theta2=-pi/2 c=sqrt(5) --json
 
 TARGET is a bundled mechanism (see `gasing list`) or a TOML spec file.
-Values are numbers or expressions such as pi/4 or sqrt(2)/2 (angles in radians).
-"""
+Values are numbers or expressions such as pi/4 or sqrt(2)/2 (angles in radians), finite,
+magnitude at most 1e6; --tol is strictly between 0 and 1.
+
+exit status:
+""" + "\n".join(f"  {code}  {meaning}" for code, meaning in EXIT_STATUSES) + "\n"
 
 
 class _UsageError(Exception):
@@ -101,7 +126,8 @@ def _parser():
         "--numeric", action="store_true", help="substitute the parameter values before deriving (smaller, faster)"
     )
     derive.add_argument(
-        "--param", action="append", default=[], metavar="NAME=VALUE", help="change a parameter's default (repeatable)"
+        "--param", action="append", default=[], metavar="NAME=VALUE", type=_assignment,
+        help="change a parameter's default (repeatable)",
     )
 
     check = sub.add_parser(
@@ -116,12 +142,17 @@ def _parser():
     )
     check.add_argument("target", metavar="TARGET", help="bundled mechanism name or spec file (.toml)")
     check.add_argument(
-        "--at", nargs="+", action="extend", required=True, metavar="NAME=VALUE",
+        "--at", nargs="+", action="extend", required=True, metavar="NAME=VALUE", type=_assignment,
         help="every configuration variable, and optionally parameters",
     )
     check.add_argument("--json", action="store_true", help="print JSON")
     check.add_argument(
-        "--tol", type=float, default=SINGULAR_TOL, help=f"relative singular-value tolerance (default {SINGULAR_TOL:g})"
+        "--tol", type=_tolerance, default=SINGULAR_TOL,
+        help=f"relative singular-value tolerance, in (0, 1) (default {SINGULAR_TOL:g})",
+    )
+    check.add_argument(
+        "--fail-if-singular", action="store_true",
+        help=f"exit with status {EXIT_SINGULAR} if the configuration is singular",
     )
     return parser
 
@@ -129,23 +160,49 @@ def _parser():
 # -- helpers ---------------------------------------------------------------------------
 
 
+class _Assignment:
+    """One ``NAME=VALUE`` argument, parsed; ``text`` is how the user wrote it."""
+
+    def __init__(self, name, value, text):
+        self.name, self.value, self.text = name, value, text
+
+    def __str__(self):
+        return self.text
+
+
+def _assignment(item):
+    """argparse type of ``NAME=VALUE``: the value in the safe expression language, finite
+    and within :data:`gasing.values.VALUE_LIMIT` (else a usage error)."""
+    name, sep, value = item.partition("=")
+    name = name.strip()
+    if not sep or not name or not value.strip():
+        raise argparse.ArgumentTypeError(f"{shorten(repr(item))}: expected NAME=VALUE")
+    if not name.isidentifier():
+        raise argparse.ArgumentTypeError(f"{shorten(repr(item))}: {shorten(repr(name))} is not a name")
+    try:
+        parsed = values.exact(value, name)
+    except GasingError as e:
+        raise argparse.ArgumentTypeError(str(e)) from None
+    return _Assignment(name, parsed, item)
+
+
+def _tolerance(text):
+    """argparse type of ``--tol``: a number strictly between 0 and 1."""
+    try:
+        return values.tolerance(float(text), "--tol")
+    except (ValueError, GasingError):
+        raise argparse.ArgumentTypeError(
+            f"{shorten(repr(text))}: expected a number strictly between 0 and 1 (default {SINGULAR_TOL:g})"
+        ) from None
+
+
 def _assignments(items, what):
-    """``["a=2", "b=pi/3"]`` -> {"a": sympy value}; values in the safe expression language."""
+    """Parsed ``NAME=VALUE`` arguments -> {name: sympy value}; a name given twice is a usage error."""
     out = {}
     for item in items:
-        name, sep, value = item.partition("=")
-        name = name.strip()
-        if not sep or not name or not value.strip():
-            raise GasingError(f"{what} {item!r}: expected NAME=VALUE")
-        try:
-            parsed = expressions.parse(value.strip())
-        except expressions.ExpressionError as e:
-            raise GasingError(f"{what} {name}={value}: {e}") from None
-        if not parsed.is_number or not parsed.is_real:
-            raise GasingError(f"{what} {name}={value}: not a real number")
-        if name in out:
-            raise GasingError(f"{what} {name} is given twice")
-        out[name] = parsed
+        if item.name in out:
+            raise _UsageError(f"{what} {item.name} is given twice")
+        out[item.name] = item.value
     return out
 
 
@@ -157,13 +214,13 @@ class _Target:
             self.mechanism = models.bundled(name)
             self.spec = None
             self.source = name
-        elif name.endswith(".toml") or Path(name).exists():
+        elif name.endswith(".toml") or _exists(name):
             self.spec = read_spec(name)
             self.mechanism = self.spec.mechanism
             self.source = name
         else:
             raise GasingError(
-                f"{name}: neither a bundled mechanism ({', '.join(sorted(models.BUNDLED))}) nor a spec file"
+                f"{shorten(name)}: neither a bundled mechanism ({', '.join(sorted(models.BUNDLED))}) nor a spec file"
             )
 
     def explain(self, error):
@@ -179,6 +236,13 @@ class _Target:
         self.mechanism = self.mechanism.with_parameters(**values) if values else self.mechanism
 
 
+def _exists(name):
+    try:
+        return Path(name).exists()
+    except (OSError, ValueError):  # a NUL byte, a name too long
+        return False
+
+
 @contextlib.contextmanager
 def _progress(what, stream):
     """Report on ``stream`` when the block takes more than PROGRESS_DELAY seconds."""
@@ -187,7 +251,7 @@ def _progress(what, stream):
 
     def announce():
         shown.set()
-        print(f"gasing: {what} ...", file=stream, flush=True)
+        print(f"gasing: {one_line(what, 200)} ...", file=stream, flush=True)
 
     timer = threading.Timer(PROGRESS_DELAY, announce)
     timer.daemon = True
@@ -197,7 +261,7 @@ def _progress(what, stream):
     finally:
         timer.cancel()
         if shown.is_set():
-            print(f"gasing: {what}: done in {time.perf_counter() - start:.1f} s", file=stream, flush=True)
+            print(f"gasing: {one_line(what, 200)}: done in {time.perf_counter() - start:.1f} s", file=stream, flush=True)
 
 
 def _analyze(target, numeric, stderr):
@@ -221,7 +285,7 @@ def _command_line(args):
         parts.append(f"--format {args.format}")
     if args.numeric:
         parts.append("--numeric")
-    parts += [f"--param {p}" for p in args.param]
+    parts += [f"--param {p.text}" for p in args.param]
     if args.output:
         parts.append(f"-o {args.output}")
     return " ".join(parts)
@@ -239,7 +303,8 @@ def _list(args, stdout, stderr):
 
 def _text(analysis):
     m = analysis.mechanism
-    lines = [f"{m.name}: {m.description}" if m.description else m.name]
+    # free text from a spec reaches the terminal as one line without control characters
+    lines = [one_line(f"{m.name}: {m.description}" if m.description else m.name)]
     lines.append(f"variables: {', '.join(f'{v.name} ({v.kind})' for v in m.variables)}")
     if analysis.parameters:
         state = "substituted" if analysis.numeric else "symbolic"
@@ -255,7 +320,7 @@ def _text(analysis):
             body = f"<{len(sp.Add.make_args(f.expr))} terms, below>"
         lines.append(f"  {f.kind:<{width}}  {body}{power}")
         if f.kind != "constant":
-            lines.append(f"  {'':<{width}}  -> {f.meaning}")
+            lines.append(f"  {'':<{width}}  -> {one_line(f.meaning)}")
     lines += ["", f"essential condition ({analysis.terms()} terms):", f"  {sp.sstr(analysis.condition)} = 0"]
     lines.append("")
     if analysis.constraint:
@@ -265,7 +330,7 @@ def _text(analysis):
         lines.append("constraint singularity: none (no dummy joints)")
     if analysis.closures:
         lines += ["", "loop closures:"]
-        lines += [f"  {label}:  {sp.sstr(c)} = 0" for label, c in analysis.closures]
+        lines += [f"  {one_line(label)}:  {sp.sstr(c)} = 0" for label, c in analysis.closures]
     return "\n".join(lines) + "\n"
 
 
@@ -336,11 +401,12 @@ def _vec(v):
 
 def _check(args, stdout, stderr):
     target = _Target(args.target)
-    values = _assignments(args.at, "--at")
+    given = _assignments(args.at, "--at")
     parameters = {p.name for p in target.mechanism.parameters}
-    target.with_parameters({k: v for k, v in values.items() if k in parameters})
-    config = {k: float(v) for k, v in values.items() if k not in parameters}
+    target.with_parameters({k: v for k, v in given.items() if k in parameters})
+    config = {k: float(v) for k, v in given.items() if k not in parameters}
     analysis = _analyze(target, True, stderr)
+    status = EXIT_SINGULAR if args.fail_if_singular else EXIT_OK
     try:
         result = analysis.evaluate(config)
         singular = result["normalized"] <= args.tol
@@ -357,9 +423,9 @@ def _check(args, stdout, stderr):
             "twist": _twist_json(twist),
         }
         stdout.write(json.dumps(data, indent=2) + "\n")
-        return 0
+        return status if singular else EXIT_OK
     at = ", ".join(f"{k}={v:.6g}" for k, v in config.items())
-    lines = [f"{analysis.name} at {at}"]
+    lines = [f"{one_line(analysis.name)} at {at}"]
     verdict = "singular" if singular else "not singular"
     lines.append(f"  {verdict}: relative smallest singular value {result['normalized']:.3g} (tolerance {args.tol:g})")
     lines.append(f"  condition: {result['condition']:.6g}")
@@ -369,37 +435,43 @@ def _check(args, stdout, stderr):
         lines.append(f"  uncontrollable twist: {twist.kind}, pitch {pitch}, axis {_vec(twist.direction)}{through}")
         lines.append(f"  wrench not resisted: {_vec(twist.wrench)}")
     stdout.write("\n".join(lines) + "\n")
-    return 0
+    return status if singular else EXIT_OK
 
 
 _COMMANDS = {"list": _list, "derive": _derive, "check": _check}
 
 
 def _error(stderr, message):
-    print("gasing: " + " ".join(str(message).split()), file=stderr)
+    """One line on stderr: whitespace collapsed, control characters (terminal escapes)
+    written as ``\\xNN``, at most MAX_MESSAGE characters."""
+    print("gasing: " + one_line(message, MAX_MESSAGE), file=stderr)
 
 
 def main(argv=None, stdout=None, stderr=None):
-    """Run the ``gasing`` command; returns the exit status (0, or 2 on any error)."""
+    """Run the ``gasing`` command; returns the exit status (see :data:`EXIT_STATUSES`)."""
     stdout = stdout or sys.stdout
     stderr = stderr or sys.stderr
     try:
-        with contextlib.redirect_stdout(stdout), contextlib.redirect_stderr(stderr):
-            args = _parser().parse_args(argv)
+        try:
+            with contextlib.redirect_stdout(stdout), contextlib.redirect_stderr(stderr):
+                args = _parser().parse_args(argv)
+        except SystemExit as e:  # --help, --version
+            return e.code if isinstance(e.code, int) else EXIT_OK
         return _COMMANDS[args.command](args, stdout, stderr)
-    except SystemExit as e:  # --help
-        return e.code if isinstance(e.code, int) else 0
     except _UsageError as e:
         _error(stderr, f"error: {e}")
+        return EXIT_USAGE
     except (GasingError, tomllib.TOMLDecodeError) as e:
         _error(stderr, str(e))
     except OSError as e:
         _error(stderr, f"{e.filename}: {e.strerror}" if e.filename and e.strerror else str(e))
+    except RecursionError:
+        _error(stderr, "the input is nested too deeply")
     except Exception as e:  # noqa: BLE001 - never a traceback; say what broke
         if os.environ.get("GASING_DEBUG"):
             raise
         _error(stderr, f"internal error ({type(e).__name__}): {e} (GASING_DEBUG=1 shows the traceback)")
-    return 2
+    return EXIT_FAILURE
 
 
 if __name__ == "__main__":  # pragma: no cover

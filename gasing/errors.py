@@ -54,9 +54,11 @@ class ArgumentTypeError(GasingError, TypeError):
     """An API argument of the wrong type; the message says what is expected."""
 
 
-class UnknownNameError(GasingError, KeyError):
+class UnknownNameError(ConfigurationError, KeyError):
     """A variable, parameter or leg name the mechanism does not have; the message lists
-    the known ones. (A ``KeyError`` whose message prints as it reads, unquoted.)"""
+    the known ones. A ``KeyError`` (what gasing raised before) whose message prints as it
+    reads, unquoted, and a :class:`ConfigurationError` (what a configuration with an
+    unknown name raised before)."""
 
     def __str__(self):
         return str(self.args[0]) if self.args else ""

@@ -1,4 +1,5 @@
-"""The ``gasing`` command: thin over the library, one-line errors, exit status 2."""
+"""The ``gasing`` command: thin over the library, one-line errors, the documented exit statuses
+(1 a runtime failure, 2 a usage error)."""
 
 import importlib.util
 import io
@@ -164,27 +165,29 @@ def test_check_four_bar_dead_position_and_parameter():
     assert code == 0 and data["singular"] and max(abs(v) for v in data["constraint"]) < 1e-12
 
 
+# (argv, exit status): 1 where the target is read and found wanting, 2 where the command line
+# itself is malformed (argparse, NAME=VALUE syntax, a value's syntax or range)
 ERRORS = [
-    ("derive", "no_such_mechanism"),
-    ("derive", "missing.toml"),
-    ("derive", "four_bar", "--format", "pdf"),
-    ("derive", "four_bar", "--param", "zz=1"),
-    ("derive", "four_bar", "--param", "a=__import__('os')"),
-    ("derive", "four_bar", "--param", "a"),
-    ("check", "four_bar", "--at", "theta1=1"),
-    ("check", "four_bar", "--at", "theta1=1", "theta2=1"),  # off the closure curve
-    ("check", "rrprr_3sps", "--at", "theta1=0", "theta2=0", "d3=0", "theta4=0", "theta5=0"),  # leg singular
-    ("check", "rrprr_3sps", "--at", "theta1=0", "theta2=0", "d3=1", "theta4=0", "theta9=0"),
-    ("check", "rrprr_3sps"),
-    ("frobnicate",),
-    (),
+    (("derive", "no_such_mechanism"), 1),
+    (("derive", "missing.toml"), 1),
+    (("derive", "four_bar", "--format", "pdf"), 2),
+    (("derive", "four_bar", "--param", "zz=1"), 1),
+    (("derive", "four_bar", "--param", "a=__import__('os')"), 2),
+    (("derive", "four_bar", "--param", "a"), 2),
+    (("check", "four_bar", "--at", "theta1=1"), 1),
+    (("check", "four_bar", "--at", "theta1=1", "theta2=1"), 1),  # off the closure curve
+    (("check", "rrprr_3sps", "--at", "theta1=0", "theta2=0", "d3=0", "theta4=0", "theta5=0"), 1),  # leg singular
+    (("check", "rrprr_3sps", "--at", "theta1=0", "theta2=0", "d3=1", "theta4=0", "theta9=0"), 1),
+    (("check", "rrprr_3sps"), 2),
+    (("frobnicate",), 2),
+    ((), 2),
 ]
 
 
-@pytest.mark.parametrize("argv", ERRORS)
-def test_errors_are_one_line_and_exit_2(argv):
+@pytest.mark.parametrize("argv, status", ERRORS)
+def test_errors_are_one_line_and_exit_status(argv, status):
     code, out, err = run(*argv)
-    assert code == 2
+    assert code == status
     assert out == ""
     lines = [line for line in err.splitlines() if not line.startswith("gasing: deriving")]
     assert len(lines) == 1 and lines[0].startswith("gasing: ")
@@ -196,11 +199,11 @@ def test_bad_spec_file_names_file_and_key(tmp_path):
     path = tmp_path / "bad.toml"
     path.write_text(text)
     code, _, err = run("derive", str(path))
-    assert code == 2
+    assert code == 1
     assert err.strip() == f"gasing: {path}: chain_dummies[1].axis: expected 3 numbers or expressions, got 2"
     path.write_text("name = [")
     code, _, err = run("derive", str(path))
-    assert code == 2 and len(err.splitlines()) == 1 and str(path) in err
+    assert code == 1 and len(err.splitlines()) == 1 and str(path) in err
 
 
 def test_degenerate_spec_names_file_and_leg(tmp_path):
@@ -209,7 +212,7 @@ def test_degenerate_spec_names_file_and_leg(tmp_path):
     path = tmp_path / "rocker.toml"
     path.write_text(text)
     code, _, err = run("derive", str(path))
-    assert code == 2
+    assert code == 1
     assert err.startswith(f"gasing: {path}: legs[1]: ") and len(err.splitlines()) == 1
 
 
@@ -252,4 +255,6 @@ def test_console_script():
     done = subprocess.run([exe, "list"], capture_output=True, text=True)
     assert done.returncode == 0 and "rrprr_3sps" in done.stdout
     done = subprocess.run([exe, "derive", "nope"], capture_output=True, text=True)
+    assert done.returncode == 1 and len(done.stderr.splitlines()) == 1
+    done = subprocess.run([exe, "check", "four_bar", "--at", "theta1=1", "--tol", "2"], capture_output=True, text=True)
     assert done.returncode == 2 and len(done.stderr.splitlines()) == 1

@@ -27,7 +27,7 @@ command line reach generated files only through these functions:
 True
 >>> c_comment("*/ evil(); /*")
 '* / evil(); / *'
->>> print(latex_text("\\input{x} $"))
+>>> print(latex_text("\\\\input{x} $"))
 \\textbackslash{}input\\{x\\} \\$
 >>> safe_names(["NAN", "theta", "NAN_"], C_RESERVED)
 {'NAN': 'NAN__', 'theta': 'theta', 'NAN_': 'NAN_'}

@@ -392,6 +392,19 @@ class Mechanism:
         leg_names = [self.chain_leg] + [leg.name for leg in self.legs]
         if len(set(leg_names)) != len(leg_names):
             raise MechanismError(f"mechanism {self.name!r}: repeated leg names {leg_names}")
+        owner = {}  # joint name -> the leg it belongs to: names must be unique across the mechanism
+        chain_joints = [el.name or el.variable.name for el in self.chain if isinstance(el, (Revolute, Prismatic))]
+        for leg_name, names in [(self.chain_leg, chain_joints + [d.name for d in self.chain_dummies])] + [
+            (leg.name, [j.name for j in leg.joints]) for leg in self.legs
+        ]:
+            for n in names:
+                if n in owner:
+                    where = f"leg {owner[n]!r}" + (" (twice)" if owner[n] == leg_name else f" and leg {leg_name!r}")
+                    raise MechanismError(
+                        f"mechanism {self.name!r}: joint name {n!r} is used by {where}; joint names must be "
+                        "unique across the mechanism (they name the joints in factors, twists and errors)"
+                    )
+                owner[n] = leg_name
         seen = set()
         for v in self.variables:
             if v.symbol in seen:

@@ -47,6 +47,7 @@ from pathlib import Path
 import sympy as sp
 
 from ..errors import DegenerateLegError, GasingError, MechanismError, SpecError
+from ..export.escape import MAX_ARGUMENT, shorten
 from . import expr
 from .model import (
     LEG,
@@ -65,7 +66,10 @@ from .model import (
     symbol,
 )
 
-__all__ = ["Spec", "parse_spec", "read_spec", "NAME_PATTERN"]
+__all__ = ["Spec", "parse_spec", "read_spec", "NAME_PATTERN", "MAX_SPEC_BYTES"]
+
+#: Largest spec file read (bytes): a spec is a few kilobytes.
+MAX_SPEC_BYTES = 1 << 20
 
 #: What a parameter or variable may be called.
 NAME_PATTERN = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
@@ -126,7 +130,8 @@ class _Reader:
         self.names = {}  # expression names: parameter and variable symbols
 
     def error(self, path, message):
-        return SpecError(f"{self.source}: {path}: {message}" if path else f"{self.source}: {message}")
+        source, path, message = shorten(self.source), shorten(path), shorten(message, 3 * MAX_ARGUMENT)
+        return SpecError(f"{source}: {path}: {message}" if path else f"{source}: {message}")
 
     # -- shapes ------------------------------------------------------------------
     def table(self, raw, path, allowed, required=()):
@@ -149,17 +154,17 @@ class _Reader:
         if not isinstance(raw, str):
             raise self.error(path, f"expected a string, got {_describe(raw)}")
         if choices is not None and raw not in choices:
-            raise self.error(path, f"expected one of {', '.join(choices)}, got {raw!r}")
+            raise self.error(path, f"expected one of {', '.join(choices)}, got {_short(raw)}")
         return raw
 
     def identifier(self, raw, path):
         name = self.text(raw, path)
         if not NAME_PATTERN.match(name):
-            raise self.error(path, f"{name!r} is not a name (a letter, then letters, digits or _)")
+            raise self.error(path, f"{_short(name)} is not a name (a letter, then letters, digits or _)")
         if name in expr.RESERVED or name == "LEG" or keyword.iskeyword(name):
-            raise self.error(path, f"{name!r} is reserved")
+            raise self.error(path, f"{_short(name)} is reserved")
         if name.startswith(_GENERATOR_PREFIXES):
-            raise self.error(path, f"{name!r}: names beginning with cos_, sin_ or sqrt_ are reserved")
+            raise self.error(path, f"{_short(name)}: names beginning with cos_, sin_ or sqrt_ are reserved")
         return name
 
     # -- values ------------------------------------------------------------------
@@ -197,7 +202,7 @@ class _Reader:
                 raise self.error(f"{path}.cross", "expected a pair of axes [first, second]")
             return Cross(self.axis(pair[0], f"{path}.cross[1]"), self.axis(pair[1], f"{path}.cross[2]"))
         if isinstance(raw, str):
-            raise self.error(path, f'expected 3 numbers or expressions, "LEG" or {{cross = [a, b]}}, got {raw!r}')
+            raise self.error(path, f'expected 3 numbers or expressions, "LEG" or {{cross = [a, b]}}, got {_short(raw)}')
         return self.vector(raw, path)
 
     def build(self, path, constructor, *args, **kwargs):
@@ -218,7 +223,7 @@ class _Reader:
         extra = self.extra_variables(doc.get("extra_variables", {}), chain_variables)
         for name, path in {**chain_variables, **{v.name: p for v, p in extra}}.items():
             if name in self.names:
-                raise self.error(path, f"{name!r} is a parameter; a variable needs another name")
+                raise self.error(path, f"{_short(name)} is a parameter; a variable needs another name")
         for name in chain_variables:
             self.names[name] = symbol(name)
         for v, _ in extra:
@@ -283,7 +288,7 @@ class _Reader:
             if isinstance(el, dict) and el.get("kind") in ("R", "P") and "variable" in el:
                 name = self.identifier(el["variable"], f"{path}.variable")
                 if name in found:
-                    raise self.error(f"{path}.variable", f"{name!r} is already the variable of {found[name]}")
+                    raise self.error(f"{path}.variable", f"{_short(name)} is already the variable of {found[name]}")
                 found[name] = f"{path}.variable"
         return found
 
@@ -295,7 +300,7 @@ class _Reader:
             path = f"extra_variables.{name}"
             self.identifier(name, path)
             if name in chain_variables:
-                raise self.error(path, f"{name!r} is already the variable of {chain_variables[name].rsplit('.', 1)[0]}")
+                raise self.error(path, f"{_short(name)} is already the variable of {chain_variables[name].rsplit('.', 1)[0]}")
             kind = self.text(kind, path, ("angle", "length"))
             out.append((Variable(symbol(name), kind), path))
         return out
@@ -413,6 +418,11 @@ class _Reader:
         )
 
 
+def _short(value):
+    """A value as it is quoted in a message: its repr, cut to MAX_ARGUMENT characters."""
+    return shorten(repr(value))
+
+
 def _join(path, key):
     return f"{path}.{key}" if path else key
 
@@ -423,7 +433,7 @@ def _describe(raw):
     if isinstance(raw, (int, float)):
         return f"the number {raw}"
     if isinstance(raw, str):
-        return f"the string {raw!r}"
+        return f"the string {_short(raw)}"
     if isinstance(raw, list):
         return f"an array of {len(raw)}"
     if isinstance(raw, dict):
@@ -440,10 +450,15 @@ def parse_spec(text, source="<spec>"):
         Malformed TOML, an unknown key, a bad value (naming the key path), or a
         description the model rejects.
     """
+    if not isinstance(text, str):
+        raise SpecError(f"{shorten(source)}: expected the spec's text (a str), got {type(text).__name__}")
+    where_ = shorten(source)
     try:
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
-        raise SpecError(f"{source}: {e}") from None
+        raise SpecError(f"{where_}: {e}") from None
+    except RecursionError:
+        raise SpecError(f"{where_}: the TOML is nested too deeply") from None
     reader = _Reader(source)
     default_name = Path(source).stem if source and not source.startswith("<") else "mechanism"
     try:
@@ -451,11 +466,27 @@ def parse_spec(text, source="<spec>"):
     except SpecError:
         raise
     except GasingError as e:  # anything the model raised outside a constructor call
-        raise SpecError(f"{source}: {e}") from None
+        raise SpecError(f"{where_}: {shorten(str(e), 3 * MAX_ARGUMENT)}") from None
+    except RecursionError:
+        raise SpecError(f"{where_}: an expression or axis is nested too deeply") from None
     return Spec(mechanism, source, where)
 
 
 def read_spec(path):
-    """Read a spec file (UTF-8 TOML). OSError propagates when the file cannot be read."""
+    """Read a spec file: UTF-8 TOML (a leading byte-order mark is allowed), at most
+    :data:`MAX_SPEC_BYTES`. A file that is not UTF-8 is a :class:`SpecError` naming the file
+    and the first bad byte; ``OSError`` propagates when the file cannot be read."""
     path = Path(path)
-    return parse_spec(path.read_text(encoding="utf-8"), str(path))
+    with open(path, "rb") as f:
+        data = f.read(MAX_SPEC_BYTES + 1)
+    if len(data) > MAX_SPEC_BYTES:
+        raise SpecError(f"{shorten(str(path))}: larger than {MAX_SPEC_BYTES} bytes; a spec file is a few kilobytes")
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        line = data.count(b"\n", 0, e.start) + 1
+        raise SpecError(
+            f"{shorten(str(path))}: not UTF-8 text (byte 0x{data[e.start]:02x} at offset {e.start}, line {line}); "
+            "save the spec as UTF-8"
+        ) from None
+    return parse_spec(text.removeprefix("\ufeff"), str(path))

@@ -12,12 +12,17 @@
 
 from __future__ import annotations
 
+import contextlib
 import functools
+from collections.abc import Mapping
 
 import numpy as np
 import sympy as sp
 
-from ..errors import ConfigurationError
+from .. import values
+from ..errors import ArgumentTypeError, ConfigurationError, DummyInSpanError, UnknownNameError
+from ..export.escape import shorten
+from ..mechanism.model import Mechanism
 from .derive import derive
 from .factors import Factor, factorise, normalise
 from .numeric import Evaluator
@@ -35,8 +40,47 @@ def analyze(mechanism, numeric=False):
     mechanism : gasing.mechanism.Mechanism
     numeric : bool
         Substitute the default parameter values before deriving (faster, smaller).
+
+    Raises
+    ------
+    ArgumentTypeError
+        (a ``TypeError``) if ``mechanism`` is not a :class:`~gasing.mechanism.Mechanism`:
+        a bundled one is ``gasing.models.bundled(name)``, a spec file's
+        ``gasing.read_spec(path).mechanism``.
     """
-    return Analysis(derive(mechanism, numeric=numeric), numeric=numeric)
+    if not isinstance(mechanism, Mechanism):
+        if isinstance(mechanism, str):
+            hint = f"; for a bundled mechanism use gasing.models.bundled({shorten(mechanism)!r}), for a spec file gasing.read_spec(path).mechanism"
+        elif hasattr(mechanism, "mechanism") and isinstance(getattr(mechanism, "mechanism"), Mechanism):
+            hint = "; a spec's mechanism is spec.mechanism"
+        else:
+            hint = "; see gasing.models.bundled(name) or gasing.read_spec(path)"
+        raise ArgumentTypeError(f"analyze: expected a gasing.Mechanism, got {_kind(mechanism)}{hint}")
+    if not isinstance(numeric, (bool, np.bool_)):
+        raise ArgumentTypeError(f"analyze: numeric must be True or False, got {_kind(numeric)}")
+    return Analysis(derive(mechanism, numeric=bool(numeric)), numeric=bool(numeric))
+
+
+def _kind(value):
+    """How an unexpected argument is named in a message: short, its type and value."""
+    if value is None or isinstance(value, (bool, int, float)):
+        return repr(value)
+    if isinstance(value, str):
+        return f"the string {shorten(repr(value))}"
+    return f"a {type(value).__name__}"
+
+
+@contextlib.contextmanager
+def _numerics(where):
+    """Floating-point trouble (overflow, invalid values, a failed SVD) as one clear
+    ConfigurationError instead of numpy warnings and a wrong answer."""
+    try:
+        with np.errstate(over="raise", invalid="raise", divide="raise"):
+            yield
+    except (FloatingPointError, np.linalg.LinAlgError) as e:
+        raise ConfigurationError(
+            f"{where}: the numeric evaluation failed ({e}); the values are too large for double precision"
+        ) from None
 
 
 class Analysis:
@@ -164,11 +208,18 @@ class Analysis:
         return self._d
 
     def symbol(self, name):
-        """The sympy symbol of a variable or parameter by name."""
+        """The sympy symbol of a variable or parameter by name (raises
+        :class:`~gasing.errors.UnknownNameError`, a ``KeyError``, listing the names)."""
         for s in self.variables + tuple(self.parameters):
             if s.name == name:
                 return s
-        raise KeyError(name)
+        raise UnknownNameError(f"{self.name}: unknown name {shorten(repr(name))}; {self._known_names()}")
+
+    def _known_names(self):
+        out = "variables are " + ", ".join(v.name for v in self.variables)
+        if self.parameters:
+            out += "; parameters are " + ", ".join(p.name for p in self.parameters)
+        return out
 
     def terms(self, which="condition"):
         """Number of terms of the expanded polynomial."""
@@ -233,20 +284,28 @@ class Analysis:
         raise ValueError(f"which must be 'condition', 'reduced', 'constraint' or 'closure', got {which!r}")
 
     def _config(self, config):
+        """``{symbol: float}`` from a configuration ``{name or symbol: value}``; values are
+        numbers or strings of the safe expression language (``"pi/4"``), finite and at most
+        :data:`gasing.values.VALUE_LIMIT` in magnitude."""
+        if not isinstance(config, Mapping):
+            raise ArgumentTypeError(
+                f"configuration: expected a dict {{name: value}} of {', '.join(v.name for v in self.variables)}, "
+                f"got {_kind(config)}"
+            )
         out = {}
         names = {v.name: v for v in self.variables}
-        for k, v in dict(config).items():
-            key = k.name if isinstance(k, sp.Symbol) else str(k)
+        for k, v in config.items():
+            if not isinstance(k, (str, sp.Symbol)):
+                raise ArgumentTypeError(f"configuration: a name is a string or a sympy Symbol, got {_kind(k)}")
+            key = k.name if isinstance(k, sp.Symbol) else k
             if key in names:
-                out[names[key]] = float(v)
+                out[names[key]] = values.number(v, f"configuration {key}")
             elif key in {p.name for p in self.parameters}:
                 if self.numeric:
                     raise ConfigurationError(f"configuration: parameter {key} was fixed by numeric=True")
-                out[self.symbol(key)] = float(v)
+                out[self.symbol(key)] = values.number(v, f"configuration {key}")
             else:
-                raise ConfigurationError(
-                    f"configuration: unknown name {key!r}; variables are {', '.join(names)}"
-                )
+                raise UnknownNameError(f"configuration: unknown name {shorten(repr(key))}; {self._known_names()}")
         missing = [n for n in names if names[n] not in out]
         if missing:
             raise ConfigurationError(f"configuration: no value for {', '.join(missing)}")
@@ -278,14 +337,17 @@ class Analysis:
         singularity, where the mechanism is singular too).
         """
         cfg = self._config(config)
-        self._check_closure(cfg)
-        vals = self._evaluator.generator_values(cfg)
-        cond = float(self._evaluator.function("condition", self._condition)(*vals))
-        screws = self._evaluator.screws(cfg)
-        legs = leg_singularities(self._d, screws)
-        gap = relative_rank_gap(wrench_matrix(self._d, screws))
-        cgap = constraint_gap(self._d, screws)
-        constraint = [float(self._evaluator.function(("constraint", i), c)(*vals)) for i, c in enumerate(self._constraint)]
+        with _numerics(f"configuration {self._config_text(cfg)}"):
+            self._check_closure(cfg)
+            vals = self._evaluator.generator_values(cfg)
+            cond = float(self._evaluator.function("condition", self._condition)(*vals))
+            screws = self._evaluator.screws(cfg)
+            legs = leg_singularities(self._d, screws)
+            gap = relative_rank_gap(wrench_matrix(self._d, screws))
+            cgap = constraint_gap(self._d, screws)
+            constraint = [
+                float(self._evaluator.function(("constraint", i), c)(*vals)) for i, c in enumerate(self._constraint)
+            ]
         return {
             "singular": gap <= SINGULAR_TOL or bool(legs),
             "condition": cond,
@@ -296,7 +358,9 @@ class Analysis:
         }
 
     def is_singular(self, config, tol=SINGULAR_TOL):
-        """Whether a configuration is singular (numeric rank of the legs' dual spaces)."""
+        """Whether a configuration is singular (numeric rank of the legs' dual spaces);
+        ``tol`` is the relative singular-value tolerance, in (0, 1)."""
+        tol = values.tolerance(tol)
         return self.evaluate(config)["normalized"] <= tol
 
     def uncontrollable_twist(self, config, tol=SINGULAR_TOL):
@@ -305,10 +369,12 @@ class Analysis:
         Returns a :class:`~gasing.singularity.twist.Twist`; raises
         :class:`~gasing.errors.NotSingularError` at a regular configuration.
         """
+        tol = values.tolerance(tol)
         cfg = self._config(config)
-        self._check_closure(cfg)
-        screws = self._evaluator.screws(cfg)
-        return twist_at(self._d, screws, self._config_text(cfg), tol=tol)
+        with _numerics(f"configuration {self._config_text(cfg)}"):
+            self._check_closure(cfg)
+            screws = self._evaluator.screws(cfg)
+            return twist_at(self._d, screws, self._config_text(cfg), tol=tol)
 
     def assemble(self, fixed):
         """Configurations satisfying the loop closures with the given variables fixed
@@ -337,7 +403,9 @@ class Analysis:
 
         cfg = self._config(config)
         out = {}
-        for leg, s in zip(self._d.legs, self._evaluator.screws(cfg)):
+        with _numerics(f"configuration {self._config_text(cfg)}"):
+            screws = self._evaluator.screws(cfg)
+        for leg, s in zip(self._d.legs, screws):
             out[leg.name] = {n: embed(row, self.dimension) for n, row in zip(leg.names, s)}
         return out
 
@@ -346,7 +414,7 @@ class Analysis:
         for j, sys_ in enumerate(self._d.legs):
             if sys_.name == str(leg):
                 return j, sys_
-        raise KeyError(f"no leg {leg!r}; legs: {', '.join(s.name for s in self._d.legs)}")
+        raise UnknownNameError(f"no leg {shorten(repr(leg))}; legs: {', '.join(s.name for s in self._d.legs)}")
 
     def _g6(self, v):
         """A twist-space vector as its 6 G6 coefficients (planar ones embedded in e3, e4, e5)."""
@@ -399,24 +467,82 @@ class Analysis:
         return {n: d[3:] + d[:3] for n, d in duals.items() if leg_.roles[leg_.names.index(n)] == "dummy"}
 
     def joint_rates(self, config, twist):
-        """Joint rates of every leg for a platform twist (ω; v_O) at a configuration (Eq. 14).
+        """Joint rates of every leg for a platform twist at a configuration (Eq. 14).
 
-        Returns ``{leg: {joint: rate}}``; dummy joints get zero rate exactly when the twist is
-        one the mechanism can make.
+        ``twist`` is a :class:`~gasing.singularity.twist.Twist` (what
+        :meth:`uncontrollable_twist` returns) or 6 numbers (ω; v_O). Returns
+        ``{leg: {joint: rate}}``; dummy joints get zero rate exactly when the twist is one
+        the mechanism can make.
+
+        Where a leg's dummy screws fall in the span of its joint screws (``D_k · S_k = 0``:
+        the leg completed with dummies is degenerate though its real joints are not, so
+        :meth:`evaluate` reports no leg singularity — Fig. 4a is such a configuration), a
+        twist the leg can make gets the unique rates of its real joints and zero dummy
+        rates; any other twist raises :class:`~gasing.errors.DummyInSpanError` (a
+        ``ZeroDivisionError``): its rates are not defined for this choice of dummies.
+        Where the leg's real joints are themselves dependent (a leg singularity, as
+        ``evaluate()["leg_singular"]`` reports) :class:`~gasing.errors.DegenerateLegError`
+        is raised.
         """
         from .legs import joint_rates as rates
+        from .twist import check_legs
 
         cfg = self._config(config)
-        twist = np.asarray(twist, dtype=float)
-        if twist.shape != (6,):
-            raise ConfigurationError("joint_rates: the twist needs 6 components (ω; v_O)")
+        twist = self._twist(twist)
         if self.dimension == 3:
             if np.any(np.abs(twist[[0, 1, 5]]) > 1e-12 * max(1.0, np.abs(twist).max())):
                 raise ConfigurationError("joint_rates: a planar twist has ω_x = ω_y = v_z = 0")
             twist = twist[[2, 3, 4]]
+        text = self._config_text(cfg)
         out = {}
-        for leg_, s in zip(self._d.legs, self._evaluator.screws(cfg)):
-            out[leg_.name] = dict(zip(leg_.names, (float(r) for r in rates([list(r) for r in s], list(twist)))))
+        with _numerics(f"configuration {text}"):
+            screws = self._evaluator.screws(cfg)
+            check_legs(self._d, screws, text)
+            for leg_, s in zip(self._d.legs, screws):
+                if relative_rank_gap(s) > SINGULAR_TOL:
+                    leg_rates = [float(r) for r in rates([list(r) for r in s], list(twist))]
+                else:
+                    leg_rates = self._rates_dummy_in_span(leg_, s, twist, text)
+                out[leg_.name] = dict(zip(leg_.names, leg_rates))
+        return out
+
+    def _twist(self, twist):
+        from .twist import Twist
+
+        if isinstance(twist, Twist):
+            twist = twist.screw
+        try:
+            t = np.asarray(twist, dtype=float)
+        except (TypeError, ValueError):
+            raise ArgumentTypeError(
+                f"joint_rates: the twist is a Twist or 6 numbers (ω; v_O), got {_kind(twist)}"
+            ) from None
+        if t.shape != (6,):
+            raise ConfigurationError(f"joint_rates: the twist needs 6 components (ω; v_O), got shape {t.shape}")
+        if not np.all(np.isfinite(t)) or np.abs(t).max() > values.VALUE_LIMIT:
+            raise ConfigurationError(
+                f"joint_rates: the twist's components must be finite, magnitude at most {values.VALUE_LIMIT:g}"
+            )
+        return t
+
+    @staticmethod
+    def _rates_dummy_in_span(leg, s, twist, text):
+        """Rates where the completed leg is degenerate but its real screws are not: the
+        twist must be one the real joints make (unique rates), the dummies rest."""
+        real = leg.indices("active", "passive")
+        coeffs, *_ = np.linalg.lstsq(s[real].T, twist, rcond=None)
+        residual = np.linalg.norm(s[real].T @ coeffs - twist)
+        if residual > SINGULAR_TOL * max(np.linalg.norm(twist), 1e-300) and np.linalg.norm(twist) > 0:
+            dummies = [leg.names[i] for i in leg.indices("dummy")]
+            raise DummyInSpanError(
+                f"joint_rates: at {text} the dummy joint(s) {', '.join(dummies)} of leg {leg.name!r} lie in the "
+                "span of its joint screws (D_k · S_k = 0) and the twist is not one the leg can make: its "
+                "joint rates are not defined for these dummy screws",
+                leg=leg.name,
+            )
+        out = [0.0] * len(leg.names)
+        for i, c in zip(real, coeffs):
+            out[i] = float(c) + 0.0
         return out
 
     @functools.cached_property

@@ -1,0 +1,99 @@
+"""Values given to gasing from outside — the API and the command line — checked once.
+
+A configuration or parameter value is a number (``int``, ``float``, a numpy or sympy
+real) or a string in the safe expression language of :mod:`gasing.mechanism.expr`
+(``"pi/4"``, ``"sqrt(2)/2"``; never evaluated as Python). It must be finite and at most
+:data:`VALUE_LIMIT` in magnitude: the numeric tests (SVD in double precision against a
+relative tolerance) cannot tell a singular configuration from a regular one beyond that.
+
+>>> number("pi/4", "theta1")
+0.7853981633974483
+>>> number(float("nan"), "theta1")
+Traceback (most recent call last):
+...
+gasing.errors.ConfigurationError: theta1: expected a finite number, got nan
+>>> number(1e200, "d3")
+Traceback (most recent call last):
+...
+gasing.errors.ConfigurationError: d3: 1e+200 is out of range; values are finite with magnitude at most 1e+06
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+
+import numpy as np
+import sympy as sp
+
+from .errors import ArgumentTypeError, ConfigurationError
+from .export.escape import shorten
+
+__all__ = ["VALUE_LIMIT", "exact", "number", "tolerance"]
+
+#: Largest magnitude of a configuration or parameter value given from outside.
+VALUE_LIMIT = 1e6
+
+
+def exact(value, what):
+    """A value as an exact sympy number (a string is parsed by the safe expression
+    language); raises :class:`ConfigurationError` for a value that is not a finite real
+    number within :data:`VALUE_LIMIT`, :class:`ArgumentTypeError` for another type."""
+    from .mechanism import expr
+
+    if isinstance(value, (bool, np.bool_)):
+        raise ArgumentTypeError(f"{what}: expected a number or an expression such as pi/4, got {value!r}")
+    if isinstance(value, str):
+        try:
+            parsed = expr.parse(value.strip())
+        except expr.ExpressionError as e:
+            raise ConfigurationError(f"{what}={shorten(value)}: {e}") from None
+        if not (parsed.is_number and parsed.is_real):
+            raise ConfigurationError(f"{what}={shorten(value)}: not a real number")
+        _check_range(float(parsed), what)
+        return parsed
+    if isinstance(value, sp.Basic):
+        if not (value.is_number and value.is_real):
+            raise ConfigurationError(f"{what}: expected a real number, got {shorten(value)}")
+        _check_range(float(value), what)
+        return value
+    if isinstance(value, np.ndarray) and value.shape == ():
+        value = value.item()
+    if isinstance(value, numbers.Integral):
+        _check_range(float(value) if abs(value) < 2**1024 else math.inf, what)
+        return sp.Integer(int(value))
+    if isinstance(value, numbers.Real):
+        x = float(value)
+        _check_range(x, what)
+        return sp.Rational(repr(x))
+    raise ArgumentTypeError(
+        f"{what}: expected a number or an expression such as pi/4, got {shorten(type(value).__name__)}"
+    )
+
+
+def number(value, what):
+    """A value as a float (see :func:`exact`)."""
+    if isinstance(value, (float, int)) and not isinstance(value, bool):
+        x = float(value) if not isinstance(value, int) or abs(value) < 2**1024 else math.inf
+        _check_range(x, what)
+        return x
+    return float(exact(value, what))
+
+
+def _check_range(x, what):
+    if not math.isfinite(x):
+        raise ConfigurationError(f"{what}: expected a finite number, got {x}")
+    if abs(x) > VALUE_LIMIT:
+        raise ConfigurationError(
+            f"{what}: {x:g} is out of range; values are finite with magnitude at most {VALUE_LIMIT:g}"
+        )
+
+
+def tolerance(value, what="tol"):
+    """A relative singular-value tolerance: a number strictly between 0 and 1."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise ArgumentTypeError(f"{what}: expected a number between 0 and 1, got {shorten(repr(value))}")
+    x = float(value)
+    if not (0.0 < x < 1.0):
+        raise ConfigurationError(f"{what}: expected a number between 0 and 1 (exclusive), got {x:g}")
+    return x
