@@ -745,6 +745,7 @@ def c_source(analysis_or_program, source="<analysis>", command="gasing derive --
     program = _program(analysis_or_program)
     ident = program.identifier
     guard = f"GASING_{ident.upper()}_H"
+    defaults = dict(program.parameters)  # the macros keep the parameters' own spelling
     program, renamed = _renamed(program, C_RESERVED | set(_c_own_names(program)))
     comment = header_lines(source, command) + [""] + _doc_lines(program, renamed, "C")
     out = ["/*"] + [(f" * {escape.c_comment(line)}" if escape.c_comment(line) else " *") for line in comment]
@@ -760,7 +761,7 @@ def c_source(analysis_or_program, source="<analysis>", command="gasing derive --
         "#include <math.h>",
         "",
     ]
-    out += [f"#define {ident.upper()}_DEFAULT_{k} {_number(v)}" for k, v in program.parameters.items()]
+    out += [f"#define {ident.upper()}_DEFAULT_{k} {_number(v)}" for k, v in defaults.items()]
     out += [
         f"#define {ident.upper()}_{name.upper()}_COUNT {len(fn.outputs)}"
         for name, fn in program.functions.items()
