@@ -31,6 +31,7 @@ it in a file.
 from __future__ import annotations
 
 import contextlib
+import errno
 import keyword
 import math
 import os
@@ -810,6 +811,8 @@ def write(path, text):
         fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     except OSError as e:
         raise OSError(e.errno, e.strerror, str(path)) from None
+    except ValueError:  # a NUL character in the name
+        raise OSError(errno.EINVAL, "not a valid file name", str(path)) from None
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data)

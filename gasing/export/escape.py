@@ -42,6 +42,7 @@ import re
 __all__ = [
     "shorten",
     "one_line",
+    "printable",
     "python_docstring",
     "python_comment",
     "c_comment",
@@ -79,6 +80,12 @@ def _escape_char(ch):
     if code < 0x10000:
         return f"\\u{code:04x}"
     return f"\\U{code:08x}"
+
+
+def printable(text):
+    """Text with every non-printable character (line ends, terminal escapes) written
+    ``\\xNN`` / ``\\uNNNN``: one line, nothing a terminal acts on."""
+    return "".join(ch if ch.isprintable() else _escape_char(ch) for ch in str(text))
 
 
 def one_line(text, limit=None):

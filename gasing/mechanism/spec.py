@@ -47,7 +47,7 @@ from pathlib import Path
 import sympy as sp
 
 from ..errors import DegenerateLegError, GasingError, MechanismError, SpecError
-from ..export.escape import MAX_ARGUMENT, shorten
+from ..export.escape import MAX_ARGUMENT, printable, shorten
 from . import expr
 from .model import (
     LEG,
@@ -130,7 +130,8 @@ class _Reader:
         self.names = {}  # expression names: parameter and variable symbols
 
     def error(self, path, message):
-        source, path, message = shorten(self.source), shorten(path), shorten(message, 3 * MAX_ARGUMENT)
+        source, path = printable(shorten(self.source)), printable(shorten(path))
+        message = printable(shorten(message, 3 * MAX_ARGUMENT))
         return SpecError(f"{source}: {path}: {message}" if path else f"{source}: {message}")
 
     # -- shapes ------------------------------------------------------------------
@@ -452,11 +453,11 @@ def parse_spec(text, source="<spec>"):
     """
     if not isinstance(text, str):
         raise SpecError(f"{shorten(source)}: expected the spec's text (a str), got {type(text).__name__}")
-    where_ = shorten(source)
+    where_ = printable(shorten(source))
     try:
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
-        raise SpecError(f"{where_}: {e}") from None
+        raise SpecError(f"{where_}: {printable(e)}") from None
     except RecursionError:
         raise SpecError(f"{where_}: the TOML is nested too deeply") from None
     reader = _Reader(source)
@@ -466,7 +467,7 @@ def parse_spec(text, source="<spec>"):
     except SpecError:
         raise
     except GasingError as e:  # anything the model raised outside a constructor call
-        raise SpecError(f"{where_}: {shorten(str(e), 3 * MAX_ARGUMENT)}") from None
+        raise SpecError(f"{where_}: {printable(shorten(str(e), 3 * MAX_ARGUMENT))}") from None
     except RecursionError:
         raise SpecError(f"{where_}: an expression or axis is nested too deeply") from None
     return Spec(mechanism, source, where)
@@ -477,8 +478,11 @@ def read_spec(path):
     :data:`MAX_SPEC_BYTES`. A file that is not UTF-8 is a :class:`SpecError` naming the file
     and the first bad byte; ``OSError`` propagates when the file cannot be read."""
     path = Path(path)
-    with open(path, "rb") as f:
-        data = f.read(MAX_SPEC_BYTES + 1)
+    try:
+        with open(path, "rb") as f:
+            data = f.read(MAX_SPEC_BYTES + 1)
+    except ValueError:  # a NUL character in the name
+        raise SpecError(f"{printable(shorten(str(path)))}: not a valid file name") from None
     if len(data) > MAX_SPEC_BYTES:
         raise SpecError(f"{shorten(str(path))}: larger than {MAX_SPEC_BYTES} bytes; a spec file is a few kilobytes")
     try:

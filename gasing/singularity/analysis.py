@@ -50,7 +50,8 @@ def analyze(mechanism, numeric=False):
     """
     if not isinstance(mechanism, Mechanism):
         if isinstance(mechanism, str):
-            hint = f"; for a bundled mechanism use gasing.models.bundled({shorten(mechanism)!r}), for a spec file gasing.read_spec(path).mechanism"
+            name = repr(mechanism) if len(mechanism) <= 40 else "name"
+            hint = f"; for a bundled mechanism use gasing.models.bundled({name}), for a spec file gasing.read_spec(path).mechanism"
         elif hasattr(mechanism, "mechanism") and isinstance(getattr(mechanism, "mechanism"), Mechanism):
             hint = "; a spec's mechanism is spec.mechanism"
         else:
@@ -511,6 +512,8 @@ class Analysis:
 
         if isinstance(twist, Twist):
             twist = twist.screw
+        if twist is None or isinstance(twist, (str, bytes, dict)):
+            raise ArgumentTypeError(f"joint_rates: the twist is a Twist or 6 numbers (ω; v_O), got {_kind(twist)}")
         try:
             t = np.asarray(twist, dtype=float)
         except (TypeError, ValueError):

@@ -1,0 +1,231 @@
+"""The API validates its arguments at the boundary (issue #9, cases 5-9): gasing errors that
+name what is wrong and what is allowed, subclassing the built-ins raised before."""
+
+import math
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy as sp
+
+import gasing
+from gasing import models, paper
+from gasing.mechanism import Joint, Leg, Mechanism
+
+import independent
+
+DERIVATIONS = Path(__file__).resolve().parent.parent / "derivations"
+FIG4A = {"theta1": 0.0, "theta2": 0.0, "d3": 1.5, "theta4": 0.0, "theta5": 0.0}
+
+
+@pytest.fixture(autouse=True)
+def no_warnings():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # numpy RuntimeWarnings are failures here
+        yield
+
+
+@pytest.mark.parametrize("bad", [None, "four_bar", 3, ["four_bar"]])
+def test_analyze_of_a_non_mechanism_is_a_type_error(bad):
+    with pytest.raises(gasing.ArgumentTypeError) as err:
+        gasing.analyze(bad)
+    assert isinstance(err.value, TypeError) and isinstance(err.value, gasing.GasingError)
+    assert "expected a gasing.Mechanism" in str(err.value) and "gasing.models.bundled" in str(err.value)
+    if bad == "four_bar":
+        assert "gasing.models.bundled('four_bar')" in str(err.value) and "read_spec" in str(err.value)
+
+
+def test_analyze_of_a_spec_says_spec_mechanism():
+    with pytest.raises(TypeError, match="spec.mechanism"):
+        gasing.analyze(gasing.read_spec(DERIVATIONS / "four_bar.toml"))
+    with pytest.raises(TypeError, match="numeric must be True or False"):
+        gasing.analyze(models.four_bar(), numeric="yes")
+
+
+def test_long_arguments_are_shortened():
+    with pytest.raises(TypeError) as err:
+        gasing.analyze("x" * 100_000)
+    assert len(str(err.value)) < 500 and "more]" in str(err.value)
+
+
+@pytest.fixture(scope="module")
+def rr():
+    return gasing.analyze(models.rrprr_3sps(), numeric=True)
+
+
+@pytest.mark.parametrize("call", [
+    lambda a: a.solve("nonexistent"),
+    lambda a: a.solve_exact("zz"),
+    lambda a: a.symbol("q"),
+    lambda a: a.duals("9"),
+])
+def test_unknown_names_list_the_known_ones(rr, call):
+    with pytest.raises(gasing.UnknownNameError) as err:
+        call(rr)
+    assert isinstance(err.value, KeyError)  # what was raised before
+    message = str(err.value)
+    assert not message.startswith("'")  # prints as it reads
+    assert ("theta1, theta2, d3, theta4, theta5" in message) or ("legs: 1, 2, 3, 4" in message)
+
+
+def test_configuration_values_take_the_command_lines_strings(rr):
+    as_float = rr.evaluate({**FIG4A, "theta4": math.pi / 4})
+    for value in ("pi/4", " pi/4 ", sp.pi / 4, np.float64(math.pi / 4), np.array(math.pi / 4)):
+        assert rr.evaluate({**FIG4A, "theta4": value}) == as_float
+    assert rr.evaluate({**FIG4A, "theta1": "0", "d3": 3 / 2}) == rr.evaluate(FIG4A)
+    assert rr.evaluate({**FIG4A, "d3": "3/2"}) == rr.evaluate(FIG4A)
+
+
+@pytest.mark.parametrize("value, error, match", [
+    (float("nan"), gasing.ConfigurationError, "expected a finite number"),
+    (float("inf"), gasing.ConfigurationError, "expected a finite number"),
+    (1e200, gasing.ConfigurationError, "out of range"),
+    (10**400, gasing.ConfigurationError, "finite"),
+    ("1e200", gasing.ConfigurationError, "out of range"),
+    ("__import__('os')", gasing.ConfigurationError, "unexpected character"),
+    ("sqrt(-1)", gasing.ConfigurationError, "square root of a negative number"),
+    ("sin(1)*sqrt(-2)", gasing.ConfigurationError, "square root of a negative"),
+    ("x", gasing.ConfigurationError, "unknown name"),
+    (None, gasing.ArgumentTypeError, "expected a number or an expression"),
+    (True, gasing.ArgumentTypeError, "expected a number or an expression"),
+    ([1.5], gasing.ArgumentTypeError, "expected a number or an expression"),
+])
+def test_bad_configuration_values(rr, value, error, match):
+    with pytest.raises(error, match=match) as err:
+        rr.evaluate({**FIG4A, "d3": value})
+    assert "d3" in str(err.value) and "\n" not in str(err.value)
+    assert isinstance(err.value, (ValueError, TypeError))
+
+
+def test_bad_configurations(rr):
+    with pytest.raises(gasing.ArgumentTypeError, match="expected a dict"):
+        rr.evaluate(None)
+    with pytest.raises(gasing.UnknownNameError, match="variables are theta1") as err:
+        rr.evaluate({**FIG4A, "zz": 1})
+    assert isinstance(err.value, gasing.ConfigurationError)  # what it was before
+    with pytest.raises(gasing.ConfigurationError, match="no value for theta5"):
+        rr.evaluate({k: v for k, v in FIG4A.items() if k != "theta5"})
+
+
+def test_the_largest_values_give_the_right_answer(rr):
+    """Within the accepted range the verdict is right: Fig. 4a is singular for every d3 > 0."""
+    for d3 in (1e-3, 1e3, 1e6):
+        result = rr.evaluate({**FIG4A, "d3": d3})
+        assert result["singular"] and result["leg_singular"] == []
+    # and an independent rank test agrees away from it
+    cfg = {"theta1": 0.3, "theta2": 0.2, "d3": 1e3, "theta4": 0.1, "theta5": 0.0}
+    ours = rr.evaluate(cfg)["normalized"]
+    theirs = independent.rrprr_gap(*cfg.values())
+    assert math.isclose(ours, theirs, rel_tol=1e-5)
+
+
+@pytest.mark.parametrize("tol", [-1, 0, 1, 2, float("nan"), "1e-7"])
+def test_tolerances_are_in_the_open_unit_interval(rr, tol):
+    with pytest.raises(gasing.GasingError, match="between 0 and 1"):
+        rr.uncontrollable_twist(FIG4A, tol=tol)
+    with pytest.raises(gasing.GasingError, match="between 0 and 1"):
+        rr.is_singular(FIG4A, tol=tol)
+
+
+def test_read_spec_names_a_file_that_is_not_utf8(tmp_path):
+    path = tmp_path / "latin1.toml"
+    path.write_bytes('name = "Gosselin–Angeles"\ndescription = "é"\n'.encode("utf-8").replace(b"\xc3\xa9", b"\xe9"))
+    with pytest.raises(gasing.SpecError) as err:
+        gasing.read_spec(path)
+    assert str(err.value).startswith(f"{path}: not UTF-8 text (byte 0xe9 at offset ")
+    assert "line 2" in str(err.value)
+    bom = tmp_path / "bom.toml"
+    bom.write_bytes(b"\xef\xbb\xbf" + (DERIVATIONS / "four_bar.toml").read_bytes())
+    assert gasing.read_spec(bom).mechanism.name == "four_bar"
+
+
+# -- joint rates -------------------------------------------------------------------
+
+
+def _independent_leg1(cfg):
+    return np.array(independent.rrprr_screws(*(cfg[k] for k in ("theta1", "theta2", "d3", "theta4", "theta5"))))
+
+
+def test_joint_rates_take_the_twist_the_readme_shows(rr):
+    """Fig. 4a: the uncontrollable twist as a Twist or as its 6-vector. The dummy of the
+    RRPRR leg lies in its span there (D·S = 0), yet every leg can make this twist with its
+    passive joints: the active and dummy rates are zero and the rates reproduce it."""
+    twist = rr.uncontrollable_twist(FIG4A)
+    rates = rr.joint_rates(FIG4A, twist)
+    assert rates == rr.joint_rates(FIG4A, twist.screw) == rr.joint_rates(FIG4A, list(twist.screw))
+    assert rr.evaluate(FIG4A)["leg_singular"] == []
+    screws = _independent_leg1(FIG4A)
+    leg1 = rates["1"]
+    made = sum(leg1[f"1S{i + 1}"] * screws[i] for i in range(5))
+    assert np.allclose(made, twist.screw, atol=1e-9)
+    assert leg1["1S1"] == 0 and abs(leg1["1S3"]) < 1e-12 and leg1["1Sd"] == 0  # the actives rest
+    for leg, joints in rates.items():
+        screws_of = rr.screws_at(FIG4A)[leg]
+        made = sum(r * np.asarray(screws_of[j]) for j, r in joints.items())
+        assert np.allclose(made, twist.screw, atol=1e-9), leg
+
+
+def test_a_twist_the_leg_cannot_make_where_its_dummy_is_in_its_span(rr):
+    screws = _independent_leg1(FIG4A)
+    outside = np.linalg.svd(screws)[2][-1]  # orthogonal to the five RRPRR screws
+    with pytest.raises(gasing.DummyInSpanError) as err:
+        rr.joint_rates(FIG4A, outside)
+    assert isinstance(err.value, ZeroDivisionError) and isinstance(err.value, gasing.ConfigurationError)
+    assert "1Sd" in str(err.value) and "leg '1'" in str(err.value) and err.value.leg == "1"
+
+
+def test_joint_rates_at_a_leg_singularity_and_bad_twists(rr):
+    cfg = {**FIG4A, "d3": 0.0}
+    assert rr.evaluate(cfg)["leg_singular"]
+    with pytest.raises(gasing.DegenerateLegError, match="leg '1' is itself singular"):
+        rr.joint_rates(cfg, [1, 0, 0, 0, 0, 0])
+    for bad, error in [("twist", gasing.ArgumentTypeError), ([1, 2, 3], gasing.ConfigurationError),
+                       ([np.nan, 0, 0, 0, 0, 0], gasing.ConfigurationError), (None, gasing.ArgumentTypeError)]:
+        with pytest.raises(error):
+            rr.joint_rates(FIG4A, bad)
+
+
+def test_joint_rates_agree_with_eq14_at_a_regular_configuration(rr):
+    cfg = paper.fig4_configurations(rr)["b"]
+    cfg = {**cfg, "d3": cfg["d3"] + 0.3}  # off the singularity
+    screws = _independent_leg1(cfg)
+    twist = np.array([0.3, -0.2, 0.5, 0.1, 0.4, -0.7])
+    rates = rr.joint_rates(cfg, twist)["1"]
+    full = np.vstack([screws, np.asarray(rr.screws_at(cfg)["1"]["1Sd"])])
+    expected = np.linalg.solve(full.T, twist)  # independent: solve Σ ω_k S_k = V
+    assert np.allclose([rates[n] for n in ("1S1", "1S2", "1S3", "1S4", "1S5", "1Sd")], expected, atol=1e-9)
+
+
+# -- joint names -----------------------------------------------------------------------
+
+
+def test_joint_names_are_unique_across_the_mechanism():
+    fb = models.four_bar()
+    rocker = fb.legs[0]
+    clash = Leg("2", (Joint("R", "1S2", point=rocker.joints[0].point, axis=(0, 0, 1)),) + rocker.joints[1:])
+    with pytest.raises(gasing.MechanismError) as err:
+        Mechanism(**{**fb.__dict__, "legs": (clash,)})
+    assert "'1S2'" in str(err.value) and "leg '1'" in str(err.value) and "leg '2'" in str(err.value)
+    dummy = Joint("P", "1S1", role="dummy", axis=(1, 0, 0))
+    with pytest.raises(gasing.MechanismError, match="'1S1' is used by leg '1' \\(twice\\)"):
+        Mechanism(**{**fb.__dict__, "chain_dummies": (dummy,)})
+
+
+def test_bundled_models_and_derivations_have_unique_joint_names():
+    mechanisms = [models.bundled(n) for n in models.BUNDLED]
+    mechanisms += [gasing.read_spec(p).mechanism for p in sorted(DERIVATIONS.glob("**/*.toml"))]
+    for m in mechanisms:
+        names = [el.name or el.variable.name for el in m.chain if hasattr(el, "variable")]
+        names += [j.name for j in m.chain_dummies] + [j.name for leg in m.legs for j in leg.joints]
+        assert len(names) == len(set(names)), m.name
+
+
+def test_a_spec_with_a_repeated_joint_name_names_both_legs(tmp_path):
+    text = (DERIVATIONS / "four_bar.toml").read_text().replace('name = "2S2"', 'name = "1S2"')
+    path = tmp_path / "clash.toml"
+    path.write_text(text)
+    with pytest.raises(gasing.SpecError) as err:
+        gasing.read_spec(path)
+    assert str(err.value).startswith(f"{path}: ") and "'1S2'" in str(err.value)
+    assert "leg '1' and leg '2'" in str(err.value)
