@@ -107,7 +107,10 @@ def _parser():
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
 
-    sub.add_parser("list", help="the bundled mechanisms", description="List the bundled mechanisms.")
+    sub.add_parser(
+        "list", help="the bundled mechanisms", description="List the bundled mechanisms.",
+        epilog=_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
 
     derive = sub.add_parser(
         "derive",

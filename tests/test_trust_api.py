@@ -98,6 +98,16 @@ def test_bad_configuration_values(rr, value, error, match):
     assert isinstance(err.value, (ValueError, TypeError))
 
 
+def test_solve_takes_the_same_values(rr):
+    fixed = {"theta1": 0.3, "theta2": 0.2, "theta4": 0.2, "theta5": -0.3}
+    as_strings = {"theta1": "0.3", "theta2": "1/5", "theta4": "0.2", "theta5": "-3/10"}
+    assert rr.solve("d3", as_strings) == rr.solve("d3", fixed)
+    with pytest.raises(gasing.ConfigurationError, match="out of range"):
+        rr.solve("d3", {**fixed, "theta1": 1e300})
+    with pytest.raises(gasing.ArgumentTypeError, match="expected a dict"):
+        rr.solve("d3", [0.3])
+
+
 def test_bad_configurations(rr):
     with pytest.raises(gasing.ArgumentTypeError, match="expected a dict"):
         rr.evaluate(None)

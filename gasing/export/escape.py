@@ -68,7 +68,7 @@ def shorten(text, limit=MAX_ARGUMENT):
     if len(text) <= limit:
         return text
     tail = max(limit // 4, 1)
-    note = f"...[{len(text) - limit} more]..."
+    note = f"...[{len(text)} more]..."  # at least as long as the note written
     head = max(limit - tail - len(note), 1)
     return text[:head] + f"...[{len(text) - head - tail} more]..." + text[-tail:]
 

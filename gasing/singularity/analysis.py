@@ -312,6 +312,15 @@ class Analysis:
             raise ConfigurationError(f"configuration: no value for {', '.join(missing)}")
         return out
 
+    def _fixed(self, fixed, what):
+        """Fixed values for solve/assemble: numbers or expression strings, checked like a
+        configuration's (names are checked by the solver)."""
+        if fixed is None:
+            return None
+        if not isinstance(fixed, Mapping):
+            raise ArgumentTypeError(f"{what}: expected a dict {{name: value}}, got {_kind(fixed)}")
+        return {k: values.number(v, f"{what} {k.name if isinstance(k, sp.Symbol) else k}") for k, v in fixed.items()}
+
     def _config_text(self, config):
         return ", ".join(f"{k.name}={v:.6g}" for k, v in config.items())
 
@@ -383,13 +392,13 @@ class Analysis:
         assembly modes. See :func:`~gasing.singularity.solve.assemble`."""
         from .solve import assemble
 
-        return assemble(self, fixed)
+        return assemble(self, self._fixed(fixed, "assemble"))
 
     def solve(self, variable, fixed=None):
         """Singular configurations along one variable, the others fixed (see :func:`~gasing.singularity.solve.solve`)."""
         from .solve import solve
 
-        return solve(self, variable, fixed)
+        return solve(self, variable, self._fixed(fixed, "solve: fixed"))
 
     def solve_exact(self, variable):
         """Closed-form singular values of a length variable: ``(roots, leading)`` (see
