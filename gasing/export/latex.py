@@ -15,6 +15,9 @@ from __future__ import annotations
 
 import sympy as sp
 
+from .. import paper
+from ..paper import notation
+
 __all__ = ["analysis_latex", "factored_latex", "polynomial_latex", "equations_latex", "document", "text"]
 
 #: Terms of an expanded polynomial per displayed line.
@@ -45,22 +48,7 @@ def _printer_latex(expr):
 
 def factored_latex(analysis):
     """``const · f1^m1 · f2^m2 ...`` as one LaTeX product."""
-    parts = []
-    sign = ""
-    for f in analysis.factors:
-        body = _printer_latex(f.expr)
-        if f.kind == "constant":
-            if f.expr == -1:
-                sign = "-"
-            elif f.expr != 1:
-                parts.append(body)
-            continue
-        if len(f.expr.args) > 1 and not isinstance(f.expr, sp.Symbol) and not f.expr.is_Pow:
-            body = r"\left(" + body + r"\right)"
-        if f.multiplicity > 1:
-            body = body + "^{" + str(f.multiplicity) + "}"
-        parts.append(body)
-    return sign + (r" \, ".join(parts) if parts else "1")
+    return notation.factored(analysis.factors)
 
 
 def analysis_latex(analysis):
@@ -97,8 +85,6 @@ def polynomial_latex(expr, per_line=TERMS_PER_LINE):
 
 
 def _paper_equations(analysis):
-    from .. import paper
-
     try:
         return paper.equations(analysis)
     except ValueError:  # not a reference mechanism: no paper equations
