@@ -149,14 +149,18 @@ def test_zero_set_matches_independent_svd_along_the_closure_curve(four_bar_numer
         far = np.abs(vals) > 0.05 * np.max(np.abs(vals))
         assert np.all(gaps[far] > 1e-4)
     # the singular configurations solved from the closed form are rank-deficient independently
-    for cfg in four_bar_numeric.solve("theta1"):
+    sols = four_bar_numeric.solve("theta1")
+    assert len(sols) >= 2  # the crank's two dead positions, cos θ1 = -1/4 (Fig. 1b)
+    for cfg in sols:
         assert ind.wrench_gap(ind.four_bar_passive(cfg["theta1"], cfg["theta2"])) < 1e-9
 
 
 def test_driving_2S1_changes_the_condition(four_bar_2s1):
     """Driving ²S1 instead: the condition is in the new passive joints (A, B, C collinear)."""
     f = four_bar_2s1.lambdify("condition")
-    for cfg in four_bar_2s1.solve("theta1"):
+    sols = four_bar_2s1.solve("theta1")
+    assert len(sols) >= 2  # A, B, C collinear on the closure: cos θ1 = 7/8, θ2 = 0, twice
+    for cfg in sols:
         assert ind.wrench_gap(ind.four_bar_passive_driven_2s1(cfg["theta1"], cfg["theta2"])) < 1e-9
         A, B, C, D = ind.four_bar_points(cfg["theta1"], cfg["theta2"])
         assert abs(np.cross(B - A, C - A)[2]) < 1e-9

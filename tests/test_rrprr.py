@@ -201,10 +201,10 @@ def test_solver_values_are_singular_and_exact_in_d3(rrprr_numeric):
     f = rrprr_numeric.lambdify()
     for c in sols:
         assert abs(float(f(*[c[n] for n in NAMES]))) < 1e-9
-        assert rrprr_numeric.is_singular(c)
+        assert ind.rrprr_gap(*[c[n] for n in NAMES]) < 1e-9  # the independent model, not solve's own check
     # along an angle too (half-angle substitution)
     sols = rrprr_numeric.solve("theta2", {"theta1": 0.1, "d3": 1.2, "theta4": 0.3, "theta5": 0.4})
-    assert sols and all(rrprr_numeric.is_singular(c) for c in sols)
+    assert sols and all(ind.rrprr_gap(*[c[n] for n in NAMES]) < 1e-9 for c in sols)
 
 
 def test_not_singular_raises(rrprr_numeric):

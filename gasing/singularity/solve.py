@@ -5,8 +5,8 @@ or — through the half-angle substitution c = (1-t²)/(1+t²), s = 2t/(1+t²) �
 t = tan(θ/2) for an angle; its real roots are isolated with numpy. A mechanism with
 loop closures (the four-bar) leaves one more variable free per closure: the condition
 and the closure are solved together by eliminating the free variable with a resultant.
-Every root returned is checked against the independent numeric test (SVD of the legs'
-dual spaces) and dropped if it fails.
+Every root returned is checked against the numeric rank test (SVD of the legs' dual
+spaces); what fails is not hidden but reported beside the result (:class:`Roots`).
 """
 
 from __future__ import annotations
@@ -18,7 +18,34 @@ from ..errors import ConfigurationError, DegenerateLegError
 from .factors import _generator_kinds, univariate_in
 from .twist import SINGULAR_TOL
 
-__all__ = ["solve"]
+__all__ = ["Roots", "solve", "solve_exact", "assemble"]
+
+#: A candidate root is kept when the relative rank gap of the legs' duals there is at most
+#: this: the closed form's roots, computed in floating point, reach ~1e-9 on the reference
+#: mechanisms; 1e-6 leaves room for ill-conditioned roots while a regular configuration
+#: of the bundled mechanisms has gaps above 1e-3.
+ACCEPT_GAP = max(SINGULAR_TOL, 1e-6)
+#: Two roots closer than this in every variable are one (a double root found twice).
+SAME_ROOT = 1e-9
+
+
+class Roots(list):
+    """The singular configurations :func:`solve` found (a list, as before), with what it
+    dropped beside them.
+
+    Attributes
+    ----------
+    candidates : list of dict
+        Every real root of the closed form (with the closures) before the rank check.
+    rejected : list of (dict, str)
+        The candidates that were dropped, each with the reason: the rank test's gap, a leg
+        singular there, or a configuration off the closures.
+    """
+
+    def __init__(self, accepted=(), candidates=(), rejected=()):
+        super().__init__(accepted)
+        self.candidates = list(candidates)
+        self.rejected = list(rejected)
 
 def _index(ring, var):
     kinds = _generator_kinds(ring)
@@ -57,9 +84,10 @@ def solve(analysis, variable, fixed=None):
 
     Returns
     -------
-    list of dict
-        Full configurations ``{name: float}`` sorted by ``variable``, each verified to be
-        singular by the numeric rank test.
+    Roots
+        A list of full configurations ``{name: float}`` sorted by ``variable``, each
+        singular by the numeric rank test; ``.candidates`` are all the roots found before
+        that test and ``.rejected`` the ones it dropped, with the reason.
     """
     fixed = dict(fixed or {})
     target = analysis.symbol(variable) if isinstance(variable, str) else variable
@@ -92,24 +120,31 @@ def solve(analysis, variable, fixed=None):
         candidates = _solve_with_closure(analysis, condition, closures[0], target, free[0], fixed_syms, values)
     else:
         raise ConfigurationError("solve: more than one loop closure is not supported yet")
-    out = []
+    return _checked(analysis, candidates, target)
+
+
+def _checked(analysis, candidates, target):
+    """The candidates that pass the rank test, sorted and de-duplicated, as :class:`Roots`."""
+    angles = _angles(analysis)
+    wrapped, out, rejected = [], [], []
     for cfg in candidates:
-        cfg = {k: (float(np.angle(np.exp(1j * v))) if analysis.symbol(k) in _angles(analysis) else v) for k, v in cfg.items()}
+        cfg = {k: (float(np.angle(np.exp(1j * v))) if analysis.symbol(k) in angles else v) for k, v in cfg.items()}
+        wrapped.append(cfg)
         try:
             ev = analysis.evaluate(cfg)
-        except DegenerateLegError:
+        except (DegenerateLegError, ConfigurationError) as err:
+            rejected.append((cfg, f"{type(err).__name__}: {err}"))
             continue
-        except ConfigurationError:
-            continue
-        if ev["normalized"] <= max(SINGULAR_TOL, 1e-6):
+        if ev["normalized"] <= ACCEPT_GAP:
             out.append(cfg)
+        else:
+            rejected.append((cfg, f"rank test: relative gap {ev['normalized']:.3g} > {ACCEPT_GAP:g}"))
     out.sort(key=lambda c: c[target.name])
-    # remove duplicates (a double root found twice)
     unique = []
     for c in out:
-        if not any(all(abs(c[k] - u[k]) < 1e-9 for k in c) for u in unique):
+        if not any(all(abs(c[k] - u[k]) < SAME_ROOT for k in c) for u in unique):
             unique.append(c)
-    return unique
+    return Roots(unique, wrapped, rejected)
 
 
 def _angles(analysis):
