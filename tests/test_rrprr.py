@@ -233,8 +233,14 @@ def test_condition_is_linear_in_d3_and_fig4a_is_where_both_coefficients_vanish(r
 
 
 def test_dummy_scalar_relates_eq15_to_the_reduced_condition(rrprr_numeric):
+    """dummy_scalar × reduced condition = Eq. (15) as galgebra wedges the six duals."""
     ring = rrprr_numeric.derivation.ring
+    checked = 0
     for pt in verify.rational_points(rrprr_numeric, 3, seed=9):
         subs = {ring.to_expr(g): v for g, v in pt.items()}
         scalar = sp.nsimplify(sp.expand(rrprr_numeric.dummy_scalar.subs(subs)))
-        assert sp.expand(scalar - verify.scalar_at(rrprr_numeric, pt)) == 0
+        literal = verify.literal_condition(rrprr_numeric, pt, "galgebra")
+        assert literal != 0
+        assert sp.expand(literal - scalar * verify.reduced_at(rrprr_numeric, pt)) == 0
+        checked += 1
+    assert checked == 3
