@@ -405,3 +405,31 @@ def test_pdflatex_typesets_the_payloads_and_runs_nothing(tmp_path):
     assert "LEAKED" not in log and "secret.tex" not in log
     assert not (tmp_path / "PWNED").exists() and not (tmp_path / "owned.tex").exists()
     assert set(os.listdir(tmp_path)) - before <= {"doc.aux", "doc.log", "doc.pdf"}
+
+
+@settings(max_examples=25, deadline=None, derandomize=True, database=None,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(name=st.one_of(st.text(_KEEP, max_size=12), st.sampled_from(["", "1x", "x y", "a,b", "x:3", "_x", "é", "x\n",
+                                                                     "cos_theta2", "double", "lambda", "x}\\input{y"])))
+def test_any_name_generates_code_or_is_refused_by_name(name):
+    """A variable with any name: a MechanismError naming it, or generated code that is data,
+    or a CodegenError (LaTeX: a GasingError) naming it; never anything else."""
+    fb = gasing.models.four_bar()
+    chain = (Revolute(gasing.symbol(name), (0, 0, 1), role="active", name="1S1"),) + fb.chain[1:]
+    mechanism = Mechanism(**{**fb.__dict__, "chain": chain})
+    try:
+        analysis = gasing.analyze(mechanism, numeric=True)
+    except gasing.MechanismError as e:
+        assert not name.isidentifier() and "is not a name" in str(e) and "\n" not in str(e)
+        return
+    try:
+        program = codegen.plan(analysis)
+    except codegen.CodegenError as e:
+        assert "\n" not in str(e) and "name" in str(e)
+        assert not name.isascii() or name in _REFUSED or name.startswith("_") or name in ("cos_theta2", "sin_theta2")
+    else:
+        assert_module_is_data(codegen.python_source(program), program)
+    try:
+        latex.equations_latex(analysis)
+    except GasingError as e:
+        assert "cannot be printed in LaTeX" in str(e)

@@ -387,9 +387,12 @@ def plan(analysis, which=FUNCTIONS):
             syms += [c, s]
     syms += [v.symbol for v in variables if v.kind == "length"] + list(free)
     generators = tuple(s.name for s in syms)
-    if len(set(generators)) != len(generators):
-        clash = sorted({g for g in generators if generators.count(g) > 1})
-        raise CodegenError(f"{', '.join(clash)} is both a name and the cosine or sine of an angle; rename it")
+    trig_names = {generators[i] for i in angle_of}
+    clash = sorted(trig_names & ({v.name for v in variables} | {p.name for p in free}))
+    if clash:
+        raise CodegenError(
+            f"{', '.join(clash)} is both a name and the generated cosine or sine of an angle; rename it"
+        )
     declared = {v.symbol for v in variables} | set(free)
     sources = {
         "condition": ([analysis.condition], ["condition"]),

@@ -20,7 +20,7 @@ import numpy as np
 import sympy as sp
 
 from .. import values
-from ..errors import ArgumentTypeError, ConfigurationError, DummyInSpanError, UnknownNameError
+from ..errors import ArgumentTypeError, ConfigurationError, DummyInSpanError, MechanismError, UnknownNameError
 from ..export.escape import shorten
 from ..mechanism.model import Mechanism
 from .derive import derive
@@ -59,6 +59,14 @@ def analyze(mechanism, numeric=False):
         raise ArgumentTypeError(f"analyze: expected a gasing.Mechanism, got {_kind(mechanism)}{hint}")
     if not isinstance(numeric, (bool, np.bool_)):
         raise ArgumentTypeError(f"analyze: numeric must be True or False, got {_kind(numeric)}")
+    for what, names in (("variable", [v.name for v in mechanism.variables]),
+                        ("parameter", [p.name for p in mechanism.parameters])):
+        for n in names:
+            if not n.isidentifier():
+                raise MechanismError(
+                    f"mechanism {shorten(repr(mechanism.name))}: {what} name {shorten(repr(n))} is not a name "
+                    "(letters, digits and _, not starting with a digit)"
+                )
     return Analysis(derive(mechanism, numeric=bool(numeric)), numeric=bool(numeric))
 
 
