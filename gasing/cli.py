@@ -72,7 +72,7 @@ examples:
 
 TARGET is a bundled mechanism (see `gasing list`) or a TOML spec file.
 Values are numbers or expressions such as pi/4 or sqrt(2)/2 (angles in radians), finite,
-magnitude at most 1e6; --tol is strictly between 0 and 1.
+magnitude at most 1e6 (parameters: 1e4); --tol is strictly between 0 and 1.
 
 exit status:
 """ + "\n".join(f"  {code}  {meaning}" for code, meaning in EXIT_STATUSES) + "\n"
@@ -129,7 +129,7 @@ def _parser():
         "--numeric", action="store_true", help="substitute the parameter values before deriving (smaller, faster)"
     )
     derive.add_argument(
-        "--param", action="append", default=[], metavar="NAME=VALUE", type=_assignment,
+        "--param", action="append", default=[], metavar="NAME=VALUE", type=_parameter,
         help="change a parameter's default (repeatable)",
     )
 
@@ -173,9 +173,9 @@ class _Assignment:
         return self.text
 
 
-def _assignment(item):
+def _assignment(item, limit=values.VALUE_LIMIT):
     """argparse type of ``NAME=VALUE``: the value in the safe expression language, finite
-    and within :data:`gasing.values.VALUE_LIMIT` (else a usage error)."""
+    and within ``limit`` (else a usage error)."""
     name, sep, value = item.partition("=")
     name = name.strip()
     if not sep or not name or not value.strip():
@@ -183,10 +183,16 @@ def _assignment(item):
     if not name.isidentifier():
         raise argparse.ArgumentTypeError(f"{shorten(repr(item))}: {shorten(repr(name))} is not a name")
     try:
-        parsed = values.exact(value, name)
+        parsed = values.exact(value, name, limit)
     except GasingError as e:
         raise argparse.ArgumentTypeError(str(e)) from None
     return _Assignment(name, parsed, item)
+
+
+def _parameter(item):
+    """argparse type of ``--param NAME=VALUE``: as :func:`_assignment`, within the
+    geometry's range :data:`gasing.values.GEOMETRY_LIMIT`."""
+    return _assignment(item, values.GEOMETRY_LIMIT)
 
 
 def _tolerance(text):

@@ -29,16 +29,20 @@ import sympy as sp
 from .errors import ArgumentTypeError, ConfigurationError
 from .export.escape import shorten
 
-__all__ = ["VALUE_LIMIT", "exact", "number", "tolerance"]
+__all__ = ["VALUE_LIMIT", "GEOMETRY_LIMIT", "exact", "number", "tolerance"]
 
-#: Largest magnitude of a configuration or parameter value given from outside.
+#: Largest magnitude of a configuration value given from outside.
 VALUE_LIMIT = 1e6
+#: Largest magnitude of a design parameter or of a number in a mechanism's geometry: the
+#: derivation tests screws for independence in double precision, and a screw's moment grows
+#: with the distances (express a mechanism in metres, not micrometres).
+GEOMETRY_LIMIT = 1e4
 
 
-def exact(value, what):
+def exact(value, what, limit=VALUE_LIMIT):
     """A value as an exact sympy number (a string is parsed by the safe expression
     language); raises :class:`ConfigurationError` for a value that is not a finite real
-    number within :data:`VALUE_LIMIT`, :class:`ArgumentTypeError` for another type."""
+    number within ``limit`` (:data:`VALUE_LIMIT`), :class:`ArgumentTypeError` for another type."""
     from .mechanism import expr
 
     if isinstance(value, (bool, np.bool_)):
@@ -50,42 +54,42 @@ def exact(value, what):
             raise ConfigurationError(f"{what}={shorten(value)}: {e}") from None
         if not (parsed.is_number and parsed.is_real):
             raise ConfigurationError(f"{what}={shorten(value)}: not a real number")
-        _check_range(float(parsed), what)
+        _check_range(float(parsed), what, limit)
         return parsed
     if isinstance(value, sp.Basic):
         if not (value.is_number and value.is_real):
             raise ConfigurationError(f"{what}: expected a real number, got {shorten(value)}")
-        _check_range(float(value), what)
+        _check_range(float(value), what, limit)
         return value
     if isinstance(value, np.ndarray) and value.shape == ():
         value = value.item()
     if isinstance(value, numbers.Integral):
-        _check_range(float(value) if abs(value) < 2**1024 else math.inf, what)
+        _check_range(float(value) if abs(value) < 2**1024 else math.inf, what, limit)
         return sp.Integer(int(value))
     if isinstance(value, numbers.Real):
         x = float(value)
-        _check_range(x, what)
+        _check_range(x, what, limit)
         return sp.Rational(repr(x))
     raise ArgumentTypeError(
         f"{what}: expected a number or an expression such as pi/4, got {shorten(type(value).__name__)}"
     )
 
 
-def number(value, what):
+def number(value, what, limit=VALUE_LIMIT):
     """A value as a float (see :func:`exact`)."""
     if isinstance(value, (float, int)) and not isinstance(value, bool):
         x = float(value) if not isinstance(value, int) or abs(value) < 2**1024 else math.inf
-        _check_range(x, what)
+        _check_range(x, what, limit)
         return x
-    return float(exact(value, what))
+    return float(exact(value, what, limit))
 
 
-def _check_range(x, what):
+def _check_range(x, what, limit=VALUE_LIMIT):
     if not math.isfinite(x):
         raise ConfigurationError(f"{what}: expected a finite number, got {x}")
-    if abs(x) > VALUE_LIMIT:
+    if abs(x) > limit:
         raise ConfigurationError(
-            f"{what}: {x:g} is out of range; values are finite with magnitude at most {VALUE_LIMIT:g}"
+            f"{what}: {x:g} is out of range; values are finite with magnitude at most {limit:g}"
         )
 
 

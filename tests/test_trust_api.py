@@ -2,6 +2,7 @@
 name what is wrong and what is allowed, subclassing the built-ins raised before."""
 
 import math
+import re
 import warnings
 from pathlib import Path
 
@@ -239,3 +240,24 @@ def test_a_spec_with_a_repeated_joint_name_names_both_legs(tmp_path):
         gasing.read_spec(path)
     assert str(err.value).startswith(f"{path}: ") and "'1S2'" in str(err.value)
     assert "leg '1' and leg '2'" in str(err.value)
+
+
+def test_out_of_range_parameters_and_geometry_are_refused_not_misdiagnosed(tmp_path):
+    """r_b = 1e200 (or 1e20) used to read as a leg 'linearly dependent in every configuration'."""
+    text = (DERIVATIONS / "rrprr_3sps.toml").read_text()
+    from gasing.mechanism.spec import parse_spec
+
+    for value in ("1e200", "1e20"):
+        spec = parse_spec(re.sub(r"(?m)^r_b = .*$", f"r_b = {value}", text), "huge.toml")
+        with pytest.raises(gasing.MechanismError, match="parameter r_b: .* is out of range"):
+            gasing.analyze(spec.mechanism)
+    fb = (DERIVATIONS / "four_bar.toml").read_text().replace('point = ["d", 0, 0]', 'point = ["1e9", 0, 0]', 1)
+    with pytest.raises(gasing.MechanismError, match="the number 1000000000 in the geometry is out of range"):
+        gasing.analyze(parse_spec(fb, "far.toml").mechanism)
+    # the largest accepted scale, and a small one, still derive the paper's four-bar, scaled
+    # (beyond ~1e5 the derivation's double-precision screening misread its dummies as dependent)
+    small = gasing.analyze(models.four_bar(), numeric=True)
+    for k in (10**4 // 3, sp.Rational(1, 10**5)):
+        scaled = gasing.analyze(models.four_bar().with_parameters(a=2 * k, b=2 * k, c=2 * k, d=3 * k), numeric=True)
+        ratio = sp.simplify(scaled.condition / small.condition.subs(dict(zip(small.variables, scaled.variables))))
+        assert ratio.is_number and ratio != 0  # the same condition up to a constant factor

@@ -67,7 +67,27 @@ def analyze(mechanism, numeric=False):
                     f"mechanism {shorten(repr(mechanism.name))}: {what} name {shorten(repr(n))} is not a name "
                     "(letters, digits and _, not starting with a digit)"
                 )
+    _check_magnitudes(mechanism)
     return Analysis(derive(mechanism, numeric=bool(numeric)), numeric=bool(numeric))
+
+
+def _check_magnitudes(mechanism):
+    """Parameter defaults and the numbers in the geometry within :data:`gasing.values.GEOMETRY_LIMIT`:
+    beyond it the double-precision checks of the derivation (independent screws) and of a
+    configuration cannot be trusted, and would give a wrong diagnosis instead of an error."""
+    where = f"mechanism {shorten(repr(mechanism.name))}"
+    for p, v in mechanism.parameters.items():
+        try:
+            values.number(sp.sympify(v), f"parameter {p.name}", values.GEOMETRY_LIMIT)
+        except (ConfigurationError, ArgumentTypeError) as e:
+            raise MechanismError(f"{where}: {e}") from None
+    for e in mechanism.expressions():
+        for n in sp.sympify(e).atoms(sp.Number):
+            if not n.is_finite or abs(n) > values.GEOMETRY_LIMIT:
+                raise MechanismError(
+                    f"{where}: the number {shorten(sp.sstr(n), 40)} in the geometry is out of range; numbers are "
+                    f"finite with magnitude at most {values.GEOMETRY_LIMIT:g} (scale the mechanism)"
+                )
 
 
 def _kind(value):
