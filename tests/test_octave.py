@@ -153,15 +153,23 @@ def test_hostile_text_runs_in_octave(tmp_path):
 
 
 def test_octave_comment_escaping():
-    assert octave_comment("a\nb\r\nc\rd") == ["a", "b", "c", "d"]
-    assert octave_comment("%{") == ["% {"] and octave_comment("  %}  ") == ["  % }"]
-    assert octave_comment("x ... y\x00\x1b") == ["x ... y"]
+    line = octave_comment("a\nb\r%{ x %} #{")
+    assert "\n" not in line and "\r" not in line
+    assert "%{" not in line and "%}" not in line and "#{" not in line
 
 
-def test_reserved_names_are_refused():
-    spec = parse_spec(FOUR_BAR.replace("\nd = 3", "\ng_d = 3").replace('"d"', '"g_d"').replace("[d,", "[g_d,"), "s.toml")
-    with pytest.raises(codegen.CodegenError, match="g_d"):
-        octave.octave_source(gasing.analyze(spec.mechanism))
+@pytest.mark.parametrize("name", ["end", "g_z", "pi_", "condition"])
+def test_reserved_names_are_renamed(name, tmp_path):
+    text = FOUR_BAR.replace("\nd = 3", f"\n{name} = 3").replace('"d"', f'"{name}"')
+    analysis = gasing.analyze(parse_spec(text, "four_bar.toml").mechanism)
+    source = octave.octave_source(analysis)
+    header = source.splitlines()[3]
+    if name in octave.OCTAVE_RESERVED:
+        assert f" {name}_)" in header and f"{name} -> {name}_" in source
+    (tmp_path / "four_bar.m").write_text(source)
+    out = run_octave(tmp_path, "1;\nc = four_bar(0.3, 0.2);\nprintf('%.17g\\n', c);\n")
+    ref = load_module(DERIVATIONS / "four_bar.py").condition(0.3, 0.2)
+    assert float(out.split()[-1]) == pytest.approx(ref, abs=1e-14)
 
 
 def test_octave_output_is_deterministic():

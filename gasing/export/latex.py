@@ -13,9 +13,14 @@ Every expression is printed by a fresh ``sympy.latex`` call; there is no printin
 
 from __future__ import annotations
 
+import re
+
 import sympy as sp
 
-from . import linebreak
+from .. import paper
+from ..errors import GasingError
+from ..paper import notation
+from . import escape, linebreak
 
 __all__ = ["analysis_latex", "factored_latex", "polynomial_latex", "equations_latex", "document", "text"]
 
@@ -25,47 +30,31 @@ TERMS_PER_LINE = None
 #: Polynomials with more terms than this are not printed; the document says where they are.
 MAX_TERMS = 400
 
-_TEXT_SPECIALS = {
-    "\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#", "_": r"\_",
-    "{": r"\{", "}": r"\}", "~": r"\textasciitilde{}", "^": r"\textasciicircum{}",
-}
-_TEXT_UNICODE = {
-    "λ": r"$\lambda$", "θ": r"$\theta$", "σ": r"$\sigma$", "α": r"$\alpha$", "π": r"$\pi$",
-    "¹": r"\textsuperscript{1}", "²": r"\textsuperscript{2}", "³": r"\textsuperscript{3}",
-    "⁴": r"\textsuperscript{4}", "ʲ": r"\textsuperscript{j}", "·": r"$\cdot$", "∘": r"$\circ$",
-    "∧": r"$\wedge$", "−": "-", "–": "--", "—": "---", "°": r"$^\circ$", "≤": r"$\leq$",
-    "≥": r"$\geq$", "×": r"$\times$", "§": r"\S{}",
-}
-
 
 def text(s):
-    """Plain text made safe for LaTeX (specials escaped, the usual symbols mapped)."""
-    return "".join(_TEXT_SPECIALS.get(ch, _TEXT_UNICODE.get(ch, ch)) for ch in str(s))
+    """Plain text made safe for LaTeX: every special escaped, the usual symbols mapped,
+    nothing TeX could execute (see :func:`gasing.export.escape.latex_text`)."""
+    return escape.latex_text(s)
+
+
+_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 
 
 def _printer_latex(expr):
-    # a fresh call per expression, no global printing state
+    # a fresh call per expression, no global printing state; sympy prints a symbol's
+    # name as it is, so a name must be a plain identifier (what a spec file allows)
+    for s in sp.sympify(expr).free_symbols:
+        if not _NAME.match(s.name):
+            raise GasingError(
+                f"name {escape.shorten(repr(s.name))} cannot be printed in LaTeX: "
+                "a name is a letter, then letters, digits or _"
+            )
     return sp.latex(expr, order="lex")
 
 
 def factored_latex(analysis):
     """``const · f1^m1 · f2^m2 ...`` as one LaTeX product."""
-    parts = []
-    sign = ""
-    for f in analysis.factors:
-        body = _printer_latex(f.expr)
-        if f.kind == "constant":
-            if f.expr == -1:
-                sign = "-"
-            elif f.expr != 1:
-                parts.append(body)
-            continue
-        if len(f.expr.args) > 1 and not isinstance(f.expr, sp.Symbol) and not f.expr.is_Pow:
-            body = r"\left(" + body + r"\right)"
-        if f.multiplicity > 1:
-            body = body + "^{" + str(f.multiplicity) + "}"
-        parts.append(body)
-    return sign + (r" \, ".join(parts) if parts else "1")
+    return notation.factored(analysis.factors)
 
 
 def analysis_latex(analysis):
@@ -123,8 +112,6 @@ def _elsewhere(expr, what):
 
 
 def _paper_equations(analysis):
-    from .. import paper
-
     try:
         return paper.equations(analysis)
     except ValueError:  # not a reference mechanism: no paper equations
@@ -184,7 +171,7 @@ def document(analysis, header=()):
         params = "Design parameters (symbolic; defaults " + ", ".join(
             f"${_printer_latex(p)} = {_printer_latex(v)}$" for p, v in analysis.parameters.items()
         ) + ")."
-    lines = [f"% {line}" for line in header]
+    lines = [f"% {escape.latex_comment(line)}" for line in header]
     lines += [
         r"\documentclass{article}",
         r"\usepackage{amsmath,amssymb}",

@@ -13,7 +13,9 @@ The file defines one function, named after the mechanism (save it as ``NAME.m``)
 
 ``constraint`` and ``closure`` are cell arrays (``1 x K``) of arrays of the broadcast
 size. Free text (the description, the factors' meanings, the closures' labels) appears
-only in comments, escaped by :func:`gasing.export.escape.octave_comment`.
+only in comments, escaped by :func:`gasing.export.escape.octave_comment` (one comment
+line each, printable ASCII, no block-comment marker); a name that is reserved in Octave
+(``end``, ``pi``, the generated code's own ``g_...`` names) is renamed with a trailing ``_``.
 
 >>> import gasing
 >>> text = octave_source(gasing.analyze(gasing.models.four_bar()))
@@ -31,23 +33,26 @@ from .escape import octave_comment
 
 __all__ = ["octave_source", "OCTAVE_RESERVED"]
 
-#: Octave/MATLAB keywords and the functions the generated code calls: no argument may
-#: take these names.
+#: Octave/MATLAB keywords, the functions the generated code calls and the names it uses
+#: for itself: an argument with one of these names is renamed (a trailing ``_``, as in the
+#: Python and C output, :func:`gasing.export.escape.safe_names`).
 OCTAVE_RESERVED = frozenset(
     """break case catch classdef continue do else elseif end end_try_catch end_unwind_protect endclassdef
     endenumeration endevents endfor endfunction endif endmethods endparfor endproperties endswitch endwhile
     enumeration events for function global if methods otherwise parfor persistent properties return spmd
     switch try until unwind_protect unwind_protect_cleanup while nargin nargout error size zeros tan cos sin
-    cellfun false true""".split()
+    cellfun cell false true ans pi i j e inf nan eps
+    condition constraint closure out g_z g_condition g_constraint g_closure g_cos_sin""".split()
 )
-#: Names the generated code uses for itself: ``g_...`` helpers and ``tmp_<k>`` temporaries.
-_OWN = re.compile(r"(g_|tmp_)")
+
+
+def _reserved(program):
+    """OCTAVE_RESERVED and the temporaries ``tmp_<k>`` this program uses."""
+    steps = max((len(fn.steps) for fn in program.functions.values()), default=0)
+    return OCTAVE_RESERVED | {f"tmp_{k}" for k in range(steps)}
 
 
 def _check(program):
-    for name in program.arguments:
-        if name in OCTAVE_RESERVED or _OWN.match(name):
-            raise CodegenError(f"name {name!r} is reserved in the generated Octave code; rename it")
     if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", program.identifier) or program.identifier in OCTAVE_RESERVED:
         raise CodegenError(f"{program.identifier!r} cannot name an Octave function; rename the mechanism")
 
@@ -109,12 +114,13 @@ def octave_source(analysis_or_program, source="<analysis>", command="gasing deri
     """The text of a MATLAB/Octave function file (see the module's documentation)."""
     program = codegen._program(analysis_or_program)
     _check(program)
+    program, renamed = codegen._renamed(program, _reserved(program))
     ident = program.identifier
     args = program.arguments
     nvar = len(program.variables)
     outputs = [name for name in ("condition", "constraint", "closure") if name in program.functions]
-    doc = codegen._doc_lines(program)
-    out = [f"% {line}" for line in codegen.header_lines(source, command)]
+    doc = codegen._doc_lines(program, renamed, "Octave")
+    out = [f"% {octave_comment(line)}" for line in codegen.header_lines(source, command)]
     out.append("")
     out.append(f"function [{', '.join(outputs)}] = {ident}({', '.join(args)})")
     help_lines = [f"{ident.upper()}  {doc[0]}", ""]
@@ -129,8 +135,7 @@ def octave_source(analysis_or_program, source="<analysis>", command="gasing deri
     if len(outputs) > 1:
         help_lines.append("the other conditions as 1 x K cell arrays of arrays of the broadcast size.")
     help_lines += doc[1:]
-    for line in help_lines:
-        out += [f"% {piece}".rstrip() for piece in octave_comment(line)]
+    out += [f"% {octave_comment(line)}".rstrip() for line in help_lines]
     out.append("")
     out.append(f"  if nargin < {nvar}")
     out.append(f"    error('{ident}: expected the variables {', '.join(program.variables)}');")
