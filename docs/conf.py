@@ -51,7 +51,7 @@ napoleon_google_docstring = False
 napoleon_use_rtype = False
 napoleon_use_ivar = True
 
-doctest_global_setup = "import gasing"
+doctest_global_setup = f"import gasing\nfrom pathlib import Path\nREPO = Path({str(HERE.parent)!r})  # the repository"
 # the docstrings' examples (plain >>> blocks) run in the test suite (--doctest-modules), each in
 # its module's namespace; this builder runs the pages' {doctest} blocks
 doctest_test_doctest_blocks = ""

@@ -24,6 +24,7 @@ import io
 import os
 import shlex
 import shutil
+import sys
 import time
 from pathlib import Path
 
@@ -143,7 +144,12 @@ def catalogue_page(name, out_dir):
         f"- **derived in** {derive_time:.2f} s (symbolic parameters, in this documentation build)",
         "",
     ]
-    png = display.drawing_png(gasing.analyze(mechanism, numeric=True), size=(5.0, 4.0), dpi=90)
+    try:
+        png = display.drawing_png(an, size=(5.0, 4.0), dpi=90)
+    except Exception as e:  # noqa: BLE001 - a mechanism the drawing does not handle yet: say so on the page
+        print(f"gasing_docs: no drawing of {name}: {type(e).__name__}: {e}", file=sys.stderr)
+        png = None
+        lines += [f"*(No drawing: {type(e).__name__} in `gasing.export.plot`.)*", ""]
     if png is not None:
         (out_dir / f"{name}.png").write_bytes(png)
         lines += [f"```{{image}} {name}.png", f":alt: {name} at an assembled configuration", "```", ""]

@@ -18,7 +18,7 @@ import re
 import sympy as sp
 
 from .. import paper
-from ..errors import GasingError
+from ..errors import GasingError, MechanismError
 from ..paper import notation
 from . import escape, linebreak
 
@@ -130,19 +130,32 @@ def equations_latex(analysis):
             out.append(rf"\subsection*{{Eq.~({eq.number}): {text(eq.title)}}}")
             out.append(linebreak.display(eq.latex, tag=eq.number))
     out.append(r"\section*{The singularity condition}")
-    out.append("The reduced condition (passive joints only), factored:")
-    out.append(linebreak.display(factored_latex(analysis) + " = 0"))
-    items = []
-    for f in analysis.factors:
-        power = f"^{{{f.multiplicity}}}" if f.multiplicity > 1 else ""
-        expr = _printer_latex(f.expr)
-        if len(expr) > 120:
-            expr = rf"\text{{({len(sp.Add.make_args(sp.expand(f.expr)))} terms, below)}}"
-        items.append(rf"\item ${expr}{power}$ --- {text(f.kind)}: {text(f.meaning)}")
-    out.append("\n".join(["\\begin{itemize}", *items, "\\end{itemize}"]))
-    out.append(f"The essential condition, expanded ({analysis.terms()} terms):")
-    out.append(_elsewhere(analysis.condition, "The essential condition") if _too_long(analysis.condition)
-               else polynomial_latex(analysis.condition))
+    if analysis.factors:  # none for a redundantly actuated mechanism without a single condition
+        out.append("The reduced condition (passive joints only), factored:")
+        out.append(linebreak.display(factored_latex(analysis) + " = 0"))
+        items = []
+        for f in analysis.factors:
+            power = f"^{{{f.multiplicity}}}" if f.multiplicity > 1 else ""
+            expr = _printer_latex(f.expr)
+            if len(expr) > 120:
+                expr = rf"\text{{({len(sp.Add.make_args(sp.expand(f.expr)))} terms, below)}}"
+            items.append(rf"\item ${expr}{power}$ --- {text(f.kind)}: {text(f.meaning)}")
+        out.append("\n".join(["\\begin{itemize}", *items, "\\end{itemize}"]))
+    try:
+        condition = analysis.condition
+    except MechanismError:  # redundant actuation: no single polynomial (Analysis.conditions)
+        condition = None
+    if condition is not None:
+        out.append(f"The essential condition, expanded ({analysis.terms()} terms):")
+        out.append(_elsewhere(condition, "The essential condition") if _too_long(condition)
+                   else polynomial_latex(condition))
+    else:
+        conditions = list(getattr(analysis, "conditions", ()))
+        out.append(f"No single polynomial: the mechanism is singular where all {len(conditions)} of these vanish together:")
+        printed = [c for c in conditions if not _too_long(c)]
+        if printed:
+            out.append(linebreak.block([" ".join(_terms_latex(c)) + " = 0" for c in printed]))
+        out += [_elsewhere(c, f"Condition {i + 1}") for i, c in enumerate(conditions) if _too_long(c)]
     if analysis.constraint:
         out.append("Constraint singularity (Eq.~(22)): all of")
         printed = [c for c in analysis.constraint if not _too_long(c)]
