@@ -29,6 +29,7 @@ import time
 from pathlib import Path
 
 import sympy as sp
+from gasing.errors import MechanismError
 from docutils import nodes
 from sphinx.util.docutils import SphinxDirective
 
@@ -133,13 +134,19 @@ def catalogue_page(name, out_dir):
     start = time.perf_counter()
     an = gasing.analyze(mechanism)
     derive_time = time.perf_counter() - start
-    terms = an.terms()
+    try:
+        an.condition
+        terms = an.terms()
+        essential = f"{terms} terms"
+    except MechanismError:  # redundant actuation: no single condition
+        terms = "—"
+        essential = f"none single: {len(an.conditions)} polynomials vanish together"
     lines = [f"# {name}", "", mechanism.description + ("" if mechanism.description.endswith(".") else "."), ""]
     lines += [
         f"- **variables**: {', '.join(f'`{v.name}` ({v.kind})' for v in mechanism.variables)}",
         "- **parameters**: " + (", ".join(f"`{p.name}` = {sp.sstr(v)}" for p, v in mechanism.parameters.items()) or "none"),
         f"- **legs**: {1 + len(mechanism.legs)}; **loop closures**: {len(an.closures)}",
-        f"- **essential condition**: {terms} terms; **constraint singularity** (Eq. 22): "
+        f"- **essential condition**: {essential}; **constraint singularity** (Eq. 22): "
         + (f"{len(an.constraint)} polynomials vanishing together" if an.constraint else "none (no dummy joints)"),
         f"- **derived in** {derive_time:.2f} s (symbolic parameters, in this documentation build)",
         "",

@@ -23,6 +23,8 @@ import random
 
 import sympy as sp
 
+from ..errors import MechanismError
+
 __all__ = ["analysis_html", "factor_html", "factors_html", "twist_html", "mechanism_configuration", "drawing_png"]
 
 #: Longest LaTeX of a formula shown in a table cell; longer ones are given by their number of terms.
@@ -70,8 +72,13 @@ def analysis_html(analysis):
         params = f"<br>parameters ({state}): {params}"
     else:
         params = ""
+    try:
+        analysis.condition
+        essential = f"{analysis.terms()} terms"
+    except MechanismError:  # redundant actuation: no single condition
+        essential = f"none single: {len(analysis.conditions)} polynomials vanish together"
     summary = [
-        _row(["essential condition", f"{analysis.terms()} terms"]),
+        _row(["essential condition", essential]),
         _row(["constraint singularity (Eq. 22)", f"{len(analysis.constraint)} polynomials vanishing together"
               if analysis.constraint else "none (no dummy joints)"]),
         _row(["loop closures", ", ".join(html.escape(label) for label, _ in analysis.closures) or "none"]),
@@ -108,7 +115,7 @@ def twist_html(twist):
 _ANGLES = (0.4, -0.3, 0.25, 0.2, -0.2, 0.15, 0.1, -0.1)
 _LENGTH = 1.5
 #: Random starts tried after those.
-TRIES = 16
+TRIES = 8
 
 
 def mechanism_configuration(analysis):
