@@ -64,6 +64,9 @@ EXAMPLES = {
                                       "role": "passive"},
     ("chain_element", "chain", "translate"): {"kind": "translate", "vector": ["a", 0, 0]},
     ("chain_element", "chain", "rotate"): {"kind": "rotate", "axis": [1, 0, 0], "angle": "pi/3"},
+    # the free forms, where the reader has them (a coordinate of a free platform pose)
+    ("chain_element", "chain", "translate free"): {"kind": "translate", "axis": [1, 0, 0], "variable": "q"},
+    ("chain_element", "chain", "rotate free"): {"kind": "rotate", "axis": [0, 0, 1], "variable": "q"},
     ("joint", "joint", "R"): {"kind": "R", "name": "2S1", "role": "passive", "frame": "base",
                               "point": [1, 0, 0], "axis": [0, 0, 1]},
     ("joint", "joint", "P"): {"kind": "P", "name": "2P", "role": "active", "frame": "base", "axis": "LEG"},
@@ -98,6 +101,10 @@ def _read(method, raw):
     return None
 
 
+FORMS = schema_module.key_tables()
+EXAMPLES = {key: example for key, example in EXAMPLES.items() if (key[1], key[2]) in FORMS}
+
+
 def _variants():
     return [
         pytest.param(definition, table, variant, example, id=f"{table}-{variant}")
@@ -106,7 +113,7 @@ def _variants():
 
 
 def test_every_form_of_the_reader_has_an_example():
-    forms = set(schema_module.key_tables()) - {("top", None)}
+    forms = set(FORMS) - {("top", None)}
     assert forms == {(t, v) for (_, t, v) in EXAMPLES}
 
 
@@ -160,7 +167,7 @@ def test_whole_documents_agree():
     assert not VALIDATOR.is_valid(typo)
     with pytest.raises(SpecError, match="paramters: unknown key"):
         parse_spec(text + "\nparamters = 1\n", "x.toml")
-    for key, bad in (("subspace", "spherical"), ("chain_leg", 1), ("extra_variables", {"x": "angel"})):
+    for key, bad in (("subspace", "cylindrical"), ("chain_leg", 1), ("extra_variables", {"x": "angel"})):
         assert not VALIDATOR.is_valid({**doc, key: bad})
         with pytest.raises(SpecError, match=key):
             changed = re.sub(rf"^{key} = .*\n", "", text, flags=re.M)

@@ -73,6 +73,8 @@ _TITLES = {
     ("chain", "P"): ("`[[chain]]` kind P", "A prismatic joint of the generating leg."),
     ("chain", "translate"): ("`[[chain]]` kind translate", "A fixed translation of the pose chain."),
     ("chain", "rotate"): ("`[[chain]]` kind rotate", "A fixed rotation of the pose chain."),
+    ("chain", "translate free"): ("`[[chain]]` kind translate, free", "A translation along an axis by a variable: a coordinate of a free platform pose."),
+    ("chain", "rotate free"): ("`[[chain]]` kind rotate, free", "A rotation about an axis by a variable: a coordinate of a free platform pose."),
     ("leg", None): ("`[[legs]]`", "An anchored leg."),
     ("closure", "expression"): ("`[[closures]]`: an expression", "An expression in the variables equal to zero."),
     ("closure", "distance"): ("`[[closures]]`: a distance", "A platform point at a given distance from a base point."),
@@ -98,11 +100,7 @@ def spec_keys_page():
             title = (f"`[[legs.joints]]` kind {variant}", f"A joint of an anchored leg (also `[[chain_dummies]]`, role dummy).")
         else:
             title = _TITLES.get((table, variant), (f"{table} {variant}", ""))
-        required = schema.REQUIRED.get(table, ())
-        if isinstance(required, dict):
-            required = required.get(variant, ())
-        if table == "top":
-            required = tuple(s["required"])
+        required = schema.required_keys(table, variant)
         lines += [f"## {title[0]}", "", title[1], "", "| key | holds | default | |", "|---|---|---|---|"]
         for key in keys:
             fragment = schema.VALUES[table][key]

@@ -30,7 +30,7 @@ from pathlib import Path
 from . import expr, spec
 from .model import SUBSPACES
 
-__all__ = ["VALUES", "REQUIRED", "SCHEMA_PATH", "schema", "schema_text", "key_tables"]
+__all__ = ["VALUES", "REQUIRED", "SCHEMA_PATH", "schema", "schema_text", "key_tables", "required_keys"]
 
 #: Where the generated schema is shipped.
 SCHEMA_PATH = Path(__file__).resolve().parent.parent / "spec.schema.json"
@@ -57,6 +57,12 @@ VALUES = {
             "enum": list(SUBSPACES),
             "default": "spatial",
             "description": "The twist space of the platform: spatial (6) or planar (3).",
+        },
+        "center": {**_VECTOR, "description": "The fixed point of a spherical mechanism (subspace = \"spherical\")."},
+        "redundant_actuation": {
+            "type": "boolean",
+            "default": False,
+            "description": "The mechanism is redundantly actuated: more active joints than degrees of freedom.",
         },
         "chain_leg": {
             "type": "string",
@@ -102,7 +108,8 @@ VALUES = {
         "kind": {"description": "R (revolute), P (prismatic), translate or rotate."},
         "name": _text("The joint's name, as the paper writes it (e.g. 1S1)."),
         "variable": {"type": "string", "pattern": "^[A-Za-z][A-Za-z0-9_]*$",
-                     "description": "The joint variable: an angle (R) or a length (P)."},
+                     "description": "The joint variable: an angle (R) or a length (P); for translate and "
+                     "rotate, a coordinate of a free platform pose."},
         "axis": {**_VECTOR, "description": "The joint axis (R, P) or rotation axis (rotate), in the frame reached so far."},
         "point": {**_VECTOR, "description": "A point on the revolute axis (default: the origin of the current frame)."},
         "role": {"enum": ["active", "passive"], "default": "passive", "description": "Driven (active) or passive."},
@@ -152,11 +159,44 @@ REQUIRED = {
 }
 
 
+def _chain_forms():
+    """``{(kind, form): keys}`` of the pose chain's elements: one form per kind, or, where
+    the reader has them (``_CONSTANT_CHAIN_KEYS`` / ``_FREE_CHAIN_KEYS``), a constant and a
+    free form of translate and rotate, every key of a form required."""
+    constant = getattr(spec, "_CONSTANT_CHAIN_KEYS", {})
+    free = getattr(spec, "_FREE_CHAIN_KEYS", {})
+    out = {}
+    for kind, keys in spec._CHAIN_KEYS.items():
+        if kind in constant and kind in free:
+            out[(kind, "constant")] = constant[kind]
+            out[(kind, "free")] = free[kind]
+        else:
+            out[(kind, None)] = keys
+    return out
+
+
+def required_keys(table, variant=None):
+    """The keys the reader requires in a table of :func:`key_tables`."""
+    if table == "top":
+        return ("chain",)
+    if table == "leg":
+        return REQUIRED["leg"]
+    if table == "chain":
+        kind, _, form = variant.partition(" ")
+        forms = _chain_forms()
+        if (kind, "constant") in forms:
+            return forms[(kind, form or "constant")]
+        return REQUIRED["chain"][kind]
+    return REQUIRED[table][variant]
+
+
 def key_tables():
     """The reader's key tables: ``{(table, variant): keys}`` with variant None where a
-    table has one form."""
+    table has one form (a chain element's variant is its kind, and ``"<kind> free"`` for
+    the free form of translate and rotate)."""
     tables = {("top", None): spec._TOP_KEYS, ("leg", None): spec._LEG_KEYS}
-    tables |= {("chain", k): keys for k, keys in spec._CHAIN_KEYS.items()}
+    tables |= {("chain", kind if form != "free" else f"{kind} free"): keys
+               for (kind, form), keys in _chain_forms().items()}
     tables |= {("joint", k): keys for k, keys in spec._JOINT_KEYS.items()}
     tables |= {
         ("closure", "expression"): spec._EXPRESSION_KEYS,
@@ -178,7 +218,7 @@ def _properties(table, keys, where):
     return out
 
 
-def _variant(table, kind, keys, required, extra=None):
+def _variant(table, kind, keys, required, extra=None, title=None):
     props = _properties(table, keys, f"{table}[{kind}]")
     if "kind" in props:
         props["kind"] = {**props["kind"], "const": kind}
@@ -186,7 +226,7 @@ def _variant(table, kind, keys, required, extra=None):
         for key, value in extra.items():
             props[key] = {**props[key], **value}
     return {
-        "title": f"{table} {kind}",
+        "title": title or f"{table} {kind}",
         "type": "object",
         "properties": props,
         "required": list(required),
@@ -197,7 +237,11 @@ def _variant(table, kind, keys, required, extra=None):
 def schema():
     """The JSON Schema (draft-07, which taplo reads) of a spec file, as a dict."""
     top = _properties("top", spec._TOP_KEYS, "top")
-    chain = [_variant("chain", k, keys, REQUIRED["chain"][k]) for k, keys in spec._CHAIN_KEYS.items()]
+    chain = [
+        _variant("chain", kind, keys, required_keys("chain", kind if form != "free" else f"{kind} free"),
+                 title=f"chain {kind}" + (f" ({form})" if form else ""))
+        for (kind, form), keys in _chain_forms().items()
+    ]
     joints = [_variant("joint", k, keys, REQUIRED["joint"][k]) for k, keys in spec._JOINT_KEYS.items()]
     dummies = [
         _variant("joint", k, keys, REQUIRED["joint"][k], {"role": {"enum": ["dummy"], "default": "dummy"}})
