@@ -100,6 +100,20 @@ def test_notebook_runs_top_to_bottom(executed, name):
     assert all(base64.b64decode(o["data"]["image/png"])[:8] == b"\x89PNG\r\n\x1a\n" for o in pngs)
 
 
+_FLOAT = re.compile(r"-?(?:\d+\.\d*|\.\d+)(?:[eE][-+]?\d+)?|-?\d+[eE][-+]?\d+")
+
+
+def _rounded(text):
+    """Text with every float rounded to 10 significant digits, and those below 1e-12 in
+    magnitude (rounding noise) written 0: a stale result still differs, while the last
+    digits of one LAPACK build and another (numpy 2.4 on Python 3.11, 2.5 on 3.13) do not."""
+    def one(m):
+        x = float(m.group(0))
+        return "0" if abs(x) < 1e-12 else f"{x:.10g}"
+
+    return _FLOAT.sub(one, text)
+
+
 def text_outputs(nb):
     """Every text output of every code cell (plain, LaTeX, stdout), in order."""
     out = []
@@ -108,10 +122,10 @@ def text_outputs(nb):
             continue
         for o in c.outputs:
             if o.output_type == "stream":
-                out.append(("stream", o.name, o.text))
+                out.append(("stream", o.name, _rounded(o.text)))
             for key in ("text/plain", "text/latex", "text/markdown"):
                 if key in o.get("data", {}):
-                    out.append((c.source[:40], key, o["data"][key]))
+                    out.append((c.source[:40], key, _rounded(o["data"][key])))
     return out
 
 
