@@ -5,11 +5,13 @@ mobility, by geometric algebra (T. K. Tanev, ARK 2008).
 >>> analysis = gasing.analyze(gasing.models.four_bar())
 >>> analysis.condition
 -a*sin(theta2) + d*sin(theta1)*cos(theta2) + d*sin(theta2)*cos(theta1)
+
+The public names are imported on first use (PEP 562), so ``import gasing`` — and the
+``gasing`` command's ``--help``, ``--version`` and ``list`` — load no sympy.
 """
 
-from importlib.metadata import PackageNotFoundError, version
+from importlib import import_module
 
-from . import models
 from .errors import (
     ConfigurationError,
     DegenerateLegError,
@@ -18,29 +20,6 @@ from .errors import (
     NotSingularError,
     SpecError,
 )
-from .mechanism import (
-    LEG,
-    Cross,
-    Distance,
-    Plane,
-    Joint,
-    Leg,
-    Mechanism,
-    Prismatic,
-    Revolute,
-    Rotate,
-    Translate,
-    Variable,
-    symbol,
-)
-from .mechanism.spec import read_spec
-from .singularity.analysis import Analysis, analyze
-from .singularity.twist import Twist
-
-try:
-    __version__ = version("gasing")
-except PackageNotFoundError:  # pragma: no cover - running from a source tree
-    __version__ = "0.1.0"
 
 __all__ = [
     "analyze", "Analysis", "Twist", "models", "read_spec",
@@ -49,3 +28,44 @@ __all__ = [
     "GasingError", "MechanismError", "DegenerateLegError", "SpecError",
     "ConfigurationError", "NotSingularError",
 ]
+
+#: Lazily imported public name -> the module that defines it.
+_LAZY = {
+    "analyze": ".singularity.analysis",
+    "Analysis": ".singularity.analysis",
+    "Twist": ".singularity.twist",
+    "read_spec": ".mechanism.spec",
+    **dict.fromkeys(
+        ("Mechanism", "Leg", "Joint", "Revolute", "Prismatic", "Translate", "Rotate",
+         "Distance", "Plane", "Cross", "LEG", "Variable", "symbol"),
+        ".mechanism",
+    ),
+}
+#: Lazily imported submodules.
+_SUBMODULES = frozenset({"models", "paper", "algebra", "mechanism", "singularity", "export", "cli", "errors", "listing"})
+
+
+def _version():
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("gasing")
+    except PackageNotFoundError:  # pragma: no cover - running from a source tree
+        return "0.1.0"
+
+
+def __getattr__(name):
+    if name in _LAZY:
+        value = getattr(import_module(_LAZY[name], __name__), name)
+    elif name in _SUBMODULES:
+        value = import_module("." + name, __name__)
+    elif name == "__version__":
+        value = _version()
+    else:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    globals()[name] = value  # once imported, an ordinary attribute
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__) | {"__version__"})

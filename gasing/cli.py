@@ -9,8 +9,6 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import json
-import math
 import os
 import sys
 import threading
@@ -18,15 +16,11 @@ import time
 import tomllib
 from pathlib import Path
 
-import sympy as sp
-
-from . import models
 from .errors import GasingError
-from .export import codegen, latex
-from .mechanism import expr as expressions
-from .mechanism.spec import read_spec
-from .singularity.analysis import analyze
-from .singularity.twist import SINGULAR_TOL
+
+# sympy, numpy and the engine are imported by the commands that need them, so that
+# `gasing --help`, `--version` and `list` start in a few tens of milliseconds
+# (benchmarks/bench_startup.py).
 
 __all__ = ["main"]
 
@@ -37,6 +31,10 @@ FORMATS = ("text", "latex", "python", "c", "json")
 
 #: Characters beyond which ``derive --format text`` lists an essential factor as "below".
 LONG = 300
+
+#: Default of ``check --tol``: gasing.singularity.twist.SINGULAR_TOL (a test checks they agree;
+#: written here so that building the parser imports no numpy).
+DEFAULT_TOL = 1e-7
 
 _EXAMPLES = """\
 examples:
@@ -65,9 +63,26 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _version():
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        sympy = version("sympy")
+    except PackageNotFoundError:  # pragma: no cover - sympy is a dependency
+        sympy = "?"
     from . import __version__
 
-    return __version__
+    return f"gasing {__version__} (sympy {sympy})"
+
+
+class _VersionAction(argparse.Action):
+    """``--version``, with the versions looked up only when asked (no sympy import)."""
+
+    def __init__(self, option_strings, dest=argparse.SUPPRESS, default=argparse.SUPPRESS, help=None):
+        super().__init__(option_strings, dest=dest, default=default, nargs=0, help=help)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        parser._print_message(_version() + "\n", sys.stdout)
+        parser.exit()
 
 
 def _parser():
@@ -78,7 +93,7 @@ def _parser():
         epilog=_EXAMPLES,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    parser.add_argument("--version", action="version", version=f"gasing {_version()} (sympy {sp.__version__})")
+    parser.add_argument("--version", action=_VersionAction, help="show the versions of gasing and sympy and exit")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
 
@@ -121,7 +136,7 @@ def _parser():
     )
     check.add_argument("--json", action="store_true", help="print JSON")
     check.add_argument(
-        "--tol", type=float, default=SINGULAR_TOL, help=f"relative singular-value tolerance (default {SINGULAR_TOL:g})"
+        "--tol", type=float, default=DEFAULT_TOL, help=f"relative singular-value tolerance (default {DEFAULT_TOL:g})"
     )
     return parser
 
@@ -131,6 +146,8 @@ def _parser():
 
 def _assignments(items, what):
     """``["a=2", "b=pi/3"]`` -> {"a": sympy value}; values in the safe expression language."""
+    from .mechanism import expr as expressions
+
     out = {}
     for item in items:
         name, sep, value = item.partition("=")
@@ -153,6 +170,9 @@ class _Target:
     """A mechanism to work on and how to word errors about it."""
 
     def __init__(self, name):
+        from . import models
+        from .mechanism.spec import read_spec
+
         if name in models.BUNDLED:
             self.mechanism = models.bundled(name)
             self.spec = None
@@ -201,6 +221,8 @@ def _progress(what, stream):
 
 
 def _analyze(target, numeric, stderr):
+    from .singularity.analysis import analyze
+
     try:
         with _progress(f"deriving {target.mechanism.name}", stderr):
             return analyze(target.mechanism, numeric=numeric)
@@ -210,6 +232,8 @@ def _analyze(target, numeric, stderr):
 
 def _emit(text, output, stdout):
     if output:
+        from .export import codegen
+
         codegen.write(output, text)
     else:
         stdout.write(text if text.endswith("\n") else text + "\n")
@@ -231,45 +255,56 @@ def _command_line(args):
 
 
 def _list(args, stdout, stderr):
-    width = max(len(n) for n in models.BUNDLED)
-    for name in models.BUNDLED:
-        stdout.write(f"{name:<{width}}  {models.bundled(name).description}\n")
+    from .listing import bundled
+
+    entries = bundled()  # data: no mechanism is built, no sympy imported
+    width = max(len(n) for n, _ in entries)
+    for name, description in entries:
+        stdout.write(f"{name:<{width}}  {description}\n")
     return 0
 
 
 def _text(analysis):
+    import sympy as sp
+
+    from .export import printing
+
     m = analysis.mechanism
     lines = [f"{m.name}: {m.description}" if m.description else m.name]
     lines.append(f"variables: {', '.join(f'{v.name} ({v.kind})' for v in m.variables)}")
     if analysis.parameters:
         state = "substituted" if analysis.numeric else "symbolic"
         lines.append(
-            f"parameters ({state}): " + ", ".join(f"{p} = {sp.sstr(v)}" for p, v in analysis.parameters.items())
+            f"parameters ({state}): " + ", ".join(f"{p} = {printing.sstr(v)}" for p, v in analysis.parameters.items())
         )
     lines += ["", "singularity condition (the reduced condition, factored):"]
     width = max(len(f.kind) for f in analysis.factors) if analysis.factors else 0
     for f in analysis.factors:
         power = f"  (multiplicity {f.multiplicity})" if f.multiplicity > 1 else ""
-        body = sp.sstr(f.expr)
+        body = printing.sstr(f.expr)
         if f.kind == "essential" and len(body) > LONG:
             body = f"<{len(sp.Add.make_args(f.expr))} terms, below>"
         lines.append(f"  {f.kind:<{width}}  {body}{power}")
         if f.kind != "constant":
             lines.append(f"  {'':<{width}}  -> {f.meaning}")
-    lines += ["", f"essential condition ({analysis.terms()} terms):", f"  {sp.sstr(analysis.condition)} = 0"]
+    lines += ["", f"essential condition ({analysis.terms()} terms):", f"  {printing.sstr(analysis.condition)} = 0"]
     lines.append("")
     if analysis.constraint:
         lines.append("constraint singularity (all vanish together):")
-        lines += [f"  {sp.sstr(c)} = 0" for c in analysis.constraint]
+        lines += [f"  {printing.sstr(c)} = 0" for c in analysis.constraint]
     else:
         lines.append("constraint singularity: none (no dummy joints)")
     if analysis.closures:
         lines += ["", "loop closures:"]
-        lines += [f"  {label}:  {sp.sstr(c)} = 0" for label, c in analysis.closures]
+        lines += [f"  {label}:  {printing.sstr(c)} = 0" for label, c in analysis.closures]
     return "\n".join(lines) + "\n"
 
 
 def _json_derive(analysis, source):
+    import json
+
+    from .export import printing
+
     m = analysis.mechanism
     data = {
         "name": m.name,
@@ -279,14 +314,14 @@ def _json_derive(analysis, source):
         "variables": [{"name": v.name, "kind": v.kind} for v in m.variables],
         "parameters": {p.name: float(v) for p, v in analysis.parameters.items()},
         "free_parameters": [p.name for p in analysis.free_parameters],
-        "condition": sp.sstr(analysis.condition),
+        "condition": printing.sstr(analysis.condition),
         "terms": analysis.terms(),
         "factors": [
-            {"expression": sp.sstr(f.expr), "multiplicity": f.multiplicity, "kind": f.kind, "meaning": f.meaning}
+            {"expression": printing.sstr(f.expr), "multiplicity": f.multiplicity, "kind": f.kind, "meaning": f.meaning}
             for f in analysis.factors
         ],
-        "constraint": [sp.sstr(c) for c in analysis.constraint],
-        "closures": [{"label": label, "expression": sp.sstr(c)} for label, c in analysis.closures],
+        "constraint": [printing.sstr(c) for c in analysis.constraint],
+        "closures": [{"label": label, "expression": printing.sstr(c)} for label, c in analysis.closures],
     }
     return json.dumps(data, indent=2) + "\n"
 
@@ -295,6 +330,8 @@ def _derive(args, stdout, stderr):
     target = _Target(args.target)
     target.with_parameters(_assignments(args.param, "--param"))
     analysis = _analyze(target, args.numeric, stderr)
+    from .export import codegen, latex
+
     command = _command_line(args)
     try:
         with _progress(f"writing {args.format}", stderr):
@@ -316,6 +353,8 @@ def _derive(args, stdout, stderr):
 
 
 def _twist_json(twist):
+    import math
+
     if twist is None:
         return None
     def floats(v):
@@ -348,6 +387,8 @@ def _check(args, stdout, stderr):
     except GasingError as e:
         raise GasingError(target.explain(e)) from None
     if args.json:
+        import json
+
         data = {
             "singular": bool(singular),
             "condition": result["condition"],
@@ -364,6 +405,8 @@ def _check(args, stdout, stderr):
     lines.append(f"  {verdict}: relative smallest singular value {result['normalized']:.3g} (tolerance {args.tol:g})")
     lines.append(f"  condition: {result['condition']:.6g}")
     if twist is not None:
+        import math
+
         pitch = "inf" if math.isinf(twist.pitch) else f"{twist.pitch:.6g}"
         through = "" if twist.point is None else f" through {_vec(twist.point)}"
         lines.append(f"  uncontrollable twist: {twist.kind}, pitch {pitch}, axis {_vec(twist.direction)}{through}")

@@ -147,3 +147,21 @@ def test_revolute_motor_fixes_its_axis_and_composition_is_the_product(t, n, p, x
 def test_prismatic_motor_moves_along_its_axis():
     moved = pga.point_coordinates(pga.sandwich(pga.prismatic_motor((0, 3, 4), 10), pga.point((1, 1, 1))))
     assert moved == (1, 7, 9)
+
+
+def test_shipped_motor_tables_equal_galgebra():
+    """The motor-action tables shipped as data are what galgebra computes now."""
+    from gasing.algebra import tables
+
+    computed = tables.compute()
+    shipped = tables.generic_terms()
+    assert set(computed) == set(shipped)
+    for name, value in computed.items():
+        def exact(entries):
+            return sorted((m, sp.Rational(p, q)) for m, (p, q) in entries)
+
+        if name == "tr_offset":
+            assert [sorted(e) for e in shipped[name]] == [exact(e) for e in value]
+        else:
+            assert [[sorted(e) for e in row] for row in shipped[name]] == [[exact(e) for e in row] for row in value]
+    assert tables.render(computed) == tables.PATH.read_text(encoding="utf-8")

@@ -152,7 +152,7 @@ def _horner(graph, terms, ngens, last_first):
             for _ in range(monom[i]):
                 node = graph.mul(node, graph.gen(i))
         return node
-    counts = [sum(1 for m in terms if m[i]) for i in range(ngens)]
+    counts = [len(column) - column.count(0) for column in zip(*terms)]  # terms with each generator
     best = max(range(ngens), key=lambda i: (counts[i], i if last_first else -i))
     with_x, without = {}, {}
     for monom, coeff in terms.items():
@@ -263,6 +263,11 @@ def _terms(expr, syms, subs, declared, where):
             f"{where} uses {', '.join(sorted(s.name for s in missing))}, which is not among the declared "
             f"arguments ({', '.join(sorted(s.name for s in declared))})"
         )
+    # the engine's output, an expanded sum of monomials in sin/cos and symbols: read directly
+    atoms = {**{trig: syms.index(g) for trig, g in subs.items()}, **{s: i for i, s in enumerate(syms) if s not in subs.values()}}
+    fast = _monomials(expr, atoms)
+    if fast is not None:
+        return fast
     poly_expr = expr.xreplace(subs)
     leftover = sorted(poly_expr.atoms(sp.Function), key=sp.default_sort_key)
     if leftover:
@@ -270,34 +275,51 @@ def _terms(expr, syms, subs, declared, where):
             f"{where}: {sp.sstr(leftover[0])} is not the sine or cosine of one angle variable; only "
             "polynomials in sin/cos of the angles, the lengths and the parameters can be generated"
         )
-    exact = _monomials(poly_expr, {s: i for i, s in enumerate(syms)})
-    if exact is None:  # not a sum of monomials: let sympy expand it
-        exact = dict(sp.Poly(poly_expr, *syms).terms()) if syms else {(): poly_expr}
+    exact = dict(sp.Poly(poly_expr, *syms).terms()) if syms else {(): poly_expr}
     out = {}
     for monom, coeff in exact.items():
-        value = float(sp.sympify(coeff).evalf(30))
+        value = _float(coeff)
         if value:
             out[tuple(monom)] = value
     return out
 
 
+def _float(number):
+    """A sympy number as the nearest float (through 30 digits, like every coefficient)."""
+    return float(sp.sympify(number).evalf(30))
+
+
 def _monomials(expr, index):
-    """``{monomial: exact coefficient}`` of an expanded sum of monomials in the generators
+    """``{monomial: float coefficient}`` of an expanded sum of monomials in the generators
     (the engine's output), read term by term; None if ``expr`` is not of that form."""
     out = {}
+    values = {}  # a term's irrational number factors -> their product to 30 digits (they repeat)
+    kinds = {}  # factor -> (generator index, exponent), or None for a number (factors repeat)
     for term in sp.Add.make_args(expr):
-        monom, coeff = [0] * len(index), sp.Integer(1)
+        monom, numbers = [0] * len(index), []
         for factor in sp.Mul.make_args(term):
-            base, exp = factor.as_base_exp()
-            if base in index and exp.is_Integer and exp > 0:
-                monom[index[base]] += int(exp)
-            elif factor.free_symbols:
-                return None
+            if factor not in kinds:
+                base, exp = factor.as_base_exp()
+                if base in index and exp.is_Integer and exp > 0:
+                    kinds[factor] = (index[base], int(exp))
+                elif factor.free_symbols:
+                    return None
+                else:
+                    kinds[factor] = None
+            kind = kinds[factor]
+            if kind is None:
+                numbers.append(factor)
             else:
-                coeff *= factor
+                monom[kind[0]] += kind[1]
+        rational = numbers.pop(0) if numbers and numbers[0].is_Rational else sp.Integer(1)
+        numbers = tuple(numbers)
+        if numbers not in values:
+            values[numbers] = sp.Mul(*numbers).evalf(30) if numbers else None
+        rest = values[numbers]
+        value = rational.p / rational.q if rest is None else float(rational * rest)
         key = tuple(monom)
-        out[key] = out.get(key, 0) + coeff
-    return out
+        out[key] = out.get(key, 0.0) + value
+    return {m: v for m, v in out.items() if v}
 
 
 def _schedule(name, labels, graph, outputs, generators, angle_of):

@@ -15,6 +15,8 @@ from __future__ import annotations
 
 import sympy as sp
 
+from . import printing
+
 __all__ = ["analysis_latex", "factored_latex", "polynomial_latex", "equations_latex", "document", "text"]
 
 #: Terms of an expanded polynomial per displayed line.
@@ -39,8 +41,9 @@ def text(s):
 
 
 def _printer_latex(expr):
-    # a fresh call per expression, no global printing state
-    return sp.latex(expr, order="lex")
+    # a fresh call per expression, no global printing state; polynomials printed term by
+    # term (the same text as sympy's, without its cost per term)
+    return printing.latex(expr)
 
 
 def factored_latex(analysis):
@@ -79,11 +82,10 @@ def analysis_latex(analysis):
 def polynomial_latex(expr, per_line=TERMS_PER_LINE):
     """An expanded polynomial ``= 0`` as a ``multline*``, ``per_line`` terms a line, in
     sympy's lexicographic term order."""
-    expr = sp.expand(expr)
-    terms = expr.as_ordered_terms(order="lex") if expr.is_Add else [expr]
+    if printing.ordered_terms(expr) is None:  # not expanded yet
+        expr = sp.expand(expr)
     rows, row = [], []
-    for i, t in enumerate(terms):
-        body = _printer_latex(t)
+    for i, body in enumerate(printing.latex_terms(expr)):
         if i and not body.startswith("-"):
             body = "+ " + body
         row.append(body)

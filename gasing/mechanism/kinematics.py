@@ -2,7 +2,7 @@
 
 The action of each elementary motor on lines and points is the galgebra sandwich
 ``Q X Q†`` computed once on generic coefficients (:func:`gasing.algebra.pga.rotation_action`,
-:func:`~gasing.algebra.pga.translation_action`); here those matrices are instantiated
+:func:`~gasing.algebra.pga.translation_action`, shipped as data by :mod:`gasing.algebra.tables`); here those matrices are instantiated
 with ring elements and composed: ``Ad(Q1 Q2) = Ad(Q1) Ad(Q2)``. A joint screw of the
 generating leg is its home axis moved by the motors before it; a platform-frame joint
 of another leg is moved by the whole pose.
@@ -10,32 +10,20 @@ of another leg is moved by the whole pose.
 
 from __future__ import annotations
 
-import functools
 
 import sympy as sp
 
-from ..algebra import pga
+from ..algebra import tables
 from ..errors import MechanismError
 from .model import LEG, Cross, Prismatic, Revolute, Rotate, Translate
 
 __all__ = ["Motion", "Kinematics", "ElementaryScrew"]
 
 
-@functools.lru_cache(maxsize=None)
 def _generic_terms():
-    """Poly term lists of the galgebra action matrices (computed once)."""
-    rot_syms, rot_line, rot_point = pga.rotation_action()
-    tr_syms, tr_line, tr_point, tr_offset = pga.translation_action()
-
-    def terms(m, syms):
-        return [[sp.Poly(m[i, j], *syms).terms() for j in range(m.cols)] for i in range(m.rows)]
-
-    return {
-        "rot_line": terms(rot_line, rot_syms),
-        "rot_point": terms(rot_point, rot_syms),
-        "tr_line": terms(tr_line, tr_syms),
-        "tr_offset": [t[0] for t in terms(tr_offset, tr_syms)],
-    }
+    """Poly term lists of the galgebra action matrices: shipped as data
+    (:mod:`gasing.algebra.tables`, tested equal to what galgebra computes)."""
+    return tables.generic_terms()
 
 
 def _instantiate(terms, values, one):
