@@ -18,11 +18,16 @@
  *
  * C99, angles in radians; link with -lm. An angle whose cosine and sine are both needed
  * costs one tan(): with t = tan(θ/2), cos θ = (1 - t²)/(1 + t²) and sin θ = 2t/(1 + t²).
+ * four_bar_condition_n and four_bar_condition_trig_n evaluate n configurations from arrays;
+ * compile with -O3 -march=native -ffast-math to vectorise them (tan from glibc's libmvec);
+ * -O2 keeps IEEE semantics and scalar libm calls. With -std=c99 add -ffp-contract=fast
+ * (strict ISO mode turns off the contraction of a*b + c into fused multiply-adds).
  */
 #ifndef GASING_FOUR_BAR_H
 #define GASING_FOUR_BAR_H
 
 #include <math.h>
+#include <stddef.h>
 
 #define FOUR_BAR_DEFAULT_a 2.0
 #define FOUR_BAR_DEFAULT_b 2.0
@@ -55,6 +60,22 @@ static inline double four_bar_condition(double theta1, double theta2, double a, 
     double cos_theta2, sin_theta2;
     four_bar_cos_sin(theta2, &cos_theta2, &sin_theta2);
     return four_bar_condition_trig(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, d);
+}
+
+/* n configurations at once, from arrays of the variables: out[i] = four_bar_condition(..., i-th values, ...).
+   out must not overlap the inputs; the loop vectorises (see the flags above). */
+static inline void four_bar_condition_n(size_t n, const double *restrict theta1, const double *restrict theta2, double a, double b, double c, double d, double *restrict out)
+{
+    for (size_t i = 0; i < n; i++)
+        out[i] = four_bar_condition(theta1[i], theta2[i], a, b, c, d);
+}
+
+/* n configurations at once, from arrays of the cosines and sines of the angles: out[i] = four_bar_condition_trig(..., i-th values, ...).
+   out must not overlap the inputs; the loop vectorises (see the flags above). */
+static inline void four_bar_condition_trig_n(size_t n, const double *restrict cos_theta1, const double *restrict sin_theta1, const double *restrict cos_theta2, const double *restrict sin_theta2, double a, double d, double *restrict out)
+{
+    for (size_t i = 0; i < n; i++)
+        out[i] = four_bar_condition_trig(cos_theta1[i], sin_theta1[i], cos_theta2[i], sin_theta2[i], a, d);
 }
 
 /* The FOUR_BAR_CONSTRAINT_COUNT expressions vanishing together at constraint singularities, written to out; from the cosines and sines of the angles: (cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, b, d). */

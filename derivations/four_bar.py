@@ -44,11 +44,18 @@ def _broadcast(*values):
     return out, shape
 
 
-def _blocks(args, size):
-    # BLOCK values at a time keep the kernels' temporaries in cache
-    for start in range(0, size, BLOCK):
-        block = slice(start, start + BLOCK)
-        yield block, [a if isinstance(a, float) else a[block] for a in args]
+def _numpy_only(*values):
+    # ndarrays, numpy scalars and Python numbers or sequences; other array types (dask, ...) go
+    # through the plain ufunc expressions and keep their own type (a dask result stays lazy)
+    for v in values:
+        if not isinstance(v, (_np.ndarray, _np.generic, float, int, list, tuple)):
+            return False
+    return True
+
+
+def _block_views(buffers, args, start, stop):
+    # the buffers' first stop - start columns and the arguments' values start:stop
+    return list(buffers[:, : stop - start]), [a if isinstance(a, float) else a[start:stop] for a in args]
 
 
 def _cos_sin(t):
@@ -62,6 +69,40 @@ def _condition_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, d):
     return sin_theta2*(cos_theta1*d - a) + sin_theta1*cos_theta2*d
 
 
+def _condition_blocks(_out_all, _args):
+    # BLOCK values at a time into 6 preallocated buffers (each ufunc's out): no temporary arrays
+    _n = _out_all.shape[-1]
+    _buffers = _np.empty((6, min(BLOCK, _n)))
+    for _start in range(0, _n, BLOCK):
+        _stop = min(_start + BLOCK, _n)
+        (_b0, _b1, _b2, _b3, _b4, _b5), (theta1, theta2, a, b, c, d) = _block_views(_buffers, _args, _start, _stop)
+        _out = _out_all[..., _start:_stop]
+        _np.multiply(0.5, theta1, _b0)
+        _np.tan(_b0, _b0)
+        _np.multiply(_b0, _b0, _b1)
+        _np.add(1.0, _b1, _b2)
+        _np.divide(1.0, _b2, _b2)
+        _np.subtract(1.0, _b1, _b3)
+        _np.multiply(_b3, _b2, _b3)
+        _np.add(_b0, _b0, _b0)
+        _np.multiply(_b0, _b2, _b0)
+        _np.multiply(0.5, theta2, _b1)
+        _np.tan(_b1, _b1)
+        _np.multiply(_b1, _b1, _b2)
+        _np.add(1.0, _b2, _b4)
+        _np.divide(1.0, _b4, _b4)
+        _np.subtract(1.0, _b2, _b5)
+        _np.multiply(_b5, _b4, _b5)
+        _np.add(_b1, _b1, _b1)
+        _np.multiply(_b1, _b4, _b1)
+        _np.multiply(_b3, d, _b2)
+        _np.subtract(_b2, a, _b2)
+        _np.multiply(_b1, _b2, _b1)
+        _np.multiply(_b0, _b5, _b0)
+        _np.multiply(_b0, d, _b0)
+        _np.add(_b1, _b0, _out)
+
+
 def condition(theta1, theta2, *, a=2.0, b=2.0, c=2.0, d=3.0):
     """Zero exactly at the singular configurations: a float, or an array of the broadcast shape."""
     if _scalar(theta1, theta2, a, b, c, d):
@@ -69,13 +110,13 @@ def condition(theta1, theta2, *, a=2.0, b=2.0, c=2.0, d=3.0):
         cos_theta1, sin_theta1 = _cos_sin(_t[0])
         cos_theta2, sin_theta2 = _cos_sin(_t[1])
         return float(_condition_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, d))
-    _args, _shape = _broadcast(theta1, theta2, a, b, c, d)
-    _out = _np.empty(_shape)
-    _flat = _out.reshape(-1)
-    for _block, (theta1, theta2, a, b, c, d) in _blocks(_args, _np.prod(_shape, dtype=int)):
+    if not _numpy_only(theta1, theta2, a, b, c, d):
         cos_theta1, sin_theta1 = _cos_sin(_np.tan(0.5*theta1))
         cos_theta2, sin_theta2 = _cos_sin(_np.tan(0.5*theta2))
-        _flat[_block] = _condition_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, d)
+        return _condition_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, d)
+    _args, _shape = _broadcast(theta1, theta2, a, b, c, d)
+    _out = _np.empty(_shape)
+    _condition_blocks(_out.reshape(-1), _args)
     return _out if _out.ndim else float(_out)
 
 
@@ -85,6 +126,52 @@ def _constraint_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, b, d):
     return (sin_theta1*d + _x0, sin_theta1*(d*(sin_theta1*_x1 + cos_theta1*sin_theta2*b)), d*(sin_theta1*(cos_theta1*_x1 - sin_theta1*sin_theta2*b) + _x0),)
 
 
+def _constraint_blocks(_out_all, _args):
+    # BLOCK values at a time into 7 preallocated buffers (each ufunc's out): no temporary arrays
+    _n = _out_all.shape[-1]
+    _buffers = _np.empty((7, min(BLOCK, _n)))
+    for _start in range(0, _n, BLOCK):
+        _stop = min(_start + BLOCK, _n)
+        (_b0, _b1, _b2, _b3, _b4, _b5, _b6), (theta1, theta2, a, b, c, d) = _block_views(_buffers, _args, _start, _stop)
+        _out = _out_all[..., _start:_stop]
+        _np.multiply(0.5, theta1, _b0)
+        _np.tan(_b0, _b0)
+        _np.multiply(_b0, _b0, _b1)
+        _np.add(1.0, _b1, _b2)
+        _np.divide(1.0, _b2, _b2)
+        _np.subtract(1.0, _b1, _b3)
+        _np.multiply(_b3, _b2, _b3)
+        _np.add(_b0, _b0, _b0)
+        _np.multiply(_b0, _b2, _b0)
+        _np.multiply(0.5, theta2, _b1)
+        _np.tan(_b1, _b1)
+        _np.multiply(_b1, _b1, _b2)
+        _np.add(1.0, _b2, _b4)
+        _np.divide(1.0, _b4, _b4)
+        _np.subtract(1.0, _b2, _b5)
+        _np.multiply(_b5, _b4, _b5)
+        _np.add(_b1, _b1, _b1)
+        _np.multiply(_b1, _b4, _b1)
+        _np.multiply(_b0, d, _b2)
+        _np.multiply(_b1, b, _b4)
+        _np.add(_b2, _b4, _out[0])
+        _np.multiply(_b5, b, _b2)
+        _np.add(_b2, a, _b2)
+        _np.multiply(_b0, _b2, _b5)
+        _np.multiply(_b3, _b1, _b6)
+        _np.multiply(_b6, b, _b6)
+        _np.add(_b5, _b6, _b5)
+        _np.multiply(d, _b5, _b5)
+        _np.multiply(_b0, _b5, _out[1])
+        _np.multiply(_b3, _b2, _b2)
+        _np.multiply(_b0, _b1, _b1)
+        _np.multiply(_b1, b, _b1)
+        _np.subtract(_b2, _b1, _b1)
+        _np.multiply(_b0, _b1, _b0)
+        _np.add(_b0, _b4, _b0)
+        _np.multiply(d, _b0, _out[2])
+
+
 def constraint(theta1, theta2, *, a=2.0, b=2.0, c=2.0, d=3.0):
     """The expressions vanishing together at constraint singularities, stacked along axis 0."""
     if _scalar(theta1, theta2, a, b, c, d):
@@ -92,19 +179,65 @@ def constraint(theta1, theta2, *, a=2.0, b=2.0, c=2.0, d=3.0):
         cos_theta1, sin_theta1 = _cos_sin(_t[0])
         cos_theta2, sin_theta2 = _cos_sin(_t[1])
         return _np.array(_constraint_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, b, d), dtype=float)
-    _args, _shape = _broadcast(theta1, theta2, a, b, c, d)
-    _out = _np.empty((3,) + _shape)
-    _flat = _out.reshape(3, -1)
-    for _block, (theta1, theta2, a, b, c, d) in _blocks(_args, _np.prod(_shape, dtype=int)):
+    if not _numpy_only(theta1, theta2, a, b, c, d):
         cos_theta1, sin_theta1 = _cos_sin(_np.tan(0.5*theta1))
         cos_theta2, sin_theta2 = _cos_sin(_np.tan(0.5*theta2))
-        for _k, _v in enumerate(_constraint_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, b, d)):
-            _flat[_k, _block] = _v
+        return _np.stack(_np.broadcast_arrays(*_constraint_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, b, d)))
+    _args, _shape = _broadcast(theta1, theta2, a, b, c, d)
+    _out = _np.empty((3,) + _shape)
+    _constraint_blocks(_out.reshape(3, -1), _args)
     return _out
 
 
 def _closure_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, b, c, d):
     return (b*(cos_theta2*(2.0*(a - cos_theta1*d)) + (sin_theta1*(2.0*sin_theta2*d) + b)) + (a*(a - cos_theta1*(2.0*d)) + (d*d - c*c)),)
+
+
+def _closure_blocks(_out_all, _args):
+    # BLOCK values at a time into 6 preallocated buffers (each ufunc's out): no temporary arrays
+    _n = _out_all.shape[-1]
+    _buffers = _np.empty((6, min(BLOCK, _n)))
+    for _start in range(0, _n, BLOCK):
+        _stop = min(_start + BLOCK, _n)
+        (_b0, _b1, _b2, _b3, _b4, _b5), (theta1, theta2, a, b, c, d) = _block_views(_buffers, _args, _start, _stop)
+        _out = _out_all[..., _start:_stop]
+        _np.multiply(0.5, theta1, _b0)
+        _np.tan(_b0, _b0)
+        _np.multiply(_b0, _b0, _b1)
+        _np.add(1.0, _b1, _b2)
+        _np.divide(1.0, _b2, _b2)
+        _np.subtract(1.0, _b1, _b3)
+        _np.multiply(_b3, _b2, _b3)
+        _np.add(_b0, _b0, _b0)
+        _np.multiply(_b0, _b2, _b0)
+        _np.multiply(0.5, theta2, _b1)
+        _np.tan(_b1, _b1)
+        _np.multiply(_b1, _b1, _b2)
+        _np.add(1.0, _b2, _b4)
+        _np.divide(1.0, _b4, _b4)
+        _np.subtract(1.0, _b2, _b5)
+        _np.multiply(_b5, _b4, _b5)
+        _np.add(_b1, _b1, _b1)
+        _np.multiply(_b1, _b4, _b1)
+        _np.multiply(_b3, d, _b2)
+        _np.subtract(a, _b2, _b2)
+        _np.multiply(2.0, _b2, _b2)
+        _np.multiply(_b5, _b2, _b2)
+        _np.multiply(2.0, _b1, _b1)
+        _np.multiply(_b1, d, _b1)
+        _np.multiply(_b0, _b1, _b0)
+        _np.add(_b0, b, _b0)
+        _np.add(_b2, _b0, _b0)
+        _np.multiply(b, _b0, _b0)
+        _np.multiply(2.0, d, _b1)
+        _np.multiply(_b3, _b1, _b1)
+        _np.subtract(a, _b1, _b1)
+        _np.multiply(a, _b1, _b1)
+        _np.multiply(d, d, _b2)
+        _np.multiply(c, c, _b3)
+        _np.subtract(_b2, _b3, _b2)
+        _np.add(_b1, _b2, _b1)
+        _np.add(_b0, _b1, _out[0])
 
 
 def closure(theta1, theta2, *, a=2.0, b=2.0, c=2.0, d=3.0):
@@ -114,12 +247,11 @@ def closure(theta1, theta2, *, a=2.0, b=2.0, c=2.0, d=3.0):
         cos_theta1, sin_theta1 = _cos_sin(_t[0])
         cos_theta2, sin_theta2 = _cos_sin(_t[1])
         return _np.array(_closure_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, b, c, d), dtype=float)
-    _args, _shape = _broadcast(theta1, theta2, a, b, c, d)
-    _out = _np.empty((1,) + _shape)
-    _flat = _out.reshape(1, -1)
-    for _block, (theta1, theta2, a, b, c, d) in _blocks(_args, _np.prod(_shape, dtype=int)):
+    if not _numpy_only(theta1, theta2, a, b, c, d):
         cos_theta1, sin_theta1 = _cos_sin(_np.tan(0.5*theta1))
         cos_theta2, sin_theta2 = _cos_sin(_np.tan(0.5*theta2))
-        for _k, _v in enumerate(_closure_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, b, c, d)):
-            _flat[_k, _block] = _v
+        return _np.stack(_np.broadcast_arrays(*_closure_kernel(cos_theta1, sin_theta1, cos_theta2, sin_theta2, a, b, c, d)))
+    _args, _shape = _broadcast(theta1, theta2, a, b, c, d)
+    _out = _np.empty((1,) + _shape)
+    _closure_blocks(_out.reshape(1, -1), _args)
     return _out

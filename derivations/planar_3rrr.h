@@ -19,11 +19,16 @@
  *
  * C99, angles in radians; link with -lm. An angle whose cosine and sine are both needed
  * costs one tan(): with t = tan(θ/2), cos θ = (1 - t²)/(1 + t²) and sin θ = 2t/(1 + t²).
+ * planar_3rrr_condition_n and planar_3rrr_condition_trig_n evaluate n configurations from arrays;
+ * compile with -O3 -march=native -ffast-math to vectorise them (tan from glibc's libmvec);
+ * -O2 keeps IEEE semantics and scalar libm calls. With -std=c99 add -ffp-contract=fast
+ * (strict ISO mode turns off the contraction of a*b + c into fused multiply-adds).
  */
 #ifndef GASING_PLANAR_3RRR_H
 #define GASING_PLANAR_3RRR_H
 
 #include <math.h>
+#include <stddef.h>
 
 #define PLANAR_3RRR_DEFAULT_R 2.0
 #define PLANAR_3RRR_DEFAULT_r 0.5
@@ -122,6 +127,22 @@ static inline double planar_3rrr_condition(double theta1, double theta2, double 
     double cos_phi3, sin_phi3;
     planar_3rrr_cos_sin(phi3, &cos_phi3, &sin_phi3);
     return planar_3rrr_condition_trig(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta3, sin_theta3, cos_phi2, sin_phi2, cos_phi3, sin_phi3, R, r, l1, l2);
+}
+
+/* n configurations at once, from arrays of the variables: out[i] = planar_3rrr_condition(..., i-th values, ...).
+   out must not overlap the inputs; the loop vectorises (see the flags above). */
+static inline void planar_3rrr_condition_n(size_t n, const double *restrict theta1, const double *restrict theta2, const double *restrict theta3, const double *restrict phi2, const double *restrict phi3, double R, double r, double l1, double l2, double *restrict out)
+{
+    for (size_t i = 0; i < n; i++)
+        out[i] = planar_3rrr_condition(theta1[i], theta2[i], theta3[i], phi2[i], phi3[i], R, r, l1, l2);
+}
+
+/* n configurations at once, from arrays of the cosines and sines of the angles: out[i] = planar_3rrr_condition_trig(..., i-th values, ...).
+   out must not overlap the inputs; the loop vectorises (see the flags above). */
+static inline void planar_3rrr_condition_trig_n(size_t n, const double *restrict cos_theta1, const double *restrict sin_theta1, const double *restrict cos_theta2, const double *restrict sin_theta2, const double *restrict cos_theta3, const double *restrict sin_theta3, const double *restrict cos_phi2, const double *restrict sin_phi2, const double *restrict cos_phi3, const double *restrict sin_phi3, double R, double r, double l1, double l2, double *restrict out)
+{
+    for (size_t i = 0; i < n; i++)
+        out[i] = planar_3rrr_condition_trig(cos_theta1[i], sin_theta1[i], cos_theta2[i], sin_theta2[i], cos_theta3[i], sin_theta3[i], cos_phi2[i], sin_phi2[i], cos_phi3[i], sin_phi3[i], R, r, l1, l2);
 }
 
 /* The PLANAR_3RRR_CONSTRAINT_COUNT expressions vanishing together at constraint singularities, written to out; from the cosines and sines of the angles: (). */

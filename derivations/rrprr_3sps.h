@@ -18,11 +18,16 @@
  *
  * C99, angles in radians; link with -lm. An angle whose cosine and sine are both needed
  * costs one tan(): with t = tan(θ/2), cos θ = (1 - t²)/(1 + t²) and sin θ = 2t/(1 + t²).
+ * rrprr_3sps_condition_n and rrprr_3sps_condition_trig_n evaluate n configurations from arrays;
+ * compile with -O3 -march=native -ffast-math to vectorise them (tan from glibc's libmvec);
+ * -O2 keeps IEEE semantics and scalar libm calls. With -std=c99 add -ffp-contract=fast
+ * (strict ISO mode turns off the contraction of a*b + c into fused multiply-adds).
  */
 #ifndef GASING_RRPRR_3SPS_H
 #define GASING_RRPRR_3SPS_H
 
 #include <math.h>
+#include <stddef.h>
 
 #define RRPRR_3SPS_DEFAULT_r_b 2.0
 #define RRPRR_3SPS_DEFAULT_r_p 1.0
@@ -72,6 +77,22 @@ static inline double rrprr_3sps_condition(double theta1, double theta2, double d
     double cos_theta5, sin_theta5;
     rrprr_3sps_cos_sin(theta5, &cos_theta5, &sin_theta5);
     return rrprr_3sps_condition_trig(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta4, sin_theta4, cos_theta5, sin_theta5, d3, r_b, r_p);
+}
+
+/* n configurations at once, from arrays of the variables: out[i] = rrprr_3sps_condition(..., i-th values, ...).
+   out must not overlap the inputs; the loop vectorises (see the flags above). */
+static inline void rrprr_3sps_condition_n(size_t n, const double *restrict theta1, const double *restrict theta2, const double *restrict d3, const double *restrict theta4, const double *restrict theta5, double r_b, double r_p, double *restrict out)
+{
+    for (size_t i = 0; i < n; i++)
+        out[i] = rrprr_3sps_condition(theta1[i], theta2[i], d3[i], theta4[i], theta5[i], r_b, r_p);
+}
+
+/* n configurations at once, from arrays of the cosines and sines of the angles: out[i] = rrprr_3sps_condition_trig(..., i-th values, ...).
+   out must not overlap the inputs; the loop vectorises (see the flags above). */
+static inline void rrprr_3sps_condition_trig_n(size_t n, const double *restrict cos_theta1, const double *restrict sin_theta1, const double *restrict cos_theta2, const double *restrict sin_theta2, const double *restrict cos_theta4, const double *restrict sin_theta4, const double *restrict cos_theta5, const double *restrict sin_theta5, const double *restrict d3, double r_b, double r_p, double *restrict out)
+{
+    for (size_t i = 0; i < n; i++)
+        out[i] = rrprr_3sps_condition_trig(cos_theta1[i], sin_theta1[i], cos_theta2[i], sin_theta2[i], cos_theta4[i], sin_theta4[i], cos_theta5[i], sin_theta5[i], d3[i], r_b, r_p);
 }
 
 /* The RRPRR_3SPS_CONSTRAINT_COUNT expressions vanishing together at constraint singularities, written to out; from the cosines and sines of the angles: (cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta4, sin_theta4, d3). */

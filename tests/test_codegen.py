@@ -272,3 +272,105 @@ def test_header_names_versions_and_source(analyses):
     assert "gasing derive four_bar --format python" in first[1]
     c = codegen.c_source(p, "somewhere/four_bar.toml", "gasing derive four_bar --format c")
     assert gasing.__version__ in c.splitlines()[1] and sp.__version__ in c.splitlines()[1]
+
+
+def test_other_array_types_stay_lazy(analyses, modules):
+    """dask arrays go through the plain ufunc expressions: the result is a dask array,
+    computed only when asked, equal to the numpy result."""
+    if os.environ.get("CI") != "true":
+        pytest.importorskip("dask.array")
+    import dask.array as da
+
+    a, m = analyses["rrprr_3sps"], modules["rrprr_3sps"]
+    rng = np.random.default_rng(6)
+    x = random_configuration(a, rng, 3000)
+    lazy = [da.from_array(v, chunks=1000) for v in x]
+    cond, cons = m.condition(*lazy), m.constraint(*lazy)
+    assert isinstance(cond, da.Array) and isinstance(cons, da.Array)
+    assert cons.shape == (len(a.constraint), 3000)
+    ref = np.asarray(a.lambdify()(*x), dtype=float)
+    assert np.max(np.abs(cond.compute() - ref)) <= 1e-12 * np.max(np.abs(ref))
+    assert np.max(np.abs(cons.compute() - m.constraint(*x))) <= 1e-12 * np.max(np.abs(m.constraint(*x)))
+
+
+def test_block_kernel_equals_expression_kernel_bit_for_bit(analyses, modules):
+    """The buffered block evaluation (ndarrays) and the expression kernel (other arrays)
+    compute the same operations in the same order."""
+    a, m = analyses["rrprr_3sps"], modules["rrprr_3sps"]
+    rng = np.random.default_rng(7)
+    x = random_configuration(a, rng, m.BLOCK + 5)
+
+    class Wrapped(np.lib.mixins.NDArrayOperatorsMixin):  # an array type that is not an ndarray
+        def __init__(self, v):
+            self.v = v
+
+        def __array_ufunc__(self, ufunc, method, *inputs, **kw):
+            inputs = [i.v if isinstance(i, Wrapped) else i for i in inputs]
+            return Wrapped(getattr(ufunc, method)(*inputs, **kw))
+
+    lazy = m.condition(*[Wrapped(v) for v in x])
+    assert isinstance(lazy, Wrapped)
+    assert np.array_equal(lazy.v, m.condition(*x))
+
+
+_ARRAY_DRIVER = r"""
+#include <stdio.h>
+#include <stdlib.h>
+#include "{header}"
+int main(void)
+{{
+    size_t n = {n};
+    static double x[{nvar}][{n}], cs[{ntrig}][{n}], out[2][{n}];
+    for (size_t i = 0; i < n; i++)
+        for (int k = 0; k < {nvar}; k++)
+            if (scanf("%lf", &x[k][i]) != 1) return 1;
+    for (size_t i = 0; i < n; i++)
+        for (int k = 0; k < {ntrig}; k++)
+            if (scanf("%lf", &cs[k][i]) != 1) return 1;
+    {ident}_condition_n(n, {xs}{params}, out[0]);
+    {ident}_condition_trig_n(n, {css}{params}, out[1]);
+    for (size_t i = 0; i < n; i++) printf("%.17g %.17g\n", out[0][i], out[1][i]);
+    return 0;
+}}
+"""
+
+
+@pytest.mark.skipif(CC is None, reason="no C compiler")
+@pytest.mark.parametrize("flags", [["-std=c99", "-O2", "-Wall", "-Wextra", "-pedantic", "-Werror"],
+                                   ["-O3", "-march=native", "-ffast-math"]])
+def test_c_array_entries_agree_with_numpy(flags, analyses, modules, tmp_path):
+    """<name>_condition_n and <name>_condition_trig_n against the generated numpy module,
+    at -O2 (strict) and with the fast flags (vectorised, fast-math: a looser tolerance)."""
+    a, m = analyses["rrprr_3sps"], modules["rrprr_3sps"]
+    program = codegen.plan(a)
+    fn = program.functions["condition"]
+    header = tmp_path / f"{program.identifier}.h"
+    codegen.write(header, codegen.c_source(program))
+    trig = [g for g in fn.generators if g not in program.parameters]
+    n = 257
+    driver = _ARRAY_DRIVER.format(
+        header=header.name, n=n, nvar=len(program.variables), ntrig=len(trig), ident=program.identifier,
+        xs=", ".join(f"x[{k}]" for k in range(len(program.variables))),
+        css=", ".join(f"cs[{k}]" for k in range(len(trig))),
+        params="".join(f", {v!r}" for v in program.parameters.values()),
+    )
+    (tmp_path / "driver.c").write_text(driver)
+    exe = tmp_path / "driver"
+    build = subprocess.run([CC, *flags, "driver.c", "-o", str(exe), "-lm"], capture_output=True, text=True, cwd=tmp_path)
+    assert build.returncode == 0, build.stderr
+    rng = np.random.default_rng(8)
+    x = random_configuration(a, rng, n)
+    values = dict(zip(program.variables, x))
+    columns = []
+    for g in trig:  # cos_<angle>, sin_<angle>, lengths
+        kind, _, angle = g.partition("_")
+        columns.append(np.cos(values[angle]) if kind == "cos" and angle in values else
+                       np.sin(values[angle]) if kind == "sin" and angle in values else values[g])
+    text = "\n".join(" ".join(repr(float(v)) for v in row) for row in np.column_stack(x)) + "\n"
+    text += "\n".join(" ".join(repr(float(v)) for v in row) for row in np.column_stack(columns)) + "\n"
+    run = subprocess.run([str(exe)], input=text, capture_output=True, text=True, check=True)
+    got = np.array([[float(t) for t in line.split()] for line in run.stdout.splitlines()])
+    ref = m.condition(*x)
+    tol = 1e-13 if "-O2" in flags else 1e-9
+    assert np.max(np.abs(got[:, 0] - ref)) <= tol * np.max(np.abs(ref))
+    assert np.max(np.abs(got[:, 1] - ref)) <= 1e-9 * np.max(np.abs(ref))

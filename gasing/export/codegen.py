@@ -531,11 +531,18 @@ def _broadcast(*values):
     return out, shape
 
 
-def _blocks(args, size):
-    # BLOCK values at a time keep the kernels' temporaries in cache
-    for start in range(0, size, BLOCK):
-        block = slice(start, start + BLOCK)
-        yield block, [a if isinstance(a, float) else a[block] for a in args]
+def _numpy_only(*values):
+    # ndarrays, numpy scalars and Python numbers or sequences; other array types (dask, ...) go
+    # through the plain ufunc expressions and keep their own type (a dask result stays lazy)
+    for v in values:
+        if not isinstance(v, (_np.ndarray, _np.generic, float, int, list, tuple)):
+            return False
+    return True
+
+
+def _block_views(buffers, args, start, stop):
+    # the buffers' first stop - start columns and the arguments' values start:stop
+    return list(buffers[:, : stop - start]), [a if isinstance(a, float) else a[start:stop] for a in args]
 
 
 def _cos_sin(t):
@@ -578,13 +585,137 @@ def _python_trig(fn, indent, scalar):
     return lines
 
 
+def _python_lazy(fn, kernel, arguments, indent):
+    """Lines of the path for other array types: the plain ufunc expressions."""
+    if not fn.outputs:
+        return [f"{indent}return _np.zeros((0,) + _np.broadcast_shapes(*(_np.shape(v) for v in ({arguments},))))"]
+    out = _python_trig(fn, indent, scalar=False)
+    if fn.name == "condition":
+        return out + [f"{indent}return {kernel}"]
+    return out + [f"{indent}return _np.stack(_np.broadcast_arrays(*{kernel}))"]
+
+
+class _Buffers:
+    """Block buffers ``_b0, _b1, ...``, each reused once its value is dead (lowest free first)."""
+
+    def __init__(self):
+        self.free, self.count = [], 0
+
+    def take(self):
+        if self.free:
+            return self.free.pop(0)
+        self.count += 1
+        return self.count - 1
+
+    def give(self, k):
+        self.free.append(k)
+        self.free.sort()
+
+
+def _python_block_kernel(program, fn):
+    """``_<name>_blocks(_out, _args)``: the function's plan evaluated BLOCK values at a time
+    into preallocated buffers with ``out=`` (no temporary arrays), the same operations in
+    the same order as the expression kernel, so the same bits."""
+    graph = fn.graph
+    generators = program.generators
+    ops = {"add": "add", "sub": "subtract", "mul": "multiply"}
+    # where each value is last read: generators (by name) and nodes, in evaluation order
+    last, position = {}, 0
+    for n in fn.nodes:
+        position += 1
+        for child in graph.nodes[n][1:]:
+            last[child] = position
+    outputs = set(fn.outputs)
+    buffers, body, where = _Buffers(), [], {}  # where: node or generator -> its text
+    for name, (c, s) in fn.trig.items():
+        if c and s:
+            t, u, w = buffers.take(), buffers.take(), buffers.take()
+            cb = buffers.take()
+            body += [
+                f"_np.multiply(0.5, {name}, _b{t})", f"_np.tan(_b{t}, _b{t})",
+                f"_np.multiply(_b{t}, _b{t}, _b{u})", f"_np.add(1.0, _b{u}, _b{w})",
+                f"_np.divide(1.0, _b{w}, _b{w})", f"_np.subtract(1.0, _b{u}, _b{cb})",
+                f"_np.multiply(_b{cb}, _b{w}, _b{cb})", f"_np.add(_b{t}, _b{t}, _b{t})",
+                f"_np.multiply(_b{t}, _b{w}, _b{t})",
+            ]
+            buffers.give(u)
+            buffers.give(w)
+            where[c], where[s] = f"_b{cb}", f"_b{t}"
+        else:
+            kind, g = ("cos", c) if c else ("sin", s)
+            k = buffers.take()
+            body.append(f"_np.{kind}({name}, _b{k})")
+            where[g] = f"_b{k}"
+    by_gen = {}
+    for n, node in enumerate(graph.nodes):
+        if node[0] == "gen":
+            by_gen[n] = generators[node[1]]
+    alive = {g: max((last.get(n, 0) for n, gg in by_gen.items() if gg == g), default=0) for g in where}
+    position = 0
+    direct = {}
+    for k, n in enumerate(fn.outputs):
+        if n not in direct and graph.op(n) not in ("const", "gen") and n not in last:
+            direct[n] = "_out" if fn.name == "condition" else f"_out[{k}]"
+
+    def text(n):
+        node = graph.nodes[n]
+        if node[0] == "const":
+            return _number(node[1])
+        if node[0] == "gen":
+            return where.get(generators[node[1]], generators[node[1]])
+        return where[n]
+
+    for n in fn.nodes:
+        position += 1
+        node = graph.nodes[n]
+        args = [text(ch) for ch in node[1:]]
+        for ch in node[1:]:  # free what is read here for the last time (before taking a target)
+            if graph.op(ch) not in ("const", "gen") and last.get(ch) == position and ch not in outputs:
+                buffers.give(int(where[ch][2:]))
+        for g, end in list(alive.items()):
+            if end == position:
+                buffers.give(int(where[g][2:]))
+                del alive[g]
+        if n in direct:
+            target = where[n] = direct[n]
+        else:
+            target = f"_b{buffers.take()}"
+            where[n] = target
+        if node[0] == "neg":
+            body.append(f"_np.negative({args[0]}, {target})")
+        else:
+            body.append(f"_np.{ops[node[0]]}({args[0]}, {args[1]}, {target})")
+    for k, n in enumerate(fn.outputs):
+        if n not in direct or direct[n] != ("_out" if fn.name == "condition" else f"_out[{k}]"):
+            dest = "_out" if fn.name == "condition" else f"_out[{k}]"
+            body.append(f"_np.copyto({dest}, {text(n)})")
+    count = buffers.count
+    unpack = ", ".join(f"_b{k}" for k in range(count)) + ("," if count == 1 else "")
+    params = ", ".join(program.arguments) + ("," if len(program.arguments) == 1 else "")
+    head = [
+        "", "",
+        f"def _{fn.name}_blocks(_out_all, _args):",
+        f"    # BLOCK values at a time into {count} preallocated buffers (each ufunc's out): no temporary arrays",
+        "    _n = _out_all.shape[-1]",
+        f"    _buffers = _np.empty(({count}, min(BLOCK, _n)))",
+        "    for _start in range(0, _n, BLOCK):",
+        "        _stop = min(_start + BLOCK, _n)",
+        f"        ({unpack}), ({params}) = _block_views(_buffers, _args, _start, _stop)" if count else
+        f"        _, ({params}) = _block_views(_buffers, _args, _start, _stop)",
+        "        _out = _out_all[..., _start:_stop]",
+    ]
+    return head + [f"        {line}" for line in body]
+
+
 def _python_function(program, fn):
-    """The kernel (generator values -> outputs) and the public function around it."""
+    """The kernel (generator values -> outputs), the block kernel and the public function."""
     single = fn.name == "condition"
     body, outs = _body(fn, program.generators, lambda t, text: f"    {t} = {text}")
     kernel = f"_{fn.name}_kernel({', '.join(fn.generators)})"
     out = ["", "", f"def {kernel}:"] + body
     out.append(f"    return {outs[0]}" if single else "    return (" + "".join(f"{o}, " for o in outs).rstrip() + ")")
+    if fn.outputs:
+        out += _python_block_kernel(program, fn)
     keywords = ", ".join(f"{k}={_number(v)}" for k, v in program.parameters.items())
     arguments = ", ".join(program.arguments)
     out += ["", "", f"def {fn.name}({', '.join(program.variables)}{', *, ' + keywords if keywords else ''}):"]
@@ -592,24 +723,18 @@ def _python_function(program, fn):
     out.append(f"    if _scalar({arguments}):")
     out += _python_trig(fn, "        ", scalar=True)
     out.append(f"        return float({kernel})" if single else f"        return _np.array({kernel}, dtype=float)")
+    out.append(f"    if not _numpy_only({arguments}):")
+    out += _python_lazy(fn, kernel, arguments, "        ")
     out.append(f"    _args, _shape = _broadcast({arguments})")
     if not fn.outputs:
         return out + ["    return _np.zeros((0,) + _shape)"]
     if single:
-        out += ["    _out = _np.empty(_shape)", "    _flat = _out.reshape(-1)"]
-    else:
-        k = len(fn.outputs)
-        out += [f"    _out = _np.empty(({k},) + _shape)", f"    _flat = _out.reshape({k}, -1)"]
-    one = "," if len(program.arguments) == 1 else ""
-    out.append(f"    for _block, ({arguments}{one}) in _blocks(_args, _np.prod(_shape, dtype=int)):")
-    out += _python_trig(fn, "        ", scalar=False)
-    if single:
-        return out + [f"        _flat[_block] = {kernel}", "    return _out if _out.ndim else float(_out)"]
-    return out + [
-        f"        for _k, _v in enumerate({kernel}):",
-        "            _flat[_k, _block] = _v",
-        "    return _out",
-    ]
+        out += ["    _out = _np.empty(_shape)", f"    _{fn.name}_blocks(_out.reshape(-1), _args)",
+                "    return _out if _out.ndim else float(_out)"]
+        return out
+    k = len(fn.outputs)
+    return out + [f"    _out = _np.empty(({k},) + _shape)", f"    _{fn.name}_blocks(_out.reshape({k}, -1), _args)",
+                  "    return _out"]
 
 
 def python_source(analysis_or_program, source="<analysis>", command="gasing derive --format python"):
@@ -687,6 +812,35 @@ def _c_function(program, fn):
     out += _c_trig(program, fn)
     call = ", ".join(([] if single else ["out"]) + list(fn.generators))
     out += [f"    {'return ' if single else ''}{kernel}({call});", "}"]
+    if single:
+        out += _c_array_entries(program, fn)
+    return out
+
+
+def _c_array_entries(program, fn):
+    """``<name>_condition_n`` and ``<name>_condition_trig_n``: n configurations at a time,
+    a loop over the inlined scalar function that compilers vectorise (``restrict``
+    pointers; see the header's note on flags)."""
+    ident = program.identifier
+    out = []
+    for scalar, arrays, params, what in (
+        (f"{ident}_condition", program.variables, tuple(program.parameters), "the variables"),
+        (f"{ident}_condition_trig", tuple(g for g in fn.generators if g not in program.parameters),
+         tuple(g for g in fn.generators if g in program.parameters), "the cosines and sines of the angles"),
+    ):
+        signature = ["size_t n"] + [f"const double *restrict {a}" for a in arrays] + [f"double {p}" for p in params]
+        signature.append("double *restrict out")
+        args = ", ".join([f"{a}[i]" for a in arrays] + list(params))
+        out += [
+            "",
+            f"/* n configurations at once, from arrays of {what}: out[i] = {scalar}(..., i-th values, ...).",
+            "   out must not overlap the inputs; the loop vectorises (see the flags above). */",
+            f"static inline void {scalar}_n({', '.join(signature)})",
+            "{",
+            "    for (size_t i = 0; i < n; i++)",
+            f"        out[i] = {scalar}({args});",
+            "}",
+        ]
     return out
 
 
@@ -707,11 +861,16 @@ def c_source(analysis_or_program, source="<analysis>", command="gasing derive --
         " *",
         " * C99, angles in radians; link with -lm. An angle whose cosine and sine are both needed",
         " * costs one tan(): with t = tan(θ/2), cos θ = (1 - t²)/(1 + t²) and sin θ = 2t/(1 + t²).",
+        f" * {ident}_condition_n and {ident}_condition_trig_n evaluate n configurations from arrays;",
+        " * compile with -O3 -march=native -ffast-math to vectorise them (tan from glibc's libmvec);",
+        " * -O2 keeps IEEE semantics and scalar libm calls. With -std=c99 add -ffp-contract=fast",
+        " * (strict ISO mode turns off the contraction of a*b + c into fused multiply-adds).",
         " */",
         f"#ifndef {guard}",
         f"#define {guard}",
         "",
         "#include <math.h>",
+        "#include <stddef.h>",
         "",
     ]
     out += [f"#define {ident.upper()}_DEFAULT_{k} {_number(v)}" for k, v in program.parameters.items()]
