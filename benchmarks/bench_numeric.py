@@ -1,19 +1,31 @@
-"""Speed of the generated code for the 5-dof manipulator, beside its baselines, in one run.
+"""Speed of the generated code for the 5-dof manipulator, beside fair baselines, in one run.
 
-    python benchmarks/bench_numeric.py [--n 1000000] [--repeat 5]
+    python benchmarks/bench_numeric.py [--n 1000000] [--repeat 5] [--skip-naive]
 
 One process, N random configurations of rrprr_3sps (angles uniform in (-π, π), d3 in
-(0.5, 3)). Every figure is the best of ``--repeat`` runs and is printed beside its
-baseline, measured in the same run:
+(0.5, 3)), r_b = 2, r_p = 1. Every figure is the best of ``--repeat`` runs and is printed
+beside its baseline, measured in the same run:
 
-* the generated numpy module (derivations/rrprr_3sps.py) on arrays;
-* a numpy pipeline that builds the numeric wrench matrix (a basis of the RRPRR leg's
-  wrenches by SVD, the three SPS lines) and takes its determinant by SVD, batched;
-* ``sympy.lambdify`` of the unexpanded determinant det[¹S_i ∘ ʲC] (trigonometric form);
+* the generated numpy module (derivations/rrprr_3sps.py) on arrays (BLOCK-sized buffers);
+* ``sympy.lambdify(..., cse=True)`` of the same 58-term essential condition
+  (``Analysis.condition``, what a user of gasing's output would lambdify), timed on whole
+  arrays and on the same BLOCK-sized blocks — the better of the two counts;
+* the numeric Eq. (27): batched 3×3 reciprocal-product matrices det[¹S_i ∘ ʲC] from
+  rotation matrices, ``np.linalg.det`` (LU), in chunks;
+* the 6×6 wrench matrix (a basis of the RRPRR leg's wrenches by SVD, the three SPS lines)
+  with its determinant by LU (``np.linalg.det``);
+* NAIVE (labelled so): ``sympy.lambdify`` without cse of the unexpanded trigonometric
+  determinant (the old baseline);
 * one configuration of Python floats per call;
-* the C function of derivations/rrprr_3sps.h in a driver compiled with ``cc -O2`` (and
-  with ``-O3 -march=native -ffast-math``, which lets GCC vectorise the loop, tan() included,
-  with glibc's libmvec), and the floating-point operations per configuration after CSE.
+* C: the array entry points ``rrprr_3sps_condition_n`` (angles) and
+  ``rrprr_3sps_condition_trig_n`` (cosines and sines given) of derivations/rrprr_3sps.h,
+  compiled with ``cc -O2`` and with ``cc -O3 -march=native -ffast-math`` (no ``-std``
+  option: GNU C, where FP contraction into FMA is on; ``-std=c99`` would turn it off), the
+  one-core FMA peak measured in this run and the fraction of it reached, and the largest
+  relative deviation of the fast-math C from numpy near singular configurations.
+
+Every result is checked against the generated module in this run (same numbers, or the
+same polynomial up to its known factors).
 """
 
 from __future__ import annotations
@@ -37,8 +49,8 @@ ROOT = Path(__file__).resolve().parent.parent
 DERIVATIONS = ROOT / "derivations"
 R_B, R_P = 2.0, 1.0
 ALPHAS = np.radians([90.0, 210.0, 330.0])
-
-TARGETS = {"numpy": 5e6, "svd_speedup": 30.0, "lambdify_speedup": 100.0, "float_us": 20.0, "c": 50e6}
+GOALS = {"numpy": 15e6, "eq27": 25.0, "lambdify": 10.0, "c_angles": 60e6, "c_trig": 150e6}
+FAST = ["-O3", "-march=native", "-ffast-math"]
 
 
 def best(f, repeat):
@@ -64,7 +76,20 @@ def configurations(n, seed=2008):
     return t1, t2, d3, t4, t5
 
 
-# -- baseline 1: numeric wrench matrix, determinant by SVD (numpy, batched) --------------
+def machine(cc):
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            cpu = next(line.split(":", 1)[1].strip() for line in f if line.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    ccv = subprocess.run([cc, "--version"], capture_output=True, text=True).stdout.splitlines()[0] if cc else "no C compiler"
+    env = ", ".join(f"{k}={os.environ[k]}" for k in ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE") if k in os.environ)
+    return (f"{cpu}, {os.cpu_count()} cpus; python {platform.python_version()}, numpy {np.__version__}, "
+            f"sympy {sp.__version__}; {ccv}" + (f"; {env}" if env else ""))
+
+
+# -- baseline: numeric Eq. (27) and the 6x6 wrench matrix, batched numpy -----------------
 
 
 def _rot(axis, angle):
@@ -80,49 +105,64 @@ def _rot(axis, angle):
     return np.stack([np.stack(r, -1) for r in rows], -2)
 
 
-def svd_pipeline(t1, t2, d3, t4, t5, chunk=100_000):
-    """|det| of the 6x6 wrench matrix: the RRPRR leg's wrench space (complement of its
-    passive screws ¹S2, ¹S4, ¹S5, by SVD) and the three SPS lines; |det| by SVD."""
-    out = np.empty(t1.shape)
+def _screws_and_lines(t1, t2, d3, t4, t5):
+    """The passive screws ¹S2, ¹S4, ¹S5 (n, 3, 6) and the SPS lines ʲC (n, 3, 6) as (v; b)."""
     ex, ey, ez = np.eye(3)
+    R1 = _rot("z", t1)
+    R12 = R1 @ _rot("x", t2)
+    W = R12 @ ez * d3[:, None]
+    R4 = R12 @ _rot("x", t4)
+    Rp = R4 @ _rot("y", t5)
+    u2, u4, u5 = R1 @ ex, R12 @ ex, R4 @ ey
+    passive = np.stack([np.concatenate([u, np.cross(p, u)], -1)
+                        for u, p in ((u2, np.zeros_like(W)), (u4, W), (u5, W))], -2)
+    lines = []
+    for a in ALPHAS:
+        e = np.array([np.cos(a), np.sin(a), 0.0])
+        base = R_B * e
+        u = W + Rp @ (R_P * e) - base
+        lines.append(np.concatenate([u, np.cross(base, u)], -1))
+    return passive, np.stack(lines, -2)
+
+
+def eq27_numeric(t1, t2, d3, t4, t5, chunk=65536):
+    """det[¹S_i ∘ ʲC]: S ∘ C = v·m + b·u for S = (v; b), C = (u; m); np.linalg.det."""
+    out = np.empty(t1.shape)
     for start in range(0, t1.size, chunk):
         sl = slice(start, start + chunk)
-        R1 = _rot("z", t1[sl])
-        R12 = R1 @ _rot("x", t2[sl])
-        W = R12 @ ez * d3[sl, None]
-        Rp = R12 @ _rot("x", t4[sl]) @ _rot("y", t5[sl])
-        u2, u4, u5 = R1 @ ex, R12 @ ex, (R12 @ _rot("x", t4[sl])) @ ey
-        passive = np.stack(
-            [np.concatenate([u, np.cross(p, u)], -1) for u, p in ((u2, np.zeros_like(W)), (u4, W), (u5, W))], -2
-        )
-        leg1 = np.linalg.svd(passive, full_matrices=True)[2][:, 3:, :]  # twists ⟂ passive screws
-        leg1 = np.concatenate([leg1[..., 3:], leg1[..., :3]], -1)  # their polars: wrenches
-        lines = []
-        for a in ALPHAS:
-            e = np.array([np.cos(a), np.sin(a), 0.0])
-            base = R_B * e
-            top = W + Rp @ (R_P * e)
-            u = top - base
-            lines.append(np.concatenate([u, np.cross(base, u)], -1))
-        matrix = np.concatenate([leg1, np.stack(lines, -2)], -2)
-        out[sl] = np.prod(np.linalg.svd(matrix, compute_uv=False), -1)
+        passive, lines = _screws_and_lines(t1[sl], t2[sl], d3[sl], t4[sl], t5[sl])
+        polar = np.concatenate([lines[..., 3:], lines[..., :3]], -1)
+        out[sl] = np.linalg.det(passive @ np.swapaxes(polar, -1, -2))
     return out
 
 
-# -- baseline 2: sympy.lambdify of the unexpanded determinant ----------------------------
+def wrench_lu(t1, t2, d3, t4, t5, chunk=65536):
+    """det of the 6×6 wrench matrix: the RRPRR leg's wrenches (the polars of an orthonormal
+    basis of the Euclidean complement of its passive screws, by SVD) and the three SPS lines;
+    determinant by LU. Returns (det, the passive screws' Gram volume, the product of their
+    singular values: |det| times it is |det[¹S_i ∘ ʲC]|)."""
+    out, gram = np.empty(t1.shape), np.empty(t1.shape)
+    for start in range(0, t1.size, chunk):
+        sl = slice(start, start + chunk)
+        passive, lines = _screws_and_lines(t1[sl], t2[sl], d3[sl], t4[sl], t5[sl])
+        _, sv, vt = np.linalg.svd(passive, full_matrices=True)
+        leg1 = vt[:, 3:, :]  # Euclidean complement of the passive screws
+        leg1 = np.concatenate([leg1[..., 3:], leg1[..., :3]], -1)  # their polars: wrenches
+        out[sl] = np.linalg.det(np.concatenate([leg1, lines], -2))
+        gram[sl] = np.prod(sv, -1)
+    return out, gram
 
 
-def lambdified_determinant():
-    """det[¹S_i ∘ ʲC] built in sympy from rotation matrices (trigonometric form), lambdified."""
+def naive_lambdified_determinant():
+    """NAIVE: det[¹S_i ∘ ʲC] built in sympy from rotation matrices (trigonometric, unexpanded),
+    lambdified without cse."""
     t1, t2, d3, t4, t5, rb, rp = sp.symbols("theta1 theta2 d3 theta4 theta5 r_b r_p", real=True)
 
     def rot(axis, a):
         c, s = sp.cos(a), sp.sin(a)
-        return {
-            "x": sp.Matrix([[1, 0, 0], [0, c, -s], [0, s, c]]),
-            "y": sp.Matrix([[c, 0, s], [0, 1, 0], [-s, 0, c]]),
-            "z": sp.Matrix([[c, -s, 0], [s, c, 0], [0, 0, 1]]),
-        }[axis]
+        return {"x": sp.Matrix([[1, 0, 0], [0, c, -s], [0, s, c]]),
+                "y": sp.Matrix([[c, 0, s], [0, 1, 0], [-s, 0, c]]),
+                "z": sp.Matrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])}[axis]
 
     ex, ey, ez = sp.Matrix([1, 0, 0]), sp.Matrix([0, 1, 0]), sp.Matrix([0, 0, 1])
     R1 = rot("z", t1)
@@ -136,10 +176,9 @@ def lambdified_determinant():
         e = sp.Matrix([sp.cos(sp.pi * deg / 180), sp.sin(sp.pi * deg / 180), 0])
         base, top = rb * e, W + Rp * (rp * e)
         u = top - base
-        m = base.cross(u)
-        rows.append([v.dot(m) + b.dot(u) for v, b in screws])
+        rows.append([v.dot(base.cross(u)) + b.dot(u) for v, b in screws])
     det = sp.Matrix(rows).det(method="berkowitz")
-    return sp.lambdify((t1, t2, d3, t4, t5, rb, rp), det, "numpy"), sp.count_ops(det)
+    return sp.lambdify((t1, t2, d3, t4, t5, rb, rp), det, "numpy")
 
 
 # -- C -----------------------------------------------------------------------------------
@@ -148,6 +187,7 @@ _DRIVER = r"""
 #define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
 #include <stdlib.h>
+#include <math.h>
 #include <time.h>
 #include "rrprr_3sps.h"
 
@@ -158,146 +198,245 @@ static double now(void)
     return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
+static double *load(const char *path, size_t count)
+{
+    double *x = malloc(count * sizeof(double));
+    FILE *f = fopen(path, "rb");
+    if (!f || fread(x, sizeof(double), count, f) != count) exit(1);
+    fclose(f);
+    return x;
+}
+
 int main(int argc, char **argv)
 {
-    long n = atol(argv[1]);
+    size_t n = (size_t)atol(argv[1]), m = (size_t)atol(argv[3]);
     int repeat = atoi(argv[2]);
-    double *x = malloc(5 * n * sizeof(double)), *cs = malloc(8 * n * sizeof(double)), *out = malloc(n * sizeof(double));
-    FILE *f = fopen(argv[3], "rb");
-    if (fread(x, sizeof(double), 5 * n, f) != (size_t)(5 * n)) return 1;
-    fclose(f);
+    double *x = load(argv[4], 5 * n), *near = load(argv[5], 5 * m);
+    double *cs = malloc(8 * n * sizeof(double)), *out = malloc(n * sizeof(double)), *out_trig = malloc(n * sizeof(double));
     const double *t1 = x, *t2 = x + n, *d3 = x + 2 * n, *t4 = x + 3 * n, *t5 = x + 4 * n;
-    double full = 1e30, kernel = 1e30;
+    double angles = 1e30, trig = 1e30;
     for (int r = 0; r < repeat; r++) {
         double t = now();
-        for (long i = 0; i < n; i++)
-            out[i] = rrprr_3sps_condition(t1[i], t2[i], d3[i], t4[i], t5[i], RRPRR_3SPS_DEFAULT_r_b, RRPRR_3SPS_DEFAULT_r_p);
+        rrprr_3sps_condition_n(n, t1, t2, d3, t4, t5, RRPRR_3SPS_DEFAULT_r_b, RRPRR_3SPS_DEFAULT_r_p, out);
         t = now() - t;
-        if (t < full) full = t;
+        if (t < angles) angles = t;
     }
-    f = fopen(argv[4], "wb");
-    fwrite(out, sizeof(double), n, f);
-    fclose(f);
-    double *c[8];  /* cosines and sines known already (a controller's case) */
     const double *angle[4] = {t1, t2, t4, t5};
-    for (int k = 0; k < 8; k++) c[k] = cs + k * n;
     for (int k = 0; k < 4; k++)
-        for (long i = 0; i < n; i++) { c[2 * k][i] = cos(angle[k][i]); c[2 * k + 1][i] = sin(angle[k][i]); }
+        for (size_t i = 0; i < n; i++) { cs[2 * k * n + i] = cos(angle[k][i]); cs[(2 * k + 1) * n + i] = sin(angle[k][i]); }
     for (int r = 0; r < repeat; r++) {
         double t = now();
-        for (long i = 0; i < n; i++)
-            out[i] = rrprr_3sps_condition_trig(c[0][i], c[1][i], c[2][i], c[3][i], c[4][i], c[5][i], c[6][i], c[7][i],
-                                               d3[i], RRPRR_3SPS_DEFAULT_r_b, RRPRR_3SPS_DEFAULT_r_p);
+        rrprr_3sps_condition_trig_n(n, cs, cs + n, cs + 2 * n, cs + 3 * n, cs + 4 * n, cs + 5 * n, cs + 6 * n, cs + 7 * n,
+                                    d3, RRPRR_3SPS_DEFAULT_r_b, RRPRR_3SPS_DEFAULT_r_p, out_trig);
         t = now() - t;
-        if (t < kernel) kernel = t;
+        if (t < trig) trig = t;
     }
-    printf("%.6e %.6e %.17g\n", full, kernel, out[n - 1]);
+    FILE *f = fopen(argv[6], "wb");
+    fwrite(out, sizeof(double), n, f);
+    fwrite(out_trig, sizeof(double), n, f);
+    rrprr_3sps_condition_n(m, near, near + m, near + 2 * m, near + 3 * m, near + 4 * m,
+                           RRPRR_3SPS_DEFAULT_r_b, RRPRR_3SPS_DEFAULT_r_p, out);
+    fwrite(out, sizeof(double), m, f);
+    fclose(f);
+    printf("%.6e %.6e\n", angles, trig);
+    return 0;
+}
+"""
+
+_PEAK = r"""
+#define _POSIX_C_SOURCE 199309L
+#include <stdio.h>
+#include <time.h>
+/* one core's FMA throughput: K independent chains acc = acc * m + a on W-wide vectors */
+typedef double vec __attribute__((vector_size(8 * W)));
+int main(void)
+{
+    vec acc[K], m, a;
+    for (int j = 0; j < W; j++) { m[j] = 0.999999; a[j] = 1e-7; }
+    for (int k = 0; k < K; k++) for (int j = 0; j < W; j++) acc[k][j] = k + j;
+    long iters = 20000000;
+    struct timespec t0, t1;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    for (long i = 0; i < iters; i++)
+        for (int k = 0; k < K; k++) acc[k] = acc[k] * m + a;
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    double s = 0;
+    for (int k = 0; k < K; k++) for (int j = 0; j < W; j++) s += acc[k][j];
+    double t = (t1.tv_sec - t0.tv_sec) + 1e-9 * (t1.tv_nsec - t0.tv_nsec);
+    printf("%.6e %.17g\n", 2.0 * W * K * iters / t, s);
     return 0;
 }
 """
 
 
-def run_c(x, repeat, flags, workdir):
-    cc = shutil.which("cc")
-    if cc is None:
-        return None
-    exe = workdir / ("driver" + "".join(f.replace("-", "_").replace("=", "_") for f in flags))
-    build = subprocess.run(
-        [cc, "-std=c99", *flags, "-I", str(DERIVATIONS), str(workdir / "driver.c"), "-o", str(exe), "-lm"],
-        capture_output=True, text=True,
-    )
+def compile_c(cc, source, flags, workdir, name, defines=()):
+    exe = workdir / name
+    build = subprocess.run([cc, *flags, *defines, "-I", str(DERIVATIONS), str(source), "-o", str(exe), "-lm"],
+                           capture_output=True, text=True)
     if build.returncode:
         print(build.stderr, file=sys.stderr)
         return None
-    done = subprocess.run(
-        [str(exe), str(x[0].size), str(repeat), str(workdir / "x.bin"), str(workdir / "out.bin")],
-        capture_output=True, text=True, check=True,
-    )
-    full, kernel, _ = done.stdout.split()
-    return float(full), float(kernel), np.fromfile(workdir / "out.bin")
+    return exe
+
+
+def fma_peak(cc, workdir):
+    """Best flop/s of FMA chains on 4- and 8-wide vectors (one core, -O3 -march=native; an
+    FMA counts 2 flops), best of 3 runs each."""
+    (workdir / "peak.c").write_text(_PEAK)
+    out = 0.0
+    for w in (4, 8):
+        exe = compile_c(cc, workdir / "peak.c", FAST, workdir, f"peak{w}", [f"-DW={w}", "-DK=16"])
+        for _ in range(3) if exe else ():
+            done = subprocess.run([str(exe)], capture_output=True, text=True, check=True)
+            out = max(out, float(done.stdout.split()[0]))
+    return out
+
+
+def near_singular(m, rng, count):
+    """Configurations within a relative 1e-6 of the singular set: the essential condition is
+    linear in d3 (A d3 + B), so d3* = -B/A for random angles, kept in (0.5, 3), then perturbed."""
+    t1, t2, t4, t5 = (rng.uniform(-np.pi, np.pi, 8 * count) for _ in range(4))
+    b = m.condition(t1, t2, 0.0, t4, t5)
+    a = m.condition(t1, t2, 1.0, t4, t5) - b
+    d = -b / a
+    keep = np.flatnonzero((d > 0.5) & (d < 3.0))[:count]
+    d3 = d[keep] * (1 + 1e-6 * rng.uniform(-1, 1, keep.size))
+    return t1[keep], t2[keep], d3, t4[keep], t5[keep]
 
 
 # -- report ------------------------------------------------------------------------------
 
 
 def verdict(ok):
-    return "meets the target" if ok else "BELOW the target"
+    return "meets the goal" if ok else "MISSES the goal"
 
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--n", type=int, default=1_000_000)
     parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--skip-naive", action="store_true")
     args = parser.parse_args(argv)
     n, repeat = args.n, args.repeat
+    cc = shutil.which("cc")
+    import gasing
+    from gasing.export import codegen
+
     m = load_generated()
     x = configurations(n)
     print(f"gasing numeric benchmark: rrprr_3sps, {n:,} random configurations, one process")
-    print(f"  {platform.processor() or platform.machine()}, {os.cpu_count()} cpus; python {platform.python_version()}, "
-          f"numpy {np.__version__}, sympy {sp.__version__}")
+    print(f"  {machine(cc)}")
     print()
 
     t_gen = best(lambda: m.condition(*x), repeat)
+    gen = m.condition(*x)
     rate = n / t_gen
-    print(f"generated numpy module      {rate / 1e6:8.2f} M configurations/s   "
-          f"(target >= {TARGETS['numpy'] / 1e6:.0f} M/s: {verdict(rate >= TARGETS['numpy'])})")
+    print(f"generated numpy module (BLOCK {m.BLOCK})     {rate / 1e6:8.2f} M configurations/s   "
+          f"(goal >= {GOALS['numpy'] / 1e6:.0f} M/s: {verdict(rate >= GOALS['numpy'])})")
 
-    t_svd = best(lambda: svd_pipeline(*x), max(1, repeat // 2))
-    svd_rate = n / t_svd
-    print(f"numpy SVD pipeline          {svd_rate / 1e6:8.2f} M configurations/s   "
-          f"speed-up {t_svd / t_gen:6.1f}x (target >= {TARGETS['svd_speedup']:.0f}x: {verdict(t_svd / t_gen >= TARGETS['svd_speedup'])})")
+    an = gasing.analyze(gasing.models.rrprr_3sps())
+    syms = an.variables + tuple(an.free_parameters)
+    lam = sp.lambdify(syms, an.condition, "numpy", cse=True)
+    t_whole = best(lambda: lam(*x, R_B, R_P), repeat)
+    B = m.BLOCK
 
-    t0 = time.perf_counter()
-    lam, lam_ops = lambdified_determinant()
-    build = time.perf_counter() - t0
-    t_lam = best(lambda: lam(*x, R_B, R_P), max(1, repeat // 2))
-    print(f"sympy.lambdify of det       {n / t_lam / 1e6:8.2f} M configurations/s   "
-          f"speed-up {t_lam / t_gen:6.1f}x (target >= {TARGETS['lambdify_speedup']:.0f}x: "
-          f"{verdict(t_lam / t_gen >= TARGETS['lambdify_speedup'])}); "
-          f"{lam_ops} operations, built in {build:.1f} s")
+    def blocked():
+        out = np.empty(n)
+        for s in range(0, n, B):
+            out[s:s + B] = lam(*(v[s:s + B] for v in x), R_B, R_P)
+        return out
+
+    t_block = best(blocked, repeat)
+    t_lam = min(t_whole, t_block)
+    lam_dev = np.max(np.abs(lam(*x, R_B, R_P) - gen)) / np.max(np.abs(gen))
+    ratio = t_lam / t_gen
+    print(f"lambdify(cse=True), {an.terms()}-term condition  {n / t_lam / 1e6:8.2f} M configurations/s   "
+          f"speed-up {ratio:5.1f}x (goal >= {GOALS['lambdify']:.0f}x: {verdict(ratio >= GOALS['lambdify'])}); "
+          f"whole arrays {t_whole * 1e3:.0f} ms, blocks of {B} {t_block * 1e3:.0f} ms; max rel. diff {lam_dev:.1e}")
+
+    t_27 = best(lambda: eq27_numeric(*x), max(1, repeat // 2))
+    det27 = eq27_numeric(*x)
+    ratio = t_27 / t_gen
+    # Eq. (27) = const * r_b * r_p^2 * d3 * condition
+    k = det27 / (gen * x[2])
+    ok = np.abs(gen) > 1e-6 * np.max(np.abs(gen))
+    spread = np.ptp(k[ok]) / abs(np.median(k[ok]))
+    print(f"numeric Eq. (27), batched np.linalg.det {n / t_27 / 1e6:8.2f} M configurations/s   "
+          f"speed-up {ratio:5.1f}x (goal >= {GOALS['eq27']:.0f}x: {verdict(ratio >= GOALS['eq27'])}); "
+          f"det / (d3 * generated) constant to {spread:.1e} (relative), = {np.median(k[ok]):.6f}")
+
+    t_svd = best(lambda: wrench_lu(*x), max(1, repeat // 2))
+    det6, gram = wrench_lu(*x)
+    k6 = np.abs(det6) * gram / np.abs(gen * x[2])
+    spread6 = np.ptp(k6[ok]) / np.median(k6[ok])
+    print(f"6x6 wrench matrix, SVD basis + LU det   {n / t_svd / 1e6:8.2f} M configurations/s   "
+          f"speed-up {t_svd / t_gen:5.1f}x; |det| * Gram volume / |d3 * generated| constant to {spread6:.1e}")
+
+    if not args.skip_naive:
+        naive = naive_lambdified_determinant()
+        sub = slice(0, max(n // 10, 1))
+        t_nv = best(lambda: naive(*(v[sub] for v in x), R_B, R_P), max(1, repeat // 2)) * n / (sub.stop - sub.start)
+        kn = naive(*(v[sub] for v in x), R_B, R_P) / (gen[sub] * x[2][sub])
+        okn = ok[sub]
+        print(f"NAIVE lambdify of the trig det, no cse  {n / t_nv / 1e6:8.2f} M configurations/s   "
+              f"speed-up {t_nv / t_gen:5.1f}x (measured on {sub.stop:,}); ratio to d3 * generated constant to "
+              f"{np.ptp(kn[okn]) / abs(np.median(kn[okn])):.1e}")
 
     one = [float(v[0]) for v in x]
     calls = 20000
     per_call = timeit.timeit(lambda: m.condition(*one), number=calls) / calls
-    per_lam = timeit.timeit(lambda: lam(*one, R_B, R_P), number=calls // 10) / (calls // 10)
-    per_svd = timeit.timeit(lambda: svd_pipeline(*(np.array([v]) for v in one)), number=200) / 200
-    print(f"one configuration, floats   {per_call * 1e6:8.2f} us/call              "
-          f"(target <= {TARGETS['float_us']:.0f} us: {verdict(per_call * 1e6 <= TARGETS['float_us'])}); "
-          f"lambdify {per_lam * 1e6:.1f} us, SVD pipeline {per_svd * 1e6:.1f} us")
-
-    # agreement: the generated condition is det[¹S_i ∘ ʲC] / d3 up to a constant (d3 is the leg factor)
-    k = slice(0, 10_000)
-    ratio = m.condition(*(v[k] for v in x)) * x[2][k] / lam(*(v[k] for v in x), R_B, R_P)
-    print(f"  check: generated * d3 / lambdified det is constant to {np.ptp(ratio) / abs(ratio.mean()):.1e} (relative)")
+    per_lam = timeit.timeit(lambda: lam(*one, R_B, R_P), number=calls) / calls
+    per_27 = timeit.timeit(lambda: eq27_numeric(*(np.array([v]) for v in one)), number=500) / 500
+    print(f"one configuration, Python floats        {per_call * 1e6:8.2f} us/call   "
+          f"lambdify(cse=True) {per_lam * 1e6:.2f} us, numeric Eq. (27) {per_27 * 1e6:.1f} us")
     print()
 
-    from gasing.export import codegen
-    import gasing
-
-    program = codegen.plan(gasing.analyze(gasing.models.rrprr_3sps()), which=("condition",))
+    program = codegen.plan(an, which=("condition",))
     ops = program.operations("condition")
     flops = program.flops("condition")
     print(f"operations per configuration after CSE: {ops['add']} add + {ops['sub']} sub + {ops['mul']} mul "
-          f"+ {ops['neg']} neg + {8 * ops['tan']} for cos/sin from {ops['tan']} tan(θ/2) = {flops} flops, "
-          f"and {ops['tan']} tan calls")
-
+          f"+ {ops['neg']} neg + {8 * ops['tan']} for cos/sin from {ops['tan']} tan(θ/2) = {flops} flops "
+          f"(the _trig variant: {flops - 8 * ops['tan']}), and {ops['tan']} tan calls")
+    if cc is None:
+        print("C: no C compiler")
+        return 0
+    rng = np.random.default_rng(27)
+    near = near_singular(m, rng, 20000)
+    near_np = m.condition(*near)
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
+        peak = fma_peak(cc, work)
+        print(f"one-core FMA peak measured now (-O3 -march=native, 16 vector chains, best of 3): {peak / 1e9:.1f} GFLOP/s;")
+        print("  fractions below count the plan's flops (an FMA as 2); -ffast-math may also reassociate and fold")
+        print("  constants, doing fewer operations than the plan, so a fraction can exceed 100 %")
         (work / "driver.c").write_text(_DRIVER)
         np.concatenate(x).tofile(work / "x.bin")
-        for flags in (["-O2"], ["-O3", "-march=native", "-ffast-math"]):
-            res = run_c(x, repeat, flags, work)
-            if res is None:
-                print(f"C ({' '.join(flags)}): no C compiler")
+        np.concatenate(near).tofile(work / "near.bin")
+        for flags in (["-O2"], FAST):
+            exe = compile_c(cc, work / "driver.c", flags, work, "driver" + str(len(flags)))
+            if exe is None:
+                print(f"C {' '.join(flags)}: build failed")
                 continue
-            full, kernel, values = res
-            diff = np.max(np.abs(values - m.condition(*x))) / np.max(np.abs(values))
-            c_rate = n / full
-            print(f"C, cc {' '.join(flags):<28} {c_rate / 1e6:8.2f} M configurations/s  "
-                  f"(target >= {TARGETS['c'] / 1e6:.0f} M/s: {verdict(c_rate >= TARGETS['c'])}); "
-                  f"{c_rate * flops / 1e9:.1f} GFLOP/s; max rel. diff to numpy {diff:.1e}")
-            print(f"    {full / n * 1e9:.1f} ns per configuration; the polynomial alone, from cos/sin "
-                  f"(rrprr_3sps_condition_trig): {kernel / n * 1e9:.1f} ns, {n / kernel / 1e6:.1f} M configurations/s")
+            done = subprocess.run([str(exe), str(n), str(repeat), str(near[0].size), str(work / "x.bin"),
+                                   str(work / "near.bin"), str(work / "out.bin")], capture_output=True, text=True, check=True)
+            t_a, t_t = (float(v) for v in done.stdout.split())
+            values = np.fromfile(work / "out.bin")
+            c_ang, c_trig, c_near = values[:n], values[n:2 * n], values[2 * n:]
+            dev = np.max(np.abs(c_ang - gen)) / np.max(np.abs(gen))
+            dev_t = np.max(np.abs(c_trig - gen)) / np.max(np.abs(gen))
+            near_rel = np.max(np.abs(c_near - near_np) / np.abs(near_np))
+            near_scale = np.max(np.abs(c_near - near_np)) / np.max(np.abs(gen))
+            ra, rt = n / t_a, n / t_t
+            print(f"C, cc {' '.join(flags)}")
+            print(f"  {m.NAME}_condition_n (angles)     {ra / 1e6:8.2f} M configurations/s  (goal >= "
+                  f"{GOALS['c_angles'] / 1e6:.0f} M/s: {verdict(ra >= GOALS['c_angles'])}); {t_a / n * 1e9:.1f} ns each, "
+                  f"{ra * flops / 1e9:.1f} GFLOP/s = {ra * flops / peak:.1%} of the FMA peak; max rel. diff to numpy {dev:.1e}")
+            print(f"  {m.NAME}_condition_trig_n         {rt / 1e6:8.2f} M configurations/s  (goal >= "
+                  f"{GOALS['c_trig'] / 1e6:.0f} M/s: {verdict(rt >= GOALS['c_trig'])}); {t_t / n * 1e9:.1f} ns each, "
+                  f"{rt * (flops - 8 * ops['tan']) / 1e9:.1f} GFLOP/s = {rt * (flops - 8 * ops['tan']) / peak:.1%} of the "
+                  f"peak; max rel. diff to numpy {dev_t:.1e}")
+            print(f"  near singular ({near[0].size:,} configurations within 1e-6 of d3*): largest relative deviation "
+                  f"from numpy {near_rel:.1e} of the value, {near_scale:.1e} of the condition's scale")
     return 0
 
 
