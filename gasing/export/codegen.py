@@ -257,17 +257,18 @@ def _check_names(names, what):
 def _terms(expr, syms, subs, declared, where):
     """``{monomial: float}`` of an expression in the generators, after checking its symbols."""
     expr = sp.sympify(expr)
+    # the engine's output, an expanded sum of monomials in sin/cos of the angles and the other
+    # generators: read directly (every symbol in it is then a declared one)
+    atoms = {**{trig: syms.index(g) for trig, g in subs.items()}, **{s: i for i, s in enumerate(syms) if s not in subs.values()}}
+    fast = _monomials(expr, atoms)
+    if fast is not None:
+        return fast
     missing = expr.free_symbols - declared
     if missing:
         raise CodegenError(
             f"{where} uses {', '.join(sorted(s.name for s in missing))}, which is not among the declared "
             f"arguments ({', '.join(sorted(s.name for s in declared))})"
         )
-    # the engine's output, an expanded sum of monomials in sin/cos and symbols: read directly
-    atoms = {**{trig: syms.index(g) for trig, g in subs.items()}, **{s: i for i, s in enumerate(syms) if s not in subs.values()}}
-    fast = _monomials(expr, atoms)
-    if fast is not None:
-        return fast
     poly_expr = expr.xreplace(subs)
     leftover = sorted(poly_expr.atoms(sp.Function), key=sp.default_sort_key)
     if leftover:
