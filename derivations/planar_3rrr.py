@@ -8,6 +8,7 @@ Design parameters (defaults): R = 2.0, r = 0.5, l1 = 1.2, l2 = 1.2.
 condition: zero exactly at the singular configurations (the essential factor of the
 reduced condition, Eqs. 21/27); its sign and scale carry no meaning.
 Factors of the reduced condition left out of it:
+  1/4  (constant)
   r  (design: degenerate design where r = 0)
   l2  (design: degenerate design where l2 = 0)
 constraint: none (the mechanism has no dummy joints).

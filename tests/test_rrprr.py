@@ -9,6 +9,7 @@ from hypothesis import strategies as st
 import gasing
 from gasing import paper
 from gasing.singularity import verify
+from gasing.singularity.derive import exact_value
 
 import independent as ind
 
@@ -84,13 +85,16 @@ def test_eqs23_to_27(rrprr_numeric):
     # Eq. (26): the sign against the paper's λ, established (not copied): D13d = -λ (...) I^-1
     assert by["26"].value["ratio_to_paper"] == -1
     assert by["26"].value["sigma"] == 1
-    # Eq. (27): det[1S_i ∘ jC] is the reduced condition
+    # Eq. (27): det[1S_i ∘ jC] is the reduced condition times leg 1's content (d3), which
+    # every leg has split off its blade of non-freedom alike
     m = by["27"].value["matrix"]
     det = sp.expand(m.det(method="berkowitz"))
     pts = verify.rational_points(rrprr_numeric, 3, seed=5)
+    d = rrprr_numeric.derivation
     for pt in pts:
         subs = {ring.to_expr(g): v for g, v in pt.items()}
-        assert sp.simplify(det.subs(subs) - verify.reduced_at(rrprr_numeric, pt) * paper_sign(rrprr_numeric)) == 0
+        g1 = exact_value(ring, d.contents[d.base], pt)
+        assert sp.simplify(det.subs(subs) - g1 * verify.reduced_at(rrprr_numeric, pt) * paper_sign(rrprr_numeric)) == 0
 
 
 def paper_sign(an):

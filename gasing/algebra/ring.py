@@ -1,24 +1,32 @@
-"""The polynomial ring the derivation works in (DESIGN §3).
+"""The polynomial ring the derivation works in (DESIGN §3), on python-flint.
 
 A revolute variable θ enters only through ``c = cos θ`` and ``s = sin θ`` with
 ``c² + s² = 1``; a prismatic variable is itself a generator; design parameters are
 generators when they stay symbolic; a square root of a rational (``sqrt(3)`` in an
-equilateral layout) is a generator ``r`` with ``r² = k``. The *normal form* replaces
-``c²`` by ``1 - s²`` and ``r²`` by ``k``, so every element is at most linear in each
-cosine and each radical: a unique representative, and "no cos appears squared".
+equilateral layout) is a generator ``r`` with ``r² = k``; the cosine and sine of a
+constant angle outside ℚ(√·) (``cos(3/5)``) are a pair of generators with the same
+relation as a variable's. The *normal form* replaces ``c²`` by ``1 - s²`` and ``r²`` by
+``k``, so every element is at most linear in each cosine and each radical: a unique
+representative, and "no cos appears squared".
 
-Working here instead of with trigonometric sympy expressions is what makes the
-derivation fast and exact: products are sparse-polynomial products over QQ.
+The arithmetic is FLINT's (``fmpq_mpoly``, lexicographic order): products, the division
+by the relations that gives the normal form, gcds and factorisations are done in C.
+:class:`Poly` wraps an ``fmpq_mpoly`` behind the small interface the engine uses (the
+same names as sympy's ``PolyElement``: ``iterterms``, ``degree``, ``coeff_wrt``,
+``evaluate``, ``exquo``, ``gcd``, ``factor_list`` ...); sympy appears only at the edges
+(:meth:`TrigRing.from_expr`, :meth:`TrigRing.to_expr`).
 """
 
 from __future__ import annotations
 
+import math
+from fractions import Fraction
 
+import flint
+import numpy as np
 import sympy as sp
-from sympy.polys.orderings import lex
-from sympy.polys.rings import PolyRing
 
-__all__ = ["TrigRing", "unit_circle_point", "radicals_in"]
+__all__ = ["TrigRing", "Poly", "unit_circle_point", "radicals_in"]
 
 
 def unit_circle_point(t):
@@ -42,6 +50,233 @@ def radicals_in(exprs):
     return tuple(sorted(found))
 
 
+def _fmpq(x):
+    """A rational number (int, Fraction, sympy Rational, fmpq) as an ``fmpq``."""
+    if isinstance(x, flint.fmpq):
+        return x
+    if isinstance(x, int):
+        return flint.fmpq(x)
+    if isinstance(x, Fraction):
+        return flint.fmpq(x.numerator, x.denominator)
+    if isinstance(x, sp.Rational):
+        return flint.fmpq(int(x.p), int(x.q))
+    if hasattr(x, "numerator") and hasattr(x, "denominator"):
+        return flint.fmpq(int(x.numerator), int(x.denominator))
+    raise TypeError(f"not a rational number: {x!r}")
+
+
+def to_rational(q):
+    """An ``fmpq`` as a sympy Rational."""
+    return sp.Rational(int(q.p), int(q.q))
+
+
+class Poly:
+    """An element of a :class:`TrigRing` (an ``fmpq_mpoly`` with its ring)."""
+
+    __slots__ = ("p", "R", "_arrays")
+
+    def __init__(self, p, R):
+        self.p = p
+        self.R = R
+        self._arrays = None
+
+    # -- arithmetic ----------------------------------------------------------------
+    def _other(self, x):
+        if isinstance(x, Poly):
+            return x.p
+        if isinstance(x, flint.fmpq_mpoly):
+            return x
+        return _fmpq(x)
+
+    def __add__(self, x):
+        return Poly(self.p + self._other(x), self.R)
+
+    __radd__ = __add__
+
+    def __sub__(self, x):
+        return Poly(self.p - self._other(x), self.R)
+
+    def __rsub__(self, x):
+        return Poly(self._other(x) - self.p, self.R)
+
+    def __mul__(self, x):
+        return Poly(self.p * self._other(x), self.R)
+
+    __rmul__ = __mul__
+
+    def __neg__(self):
+        return Poly(-self.p, self.R)
+
+    def __pos__(self):
+        return self
+
+    def __pow__(self, k):
+        return Poly(self.p ** int(k), self.R)
+
+    def __truediv__(self, x):
+        if isinstance(x, Poly):
+            return self.exquo(x)
+        return Poly(self.p / _fmpq(x), self.R)
+
+    def __bool__(self):
+        return not self.p.is_zero()
+
+    def __eq__(self, x):
+        if isinstance(x, Poly):
+            return self.p == x.p
+        try:
+            return self.p == self._other(x)
+        except TypeError:
+            return NotImplemented
+
+    def __hash__(self):
+        return hash((tuple(self.p.monoms()), tuple((int(c.p), int(c.q)) for c in self.p.coeffs())))
+
+    def __len__(self):
+        return len(self.p)
+
+    def __repr__(self):
+        return str(self.p)
+
+    __str__ = __repr__
+
+    # -- the PolyElement-like interface --------------------------------------------
+    @property
+    def ring(self):
+        return self.R
+
+    def iterterms(self):
+        return zip(self.monoms(), self.p.coeffs())
+
+    def terms(self):
+        return list(self.iterterms())
+
+    def itermonoms(self):
+        return iter(self.monoms())
+
+    def monoms(self):
+        """Exponent tuples (Python ints), in the ring's lex order."""
+        return [tuple(map(int, m)) for m in self.p.monoms()]
+
+    def coeffs(self):
+        return self.p.coeffs()
+
+    @property
+    def LC(self):
+        return self.p.leading_coefficient() if self else flint.fmpq(0)
+
+    @property
+    def is_ground(self):
+        return self.p.is_constant()
+
+    def degrees(self):
+        return tuple(map(int, self.p.degrees()))
+
+    def degree(self, x):
+        if not self:
+            return -1
+        return int(self.p.degrees()[self.R.index(x)])
+
+    def coeff_wrt(self, x, k):
+        """The coefficient of ``x**k`` (a polynomial in the other generators)."""
+        i = self.R.index(x)
+        out = {}
+        for m, c in self.iterterms():
+            if m[i] == k:
+                m = list(m)
+                m[i] = 0
+                out[tuple(m)] = c
+        return self.R.from_dict(out)
+
+    def evaluate(self, x, value=None):
+        """Substitute values for generators: ``evaluate(x, v)`` or ``evaluate([(x, v), ...])``.
+
+        Returns a sympy Rational when every generator of the element got a value,
+        otherwise an element of the same ring.
+        """
+        pairs = [(x, value)] if value is not None or not isinstance(x, (list, tuple)) else list(x)
+        names = self.R._names
+        subs = {names[self.R.index(g)]: _fmpq(v) for g, v in pairs}
+        q = self.p.subs(subs) if subs else self.p
+        if q.is_constant():
+            return to_rational(q.leading_coefficient()) if not q.is_zero() else sp.Integer(0)
+        return Poly(q, self.R)
+
+    def exquo(self, q):
+        """Exact division (raises ``ArithmeticError`` when not exact)."""
+        other = self._other(q)
+        try:
+            return Poly(self.p / other, self.R)
+        except Exception as err:  # flint's DomainError
+            raise ArithmeticError(f"division not exact: {err}") from None
+
+    def gcd(self, q):
+        return Poly(self.p.gcd(self._other(q)), self.R)
+
+    def factor_list(self):
+        c, pairs = self.p.factor()
+        return c, [(Poly(f, self.R), m) for f, m in pairs]
+
+    def primitive(self):
+        """``(content, primitive)`` with an integer-coefficient primitive part."""
+        if not self:
+            return flint.fmpq(0), self
+        coeffs = self.p.coeffs()
+        den = math.lcm(*(int(c.q) for c in coeffs))
+        num = math.gcd(*(int(c.p) * (den // int(c.q)) for c in coeffs))
+        content = flint.fmpq(num, den)
+        return content, Poly(self.p / content, self.R)
+
+    def as_expr(self):
+        """The sympy expression in the generator symbols (``cos_theta1``, ``sqrt_3`` ...)."""
+        syms = self.R.gen_symbols
+        terms = []
+        for monom, coeff in self.iterterms():
+            factors = [syms[i] ** e for i, e in enumerate(monom) if e]
+            terms.append(sp.Mul(to_rational(coeff), *factors))
+        return sp.Add(*terms)
+
+    # -- numeric -------------------------------------------------------------------
+    def float_arrays(self):
+        """``(exponents (T, n) int array, coefficients (T,) float array)`` (cached)."""
+        if self._arrays is None:
+            n = self.R.ngens
+            monoms = self.monoms()
+            E = np.array(monoms, dtype=np.int64).reshape(len(monoms), n)
+            C = np.array([float(c) for c in self.p.coeffs()], dtype=float)
+            self._arrays = (E, C)
+        return self._arrays
+
+    def __call__(self, *values):
+        """Float value at generator values (floats or broadcastable arrays, generator order)."""
+        return evaluate_float(self, values)
+
+
+def evaluate_float(p, values):
+    """The value of a ring element at float generator values (scalars or arrays)."""
+    if not isinstance(p, Poly):
+        return float(p)
+    E, C = p.float_arrays()
+    if not len(C):
+        return 0.0 * np.asarray(values[0] if values else 0.0, dtype=float)
+    arrays = [np.asarray(v, dtype=float) for v in values]
+    if all(a.ndim == 0 for a in arrays):
+        V = np.array([float(a) for a in arrays])
+        return float(C @ np.prod(V[None, :] ** E, axis=1))
+    total = 0.0
+    powers = {}
+    for row, c in zip(E, C):
+        term = c
+        for i, e in enumerate(row):
+            if e:
+                key = (i, e)
+                if key not in powers:
+                    powers[key] = arrays[i] ** int(e)
+                term = term * powers[key]
+        total = total + term
+    return total + 0.0 * np.broadcast_arrays(*arrays)[0]
+
+
 class TrigRing:
     """Polynomial ring over QQ for a set of configuration variables and parameters.
 
@@ -55,24 +290,35 @@ class TrigRing:
         Design parameters kept symbolic.
     radicals : sequence of int
         Square-free integers ``k`` whose ``sqrt(k)`` appears in the geometry.
+    constants : sequence of sympy.Expr
+        Constant angles α (outside ℚ(√·)) whose ``cos α``, ``sin α`` are generators with
+        ``cos² + sin² = 1``, printed as ``cos(α)``, ``sin(α)``.
     """
 
-    def __init__(self, angles=(), lengths=(), parameters=(), radicals=()):
+    def __init__(self, angles=(), lengths=(), parameters=(), radicals=(), constants=()):
         self.angles = tuple(angles)
         self.lengths = tuple(lengths)
         self.parameters = tuple(parameters)
         self.radicals = tuple(radicals)
+        self.constants = tuple(constants)
         names = []
         for th in self.angles:
             names += [f"cos_{th.name}", f"sin_{th.name}"]
         names += [v.name for v in self.lengths]
         names += [p.name for p in self.parameters]
         names += [f"sqrt_{k}" for k in self.radicals]
+        for i, _ in enumerate(self.constants):
+            names += [f"cosk_{i}", f"sink_{i}"]
         if len(set(names)) != len(names):
             raise ValueError(f"clashing generator names: {names}")
-        self.ring = PolyRing(names, sp.QQ, lex)
-        gens = self.ring.gens
+        self._names = tuple(names)
+        self.ngens = len(names)
+        self.ctx = flint.fmpq_mpoly_ctx.get(tuple(names) if names else ("_unused",), "lex")
+        self._nvars = self.ctx.nvars()
+        self.gens = tuple(Poly(g, self) for g in self.ctx.gens())[: self.ngens]
+        self._index = {}
         self.gen_symbols = tuple(sp.Symbol(n) for n in names)
+        gens = self.gens
         i = 0
         self.cos, self.sin = {}, {}
         self._trig_pairs = []
@@ -90,6 +336,22 @@ class TrigRing:
             self.radical[k] = gens[i]
             self._radical_index.append((i, k))
             i += 1
+        self.constant_cos, self.constant_sin = {}, {}
+        self._constant_pairs = []
+        for a in self.constants:
+            self.constant_cos[a], self.constant_sin[a] = gens[i], gens[i + 1]
+            self._constant_pairs.append((i, i + 1))
+            i += 2
+        for k, g in enumerate(gens):
+            self._index[names[k]] = k
+        # the relations of the normal form, leading monomials c² and r²
+        self._relations = []
+        for ic, is_ in self._trig_pairs + self._constant_pairs:
+            c, s = gens[ic].p, gens[is_].p
+            self._relations.append((ic, c * c + s * s - 1))
+        for ir, k in self._radical_index:
+            r = gens[ir].p
+            self._relations.append((ir, r * r - k))
         # sympy-side names of the generators (used to parse expressions)
         self._sub = {}
         for th in self.angles:
@@ -99,6 +361,9 @@ class TrigRing:
             self._sub[v] = sp.Symbol(v.name)
         for k in self.radicals:
             self._sub[sp.sqrt(k)] = sp.Symbol(f"sqrt_{k}")
+        for i, a in enumerate(self.constants):
+            self._sub[sp.cos(a)] = sp.Symbol(f"cosk_{i}")
+            self._sub[sp.sin(a)] = sp.Symbol(f"sink_{i}")
         self._back = {}
         for th in self.angles:
             self._back[sp.Symbol(f"cos_{th.name}")] = sp.cos(th)
@@ -107,24 +372,76 @@ class TrigRing:
             self._back[sp.Symbol(v.name)] = v
         for k in self.radicals:
             self._back[sp.Symbol(f"sqrt_{k}")] = sp.sqrt(k)
-        self._monomial_cache = {}
+        for i, a in enumerate(self.constants):
+            self._back[sp.Symbol(f"cosk_{i}")] = sp.cos(a)
+            self._back[sp.Symbol(f"sink_{i}")] = sp.sin(a)
         self._atoms = [self._back[g] for g in self.gen_symbols]
+        self.zero = Poly(self.ctx.constant(0), self)
+        self.one = Poly(self.ctx.constant(1), self)
+
+    @property
+    def ring(self):
+        """The ring itself (sympy's ``PolyElement.ring`` spelling)."""
+        return self
+
+    def index(self, x):
+        """Position of a generator (a generator element, or its name)."""
+        if isinstance(x, Poly):
+            monoms = x.p.monoms()
+            if len(monoms) == 1 and sum(monoms[0]) == 1 and x.p.coeffs()[0] == 1:
+                return [int(e) for e in monoms[0]].index(1)
+            raise ValueError(f"{x} is not a generator")
+        if isinstance(x, int):
+            return x
+        return self._index[str(x)]
+
+    # -- other rings ---------------------------------------------------------------
+    def extended(self, lengths):
+        """This ring with more length generators (after its own lengths)."""
+        return TrigRing(self.angles, self.lengths + tuple(lengths), self.parameters, self.radicals, self.constants)
+
+    def embed(self, x, other):
+        """An element of this ring as an element of ``other`` (which has all its generators)."""
+        if not isinstance(x, Poly):
+            return other.ground(x)
+        if not self.ngens:
+            return other.ground(x.p.leading_coefficient() if not x.p.is_zero() else 0)
+        images = [other.gens[other.index(name)].p for name in self._names]
+        return Poly(x.p.compose(*images, ctx=other.ctx), other)
+
+    def substitute(self, x, other, values):
+        """An element of this ring in ``other``: generators ``other`` lacks get ``values[name]``
+        (elements of ``other``); the result is reduced to the normal form."""
+        images = []
+        for name in self._names:
+            if name in other._index:
+                images.append(other.gens[other.index(name)].p)
+            else:
+                v = values[name]
+                images.append(v.p if isinstance(v, Poly) else other.ground(v).p)
+        return other.reduce(Poly(x.p.compose(*images, ctx=other.ctx), other))
 
     # -- conversion --------------------------------------------------------------
-    @property
-    def zero(self):
-        return self.ring.zero
+    def from_dict(self, d):
+        """An element from ``{exponent tuple: rational coefficient}``."""
+        if not d:
+            return self.zero
+        if not self.ngens:  # a ring without generators holds the rationals
+            return self.ground(sum(_fmpq(c) for c in d.values()))
+        return Poly(self.ctx.from_dict({tuple(m): _fmpq(c) for m, c in d.items()}), self)
 
-    @property
-    def one(self):
-        return self.ring.one
+    def ground(self, q):
+        return Poly(self.ctx.constant(_fmpq(q)), self)
+
+    def wrap(self, p):
+        return Poly(p, self)
 
     def from_expr(self, expr, where="expression"):
         """Convert a sympy expression (polynomial in sin/cos of the angles, the
-        lengths, the parameters and the radicals) into the normal form."""
+        lengths, the parameters, the radicals and the constant angles) into the normal form."""
         expr = sp.sympify(expr)
         if expr.is_Number:
-            return self.ring.ground_new(sp.QQ.convert(expr)) if expr.is_Rational else self._bad(expr, where)
+            return self.ground(expr) if expr.is_Rational else self._bad(expr, where)
         trig = [a for a in expr.atoms(sp.sin, sp.cos) if a.args[0].free_symbols]
         if trig:
             expr = sp.expand_trig(expr)
@@ -133,11 +450,15 @@ class TrigRing:
             # sqrt(k)/k style terms come as k**(-1/2)
             expr = expr.subs(sp.Pow(k, -sp.Rational(1, 2)), sp.sqrt(k) / k)
         expr = expr.xreplace(self._sub)
+        if not expr.free_symbols <= set(self.gen_symbols):
+            return self._bad(expr, where)
         try:
-            p = self.ring.from_expr(expr)
+            poly = sp.Poly(expr, *self.gen_symbols, domain=sp.QQ) if self.gen_symbols else None
         except Exception:  # noqa: BLE001 - sympy raises several types here
             return self._bad(expr, where)
-        return self.reduce(p)
+        if poly is None:
+            return self._bad(expr, where)
+        return self.reduce(self.from_dict(dict(poly.terms())))
 
     def _bad(self, expr, where):
         raise ValueError(
@@ -148,53 +469,27 @@ class TrigRing:
 
     def to_expr(self, p):
         """The sympy expression of an element, in cos/sin of the angles (built term by term)."""
-        if not hasattr(p, "iterterms"):  # a plain number
-            return sp.sympify(p)
+        if not isinstance(p, Poly):  # a plain number
+            return to_rational(p) if isinstance(p, flint.fmpq) else sp.sympify(p)
         atoms = self._atoms
         terms = []
         for monom, coeff in p.iterterms():
             factors = [atoms[i] ** e if e > 1 else atoms[i] for i, e in enumerate(monom) if e]
-            terms.append(sp.Mul(sp.Rational(coeff.numerator, coeff.denominator), *factors))
+            terms.append(sp.Mul(to_rational(coeff), *factors))
         return sp.Add(*terms)
 
     # -- normal form -------------------------------------------------------------
-    def _reduced_monomial(self, monom):
-        cached = self._monomial_cache.get(monom)
-        if cached is not None:
-            return cached
-        R = self.ring
-        exps = list(monom)
-        factor = R.one
-        for ic, is_ in self._trig_pairs:
-            q, r = divmod(exps[ic], 2)
-            if q:
-                exps[ic] = r
-                factor = factor * (1 - R.gens[is_] ** 2) ** q
-        coeff = 1
-        for ir, k in self._radical_index:
-            q, r = divmod(exps[ir], 2)
-            if q:
-                exps[ir] = r
-                coeff *= k**q
-        out = factor.mul_monom(tuple(exps)) * coeff
-        self._monomial_cache[monom] = out
-        return out
-
     def reduce(self, p):
-        """Normal form: no cos squared, no radical squared."""
-        needs = [i for pair in self._trig_pairs for i in pair[:1]] + [i for i, _ in self._radical_index]
-        if not needs:
+        """Normal form: no cos squared, no radical squared (division by the relations)."""
+        if not isinstance(p, Poly):
+            return self.ground(p)
+        if not self._relations or p.p.is_zero():
             return p
-        clean = {}
-        dirty = []
-        for monom, coeff in p.iterterms():
-            if any(monom[i] >= 2 for i in needs):
-                dirty.append((monom, coeff))
-            else:
-                clean[monom] = coeff
-        if not dirty:
-            return p
-        out = self.ring.from_dict(clean) if clean else self.ring.zero
-        for monom, coeff in dirty:
-            out += self._reduced_monomial(monom) * coeff
-        return out
+        q = p.p
+        degs = [int(e) for e in q.degrees()]
+        changed = False
+        for i, rel in self._relations:
+            if degs[i] >= 2:
+                q = divmod(q, rel)[1]
+                changed = True
+        return Poly(q, self) if changed else p

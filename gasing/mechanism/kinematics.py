@@ -18,7 +18,37 @@ from ..algebra import pga
 from ..errors import MechanismError
 from .model import LEG, Cross, Prismatic, Revolute, Rotate, Translate
 
-__all__ = ["Motion", "Kinematics", "ElementaryScrew"]
+__all__ = ["Motion", "Kinematics", "ElementaryScrew", "constant_angles"]
+
+
+def _is_constant_trig(e):
+    return isinstance(e, (sp.cos, sp.sin)) and not e.args[0].free_symbols
+
+
+def constant_angles(mechanism, values=None):
+    """Constant angles α whose cos α, sin α stay symbolic (``cos(3/5)``, ``cos(pi/7)``).
+
+    They become pairs of ring generators with cos² + sin² = 1 (DESIGN §7): exact, and
+    printed as they are. Angles whose cosine sympy writes with square roots (π/6, π/5)
+    are not among them.
+    """
+    values = values or {}
+    found = []
+
+    def add(a):
+        if a not in found:
+            found.append(a)
+
+    for el in mechanism.chain:
+        if isinstance(el, Rotate) and el.angle is not None:
+            ang = sp.sympify(el.angle).xreplace(values)
+            if not ang.free_symbols and (sp.cos(ang).atoms(sp.cos, sp.sin) or sp.sin(ang).atoms(sp.cos, sp.sin)):
+                add(ang)
+    for e in mechanism.expressions():
+        for t in sp.sympify(e).xreplace(values).atoms(sp.cos, sp.sin):
+            if _is_constant_trig(t):
+                add(t.args[0])
+    return tuple(sorted(found, key=sp.default_sort_key))
 
 
 @functools.lru_cache(maxsize=None)
@@ -194,10 +224,19 @@ class Kinematics:
             n = self._unit_axis(el.axis, where)
             return self.translation(tuple(d * x for x in n))
         if isinstance(el, Translate):
+            if el.variable is not None:
+                n = self._unit_axis(el.axis, where)
+                return self.translation(tuple(self.ring.gen[el.variable] * x for x in n))
             return self.translation(self.vector(el.vector, where))
         if isinstance(el, Rotate):
+            if el.variable is not None:
+                th = el.variable
+                return self.rotation(el.axis, (0, 0, 0), (self.ring.cos[th], self.ring.sin[th]), where)
             ang = sp.sympify(el.angle).xreplace(self.values)
-            cs = (self.convert(sp.cos(ang), where), self.convert(sp.sin(ang), where))
+            if ang in self.ring.constant_cos:
+                cs = (self.ring.constant_cos[ang], self.ring.constant_sin[ang])
+            else:
+                cs = (self.convert(sp.cos(ang), where), self.convert(sp.sin(ang), where))
             return self.rotation(el.axis, (0, 0, 0), cs, where)
         raise MechanismError(f"{where}: unknown element {el!r}")
 
@@ -237,6 +276,21 @@ class Kinematics:
             out.append(ElementaryScrew(name, name, el.role, prefixes[i].screw(home)))
         for d in self.mechanism.chain_dummies:
             out += self.joint_screws(d, None, platform)
+        return out
+
+    def free_screws(self):
+        """The twists of the free pose's coordinates: each free element's home axis moved by
+        the elements before it (a rotation's line through the frame's origin, a translation's
+        direction). Empty without free elements."""
+        prefixes, _ = self.chain_motions()
+        out = []
+        zero = 0 * self.one
+        for i, el in enumerate(self.mechanism.chain):
+            if not getattr(el, "free", False):
+                continue
+            n = self.vector(el.axis, _element_label(i, el))
+            home = n + (zero, zero, zero) if isinstance(el, Rotate) else (zero, zero, zero) + n
+            out.append(prefixes[i].screw(home))
         return out
 
     def leg_screws(self, leg, platform_point=None, platform_direction=None):

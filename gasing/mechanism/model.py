@@ -48,7 +48,9 @@ __all__ = [
 ROLES = ("active", "passive", "dummy")
 KINDS = ("R", "P", "U", "S")
 FRAMES = ("base", "platform")
-SUBSPACES = ("spatial", "planar")
+SUBSPACES = ("spatial", "planar", "spherical")
+#: Dimension of the twist space of each motion subspace.
+DIMENSIONS = {"spatial": 6, "planar": 3, "spherical": 3}
 
 
 def symbol(name):
@@ -201,24 +203,57 @@ class Prismatic:
 
 @dataclass(frozen=True)
 class Translate:
-    """A constant translation of the pose chain (a rigid link)."""
+    """A translation of the pose chain: constant, ``Translate(vector)`` (a rigid link), or
+    free, ``Translate(axis=..., variable=x)``: the platform moves by ``x`` along ``axis``
+    without being a joint of any leg (a coordinate of a free pose, DESIGN §7)."""
 
-    vector: tuple
+    vector: tuple | None = None
+    axis: tuple | None = None
+    variable: sp.Symbol | None = None
 
     def __post_init__(self):
-        object.__setattr__(self, "vector", _vector(self.vector, "translate"))
+        if self.variable is None:
+            if self.vector is None or self.axis is not None:
+                raise MechanismError("translate: give a vector (constant), or an axis and a variable (free)")
+            object.__setattr__(self, "vector", _vector(self.vector, "translate"))
+            return
+        if not isinstance(self.variable, sp.Symbol):
+            raise MechanismError("translate: the variable must be a sympy Symbol")
+        if self.vector is not None or self.axis is None:
+            raise MechanismError(f"translate {self.variable}: a free translation takes an axis and no vector")
+        object.__setattr__(self, "axis", _vector(self.axis, f"translate {self.variable}.axis"))
+
+    @property
+    def free(self):
+        return self.variable is not None
 
 
 @dataclass(frozen=True)
 class Rotate:
-    """A constant rotation of the pose chain by ``angle`` about ``axis`` (through the origin)."""
+    """A rotation of the pose chain about ``axis`` (through the origin of the frame reached):
+    constant, ``Rotate(axis, angle)`` (any constant expression: ``3/5``, ``pi/7``), or free,
+    ``Rotate(axis, variable=psi)`` (a coordinate of a free pose, DESIGN §7)."""
 
     axis: tuple
-    angle: object
+    angle: object = None
+    variable: sp.Symbol | None = None
 
     def __post_init__(self):
-        object.__setattr__(self, "axis", _vector(self.axis, "rotate.axis"))
-        object.__setattr__(self, "angle", sp.sympify(self.angle))
+        what = f"rotate {self.variable}" if self.variable is not None else "rotate"
+        object.__setattr__(self, "axis", _vector(self.axis, f"{what}.axis"))
+        if self.variable is None:
+            if self.angle is None:
+                raise MechanismError("rotate: give an angle (constant) or a variable (free)")
+            object.__setattr__(self, "angle", sp.sympify(self.angle))
+            return
+        if not isinstance(self.variable, sp.Symbol):
+            raise MechanismError("rotate: the variable must be a sympy Symbol")
+        if self.angle is not None:
+            raise MechanismError(f"{what}: a free rotation takes a variable and no angle")
+
+    @property
+    def free(self):
+        return self.variable is not None
 
 
 @dataclass(frozen=True)
@@ -341,19 +376,24 @@ class Mechanism:
     ----------
     name, description : str
     chain : sequence of Revolute / Prismatic / Translate / Rotate
-        The platform pose, which is the generating leg (named ``chain_leg``).
+        The platform pose: either the generating leg (its Revolute and Prismatic joints,
+        named ``chain_leg``), or a free pose made of translations and rotations with
+        variables (then every leg is anchored and there is no generating leg).
     chain_dummies : sequence of Joint
         Dummy joints completing the generating leg (Eqs. 16, 23-25).
     legs : sequence of Leg
         The other legs, anchored at the base and the platform.
     parameters : dict
         Design parameter symbol -> default value.
-    subspace : {"spatial", "planar"}
-        ``planar`` restricts motion to the x-y plane (restricting subspace e126).
+    subspace : {"spatial", "planar", "spherical"}
+        ``planar`` restricts motion to the x-y plane (restricting subspace e126);
+        ``spherical`` to rotations about ``center`` (every joint axis passes through it).
     closures : sequence of Distance, Plane or (label, expression)
         Loop-closure equations the legs impose (``expression = 0``).
     extra_variables : sequence of Variable
         Configuration variables beyond the chain's (leg-internal ones).
+    center : 3-vector
+        The fixed point of a spherical mechanism (default the origin).
     """
 
     name: str
@@ -366,6 +406,7 @@ class Mechanism:
     closures: tuple = ()
     extra_variables: tuple = ()
     description: str = ""
+    center: tuple = (0, 0, 0)
 
     def __post_init__(self):
         object.__setattr__(self, "chain", tuple(self.chain))
@@ -379,10 +420,23 @@ class Mechanism:
         object.__setattr__(self, "extra_variables", tuple(self.extra_variables))
         object.__setattr__(self, "parameters", {sp.sympify(k): sp.sympify(v) for k, v in dict(self.parameters).items()})
         if self.subspace not in SUBSPACES:
-            raise MechanismError(f"mechanism {self.name!r}: subspace must be 'spatial' or 'planar'")
+            raise MechanismError(
+                f"mechanism {self.name!r}: subspace must be one of {', '.join(SUBSPACES)}, got {self.subspace!r}"
+            )
+        object.__setattr__(self, "center", _vector(self.center, f"mechanism {self.name!r}: center"))
+        if self.subspace != "spherical" and any(sp.sympify(c) != 0 for c in self.center):
+            raise MechanismError(f"mechanism {self.name!r}: a center is only meaningful for a spherical mechanism")
         for el in self.chain:
             if not isinstance(el, (Revolute, Prismatic, Translate, Rotate)):
                 raise MechanismError(f"mechanism {self.name!r}: {el!r} is not a pose-chain element")
+        free = [el for el in self.chain if getattr(el, "free", False)]
+        if free and self.has_generating_leg:
+            raise MechanismError(
+                f"mechanism {self.name!r}: the chain mixes joints (R, P: a generating leg) with free "
+                "translations/rotations (a free pose); use one or the other"
+            )
+        if not self.has_generating_leg and self.chain_dummies:
+            raise MechanismError(f"mechanism {self.name!r}: chain_dummies need a generating leg (R or P joints in the chain)")
         for d in self.chain_dummies:
             if not isinstance(d, Joint) or d.role != "dummy":
                 raise MechanismError(f"mechanism {self.name!r}: chain_dummies must be dummy Joints")
@@ -416,23 +470,28 @@ class Mechanism:
         """Configuration variables, chain order first, then the extra ones."""
         out = []
         for el in self.chain:
-            if isinstance(el, Revolute):
+            if isinstance(el, (Revolute, Rotate)) and el.variable is not None:
                 out.append(Variable(el.variable, "angle"))
-            elif isinstance(el, Prismatic):
+            elif isinstance(el, (Prismatic, Translate)) and el.variable is not None:
                 out.append(Variable(el.variable, "length"))
         return tuple(out) + self.extra_variables
 
     @property
+    def has_generating_leg(self):
+        """Whether the chain holds joints (a generating leg) rather than a free pose."""
+        return any(isinstance(el, (Revolute, Prismatic)) for el in self.chain)
+
+    @property
     def dimension(self):
-        """Dimension N of the twist space: 6 in space, 3 in the plane."""
-        return 6 if self.subspace == "spatial" else 3
+        """Dimension N of the twist space: 6 in space, 3 in the plane or about a point."""
+        return DIMENSIONS[self.subspace]
 
     def _expressions(self):
         for i, el in enumerate(self.chain):
             for attr in ("axis", "point", "vector"):
                 for c in getattr(el, attr, ()) or ():
                     yield f"chain[{i + 1}].{attr}", c
-            if isinstance(el, Rotate):
+            if isinstance(el, Rotate) and el.angle is not None:
                 yield f"chain[{i + 1}].angle", el.angle
         for leg in self.legs:
             for j in leg.joints:
@@ -444,6 +503,8 @@ class Mechanism:
         for j in self.chain_dummies:
             for c in _joint_components(j):
                 yield f"dummy {j.name!r}", c
+        for c in self.center:
+            yield "center", c
         for c in self.closures:
             if isinstance(c, Distance):
                 for e in c.base_point + c.platform_point + (c.length,):

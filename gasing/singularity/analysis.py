@@ -109,17 +109,10 @@ class Analysis:
 
     @functools.cached_property
     def leg_factors(self):
-        """Every leg's own singularities: ``Factor(kind="leg")`` for each factor of the
-        legs' passive-blade contents — the base leg's are also in :attr:`factors`; the
-        other legs' were split off their duals (e.g. a U joint whose fixed axes turn
-        coplanar with its leg) and are not part of the reduced condition."""
-        from .factors import _leg_meaning, leg_factors
-
-        out = []
-        for j, f, m in leg_factors(self._d, self._evaluator):
-            note = "" if j == self._d.base else " — split off the leg's dual, not in the reduced condition"
-            out.append(Factor(self._d.ring.to_expr(f), m, "leg", _leg_meaning(self._d, self._evaluator, j, f, note)))
-        return tuple(out)
+        """Every leg's own singularities: the ``Factor(kind="leg")`` of :attr:`factors`, one
+        for each factor of a leg's passive-blade content (split off every leg alike, e.g. a
+        U joint whose axes turn coplanar with its leg, or two axes of a leg aligning)."""
+        return tuple(f for f in self.factors if f.kind == "leg")
 
     @functools.cached_property
     def constraint_factors(self):

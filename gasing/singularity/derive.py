@@ -6,27 +6,26 @@ are linearly dependent. Leg by leg, the wedge of those duals is (Jacobi, Eqs. 18
     D_{K_j} = σ_j · det(S^j)^(a_j - 1) · (P_j) I^{-1},
 
 where P_j is the wedge of the leg's *passive* screws and a_j the number of its active
-and dummy joints. So
+and dummy joints. Every leg's blade of non-freedom is split the same way into its
+content and a primitive part, ``P_j I^{-1} = g_j · C_j`` (DESIGN §7, "leg factors,
+uniformly"): g_j vanishes exactly where the leg's own screws degenerate (a U joint
+whose axes turn coplanar with the leg, two axes of a leg aligning). So
 
-    Eq. (15) = Π_j σ_j det(S^j)^(a_j-1) · ∧_j (P_j I^{-1}),
+    Eq. (15) = Π_j σ_j det(S^j)^(a_j-1) · Π_j g_j · (C_1 ^ ... ^ C_L),
 
-and the second factor — the wedge of the legs' blades of non-freedom — is the
-*reduced condition*: passive joints only, no dummy (Eqs. 20-21, 27). It is computed
-here directly:
+and the last factor is the *reduced condition*: passive joints only, no dummy, no leg
+singularity, the same whatever the order of the legs (up to sign) and whichever leg
+generates the pose (Eqs. 20-21, 27).
 
-* when every leg but one (the *base* leg b) has a single dual (a_j = 1), as the small
-  determinant ``det[D^j · P_b,i]`` of reciprocal products (Eq. 27);
-* otherwise as the full coordinate wedge of the blades of non-freedom.
-
-A single dual ``D^j = P_j I^{-1}`` may carry a factor g_j that only says the leg's own
-passive screws are degenerate (a U joint whose axes turn coplanar with the leg); it is
-split off exactly — on generic symbols for the leg's platform points, where the gcd is
-cheap — and reported, so that ``D^j / g_j`` is the line of the wrench (ʲC of Eq. 27).
+The motion space is the whole screw space (6-D), the plane (span(e3, e4, e5),
+Eqs. 16-17) or the rotations about a centre c (span(e1, e2, e3) once c is moved to the
+origin, DESIGN §7). When the legs' duals outnumber its dimension (redundant constraints
+or actuation) the rank of their span is taken generically, and the condition is the set
+of maximal minors that vanish together (:mod:`.redundancy`).
 """
 
 from __future__ import annotations
 
-import itertools
 import math
 import random
 from dataclasses import dataclass, field
@@ -37,14 +36,16 @@ import sympy as sp
 from ..algebra import exterior
 from ..algebra.ring import TrigRing, radicals_in, unit_circle_point
 from ..errors import DegenerateLegError, MechanismError
-from ..mechanism.kinematics import Kinematics
+from ..mechanism.kinematics import Kinematics, constant_angles
 from ..mechanism.model import Distance, Plane
 from .legs import LegSystem
 
-__all__ = ["Derivation", "derive", "PLANAR_COORDINATES"]
+__all__ = ["Derivation", "derive", "PLANAR_COORDINATES", "SUBSPACE_COORDINATES", "split_content"]
 
-# Planar twists live in span(e3, e4, e5) = (ω_z; v_x, v_y) (DESIGN §2).
+# Planar twists live in span(e3, e4, e5) = (ω_z; v_x, v_y) (DESIGN §2); spherical ones,
+# about the centre moved to the origin, in span(e1, e2, e3) = ω.
 PLANAR_COORDINATES = (2, 3, 4)
+SUBSPACE_COORDINATES = {"planar": PLANAR_COORDINATES, "spherical": (0, 1, 2)}
 
 
 @dataclass
@@ -57,13 +58,16 @@ class Derivation:
     values: dict
     legs: list
     base: int
-    reduced: object  # ring element: the wedge of the blades of non-freedom / Π g_j
+    reduced: object  # ring element: the wedge of the legs' primitive blades of non-freedom
     contents: dict  # leg index -> g_j (ring element) split off that leg's blade of non-freedom
-    base_content: object  # gcd of the base leg's passive-blade coordinates (divides ``reduced``)
+    base_content: object  # contents[base] (kept for the paper's Eq. 27)
     leg_duals: dict  # leg index -> primitive dual (tuple of ring elements), for a_j = 1 legs
     constraint: list  # ring elements: coefficients of the wedge of the dummy duals (primitive)
     constraint_contents: dict  # leg index -> h_j split off that leg's constraint wrenches
     closures: list  # (label, ring element)
+    parametrisation: object = None  # content of the free pose's twist basis (or None)
+    conditions: list = field(default_factory=list)  # ring elements vanishing together (redundant)
+    redundancy: str = "none"
     notes: list = field(default_factory=list)
 
     @property
@@ -82,6 +86,10 @@ def random_rational_point(ring, rng, values=None):
         c, s = unit_circle_point(sp.Rational(rng.randint(-9, 9), rng.randint(10, 13)))
         vals[ring.cos[th]] = c
         vals[ring.sin[th]] = s
+    for a in ring.constants:  # any point of the circle satisfies the ring's relation
+        c, s = unit_circle_point(sp.Rational(rng.randint(-9, 9), rng.randint(10, 13)))
+        vals[ring.constant_cos[a]] = c
+        vals[ring.constant_sin[a]] = s
     for v in ring.lengths:
         vals[ring.gen[v]] = sp.Rational(rng.randint(7, 40), rng.randint(5, 9))
     for p in ring.parameters:
@@ -93,7 +101,7 @@ def random_rational_point(ring, rng, values=None):
 def exact_value(ring, p, point):
     """Evaluate a ring element exactly at ``point`` (generator -> rational); radicals stay exact."""
     subs = [(g, sp.QQ.convert(v)) for g, v in point.items()]
-    q = p.evaluate(subs) if subs else p
+    q = p.evaluate(subs) if subs and hasattr(p, "evaluate") else p
     if hasattr(q, "as_expr"):
         expr = q.as_expr()
         return sp.expand(expr.xreplace({sp.Symbol(f"sqrt_{k}"): sp.sqrt(k) for k in ring.radicals}))
@@ -102,14 +110,7 @@ def exact_value(ring, p, point):
 
 def float_value(ring, p, values):
     """Evaluate a ring element at float generator values (a list in generator order)."""
-    total = 0.0
-    for monom, coeff in p.iterterms():
-        t = float(coeff)
-        for v, e in zip(values, monom):
-            if e:
-                t *= v**e
-        total += t
-    return total
+    return p(*values) if hasattr(p, "float_arrays") else float(p)
 
 
 def random_float_point(ring, rng):
@@ -121,6 +122,8 @@ def random_float_point(ring, rng):
     vals += [rng.uniform(0.5, 3.0) for _ in ring.lengths]
     vals += [rng.uniform(0.5, 3.0) for _ in ring.parameters]
     vals += [math.sqrt(k) for k in ring.radicals]
+    for a in ring.constants:
+        vals += [math.cos(float(a)), math.sin(float(a))]
     return vals
 
 
@@ -162,46 +165,68 @@ def build_ring(mechanism, numeric):
     lengths = [v.symbol for v in mechanism.variables if v.kind == "length"]
     params = [] if numeric else list(mechanism.parameters)
     try:
-        ring = TrigRing(angles, lengths, params, _collect_radicals(mechanism, values))
+        ring = TrigRing(
+            angles, lengths, params, _collect_radicals(mechanism, values), constant_angles(mechanism, values)
+        )
     except ValueError as err:
         raise MechanismError(f"mechanism {mechanism.name!r}: {err}") from None
     return ring, values
 
 
-def _restrict(mechanism, leg_name, screw_name, s, ring):
-    if mechanism.subspace == "spatial":
-        return tuple(s)
-    for i in range(6):
-        if i not in PLANAR_COORDINATES and s[i]:
-            raise MechanismError(
-                f"leg {leg_name!r} joint {screw_name!r}: its screw leaves the x-y plane "
-                f"(component e{i + 1} = {ring.to_expr(s[i])}); a planar mechanism's joints must be "
-                "revolutes about z or sliders in the plane"
-            )
-    return tuple(s[i] for i in PLANAR_COORDINATES)
+_LEAVES = {
+    "planar": "its screw leaves the x-y plane (a planar mechanism's joints must be revolutes about z "
+    "or sliders in the plane)",
+    "spherical": "its screw is not a rotation about the centre {c} (a spherical mechanism's joints must "
+    "be revolutes whose axes pass through the centre)",
+}
+
+
+def restrict(mechanism, ring, screw, where, center=None):
+    """A screw in the mechanism's motion space: spatial as it is, planar in span(e3, e4, e5),
+    spherical about the centre in span(e1, e2, e3). Raises when it leaves the space."""
+    sub = mechanism.subspace
+    if sub == "spatial":
+        return tuple(screw)
+    s = list(screw)
+    if sub == "spherical":
+        c = center if center is not None else tuple(ring.from_expr(x) for x in mechanism.center)
+        u = s[:3]
+        # move the centre to the origin: m' = m - c × u
+        cxu = (c[1] * u[2] - c[2] * u[1], c[2] * u[0] - c[0] * u[2], c[0] * u[1] - c[1] * u[0])
+        s = u + [ring.reduce(m - x) for m, x in zip(s[3:], cxu)]
+    keep = SUBSPACE_COORDINATES[sub]
+    if any(s[i] for i in range(6) if i not in keep):
+        text = _LEAVES[sub].format(c=tuple(mechanism.center) if sub == "spherical" else None)
+        raise MechanismError(f"{where}: {text}")
+    return tuple(s[i] for i in keep)
 
 
 def _leg_systems(mechanism, ring, kin):
+    systems = []
+    center = None
+    if mechanism.subspace == "spherical":
+        center = kin.vector(mechanism.center, "center")
     chain = kin.chain_screws()
-    systems = [
-        LegSystem(
-            mechanism.chain_leg,
-            [s.name for s in chain],
-            [s.role for s in chain],
-            [_restrict(mechanism, mechanism.chain_leg, s.name, s.screw, ring) for s in chain],
-            generating=True,
-        )
-    ]
-    for leg in mechanism.legs:
-        scr = kin.leg_screws(leg)
+    if mechanism.has_generating_leg:
         systems.append(
             LegSystem(
-                leg.name,
-                [s.name for s in scr],
-                [s.role for s in scr],
-                [_restrict(mechanism, leg.name, s.name, s.screw, ring) for s in scr],
+                mechanism.chain_leg,
+                [s.name for s in chain],
+                [s.role for s in chain],
+                [restrict(mechanism, ring, s.screw, f"leg {mechanism.chain_leg!r} joint {s.name!r}", center) for s in chain],
+                generating=True,
             )
         )
+    for leg in mechanism.legs:
+        scr = kin.leg_screws(leg)
+        system = LegSystem(
+            leg.name,
+            [s.name for s in scr],
+            [s.role for s in scr],
+            [restrict(mechanism, ring, s.screw, f"leg {leg.name!r} joint {s.name!r}", center) for s in scr],
+        )
+        system.leg = leg
+        systems.append(system)
     return systems
 
 
@@ -214,7 +239,10 @@ _DEPENDENT = 1e-9
 
 
 def _check_legs(mechanism, ring, systems):
-    """Counts, dummy completion and identically-dependent screws, leg by leg."""
+    """Counts, dummy completion and identically-dependent screws, leg by leg.
+
+    Returns the total number of duals (active and dummy joints).
+    """
     n = mechanism.dimension
     rng = _rng()
     points = [random_float_point(ring, rng) for _ in range(2)]
@@ -224,12 +252,12 @@ def _check_legs(mechanism, ring, systems):
             hint = " (model an S-P-S leg as U-P-S, as the paper does)" if mechanism.subspace == "spatial" else ""
             raise MechanismError(
                 f"leg {leg.name!r}: {len(leg.screws)} joint screws ({', '.join(leg.names)}) in a "
-                f"{n}-dimensional twist space; a leg can have at most {n}{hint}"
+                f"{n}-dimensional twist space ({mechanism.subspace}); a leg can have at most {n}{hint}"
             )
         real_idx = leg.indices("active", "passive")
         real = [leg.screws[i] for i in real_idx]
         gaps = [_gap(_evaluate_rows(ring, real, pt)) for pt in points]
-        if max(gaps) < _DEPENDENT:
+        if real and max(gaps) < _DEPENDENT:
             involved = _null_support(_evaluate_rows(ring, real, points[0]), [leg.names[i] for i in real_idx])
             raise DegenerateLegError(
                 f"leg {leg.name!r}: joint screws {', '.join(involved)} are linearly dependent in every "
@@ -258,14 +286,15 @@ def _check_legs(mechanism, ring, systems):
             if k > n:
                 raise MechanismError(f"leg {leg.name!r}: could not complete the leg with dummy screws")
     total = sum(len(leg.actuated) for leg in systems)
-    if total != n:
+    if total < n:
         active = sum(len(leg.indices("active")) for leg in systems)
         dummies = sum(len(leg.indices("dummy")) for leg in systems)
         raise MechanismError(
             f"mechanism {mechanism.name!r}: {active} active and {dummies} dummy joints give {total} duals, "
-            f"but Eq. (15) needs {n} (one per dimension of the twist space); with these legs the "
-            f"mechanism needs {n - dummies} active joints"
+            f"but Eq. (15) needs {n} (one per dimension of the {mechanism.subspace} twist space); with these "
+            f"legs the mechanism needs {n - dummies} active joints"
         )
+    return total
 
 
 def _content(values, zero):
@@ -273,106 +302,122 @@ def _content(values, zero):
     for x in values:
         if x:
             g = x if not g else g.gcd(x)
+            if g.is_ground:
+                break
     return g
 
 
-def _split_content(blade, zero, one):
-    """``blade = g · primitive`` with g the gcd of the coefficients."""
-    g = _content(blade.values(), zero)
+def _hidden_cosine(ring, p, ic, is_):
+    """``p / cos θ`` in the quotient ring when cos θ divides p there, else None.
+
+    With p = A c + B (A, B free of c), cos θ divides p iff B vanishes at c = 0, s = ±1:
+    then B = (1 - s²) B' = c² B' and p / c = A + c B' (see :mod:`.factors`).
+    """
+    c, s = ring.gens[ic], ring.gens[is_]
+    if p.degree(c) <= 0 and p.degree(s) < 2:
+        return None
+    b = p.coeff_wrt(c, 0)
+    if not b:
+        return None  # p = A c: a polynomial factor, found by the gcd
+    if b.evaluate(s, 1) or b.evaluate(s, -1):
+        return None
+    return ring.reduce(p.coeff_wrt(c, 1) + c * b.exquo(1 - s * s))
+
+
+def split_content(ring, blade):
+    """``blade = g · primitive``: g the gcd of the coordinates, with the cosines hidden by
+    the normal form (cos θ dividing every coordinate in the quotient ring) taken out too.
+
+    The same for every leg, whichever leg it is and wherever it comes in the mechanism
+    (DESIGN §7 "Leg factors, uniformly"). Returns ``(primitive, g)``, g monic.
+    """
+    blade = {k: v for k, v in blade.items() if v}
+    g = _content(blade.values(), ring.zero)
     if not g:
-        return blade, one
-    return {k: v.exquo(g) for k, v in blade.items()}, g
+        return blade, ring.one
+    g = g * (1 / g.LC)
+    blade = {k: v.exquo(g) for k, v in blade.items()}
+    for ic, is_ in ring._trig_pairs:
+        while True:
+            divided = {}
+            for k, v in blade.items():
+                q = _hidden_cosine(ring, v, ic, is_)
+                if q is None:
+                    break
+                divided[k] = q
+            else:
+                blade = divided
+                g = ring.reduce(g * ring.gens[ic])
+                continue
+            break
+    return blade, g
 
 
-def _primitive_complement(mechanism, ring, kin, values, leg_index, leg_system, roles=("passive",)):
-    """The leg's blade of non-freedom ``P_j I^{-1}`` split as ``g_j · C_j`` (Eqs. 13, 18).
+def _leg_blade(mechanism, ring, kin, values, leg_system, roles=("passive",)):
+    """The complement ``(∧ S_i) I^{-1}`` of a leg's screws of the given roles (Eqs. 13, 18).
 
     ``roles`` selects the screws: the passive ones (the blade of non-freedom), or the real
     ones, active and passive (the leg's constraint wrenches, the duals of its dummies).
 
-    For an anchored leg the blade is computed on generic symbols for the world
-    coordinates of the leg's platform points — small polynomials, where the gcd is cheap —
-    and the real coordinates are substituted afterwards.
+    For an anchored leg of a spatial mechanism the blade is computed on generic symbols
+    for the world coordinates of the leg's platform points — small polynomials — and the
+    real coordinates are substituted afterwards (a composition in the ring); the result
+    is the same blade, only computed faster. Returns ``(blade, content found on the way)``.
     """
     n = mechanism.dimension
-    passive_idx = leg_system.indices(*roles)
-    if leg_system.generating:
-        passive = [leg_system.screws[i] for i in passive_idx]
-        blade = exterior.complement(exterior.wedge_vectors(passive, ring.zero), n)
-        blade = {k: ring.reduce(v) for k, v in blade.items() if v}
-        return _split_content(blade, ring.zero, ring.one)
-    leg = mechanism.legs[leg_index - 1]
-    # generic symbols for the world coordinates of the leg's platform points; platform
-    # directions are moved by the pose (they keep the structure, e.g. planarity)
+    idx = leg_system.indices(*roles)
+    leg = getattr(leg_system, "leg", None)
     keys_p = []
-    for j in leg.joints:
-        if j.frame == "platform" and j.point is not None and j.point not in keys_p:
-            keys_p.append(j.point)
-    if leg.platform_anchor is not None and leg.platform_anchor not in keys_p:
-        keys_p.append(leg.platform_anchor)
+    if leg is not None and mechanism.subspace == "spatial":
+        for j in leg.joints:
+            if j.frame == "platform" and j.point is not None and j.point not in keys_p:
+                keys_p.append(j.point)
+        if leg.platform_anchor is not None and leg.platform_anchor not in keys_p:
+            keys_p.append(leg.platform_anchor)
+    if not keys_p:
+        screws = [leg_system.screws[i] for i in idx]
+        blade = exterior.complement(exterior.wedge_vectors(screws, ring.zero), n)
+        return {k: ring.reduce(v) for k, v in blade.items() if v}, ring.one
     extra = [sp.Symbol(f"_P{i}{c}") for i in range(len(keys_p)) for c in "xyz"]
-    aux = TrigRing(ring.angles, ring.lengths + tuple(extra), ring.parameters, ring.radicals)
-    amap = _AuxMap(aux, ring)
+    aux = ring.extended(extra)
     aux_kin = Kinematics(mechanism, aux, values)
     gens = [aux.gen[s] for s in extra]
     pmap = {k: tuple(gens[3 * i : 3 * i + 3]) for i, k in enumerate(keys_p)}
     platform = kin.platform
 
     def direction(a):
-        return tuple(amap.embed(x) for x in platform.direction(kin.vector(a, f"leg {leg.name!r}")))
+        return tuple(ring.embed(x, aux) for x in platform.direction(kin.vector(a, f"leg {leg.name!r}")))
 
     scr = [s for j in leg.joints for s in aux_kin.joint_screws(j, leg, None, pmap.__getitem__, direction)]
-    scr = [_restrict(mechanism, leg.name, s.name, s.screw, aux) for s in scr]
-    passive = [scr[i] for i in passive_idx]
-    blade = exterior.complement(exterior.wedge_vectors(passive, aux.zero), n)
-    blade, g = _split_content({k: v for k, v in blade.items() if v}, aux.zero, aux.one)
-    # substitute the real world coordinates of the platform points
-    world = []
-    for k in keys_p:
-        world += list(platform.point(kin.vector(k, f"leg {leg.name!r}")))
-    blade = {k: amap.transfer(v, world) for k, v in blade.items()}
-    return {k: v for k, v in blade.items() if v}, amap.transfer(g, world)
+    screws = [scr[i].screw for i in idx]
+    blade = exterior.complement(exterior.wedge_vectors(screws, aux.zero), n)
+    # the content on the generic symbols first (where the gcd is cheap and exact), then
+    # the real world coordinates of the platform points substituted in both parts
+    blade, g = split_content(aux, {k: aux.reduce(v) for k, v in blade.items() if v})
+    world = {}
+    for i, k in enumerate(keys_p):
+        for c, x in zip("xyz", platform.point(kin.vector(k, f"leg {leg.name!r}"))):
+            world[f"_P{i}{c}"] = x
+    out = {}
+    for k, v in blade.items():
+        w = aux.substitute(v, ring, world)
+        if w:
+            out[k] = w
+    return out, aux.substitute(g, ring, world)
 
 
-class _AuxMap:
-    """Maps an aux ring (main generators with extra length generators spliced in after the
-    main lengths) to the main ring, substituting values for the extra generators."""
+def _primitive_complement(mechanism, ring, kin, values, leg_system, roles=("passive",)):
+    """The leg's blade ``(∧ S_i) I^{-1}`` split as ``g_j · C_j`` (content × primitive part).
 
-    def __init__(self, aux, main):
-        self.aux, self.main = aux, main
-        na = 2 * len(main.angles)
-        nl = len(main.lengths)
-        nextra = len(aux.lengths) - nl
-        n_aux = aux.ring.ngens
-        self.main_pos = list(range(na + nl)) + list(range(na + nl + nextra, n_aux))
-        self.extra_pos = list(range(na + nl, na + nl + nextra))
-
-    def embed(self, p):
-        """A main ring element as an aux ring element."""
-        R = self.aux.ring
-        n = R.ngens
-        out = {}
-        for monom, coeff in p.iterterms():
-            m = [0] * n
-            for e, pos in zip(monom, self.main_pos):
-                m[pos] = e
-            out[tuple(m)] = coeff
-        return R.from_dict(out) if out else R.zero
-
-    def transfer(self, p, extra_values):
-        R = self.main.ring
-        out = R.zero
-        powers = {}
-        for monom, coeff in p.iterterms():
-            term = R.from_dict({tuple(monom[i] for i in self.main_pos): coeff})
-            for k, pos in enumerate(self.extra_pos):
-                e = monom[pos]
-                if e:
-                    if (k, e) not in powers:
-                        powers[(k, e)] = extra_values[k] ** e
-                    term = term * powers[(k, e)]
-            out += term
-        return self.main.reduce(out)
+    The same for every leg: the gcd of the blade's coordinates (and the cosines the
+    normal form hides) is split off; for an anchored leg first on generic symbols for
+    its platform points, then once more after their real coordinates are substituted.
+    """
+    blade, g = _leg_blade(mechanism, ring, kin, values, leg_system, roles)
+    blade, g2 = split_content(ring, blade)
+    g = ring.reduce(g * g2)
+    lc = g.LC
+    return {k: v * lc for k, v in blade.items()}, g * (1 / lc)
 
 
 def wedge_sign(n, grades_before, a_b, r):
@@ -386,73 +431,60 @@ def wedge_sign(n, grades_before, a_b, r):
     return -1 if e % 2 else 1
 
 
+def _grade(blade):
+    return len(next(iter(blade))) if blade else 0
+
+
+def wedge_blades(ring, blades, n):
+    """The coefficient of ``e_1 ^ ... ^ e_N`` in ``blades[0] ^ blades[1] ^ ...``.
+
+    The blades are wedged smallest first (fewer and smaller products); the sign of the
+    reordering, Π (-1)^(a_i a_j) over the pairs that swap, keeps the value of the order given.
+    """
+    order = sorted(range(len(blades)), key=lambda j: (len(blades[j]), j))
+    grades = [_grade(b) for b in blades]
+    sign = 1
+    for x in range(len(order)):
+        for y in range(x + 1, len(order)):
+            if order[x] > order[y] and (grades[order[x]] * grades[order[y]]) % 2:
+                sign = -sign
+    acc = {(): ring.one}
+    for j in order:
+        acc = {k: v for k, v in ((k, ring.reduce(v)) for k, v in exterior.wedge(acc, blades[j]).items()) if v}
+        if not acc:
+            return ring.zero
+    value = acc.get(tuple(range(n)), ring.zero)
+    return value if sign > 0 else -value
+
+
 def reduced_condition(mechanism, ring, kin, values, systems):
-    """The wedge of the legs' blades of non-freedom, without dummies (Eqs. 21, 27).
+    """The wedge of the legs' primitive blades of non-freedom (Eqs. 21, 27), legs in order.
 
-    With base leg b (the one with most duals) and the other legs' blades C_j, the
-    condition is det M with M = [c_k · p_i] (rows: a basis of each C_j, columns: the
-    passive screws p_i of leg b). By Cauchy-Binet and the generalised Laplace expansion,
+    Every leg j is treated alike: its blade of non-freedom ``P_j I^{-1}`` (grade a_j, the
+    number of its active and dummy joints) is split as ``g_j · C_j`` — the content g_j,
+    whose zero set is where the leg's own passive screws degenerate, and a primitive
+    blade C_j — and the reduced condition is ``C_1 ^ C_2 ^ ... ^ C_L``. So
 
-        det M = Σ over ordered partitions (G_j) of the columns, |G_j| = a_j:
-                sgn(G) Π_j <C_j, ∧_{i∈G_j} p_i>,
+        Eq. (21) = Π_j g_j · (C_1 ^ ... ^ C_L),
 
-    a sum of products of blade contractions. With single duals (a_j = 1) it is the
-    determinant of reciprocal products of Eq. (27), det[¹S_i ∘ ʲC].
+    independent of the order of the legs (up to sign) and of which leg generates the pose.
+    With single duals (a_j = 1) for all legs but one (leg b), this is the determinant of
+    reciprocal products of Eq. (27), det[ᵇS_i ∘ ʲC], divided by g_b.
+
+    Returns ``(reduced, base, contents, leg_duals, blades)``.
     """
     n = mechanism.dimension
     zero = ring.zero
     a = [len(s.actuated) for s in systems]
     base = max(range(len(systems)), key=lambda j: (a[j], -j))
-    p_base = systems[base].passive
-    r = len(p_base)
     contents, leg_duals, blades = {}, {}, []
     for j, leg in enumerate(systems):
-        if j == base:
-            continue
-        c, g = _primitive_complement(mechanism, ring, kin, values, j, leg)
+        c, g = _primitive_complement(mechanism, ring, kin, values, leg)
         contents[j] = g
-        blades.append((a[j], c))
+        blades.append(c)
         if a[j] == 1:
             leg_duals[j] = tuple(c.get((i,), zero) for i in range(n))
-    wedges, contractions, memo = {}, {}, {}
-
-    def contraction(k, group):
-        key = (k, group)
-        if key not in contractions:
-            if group not in wedges:
-                wedges[group] = exterior.wedge_vectors([p_base[i] for i in group], zero)
-            w = wedges[group]
-            total = zero
-            for idx, coeff in blades[k][1].items():
-                other = w.get(idx)
-                if other:
-                    total = total + coeff * other
-            contractions[key] = ring.reduce(total)
-        return contractions[key]
-
-    def expand(k, rest):
-        if k == len(blades):
-            return ring.one
-        key = (k, rest)
-        if key in memo:
-            return memo[key]
-        total = zero
-        for group in itertools.combinations(rest, blades[k][0]):
-            c = contraction(k, group)
-            if not c:
-                continue
-            remaining = tuple(i for i in rest if i not in group)
-            sub = expand(k + 1, remaining)
-            if not sub:
-                continue
-            term = ring.reduce(c * sub)
-            total = total + term if exterior.permutation_sign(group + remaining) > 0 else total - term
-        memo[key] = total
-        return total
-
-    value = expand(0, tuple(range(r)))
-    grades_before = sum(a[j] for j in range(base))
-    return wedge_sign(n, grades_before, a[base], r) * value, base, contents, leg_duals
+    return wedge_blades(ring, blades, n), base, contents, leg_duals, blades
 
 
 def constraint_blade(mechanism, ring, kin, values, systems):
@@ -471,12 +503,12 @@ def constraint_blade(mechanism, ring, kin, values, systems):
         if not leg.indices("dummy"):
             continue
         any_dummy = True
-        c, h = _primitive_complement(mechanism, ring, kin, values, j, leg, roles=("active", "passive"))
+        c, h = _primitive_complement(mechanism, ring, kin, values, leg, roles=("active", "passive"))
         contents[j] = h
-        blade = exterior.wedge(blade, c)
+        blade = {k: ring.reduce(v) for k, v in exterior.wedge(blade, c).items()}
     if not any_dummy:
         return [], {}
-    return [ring.reduce(blade[k]) for k in sorted(blade)], contents
+    return [blade[k] for k in sorted(blade) if blade[k]], contents
 
 
 def closure_equations(mechanism, ring, kin):
@@ -499,22 +531,48 @@ def closure_equations(mechanism, ring, kin):
     return out
 
 
+def parametrisation_content(mechanism, ring, kin):
+    """The content of the wedge of the free pose's twist basis (None without free elements).
+
+    Where it vanishes the pose variables stop being coordinates of the platform (the
+    gimbal lock of Euler angles): a factor of kind "parametrisation" (DESIGN §7).
+    """
+    basis = kin.free_screws()
+    if not basis:
+        return None
+    center = kin.vector(mechanism.center, "center") if mechanism.subspace == "spherical" else None
+    rows = [restrict(mechanism, ring, s, "the free pose", center) for s in basis]
+    blade = {k: ring.reduce(v) for k, v in exterior.wedge_vectors(rows, ring.zero).items()}
+    _, g = split_content(ring, blade)
+    return g
+
+
 def derive(mechanism, numeric=False):
     """Run the engine on a mechanism; ``numeric`` substitutes the default parameters first."""
+    from .redundancy import redundant_conditions
+
     ring, values = build_ring(mechanism, numeric)
     kin = Kinematics(mechanism, ring, values)
     systems = _leg_systems(mechanism, ring, kin)
-    _check_legs(mechanism, ring, systems)
-    reduced, base, contents, leg_duals = reduced_condition(mechanism, ring, kin, values, systems)
-    if not reduced:
+    total = _check_legs(mechanism, ring, systems)
+    n = mechanism.dimension
+    conditions, redundancy = [], "none"
+    if total > n:
+        reduced, base, contents, leg_duals, conditions, redundancy = redundant_conditions(
+            mechanism, ring, kin, values, systems
+        )
+    else:
+        reduced, base, contents, leg_duals, _ = reduced_condition(mechanism, ring, kin, values, systems)
+    if not reduced and not conditions:
         raise DegenerateLegError(
             f"mechanism {mechanism.name!r}: the reduced condition vanishes identically — the "
             "mechanism is singular in every configuration (its legs' passive twist systems always "
             "share a twist)"
         )
-    constraint, constraint_contents = constraint_blade(mechanism, ring, kin, values, systems)
-    passive_blade = exterior.wedge_vectors(systems[base].passive, ring.zero)
-    base_content = _content([ring.reduce(v) for v in passive_blade.values()], ring.zero) or ring.one
+    if redundancy == "none":
+        constraint, constraint_contents = constraint_blade(mechanism, ring, kin, values, systems)
+    else:
+        constraint, constraint_contents = [], {}
     return Derivation(
         mechanism=mechanism,
         ring=ring,
@@ -522,11 +580,14 @@ def derive(mechanism, numeric=False):
         values=values,
         legs=systems,
         base=base,
-        reduced=reduced,
+        reduced=reduced if reduced else ring.one,
         contents=contents,
-        base_content=base_content,
+        base_content=contents.get(base, ring.one),
         leg_duals=leg_duals,
         constraint=constraint,
         constraint_contents=constraint_contents,
         closures=closure_equations(mechanism, ring, kin),
+        parametrisation=parametrisation_content(mechanism, ring, kin),
+        conditions=conditions if conditions else [reduced],
+        redundancy=redundancy,
     )

@@ -7,8 +7,12 @@ A factor is
   vanishes (a zero radius, a zero link length);
 * ``leg`` — on its zero set a leg's own passive screws are dependent (a leg
   singularity, e.g. d3 = 0 makes ¹S2 and ¹S4 coincide): exactly the factors of the
-  content of the leg's passive blade (the gcd of its Plücker coordinates); the joints
-  involved are named by sampling the zero set and checking the screws (SVD);
+  content of the leg's passive blade (the gcd of its Plücker coordinates), split off every
+  leg alike; the joints involved are named by sampling the zero set and checking the
+  screws (SVD);
+* ``parametrisation`` — where the pose variables stop being coordinates of the platform
+  (the gimbal lock of Euler angles): the content of a free pose's twist basis, or of a
+  chain leg without active or dummy joints (a pose written as a passive chain);
 * ``essential`` — the singularity proper: the legs' passive twist systems share a twist.
 """
 
@@ -43,10 +47,7 @@ def normalise(ring, p):
     """Primitive over ZZ with a positive leading coefficient: a canonical representative."""
     if not p:
         return p
-    _, p = p.clear_denoms()
-    p = p.set_ring(ring.ring) if p.ring != ring.ring else p
-    content = p.content()
-    p = p.quo_ground(content)
+    _, p = p.primitive()
     if p.LC < 0:  # deterministic: positive leading coefficient in the ring's lex order
         p = -p
     return p
@@ -69,7 +70,15 @@ def _generator_kinds(ring):
     for k in ring.radicals:
         kinds[i] = ("radical", k)
         i += 1
+    for a in ring.constants:
+        kinds[i] = ("constant", a)
+        kinds[i + 1] = ("constant", a)
+        i += 2
     return kinds
+
+
+#: Generator kinds whose factors are numbers (a radical, cos of a constant angle).
+_NUMBERS = {"radical", "constant"}
 
 
 def _used(p):
@@ -149,6 +158,9 @@ def sample_zero_set(ring, p, values, count=4, seed=7):
                 fixed[i] = rng.uniform(0.3, 3.0)
             elif kind == "param":
                 fixed[i] = float(values.get(sym, rng.uniform(0.5, 3.0)))
+            elif kind == "constant":
+                j = [k for k, v in kinds.items() if v[1] == sym]
+                fixed[j[0]], fixed[j[1]] = np.cos(float(sym)), np.sin(float(sym))
             else:
                 fixed[i] = float(np.sqrt(sym))
         for r in univariate_in(ring, p, target, fixed):
@@ -190,22 +202,23 @@ def _leg_meaning(derivation, evaluator, leg_index, f, note=""):
 def leg_factors(derivation, evaluator):
     """The legs' own degeneracies: factors of each leg's passive-blade content g_j.
 
-    For the base leg g_b divides the reduced condition (which is linear in the base
-    blade's Plücker coordinates); for the other legs g_j was split off their duals before
-    the reduced condition was formed. Returns ``[(leg index, poly, multiplicity)]``.
+    Every leg alike: g_j was split off the leg's blade of non-freedom before the reduced
+    condition was formed. Legs without active or dummy joints (a pose chain of passive
+    joints) are parametrisations, not legs, and are left out. Returns
+    ``[(leg index, poly, multiplicity)]``.
     """
     ring = derivation.ring
     kinds = _generator_kinds(ring)
     out = []
-    contents = dict(derivation.contents)
-    contents[derivation.base] = derivation.base_content
-    for j in sorted(contents):
-        g = contents[j]
+    for j in sorted(derivation.contents):
+        if not derivation.legs[j].actuated:
+            continue
+        g = derivation.contents[j]
         if g is None or g.is_ground:
             continue
         _, pairs = factor_normal_form(ring, g)
         for f, m in pairs:
-            if {kinds[i][0] for i in _used(f)} <= {"radical"}:
+            if {kinds[i][0] for i in _used(f)} <= _NUMBERS | {"param"}:
                 continue
             out.append((j, normalise(ring, f), m))
     return out
@@ -220,9 +233,8 @@ def _extract_cosines(ring, p, factors):
     are found by the ordinary factorisation.) Typical source: two axes of a leg aligning,
     like the gimbal lock of a sphere modelled as three revolutes.
     """
-    R = ring.ring
     for ic, is_ in ring._trig_pairs:
-        c, s = R.gens[ic], R.gens[is_]
+        c, s = ring.gens[ic], ring.gens[is_]
         while p and p.degree(c) == 1 or (p and p.degree(c) == 0 and p.degree(s) >= 2):
             a, b = p.coeff_wrt(c, 1), p.coeff_wrt(c, 0)
             if not b:
@@ -245,20 +257,19 @@ def factor_normal_form(ring, p):
     left to factor. A gcd is far cheaper than multivariate factorisation (Wang);
     what is left without a linear generator goes to sympy's ``factor_list``.
     """
-    linear = [i for i, j in ring._trig_pairs] + [i for i, _ in ring._radical_index]
-    R = ring.ring
+    linear = [i for i, j in ring._trig_pairs + ring._constant_pairs] + [i for i, _ in ring._radical_index]
     factors = []
-    const = R.domain.one
+    const = ring.one.LC
 
     def rec(f):
         nonlocal const
         if f.is_ground:
-            const *= f.LC if f else R.domain.zero
+            const *= f.LC if f else 0
             return
         degs = f.degrees()
         for i in linear:
             if degs[i] == 1:
-                x = R.gens[i]
+                x = ring.gens[i]
                 a, b = f.coeff_wrt(x, 1), f.coeff_wrt(x, 0)
                 h = a.gcd(b) if b else a
                 g = f.exquo(h)
@@ -282,45 +293,85 @@ def factor_normal_form(ring, p):
     return const, list(merged.items())
 
 
-def factorise(derivation, evaluator):
-    """Factor the reduced condition and classify each factor (see the module docstring).
+ORDER = {"constant": 0, "design": 1, "parametrisation": 2, "leg": 3, "essential": 4}
+ESSENTIAL_MEANING = "singularity: the legs' passive twist systems share a twist (Eq. 15)"
 
-    A factor is a *leg* factor for as many powers as it has in the base leg's
-    passive-blade content (an exact, algebraic test); any further power of the same
-    polynomial is essential — a genuine singularity that coincides with the leg's.
+
+def factorise(derivation, evaluator):
+    """Factor Eq. (15) without its spurious scalars and classify each factor.
+
+    The pieces are factored apart: each leg's content g_j (its factors are ``leg``
+    factors of that leg, or ``parametrisation`` factors for a chain without active or
+    dummy joints), the free pose's parametrisation content, and the reduced condition
+    (``design`` and ``essential`` factors). A factor of the reduced condition equal to a
+    leg factor is a genuine singularity that coincides with the leg's, and stays essential.
+    Returns ``(factors, essential polys [(f, m)])``.
     """
     ring = derivation.ring
-    const, pairs = factor_normal_form(ring, derivation.reduced)
     kinds = _generator_kinds(ring)
-    _, pairs_b = factor_normal_form(ring, derivation.base_content)
-    base_legs = {normalise(ring, f): m for f, m in pairs_b if not {kinds[i][0] for i in _used(f)} <= {"radical"}}
+    entries = []  # (poly, multiplicity, kind, leg index or None)
+    numbers = ring.one  # the numeric part: rational constants and factors of radicals
+    leg_polys = {}
+
+    def collect(p, kind_of, leg=None):
+        nonlocal numbers
+        const, pairs = factor_normal_form(ring, p)
+        numbers = numbers * const
+        for f, m in pairs:
+            used_kinds = {kinds[i][0] for i in _used(f)}
+            if used_kinds <= _NUMBERS:
+                numbers = ring.reduce(numbers * f**m)
+                continue
+            q = normalise(ring, f)
+            numbers = numbers * (f.LC / q.LC) ** m
+            kind = "design" if used_kinds <= _NUMBERS | {"param"} else kind_of
+            entries.append((q, m, kind, leg))
+
+    for j in sorted(derivation.contents):
+        g = derivation.contents[j]
+        if g is not None and not g.is_ground:
+            collect(g, "leg" if derivation.legs[j].actuated else "parametrisation", j)
+        elif g is not None:
+            numbers = numbers * g.LC
+    for q, m, kind, j in entries:
+        if kind == "leg":
+            leg_polys[q] = derivation.legs[j].name
+    collect(derivation.reduced, "essential")
     factors = []
-    essential_meaning = "singularity: the legs' passive twist systems share a twist (Eq. 15)"
-    for f, m in pairs:
-        used = _used(f)
-        used_kinds = {kinds[i][0] for i in used}
-        if used_kinds <= {"radical"}:
-            continue  # part of the constant
-        f = normalise(ring, f)
-        expr = ring.to_expr(f)
-        if used_kinds <= {"radical", "param"}:
-            factors.append((f, Factor(expr, m, "design", f"degenerate design where {sp.sstr(expr)} = 0")))
-            continue
-        k = min(base_legs.get(f, 0), m)
-        if k:
-            factors.append((f, Factor(expr, k, "leg", _leg_meaning(derivation, evaluator, derivation.base, f))))
-        if m > k:
-            note = " — where leg " + derivation.legs[derivation.base].name + " is also singular" if k else ""
-            factors.append((f, Factor(expr, m - k, "essential", essential_meaning + note)))
-    # Normalisation changed the scalar: the constant is what is left, computed exactly
-    product = ring.one
-    for f, fac in factors:
-        product = ring.reduce(product * f**fac.multiplicity)  # products live in the quotient ring
-    ratio = sp.nsimplify(ring.to_expr(derivation.reduced.exquo(product)))
+    for q, m, kind, j in entries:
+        expr = ring.to_expr(q)
+        if kind == "design":
+            meaning = f"degenerate design where {sp.sstr(expr)} = 0"
+        elif kind == "leg":
+            meaning = _leg_meaning(derivation, evaluator, j, q)
+        elif kind == "parametrisation":
+            meaning = f"the pose variables of leg {derivation.legs[j].name} (a chain of passive joints) stop being coordinates of the platform"
+        else:
+            also = leg_polys.get(q)
+            meaning = ESSENTIAL_MEANING + (f" — where leg {also} is also singular" if also else "")
+        factors.append((q, Factor(expr, m, kind, meaning)))
+    if derivation.parametrisation is not None and not derivation.parametrisation.is_ground:
+        _, pairs = factor_normal_form(ring, derivation.parametrisation)
+        for f, m in pairs:
+            if {kinds[i][0] for i in _used(f)} <= _NUMBERS | {"param"}:
+                continue
+            q = normalise(ring, f)
+            factors.append((q, Factor(ring.to_expr(q), m, "parametrisation",
+                                      "the free pose's coordinates are singular here (e.g. the gimbal lock of "
+                                      "Euler angles); not a factor of Eq. (15), which the pose only parametrises")))
+    # merge equal design factors; everything else keeps its own entry
+    merged = []
+    for q, fac in factors:
+        for k, (q2, fac2) in enumerate(merged):
+            if fac.kind == fac2.kind == "design" and q == q2:
+                merged[k] = (q, Factor(fac.expr, fac.multiplicity + fac2.multiplicity, "design", fac.meaning))
+                break
+        else:
+            merged.append((q, fac))
     out = []
+    ratio = sp.nsimplify(ring.to_expr(ring.reduce(numbers)))
     if ratio != 1:
-        out.append(Factor(sp.nsimplify(ratio), 1, "constant", "constant"))
-    order = {"constant": 0, "design": 1, "leg": 2, "essential": 3}
-    rest = sorted((fac for _, fac in factors), key=lambda fac: (order[fac.kind], len(str(fac.expr)), str(fac.expr)))
-    essential_polys = [(f, fac.multiplicity) for f, fac in factors if fac.kind == "essential"]
+        out.append(Factor(ratio, 1, "constant", "constant"))
+    rest = sorted((fac for _, fac in merged), key=lambda fac: (ORDER[fac.kind], len(str(fac.expr)), str(fac.expr)))
+    essential_polys = [(f, fac.multiplicity) for f, fac in merged if fac.kind == "essential"]
     return out + rest, essential_polys

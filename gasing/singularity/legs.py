@@ -48,6 +48,7 @@ class LegSystem:
     screws: list
     auto_dummies: int = 0
     generating: bool = False
+    leg: object = None  # the model's Leg for an anchored leg
 
     def indices(self, *roles):
         return [i for i, r in enumerate(self.roles) if r in roles]

@@ -1,6 +1,6 @@
 """Numeric evaluation of a derivation: screws, ranks and univariate roots.
 
-Ring elements are turned into numpy functions of the generator values once; a
+Ring elements are evaluated numerically term by term (no ``lambdify``); a
 configuration ``{variable: value}`` becomes generator values (cos/sin of the angles,
 the lengths, the parameters, the radicals).
 """
@@ -10,8 +10,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import sympy as sp
-
+from ..algebra.ring import evaluate_float
 from ..errors import ConfigurationError
 
 __all__ = ["Evaluator", "relative_rank_gap", "real_roots"]
@@ -50,9 +49,7 @@ class Evaluator:
     def function(self, key, elements):
         """A numpy function of the generator values returning the elements (any nesting of lists)."""
         if key not in self._cache:
-            syms = self.ring.gen_symbols
-            exprs = _map(lambda p: p.as_expr() if hasattr(p, "as_expr") else sp.sympify(p), elements)
-            self._cache[key] = sp.lambdify(syms, exprs, "numpy")
+            self._cache[key] = lambda *values: _map(lambda p: evaluate_float(p, values), elements)
         return self._cache[key]
 
     def screws(self, config):

@@ -160,7 +160,7 @@ def _bivariate(ring, p, a, b, values, ta, tb):
             deg[idx[0]] = max((m[idx[0]] + m[idx[1]] for m in p.itermonoms()), default=0)
     expr = 0
     for monom, coeff in p.iterterms():
-        term = sp.Rational(coeff.numerator, coeff.denominator)
+        term = sp.Rational(int(coeff.numerator), int(coeff.denominator))
         for i, e in enumerate(monom):
             if e and i not in ia and i not in ib:
                 v = values[i]
