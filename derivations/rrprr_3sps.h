@@ -10,7 +10,7 @@
  * condition: zero exactly at the singular configurations (the essential factor of the
  * reduced condition, Eqs. 21/27); its sign and scale carry no meaning.
  * Factors of the reduced condition left out of it:
- *   3*sqrt(3)/8  (constant)
+ *   -3*sqrt(3)/32  (constant)
  *   r_b  (design: degenerate design where r_b = 0)
  *   r_p^2  (design: degenerate design where r_p = 0)
  *   d3  (leg: leg 1 singular (joints 1S2, 1S4 dependent))
