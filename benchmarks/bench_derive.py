@@ -23,8 +23,9 @@ a fresh process, imports excluded, sympy's caches empty):
   determinant, ``expand``, ``reduced`` to the normal form;
 * the literal Eq. (15) with galgebra at exact rational configurations (verification path).
 
-Each result is checked to be the same polynomial as gasing's reduced condition (up to a
-constant factor) in this run.
+Each result is checked to be the same polynomial as gasing's reduced condition in this
+run: equal up to a rational constant and the leg factors ``analyze`` reports (the engine
+splits a leg's content, d3 here, off the reduced condition; the determinant keeps it).
 """
 
 from __future__ import annotations
@@ -218,6 +219,24 @@ def same_up_to_constant(p, q):
     return p == q * k
 
 
+def same_up_to_factors(p, q, factors):
+    """p = k · (a product of ``factors``) · q for a non-zero rational k: the determinant
+    against gasing's reduced condition, whose leg contents (the factor d3, reported by
+    ``analyze`` as a leg factor) the engine splits off."""
+    if not p or not q:
+        return False
+    (quotient,), rest = p.div([q])
+    if rest:
+        return False
+    for f in factors:
+        while True:
+            (qq,), rr = quotient.div([f])
+            if rr or f.is_ground:
+                break
+            quotient = qq
+    return quotient.is_ground and quotient != 0
+
+
 def flint_to_sympy_ring(p, R):
     return R.from_dict({m: sp.QQ(int(c.numer()), int(c.denom())) for m, c in p.to_dict().items()})
 
@@ -255,10 +274,15 @@ def main(argv=None):
     t_dm, p_dm = median_time(lambda: sympy_domainmatrix_pipeline(R, gens, rel), args.repeat)
     t_fl, p_fl = median_time(lambda: flint_pipeline(ctx, fgens, frel), args.repeat)
     reference = to_sympy_ring(d.ring.to_expr(d.reduced), R)
+    known = [to_sympy_ring(f.expr, R) for f in an.factors if f.kind != "essential"]
+
+    def same(p):
+        return same_up_to_constant(p, reference) or same_up_to_factors(p, reference, known)
+
     checks = {
-        "sympy PolyRing": same_up_to_constant(p_pr, reference),
-        "sympy DomainMatrix": same_up_to_constant(p_dm, reference),
-        "python-flint": same_up_to_constant(flint_to_sympy_ring(p_fl, R), reference),
+        "sympy PolyRing": same(p_pr),
+        "sympy DomainMatrix": same(p_dm),
+        "python-flint": same(flint_to_sympy_ring(p_fl, R)),
     }
     best_sympy = min(t_pr, t_dm)
     print(f"like-for-like: the reduced condition, numeric=True ({len(reference)} terms), warm, median of {args.repeat}")
@@ -303,9 +327,9 @@ def main(argv=None):
     if not args.skip_naive:
         naive_pipeline()  # warm
         t_nv, p_nv = median_time(naive_pipeline, max(1, args.repeat // 3))
-        same = same_up_to_constant(to_sympy_ring(p_nv, R), reference)
+        same_nv = same(to_sympy_ring(p_nv, R))
         print("NAIVE baseline (trig sympy entries -> Berkowitz det -> expand -> reduced), warm")
-        print(f"  naive pipeline                                : {t_nv * 1e3:9.2f} ms   same polynomial: {same}; "
+        print(f"  naive pipeline                                : {t_nv * 1e3:9.2f} ms   same polynomial: {same_nv}; "
               f"gasing engine {t_nv / t_gas:.1f} x faster, analyze {t_nv / t_an:.1f} x")
         print()
 

@@ -10,6 +10,7 @@ of another leg is moved by the whole pose.
 
 from __future__ import annotations
 
+import functools
 
 import sympy as sp
 
@@ -50,16 +51,31 @@ def constant_angles(mechanism, values=None):
     return tuple(sorted(found, key=sp.default_sort_key))
 
 
+@functools.lru_cache(maxsize=None)
 def _generic_terms():
     """Poly term lists of the galgebra action matrices: shipped as data
-    (:mod:`gasing.algebra.tables`, tested equal to what galgebra computes)."""
-    return tables.generic_terms()
+    (:mod:`gasing.algebra.tables`, tested equal to what galgebra computes), with the
+    coefficients converted to the ground field once."""
+    t = tables.generic_terms()
+
+    def entries(terms):
+        return [(monom, sp.QQ.convert(c)) for monom, c in terms]
+
+    return {
+        "rot_line": [[entries(e) for e in row] for row in t["rot_line"]],
+        "rot_point": [[entries(e) for e in row] for row in t["rot_point"]],
+        "tr_line": [[entries(e) for e in row] for row in t["tr_line"]],
+        "tr_offset": [entries(e) for e in t["tr_offset"]],
+    }
 
 
 def _instantiate(terms, values, one):
+    """The entry ``sum coeff * prod values**monom`` in the ring; terms with a zero value skipped."""
     out = 0 * one
     for monom, coeff in terms:
-        term = one * sp.QQ.convert(coeff)
+        if any(e and not v for v, e in zip(values, monom)):
+            continue
+        term = one * coeff
         for v, e in zip(values, monom):
             if e:
                 term = term * v**e
