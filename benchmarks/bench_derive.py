@@ -61,7 +61,8 @@ def machine():
         fl = "absent"
     import gasing
 
-    return (f"{cpu}, {os.cpu_count()} cpus; python {platform.python_version()}, gasing {gasing.__version__}, "
+    load = ", ".join(f"{x:.1f}" for x in os.getloadavg())
+    return (f"{cpu}, {os.cpu_count()} cpus, load average {load}; python {platform.python_version()}, gasing {gasing.__version__}, "
             f"sympy {sp.__version__}, numpy {numpy.__version__}, python-flint {fl}")
 
 

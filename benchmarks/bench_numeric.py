@@ -17,7 +17,7 @@ beside its baseline, measured in the same run:
 * NAIVE (labelled so): ``sympy.lambdify`` without cse of the unexpanded trigonometric
   determinant (the old baseline);
 * one configuration of Python floats per call;
-* C: the array entry points ``rrprr_3sps_condition_n`` (angles) and
+* C (best of max(repeat, 20) runs): the array entry points ``rrprr_3sps_condition_n`` (angles) and
   ``rrprr_3sps_condition_trig_n`` (cosines and sines given) of derivations/rrprr_3sps.h,
   compiled with ``cc -O2`` and with ``cc -O3 -march=native -ffast-math`` (no ``-std``
   option: GNU C, where FP contraction into FMA is on; ``-std=c99`` would turn it off), the
@@ -85,8 +85,9 @@ def machine(cc):
         pass
     ccv = subprocess.run([cc, "--version"], capture_output=True, text=True).stdout.splitlines()[0] if cc else "no C compiler"
     env = ", ".join(f"{k}={os.environ[k]}" for k in ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE") if k in os.environ)
-    return (f"{cpu}, {os.cpu_count()} cpus; python {platform.python_version()}, numpy {np.__version__}, "
-            f"sympy {sp.__version__}; {ccv}" + (f"; {env}" if env else ""))
+    load = ", ".join(f"{x:.1f}" for x in os.getloadavg())
+    return (f"{cpu}, {os.cpu_count()} cpus, load average {load}; python {platform.python_version()}, "
+            f"numpy {np.__version__}, sympy {sp.__version__}; {ccv}" + (f"; {env}" if env else ""))
 
 
 # -- baseline: numeric Eq. (27) and the 6x6 wrench matrix, batched numpy -----------------
@@ -417,7 +418,7 @@ def main(argv=None):
             if exe is None:
                 print(f"C {' '.join(flags)}: build failed")
                 continue
-            done = subprocess.run([str(exe), str(n), str(repeat), str(near[0].size), str(work / "x.bin"),
+            done = subprocess.run([str(exe), str(n), str(max(repeat, 20)), str(near[0].size), str(work / "x.bin"),
                                    str(work / "near.bin"), str(work / "out.bin")], capture_output=True, text=True, check=True)
             t_a, t_t = (float(v) for v in done.stdout.split())
             values = np.fromfile(work / "out.bin")

@@ -38,7 +38,7 @@ def main(argv=None):
 
     names = args.only or list(gasing.models.BUNDLED)
     print(f"gasing output benchmark (numeric={args.numeric}); goal: each format <= {GOAL:.0f} s once derived")
-    print(f"  {platform.processor() or platform.machine()}, {os.cpu_count()} cpus; python {platform.python_version()}, "
+    print(f"  {platform.processor() or platform.machine()}, {os.cpu_count()} cpus, load average {', '.join(f'{x:.1f}' for x in os.getloadavg())}; python {platform.python_version()}, "
           f"gasing {gasing.__version__}, sympy {sympy.__version__}")
     formats = {
         "text": lambda an, src: cli._text(an),

@@ -58,7 +58,7 @@ def main(argv=None):
     import sympy
 
     print(f"gasing start-up benchmark, median of {args.repeat} fresh processes")
-    print(f"  {platform.processor() or platform.machine()}, {os.cpu_count()} cpus; python {platform.python_version()}, "
+    print(f"  {platform.processor() or platform.machine()}, {os.cpu_count()} cpus, load average {', '.join(f'{x:.1f}' for x in os.getloadavg())}; python {platform.python_version()}, "
           f"sympy {sympy.__version__}, numpy {numpy.__version__}; command {' '.join(command)}")
     base_cpu, base_wall = measure([py, "-c", "pass"], args.repeat)
     print(f"  python -c pass                           : {base_cpu * 1e3:7.1f} ms CPU  {base_wall * 1e3:7.1f} ms wall")

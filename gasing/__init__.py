@@ -12,6 +12,7 @@ The public names are imported on first use (PEP 562), so ``import gasing`` — a
 
 from importlib import import_module
 
+from ._version import __version__
 from .errors import (
     ConfigurationError,
     DegenerateLegError,
@@ -45,22 +46,11 @@ _LAZY = {
 _SUBMODULES = frozenset({"models", "paper", "algebra", "mechanism", "singularity", "export", "cli", "errors", "listing"})
 
 
-def _version():
-    from importlib.metadata import PackageNotFoundError, version
-
-    try:
-        return version("gasing")
-    except PackageNotFoundError:  # pragma: no cover - running from a source tree
-        return "0.1.0"
-
-
 def __getattr__(name):
     if name in _LAZY:
         value = getattr(import_module(_LAZY[name], __name__), name)
     elif name in _SUBMODULES:
         value = import_module("." + name, __name__)
-    elif name == "__version__":
-        value = _version()
     else:
         raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
     globals()[name] = value  # once imported, an ordinary attribute
@@ -68,4 +58,4 @@ def __getattr__(name):
 
 
 def __dir__():
-    return sorted(set(globals()) | set(__all__) | {"__version__"})
+    return sorted(set(globals()) | set(__all__))

@@ -62,16 +62,29 @@ class _Parser(argparse.ArgumentParser):
         raise _UsageError(f"{message} (see `{self.prog} --help`)")
 
 
+def _sympy_version():
+    """sympy's version without importing sympy (its release.py), else from its metadata."""
+    import importlib.util
+    import re
+
+    spec = importlib.util.find_spec("sympy")
+    for folder in (spec.submodule_search_locations or []) if spec else []:
+        try:
+            with open(os.path.join(folder, "release.py"), encoding="utf-8") as f:
+                found = re.search(r"""__version__\s*=\s*["']([^"']+)["']""", f.read())
+        except OSError:
+            continue
+        if found:
+            return found.group(1)
+    from importlib.metadata import version  # pragma: no cover - an unusual sympy layout
+
+    return version("sympy")
+
+
 def _version():
-    from importlib.metadata import PackageNotFoundError, version
+    from ._version import __version__
 
-    try:
-        sympy = version("sympy")
-    except PackageNotFoundError:  # pragma: no cover - sympy is a dependency
-        sympy = "?"
-    from . import __version__
-
-    return f"gasing {__version__} (sympy {sympy})"
+    return f"gasing {__version__} (sympy {_sympy_version()})"
 
 
 class _VersionAction(argparse.Action):

@@ -9,8 +9,8 @@ shipped in ``gasing/specs`` is read with :mod:`tomllib` for its ``name`` and
 
 from __future__ import annotations
 
+import os
 import tomllib
-from importlib import resources
 
 __all__ = ["BUILT_IN", "bundled"]
 
@@ -26,10 +26,10 @@ def bundled():
     """``[(name, description)]``: the Python-built mechanisms, then the bundled spec files
     (sorted by file name)."""
     out = list(BUILT_IN)
-    specs = resources.files(__package__).joinpath("specs")
-    if specs.is_dir():
-        for entry in sorted(specs.iterdir(), key=lambda e: e.name):
-            if entry.name.endswith(".toml"):
-                data = tomllib.loads(entry.read_text(encoding="utf-8"))
-                out.append((str(data.get("name", entry.name[: -len(".toml")])), str(data.get("description", ""))))
+    specs = os.path.join(os.path.dirname(__file__), "specs")
+    names = sorted(f for f in os.listdir(specs) if f.endswith(".toml")) if os.path.isdir(specs) else []
+    for name in names:
+        with open(os.path.join(specs, name), "rb") as f:
+            data = tomllib.load(f)
+        out.append((str(data.get("name", name[: -len(".toml")])), str(data.get("description", ""))))
     return out

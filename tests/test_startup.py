@@ -48,3 +48,12 @@ def test_cli_default_tolerance_is_the_library_one():
     from gasing.singularity.twist import SINGULAR_TOL
 
     assert cli.DEFAULT_TOL == SINGULAR_TOL
+
+
+def test_version_single_source_and_sympy_version_without_import():
+    from importlib.metadata import version
+
+    import sympy
+
+    assert gasing.__version__ == version("gasing")
+    assert cli._sympy_version() == sympy.__version__
