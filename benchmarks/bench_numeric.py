@@ -335,6 +335,18 @@ def main(argv=None):
     print(f"generated numpy module (BLOCK {m.BLOCK})     {rate / 1e6:8.2f} M configurations/s   "
           f"(goal >= {GOALS['numpy'] / 1e6:.0f} M/s: {verdict(rate >= GOALS['numpy'])})")
 
+    # the cost of one ufunc pass over the data in BLOCK-sized, cache-resident buffers
+    blk = np.random.default_rng(1).uniform(0.1, 1.0, (3, m.BLOCK))
+    per_pass = best(lambda: [np.multiply(blk[0], blk[1], blk[2]) for _ in range(n // m.BLOCK)], repeat) / n
+    per_tan = best(lambda: [np.tan(blk[0], blk[2]) for _ in range(n // m.BLOCK)], repeat) / n
+    program0 = codegen.plan(gasing.analyze(gasing.models.rrprr_3sps()), which=("condition",))
+    ops0 = program0.operations("condition")
+    passes = program0.flops("condition")
+    floor = passes * per_pass + ops0["tan"] * per_tan
+    print(f"  one ufunc pass in BLOCK buffers: {per_pass * 1e9:.2f} ns/value (tan {per_tan * 1e9:.2f} ns); the plan's "
+          f"{passes} passes + {ops0['tan']} tan at that cost: {floor * 1e9:.0f} ns, a ceiling of {1 / floor / 1e6:.1f} M/s "
+          f"(measured {t_gen / n * 1e9:.0f} ns)")
+
     an = gasing.analyze(gasing.models.rrprr_3sps())
     syms = an.variables + tuple(an.free_parameters)
     lam = sp.lambdify(syms, an.condition, "numpy", cse=True)
