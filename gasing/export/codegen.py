@@ -9,7 +9,8 @@ parameters (the engine's normal form, DESIGN §3). Code generation works on exac
    two, accurate to a few ulps everywhere);
 2. each polynomial is put in a greedy multivariate Horner form (the generator occurring
    in most terms is factored out first; integer contents are pulled out), trying two
-   tie-breaks and keeping the cheaper;
+   tie-breaks and keeping the cheaper (one tie-break for functions of more than
+   ``TIE_BREAK_TERMS`` terms);
 3. the expression graph of all outputs of a function is hash-consed, so a common
    subexpression is computed once and named ``_x0, _x1, ...`` in order of evaluation.
 
@@ -60,6 +61,9 @@ BLOCK = 8192
 MAX_INLINE_DEPTH = 12
 
 FUNCTIONS = ("condition", "constraint", "closure")
+
+#: Terms of one function above which the Horner form is built with one tie-break, not two.
+TIE_BREAK_TERMS = 5000
 
 
 class CodegenError(GasingError, ValueError):
@@ -402,7 +406,10 @@ def plan(analysis, which=FUNCTIONS):
         exprs, labels = sources[name]
         polys = [_terms(e, syms, subs, declared, f"{name} {label!r}") for e, label in zip(exprs, labels)]
         candidates = []
-        for last_first in (False, True):
+        # both tie-breaks on functions of moderate size; one above TIE_BREAK_TERMS terms, where the
+        # second costs as much again and gains little (0.5 % of the operations on the 3-RPS)
+        tie_breaks = (False, True) if sum(len(p) for p in polys) <= TIE_BREAK_TERMS else (True,)
+        for last_first in tie_breaks:
             graph = _Graph()
             outputs = [_horner(graph, p, len(syms), last_first) for p in polys]
             candidates.append(_schedule(name, labels, graph, outputs, generators, angle_of))
