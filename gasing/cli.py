@@ -343,8 +343,6 @@ def _derive(args, stdout, stderr):
     target = _Target(args.target)
     target.with_parameters(_assignments(args.param, "--param"))
     analysis = _analyze(target, args.numeric, stderr)
-    from .export import codegen, latex
-
     command = _command_line(args)
     try:
         with _progress(f"writing {args.format}", stderr):
@@ -353,11 +351,17 @@ def _derive(args, stdout, stderr):
             elif args.format == "json":
                 text = _json_derive(analysis, target.source)
             elif args.format == "latex":
+                from .export import codegen, latex
+
                 header = codegen.header_lines(target.source, command)
                 text = latex.document(analysis, header) if args.output else latex.equations_latex(analysis)
             elif args.format == "python":
+                from .export import codegen
+
                 text = codegen.python_source(analysis, target.source, command)
             else:
+                from .export import codegen
+
                 text = codegen.c_source(analysis, target.source, command)
     except GasingError as e:
         raise GasingError(target.explain(e)) from None
