@@ -31,5 +31,5 @@ def bundled():
     for name in names:
         with open(os.path.join(specs, name), "rb") as f:
             data = tomllib.load(f)
-        out.append((str(data.get("name", name[: -len(".toml")])), str(data.get("description", ""))))
+        out.append((name[: -len(".toml")], str(data.get("description", ""))))  # the name `derive` takes
     return out

@@ -40,7 +40,10 @@ def test_import_gasing_is_light_and_names_resolve():
 
 def test_listing_is_the_bundled_mechanisms():
     """The data `gasing list` reads names every bundled mechanism with its description."""
-    assert dict(listing.bundled()) == {name: models.bundled(name).description for name in models.BUNDLED}
+    expected = {name: models.bundled(name).description for name in models.BUNDLED}
+    assert dict(listing.bundled()) == expected, (
+        "gasing/listing.py BUILT_IN (or a spec's description) is out of step with gasing.models: update it"
+    )
     assert len(listing.bundled()) == len(models.BUNDLED)
 
 
