@@ -54,28 +54,14 @@ def constant_angles(mechanism, values=None):
 @functools.lru_cache(maxsize=None)
 def _generic_terms():
     """Poly term lists of the galgebra action matrices: shipped as data
-    (:mod:`gasing.algebra.tables`, tested equal to what galgebra computes), with the
-    coefficients converted to the ground field once."""
-    t = tables.generic_terms()
-
-    def entries(terms):
-        return [(monom, sp.QQ.convert(c)) for monom, c in terms]
-
-    return {
-        "rot_line": [[entries(e) for e in row] for row in t["rot_line"]],
-        "rot_point": [[entries(e) for e in row] for row in t["rot_point"]],
-        "tr_line": [[entries(e) for e in row] for row in t["tr_line"]],
-        "tr_offset": [entries(e) for e in t["tr_offset"]],
-    }
+    (:mod:`gasing.algebra.tables`, tested equal to what galgebra computes)."""
+    return tables.generic_terms()
 
 
 def _instantiate(terms, values, one):
-    """The entry ``sum coeff * prod values**monom`` in the ring; terms with a zero value skipped."""
     out = 0 * one
     for monom, coeff in terms:
-        if any(e and not v for v, e in zip(values, monom)):
-            continue
-        term = one * coeff
+        term = one * sp.QQ.convert(coeff)
         for v, e in zip(values, monom):
             if e:
                 term = term * v**e
