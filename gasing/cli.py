@@ -235,14 +235,15 @@ class _Target:
     def explain(self, error):
         return self.spec.explain(error) if self.spec else f"{self.source}: {error}"
 
-    def with_parameters(self, values):
+    def with_parameters(self, given):
         known = {p.name for p in self.mechanism.parameters}
-        unknown = sorted(set(values) - known)
+        unknown = sorted(set(given) - known)
         if unknown:
             raise GasingError(
-                f"{self.source}: unknown parameter {', '.join(unknown)}; parameters are {', '.join(sorted(known)) or 'none'}"
+                f"{shorten(self.source)}: unknown parameter {shorten(', '.join(unknown))}; "
+                f"parameters are {', '.join(sorted(known)) or 'none'}"
             )
-        self.mechanism = self.mechanism.with_parameters(**values) if values else self.mechanism
+        self.mechanism = self.mechanism.with_parameters(**given) if given else self.mechanism
 
 
 def _exists(name):

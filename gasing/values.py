@@ -23,9 +23,6 @@ from __future__ import annotations
 import math
 import numbers
 
-import numpy as np
-import sympy as sp
-
 from .errors import ArgumentTypeError, ConfigurationError
 from .export.escape import shorten
 
@@ -43,6 +40,9 @@ def exact(value, what, limit=VALUE_LIMIT):
     """A value as an exact sympy number (a string is parsed by the safe expression
     language); raises :class:`ConfigurationError` for a value that is not a finite real
     number within ``limit`` (:data:`VALUE_LIMIT`), :class:`ArgumentTypeError` for another type."""
+    import numpy as np  # here, not at import: the command line imports this module
+    import sympy as sp
+
     from .mechanism import expr
 
     if isinstance(value, (bool, np.bool_)):
@@ -95,7 +95,7 @@ def _check_range(x, what, limit=VALUE_LIMIT):
 
 def tolerance(value, what="tol"):
     """A relative singular-value tolerance: a number strictly between 0 and 1."""
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+    if isinstance(value, bool) or type(value).__name__ == "bool_" or not isinstance(value, numbers.Real):
         raise ArgumentTypeError(f"{what}: expected a number between 0 and 1, got {shorten(repr(value))}")
     x = float(value)
     if not (0.0 < x < 1.0):
