@@ -281,6 +281,7 @@ def c_top_level_functions(preprocessed):
 
 
 def assert_header_defines_exactly(header_text, program, tmp_path):
+    assert CC, "no C compiler: CI must have one (cc) to check the generated headers"
     functions, macros = codegen.c_definitions(program)
     (tmp_path / "gen.h").write_text(header_text, encoding="utf-8")
     (tmp_path / "empty.h").write_text("")
@@ -433,3 +434,12 @@ def test_any_name_generates_code_or_is_refused_by_name(name):
         latex.equations_latex(analysis)
     except GasingError as e:
         assert "cannot be printed in LaTeX" in str(e)
+
+
+def test_the_fixed_list_of_builtins_covers_this_python():
+    """The renaming uses a fixed list (the generated text must not depend on the Python that
+    writes it); a newer Python's builtins are added to it here."""
+    import builtins
+
+    assert {n for n in dir(builtins) if not n.startswith("_")} <= escape.PYTHON_BUILTINS
+    assert set(keyword.kwlist) <= escape.PYTHON_RESERVED

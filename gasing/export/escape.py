@@ -35,7 +35,6 @@ True
 
 from __future__ import annotations
 
-import builtins
 import keyword
 import re
 
@@ -197,8 +196,29 @@ C_LIBRARY = frozenset(
 #: Names a C argument must not take (renamed by :func:`safe_names`).
 C_RESERVED = C_KEYWORDS | C_LIBRARY
 
-#: Python keywords, soft keywords and builtins (renamed by :func:`safe_names`).
-PYTHON_RESERVED = frozenset(keyword.kwlist) | frozenset(getattr(keyword, "softkwlist", ())) | frozenset(dir(builtins))
+#: The builtins of Python 3.11-3.13 (a fixed list, so that the generated text does not
+#: depend on the Python that generates it, nor on whether ``site`` added ``exit``, ``help``...).
+PYTHON_BUILTINS = frozenset(
+    """ArithmeticError AssertionError AttributeError BaseException BaseExceptionGroup BlockingIOError
+    BrokenPipeError BufferError BytesWarning ChildProcessError ConnectionAbortedError ConnectionError
+    ConnectionRefusedError ConnectionResetError DeprecationWarning EOFError Ellipsis EncodingWarning
+    EnvironmentError Exception ExceptionGroup False FileExistsError FileNotFoundError FloatingPointError
+    FutureWarning GeneratorExit IOError ImportError ImportWarning IndentationError IndexError
+    InterruptedError IsADirectoryError KeyError KeyboardInterrupt LookupError MemoryError
+    ModuleNotFoundError NameError None NotADirectoryError NotImplemented NotImplementedError OSError
+    OverflowError PendingDeprecationWarning PermissionError ProcessLookupError PythonFinalizationError
+    RecursionError ReferenceError ResourceWarning RuntimeError RuntimeWarning StopAsyncIteration
+    StopIteration SyntaxError SyntaxWarning SystemError SystemExit TabError TimeoutError True TypeError
+    UnboundLocalError UnicodeDecodeError UnicodeEncodeError UnicodeError UnicodeTranslateError
+    UnicodeWarning UserWarning ValueError Warning ZeroDivisionError abs aiter all anext any ascii bin bool
+    breakpoint bytearray bytes callable chr classmethod compile complex copyright credits delattr dict dir
+    divmod enumerate eval exec exit filter float format frozenset getattr globals hasattr hash help hex id
+    input int isinstance issubclass iter len license list locals map max memoryview min next object oct
+    open ord pow print property quit range repr reversed round set setattr slice sorted staticmethod str
+    sum super tuple type vars zip""".split()
+)
+#: Python keywords (3.11-3.13, soft ones included) and builtins (renamed by :func:`safe_names`).
+PYTHON_RESERVED = frozenset(keyword.kwlist) | frozenset({"match", "case", "type", "_"}) | PYTHON_BUILTINS
 
 
 def safe_names(names, reserved, taken=()):
