@@ -238,8 +238,10 @@ def test_a_spec_with_a_repeated_joint_name_names_both_legs(tmp_path):
     path.write_text(text)
     with pytest.raises(gasing.SpecError) as err:
         gasing.read_spec(path)
-    assert str(err.value).startswith(f"{path}: ") and "'1S2'" in str(err.value)
-    assert "leg '1' and leg '2'" in str(err.value)
+    assert str(err.value) == (
+        f"{path}: legs[1].joints[2].name: joint name '1S2' of leg '2' is already used by chain[3] (leg '1'); "
+        "joint names must be unique across the mechanism"
+    )
 
 
 def test_out_of_range_parameters_and_geometry_are_refused_not_misdiagnosed(tmp_path):

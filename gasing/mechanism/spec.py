@@ -244,6 +244,7 @@ class _Reader:
                 raise self.error(_join(path, "name"), f"leg name {leg.name!r} is already used by {where[leg.name]}")
             where[leg.name] = path
             legs.append(leg)
+        self.unique_joint_names(chain_raw, chain, dummies, chain_leg, legs)
         closures = tuple(
             self.closure(c, f"closures[{i + 1}]") for i, c in enumerate(self.array(doc.get("closures", []), "closures"))
         )
@@ -265,6 +266,25 @@ class _Reader:
             extra_variables=tuple(v for v, _ in extra),
         )
         return mechanism, where
+
+    def unique_joint_names(self, chain_raw, chain, dummies, chain_leg, legs):
+        """Joint names are unique across the mechanism: a repeated one names both places."""
+        seen = {}
+        motions = [i for i, el in enumerate(chain_raw) if el.get("kind") in ("R", "P")]
+        places = [(el.name or el.variable.name, f"chain[{i + 1}]", chain_leg) for i, el in zip(motions, (
+            el for el in chain if isinstance(el, (Revolute, Prismatic))))]
+        places += [(d.name, f"chain_dummies[{i + 1}].name", chain_leg) for i, d in enumerate(dummies)]
+        for k, leg in enumerate(legs):
+            places += [(j.name, f"legs[{k + 1}].joints[{i + 1}].name", leg.name) for i, j in enumerate(leg.joints)]
+        for name, path, leg in places:
+            if name in seen:
+                first, first_leg = seen[name]
+                raise self.error(
+                    path,
+                    f"joint name {_short(name)} of leg {_short(leg)} is already used by {first} (leg "
+                    f"{_short(first_leg)}); joint names must be unique across the mechanism",
+                )
+            seen[name] = (path, leg)
 
     def parameters(self, raw):
         if not isinstance(raw, dict):
