@@ -14,12 +14,15 @@ from importlib import import_module
 
 from ._version import __version__
 from .errors import (
+    ArgumentTypeError,
     ConfigurationError,
+    DummyInSpanError,
     DegenerateLegError,
     GasingError,
     MechanismError,
     NotSingularError,
     SpecError,
+    UnknownNameError,
 )
 
 __all__ = [
@@ -27,7 +30,7 @@ __all__ = [
     "Mechanism", "Leg", "Joint", "Revolute", "Prismatic", "Translate", "Rotate",
     "Distance", "Plane", "Cross", "LEG", "Variable", "symbol",
     "GasingError", "MechanismError", "DegenerateLegError", "SpecError",
-    "ConfigurationError", "NotSingularError",
+    "ConfigurationError", "NotSingularError", "ArgumentTypeError", "UnknownNameError", "DummyInSpanError",
 ]
 
 #: Lazily imported public name -> the module that defines it.
