@@ -46,7 +46,7 @@ _LAZY = {
     ),
 }
 #: Lazily imported submodules.
-_SUBMODULES = frozenset({"models", "paper", "algebra", "mechanism", "singularity", "export", "cli", "errors", "listing"})
+_SUBMODULES = frozenset({"models", "paper", "algebra", "mechanism", "singularity", "export", "cli", "errors", "listing", "values"})
 
 
 def __getattr__(name):
