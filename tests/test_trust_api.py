@@ -227,7 +227,8 @@ def test_bundled_models_and_derivations_have_unique_joint_names():
     mechanisms = [models.bundled(n) for n in models.BUNDLED]
     mechanisms += [gasing.read_spec(p).mechanism for p in sorted(DERIVATIONS.glob("**/*.toml"))]
     for m in mechanisms:
-        names = [el.name or el.variable.name for el in m.chain if hasattr(el, "variable")]
+        names = [el.name or el.variable.name for el in m.chain if getattr(el, "variable", None) is not None
+                 and hasattr(el, "name")]  # joints (a free Translate/Rotate has a variable but no name)
         names += [j.name for j in m.chain_dummies] + [j.name for leg in m.legs for j in leg.joints]
         assert len(names) == len(set(names)), m.name
 
@@ -238,8 +239,10 @@ def test_a_spec_with_a_repeated_joint_name_names_both_legs(tmp_path):
     path.write_text(text)
     with pytest.raises(gasing.SpecError) as err:
         gasing.read_spec(path)
-    assert str(err.value).startswith(f"{path}: ") and "'1S2'" in str(err.value)
-    assert "leg '1' and leg '2'" in str(err.value)
+    assert str(err.value) == (
+        f"{path}: legs[1].joints[2].name: joint name '1S2' of leg '2' is already used by chain[3] (leg '1'); "
+        "joint names must be unique across the mechanism"
+    )
 
 
 def test_out_of_range_parameters_and_geometry_are_refused_not_misdiagnosed(tmp_path):

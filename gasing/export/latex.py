@@ -20,7 +20,7 @@ import sympy as sp
 from .. import paper
 from ..errors import GasingError, MechanismError
 from ..paper import notation
-from . import escape, linebreak
+from . import escape, linebreak, printing
 
 __all__ = ["analysis_latex", "factored_latex", "polynomial_latex", "equations_latex", "document", "text"]
 
@@ -41,15 +41,21 @@ _NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 
 
 def _printer_latex(expr):
-    # a fresh call per expression, no global printing state; sympy prints a symbol's
-    # name as it is, so a name must be a plain identifier (what a spec file allows)
+    # a fresh call per expression, no global printing state; polynomials are printed term
+    # by term (the same text as sympy's, without its cost per term)
+    _check_names(expr)
+    return printing.latex(expr)
+
+
+def _check_names(expr):
+    """sympy prints a symbol's name as it is, so a name must be a plain identifier (what a
+    spec file allows)."""
     for s in sp.sympify(expr).free_symbols:
         if not _NAME.match(s.name):
             raise GasingError(
                 f"name {escape.shorten(repr(s.name))} cannot be printed in LaTeX: "
                 "a name is a letter, then letters, digits or _"
             )
-    return sp.latex(expr, order="lex")
 
 
 def factored_latex(analysis):
@@ -71,11 +77,12 @@ def analysis_latex(analysis):
 
 
 def _terms_latex(expr):
-    expr = sp.expand(expr)
-    terms = expr.as_ordered_terms(order="lex") if expr.is_Add else [expr]
+    """The LaTeX of each term of an expanded polynomial, signed, in sympy's order."""
+    if printing.ordered_terms(expr) is None:  # not expanded yet
+        expr = sp.expand(expr)
+    _check_names(expr)
     out = []
-    for i, t in enumerate(terms):
-        body = _printer_latex(t)
+    for i, body in enumerate(printing.latex_terms(expr)):
         out.append(body if not i or body.startswith("-") else "+ " + body)
     return out
 

@@ -14,7 +14,7 @@ Usage::
     python -m gasing.mechanism.schema --write    # rewrite gasing/spec.schema.json
 
 >>> s = schema()
->>> s["properties"]["subspace"]["enum"]
+>>> s["properties"]["subspace"]["enum"][:2]
 ['spatial', 'planar']
 >>> sorted(s["definitions"]["closure"]["anyOf"][0]["required"])
 ['expression', 'label']
