@@ -80,3 +80,9 @@ def test_no_png_without_matplotlib(monkeypatch):
 
     monkeypatch.setattr(builtins, "__import__", no_matplotlib)
     assert display.drawing_png(gasing.analyze(models.four_bar(), numeric=True)) is None
+
+
+def test_three_rps_draws():
+    pytest.importorskip("matplotlib")
+    png = models.three_rps()._repr_png_()
+    assert png is not None and png[:8] == b"\x89PNG\r\n\x1a\n"

@@ -13,7 +13,7 @@ import numpy as np
 import sympy as sp
 
 from ...errors import ConfigurationError
-from ...mechanism.model import Revolute
+from ...mechanism.model import Prismatic, Revolute
 from ...singularity.numeric import complement_basis, relative_rank_gap
 from ...singularity.twist import SINGULAR_TOL, embed
 
@@ -189,7 +189,7 @@ def joint_axes(analysis, config):
     prefixes, _ = kin.chain_motions()
     names, elements = [], []
     for i, el in enumerate(mech.chain):
-        if hasattr(el, "variable"):
+        if isinstance(el, (Revolute, Prismatic)):  # the joints (a free translate/rotate has a variable, no name)
             names.append(el.name or el.variable.name)
             p = el.point if isinstance(el, Revolute) else (0, 0, 0)
             elements.append(prefixes[i].point(kin.vector(p, f"chain[{i}]")))
