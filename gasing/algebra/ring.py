@@ -256,6 +256,15 @@ def evaluate_float(p, values):
     """The value of a ring element at float generator values (scalars or arrays)."""
     if not isinstance(p, Poly):
         return float(p)
+    if len(p.p) <= 8 and all(isinstance(v, float) for v in values):
+        total = 0.0
+        for monom, coeff in p.iterterms():
+            t = float(coeff)
+            for v, e in zip(values, monom):
+                if e:
+                    t *= v**e
+            total += t
+        return total
     E, C = p.float_arrays()
     if not len(C):
         return 0.0 * np.asarray(values[0] if values else 0.0, dtype=float)
@@ -376,6 +385,7 @@ class TrigRing:
             self._back[sp.Symbol(f"cosk_{i}")] = sp.cos(a)
             self._back[sp.Symbol(f"sink_{i}")] = sp.sin(a)
         self._atoms = [self._back[g] for g in self.gen_symbols]
+        self._expr_cache = {}
         self.zero = Poly(self.ctx.constant(0), self)
         self.one = Poly(self.ctx.constant(1), self)
 
@@ -440,6 +450,14 @@ class TrigRing:
         """Convert a sympy expression (polynomial in sin/cos of the angles, the
         lengths, the parameters, the radicals and the constant angles) into the normal form."""
         expr = sp.sympify(expr)
+        hit = self._expr_cache.get(expr)
+        if hit is not None:
+            return hit
+        out = self._from_expr(expr, where)
+        self._expr_cache[expr] = out
+        return out
+
+    def _from_expr(self, expr, where):
         if expr.is_Number:
             return self.ground(expr) if expr.is_Rational else self._bad(expr, where)
         trig = [a for a in expr.atoms(sp.sin, sp.cos) if a.args[0].free_symbols]

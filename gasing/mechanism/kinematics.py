@@ -12,9 +12,11 @@ from __future__ import annotations
 
 import functools
 
+import flint
 import sympy as sp
 
 from ..algebra import pga
+from ..algebra.ring import Poly
 from ..errors import MechanismError
 from .model import LEG, Cross, Prismatic, Revolute, Rotate, Translate
 
@@ -68,7 +70,25 @@ def _generic_terms():
     }
 
 
+_COMPILED = {}
+
+
+def _compiled(terms, nvars):
+    """The term list as one python-flint polynomial in ``nvars`` generic generators (cached)."""
+    hit = _COMPILED.get(id(terms))
+    if hit is None:
+        ctx = flint.fmpq_mpoly_ctx.get(("_g", nvars), "lex")
+        poly = ctx.from_dict({tuple(m): flint.fmpq(int(c.p), int(c.q)) for m, c in terms}) if terms else ctx.constant(0)
+        hit = _COMPILED[id(terms)] = (terms, poly)  # the terms are kept alive with their id
+    return hit[1]
+
+
 def _instantiate(terms, values, one):
+    """An entry of an action matrix at the given ring values (one composition in FLINT)."""
+    ring = getattr(one, "R", None)
+    if ring is not None and ring.ngens:
+        images = [v.p if isinstance(v, Poly) else ring.ground(v).p for v in values]
+        return Poly(_compiled(terms, len(values)).compose(*images, ctx=ring.ctx), ring)
     out = 0 * one
     for monom, coeff in terms:
         term = one * sp.QQ.convert(coeff)

@@ -443,7 +443,7 @@ class Mechanism:
         for leg in self.legs:
             if not isinstance(leg, Leg):
                 raise MechanismError(f"mechanism {self.name!r}: {leg!r} is not a Leg")
-        leg_names = [self.chain_leg] + [leg.name for leg in self.legs]
+        leg_names = ([self.chain_leg] if self.has_generating_leg else []) + [leg.name for leg in self.legs]
         if len(set(leg_names)) != len(leg_names):
             raise MechanismError(f"mechanism {self.name!r}: repeated leg names {leg_names}")
         seen = set()

@@ -1,7 +1,8 @@
 """Mechanism spec files: a TOML description read into a :class:`~gasing.mechanism.Mechanism`.
 
 A spec file says in TOML what the Python classes of :mod:`gasing.mechanism.model` say
-in code, key for key: ``name``, ``description``, ``subspace``, ``chain_leg``, the
+in code, key for key: ``name``, ``description``, ``subspace`` (``spatial``, ``planar`` or
+``spherical``, with its ``center``), ``chain_leg``, the
 ``[parameters]`` with their defaults, the pose ``[[chain]]`` (the generating leg), its
 ``[[chain_dummies]]``, the anchored ``[[legs]]`` with their ``[[legs.joints]]``, the
 ``[[closures]]`` (distance, plane or expression) and the ``[extra_variables]``. Values are numbers or strings in the
@@ -32,7 +33,7 @@ Unknown keys are errors, so that a typo is never silently ignored.
 >>> parse_spec('name = "x"\\nchian = []', "typo.toml")
 Traceback (most recent call last):
 ...
-gasing.errors.SpecError: typo.toml: chian: unknown key; expected one of chain, chain_dummies, chain_leg, closures, description, extra_variables, legs, name, parameters, subspace
+gasing.errors.SpecError: typo.toml: chian: unknown key; expected one of center, chain, chain_dummies, chain_leg, closures, description, extra_variables, legs, name, parameters, subspace
 """
 
 from __future__ import annotations
@@ -73,14 +74,15 @@ NAME_PATTERN = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 _GENERATOR_PREFIXES = ("cos_", "sin_", "sqrt_")
 
 _TOP_KEYS = (
-    "name", "description", "subspace", "chain_leg", "parameters", "chain",
+    "name", "description", "subspace", "center", "chain_leg", "parameters", "chain",
     "chain_dummies", "legs", "closures", "extra_variables",
 )
 _CHAIN_KEYS = {
     "R": ("kind", "name", "variable", "axis", "point", "role"),
     "P": ("kind", "name", "variable", "axis", "role"),
-    "translate": ("kind", "vector"),
-    "rotate": ("kind", "axis", "angle"),
+    # constant: vector / angle; free (a coordinate of a free pose): axis and variable
+    "translate": ("kind", "vector", "axis", "variable"),
+    "rotate": ("kind", "axis", "angle", "variable"),
 }
 _JOINT_KEYS = {
     "R": ("kind", "name", "role", "frame", "point", "axis"),
@@ -230,7 +232,8 @@ class _Reader:
             for i, j in enumerate(self.array(doc.get("chain_dummies", []), "chain_dummies"))
         )
         chain_leg = str(self.text(doc.get("chain_leg", "1"), "chain_leg"))
-        legs, where = [], {chain_leg: "chain"}
+        generating = any(getattr(el, "free", None) is None for el in chain if not isinstance(el, (Translate, Rotate)))
+        legs, where = [], ({chain_leg: "chain"} if generating else {})
         for i, raw in enumerate(self.array(doc.get("legs", []), "legs")):
             path = f"legs[{i + 1}]"
             leg = self.leg(raw, path)
@@ -244,6 +247,9 @@ class _Reader:
         name = self.text(doc.get("name", default_name), "name")
         description = self.text(doc.get("description", ""), "description")
         subspace = self.text(doc.get("subspace", "spatial"), "subspace", SUBSPACES)
+        center = self.vector(doc["center"], "center") if "center" in doc else (0, 0, 0)
+        if "center" in doc and subspace != "spherical":
+            raise self.error("center", 'a center belongs to a spherical mechanism (subspace = "spherical")')
         mechanism = self.build(
             "",
             Mechanism,
@@ -257,6 +263,7 @@ class _Reader:
             subspace=subspace,
             closures=closures,
             extra_variables=tuple(v for v, _ in extra),
+            center=center,
         )
         return mechanism, where
 
@@ -280,7 +287,7 @@ class _Reader:
         found = {}
         for i, el in enumerate(chain_raw):
             path = f"chain[{i + 1}]"
-            if isinstance(el, dict) and el.get("kind") in ("R", "P") and "variable" in el:
+            if isinstance(el, dict) and el.get("kind") in ("R", "P", "translate", "rotate") and "variable" in el:
                 name = self.identifier(el["variable"], f"{path}.variable")
                 if name in found:
                     raise self.error(f"{path}.variable", f"{name!r} is already the variable of {found[name]}")
@@ -328,9 +335,19 @@ class _Reader:
                 name=self.text(raw.get("name", ""), _join(path, "name")),
             )
         if kind == "translate":
-            self.table(raw, path, _CHAIN_KEYS[kind], ("vector",))
+            if "variable" in raw:  # free: a coordinate of the platform pose
+                self.table(raw, path, ("kind", "axis", "variable"), ("axis", "variable"))
+                return self.build(
+                    path, Translate, axis=self.vector(raw["axis"], _join(path, "axis")), variable=self.names[raw["variable"]]
+                )
+            self.table(raw, path, ("kind", "vector"), ("vector",))
             return self.build(path, Translate, self.vector(raw["vector"], _join(path, "vector")))
-        self.table(raw, path, _CHAIN_KEYS[kind], ("axis", "angle"))
+        if "variable" in raw:
+            self.table(raw, path, ("kind", "axis", "variable"), ("axis", "variable"))
+            return self.build(
+                path, Rotate, self.vector(raw["axis"], _join(path, "axis")), variable=self.names[raw["variable"]]
+            )
+        self.table(raw, path, ("kind", "axis", "angle"), ("axis", "angle"))
         return self.build(
             path, Rotate, self.vector(raw["axis"], _join(path, "axis")), self.value(raw["angle"], _join(path, "angle"))
         )

@@ -377,7 +377,10 @@ def _leg_blade(mechanism, ring, kin, values, leg_system, roles=("passive",)):
     if not keys_p:
         screws = [leg_system.screws[i] for i in idx]
         blade = exterior.complement(exterior.wedge_vectors(screws, ring.zero), n)
-        return {k: ring.reduce(v) for k, v in blade.items() if v}, ring.one
+        # the content of the unreduced coordinates first: reducing by r² = k (or c² + s² = 1)
+        # can hide a common factor that is plain in the products themselves
+        blade, g = split_content(ring, {k: v for k, v in blade.items() if v})
+        return {k: ring.reduce(v) for k, v in blade.items()}, ring.reduce(g)
     extra = [sp.Symbol(f"_P{i}{c}") for i in range(len(keys_p)) for c in "xyz"]
     aux = ring.extended(extra)
     aux_kin = Kinematics(mechanism, aux, values)
@@ -393,7 +396,7 @@ def _leg_blade(mechanism, ring, kin, values, leg_system, roles=("passive",)):
     blade = exterior.complement(exterior.wedge_vectors(screws, aux.zero), n)
     # the content on the generic symbols first (where the gcd is cheap and exact), then
     # the real world coordinates of the platform points substituted in both parts
-    blade, g = split_content(aux, {k: aux.reduce(v) for k, v in blade.items() if v})
+    blade, g = split_content(aux, {k: v for k, v in blade.items() if v})
     world = {}
     for i, k in enumerate(keys_p):
         for c, x in zip("xyz", platform.point(kin.vector(k, f"leg {leg.name!r}"))):

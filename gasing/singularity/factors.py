@@ -372,6 +372,7 @@ def factorise(derivation, evaluator):
     ratio = sp.nsimplify(ring.to_expr(ring.reduce(numbers)))
     if ratio != 1:
         out.append(Factor(ratio, 1, "constant", "constant"))
-    rest = sorted((fac for _, fac in merged), key=lambda fac: (ORDER[fac.kind], len(str(fac.expr)), str(fac.expr)))
+    # deterministic order: kind, then size, then the polynomial's own text (no sympy printing)
+    rest = [fac for _, fac in sorted(merged, key=lambda qf: (ORDER[qf[1].kind], len(qf[0]), str(qf[0]), qf[1].meaning))]
     essential_polys = [(f, fac.multiplicity) for f, fac in merged if fac.kind == "essential"]
     return out + rest, essential_polys
