@@ -39,3 +39,8 @@ class ConfigurationError(GasingError, ValueError):
 
 class NotSingularError(ConfigurationError):
     """Asked for the uncontrollable motion at a configuration that is not singular."""
+
+
+class NoSingleConditionError(MechanismError):
+    """A redundantly actuated mechanism has no single singularity polynomial: its singular
+    set is where all of ``Analysis.conditions`` vanish together."""

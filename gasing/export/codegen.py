@@ -369,14 +369,16 @@ def plan(analysis, which=FUNCTIONS):
     syms += [v.symbol for v in variables if v.kind == "length"] + list(free)
     generators = tuple(s.name for s in syms)
     declared = {v.symbol for v in variables} | set(free)
+    which = _conditions_instead(analysis, which)
     sources = {
-        "condition": ([analysis.condition], ["condition"]),
-        "constraint": (list(analysis.constraint), [f"constraint[{i}]" for i in range(len(analysis.constraint))]),
-        "closure": ([c for _, c in analysis.closures], [label for label, _ in analysis.closures]),
+        "condition": lambda: ([analysis.condition], ["condition"]),
+        "conditions": lambda: (list(analysis.conditions), [f"conditions[{i}]" for i in range(len(analysis.conditions))]),
+        "constraint": lambda: (list(analysis.constraint), [f"constraint[{i}]" for i in range(len(analysis.constraint))]),
+        "closure": lambda: ([c for _, c in analysis.closures], [label for label, _ in analysis.closures]),
     }
     functions = {}
     for name in which:
-        exprs, labels = sources[name]
+        exprs, labels = sources[name]()
         polys = [_terms(e, syms, subs, declared, f"{name} {label!r}") for e, label in zip(exprs, labels)]
         candidates = []
         for last_first in (False, True):
@@ -394,6 +396,14 @@ def plan(analysis, which=FUNCTIONS):
         functions=functions,
         notes=tuple(_note(f) for f in analysis.factors if f.kind != "essential"),
     )
+
+
+def _conditions_instead(analysis, which):
+    """``conditions(*q)`` (shape (K, ...)) in place of ``condition`` when a redundantly
+    actuated mechanism has no single polynomial (DESIGN §7)."""
+    if "condition" in which and analysis.redundancy != "none" and len(analysis.conditions) > 1:
+        return tuple("conditions" if name == "condition" else name for name in which)
+    return which
 
 
 def _note(factor):
@@ -526,6 +536,7 @@ _PYTHON_DOCS = {
     "condition": "Zero exactly at the singular configurations: a float, or an array of the broadcast shape.",
     "constraint": "The expressions vanishing together at constraint singularities, stacked along axis 0.",
     "closure": "The loop-closure residuals, stacked along axis 0 (zero where the mechanism assembles).",
+    "conditions": "The polynomials vanishing together exactly at the singular configurations, stacked along axis 0.",
 }
 
 
@@ -628,6 +639,7 @@ _C_DOCS = {
     "condition": "Zero exactly at the singular configurations",
     "constraint": "The COUNT expressions vanishing together at constraint singularities, written to out",
     "closure": "The COUNT loop-closure residuals (zero where the mechanism assembles), written to out",
+    "conditions": "The COUNT polynomials vanishing together exactly at the singular configurations, written to out",
 }
 
 

@@ -394,6 +394,9 @@ class Mechanism:
         Configuration variables beyond the chain's (leg-internal ones).
     center : 3-vector
         The fixed point of a spherical mechanism (default the origin).
+    redundant_actuation : bool
+        More drives than degrees of freedom on purpose: the condition is then the set of
+        maximal minors that vanish together (otherwise extra drives are an error).
     """
 
     name: str
@@ -407,6 +410,7 @@ class Mechanism:
     extra_variables: tuple = ()
     description: str = ""
     center: tuple = (0, 0, 0)
+    redundant_actuation: bool = False
 
     def __post_init__(self):
         object.__setattr__(self, "chain", tuple(self.chain))

@@ -33,7 +33,7 @@ Unknown keys are errors, so that a typo is never silently ignored.
 >>> parse_spec('name = "x"\\nchian = []', "typo.toml")
 Traceback (most recent call last):
 ...
-gasing.errors.SpecError: typo.toml: chian: unknown key; expected one of center, chain, chain_dummies, chain_leg, closures, description, extra_variables, legs, name, parameters, subspace
+gasing.errors.SpecError: typo.toml: chian: unknown key; expected one of center, chain, chain_dummies, chain_leg, closures, description, extra_variables, legs, name, parameters, redundant_actuation, subspace
 """
 
 from __future__ import annotations
@@ -74,7 +74,7 @@ NAME_PATTERN = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 _GENERATOR_PREFIXES = ("cos_", "sin_", "sqrt_")
 
 _TOP_KEYS = (
-    "name", "description", "subspace", "center", "chain_leg", "parameters", "chain",
+    "name", "description", "subspace", "center", "redundant_actuation", "chain_leg", "parameters", "chain",
     "chain_dummies", "legs", "closures", "extra_variables",
 )
 _CHAIN_KEYS = {
@@ -84,6 +84,10 @@ _CHAIN_KEYS = {
     "translate": ("kind", "vector", "axis", "variable"),
     "rotate": ("kind", "axis", "angle", "variable"),
 }
+#: The two forms of translate / rotate: a constant motion (a rigid link) or a free one
+#: (a coordinate of a free platform pose, moving the platform without being a joint).
+_CONSTANT_CHAIN_KEYS = {"translate": ("kind", "vector"), "rotate": ("kind", "axis", "angle")}
+_FREE_CHAIN_KEYS = {"translate": ("kind", "axis", "variable"), "rotate": ("kind", "axis", "variable")}
 _JOINT_KEYS = {
     "R": ("kind", "name", "role", "frame", "point", "axis"),
     "P": ("kind", "name", "role", "frame", "axis"),
@@ -152,6 +156,11 @@ class _Reader:
             raise self.error(path, f"expected a string, got {_describe(raw)}")
         if choices is not None and raw not in choices:
             raise self.error(path, f"expected one of {', '.join(choices)}, got {raw!r}")
+        return raw
+
+    def boolean(self, raw, path):
+        if not isinstance(raw, bool):
+            raise self.error(path, f"expected true or false, got {_describe(raw)}")
         return raw
 
     def identifier(self, raw, path):
@@ -264,6 +273,7 @@ class _Reader:
             closures=closures,
             extra_variables=tuple(v for v, _ in extra),
             center=center,
+            redundant_actuation=self.boolean(doc.get("redundant_actuation", False), "redundant_actuation"),
         )
         return mechanism, where
 
@@ -336,18 +346,18 @@ class _Reader:
             )
         if kind == "translate":
             if "variable" in raw:  # free: a coordinate of the platform pose
-                self.table(raw, path, ("kind", "axis", "variable"), ("axis", "variable"))
+                self.table(raw, path, _FREE_CHAIN_KEYS[kind], _FREE_CHAIN_KEYS[kind][1:])
                 return self.build(
                     path, Translate, axis=self.vector(raw["axis"], _join(path, "axis")), variable=self.names[raw["variable"]]
                 )
-            self.table(raw, path, ("kind", "vector"), ("vector",))
+            self.table(raw, path, _CONSTANT_CHAIN_KEYS[kind], _CONSTANT_CHAIN_KEYS[kind][1:])
             return self.build(path, Translate, self.vector(raw["vector"], _join(path, "vector")))
         if "variable" in raw:
-            self.table(raw, path, ("kind", "axis", "variable"), ("axis", "variable"))
+            self.table(raw, path, _FREE_CHAIN_KEYS[kind], _FREE_CHAIN_KEYS[kind][1:])
             return self.build(
                 path, Rotate, self.vector(raw["axis"], _join(path, "axis")), variable=self.names[raw["variable"]]
             )
-        self.table(raw, path, ("kind", "axis", "angle"), ("axis", "angle"))
+        self.table(raw, path, _CONSTANT_CHAIN_KEYS[kind], _CONSTANT_CHAIN_KEYS[kind][1:])
         return self.build(
             path, Rotate, self.vector(raw["axis"], _join(path, "axis")), self.value(raw["angle"], _join(path, "angle"))
         )

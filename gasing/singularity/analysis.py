@@ -17,7 +17,7 @@ import functools
 import numpy as np
 import sympy as sp
 
-from ..errors import ConfigurationError
+from ..errors import ConfigurationError, NoSingleConditionError
 from .derive import derive
 from .factors import Factor, factorise, normalise
 from .numeric import Evaluator
@@ -72,12 +72,18 @@ class Analysis:
         self.variables = tuple(v.symbol for v in self.mechanism.variables)
         self.parameters = dict(self.mechanism.parameters)
         self._evaluator = Evaluator(derivation)
-        self.factors, essential = factorise(derivation, self._evaluator)
-        product = ring.one
-        for f, m in essential:
-            product = product * f**m
-        self._condition = ring.reduce(product) if essential else ring.one
-        self.condition = ring.to_expr(self._condition)
+        self.redundancy = derivation.redundancy
+        if derivation.reduced:
+            self.factors, essential = factorise(derivation, self._evaluator)
+            product = ring.one
+            for f, m in essential:
+                product = product * f**m
+            self._condition = ring.reduce(product) if essential else ring.one
+            self._conditions = [self._condition]
+        else:  # redundant actuation: no single polynomial, the minors vanish together
+            self.factors = ()
+            self._condition = None
+            self._conditions = list(derivation.conditions)
         constraint = []
         seen = set()
         for c in derivation.constraint:
@@ -91,6 +97,31 @@ class Analysis:
         constraint.sort(key=lambda c: (len(c), str(c)))
         self._constraint = constraint
         self.closures = [(label, ring.to_expr(c)) for label, c in derivation.closures]
+
+    @functools.cached_property
+    def condition(self):
+        """The essential singularity polynomial (see the class docstring).
+
+        Raises :class:`~gasing.errors.NoSingleConditionError` for a redundantly actuated
+        mechanism whose singular set is no hypersurface: use :attr:`conditions`.
+        """
+        if self._condition is None:
+            raise NoSingleConditionError(
+                f"mechanism {self.name!r}: redundant {self.redundancy} — no single polynomial vanishes "
+                f"exactly at the singularities; they are where all {len(self._conditions)} polynomials of "
+                "Analysis.conditions vanish together"
+            )
+        return self._d.ring.to_expr(self._condition)
+
+    @functools.cached_property
+    def conditions(self):
+        """The polynomials that vanish together exactly at the singularities: ``[condition]``,
+        or, for redundant actuation without a single polynomial, the maximal minors of the
+        legs' stacked wrenches (DESIGN §7). See :attr:`redundancy`: ``"none"``,
+        ``"constraint"`` or ``"actuation"``."""
+        if self._condition is not None:
+            return [self.condition]
+        return [self._d.ring.to_expr(c) for c in self._conditions]
 
     @functools.cached_property
     def reduced(self):
@@ -166,6 +197,8 @@ class Analysis:
     def terms(self, which="condition"):
         """Number of terms of the expanded polynomial."""
         p = {"condition": self._condition, "reduced": self._d.reduced}[which]
+        if p is None:
+            return sum(len(c) for c in self._conditions)
         return len(p)
 
     def __repr__(self):
@@ -196,7 +229,7 @@ class Analysis:
         fn = sp.lambdify(args, exprs, "numpy", cse=True)
         defaults = {p.name: float(self.parameters[p]) for p in free}
         names = [v.name for v in self.variables]
-        stacked = which in ("constraint", "closure")
+        stacked = which in ("constraint", "closure", "conditions")
 
         def f(*values, **params):
             if len(values) != len(names):
@@ -221,9 +254,13 @@ class Analysis:
             return self.reduced
         if which == "constraint":
             return list(self.constraint)
+        if which == "conditions":
+            return list(self.conditions)
         if which == "closure":
             return [c for _, c in self.closures]
-        raise ValueError(f"which must be 'condition', 'reduced', 'constraint' or 'closure', got {which!r}")
+        raise ValueError(
+            f"which must be 'condition', 'conditions', 'reduced', 'constraint' or 'closure', got {which!r}"
+        )
 
     def _config(self, config):
         out = {}
@@ -273,7 +310,8 @@ class Analysis:
         cfg = self._config(config)
         self._check_closure(cfg)
         vals = self._evaluator.generator_values(cfg)
-        cond = float(self._evaluator.function("condition", self._condition)(*vals))
+        conds = [float(self._evaluator.function(("conditions", i), c)(*vals)) for i, c in enumerate(self._conditions)]
+        cond = conds[0] if self._condition is not None else None
         screws = self._evaluator.screws(cfg)
         legs = leg_singularities(self._d, screws)
         gap = relative_rank_gap(wrench_matrix(self._d, screws))
@@ -282,6 +320,7 @@ class Analysis:
         return {
             "singular": gap <= SINGULAR_TOL or bool(legs),
             "condition": cond,
+            "conditions": conds,
             "normalized": gap,
             "constraint": constraint,
             "constraint_singular": cgap is not None and cgap <= SINGULAR_TOL,
