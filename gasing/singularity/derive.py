@@ -594,3 +594,19 @@ def derive(mechanism, numeric=False):
         conditions=conditions if conditions else [reduced],
         redundancy=redundancy,
     )
+
+
+def derive_reduced(mechanism, numeric=False):
+    """The reduced condition alone (a ring element), for like-for-like benchmarks.
+
+    Everything :func:`derive` does up to the wedge of the legs' primitive blades of
+    non-freedom — ring, screws, leg checks, contents — and nothing after it (no constraint
+    blade, closures, parametrisation, factoring or classification). Compare it with a
+    hand-written determinant plus reduction by c² + s² = 1 of the same matrix; the result is
+    that determinant divided by the legs' contents (``ring.to_expr`` gives the expression).
+    """
+    ring, values = build_ring(mechanism, numeric)
+    kin = Kinematics(mechanism, ring, values)
+    systems = _leg_systems(mechanism, ring, kin)
+    _check_legs(mechanism, ring, systems)
+    return reduced_condition(mechanism, ring, kin, values, systems)[0]
