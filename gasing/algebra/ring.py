@@ -130,7 +130,12 @@ class Poly:
             return NotImplemented
 
     def __hash__(self):
-        return hash((tuple(self.p.monoms()), tuple((int(c.p), int(c.q)) for c in self.p.coeffs())))
+        # cheap and consistent with ==: equal polynomials agree on all of these
+        p = self.p
+        if p.is_zero():
+            return 0
+        lc = p.leading_coefficient()
+        return hash((len(p), tuple(int(d) for d in p.degrees()), int(lc.p), int(lc.q)))
 
     def __len__(self):
         return len(self.p)

@@ -84,18 +84,6 @@ class Analysis:
             self.factors = ()
             self._condition = None
             self._conditions = list(derivation.conditions)
-        constraint = []
-        seen = set()
-        for c in derivation.constraint:
-            if not c:
-                continue
-            c = normalise(ring, c)
-            if c in seen:
-                continue
-            seen.add(c)
-            constraint.append(c)
-        constraint.sort(key=lambda c: (len(c), str(c)))
-        self._constraint = constraint
         self.closures = [(label, ring.to_expr(c)) for label, c in derivation.closures]
 
     @functools.cached_property
@@ -127,6 +115,22 @@ class Analysis:
     def reduced(self):
         """The reduced condition itself (Eqs. 21/27), all factors, expanded."""
         return self._d.ring.to_expr(self._d.reduced)
+
+    @functools.cached_property
+    def _constraint(self):
+        """The constraint polynomials (ring elements), primitive, without repeats, sorted."""
+        ring = self._d.ring
+        constraint, seen = [], set()
+        for c in self._d.constraint:
+            if not c:
+                continue
+            c = normalise(ring, c)
+            if c in seen:
+                continue
+            seen.add(c)
+            constraint.append(c)
+        constraint.sort(key=lambda c: (len(c), str(c)))
+        return constraint
 
     @functools.cached_property
     def constraint(self):

@@ -26,6 +26,7 @@ of maximal minors that vanish together (:mod:`.redundancy`).
 
 from __future__ import annotations
 
+import functools
 import math
 import random
 from dataclasses import dataclass, field
@@ -62,8 +63,6 @@ class Derivation:
     contents: dict  # leg index -> g_j (ring element) split off that leg's blade of non-freedom
     base_content: object  # contents[base] (kept for the paper's Eq. 27)
     leg_duals: dict  # leg index -> primitive dual (tuple of ring elements), for a_j = 1 legs
-    constraint: list  # ring elements: coefficients of the wedge of the dummy duals (primitive)
-    constraint_contents: dict  # leg index -> h_j split off that leg's constraint wrenches
     closures: list  # (label, ring element)
     parametrisation: object = None  # content of the free pose's twist basis (or None)
     conditions: list = field(default_factory=list)  # ring elements vanishing together (redundant)
@@ -73,6 +72,23 @@ class Derivation:
     @property
     def dimension(self):
         return self.mechanism.dimension
+
+    @functools.cached_property
+    def _constraint_blade(self):
+        if self.redundancy != "none":
+            return [], {}
+        return constraint_blade(self.mechanism, self.ring, self.kinematics, self.values, self.legs)
+
+    @property
+    def constraint(self):
+        """Ring elements: the coefficients of the wedge of the dummy duals (primitive), Eq. (22).
+        Computed when first asked for (it can be far larger than the reduced condition)."""
+        return self._constraint_blade[0]
+
+    @property
+    def constraint_contents(self):
+        """Leg index -> h_j, split off that leg's constraint wrenches."""
+        return self._constraint_blade[1]
 
 
 def _rng():
@@ -572,10 +588,6 @@ def derive(mechanism, numeric=False):
             "mechanism is singular in every configuration (its legs' passive twist systems always "
             "share a twist)"
         )
-    if redundancy == "none":
-        constraint, constraint_contents = constraint_blade(mechanism, ring, kin, values, systems)
-    else:
-        constraint, constraint_contents = [], {}
     return Derivation(
         mechanism=mechanism,
         ring=ring,
@@ -587,8 +599,6 @@ def derive(mechanism, numeric=False):
         contents=contents,
         base_content=contents.get(base, ring.one),
         leg_duals=leg_duals,
-        constraint=constraint,
-        constraint_contents=constraint_contents,
         closures=closure_equations(mechanism, ring, kin),
         parametrisation=parametrisation_content(mechanism, ring, kin),
         conditions=conditions if conditions else [reduced],
