@@ -351,3 +351,12 @@ def test_generated_code_has_conditions_for_redundant_actuation():
     assert out.shape == (4, 5)
     assert np.allclose(out, an.lambdify("conditions")(*q), rtol=1e-10, atol=1e-12)
     assert "planar_4rpr_conditions(" in codegen.c_source(an)
+
+
+def test_counts_stay_positive_when_dummies_outnumber_the_space():
+    """The 4-RPR described as spatial: 12 dummies in a 6-D space; the message counts the dof."""
+    from dataclasses import replace
+
+    with pytest.raises(gasing.MechanismError, match=r"leave 3 degrees of freedom, so the mechanism needs 3 active") as err:
+        gasing.analyze(replace(planar_4rpr(redundant=False), subspace="spatial"))
+    assert "-" not in str(err.value).split("needs")[-1]

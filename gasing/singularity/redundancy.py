@@ -89,9 +89,9 @@ def redundant_conditions(mechanism, ring, kin, values, systems):
         dummies = sum(len(leg.indices("dummy")) for leg in systems)
         raise MechanismError(
             f"mechanism {mechanism.name!r}: {drives} active and {dummies} dummy joints give {total} duals, "
-            f"but Eq. (15) needs {n} (one per dimension of the {mechanism.subspace} twist space); with these "
-            f"legs the mechanism needs {n - dummies} active joints (it has {dof} degrees of freedom; if "
-            "the extra drives are intended, declare redundant_actuation = true)"
+            f"but Eq. (15) needs {n} (one per dimension of the {mechanism.subspace} twist space); the legs "
+            f"leave {dof} degrees of freedom, so the mechanism needs {dof} active joints (if the extra "
+            "drives are intended, declare redundant_actuation = true)"
         )
     if _generic_rank(mechanism, ring, systems, ("passive",)) < n:
         raise DegenerateLegError(
