@@ -490,16 +490,62 @@ class TrigRing:
             "parameters (with rational coefficients and square roots of rationals)"
         )
 
-    def to_expr(self, p):
-        """The sympy expression of an element, in cos/sin of the angles (built term by term)."""
+    def to_expr(self, p, fast=None):
+        """The sympy expression of an element, in cos/sin of the angles (built term by term).
+
+        Large elements are assembled the way sympy itself would store them — each term's
+        factors and then the terms sorted by sympy's canonical order, so the expression is
+        the same (``==``) as ``Add(*[Mul(...)])`` — without re-deriving assumptions for each
+        product, which is what makes sympy slow on tens of thousands of terms.
+        """
         if not isinstance(p, Poly):  # a plain number
             return to_rational(p) if isinstance(p, flint.fmpq) else sp.sympify(p)
         atoms = self._atoms
+        if fast is None:
+            fast = len(p.p) > 64
+        if not fast:
+            terms = []
+            for monom, coeff in p.iterterms():
+                factors = [atoms[i] ** e if e > 1 else atoms[i] for i, e in enumerate(monom) if e]
+                terms.append(sp.Mul(to_rational(coeff), *factors))
+            return sp.Add(*terms)
+        from sympy.core.basic import _args_sortkey
+
+        powers = {}
         terms = []
+        any_unusual = False
         for monom, coeff in p.iterterms():
-            factors = [atoms[i] ** e if e > 1 else atoms[i] for i, e in enumerate(monom) if e]
-            terms.append(sp.Mul(to_rational(coeff), *factors))
-        return sp.Add(*terms)
+            factors = []
+            for i, e in enumerate(monom):
+                if e:
+                    key = (i, e)
+                    if key not in powers:
+                        powers[key] = atoms[i] ** e if e > 1 else atoms[i]
+                    factors.append(powers[key])
+            factors.sort(key=_args_sortkey)
+            c = to_rational(coeff)
+            unusual = any(not isinstance(f, (sp.Pow, sp.Symbol, sp.Function)) for f in factors) or any(
+                isinstance(f, sp.Pow) and f.base.is_Number for f in factors
+            )
+            if c != 1:
+                factors.insert(0, c)
+            if len(factors) == 1:
+                terms.append(factors[0])
+            elif unusual:
+                any_unusual = True
+                terms.append(sp.Mul(*factors))  # a number among the atoms: let sympy decide
+            else:
+                terms.append(sp.Mul._from_args(factors, is_commutative=True))
+        if not terms:
+            return sp.Integer(0)
+        if len(terms) == 1:
+            return terms[0]
+        rest = [t for t in terms if not t.is_Number]
+        if any_unusual or len(rest) + 1 < len(terms) or any(not t.is_Mul and not t.is_Atom and not t.is_Pow and not t.is_Function for t in rest):
+            return sp.Add(*terms)  # numbers to add up, or anything unusual: let sympy decide
+        numbers = [t for t in terms if t.is_Number and t != 0]
+        rest.sort(key=_args_sortkey)
+        return sp.Add._from_args(numbers + rest) if numbers or len(rest) > 1 else rest[0]
 
     # -- normal form -------------------------------------------------------------
     def reduce(self, p):
