@@ -19,7 +19,7 @@ A factor is
 from __future__ import annotations
 
 import random
-from dataclasses import dataclass
+from dataclasses import FrozenInstanceError
 
 import numpy as np
 import sympy as sp
@@ -29,14 +29,41 @@ from .numeric import real_roots, relative_rank_gap
 __all__ = ["Factor", "factorise", "normalise", "sample_zero_set"]
 
 
-@dataclass(frozen=True)
 class Factor:
-    """One factor of the reduced condition."""
+    """One factor of the reduced condition (frozen): ``expr``, ``multiplicity``, ``kind``,
+    ``meaning``. ``expr`` may be given as a function that builds it, called on first use
+    (a large essential factor is a polynomial of thousands of terms)."""
 
-    expr: sp.Expr
-    multiplicity: int
-    kind: str
-    meaning: str
+    __slots__ = ("_expr", "_make", "multiplicity", "kind", "meaning")
+
+    def __init__(self, expr, multiplicity, kind, meaning):
+        lazy = callable(expr) and not isinstance(expr, sp.Basic)
+        for name, value in (("_expr", None if lazy else expr), ("_make", expr if lazy else None),
+                            ("multiplicity", multiplicity), ("kind", kind), ("meaning", meaning)):
+            object.__setattr__(self, name, value)
+
+    @property
+    def expr(self):
+        if self._make is not None:
+            object.__setattr__(self, "_expr", self._make())
+            object.__setattr__(self, "_make", None)
+        return self._expr
+
+    def __setattr__(self, name, value):
+        raise FrozenInstanceError(f"cannot assign to field {name!r}")
+
+    def _key(self):
+        return (self.expr, self.multiplicity, self.kind, self.meaning)
+
+    def __eq__(self, other):
+        return isinstance(other, Factor) and self._key() == other._key()
+
+    def __hash__(self):
+        return hash(self._key())
+
+    def __repr__(self):
+        return (f"Factor(expr={self.expr!r}, multiplicity={self.multiplicity!r}, kind={self.kind!r}, "
+                f"meaning={self.meaning!r})")
 
     def _repr_latex_(self):
         m = f"^{{{self.multiplicity}}}" if self.multiplicity > 1 else ""
@@ -339,7 +366,7 @@ def factorise(derivation, evaluator):
     collect(derivation.reduced, "essential")
     factors = []
     for q, m, kind, j in entries:
-        expr = ring.to_expr(q)
+        expr = ring.to_expr(q) if len(q) <= 64 else (lambda q=q: ring.to_expr(q))
         if kind == "design":
             meaning = f"degenerate design where {sp.sstr(expr)} = 0"
         elif kind == "leg":
