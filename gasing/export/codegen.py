@@ -9,7 +9,8 @@ parameters (the engine's normal form, DESIGN §3). Code generation works on exac
    two, accurate to a few ulps everywhere);
 2. each polynomial is put in a greedy multivariate Horner form (the generator occurring
    in most terms is factored out first; integer contents are pulled out), trying two
-   tie-breaks and keeping the cheaper;
+   tie-breaks and keeping the cheaper (one tie-break for functions of more than
+   ``TIE_BREAK_TERMS`` terms);
 3. the expression graph of all outputs of a function is hash-consed, so a common
    subexpression is computed once and named ``_x0, _x1, ...`` in order of evaluation.
 
@@ -30,26 +31,40 @@ it in a file.
 
 from __future__ import annotations
 
+import contextlib
+import errno
 import keyword
 import math
+import os
 import re
-from dataclasses import dataclass, field
+import tempfile
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import sympy as sp
 
 from ..errors import GasingError
+from . import escape
 
-__all__ = ["CodegenError", "Program", "plan", "python_source", "c_source", "header_lines", "write", "BLOCK"]
+__all__ = [
+    "CodegenError", "Program", "plan", "python_source", "c_source", "c_definitions", "header_lines", "write", "BLOCK",
+]
 
-#: C99 keywords and <math.h> names an argument must not take (it would shadow them).
-C_RESERVED = frozenset(
+#: Names refused outright (a keyword of C99 or of Python cannot name a variable in the
+#: generated code, and is almost surely a mistake). Other names reserved in the target
+#: language are renamed, see :func:`_renamed`.
+C99_KEYWORDS = frozenset(
     """auto break case char const continue default do double else enum extern float for goto if inline
     int long register restrict return short signed sizeof static struct switch typedef union unsigned void
-    volatile while cos sin tan sqrt out""".split()
+    volatile while""".split()
 )
-#: Module-level names of the generated Python.
-PYTHON_RESERVED = frozenset({"BLOCK", "NAME", "VARIABLES", "PARAMETERS", "CLOSURES"})
+#: Names of the generated Python module itself (and numpy's usual aliases).
+PYTHON_OWN = frozenset(
+    {"BLOCK", "NAME", "VARIABLES", "PARAMETERS", "CLOSURES", "condition", "constraint", "closure", "np", "numpy"}
+)
+#: Names an argument of the generated C or Python takes renamed (a trailing ``_``).
+C_RESERVED = escape.C_RESERVED | {"out"}
+PYTHON_RESERVED = escape.PYTHON_RESERVED | PYTHON_OWN
 
 #: Values per block when the generated numpy code evaluates arrays: the temporaries of a
 #: block stay in cache.
@@ -60,6 +75,9 @@ BLOCK = 8192
 MAX_INLINE_DEPTH = 12
 
 FUNCTIONS = ("condition", "constraint", "closure")
+
+#: Terms of one function above which the Horner form is built with one tie-break, not two.
+TIE_BREAK_TERMS = 5000
 
 
 class CodegenError(GasingError, ValueError):
@@ -152,7 +170,7 @@ def _horner(graph, terms, ngens, last_first):
             for _ in range(monom[i]):
                 node = graph.mul(node, graph.gen(i))
         return node
-    counts = [sum(1 for m in terms if m[i]) for i in range(ngens)]
+    counts = [len(column) - column.count(0) for column in zip(*terms)]  # terms with each generator
     best = max(range(ngens), key=lambda i: (counts[i], i if last_first else -i))
     with_x, without = {}, {}
     for monom, coeff in terms.items():
@@ -249,14 +267,25 @@ class Program:
 def _check_names(names, what):
     for n in names:
         if not (n.isidentifier() and n.isascii()):
-            raise CodegenError(f"{what} name {n!r} is not an identifier; rename it to generate code")
-        if keyword.iskeyword(n) or n in C_RESERVED or n in PYTHON_RESERVED or n.startswith("_"):
-            raise CodegenError(f"{what} name {n!r} is reserved in the generated Python or C; rename it")
+            raise CodegenError(
+                f"{what} name {escape.shorten(repr(n))} is not an identifier (ASCII letters, digits, _); "
+                "rename it to generate code"
+            )
+        if keyword.iskeyword(n) or n in C99_KEYWORDS or n.startswith("_"):
+            raise CodegenError(
+                f"{what} name {n!r} is a keyword of the generated Python or C (or starts with _); rename it"
+            )
 
 
 def _terms(expr, syms, subs, declared, where):
     """``{monomial: float}`` of an expression in the generators, after checking its symbols."""
     expr = sp.sympify(expr)
+    # the engine's output, an expanded sum of monomials in sin/cos of the angles and the other
+    # generators: read directly (every symbol in it is then a declared one)
+    atoms = {**{trig: syms.index(g) for trig, g in subs.items()}, **{s: i for i, s in enumerate(syms) if s not in subs.values()}}
+    fast = _monomials(expr, atoms)
+    if fast is not None:
+        return fast
     missing = expr.free_symbols - declared
     if missing:
         raise CodegenError(
@@ -270,34 +299,51 @@ def _terms(expr, syms, subs, declared, where):
             f"{where}: {sp.sstr(leftover[0])} is not the sine or cosine of one angle variable; only "
             "polynomials in sin/cos of the angles, the lengths and the parameters can be generated"
         )
-    exact = _monomials(poly_expr, {s: i for i, s in enumerate(syms)})
-    if exact is None:  # not a sum of monomials: let sympy expand it
-        exact = dict(sp.Poly(poly_expr, *syms).terms()) if syms else {(): poly_expr}
+    exact = dict(sp.Poly(poly_expr, *syms).terms()) if syms else {(): poly_expr}
     out = {}
     for monom, coeff in exact.items():
-        value = float(sp.sympify(coeff).evalf(30))
+        value = _float(coeff)
         if value:
             out[tuple(monom)] = value
     return out
 
 
+def _float(number):
+    """A sympy number as the nearest float (through 30 digits, like every coefficient)."""
+    return float(sp.sympify(number).evalf(30))
+
+
 def _monomials(expr, index):
-    """``{monomial: exact coefficient}`` of an expanded sum of monomials in the generators
+    """``{monomial: float coefficient}`` of an expanded sum of monomials in the generators
     (the engine's output), read term by term; None if ``expr`` is not of that form."""
     out = {}
+    values = {}  # a term's irrational number factors -> their product to 30 digits (they repeat)
+    kinds = {}  # factor -> (generator index, exponent), or None for a number (factors repeat)
     for term in sp.Add.make_args(expr):
-        monom, coeff = [0] * len(index), sp.Integer(1)
+        monom, numbers = [0] * len(index), []
         for factor in sp.Mul.make_args(term):
-            base, exp = factor.as_base_exp()
-            if base in index and exp.is_Integer and exp > 0:
-                monom[index[base]] += int(exp)
-            elif factor.free_symbols:
-                return None
+            if factor not in kinds:
+                base, exp = factor.as_base_exp()
+                if base in index and exp.is_Integer and exp > 0:
+                    kinds[factor] = (index[base], int(exp))
+                elif factor.free_symbols:
+                    return None
+                else:
+                    kinds[factor] = None
+            kind = kinds[factor]
+            if kind is None:
+                numbers.append(factor)
             else:
-                coeff *= factor
+                monom[kind[0]] += kind[1]
+        rational = numbers.pop(0) if numbers and numbers[0].is_Rational else sp.Integer(1)
+        numbers = tuple(numbers)
+        if numbers not in values:
+            values[numbers] = sp.Mul(*numbers).evalf(30) if numbers else None
+        rest = values[numbers]
+        value = rational.p / rational.q if rest is None else float(rational * rest)
         key = tuple(monom)
-        out[key] = out.get(key, 0) + coeff
-    return out
+        out[key] = out.get(key, 0.0) + value
+    return {m: v for m, v in out.items() if v}
 
 
 def _schedule(name, labels, graph, outputs, generators, angle_of):
@@ -368,6 +414,12 @@ def plan(analysis, which=FUNCTIONS):
             syms += [c, s]
     syms += [v.symbol for v in variables if v.kind == "length"] + list(free)
     generators = tuple(s.name for s in syms)
+    trig_names = {generators[i] for i in angle_of}
+    clash = sorted(trig_names & ({v.name for v in variables} | {p.name for p in free}))
+    if clash:
+        raise CodegenError(
+            f"{', '.join(clash)} is both a name and the generated cosine or sine of an angle; rename it"
+        )
     declared = {v.symbol for v in variables} | set(free)
     which = _conditions_instead(analysis, which)
     sources = {
@@ -381,7 +433,10 @@ def plan(analysis, which=FUNCTIONS):
         exprs, labels = sources[name]()
         polys = [_terms(e, syms, subs, declared, f"{name} {label!r}") for e, label in zip(exprs, labels)]
         candidates = []
-        for last_first in (False, True):
+        # both tie-breaks on functions of moderate size; one above TIE_BREAK_TERMS terms, where the
+        # second costs as much again and gains little (0.5 % of the operations on the 3-RPS)
+        tie_breaks = (False, True) if sum(len(p) for p in polys) <= TIE_BREAK_TERMS else (True,)
+        for last_first in tie_breaks:
             graph = _Graph()
             outputs = [_horner(graph, p, len(syms), last_first) for p in polys]
             candidates.append(_schedule(name, labels, graph, outputs, generators, angle_of))
@@ -466,9 +521,15 @@ def header_lines(source, command):
     ]
 
 
-def _doc_lines(program):
+def _doc_lines(program, renamed=None, language=""):
+    """The module docstring's / header comment's lines, as plain text (escaped by the
+    renderer for its format)."""
     lines = [f"Singularity conditions of {program.name}" + (f": {program.description}." if program.description else ".")]
     lines += ["", f"Variables (angles in radians): {', '.join(program.variables)}."]
+    if renamed:
+        lines.append(
+            f"Renamed (reserved in {language}): " + ", ".join(f"{old} -> {new}" for old, new in renamed.items()) + "."
+        )
     if program.parameters:
         lines.append("Design parameters (defaults): " + ", ".join(f"{k} = {_number(v)}" for k, v in program.parameters.items()) + ".")
     if program.fixed:
@@ -498,6 +559,36 @@ def _program(analysis_or_program):
     return analysis_or_program if isinstance(analysis_or_program, Program) else plan(analysis_or_program)
 
 
+def _renamed(program, reserved):
+    """The program with every argument and generator that is a reserved name of the target
+    language renamed (a trailing ``_``, see :func:`escape.safe_names`), and the renaming."""
+    names = list(program.arguments) + [g for g in program.generators if g not in program.arguments]
+    mapping = escape.safe_names(names, reserved)
+    changed = {old: new for old, new in mapping.items() if old != new}
+    if not changed:
+        return program, {}
+
+    def r(n):
+        return mapping.get(n, n) if n else n
+
+    functions = {
+        key: replace(
+            fn,
+            generators=tuple(r(g) for g in fn.generators),
+            trig={r(v): (r(c), r(s)) for v, (c, s) in fn.trig.items()},
+        )
+        for key, fn in program.functions.items()
+    }
+    renamed = replace(
+        program,
+        variables=tuple(r(v) for v in program.variables),
+        parameters={r(k): v for k, v in program.parameters.items()},
+        generators=tuple(r(g) for g in program.generators),
+        functions=functions,
+    )
+    return renamed, changed
+
+
 # -- Python --------------------------------------------------------------------------
 
 _PYTHON_HELPERS = '''
@@ -519,11 +610,18 @@ def _broadcast(*values):
     return out, shape
 
 
-def _blocks(args, size):
-    # BLOCK values at a time keep the kernels' temporaries in cache
-    for start in range(0, size, BLOCK):
-        block = slice(start, start + BLOCK)
-        yield block, [a if isinstance(a, float) else a[block] for a in args]
+def _numpy_only(*values):
+    # ndarrays, numpy scalars and Python numbers or sequences; other array types (dask, ...) go
+    # through the plain ufunc expressions and keep their own type (a dask result stays lazy)
+    for v in values:
+        if not isinstance(v, (_np.ndarray, _np.generic, float, int, list, tuple)):
+            return False
+    return True
+
+
+def _block_views(buffers, args, start, stop):
+    # the buffers' first stop - start columns and the arguments' values start:stop
+    return list(buffers[:, : stop - start]), [a if isinstance(a, float) else a[start:stop] for a in args]
 
 
 def _cos_sin(t):
@@ -567,13 +665,137 @@ def _python_trig(fn, indent, scalar):
     return lines
 
 
+def _python_lazy(fn, kernel, arguments, indent):
+    """Lines of the path for other array types: the plain ufunc expressions."""
+    if not fn.outputs:
+        return [f"{indent}return _np.zeros((0,) + _np.broadcast_shapes(*(_np.shape(v) for v in ({arguments},))))"]
+    out = _python_trig(fn, indent, scalar=False)
+    if fn.name == "condition":
+        return out + [f"{indent}return {kernel}"]
+    return out + [f"{indent}return _np.stack(_np.broadcast_arrays(*{kernel}))"]
+
+
+class _Buffers:
+    """Block buffers ``_b0, _b1, ...``, each reused once its value is dead (lowest free first)."""
+
+    def __init__(self):
+        self.free, self.count = [], 0
+
+    def take(self):
+        if self.free:
+            return self.free.pop(0)
+        self.count += 1
+        return self.count - 1
+
+    def give(self, k):
+        self.free.append(k)
+        self.free.sort()
+
+
+def _python_block_kernel(program, fn):
+    """``_<name>_blocks(_out, _args)``: the function's plan evaluated BLOCK values at a time
+    into preallocated buffers with ``out=`` (no temporary arrays), the same operations in
+    the same order as the expression kernel, so the same bits."""
+    graph = fn.graph
+    generators = program.generators
+    ops = {"add": "add", "sub": "subtract", "mul": "multiply"}
+    # where each value is last read: generators (by name) and nodes, in evaluation order
+    last, position = {}, 0
+    for n in fn.nodes:
+        position += 1
+        for child in graph.nodes[n][1:]:
+            last[child] = position
+    outputs = set(fn.outputs)
+    buffers, body, where = _Buffers(), [], {}  # where: node or generator -> its text
+    for name, (c, s) in fn.trig.items():
+        if c and s:
+            t, u, w = buffers.take(), buffers.take(), buffers.take()
+            cb = buffers.take()
+            body += [
+                f"_np.multiply(0.5, {name}, _b{t})", f"_np.tan(_b{t}, _b{t})",
+                f"_np.multiply(_b{t}, _b{t}, _b{u})", f"_np.add(1.0, _b{u}, _b{w})",
+                f"_np.divide(1.0, _b{w}, _b{w})", f"_np.subtract(1.0, _b{u}, _b{cb})",
+                f"_np.multiply(_b{cb}, _b{w}, _b{cb})", f"_np.add(_b{t}, _b{t}, _b{t})",
+                f"_np.multiply(_b{t}, _b{w}, _b{t})",
+            ]
+            buffers.give(u)
+            buffers.give(w)
+            where[c], where[s] = f"_b{cb}", f"_b{t}"
+        else:
+            kind, g = ("cos", c) if c else ("sin", s)
+            k = buffers.take()
+            body.append(f"_np.{kind}({name}, _b{k})")
+            where[g] = f"_b{k}"
+    by_gen = {}
+    for n, node in enumerate(graph.nodes):
+        if node[0] == "gen":
+            by_gen[n] = generators[node[1]]
+    alive = {g: max((last.get(n, 0) for n, gg in by_gen.items() if gg == g), default=0) for g in where}
+    position = 0
+    direct = {}
+    for k, n in enumerate(fn.outputs):
+        if n not in direct and graph.op(n) not in ("const", "gen") and n not in last:
+            direct[n] = "_out" if fn.name == "condition" else f"_out[{k}]"
+
+    def text(n):
+        node = graph.nodes[n]
+        if node[0] == "const":
+            return _number(node[1])
+        if node[0] == "gen":
+            return where.get(generators[node[1]], generators[node[1]])
+        return where[n]
+
+    for n in fn.nodes:
+        position += 1
+        node = graph.nodes[n]
+        args = [text(ch) for ch in node[1:]]
+        for ch in node[1:]:  # free what is read here for the last time (before taking a target)
+            if graph.op(ch) not in ("const", "gen") and last.get(ch) == position and ch not in outputs:
+                buffers.give(int(where[ch][2:]))
+        for g, end in list(alive.items()):
+            if end == position:
+                buffers.give(int(where[g][2:]))
+                del alive[g]
+        if n in direct:
+            target = where[n] = direct[n]
+        else:
+            target = f"_b{buffers.take()}"
+            where[n] = target
+        if node[0] == "neg":
+            body.append(f"_np.negative({args[0]}, {target})")
+        else:
+            body.append(f"_np.{ops[node[0]]}({args[0]}, {args[1]}, {target})")
+    for k, n in enumerate(fn.outputs):
+        if n not in direct or direct[n] != ("_out" if fn.name == "condition" else f"_out[{k}]"):
+            dest = "_out" if fn.name == "condition" else f"_out[{k}]"
+            body.append(f"_np.copyto({dest}, {text(n)})")
+    count = buffers.count
+    unpack = ", ".join(f"_b{k}" for k in range(count)) + ("," if count == 1 else "")
+    params = ", ".join(program.arguments) + ("," if len(program.arguments) == 1 else "")
+    head = [
+        "", "",
+        f"def _{fn.name}_blocks(_out_all, _args):",
+        f"    # BLOCK values at a time into {count} preallocated buffers (each ufunc's out): no temporary arrays",
+        "    _n = _out_all.shape[-1]",
+        f"    _buffers = _np.empty(({count}, min(BLOCK, _n)))",
+        "    for _start in range(0, _n, BLOCK):",
+        "        _stop = min(_start + BLOCK, _n)",
+        f"        ({unpack}), ({params}) = _block_views(_buffers, _args, _start, _stop)" if count else
+        f"        _, ({params}) = _block_views(_buffers, _args, _start, _stop)",
+        "        _out = _out_all[..., _start:_stop]",
+    ]
+    return head + [f"        {line}" for line in body]
+
+
 def _python_function(program, fn):
-    """The kernel (generator values -> outputs) and the public function around it."""
+    """The kernel (generator values -> outputs), the block kernel and the public function."""
     single = fn.name == "condition"
     body, outs = _body(fn, program.generators, lambda t, text: f"    {t} = {text}")
     kernel = f"_{fn.name}_kernel({', '.join(fn.generators)})"
     out = ["", "", f"def {kernel}:"] + body
     out.append(f"    return {outs[0]}" if single else "    return (" + "".join(f"{o}, " for o in outs).rstrip() + ")")
+    if fn.outputs:
+        out += _python_block_kernel(program, fn)
     keywords = ", ".join(f"{k}={_number(v)}" for k, v in program.parameters.items())
     arguments = ", ".join(program.arguments)
     out += ["", "", f"def {fn.name}({', '.join(program.variables)}{', *, ' + keywords if keywords else ''}):"]
@@ -581,24 +803,18 @@ def _python_function(program, fn):
     out.append(f"    if _scalar({arguments}):")
     out += _python_trig(fn, "        ", scalar=True)
     out.append(f"        return float({kernel})" if single else f"        return _np.array({kernel}, dtype=float)")
+    out.append(f"    if not _numpy_only({arguments}):")
+    out += _python_lazy(fn, kernel, arguments, "        ")
     out.append(f"    _args, _shape = _broadcast({arguments})")
     if not fn.outputs:
         return out + ["    return _np.zeros((0,) + _shape)"]
     if single:
-        out += ["    _out = _np.empty(_shape)", "    _flat = _out.reshape(-1)"]
-    else:
-        k = len(fn.outputs)
-        out += [f"    _out = _np.empty(({k},) + _shape)", f"    _flat = _out.reshape({k}, -1)"]
-    one = "," if len(program.arguments) == 1 else ""
-    out.append(f"    for _block, ({arguments}{one}) in _blocks(_args, _np.prod(_shape, dtype=int)):")
-    out += _python_trig(fn, "        ", scalar=False)
-    if single:
-        return out + [f"        _flat[_block] = {kernel}", "    return _out if _out.ndim else float(_out)"]
-    return out + [
-        f"        for _k, _v in enumerate({kernel}):",
-        "            _flat[_k, _block] = _v",
-        "    return _out",
-    ]
+        out += ["    _out = _np.empty(_shape)", f"    _{fn.name}_blocks(_out.reshape(-1), _args)",
+                "    return _out if _out.ndim else float(_out)"]
+        return out
+    k = len(fn.outputs)
+    return out + [f"    _out = _np.empty(({k},) + _shape)", f"    _{fn.name}_blocks(_out.reshape({k}, -1), _args)",
+                  "    return _out"]
 
 
 def python_source(analysis_or_program, source="<analysis>", command="gasing derive --format python"):
@@ -608,15 +824,17 @@ def python_source(analysis_or_program, source="<analysis>", command="gasing deri
     (labels) and ``condition``, ``constraint``, ``closure``, each called as
     ``f(*variables, **parameters)`` with floats or arrays (broadcast together).
     """
-    program = _program(analysis_or_program)
-    doc = _doc_lines(program)
-    out = [f"# {line}" for line in header_lines(source, command)]
-    out += ['"""' + doc[0]] + doc[1:]
-    out += [
+    program, renamed = _renamed(_program(analysis_or_program), PYTHON_RESERVED)
+    doc = _doc_lines(program, renamed, "Python")
+    doc += [
         "",
         "Every function takes the variables positionally (floats or arrays, broadcast together)",
         "and the design parameters by keyword. Imports nothing but numpy.",
-        '"""',
+        "",
+    ]
+    out = [f"# {escape.python_comment(line)}" for line in header_lines(source, command)]
+    out += [escape.python_docstring("\n".join(doc))]
+    out += [
         "",
         "import numpy as _np",
         "",
@@ -677,6 +895,35 @@ def _c_function(program, fn):
     out += _c_trig(program, fn)
     call = ", ".join(([] if single else ["out"]) + list(fn.generators))
     out += [f"    {'return ' if single else ''}{kernel}({call});", "}"]
+    if single:
+        out += _c_array_entries(program, fn)
+    return out
+
+
+def _c_array_entries(program, fn):
+    """``<name>_condition_n`` and ``<name>_condition_trig_n``: n configurations at a time,
+    a loop over the inlined scalar function that compilers vectorise (``restrict``
+    pointers; see the header's note on flags)."""
+    ident = program.identifier
+    out = []
+    for scalar, arrays, params, what in (
+        (f"{ident}_condition", program.variables, tuple(program.parameters), "the variables"),
+        (f"{ident}_condition_trig", tuple(g for g in fn.generators if g not in program.parameters),
+         tuple(g for g in fn.generators if g in program.parameters), "the cosines and sines of the angles"),
+    ):
+        signature = ["size_t n"] + [f"const double *restrict {a}" for a in arrays] + [f"double {p}" for p in params]
+        signature.append("double *restrict out")
+        args = ", ".join([f"{a}[i]" for a in arrays] + list(params))
+        out += [
+            "",
+            f"/* n configurations at once, from arrays of {what}: out[i] = {scalar}(..., i-th values, ...).",
+            "   out must not overlap the inputs; the loop vectorises (see the flags above). */",
+            f"static inline void {scalar}_n({', '.join(signature)})",
+            "{",
+            "    for (size_t i = 0; i < n; i++)",
+            f"        out[i] = {scalar}({args});",
+            "}",
+        ]
     return out
 
 
@@ -686,25 +933,40 @@ def c_source(analysis_or_program, source="<analysis>", command="gasing derive --
     For each of ``condition``, ``constraint`` and ``closure`` there is
     ``<name>_<what>(...)`` taking the variables and the parameters, and
     ``<name>_<what>_trig(...)`` taking the cosines and sines of the angles instead (for a
-    controller that has them already); the defaults are ``<NAME>_DEFAULT_<parameter>`` (the parameter as spelled).
+    controller that has them already); the defaults are ``<NAME>_DEFAULT_<parameter>`` (the
+    parameter as spelled), the output counts ``<NAME>_CONSTRAINT_COUNT`` and
+    ``<NAME>_CLOSURE_COUNT``, the include guard ``GASING_<NAME>_H`` and the helper
+    ``<name>_cos_sin`` — nothing else (:func:`c_definitions` lists them). ``<name>`` is the
+    mechanism's name as a C identifier (:attr:`Program.identifier`). An argument named like
+    a C or C++ keyword, a macro or function of ``<math.h>`` or a name of the header itself
+    is renamed with a trailing ``_`` (the header comment says so); free text (name,
+    description, labels, the source and the command) is escaped by :func:`escape.c_comment`.
     """
     program = _program(analysis_or_program)
     ident = program.identifier
     guard = f"GASING_{ident.upper()}_H"
-    out = ["/*"] + [f" * {line}" for line in header_lines(source, command)] + [" *"]
-    out += [(f" * {line}" if line else " *") for line in _doc_lines(program)]
+    defaults = dict(program.parameters)  # the macros keep the parameters' own spelling
+    program, renamed = _renamed(program, C_RESERVED | set(_c_own_names(program)))
+    comment = header_lines(source, command) + [""] + _doc_lines(program, renamed, "C")
+    out = ["/*"] + [(f" * {escape.c_comment(line)}" if escape.c_comment(line) else " *") for line in comment]
     out += [
         " *",
         " * C99, angles in radians; link with -lm. An angle whose cosine and sine are both needed",
-        " * costs one tan(): with t = tan(θ/2), cos θ = (1 - t²)/(1 + t²) and sin θ = 2t/(1 + t²).",
+        " * costs one tan(): with t = tan(theta/2), cos(theta) = (1 - t^2)/(1 + t^2) and",
+        " * sin(theta) = 2t/(1 + t^2).",
+        f" * {ident}_condition_n and {ident}_condition_trig_n evaluate n configurations from arrays;",
+        " * compile with -O3 -march=native -ffast-math to vectorise them (tan from glibc's libmvec);",
+        " * -O2 keeps IEEE semantics and scalar libm calls. With -std=c99 add -ffp-contract=fast",
+        " * (strict ISO mode turns off the contraction of a*b + c into fused multiply-adds).",
         " */",
         f"#ifndef {guard}",
         f"#define {guard}",
         "",
         "#include <math.h>",
+        "#include <stddef.h>",
         "",
     ]
-    out += [f"#define {ident.upper()}_DEFAULT_{k} {_number(v)}" for k, v in program.parameters.items()]
+    out += [f"#define {ident.upper()}_DEFAULT_{k} {_number(v)}" for k, v in defaults.items()]
     out += [
         f"#define {ident.upper()}_{name.upper()}_COUNT {len(fn.outputs)}"
         for name, fn in program.functions.items()
@@ -712,7 +974,7 @@ def c_source(analysis_or_program, source="<analysis>", command="gasing derive --
     ]
     out += [
         "",
-        "/* cos θ and sin θ from t = tan(θ/2): one transcendental call for both. */",
+        "/* cos(theta) and sin(theta) from t = tan(theta/2): one transcendental call for both. */",
         f"static inline void {ident}_cos_sin(double theta, double *c, double *s)",
         "{",
         "    const double t = tan(0.5*theta), u = t*t, w = 1.0/(1.0 + u);",
@@ -725,6 +987,48 @@ def c_source(analysis_or_program, source="<analysis>", command="gasing derive --
     return "\n".join(out + ["", f"#endif /* {guard} */", ""])
 
 
+def c_definitions(analysis_or_program):
+    """``(functions, macros)``: every name :func:`c_source` defines, as its docstring says."""
+    program = _program(analysis_or_program)
+    ident, upper = program.identifier, program.identifier.upper()
+    functions = [f"{ident}_cos_sin"]
+    macros = [f"GASING_{upper}_H"] + [f"{upper}_DEFAULT_{k}" for k in program.parameters]
+    for name in program.functions:
+        functions += [f"{ident}_{name}", f"{ident}_{name}_trig"]
+        if name == "condition":
+            functions += [f"{ident}_condition_n", f"{ident}_condition_trig_n"]
+        else:
+            macros.append(f"{upper}_{name.upper()}_COUNT")
+    return tuple(functions), tuple(macros)
+
+
+def _c_own_names(program):
+    """Every name the header defines, which no argument may take."""
+    functions, macros = c_definitions(program)
+    return functions + macros
+
+
 def write(path, text):
-    """Write generated text to ``path`` (UTF-8, ``\\n`` line ends)."""
-    Path(path).write_text(text, encoding="utf-8", newline="\n")
+    """Write generated text to ``path`` (UTF-8, ``\\n`` line ends), atomically: the file
+    appears whole or not at all (a temporary file beside it, then renamed)."""
+    path = Path(path)
+    data = text.encode("utf-8")  # before anything is created: an unencodable text writes nothing
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    except OSError as e:
+        raise OSError(e.errno, e.strerror, str(path)) from None
+    except ValueError:  # a NUL character in the name
+        raise OSError(errno.EINVAL, "not a valid file name", str(path)) from None
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # as an ordinary new file (mkstemp makes it 0600)
+        os.replace(tmp, path)
+    except BaseException as e:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        if isinstance(e, OSError):
+            raise OSError(e.errno, e.strerror, str(path)) from None
+        raise
