@@ -9,8 +9,8 @@ condition: zero exactly at the singular configurations (the essential factor of 
 reduced condition, Eqs. 21/27); its sign and scale carry no meaning.
 Factors of the reduced condition left out of it:
   1/4  (constant)
-  l2  (design: degenerate design where l2 = 0)
   r  (design: degenerate design where r = 0)
+  l2  (design: degenerate design where l2 = 0)
 constraint: none (the mechanism has no dummy joints).
 closure: the loop-closure residuals, zero where the mechanism assembles:
   |C2 - B2| = l2

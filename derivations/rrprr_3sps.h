@@ -11,8 +11,8 @@
  * reduced condition, Eqs. 21/27); its sign and scale carry no meaning.
  * Factors of the reduced condition left out of it:
  *   -3*sqrt(3)/32  (constant)
- *   r_b  (design: degenerate design where r_b = 0)
  *   r_p^2  (design: degenerate design where r_p = 0)
+ *   r_b  (design: degenerate design where r_b = 0)
  *   d3  (leg: leg 1 singular (joints 1S2, 1S4 dependent))
  *   d3*cos(theta2) + r_p*sin(theta2)*cos(theta4) + r_p*sin(theta4)*cos(theta2)  (leg: leg 2 singular (joints 2S.1, 2S.2, 2U.1, 2U.2 dependent))
  *   -2*d3*cos(theta2) - sqrt(3)*r_p*sin(theta2)*sin(theta4)*sin(theta5) + r_p*sin(theta2)*cos(theta4) + r_p*sin(theta4)*cos(theta2) + sqrt(3)*r_p*sin(theta5)*cos(theta2)*cos(theta4)  (leg: leg 4 singular (joints 4S.1, 4S.2, 4U.1, 4U.2 dependent))

@@ -140,10 +140,12 @@ class Poly:
     def __len__(self):
         return len(self.p)
 
-    def __repr__(self):
+    def __str__(self):
+        """FLINT's text (generators g0, g1, ... in the ring's order): fast and deterministic."""
         return str(self.p)
 
-    __str__ = __repr__
+    def __repr__(self):
+        return sp.sstr(self.R.to_expr(self))
 
     # -- the PolyElement-like interface --------------------------------------------
     @property
@@ -200,7 +202,7 @@ class Poly:
         otherwise an element of the same ring.
         """
         pairs = [(x, value)] if value is not None or not isinstance(x, (list, tuple)) else list(x)
-        names = self.R._names
+        names = self.R._flint_names
         subs = {names[self.R.index(g)]: _fmpq(v) for g, v in pairs}
         q = self.p.subs(subs) if subs else self.p
         if q.is_constant():
@@ -327,7 +329,9 @@ class TrigRing:
             raise ValueError(f"clashing generator names: {names}")
         self._names = tuple(names)
         self.ngens = len(names)
-        self.ctx = flint.fmpq_mpoly_ctx.get(tuple(names) if names else ("_unused",), "lex")
+        # FLINT's own generator names are ASCII (g0, g1, ...): a variable may be any identifier
+        self._flint_names = tuple(f"g{k}" for k in range(len(names)))
+        self.ctx = flint.fmpq_mpoly_ctx.get(self._flint_names if names else ("_unused",), "lex")
         self._nvars = self.ctx.nvars()
         self.gens = tuple(Poly(g, self) for g in self.ctx.gens())[: self.ngens]
         self._index = {}
