@@ -73,12 +73,13 @@ def to_rational(q):
 class Poly:
     """An element of a :class:`TrigRing` (an ``fmpq_mpoly`` with its ring)."""
 
-    __slots__ = ("p", "R", "_arrays")
+    __slots__ = ("p", "R", "_arrays", "_float_terms")
 
     def __init__(self, p, R):
         self.p = p
         self.R = R
         self._arrays = None
+        self._float_terms = None
 
     # -- arithmetic ----------------------------------------------------------------
     def _other(self, x):
@@ -264,13 +265,13 @@ def evaluate_float(p, values):
     if not isinstance(p, Poly):
         return float(p)
     if len(p.p) <= 8 and all(isinstance(v, float) for v in values):
+        if p._float_terms is None:  # (coefficient, ((generator, exponent), ...)) per term, cached
+            p._float_terms = [(float(c), tuple((i, e) for i, e in enumerate(m) if e)) for m, c in p.iterterms()]
         total = 0.0
-        for monom, coeff in p.iterterms():
-            t = float(coeff)
-            for v, e in zip(values, monom):
-                if e:
-                    t *= v**e
-            total += t
+        for c, powers in p._float_terms:
+            for i, e in powers:
+                c *= values[i] ** e
+            total += c
         return total
     E, C = p.float_arrays()
     if not len(C):
