@@ -13,6 +13,9 @@ nothing in it knows either of them.
 
 from __future__ import annotations
 
+import functools
+from importlib import resources
+
 import sympy as sp
 
 from .errors import MechanismError
@@ -29,7 +32,7 @@ from .mechanism.model import (
     symbol,
 )
 
-__all__ = ["four_bar", "rrprr_3sps", "three_rps", "BUNDLED", "bundled"]
+__all__ = ["four_bar", "rrprr_3sps", "three_rps", "CATALOGUE", "BUNDLED", "bundled", "spec_path"]
 
 
 def four_bar(driven="1S1"):
@@ -162,7 +165,7 @@ def three_rps():
         closures.append(Plane(f"sphere {name} in the plane of leg {name}", base[j], top[j], axis[j]))
     return Mechanism(
         name="three_rps",
-        description="3-RPS parallel manipulator (3 dof: 2 rotations and a translation), P joints driven",
+        description="3-RPS parallel manipulator (3 dof: 2 rotations and a translation), P joints driven (Lee & Shah 1988)",
         chain=chain,
         legs=tuple(legs),
         parameters={r_b: 2, r_p: 1},
@@ -170,18 +173,54 @@ def three_rps():
     )
 
 
+#: The catalogue: spec files shipped in ``gasing/specs`` (each names its literature
+#: reference in its description and gives its geometry in comments).
+CATALOGUE = (
+    "planar_3rrr",
+    "planar_five_bar",
+    "planar_3rpr",
+    "planar_4rrr",
+    "agile_eye",
+    "three_prs",
+    "tsai_3upu",
+    "schoenflies_rrrp_3ups",
+    "octahedral_gough_stewart",
+    "general_gough_stewart",
+)
+
+
+def spec_path(name):
+    """The bundled spec file of a catalogue mechanism (a ``Traversable`` in the package)."""
+    if name not in CATALOGUE:
+        raise MechanismError(f"unknown catalogue mechanism {name!r}; known: {', '.join(CATALOGUE)}")
+    return resources.files(__package__).joinpath("specs", f"{name}.toml")
+
+
+def _catalogue_spec(name):
+    from .mechanism.spec import parse_spec
+
+    text = spec_path(name).read_text(encoding="utf-8")
+    return parse_spec(text, f"{name}.toml").mechanism
+
+
 BUNDLED = {
     "four_bar": four_bar,
     "rrprr_3sps": rrprr_3sps,
     "three_rps": three_rps,
+    **{name: functools.partial(_catalogue_spec, name) for name in CATALOGUE},
 }
 
 
 def bundled(name):
-    """A bundled mechanism by name."""
+    """A bundled mechanism by name: the paper's, the 3-RPS, or one of :data:`CATALOGUE`.
+
+    >>> bundled("planar_five_bar").subspace
+    'planar'
+    """
     try:
-        return BUNDLED[name]()
+        factory = BUNDLED[name]
     except KeyError:
         raise MechanismError(
             f"unknown bundled mechanism {name!r}; known: {', '.join(sorted(BUNDLED))}"
         ) from None
+    return factory()

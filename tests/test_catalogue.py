@@ -1,0 +1,214 @@
+"""The bundled catalogue, each mechanism checked against its independent numpy model.
+
+For every catalogue mechanism (``gasing.models.CATALOGUE``):
+
+* random configurations on the loop closures: gasing's condition is ≈ 0 exactly where
+  the independent wrench-rank model (tests/independent_catalogue.py) is rank-deficient;
+* along random 1-D slices through the configuration space (on the closures), every sign
+  change of gasing's condition is a singular configuration of the independent model, and
+  every zero of the independent σ_n/σ_1 is a zero of gasing's condition;
+* every factor means what its kind says: on a leg factor's zero set some leg's own joint
+  screws are dependent; on a parametrisation factor's the free pose's Jacobian drops rank;
+  on the essential factors' zero set no leg is singular and the mechanism is.
+
+Tests that need engine features not yet available are strict xfails naming the gap.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import sympy as sp
+
+import gasing
+from gasing.models import CATALOGUE
+
+from catalogue_helpers import REGULAR, SINGULAR, conditions_of, derived, function_of, model, slices
+
+#: Mechanisms whose derivation needs an engine feature this branch does not have yet.
+NEEDS_ENGINE = {
+    "planar_3rpr": "needs engine: free platform pose (translate/rotate with a variable) and a slider along LEG in a planar leg",
+    "agile_eye": "needs engine: subspace = 'spherical' with a centre, and a free pose",
+    "tsai_3upu": "needs engine: free pose; U axes built with cross from LEG (speed on legs with two duals)",
+    "octahedral_gough_stewart": "needs engine: free 6-dof pose with parametrisation factors; leg-order invariant leg factors",
+    "general_gough_stewart": "needs engine: free 6-dof pose with parametrisation factors; leg-order invariant leg factors",
+    "planar_4rrr": "needs engine: redundant actuation, an.conditions (polynomials vanishing together)",
+}
+#: Factor classification needing the engine (a factor of the wrong kind).
+NEEDS_ENGINE_FACTORS = {
+    **NEEDS_ENGINE,
+    "schoenflies_rrrp_3ups": "needs engine: leg factors of anchored legs (d4 = 0: the UPS legs' U axes coplanar "
+    "with the legs) are classified 'essential' instead of 'leg'",
+}
+REDUNDANT = {"planar_4rrr"}
+#: Mechanisms without parallel singularities apart from their legs' own (see the Agile Eye tests).
+NO_TYPE2 = {"agile_eye"}
+
+
+def params(names, table):
+    return [
+        pytest.param(n, marks=pytest.mark.xfail(strict=True, reason=table[n])) if n in table else n
+        for n in names
+    ]
+
+
+NON_REDUNDANT = [n for n in CATALOGUE if n not in REDUNDANT]
+
+
+# -- the catalogue itself -----------------------------------------------------------
+
+
+def test_every_catalogue_spec_is_shipped_in_the_package():
+    from importlib import resources
+
+    files = {p.name for p in resources.files("gasing").joinpath("specs").iterdir() if p.name.endswith(".toml")}
+    assert files == {f"{n}.toml" for n in CATALOGUE}
+    assert set(CATALOGUE) <= set(gasing.models.BUNDLED)
+    assert set(CATALOGUE) == set(model_name for model_name in CATALOGUE if model_name in gasing.models.BUNDLED)
+
+
+def test_the_pyproject_ships_the_specs():
+    import tomllib
+    from pathlib import Path
+
+    pyproject = tomllib.loads((Path(__file__).resolve().parent.parent / "pyproject.toml").read_text())
+    assert "specs/*.toml" in pyproject["tool"]["setuptools"]["package-data"]["gasing"]
+
+
+@pytest.mark.parametrize("name", params(CATALOGUE, {k: v for k, v in NEEDS_ENGINE.items() if k != "planar_4rrr"}))
+def test_spec_loads_with_its_reference_and_the_model_agrees_on_variables(name):
+    import re
+
+    m = gasing.models.bundled(name)
+    assert m.name == name
+    assert re.search(r"\((?:[^()]*\D)?(19|20)\d\d\)$", m.description), m.description  # "(Author YEAR)"
+    assert [v.name for v in m.variables] == list(model(name).names)
+    text = gasing.models.spec_path(name).read_text(encoding="utf-8")
+    assert "Reference" in text  # the geometry and the literature in comments
+
+
+def test_bundled_planar_3rrr_is_the_derivations_spec():
+    from pathlib import Path
+
+    from gasing.mechanism.spec import read_spec
+
+    ours = gasing.models.bundled("planar_3rrr")
+    theirs = read_spec(Path(__file__).resolve().parent.parent / "derivations" / "planar_3rrr.toml").mechanism
+    assert {**ours.__dict__, "description": ""} == {**theirs.__dict__, "description": ""}
+
+
+def test_unknown_catalogue_name_is_a_clear_error():
+    with pytest.raises(gasing.MechanismError, match="unknown catalogue mechanism 'nope'"):
+        gasing.models.spec_path("nope")
+
+
+# -- the independent models are what the specs say (closures, sanity) ---------------
+
+
+@pytest.mark.parametrize("name", CATALOGUE)
+def test_independent_model_samples_lie_on_its_closures(name):
+    m = model(name)
+    rng = np.random.default_rng(11)
+    for _ in range(10):
+        q = m.sample(rng)
+        r = m.closure(q)
+        assert r.size == 0 or np.max(np.abs(r)) < 1e-8
+        assert len(q) == len(m.names)
+
+
+# -- gasing against the independent model ---------------------------------------------
+
+
+@pytest.mark.parametrize("name", params(CATALOGUE, NEEDS_ENGINE))
+def test_closures_agree_with_the_independent_geometry(name):
+    """gasing's loop closures vanish on the independent model's configurations."""
+    an, m = derived(name), model(name)
+    if not an.closures:
+        assert m.closure(m.p_center).size == 0 or len(m.names) == m.dof
+        return
+    closure = an.lambdify("closure")
+    rng = np.random.default_rng(2)
+    qs = np.array([m.sample(rng) for _ in range(20)])
+    res = closure(*qs.T)
+    assert np.max(np.abs(res)) < 1e-8
+
+
+@pytest.mark.parametrize("name", params(CATALOGUE, NEEDS_ENGINE))
+def test_random_configurations_agree(name):
+    """condition ≈ 0 ⇔ the independent stack of wrenches is rank-deficient."""
+    an, m = derived(name), model(name)
+    f = conditions_of(an)
+    rng = np.random.default_rng(3)
+    qs = np.array([m.sample(rng) for _ in range(40)])
+    values = np.max(np.abs(f(qs)), axis=0)
+    scale = np.median(values)
+    assert scale > 0
+    gaps = np.array([m.gap(q) for q in qs])
+    gasing_singular = values < REGULAR * scale
+    independent_singular = gaps < REGULAR
+    assert list(gasing_singular) == list(independent_singular)
+    assert len(qs) == 40 and not gasing_singular.all()
+
+
+@pytest.mark.parametrize("name", params(NON_REDUNDANT, NEEDS_ENGINE))
+def test_slice_roots_agree(name):
+    """Sign changes of gasing's condition along slices are singular for the independent
+    model, and the independent model's zeros along the same slices are zeros of gasing's
+    condition (bisection / golden section to ~1e-13 in the slice parameter)."""
+    an, m = derived(name), model(name)
+    f = conditions_of(an)
+    cond = lambda q: f(np.atleast_2d(q))[0]  # noqa: E731
+    found_gasing = found_independent = 0
+    for s in slices(m, seed=5, count=6, half=2.0):
+        roots, vals = s.sign_roots(cond)
+        scale = np.nanmax(np.abs(vals))
+        for t in roots:
+            q = s.q(t)
+            assert m.gap(q) < 1e-6, (name, q, m.gap(q))
+            found_gasing += 1
+        iroots, _ = s.gap_roots()
+        for t in iroots:
+            q = s.q(t)
+            assert abs(cond(q)) < REGULAR * scale, (name, q, cond(q) / scale)
+            found_independent += 1
+        # the two root sets are the same points of the slice
+        for t in iroots:
+            assert roots and min(abs(np.array(roots) - t)) < 1e-5 or abs(cond(s.q(t))) < 1e-9 * scale
+    if name in NO_TYPE2:
+        # the Agile Eye: det ≤ 0 everywhere, zero only where a leg folds (v_i ∥ u_i)
+        assert found_gasing == 0, found_gasing
+    else:
+        assert found_gasing >= 2 and found_independent >= 2, (found_gasing, found_independent)
+
+
+def _factor_points(an, m, expr, seed):
+    """Points on the closures where ``expr`` changes sign, along random slices."""
+    g = function_of(an, expr)
+    out = []
+    for s in slices(m, seed=seed, count=6, half=2.0):
+        roots, _ = s.sign_roots(g)
+        out += [s.q(t) for t in roots]
+    return out
+
+
+@pytest.mark.parametrize("name", params(CATALOGUE, NEEDS_ENGINE_FACTORS))
+def test_every_factor_means_what_its_kind_says(name):
+    an, m = derived(name), model(name)
+    checked = 0
+    factors = list(an.factors) + [f for f in an.leg_factors if f not in an.factors]
+    for k, factor in enumerate(factors):
+        if factor.kind in ("constant", "design"):
+            assert not (sp.sympify(factor.expr).free_symbols & set(an.variables)), factor
+            continue
+        for q in _factor_points(an, m, factor.expr, seed=20 + k)[:4]:
+            legs = m.leg_gaps(q)
+            if factor.kind == "leg":
+                assert min(legs) < 1e-6, (name, factor.expr, legs)
+            elif factor.kind == "parametrisation":
+                assert m.parametrisation_gap(q) < 1e-6, (name, factor.expr)
+            else:
+                assert factor.kind == "essential", factor.kind
+                assert min(legs) > 1e-6, (name, factor.expr, "a leg singularity classified essential")
+                assert m.gap(q) < 1e-6, (name, factor.expr, m.gap(q))
+            checked += 1
+    assert checked >= 2, checked
