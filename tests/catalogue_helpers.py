@@ -165,13 +165,18 @@ class Slice:
 
 
 def slices(m, seed, count=4, half=1.0):
-    """Random slices through the sampling box of a model (seeded)."""
+    """Random slices through the sampling box of a model (seeded), each with at least a
+    quarter of its points assemblable."""
     rng = np.random.default_rng(seed)
     out = []
-    for _ in range(count):
+    for _ in range(20 * count):
+        if len(out) == count:
+            break
         p0 = m.p_center + m.p_scale * rng.uniform(-0.5, 0.5, m.dof)
         e = m.p_scale * rng.normal(size=m.dof)
         e /= np.linalg.norm(e / m.p_scale)
         branch = m.branches[rng.integers(len(m.branches))]
-        out.append(Slice(m, p0, e, branch, half=half))
+        s = Slice(m, p0, e, branch, half=half)
+        if s.valid.mean() >= 0.25:
+            out.append(s)
     return out

@@ -1,0 +1,268 @@
+"""The catalogue against what the literature says of each mechanism: closed forms and
+known singular sets, evaluated with the independent geometry of tests/independent_catalogue.py."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import sympy as sp
+
+import gasing
+
+from catalogue_helpers import REGULAR, conditions_of, derived, function_of, model, slices
+from independent_catalogue import relative_sigma, unit
+
+from test_catalogue import NEEDS_ENGINE
+
+
+def needs_engine(name):
+    if name in NEEDS_ENGINE:
+        return pytest.mark.xfail(strict=True, reason=NEEDS_ENGINE[name])
+    return lambda f: f
+
+
+def _cond(an):
+    f = conditions_of(an)
+    return lambda q: f(np.atleast_2d(q))[0]
+
+
+def _roots_agree(an, m, signed, seed, tol=1e-7, minimum=2):
+    """Sign changes of a literature function ``signed(q)`` and of gasing's condition along
+    slices coincide: gasing vanishes at the literature's roots and vice versa."""
+    cond = _cond(an)
+    lit = lambda qs: np.array([signed(q) for q in np.atleast_2d(qs)])  # noqa: E731
+    count = 0
+    for s in slices(m, seed=seed, count=8, half=2.0):
+        roots, vals = s.sign_roots(cond)
+        scale = np.nanmax(np.abs(vals))
+        lroots, lvals = s.sign_roots(lit)
+        lscale = np.nanmax(np.abs(lvals))
+        for t in lroots:
+            assert abs(cond(s.q(t))) < REGULAR * scale
+            count += 1
+        for t in roots:
+            assert abs(signed(s.q(t))) < tol * lscale
+    assert count >= minimum, count
+
+
+def _cross2(a, b):
+    return a[0] * b[1] - a[1] * b[0]
+
+
+def _concurrency(points_a, points_b):
+    """det of the homogeneous coordinates of the lines a_j b_j: zero iff concurrent or parallel."""
+    rows = []
+    for a, b in zip(points_a, points_b):
+        pa, pb = np.array([a[0], a[1], 1.0]), np.array([b[0], b[1], 1.0])
+        rows.append(np.cross(pa, pb))
+    return np.linalg.det(np.array(rows))
+
+
+# -- planar -------------------------------------------------------------------------
+
+
+def test_five_bar_type_ii_is_the_distal_links_aligned():
+    """Gosselin & Angeles 1990 / Liu et al. 2006: B1, P, B2 collinear."""
+    an, m = derived("planar_five_bar"), model("planar_five_bar")
+
+    def aligned(q):
+        _, B1, P, B2, _ = m.points(q)
+        return _cross2(P - B1, B2 - P)
+
+    _roots_agree(an, m, aligned, seed=1)
+
+
+def test_planar_3rrr_type_ii_is_the_distal_lines_concurrent():
+    """Gosselin & Angeles 1990: the three lines B_j C_j concurrent (or parallel)."""
+    an, m = derived("planar_3rrr"), model("planar_3rrr")
+    _roots_agree(an, m, lambda q: _concurrency(*m.distal_lines(q)), seed=2)
+
+
+@needs_engine("planar_4rrr")
+def test_planar_4rrr_home_is_singular_and_a_three_leg_singularity_is_not():
+    """Redundant actuation: singular only where all four distal lines are concurrent (the
+    home pose, every line through the centre); where three of them meet but not the fourth
+    — a type II singularity of the 3-RRR made of legs 1-3 — the 4-RRR stays regular."""
+    an, m = derived("planar_4rrr"), model("planar_4rrr")
+    f = conditions_of(an)
+    home = m.home_configuration()
+    assert np.max(np.abs(m.closure(home))) < 1e-12
+    assert m.gap(home) < 1e-12
+    rng = np.random.default_rng(4)
+    qs = np.array([m.sample(rng) for _ in range(20)])
+    scale = np.median(np.max(np.abs(f(qs)), axis=0))
+    assert np.max(np.abs(f(home[None]))) < 1e-9 * scale
+    three = lambda q: _concurrency(*(x[:3] for x in m.distal_lines(q)))  # noqa: E731
+    found = 0
+    for s in slices(m, seed=6, count=6, half=2.0):
+        roots, _ = s.sign_roots(lambda qs: np.array([three(q) for q in qs]))
+        for t in roots:
+            q = s.q(t)
+            sub = np.vstack(m.leg_wrenches(q)[:3])
+            assert relative_sigma(sub, 3) < 1e-7  # the 3-RRR of legs 1-3 is singular ...
+            if m.gap(q) > 1e-3:  # ... the 4-RRR is not, and gasing agrees
+                assert np.max(np.abs(f(q[None]))) > 1e-6 * scale
+                found += 1
+    assert found >= 2, found
+
+
+@needs_engine("planar_3rpr")
+def test_planar_3rpr_singular_curve_is_a_conic_at_fixed_orientation():
+    """Sefrioui & Gosselin 1995: for a fixed φ the singular set is quadratic in (x, y)."""
+    an = derived("planar_3rpr")
+    x, y, phi = (an.symbol(n) for n in ("x", "y", "phi"))
+    for c, s in ((sp.Rational(3, 5), sp.Rational(4, 5)), (sp.Rational(-5, 13), sp.Rational(12, 13))):
+        fixed = sp.expand(an.condition.subs({sp.cos(phi): c, sp.sin(phi): s}))
+        assert sp.Poly(fixed, x, y).total_degree() == 2
+
+
+@needs_engine("planar_3rpr")
+def test_planar_3rpr_singular_iff_the_legs_are_concurrent():
+    """Merlet 2006: type II iff the three leg lines A_j C_j are concurrent or parallel."""
+    an, m = derived("planar_3rpr"), model("planar_3rpr")
+    _roots_agree(an, m, lambda q: _concurrency(*m.points(q)), seed=3)
+
+
+# -- spherical ----------------------------------------------------------------------
+
+
+@needs_engine("agile_eye")
+def test_agile_eye_home_is_isotropic_and_its_singularities_are_folded_legs():
+    """Gosselin & Hamel 1994: the home orientation is isotropic (the rows w_i × v_i of the
+    Gosselin–Angeles matrix are orthonormal). Away from the legs' own singularities
+    (v_i ∥ u_i, a leg folded) the determinant keeps its sign: the condition never changes
+    sign, and at a folded leg (a quarter turn about a base axis) gasing has a leg factor
+    that vanishes and the independent model is singular."""
+    an, m = derived("agile_eye"), model("agile_eye")
+    home = np.zeros(3)
+    A = np.array([np.cross(w, v) for _, w, v in m.axes(home)])
+    assert np.allclose(A @ A.T, np.eye(3))
+    assert m.gap(home) == pytest.approx(1.0)
+    cond = _cond(an)
+    rng = np.random.default_rng(8)
+    qs = rng.uniform(-np.pi, np.pi, size=(200, 3))
+    values = np.array([cond(q) for q in qs])
+    assert np.all(values > 0) or np.all(values < 0)
+    for q in ([0.0, 0.0, np.pi / 2], [np.pi / 2, 0.0, 0.0], [0.3, 0.0, -np.pi / 2]):
+        q = np.array(q)
+        assert min(m.leg_gaps(q)) < 1e-12 and m.gap(q) < 1e-12
+        legs = [f for f in an.leg_factors]
+        assert any(abs(float(function_of(an, f.expr)(q))) < 1e-12 for f in legs)
+
+
+@needs_engine("agile_eye")
+def test_agile_eye_reduced_condition_is_the_gosselin_angeles_determinant():
+    an, m = derived("agile_eye"), model("agile_eye")
+    reduced = function_of(an, an.reduced)
+    rng = np.random.default_rng(9)
+    ratios = []
+    for q in rng.uniform(-np.pi, np.pi, size=(12, 3)):
+        A = np.array([np.cross(w, v) for _, w, v in m.axes(q)])
+        ratios.append(float(reduced(q)) / np.linalg.det(A))
+    assert np.ptp(ratios) < 1e-8 * max(abs(r) for r in ratios)
+
+
+# -- spatial ------------------------------------------------------------------------
+
+
+def _tsai_det_d(m, q):
+    return np.linalg.det(m.leg_directions(q))
+
+
+def _tsai_det_c(m, q):
+    return np.linalg.det(np.array([np.cross(s, n) for _, _, s, n, _ in m.geometry(q)]))
+
+
+@needs_engine("tsai_3upu")
+def test_tsai_3upu_condition_is_leg_directions_times_constraint_couples():
+    """Tsai & Joshi 2000, Zlatanov et al. 2002: the actuation singularity (leg directions
+    coplanar) and the constraint singularity (the couples s_i × n_i dependent)."""
+    an, m = derived("tsai_3upu"), model("tsai_3upu")
+    _roots_agree(an, m, lambda q: _tsai_det_d(m, q) * _tsai_det_c(m, q), seed=4)
+
+
+@needs_engine("tsai_3upu")
+def test_tsai_3upu_constraint_singularity_loses_a_constraint():
+    """Where the couples are dependent gasing's constraint conditions all vanish, gasing
+    reports a constraint singularity, and the independent constraint wrenches lose rank;
+    where only the leg directions are coplanar, no constraint is lost."""
+    an, m = derived("tsai_3upu"), model("tsai_3upu")
+    constraint = an.lambdify("constraint")
+    rng = np.random.default_rng(10)
+    qs = np.array([m.sample(rng) for _ in range(20)])
+    scale = np.median(np.max(np.abs(constraint(*qs.T)), axis=0))
+    seen = {"c": 0, "d": 0}
+    for s in slices(m, seed=12, count=6, half=2.0):
+        for key, fn in (("c", _tsai_det_c), ("d", _tsai_det_d)):
+            roots, _ = s.sign_roots(lambda qs: np.array([fn(m, q) for q in qs]))
+            for t in roots:
+                q = s.q(t)
+                cfg = dict(zip(m.names, q))
+                ev = an.evaluate(cfg)
+                if key == "c":
+                    assert np.max(np.abs(constraint(*q))) < 1e-7 * scale
+                    assert m.constraint_gap(q) < 1e-7 and ev["constraint_singular"]
+                else:
+                    assert m.constraint_gap(q) > 1e-4 and not ev["constraint_singular"]
+                    assert ev["singular"]
+                seen[key] += 1
+    assert seen["c"] >= 1 and seen["d"] >= 1, seen
+
+
+@needs_engine("octahedral_gough_stewart")
+def test_octahedral_rotation_about_z_is_z_cubed_cos_psi():
+    """Fichter 1986 / Merlet: x = y = θ = φ = 0 gives constant · z³ · cos ψ — singular at
+    ψ = ±90° at every height."""
+    an, m = derived("octahedral_gough_stewart"), model("octahedral_gough_stewart")
+    s = {n: an.symbol(n) for n in ("x", "y", "z", "psi", "theta", "phi")}
+    restricted = an.condition.subs({s["x"]: 0, s["y"]: 0}).subs(
+        {sp.cos(s["theta"]): 1, sp.sin(s["theta"]): 0, sp.cos(s["phi"]): 1, sp.sin(s["phi"]): 0}
+    )
+    ratio = sp.simplify(restricted / (s["z"] ** 3 * sp.cos(s["psi"])))
+    assert ratio.is_number and ratio != 0
+    for z in (0.4, 1.0, 2.5):
+        assert m.gap(np.array([0, 0, z, np.pi / 2, 0, 0])) < 1e-12
+        assert m.gap(np.array([0, 0, z, 0.3, 0, 0])) > 1e-2
+
+
+@needs_engine("general_gough_stewart")
+def test_general_gough_stewart_condition_is_the_line_determinant():
+    """Merlet 1989: singular iff the six leg lines are dependent; gasing's condition is
+    the determinant of their Plücker coordinates up to a constant."""
+    an, m = derived("general_gough_stewart"), model("general_gough_stewart")
+    cond = _cond(an)
+    rng = np.random.default_rng(13)
+    ratios = [float(cond(q)) / np.linalg.det(m.lines(q)) for q in (m.sample(rng) for _ in range(12))]
+    assert np.ptp(ratios) < 1e-7 * max(abs(r) for r in ratios)
+
+
+def test_three_prs_constraint_wrenches_are_forces_through_the_spheres_along_the_r_axes():
+    """Carretero et al. 2000 / Tsai 1999: a P-R-S leg's constraint is a force through its
+    sphere centre parallel to its R axis."""
+    an, m = derived("three_prs"), model("three_prs")
+    rng = np.random.default_rng(14)
+    q = m.sample(rng)
+    subs = {an.symbol(n): v for n, v in zip(m.names, q)}
+    T = m.spheres(q)
+    for j, leg in enumerate(("1", "2", "3")):
+        (w,) = an.wrenches_of_constraint(leg).values()
+        w = np.array([float(sp.sympify(c).xreplace(subs)) for c in w])
+        f, moment = w[:3], w[3:]
+        assert np.linalg.norm(np.cross(unit(f), m.u[j])) < 1e-9
+        assert np.allclose(moment, np.cross(T[j], f), atol=1e-9 * np.linalg.norm(f))
+
+
+def test_schoenflies_leg_constraint_is_two_couples_normal_to_z():
+    """Kong & Gosselin 2004: the R-R-R-P leg's wrench system of constraint is the two
+    couples normal to the rotation axis z, which leaves three translations and the rotation
+    about z."""
+    an, m = derived("schoenflies_rrrp_3ups"), model("schoenflies_rrrp_3ups")
+    rng = np.random.default_rng(15)
+    q = m.sample(rng)
+    subs = {an.symbol(n): v for n, v in zip(m.names, q)}
+    wrenches = [np.array([float(sp.sympify(c).xreplace(subs)) for c in w]) for w in an.wrenches_of_constraint("1").values()]
+    assert len(wrenches) == 2
+    for w in wrenches:
+        assert np.linalg.norm(w[:3]) < 1e-9 * np.linalg.norm(w)  # no force: a couple
+        assert abs(w[5]) < 1e-9 * np.linalg.norm(w)  # normal to z
+    assert relative_sigma(np.array(wrenches), 2) > 1e-3
