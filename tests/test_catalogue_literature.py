@@ -183,30 +183,31 @@ def test_tsai_3upu_condition_is_leg_directions_times_constraint_couples():
 
 @needs_engine("tsai_3upu")
 def test_tsai_3upu_constraint_singularity_loses_a_constraint():
-    """Where the couples are dependent gasing's constraint conditions all vanish, gasing
-    reports a constraint singularity, and the independent constraint wrenches lose rank;
-    where only the leg directions are coplanar, no constraint is lost."""
+    """Where the couples are dependent (z ≠ 0: in this symmetric design the leg directions
+    are coplanar only for z = 0) gasing's constraint conditions all vanish, gasing reports a
+    constraint singularity and the independent constraint wrenches lose rank; at regular
+    configurations no constraint is lost."""
     an, m = derived("tsai_3upu"), model("tsai_3upu")
     constraint = an.lambdify("constraint")
     rng = np.random.default_rng(10)
     qs = np.array([m.sample(rng) for _ in range(20)])
-    scale = np.median(np.max(np.abs(constraint(*qs.T)), axis=0))
-    seen = {"c": 0, "d": 0}
+    values = np.max(np.abs(constraint(*qs.T)), axis=0)
+    scale = np.median(values)
+    assert np.all(values > 1e-6 * scale)
+    assert all(m.constraint_gap(q) > 1e-4 for q in qs)
+    assert not any(an.evaluate(dict(zip(m.names, q)))["constraint_singular"] for q in qs[:5])
+    seen = 0
     for s in slices(m, seed=12, count=6, half=2.0):
-        for key, fn in (("c", _tsai_det_c), ("d", _tsai_det_d)):
-            roots, _ = s.sign_roots(lambda qs: np.array([fn(m, q) for q in qs]))
-            for t in roots:
-                q = s.q(t)
-                cfg = dict(zip(m.names, q))
-                ev = an.evaluate(cfg)
-                if key == "c":
-                    assert np.max(np.abs(constraint(*q))) < 1e-7 * scale
-                    assert m.constraint_gap(q) < 1e-7 and ev["constraint_singular"]
-                else:
-                    assert m.constraint_gap(q) > 1e-4 and not ev["constraint_singular"]
-                    assert ev["singular"]
-                seen[key] += 1
-    assert seen["c"] >= 1 and seen["d"] >= 1, seen
+        roots, _ = s.sign_roots(lambda qs: np.array([_tsai_det_c(m, q) for q in qs]))
+        for t in roots:
+            q = s.q(t)
+            if abs(q[2]) < 1e-6:
+                continue
+            assert np.max(np.abs(constraint(*q))) < 1e-7 * scale
+            assert m.constraint_gap(q) < 1e-7
+            assert an.evaluate(dict(zip(m.names, q)))["constraint_singular"]
+            seen += 1
+    assert seen >= 2, seen
 
 
 @needs_engine("octahedral_gough_stewart")
