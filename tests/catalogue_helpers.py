@@ -85,16 +85,26 @@ class Slice:
     assembled (same branch), so brackets never jump across a gap.
     """
 
-    def __init__(self, m, p0, e, branch, half=1.0, n=241):
+    def __init__(self, m, p0, e, branch, half=1.0, n=161):
         self.m, self.p0, self.e, self.branch = m, np.asarray(p0, float), np.asarray(e, float), branch
         self.t = np.linspace(-half, half, n)
-        qs = [self.q(t) for t in self.t]
+        # continuation outwards from the middle: each point's closure solve starts at its neighbour's
+        qs = [None] * n
+        mid = n // 2
+        for order in (range(mid, n), range(mid - 1, -1, -1)):
+            near = qs[mid] if order.start != mid else None
+            for i in order:
+                qs[i] = self.m.chart(self.p0 + self.t[i] * self.e, self.branch, near=near)
+                near = qs[i] if qs[i] is not None else near
         self.valid = np.array([q is not None for q in qs])
         width = len(m.names)
         self.qs = np.array([q if q is not None else np.full(width, np.nan) for q in qs])
 
     def q(self, t):
-        return self.m.chart(self.p0 + t * self.e, self.branch)
+        """The configuration at t, continued from the nearest grid point."""
+        i = int(np.argmin(np.where(self.valid, np.abs(self.t - t), np.inf)))
+        near = self.qs[i] if self.valid[i] else None
+        return self.m.chart(self.p0 + t * self.e, self.branch, near=near)
 
     def runs(self):
         out, start = [], None
@@ -109,7 +119,11 @@ class Slice:
         return out
 
     def sign_roots(self, f):
-        """Zeros of a scalar function of q where it changes sign, by bisection to 1e-13 in t."""
+        """Zeros of a scalar function of q where it changes sign, by bisection to 1e-13 in t.
+
+        A bracket whose bisection does not end at a small value (|f| ≥ 1e-6 of the slice's
+        largest) is a jump of the chart (two assembly modes meeting), not a zero, and is
+        left out."""
         vals = np.full(len(self.t), np.nan)
         idx = np.where(self.valid)[0]
         vals[idx] = f(self.qs[idx])
@@ -130,7 +144,9 @@ class Slice:
                             hi = mid
                         if hi - lo < 1e-13:
                             break
-                    roots.append(0.5 * (lo + hi))
+                    qr = self.q(0.5 * (lo + hi))
+                    if qr is not None and abs(float(f(qr[None])[0])) < 1e-6 * np.nanmax(np.abs(vals)):
+                        roots.append(0.5 * (lo + hi))
         return roots, vals
 
     def gap_roots(self, gap=None):
@@ -166,7 +182,13 @@ class Slice:
 
 def slices(m, seed, count=4, half=1.0):
     """Random slices through the sampling box of a model (seeded), each with at least a
-    quarter of its points assemblable."""
+    quarter of its points assemblable; computed once per run (they are deterministic)."""
+    return _slices(m.name, seed, count, half)
+
+
+@functools.cache
+def _slices(name, seed, count, half):
+    m = MODELS[name]
     rng = np.random.default_rng(seed)
     out = []
     for _ in range(20 * count):
@@ -176,7 +198,10 @@ def slices(m, seed, count=4, half=1.0):
         e = m.p_scale * rng.normal(size=m.dof)
         e /= np.linalg.norm(e / m.p_scale)
         branch = m.branches[rng.integers(len(m.branches))]
+        probe = Slice(m, p0, e, branch, half=half, n=9)
+        if probe.valid.mean() < 0.25:
+            continue
         s = Slice(m, p0, e, branch, half=half)
         if s.valid.mean() >= 0.25:
             out.append(s)
-    return out
+    return tuple(out)

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 
+import independent as ind
 from independent import prismatic, revolute, rot, rot_axis
 
 S3 = np.sqrt(3.0)
@@ -75,11 +76,11 @@ def circle_intersection(c1, r1, c2, r2, branch):
     return np.array([p[0], p[1], 0.0])
 
 
-def newton(f, x0, tol=1e-14, iters=60):
+def newton(f, x0, tol=1e-13, iters=40):
     """Solve f(x) = 0 (square system) by Newton with a forward-difference Jacobian."""
     x = np.array(x0, float)
+    r = f(x)
     for _ in range(iters):
-        r = f(x)
         if np.max(np.abs(r)) < tol:
             return x
         J = np.empty((len(r), len(x)))
@@ -89,10 +90,14 @@ def newton(f, x0, tol=1e-14, iters=60):
             dx[i] = h
             J[:, i] = (f(x + dx) - r) / h
         try:
-            x = x - np.linalg.solve(J, r)
+            step = np.linalg.solve(J, r)
         except np.linalg.LinAlgError:
             return None
-    return x if np.max(np.abs(f(x))) < 1e-9 else None
+        x = x - step
+        r = f(x)
+        if np.max(np.abs(step)) < 1e-15 or np.max(np.abs(step)) > 10:
+            break
+    return x if np.max(np.abs(r)) < 1e-10 else None
 
 
 class Model:
@@ -107,7 +112,8 @@ class Model:
     center = np.zeros(3)
 
     # -- geometry hooks -----------------------------------------------------------
-    def chart(self, p, branch=None):
+    def chart(self, p, branch=None, near=None):
+        """``near``: a configuration close by (continuation for models that solve closures)."""
         return np.asarray(p, float)
 
     def legs(self, q):
@@ -218,7 +224,7 @@ class FiveBar(Model):
         B2 = A2 + self.l1 * np.array([np.cos(f2), np.sin(f2), 0])
         return A1, B1, P, B2, A2
 
-    def chart(self, p, branch=1):
+    def chart(self, p, branch=1, near=None):
         t1, t2 = p
         q = np.array([t1, t2, 0.0])
         _, _, P, _, A2 = self.points(q)
@@ -261,7 +267,7 @@ class RRRChain(Model):
         Cs = [O + R @ c for c in self.C]
         return list(self.A), Bs, Cs
 
-    def chart(self, p, branch=None):
+    def chart(self, p, branch=None, near=None):
         branch = branch or (1,) * (len(self.A) - 1)
         q = np.concatenate([np.asarray(p, float), np.zeros(len(self.A) - 1)])
         R, O, _ = self.pose(q)
@@ -544,7 +550,6 @@ class ThreePRS(Model):
         self.Bb = [self.r_b * np.array([np.cos(t), np.sin(t), 0]) for t in al]
         self.T0 = [self.r_p * np.array([np.cos(t), np.sin(t), 0]) for t in al]
         self.u = [np.array([-np.sin(t), np.cos(t), 0]) for t in al]
-        self._last = None  # continuation: the previous solution is the next Newton guess
 
     def pose(self, q):
         d1, t1, f1, f2, f3 = q[:5]
@@ -563,10 +568,10 @@ class ThreePRS(Model):
         _, _, F1 = self.pose(q)
         return [F1] + [self.Bb[j] + np.array([0, 0, q[4 + j]]) for j in (1, 2)]
 
-    def chart(self, p, branch=1):
+    def chart(self, p, branch=1, near=None):
         d1, f1, f2 = p
         home = (-np.pi / 6, 0.0)
-        guesses = [home] if self._last is None else [self._last, home]
+        guesses = [home] if near is None else [(near[1], near[4]), home]
 
         def planes(x):
             T = self.spheres(np.array([d1, x[0], f1, f2, x[1]]))
@@ -578,7 +583,6 @@ class ThreePRS(Model):
                 break
         else:
             return None
-        self._last = tuple(x)
         q = np.array([d1, x[0], f1, f2, x[1], 0.0, 0.0])
         T = self.spheres(q)
         for j in (1, 2):
@@ -595,18 +599,145 @@ class ThreePRS(Model):
             + [np.linalg.norm(T[j] - F[j]) - self.l for j in (1, 2)]
         )
 
+    def sphere_axes(self, q):
+        """Leg 1's sphere as the chain models it: revolutes about x, y, z of the frames
+        reached so far (a gimbal lock at cos φ2 = 0); the other spheres rotate freely."""
+        Ra = rot_axis(self.u[0], q[1])
+        R1 = Ra @ rot("x", q[2])
+        R2 = R1 @ rot("y", q[3])
+        return [Ra @ [1, 0, 0], R1 @ [0, 1, 0], R2 @ [0, 0, 1]]
+
     def legs(self, q):
         T, F = self.spheres(q), self.feet(q)
         out = []
         for j in range(3):
-            passive = [revolute(self.u[j], F[j])] + [revolute(e, T[j]) for e in np.eye(3)]
+            axes = self.sphere_axes(q) if j == 0 else np.eye(3)
+            passive = [revolute(self.u[j], F[j])] + [revolute(e, T[j]) for e in axes]
             out.append((np.array(passive), np.array([prismatic(Z)])))
+        return out
+
+
+# -- the paper's mechanisms and the 3-RPS, in the same form (geometry of tests/independent.py)
+
+
+class FourBar(Model):
+    """four_bar (DESIGN §4): a = b = c = 2, d = 3. Chart: the rocker angle ψ of D→C, the
+    elbow B from the two circles (the crank's dead points, D, C, B collinear, are interior)."""
+
+    name = "four_bar"
+    names = ("theta1", "theta2")
+    dim, dof, coords = 3, 1, PLANAR
+    branches = (1, -1)
+    p_center = np.array([np.pi / 2])
+    p_scale = np.array([1.5])
+
+    def chart(self, p, branch=1, near=None):
+        A, D = np.zeros(3), np.array([3.0, 0, 0])
+        C = D + 2.0 * np.array([np.cos(p[0]), np.sin(p[0]), 0])
+        B = circle_intersection(A, 2.0, C, 2.0, branch)
+        if B is None:
+            return None
+        t1 = _planar_angle(B)
+        return np.array([t1, _planar_angle(C - B) - t1])
+
+    def closure(self, q):
+        _, _, C, D = ind.four_bar_points(*q)
+        return np.array([np.linalg.norm(C - D) - 2.0])
+
+    def legs(self, q):
+        A, B, C, D = ind.four_bar_points(*q)
+        return [
+            (np.array([revolute(Z, B)]), np.array([revolute(Z, A)])),
+            (np.array([revolute(Z, D), revolute(Z, C)]), np.zeros((0, 6))),
+        ]
+
+
+class RRPRR(Model):
+    """rrprr_3sps (DESIGN §4): the RRPRR leg and three SPS legs modelled U-P-S, U axes x, y."""
+
+    name = "rrprr_3sps"
+    names = ("theta1", "theta2", "d3", "theta4", "theta5")
+    dof = 5
+    p_center = np.array([0.0, 0.0, 1.5, 0.0, 0.0])
+    p_scale = np.array([1.0, 0.8, 0.8, 0.8, 0.8])
+
+    def legs(self, q):
+        s = ind.rrprr_screws(*q)
+        out = [(np.array([s[1], s[3], s[4]]), np.array([s[0], s[2]]))]
+        for base, top in ind.sps_points(*q):
+            passive = [revolute(e, base) for e in np.eye(3)[:2]] + [revolute(e, top) for e in np.eye(3)]
+            out.append((np.array(passive), np.array([prismatic(unit(top - base))])))
+        return out
+
+
+class ThreeRPS(Model):
+    """three_rps (Lee & Shah): chart (d1, φ1, φ2), θ1 and φ3 by Newton on the plane closures."""
+
+    name = "three_rps"
+    names = ("theta1", "d1", "phi1", "phi2", "phi3")
+    dof = 3
+    p_center = np.array([2.0, -0.5, 0.0])
+    p_scale = np.array([1.2, 0.9, 1.1])
+
+    def __init__(self):
+        al = ind.RPS_ALPHAS
+        self.Bb = [2.0 * np.array([np.cos(a), np.sin(a), 0]) for a in al]
+        self.T0 = [1.0 * np.array([np.cos(a), np.sin(a), 0]) for a in al]
+        self.u = [np.array([-np.sin(a), np.cos(a), 0]) for a in al]
+
+    def spheres(self, q):
+        t1, d1, f1, f2, f3 = q
+        Ra = rot_axis(self.u[0], t1)
+        T1 = self.Bb[0] + Ra @ np.array([0, 0, d1])
+        R = Ra @ rot("x", f1) @ rot("y", f2) @ rot("z", f3)
+        O = T1 - R @ self.T0[0]
+        return [O + R @ t for t in self.T0]
+
+    def chart(self, p, branch=None, near=None):
+        d1, f1, f2 = p
+        home = (-np.pi / 6, 0.0)
+        guesses = [home] if near is None else [(near[0], near[4]), home]
+
+        def planes(x):
+            T = self.spheres(np.array([x[0], d1, f1, f2, x[1]]))
+            return np.array([(T[j] - self.Bb[j]) @ self.u[j] for j in (1, 2)])
+
+        for guess in guesses:
+            x = newton(planes, guess)
+            if x is not None and abs(x[0] - home[0]) < 1.2 and abs(x[1]) < 1.2:
+                break
+        else:
+            return None
+        return np.array([x[0], d1, f1, f2, x[1]])
+
+    def closure(self, q):
+        T = self.spheres(q)
+        return np.array([(T[j] - self.Bb[j]) @ self.u[j] for j in (1, 2)])
+
+    def sphere_axes(self, q):
+        """Leg 1's sphere as three revolutes of the chain (gimbal lock at cos φ2 = 0)."""
+        Ra = rot_axis(self.u[0], q[0])
+        R1 = Ra @ rot("x", q[2])
+        R2 = R1 @ rot("y", q[3])
+        return [Ra @ [1, 0, 0], R1 @ [0, 1, 0], R2 @ [0, 0, 1]]
+
+    def legs(self, q):
+        T = self.spheres(q)
+        B = self.Bb
+        out = []
+        for j in range(3):
+            axes = self.sphere_axes(q) if j == 0 else np.eye(3)
+            passive = [revolute(self.u[j], B[j])] + [revolute(e, T[j]) for e in axes]
+            out.append((np.array(passive), np.array([prismatic(unit(T[j] - B[j]))])))
         return out
 
 
 MODELS = {
     m.name: m
     for m in (
+        FourBar(),
+        RRPRR(),
+        ThreeRPS(),
         FiveBar(),
         Planar3RRR(),
         Planar4RRR(),

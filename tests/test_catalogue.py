@@ -1,6 +1,7 @@
 """The bundled catalogue, each mechanism checked against its independent numpy model.
 
-For every catalogue mechanism (``gasing.models.CATALOGUE``):
+For every bundled mechanism (``gasing.models.BUNDLED``: the catalogue, the paper's two
+and the 3-RPS):
 
 * random configurations on the loop closures: gasing's condition is ≈ 0 exactly where
   the independent wrench-rank model (tests/independent_catalogue.py) is rank-deficient;
@@ -23,7 +24,7 @@ import pytest
 import sympy as sp
 
 import gasing
-from gasing.models import CATALOGUE
+from gasing.models import BUNDLED, CATALOGUE
 
 from catalogue_helpers import REGULAR, SINGULAR, conditions_of, derived, function_of, model, slices
 
@@ -50,7 +51,9 @@ def params(names, table):
     ]
 
 
-NON_REDUNDANT = [n for n in CATALOGUE if n not in REDUNDANT]
+#: Every bundled mechanism: the catalogue, the paper's two and the 3-RPS.
+ALL = list(BUNDLED)
+NON_REDUNDANT = [n for n in ALL if n not in REDUNDANT]
 
 
 # -- the catalogue itself -----------------------------------------------------------
@@ -103,7 +106,7 @@ def test_unknown_catalogue_name_is_a_clear_error():
 # -- the independent models are what the specs say (closures, sanity) ---------------
 
 
-@pytest.mark.parametrize("name", CATALOGUE)
+@pytest.mark.parametrize("name", ALL)
 def test_independent_model_samples_lie_on_its_closures(name):
     m = model(name)
     rng = np.random.default_rng(11)
@@ -117,7 +120,7 @@ def test_independent_model_samples_lie_on_its_closures(name):
 # -- gasing against the independent model ---------------------------------------------
 
 
-@pytest.mark.parametrize("name", params(CATALOGUE, NEEDS_ENGINE))
+@pytest.mark.parametrize("name", params(ALL, NEEDS_ENGINE))
 def test_closures_agree_with_the_independent_geometry(name):
     """gasing's loop closures vanish on the independent model's configurations."""
     an, m = derived(name), model(name)
@@ -131,7 +134,7 @@ def test_closures_agree_with_the_independent_geometry(name):
     assert np.max(np.abs(res)) < 1e-8
 
 
-@pytest.mark.parametrize("name", params(CATALOGUE, NEEDS_ENGINE))
+@pytest.mark.parametrize("name", params(ALL, NEEDS_ENGINE))
 def test_random_configurations_agree(name):
     """condition ≈ 0 ⇔ the independent stack of wrenches is rank-deficient."""
     an, m = derived(name), model(name)
@@ -179,26 +182,26 @@ def test_slice_roots_agree(name):
         assert found_gasing >= 2 and found_independent >= 2, (found_gasing, found_independent)
 
 
-def _factor_points(an, m, expr, seed):
+def _factor_points(an, m, expr):
     """Points on the closures where ``expr`` changes sign, along random slices."""
     g = function_of(an, expr)
     out = []
-    for s in slices(m, seed=seed, count=6, half=2.0):
+    for s in slices(m, seed=5, count=6, half=2.0):
         roots, _ = s.sign_roots(g)
         out += [s.q(t) for t in roots]
     return out
 
 
-@pytest.mark.parametrize("name", params(CATALOGUE, NEEDS_ENGINE_FACTORS))
+@pytest.mark.parametrize("name", params(ALL, NEEDS_ENGINE_FACTORS))
 def test_every_factor_means_what_its_kind_says(name):
     an, m = derived(name), model(name)
     checked = 0
     factors = list(an.factors) + [f for f in an.leg_factors if f not in an.factors]
-    for k, factor in enumerate(factors):
+    for factor in factors:
         if factor.kind in ("constant", "design"):
             assert not (sp.sympify(factor.expr).free_symbols & set(an.variables)), factor
             continue
-        for q in _factor_points(an, m, factor.expr, seed=20 + k)[:4]:
+        for q in _factor_points(an, m, factor.expr)[:4]:
             legs = m.leg_gaps(q)
             if factor.kind == "leg":
                 assert min(legs) < 1e-6, (name, factor.expr, legs)
