@@ -158,7 +158,11 @@ def test_slice_roots_agree(name):
     condition (bisection / golden section to ~1e-13 in the slice parameter)."""
     an, m = derived(name), model(name)
     f = conditions_of(an)
-    cond = lambda q: f(np.atleast_2d(q))[0]  # noqa: E731
+    def cond(q):
+        q = np.asarray(q, float)
+        out = f(np.atleast_2d(q))[0]
+        return float(out[0]) if q.ndim == 1 else out
+
     found_gasing = found_independent = 0
     for s in slices(m, seed=5, count=6, half=2.0):
         roots, vals = s.sign_roots(cond)

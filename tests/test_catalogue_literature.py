@@ -22,8 +22,15 @@ def needs_engine(name):
 
 
 def _cond(an):
+    """gasing's (first) condition: a float for one configuration, an array for several."""
     f = conditions_of(an)
-    return lambda q: f(np.atleast_2d(q))[0]
+
+    def cond(q):
+        q = np.asarray(q, float)
+        out = f(np.atleast_2d(q))[0]
+        return float(out[0]) if q.ndim == 1 else out
+
+    return cond
 
 
 def _roots_agree(an, m, signed, seed, tol=1e-7, minimum=2):
