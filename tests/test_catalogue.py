@@ -30,11 +30,6 @@ from catalogue_helpers import REGULAR, SINGULAR, conditions_of, derived, functio
 
 #: Mechanisms whose derivation needs an engine feature this branch does not have yet.
 NEEDS_ENGINE = {
-    "planar_3rpr": "needs engine: free platform pose (translate/rotate with a variable) and a slider along LEG in a planar leg",
-    "agile_eye": "needs engine: subspace = 'spherical' with a centre, and a free pose",
-    "tsai_3upu": "needs engine: free pose; U axes built with cross from LEG (speed on legs with two duals)",
-    "octahedral_gough_stewart": "needs engine: free 6-dof pose with parametrisation factors; leg-order invariant leg factors",
-    "general_gough_stewart": "needs engine: free 6-dof pose with parametrisation factors; leg-order invariant leg factors",
     "planar_4rrr": "needs engine: redundant actuation, an.conditions (polynomials vanishing together)",
 }
 #: Factor classification needing the engine (a factor of the wrong kind).

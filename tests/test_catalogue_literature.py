@@ -137,9 +137,10 @@ def test_planar_3rpr_singular_iff_the_legs_are_concurrent():
 def test_agile_eye_home_is_isotropic_and_its_singularities_are_folded_legs():
     """Gosselin & Hamel 1994: the home orientation is isotropic (the rows w_i × v_i of the
     Gosselin–Angeles matrix are orthonormal). Away from the legs' own singularities
-    (v_i ∥ u_i, a leg folded) the determinant keeps its sign: the condition never changes
-    sign, and at a folded leg (a quarter turn about a base axis) gasing has a leg factor
-    that vanishes and the independent model is singular."""
+    (v_i ∥ u_i, a leg folded: a codimension-2 set, so no polynomial factor of its own) the
+    determinant keeps its sign: the condition never changes sign; at a folded leg (a quarter
+    turn about a base axis) it vanishes, gasing reports that leg singular, and so does the
+    independent model."""
     an, m = derived("agile_eye"), model("agile_eye")
     home = np.zeros(3)
     A = np.array([np.cross(w, v) for _, w, v in m.axes(home)])
@@ -148,13 +149,17 @@ def test_agile_eye_home_is_isotropic_and_its_singularities_are_folded_legs():
     cond = _cond(an)
     rng = np.random.default_rng(8)
     qs = rng.uniform(-np.pi, np.pi, size=(200, 3))
-    values = np.array([cond(q) for q in qs])
+    values = cond(qs)
     assert np.all(values > 0) or np.all(values < 0)
+    scale = np.max(np.abs(values))
     for q in ([0.0, 0.0, np.pi / 2], [np.pi / 2, 0.0, 0.0], [0.3, 0.0, -np.pi / 2]):
         q = np.array(q)
-        assert min(m.leg_gaps(q)) < 1e-12 and m.gap(q) < 1e-12
-        legs = [f for f in an.leg_factors]
-        assert any(abs(float(function_of(an, f.expr)(q))) < 1e-12 for f in legs)
+        legs = m.leg_gaps(q)
+        folded = str(int(np.argmin(legs)) + 1)
+        assert min(legs) < 1e-12 and m.gap(q) < 1e-12
+        assert abs(cond(q)) < 1e-12 * scale
+        ev = an.evaluate(dict(zip(m.names, q)))
+        assert ev["singular"] and [leg for leg, _ in ev["leg_singular"]] == [folded]
 
 
 @needs_engine("agile_eye")
