@@ -26,7 +26,7 @@ import sympy as sp
 import gasing
 from gasing.models import BUNDLED, CATALOGUE
 
-from catalogue_helpers import REGULAR, SINGULAR, conditions_of, derived, function_of, model, slices
+from catalogue_helpers import REGULAR, SINGULAR, Slice, conditions_of, derived, function_of, model, slices
 
 #: Mechanisms whose derivation needs an engine feature this branch does not have yet.
 NEEDS_ENGINE = {
@@ -182,10 +182,24 @@ def test_slice_roots_agree(name):
 
 
 def _factor_points(an, m, expr):
-    """Points on the closures where ``expr`` changes sign, along random slices."""
+    """Points on the closures where ``expr`` changes sign: along random slices, and for a
+    mechanism without closures (a free pose) also along the coordinate lines of the
+    factor's variables through random configurations, over a whole turn or ±3 lengths."""
     g = function_of(an, expr)
+    lines = list(slices(m, seed=5, count=6, half=2.0) + slices(m, seed=7, count=3, half=6.0))
+    if m.dof == len(m.names):
+        rng = np.random.default_rng(17)
+        used = {s.name for s in sp.sympify(expr).free_symbols}
+        for i, name in enumerate(m.names):
+            if name in used:
+                for _ in range(2):
+                    p0 = m.sample(rng)
+                    p0[i] = 0.0
+                    e = np.zeros(m.dof)
+                    e[i] = 1.0
+                    lines.append(Slice(m, p0, e, m.branches[0], half=3.1))
     out = []
-    for s in slices(m, seed=5, count=6, half=2.0):
+    for s in lines:
         roots, _ = s.sign_roots(g)
         out += [s.q(t) for t in roots]
     return out

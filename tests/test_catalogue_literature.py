@@ -279,3 +279,24 @@ def test_schoenflies_leg_constraint_is_two_couples_normal_to_z():
         assert np.linalg.norm(w[:3]) < 1e-9 * np.linalg.norm(w)  # no force: a couple
         assert abs(w[5]) < 1e-9 * np.linalg.norm(w)  # normal to z
     assert relative_sigma(np.array(wrenches), 2) > 1e-3
+
+
+@needs_engine("tsai_3upu")
+def test_tsai_3upu_leg_factors_vanish_where_a_leg_is_along_its_first_u_axis():
+    """A U-P-U leg of Tsai's design degenerates where its direction d_i is parallel to its
+    first U axis s_i (then n_i = s_i × d_i = 0): a codimension-2 set, so its leg factor is a
+    sum of squares (no sign change). There the factor vanishes, gasing reports that leg,
+    and the leg's own screws are dependent in the independent model."""
+    an, m = derived("tsai_3upu"), model("tsai_3upu")
+    legs = [function_of(an, f.expr) for f in an.leg_factors]
+    assert len(legs) == 3
+    rng = np.random.default_rng(16)
+    scale = max(abs(float(g(m.sample(rng)))) for g in legs)
+    for i in range(3):
+        for t in (0.7, -1.3):
+            q = m.A[i] - m.B[i] + t * m.s[i]
+            gaps = m.leg_gaps(q)
+            assert gaps[i] < 1e-12 and min(np.delete(gaps, i)) > 1e-3
+            assert sum(abs(float(g(q))) < 1e-12 * scale for g in legs) == 1
+            ev = an.evaluate(dict(zip(m.names, q)))
+            assert [leg for leg, _ in ev["leg_singular"]] == [str(i + 1)]
