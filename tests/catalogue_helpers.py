@@ -118,7 +118,7 @@ class Slice:
                 start = None
         return out
 
-    def sign_roots(self, f):
+    def sign_roots(self, f, limit=None):
         """Zeros of a scalar function of q where it changes sign, by bisection to 1e-13 in t.
 
         A bracket whose bisection does not end at a small value (|f| ≥ 1e-6 of the slice's
@@ -130,6 +130,8 @@ class Slice:
         roots = []
         for a, b in self.runs():
             for i in range(a, b):
+                if limit is not None and len(roots) >= limit:
+                    return roots, vals
                 if np.sign(vals[i]) * np.sign(vals[i + 1]) < 0:
                     lo, hi, flo = self.t[i], self.t[i + 1], vals[i]
                     for _ in range(60):

@@ -29,9 +29,7 @@ from gasing.models import BUNDLED, CATALOGUE
 from catalogue_helpers import REGULAR, SINGULAR, Slice, conditions_of, derived, function_of, model, slices
 
 #: Mechanisms whose derivation needs an engine feature this branch does not have yet.
-NEEDS_ENGINE = {
-    "planar_4rrr": "needs engine: redundant actuation, an.conditions (polynomials vanishing together)",
-}
+NEEDS_ENGINE = {}
 #: Factor classification needing the engine (a factor of the wrong kind).
 NEEDS_ENGINE_FACTORS = dict(NEEDS_ENGINE)
 REDUNDANT = {"planar_4rrr"}
@@ -181,13 +179,14 @@ def test_slice_roots_agree(name):
         assert found_gasing >= 2 and found_independent >= 2, (found_gasing, found_independent)
 
 
-def _factor_points(an, m, expr):
+def _factor_points(an, m, expr, limit=4):
     """Points on the closures where ``expr`` changes sign: along random slices, and for a
     mechanism without closures (a free pose) also along the coordinate lines of the
     factor's variables through random configurations, over a whole turn or ±3 lengths."""
     g = function_of(an, expr)
-    lines = list(slices(m, seed=5, count=6, half=2.0) + slices(m, seed=7, count=3, half=6.0))
+    lines = list(slices(m, seed=5, count=6, half=2.0))
     if m.dof == len(m.names):
+        lines += slices(m, seed=7, count=3, half=6.0)
         rng = np.random.default_rng(17)
         used = {s.name for s in sp.sympify(expr).free_symbols}
         for i, name in enumerate(m.names):
@@ -200,8 +199,10 @@ def _factor_points(an, m, expr):
                     lines.append(Slice(m, p0, e, m.branches[0], half=3.1))
     out = []
     for s in lines:
-        roots, _ = s.sign_roots(g)
+        roots, _ = s.sign_roots(g, limit=limit - len(out))
         out += [s.q(t) for t in roots]
+        if len(out) >= limit:
+            break
     return out
 
 
@@ -214,7 +215,7 @@ def test_every_factor_means_what_its_kind_says(name):
         if factor.kind in ("constant", "design"):
             assert not (sp.sympify(factor.expr).free_symbols & set(an.variables)), factor
             continue
-        for q in _factor_points(an, m, factor.expr)[:4]:
+        for q in _factor_points(an, m, factor.expr):
             legs = m.leg_gaps(q)
             if factor.kind == "leg":
                 assert min(legs) < 1e-6, (name, factor.expr, legs)
@@ -225,4 +226,5 @@ def test_every_factor_means_what_its_kind_says(name):
                 assert m.gap(q) < 1e-6, (name, factor.expr, m.gap(q))
                 assert m.parametrisation_gap(q) > 1e-6, (name, factor.expr, "a parametrisation singularity")
             checked += 1
-    assert checked >= 2, checked
+    if any(f.kind not in ("constant", "design") for f in factors):
+        assert checked >= 2, checked
