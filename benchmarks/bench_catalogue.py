@@ -4,8 +4,8 @@ For each mechanism of ``gasing.models.BUNDLED`` a new Python process imports gas
 times ``gasing.analyze(mechanism, numeric=True)`` (the design parameters substituted, as
 ``gasing derive NAME --numeric``) and, separately, the symbolic derivation (parameters kept
 as symbols, as ``gasing derive NAME``) — cold: nothing cached, galgebra's motor actions
-built in that process. Median of ``--runs`` processes (default 3); a derivation that takes
-longer than ``--timeout`` seconds is reported as such. Prints a Markdown table: mechanism,
+built in that process — and the whole process (interpreter start, import, derivation).
+Median of ``--runs`` processes (default 3); a derivation that takes longer than ``--timeout`` seconds is reported as such. Prints a Markdown table: mechanism,
 dof, subspace, derive time, terms of the condition(s), factor kinds, reference. The goal
 (issue 8): every mechanism derives in ≤ 10 s in a fresh process on the 2-core machine.
 
@@ -20,6 +20,7 @@ import re
 import statistics
 import subprocess
 import sys
+import time
 
 CHILD = r"""
 import json, sys, time
@@ -42,6 +43,7 @@ dof = len(mechanism.variables) - len(mechanism.closures)
 print(json.dumps({
     "seconds": elapsed, "dof": dof, "subspace": mechanism.subspace, "terms": terms,
     "kinds": dict(kinds), "leg_factors": legs, "description": mechanism.description,
+    "redundancy": getattr(an, "redundancy", None),
 }))
 """
 
@@ -49,6 +51,7 @@ ORDER = ("constant", "design", "parametrisation", "leg", "essential")
 
 
 def run_once(name, numeric, timeout):
+    start = time.perf_counter()
     try:
         out = subprocess.run(
             [sys.executable, "-c", CHILD, name, "1" if numeric else "0"],
@@ -59,7 +62,9 @@ def run_once(name, numeric, timeout):
     if out.returncode != 0:
         last = (out.stderr.strip().splitlines() or ["?"])[-1]
         return {"error": last[:120] + ("…" if len(last) > 120 else "")}
-    return json.loads(out.stdout.strip().splitlines()[-1])
+    result = json.loads(out.stdout.strip().splitlines()[-1])
+    result["process"] = time.perf_counter() - start
+    return result
 
 
 def measure(name, numeric, runs, timeout):
@@ -71,6 +76,7 @@ def measure(name, numeric, runs, timeout):
         results.append(r)
     best = dict(results[0])
     best["seconds"] = statistics.median(r["seconds"] for r in results)
+    best["process"] = statistics.median(r["process"] for r in results)
     return best
 
 
@@ -89,6 +95,8 @@ def fmt_factors(r):
         if k in kinds:
             parts.append(k if kinds[k] == 1 else f"{k} ×{kinds[k]}")
     text = ", ".join(parts)
+    if r.get("redundancy") not in (None, "none"):
+        text = f"redundant {r['redundancy']}: the polynomials vanish together" + (f"; {text}" if text else "")
     if r["leg_factors"]:
         text += f" (leg_factors: {r['leg_factors']})"
     return text
@@ -109,28 +117,28 @@ def main(argv=None):
     args = parser.parse_args(argv)
     names = args.only or list(gasing.models.BUNDLED)
     print(f"gasing {gasing.__version__}; median of {args.runs} fresh processes per figure; "
-          "time of gasing.analyze only (import excluded); goal ≤ 10 s\n")
-    print("| mechanism | dof | subspace | derive (numeric) | derive (symbolic) | terms | factors | reference |")
-    print("|---|---|---|---|---|---|---|---|")
-    worst = 0.0
+          "derive = gasing.analyze alone, whole process = interpreter start, import, derive; goal ≤ 10 s\n")
+    print("| mechanism | dof | subspace | derive (numeric) | whole process (numeric) | derive (symbolic) | terms | factors | reference |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    worst = 0.0  # the slowest whole fresh process, numeric
     for name in names:
         num = measure(name, True, args.runs, args.timeout)
         sym = measure(name, False, args.runs, args.timeout)
         base = num if "seconds" in num else sym
         if "seconds" not in base:
             why = base.get("error", f"> {args.timeout:g} s")
-            print(f"| `{name}` | | | {fmt_time(num, args.timeout)} | {fmt_time(sym, args.timeout)} | | {why} | |")
+            print(f"| `{name}` | | | {fmt_time(num, args.timeout)} | | {fmt_time(sym, args.timeout)} | | {why} | |")
             worst = float("inf")
             continue
-        worst = max(worst, num.get("seconds", float("inf")))
+        worst = max(worst, num.get("process", float("inf")))
         terms = " + ".join(str(t) for t in base["terms"])
         if len(base["terms"]) > 1:
             terms = f"{len(base['terms'])} polynomials: {terms}"
         print(
             f"| `{name}` | {base['dof']} | {base['subspace']} | {fmt_time(num, args.timeout)} | "
-            f"{fmt_time(sym, args.timeout)} | {terms} | {fmt_factors(base)} | {reference(base['description'])} |"
+            f"{num['process']:.2f} s | {fmt_time(sym, args.timeout)} | {terms} | {fmt_factors(base)} | {reference(base['description'])} |"
         )
-    print(f"\nslowest numeric derivation: {worst:.2f} s (goal ≤ 10 s)")
+    print(f"\nslowest fresh process (numeric): {worst:.2f} s (goal ≤ 10 s)")
     return 0
 
 
