@@ -5,8 +5,9 @@ times ``gasing.analyze(mechanism, numeric=True)`` (the design parameters substit
 ``gasing derive NAME --numeric``) and, separately, the symbolic derivation (parameters kept
 as symbols, as ``gasing derive NAME``) — cold: nothing cached, galgebra's motor actions
 built in that process — and the whole process (interpreter start, import, derivation).
-Median of ``--runs`` processes (default 3); a derivation that takes longer than ``--timeout`` seconds is reported as such. Prints a Markdown table: mechanism,
-dof, subspace, derive time, terms of the condition(s), factor kinds, reference. The goal
+Median of ``--runs`` processes (default 3); a derivation that takes longer than
+``--timeout`` seconds is reported as such. Prints a Markdown table: mechanism, dof,
+subspace, derive times, terms of the condition(s), factor kinds, reference. The goal
 (issue 8): every mechanism derives in ≤ 10 s in a fresh process on the 2-core machine.
 
     python benchmarks/bench_catalogue.py [--runs 3] [--timeout 120] [--only NAME ...]
