@@ -1,7 +1,10 @@
 """Canonical mechanisms shared by the tests, the notebooks, the CLI and the docs.
 
-The geometry is exactly DESIGN §4's. Both mechanisms go through the same engine;
-nothing in it knows either of them.
+The paper's two mechanisms (geometry exactly DESIGN §4's) and the 3-RPS are built here in
+Python; the catalogue (:data:`CATALOGUE`: the 3-RRR, five-bar, 3-RPR, 4-RRR, Agile Eye,
+3-PRS, Tsai 3-UPU, a 3T1R, two Gough–Stewart platforms) is shipped as spec files in
+``gasing/specs``, each naming its literature reference. All go through the same engine;
+nothing in it knows any of them.
 
 >>> from gasing import models
 >>> m = models.four_bar()
@@ -123,7 +126,8 @@ def rrprr_3sps():
 
 
 def three_rps():
-    """The 3-RPS parallel manipulator (Lee and Shah), a design the paper never saw.
+    """The 3-RPS parallel manipulator (Lee and Shah, IEEE J. Robotics and Automation 4(3),
+    1988), a design the paper never saw.
 
     Three legs R-P-S, the P joints driven. Leg j's R joint sits on the base at
     B_j = r_b (cos α_j, sin α_j, 0), α_j = 90°, 210°, 330°, with its axis tangent to the base

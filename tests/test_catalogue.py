@@ -58,7 +58,6 @@ def test_every_catalogue_spec_is_shipped_in_the_package():
     files = {p.name for p in resources.files("gasing").joinpath("specs").iterdir() if p.name.endswith(".toml")}
     assert files == {f"{n}.toml" for n in CATALOGUE}
     assert set(CATALOGUE) <= set(gasing.models.BUNDLED)
-    assert set(CATALOGUE) == set(model_name for model_name in CATALOGUE if model_name in gasing.models.BUNDLED)
 
 
 def test_the_pyproject_ships_the_specs():
