@@ -205,10 +205,10 @@ def test_solver_values_are_singular_and_exact_in_d3(rrprr_numeric):
     f = rrprr_numeric.lambdify()
     for c in sols:
         assert abs(float(f(*[c[n] for n in NAMES]))) < 1e-9
-        assert rrprr_numeric.is_singular(c)
+        assert ind.rrprr_gap(*[c[n] for n in NAMES]) < 1e-9  # the independent model, not solve's own check
     # along an angle too (half-angle substitution)
     sols = rrprr_numeric.solve("theta2", {"theta1": 0.1, "d3": 1.2, "theta4": 0.3, "theta5": 0.4})
-    assert sols and all(rrprr_numeric.is_singular(c) for c in sols)
+    assert sols and all(ind.rrprr_gap(*[c[n] for n in NAMES]) < 1e-9 for c in sols)
 
 
 def test_not_singular_raises(rrprr_numeric):
@@ -237,8 +237,14 @@ def test_condition_is_linear_in_d3_and_fig4a_is_where_both_coefficients_vanish(r
 
 
 def test_dummy_scalar_relates_eq15_to_the_reduced_condition(rrprr_numeric):
+    """dummy_scalar × reduced condition = Eq. (15) as galgebra wedges the six duals."""
     ring = rrprr_numeric.derivation.ring
+    checked = 0
     for pt in verify.rational_points(rrprr_numeric, 3, seed=9):
         subs = {ring.to_expr(g): v for g, v in pt.items()}
         scalar = sp.nsimplify(sp.expand(rrprr_numeric.dummy_scalar.subs(subs)))
-        assert sp.expand(scalar - verify.scalar_at(rrprr_numeric, pt)) == 0
+        literal = verify.literal_condition(rrprr_numeric, pt, "galgebra")
+        assert literal != 0
+        assert sp.expand(literal - scalar * verify.reduced_at(rrprr_numeric, pt)) == 0
+        checked += 1
+    assert checked == 3
