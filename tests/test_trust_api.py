@@ -227,7 +227,8 @@ def test_bundled_models_and_derivations_have_unique_joint_names():
     mechanisms = [models.bundled(n) for n in models.BUNDLED]
     mechanisms += [gasing.read_spec(p).mechanism for p in sorted(DERIVATIONS.glob("**/*.toml"))]
     for m in mechanisms:
-        names = [el.name or el.variable.name for el in m.chain if hasattr(el, "variable")]
+        # joints of the generating leg (a free pose's translate/rotate elements have no name)
+        names = [getattr(el, "name", "") or el.variable.name for el in m.chain if getattr(el, "variable", None) is not None]
         names += [j.name for j in m.chain_dummies] + [j.name for leg in m.legs for j in leg.joints]
         assert len(names) == len(set(names)), m.name
 
