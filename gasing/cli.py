@@ -24,7 +24,7 @@ from pathlib import Path
 import sympy as sp
 
 from . import models, values
-from .errors import GasingError
+from .errors import GasingError, NoSingleConditionError
 from .export import codegen, latex
 from .export.escape import one_line, shorten
 from .mechanism.spec import read_spec
@@ -331,7 +331,11 @@ def _text(analysis):
         lines.append(f"  {f.kind:<{width}}  {body}{power}")
         if f.kind != "constant":
             lines.append(f"  {'':<{width}}  -> {one_line(f.meaning)}")
-    lines += ["", f"essential condition ({analysis.terms()} terms):", f"  {sp.sstr(analysis.condition)} = 0"]
+    if _single_condition(analysis) is not None:
+        lines += ["", f"essential condition ({analysis.terms()} terms):", f"  {sp.sstr(analysis.condition)} = 0"]
+    else:  # redundant actuation: no single polynomial
+        lines += ["", f"singularity ({analysis.redundancy} redundancy, {analysis.terms()} terms): all vanish together"]
+        lines += [f"  {sp.sstr(c)} = 0" for c in analysis.conditions]
     lines.append("")
     if analysis.constraint:
         lines.append("constraint singularity (all vanish together):")
@@ -344,6 +348,14 @@ def _text(analysis):
     return "\n".join(lines) + "\n"
 
 
+def _single_condition(analysis):
+    """The one singularity polynomial, or None for redundant actuation (``conditions`` then)."""
+    try:
+        return analysis.condition
+    except NoSingleConditionError:
+        return None
+
+
 def _json_derive(analysis, source):
     m = analysis.mechanism
     data = {
@@ -354,7 +366,9 @@ def _json_derive(analysis, source):
         "variables": [{"name": v.name, "kind": v.kind} for v in m.variables],
         "parameters": {p.name: float(v) for p, v in analysis.parameters.items()},
         "free_parameters": [p.name for p in analysis.free_parameters],
-        "condition": sp.sstr(analysis.condition),
+        "condition": None if _single_condition(analysis) is None else sp.sstr(analysis.condition),
+        "conditions": [sp.sstr(c) for c in analysis.conditions],
+        "redundancy": analysis.redundancy,
         "terms": analysis.terms(),
         "factors": [
             {"expression": sp.sstr(f.expr), "multiplicity": f.multiplicity, "kind": f.kind, "meaning": f.meaning}
@@ -427,6 +441,7 @@ def _check(args, stdout, stderr):
         data = {
             "singular": bool(singular),
             "condition": result["condition"],
+            "conditions": result["conditions"],
             "normalized": result["normalized"],
             "tolerance": args.tol,
             "constraint": result["constraint"],
@@ -438,7 +453,10 @@ def _check(args, stdout, stderr):
     lines = [f"{one_line(analysis.name)} at {at}"]
     verdict = "singular" if singular else "not singular"
     lines.append(f"  {verdict}: relative smallest singular value {result['normalized']:.3g} (tolerance {args.tol:g})")
-    lines.append(f"  condition: {result['condition']:.6g}")
+    if result["condition"] is not None:
+        lines.append(f"  condition: {result['condition']:.6g}")
+    else:
+        lines.append(f"  conditions: {', '.join(f'{c:.6g}' for c in result['conditions'])}")
     if twist is not None:
         pitch = "inf" if math.isinf(twist.pitch) else f"{twist.pitch:.6g}"
         through = "" if twist.point is None else f" through {_vec(twist.point)}"

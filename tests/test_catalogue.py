@@ -227,3 +227,37 @@ def test_every_factor_means_what_its_kind_says(name):
             checked += 1
     if any(f.kind not in ("constant", "design") for f in factors):
         assert checked >= 2, checked
+
+
+# -- the command line on a redundantly actuated mechanism ---------------------------------
+
+
+def test_cli_derives_and_checks_the_redundant_4rrr():
+    """No single polynomial: text, json and latex list the polynomials that vanish together;
+    ``check`` at the home pose (all four distal lines through the centre) reports singular,
+    with the uncontrollable rotation about the centre."""
+    import io
+    import json
+
+    from gasing import cli
+
+    def run(*argv):
+        out, err = io.StringIO(), io.StringIO()
+        return cli.main(list(argv), stdout=out, stderr=err), out.getvalue(), err.getvalue()
+
+    an = derived("planar_4rrr")
+    code, out, err = run("derive", "planar_4rrr", "--numeric", "--format", "json")
+    assert code == 0, err
+    data = json.loads(out)
+    assert data["condition"] is None and data["redundancy"] == "actuation"
+    assert len(data["conditions"]) == len(an.conditions) >= 2
+    for fmt in ("text", "latex"):
+        code, out, err = run("derive", "planar_4rrr", "--numeric", "--format", fmt)
+        assert code == 0 and "vanish together" in out, err
+    home = model("planar_4rrr").home_configuration()
+    at = [f"{n}={float(v)!r}" for n, v in zip(model("planar_4rrr").names, home)]
+    code, out, err = run("check", "planar_4rrr", "--at", *at, "--json")
+    data = json.loads(out)
+    assert data["singular"] and data["condition"] is None and len(data["conditions"]) == len(an.conditions)
+    assert data["twist"]["kind"] == "rotation" and np.allclose(data["twist"]["point"], [0, 0, 0], atol=1e-9)
+    assert np.allclose(np.abs(data["twist"]["direction"]), [0, 0, 1])

@@ -57,7 +57,11 @@ def analysis_latex(analysis):
     """A LaTeX fragment (an ``align*`` environment) for the analysis' results."""
     lines = [r"\begin{align*}"]
     lines.append(r"\text{reduced condition:}\quad & " + factored_latex(analysis) + r" = 0 \\")
-    lines.append(r"\text{singularity:}\quad & " + _printer_latex(analysis.condition) + r" = 0")
+    for i, c in enumerate(analysis.conditions):  # one, or the minors of redundant actuation
+        if i:
+            lines[-1] += r" \\"
+        label = r"\text{singularity:}\quad" if i == 0 else r"\text{and}\quad"
+        lines.append(label + " & " + _printer_latex(c) + " = 0")
     for i, c in enumerate(analysis.constraint):
         lines[-1] += r" \\"
         label = r"\text{constraint singularity:}\quad" if i == 0 else r"\text{and}\quad"
@@ -115,8 +119,11 @@ def equations_latex(analysis):
             expr = rf"\text{{({len(sp.Add.make_args(sp.expand(f.expr)))} terms, below)}}"
         items.append(rf"\item ${expr}{power}$ --- {text(f.kind)}: {text(f.meaning)}")
     out.append("\n".join(["\\begin{itemize}", *items, "\\end{itemize}"]))
-    out.append(f"The essential condition, expanded ({analysis.terms()} terms):")
-    out.append(polynomial_latex(analysis.condition))
+    if len(analysis.conditions) == 1:
+        out.append(f"The essential condition, expanded ({analysis.terms()} terms):")
+    else:
+        out.append(f"Redundant {text(analysis.redundancy)}: all of these vanish together ({analysis.terms()} terms):")
+    out += [polynomial_latex(c) for c in analysis.conditions]
     if analysis.constraint:
         out.append("Constraint singularity (Eq.~(22)): all of")
         out += [polynomial_latex(c) for c in analysis.constraint]
