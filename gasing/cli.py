@@ -21,15 +21,17 @@ import time
 import tomllib
 from pathlib import Path
 
-import sympy as sp
-
-from . import models, values
+from . import values
 from .errors import GasingError, NoSingleConditionError
-from .export import codegen, latex
 from .export.escape import one_line, shorten
-from .mechanism.spec import read_spec
-from .singularity.analysis import analyze
-from .singularity.twist import SINGULAR_TOL
+
+# sympy, numpy and the engine are imported by the commands that need them, so that
+# `gasing --help`, `--version` and `list` start in a few tens of milliseconds
+# (benchmarks/bench_startup.py).
+
+#: Default of ``check --tol``: gasing.singularity.twist.SINGULAR_TOL (a test checks they agree;
+#: written here so that building the parser imports no numpy).
+DEFAULT_TOL = 1e-7
 
 __all__ = [
     "main", "EXIT_OK", "EXIT_FAILURE", "EXIT_USAGE", "EXIT_SINGULAR", "EXIT_UNDECIDED", "EXIT_STATUSES",
@@ -89,10 +91,40 @@ class _Parser(argparse.ArgumentParser):
         raise _UsageError(f"{message} (see `{self.prog} --help`)")
 
 
-def _version():
-    from . import __version__
+def _sympy_version():
+    """sympy's version without importing sympy (its release.py), else from its metadata."""
+    import importlib.util
+    import re
 
-    return __version__
+    spec = importlib.util.find_spec("sympy")
+    for folder in (spec.submodule_search_locations or []) if spec else []:
+        try:
+            with open(os.path.join(folder, "release.py"), encoding="utf-8") as f:
+                found = re.search(r"""__version__\s*=\s*["']([^"']+)["']""", f.read())
+        except OSError:
+            continue
+        if found:
+            return found.group(1)
+    from importlib.metadata import version  # pragma: no cover - an unusual sympy layout
+
+    return version("sympy")
+
+
+def _version():
+    from ._version import __version__
+
+    return f"gasing {__version__} (sympy {_sympy_version()})"
+
+
+class _VersionAction(argparse.Action):
+    """``--version``, with the versions looked up only when asked (no sympy import)."""
+
+    def __init__(self, option_strings, dest=argparse.SUPPRESS, default=argparse.SUPPRESS, help=None):
+        super().__init__(option_strings, dest=dest, default=default, nargs=0, help=help)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        parser._print_message(_version() + "\n", sys.stdout)
+        parser.exit()
 
 
 def _parser():
@@ -103,7 +135,7 @@ def _parser():
         epilog=_EXAMPLES,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    parser.add_argument("--version", action="version", version=f"gasing {_version()} (sympy {sp.__version__})")
+    parser.add_argument("--version", action=_VersionAction, help="show the versions of gasing and sympy and exit")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
 
@@ -150,8 +182,8 @@ def _parser():
     )
     check.add_argument("--json", action="store_true", help="print JSON")
     check.add_argument(
-        "--tol", type=_tolerance, default=SINGULAR_TOL,
-        help=f"relative singular-value tolerance, in (0, 1) (default {SINGULAR_TOL:g})",
+        "--tol", type=_tolerance, default=DEFAULT_TOL,
+        help=f"relative singular-value tolerance, in (0, 1) (default {DEFAULT_TOL:g})",
     )
     check.add_argument(
         "--fail-if-singular", action="store_true",
@@ -201,7 +233,7 @@ def _tolerance(text):
         return values.tolerance(float(text), "--tol")
     except (ValueError, GasingError):
         raise argparse.ArgumentTypeError(
-            f"{shorten(repr(text))}: expected a number strictly between 0 and 1 (default {SINGULAR_TOL:g})"
+            f"{shorten(repr(text))}: expected a number strictly between 0 and 1 (default {DEFAULT_TOL:g})"
         ) from None
 
 
@@ -219,6 +251,9 @@ class _Target:
     """A mechanism to work on and how to word errors about it."""
 
     def __init__(self, name):
+        from . import models
+        from .mechanism.spec import read_spec
+
         if name in models.BUNDLED:
             self.mechanism = models.bundled(name)
             self.spec = None
@@ -275,6 +310,8 @@ def _progress(what, stream):
 
 
 def _analyze(target, numeric, stderr):
+    from .singularity.analysis import analyze
+
     try:
         with _progress(f"deriving {target.mechanism.name}", stderr):
             return analyze(target.mechanism, numeric=numeric)
@@ -284,6 +321,8 @@ def _analyze(target, numeric, stderr):
 
 def _emit(text, output, stdout):
     if output:
+        from .export import codegen
+
         codegen.write(output, text)
     else:
         stdout.write(text if text.endswith("\n") else text + "\n")
@@ -305,13 +344,20 @@ def _command_line(args):
 
 
 def _list(args, stdout, stderr):
-    width = max(len(n) for n in models.BUNDLED)
-    for name in models.BUNDLED:
-        stdout.write(f"{name:<{width}}  {models.bundled(name).description}\n")
+    from .listing import bundled
+
+    entries = bundled()  # data: no mechanism is built, no sympy imported
+    width = max(len(n) for n, _ in entries)
+    for name, description in entries:
+        stdout.write(f"{name:<{width}}  {description}\n")
     return 0
 
 
 def _text(analysis):
+    import sympy as sp
+
+    from .export import printing
+
     m = analysis.mechanism
     # free text from a spec reaches the terminal as one line without control characters
     lines = [one_line(f"{m.name}: {m.description}" if m.description else m.name)]
@@ -319,32 +365,32 @@ def _text(analysis):
     if analysis.parameters:
         state = "substituted" if analysis.numeric else "symbolic"
         lines.append(
-            f"parameters ({state}): " + ", ".join(f"{p} = {sp.sstr(v)}" for p, v in analysis.parameters.items())
+            f"parameters ({state}): " + ", ".join(f"{p} = {printing.sstr(v)}" for p, v in analysis.parameters.items())
         )
     lines += ["", "singularity condition (the reduced condition, factored):"]
     width = max(len(f.kind) for f in analysis.factors) if analysis.factors else 0
     for f in analysis.factors:
         power = f"  (multiplicity {f.multiplicity})" if f.multiplicity > 1 else ""
-        body = sp.sstr(f.expr)
+        body = printing.sstr(f.expr)
         if f.kind == "essential" and len(body) > LONG:
             body = f"<{len(sp.Add.make_args(f.expr))} terms, below>"
         lines.append(f"  {f.kind:<{width}}  {body}{power}")
         if f.kind != "constant":
             lines.append(f"  {'':<{width}}  -> {one_line(f.meaning)}")
     if _single_condition(analysis) is not None:
-        lines += ["", f"essential condition ({analysis.terms()} terms):", f"  {sp.sstr(analysis.condition)} = 0"]
+        lines += ["", f"essential condition ({analysis.terms()} terms):", f"  {printing.sstr(analysis.condition)} = 0"]
     else:  # redundant actuation: no single polynomial
         lines += ["", f"singularity ({analysis.redundancy} redundancy, {analysis.terms()} terms): all vanish together"]
-        lines += [f"  {sp.sstr(c)} = 0" for c in analysis.conditions]
+        lines += [f"  {printing.sstr(c)} = 0" for c in analysis.conditions]
     lines.append("")
     if analysis.constraint:
         lines.append("constraint singularity (all vanish together):")
-        lines += [f"  {sp.sstr(c)} = 0" for c in analysis.constraint]
+        lines += [f"  {printing.sstr(c)} = 0" for c in analysis.constraint]
     else:
         lines.append("constraint singularity: none (no dummy joints)")
     if analysis.closures:
         lines += ["", "loop closures:"]
-        lines += [f"  {one_line(label)}:  {sp.sstr(c)} = 0" for label, c in analysis.closures]
+        lines += [f"  {one_line(label)}:  {printing.sstr(c)} = 0" for label, c in analysis.closures]
     return "\n".join(lines) + "\n"
 
 
@@ -357,6 +403,8 @@ def _single_condition(analysis):
 
 
 def _json_derive(analysis, source):
+    from .export import printing
+
     m = analysis.mechanism
     data = {
         "name": m.name,
@@ -366,16 +414,16 @@ def _json_derive(analysis, source):
         "variables": [{"name": v.name, "kind": v.kind} for v in m.variables],
         "parameters": {p.name: float(v) for p, v in analysis.parameters.items()},
         "free_parameters": [p.name for p in analysis.free_parameters],
-        "condition": None if _single_condition(analysis) is None else sp.sstr(analysis.condition),
-        "conditions": [sp.sstr(c) for c in analysis.conditions],
+        "condition": None if _single_condition(analysis) is None else printing.sstr(analysis.condition),
+        "conditions": [printing.sstr(c) for c in analysis.conditions],
         "redundancy": analysis.redundancy,
         "terms": analysis.terms(),
         "factors": [
-            {"expression": sp.sstr(f.expr), "multiplicity": f.multiplicity, "kind": f.kind, "meaning": f.meaning}
+            {"expression": printing.sstr(f.expr), "multiplicity": f.multiplicity, "kind": f.kind, "meaning": f.meaning}
             for f in analysis.factors
         ],
-        "constraint": [sp.sstr(c) for c in analysis.constraint],
-        "closures": [{"label": label, "expression": sp.sstr(c)} for label, c in analysis.closures],
+        "constraint": [printing.sstr(c) for c in analysis.constraint],
+        "closures": [{"label": label, "expression": printing.sstr(c)} for label, c in analysis.closures],
     }
     return json.dumps(data, indent=2) + "\n"
 
@@ -392,11 +440,17 @@ def _derive(args, stdout, stderr):
             elif args.format == "json":
                 text = _json_derive(analysis, target.source)
             elif args.format == "latex":
+                from .export import codegen, latex
+
                 header = codegen.header_lines(target.source, command)
                 text = latex.document(analysis, header) if args.output else latex.equations_latex(analysis)
             elif args.format == "python":
+                from .export import codegen
+
                 text = codegen.python_source(analysis, target.source, command)
             else:
+                from .export import codegen
+
                 text = codegen.c_source(analysis, target.source, command)
     except GasingError as e:
         raise GasingError(target.explain(e)) from None

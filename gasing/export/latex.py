@@ -20,7 +20,7 @@ import sympy as sp
 from .. import paper
 from ..errors import GasingError
 from ..paper import notation
-from . import escape
+from . import escape, printing
 
 __all__ = ["analysis_latex", "factored_latex", "polynomial_latex", "equations_latex", "document", "text"]
 
@@ -37,15 +37,21 @@ _NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 
 
 def _printer_latex(expr):
-    # a fresh call per expression, no global printing state; sympy prints a symbol's
-    # name as it is, so a name must be a plain identifier (what a spec file allows)
+    # a fresh call per expression, no global printing state; polynomials are printed term
+    # by term (the same text as sympy's, without its cost per term)
+    _check_names(expr)
+    return printing.latex(expr)
+
+
+def _check_names(expr):
+    """sympy prints a symbol's name as it is, so a name must be a plain identifier (what a
+    spec file allows)."""
     for s in sp.sympify(expr).free_symbols:
         if not _NAME.match(s.name):
             raise GasingError(
                 f"name {escape.shorten(repr(s.name))} cannot be printed in LaTeX: "
                 "a name is a letter, then letters, digits or _"
             )
-    return sp.latex(expr, order="lex")
 
 
 def factored_latex(analysis):
@@ -73,11 +79,11 @@ def analysis_latex(analysis):
 def polynomial_latex(expr, per_line=TERMS_PER_LINE):
     """An expanded polynomial ``= 0`` as a ``multline*``, ``per_line`` terms a line, in
     sympy's lexicographic term order."""
-    expr = sp.expand(expr)
-    terms = expr.as_ordered_terms(order="lex") if expr.is_Add else [expr]
+    if printing.ordered_terms(expr) is None:  # not expanded yet
+        expr = sp.expand(expr)
+    _check_names(expr)
     rows, row = [], []
-    for i, t in enumerate(terms):
-        body = _printer_latex(t)
+    for i, body in enumerate(printing.latex_terms(expr)):
         if i and not body.startswith("-"):
             body = "+ " + body
         row.append(body)
