@@ -18,7 +18,7 @@ __all__ = ["BUILT_IN", "bundled"]
 BUILT_IN = (
     ("four_bar", "Four-bar linkage as a 1-dof planar parallel manipulator (Tanev 2008, Sec. 3.1)"),
     ("rrprr_3sps", "5-dof parallel manipulator, one RRPRR leg and three SPS legs (Tanev 2008, Sec. 3.2)"),
-    ("three_rps", "3-RPS parallel manipulator (3 dof: 2 rotations and a translation), P joints driven"),
+    ("three_rps", "3-RPS parallel manipulator (3 dof: 2 rotations and a translation), P joints driven (Lee & Shah 1988)"),
 )
 
 

@@ -178,18 +178,19 @@ def three_rps():
 
 
 #: The catalogue: spec files shipped in ``gasing/specs`` (each names its literature
-#: reference in its description and gives its geometry in comments).
+#: reference in its description and gives its geometry in comments), by file name —
+#: the order ``gasing list`` shows them in (:mod:`gasing.listing`).
 CATALOGUE = (
-    "planar_3rrr",
-    "planar_five_bar",
-    "planar_3rpr",
-    "planar_4rrr",
     "agile_eye",
+    "general_gough_stewart",
+    "octahedral_gough_stewart",
+    "planar_3rpr",
+    "planar_3rrr",
+    "planar_4rrr",
+    "planar_five_bar",
+    "schoenflies_rrrp_3ups",
     "three_prs",
     "tsai_3upu",
-    "schoenflies_rrrp_3ups",
-    "octahedral_gough_stewart",
-    "general_gough_stewart",
 )
 
 
