@@ -12,7 +12,6 @@ __all__ = [
     "ArgumentTypeError",
     "UnknownNameError",
     "DummyInSpanError",
-    "NoSingleConditionError",
 ]
 
 
@@ -51,11 +50,6 @@ class NotSingularError(ConfigurationError):
     """Asked for the uncontrollable motion at a configuration that is not singular."""
 
 
-class NoSingleConditionError(MechanismError):
-    """A redundantly actuated mechanism has no single singularity polynomial: its singular
-    set is where all of ``Analysis.conditions`` vanish together."""
-
-
 class ArgumentTypeError(GasingError, TypeError):
     """An API argument of the wrong type; the message says what is expected."""
 
@@ -79,3 +73,8 @@ class DummyInSpanError(ConfigurationError, ZeroDivisionError):
     def __init__(self, message, leg=None):
         super().__init__(message)
         self.leg = leg
+
+
+class NoSingleConditionError(MechanismError):
+    """A redundantly actuated mechanism has no single singularity polynomial: its singular
+    set is where all of ``Analysis.conditions`` vanish together."""
