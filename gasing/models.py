@@ -1,7 +1,10 @@
 """Canonical mechanisms shared by the tests, the notebooks, the CLI and the docs.
 
-The geometry is exactly DESIGN §4's. Both mechanisms go through the same engine;
-nothing in it knows either of them.
+The paper's two mechanisms (geometry exactly DESIGN §4's) and the 3-RPS are built here in
+Python; the catalogue (:data:`CATALOGUE`: the 3-RRR, five-bar, 3-RPR, 4-RRR, Agile Eye,
+3-PRS, Tsai 3-UPU, a 3T1R, two Gough–Stewart platforms) is shipped as spec files in
+``gasing/specs``, each naming its literature reference. All go through the same engine;
+nothing in it knows any of them.
 
 >>> from gasing import models
 >>> m = models.four_bar()
@@ -12,6 +15,9 @@ nothing in it knows either of them.
 """
 
 from __future__ import annotations
+
+import functools
+from importlib import resources
 
 import sympy as sp
 
@@ -29,7 +35,7 @@ from .mechanism.model import (
     symbol,
 )
 
-__all__ = ["four_bar", "rrprr_3sps", "three_rps", "BUNDLED", "bundled"]
+__all__ = ["four_bar", "rrprr_3sps", "three_rps", "CATALOGUE", "BUNDLED", "bundled", "spec_path"]
 
 
 def four_bar(driven="1S1"):
@@ -120,7 +126,8 @@ def rrprr_3sps():
 
 
 def three_rps():
-    """The 3-RPS parallel manipulator (Lee and Shah), a design the paper never saw.
+    """The 3-RPS parallel manipulator (Lee and Shah, IEEE J. Robotics and Automation 4(3),
+    1988), a design the paper never saw.
 
     Three legs R-P-S, the P joints driven. Leg j's R joint sits on the base at
     B_j = r_b (cos α_j, sin α_j, 0), α_j = 90°, 210°, 330°, with its axis tangent to the base
@@ -162,7 +169,7 @@ def three_rps():
         closures.append(Plane(f"sphere {name} in the plane of leg {name}", base[j], top[j], axis[j]))
     return Mechanism(
         name="three_rps",
-        description="3-RPS parallel manipulator (3 dof: 2 rotations and a translation), P joints driven",
+        description="3-RPS parallel manipulator (3 dof: 2 rotations and a translation), P joints driven (Lee & Shah 1988)",
         chain=chain,
         legs=tuple(legs),
         parameters={r_b: 2, r_p: 1},
@@ -170,18 +177,55 @@ def three_rps():
     )
 
 
+#: The catalogue: spec files shipped in ``gasing/specs`` (each names its literature
+#: reference in its description and gives its geometry in comments), by file name —
+#: the order ``gasing list`` shows them in (:mod:`gasing.listing`).
+CATALOGUE = (
+    "agile_eye",
+    "general_gough_stewart",
+    "octahedral_gough_stewart",
+    "planar_3rpr",
+    "planar_3rrr",
+    "planar_4rrr",
+    "planar_five_bar",
+    "schoenflies_rrrp_3ups",
+    "three_prs",
+    "tsai_3upu",
+)
+
+
+def spec_path(name):
+    """The bundled spec file of a catalogue mechanism (a ``Traversable`` in the package)."""
+    if name not in CATALOGUE:
+        raise MechanismError(f"unknown catalogue mechanism {name!r}; known: {', '.join(CATALOGUE)}")
+    return resources.files(__package__).joinpath("specs", f"{name}.toml")
+
+
+def _catalogue_spec(name):
+    from .mechanism.spec import parse_spec
+
+    text = spec_path(name).read_text(encoding="utf-8")
+    return parse_spec(text, f"{name}.toml").mechanism
+
+
 BUNDLED = {
     "four_bar": four_bar,
     "rrprr_3sps": rrprr_3sps,
     "three_rps": three_rps,
+    **{name: functools.partial(_catalogue_spec, name) for name in CATALOGUE},
 }
 
 
 def bundled(name):
-    """A bundled mechanism by name."""
+    """A bundled mechanism by name: the paper's, the 3-RPS, or one of :data:`CATALOGUE`.
+
+    >>> bundled("planar_five_bar").subspace
+    'planar'
+    """
     try:
-        return BUNDLED[name]()
+        factory = BUNDLED[name]
     except KeyError:
         raise MechanismError(
             f"unknown bundled mechanism {name!r}; known: {', '.join(sorted(BUNDLED))}"
         ) from None
+    return factory()
