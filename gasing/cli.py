@@ -74,7 +74,7 @@ examples:
 
 TARGET is a bundled mechanism (see `gasing list`) or a TOML spec file.
 Values are numbers or expressions such as pi/4 or sqrt(2)/2 (angles in radians), finite,
-magnitude at most 1e6 (parameters: 1e4); --tol is strictly between 0 and 1.
+magnitude at most 1e6 (parameters: 1e4); --tol is between 1e-14 and 1 (1 excluded).
 
 exit status:
 """ + "\n".join(f"  {code}  {meaning}" for code, meaning in EXIT_STATUSES) + "\n"
@@ -183,7 +183,7 @@ def _parser():
     check.add_argument("--json", action="store_true", help="print JSON")
     check.add_argument(
         "--tol", type=_tolerance, default=DEFAULT_TOL,
-        help=f"relative singular-value tolerance, in (0, 1) (default {DEFAULT_TOL:g})",
+        help=f"relative singular-value tolerance, in [1e-14, 1) (default {DEFAULT_TOL:g})",
     )
     check.add_argument(
         "--fail-if-singular", action="store_true",
@@ -228,12 +228,13 @@ def _parameter(item):
 
 
 def _tolerance(text):
-    """argparse type of ``--tol``: a number strictly between 0 and 1."""
+    """argparse type of ``--tol``: a number in [1e-14, 1) (:data:`gasing.values.MIN_TOLERANCE`)."""
     try:
         return values.tolerance(float(text), "--tol")
     except (ValueError, GasingError):
         raise argparse.ArgumentTypeError(
-            f"{shorten(repr(text))}: expected a number strictly between 0 and 1 (default {DEFAULT_TOL:g})"
+            f"{shorten(repr(text))}: expected a number between {values.MIN_TOLERANCE:g} and 1, 1 excluded "
+            f"(default {DEFAULT_TOL:g})"
         ) from None
 
 
@@ -487,8 +488,10 @@ def _check(args, stdout, stderr):
     status = EXIT_SINGULAR if args.fail_if_singular else EXIT_OK
     try:
         result = analysis.evaluate(config)
-        singular = result["normalized"] <= args.tol
-        twist = analysis.uncontrollable_twist(config, tol=args.tol) if singular else None
+        legs = result.get("leg_singular") or []
+        singular = bool(legs) or result["normalized"] <= args.tol
+        # at a leg singularity Eq. (15) does not apply: the leg itself gains or loses a freedom
+        twist = analysis.uncontrollable_twist(config, tol=args.tol) if singular and not legs else None
     except GasingError as e:
         raise GasingError(target.explain(e)) from None
     if args.json:
@@ -499,6 +502,7 @@ def _check(args, stdout, stderr):
             "normalized": result["normalized"],
             "tolerance": args.tol,
             "constraint": result["constraint"],
+            "leg_singular": [{"leg": leg, "joints": list(joints)} for leg, joints in legs],
             "twist": _twist_json(twist),
         }
         stdout.write(json.dumps(data, indent=2) + "\n")
@@ -506,6 +510,10 @@ def _check(args, stdout, stderr):
     at = ", ".join(f"{k}={v:.6g}" for k, v in config.items())
     lines = [f"{one_line(analysis.name)} at {at}"]
     verdict = "singular" if singular else "not singular"
+    if legs:
+        verdict = "singular (leg singularity: " + "; ".join(
+            f"leg {one_line(leg)} joints {', '.join(one_line(j) for j in joints)} dependent" for leg, joints in legs
+        ) + ")"
     lines.append(f"  {verdict}: relative smallest singular value {result['normalized']:.3g} (tolerance {args.tol:g})")
     if result["condition"] is not None:
         lines.append(f"  condition: {result['condition']:.6g}")

@@ -93,11 +93,20 @@ def _check_range(x, what, limit=VALUE_LIMIT):
         )
 
 
+#: Smallest relative singular-value tolerance accepted: the rank test's floating-point
+#: noise is ~1e-16 relative, so below 1e-14 even an exactly singular configuration (a zero
+#: condition) would be reported regular.
+MIN_TOLERANCE = 1e-14
+
+
 def tolerance(value, what="tol"):
-    """A relative singular-value tolerance: a number strictly between 0 and 1."""
+    """A relative singular-value tolerance: a number in [MIN_TOLERANCE, 1)."""
     if isinstance(value, bool) or type(value).__name__ == "bool_" or not isinstance(value, numbers.Real):
-        raise ArgumentTypeError(f"{what}: expected a number between 0 and 1, got {shorten(repr(value))}")
+        raise ArgumentTypeError(f"{what}: expected a number between {MIN_TOLERANCE:g} and 1, got {shorten(repr(value))}")
     x = float(value)
-    if not (0.0 < x < 1.0):
-        raise ConfigurationError(f"{what}: expected a number between 0 and 1 (exclusive), got {x:g}")
+    if not (MIN_TOLERANCE <= x < 1.0):
+        raise ConfigurationError(
+            f"{what}: expected a number between {MIN_TOLERANCE:g} and 1 (1 excluded; below {MIN_TOLERANCE:g} "
+            f"floating-point noise hides every singularity), got {x:g}"
+        )
     return x

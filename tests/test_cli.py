@@ -176,7 +176,6 @@ ERRORS = [
     (("derive", "four_bar", "--param", "a"), 2),
     (("check", "four_bar", "--at", "theta1=1"), 1),
     (("check", "four_bar", "--at", "theta1=1", "theta2=1"), 1),  # off the closure curve
-    (("check", "rrprr_3sps", "--at", "theta1=0", "theta2=0", "d3=0", "theta4=0", "theta5=0"), 1),  # leg singular
     (("check", "rrprr_3sps", "--at", "theta1=0", "theta2=0", "d3=1", "theta4=0", "theta9=0"), 1),
     (("check", "rrprr_3sps"), 2),
     (("frobnicate",), 2),

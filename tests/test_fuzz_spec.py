@@ -318,7 +318,7 @@ def test_command_line_arguments_fail_cleanly(data, tmp_path_factory):
     if "--tol" in argv:
         value = argv[argv.index("--tol") + 1] if argv.index("--tol") + 1 < len(argv) else None
         try:
-            bad = value is not None and not (0 < float(value) < 1)
+            bad = value is not None and not (1e-14 <= float(value) < 1)
         except ValueError:
             bad = True
         if bad and argv[0] == "check" and "--help" not in argv:

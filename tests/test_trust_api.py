@@ -131,11 +131,11 @@ def test_the_largest_values_give_the_right_answer(rr):
     assert math.isclose(ours, theirs, rel_tol=1e-5)
 
 
-@pytest.mark.parametrize("tol", [-1, 0, 1, 2, float("nan"), "1e-7"])
+@pytest.mark.parametrize("tol", [-1, 0, 1, 2, float("nan"), "1e-7", 1e-300])
 def test_tolerances_are_in_the_open_unit_interval(rr, tol):
-    with pytest.raises(gasing.GasingError, match="between 0 and 1"):
+    with pytest.raises(gasing.GasingError, match="between 1e-14 and 1"):
         rr.uncontrollable_twist(FIG4A, tol=tol)
-    with pytest.raises(gasing.GasingError, match="between 0 and 1"):
+    with pytest.raises(gasing.GasingError, match="between 1e-14 and 1"):
         rr.is_singular(FIG4A, tol=tol)
 
 

@@ -90,11 +90,11 @@ def test_variables_named_like_c_macros_compile(tmp_path):
     assert subprocess.run(["./t"], cwd=tmp_path).returncode == 0
 
 
-@pytest.mark.parametrize("tol", ["-1", "nan", "2", "0", "1", "inf", "x"])
+@pytest.mark.parametrize("tol", ["-1", "nan", "2", "0", "1", "inf", "x", "1e-300", "1e-15"])
 def test_tol_outside_the_unit_interval_is_a_usage_error(tol):
     code, out, err = run("check", "rrprr_3sps", "--at", *FIG4A, "--tol", tol)
     assert code == cli.EXIT_USAGE and out == ""
-    assert err.startswith("gasing: error: argument --tol: ") and "between 0 and 1" in err and "\n" not in err
+    assert err.startswith("gasing: error: argument --tol: ") and "between 1e-14 and 1" in err and "\n" not in err
 
 
 def test_the_readme_configurations_keep_their_verdicts():
@@ -168,3 +168,24 @@ def test_exit_statuses_are_documented_in_help_and_readme():
     assert (cli.EXIT_OK, cli.EXIT_FAILURE, cli.EXIT_USAGE, cli.EXIT_SINGULAR, cli.EXIT_UNDECIDED) == (0, 1, 2, 3, 4)
     for command in ("derive", "check"):
         assert "exit status:" in run(command, "--help")[1]
+
+
+def test_a_leg_singularity_is_a_singular_verdict_not_a_failure():
+    """d3 = 0 makes ¹S2 and ¹S4 coincide (the independent model says so): `check` reports a
+    leg singularity as singular — exit 3 with --fail-if-singular, 0 without — not a failure."""
+    import json
+
+    import numpy as np
+
+    import independent as ind
+
+    at = ["theta1=0.2", "theta2=0.1", "d3=0", "theta4=0.3", "theta5=0.4"]
+    s = ind.rrprr_screws(0.2, 0.1, 0.0, 0.3, 0.4)
+    assert np.linalg.matrix_rank(np.array([s[1], s[3]]), tol=1e-12) == 1  # independent: 1S2 ∥ 1S4 through O
+    code, out, err = run("check", "rrprr_3sps", "--at", *at, "--fail-if-singular")
+    assert code == cli.EXIT_SINGULAR, err
+    assert "leg singularity" in out and "1S2" in out and "1S4" in out
+    code, out, _ = run("check", "rrprr_3sps", "--at", *at, "--json")
+    data = json.loads(out)
+    assert code == cli.EXIT_OK and data["singular"] is True and data["twist"] is None
+    assert {"leg": "1", "joints": ["1S2", "1S4"]} in data["leg_singular"]
