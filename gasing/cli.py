@@ -368,7 +368,8 @@ def _text(analysis):
         lines.append(
             f"parameters ({state}): " + ", ".join(f"{p} = {printing.sstr(v)}" for p, v in analysis.parameters.items())
         )
-    lines += ["", "singularity condition (the reduced condition, factored):"]
+    lines += ["", "singularity condition (the reduced condition, factored):" if analysis.factors else
+              "singularity condition: no single polynomial (the conditions below vanish together)"]
     width = max(len(f.kind) for f in analysis.factors) if analysis.factors else 0
     for f in analysis.factors:
         power = f"  (multiplicity {f.multiplicity})" if f.multiplicity > 1 else ""
