@@ -22,7 +22,7 @@ import tomllib
 from pathlib import Path
 
 from . import values
-from .errors import GasingError
+from .errors import GasingError, NoSingleConditionError
 from .export.escape import one_line, shorten
 
 # sympy, numpy and the engine are imported by the commands that need them, so that
@@ -75,7 +75,7 @@ examples:
 
 TARGET is a bundled mechanism (see `gasing list`) or a TOML spec file.
 Values are numbers or expressions such as pi/4 or sqrt(2)/2 (angles in radians), finite,
-magnitude at most 1e6 (parameters: 1e4); --tol is strictly between 0 and 1.
+magnitude at most 1e6 (parameters: 1e4); --tol is between 1e-14 and 1 (1 excluded).
 
 exit status:
 """ + "\n".join(f"  {code}  {meaning}" for code, meaning in EXIT_STATUSES) + "\n"
@@ -184,7 +184,7 @@ def _parser():
     check.add_argument("--json", action="store_true", help="print JSON")
     check.add_argument(
         "--tol", type=_tolerance, default=DEFAULT_TOL,
-        help=f"relative singular-value tolerance, in (0, 1) (default {DEFAULT_TOL:g})",
+        help=f"relative singular-value tolerance, in [1e-14, 1) (default {DEFAULT_TOL:g})",
     )
     check.add_argument(
         "--fail-if-singular", action="store_true",
@@ -229,12 +229,13 @@ def _parameter(item):
 
 
 def _tolerance(text):
-    """argparse type of ``--tol``: a number strictly between 0 and 1."""
+    """argparse type of ``--tol``: a number in [1e-14, 1) (:data:`gasing.values.MIN_TOLERANCE`)."""
     try:
         return values.tolerance(float(text), "--tol")
     except (ValueError, GasingError):
         raise argparse.ArgumentTypeError(
-            f"{shorten(repr(text))}: expected a number strictly between 0 and 1 (default {DEFAULT_TOL:g})"
+            f"{shorten(repr(text))}: expected a number between {values.MIN_TOLERANCE:g} and 1, 1 excluded "
+            f"(default {DEFAULT_TOL:g})"
         ) from None
 
 
@@ -368,7 +369,8 @@ def _text(analysis):
         lines.append(
             f"parameters ({state}): " + ", ".join(f"{p} = {printing.sstr(v)}" for p, v in analysis.parameters.items())
         )
-    lines += ["", "singularity condition (the reduced condition, factored):"]
+    lines += ["", "singularity condition (the reduced condition, factored):" if analysis.factors else
+              "singularity condition: no single polynomial (the conditions below vanish together)"]
     width = max(len(f.kind) for f in analysis.factors) if analysis.factors else 0
     for f in analysis.factors:
         power = f"  (multiplicity {f.multiplicity})" if f.multiplicity > 1 else ""
@@ -378,7 +380,11 @@ def _text(analysis):
         lines.append(f"  {f.kind:<{width}}  {body}{power}")
         if f.kind != "constant":
             lines.append(f"  {'':<{width}}  -> {one_line(f.meaning)}")
-    lines += ["", f"essential condition ({analysis.terms()} terms):", f"  {printing.sstr(analysis.condition)} = 0"]
+    if _single_condition(analysis) is not None:
+        lines += ["", f"essential condition ({analysis.terms()} terms):", f"  {printing.sstr(analysis.condition)} = 0"]
+    else:  # redundant actuation: no single polynomial
+        lines += ["", f"singularity ({analysis.redundancy} redundancy, {analysis.terms()} terms): all vanish together"]
+        lines += [f"  {printing.sstr(c)} = 0" for c in analysis.conditions]
     lines.append("")
     if analysis.constraint:
         lines.append("constraint singularity (all vanish together):")
@@ -389,6 +395,14 @@ def _text(analysis):
         lines += ["", "loop closures:"]
         lines += [f"  {one_line(label)}:  {printing.sstr(c)} = 0" for label, c in analysis.closures]
     return "\n".join(lines) + "\n"
+
+
+def _single_condition(analysis):
+    """The one singularity polynomial, or None for redundant actuation (``conditions`` then)."""
+    try:
+        return analysis.condition
+    except NoSingleConditionError:
+        return None
 
 
 def _json_derive(analysis, source):
@@ -403,7 +417,9 @@ def _json_derive(analysis, source):
         "variables": [{"name": v.name, "kind": v.kind} for v in m.variables],
         "parameters": {p.name: float(v) for p, v in analysis.parameters.items()},
         "free_parameters": [p.name for p in analysis.free_parameters],
-        "condition": printing.sstr(analysis.condition),
+        "condition": None if _single_condition(analysis) is None else printing.sstr(analysis.condition),
+        "conditions": [printing.sstr(c) for c in analysis.conditions],
+        "redundancy": analysis.redundancy,
         "terms": analysis.terms(),
         "factors": [
             {"expression": printing.sstr(f.expr), "multiplicity": f.multiplicity, "kind": f.kind, "meaning": f.meaning}
@@ -478,17 +494,21 @@ def _check(args, stdout, stderr):
     status = EXIT_SINGULAR if args.fail_if_singular else EXIT_OK
     try:
         result = analysis.evaluate(config)
-        singular = result["normalized"] <= args.tol
-        twist = analysis.uncontrollable_twist(config, tol=args.tol) if singular else None
+        legs = result.get("leg_singular") or []
+        singular = bool(legs) or result["normalized"] <= args.tol
+        # at a leg singularity Eq. (15) does not apply: the leg itself gains or loses a freedom
+        twist = analysis.uncontrollable_twist(config, tol=args.tol) if singular and not legs else None
     except GasingError as e:
         raise GasingError(target.explain(e)) from None
     if args.json:
         data = {
             "singular": bool(singular),
             "condition": result["condition"],
+            "conditions": result["conditions"],
             "normalized": result["normalized"],
             "tolerance": args.tol,
             "constraint": result["constraint"],
+            "leg_singular": [{"leg": leg, "joints": list(joints)} for leg, joints in legs],
             "twist": _twist_json(twist),
         }
         stdout.write(json.dumps(data, indent=2) + "\n")
@@ -496,8 +516,15 @@ def _check(args, stdout, stderr):
     at = ", ".join(f"{k}={v:.6g}" for k, v in config.items())
     lines = [f"{one_line(analysis.name)} at {at}"]
     verdict = "singular" if singular else "not singular"
+    if legs:
+        verdict = "singular (leg singularity: " + "; ".join(
+            f"leg {one_line(leg)} joints {', '.join(one_line(j) for j in joints)} dependent" for leg, joints in legs
+        ) + ")"
     lines.append(f"  {verdict}: relative smallest singular value {result['normalized']:.3g} (tolerance {args.tol:g})")
-    lines.append(f"  condition: {result['condition']:.6g}")
+    if result["condition"] is not None:
+        lines.append(f"  condition: {result['condition']:.6g}")
+    else:
+        lines.append(f"  conditions: {', '.join(f'{c:.6g}' for c in result['conditions'])}")
     if twist is not None:
         pitch = "inf" if math.isinf(twist.pitch) else f"{twist.pitch:.6g}"
         through = "" if twist.point is None else f" through {_vec(twist.point)}"

@@ -73,3 +73,8 @@ class DummyInSpanError(ConfigurationError, ZeroDivisionError):
     def __init__(self, message, leg=None):
         super().__init__(message)
         self.leg = leg
+
+
+class NoSingleConditionError(MechanismError):
+    """A redundantly actuated mechanism has no single singularity polynomial: its singular
+    set is where all of ``Analysis.conditions`` vanish together."""

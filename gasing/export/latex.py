@@ -18,7 +18,7 @@ import re
 import sympy as sp
 
 from .. import paper
-from ..errors import GasingError, MechanismError
+from ..errors import GasingError
 from ..paper import notation
 from . import escape, linebreak, printing
 
@@ -67,7 +67,11 @@ def analysis_latex(analysis):
     """A LaTeX fragment (an ``align*`` environment) for the analysis' results."""
     lines = [r"\begin{align*}"]
     lines.append(r"\text{reduced condition:}\quad & " + factored_latex(analysis) + r" = 0 \\")
-    lines.append(r"\text{singularity:}\quad & " + _printer_latex(analysis.condition) + r" = 0")
+    for i, c in enumerate(analysis.conditions):  # one, or the minors of redundant actuation
+        if i:
+            lines[-1] += r" \\"
+        label = r"\text{singularity:}\quad" if i == 0 else r"\text{and}\quad"
+        lines.append(label + " & " + _printer_latex(c) + " = 0")
     for i, c in enumerate(analysis.constraint):
         lines[-1] += r" \\"
         label = r"\text{constraint singularity:}\quad" if i == 0 else r"\text{and}\quad"
@@ -148,17 +152,13 @@ def equations_latex(analysis):
                 expr = rf"\text{{({len(sp.Add.make_args(sp.expand(f.expr)))} terms, below)}}"
             items.append(rf"\item ${expr}{power}$ --- {text(f.kind)}: {text(f.meaning)}")
         out.append("\n".join(["\\begin{itemize}", *items, "\\end{itemize}"]))
-    try:
-        condition = analysis.condition
-    except MechanismError:  # redundant actuation: no single polynomial (Analysis.conditions)
-        condition = None
-    if condition is not None:
+    conditions = list(analysis.conditions)
+    if len(conditions) == 1:
         out.append(f"The essential condition, expanded ({analysis.terms()} terms):")
-        out.append(_elsewhere(condition, "The essential condition") if _too_long(condition)
-                   else polynomial_latex(condition))
+        out.append(_elsewhere(conditions[0], "The essential condition") if _too_long(conditions[0])
+                   else polynomial_latex(conditions[0]))
     else:
-        conditions = list(getattr(analysis, "conditions", ()))
-        out.append(f"No single polynomial: the mechanism is singular where all {len(conditions)} of these vanish together:")
+        out.append(f"Redundant {text(analysis.redundancy)}: all of these vanish together ({analysis.terms()} terms):")
         printed = [c for c in conditions if not _too_long(c)]
         if printed:
             out.append(linebreak.block([" ".join(_terms_latex(c)) + " = 0" for c in printed]))

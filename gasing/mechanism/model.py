@@ -394,6 +394,9 @@ class Mechanism:
         Configuration variables beyond the chain's (leg-internal ones).
     center : 3-vector
         The fixed point of a spherical mechanism (default the origin).
+    redundant_actuation : bool
+        More drives than degrees of freedom on purpose: the condition is then the set of
+        maximal minors that vanish together (otherwise extra drives are an error).
     """
 
     name: str
@@ -407,6 +410,7 @@ class Mechanism:
     extra_variables: tuple = ()
     description: str = ""
     center: tuple = (0, 0, 0)
+    redundant_actuation: bool = False
 
     def __post_init__(self):
         object.__setattr__(self, "chain", tuple(self.chain))
@@ -443,7 +447,7 @@ class Mechanism:
         for leg in self.legs:
             if not isinstance(leg, Leg):
                 raise MechanismError(f"mechanism {self.name!r}: {leg!r} is not a Leg")
-        leg_names = [self.chain_leg] + [leg.name for leg in self.legs]
+        leg_names = ([self.chain_leg] if self.has_generating_leg else []) + [leg.name for leg in self.legs]
         if len(set(leg_names)) != len(leg_names):
             raise MechanismError(f"mechanism {self.name!r}: repeated leg names {leg_names}")
         owner = {}  # joint name -> the leg it belongs to: names must be unique across the mechanism
