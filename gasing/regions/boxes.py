@@ -1,0 +1,169 @@
+"""Boxes of configuration variables and design parameters, and the polynomials over them.
+
+A box is a dict ``{name: (lo, hi)}`` (a number fixes a dimension). :func:`resolve` checks it
+against an :class:`~gasing.Analysis` — every configuration variable given, parameters only
+where they are still symbolic, finite bounds in order — intersects it with the joint or
+stroke ``limits``, and :func:`targets` turns the closed forms to certify (the essential
+condition or the redundant ``conditions``, leg factors, constraint conditions) and the
+loop closures into :class:`~gasing.regions.intervals.Polynomial` tables over the box's
+dimensions. Everything is read from the public Analysis (sympy expressions).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sp
+
+from .intervals import Polynomial, RegionError
+
+__all__ = ["Space", "Target", "resolve", "targets", "KINDS"]
+
+KINDS = ("essential", "leg", "constraint")
+
+
+@dataclass(frozen=True)
+class Space:
+    """The dimensions of a box and the values held fixed."""
+
+    names: tuple  # box dimensions: configuration variables, then design parameters
+    kinds: tuple  # "angle" or "length" per dimension
+    variables: tuple  # configuration variable names (a prefix of names)
+    fixed: dict  # parameter name -> value held fixed (free parameters only)
+    lo: np.ndarray
+    hi: np.ndarray
+
+    def box(self, lo, hi):
+        return {n: (float(a), float(b)) for n, a, b in zip(self.names, lo, hi)}
+
+    def point(self, x):
+        """A configuration dict (with the box's parameters) at a point."""
+        return {n: float(v) for n, v in zip(self.names, x)}
+
+    def analysis_config(self, x):
+        """The configuration as :meth:`Analysis.evaluate` takes it (fixed parameters added)."""
+        return {**self.point(x), **{k: float(v) for k, v in self.fixed.items()}}
+
+    @property
+    def volume_dims(self):
+        return self.hi > self.lo
+
+
+@dataclass(frozen=True)
+class Target:
+    """Closed forms whose *common* zeros are one kind of singularity.
+
+    The set is excluded from a box as soon as one of ``polynomials`` provably has no
+    zero there (for one polynomial: when it has none).
+    """
+
+    kind: str
+    label: str
+    polynomials: tuple
+
+
+def _bounds(name, value, where):
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        lo = hi = float(value)
+    else:
+        try:
+            lo, hi = (float(v) for v in value)
+        except (TypeError, ValueError):
+            raise RegionError(f"{where} {name}: expected (lo, hi) or a number, got {value!r}") from None
+    if not (math.isfinite(lo) and math.isfinite(hi)):
+        raise RegionError(f"{where} {name}: bounds must be finite, got ({lo}, {hi})")
+    if lo > hi:
+        raise RegionError(f"{where} {name}: lower bound {lo:g} above upper bound {hi:g}")
+    return lo, hi
+
+
+def resolve(analysis, box, limits=None, parameters=None, where="box"):
+    """The :class:`Space` of a box over an analysis."""
+    if not isinstance(box, dict) or not box:
+        raise RegionError(f"{where}: expected a dict {{name: (lo, hi)}}")
+    variables = [v.name for v in analysis.variables]
+    kinds = {v.name: v.kind for v in analysis.mechanism.variables}
+    free = [p.name for p in analysis.free_parameters]
+    all_params = [p.name for p in analysis.parameters]
+    box = {str(k): v for k, v in box.items()}
+    for name in box:
+        if name not in variables and name not in free:
+            if name in all_params:
+                raise RegionError(
+                    f"{where}: parameter {name} was substituted (numeric=True); analyse with numeric=False to vary it"
+                )
+            raise RegionError(f"{where}: unknown name {name!r}; variables are {', '.join(variables)}")
+    missing = [v for v in variables if v not in box]
+    if missing:
+        raise RegionError(f"{where}: no range for {', '.join(missing)}")
+    bounds = {n: _bounds(n, box[n], where) for n in box}
+    for name, value in (limits or {}).items():
+        name = str(name)
+        if name not in bounds:
+            raise RegionError(f"limits: {name!r} is not a dimension of the box ({', '.join(bounds)})")
+        a, b = _bounds(name, value, "limits")
+        lo, hi = max(bounds[name][0], a), min(bounds[name][1], b)
+        if lo > hi:
+            raise RegionError(f"limits: {name} ∈ [{a:g}, {b:g}] leaves nothing of the box's [{bounds[name][0]:g}, {bounds[name][1]:g}]")
+        bounds[name] = (lo, hi)
+    fixed = {}
+    for name, value in (parameters or {}).items():
+        name = str(name)
+        if name not in free:
+            raise RegionError(f"parameters: {name!r} is not a free parameter ({', '.join(free) or 'none'})")
+        if name in bounds:
+            raise RegionError(f"parameters: {name} is also a dimension of the box")
+        fixed[name] = float(value)
+    for p, v in analysis.parameters.items():
+        if p.name in free and p.name not in bounds and p.name not in fixed:
+            fixed[p.name] = v
+    names = tuple(variables + [p for p in free if p in bounds])
+    return Space(
+        names=names,
+        kinds=tuple(kinds.get(n, "length") for n in names),
+        variables=tuple(variables),
+        fixed=fixed,
+        lo=np.array([bounds[n][0] for n in names]),
+        hi=np.array([bounds[n][1] for n in names]),
+    )
+
+
+def _expr(item):
+    return getattr(item, "expr", item)
+
+
+def _poly(space, expr, where):
+    return Polynomial.from_expr(_expr(expr), space.names, space.kinds, fixed=space.fixed, where=where)
+
+
+def conditions(analysis):
+    """The essential conditions: ``analysis.conditions`` (redundant mechanisms) or ``[condition]``."""
+    many = getattr(analysis, "conditions", None)
+    return list(many) if many else [analysis.condition]
+
+
+def targets(analysis, space, kinds=("essential",)):
+    """The :class:`Target` list for ``kinds`` and the closure polynomials."""
+    kinds = (kinds,) if isinstance(kinds, str) else tuple(kinds)
+    for k in kinds:
+        if k not in KINDS:
+            raise RegionError(f"kinds: unknown kind {k!r}; choose from {', '.join(KINDS)}")
+    out = []
+    if "essential" in kinds:
+        polys = tuple(_poly(space, c, "condition") for c in conditions(analysis))
+        out.append(Target("essential", "singularity", polys))
+    if "leg" in kinds:
+        seen = set()
+        for f in analysis.leg_factors:
+            e = sp.expand(f.expr)
+            if e in seen or e.is_number:
+                continue
+            seen.add(e)
+            out.append(Target("leg", f.meaning, (_poly(space, e, f"leg factor {e}"),)))
+    if "constraint" in kinds and analysis.constraint:
+        polys = tuple(_poly(space, c, "constraint") for c in analysis.constraint)
+        out.append(Target("constraint", "constraint singularity", polys))
+    closures = tuple(_poly(space, c, f"closure {label!r}") for label, c in analysis.closures)
+    return out, closures

@@ -1,0 +1,292 @@
+"""Certified singularity-free regions: subdivide a box into free, singular and undecided boxes.
+
+Each level bisects every box that is not yet proved free, along the dimension where the
+mean-value form is widest (|∂F/∂x_i| · width_i), down to ``depth`` bisections. A box is
+
+* **free** when, for every requested kind, some closed form of that kind provably has no
+  zero in it (a rigorous interval enclosure excluding 0, :mod:`~gasing.regions.intervals`),
+  or when a loop closure provably has no zero in it (no configuration of the mechanism lies
+  in the box);
+* **singular** (a leaf at the depth limit) when it holds a verified singular configuration,
+  its *witness*: without loop closures, two points of the box where the rigorous enclosure
+  of the condition has opposite signs — the intermediate value theorem along the segment
+  between them, which lies in the box, proves a zero — refined by bisection on rigorous
+  signs and then checked by the independent SVD rank test of
+  :meth:`~gasing.Analysis.evaluate`; with loop closures, two points on the closures (found
+  by Gauss–Newton projection) joined by a traced path on the closures, the root refined
+  along it and checked by the same SVD test (which also checks the closure);
+* **undecided** otherwise.
+
+Sets that are common zeros of several polynomials (redundant conditions, constraint
+singularities) get a witness only where the SVD test itself confirms one.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from ..errors import GasingError
+from .boxes import resolve, targets
+from .report import Certification
+
+__all__ = ["certify", "SINGULAR_TOL"]
+
+#: Relative smallest singular value at or below which a witness counts as singular.
+SINGULAR_TOL = 1e-7
+
+DEFAULT_DEPTH = 12
+
+
+def _excluded(poly, lo, hi):
+    a, b = poly.enclose(lo, hi)
+    return (a > 0) | (b < 0)
+
+
+def _free_mask(tgts, closures, lo, hi):
+    """Boxes proved free, and the smear (N, D) of the first condition (where to split)."""
+    n = lo.shape[0]
+    free = np.zeros(n, bool)
+    for c in closures:
+        free |= _excluded(c, lo, hi)
+    smear = None
+    all_excluded = np.ones(n, bool)
+    for t in tgts:
+        excluded = np.zeros(n, bool)
+        for k, p in enumerate(t.polynomials):
+            (a, b), s = p.enclose(lo, hi, smear=True)
+            if smear is None:
+                smear = s
+            excluded |= (a > 0) | (b < 0)
+        all_excluded &= excluded
+    free |= all_excluded
+    if smear is None:
+        smear = hi - lo
+    return free, smear
+
+
+def _split(lo, hi, smear, root_width):
+    """Bisect each box along its widest-smear dimension (ties and zero smear: widest relative)."""
+    width = hi - lo
+    rel = np.where(root_width > 0, width / np.where(root_width > 0, root_width, 1.0), 0.0)
+    score = np.where(width > 0, smear + 1e-300 * rel, -1.0)
+    score = np.where(np.all(smear[:, width.any(0)] <= 0, axis=1)[:, None], rel, score)
+    dim = np.argmax(score, axis=1)
+    rows = np.arange(lo.shape[0])
+    mid = 0.5 * (lo[rows, dim] + hi[rows, dim])
+    hi1, lo2 = hi.copy(), lo.copy()
+    hi1[rows, dim] = mid
+    lo2[rows, dim] = mid
+    return np.concatenate([lo, lo2]), np.concatenate([hi1, hi])
+
+
+def _candidates(lo, hi, rng, count=64):
+    """Points per box (M, P, D): the centre, corners (or a sample of them), random points."""
+    m, d = lo.shape
+    live = np.flatnonzero((hi - lo).max(0) > 0)
+    pts = [0.5 * (lo + hi)]
+    if len(live) <= 6:
+        for bits in range(2 ** len(live)):
+            x = lo.copy()
+            for j, k in enumerate(live):
+                if bits >> j & 1:
+                    x[:, k] = hi[:, k]
+            pts.append(x)
+    else:
+        for _ in range(count):
+            pick = rng.integers(0, 2, size=(m, d)).astype(bool)
+            pts.append(np.where(pick, hi, lo))
+    for _ in range(count // 4):
+        pts.append(lo + rng.random((m, d)) * (hi - lo))
+    return np.stack(pts, axis=1)
+
+
+def _bisect(poly, a, b, sa, iterations=60):
+    """Refine sign changes between points a (sign sa) and b (sign -sa), rigorously; rows."""
+    for _ in range(iterations):
+        mid = 0.5 * (a + b)
+        s = poly.signs(mid)
+        same = s == sa
+        zero = s == 0
+        a = np.where(same[:, None], mid, a)
+        b = np.where((~same & ~zero)[:, None], mid, b)
+        if np.all(zero | (np.abs(b - a).max(1) == 0)):
+            break
+        a = np.where(zero[:, None], mid, a)
+        b = np.where(zero[:, None], mid, b)
+    return 0.5 * (a + b)
+
+
+def _sign_change_witnesses(poly, lo, hi, rng):
+    """Rows with a rigorous sign change of ``poly`` in the box, and the refined roots."""
+    pts = _candidates(lo, hi, rng)
+    m, p, d = pts.shape
+    v = poly.values(pts.reshape(-1, d)).reshape(m, p)
+    rows = np.arange(m)
+    a, b = pts[rows, np.argmax(v, 1)], pts[rows, np.argmin(v, 1)]
+    sa, sb = poly.signs(a), poly.signs(b)
+    ok = (sa > 0) & (sb < 0)
+    roots = np.full((m, d), np.nan)
+    if ok.any():
+        roots[ok] = _bisect(poly, a[ok], b[ok], 1)
+    return ok, roots
+
+
+def _project(closures, x, iterations=30):
+    """Gauss–Newton (minimum-norm steps) onto the closures, rows of x; returns x, residual."""
+    for _ in range(iterations):
+        r = np.stack([c.values(x) for c in closures], axis=1)
+        if np.all(np.abs(r) < 1e-14):
+            break
+        J = np.stack([c.gradient_values(x) for c in closures], axis=1)  # (P, k, D)
+        step = np.einsum("pdk,pk->pd", np.linalg.pinv(J), r)
+        x = x - step
+    r = np.stack([c.values(x) for c in closures], axis=1)
+    return x, np.abs(r).max(1)
+
+
+def _closure_witness(poly, closures, lo, hi, rng, steps=64):
+    """A root of ``poly`` on the closures inside one box (numeric; None if none is found)."""
+    pts = _candidates(lo[None], hi[None], rng)[0]
+    pts, res = _project(closures, pts)
+    scale = max(1.0, float(np.abs(hi).max()))
+    inside = (res < 1e-11) & np.all((pts >= lo - 1e-12 * scale) & (pts <= hi + 1e-12 * scale), axis=1)
+    pts = pts[inside]
+    if len(pts) < 2:
+        return None
+    s = poly.signs(pts)
+    if not (np.any(s > 0) and np.any(s < 0)):
+        return None
+    for p in pts[s > 0]:
+        for q in pts[s < 0]:
+            path, _ = _project(closures, p + np.linspace(0, 1, steps + 1)[:, None] * (q - p))
+            inside = np.all((path >= lo - 1e-12 * scale) & (path <= hi + 1e-12 * scale))
+            jumps = np.abs(np.diff(path, axis=0)).max() <= 4 * np.abs(q - p).max() / steps + 1e-12
+            if not (inside and jumps):
+                continue
+            sp_ = poly.signs(path)
+            k = np.flatnonzero((sp_[:-1] > 0) & (sp_[1:] < 0))
+            if not len(k):
+                continue
+            ta, tb = k[0] / steps, (k[0] + 1) / steps
+            for _ in range(55):
+                t = 0.5 * (ta + tb)
+                x, _ = _project(closures, (p + t * (q - p))[None])
+                sx = poly.signs(x)[0]
+                if sx == 0:
+                    break
+                ta, tb = (t, tb) if sx > 0 else (ta, t)
+            return x[0]
+    return None
+
+
+def _verified(analysis, space, x, kind, tol):
+    """The independent SVD test at a witness (which also checks the loop closures)."""
+    try:
+        ev = analysis.evaluate(space.analysis_config(x))
+    except GasingError:
+        return False
+    if kind == "leg":
+        return bool(ev["leg_singular"])
+    if kind == "constraint":
+        return bool(ev["constraint_singular"])
+    return ev["normalized"] <= tol or bool(ev["leg_singular"])
+
+
+def _witnesses(analysis, space, tgts, closures, lo, hi, tol, rng):
+    """For leaf boxes: index -> (kind, witness) where a singular configuration is verified."""
+    found = {}
+    m = lo.shape[0]
+    for t in tgts:
+        todo = np.array([i for i in range(m) if i not in found], dtype=int)
+        if not len(todo):
+            break
+        poly = t.polynomials[0]
+        if closures:
+            roots = {}
+            for i in todo:
+                x = _closure_witness(poly, closures, lo[i], hi[i], rng)
+                if x is not None:
+                    roots[i] = x
+        else:
+            ok, r = _sign_change_witnesses(poly, lo[todo], hi[todo], rng)
+            roots = {int(i): r[k] for k, i in enumerate(todo) if ok[k]}
+        for i, x in roots.items():
+            if _verified(analysis, space, x, t.kind, tol):
+                found[i] = (t.kind, x)
+    return found
+
+
+def certify(analysis, box, depth=DEFAULT_DEPTH, kinds=("essential",), limits=None, parameters=None,
+            tol=SINGULAR_TOL, max_boxes=200_000, seed=0, progress=None):
+    """Partition a box into certified-free, singular and undecided sub-boxes.
+
+    Parameters
+    ----------
+    analysis : gasing.Analysis
+    box : dict
+        ``{name: (lo, hi)}`` for every configuration variable (a number fixes one), and
+        optionally for free design parameters.
+    depth : int
+        Bisections along any branch (each halves one dimension).
+    kinds : sequence of str
+        ``"essential"`` (the default: the singularity condition, or every one of
+        ``analysis.conditions`` for a redundant mechanism), ``"leg"`` (each leg's own
+        singularities), ``"constraint"`` (constraint singularities).
+    limits : dict
+        Joint or stroke limits ``{name: (lo, hi)}``: the box is cut down to them.
+    parameters : dict
+        Values for free parameters not in the box (default: the mechanism's).
+    tol : float
+        Relative smallest singular value at which a witness is accepted as singular.
+    max_boxes : int
+        Stop subdividing when a level would hold more boxes (the result says so).
+    progress : callable or None
+        Called as ``progress(level, active, free_fraction)`` after each level.
+
+    Returns
+    -------
+    Certification
+    """
+    start = time.perf_counter()
+    if int(depth) != depth or depth < 0:
+        raise GasingError(f"certify: depth must be a non-negative integer, got {depth!r}")
+    space = resolve(analysis, box, limits, parameters)
+    tgts, closures = targets(analysis, space, kinds)
+    rng = np.random.default_rng(seed)
+    root_width = space.hi - space.lo
+    lo, hi = space.lo[None, :].copy(), space.hi[None, :].copy()
+    free_lo, free_hi = [], []
+    truncated = False
+    level = 0
+    while True:
+        free, smear = _free_mask(tgts, closures, lo, hi) if tgts or closures else (np.zeros(len(lo), bool), hi - lo)
+        free_lo.append(lo[free])
+        free_hi.append(hi[free])
+        lo, hi, smear = lo[~free], hi[~free], smear[~free]
+        if progress is not None:
+            progress(level, len(lo), None)
+        if level >= depth or not len(lo) or not (hi > lo).any():
+            break
+        if 2 * len(lo) > max_boxes:
+            truncated = True
+            break
+        lo, hi = _split(lo, hi, smear, root_width)
+        level += 1
+    found = _witnesses(analysis, space, tgts, closures, lo, hi, tol, rng)
+    singular = sorted(found)
+    undecided = [i for i in range(len(lo)) if i not in found]
+    free_lo, free_hi = np.concatenate(free_lo), np.concatenate(free_hi)
+    return Certification(
+        space=space,
+        kinds=tuple(t.kind for t in tgts),
+        depth=level,
+        free=(free_lo, free_hi),
+        singular=(lo[singular], hi[singular]),
+        undecided=(lo[undecided], hi[undecided]),
+        witnesses=[found[i] for i in singular],
+        truncated=truncated,
+        seconds=time.perf_counter() - start,
+        analysis=analysis,
+    )

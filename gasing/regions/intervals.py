@@ -1,0 +1,398 @@
+"""Rigorous interval enclosures of gasing's closed forms, vectorised over boxes (DESIGN §8).
+
+A closed form is a polynomial in the cosines and sines of the angle variables, the lengths,
+the design parameters and a few constants (``sqrt(3)``). :class:`Polynomial` holds it as a
+table of exact rational coefficients and exponents over those *generators*, built from the
+sympy expression alone (no engine internals), and evaluates it
+
+* in floating point at many points (:meth:`Polynomial.values`) — for sampling;
+* as an interval enclosure over many boxes at once (:meth:`Polynomial.enclose`): the
+  natural interval extension of the monomial sum intersected with the mean-value form
+  ``F(m) + Σ ∂F/∂x_i(X) (X_i - m_i)``, which is second-order tight on small boxes.
+
+Outward rounding: the endpoints are computed in round-to-nearest and then widened by an
+a-posteriori bound on the rounding error, ``2 γ_K Σ_t |c_t| Π_g mag(g)^e`` with
+``γ_K = K u`` (u the unit roundoff, K the number of roundings along any endpoint: the
+products of a term plus the additions of the sum) and ``mag`` the largest magnitude of a
+generator's enclosure — the classical bound for sums of products (Higham, *Accuracy and
+Stability*, §3.1), doubled for safety, plus a tiny absolute term for underflow. This is as
+rigorous as rounding every operation outward with ``np.nextafter`` and ten times faster.
+cos/sin of an endpoint are widened by :data:`TRIG_SLACK` (a few ulps of 1, far above libm's
+error) and the range of cos/sin over an angle interval includes ±1 whenever the interval
+might contain the extremum. Rational coefficients that are not binary floats become
+one-ulp intervals. The enclosures therefore contain every exact value of the polynomial on
+the box: an enclosure that excludes 0 *proves* that the polynomial has no zero there.
+
+>>> import sympy as sp
+>>> x = sp.Symbol("x")
+>>> p = Polynomial.from_expr(sp.cos(x) * sp.sin(x), ["x"], ["angle"])
+>>> lo, hi = p.enclose(np.array([[0.1]]), np.array([[0.2]]))
+>>> bool(lo[0] <= np.sin(0.2) / 2 and np.sin(0.4) / 2 <= hi[0])    # sin x cos x = sin(2x)/2
+True
+>>> bool(lo[0] > 0)                                                  # no zero in the box: proved
+True
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import numpy as np
+import sympy as sp
+
+from ..errors import GasingError
+
+__all__ = ["Polynomial", "cos_sin_range", "TRIG_SLACK", "RegionError"]
+
+#: Absolute widening of np.cos/np.sin values (4 ulps of 1; libm is within 1 ulp).
+TRIG_SLACK = 4 * np.finfo(float).eps
+
+_DOWN, _UP = -np.inf, np.inf
+HALF_PI = np.pi / 2
+
+
+class RegionError(GasingError, ValueError):
+    """A box, path or scan that cannot be worked on (names what and where)."""
+
+
+# -- interval primitives on (lo, hi) arrays --------------------------------------------
+
+
+def _down(x):
+    return np.nextafter(x, _DOWN)
+
+
+def _up(x):
+    return np.nextafter(x, _UP)
+
+
+U = np.finfo(float).eps / 2  # unit roundoff
+TINY = 1e-290  # absolute slack for underflow
+
+
+def _mul(a, b):
+    """Interval product in round-to-nearest (the caller accounts for the rounding)."""
+    p = (a[0] * b[0], a[0] * b[1], a[1] * b[0], a[1] * b[1])
+    return np.minimum(np.minimum(p[0], p[1]), np.minimum(p[2], p[3])), np.maximum(np.maximum(p[0], p[1]), np.maximum(p[2], p[3]))
+
+
+def _pow(a, n):
+    """a**n in round-to-nearest (n - 1 roundings; even powers are >= 0)."""
+    if n == 1:
+        return a
+    if n % 2 == 0:
+        hi = np.maximum(np.abs(a[0]), np.abs(a[1]))
+        lo = np.where((a[0] <= 0) & (a[1] >= 0), 0.0, np.minimum(np.abs(a[0]), np.abs(a[1])))
+        return lo ** n, hi ** n  # pow of a float is within 1 ulp; counted as n roundings
+    return _mul(_pow(a, n - 1), a)
+
+
+def _widen(lo, hi, err):
+    return lo - err, hi + err
+
+
+def cos_sin_range(lo, hi):
+    """Rigorous enclosures ``(cos_lo, cos_hi), (sin_lo, sin_hi)`` of cos and sin over [lo, hi]."""
+    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+    c = np.stack([np.cos(lo), np.cos(hi)])
+    s = np.stack([np.sin(lo), np.sin(hi)])
+    c_lo, c_hi = c.min(0) - TRIG_SLACK, c.max(0) + TRIG_SLACK
+    s_lo, s_hi = s.min(0) - TRIG_SLACK, s.max(0) + TRIG_SLACK
+    # quarter-turn multiples k·π/2 that [lo, hi] might contain (a margin makes "might" safe)
+    margin = 1e-12 * np.maximum(1.0, np.maximum(np.abs(lo), np.abs(hi)))
+    k_lo = np.ceil((lo - margin) / HALF_PI)
+    k_hi = np.floor((hi + margin) / HALF_PI)
+    full = (k_hi - k_lo) >= 3
+
+    def contains(r):  # some k ≡ r (mod 4) in [k_lo, k_hi]
+        first = k_lo + np.mod(r - k_lo, 4)
+        return full | (first <= k_hi)
+
+    c_hi = np.where(contains(0), 1.0, c_hi)
+    c_lo = np.where(contains(2), -1.0, c_lo)
+    s_hi = np.where(contains(1), 1.0, s_hi)
+    s_lo = np.where(contains(3), -1.0, s_lo)
+    clip = lambda x: np.clip(x, -1.0, 1.0)  # noqa: E731
+    return (clip(c_lo), clip(c_hi)), (clip(s_lo), clip(s_hi))
+
+
+def _number_interval(q):
+    """A number (float, int, Fraction or sympy number) as a float interval containing it."""
+    if isinstance(q, float):
+        return (q, q)
+    if isinstance(q, int):
+        q = Fraction(q)
+    if not isinstance(q, Fraction):
+        q = sp.sympify(q)
+        if not q.is_Rational:
+            f = float(q.evalf(30))
+            return (float(np.nextafter(f, _DOWN)), float(np.nextafter(f, _UP)))
+        q = Fraction(int(q.p), int(q.q))
+    f = float(q)  # correctly rounded
+    if Fraction(f) == q:
+        return (f, f)
+    return (float(np.nextafter(f, _DOWN)), float(np.nextafter(f, _UP)))
+
+
+# -- polynomials over the generators of a box -------------------------------------------
+
+
+class Polynomial:
+    """A closed form as exact monomials over the generators of a box's dimensions.
+
+    Parameters
+    ----------
+    dimensions : sequence of str
+        Names of the box's dimensions (configuration variables, then any design
+        parameters given as intervals).
+    kinds : sequence of str
+        ``"angle"`` (enters through cos and sin) or ``"length"`` (enters as itself).
+    terms : dict
+        ``{exponents: Fraction}`` over the generators: for each dimension, in order, two
+        exponents for an angle (cos, sin) or one for a length; then one per constant.
+    constants : sequence of (float, float)
+        Enclosures of the constants (fixed parameter values, square roots).
+    """
+
+    def __init__(self, dimensions, kinds, terms, constants=()):
+        self.dimensions = tuple(dimensions)
+        self.kinds = tuple(kinds)
+        self.constants = tuple(constants)
+        self.terms = {k: Fraction(v) for k, v in terms.items() if v}
+        slots = []
+        for i, kind in enumerate(self.kinds):
+            slots += [("cos", i), ("sin", i)] if kind == "angle" else [("len", i)]
+        slots += [("const", j) for j in range(len(self.constants))]
+        self._slots = slots
+        keys = sorted(self.terms)
+        self._exponents = np.array(keys, dtype=int).reshape(len(keys), len(slots))
+        self._coeffs = [_number_interval(self.terms[k]) for k in keys]
+        self._coeff_float = np.array([float(self.terms[k]) for k in keys])
+        self._gradient = None
+
+    # -- construction ---------------------------------------------------------------
+    @classmethod
+    def from_expr(cls, expr, dimensions, kinds, fixed=None, where="condition"):
+        """From a sympy expression in sin/cos of the angle dimensions, the length dimensions,
+        and the names in ``fixed`` (``{name: number}``: substituted as constants)."""
+        expr = sp.sympify(expr)
+        fixed = dict(fixed or {})
+        gens, slot_of = [], {}
+        by_name = {s.name: s for s in expr.free_symbols}
+        for name, kind in zip(dimensions, kinds):
+            sym = by_name.get(name, sp.Symbol(name))
+            if kind == "angle":
+                c, s = sp.Dummy(f"c_{name}"), sp.Dummy(f"s_{name}")
+                slot_of[sp.cos(sym)], slot_of[sp.sin(sym)] = c, s
+                gens += [c, s]
+            else:
+                g = sp.Dummy(name)
+                slot_of[sym] = g
+                gens.append(g)
+        constants, const_gens = [], []
+        for name, value in fixed.items():
+            if name not in by_name:
+                continue
+            g = sp.Dummy(name)
+            slot_of[by_name[name]] = g
+            const_gens.append(g)
+            constants.append(_number_interval(value))
+        body = expr.xreplace(slot_of)
+        for r in sorted(body.atoms(sp.Pow), key=sp.default_sort_key):
+            if r.exp == sp.Rational(1, 2) and r.base.is_Rational and r not in slot_of:
+                g = sp.Dummy(f"sqrt_{r.base}")
+                slot_of[r] = g
+                const_gens.append(g)
+                constants.append(_number_interval(r))
+        body = body.xreplace(slot_of)
+        all_gens = gens + const_gens
+        leftover = body.free_symbols - set(all_gens)
+        if leftover or body.has(sp.sin, sp.cos):
+            what = ", ".join(sorted(str(s.name) for s in leftover)) or "a trigonometric term"
+            raise RegionError(f"{where}: depends on {what}, which is neither a box dimension nor fixed")
+        try:
+            poly = sp.Poly(body, *all_gens, domain=sp.QQ)
+        except sp.PolynomialError as e:
+            raise RegionError(f"{where}: not a polynomial in the box's generators ({e})") from None
+        terms = {m: Fraction(int(c.numerator), int(c.denominator)) for m, c in poly.terms()}
+        return cls(dimensions, kinds, terms, constants)
+
+    @property
+    def is_zero(self):
+        return not self.terms
+
+    def derivative(self, i):
+        """∂/∂x_i as a Polynomial (for an angle, −sin ∂/∂cos + cos ∂/∂sin)."""
+        out = {}
+        slot = {s: k for k, s in enumerate(self._slots)}
+        for m, c in self.terms.items():
+            m = list(m)
+            if self.kinds[i] == "angle":
+                ic, is_ = slot[("cos", i)], slot[("sin", i)]
+                if m[ic]:
+                    e = m.copy(); e[ic] -= 1; e[is_] += 1  # noqa: E702
+                    out[tuple(e)] = out.get(tuple(e), 0) - c * m[ic]
+                if m[is_]:
+                    e = m.copy(); e[is_] -= 1; e[ic] += 1  # noqa: E702
+                    out[tuple(e)] = out.get(tuple(e), 0) + c * m[is_]
+            else:
+                k = slot[("len", i)]
+                if m[k]:
+                    e = m.copy(); e[k] -= 1  # noqa: E702
+                    out[tuple(e)] = out.get(tuple(e), 0) + c * m[k]
+        return Polynomial(self.dimensions, self.kinds, out, self.constants)
+
+    @property
+    def gradient(self):
+        if self._gradient is None:
+            self._gradient = [self.derivative(i) for i in range(len(self.dimensions))]
+        return self._gradient
+
+    # -- evaluation -----------------------------------------------------------------
+    def _generator_intervals(self, lo, hi):
+        gens = []
+        for kind, i in self._slots:
+            if kind == "cos":
+                c, s = cos_sin_range(lo[:, i], hi[:, i])
+                gens += [c, s]
+            elif kind == "len":
+                gens.append((lo[:, i].astype(float), hi[:, i].astype(float)))
+            elif kind == "const":
+                a, b = self.constants[i]
+                gens.append((np.full(lo.shape[0], a), np.full(lo.shape[0], b)))
+        return gens
+
+    def _sum_terms(self, gens, n, cache=None):
+        """Rigorous enclosure of the sum of terms given generator enclosures (``cache``
+        shares the generators' powers between polynomials over the same boxes)."""
+        if not self.terms:
+            return np.zeros(n), np.zeros(n)
+        cache = {} if cache is None else cache
+        if "mags" not in cache:
+            cache["mags"] = [np.maximum(np.abs(g[0]), np.abs(g[1])) for g in gens]
+        mags = cache["mags"]
+        powers = cache.setdefault("powers", {})
+        mag_powers = cache.setdefault("mag_powers", {})
+        lo, hi, mag = np.zeros(n), np.zeros(n), np.zeros(n)
+        roundings = 0
+        for e, (cl, ch) in zip(self._exponents, self._coeffs):
+            acc, m = None, None
+            count = 1
+            for g, k in enumerate(e):
+                if not k:
+                    continue
+                k = int(k)
+                key = (g, k)
+                if key not in powers:
+                    powers[key] = _pow(gens[g], k)
+                    mag_powers[key] = mags[g] ** k
+                acc = powers[key] if acc is None else _mul(acc, powers[key])
+                m = mag_powers[key] if m is None else m * mag_powers[key]
+                count += k + 1
+            c = (np.full(n, cl), np.full(n, ch))
+            term = c if acc is None else _mul(acc, c)
+            m = np.full(n, max(abs(cl), abs(ch))) if m is None else m * max(abs(cl), abs(ch))
+            lo, hi, mag = lo + term[0], hi + term[1], mag + m
+            roundings = max(roundings, count)
+        err = 2.0 * (roundings + len(self.terms) + 2) * U * mag + TINY * (roundings + len(self.terms))
+        return _widen(lo, hi, err)
+
+    def natural(self, lo, hi):
+        """The natural interval extension over boxes ``lo, hi`` (arrays (N, D))."""
+        lo, hi = np.atleast_2d(np.asarray(lo, float)), np.atleast_2d(np.asarray(hi, float))
+        return self._sum_terms(self._generator_intervals(lo, hi), lo.shape[0])
+
+    def enclose(self, lo, hi, smear=False, monotone=True):
+        """A rigorous enclosure ``(lo, hi)`` of the polynomial over each box (arrays (N, D)).
+
+        The natural extension intersected with the mean-value form; with ``monotone``,
+        where the gradient's enclosure proves F monotone in some dimensions, the lower
+        (upper) bound is taken on the face where those dimensions are at their minimising
+        (maximising) ends. With ``smear``, also the array (N, D) of |∂F/∂x_i| · width_i
+        over each box (which dimension to split).
+        """
+        lo, hi = np.atleast_2d(np.asarray(lo, float)), np.atleast_2d(np.asarray(hi, float))
+        (a, b), grads = self._enclose(lo, hi)
+        widths = hi - lo
+        smears = np.zeros(lo.shape)
+        inc = np.zeros(lo.shape, bool)
+        dec = np.zeros(lo.shape, bool)
+        for i, d in grads.items():
+            smears[:, i] = np.maximum(np.abs(d[0]), np.abs(d[1])) * widths[:, i]
+            inc[:, i] = (d[0] > 0) & (widths[:, i] > 0)
+            dec[:, i] = (d[1] < 0) & (widths[:, i] > 0)
+        rows = np.flatnonzero((inc | dec).any(1)) if monotone else np.zeros(0, int)
+        if len(rows):
+            l, h, up, down = lo[rows], hi[rows], inc[rows], dec[rows]
+            at_lo = np.where(up, l, np.where(down, h, l)), np.where(up, l, np.where(down, h, h))
+            at_hi = np.where(up, h, np.where(down, l, l)), np.where(up, h, np.where(down, l, h))
+            (lower, _), _ = self._enclose(*at_lo)
+            (_, upper), _ = self._enclose(*at_hi)
+            a = a.copy()
+            b = b.copy()
+            a[rows] = np.maximum(a[rows], lower)
+            b[rows] = np.minimum(b[rows], upper)
+        return ((a, b), smears) if smear else (a, b)
+
+    def _enclose(self, lo, hi):
+        """Natural ∩ mean-value enclosure, and the gradient enclosures ``{dim: (lo, hi)}``."""
+        n = lo.shape[0]
+        gens = self._generator_intervals(lo, hi)
+        cache = {}
+        nat = self._sum_terms(gens, n, cache)
+        widths = hi - lo
+        grads = {}
+        if not np.any(widths > 0):
+            return nat, grads
+        mid = np.clip(0.5 * (lo + hi), lo, hi)
+        f_lo, f_hi = self._sum_terms(self._generator_intervals(mid, mid), n)
+        mv_lo, mv_hi, mag = f_lo, f_hi, np.maximum(np.abs(f_lo), np.abs(f_hi))
+        count = 1
+        for i, g in enumerate(self.gradient):
+            if not np.any(widths[:, i] > 0) or g.is_zero:
+                continue
+            d = grads[i] = g._sum_terms(gens, n, cache)
+            a, b = lo[:, i] - mid[:, i], hi[:, i] - mid[:, i]  # each within u|.| of the exact
+            step = (a - 2 * U * np.abs(a), b + 2 * U * np.abs(b))
+            p = _mul(d, step)
+            mv_lo, mv_hi = mv_lo + p[0], mv_hi + p[1]
+            mag = mag + np.maximum(np.abs(p[0]), np.abs(p[1]))
+            count += 2
+        mv_lo, mv_hi = _widen(mv_lo, mv_hi, 2.0 * (count + 2) * U * mag + TINY)
+        return (np.maximum(nat[0], mv_lo), np.minimum(nat[1], mv_hi)), grads
+
+    def values(self, points):
+        """Floating-point values at points (array (N, D)); not rigorous."""
+        points = np.atleast_2d(np.asarray(points, float))
+        cols = []
+        for kind, i in self._slots:
+            if kind == "cos":
+                cols += [np.cos(points[:, i]), np.sin(points[:, i])]
+            elif kind == "len":
+                cols.append(points[:, i])
+            elif kind == "const":
+                cols.append(np.full(points.shape[0], 0.5 * (self.constants[i][0] + self.constants[i][1])))
+        out = np.zeros(points.shape[0])
+        powers = {}
+        for e, c in zip(self._exponents, self._coeff_float):
+            term = np.full(points.shape[0], c)
+            for g, k in enumerate(e):
+                if k:
+                    if (g, k) not in powers:
+                        powers[(g, k)] = cols[g] ** int(k)
+                    term = term * powers[(g, k)]
+            out = out + term
+        return out
+
+    def gradient_values(self, points):
+        """Floating-point gradient (N, D) at points; not rigorous."""
+        points = np.atleast_2d(np.asarray(points, float))
+        return np.stack([g.values(points) if not g.is_zero else np.zeros(points.shape[0]) for g in self.gradient], axis=1)
+
+    def signs(self, points):
+        """Rigorous signs at points: +1, -1, or 0 where the enclosure contains 0."""
+        lo, hi = self.natural(points, points)
+        return np.where(lo > 0, 1, np.where(hi < 0, -1, 0))
+
+    def __repr__(self):
+        return f"<Polynomial of {len(self.terms)} terms in {', '.join(self.dimensions)}>"

@@ -1,0 +1,77 @@
+"""Pictures of regional results (matplotlib: ``pip install 'gasing[plot]'``)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .report import COLOURS
+
+__all__ = ["plot_certification", "plot_scan"]
+
+
+def _pyplot():
+    try:
+        import matplotlib.pyplot as plt
+    except ImportError:  # pragma: no cover - matplotlib is an extra
+        raise ImportError("plotting needs matplotlib: pip install 'gasing[plot]'") from None
+    return plt
+
+
+def plot_certification(cert, x=None, y=None, ax=None, curve=True, witnesses=True):
+    """2-D projection of the boxes; the condition's zero curve on the slice through the centre."""
+    from matplotlib.patches import Rectangle
+
+    plt = _pyplot()
+    names = list(cert.dimensions)
+    widths = {n: b - a for n, (a, b) in cert.box.items()}
+    if x is None or y is None:
+        ranked = sorted(names, key=lambda n: -widths[n])
+        x = x or next(n for n in ranked if n != y)
+        y = y or next(n for n in ranked if n != x)
+    ix, iy = names.index(x), names.index(y)
+    if ax is None:
+        _, ax = plt.subplots(figsize=(5.5, 4.5))
+    for which, alpha in (("free", 0.25), ("undecided", 0.5), ("singular", 0.35)):
+        lo, hi = cert.arrays(which)
+        for a, b in zip(lo, hi):
+            ax.add_patch(Rectangle((a[ix], a[iy]), b[ix] - a[ix], b[iy] - a[iy], facecolor=COLOURS[which],
+                                   edgecolor=COLOURS[which], linewidth=0.3, alpha=alpha))
+        ax.plot([], [], "s", color=COLOURS[which], label=f"{which} {100 * cert.fractions[which]:.1f}%")
+    (x0, x1), (y0, y1) = cert.box[x], cert.box[y]
+    if curve and "essential" in cert.kinds and x1 > x0 and y1 > y0:
+        an = cert._analysis
+        centre = {n: 0.5 * (a + b) for n, (a, b) in cert.box.items()}
+        X, Y = np.meshgrid(np.linspace(x0, x1, 240), np.linspace(y0, y1, 240))
+        args = {**centre, **cert._space.fixed}
+        values = [X if v.name == x else Y if v.name == y else np.full_like(X, args[v.name]) for v in an.variables]
+        params = {p.name: (X if p.name == x else Y if p.name == y else args[p.name]) for p in an.free_parameters}
+        F = an.lambdify()(*values, **params)
+        ax.contour(X, Y, F, levels=[0.0], colors="k", linewidths=1.0)
+        others = ", ".join(f"{n} = {centre[n]:.3g}" for n in names if n not in (x, y))
+        ax.plot([], [], "k-", label="singular curve" + (f" ({others})" if others else ""))
+    if witnesses and cert.witnesses:
+        ax.plot([w[x] for w in cert.witnesses], [w[y] for w in cert.witnesses], "k.", markersize=2, label="witnesses")
+    ax.set_xlim(x0, x1 if x1 > x0 else x0 + 1)
+    ax.set_ylim(y0, y1 if y1 > y0 else y0 + 1)
+    ax.set_xlabel(x)
+    ax.set_ylabel(y)
+    ax.legend(loc="upper right", fontsize=7, framealpha=0.85)
+    ax.set_title(f"certified: {cert.status} (depth {cert.depth})", fontsize=10)
+    return ax
+
+
+def plot_scan(result, values="free_fraction", ax=None):
+    """Heat map of a two-parameter scan (``values``: an attribute of the result)."""
+    plt = _pyplot()
+    names = list(result.designs)
+    if len(names) != 2:
+        raise ValueError("plot_scan needs a scan over exactly two parameters")
+    grids = [result.axes[n] for n in names]
+    z = np.asarray(getattr(result, values))
+    if ax is None:
+        _, ax = plt.subplots(figsize=(5.5, 4.5))
+    mesh = ax.pcolormesh(grids[1], grids[0], z, shading="nearest", cmap="viridis")
+    ax.figure.colorbar(mesh, ax=ax, label=values.replace("_", " "))
+    ax.set_xlabel(names[1])
+    ax.set_ylabel(names[0])
+    return ax
