@@ -12,6 +12,7 @@ dimensions. Everything is read from the public Analysis (sympy expressions).
 from __future__ import annotations
 
 import math
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
@@ -134,8 +135,17 @@ def _expr(item):
     return getattr(item, "expr", item)
 
 
-def _poly(space, expr, where):
-    return Polynomial.from_expr(_expr(expr), space.names, space.kinds, fixed=space.fixed, where=where)
+_CACHE = weakref.WeakKeyDictionary()
+
+
+def _poly(space, expr, where, analysis=None):
+    """The Polynomial of an expression over the space (cached per analysis and space)."""
+    expr = _expr(expr)
+    key = (space.names, space.kinds, tuple(sorted((k, str(v)) for k, v in space.fixed.items())), expr)
+    cache = _CACHE.setdefault(analysis, {}) if analysis is not None else {}
+    if key not in cache:
+        cache[key] = Polynomial.from_expr(expr, space.names, space.kinds, fixed=space.fixed, where=where)
+    return cache[key]
 
 
 def conditions(analysis):
@@ -152,7 +162,7 @@ def targets(analysis, space, kinds=("essential",)):
             raise RegionError(f"kinds: unknown kind {k!r}; choose from {', '.join(KINDS)}")
     out = []
     if "essential" in kinds:
-        polys = tuple(_poly(space, c, "condition") for c in conditions(analysis))
+        polys = tuple(_poly(space, c, "condition", analysis) for c in conditions(analysis))
         out.append(Target("essential", "singularity", polys))
     if "leg" in kinds:
         seen = set()
@@ -161,9 +171,9 @@ def targets(analysis, space, kinds=("essential",)):
             if e in seen or e.is_number:
                 continue
             seen.add(e)
-            out.append(Target("leg", f.meaning, (_poly(space, e, f"leg factor {e}"),)))
+            out.append(Target("leg", f.meaning, (_poly(space, e, f"leg factor {e}", analysis),)))
     if "constraint" in kinds and analysis.constraint:
-        polys = tuple(_poly(space, c, "constraint") for c in analysis.constraint)
+        polys = tuple(_poly(space, c, "constraint", analysis) for c in analysis.constraint)
         out.append(Target("constraint", "constraint singularity", polys))
-    closures = tuple(_poly(space, c, f"closure {label!r}") for label, c in analysis.closures)
+    closures = tuple(_poly(space, c, f"closure {label!r}", analysis) for label, c in analysis.closures)
     return out, closures

@@ -68,6 +68,7 @@ def _up(x):
 
 U = np.finfo(float).eps / 2  # unit roundoff
 TINY = 1e-290  # absolute slack for underflow
+PREFIX_DEPTH = 3  # partial products of up to this many factors are shared between terms
 
 
 def _mul(a, b):
@@ -273,25 +274,35 @@ class Polynomial:
         mags = cache["mags"]
         powers = cache.setdefault("powers", {})
         mag_powers = cache.setdefault("mag_powers", {})
+        prefixes = cache.setdefault("prefixes", {})
         lo, hi, mag = np.zeros(n), np.zeros(n), np.zeros(n)
         roundings = 0
         for e, (cl, ch) in zip(self._exponents, self._coeffs):
             acc, m = None, None
             count = 1
-            for g, k in enumerate(e):
-                if not k:
-                    continue
-                k = int(k)
-                key = (g, k)
-                if key not in powers:
-                    powers[key] = _pow(gens[g], k)
-                    mag_powers[key] = mags[g] ** k
-                acc = powers[key] if acc is None else _mul(acc, powers[key])
-                m = mag_powers[key] if m is None else m * mag_powers[key]
+            key = ()
+            for g in np.flatnonzero(e):
+                k = int(e[g])
+                key = key + ((int(g), k),)
                 count += k + 1
-            c = (np.full(n, cl), np.full(n, ch))
-            term = c if acc is None else _mul(acc, c)
-            m = np.full(n, max(abs(cl), abs(ch))) if m is None else m * max(abs(cl), abs(ch))
+                if key in prefixes:
+                    acc, m = prefixes[key]
+                    continue
+                if (g, k) not in powers:
+                    powers[(g, k)] = _pow(gens[g], k)
+                    mag_powers[(g, k)] = mags[g] ** k
+                acc = powers[(g, k)] if acc is None else _mul(acc, powers[(g, k)])
+                m = mag_powers[(g, k)] if m is None else m * mag_powers[(g, k)]
+                if len(key) <= PREFIX_DEPTH:
+                    prefixes[key] = acc, m
+            c = max(abs(cl), abs(ch))
+            if acc is None:
+                term, m = (np.full(n, cl), np.full(n, ch)), np.full(n, c)
+            elif cl == ch:
+                a, b = acc[0] * cl, acc[1] * cl
+                term, m = ((a, b) if cl >= 0 else (b, a)), m * c
+            else:
+                term, m = _mul(acc, (np.full(n, cl), np.full(n, ch))), m * c
             lo, hi, mag = lo + term[0], hi + term[1], mag + m
             roundings = max(roundings, count)
         err = 2.0 * (roundings + len(self.terms) + 2) * U * mag + TINY * (roundings + len(self.terms))
