@@ -191,13 +191,18 @@ def _roots(poly, qa, d, t0, t1, s0):
 
 
 def check_path(analysis, waypoints, parameters=None, resolution=1e-10, tol=SINGULAR_TOL,
-               closure_tol=1e-6, distance_points=256):
+               closure_tol=1e-6, distance_points=256, derivative=None, speed=None):
     """Every crossing and touch of the singularity along a piecewise-linear path.
 
     Parameters
     ----------
-    waypoints : array (M, n), list of dicts, or dict of columns
-        Configurations in the order of ``analysis.variables``; M >= 2.
+    waypoints : array (M, n), list of dicts, dict of columns, or callable
+        Configurations in the order of ``analysis.variables``; M >= 2. A callable
+        ``q(t)``, t in [0, 1], returning the n values needs ``derivative`` (``q'(t)``).
+    derivative, speed : callable, float or array
+        For a callable path: its derivative, and a bound on |q_i'(t)| over [0, 1] (per
+        variable or one for all). With ``speed`` the check is rigorous; without it the
+        bound is estimated from ``derivative`` on each piece (and ``certified`` is False).
     parameters : dict
         Values of free parameters (default: the mechanism's).
     resolution : float
@@ -209,6 +214,9 @@ def check_path(analysis, waypoints, parameters=None, resolution=1e-10, tol=SINGU
         How many waypoints (evenly spaced) get the SVD distance for ``min_distance``.
     """
     names = [v.name for v in analysis.variables]
+    if callable(waypoints):
+        return _check_callable(analysis, waypoints, derivative, speed, parameters, resolution, tol,
+                               closure_tol, distance_points)
     P = _waypoints(analysis, waypoints, names)
     if len(P) < 2:
         raise RegionError("waypoints: a path needs at least two waypoints")
@@ -290,3 +298,79 @@ def _event(analysis, space, x, t, kind, tol, segment):
         except GasingError:
             twist = None
     return Crossing(float(t), cfg, kind, twist, g, g <= tol, segment)
+
+
+def _along(fn, t, n, what):
+    """Evaluate a path callable at the parameter values t: array (len(t), n)."""
+    out = []
+    for x in np.atleast_1d(t):
+        v = np.asarray(fn(float(x)), float).reshape(-1)
+        if v.shape != (n,) or not np.all(np.isfinite(v)):
+            raise RegionError(f"{what}({x:g}) must return {n} finite values")
+        out.append(v)
+    return np.array(out)
+
+
+def _check_callable(analysis, fn, derivative, speed, parameters, resolution, tol, closure_tol, distance_points,
+                    pieces=256):
+    """A callable path: box enclosures q(m) ± L h of each piece, bisected like the segments."""
+    if derivative is None or not callable(derivative):
+        raise RegionError("check_path: a callable path needs its derivative (derivative=callable)")
+    names = [v.name for v in analysis.variables]
+    n = len(names)
+    grid = np.linspace(0.0, 1.0, pieces + 1)
+    P = _along(fn, grid, n, "path")
+    V = _along(derivative, grid, n, "derivative")
+    bound = None if speed is None else np.broadcast_to(np.asarray(speed, float), (n,))
+    del V  # the derivative is checked to be callable and well-formed here
+    space = resolve(analysis, {m: (float(a), float(b)) for m, a, b in zip(names, P.min(0), P.max(0))},
+                    parameters=parameters, where="path")
+    tgts, closures = targets(analysis, space, ("essential",))
+    _check_closures(space, closures, [label for label, _ in analysis.closures], P, closure_tol)
+    poly = tgts[0].polynomials[0]
+    t0, t1 = grid[:-1].copy(), grid[1:].copy()
+    left = []
+    while len(t0):
+        m = 0.5 * (t0 + t1)
+        qm = _along(fn, m, n, "path")
+        if bound is None:
+            L = np.maximum(np.abs(_along(derivative, m, n, "derivative")),
+                           np.maximum(np.abs(_along(derivative, t0, n, "derivative")),
+                                      np.abs(_along(derivative, t1, n, "derivative")))) * 1.5
+        else:
+            L = np.broadcast_to(bound, qm.shape)
+        h = (0.5 * (t1 - t0))[:, None] * L * (1 + 8 * U) + 1e-300
+        a, b = poly.enclose(qm - h, qm + h)
+        keep = ~((a > 0) | (b < 0))
+        t0, t1 = t0[keep], t1[keep]
+        small = (t1 - t0) <= resolution
+        left += [(0, x, y) for x, y in zip(t0[small], t1[small])]
+        t0, t1 = t0[~small], t1[~small]
+        m = 0.5 * (t0 + t1)
+        t0, t1 = np.concatenate([t0, m]), np.concatenate([m, t1])
+    crossings = []
+    for _, a, b in _clusters(sorted(left)):
+        s0, s1 = (poly.signs(_along(fn, [x], n, "path"))[0] for x in (a, b))
+        kind = "crossing" if s0 * s1 < 0 else "touch"
+        if kind == "crossing":
+            for _ in range(80):
+                m = 0.5 * (a + b)
+                if m <= a or m >= b:
+                    break
+                sm = poly.signs(_along(fn, [m], n, "path"))[0]
+                if sm == 0:
+                    a = b = m
+                    break
+                a, b = (m, b) if sm == s0 else (a, m)
+        t = 0.5 * (a + b)
+        crossings.append(_event(analysis, space, _along(fn, [t], n, "path")[0], t, kind, tol, 0))
+    idx = np.unique(np.linspace(0, pieces, min(pieces + 1, distance_points)).round().astype(int))
+    best, at = np.inf, None
+    for i in idx:
+        g = _distance(analysis, space, P[i])
+        if g < best:
+            best, at = g, space.point(P[i])
+    for c in crossings:
+        if c.distance < best:
+            best, at = c.distance, c.configuration
+    return PathCheck(crossings, float(best), at, bound is not None, pieces)

@@ -423,3 +423,25 @@ class Analysis:
     def essential_factors(self):
         """The essential factors alone (those :attr:`condition` is the product of)."""
         return tuple(f for f in self.factors if f.kind == "essential")
+
+    # -- regional answers (gasing.regions) -----------------------------------------
+    def certify(self, box, depth=12, kinds=("essential",), limits=None, **options):
+        """Certified singularity-free, singular and undecided sub-boxes of a box
+        (see :func:`gasing.regions.certify.certify`)."""
+        from ..regions.certify import certify
+
+        return certify(self, box, depth=depth, kinds=kinds, limits=limits, **options)
+
+    def check_path(self, waypoints, **options):
+        """Every crossing and touch of the singularity along a path, rigorously
+        (see :func:`gasing.regions.path.check_path`)."""
+        from ..regions.path import check_path
+
+        return check_path(self, waypoints, **options)
+
+    def scan(self, parameters, over, samples=100_000, eps=1e-3, certify=False, scheduler=None, **options):
+        """The sampled distance to singularity of every design on a parameter grid
+        (see :func:`gasing.regions.scan.scan`)."""
+        from ..regions.scan import scan
+
+        return scan(self, parameters, over, samples=samples, eps=eps, certify=certify, scheduler=scheduler, **options)

@@ -1,0 +1,298 @@
+"""Design scans: how close does each design come to a singularity over a box? numpy or dask.
+
+For every design on a grid of parameter values, ``samples`` configurations are drawn
+uniformly in the box (the same ones for every design: seeded per chunk, so that designs are
+compared on common samples and every backend draws identical ones) and the closed form is
+evaluated there. The distance to singularity reported is the **relative condition**
+
+    ρ(q) = |F(q)| / Σ_t |c_t m_t(q)|        (0 at a singularity, at most 1)
+
+— the condition's value over the sum of the magnitudes of its terms at the same point. It is
+scale-free: unchanged when F is multiplied by a constant (its scale carries no meaning) and,
+F being homogeneous in the lengths, when every length of the mechanism is scaled. Per design:
+
+* ``min_distance`` — the smallest ρ over the samples;
+* ``singular_fraction`` — the share of samples with ρ < ``eps`` (the singular set itself has
+  measure zero); ``free_fraction`` = 1 − that;
+* ``sign_change`` — some sample has F > δ Σ|terms| and another F < −δ Σ|terms|
+  (δ = 1e-10, far above the rounding error): the box then certainly holds a singularity;
+* with ``certify=True``, ``certified_free`` — the free volume fraction of
+  :func:`~gasing.regions.certify.certify` at ``certify_depth`` (run locally).
+
+The closed form is split once into design and configuration parts, F = Σ_j P_j(p) G_j(q), so
+each sample's G_j is computed once for every design (the vectorised evaluation, over chunks
+of designs × samples). Chunks are the same whatever runs them — numpy here, or
+``dask.distributed`` (the ``scale`` extra): a ``LocalCluster`` with ``workers=K``, or an
+existing cluster by ``scheduler`` address — and are combined by min, integer sums and
+logical or, so every backend gives identical results.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+import numpy as np
+
+from .boxes import resolve
+from .intervals import Polynomial, RegionError
+
+__all__ = ["scan", "Scan", "DELTA"]
+
+#: Relative margin for a sign to count (far above the rounding error of the evaluation).
+DELTA = 1e-10
+
+SAMPLE_CHUNK = 8192
+DESIGN_CHUNK = 128
+
+
+class Scan:
+    """The result of :func:`scan`; arrays have the shape of the design grid."""
+
+    def __init__(self, axes, min_distance, singular_fraction, sign_change, certified_free, samples, eps, seconds, backend):
+        self.axes = axes
+        grids = np.meshgrid(*axes.values(), indexing="ij")
+        self.designs = {n: g for n, g in zip(axes, grids)}
+        self.min_distance = min_distance
+        self.singular_fraction = singular_fraction
+        self.free_fraction = 1.0 - singular_fraction
+        self.sign_change = sign_change
+        self.certified_free = certified_free
+        self.samples, self.eps, self.seconds, self.backend = samples, eps, seconds, backend
+
+    @property
+    def shape(self):
+        return self.min_distance.shape
+
+    def rows(self):
+        """One dict per design, in grid order."""
+        out = []
+        for idx in np.ndindex(*self.shape):
+            row = {n: float(g[idx]) for n, g in self.designs.items()}
+            row["min_distance"] = float(self.min_distance[idx])
+            row["singular_fraction"] = float(self.singular_fraction[idx])
+            row["sign_change"] = bool(self.sign_change[idx])
+            if self.certified_free is not None:
+                row["certified_free"] = float(self.certified_free[idx])
+            out.append(row)
+        return out
+
+    def to_csv(self, stream):
+        """Write the table as CSV (``repr`` of floats: exact round trip)."""
+        rows = self.rows()
+        keys = list(rows[0]) if rows else []
+        stream.write(",".join(keys) + "\n")
+        for r in rows:
+            stream.write(",".join(repr(v) if isinstance(v, float) else str(v).lower() for v in r.values()) + "\n")
+
+    def best(self):
+        """The design with the largest minimum distance."""
+        idx = np.unravel_index(int(np.argmax(self.min_distance)), self.shape)
+        return {n: float(g[idx]) for n, g in self.designs.items()}
+
+    def plot(self, values="free_fraction", ax=None):
+        from .plot import plot_scan
+
+        return plot_scan(self, values, ax=ax)
+
+    def __repr__(self):
+        shape = "×".join(str(s) for s in self.shape)
+        return (f"<Scan of {shape} designs over {', '.join(self.axes)} × {self.samples} samples: min distance "
+                f"{self.min_distance.min():.3g}..{self.min_distance.max():.3g}, sign change in "
+                f"{int(self.sign_change.sum())} designs>")
+
+    def _repr_html_(self):
+        return (f"<p><b>Scan</b> of {'×'.join(str(s) for s in self.shape)} designs ({', '.join(self.axes)}), "
+                f"{self.samples} samples each, eps = {self.eps:g}: minimum distance "
+                f"{self.min_distance.min():.3g} to {self.min_distance.max():.3g}; a certain singularity "
+                f"(sign change) in {int(self.sign_change.sum())} of {self.sign_change.size} designs; best design "
+                f"{self.best()}</p>")
+
+
+def _tables(poly, n_config_slots, n_params):
+    """Split a Polynomial over (configuration dims, parameter dims) into design/config parts."""
+    groups = {}
+    consts = [0.5 * (a + b) for a, b in poly.constants]
+    for e, c in zip(poly._exponents, poly._coeff_float):
+        cfg, par, cst = e[:n_config_slots], e[n_config_slots:n_config_slots + n_params], e[n_config_slots + n_params:]
+        value = c * float(np.prod([v ** int(k) for v, k in zip(consts, cst)])) if len(cst) else c
+        groups.setdefault(tuple(int(k) for k in par), []).append((tuple(int(k) for k in cfg), value))
+    keys = sorted(groups)
+    return {
+        "param_exponents": np.array(keys, dtype=int).reshape(len(keys), n_params),
+        "groups": [groups[k] for k in keys],
+    }
+
+
+def _config_columns(x, kinds):
+    cols = []
+    for i, k in enumerate(kinds):
+        cols += [np.cos(x[:, i]), np.sin(x[:, i])] if k == "angle" else [x[:, i]]
+    return cols
+
+
+def _chunk(tables, kinds, lo, hi, seed, chunk, n, designs, eps):
+    """(min ρ, count ρ < eps, any F > δA, any F < -δA) for designs × one sample chunk."""
+    rng = np.random.default_rng([seed, chunk])
+    x = lo + rng.random((n, len(lo))) * (hi - lo)
+    cols = _config_columns(x, kinds)
+    G, Gabs = [], []
+    for group in tables["groups"]:
+        g, ga = np.zeros(n), np.zeros(n)
+        for cfg, c in group:
+            m = np.full(n, c)
+            for col, k in zip(cols, cfg):
+                if k:
+                    m = m * col ** k
+            g, ga = g + m, ga + np.abs(m)
+        G.append(g)
+        Gabs.append(ga)
+    P = np.ones((len(G), len(designs)))
+    for j, e in enumerate(tables["param_exponents"]):
+        for i, k in enumerate(e):
+            if k:
+                P[j] = P[j] * designs[:, i] ** int(k)
+    F = np.zeros((n, len(designs)))
+    A = np.zeros((n, len(designs)))
+    for j in range(len(G)):
+        F += G[j][:, None] * P[j][None, :]
+        A += Gabs[j][:, None] * np.abs(P[j])[None, :]
+    rho = np.where(A > 0, np.abs(F) / np.where(A > 0, A, 1.0), 0.0)
+    return rho.min(0), (rho < eps).sum(0), (F > DELTA * A).any(0), (F < -DELTA * A).any(0)
+
+
+def _client(scheduler, workers, processes):
+    try:
+        from distributed import Client, LocalCluster
+    except ImportError:
+        raise RegionError("scan on dask needs the scale extra: pip install 'gasing[scale]'") from None
+    if hasattr(scheduler, "submit"):
+        return scheduler, None
+    if scheduler not in (None, "local"):
+        return Client(scheduler), "client"
+    cluster = LocalCluster(n_workers=workers or 2, threads_per_worker=1, processes=processes,
+                           dashboard_address=None)
+    return Client(cluster), cluster
+
+
+def _progress(progress, total):
+    if not progress:
+        return lambda: None, lambda: None
+    try:
+        from tqdm.auto import tqdm
+
+        bar = tqdm(total=total, desc="scan", unit="chunk", file=sys.stderr)
+        return bar.update, bar.close
+    except ImportError:
+        state = {"done": 0, "last": time.perf_counter()}
+
+        def update():
+            state["done"] += 1
+            now = time.perf_counter()
+            if now - state["last"] > 0.5 or state["done"] == total:
+                state["last"] = now
+                print(f"gasing: scan {state['done']}/{total} chunks", file=sys.stderr, flush=True)
+
+        return update, lambda: None
+
+
+def scan(analysis, parameters, over, samples=100_000, eps=1e-3, certify=False, certify_depth=8,
+         scheduler=None, workers=None, processes=True, seed=0, progress=False):
+    """The sampled distance to singularity of every design on a grid (see the module docs).
+
+    Parameters
+    ----------
+    parameters : dict
+        ``{name: values}`` of free design parameters (an analysis with ``numeric=False``);
+        the grid is their outer product, in this order.
+    over : dict
+        The box ``{variable: (lo, hi)}`` of configuration variables.
+    samples : int
+        Configurations per design (the same for every design).
+    eps : float
+        Relative-condition threshold of ``singular_fraction``.
+    scheduler : None, "local", an address (``"tcp://host:8786"``) or a distributed.Client
+        None runs on numpy here (unless ``workers`` is given: a LocalCluster of that many).
+    processes : bool
+        Process (True) or thread workers of a LocalCluster.
+    """
+    start = time.perf_counter()
+    if not isinstance(parameters, dict) or not parameters:
+        raise RegionError("scan: parameters must be a dict {name: values}")
+    free = [p.name for p in analysis.free_parameters]
+    axes = {}
+    for name, values in parameters.items():
+        if name not in free:
+            raise RegionError(f"scan: {name!r} is not a free design parameter of the analysis "
+                              f"({', '.join(free) or 'none: analyse with numeric=False'})")
+        v = np.atleast_1d(np.asarray(values, float))
+        if v.ndim != 1 or not v.size or not np.all(np.isfinite(v)):
+            raise RegionError(f"scan: values of {name} must be a non-empty list of finite numbers")
+        axes[name] = v
+    if analysis.closures:
+        raise RegionError("scan: mechanisms with loop closures are not supported (samples must lie on the closures)")
+    samples = int(samples)
+    if samples < 1:
+        raise RegionError("scan: samples must be at least 1")
+    for name in over:
+        if name in axes:
+            raise RegionError(f"scan: {name} is scanned; give the box over configuration variables only")
+    space = resolve(analysis, {**over, **{n: (float(v.min()), float(v.max())) for n, v in axes.items()}}, where="over")
+    variables = [n for n in space.names if n not in axes]
+    names = variables + list(axes)
+    kinds = [space.kinds[space.names.index(n)] for n in variables]
+    poly = Polynomial.from_expr(analysis.condition, names, kinds + ["length"] * len(axes), fixed=space.fixed)
+    n_slots = sum(2 if k == "angle" else 1 for k in kinds)
+    tables = _tables(poly, n_slots, len(axes))
+    lo = np.array([space.lo[space.names.index(n)] for n in variables])
+    hi = np.array([space.hi[space.names.index(n)] for n in variables])
+    grid = np.stack([g.reshape(-1) for g in np.meshgrid(*axes.values(), indexing="ij")], axis=1)
+    chunks = [(c, min(SAMPLE_CHUNK, samples - c * SAMPLE_CHUNK)) for c in range(-(-samples // SAMPLE_CHUNK))]
+    blocks = [slice(s, min(s + DESIGN_CHUNK, len(grid))) for s in range(0, len(grid), DESIGN_CHUNK)]
+    tasks = [(b, c, n) for b in blocks for c, n in chunks]
+    update, close = _progress(progress, len(tasks))
+    results = {}
+    backend = "numpy"
+    if scheduler is None and workers is None:
+        for k, (b, c, n) in enumerate(tasks):
+            results[k] = _chunk(tables, kinds, lo, hi, seed, c, n, grid[b], eps)
+            update()
+    else:
+        client, owned = _client(scheduler, workers, processes)
+        backend = "dask"
+        try:
+            from distributed import as_completed
+
+            futures = {client.submit(_chunk, tables, kinds, lo, hi, seed, c, n, grid[b], eps, pure=False): k
+                       for k, (b, c, n) in enumerate(tasks)}
+            for fut in as_completed(futures):
+                results[futures[fut]] = fut.result()
+                update()
+        finally:
+            if owned is not None:
+                client.close()
+                if owned != "client":
+                    owned.close()
+    close()
+    rho = np.full(len(grid), np.inf)
+    count = np.zeros(len(grid), dtype=np.int64)
+    pos = np.zeros(len(grid), bool)
+    neg = np.zeros(len(grid), bool)
+    for k, (b, c, n) in enumerate(tasks):
+        r = results[k]
+        rho[b] = np.minimum(rho[b], r[0])
+        count[b] += r[1]
+        pos[b] |= r[2]
+        neg[b] |= r[3]
+    shape = tuple(len(v) for v in axes.values())
+    certified = None
+    if certify:
+        from .certify import certify as _certify
+
+        certified = np.array([
+            _certify(analysis, over, depth=certify_depth,
+                     parameters={n: float(x) for n, x in zip(axes, design)}).fractions["free"]
+            for design in grid
+        ]).reshape(shape)
+    return Scan(axes, rho.reshape(shape), (count / samples).reshape(shape), (pos & neg).reshape(shape),
+                certified, samples, eps, time.perf_counter() - start, backend)
