@@ -25,6 +25,7 @@ from .errors import GasingError
 from .export import codegen, latex
 from .mechanism import expr as expressions
 from .mechanism.spec import read_spec
+from .regions import cli as regions_cli
 from .singularity.analysis import analyze
 from .singularity.twist import SINGULAR_TOL
 
@@ -123,6 +124,7 @@ def _parser():
     check.add_argument(
         "--tol", type=float, default=SINGULAR_TOL, help=f"relative singular-value tolerance (default {SINGULAR_TOL:g})"
     )
+    regions_cli.add_parsers(sub)
     return parser
 
 
@@ -372,7 +374,7 @@ def _check(args, stdout, stderr):
     return 0
 
 
-_COMMANDS = {"list": _list, "derive": _derive, "check": _check}
+_COMMANDS = {"list": _list, "derive": _derive, "check": _check, **regions_cli.COMMANDS}
 
 
 def _error(stderr, message):

@@ -212,6 +212,9 @@ def _witnesses(analysis, space, tgts, closures, lo, hi, tol, rng):
         else:
             ok, r = _sign_change_witnesses(poly, lo[todo], hi[todo], rng)
             roots = {int(i): r[k] for k, i in enumerate(todo) if ok[k]}
+        if len(t.polynomials) > 1:  # common zeros: also try each box's centre
+            for i in todo:
+                roots.setdefault(int(i), 0.5 * (lo[i] + hi[i]))
         for i, x in roots.items():
             if _verified(analysis, space, x, t.kind, tol):
                 found[i] = (t.kind, x)

@@ -176,9 +176,13 @@ def _client(scheduler, workers, processes):
 
 
 def _progress(progress, total):
+    """(update, close) for a progress bar: tqdm on stderr, or lines on a given stream."""
     if not progress:
         return lambda: None, lambda: None
+    stream = progress if hasattr(progress, "write") else None
     try:
+        if stream is not None:
+            raise ImportError
         from tqdm.auto import tqdm
 
         bar = tqdm(total=total, desc="scan", unit="chunk", file=sys.stderr)
@@ -191,7 +195,7 @@ def _progress(progress, total):
             now = time.perf_counter()
             if now - state["last"] > 0.5 or state["done"] == total:
                 state["last"] = now
-                print(f"gasing: scan {state['done']}/{total} chunks", file=sys.stderr, flush=True)
+                print(f"gasing: scan {state['done']}/{total} chunks", file=stream or sys.stderr, flush=True)
 
         return update, lambda: None
 
@@ -215,6 +219,8 @@ def scan(analysis, parameters, over, samples=100_000, eps=1e-3, certify=False, c
         None runs on numpy here (unless ``workers`` is given: a LocalCluster of that many).
     processes : bool
         Process (True) or thread workers of a LocalCluster.
+    progress : bool or stream
+        True: a tqdm bar on stderr (or lines, without tqdm); a stream: lines on it.
     """
     start = time.perf_counter()
     if not isinstance(parameters, dict) or not parameters:
