@@ -185,3 +185,50 @@ def three_rps_passive(t1, d1, f1, f2, f3, r_b=2.0, r_p=1.0):
         centre = origin + Rp @ P[j]
         legs.append(np.array([revolute(A[j], B[j])] + [revolute(e, centre) for e in eye]))
     return legs
+
+
+# -- batched: many configurations at once (regions tests) -------------------------------
+
+
+def _rot_batch(axis, t):
+    """(N, 3, 3) rotation matrices about a coordinate axis."""
+    t = np.asarray(t, float)
+    c, s = np.cos(t), np.sin(t)
+    o, z = np.ones_like(t), np.zeros_like(t)
+    if axis == "x":
+        m = [[o, z, z], [z, c, -s], [z, s, c]]
+    elif axis == "y":
+        m = [[c, z, s], [z, o, z], [-s, z, c]]
+    else:
+        m = [[c, -s, z], [s, c, z], [z, z, o]]
+    return np.moveaxis(np.array(m), (0, 1), (-2, -1))
+
+
+def rrprr_reciprocal_det(t1, t2, d3, t4, t5, r_b=2.0, r_p=1.0):
+    """det[S_i ∘ C_j] for many configurations: S_i the RRPRR leg's passive twists (ω; v_O)
+    (¹S2, ¹S4, ¹S5), C_j the lines (f; r × f) along the SPS legs, S ∘ C = ω·m + v_O·f.
+
+    Zero exactly where a platform twist is both producible by the RRPRR leg's passive joints
+    and reciprocal to the three SPS lines: the singularity (for independent ¹S2, ¹S4, ¹S5).
+    Its sign is consistent between configurations (fixed ordering), unlike the SVD basis.
+    """
+    t1, t2, d3, t4, t5 = np.broadcast_arrays(*(np.asarray(v, float) for v in (t1, t2, d3, t4, t5)))
+    r_b, r_p = np.broadcast_to(np.asarray(r_b, float), t1.shape), np.broadcast_to(np.asarray(r_p, float), t1.shape)
+    R1 = _rot_batch("z", t1)
+    R12 = R1 @ _rot_batch("x", t2)
+    R4 = R12 @ _rot_batch("x", t4)
+    Rp = R4 @ _rot_batch("y", t5)
+    ex, ey, ez = np.eye(3)
+    W = (R12 @ ez) * d3[..., None]
+    u2, u4, u5 = R1 @ ex, R12 @ ex, R4 @ ey
+    twists = [(u2, np.zeros_like(u2)), (u4, np.cross(W, u4)), (u5, np.cross(W, u5))]
+    M = np.zeros(t1.shape + (3, 3))
+    for j, a in enumerate(ALPHAS):
+        u = np.array([np.cos(a), np.sin(a), 0.0])
+        base = r_b[..., None] * u
+        top = W + (Rp @ u) * r_p[..., None]
+        f = top - base
+        m = np.cross(base, f)
+        for i, (w, v) in enumerate(twists):
+            M[..., i, j] = np.sum(w * m, axis=-1) + np.sum(v * f, axis=-1)
+    return np.linalg.det(M)

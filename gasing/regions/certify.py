@@ -130,6 +130,14 @@ def _sign_change_witnesses(poly, lo, hi, rng):
     roots = np.full((m, d), np.nan)
     if ok.any():
         roots[ok] = _bisect(poly, a[ok], b[ok], 1)
+    # no sign change, but a candidate whose enclosure holds 0 (a zero on a face): the SVD
+    # test alone decides for it
+    rest = np.flatnonzero(~ok)
+    if len(rest):
+        z = pts[rest, np.argmin(np.abs(v[rest]), 1)]
+        zero = poly.signs(z) == 0
+        roots[rest[zero]] = z[zero]
+        ok[rest[zero]] = True
     return ok, roots
 
 
