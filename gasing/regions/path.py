@@ -191,7 +191,7 @@ def _roots(poly, qa, d, t0, t1, s0):
 
 
 def check_path(analysis, waypoints, parameters=None, resolution=1e-10, tol=SINGULAR_TOL,
-               closure_tol=1e-6, distance_points=256, derivative=None, speed=None):
+               closure_tol=1e-6, distance_points=256, derivative=None, speed=None, max_intervals=10_000):
     """Every crossing and touch of the singularity along a piecewise-linear path.
 
     Parameters
@@ -212,6 +212,9 @@ def check_path(analysis, waypoints, parameters=None, resolution=1e-10, tol=SINGU
         the closure's coefficients) are an error naming the waypoint.
     distance_points : int
         How many waypoints (evenly spaced) get the SVD distance for ``min_distance``.
+    max_intervals : int
+        When more sub-intervals than this are still open (the path runs *along* the
+        singular set), they are reported as touches without further bisection.
     """
     names = [v.name for v in analysis.variables]
     if callable(waypoints):
@@ -240,23 +243,29 @@ def check_path(analysis, waypoints, parameters=None, resolution=1e-10, tol=SINGU
         small = ((t1 - t0) <= resolution) | single
         left += list(zip(seg[small], t0[small], t1[small]))
         seg, t0, t1 = seg[~small], t0[~small], t1[~small]
+        if 2 * len(seg) > max_intervals:
+            left += list(zip(seg, t0, t1))
+            break
         m = 0.5 * (t0 + t1)
         seg, t0, t1 = np.concatenate([seg, seg]), np.concatenate([t0, m]), np.concatenate([m, t1])
     crossings = []
-    clusters = np.array(_clusters(sorted(left)), dtype=float).reshape(-1, 3)
-    if len(clusters):
-        k = clusters[:, 0].astype(int)
-        a, b = clusters[:, 1], clusters[:, 2]
-        s0 = poly.signs(qa[k] + a[:, None] * d[k])
-        s1 = poly.signs(qa[k] + b[:, None] * d[k])
-        cross = s0 * s1 < 0
-        tau = 0.5 * (a + b)
-        if cross.any():
-            tau[cross] = _roots(poly, qa[k[cross]], d[k[cross]], a[cross], b[cross], s0[cross])
-        for i in range(len(k)):
-            x = qa[k[i]] + tau[i] * d[k[i]]
-            kind = "crossing" if cross[i] else "touch"
-            crossings.append(_event(analysis, space, x, (k[i] + tau[i]) / nseg, kind, tol, int(k[i])))
+    for pieces in _clusters(sorted(left)):
+        # rigorous signs at every boundary of the cluster's pieces (segments meet at waypoints)
+        points = [(k, a) for k, a, _ in pieces] + [(pieces[-1][0], pieces[-1][2])]
+        signs = [poly.signs((qa[k] + t * d[k])[None])[0] for k, t in points]
+        kind = "crossing" if signs[0] * signs[-1] < 0 else "touch"
+        where = None
+        for i, (k, a, b) in enumerate(pieces):
+            if signs[i] * signs[i + 1] < 0:
+                where = (k, float(_roots(poly, qa[k][None], d[k][None], np.array([a]), np.array([b]),
+                                         np.array([signs[i]]))[0]))
+                break
+        if where is None:
+            zeros = [p for p, sg in zip(points, signs) if sg == 0]
+            k, a, b = pieces[len(pieces) // 2]
+            where = zeros[len(zeros) // 2] if zeros else (k, 0.5 * (a + b))
+        k, tau = where
+        crossings.append(_event(analysis, space, qa[k] + tau * d[k], (k + tau) / nseg, kind, tol, int(k)))
     crossings.sort(key=lambda c: c.t)
     idx = np.unique(np.linspace(0, len(P) - 1, min(len(P), distance_points)).round().astype(int))
     best, at = np.inf, None
@@ -271,13 +280,20 @@ def check_path(analysis, waypoints, parameters=None, resolution=1e-10, tol=SINGU
 
 
 def _clusters(left):
-    """Merge touching sub-intervals of the same segment: (segment, t0, t1)."""
+    """Group contiguous sub-intervals ``(segment, t0, t1)`` — across segments too, where one
+    ends at τ = 1 and the next starts at τ = 0 — into lists of pieces, one per segment."""
     out = []
     for k, a, b in left:
-        if out and out[-1][0] == k and a <= out[-1][2]:
-            out[-1][2] = max(out[-1][2], b)
-        else:
-            out.append([int(k), float(a), float(b)])
+        k, a, b = int(k), float(a), float(b)
+        if out:
+            pk, pa, pb = out[-1][-1]
+            if pk == k and a <= pb:
+                out[-1][-1] = (k, pa, max(pb, b))
+                continue
+            if pk == k - 1 and pb == 1.0 and a == 0.0:
+                out[-1].append((k, a, b))
+                continue
+        out.append([(k, a, b)])
     return out
 
 
@@ -349,7 +365,8 @@ def _check_callable(analysis, fn, derivative, speed, parameters, resolution, tol
         m = 0.5 * (t0 + t1)
         t0, t1 = np.concatenate([t0, m]), np.concatenate([m, t1])
     crossings = []
-    for _, a, b in _clusters(sorted(left)):
+    for cluster in _clusters(sorted(left)):
+        a, b = cluster[0][1], cluster[-1][2]
         s0, s1 = (poly.signs(_along(fn, [x], n, "path"))[0] for x in (a, b))
         kind = "crossing" if s0 * s1 < 0 else "touch"
         if kind == "crossing":

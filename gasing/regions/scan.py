@@ -37,7 +37,7 @@ import numpy as np
 from .boxes import resolve
 from .intervals import Polynomial, RegionError
 
-__all__ = ["scan", "Scan", "DELTA"]
+__all__ = ["scan", "Scan", "DELTA", "sample_configurations"]
 
 #: Relative margin for a sign to count (far above the rounding error of the evaluation).
 DELTA = 1e-10
@@ -131,10 +131,22 @@ def _config_columns(x, kinds):
     return cols
 
 
+def _draw(lo, hi, seed, chunk, n):
+    rng = np.random.default_rng([seed, chunk])
+    return lo + rng.random((n, len(lo))) * (hi - lo)
+
+
+def sample_configurations(analysis, over, samples, seed=0):
+    """The configurations a scan draws (array (samples, n) in ``analysis.variables`` order)."""
+    space = resolve(analysis, over, where="over")
+    chunks = [(c, min(SAMPLE_CHUNK, samples - c * SAMPLE_CHUNK)) for c in range(-(-samples // SAMPLE_CHUNK))]
+    lo, hi = space.lo[: len(space.variables)], space.hi[: len(space.variables)]
+    return np.concatenate([_draw(lo, hi, seed, c, n) for c, n in chunks])
+
+
 def _chunk(tables, kinds, lo, hi, seed, chunk, n, designs, eps):
     """(min ρ, count ρ < eps, any F > δA, any F < -δA) for designs × one sample chunk."""
-    rng = np.random.default_rng([seed, chunk])
-    x = lo + rng.random((n, len(lo))) * (hi - lo)
+    x = _draw(lo, hi, seed, chunk, n)
     cols = _config_columns(x, kinds)
     G, Gabs = [], []
     for group in tables["groups"]:
