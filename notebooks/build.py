@@ -3,6 +3,7 @@
     python notebooks/build.py              # write + execute both notebooks, save figures/
     python notebooks/build.py --no-execute # write the sources only (outputs empty)
     python notebooks/build.py --check      # exit 1 if a committed notebook's sources differ
+    python notebooks/build.py 03_regions.ipynb   # only the notebooks named
 
 The notebooks are thin: every cell calls gasing (``gasing.paper``, ``gasing.export.plot``,
 the :class:`~gasing.Analysis` API) and shows its results. The build is deterministic:
@@ -14,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import base64
+import os
 import sys
 from pathlib import Path
 
@@ -28,8 +30,17 @@ def md(text):
     return ("markdown", text.strip("\n"), None)
 
 
-def code(text, figure=None):
-    return ("code", text.strip("\n"), figure)
+def code(text, figure=None, sized=False, volatile=False):
+    """A code cell; ``sized``: its outputs depend on the CI=true sizes; ``volatile``: they vary by
+    run (timings, addresses) and are left out of the staleness comparison."""
+    meta = {}
+    if figure:
+        meta["figure"] = figure
+    if sized:
+        meta["sized"] = True
+    if volatile:
+        meta["volatile"] = True
+    return ("code", text.strip("\n"), meta)
 
 
 # -- 01: Sec. 3.1 -------------------------------------------------------------------------
@@ -366,20 +377,164 @@ print("kind:", twist_b.kind, "| pitch:", twist_b.pitch, "| singular:", analysis.
 """),
 ]
 
-NOTEBOOKS = {"01_four_bar.ipynb": FOUR_BAR, "02_rrprr_3sps.ipynb": RRPRR}
+
+# -- 03: regional answers -----------------------------------------------------------------
+REGIONS = [
+    md(r"""
+# Regional answers — certified singularity-free boxes, trajectories, design scans
+
+Pointwise, gasing says whether *this* configuration is singular. A designer asks regional questions:
+*is this whole box of configurations free of singularities? does this trajectory cross one? which link
+lengths keep the workspace furthest from them?* The closed form is a polynomial in the cosines and sines
+of single angles, linear in each cosine, so interval arithmetic with outward rounding encloses it
+rigorously over a box (`gasing.regions`, DESIGN §8): an enclosure that excludes 0 **proves** the box free.
+Everything below is the 5-dof manipulator of Sec. 3.2 (DESIGN §4: r_b = 2, r_p = 1).
+
+Sizes are smaller when `CI=true` (the cells marked so are compared with the committed outputs only at
+the same size).
+"""),
+    code(r"""
+import os
+
+import matplotlib.pyplot as plt
+import numpy as np
+from IPython.display import display
+
+import gasing
+from gasing import paper
+
+SMALL = os.environ.get("CI") == "true"
+analysis = gasing.analyze(gasing.models.rrprr_3sps(), numeric=True)
+fig4 = paper.fig4_configurations(analysis)
+names = [v.name for v in analysis.variables]
+analysis
+"""),
+    md(r"""
+## The box around Fig. 4a
+
+θ1, θ2, θ4, θ5 ∈ [−0.05, 0.05], d3 ∈ [1.4, 1.6]: it contains the whole Fig. 4a family (all angles zero,
+every d3 singular) and the singular surface d3 = −B/A around it. `analysis.certify` bisects it; each leaf
+is **free** (proved), **singular** (it holds a *witness*: a rigorous sign change of the condition between
+two of its points, refined by bisection and checked by the independent SVD rank test), or **undecided**
+at the depth limit.
+"""),
+    code(r"""
+FIG4A_BOX = {"theta1": (-0.05, 0.05), "theta2": (-0.05, 0.05), "d3": (1.4, 1.6),
+             "theta4": (-0.05, 0.05), "theta5": (-0.05, 0.05)}
+cert = analysis.certify(FIG4A_BOX, depth=12 if SMALL else 16)
+display(cert)
+print({k: f"{v:.2%}" for k, v in cert.fractions.items()})
+for w in cert.witnesses[:3]:
+    print({k: round(v, 6) for k, v in w.items()}, "-> relative smallest singular value",
+          f"{analysis.evaluate(w)['normalized']:.1e}")
+""", sized=True),
+    md(r"""
+Projections of the boxes on two planes (free green, singular red, undecided grey; all boxes of the 5-D
+partition drawn over each other), with the singular curve of the slice through the box's centre. The
+Fig. 4a family is the line θ2 = θ4 = 0: never free.
+"""),
+    code(r"""
+fig, axes = plt.subplots(1, 2, figsize=(12, 4.6))
+cert.plot("theta2", "theta4", ax=axes[0])
+cert.plot("theta4", "theta5", ax=axes[1])
+fig.tight_layout()
+""", figure="regions.png", sized=True),
+    md(r"""
+## A box certified free
+
+In the regular region the enclosure excludes 0 at once — one interval evaluation proves that no
+configuration in the box is singular.
+"""),
+    code(r"""
+regular = {"theta1": (0.3, 0.4), "theta2": (0.5, 0.6), "d3": (1.4, 1.6), "theta4": (0.2, 0.3), "theta5": (0.1, 0.2)}
+free = analysis.certify(regular)
+print(free.summary())
+free.is_free
+"""),
+    md(r"""
+## Trajectories: crossing Fig. 4b, and missing it
+
+`analysis.check_path` encloses the condition along each segment of a piecewise-linear path, bisects, and
+reports every crossing (a rigorous sign change, root refined) with the uncontrollable twist there. The
+first path moves d3 through the Fig. 4b configuration; the second stays in the regular box above.
+"""),
+    code(r"""
+b = np.array([fig4["b"][n] for n in names])
+crossing = analysis.check_path([b - [0, 0, 0.3, 0, 0], b + [0, 0, 0.3, 0, 0]])
+display(crossing)
+c = crossing.crossings[0]
+print("t =", round(c.t, 9), "| d3 =", round(c.configuration["d3"], 9), "(Fig. 4b: d3 =", round(fig4["b"]["d3"], 9), ")")
+display(c.twist)
+missing = analysis.check_path([[0.3, 0.5, 1.4, 0.2, 0.1], [0.4, 0.6, 1.6, 0.3, 0.2]])
+missing
+"""),
+    code(r"""
+fig, axes = plt.subplots(1, 2, figsize=(12, 3.4))
+crossing.plot(ax=axes[0])
+missing.plot(ax=axes[1])
+fig.tight_layout()
+"""),
+    md(r"""
+## A design scan over (r_b, r_p)
+
+For each design, `analysis.scan` draws the same configurations in a box and reports the minimum of the
+relative condition |F| / Σ|terms| (scale-free, 0 at a singularity), the share of samples closer than
+`eps`, and whether the condition changes sign (then the box certainly holds a singularity). Here the
+workspace is θ1, θ2, θ4, θ5 ∈ [0.2, 0.6], d3 ∈ [1, 2] (away from the Fig. 4a family, which every design
+has); left, the share of samples farther than eps = 10⁻³ from singularity; right, the minimum distance,
+with the designs whose box certainly holds a singularity (a sign change) marked.
+"""),
+    code(r"""
+symbolic = gasing.analyze(gasing.models.rrprr_3sps())
+over = {"theta1": (0.2, 0.6), "theta2": (0.2, 0.6), "d3": (1.0, 2.0), "theta4": (0.2, 0.6), "theta5": (0.2, 0.6)}
+n = 11 if SMALL else 21
+designs = {"r_b": np.linspace(1.0, 3.0, n), "r_p": np.linspace(0.5, 1.5, n)}
+samples = 5_000 if SMALL else 40_000
+result = symbolic.scan(designs, over, samples=samples, eps=1e-3)
+display(result)
+fig, axes = plt.subplots(1, 2, figsize=(12, 4.4))
+result.plot("free_fraction", ax=axes[0])
+result.plot("min_distance", ax=axes[1])
+crossed = result.sign_change
+axes[1].plot(result.designs["r_p"][crossed], result.designs["r_b"][crossed], "rx", label="sign change")
+axes[1].legend(loc="upper right", fontsize=8)
+fig.tight_layout()
+print("designs whose box certainly holds a singularity:", int(crossed.sum()), "of", crossed.size)
+print("best design (largest minimum distance):", result.best())
+""", sized=True),
+    md(r"""
+## The same scan on a dask cluster
+
+With the `scale` extra (`pip install 'gasing[scale]'`) the scan runs on `dask.distributed`: here a
+`LocalCluster` of two workers, reached by its address as any existing cluster would be. The chunks of
+designs × samples are the same as on numpy, so the tables are identical.
+"""),
+    code(r"""
+from distributed import LocalCluster
+
+with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None) as cluster:
+    on_dask = symbolic.scan(designs, over, samples=samples, eps=1e-3, scheduler=cluster.scheduler_address)
+print("backend:", on_dask.backend)
+print("identical to numpy:", all(np.array_equal(getattr(result, k), getattr(on_dask, k))
+                                 for k in ("min_distance", "singular_fraction", "sign_change")))
+print(f"numpy {result.seconds:.2f} s, dask {on_dask.seconds:.2f} s")
+""", volatile=True),
+]
+
+NOTEBOOKS = {"01_four_bar.ipynb": FOUR_BAR, "02_rrprr_3sps.ipynb": RRPRR, "03_regions.ipynb": REGIONS}
 
 
 def notebook(cells):
     """An unexecuted notebook with fixed cell ids."""
     nb = nbformat.v4.new_notebook()
     nb.metadata = {"kernelspec": dict(KERNEL), "language_info": {"name": "python"}}
-    for i, (kind, source, figure) in enumerate(cells):
+    for i, (kind, source, meta) in enumerate(cells):
         if kind == "markdown":
             cell = nbformat.v4.new_markdown_cell(source)
         else:
             cell = nbformat.v4.new_code_cell(source)
-            if figure:
-                cell.metadata["gasing"] = {"figure": figure}
+            if meta:
+                cell.metadata["gasing"] = dict(meta)
         cell.id = f"cell-{i:02d}"
         nb.cells.append(cell)
     return nb
@@ -398,6 +553,7 @@ def execute(nb, timeout=300):
         resources={"metadata": {"path": str(HERE)}},
     )
     client.execute()
+    nb.metadata["gasing"] = {"small": os.environ.get("CI") == "true"}  # the sizes it ran at
     return nb
 
 
@@ -423,9 +579,15 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--check", action="store_true", help="compare the committed sources with this file")
     parser.add_argument("--no-execute", action="store_true", help="write the sources without executing")
+    parser.add_argument("names", nargs="*", metavar="NOTEBOOK", help="only these notebooks (default: all)")
     args = parser.parse_args(argv)
     status = 0
+    unknown = set(args.names) - set(NOTEBOOKS)
+    if unknown:
+        parser.error(f"unknown notebook(s): {', '.join(sorted(unknown))}")
     for name, cells in NOTEBOOKS.items():
+        if args.names and name not in args.names:
+            continue
         path = HERE / name
         nb = notebook(cells)
         if args.check:

@@ -13,6 +13,7 @@ NOTEBOOKS = Path(__file__).resolve().parent.parent / "notebooks"
 EQUATIONS = {
     "01_four_bar.ipynb": [str(n) for n in range(16, 23)],
     "02_rrprr_3sps.ipynb": [str(n) for n in range(23, 28)],
+    "03_regions.ipynb": [],  # regional answers: no paper equation
 }
 
 
@@ -100,11 +101,16 @@ def test_notebook_runs_top_to_bottom(executed, name):
     assert all(base64.b64decode(o["data"]["image/png"])[:8] == b"\x89PNG\r\n\x1a\n" for o in pngs)
 
 
-def text_outputs(nb):
-    """Every text output of every code cell (plain, LaTeX, stdout), in order."""
+def text_outputs(nb, sized=True):
+    """Every text output of every code cell (plain, LaTeX, stdout), in order — except cells
+    whose outputs vary by run (``volatile``: timings, addresses) and, unless ``sized``, cells
+    whose outputs depend on the smaller sizes of a CI=true run."""
     out = []
     for c in nb.cells:
         if c.cell_type != "code":
+            continue
+        meta = c.get("metadata", {}).get("gasing", {})
+        if meta.get("volatile") or (meta.get("sized") and not sized):
             continue
         for o in c.outputs:
             if o.output_type == "stream":
@@ -119,4 +125,6 @@ def text_outputs(nb):
 def test_committed_outputs_are_not_stale(executed, name):
     """The committed notebook shows what gasing computes now (regenerate: python notebooks/build.py)."""
     committed = nbformat.read(NOTEBOOKS / name, as_version=4)
-    assert text_outputs(committed) == text_outputs(executed[name]), "stale outputs: run python notebooks/build.py"
+    size = lambda nb: nb.metadata.get("gasing", {}).get("small", False)  # noqa: E731
+    same = size(committed) == size(executed[name])
+    assert text_outputs(committed, same) == text_outputs(executed[name], same), "stale outputs: run python notebooks/build.py"

@@ -52,7 +52,9 @@ class PathCheck:
     the crossings, at ``min_distance_at``.
     """
 
-    def __init__(self, crossings, min_distance, min_distance_at, certified, segments):
+    def __init__(self, crossings, min_distance, min_distance_at, certified, segments, waypoints=None, analysis=None):
+        self.waypoints = waypoints
+        self._analysis = analysis
         self.crossings = crossings
         self.min_distance = min_distance
         self.min_distance_at = min_distance_at
@@ -89,6 +91,12 @@ class PathCheck:
         n = sum(c.kind == "crossing" for c in self.crossings)
         return (f"<PathCheck over {self.segments} segments: {self.status}, {n} crossing(s), "
                 f"{len(self.crossings) - n} touch(es), min distance {self.min_distance:.3g}>")
+
+    def plot(self, ax=None, samples=2001):
+        """The condition along the path (piecewise linear through the waypoints), crossings marked."""
+        from .plot import plot_path
+
+        return plot_path(self, ax=ax, samples=samples)
 
     def _repr_html_(self):
         rows = "".join(f"<tr><td>{c.t:.9g}</td><td>{c.kind}</td><td>{c.distance:.2e}</td><td>"
@@ -276,7 +284,7 @@ def check_path(analysis, waypoints, parameters=None, resolution=1e-10, tol=SINGU
     for c in crossings:
         if c.distance < best:
             best, at = c.distance, c.configuration
-    return PathCheck(crossings, float(best), at, True, nseg)
+    return PathCheck(crossings, float(best), at, True, nseg, P, analysis)
 
 
 def _clusters(left):
@@ -390,4 +398,4 @@ def _check_callable(analysis, fn, derivative, speed, parameters, resolution, tol
     for c in crossings:
         if c.distance < best:
             best, at = c.distance, c.configuration
-    return PathCheck(crossings, float(best), at, bound is not None, pieces)
+    return PathCheck(crossings, float(best), at, bound is not None, pieces, P, analysis)

@@ -6,7 +6,7 @@ import numpy as np
 
 from .report import COLOURS
 
-__all__ = ["plot_certification", "plot_scan"]
+__all__ = ["plot_certification", "plot_scan", "plot_path"]
 
 
 def _pyplot():
@@ -74,4 +74,30 @@ def plot_scan(result, values="free_fraction", ax=None):
     ax.figure.colorbar(mesh, ax=ax, label=values.replace("_", " "))
     ax.set_xlabel(names[1])
     ax.set_ylabel(names[0])
+    return ax
+
+
+def plot_path(result, ax=None, samples=2001):
+    """The essential condition along a checked path, its crossings and touches marked."""
+    plt = _pyplot()
+    P = np.asarray(result.waypoints, float)
+    an = result._analysis
+    t = np.linspace(0.0, 1.0, samples)
+    u = t * (len(P) - 1)
+    k = np.minimum(u.astype(int), len(P) - 2)
+    q = P[k] + (u - k)[:, None] * (P[k + 1] - P[k])
+    F = an.lambdify()(*q.T)
+    if ax is None:
+        _, ax = plt.subplots(figsize=(6, 3.2))
+    ax.axhline(0.0, color="0.6", linewidth=0.8)
+    ax.plot(t, F, "-", color="#377eb8", linewidth=1.2, label="condition along the path")
+    for c in result.crossings:
+        style = dict(marker="o", color="#e41a1c") if c.kind == "crossing" else dict(marker="s", color="#ff7f00")
+        ax.plot([c.t], [0.0], linestyle="none", markersize=6, **style)
+    ax.plot([], [], "o", color="#e41a1c", label="crossing")
+    ax.set_xlabel("t along the path")
+    ax.set_ylabel("condition")
+    ax.set_title(f"{result.status}: {len(result.crossings)} crossing(s); min distance {result.min_distance:.2g}",
+                 fontsize=10)
+    ax.legend(loc="best", fontsize=7)
     return ax
