@@ -44,7 +44,7 @@ def _excluded(poly, lo, hi):
     return (a > 0) | (b < 0)
 
 
-def _free_mask(tgts, closures, lo, hi):
+def _free_mask(tgts, closures, lo, hi, enclosure="best"):
     """Boxes proved free, and the smear (N, D) of the first condition (where to split)."""
     n = lo.shape[0]
     free = np.zeros(n, bool)
@@ -55,7 +55,10 @@ def _free_mask(tgts, closures, lo, hi):
     for t in tgts:
         excluded = np.zeros(n, bool)
         for k, p in enumerate(t.polynomials):
-            (a, b), s = p.enclose(lo, hi, smear=True)
+            if enclosure == "natural":  # the plain interval extension (a baseline)
+                (a, b), s = p.natural(lo, hi), hi - lo
+            else:
+                (a, b), s = p.enclose(lo, hi, smear=True)
             if smear is None:
                 smear = s
             excluded |= (a > 0) | (b < 0)
@@ -230,7 +233,7 @@ def _witnesses(analysis, space, tgts, closures, lo, hi, tol, rng):
 
 
 def certify(analysis, box, depth=DEFAULT_DEPTH, kinds=("essential",), limits=None, parameters=None,
-            tol=SINGULAR_TOL, max_boxes=200_000, seed=0, progress=None):
+            tol=SINGULAR_TOL, max_boxes=200_000, seed=0, progress=None, enclosure="best"):
     """Partition a box into certified-free, singular and undecided sub-boxes.
 
     Parameters
@@ -255,12 +258,17 @@ def certify(analysis, box, depth=DEFAULT_DEPTH, kinds=("essential",), limits=Non
         Stop subdividing when a level would hold more boxes (the result says so).
     progress : callable or None
         Called as ``progress(level, active, free_fraction)`` after each level.
+    enclosure : str
+        ``"best"`` (natural ∩ mean-value ∩ monotonicity forms) or ``"natural"`` (the plain
+        interval extension alone: a baseline, as rigorous and much looser).
 
     Returns
     -------
     Certification
     """
     start = time.perf_counter()
+    if enclosure not in ("best", "natural"):
+        raise GasingError(f"certify: enclosure must be 'best' or 'natural', got {enclosure!r}")
     if int(depth) != depth or depth < 0:
         raise GasingError(f"certify: depth must be a non-negative integer, got {depth!r}")
     space = resolve(analysis, box, limits, parameters)
@@ -272,7 +280,10 @@ def certify(analysis, box, depth=DEFAULT_DEPTH, kinds=("essential",), limits=Non
     truncated = False
     level = 0
     while True:
-        free, smear = _free_mask(tgts, closures, lo, hi) if tgts or closures else (np.zeros(len(lo), bool), hi - lo)
+        if tgts or closures:
+            free, smear = _free_mask(tgts, closures, lo, hi, enclosure)
+        else:
+            free, smear = np.zeros(len(lo), bool), hi - lo
         free_lo.append(lo[free])
         free_hi.append(hi[free])
         lo, hi, smear = lo[~free], hi[~free], smear[~free]
