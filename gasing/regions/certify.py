@@ -50,7 +50,7 @@ def _free_mask(tgts, closures, lo, hi, enclosure="best"):
     free = np.zeros(n, bool)
     for c in closures:
         free |= _excluded(c, lo, hi)
-    smear = None
+    smear = np.zeros(lo.shape)
     all_excluded = np.ones(n, bool)
     for t in tgts:
         excluded = np.zeros(n, bool)
@@ -59,12 +59,12 @@ def _free_mask(tgts, closures, lo, hi, enclosure="best"):
                 (a, b), s = p.natural(lo, hi), hi - lo
             else:
                 (a, b), s = p.enclose(lo, hi, smear=True)
-            if smear is None:
-                smear = s
+            if k == 0:  # each target's smear, relative: every target gets its dimensions split
+                smear += s / (s.max(1, keepdims=True) + 1e-300)
             excluded |= (a > 0) | (b < 0)
         all_excluded &= excluded
     free |= all_excluded
-    if smear is None:
+    if not tgts:
         smear = hi - lo
     return free, smear
 
@@ -101,7 +101,7 @@ def _candidates(lo, hi, rng, count=64):
             pick = rng.integers(0, 2, size=(m, d)).astype(bool)
             pts.append(np.where(pick, hi, lo))
     for _ in range(count // 4):
-        pts.append(lo + rng.random((m, d)) * (hi - lo))
+        pts.append(np.clip(lo + rng.random((m, d)) * (hi - lo), lo, hi))
     return np.stack(pts, axis=1)
 
 

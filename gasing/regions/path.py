@@ -148,33 +148,35 @@ def _check_closures(space, closures, labels, P, tol):
                 raise ConfigurationError(f"{where} ({cfg}) leaves the closure {label!r} (residual {r[k]:.3g})")
 
 
-def _hull(a, b):
-    lo, hi = np.minimum(a, b), np.maximum(a, b)
-    return lo - 4 * U * np.abs(lo) - 1e-300, hi + 4 * U * np.abs(hi) + 1e-300
-
-
 def _excluded(poly, qa, d, t0, t1):
-    """Sub-intervals [t0, t1] (local τ) of segments with start qa and direction d: excluded?"""
+    """Sub-intervals [t0, t1] (local τ) of segments with start qa and direction d: excluded?
+    And: monotone there with rigorously opposite end signs (exactly one crossing)."""
     x0, x1 = qa + t0[:, None] * d, qa + t1[:, None] * d
-    lo, hi = _hull(x0, x1)
+    slack = 4 * U * (np.abs(qa) + np.abs(d)) + 1e-300  # |computed q(t) - exact q(t)| per coordinate
+    lo, hi = np.minimum(x0, x1) - slack, np.maximum(x0, x1) + slack
     (a, b), grads = poly._enclose(lo, hi)
     m = 0.5 * (t0 + t1)
     fm = poly.natural(qa + m[:, None] * d, qa + m[:, None] * d)
     dl, dh, mag = np.zeros(len(t0)), np.zeros(len(t0)), np.zeros(len(t0))
+    off = np.zeros(len(t0))  # |∇F| · slack: moving a computed point onto the exact path
     for i, g in grads.items():
         p = (g[0] * d[:, i], g[1] * d[:, i])
         dl, dh = dl + np.minimum(*p), dh + np.maximum(*p)
         mag = mag + np.maximum(np.abs(p[0]), np.abs(p[1]))
+        off = off + np.maximum(np.abs(g[0]), np.abs(g[1])) * slack[:, i]
     err = 2 * (len(grads) + 2) * U * mag + 1e-300
     dl, dh = dl - err, dh + err
+    off = off * (1 + 8 * U) + 1e-300
     h = 0.5 * (t1 - t0) * (1 + 4 * U)
     p = np.maximum(np.abs(dl), np.abs(dh)) * h
-    lo_mv, hi_mv = fm[0] - p * (1 + 4 * U), fm[1] + p * (1 + 4 * U)
+    lo_mv, hi_mv = fm[0] - p * (1 + 4 * U) - off, fm[1] + p * (1 + 4 * U) + off
     a, b = np.maximum(a, lo_mv), np.minimum(b, hi_mv)
     mono = (dl > 0) | (dh < 0)
     single = np.zeros(len(t0), bool)
     if mono.any():
         e0, e1 = poly.natural(x0[mono], x0[mono]), poly.natural(x1[mono], x1[mono])
+        o = off[mono]
+        e0, e1 = (e0[0] - o, e0[1] + o), (e1[0] - o, e1[1] + o)
         a[mono] = np.maximum(a[mono], np.minimum(e0[0], e1[0]))
         b[mono] = np.minimum(b[mono], np.maximum(e0[1], e1[1]))
         # monotone with rigorously opposite end signs: exactly one simple crossing inside
