@@ -170,8 +170,11 @@ def test_four_bar_free_intervals_on_the_closure_end_at_the_dead_positions(four_b
     for s in (dead, -dead):  # the dead positions themselves are never free
         for t2 in ind.four_bar_theta2(s):
             assert not cert.contains("free", {"theta1": s, "theta2": float(np.angle(np.exp(1j * t2)))})
-    # off the closure everything is free: the closure's enclosure excludes 0
-    assert not cert.contains("free", {"theta1": dead, "theta2": float(np.angle(np.exp(1j * ind.four_bar_theta2(dead)[0])))})
+    # off the closure a box is free because the closure's enclosure excludes 0 — here the
+    # condition itself vanishes at θ1 = θ2 = 0, so only the closure can prove it
+    off = four_bar_numeric.certify({"theta1": (0.0, 0.1), "theta2": (0.0, 0.1)}, depth=0)
+    assert off.status == "free"
+    assert all(abs(np.angle(np.exp(1j * t))) > 0.2 for t in ind.four_bar_theta2(0.05))  # no closure point there
 
 
 def test_leg_and_constraint_kinds(rrprr_numeric, four_bar):
@@ -219,6 +222,22 @@ def test_reports(fig4a):
     matplotlib.use("Agg")
     ax = fig4a.plot("theta1", "theta2")
     assert ax.get_xlabel() == "theta1" and len(ax.patches) == sum(data["counts"].values())
+
+
+def test_redundant_conditions_a_box_is_free_when_one_of_them_has_no_zero(rrprr_numeric):
+    """``conditions`` of a redundant mechanism vanish together at its singularities."""
+    import copy
+
+    d3 = gasing.symbol("d3")
+    red = copy.copy(rrprr_numeric)
+    red.conditions = [rrprr_numeric.condition, d3 - 10]  # the second has no zero in the box
+    assert red.certify(FIG4A_BOX, depth=0).status == "free"
+    red.conditions = [rrprr_numeric.condition, rrprr_numeric.condition * (d3 + 1)]
+    cert = red.certify(FIG4A_BOX, depth=6)
+    single = rrprr_numeric.certify(FIG4A_BOX, depth=6)
+    assert cert.fractions["free"] == pytest.approx(single.fractions["free"])
+    assert not cert.contains("free", {"theta1": 0, "theta2": 0, "d3": 1.5, "theta4": 0, "theta5": 0})
+    assert all(ind.rrprr_gap(*(w[n] for n in NAMES)) < 1e-7 for w in cert.witnesses)
 
 
 @given(st.integers(0, 10_000), st.floats(0.05, 0.95), st.floats(0.05, 0.95))

@@ -156,6 +156,23 @@ def test_dask_and_numpy_scans_are_identical(rrprr):
     local.to_csv(out_l)
     dask.to_csv(out_d)
     assert out_l.getvalue() == out_d.getvalue()
+    # the command line on an existing cluster, by address
+    from distributed import LocalCluster
+
+    box = [f"{n}={a}:{b}" for n, (a, b) in SCAN_BOX.items()]
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=False, dashboard_address=None) as cluster:
+        code, out, _ = run("scan", "rrprr_3sps", "--param", "r_b=1.5:3:7", "--param", "r_p=0.5:1.5:5", "--box", *box,
+                           "--samples", "20000", "--scheduler", cluster.scheduler_address)
+    assert code == 3 and out == out_l.getvalue()
+
+
+def test_scan_with_certification(rrprr):
+    over = {"theta1": (0.3, 0.4), "theta2": (0.5, 0.6), "d3": (1.4, 1.6), "theta4": (0.2, 0.3), "theta5": (0.1, 0.2)}
+    result = rrprr.scan({"r_b": [2.0, 2.5]}, over, samples=500, certify=True, certify_depth=3)
+    for k, rb in enumerate((2.0, 2.5)):
+        direct = rrprr.certify(over, depth=3, parameters={"r_b": rb}).fractions["free"]
+        assert result.certified_free[k] == direct
+        assert not result.sign_change[k] or direct < 1.0
 
 
 def test_scan_errors(rrprr, rrprr_numeric, four_bar):
