@@ -252,6 +252,8 @@ def scan(analysis, parameters, over, samples=100_000, eps=1e-3, certify=False, c
     samples = int(samples)
     if samples < 1:
         raise RegionError("scan: samples must be at least 1")
+    if workers is not None and int(workers) < 1:
+        raise RegionError(f"scan: workers must be at least 1, got {workers}")
     for name in over:
         if name in axes:
             raise RegionError(f"scan: {name} is scanned; give the box over configuration variables only")
