@@ -237,3 +237,40 @@ def test_cli_scan(tmp_path):
     assert "scan of 6 designs" in err and out == ""
     code, _, err = run("scan", "rrprr_3sps", "--param", "r_b=1.5:3", "--box", *box)
     assert code == 2 and "NAME=LO:HI:N" in err
+
+
+def _four_bar_by_rocker(psi, a=2.0, b=2.0, c=2.0, d=3.0, branch=1):
+    """(θ1, θ2) on the closure for the rocker angle ψ (C = D + c(cos ψ, sin ψ)), independently."""
+    C = np.array([d + c * np.cos(psi), c * np.sin(psi)])
+    L = np.linalg.norm(C)
+    beta = np.arccos((a * a + L * L - b * b) / (2 * a * L))
+    t1 = np.arctan2(C[1], C[0]) + branch * beta
+    B = a * np.array([np.cos(t1), np.sin(t1)])
+    t2 = np.arctan2(*(C - B)[::-1]) - t1
+    return t1, float(np.angle(np.exp(1j * t2)))
+
+
+def test_a_four_bar_path_on_the_closure_through_a_dead_position(four_bar_numeric):
+    """Along the closure (parametrised by the rocker), the crank reaches its dead position
+    cos θ1 = -1/4 where D, C, B are collinear; the crossing agrees with the collinearity
+    of the independent model's points on the same piecewise-linear path."""
+    psi_dead = np.arctan2(*(np.array([2 * np.cos(np.arccos(-0.25)), 2 * np.sin(np.arccos(-0.25))]) - [3, 0])[::-1])
+    psis = psi_dead + np.linspace(-0.3, 0.3, 301)
+    P = np.array([_four_bar_by_rocker(p) for p in psis])
+    result = four_bar_numeric.check_path(P)
+    crossings = [c for c in result.crossings if c.kind == "crossing"]
+    assert len(crossings) == 1
+
+    def collinear(x):  # z of (C - B) × (D - C): zero iff D, C, B are collinear
+        _, B, C, D = ind.four_bar_points(x[0], x[1])
+        return float(np.cross(C - B, D - C)[2])
+
+    k = crossings[0].segment
+    lo, hi = 0.0, 1.0
+    seg = lambda t: P[k] + t * (P[k + 1] - P[k])  # noqa: E731
+    s0 = np.sign(collinear(seg(0.0)))
+    for _ in range(100):
+        m = 0.5 * (lo + hi)
+        lo, hi = (m, hi) if np.sign(collinear(seg(m))) == s0 else (lo, m)
+    assert abs(crossings[0].t - (k + 0.5 * (lo + hi)) / (len(P) - 1)) < 1e-9
+    assert abs(np.cos(crossings[0].configuration["theta1"]) + 0.25) < 1e-5  # the polyline is near the closure
