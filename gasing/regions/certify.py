@@ -169,26 +169,26 @@ def _closure_witness(poly, closures, lo, hi, rng, steps=64):
     s = poly.signs(pts)
     if not (np.any(s > 0) and np.any(s < 0)):
         return None
-    for p in pts[s > 0]:
-        for q in pts[s < 0]:
-            path, _ = _project(closures, p + np.linspace(0, 1, steps + 1)[:, None] * (q - p))
-            inside = np.all((path >= lo - 1e-12 * scale) & (path <= hi + 1e-12 * scale))
-            jumps = np.abs(np.diff(path, axis=0)).max() <= 4 * np.abs(q - p).max() / steps + 1e-12
-            if not (inside and jumps):
-                continue
-            sp_ = poly.signs(path)
-            k = np.flatnonzero((sp_[:-1] > 0) & (sp_[1:] < 0))
-            if not len(k):
-                continue
-            ta, tb = k[0] / steps, (k[0] + 1) / steps
-            for _ in range(55):
-                t = 0.5 * (ta + tb)
-                x, _ = _project(closures, (p + t * (q - p))[None])
-                sx = poly.signs(x)[0]
-                if sx == 0:
-                    break
-                ta, tb = (t, tb) if sx > 0 else (ta, t)
-            return x[0]
+    pairs = [(p, q) for p in pts[s > 0][:8] for q in pts[s < 0][:8]]
+    for p, q in pairs:
+        path, _ = _project(closures, p + np.linspace(0, 1, steps + 1)[:, None] * (q - p))
+        inside = np.all((path >= lo - 1e-12 * scale) & (path <= hi + 1e-12 * scale))
+        jumps = np.abs(np.diff(path, axis=0)).max() <= 4 * np.abs(q - p).max() / steps + 1e-12
+        if not (inside and jumps):
+            continue
+        sp_ = poly.signs(path)
+        k = np.flatnonzero((sp_[:-1] > 0) & (sp_[1:] < 0))
+        if not len(k):
+            continue
+        ta, tb = k[0] / steps, (k[0] + 1) / steps
+        for _ in range(55):
+            t = 0.5 * (ta + tb)
+            x, _ = _project(closures, (p + t * (q - p))[None])
+            sx = poly.signs(x)[0]
+            if sx == 0:
+                break
+            ta, tb = (t, tb) if sx > 0 else (ta, t)
+        return x[0]
     return None
 
 
