@@ -345,6 +345,17 @@ class Polynomial:
             b[rows] = np.minimum(b[rows], upper)
         return ((a, b), smears) if smear else (a, b)
 
+    def natural_and_gradient(self, lo, hi):
+        """The natural extension over boxes and the gradient enclosures ``{dim: (lo, hi)}``."""
+        n = lo.shape[0]
+        gens = self._generator_intervals(lo, hi)
+        cache = {}
+        nat = self._sum_terms(gens, n, cache)
+        widths = hi - lo
+        grads = {i: g._sum_terms(gens, n, cache) for i, g in enumerate(self.gradient)
+                 if np.any(widths[:, i] > 0) and not g.is_zero}
+        return nat, grads
+
     def _enclose(self, lo, hi):
         """Natural ∩ mean-value enclosure, and the gradient enclosures ``{dim: (lo, hi)}``."""
         n = lo.shape[0]

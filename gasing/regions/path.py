@@ -154,7 +154,7 @@ def _excluded(poly, qa, d, t0, t1):
     x0, x1 = qa + t0[:, None] * d, qa + t1[:, None] * d
     slack = 4 * U * (np.abs(qa) + np.abs(d)) + 1e-300  # |computed q(t) - exact q(t)| per coordinate
     lo, hi = np.minimum(x0, x1) - slack, np.maximum(x0, x1) + slack
-    (a, b), grads = poly._enclose(lo, hi)
+    (a, b), grads = poly.natural_and_gradient(lo, hi)  # the τ mean-value form below is tighter than the box's
     m = 0.5 * (t0 + t1)
     fm = poly.natural(qa + m[:, None] * d, qa + m[:, None] * d)
     dl, dh, mag = np.zeros(len(t0)), np.zeros(len(t0)), np.zeros(len(t0))
