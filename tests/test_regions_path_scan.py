@@ -207,8 +207,10 @@ def test_cli_certify_statuses():
     assert code == 4 and "undecided" in out
     code, _, err = run("certify", "rrprr_3sps", "--box", "theta1=0.3", "--depth", "2")
     assert code == 2 and err.count("\n") == 1 and "NAME=LO:HI" in err
-    code, _, err = run("certify", "rrprr_3sps", "--box", *BOX4A[:4])
-    assert code == 2 and "no range for d3" in err and err.count("\n") <= 3
+    code, _, err = run("certify", "rrprr_3sps", "--box", *BOX4A[:4])  # a box that does not fit: a runtime failure
+    assert code == 1 and "no range for d3" in err and err.count("\n") <= 3
+    code, _, err = run("certify", "rrprr_3sps", "--box", *BOX4A, "theta1=0:1")
+    assert code == 2 and "given twice" in err
 
 
 def test_cli_path(tmp_path):
@@ -224,7 +226,7 @@ def test_cli_path(tmp_path):
     assert code == 0 and "free" in out
     f.write_text("theta1,theta2,d3,theta4,theta5\n0.3,0.5,1.4,0.2,0.1\n0.4,0.6,x1,0.3,0.2\n")
     code, _, err = run("path", "rrprr_3sps", "--waypoints", str(f))
-    assert code == 2 and "line 3, column d3" in err and err.count("\n") == 1
+    assert code == 1 and "line 3, column d3" in err and err.count("\n") == 1
 
 
 def test_cli_scan(tmp_path):

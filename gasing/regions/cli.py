@@ -1,7 +1,9 @@
 """``gasing certify``, ``gasing path`` and ``gasing scan``: the regional commands.
 
-Exit statuses (the project's one table): 0 free, 3 a singularity found (it wins over
-undecided), 4 undecided remains; errors are one line on stderr. Progress goes to stderr.
+Exit statuses (the project's one table, :data:`gasing.cli.EXIT_STATUSES`): 0 free, 3 a
+singularity found (it wins over undecided), 4 undecided remains, 2 a malformed argument,
+1 a runtime failure (a bad file, a box that does not fit the mechanism); errors are one line
+on stderr. Progress goes to stderr.
 """
 
 from __future__ import annotations
@@ -9,6 +11,7 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import math
 import time
 from pathlib import Path
 
@@ -30,19 +33,23 @@ Exit status: 0 free, 3 a singularity found, 4 undecided, other non-zero: an erro
 
 def add_parsers(sub):
     """Add the three subcommands to the ``gasing`` subparsers."""
+    from .. import cli as main_cli  # loaded by now: it calls this
+
     fmt = argparse.RawDescriptionHelpFormatter
+    box_type, grid_type = _range_type(2), _range_type(3)
     c = sub.add_parser(
         "certify", help="certify a box of configurations free of singularities",
         description="Subdivide a box into sub-boxes proved free of singularities (interval arithmetic with "
         "outward rounding), boxes holding a verified singular configuration, and boxes left undecided "
         "at the depth limit.", epilog=_EXAMPLES, formatter_class=fmt)
     c.add_argument("target", metavar="TARGET", help="bundled mechanism name or spec file (.toml)")
-    c.add_argument("--box", nargs="+", action="extend", required=True, metavar="NAME=LO:HI",
+    c.add_argument("--box", nargs="+", action="extend", required=True, metavar="NAME=LO:HI", type=box_type,
                    help="range of every configuration variable (a design parameter may be given a range too)")
     c.add_argument("--depth", type=int, default=12, help="bisections along any branch (default 12)")
     c.add_argument("--kinds", nargs="+", default=["essential"], choices=["essential", "leg", "constraint"],
                    help="kinds of singularity to certify against (default: essential)")
-    c.add_argument("--param", action="append", default=[], metavar="NAME=VALUE", help="change a parameter's value")
+    c.add_argument("--param", action="append", default=[], metavar="NAME=VALUE", type=main_cli._parameter,
+                   help="change a parameter's value")
     c.add_argument("--json", action="store_true", help="print JSON (every box and witness)")
 
     p = sub.add_parser(
@@ -52,7 +59,8 @@ def add_parsers(sub):
         epilog=_EXAMPLES, formatter_class=fmt)
     p.add_argument("target", metavar="TARGET", help="bundled mechanism name or spec file (.toml)")
     p.add_argument("--waypoints", required=True, metavar="FILE.csv", help="CSV: header of variable names, one waypoint a row")
-    p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE", help="change a parameter's value")
+    p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE", type=main_cli._parameter,
+                   help="change a parameter's value")
     p.add_argument("--json", action="store_true", help="print JSON")
 
     s = sub.add_parser(
@@ -62,15 +70,16 @@ def add_parsers(sub):
         "the condition changes sign (a certain singularity). Runs on numpy, or on dask with --workers or "
         "--scheduler (pip install 'gasing[scale]').", epilog=_EXAMPLES, formatter_class=fmt)
     s.add_argument("target", metavar="TARGET", help="bundled mechanism name or spec file (.toml)")
-    s.add_argument("--param", action="append", required=True, metavar="NAME=LO:HI:N", help="a scanned parameter")
-    s.add_argument("--box", nargs="+", action="extend", required=True, metavar="NAME=LO:HI",
+    s.add_argument("--param", action="append", required=True, metavar="NAME=LO:HI:N", type=grid_type,
+                   help="a scanned parameter")
+    s.add_argument("--box", nargs="+", action="extend", required=True, metavar="NAME=LO:HI", type=box_type,
                    help="range of every configuration variable")
-    s.add_argument("--samples", type=int, default=100_000, help="configurations per design (default 100000)")
+    s.add_argument("--samples", type=_positive, default=100_000, help="configurations per design (default 100000)")
     s.add_argument("--eps", type=float, default=1e-3, help="relative-condition threshold (default 1e-3)")
     s.add_argument("--seed", type=int, default=0, help="seed of the samples (default 0)")
     where = s.add_mutually_exclusive_group()
     where.add_argument("--scheduler", metavar="ADDRESS", help="an existing dask scheduler (tcp://host:port)")
-    where.add_argument("--workers", type=int, metavar="K", help="a dask LocalCluster of K worker processes")
+    where.add_argument("--workers", type=_positive, metavar="K", help="a dask LocalCluster of K worker processes")
     s.add_argument("-o", "--output", metavar="FILE", help="write the CSV table to FILE (default: stdout)")
 
 
@@ -86,30 +95,56 @@ def _number(text, what):
     return float(v)
 
 
-def _ranges(items, what, parts=2):
-    out = {}
-    for item in items:
+def _positive(text):
+    """argparse type: an integer >= 1."""
+    try:
+        n = int(text)
+    except ValueError:
+        n = 0
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected an integer of at least 1")
+    return n
+
+
+def _range_type(parts):
+    """argparse type of ``NAME=LO:HI`` (parts 2) or ``NAME=LO:HI:N`` (parts 3)."""
+    form = "NAME=LO:HI" if parts == 2 else "NAME=LO:HI:N"
+
+    def parse(item):
         name, sep, value = item.partition("=")
         name = name.strip()
         pieces = value.split(":")
-        if not sep or not name or len(pieces) != parts:
-            form = "NAME=LO:HI" if parts == 2 else "NAME=LO:HI:N"
-            raise GasingError(f"{what} {item!r}: expected {form}")
+        if not sep or not name.isidentifier() or len(pieces) != parts:
+            raise argparse.ArgumentTypeError(f"{item!r}: expected {form}")
+        try:
+            lo, hi = (_number(x, name) for x in pieces[:2])
+        except GasingError as e:
+            raise argparse.ArgumentTypeError(str(e)) from None
+        if not (math.isfinite(lo) and math.isfinite(hi)) or lo > hi:
+            raise argparse.ArgumentTypeError(f"{item!r}: expected finite bounds LO <= HI")
+        if parts == 2:
+            return name, (lo, hi)
+        try:
+            n = int(pieces[2])
+        except ValueError:
+            n = 0
+        if n < 1:
+            raise argparse.ArgumentTypeError(f"{item!r}: N must be an integer of at least 1")
+        return name, (lo, hi, n)
+
+    parse.__name__ = form
+    return parse
+
+
+def _ranges(items, what):
+    """``[(name, range)]`` -> dict; a name given twice is a usage error."""
+    from ..cli import _UsageError
+
+    out = {}
+    for name, value in items:
         if name in out:
-            raise GasingError(f"{what} {name} is given twice")
-        lo, hi = (_number(x, f"{what} {name}") for x in pieces[:2])
-        if lo > hi:
-            raise GasingError(f"{what} {name}: lower bound {lo:g} above upper bound {hi:g}")
-        if parts == 3:
-            try:
-                n = int(pieces[2])
-            except ValueError:
-                raise GasingError(f"{what} {name}: N must be an integer, got {pieces[2]!r}") from None
-            if n < 1:
-                raise GasingError(f"{what} {name}: N must be at least 1")
-            out[name] = (lo, hi, n)
-        else:
-            out[name] = (lo, hi)
+            raise _UsageError(f"{what} {name} is given twice")
+        out[name] = value
     return out
 
 
@@ -203,7 +238,7 @@ def _path(args, stdout, stderr):
 def _scan(args, stdout, stderr):
     import numpy as np
 
-    grid = _ranges(args.param, "--param", parts=3)
+    grid = _ranges(args.param, "--param")
     box = _ranges(args.box, "--box")
     target, analysis = _setup(args, stderr, grid)
     parameters = {n: np.linspace(lo, hi, k) for n, (lo, hi, k) in grid.items()}
