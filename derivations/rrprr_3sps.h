@@ -10,20 +10,28 @@
  * condition: zero exactly at the singular configurations (the essential factor of the
  * reduced condition, Eqs. 21/27); its sign and scale carry no meaning.
  * Factors of the reduced condition left out of it:
- *   3*sqrt(3)/2  (constant)
+ *   -3*sqrt(3)/32  (constant)
  *   r_b  (design: degenerate design where r_b = 0)
  *   r_p^2  (design: degenerate design where r_p = 0)
  *   d3  (leg: leg 1 singular (joints 1S2, 1S4 dependent))
+ *   d3*cos(theta2) + r_p*sin(theta2)*cos(theta4) + r_p*sin(theta4)*cos(theta2)  (leg: leg 2 singular (joints 2S.1, 2S.2, 2U.1, 2U.2 dependent))
+ *   2*d3*cos(theta2) - sqrt(3)*r_p*sin(theta2)*sin(theta4)*sin(theta5) - r_p*sin(theta2)*cos(theta4) - r_p*sin(theta4)*cos(theta2) + sqrt(3)*r_p*sin(theta5)*cos(theta2)*cos(theta4)  (leg: leg 3 singular (joints 3S.1, 3S.2, 3U.1, 3U.2 dependent))
+ *   -2*d3*cos(theta2) - sqrt(3)*r_p*sin(theta2)*sin(theta4)*sin(theta5) + r_p*sin(theta2)*cos(theta4) + r_p*sin(theta4)*cos(theta2) + sqrt(3)*r_p*sin(theta5)*cos(theta2)*cos(theta4)  (leg: leg 4 singular (joints 4S.1, 4S.2, 4U.1, 4U.2 dependent))
  * constraint: 4 expressions, all zero exactly at the constraint singularities (Eq. 22).
  *
  * C99, angles in radians; link with -lm. An angle whose cosine and sine are both needed
  * costs one tan(): with t = tan(theta/2), cos(theta) = (1 - t^2)/(1 + t^2) and
  * sin(theta) = 2t/(1 + t^2).
+ * rrprr_3sps_condition_n and rrprr_3sps_condition_trig_n evaluate n configurations from arrays;
+ * compile with -O3 -march=native -ffast-math to vectorise them (tan from glibc's libmvec);
+ * -O2 keeps IEEE semantics and scalar libm calls. With -std=c99 add -ffp-contract=fast
+ * (strict ISO mode turns off the contraction of a*b + c into fused multiply-adds).
  */
 #ifndef GASING_RRPRR_3SPS_H
 #define GASING_RRPRR_3SPS_H
 
 #include <math.h>
+#include <stddef.h>
 
 #define RRPRR_3SPS_DEFAULT_r_b 2.0
 #define RRPRR_3SPS_DEFAULT_r_p 1.0
@@ -73,6 +81,22 @@ static inline double rrprr_3sps_condition(double theta1, double theta2, double d
     double cos_theta5, sin_theta5;
     rrprr_3sps_cos_sin(theta5, &cos_theta5, &sin_theta5);
     return rrprr_3sps_condition_trig(cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta4, sin_theta4, cos_theta5, sin_theta5, d3, r_b, r_p);
+}
+
+/* n configurations at once, from arrays of the variables: out[i] = rrprr_3sps_condition(..., i-th values, ...).
+   out must not overlap the inputs; the loop vectorises (see the flags above). */
+static inline void rrprr_3sps_condition_n(size_t n, const double *restrict theta1, const double *restrict theta2, const double *restrict d3, const double *restrict theta4, const double *restrict theta5, double r_b, double r_p, double *restrict out)
+{
+    for (size_t i = 0; i < n; i++)
+        out[i] = rrprr_3sps_condition(theta1[i], theta2[i], d3[i], theta4[i], theta5[i], r_b, r_p);
+}
+
+/* n configurations at once, from arrays of the cosines and sines of the angles: out[i] = rrprr_3sps_condition_trig(..., i-th values, ...).
+   out must not overlap the inputs; the loop vectorises (see the flags above). */
+static inline void rrprr_3sps_condition_trig_n(size_t n, const double *restrict cos_theta1, const double *restrict sin_theta1, const double *restrict cos_theta2, const double *restrict sin_theta2, const double *restrict cos_theta4, const double *restrict sin_theta4, const double *restrict cos_theta5, const double *restrict sin_theta5, const double *restrict d3, double r_b, double r_p, double *restrict out)
+{
+    for (size_t i = 0; i < n; i++)
+        out[i] = rrprr_3sps_condition_trig(cos_theta1[i], sin_theta1[i], cos_theta2[i], sin_theta2[i], cos_theta4[i], sin_theta4[i], cos_theta5[i], sin_theta5[i], d3[i], r_b, r_p);
 }
 
 /* The RRPRR_3SPS_CONSTRAINT_COUNT expressions vanishing together at constraint singularities, written to out; from the cosines and sines of the angles: (cos_theta1, sin_theta1, cos_theta2, sin_theta2, cos_theta4, sin_theta4, d3). */

@@ -16,7 +16,10 @@ import time
 from pathlib import Path
 
 from ..errors import GasingError
-from .report import STATUS_CODES
+
+#: Exit statuses of a verdict (gasing.cli.EXIT_STATUSES); kept here so that building the parser
+#: imports no numpy.
+STATUS_CODES = {"free": 0, "singular": 3, "undecided": 4}
 
 __all__ = ["add_parsers", "COMMANDS"]
 
