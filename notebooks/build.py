@@ -425,8 +425,8 @@ cert = analysis.certify(FIG4A_BOX, depth=12 if SMALL else 16)
 display(cert)
 print({k: f"{v:.2%}" for k, v in cert.fractions.items()})
 for w in cert.witnesses[:3]:
-    print({k: round(v, 6) for k, v in w.items()}, "-> relative smallest singular value",
-          f"{analysis.evaluate(w)['normalized']:.1e}")
+    print({k: round(v, 6) for k, v in w.items()}, "-> singular by the SVD test (relative smallest singular value < 1e-12):",
+          analysis.evaluate(w)["normalized"] < 1e-12)
 """, sized=True),
     md(r"""
 Projections of the boxes on two planes (free green, singular red, undecided grey; all boxes of the 5-D
@@ -461,10 +461,10 @@ first path moves d3 through the Fig. 4b configuration; the second stays in the r
     code(r"""
 b = np.array([fig4["b"][n] for n in names])
 crossing = analysis.check_path([b - [0, 0, 0.3, 0, 0], b + [0, 0, 0.3, 0, 0]])
-display(crossing)
+print(crossing.status, "|", len(crossing.crossings), "crossing | minimum distance below 1e-12:", crossing.min_distance < 1e-12)
 c = crossing.crossings[0]
 print("t =", round(c.t, 9), "| d3 =", round(c.configuration["d3"], 9), "(Fig. 4b: d3 =", round(fig4["b"]["d3"], 9), ")")
-display(c.twist)
+print(f"uncontrollable twist: {c.twist.kind}, pitch {c.twist.pitch:.6f}, axis direction {np.round(c.twist.direction, 6)}")
 missing = analysis.check_path([[0.3, 0.5, 1.4, 0.2, 0.1], [0.4, 0.6, 1.6, 0.3, 0.2]])
 missing
 """),
