@@ -22,7 +22,7 @@ import tomllib
 from pathlib import Path
 
 from . import values
-from .errors import GasingError
+from .errors import GasingError, NoSingleConditionError
 from .export.escape import one_line, shorten
 from .regions import cli as regions_cli  # light: argument parsing only, the work is imported lazily
 
@@ -379,7 +379,11 @@ def _text(analysis):
         lines.append(f"  {f.kind:<{width}}  {body}{power}")
         if f.kind != "constant":
             lines.append(f"  {'':<{width}}  -> {one_line(f.meaning)}")
-    lines += ["", f"essential condition ({analysis.terms()} terms):", f"  {printing.sstr(analysis.condition)} = 0"]
+    if _single_condition(analysis) is not None:
+        lines += ["", f"essential condition ({analysis.terms()} terms):", f"  {printing.sstr(analysis.condition)} = 0"]
+    else:  # redundant actuation: no single polynomial
+        lines += ["", f"singularity ({analysis.redundancy} redundancy, {analysis.terms()} terms): all vanish together"]
+        lines += [f"  {printing.sstr(c)} = 0" for c in analysis.conditions]
     lines.append("")
     if analysis.constraint:
         lines.append("constraint singularity (all vanish together):")
@@ -390,6 +394,14 @@ def _text(analysis):
         lines += ["", "loop closures:"]
         lines += [f"  {one_line(label)}:  {printing.sstr(c)} = 0" for label, c in analysis.closures]
     return "\n".join(lines) + "\n"
+
+
+def _single_condition(analysis):
+    """The one singularity polynomial, or None for redundant actuation (``conditions`` then)."""
+    try:
+        return analysis.condition
+    except NoSingleConditionError:
+        return None
 
 
 def _json_derive(analysis, source):
@@ -404,7 +416,9 @@ def _json_derive(analysis, source):
         "variables": [{"name": v.name, "kind": v.kind} for v in m.variables],
         "parameters": {p.name: float(v) for p, v in analysis.parameters.items()},
         "free_parameters": [p.name for p in analysis.free_parameters],
-        "condition": printing.sstr(analysis.condition),
+        "condition": None if _single_condition(analysis) is None else printing.sstr(analysis.condition),
+        "conditions": [printing.sstr(c) for c in analysis.conditions],
+        "redundancy": analysis.redundancy,
         "terms": analysis.terms(),
         "factors": [
             {"expression": printing.sstr(f.expr), "multiplicity": f.multiplicity, "kind": f.kind, "meaning": f.meaning}
@@ -483,6 +497,7 @@ def _check(args, stdout, stderr):
         data = {
             "singular": bool(singular),
             "condition": result["condition"],
+            "conditions": result["conditions"],
             "normalized": result["normalized"],
             "tolerance": args.tol,
             "constraint": result["constraint"],
@@ -494,7 +509,10 @@ def _check(args, stdout, stderr):
     lines = [f"{one_line(analysis.name)} at {at}"]
     verdict = "singular" if singular else "not singular"
     lines.append(f"  {verdict}: relative smallest singular value {result['normalized']:.3g} (tolerance {args.tol:g})")
-    lines.append(f"  condition: {result['condition']:.6g}")
+    if result["condition"] is not None:
+        lines.append(f"  condition: {result['condition']:.6g}")
+    else:
+        lines.append(f"  conditions: {', '.join(f'{c:.6g}' for c in result['conditions'])}")
     if twist is not None:
         pitch = "inf" if math.isinf(twist.pitch) else f"{twist.pitch:.6g}"
         through = "" if twist.point is None else f" through {_vec(twist.point)}"

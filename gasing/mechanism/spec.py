@@ -1,7 +1,8 @@
 """Mechanism spec files: a TOML description read into a :class:`~gasing.mechanism.Mechanism`.
 
 A spec file says in TOML what the Python classes of :mod:`gasing.mechanism.model` say
-in code, key for key: ``name``, ``description``, ``subspace``, ``chain_leg``, the
+in code, key for key: ``name``, ``description``, ``subspace`` (``spatial``, ``planar`` or
+``spherical``, with its ``center``), ``chain_leg``, the
 ``[parameters]`` with their defaults, the pose ``[[chain]]`` (the generating leg), its
 ``[[chain_dummies]]``, the anchored ``[[legs]]`` with their ``[[legs.joints]]``, the
 ``[[closures]]`` (distance, plane or expression) and the ``[extra_variables]``. Values are numbers or strings in the
@@ -32,7 +33,7 @@ Unknown keys are errors, so that a typo is never silently ignored.
 >>> parse_spec('name = "x"\\nchian = []', "typo.toml")
 Traceback (most recent call last):
 ...
-gasing.errors.SpecError: typo.toml: chian: unknown key; expected one of chain, chain_dummies, chain_leg, closures, description, extra_variables, legs, name, parameters, subspace
+gasing.errors.SpecError: typo.toml: chian: unknown key; expected one of center, chain, chain_dummies, chain_leg, closures, description, extra_variables, legs, name, parameters, redundant_actuation, subspace
 """
 
 from __future__ import annotations
@@ -77,15 +78,20 @@ NAME_PATTERN = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 _GENERATOR_PREFIXES = ("cos_", "sin_", "sqrt_")
 
 _TOP_KEYS = (
-    "name", "description", "subspace", "chain_leg", "parameters", "chain",
+    "name", "description", "subspace", "center", "redundant_actuation", "chain_leg", "parameters", "chain",
     "chain_dummies", "legs", "closures", "extra_variables",
 )
 _CHAIN_KEYS = {
     "R": ("kind", "name", "variable", "axis", "point", "role"),
     "P": ("kind", "name", "variable", "axis", "role"),
-    "translate": ("kind", "vector"),
-    "rotate": ("kind", "axis", "angle"),
+    # constant: vector / angle; free (a coordinate of a free pose): axis and variable
+    "translate": ("kind", "vector", "axis", "variable"),
+    "rotate": ("kind", "axis", "angle", "variable"),
 }
+#: The two forms of translate / rotate: a constant motion (a rigid link) or a free one
+#: (a coordinate of a free platform pose, moving the platform without being a joint).
+_CONSTANT_CHAIN_KEYS = {"translate": ("kind", "vector"), "rotate": ("kind", "axis", "angle")}
+_FREE_CHAIN_KEYS = {"translate": ("kind", "axis", "variable"), "rotate": ("kind", "axis", "variable")}
 _JOINT_KEYS = {
     "R": ("kind", "name", "role", "frame", "point", "axis"),
     "P": ("kind", "name", "role", "frame", "axis"),
@@ -156,6 +162,11 @@ class _Reader:
             raise self.error(path, f"expected a string, got {_describe(raw)}")
         if choices is not None and raw not in choices:
             raise self.error(path, f"expected one of {', '.join(choices)}, got {_short(raw)}")
+        return raw
+
+    def boolean(self, raw, path):
+        if not isinstance(raw, bool):
+            raise self.error(path, f"expected true or false, got {_describe(raw)}")
         return raw
 
     def identifier(self, raw, path):
@@ -236,7 +247,8 @@ class _Reader:
             for i, j in enumerate(self.array(doc.get("chain_dummies", []), "chain_dummies"))
         )
         chain_leg = str(self.text(doc.get("chain_leg", "1"), "chain_leg"))
-        legs, where = [], {chain_leg: "chain"}
+        generating = any(getattr(el, "free", None) is None for el in chain if not isinstance(el, (Translate, Rotate)))
+        legs, where = [], ({chain_leg: "chain"} if generating else {})
         for i, raw in enumerate(self.array(doc.get("legs", []), "legs")):
             path = f"legs[{i + 1}]"
             leg = self.leg(raw, path)
@@ -251,6 +263,9 @@ class _Reader:
         name = self.text(doc.get("name", default_name), "name")
         description = self.text(doc.get("description", ""), "description")
         subspace = self.text(doc.get("subspace", "spatial"), "subspace", SUBSPACES)
+        center = self.vector(doc["center"], "center") if "center" in doc else (0, 0, 0)
+        if "center" in doc and subspace != "spherical":
+            raise self.error("center", 'a center belongs to a spherical mechanism (subspace = "spherical")')
         mechanism = self.build(
             "",
             Mechanism,
@@ -264,6 +279,8 @@ class _Reader:
             subspace=subspace,
             closures=closures,
             extra_variables=tuple(v for v, _ in extra),
+            center=center,
+            redundant_actuation=self.boolean(doc.get("redundant_actuation", False), "redundant_actuation"),
         )
         return mechanism, where
 
@@ -306,7 +323,7 @@ class _Reader:
         found = {}
         for i, el in enumerate(chain_raw):
             path = f"chain[{i + 1}]"
-            if isinstance(el, dict) and el.get("kind") in ("R", "P") and "variable" in el:
+            if isinstance(el, dict) and el.get("kind") in ("R", "P", "translate", "rotate") and "variable" in el:
                 name = self.identifier(el["variable"], f"{path}.variable")
                 if name in found:
                     raise self.error(f"{path}.variable", f"{_short(name)} is already the variable of {found[name]}")
@@ -354,9 +371,19 @@ class _Reader:
                 name=self.text(raw.get("name", ""), _join(path, "name")),
             )
         if kind == "translate":
-            self.table(raw, path, _CHAIN_KEYS[kind], ("vector",))
+            if "variable" in raw:  # free: a coordinate of the platform pose
+                self.table(raw, path, _FREE_CHAIN_KEYS[kind], _FREE_CHAIN_KEYS[kind][1:])
+                return self.build(
+                    path, Translate, axis=self.vector(raw["axis"], _join(path, "axis")), variable=self.names[raw["variable"]]
+                )
+            self.table(raw, path, _CONSTANT_CHAIN_KEYS[kind], _CONSTANT_CHAIN_KEYS[kind][1:])
             return self.build(path, Translate, self.vector(raw["vector"], _join(path, "vector")))
-        self.table(raw, path, _CHAIN_KEYS[kind], ("axis", "angle"))
+        if "variable" in raw:
+            self.table(raw, path, _FREE_CHAIN_KEYS[kind], _FREE_CHAIN_KEYS[kind][1:])
+            return self.build(
+                path, Rotate, self.vector(raw["axis"], _join(path, "axis")), variable=self.names[raw["variable"]]
+            )
+        self.table(raw, path, _CONSTANT_CHAIN_KEYS[kind], _CONSTANT_CHAIN_KEYS[kind][1:])
         return self.build(
             path, Rotate, self.vector(raw["axis"], _join(path, "axis")), self.value(raw["angle"], _join(path, "angle"))
         )

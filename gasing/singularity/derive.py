@@ -26,6 +26,7 @@ of maximal minors that vanish together (:mod:`.redundancy`).
 
 from __future__ import annotations
 
+import functools
 import math
 import random
 from dataclasses import dataclass, field
@@ -62,8 +63,6 @@ class Derivation:
     contents: dict  # leg index -> g_j (ring element) split off that leg's blade of non-freedom
     base_content: object  # contents[base] (kept for the paper's Eq. 27)
     leg_duals: dict  # leg index -> primitive dual (tuple of ring elements), for a_j = 1 legs
-    constraint: list  # ring elements: coefficients of the wedge of the dummy duals (primitive)
-    constraint_contents: dict  # leg index -> h_j split off that leg's constraint wrenches
     closures: list  # (label, ring element)
     parametrisation: object = None  # content of the free pose's twist basis (or None)
     conditions: list = field(default_factory=list)  # ring elements vanishing together (redundant)
@@ -73,6 +72,23 @@ class Derivation:
     @property
     def dimension(self):
         return self.mechanism.dimension
+
+    @functools.cached_property
+    def _constraint_blade(self):
+        if self.redundancy != "none":
+            return [], {}
+        return constraint_blade(self.mechanism, self.ring, self.kinematics, self.values, self.legs)
+
+    @property
+    def constraint(self):
+        """Ring elements: the coefficients of the wedge of the dummy duals (primitive), Eq. (22).
+        Computed when first asked for (it can be far larger than the reduced condition)."""
+        return self._constraint_blade[0]
+
+    @property
+    def constraint_contents(self):
+        """Leg index -> h_j, split off that leg's constraint wrenches."""
+        return self._constraint_blade[1]
 
 
 def _rng():
@@ -377,7 +393,10 @@ def _leg_blade(mechanism, ring, kin, values, leg_system, roles=("passive",)):
     if not keys_p:
         screws = [leg_system.screws[i] for i in idx]
         blade = exterior.complement(exterior.wedge_vectors(screws, ring.zero), n)
-        return {k: ring.reduce(v) for k, v in blade.items() if v}, ring.one
+        # the content of the unreduced coordinates first: reducing by r² = k (or c² + s² = 1)
+        # can hide a common factor that is plain in the products themselves
+        blade, g = split_content(ring, {k: v for k, v in blade.items() if v})
+        return {k: ring.reduce(v) for k, v in blade.items()}, ring.reduce(g)
     extra = [sp.Symbol(f"_P{i}{c}") for i in range(len(keys_p)) for c in "xyz"]
     aux = ring.extended(extra)
     aux_kin = Kinematics(mechanism, aux, values)
@@ -393,7 +412,7 @@ def _leg_blade(mechanism, ring, kin, values, leg_system, roles=("passive",)):
     blade = exterior.complement(exterior.wedge_vectors(screws, aux.zero), n)
     # the content on the generic symbols first (where the gcd is cheap and exact), then
     # the real world coordinates of the platform points substituted in both parts
-    blade, g = split_content(aux, {k: aux.reduce(v) for k, v in blade.items() if v})
+    blade, g = split_content(aux, {k: v for k, v in blade.items() if v})
     world = {}
     for i, k in enumerate(keys_p):
         for c, x in zip("xyz", platform.point(kin.vector(k, f"leg {leg.name!r}"))):
@@ -569,10 +588,6 @@ def derive(mechanism, numeric=False):
             "mechanism is singular in every configuration (its legs' passive twist systems always "
             "share a twist)"
         )
-    if redundancy == "none":
-        constraint, constraint_contents = constraint_blade(mechanism, ring, kin, values, systems)
-    else:
-        constraint, constraint_contents = [], {}
     return Derivation(
         mechanism=mechanism,
         ring=ring,
@@ -580,14 +595,28 @@ def derive(mechanism, numeric=False):
         values=values,
         legs=systems,
         base=base,
-        reduced=reduced if reduced else ring.one,
+        reduced=reduced,  # zero when redundant actuation leaves no single polynomial
         contents=contents,
         base_content=contents.get(base, ring.one),
         leg_duals=leg_duals,
-        constraint=constraint,
-        constraint_contents=constraint_contents,
         closures=closure_equations(mechanism, ring, kin),
         parametrisation=parametrisation_content(mechanism, ring, kin),
         conditions=conditions if conditions else [reduced],
         redundancy=redundancy,
     )
+
+
+def derive_reduced(mechanism, numeric=False):
+    """The reduced condition alone (a ring element), for like-for-like benchmarks.
+
+    Everything :func:`derive` does up to the wedge of the legs' primitive blades of
+    non-freedom — ring, screws, leg checks, contents — and nothing after it (no constraint
+    blade, closures, parametrisation, factoring or classification). Compare it with a
+    hand-written determinant plus reduction by c² + s² = 1 of the same matrix; the result is
+    that determinant divided by the legs' contents (``ring.to_expr`` gives the expression).
+    """
+    ring, values = build_ring(mechanism, numeric)
+    kin = Kinematics(mechanism, ring, values)
+    systems = _leg_systems(mechanism, ring, kin)
+    _check_legs(mechanism, ring, systems)
+    return reduced_condition(mechanism, ring, kin, values, systems)[0]
