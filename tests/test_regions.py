@@ -260,3 +260,18 @@ def test_certification_is_consistent_under_a_rigid_motion(rrprr_numeric, phi, t)
     for one, other in ((a, b), (b, a)):
         assert not any(one.contains("free", w) for w in other.witnesses)
     assert abs(a.fractions["free"] - b.fractions["free"]) < 0.2
+
+
+def test_a_redundantly_actuated_mechanism_is_certified_with_all_its_conditions():
+    """planar_4rrr: four maximal minors vanish together; a box is free when one has no zero."""
+    spec = gasing.read_spec(str(__import__("pathlib").Path(gasing.__file__).parent / "specs" / "planar_4rrr.toml"))
+    an = gasing.analyze(spec.mechanism, numeric=True)
+    if len(getattr(an, "conditions", [None])) < 2:
+        pytest.skip("the engine gives this mechanism a single condition")
+    box = {v.name: (0.1, 0.3) for v in an.variables}
+    cert = an.certify(box, depth=2)
+    assert cert.status in ("free", "singular", "undecided") and sum(cert.fractions.values()) == pytest.approx(1.0)
+    for w in cert.witnesses:
+        assert an.evaluate(w)["normalized"] <= 1e-7
+    with pytest.raises(RegionError, match="redundantly actuated"):
+        an.check_path([[0.1] * 6, [0.2] * 6])

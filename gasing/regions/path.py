@@ -239,6 +239,7 @@ def check_path(analysis, waypoints, parameters=None, resolution=1e-10, tol=SINGU
     space = resolve(analysis, {n: (float(P[:, i].min()), float(P[:, i].max())) for i, n in enumerate(names)},
                     parameters=parameters, where="waypoints")
     tgts, closures = targets(analysis, space, ("essential",))
+    _single(tgts)
     _check_closures(space, closures, [label for label, _ in analysis.closures], P, closure_tol)
     poly = tgts[0].polynomials[0]
     qa, d = P[:-1], P[1:] - P[:-1]
@@ -326,6 +327,12 @@ def _event(analysis, space, x, t, kind, tol, segment):
     return Crossing(float(t), cfg, kind, twist, g, g <= tol, segment)
 
 
+def _single(tgts):
+    if len(tgts[0].polynomials) > 1:
+        raise RegionError("check_path: a redundantly actuated mechanism (several conditions that vanish together) "
+                          "is not supported yet; certify boxes along the path instead")
+
+
 def _along(fn, t, n, what):
     """Evaluate a path callable at the parameter values t: array (len(t), n)."""
     out = []
@@ -352,6 +359,7 @@ def _check_callable(analysis, fn, derivative, speed, parameters, resolution, tol
     space = resolve(analysis, {m: (float(a), float(b)) for m, a, b in zip(names, P.min(0), P.max(0))},
                     parameters=parameters, where="path")
     tgts, closures = targets(analysis, space, ("essential",))
+    _single(tgts)
     _check_closures(space, closures, [label for label, _ in analysis.closures], P, closure_tol)
     poly = tgts[0].polynomials[0]
     t0, t1 = grid[:-1].copy(), grid[1:].copy()

@@ -38,8 +38,9 @@ def plot_certification(cert, x=None, y=None, ax=None, curve=True, witnesses=True
                                    edgecolor=COLOURS[which], linewidth=0.3, alpha=alpha))
         ax.plot([], [], "s", color=COLOURS[which], label=f"{which} {100 * cert.fractions[which]:.1f}%")
     (x0, x1), (y0, y1) = cert.box[x], cert.box[y]
-    if curve and "essential" in cert.kinds and x1 > x0 and y1 > y0:
-        an = cert._analysis
+    an = cert._analysis
+    single = len(getattr(an, "conditions", None) or [None]) == 1
+    if curve and single and "essential" in cert.kinds and x1 > x0 and y1 > y0:
         centre = {n: 0.5 * (a + b) for n, (a, b) in cert.box.items()}
         X, Y = np.meshgrid(np.linspace(x0, x1, 240), np.linspace(y0, y1, 240))
         args = {**centre, **cert._space.fixed}

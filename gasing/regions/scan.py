@@ -34,7 +34,7 @@ import time
 
 import numpy as np
 
-from .boxes import resolve
+from .boxes import conditions, resolve
 from .intervals import Polynomial, RegionError
 
 __all__ = ["scan", "Scan", "DELTA", "sample_configurations"]
@@ -261,7 +261,11 @@ def scan(analysis, parameters, over, samples=100_000, eps=1e-3, certify=False, c
     variables = [n for n in space.names if n not in axes]
     names = variables + list(axes)
     kinds = [space.kinds[space.names.index(n)] for n in variables]
-    poly = Polynomial.from_expr(analysis.condition, names, kinds + ["length"] * len(axes), fixed=space.fixed)
+    conds = conditions(analysis)
+    if len(conds) > 1:
+        raise RegionError("scan: a redundantly actuated mechanism (several conditions that vanish together) "
+                          "is not supported yet")
+    poly = Polynomial.from_expr(conds[0], names, kinds + ["length"] * len(axes), fixed=space.fixed)
     n_slots = sum(2 if k == "angle" else 1 for k in kinds)
     tables = _tables(poly, n_slots, len(axes))
     lo = np.array([space.lo[space.names.index(n)] for n in variables])
