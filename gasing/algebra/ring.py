@@ -73,12 +73,13 @@ def to_rational(q):
 class Poly:
     """An element of a :class:`TrigRing` (an ``fmpq_mpoly`` with its ring)."""
 
-    __slots__ = ("p", "R", "_arrays")
+    __slots__ = ("p", "R", "_arrays", "_float_terms")
 
     def __init__(self, p, R):
         self.p = p
         self.R = R
         self._arrays = None
+        self._float_terms = None
 
     # -- arithmetic ----------------------------------------------------------------
     def _other(self, x):
@@ -140,10 +141,12 @@ class Poly:
     def __len__(self):
         return len(self.p)
 
-    def __repr__(self):
+    def __str__(self):
+        """FLINT's text (generators g0, g1, ... in the ring's order): fast and deterministic."""
         return str(self.p)
 
-    __str__ = __repr__
+    def __repr__(self):
+        return sp.sstr(self.R.to_expr(self))
 
     # -- the PolyElement-like interface --------------------------------------------
     @property
@@ -200,7 +203,7 @@ class Poly:
         otherwise an element of the same ring.
         """
         pairs = [(x, value)] if value is not None or not isinstance(x, (list, tuple)) else list(x)
-        names = self.R._names
+        names = self.R._flint_names
         subs = {names[self.R.index(g)]: _fmpq(v) for g, v in pairs}
         q = self.p.subs(subs) if subs else self.p
         if q.is_constant():
@@ -262,13 +265,13 @@ def evaluate_float(p, values):
     if not isinstance(p, Poly):
         return float(p)
     if len(p.p) <= 8 and all(isinstance(v, float) for v in values):
+        if p._float_terms is None:  # (coefficient, ((generator, exponent), ...)) per term, cached
+            p._float_terms = [(float(c), tuple((i, e) for i, e in enumerate(m) if e)) for m, c in p.iterterms()]
         total = 0.0
-        for monom, coeff in p.iterterms():
-            t = float(coeff)
-            for v, e in zip(values, monom):
-                if e:
-                    t *= v**e
-            total += t
+        for c, powers in p._float_terms:
+            for i, e in powers:
+                c *= values[i] ** e
+            total += c
         return total
     E, C = p.float_arrays()
     if not len(C):
@@ -327,7 +330,9 @@ class TrigRing:
             raise ValueError(f"clashing generator names: {names}")
         self._names = tuple(names)
         self.ngens = len(names)
-        self.ctx = flint.fmpq_mpoly_ctx.get(tuple(names) if names else ("_unused",), "lex")
+        # FLINT's own generator names are ASCII (g0, g1, ...): a variable may be any identifier
+        self._flint_names = tuple(f"g{k}" for k in range(len(names)))
+        self.ctx = flint.fmpq_mpoly_ctx.get(self._flint_names if names else ("_unused",), "lex")
         self._nvars = self.ctx.nvars()
         self.gens = tuple(Poly(g, self) for g in self.ctx.gens())[: self.ngens]
         self._index = {}
