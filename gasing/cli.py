@@ -24,6 +24,7 @@ from pathlib import Path
 from . import values
 from .errors import GasingError, NoSingleConditionError
 from .export.escape import one_line, shorten
+from .regions import cli as regions_cli  # light: argument parsing only, the work is imported lazily
 
 # sympy, numpy and the engine are imported by the commands that need them, so that
 # `gasing --help`, `--version` and `list` start in a few tens of milliseconds
@@ -190,6 +191,7 @@ def _parser():
         "--fail-if-singular", action="store_true",
         help=f"exit with status {EXIT_SINGULAR} if the configuration is singular",
     )
+    regions_cli.add_parsers(sub)
     return parser
 
 
@@ -534,7 +536,7 @@ def _check(args, stdout, stderr):
     return status if singular else EXIT_OK
 
 
-_COMMANDS = {"list": _list, "derive": _derive, "check": _check}
+_COMMANDS = {"list": _list, "derive": _derive, "check": _check, **regions_cli.COMMANDS}
 
 
 def _error(stderr, message):
