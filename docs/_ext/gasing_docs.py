@@ -221,6 +221,29 @@ def notebooks(out_dir):
     (out_dir / "index.md").write_text("\n".join(index), encoding="utf-8")
 
 
+def cli_page():
+    """Every command's ``--help``, as argparse prints it (at 100 columns), one section each."""
+    import argparse
+
+    from gasing import cli
+
+    old = os.environ.get("COLUMNS")
+    os.environ["COLUMNS"] = "100"
+    try:
+        parser = cli._parser()
+        lines = ["## gasing", "", "```text", parser.format_help().rstrip(), "```", ""]
+        for action in parser._actions:
+            if isinstance(action, argparse._SubParsersAction):
+                for name, sub in action.choices.items():
+                    lines += [f"## gasing {name}", "", "```text", sub.format_help().rstrip(), "```", ""]
+    finally:
+        if old is None:
+            del os.environ["COLUMNS"]
+        else:
+            os.environ["COLUMNS"] = old
+    return "\n".join(lines)
+
+
 def generate(app=None):
     """Write ``_generated/``; with ``GASING_DOCS_REUSE=1`` keep one already there (a
     second builder in the same run)."""
@@ -230,6 +253,7 @@ def generate(app=None):
         shutil.rmtree(OUT)
     OUT.mkdir(parents=True)
     (OUT / "spec-keys.md").write_text(spec_keys_page(), encoding="utf-8")
+    (OUT / "cli-commands.md").write_text(cli_page(), encoding="utf-8")
     catalogue(OUT / "catalogue")
     notebooks(OUT / "notebooks")
 
