@@ -6,6 +6,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..tolerances import DRAWN_PITCH
+
 __all__ = ["fig1b_configuration", "fig2_configuration", "fig4_configurations"]
 
 
@@ -49,6 +51,6 @@ def fig4_configurations(analysis, d3=1.5):
                     if s["d3"] <= 0.2:
                         continue
                     tw = analysis.uncontrollable_twist(s)
-                    if tw.kind == "screw" and np.isfinite(tw.pitch) and abs(tw.pitch) > 1e-3:
+                    if tw.kind == "screw" and np.isfinite(tw.pitch) and abs(tw.pitch) > DRAWN_PITCH:
                         return {"a": a, "b": s}
     raise ValueError("no Fig. 4b configuration found on the search grid")

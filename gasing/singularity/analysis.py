@@ -19,6 +19,7 @@ from collections.abc import Mapping
 import numpy as np
 import sympy as sp
 
+from .. import tolerances
 from .. import values
 from ..errors import (
     ArgumentTypeError,
@@ -393,7 +394,7 @@ class Analysis:
     def _config_text(self, config):
         return ", ".join(f"{k.name}={v:.6g}" for k, v in config.items())
 
-    def _check_closure(self, config, tol=1e-6):
+    def _check_closure(self, config, tol=tolerances.CLOSURE):
         if not self.closures:
             return
         vals = self._evaluator.generator_values(config)
@@ -573,7 +574,7 @@ class Analysis:
         cfg = self._config(config)
         twist = self._twist(twist)
         if self.dimension == 3:
-            if np.any(np.abs(twist[[0, 1, 5]]) > 1e-12 * max(1.0, np.abs(twist).max())):
+            if np.any(np.abs(twist[[0, 1, 5]]) > tolerances.ROUNDOFF * max(1.0, np.abs(twist).max())):
                 raise ConfigurationError("joint_rates: a planar twist has ω_x = ω_y = v_z = 0")
             twist = twist[[2, 3, 4]]
         text = self._config_text(cfg)
@@ -617,7 +618,7 @@ class Analysis:
         real = leg.indices("active", "passive")
         coeffs, *_ = np.linalg.lstsq(s[real].T, twist, rcond=None)
         residual = np.linalg.norm(s[real].T @ coeffs - twist)
-        if residual > SINGULAR_TOL * max(np.linalg.norm(twist), 1e-300) and np.linalg.norm(twist) > 0:
+        if residual > SINGULAR_TOL * max(np.linalg.norm(twist), tolerances.TINY) and np.linalg.norm(twist) > 0:
             dummies = [leg.names[i] for i in leg.indices("dummy")]
             raise DummyInSpanError(
                 f"joint_rates: at {text} the dummy joint(s) {', '.join(dummies)} of leg {leg.name!r} lie in the "

@@ -34,6 +34,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import sympy as sp
 
+from .. import tolerances
 from ..algebra import exterior
 from ..algebra.ring import TrigRing, radicals_in, unit_circle_point
 from ..errors import DegenerateLegError, MechanismError
@@ -155,7 +156,7 @@ def _gap(rows):
 def _null_support(rows, names):
     m = np.array(rows, dtype=float)
     v = np.linalg.svd(m.T)[2][-1]
-    return [n for n, x in zip(names, v) if abs(x) > 1e-6]
+    return [n for n, x in zip(names, v) if abs(x) > tolerances.NULL_SUPPORT]
 
 
 def _collect_radicals(mechanism, values):
@@ -251,7 +252,7 @@ def _evaluate_rows(ring, rows, point):
 
 
 #: Below this relative singular value at two random configurations, screws are dependent.
-_DEPENDENT = 1e-9
+_DEPENDENT = tolerances.DEPENDENT
 
 
 def _check_legs(mechanism, ring, systems):
@@ -293,7 +294,7 @@ def _check_legs(mechanism, ring, systems):
         while len(leg.screws) < n:
             candidate = tuple(ring.one if i == k else zero for i in range(n))
             trial = leg.screws + [candidate]
-            if _gap(_evaluate_rows(ring, trial, points[0])) > 1e-6:
+            if _gap(_evaluate_rows(ring, trial, points[0])) > tolerances.INDEPENDENT_DUMMY:
                 leg.screws.append(candidate)
                 leg.names.append(f"{leg.name}Sd{leg.auto_dummies + 1}")
                 leg.roles.append("dummy")

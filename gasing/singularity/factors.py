@@ -24,6 +24,7 @@ from dataclasses import FrozenInstanceError
 import numpy as np
 import sympy as sp
 
+from .. import tolerances
 from .numeric import real_roots, relative_rank_gap
 
 __all__ = ["Factor", "factorise", "normalise", "sample_zero_set"]
@@ -152,8 +153,8 @@ def univariate_in(ring, p, var, fixed_values):
     roots = [2 * np.arctan(t) for t in real_roots(poly.coeffs)]
     # θ = π (t = ∞) is a root when the degree dropped
     at_pi = sum(c * (-1.0) ** ec * (0.0 if es else 1.0) for (ec, es), c in terms.items())
-    scale = max([abs(c) for c in terms.values()] + [1e-300])
-    if abs(at_pi) <= 1e-9 * scale:
+    scale = max([abs(c) for c in terms.values()] + [tolerances.TINY])
+    if abs(at_pi) <= tolerances.ROOT_AT_PI * scale:
         roots.append(np.pi)
     return sorted(roots)
 
@@ -213,9 +214,9 @@ def _dependent_joints(derivation, evaluator, leg_index, points):
     for pt in points:
         vals = [pt[i] for i in range(derivation.ring.ring.ngens)]
         m = np.array(f(*vals), dtype=float)[idx]
-        if m.shape[0] <= m.shape[1] and relative_rank_gap(m) < 1e-8:
+        if m.shape[0] <= m.shape[1] and relative_rank_gap(m) < tolerances.LEG_DEPENDENT:
             v = np.linalg.svd(m.T)[2][-1]
-            names |= {leg.names[idx[i]] for i in range(len(idx)) if abs(v[i]) > 1e-6}
+            names |= {leg.names[idx[i]] for i in range(len(idx)) if abs(v[i]) > tolerances.NULL_SUPPORT}
     return sorted(names)
 
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from .. import tolerances
 from ..algebra.ring import evaluate_float
 from ..errors import ConfigurationError
 
@@ -85,18 +86,18 @@ def relative_rank_gap(matrix):
     return float(s[-1] / s[0])
 
 
-def complement_basis(rows, tol=1e-10):
+def complement_basis(rows, tol=tolerances.COMPLEMENT_RANK):
     """Orthonormal basis of the Euclidean orthogonal complement of the row space."""
     rows = np.atleast_2d(np.asarray(rows, dtype=float))
     n = rows.shape[1]
     if rows.shape[0] == 0:
         return np.eye(n)
     u, s, vt = np.linalg.svd(rows)
-    rank = int(np.sum(s > tol * max(s[0], 1e-300)))
+    rank = int(np.sum(s > tol * max(s[0], tolerances.TINY)))
     return vt[rank:]
 
 
-def real_roots(coefficients, tol=1e-9):
+def real_roots(coefficients, tol=tolerances.REAL_ROOT_IMAG):
     """Real roots of a polynomial given by coefficients (highest degree first)."""
     c = np.trim_zeros(np.asarray(coefficients, dtype=float), "f")
     if c.size <= 1:

@@ -22,6 +22,7 @@ import random
 
 import numpy as np
 
+from .. import tolerances
 from ..algebra import exterior
 from ..errors import DegenerateLegError, MechanismError
 from .numeric import complement_basis
@@ -60,7 +61,7 @@ def _generic_rank(mechanism, ring, systems, roles):
     if not rows:
         return 0
     s = np.linalg.svd(np.array(rows), compute_uv=False)
-    return int(np.sum(s > 1e-9 * s[0]))
+    return int(np.sum(s > tolerances.REDUNDANCY_RANK * s[0]))
 
 
 def _grade(blade):

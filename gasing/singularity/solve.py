@@ -14,19 +14,17 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
+from .. import tolerances
 from ..errors import ConfigurationError, DegenerateLegError
 from .factors import _generator_kinds, univariate_in
-from .twist import SINGULAR_TOL
 
 __all__ = ["Roots", "solve", "solve_exact", "assemble"]
 
 #: A candidate root is kept when the relative rank gap of the legs' duals there is at most
-#: this: the closed form's roots, computed in floating point, reach ~1e-9 on the reference
-#: mechanisms; 1e-6 leaves room for ill-conditioned roots while a regular configuration
-#: of the bundled mechanisms has gaps above 1e-3.
-ACCEPT_GAP = max(SINGULAR_TOL, 1e-6)
+#: this (see :mod:`gasing.tolerances`).
+ACCEPT_GAP = tolerances.ACCEPT_GAP
 #: Two roots closer than this in every variable are one (a double root found twice).
-SAME_ROOT = 1e-9
+SAME_ROOT = tolerances.SAME_ROOT
 
 
 class Roots(list):
@@ -166,7 +164,7 @@ def _solve_with_closure(analysis, condition, closure, target, other, fixed_syms,
         # the other variable: common real roots of f(r1, t2) and g(r1, t2)
         fr = sp.Poly(f.subs(t1, r1), t2)
         for r2 in _real_poly_roots(fr):
-            if abs(complex(g.subs({t1: r1, t2: r2}))) > 1e-6 * max(1.0, float(sum(abs(c) for c in sp.Poly(g.subs(t1, r1), t2).coeffs()))):
+            if abs(complex(g.subs({t1: r1, t2: r2}))) > tolerances.COMMON_ROOT_RESIDUAL * max(1.0, float(sum(abs(c) for c in sp.Poly(g.subs(t1, r1), t2).coeffs()))):
                 continue
             v2 = 2 * np.arctan(r2) if is_angle[other] else r2
             out.append({**{k.name: v for k, v in fixed_syms.items()}, target.name: float(v1), other.name: float(v2)})
@@ -181,7 +179,7 @@ def _real_poly_roots(poly):
     if c.size <= 1:
         return []
     roots = np.roots(c / np.max(np.abs(c)))
-    real = roots[np.abs(roots.imag) < 1e-7 * np.maximum(1, np.abs(roots))].real
+    real = roots[np.abs(roots.imag) < tolerances.RESULTANT_ROOT_IMAG * np.maximum(1, np.abs(roots))].real
     return sorted(set(np.round(real, 12)))
 
 
@@ -293,14 +291,14 @@ def _assemble_newton(analysis, fixed_syms, free, starts=48, seed=1):
         x = np.array([rng.uniform(-np.pi, np.pi) if kinds[v] == "angle" else rng.uniform(0.2, 3.0) for v in free])
         for _ in range(60):
             r = np.array(f(*x), dtype=float)
-            if np.max(np.abs(r)) < 1e-13:
+            if np.max(np.abs(r)) < tolerances.NEWTON_CONVERGED:
                 break
             try:
                 step = np.linalg.lstsq(np.array(J(*x), dtype=float), -r, rcond=None)[0]
             except np.linalg.LinAlgError:
                 break
-            x = x + step * min(1.0, 1.0 / max(1e-12, np.max(np.abs(step))))
-        if np.max(np.abs(np.array(f(*x), dtype=float))) > 1e-10:
+            x = x + step * min(1.0, 1.0 / max(tolerances.NEWTON_STEP_FLOOR, np.max(np.abs(step))))
+        if np.max(np.abs(np.array(f(*x), dtype=float))) > tolerances.NEWTON_ACCEPT:
             continue
         x = np.array([np.angle(np.exp(1j * xi)) if kinds[v] == "angle" else xi for xi, v in zip(x, free)])
         if not any(_same(x, y, free, kinds) for y in found):
@@ -310,7 +308,7 @@ def _assemble_newton(analysis, fixed_syms, free, starts=48, seed=1):
     return sorted(out, key=lambda c: tuple(c[v.name] for v in free))
 
 
-def _same(x, y, free, kinds, tol=1e-6):
+def _same(x, y, free, kinds, tol=tolerances.SAME_POINT):
     for a, b, v in zip(x, y, free):
         d = abs(np.angle(np.exp(1j * (a - b)))) if kinds[v] == "angle" else abs(a - b)
         if d > tol * max(1.0, abs(a)):

@@ -14,13 +14,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import tolerances
 from ..errors import DegenerateLegError, NotSingularError
 from .numeric import complement_basis, relative_rank_gap
 
 __all__ = ["Twist", "twist_at", "wrench_matrix", "embed", "leg_singularities", "constraint_gap"]
 
-#: Relative smallest singular value below which a configuration counts as singular.
-SINGULAR_TOL = 1e-7
+#: Relative smallest singular value below which a configuration counts as singular
+#: (an alias of :data:`gasing.tolerances.SINGULAR_TOL`).
+SINGULAR_TOL = tolerances.SINGULAR_TOL
 
 
 @dataclass(frozen=True)
@@ -66,13 +68,13 @@ def classify(screw6, scale=1.0):
     w, v = screw6[:3], screw6[3:]
     nw = np.linalg.norm(w)
     nv = np.linalg.norm(v)
-    if nw <= 1e-9 * max(nv, 1e-300):
+    if nw <= tolerances.TRANSLATION * max(nv, tolerances.TINY):
         d = v / nv
         return "translation", float("inf"), d, None
     pitch = float(w @ v / nw**2)
     point = np.cross(w, v) / nw**2
     d = w / nw
-    kind = "rotation" if abs(pitch) <= 1e-7 * max(scale, np.linalg.norm(point), 1.0) else "screw"
+    kind = "rotation" if abs(pitch) <= tolerances.ZERO_PITCH * max(scale, np.linalg.norm(point), 1.0) else "screw"
     return kind, (0.0 if kind == "rotation" else pitch), d, point
 
 
@@ -93,7 +95,7 @@ def leg_singularities(derivation, leg_screws):
         real = s[idx]
         if real.shape[0] and real.shape[0] <= real.shape[1] and relative_rank_gap(real) < SINGULAR_TOL:
             null = np.linalg.svd(real.T)[2][-1]
-            out.append((leg.name, [leg.names[idx[i]] for i in range(len(idx)) if abs(null[i]) > 1e-6]))
+            out.append((leg.name, [leg.names[idx[i]] for i in range(len(idx)) if abs(null[i]) > tolerances.NULL_SUPPORT]))
     return out
 
 
@@ -120,8 +122,8 @@ def constraint_gap(derivation, leg_screws):
 
 
 def _clean(x, scale):
-    """Round numerical noise (relative 1e-12) to zero, for display."""
-    return 0.0 if abs(x) <= 1e-12 * max(scale, 1.0) else x
+    """Round numerical noise (relative ``ROUNDOFF``) to zero, for display."""
+    return 0.0 if abs(x) <= tolerances.ROUNDOFF * max(scale, 1.0) else x
 
 
 def twist_at(derivation, leg_screws, config_text, tol=SINGULAR_TOL):
