@@ -25,6 +25,10 @@ __all__ = [
     "cofactor_vector",
     "dot",
     "dual_sign",
+    "joint_dual",
+    "PLANAR_COORDINATES",
+    "embed_planar",
+    "embed",
 ]
 
 
@@ -132,6 +136,29 @@ def cofactor_vector(rows, zero=0):
         m = det([[r[c] for c in cols] for r in rows], zero)
         out.append(m if k % 2 == 0 else -m)
     return tuple(out)
+
+
+def joint_dual(screws, k, zero=0):
+    """The paper's dual ``D_k = (∧_{i≠k} S_i) I^{-1}`` of screw ``k`` of a full set (Eq. 13):
+    the cofactor vector of the other screws, in their order."""
+    return cofactor_vector([s for i, s in enumerate(screws) if i != k], zero)
+
+
+#: Positions of a planar twist (ω_z; v_x, v_y) among the six coordinates (ω; v_O) of G6.
+PLANAR_COORDINATES = (2, 3, 4)
+
+
+def embed_planar(v, zero=0):
+    """A planar twist-space vector (ω_z; v_x, v_y) as 6 coordinates (0, 0, ω_z, v_x, v_y, 0)."""
+    out = [zero] * 6
+    for x, i in zip(v, PLANAR_COORDINATES):
+        out[i] = x
+    return tuple(out)
+
+
+def embed(v, n, zero=0):
+    """A twist-space vector of dimension ``n`` (6, or 3 for planar) as its 6 coordinates."""
+    return tuple(v) if n == 6 else embed_planar(v, zero)
 
 
 def dot(u, v, zero=0):

@@ -14,7 +14,6 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..algebra import exterior
-from ..singularity.derive import PLANAR_COORDINATES
 from ..singularity.legs import jacobi_sign
 from . import notation as tex
 from .equation import Equation
@@ -48,10 +47,7 @@ def _leg6(ring, leg):
     zero, one = ring.zero, ring.one
     screws = []
     for s in leg.screws:
-        out = [zero] * 6
-        for v, i in zip(s, PLANAR_COORDINATES):
-            out[i] = v
-        screws.append(tuple(out))
+        screws.append(exterior.embed_planar(s, zero))
     screws += [tuple(one if k == i else zero for k in range(6)) for i in _RESTRICTING]
     return _Leg6(tuple(leg.names), dict(zip(leg.names, leg.roles)), tuple(screws))
 
@@ -59,8 +55,7 @@ def _leg6(ring, leg):
 def _paper_dual(ring, leg6, name):
     """The paper's ``D_k = (S_1 ^ .. ^ S_{k-1} ^ S_{k+1} ^ .. ^ e126) I6^{-1}`` (Eqs. 13, 16)."""
     k = leg6.index(name)
-    rest = [s for i, s in enumerate(leg6.screws) if i != k]
-    return tuple(ring.reduce(x) for x in exterior.cofactor_vector(rest, ring.zero))
+    return tuple(ring.reduce(x) for x in exterior.joint_dual(leg6.screws, k, ring.zero))
 
 
 def _exprs(ring, v):
@@ -216,7 +211,7 @@ def _eq21(fb):
     """²S1 ^ ²S2 ^ ¹S2 = 0, the 3x3 determinant of the passive screws in span(e3, e4, e5)."""
     ring = fb.ring
     rows = [fb.leg2.screw(n) for n in fb.passive2] + [fb.leg1.screw(n) for n in fb.passive1]
-    value = ring.to_expr(ring.reduce(exterior.det([[r[i] for i in PLANAR_COORDINATES] for r in rows], ring.zero)))
+    value = ring.to_expr(ring.reduce(exterior.det([[r[i] for i in exterior.PLANAR_COORDINATES] for r in rows], ring.zero)))
     latex = rf"{tex.wedge(fb.passive2 + fb.passive1)} = {tex.join_terms([tex.term(value, 'e_{345}')])} = 0"
     return Equation("21", "the singularity condition in the passive joints only (D, C, B collinear)", latex,
                     value=value)

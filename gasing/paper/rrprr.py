@@ -58,8 +58,7 @@ class _RRPRR:
     def _paper_dual(self, name):
         """``D_k = (S_1 ^ .. ^ S_{k-1} ^ S_{k+1} ^ .. ^ S_6) I6^{-1}`` (Eqs. 12-13)."""
         k = self.index[name]
-        rest = [s for i, s in enumerate(self.screws) if i != k]
-        return tuple(self.ring.reduce(x) for x in exterior.cofactor_vector(rest, self.ring.zero))
+        return tuple(self.ring.reduce(x) for x in exterior.joint_dual(self.screws, k, self.ring.zero))
 
     def screw(self, name):
         return self.screws[self.index[name]]

@@ -502,9 +502,10 @@ class Analysis:
 
     def _g6(self, v):
         """A twist-space vector as its 6 G6 coefficients (planar ones embedded in e3, e4, e5)."""
+        from ..algebra import exterior
+
         ring = self._d.ring
-        v = [ring.to_expr(x) for x in v]
-        return tuple(v) if self.dimension == 6 else (0, 0, v[0], v[1], v[2], 0)
+        return exterior.embed([ring.to_expr(x) for x in v], self.dimension)
 
     def joint_names(self, leg):
         """Names of a leg's elementary screws, in order (dummies last)."""
@@ -520,8 +521,7 @@ class Analysis:
         ring = self._d.ring
         out = {}
         for k in leg_.actuated:
-            rest = [s for i, s in enumerate(leg_.screws) if i != k]
-            out[leg_.names[k]] = self._g6([ring.reduce(x) for x in exterior.cofactor_vector(rest, ring.zero)])
+            out[leg_.names[k]] = self._g6([ring.reduce(x) for x in exterior.joint_dual(leg_.screws, k, ring.zero)])
         return out
 
     def blade_of_nonfreedom(self, leg):

@@ -31,7 +31,6 @@ import math
 import random
 from dataclasses import dataclass, field
 
-import numpy as np
 import sympy as sp
 
 from .. import tolerances
@@ -41,12 +40,13 @@ from ..errors import DegenerateLegError, MechanismError
 from ..mechanism.kinematics import Kinematics, constant_angles
 from ..mechanism.model import Distance, Plane
 from .legs import LegSystem
+from .numeric import null_support, relative_rank_gap
 
 __all__ = ["Derivation", "derive", "PLANAR_COORDINATES", "SUBSPACE_COORDINATES", "split_content"]
 
 # Planar twists live in span(e3, e4, e5) = (ω_z; v_x, v_y) (DESIGN §2); spherical ones,
 # about the centre moved to the origin, in span(e1, e2, e3) = ω.
-PLANAR_COORDINATES = (2, 3, 4)
+PLANAR_COORDINATES = exterior.PLANAR_COORDINATES
 SUBSPACE_COORDINATES = {"planar": PLANAR_COORDINATES, "spherical": (0, 1, 2)}
 
 
@@ -145,18 +145,8 @@ def random_float_point(ring, rng):
 
 
 def _gap(rows):
-    """Relative smallest singular value of a float matrix (0 when rank-deficient)."""
-    if not rows:
-        return 1.0
-    m = np.array(rows, dtype=float)
-    sv = np.linalg.svd(m, compute_uv=False)
-    return float(sv[-1] / sv[0]) if sv[0] > 0 else 0.0
-
-
-def _null_support(rows, names):
-    m = np.array(rows, dtype=float)
-    v = np.linalg.svd(m.T)[2][-1]
-    return [n for n, x in zip(names, v) if abs(x) > tolerances.NULL_SUPPORT]
+    """Relative smallest singular value of a float matrix (1 for no rows: nothing depends)."""
+    return relative_rank_gap(rows) if rows else 1.0
 
 
 def _collect_radicals(mechanism, values):
@@ -275,7 +265,7 @@ def _check_legs(mechanism, ring, systems):
         real = [leg.screws[i] for i in real_idx]
         gaps = [_gap(_evaluate_rows(ring, real, pt)) for pt in points]
         if real and max(gaps) < _DEPENDENT:
-            involved = _null_support(_evaluate_rows(ring, real, points[0]), [leg.names[i] for i in real_idx])
+            involved = null_support(_evaluate_rows(ring, real, points[0]), [leg.names[i] for i in real_idx])
             raise DegenerateLegError(
                 f"leg {leg.name!r}: joint screws {', '.join(involved)} are linearly dependent in every "
                 "configuration; the leg's joints do not form a serial chain of independent axes",

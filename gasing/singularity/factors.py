@@ -25,7 +25,7 @@ import numpy as np
 import sympy as sp
 
 from .. import tolerances
-from .numeric import real_roots, relative_rank_gap
+from .numeric import null_support, real_roots, relative_rank_gap
 
 __all__ = ["Factor", "factorise", "normalise", "sample_zero_set"]
 
@@ -215,8 +215,7 @@ def _dependent_joints(derivation, evaluator, leg_index, points):
         vals = [pt[i] for i in range(derivation.ring.ring.ngens)]
         m = np.array(f(*vals), dtype=float)[idx]
         if m.shape[0] <= m.shape[1] and relative_rank_gap(m) < tolerances.LEG_DEPENDENT:
-            v = np.linalg.svd(m.T)[2][-1]
-            names |= {leg.names[idx[i]] for i in range(len(idx)) if abs(v[i]) > tolerances.NULL_SUPPORT}
+            names |= set(null_support(m, [leg.names[i] for i in idx]))
     return sorted(names)
 
 

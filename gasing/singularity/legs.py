@@ -70,13 +70,7 @@ class LegSystem:
 
 def duals(screws, zero=0):
     """The paper's duals ``D_k`` of every joint of a full leg (Eq. 13), as coordinate tuples."""
-    n = len(screws)
-    out = []
-    for k in range(n):
-        rest = [screws[i] for i in range(n) if i != k]
-        # (∧ rest) I^{-1}: cofactor vector of the other N-1 screws, in their order
-        out.append(exterior.cofactor_vector(rest, zero))
-    return out
+    return [exterior.joint_dual(screws, k, zero) for k in range(len(screws))]
 
 
 def joint_rates(screws, twist):

@@ -14,7 +14,7 @@ from .. import tolerances
 from ..algebra.ring import evaluate_float
 from ..errors import ConfigurationError
 
-__all__ = ["Evaluator", "relative_rank_gap", "real_roots"]
+__all__ = ["Evaluator", "relative_rank_gap", "null_support", "complement_basis", "real_roots"]
 
 
 class Evaluator:
@@ -84,6 +84,13 @@ def relative_rank_gap(matrix):
     if s.size == 0 or s[0] == 0:
         return 0.0
     return float(s[-1] / s[0])
+
+
+def null_support(rows, names, tol=tolerances.NULL_SUPPORT):
+    """The names of the rows that take part in their (near) dependency: where the unit
+    combination of rows with the smallest singular value has a component above ``tol``."""
+    v = np.linalg.svd(np.asarray(rows, dtype=float).T)[2][-1]
+    return [n for n, x in zip(names, v) if abs(x) > tol]
 
 
 def complement_basis(rows, tol=tolerances.COMPLEMENT_RANK):

@@ -16,7 +16,8 @@ import numpy as np
 
 from .. import tolerances
 from ..errors import DegenerateLegError, NotSingularError
-from .numeric import complement_basis, relative_rank_gap
+from ..algebra import exterior
+from .numeric import complement_basis, null_support, relative_rank_gap
 
 __all__ = ["Twist", "twist_at", "wrench_matrix", "embed", "leg_singularities", "constraint_gap"]
 
@@ -55,7 +56,7 @@ def embed(t, n):
     t = np.asarray(t, dtype=float)
     if n == 6:
         return t
-    return np.array([0.0, 0.0, t[0], t[1], t[2], 0.0])
+    return np.array(exterior.embed_planar(t, 0.0))
 
 
 def _normalise_sign(vec, lead):
@@ -94,8 +95,7 @@ def leg_singularities(derivation, leg_screws):
         idx = leg.indices("active", "passive")
         real = s[idx]
         if real.shape[0] and real.shape[0] <= real.shape[1] and relative_rank_gap(real) < SINGULAR_TOL:
-            null = np.linalg.svd(real.T)[2][-1]
-            out.append((leg.name, [leg.names[idx[i]] for i in range(len(idx)) if abs(null[i]) > tolerances.NULL_SUPPORT]))
+            out.append((leg.name, null_support(real, [leg.names[i] for i in idx])))
     return out
 
 

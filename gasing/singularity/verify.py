@@ -46,11 +46,7 @@ def _exact_rows(analysis, rows, point):
 
 def _paper_duals(screws, positions):
     """``D_k = (∧_{i≠k} S_i) I^{-1}`` for the given positions (Eq. 13), exact."""
-    out = []
-    for k in positions:
-        rest = [s for i, s in enumerate(screws) if i != k]
-        out.append(tuple(sp.expand(x) for x in exterior.cofactor_vector(rest, sp.Integer(0))))
-    return out
+    return [tuple(sp.expand(x) for x in exterior.joint_dual(screws, k, sp.Integer(0))) for k in positions]
 
 
 def literal_condition(analysis, point, method="galgebra"):
@@ -75,7 +71,7 @@ def literal_condition(analysis, point, method="galgebra"):
         return sp.expand(exterior.det([list(v) for v in duals], sp.Integer(0)))
     from ..algebra import g6 as G
 
-    vecs = [G.vector(_embed(v, n)) for v in duals]
+    vecs = [G.vector(exterior.embed(v, n)) for v in duals]
     blade = G.wedge(*vecs)
     if n == 6:
         return sp.expand(G.pseudoscalar_coefficient(blade))
@@ -84,17 +80,11 @@ def literal_condition(analysis, point, method="galgebra"):
     return sp.expand(g6().coefficient(blade, 3, 4, 5))
 
 
-def _embed(v, n):
-    if n == 6:
-        return tuple(v)
-    return (0, 0, v[0], v[1], v[2], 0)
-
-
 def _galgebra_duals(screws, positions, n):
     """Eq. (13) with galgebra: ``(∧_{i≠k} S_i) I6^{-1}``; planar legs get e126 appended (Eq. 16)."""
     from ..algebra import g6 as G
 
-    vecs = [G.vector(_embed(s, n)) for s in screws]
+    vecs = [G.vector(exterior.embed(s, n)) for s in screws]
     extra = [] if n == 6 else [G.restricting_subspace()]
     out = []
     for k in positions:
