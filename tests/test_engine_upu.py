@@ -137,7 +137,7 @@ def test_three_upu_with_leg1_as_the_chain_has_the_same_singular_set(upu):
 
     def g(q):  # the ring's own numeric evaluation (a 20 000-term polynomial is past lambdify)
         cfg = {chain.symbol(n): v for n, v in zip(names, q)}
-        return chain._condition(*chain._evaluator.generator_values(cfg))
+        return chain.condition_element(*chain.evaluator.generator_values(cfg))
 
     scale_f = abs(f(0.1, 0.2, 1.3))
     scale_g = abs(g(_chain_config(0.1, 0.2, 1.3)))
@@ -145,7 +145,7 @@ def test_three_upu_with_leg1_as_the_chain_has_the_same_singular_set(upu):
         for r, zero in ((2 * (A - B), True), (0.7, False)):
             q = (r * np.cos(t), r * np.sin(t), 1.3)
             c = _chain_config(*q)
-            vals = chain._evaluator.generator_values({chain.symbol(n): v for n, v in zip(names, c)})
+            vals = chain.evaluator.generator_values({chain.symbol(n): v for n, v in zip(names, c)})
             assert max(abs(p(*vals)) for _, p in chain.derivation.closures) < 1e-9  # on the closures
             if zero:
                 assert abs(f(*q)) < 1e-12 * scale_f and abs(g(c)) < 1e-9 * scale_g

@@ -107,7 +107,7 @@ def paper_sign(an):
 def test_sps_duals_are_the_lines_along_the_legs(rrprr_numeric):
     """ʲD = ʲC~: the polar of each SPS dual is the force line from base to platform point."""
     d = rrprr_numeric.derivation
-    f = rrprr_numeric._evaluator
+    f = rrprr_numeric.evaluator
     rng = np.random.default_rng(3)
     for _ in range(5):
         q = rng.uniform(-1, 1, 5) + np.array([0, 0, 1.5, 0, 0])

@@ -57,7 +57,7 @@ def test_zero_set_matches_independent_svd(rps):
             fixed[list(ring.gen_symbols).index(sp.Symbol(f"sin_{name}"))] = np.sin(v)
         for k in ring.radicals:
             fixed[list(ring.gen_symbols).index(sp.Symbol(f"sqrt_{k}"))] = np.sqrt(k)
-        for root in univariate_in(ring, rps._condition, d1, fixed):
+        for root in univariate_in(ring, rps.condition_element, d1, fixed):
             cfg = dict(zip(NAMES, q))
             cfg["d1"] = root
             assert ind.wrench_gap(ind.three_rps_passive(*[cfg[n] for n in NAMES])) < 1e-8

@@ -333,42 +333,42 @@ class TrigRing:
         # FLINT's own generator names are ASCII (g0, g1, ...): a variable may be any identifier
         self._flint_names = tuple(f"g{k}" for k in range(len(names)))
         self.ctx = flint.fmpq_mpoly_ctx.get(self._flint_names if names else ("_unused",), "lex")
-        self._nvars = self.ctx.nvars()
         self.gens = tuple(Poly(g, self) for g in self.ctx.gens())[: self.ngens]
         self._index = {}
         self.gen_symbols = tuple(sp.Symbol(n) for n in names)
         gens = self.gens
         i = 0
         self.cos, self.sin = {}, {}
-        self._trig_pairs = []
+        # generator indices (cos, sin) of each angle, (index, k) of each √k, (cos, sin) of each constant angle
+        self.trig_pairs = []
         for th in self.angles:
             self.cos[th], self.sin[th] = gens[i], gens[i + 1]
-            self._trig_pairs.append((i, i + 1))
+            self.trig_pairs.append((i, i + 1))
             i += 2
         self.gen = {}
         for v in self.lengths + self.parameters:
             self.gen[v] = gens[i]
             i += 1
         self.radical = {}
-        self._radical_index = []
+        self.radical_index = []
         for k in self.radicals:
             self.radical[k] = gens[i]
-            self._radical_index.append((i, k))
+            self.radical_index.append((i, k))
             i += 1
         self.constant_cos, self.constant_sin = {}, {}
-        self._constant_pairs = []
+        self.constant_pairs = []
         for a in self.constants:
             self.constant_cos[a], self.constant_sin[a] = gens[i], gens[i + 1]
-            self._constant_pairs.append((i, i + 1))
+            self.constant_pairs.append((i, i + 1))
             i += 2
         for k, g in enumerate(gens):
             self._index[names[k]] = k
         # the relations of the normal form, leading monomials c² and r²
         self._relations = []
-        for ic, is_ in self._trig_pairs + self._constant_pairs:
+        for ic, is_ in self.trig_pairs + self.constant_pairs:
             c, s = gens[ic].p, gens[is_].p
             self._relations.append((ic, c * c + s * s - 1))
-        for ir, k in self._radical_index:
+        for ir, k in self.radical_index:
             r = gens[ir].p
             self._relations.append((ir, r * r - k))
         # sympy-side names of the generators (used to parse expressions)
@@ -452,9 +452,6 @@ class TrigRing:
 
     def ground(self, q):
         return Poly(self.ctx.constant(_fmpq(q)), self)
-
-    def wrap(self, p):
-        return Poly(p, self)
 
     def from_expr(self, expr, where="expression"):
         """Convert a sympy expression (polynomial in sin/cos of the angles, the

@@ -34,7 +34,7 @@ def compute():
     from . import pga
 
     rot_syms, rot_line, rot_point = pga.rotation_action()
-    tr_syms, tr_line, tr_point, tr_offset = pga.translation_action()
+    tr_syms, tr_line, _, tr_offset = pga.translation_action()
 
     def entry(e, syms):
         return [(tuple(int(x) for x in m), (int(sp.Rational(c).p), int(sp.Rational(c).q)))

@@ -158,11 +158,6 @@ class Joint:
         if self.kind in ("U", "S") and self.role != "passive":
             raise MechanismError(f"{where}: a {self.kind} joint can only be passive")
 
-    @property
-    def mobility(self):
-        """Number of elementary screws (1 for R and P, 2 for U, 3 for S)."""
-        return {"R": 1, "P": 1, "U": 2, "S": 3}[self.kind]
-
 
 @dataclass(frozen=True)
 class Revolute:

@@ -182,6 +182,17 @@ class Analysis:
             )
         return self._d.ring.to_expr(self._condition)
 
+    @property
+    def condition_element(self):
+        """The essential condition as an element of the derivation's ring (what the solver
+        works on), or ``None`` for redundant actuation without a single polynomial."""
+        return self._condition
+
+    @property
+    def evaluator(self):
+        """The numeric evaluator (:class:`~gasing.singularity.numeric.Evaluator`) of the derivation."""
+        return self._evaluator
+
     @functools.cached_property
     def conditions(self):
         """The polynomials that vanish together exactly at the singularities: ``[condition]``,

@@ -237,7 +237,8 @@ def _leg_systems(mechanism, ring, kin):
     return systems
 
 
-def _evaluate_rows(ring, rows, point):
+def evaluate_rows(ring, rows, point):
+    """Float values of a matrix of ring elements at a point (generator index -> float)."""
     return [[float_value(ring, x, point) for x in r] for r in rows]
 
 
@@ -263,16 +264,16 @@ def _check_legs(mechanism, ring, systems):
             )
         real_idx = leg.indices("active", "passive")
         real = [leg.screws[i] for i in real_idx]
-        gaps = [_gap(_evaluate_rows(ring, real, pt)) for pt in points]
+        gaps = [_gap(evaluate_rows(ring, real, pt)) for pt in points]
         if real and max(gaps) < _DEPENDENT:
-            involved = null_support(_evaluate_rows(ring, real, points[0]), [leg.names[i] for i in real_idx])
+            involved = null_support(evaluate_rows(ring, real, points[0]), [leg.names[i] for i in real_idx])
             raise DegenerateLegError(
                 f"leg {leg.name!r}: joint screws {', '.join(involved)} are linearly dependent in every "
                 "configuration; the leg's joints do not form a serial chain of independent axes",
                 leg=leg.name,
                 joints=involved,
             )
-        if max(_gap(_evaluate_rows(ring, leg.screws, pt)) for pt in points) < _DEPENDENT:
+        if max(_gap(evaluate_rows(ring, leg.screws, pt)) for pt in points) < _DEPENDENT:
             dummies = [leg.names[i] for i in leg.indices("dummy")]
             raise DegenerateLegError(
                 f"leg {leg.name!r}: dummy screw(s) {', '.join(dummies)} depend on the leg's joints; "
@@ -284,7 +285,7 @@ def _check_legs(mechanism, ring, systems):
         while len(leg.screws) < n:
             candidate = tuple(ring.one if i == k else zero for i in range(n))
             trial = leg.screws + [candidate]
-            if _gap(_evaluate_rows(ring, trial, points[0])) > tolerances.INDEPENDENT_DUMMY:
+            if _gap(evaluate_rows(ring, trial, points[0])) > tolerances.INDEPENDENT_DUMMY:
                 leg.screws.append(candidate)
                 leg.names.append(f"{leg.name}Sd{leg.auto_dummies + 1}")
                 leg.roles.append("dummy")
@@ -344,7 +345,7 @@ def split_content(ring, blade):
         return blade, ring.one
     g = g * (1 / g.LC)
     blade = {k: v.exquo(g) for k, v in blade.items()}
-    for ic, is_ in ring._trig_pairs:
+    for ic, is_ in ring.trig_pairs:
         while True:
             divided = {}
             for k, v in blade.items():
@@ -416,7 +417,7 @@ def _leg_blade(mechanism, ring, kin, values, leg_system, roles=("passive",)):
     return out, aux.substitute(g, ring, world)
 
 
-def _primitive_complement(mechanism, ring, kin, values, leg_system, roles=("passive",)):
+def primitive_complement(mechanism, ring, kin, values, leg_system, roles=("passive",)):
     """The leg's blade ``(∧ S_i) I^{-1}`` split as ``g_j · C_j`` (content × primitive part).
 
     The same for every leg: the gcd of the blade's coordinates (and the cosines the
@@ -489,7 +490,7 @@ def reduced_condition(mechanism, ring, kin, values, systems):
     base = max(range(len(systems)), key=lambda j: (a[j], -j))
     contents, leg_duals, blades = {}, {}, []
     for j, leg in enumerate(systems):
-        c, g = _primitive_complement(mechanism, ring, kin, values, leg)
+        c, g = primitive_complement(mechanism, ring, kin, values, leg)
         contents[j] = g
         blades.append(c)
         if a[j] == 1:
@@ -513,7 +514,7 @@ def constraint_blade(mechanism, ring, kin, values, systems):
         if not leg.indices("dummy"):
             continue
         any_dummy = True
-        c, h = _primitive_complement(mechanism, ring, kin, values, leg, roles=("active", "passive"))
+        c, h = primitive_complement(mechanism, ring, kin, values, leg, roles=("active", "passive"))
         contents[j] = h
         blade = {k: ring.reduce(v) for k, v in exterior.wedge(blade, c).items()}
     if not any_dummy:
@@ -595,19 +596,3 @@ def derive(mechanism, numeric=False):
         conditions=conditions if conditions else [reduced],
         redundancy=redundancy,
     )
-
-
-def derive_reduced(mechanism, numeric=False):
-    """The reduced condition alone (a ring element), for like-for-like benchmarks.
-
-    Everything :func:`derive` does up to the wedge of the legs' primitive blades of
-    non-freedom — ring, screws, leg checks, contents — and nothing after it (no constraint
-    blade, closures, parametrisation, factoring or classification). Compare it with a
-    hand-written determinant plus reduction by c² + s² = 1 of the same matrix; the result is
-    that determinant divided by the legs' contents (``ring.to_expr`` gives the expression).
-    """
-    ring, values = build_ring(mechanism, numeric)
-    kin = Kinematics(mechanism, ring, values)
-    systems = _leg_systems(mechanism, ring, kin)
-    _check_legs(mechanism, ring, systems)
-    return reduced_condition(mechanism, ring, kin, values, systems)[0]

@@ -27,7 +27,7 @@ import sympy as sp
 from .. import tolerances
 from .numeric import null_support, real_roots, relative_rank_gap
 
-__all__ = ["Factor", "factorise", "normalise", "sample_zero_set"]
+__all__ = ["Factor", "factorise", "normalise", "sample_zero_set", "generator_kinds"]
 
 
 class Factor:
@@ -81,7 +81,7 @@ def normalise(ring, p):
     return p
 
 
-def _generator_kinds(ring):
+def generator_kinds(ring):
     """Map generator index -> ('angle', θ) | ('length', v) | ('param', p) | ('radical', k)."""
     kinds = {}
     i = 0
@@ -133,7 +133,7 @@ def partial_evaluate(ring, p, fixed):
 def univariate_in(ring, p, var, fixed_values):
     """Real roots of ``p`` in one variable (angle: radians in (-π, π]; length: reals),
     with every other generator fixed to the floats in ``fixed_values`` (index -> value)."""
-    kinds = _generator_kinds(ring)
+    kinds = generator_kinds(ring)
     idx = [i for i, k in kinds.items() if k[1] == var]
     free, terms = partial_evaluate(ring, p, {i: v for i, v in fixed_values.items() if i not in idx})
     if len(idx) == 1:  # a length: ordinary polynomial
@@ -161,7 +161,7 @@ def univariate_in(ring, p, var, fixed_values):
 
 def sample_zero_set(ring, p, values, count=4, seed=7):
     """Up to ``count`` real points on ``p = 0``: (index -> float) generator assignments."""
-    kinds = _generator_kinds(ring)
+    kinds = generator_kinds(ring)
     used = _used(p)
     rng = random.Random(seed)
     var_gens = [i for i in used if kinds[i][0] in ("angle", "length")]
@@ -226,31 +226,6 @@ def _leg_meaning(derivation, evaluator, leg_index, f, note=""):
     return f"leg {derivation.legs[leg_index].name} singular ({what}){note}"
 
 
-def leg_factors(derivation, evaluator):
-    """The legs' own degeneracies: factors of each leg's passive-blade content g_j.
-
-    Every leg alike: g_j was split off the leg's blade of non-freedom before the reduced
-    condition was formed. Legs without active or dummy joints (a pose chain of passive
-    joints) are parametrisations, not legs, and are left out. Returns
-    ``[(leg index, poly, multiplicity)]``.
-    """
-    ring = derivation.ring
-    kinds = _generator_kinds(ring)
-    out = []
-    for j in sorted(derivation.contents):
-        if not derivation.legs[j].actuated:
-            continue
-        g = derivation.contents[j]
-        if g is None or g.is_ground:
-            continue
-        _, pairs = factor_normal_form(ring, g)
-        for f, m in pairs:
-            if {kinds[i][0] for i in _used(f)} <= _NUMBERS | {"param"}:
-                continue
-            out.append((j, normalise(ring, f), m))
-    return out
-
-
 def _extract_cosines(ring, p, factors):
     """Split off the factors cos θ that the normal form hides.
 
@@ -260,7 +235,7 @@ def _extract_cosines(ring, p, factors):
     are found by the ordinary factorisation.) Typical source: two axes of a leg aligning,
     like the gimbal lock of a sphere modelled as three revolutes.
     """
-    for ic, is_ in ring._trig_pairs:
+    for ic, is_ in ring.trig_pairs:
         c, s = ring.gens[ic], ring.gens[is_]
         while p and p.degree(c) == 1 or (p and p.degree(c) == 0 and p.degree(s) >= 2):
             a, b = p.coeff_wrt(c, 1), p.coeff_wrt(c, 0)
@@ -284,7 +259,7 @@ def factor_normal_form(ring, p):
     left to factor. A gcd is far cheaper than multivariate factorisation (Wang);
     what is left without a linear generator goes to sympy's ``factor_list``.
     """
-    linear = [i for i, j in ring._trig_pairs + ring._constant_pairs] + [i for i, _ in ring._radical_index]
+    linear = [i for i, j in ring.trig_pairs + ring.constant_pairs] + [i for i, _ in ring.radical_index]
     factors = []
     const = ring.one.LC
 
@@ -335,7 +310,7 @@ def factorise(derivation, evaluator):
     Returns ``(factors, essential polys [(f, m)])``.
     """
     ring = derivation.ring
-    kinds = _generator_kinds(ring)
+    kinds = generator_kinds(ring)
     entries = []  # (poly, multiplicity, kind, leg index or None)
     numbers = ring.one  # the numeric part: rational constants and factors of radicals
     leg_polys = {}

@@ -62,11 +62,6 @@ class LegSystem:
         """Positions of the active and dummy joints: the duals of Eq. (15)."""
         return self.indices("active", "dummy")
 
-    @property
-    def real(self):
-        """Screws of the real (non-dummy) joints."""
-        return [self.screws[i] for i in self.indices("active", "passive")]
-
 
 def duals(screws, zero=0):
     """The paper's duals ``D_k`` of every joint of a full leg (Eq. 13), as coordinate tuples."""

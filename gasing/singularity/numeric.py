@@ -20,13 +20,11 @@ __all__ = ["Evaluator", "relative_rank_gap", "null_support", "complement_basis",
 class Evaluator:
     """Numeric generator values and fast evaluation of ring elements for one derivation."""
 
-    def __init__(self, derivation, parameters=None):
+    def __init__(self, derivation):
         self.d = derivation
         ring = derivation.ring
         self.ring = ring
         self.parameters = dict(derivation.mechanism.parameters)
-        for k, v in (parameters or {}).items():
-            self.parameters[k] = v
         self._cache = {}
 
     def generator_values(self, config):

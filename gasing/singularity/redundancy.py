@@ -49,13 +49,13 @@ def contraction(blade, rows, n):
 
 def _generic_rank(mechanism, ring, systems, roles):
     """Rank of the span of the legs' complements of the screws of ``roles`` at a random point."""
-    from .derive import _evaluate_rows, random_float_point
+    from .derive import evaluate_rows, random_float_point
 
     rng = random.Random(31)
     pt = random_float_point(ring, rng)
     rows = []
     for leg in systems:
-        screws = np.array(_evaluate_rows(ring, [leg.screws[i] for i in leg.indices(*roles)], pt), dtype=float)
+        screws = np.array(evaluate_rows(ring, [leg.screws[i] for i in leg.indices(*roles)], pt), dtype=float)
         basis = complement_basis(screws) if screws.size else np.eye(mechanism.dimension)
         rows += list(basis)
     if not rows:
@@ -70,12 +70,12 @@ def _grade(blade):
 
 def redundant_conditions(mechanism, ring, kin, values, systems):
     """``(reduced, base, contents, leg_duals, conditions, redundancy)`` for T > N duals."""
-    from .derive import _primitive_complement
+    from .derive import primitive_complement
 
     n = mechanism.dimension
     contents, blades, leg_duals = {}, [], {}
     for j, leg in enumerate(systems):
-        c, g = _primitive_complement(mechanism, ring, kin, values, leg)
+        c, g = primitive_complement(mechanism, ring, kin, values, leg)
         contents[j] = g
         blades.append(c)
         if len(leg.actuated) == 1:

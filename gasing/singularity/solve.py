@@ -16,7 +16,7 @@ import sympy as sp
 
 from .. import tolerances
 from ..errors import ConfigurationError, DegenerateLegError
-from .factors import _generator_kinds, univariate_in
+from .factors import generator_kinds, univariate_in
 
 __all__ = ["Roots", "solve", "solve_exact", "assemble"]
 
@@ -46,14 +46,14 @@ class Roots(list):
         self.rejected = list(rejected)
 
 def _index(ring, var):
-    kinds = _generator_kinds(ring)
+    kinds = generator_kinds(ring)
     return [i for i, k in kinds.items() if k[1] == var]
 
 
 def _fixed_generators(analysis, fixed):
     """Generator index -> float for the fixed variables, parameters and radicals."""
     ring = analysis.derivation.ring
-    kinds = _generator_kinds(ring)
+    kinds = generator_kinds(ring)
     out = {}
     for i, (kind, sym) in kinds.items():
         if kind == "radical":
@@ -109,7 +109,7 @@ def solve(analysis, variable, fixed=None):
             f"{len(fixed_syms)} given"
         )
     values = _fixed_generators(analysis, fixed_syms)
-    condition = analysis._condition
+    condition = analysis.condition_element
     candidates = []
     if not closures:
         for r in univariate_in(ring, condition, target, values):
@@ -185,7 +185,7 @@ def _real_poly_roots(poly):
 
 def _bivariate(ring, p, a, b, values, ta, tb):
     """``p`` as a sympy expression in (ta, tb): half-angle tangents for angles."""
-    kinds = _generator_kinds(ring)
+    kinds = generator_kinds(ring)
     ia, ib = _index(ring, a), _index(ring, b)
     deg = {}
     for idx in (ia, ib):
@@ -226,7 +226,7 @@ def solve_exact(analysis, variable):
         )
     ring = analysis.derivation.ring
     x = ring.gen[target]
-    p = analysis._condition
+    p = analysis.condition_element
     degree = p.degree(x)
     if degree < 1:
         raise ConfigurationError(f"solve_exact: the condition does not depend on {target}")
