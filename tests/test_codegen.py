@@ -191,6 +191,7 @@ print(" ".join(out))
 """
 
 
+@pytest.mark.slow
 def test_byte_identical_whatever_the_hash_seed():
     script = _HASH_SCRIPT.format(path=str(DERIVATIONS / "planar_3rrr.toml"))
     digests = set()
@@ -268,12 +269,15 @@ def test_header_names_versions_and_source(analyses):
     p = codegen.plan(analyses["four_bar"])
     text = codegen.python_source(p, "somewhere/four_bar.toml", "gasing derive four_bar --format python")
     first = text.splitlines()[:2]
-    assert gasing.__version__ in first[0] and sp.__version__ in first[0] and "somewhere/four_bar.toml" in first[0]
+    assert gasing.__version__ in first[0] and "somewhere/four_bar.toml" in first[0]
     assert "gasing derive four_bar --format python" in first[1]
     c = codegen.c_source(p, "somewhere/four_bar.toml", "gasing derive four_bar --format c")
-    assert gasing.__version__ in c.splitlines()[1] and sp.__version__ in c.splitlines()[1]
+    assert gasing.__version__ in c.splitlines()[1]
+    # the generator's version, not sympy's: the text is the same on every sympy pyproject allows
+    assert "sympy" not in first[0] and "sympy" not in c.splitlines()[1]
 
 
+@pytest.mark.slow
 def test_other_array_types_stay_lazy(analyses, modules):
     """dask arrays go through the plain ufunc expressions: the result is a dask array,
     computed only when asked, equal to the numpy result."""
