@@ -144,6 +144,7 @@ def test_random_configurations_agree(name):
 
 
 @pytest.mark.parametrize("name", params(NON_REDUNDANT, NEEDS_ENGINE))
+@pytest.mark.slow
 def test_slice_roots_agree(name):
     """Sign changes of gasing's condition along slices are singular for the independent
     model, and the independent model's zeros along the same slices are zeros of gasing's
@@ -206,6 +207,7 @@ def _factor_points(an, m, expr, limit=4):
 
 
 @pytest.mark.parametrize("name", params(ALL, NEEDS_ENGINE_FACTORS))
+@pytest.mark.slow
 def test_every_factor_means_what_its_kind_says(name):
     an, m = derived(name), model(name)
     checked = 0
@@ -232,6 +234,7 @@ def test_every_factor_means_what_its_kind_says(name):
 # -- the command line on a redundantly actuated mechanism ---------------------------------
 
 
+@pytest.mark.slow
 def test_cli_derives_and_checks_the_redundant_4rrr():
     """No single polynomial: text, json and latex list the polynomials that vanish together;
     ``check`` at the home pose (all four distal lines through the centre) reports singular,

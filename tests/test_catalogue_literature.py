@@ -86,6 +86,7 @@ def test_planar_3rrr_type_ii_is_the_distal_lines_concurrent():
 
 
 @needs_engine("planar_4rrr")
+@pytest.mark.slow
 def test_planar_4rrr_home_is_singular_and_a_three_leg_singularity_is_not():
     """Redundant actuation: singular only where all four distal lines are concurrent (the
     home pose, every line through the centre); where three of them meet but not the fourth

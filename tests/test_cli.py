@@ -104,6 +104,7 @@ def test_derive_c_header_compiles(tmp_path):
     assert subprocess.run([str(tmp_path / "t")]).returncode == 0  # Fig. 4a is singular
 
 
+@pytest.mark.slow
 def test_derive_latex_document_has_the_paper_equations_in_order(tmp_path):
     path = tmp_path / "fb.tex"
     code, _, _ = run("derive", "four_bar", "--format", "latex", "-o", str(path))
@@ -248,6 +249,7 @@ def test_progress_goes_to_stderr(monkeypatch):
     assert "deriving four_bar" in err
 
 
+@pytest.mark.slow
 def test_console_script():
     exe = shutil.which("gasing", path=str(Path(sys.executable).parent))
     if exe is None:

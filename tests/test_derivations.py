@@ -252,6 +252,7 @@ def three_rps():
     return gasing.analyze(spec.mechanism)
 
 
+@pytest.mark.slow
 def test_three_rps_condition_is_the_force_determinant(three_rps):
     robot = ThreeRPS()
     condition = three_rps.lambdify()

@@ -38,6 +38,7 @@ def reference():
 
 @given(st.sampled_from(sorted(PERMUTABLE)), st.randoms(use_true_random=False))
 @settings(max_examples=6, deadline=None)
+@pytest.mark.slow
 def test_permuting_the_legs_keeps_factors_and_zero_set(reference, name, rnd):
     make, numeric, sample = PERMUTABLE[name]
     base = make()

@@ -1,5 +1,6 @@
 """The python-flint ring against sympy's own polynomial arithmetic (issue #10, item 2)."""
 
+import pytest
 import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -27,6 +28,7 @@ def build(terms):
 
 @given(polys, polys)
 @settings(max_examples=40, deadline=None)
+@pytest.mark.slow
 def test_product_and_normal_form_agree_with_sympy(x, y):
     ex, px = build(x)
     ey, py = build(y)
@@ -40,6 +42,7 @@ def test_product_and_normal_form_agree_with_sympy(x, y):
 
 @given(polys, polys, polys)
 @settings(max_examples=25, deadline=None)
+@pytest.mark.slow
 def test_gcd_and_exact_division_agree_with_sympy(x, y, z):
     _, px = build(x)
     _, py = build(y)

@@ -69,6 +69,7 @@ def test_three_upu_leg_factors_make_the_legs_singular(upu):
     assert np.linalg.svd(passive(0.3, 0.2, 1.0)[0], compute_uv=False)[-1] > 1e-3
 
 
+@pytest.mark.slow
 def test_three_upu_derives_fast_in_a_fresh_process():
     code = (
         "import time; t = time.perf_counter(); import gasing; from gasing.mechanism.spec import read_spec; "

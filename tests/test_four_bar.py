@@ -45,6 +45,7 @@ def test_factors_name_their_meaning(four_bar):
     assert [f.expr for f in design] == [b]
 
 
+@pytest.mark.slow
 def test_eq15_literal_equals_scalar_times_reduced(four_bar):
     """Eq. (15) with galgebra = Π σ det^(a-1) · reduced at exact rational configurations."""
     checked = 0
@@ -126,6 +127,7 @@ def test_fig2_constraint_singular():
     assert an2.is_singular({"theta1": 0.0, "theta2": 0.0})
 
 
+@pytest.mark.slow
 def test_zero_set_matches_independent_svd_along_the_closure_curve(four_bar_numeric):
     """Along the closure curve the closed form vanishes exactly where the wrench matrix drops rank."""
     f = four_bar_numeric.lambdify("condition")

@@ -199,12 +199,14 @@ def read_or_error(text, source="fuzz.toml"):
 
 @FUZZ
 @given(mutated_documents())
+@pytest.mark.slow
 def test_mutated_specs_read_or_fail_cleanly(doc):
     read_or_error(toml_document(doc))
 
 
 @FUZZ
 @given(grammar_documents())
+@pytest.mark.slow
 def test_grammar_documents_read_or_fail_cleanly(doc):
     read_or_error(toml_document(doc))
 
@@ -307,6 +309,7 @@ def command_lines(draw, spec_file, output):
 @settings(max_examples=250, deadline=None, derandomize=True, database=None,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
 @given(data=st.data())
+@pytest.mark.slow
 def test_command_line_arguments_fail_cleanly(data, tmp_path_factory):
     directory = tmp_path_factory.mktemp("cli")
     spec_file = directory / "bad.toml"
@@ -328,6 +331,7 @@ def test_command_line_arguments_fail_cleanly(data, tmp_path_factory):
 @pytest.mark.usefixtures("no_derivation")
 @FUZZ
 @given(mutated_documents())
+@pytest.mark.slow
 def test_command_line_on_mutated_specs(tmp_path_factory, doc):
     directory = tmp_path_factory.mktemp("clispec")
     spec_file = directory / "m.toml"

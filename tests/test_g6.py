@@ -2,6 +2,7 @@
 
 import itertools
 
+import pytest
 import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -22,6 +23,7 @@ def test_pseudoscalar_squares_to_minus_one():
 
 @given(st.lists(vec6, min_size=5, max_size=5))
 @settings(max_examples=25, deadline=None)
+@pytest.mark.slow
 def test_cofactor_vector_is_the_dual_of_eq13(vs):
     dual = g6.coordinates(g6.dual(g6.wedge(*[g6.vector(v) for v in vs])))
     assert dual == exterior.cofactor_vector(vs)
@@ -32,6 +34,7 @@ def test_cofactor_vector_is_the_dual_of_eq13(vs):
 
 @given(st.integers(min_value=1, max_value=5), st.lists(vec6, min_size=5, max_size=5))
 @settings(max_examples=25, deadline=None)
+@pytest.mark.slow
 def test_complement_matches_galgebra_for_every_grade(k, vs):
     vs = vs[:k]
     blade = g6.wedge(*[g6.vector(v) for v in vs])
@@ -43,6 +46,7 @@ def test_complement_matches_galgebra_for_every_grade(k, vs):
 
 @given(st.lists(vec6, min_size=4, max_size=4))
 @settings(max_examples=20, deadline=None)
+@pytest.mark.slow
 def test_coordinate_wedge_matches_galgebra(vs):
     a = exterior.wedge_vectors(vs[:2])
     b = exterior.wedge_vectors(vs[2:])
@@ -60,6 +64,7 @@ def test_reciprocal_product_is_inner_with_polar(s, w):
 
 @given(st.lists(vec6, min_size=6, max_size=6))
 @settings(max_examples=20, deadline=None)
+@pytest.mark.slow
 def test_polar_of_a_dual_is_a_reciprocal_wrench_eq14(vs):
     ds = duals(vs)
     det = exterior.det([list(v) for v in vs])
@@ -81,6 +86,7 @@ def test_joint_rates_reproduce_the_twist_eq14(vs, rates):
 
 @given(st.lists(vec6, min_size=6, max_size=6), st.sets(st.integers(0, 5), min_size=1, max_size=4))
 @settings(max_examples=30, deadline=None)
+@pytest.mark.slow
 def test_jacobi_wedge_of_duals_eq18_eq26(vs, K):
     """D_K = σ det(S)^(|K|-1) (∧ S_rest) I^{-1}, checked with galgebra."""
     K = sorted(K)
@@ -96,6 +102,7 @@ def test_jacobi_wedge_of_duals_eq18_eq26(vs, K):
 
 @given(st.integers(2, 4), st.lists(vec6, min_size=4, max_size=4))
 @settings(max_examples=20, deadline=None)
+@pytest.mark.slow
 def test_factor_blade_reproduces_the_blade(k, vs):
     blade = g6.wedge(*[g6.vector(v) for v in vs[:k]])
     if not g6.blade_coefficients(blade, k):

@@ -1,6 +1,7 @@
 """Invariants (hypothesis): rigid motion of the whole mechanism, the dummy choice, scaling."""
 
 import numpy as np
+import pytest
 import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -85,6 +86,7 @@ def moved_rrprr(phi, t):
 
 @given(st.sampled_from(ANGLES), st.tuples(small, small, small))
 @settings(max_examples=4, deadline=None)
+@pytest.mark.slow
 def test_rigid_motion_of_the_5dof_keeps_the_condition(phi, t):
     ref = gasing.analyze(models.rrprr_3sps(), numeric=True)
     moved = gasing.analyze(moved_rrprr(phi, t), numeric=True)
@@ -94,6 +96,7 @@ def test_rigid_motion_of_the_5dof_keeps_the_condition(phi, t):
 
 @given(st.fractions(min_value="1/3", max_value=4, max_denominator=5).map(sp.Rational))
 @settings(max_examples=6, deadline=None)
+@pytest.mark.slow
 def test_scaling_all_lengths_scales_the_condition_homogeneously(k):
     an = gasing.analyze(models.rrprr_3sps())
     d3, r_b, r_p = (gasing.symbol(n) for n in ("d3", "r_b", "r_p"))

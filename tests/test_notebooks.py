@@ -9,6 +9,9 @@ from pathlib import Path
 import nbformat
 import pytest
 
+#: Executing the notebooks takes a kernel each: run in CI, not in the everyday loop.
+pytestmark = pytest.mark.slow
+
 NOTEBOOKS = Path(__file__).resolve().parent.parent / "notebooks"
 EQUATIONS = {
     "01_four_bar.ipynb": [str(n) for n in range(16, 23)],

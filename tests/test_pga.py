@@ -31,6 +31,7 @@ def test_point_is_trivector_of_eq3():
 
 @given(vec3, vec3)
 @settings(max_examples=20, deadline=None)
+@pytest.mark.slow
 def test_translator_moves_points_by_plus_a(x, a):
     moved = pga.sandwich(pga.translator(a), pga.point(x))
     assert pga.point_coordinates(moved) == tuple(xi + ai for xi, ai in zip(x, a))
@@ -51,6 +52,7 @@ def _rodrigues(n, c, s):
 
 @given(half_t, st.sampled_from([(1, 0, 0), (0, 1, 0), (0, 0, 1), (sp.Rational(3, 5), 0, sp.Rational(4, 5))]))
 @settings(max_examples=20, deadline=None)
+@pytest.mark.slow
 def test_rotation_action_matrices_match_rodrigues(t, n):
     """The galgebra-derived point matrix equals an independent rotation matrix."""
     syms, line_m, point_m = pga.rotation_action()
@@ -66,6 +68,7 @@ def test_rotation_action_matrices_match_rodrigues(t, n):
 
 @given(vec3, vec3, vec3)
 @settings(max_examples=20, deadline=None)
+@pytest.mark.slow
 def test_translation_of_a_line_adds_t_cross_u(u, r, t):
     L = pga.line(u, r)
     moved = pga.screw_coordinates(pga.sandwich(pga.translator(t), L))
@@ -85,6 +88,7 @@ UNIT_AXES = [(1, 0, 0), (0, 1, 0), (0, 0, 1), (sp.Rational(3, 5), sp.Rational(4,
 
 @given(half_t, st.sampled_from(UNIT_AXES), vec3, vec3)
 @settings(max_examples=15, deadline=None)
+@pytest.mark.slow
 def test_motors_preserve_plucker_condition_and_incidence(t, n, p, r):
     """Q = T R moves a line to a line (u·m = 0) that passes through the moved point."""
     c, s = unit_circle_point(t)
@@ -115,6 +119,7 @@ def test_half_angle_rewrite():
         pga.half_angle_to_full(ch**3, ch, sh, c, s)
 
 
+@pytest.mark.slow
 def test_galgebra_noise_never_reaches_stdout():
     code = (
         "import gasing\n"
@@ -129,6 +134,7 @@ def test_galgebra_noise_never_reaches_stdout():
 
 @given(half_t, st.sampled_from(UNIT_AXES), vec3, vec3)
 @settings(max_examples=10, deadline=None)
+@pytest.mark.slow
 def test_revolute_motor_fixes_its_axis_and_composition_is_the_product(t, n, p, x):
     c, s = unit_circle_point(t)
     th = sp.atan2(s, c)

@@ -48,6 +48,7 @@ def test_normal_form(rrprr):
     assert all(m[i] <= 1 for m in poly.monoms() for i in (0, 2, 4, 6))
 
 
+@pytest.mark.slow
 def test_eq15_literal_equals_scalar_times_eq27_at_20_rational_points(rrprr_numeric):
     checked = 0
     for pt in verify.rational_points(rrprr_numeric, 26):
@@ -69,6 +70,7 @@ def test_eq15_identity_with_symbolic_parameters(rrprr):
         assert sp.expand(verify.literal_condition(rrprr, pt, "cofactor") - s * r) == 0
 
 
+@pytest.mark.slow
 def test_eqs23_to_27(rrprr_numeric):
     eqs = paper.equations(rrprr_numeric)
     assert [e.number for e in eqs] == ["23", "24", "25", "26", "27"]
@@ -121,6 +123,7 @@ def test_sps_duals_are_the_lines_along_the_legs(rrprr_numeric):
             assert np.linalg.matrix_rank(np.vstack([wrench, line]), tol=1e-9) == 1
 
 
+@pytest.mark.slow
 def test_zero_set_matches_independent_svd(rrprr_numeric):
     f = rrprr_numeric.lambdify()
     rng = np.random.default_rng(0)
@@ -221,6 +224,7 @@ def test_leg_singularity_is_reported_not_returned(rrprr_numeric):
         rrprr_numeric.uncontrollable_twist(cfg(0.3, 0.2, 0.0, 0.1, 0.2))
 
 
+@pytest.mark.slow
 def test_condition_is_linear_in_d3_and_fig4a_is_where_both_coefficients_vanish(rrprr):
     roots, leading = rrprr.solve_exact("d3")
     assert len(roots) == 1
@@ -236,6 +240,7 @@ def test_condition_is_linear_in_d3_and_fig4a_is_where_both_coefficients_vanish(r
     assert float(root.subs(subs)) == pytest.approx(num, rel=1e-10)
 
 
+@pytest.mark.slow
 def test_dummy_scalar_relates_eq15_to_the_reduced_condition(rrprr_numeric):
     """dummy_scalar × reduced condition = Eq. (15) as galgebra wedges the six duals."""
     ring = rrprr_numeric.derivation.ring

@@ -27,6 +27,7 @@ def test_structure(rps):
     assert any(f.kind == "leg" and f.expr == gasing.symbol("d1") for f in rps.factors)
 
 
+@pytest.mark.slow
 def test_eq15_literal_equals_scalar_times_reduced(rps):
     checked = 0
     for i, pt in enumerate(verify.rational_points(rps, 12, seed=3)):
@@ -65,6 +66,7 @@ def test_zero_set_matches_independent_svd(rps):
     assert found >= 5
 
 
+@pytest.mark.slow
 def test_constraint_wrenches_are_forces_through_the_spheres_parallel_to_the_R_axes(rps):
     """Each RPS leg's constraint wrench (dual of its dummy) is that force, whatever the dummy."""
     modes = rps.assemble({"theta1": -0.5, "d1": 2.0, "phi3": 0.1})

@@ -50,6 +50,7 @@ EVIL = {
 
 
 @pytest.mark.parametrize("payload", list(EVIL))
+@pytest.mark.slow
 def test_hostile_descriptions_generate_inert_files(tmp_path, payload, monkeypatch):
     monkeypatch.chdir(tmp_path)
     spec = spec_with(tmp_path, "evil.toml", description=EVIL[payload])

@@ -185,6 +185,7 @@ def import_in_subprocess(directory, names):
 @settings(max_examples=8, deadline=None, derandomize=True, database=None,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
 @given(case=mechanisms())
+@pytest.mark.slow
 def test_generated_python_is_data_and_imports_run_nothing(case, tmp_path_factory):
     mechanism, source, command = case
     program = codegen.plan(gasing.analyze(mechanism))
@@ -310,6 +311,7 @@ def assert_header_defines_exactly(header_text, program, tmp_path):
 @settings(max_examples=10, deadline=None, derandomize=True, database=None,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
 @given(case=mechanisms())
+@pytest.mark.slow
 def test_c_header_compiles_and_defines_exactly_the_documented_names(case, tmp_path_factory):
     mechanism, source, command = case
     program = codegen.plan(gasing.analyze(mechanism))
@@ -323,6 +325,7 @@ def test_c_header_compiles_and_defines_exactly_the_documented_names(case, tmp_pa
 
 
 @needs_cc
+@pytest.mark.slow
 def test_the_issues_header_payloads(tmp_path):
     fb = gasing.models.four_bar()
     description = '*/ __attribute__((constructor)) static void f(void){ system("touch PWNED"); } /*'
@@ -412,6 +415,7 @@ def test_pdflatex_typesets_the_payloads_and_runs_nothing(tmp_path):
           suppress_health_check=[HealthCheck.too_slow])
 @given(name=st.one_of(st.text(_KEEP, max_size=12), st.sampled_from(["", "1x", "x y", "a,b", "x:3", "_x", "é", "x\n",
                                                                      "cos_theta2", "double", "lambda", "x}\\input{y"])))
+@pytest.mark.slow
 def test_any_name_generates_code_or_is_refused_by_name(name):
     """A variable with any name: a MechanismError naming it, or generated code that is data,
     or a CodegenError (LaTeX: a GasingError) naming it; never anything else."""
