@@ -8,10 +8,9 @@ import signal
 
 import numpy as np
 import sympy as sp
+from independent_catalogue import MODELS
 
 import gasing
-
-from independent_catalogue import MODELS
 
 #: Seconds one derivation may take inside the tests before it counts as a failure.
 DERIVE_LIMIT = 60

@@ -22,9 +22,8 @@ A model is a small object with
 
 from __future__ import annotations
 
-import numpy as np
-
 import independent as ind
+import numpy as np
 from independent import prismatic, revolute, rot, rot_axis
 
 S3 = np.sqrt(3.0)

@@ -22,11 +22,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import sympy as sp
+from catalogue_helpers import REGULAR, Slice, conditions_of, derived, function_of, model, slices
 
 import gasing
 from gasing.models import BUNDLED, CATALOGUE
-
-from catalogue_helpers import REGULAR, SINGULAR, Slice, conditions_of, derived, function_of, model, slices
 
 #: Mechanisms whose derivation needs an engine feature this branch does not have yet.
 NEEDS_ENGINE = {}

@@ -6,12 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import sympy as sp
-
-import gasing
-
 from catalogue_helpers import REGULAR, conditions_of, derived, function_of, model, slices
 from independent_catalogue import relative_sigma, unit
-
 from test_catalogue import NEEDS_ENGINE
 
 

@@ -99,7 +99,7 @@ def four_bar_from_the_rocker():
 
 def _crank_config(t1, branch):
     """θ1, θ2 of the paper's four-bar (a = b = c = 2, d = 3) and the points B, C, by plane geometry."""
-    A, D = np.zeros(2), np.array([3.0, 0.0])
+    D = np.array([3.0, 0.0])  # A is the origin
     B = 2 * np.array([np.cos(t1), np.sin(t1)])
     # C on both circles |C - B| = 2, |C - D| = 2
     m = (B + D) / 2

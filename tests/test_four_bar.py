@@ -1,5 +1,6 @@
 """Sec. 3.1 reproduced: the four-bar as a 1-dof planar parallel manipulator (Eqs. 16-22)."""
 
+import independent as ind
 import numpy as np
 import pytest
 import sympy as sp
@@ -7,8 +8,6 @@ import sympy as sp
 import gasing
 from gasing import paper
 from gasing.singularity import verify
-
-import independent as ind
 
 th1, th2 = gasing.symbol("theta1"), gasing.symbol("theta2")
 a, b, c, d = (gasing.symbol(n) for n in "abcd")

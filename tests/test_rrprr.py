@@ -1,5 +1,6 @@
 """Sec. 3.2 reproduced: the 5-dof RRPRR + 3 SPS manipulator (Eqs. 23-27, Fig. 4)."""
 
+import independent as ind
 import numpy as np
 import pytest
 import sympy as sp
@@ -10,8 +11,6 @@ import gasing
 from gasing import paper
 from gasing.singularity import verify
 from gasing.singularity.derive import exact_value
-
-import independent as ind
 
 NAMES = ("theta1", "theta2", "d3", "theta4", "theta5")
 th1, th2, d3, th4, th5 = (gasing.symbol(n) for n in NAMES)

@@ -2,11 +2,11 @@
 a reason, and the independent numpy model agrees with each verdict (the candidates are
 checked here, not only what solve() kept)."""
 
+import independent as ind
 import numpy as np
 import pytest
 
 import gasing
-import independent as ind
 
 NAMES = ("theta1", "theta2", "d3", "theta4", "theta5")
 

@@ -1,5 +1,6 @@
 """A mechanism the paper never saw: the 3-RPS, through the same engine (legs with two duals)."""
 
+import independent as ind
 import numpy as np
 import pytest
 import sympy as sp
@@ -7,8 +8,6 @@ import sympy as sp
 import gasing
 from gasing.singularity import verify
 from gasing.singularity.factors import univariate_in
-
-import independent as ind
 
 NAMES = ("theta1", "d1", "phi1", "phi2", "phi3")
 

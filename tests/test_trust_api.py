@@ -6,6 +6,7 @@ import re
 import warnings
 from pathlib import Path
 
+import independent
 import numpy as np
 import pytest
 import sympy as sp
@@ -13,8 +14,6 @@ import sympy as sp
 import gasing
 from gasing import models, paper
 from gasing.mechanism import Joint, Leg, Mechanism
-
-import independent
 
 DERIVATIONS = Path(__file__).resolve().parent.parent / "derivations"
 FIG4A = {"theta1": 0.0, "theta2": 0.0, "d3": 1.5, "theta4": 0.0, "theta5": 0.0}
@@ -141,7 +140,7 @@ def test_tolerances_are_in_the_open_unit_interval(rr, tol):
 
 def test_read_spec_names_a_file_that_is_not_utf8(tmp_path):
     path = tmp_path / "latin1.toml"
-    path.write_bytes('name = "Gosselin–Angeles"\ndescription = "é"\n'.encode("utf-8").replace(b"\xc3\xa9", b"\xe9"))
+    path.write_bytes('name = "Gosselin–Angeles"\ndescription = "é"\n'.encode().replace(b"\xc3\xa9", b"\xe9"))
     with pytest.raises(gasing.SpecError) as err:
         gasing.read_spec(path)
     assert str(err.value).startswith(f"{path}: not UTF-8 text (byte 0xe9 at offset ")

@@ -36,7 +36,7 @@ def spec_with(tmp_path, name, **fields):
             "\\" + ch if ch in '"\\' else f"\\u{ord(ch):04x}" if ord(ch) < 0x20 or ord(ch) == 0x7F else ch
             for ch in value
         ) + '"'
-        text = re.sub(rf"(?m)^{key} = .*$", lambda m: f"{key} = {toml}", text, count=1)
+        text = re.sub(rf"(?m)^{key} = .*$", lambda m, key=key, toml=toml: f"{key} = {toml}", text, count=1)
     path = tmp_path / name
     path.write_text(text, encoding="utf-8")
     return path

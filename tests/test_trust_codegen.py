@@ -293,7 +293,7 @@ def assert_header_defines_exactly(header_text, program, tmp_path):
                                cwd=tmp_path, capture_output=True, text=True)
         assert build.returncode == 0, build.stderr[-3000:]
 
-        def macros_of(name):
+        def macros_of(name, std=std):
             out = subprocess.run([CC, *std, "-dM", "-E", "-include", "math.h", "-include", "stddef.h", name], cwd=tmp_path,
                                  capture_output=True, text=True, check=True).stdout
             return {line.split()[1].split("(")[0] for line in out.splitlines() if line.startswith("#define ")}

@@ -122,7 +122,7 @@ def _coefficient(ga, mv, indices):
     return sp.expand(sign * coefs[position])
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def pga() -> PGA:
     """The degenerate algebra G(3,0,1), built once and silently."""
     from galgebra.ga import Ga
@@ -132,7 +132,7 @@ def pga() -> PGA:
     return PGA(ga, e0, e1, e2, e3)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def g6() -> G6:
     """The Euclidean algebra G6 of screws, built once and silently."""
     from galgebra.ga import Ga

@@ -230,7 +230,7 @@ def _action_matrices(q):
     return line_matrix, point_matrix, offset, weight
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def rotation_action():
     """Action of the rotor about a unit axis n through the origin, from galgebra.
 
@@ -250,7 +250,7 @@ def rotation_action():
     return (_N + (C, S)), line_m, point_m
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def translation_action():
     """Action of the translator by (a1, a2, a3), from galgebra.
 

@@ -361,7 +361,7 @@ class TrigRing:
             self.constant_cos[a], self.constant_sin[a] = gens[i], gens[i + 1]
             self.constant_pairs.append((i, i + 1))
             i += 2
-        for k, g in enumerate(gens):
+        for k in range(len(gens)):
             self._index[names[k]] = k
         # the relations of the normal form, leading monomials c² and r²
         self._relations = []

@@ -68,7 +68,7 @@ def render(tables):
     return "\n".join(lines) + "\n"
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def generic_terms():
     """The shipped tables with sympy coefficients, as ``sp.Poly(...).terms()`` gives them."""
     from . import _motor_tables as t

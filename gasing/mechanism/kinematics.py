@@ -53,7 +53,7 @@ def constant_angles(mechanism, values=None):
     return tuple(sorted(found, key=sp.default_sort_key))
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _generic_terms():
     """Poly term lists of the galgebra action matrices: shipped as data
     (:mod:`gasing.algebra.tables`, tested equal to what galgebra computes)."""

@@ -19,8 +19,7 @@ from collections.abc import Mapping
 import numpy as np
 import sympy as sp
 
-from .. import tolerances
-from .. import values
+from .. import tolerances, values
 from ..errors import (
     ArgumentTypeError,
     ConfigurationError,
@@ -32,9 +31,8 @@ from ..errors import (
 from ..export.escape import shorten
 from ..mechanism.model import Mechanism
 from .derive import derive
-from .factors import Factor, factorise, normalise
-from .numeric import Evaluator
-from .numeric import relative_rank_gap
+from .factors import factorise, normalise
+from .numeric import Evaluator, relative_rank_gap
 from .twist import SINGULAR_TOL, constraint_gap, leg_singularities, twist_at, wrench_matrix
 
 __all__ = ["analyze", "Analysis"]
@@ -60,7 +58,7 @@ def analyze(mechanism, numeric=False):
         if isinstance(mechanism, str):
             name = repr(mechanism) if len(mechanism) <= 40 else "name"
             hint = f"; for a bundled mechanism use gasing.models.bundled({name}), for a spec file gasing.read_spec(path).mechanism"
-        elif hasattr(mechanism, "mechanism") and isinstance(getattr(mechanism, "mechanism"), Mechanism):
+        elif hasattr(mechanism, "mechanism") and isinstance(mechanism.mechanism, Mechanism):
             hint = "; a spec's mechanism is spec.mechanism"
         else:
             hint = "; see gasing.models.bundled(name) or gasing.read_spec(path)"

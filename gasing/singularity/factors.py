@@ -335,7 +335,7 @@ def factorise(derivation, evaluator):
             collect(g, "leg" if derivation.legs[j].actuated else "parametrisation", j)
         elif g is not None:
             numbers = numbers * g.LC
-    for q, m, kind, j in entries:
+    for q, _, kind, j in entries:
         if kind == "leg":
             leg_polys[q] = derivation.legs[j].name
     collect(derivation.reduced, "essential")

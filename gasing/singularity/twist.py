@@ -15,8 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import tolerances
-from ..errors import DegenerateLegError, NotSingularError
 from ..algebra import exterior
+from ..errors import DegenerateLegError, NotSingularError
 from .numeric import complement_basis, null_support, relative_rank_gap
 
 __all__ = ["Twist", "twist_at", "wrench_matrix", "embed", "leg_singularities", "constraint_gap"]
