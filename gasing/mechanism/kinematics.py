@@ -60,7 +60,7 @@ def _generic_terms():
     return tables.generic_terms()
 
 
-_COMPILED = {}
+_COMPILED: dict[tuple, object] = {}
 
 
 def _compiled(terms, nvars):

@@ -87,8 +87,8 @@ def _check_magnitudes(mechanism):
             values.number(sp.sympify(v), f"parameter {p.name}", values.GEOMETRY_LIMIT)
         except (ConfigurationError, ArgumentTypeError) as e:
             raise MechanismError(f"{where}: {e}") from None
-    for e in mechanism.expressions():
-        for n in sp.sympify(e).atoms(sp.Number):
+    for expr in mechanism.expressions():
+        for n in sp.sympify(expr).atoms(sp.Number):
             if not n.is_finite or abs(n) > values.GEOMETRY_LIMIT:
                 raise MechanismError(
                     f"{where}: the number {shorten(sp.sstr(n), 40)} in the geometry is out of range; numbers are "

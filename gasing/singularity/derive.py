@@ -29,16 +29,17 @@ from __future__ import annotations
 import functools
 import math
 import random
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import sympy as sp
 
 from .. import tolerances
 from ..algebra import exterior
-from ..algebra.ring import TrigRing, radicals_in, unit_circle_point
+from ..algebra.ring import Poly, TrigRing, radicals_in, unit_circle_point
 from ..errors import DegenerateLegError, MechanismError
 from ..mechanism.kinematics import Kinematics, constant_angles
-from ..mechanism.model import Distance, Plane
+from ..mechanism.model import Distance, Mechanism, Plane
 from .legs import LegSystem
 from .numeric import null_support, relative_rank_gap
 
@@ -54,24 +55,24 @@ SUBSPACE_COORDINATES = {"planar": PLANAR_COORDINATES, "spherical": (0, 1, 2)}
 class Derivation:
     """Everything the engine derived, in ring form (internal; see :class:`Analysis`)."""
 
-    mechanism: object
+    mechanism: Mechanism
     ring: TrigRing
     kinematics: Kinematics
-    values: dict
-    legs: list
+    values: dict[sp.Symbol, sp.Expr]  # parameters substituted (all of them when numeric)
+    legs: list[LegSystem]
     base: int
-    reduced: object  # ring element: the wedge of the legs' primitive blades of non-freedom
-    contents: dict  # leg index -> g_j (ring element) split off that leg's blade of non-freedom
-    base_content: object  # contents[base] (kept for the paper's Eq. 27)
-    leg_duals: dict  # leg index -> primitive dual (tuple of ring elements), for a_j = 1 legs
-    closures: list  # (label, ring element)
-    parametrisation: object = None  # content of the free pose's twist basis (or None)
-    conditions: list = field(default_factory=list)  # ring elements vanishing together (redundant)
+    reduced: Poly  # the wedge of the legs' primitive blades of non-freedom
+    contents: dict[int, Poly | None]  # leg index -> g_j split off that leg's blade of non-freedom
+    base_content: Poly  # contents[base] (kept for the paper's Eq. 27)
+    leg_duals: dict[int, tuple[Poly, ...]]  # leg index -> primitive dual, for a_j = 1 legs
+    closures: list[tuple[str, Poly]]  # (label, closure equation)
+    parametrisation: Poly | None = None  # content of the free pose's twist basis (or None)
+    conditions: list[Poly] = field(default_factory=list)  # vanishing together (redundant actuation)
     redundancy: str = "none"
-    notes: list = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
 
     @property
-    def dimension(self):
+    def dimension(self) -> int:
         return self.mechanism.dimension
 
     @functools.cached_property
@@ -165,7 +166,7 @@ def _collect_radicals(mechanism, values):
     return radicals_in(exprs)
 
 
-def build_ring(mechanism, numeric):
+def build_ring(mechanism: Mechanism, numeric: bool) -> tuple[TrigRing, dict[sp.Symbol, sp.Expr]]:
     """The ring of a derivation and the parameter values substituted (all, if numeric)."""
     values = dict(mechanism.parameters) if numeric else {}
     angles = [v.symbol for v in mechanism.variables if v.kind == "angle"]
@@ -237,7 +238,7 @@ def _leg_systems(mechanism, ring, kin):
     return systems
 
 
-def evaluate_rows(ring, rows, point):
+def evaluate_rows(ring: TrigRing, rows: Sequence[Sequence[Poly]], point: Sequence[float]) -> list[list[float]]:
     """Float values of a matrix of ring elements at a point (generator index -> float)."""
     return [[float_value(ring, x, point) for x in r] for r in rows]
 
@@ -558,7 +559,7 @@ def parametrisation_content(mechanism, ring, kin):
     return g
 
 
-def derive(mechanism, numeric=False):
+def derive(mechanism: Mechanism, numeric: bool = False) -> Derivation:
     """Run the engine on a mechanism; ``numeric`` substitutes the default parameters first."""
     from .redundancy import redundant_conditions
 

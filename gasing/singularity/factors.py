@@ -19,13 +19,20 @@ A factor is
 from __future__ import annotations
 
 import random
+from collections.abc import Callable, Mapping
 from dataclasses import FrozenInstanceError
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import sympy as sp
 
 from .. import tolerances
 from .numeric import null_support, real_roots, relative_rank_gap
+
+if TYPE_CHECKING:
+    from ..algebra.ring import Poly, TrigRing
+    from .derive import Derivation
+    from .numeric import Evaluator
 
 __all__ = ["Factor", "factorise", "normalise", "sample_zero_set", "generator_kinds"]
 
@@ -36,8 +43,11 @@ class Factor:
     (a large essential factor is a polynomial of thousands of terms)."""
 
     __slots__ = ("_expr", "_make", "multiplicity", "kind", "meaning")
+    multiplicity: int
+    kind: str  # "constant", "design", "leg", "parametrisation" or "essential"
+    meaning: str
 
-    def __init__(self, expr, multiplicity, kind, meaning):
+    def __init__(self, expr: sp.Expr | Callable[[], sp.Expr], multiplicity: int, kind: str, meaning: str):
         lazy = callable(expr) and not isinstance(expr, sp.Basic)
         for name, value in (("_expr", None if lazy else expr), ("_make", expr if lazy else None),
                             ("multiplicity", multiplicity), ("kind", kind), ("meaning", meaning)):
@@ -71,7 +81,7 @@ class Factor:
         return rf"$\left({sp.latex(self.expr)}\right){m}\ \text{{— {self.kind}: {self.meaning}}}$"
 
 
-def normalise(ring, p):
+def normalise(ring: TrigRing, p: Poly) -> Poly:
     """Primitive over ZZ with a positive leading coefficient: a canonical representative."""
     if not p:
         return p
@@ -81,7 +91,7 @@ def normalise(ring, p):
     return p
 
 
-def generator_kinds(ring):
+def generator_kinds(ring: TrigRing) -> dict[int, tuple[str, Any]]:
     """Map generator index -> ('angle', θ) | ('length', v) | ('param', p) | ('radical', k)."""
     kinds = {}
     i = 0
@@ -159,7 +169,7 @@ def univariate_in(ring, p, var, fixed_values):
     return sorted(roots)
 
 
-def sample_zero_set(ring, p, values, count=4, seed=7):
+def sample_zero_set(ring: TrigRing, p: Poly, values: Mapping, count: int = 4, seed: int = 7) -> list[dict[int, float]]:
     """Up to ``count`` real points on ``p = 0``: (index -> float) generator assignments."""
     kinds = generator_kinds(ring)
     used = _used(p)
@@ -299,7 +309,7 @@ ORDER = {"constant": 0, "design": 1, "parametrisation": 2, "leg": 3, "essential"
 ESSENTIAL_MEANING = "singularity: the legs' passive twist systems share a twist (Eq. 15)"
 
 
-def factorise(derivation, evaluator):
+def factorise(derivation: Derivation, evaluator: Evaluator) -> tuple[list[Factor], list[tuple[Poly, int]]]:
     """Factor Eq. (15) without its spurious scalars and classify each factor.
 
     The pieces are factored apart: each leg's content g_j (its factors are ``leg``
@@ -362,7 +372,7 @@ def factorise(derivation, evaluator):
                                       "the free pose's coordinates are singular here (e.g. the gimbal lock of "
                                       "Euler angles); not a factor of Eq. (15), which the pose only parametrises")))
     # merge equal design factors; everything else keeps its own entry
-    merged = []
+    merged: list[tuple[Poly, Factor]] = []
     for q, fac in factors:
         for k, (q2, fac2) in enumerate(merged):
             if fac.kind == fac2.kind == "design" and q == q2:

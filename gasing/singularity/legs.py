@@ -13,14 +13,19 @@ remaining (passive) screws, dualised, is the leg's *blade of non-freedom*.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from ..algebra import exterior
+
+if TYPE_CHECKING:
+    from ..mechanism.model import Leg
 
 __all__ = ["LegSystem", "jacobi_sign", "duals", "joint_rates"]
 
 
-def jacobi_sign(n, positions):
+def jacobi_sign(n: int, positions: Sequence[int]) -> int:
     """σ with ``D_{k1} ^ ... ^ D_{ka} = σ det(S)^(a-1) (∧_{i∉K} S_i) I^{-1}``.
 
     ``positions`` are the 0-based positions of the joints in K, in the order of the
@@ -43,14 +48,14 @@ class LegSystem:
     """
 
     name: str
-    names: list
-    roles: list
-    screws: list
+    names: list[str]
+    roles: list[str]  # "active", "passive" or "dummy", one per screw
+    screws: list[tuple]  # tuples of ring elements (Poly), or of exact numbers
     auto_dummies: int = 0
     generating: bool = False
-    leg: object = None  # the model's Leg for an anchored leg
+    leg: Leg | None = None  # the model's Leg for an anchored leg
 
-    def indices(self, *roles):
+    def indices(self, *roles: str) -> list[int]:
         return [i for i, r in enumerate(self.roles) if r in roles]
 
     @property
@@ -63,12 +68,12 @@ class LegSystem:
         return self.indices("active", "dummy")
 
 
-def duals(screws, zero=0):
+def duals(screws: Sequence[Sequence], zero=0) -> list[tuple]:
     """The paper's duals ``D_k`` of every joint of a full leg (Eq. 13), as coordinate tuples."""
     return [exterior.joint_dual(screws, k, zero) for k in range(len(screws))]
 
 
-def joint_rates(screws, twist):
+def joint_rates(screws: Sequence[Sequence], twist: Sequence) -> list:
     """Joint rates from a platform twist (Eq. 14): ``ω_k = (D_k · V_p) / (D_k · S_k)``."""
     ds = duals(screws)
     rates = []

@@ -8,12 +8,18 @@ the lengths, the parameters, the radicals).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import tolerances
 from ..algebra.ring import evaluate_float
 from ..errors import ConfigurationError
+
+if TYPE_CHECKING:
+    from .derive import Derivation
 
 __all__ = ["Evaluator", "relative_rank_gap", "null_support", "complement_basis", "real_roots"]
 
@@ -21,12 +27,12 @@ __all__ = ["Evaluator", "relative_rank_gap", "null_support", "complement_basis",
 class Evaluator:
     """Numeric generator values and fast evaluation of ring elements for one derivation."""
 
-    def __init__(self, derivation):
+    def __init__(self, derivation: Derivation):
         self.d = derivation
         ring = derivation.ring
         self.ring = ring
         self.parameters = dict(derivation.mechanism.parameters)
-        self._cache = {}
+        self._cache: dict = {}
 
     def generator_values(self, config):
         """Float values of every generator, from ``{symbol: value}`` (angles in radians)."""
@@ -77,7 +83,7 @@ def _map(f, x):
     return f(x)
 
 
-def relative_rank_gap(matrix):
+def relative_rank_gap(matrix: ArrayLike) -> float:
     """σ_min / σ_max of a matrix (0 for a rank-deficient square matrix)."""
     s = np.linalg.svd(np.asarray(matrix, dtype=float), compute_uv=False)
     if s.size == 0 or s[0] == 0:
@@ -85,14 +91,14 @@ def relative_rank_gap(matrix):
     return float(s[-1] / s[0])
 
 
-def null_support(rows, names, tol=tolerances.NULL_SUPPORT):
+def null_support(rows: ArrayLike, names: Sequence[str], tol: float = tolerances.NULL_SUPPORT) -> list[str]:
     """The names of the rows that take part in their (near) dependency: where the unit
     combination of rows with the smallest singular value has a component above ``tol``."""
     v = np.linalg.svd(np.asarray(rows, dtype=float).T)[2][-1]
     return [n for n, x in zip(names, v) if abs(x) > tol]
 
 
-def complement_basis(rows, tol=tolerances.COMPLEMENT_RANK):
+def complement_basis(rows: ArrayLike, tol: float = tolerances.COMPLEMENT_RANK) -> np.ndarray:
     """Orthonormal basis of the Euclidean orthogonal complement of the row space."""
     rows = np.atleast_2d(np.asarray(rows, dtype=float))
     n = rows.shape[1]
@@ -103,7 +109,7 @@ def complement_basis(rows, tol=tolerances.COMPLEMENT_RANK):
     return vt[rank:]
 
 
-def real_roots(coefficients, tol=tolerances.REAL_ROOT_IMAG):
+def real_roots(coefficients: ArrayLike, tol: float = tolerances.REAL_ROOT_IMAG) -> np.ndarray:
     """Real roots of a polynomial given by coefficients (highest degree first)."""
     c = np.trim_zeros(np.asarray(coefficients, dtype=float), "f")
     if c.size <= 1:

@@ -10,14 +10,20 @@ the closed form.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import tolerances
 from ..algebra import exterior
 from ..errors import DegenerateLegError, NotSingularError
 from .numeric import complement_basis, null_support, relative_rank_gap
+
+if TYPE_CHECKING:
+    from .derive import Derivation
 
 __all__ = ["Twist", "twist_at", "wrench_matrix", "embed", "leg_singularities", "constraint_gap"]
 
@@ -51,7 +57,7 @@ class Twist:
         return rf"$\text{{{self.kind}}}:\ h = {h},\ \text{{axis }} ({d}){p}$"
 
 
-def embed(t, n):
+def embed(t: ArrayLike, n: int) -> np.ndarray:
     """A twist-space vector as 6 floats (ω; v_O); planar (ω_z; v_x, v_y) goes in the plane."""
     t = np.asarray(t, dtype=float)
     if n == 6:
@@ -64,22 +70,22 @@ def _normalise_sign(vec, lead):
     return -vec if lead[k] < 0 else vec
 
 
-def classify(screw6, scale=1.0):
+def classify(screw6: np.ndarray, scale: float = 1.0) -> tuple[str, float, np.ndarray, np.ndarray | None]:
     """(kind, pitch, direction, point) of a 6-vector (ω; v_O)."""
     w, v = screw6[:3], screw6[3:]
-    nw = np.linalg.norm(w)
-    nv = np.linalg.norm(v)
+    nw = float(np.linalg.norm(w))
+    nv = float(np.linalg.norm(v))
     if nw <= tolerances.TRANSLATION * max(nv, tolerances.TINY):
         d = v / nv
         return "translation", float("inf"), d, None
     pitch = float(w @ v / nw**2)
     point = np.cross(w, v) / nw**2
     d = w / nw
-    kind = "rotation" if abs(pitch) <= tolerances.ZERO_PITCH * max(scale, np.linalg.norm(point), 1.0) else "screw"
+    kind = "rotation" if abs(pitch) <= tolerances.ZERO_PITCH * max(scale, float(np.linalg.norm(point)), 1.0) else "screw"
     return kind, (0.0 if kind == "rotation" else pitch), d, point
 
 
-def wrench_matrix(derivation, leg_screws):
+def wrench_matrix(derivation: Derivation, leg_screws: Sequence[np.ndarray]) -> np.ndarray:
     """Rows: an orthonormal basis of each leg's dual space (the complement of its passive screws)."""
     rows = []
     for leg, s in zip(derivation.legs, leg_screws):
@@ -88,7 +94,7 @@ def wrench_matrix(derivation, leg_screws):
     return np.vstack(rows)
 
 
-def leg_singularities(derivation, leg_screws):
+def leg_singularities(derivation: Derivation, leg_screws: Sequence[np.ndarray]) -> list[tuple[str, list[str]]]:
     """``[(leg, joints)]`` for every leg whose real joint screws are dependent here."""
     out = []
     for leg, s in zip(derivation.legs, leg_screws):
@@ -99,7 +105,7 @@ def leg_singularities(derivation, leg_screws):
     return out
 
 
-def check_legs(derivation, leg_screws, config_text):
+def check_legs(derivation: Derivation, leg_screws: Sequence[np.ndarray], config_text: str) -> None:
     """Raise if a leg's real joint screws are dependent at this configuration."""
     for name, joints in leg_singularities(derivation, leg_screws):
         raise DegenerateLegError(
@@ -110,7 +116,7 @@ def check_legs(derivation, leg_screws, config_text):
         )
 
 
-def constraint_gap(derivation, leg_screws):
+def constraint_gap(derivation: Derivation, leg_screws: Sequence[np.ndarray]) -> float | None:
     """σ_min/σ_max of the legs' constraint wrenches (duals of the dummies), or None if there are none."""
     rows = []
     for leg, s in zip(derivation.legs, leg_screws):
@@ -126,7 +132,7 @@ def _clean(x, scale):
     return 0.0 if abs(x) <= tolerances.ROUNDOFF * max(scale, 1.0) else x
 
 
-def twist_at(derivation, leg_screws, config_text, tol=SINGULAR_TOL):
+def twist_at(derivation: Derivation, leg_screws: Sequence[np.ndarray], config_text: str, tol: float = SINGULAR_TOL) -> Twist:
     """The uncontrollable twist at a configuration (raises :class:`NotSingularError` if regular)."""
     check_legs(derivation, leg_screws, config_text)
     w = wrench_matrix(derivation, leg_screws)
