@@ -36,6 +36,7 @@ gasing.mechanism.expr.ExpressionError: unknown name '__import__' at column 1
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import sympy as sp
@@ -245,7 +246,7 @@ class _Parser:
         raise self.error("expected a number, a name or '('")
 
 
-def parse(text, names=None):
+def parse(text: str, names: Mapping[str, sp.Expr] | None = None) -> sp.Expr:
     """The sympy expression of ``text``.
 
     Parameters

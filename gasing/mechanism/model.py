@@ -53,7 +53,7 @@ SUBSPACES = ("spatial", "planar", "spherical")
 DIMENSIONS = {"spatial": 6, "planar": 3, "spherical": 3}
 
 
-def symbol(name):
+def symbol(name: str) -> sp.Symbol:
     """The sympy symbol gasing uses for a variable or parameter name (real)."""
     return sp.Symbol(name, real=True)
 

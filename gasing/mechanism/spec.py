@@ -489,7 +489,7 @@ def _describe(raw):
     return type(raw).__name__
 
 
-def parse_spec(text, source="<spec>"):
+def parse_spec(text: str, source: str = "<spec>") -> Spec:
     """Read a spec from TOML text; ``source`` names it in messages.
 
     Raises
@@ -520,7 +520,7 @@ def parse_spec(text, source="<spec>"):
     return Spec(mechanism, source, where)
 
 
-def read_spec(path):
+def read_spec(path: str | Path) -> Spec:
     """Read a spec file: UTF-8 TOML (a leading byte-order mark is allowed), at most
     :data:`MAX_SPEC_BYTES`. A file that is not UTF-8 is a :class:`SpecError` naming the file
     and the first bad byte; ``OSError`` propagates when the file cannot be read."""

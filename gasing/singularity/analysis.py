@@ -38,7 +38,7 @@ from .twist import SINGULAR_TOL, constraint_gap, leg_singularities, twist_at, wr
 __all__ = ["analyze", "Analysis"]
 
 
-def analyze(mechanism, numeric=False):
+def analyze(mechanism: Mechanism, numeric: bool = False) -> Analysis:
     """Derive the closed-form singularity conditions of a mechanism.
 
     Parameters

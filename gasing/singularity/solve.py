@@ -11,12 +11,18 @@ spaces); what fails is not hidden but reported beside the result (:class:`Roots`
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Mapping
+from typing import TYPE_CHECKING
+
 import numpy as np
 import sympy as sp
 
 from .. import tolerances
 from ..errors import ConfigurationError, DegenerateLegError
 from .factors import generator_kinds, univariate_in
+
+if TYPE_CHECKING:
+    from .analysis import Analysis
 
 __all__ = ["Roots", "solve", "solve_exact", "assemble"]
 
@@ -40,7 +46,7 @@ class Roots(list):
         singular there, or a configuration off the closures.
     """
 
-    def __init__(self, accepted=(), candidates=(), rejected=()):
+    def __init__(self, accepted: Iterable[dict] = (), candidates: Iterable[dict] = (), rejected: Iterable[tuple[dict, str]] = ()):
         super().__init__(accepted)
         self.candidates = list(candidates)
         self.rejected = list(rejected)
@@ -70,7 +76,7 @@ def _fixed_generators(analysis, fixed):
     return out
 
 
-def solve(analysis, variable, fixed=None):
+def solve(analysis: Analysis, variable: str | sp.Symbol, fixed: Mapping | None = None) -> Roots:
     """Singular configurations along ``variable`` with the other variables fixed.
 
     Parameters
@@ -208,7 +214,7 @@ def _bivariate(ring, p, a, b, values, ta, tb):
     return sp.expand(expr)
 
 
-def solve_exact(analysis, variable):
+def solve_exact(analysis: Analysis, variable: str | sp.Symbol) -> tuple[list[sp.Expr], sp.Expr]:
     """Closed-form singular values of a prismatic variable, as sympy expressions.
 
     The essential condition is a polynomial in each length variable; up to degree 2
@@ -241,7 +247,7 @@ def solve_exact(analysis, variable):
     return [(-b - disc) / (2 * a), (-b + disc) / (2 * a)], a
 
 
-def assemble(analysis, fixed):
+def assemble(analysis: Analysis, fixed: Mapping) -> list[dict[str, float]]:
     """Configurations that satisfy the loop closures, the variables in ``fixed`` fixed.
 
     With one closure and one free variable the closure is a polynomial in that variable
