@@ -8,15 +8,15 @@ intervals on the closure must stop exactly at the dead positions cos θ1 = -1/4.
 
 import itertools
 
+import independent as ind
 import numpy as np
 import pytest
 import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from test_invariants import moved_rrprr
 
 import gasing
-import independent as ind
-from test_invariants import moved_rrprr
 from gasing.regions import RegionError
 from gasing.regions.intervals import Polynomial, cos_sin_range
 

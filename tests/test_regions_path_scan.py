@@ -3,18 +3,18 @@
 import io
 import json
 
+import independent as ind
 import numpy as np
 import pytest
 import sympy as sp
 
 import gasing
-import independent as ind
 from gasing import paper
 from gasing.cli import main
 from gasing.errors import ConfigurationError
 from gasing.export import codegen
 from gasing.regions import RegionError
-from gasing.regions.scan import DELTA, sample_configurations
+from gasing.regions.scan import sample_configurations
 
 NAMES = ["theta1", "theta2", "d3", "theta4", "theta5"]
 SCAN_BOX = {"theta1": (-0.3, 0.3), "theta2": (-0.3, 0.3), "d3": (1.0, 2.0), "theta4": (-0.3, 0.3), "theta5": (-0.3, 0.3)}

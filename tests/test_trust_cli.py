@@ -176,9 +176,8 @@ def test_a_leg_singularity_is_a_singular_verdict_not_a_failure():
     leg singularity as singular — exit 3 with --fail-if-singular, 0 without — not a failure."""
     import json
 
-    import numpy as np
-
     import independent as ind
+    import numpy as np
 
     at = ["theta1=0.2", "theta2=0.1", "d3=0", "theta4=0.3", "theta5=0.4"]
     s = ind.rrprr_screws(0.2, 0.1, 0.0, 0.3, 0.4)
