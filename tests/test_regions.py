@@ -99,6 +99,7 @@ def test_every_free_box_keeps_one_sign_of_the_independent_determinant(fig4a):
         assert np.all(det[clear] > 0) or np.all(det[clear] < 0), f"sign change in a free box {a}..{b}"
 
 
+@pytest.mark.slow
 def test_seeded_singular_configurations_are_never_in_a_free_box(rrprr_numeric, fig4a):
     rng = np.random.default_rng(3)
     (root,), _ = rrprr_numeric.solve_exact("d3")  # the closed-form singular set d3 = -B/A
@@ -127,6 +128,7 @@ def test_witnesses_are_singular_by_the_independent_model(fig4a):
         assert all(box[n][0] <= w[n] <= box[n][1] for n in NAMES)
 
 
+@pytest.mark.slow
 def test_the_fig4a_family_is_never_free(rrprr_numeric):
     for depth in (0, 4, 9):
         cert = rrprr_numeric.certify(FIG4A_BOX, depth=depth)
@@ -135,6 +137,7 @@ def test_the_fig4a_family_is_never_free(rrprr_numeric):
             assert not cert.contains("free", {"theta1": 0, "theta2": 0, "d3": d3, "theta4": 0, "theta5": 0})
 
 
+@pytest.mark.slow
 def test_fractions_add_up_and_undecided_shrinks_with_depth(rrprr_numeric):
     shallow = rrprr_numeric.certify(FIG4A_BOX, depth=6)
     deep = rrprr_numeric.certify(FIG4A_BOX, depth=12)
@@ -224,6 +227,7 @@ def test_reports(fig4a):
     assert ax.get_xlabel() == "theta1" and len(ax.patches) == sum(data["counts"].values())
 
 
+@pytest.mark.slow
 def test_redundant_conditions_a_box_is_free_when_one_of_them_has_no_zero(rrprr_numeric):
     """``conditions`` of a redundant mechanism vanish together at its singularities."""
     import copy
@@ -253,6 +257,7 @@ def test_certification_is_monotone(fig4a, rrprr_numeric, pick, u, v):
 
 @given(st.sampled_from([sp.pi / 2, sp.pi / 3, -sp.pi / 4]), st.tuples(*[st.integers(-2, 2)] * 3))
 @settings(max_examples=3, deadline=None)
+@pytest.mark.slow
 def test_certification_is_consistent_under_a_rigid_motion(rrprr_numeric, phi, t):
     moved = gasing.analyze(moved_rrprr(phi, t), numeric=True)
     box = {**FIG4A_BOX, "theta1": (-0.3, 0.3)}
@@ -262,6 +267,7 @@ def test_certification_is_consistent_under_a_rigid_motion(rrprr_numeric, phi, t)
     assert abs(a.fractions["free"] - b.fractions["free"]) < 0.2
 
 
+@pytest.mark.slow
 def test_a_redundantly_actuated_mechanism_is_certified_with_all_its_conditions():
     """planar_4rrr: four maximal minors vanish together; a box is free when one has no zero."""
     spec = gasing.read_spec(str(__import__("pathlib").Path(gasing.__file__).parent / "specs" / "planar_4rrr.toml"))

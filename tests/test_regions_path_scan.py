@@ -43,6 +43,7 @@ def _independent_roots(a, b, n=4001):
     return out
 
 
+@pytest.mark.slow
 def test_crossings_agree_with_the_independent_root(rrprr_numeric):
     q = _fig4b(rrprr_numeric)
     rng = np.random.default_rng(0)
@@ -59,6 +60,7 @@ def test_crossings_agree_with_the_independent_root(rrprr_numeric):
         assert not result.free and result.status == "singular" and result.min_distance < 1e-7
 
 
+@pytest.mark.slow
 def test_many_waypoints_every_crossing_and_its_twist(rrprr_numeric):
     q = _fig4b(rrprr_numeric)
     s = np.linspace(0, 1, 401)[:, None]
@@ -94,6 +96,7 @@ def test_a_path_along_the_fig4a_family_touches_everywhere(rrprr_numeric):
     assert result.crossings[0].twist.kind == "rotation" and result.status == "singular"
 
 
+@pytest.mark.slow
 def test_a_callable_path_with_its_derivative(rrprr_numeric):
     q, d = _fig4b(rrprr_numeric), np.array([0.1, 0.05, 0.4, -0.05, 0.1])
     fn = lambda t: q + (t - 0.5) * d + 0.01 * np.sin(3 * t)  # noqa: E731
