@@ -6,12 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import sympy as sp
-
-import gasing
-
 from catalogue_helpers import REGULAR, conditions_of, derived, function_of, model, slices
 from independent_catalogue import relative_sigma, unit
-
 from test_catalogue import NEEDS_ENGINE
 
 
@@ -86,6 +82,7 @@ def test_planar_3rrr_type_ii_is_the_distal_lines_concurrent():
 
 
 @needs_engine("planar_4rrr")
+@pytest.mark.slow
 def test_planar_4rrr_home_is_singular_and_a_three_leg_singularity_is_not():
     """Redundant actuation: singular only where all four distal lines are concurrent (the
     home pose, every line through the centre); where three of them meet but not the fourth

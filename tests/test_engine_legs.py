@@ -38,6 +38,7 @@ def reference():
 
 @given(st.sampled_from(sorted(PERMUTABLE)), st.randoms(use_true_random=False))
 @settings(max_examples=6, deadline=None)
+@pytest.mark.slow
 def test_permuting_the_legs_keeps_factors_and_zero_set(reference, name, rnd):
     make, numeric, sample = PERMUTABLE[name]
     base = make()
@@ -98,7 +99,7 @@ def four_bar_from_the_rocker():
 
 def _crank_config(t1, branch):
     """θ1, θ2 of the paper's four-bar (a = b = c = 2, d = 3) and the points B, C, by plane geometry."""
-    A, D = np.zeros(2), np.array([3.0, 0.0])
+    D = np.array([3.0, 0.0])  # A is the origin
     B = 2 * np.array([np.cos(t1), np.sin(t1)])
     # C on both circles |C - B| = 2, |C - D| = 2
     m = (B + D) / 2

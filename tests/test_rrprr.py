@@ -1,5 +1,6 @@
 """Sec. 3.2 reproduced: the 5-dof RRPRR + 3 SPS manipulator (Eqs. 23-27, Fig. 4)."""
 
+import independent as ind
 import numpy as np
 import pytest
 import sympy as sp
@@ -10,8 +11,6 @@ import gasing
 from gasing import paper
 from gasing.singularity import verify
 from gasing.singularity.derive import exact_value
-
-import independent as ind
 
 NAMES = ("theta1", "theta2", "d3", "theta4", "theta5")
 th1, th2, d3, th4, th5 = (gasing.symbol(n) for n in NAMES)
@@ -48,6 +47,7 @@ def test_normal_form(rrprr):
     assert all(m[i] <= 1 for m in poly.monoms() for i in (0, 2, 4, 6))
 
 
+@pytest.mark.slow
 def test_eq15_literal_equals_scalar_times_eq27_at_20_rational_points(rrprr_numeric):
     checked = 0
     for pt in verify.rational_points(rrprr_numeric, 26):
@@ -69,6 +69,7 @@ def test_eq15_identity_with_symbolic_parameters(rrprr):
         assert sp.expand(verify.literal_condition(rrprr, pt, "cofactor") - s * r) == 0
 
 
+@pytest.mark.slow
 def test_eqs23_to_27(rrprr_numeric):
     eqs = paper.equations(rrprr_numeric)
     assert [e.number for e in eqs] == ["23", "24", "25", "26", "27"]
@@ -107,7 +108,7 @@ def paper_sign(an):
 def test_sps_duals_are_the_lines_along_the_legs(rrprr_numeric):
     """ʲD = ʲC~: the polar of each SPS dual is the force line from base to platform point."""
     d = rrprr_numeric.derivation
-    f = rrprr_numeric._evaluator
+    f = rrprr_numeric.evaluator
     rng = np.random.default_rng(3)
     for _ in range(5):
         q = rng.uniform(-1, 1, 5) + np.array([0, 0, 1.5, 0, 0])
@@ -121,6 +122,7 @@ def test_sps_duals_are_the_lines_along_the_legs(rrprr_numeric):
             assert np.linalg.matrix_rank(np.vstack([wrench, line]), tol=1e-9) == 1
 
 
+@pytest.mark.slow
 def test_zero_set_matches_independent_svd(rrprr_numeric):
     f = rrprr_numeric.lambdify()
     rng = np.random.default_rng(0)
@@ -221,6 +223,7 @@ def test_leg_singularity_is_reported_not_returned(rrprr_numeric):
         rrprr_numeric.uncontrollable_twist(cfg(0.3, 0.2, 0.0, 0.1, 0.2))
 
 
+@pytest.mark.slow
 def test_condition_is_linear_in_d3_and_fig4a_is_where_both_coefficients_vanish(rrprr):
     roots, leading = rrprr.solve_exact("d3")
     assert len(roots) == 1
@@ -236,6 +239,7 @@ def test_condition_is_linear_in_d3_and_fig4a_is_where_both_coefficients_vanish(r
     assert float(root.subs(subs)) == pytest.approx(num, rel=1e-10)
 
 
+@pytest.mark.slow
 def test_dummy_scalar_relates_eq15_to_the_reduced_condition(rrprr_numeric):
     """dummy_scalar × reduced condition = Eq. (15) as galgebra wedges the six duals."""
     ring = rrprr_numeric.derivation.ring

@@ -1,5 +1,6 @@
 """A mechanism the paper never saw: the 3-RPS, through the same engine (legs with two duals)."""
 
+import independent as ind
 import numpy as np
 import pytest
 import sympy as sp
@@ -7,8 +8,6 @@ import sympy as sp
 import gasing
 from gasing.singularity import verify
 from gasing.singularity.factors import univariate_in
-
-import independent as ind
 
 NAMES = ("theta1", "d1", "phi1", "phi2", "phi3")
 
@@ -27,6 +26,7 @@ def test_structure(rps):
     assert any(f.kind == "leg" and f.expr == gasing.symbol("d1") for f in rps.factors)
 
 
+@pytest.mark.slow
 def test_eq15_literal_equals_scalar_times_reduced(rps):
     checked = 0
     for i, pt in enumerate(verify.rational_points(rps, 12, seed=3)):
@@ -57,7 +57,7 @@ def test_zero_set_matches_independent_svd(rps):
             fixed[list(ring.gen_symbols).index(sp.Symbol(f"sin_{name}"))] = np.sin(v)
         for k in ring.radicals:
             fixed[list(ring.gen_symbols).index(sp.Symbol(f"sqrt_{k}"))] = np.sqrt(k)
-        for root in univariate_in(ring, rps._condition, d1, fixed):
+        for root in univariate_in(ring, rps.condition_element, d1, fixed):
             cfg = dict(zip(NAMES, q))
             cfg["d1"] = root
             assert ind.wrench_gap(ind.three_rps_passive(*[cfg[n] for n in NAMES])) < 1e-8
@@ -65,6 +65,7 @@ def test_zero_set_matches_independent_svd(rps):
     assert found >= 5
 
 
+@pytest.mark.slow
 def test_constraint_wrenches_are_forces_through_the_spheres_parallel_to_the_R_axes(rps):
     """Each RPS leg's constraint wrench (dual of its dummy) is that force, whatever the dummy."""
     modes = rps.assemble({"theta1": -0.5, "d1": 2.0, "phi3": 0.1})

@@ -36,7 +36,7 @@ def spec_with(tmp_path, name, **fields):
             "\\" + ch if ch in '"\\' else f"\\u{ord(ch):04x}" if ord(ch) < 0x20 or ord(ch) == 0x7F else ch
             for ch in value
         ) + '"'
-        text = re.sub(rf"(?m)^{key} = .*$", lambda m: f"{key} = {toml}", text, count=1)
+        text = re.sub(rf"(?m)^{key} = .*$", lambda m, key=key, toml=toml: f"{key} = {toml}", text, count=1)
     path = tmp_path / name
     path.write_text(text, encoding="utf-8")
     return path
@@ -50,6 +50,7 @@ EVIL = {
 
 
 @pytest.mark.parametrize("payload", list(EVIL))
+@pytest.mark.slow
 def test_hostile_descriptions_generate_inert_files(tmp_path, payload, monkeypatch):
     monkeypatch.chdir(tmp_path)
     spec = spec_with(tmp_path, "evil.toml", description=EVIL[payload])
@@ -175,9 +176,8 @@ def test_a_leg_singularity_is_a_singular_verdict_not_a_failure():
     leg singularity as singular — exit 3 with --fail-if-singular, 0 without — not a failure."""
     import json
 
-    import numpy as np
-
     import independent as ind
+    import numpy as np
 
     at = ["theta1=0.2", "theta2=0.1", "d3=0", "theta4=0.3", "theta5=0.4"]
     s = ind.rrprr_screws(0.2, 0.1, 0.0, 0.3, 0.4)

@@ -34,7 +34,7 @@ def compute():
     from . import pga
 
     rot_syms, rot_line, rot_point = pga.rotation_action()
-    tr_syms, tr_line, tr_point, tr_offset = pga.translation_action()
+    tr_syms, tr_line, _, tr_offset = pga.translation_action()
 
     def entry(e, syms):
         return [(tuple(int(x) for x in m), (int(sp.Rational(c).p), int(sp.Rational(c).q)))
@@ -68,7 +68,7 @@ def render(tables):
     return "\n".join(lines) + "\n"
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def generic_terms():
     """The shipped tables with sympy coefficients, as ``sp.Poly(...).terms()`` gives them."""
     from . import _motor_tables as t

@@ -53,7 +53,7 @@ SUBSPACES = ("spatial", "planar", "spherical")
 DIMENSIONS = {"spatial": 6, "planar": 3, "spherical": 3}
 
 
-def symbol(name):
+def symbol(name: str) -> sp.Symbol:
     """The sympy symbol gasing uses for a variable or parameter name (real)."""
     return sp.Symbol(name, real=True)
 
@@ -157,11 +157,6 @@ class Joint:
             )
         if self.kind in ("U", "S") and self.role != "passive":
             raise MechanismError(f"{where}: a {self.kind} joint can only be passive")
-
-    @property
-    def mobility(self):
-        """Number of elementary screws (1 for R and P, 2 for U, 3 for S)."""
-        return {"R": 1, "P": 1, "U": 2, "S": 3}[self.kind]
 
 
 @dataclass(frozen=True)

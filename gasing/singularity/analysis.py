@@ -19,7 +19,7 @@ from collections.abc import Mapping
 import numpy as np
 import sympy as sp
 
-from .. import values
+from .. import tolerances, values
 from ..errors import (
     ArgumentTypeError,
     ConfigurationError,
@@ -31,15 +31,14 @@ from ..errors import (
 from ..export.escape import shorten
 from ..mechanism.model import Mechanism
 from .derive import derive
-from .factors import Factor, factorise, normalise
-from .numeric import Evaluator
-from .numeric import relative_rank_gap
+from .factors import factorise, normalise
+from .numeric import Evaluator, relative_rank_gap
 from .twist import SINGULAR_TOL, constraint_gap, leg_singularities, twist_at, wrench_matrix
 
 __all__ = ["analyze", "Analysis"]
 
 
-def analyze(mechanism, numeric=False):
+def analyze(mechanism: Mechanism, numeric: bool = False) -> Analysis:
     """Derive the closed-form singularity conditions of a mechanism.
 
     Parameters
@@ -59,7 +58,7 @@ def analyze(mechanism, numeric=False):
         if isinstance(mechanism, str):
             name = repr(mechanism) if len(mechanism) <= 40 else "name"
             hint = f"; for a bundled mechanism use gasing.models.bundled({name}), for a spec file gasing.read_spec(path).mechanism"
-        elif hasattr(mechanism, "mechanism") and isinstance(getattr(mechanism, "mechanism"), Mechanism):
+        elif hasattr(mechanism, "mechanism") and isinstance(mechanism.mechanism, Mechanism):
             hint = "; a spec's mechanism is spec.mechanism"
         else:
             hint = "; see gasing.models.bundled(name) or gasing.read_spec(path)"
@@ -88,8 +87,8 @@ def _check_magnitudes(mechanism):
             values.number(sp.sympify(v), f"parameter {p.name}", values.GEOMETRY_LIMIT)
         except (ConfigurationError, ArgumentTypeError) as e:
             raise MechanismError(f"{where}: {e}") from None
-    for e in mechanism.expressions():
-        for n in sp.sympify(e).atoms(sp.Number):
+    for expr in mechanism.expressions():
+        for n in sp.sympify(expr).atoms(sp.Number):
             if not n.is_finite or abs(n) > values.GEOMETRY_LIMIT:
                 raise MechanismError(
                     f"{where}: the number {shorten(sp.sstr(n), 40)} in the geometry is out of range; numbers are "
@@ -180,6 +179,17 @@ class Analysis:
                 "Analysis.conditions vanish together"
             )
         return self._d.ring.to_expr(self._condition)
+
+    @property
+    def condition_element(self):
+        """The essential condition as an element of the derivation's ring (what the solver
+        works on), or ``None`` for redundant actuation without a single polynomial."""
+        return self._condition
+
+    @property
+    def evaluator(self):
+        """The numeric evaluator (:class:`~gasing.singularity.numeric.Evaluator`) of the derivation."""
+        return self._evaluator
 
     @functools.cached_property
     def conditions(self):
@@ -398,7 +408,7 @@ class Analysis:
     def _config_text(self, config):
         return ", ".join(f"{k.name}={v:.6g}" for k, v in config.items())
 
-    def _check_closure(self, config, tol=1e-6):
+    def _check_closure(self, config, tol=tolerances.CLOSURE):
         if not self.closures:
             return
         vals = self._evaluator.generator_values(config)
@@ -506,9 +516,10 @@ class Analysis:
 
     def _g6(self, v):
         """A twist-space vector as its 6 G6 coefficients (planar ones embedded in e3, e4, e5)."""
+        from ..algebra import exterior
+
         ring = self._d.ring
-        v = [ring.to_expr(x) for x in v]
-        return tuple(v) if self.dimension == 6 else (0, 0, v[0], v[1], v[2], 0)
+        return exterior.embed([ring.to_expr(x) for x in v], self.dimension)
 
     def joint_names(self, leg):
         """Names of a leg's elementary screws, in order (dummies last)."""
@@ -524,8 +535,7 @@ class Analysis:
         ring = self._d.ring
         out = {}
         for k in leg_.actuated:
-            rest = [s for i, s in enumerate(leg_.screws) if i != k]
-            out[leg_.names[k]] = self._g6([ring.reduce(x) for x in exterior.cofactor_vector(rest, ring.zero)])
+            out[leg_.names[k]] = self._g6([ring.reduce(x) for x in exterior.joint_dual(leg_.screws, k, ring.zero)])
         return out
 
     def blade_of_nonfreedom(self, leg):
@@ -578,7 +588,7 @@ class Analysis:
         cfg = self._config(config)
         twist = self._twist(twist)
         if self.dimension == 3:
-            if np.any(np.abs(twist[[0, 1, 5]]) > 1e-12 * max(1.0, np.abs(twist).max())):
+            if np.any(np.abs(twist[[0, 1, 5]]) > tolerances.ROUNDOFF * max(1.0, np.abs(twist).max())):
                 raise ConfigurationError("joint_rates: a planar twist has ω_x = ω_y = v_z = 0")
             twist = twist[[2, 3, 4]]
         text = self._config_text(cfg)
@@ -622,7 +632,7 @@ class Analysis:
         real = leg.indices("active", "passive")
         coeffs, *_ = np.linalg.lstsq(s[real].T, twist, rcond=None)
         residual = np.linalg.norm(s[real].T @ coeffs - twist)
-        if residual > SINGULAR_TOL * max(np.linalg.norm(twist), 1e-300) and np.linalg.norm(twist) > 0:
+        if residual > SINGULAR_TOL * max(np.linalg.norm(twist), tolerances.TINY) and np.linalg.norm(twist) > 0:
             dummies = [leg.names[i] for i in leg.indices("dummy")]
             raise DummyInSpanError(
                 f"joint_rates: at {text} the dummy joint(s) {', '.join(dummies)} of leg {leg.name!r} lie in the "

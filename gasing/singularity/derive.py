@@ -29,23 +29,25 @@ from __future__ import annotations
 import functools
 import math
 import random
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-import numpy as np
 import sympy as sp
 
+from .. import tolerances
 from ..algebra import exterior
-from ..algebra.ring import TrigRing, radicals_in, unit_circle_point
+from ..algebra.ring import Poly, TrigRing, radicals_in, unit_circle_point
 from ..errors import DegenerateLegError, MechanismError
 from ..mechanism.kinematics import Kinematics, constant_angles
-from ..mechanism.model import Distance, Plane
+from ..mechanism.model import Distance, Mechanism, Plane
 from .legs import LegSystem
+from .numeric import null_support, relative_rank_gap
 
 __all__ = ["Derivation", "derive", "PLANAR_COORDINATES", "SUBSPACE_COORDINATES", "split_content"]
 
 # Planar twists live in span(e3, e4, e5) = (ω_z; v_x, v_y) (DESIGN §2); spherical ones,
 # about the centre moved to the origin, in span(e1, e2, e3) = ω.
-PLANAR_COORDINATES = (2, 3, 4)
+PLANAR_COORDINATES = exterior.PLANAR_COORDINATES
 SUBSPACE_COORDINATES = {"planar": PLANAR_COORDINATES, "spherical": (0, 1, 2)}
 
 
@@ -53,24 +55,24 @@ SUBSPACE_COORDINATES = {"planar": PLANAR_COORDINATES, "spherical": (0, 1, 2)}
 class Derivation:
     """Everything the engine derived, in ring form (internal; see :class:`Analysis`)."""
 
-    mechanism: object
+    mechanism: Mechanism
     ring: TrigRing
     kinematics: Kinematics
-    values: dict
-    legs: list
+    values: dict[sp.Symbol, sp.Expr]  # parameters substituted (all of them when numeric)
+    legs: list[LegSystem]
     base: int
-    reduced: object  # ring element: the wedge of the legs' primitive blades of non-freedom
-    contents: dict  # leg index -> g_j (ring element) split off that leg's blade of non-freedom
-    base_content: object  # contents[base] (kept for the paper's Eq. 27)
-    leg_duals: dict  # leg index -> primitive dual (tuple of ring elements), for a_j = 1 legs
-    closures: list  # (label, ring element)
-    parametrisation: object = None  # content of the free pose's twist basis (or None)
-    conditions: list = field(default_factory=list)  # ring elements vanishing together (redundant)
+    reduced: Poly  # the wedge of the legs' primitive blades of non-freedom
+    contents: dict[int, Poly | None]  # leg index -> g_j split off that leg's blade of non-freedom
+    base_content: Poly  # contents[base] (kept for the paper's Eq. 27)
+    leg_duals: dict[int, tuple[Poly, ...]]  # leg index -> primitive dual, for a_j = 1 legs
+    closures: list[tuple[str, Poly]]  # (label, closure equation)
+    parametrisation: Poly | None = None  # content of the free pose's twist basis (or None)
+    conditions: list[Poly] = field(default_factory=list)  # vanishing together (redundant actuation)
     redundancy: str = "none"
-    notes: list = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
 
     @property
-    def dimension(self):
+    def dimension(self) -> int:
         return self.mechanism.dimension
 
     @functools.cached_property
@@ -144,18 +146,8 @@ def random_float_point(ring, rng):
 
 
 def _gap(rows):
-    """Relative smallest singular value of a float matrix (0 when rank-deficient)."""
-    if not rows:
-        return 1.0
-    m = np.array(rows, dtype=float)
-    sv = np.linalg.svd(m, compute_uv=False)
-    return float(sv[-1] / sv[0]) if sv[0] > 0 else 0.0
-
-
-def _null_support(rows, names):
-    m = np.array(rows, dtype=float)
-    v = np.linalg.svd(m.T)[2][-1]
-    return [n for n, x in zip(names, v) if abs(x) > 1e-6]
+    """Relative smallest singular value of a float matrix (1 for no rows: nothing depends)."""
+    return relative_rank_gap(rows) if rows else 1.0
 
 
 def _collect_radicals(mechanism, values):
@@ -174,7 +166,7 @@ def _collect_radicals(mechanism, values):
     return radicals_in(exprs)
 
 
-def build_ring(mechanism, numeric):
+def build_ring(mechanism: Mechanism, numeric: bool) -> tuple[TrigRing, dict[sp.Symbol, sp.Expr]]:
     """The ring of a derivation and the parameter values substituted (all, if numeric)."""
     values = dict(mechanism.parameters) if numeric else {}
     angles = [v.symbol for v in mechanism.variables if v.kind == "angle"]
@@ -246,12 +238,13 @@ def _leg_systems(mechanism, ring, kin):
     return systems
 
 
-def _evaluate_rows(ring, rows, point):
+def evaluate_rows(ring: TrigRing, rows: Sequence[Sequence[Poly]], point: Sequence[float]) -> list[list[float]]:
+    """Float values of a matrix of ring elements at a point (generator index -> float)."""
     return [[float_value(ring, x, point) for x in r] for r in rows]
 
 
 #: Below this relative singular value at two random configurations, screws are dependent.
-_DEPENDENT = 1e-9
+_DEPENDENT = tolerances.DEPENDENT
 
 
 def _check_legs(mechanism, ring, systems):
@@ -272,16 +265,16 @@ def _check_legs(mechanism, ring, systems):
             )
         real_idx = leg.indices("active", "passive")
         real = [leg.screws[i] for i in real_idx]
-        gaps = [_gap(_evaluate_rows(ring, real, pt)) for pt in points]
+        gaps = [_gap(evaluate_rows(ring, real, pt)) for pt in points]
         if real and max(gaps) < _DEPENDENT:
-            involved = _null_support(_evaluate_rows(ring, real, points[0]), [leg.names[i] for i in real_idx])
+            involved = null_support(evaluate_rows(ring, real, points[0]), [leg.names[i] for i in real_idx])
             raise DegenerateLegError(
                 f"leg {leg.name!r}: joint screws {', '.join(involved)} are linearly dependent in every "
                 "configuration; the leg's joints do not form a serial chain of independent axes",
                 leg=leg.name,
                 joints=involved,
             )
-        if max(_gap(_evaluate_rows(ring, leg.screws, pt)) for pt in points) < _DEPENDENT:
+        if max(_gap(evaluate_rows(ring, leg.screws, pt)) for pt in points) < _DEPENDENT:
             dummies = [leg.names[i] for i in leg.indices("dummy")]
             raise DegenerateLegError(
                 f"leg {leg.name!r}: dummy screw(s) {', '.join(dummies)} depend on the leg's joints; "
@@ -293,7 +286,7 @@ def _check_legs(mechanism, ring, systems):
         while len(leg.screws) < n:
             candidate = tuple(ring.one if i == k else zero for i in range(n))
             trial = leg.screws + [candidate]
-            if _gap(_evaluate_rows(ring, trial, points[0])) > 1e-6:
+            if _gap(evaluate_rows(ring, trial, points[0])) > tolerances.INDEPENDENT_DUMMY:
                 leg.screws.append(candidate)
                 leg.names.append(f"{leg.name}Sd{leg.auto_dummies + 1}")
                 leg.roles.append("dummy")
@@ -353,7 +346,7 @@ def split_content(ring, blade):
         return blade, ring.one
     g = g * (1 / g.LC)
     blade = {k: v.exquo(g) for k, v in blade.items()}
-    for ic, is_ in ring._trig_pairs:
+    for ic, is_ in ring.trig_pairs:
         while True:
             divided = {}
             for k, v in blade.items():
@@ -425,7 +418,7 @@ def _leg_blade(mechanism, ring, kin, values, leg_system, roles=("passive",)):
     return out, aux.substitute(g, ring, world)
 
 
-def _primitive_complement(mechanism, ring, kin, values, leg_system, roles=("passive",)):
+def primitive_complement(mechanism, ring, kin, values, leg_system, roles=("passive",)):
     """The leg's blade ``(∧ S_i) I^{-1}`` split as ``g_j · C_j`` (content × primitive part).
 
     The same for every leg: the gcd of the blade's coordinates (and the cosines the
@@ -498,7 +491,7 @@ def reduced_condition(mechanism, ring, kin, values, systems):
     base = max(range(len(systems)), key=lambda j: (a[j], -j))
     contents, leg_duals, blades = {}, {}, []
     for j, leg in enumerate(systems):
-        c, g = _primitive_complement(mechanism, ring, kin, values, leg)
+        c, g = primitive_complement(mechanism, ring, kin, values, leg)
         contents[j] = g
         blades.append(c)
         if a[j] == 1:
@@ -522,7 +515,7 @@ def constraint_blade(mechanism, ring, kin, values, systems):
         if not leg.indices("dummy"):
             continue
         any_dummy = True
-        c, h = _primitive_complement(mechanism, ring, kin, values, leg, roles=("active", "passive"))
+        c, h = primitive_complement(mechanism, ring, kin, values, leg, roles=("active", "passive"))
         contents[j] = h
         blade = {k: ring.reduce(v) for k, v in exterior.wedge(blade, c).items()}
     if not any_dummy:
@@ -566,7 +559,7 @@ def parametrisation_content(mechanism, ring, kin):
     return g
 
 
-def derive(mechanism, numeric=False):
+def derive(mechanism: Mechanism, numeric: bool = False) -> Derivation:
     """Run the engine on a mechanism; ``numeric`` substitutes the default parameters first."""
     from .redundancy import redundant_conditions
 
@@ -604,19 +597,3 @@ def derive(mechanism, numeric=False):
         conditions=conditions if conditions else [reduced],
         redundancy=redundancy,
     )
-
-
-def derive_reduced(mechanism, numeric=False):
-    """The reduced condition alone (a ring element), for like-for-like benchmarks.
-
-    Everything :func:`derive` does up to the wedge of the legs' primitive blades of
-    non-freedom — ring, screws, leg checks, contents — and nothing after it (no constraint
-    blade, closures, parametrisation, factoring or classification). Compare it with a
-    hand-written determinant plus reduction by c² + s² = 1 of the same matrix; the result is
-    that determinant divided by the legs' contents (``ring.to_expr`` gives the expression).
-    """
-    ring, values = build_ring(mechanism, numeric)
-    kin = Kinematics(mechanism, ring, values)
-    systems = _leg_systems(mechanism, ring, kin)
-    _check_legs(mechanism, ring, systems)
-    return reduced_condition(mechanism, ring, kin, values, systems)[0]

@@ -19,14 +19,22 @@ A factor is
 from __future__ import annotations
 
 import random
+from collections.abc import Callable, Mapping
 from dataclasses import FrozenInstanceError
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import sympy as sp
 
-from .numeric import real_roots, relative_rank_gap
+from .. import tolerances
+from .numeric import null_support, real_roots, relative_rank_gap
 
-__all__ = ["Factor", "factorise", "normalise", "sample_zero_set"]
+if TYPE_CHECKING:
+    from ..algebra.ring import Poly, TrigRing
+    from .derive import Derivation
+    from .numeric import Evaluator
+
+__all__ = ["Factor", "factorise", "normalise", "sample_zero_set", "generator_kinds"]
 
 
 class Factor:
@@ -35,8 +43,11 @@ class Factor:
     (a large essential factor is a polynomial of thousands of terms)."""
 
     __slots__ = ("_expr", "_make", "multiplicity", "kind", "meaning")
+    multiplicity: int
+    kind: str  # "constant", "design", "leg", "parametrisation" or "essential"
+    meaning: str
 
-    def __init__(self, expr, multiplicity, kind, meaning):
+    def __init__(self, expr: sp.Expr | Callable[[], sp.Expr], multiplicity: int, kind: str, meaning: str):
         lazy = callable(expr) and not isinstance(expr, sp.Basic)
         for name, value in (("_expr", None if lazy else expr), ("_make", expr if lazy else None),
                             ("multiplicity", multiplicity), ("kind", kind), ("meaning", meaning)):
@@ -75,7 +86,7 @@ class Factor:
         return factor_html(self)
 
 
-def normalise(ring, p):
+def normalise(ring: TrigRing, p: Poly) -> Poly:
     """Primitive over ZZ with a positive leading coefficient: a canonical representative."""
     if not p:
         return p
@@ -85,7 +96,7 @@ def normalise(ring, p):
     return p
 
 
-def _generator_kinds(ring):
+def generator_kinds(ring: TrigRing) -> dict[int, tuple[str, Any]]:
     """Map generator index -> ('angle', θ) | ('length', v) | ('param', p) | ('radical', k)."""
     kinds = {}
     i = 0
@@ -137,7 +148,7 @@ def partial_evaluate(ring, p, fixed):
 def univariate_in(ring, p, var, fixed_values):
     """Real roots of ``p`` in one variable (angle: radians in (-π, π]; length: reals),
     with every other generator fixed to the floats in ``fixed_values`` (index -> value)."""
-    kinds = _generator_kinds(ring)
+    kinds = generator_kinds(ring)
     idx = [i for i, k in kinds.items() if k[1] == var]
     free, terms = partial_evaluate(ring, p, {i: v for i, v in fixed_values.items() if i not in idx})
     if len(idx) == 1:  # a length: ordinary polynomial
@@ -157,15 +168,15 @@ def univariate_in(ring, p, var, fixed_values):
     roots = [2 * np.arctan(t) for t in real_roots(poly.coeffs)]
     # θ = π (t = ∞) is a root when the degree dropped
     at_pi = sum(c * (-1.0) ** ec * (0.0 if es else 1.0) for (ec, es), c in terms.items())
-    scale = max([abs(c) for c in terms.values()] + [1e-300])
-    if abs(at_pi) <= 1e-9 * scale:
+    scale = max([abs(c) for c in terms.values()] + [tolerances.TINY])
+    if abs(at_pi) <= tolerances.ROOT_AT_PI * scale:
         roots.append(np.pi)
     return sorted(roots)
 
 
-def sample_zero_set(ring, p, values, count=4, seed=7):
+def sample_zero_set(ring: TrigRing, p: Poly, values: Mapping, count: int = 4, seed: int = 7) -> list[dict[int, float]]:
     """Up to ``count`` real points on ``p = 0``: (index -> float) generator assignments."""
-    kinds = _generator_kinds(ring)
+    kinds = generator_kinds(ring)
     used = _used(p)
     rng = random.Random(seed)
     var_gens = [i for i in used if kinds[i][0] in ("angle", "length")]
@@ -218,9 +229,8 @@ def _dependent_joints(derivation, evaluator, leg_index, points):
     for pt in points:
         vals = [pt[i] for i in range(derivation.ring.ring.ngens)]
         m = np.array(f(*vals), dtype=float)[idx]
-        if m.shape[0] <= m.shape[1] and relative_rank_gap(m) < 1e-8:
-            v = np.linalg.svd(m.T)[2][-1]
-            names |= {leg.names[idx[i]] for i in range(len(idx)) if abs(v[i]) > 1e-6}
+        if m.shape[0] <= m.shape[1] and relative_rank_gap(m) < tolerances.LEG_DEPENDENT:
+            names |= set(null_support(m, [leg.names[i] for i in idx]))
     return sorted(names)
 
 
@@ -229,31 +239,6 @@ def _leg_meaning(derivation, evaluator, leg_index, f, note=""):
     joints = _dependent_joints(derivation, evaluator, leg_index, sample_zero_set(derivation.ring, f, params))
     what = f"joints {', '.join(joints)} dependent" if joints else "its joint screws dependent"
     return f"leg {derivation.legs[leg_index].name} singular ({what}){note}"
-
-
-def leg_factors(derivation, evaluator):
-    """The legs' own degeneracies: factors of each leg's passive-blade content g_j.
-
-    Every leg alike: g_j was split off the leg's blade of non-freedom before the reduced
-    condition was formed. Legs without active or dummy joints (a pose chain of passive
-    joints) are parametrisations, not legs, and are left out. Returns
-    ``[(leg index, poly, multiplicity)]``.
-    """
-    ring = derivation.ring
-    kinds = _generator_kinds(ring)
-    out = []
-    for j in sorted(derivation.contents):
-        if not derivation.legs[j].actuated:
-            continue
-        g = derivation.contents[j]
-        if g is None or g.is_ground:
-            continue
-        _, pairs = factor_normal_form(ring, g)
-        for f, m in pairs:
-            if {kinds[i][0] for i in _used(f)} <= _NUMBERS | {"param"}:
-                continue
-            out.append((j, normalise(ring, f), m))
-    return out
 
 
 def _extract_cosines(ring, p, factors):
@@ -265,7 +250,7 @@ def _extract_cosines(ring, p, factors):
     are found by the ordinary factorisation.) Typical source: two axes of a leg aligning,
     like the gimbal lock of a sphere modelled as three revolutes.
     """
-    for ic, is_ in ring._trig_pairs:
+    for ic, is_ in ring.trig_pairs:
         c, s = ring.gens[ic], ring.gens[is_]
         while p and p.degree(c) == 1 or (p and p.degree(c) == 0 and p.degree(s) >= 2):
             a, b = p.coeff_wrt(c, 1), p.coeff_wrt(c, 0)
@@ -289,7 +274,7 @@ def factor_normal_form(ring, p):
     left to factor. A gcd is far cheaper than multivariate factorisation (Wang);
     what is left without a linear generator goes to sympy's ``factor_list``.
     """
-    linear = [i for i, j in ring._trig_pairs + ring._constant_pairs] + [i for i, _ in ring._radical_index]
+    linear = [i for i, j in ring.trig_pairs + ring.constant_pairs] + [i for i, _ in ring.radical_index]
     factors = []
     const = ring.one.LC
 
@@ -329,7 +314,7 @@ ORDER = {"constant": 0, "design": 1, "parametrisation": 2, "leg": 3, "essential"
 ESSENTIAL_MEANING = "singularity: the legs' passive twist systems share a twist (Eq. 15)"
 
 
-def factorise(derivation, evaluator):
+def factorise(derivation: Derivation, evaluator: Evaluator) -> tuple[list[Factor], list[tuple[Poly, int]]]:
     """Factor Eq. (15) without its spurious scalars and classify each factor.
 
     The pieces are factored apart: each leg's content g_j (its factors are ``leg``
@@ -340,7 +325,7 @@ def factorise(derivation, evaluator):
     Returns ``(factors, essential polys [(f, m)])``.
     """
     ring = derivation.ring
-    kinds = _generator_kinds(ring)
+    kinds = generator_kinds(ring)
     entries = []  # (poly, multiplicity, kind, leg index or None)
     numbers = ring.one  # the numeric part: rational constants and factors of radicals
     leg_polys = {}
@@ -365,7 +350,7 @@ def factorise(derivation, evaluator):
             collect(g, "leg" if derivation.legs[j].actuated else "parametrisation", j)
         elif g is not None:
             numbers = numbers * g.LC
-    for q, m, kind, j in entries:
+    for q, _, kind, j in entries:
         if kind == "leg":
             leg_polys[q] = derivation.legs[j].name
     collect(derivation.reduced, "essential")
@@ -392,7 +377,7 @@ def factorise(derivation, evaluator):
                                       "the free pose's coordinates are singular here (e.g. the gimbal lock of "
                                       "Euler angles); not a factor of Eq. (15), which the pose only parametrises")))
     # merge equal design factors; everything else keeps its own entry
-    merged = []
+    merged: list[tuple[Poly, Factor]] = []
     for q, fac in factors:
         for k, (q2, fac2) in enumerate(merged):
             if fac.kind == fac2.kind == "design" and q == q2:

@@ -10,17 +10,26 @@ the closed form.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike
 
+from .. import tolerances
+from ..algebra import exterior
 from ..errors import DegenerateLegError, NotSingularError
-from .numeric import complement_basis, relative_rank_gap
+from .numeric import complement_basis, null_support, relative_rank_gap
+
+if TYPE_CHECKING:
+    from .derive import Derivation
 
 __all__ = ["Twist", "twist_at", "wrench_matrix", "embed", "leg_singularities", "constraint_gap"]
 
-#: Relative smallest singular value below which a configuration counts as singular.
-SINGULAR_TOL = 1e-7
+#: Relative smallest singular value below which a configuration counts as singular
+#: (an alias of :data:`gasing.tolerances.SINGULAR_TOL`).
+SINGULAR_TOL = tolerances.SINGULAR_TOL
 
 
 @dataclass(frozen=True)
@@ -53,12 +62,12 @@ class Twist:
         return twist_html(self)
 
 
-def embed(t, n):
+def embed(t: ArrayLike, n: int) -> np.ndarray:
     """A twist-space vector as 6 floats (ω; v_O); planar (ω_z; v_x, v_y) goes in the plane."""
     t = np.asarray(t, dtype=float)
     if n == 6:
         return t
-    return np.array([0.0, 0.0, t[0], t[1], t[2], 0.0])
+    return np.array(exterior.embed_planar(t, 0.0))
 
 
 def _normalise_sign(vec, lead):
@@ -66,22 +75,22 @@ def _normalise_sign(vec, lead):
     return -vec if lead[k] < 0 else vec
 
 
-def classify(screw6, scale=1.0):
+def classify(screw6: np.ndarray, scale: float = 1.0) -> tuple[str, float, np.ndarray, np.ndarray | None]:
     """(kind, pitch, direction, point) of a 6-vector (ω; v_O)."""
     w, v = screw6[:3], screw6[3:]
-    nw = np.linalg.norm(w)
-    nv = np.linalg.norm(v)
-    if nw <= 1e-9 * max(nv, 1e-300):
+    nw = float(np.linalg.norm(w))
+    nv = float(np.linalg.norm(v))
+    if nw <= tolerances.TRANSLATION * max(nv, tolerances.TINY):
         d = v / nv
         return "translation", float("inf"), d, None
     pitch = float(w @ v / nw**2)
     point = np.cross(w, v) / nw**2
     d = w / nw
-    kind = "rotation" if abs(pitch) <= 1e-7 * max(scale, np.linalg.norm(point), 1.0) else "screw"
+    kind = "rotation" if abs(pitch) <= tolerances.ZERO_PITCH * max(scale, float(np.linalg.norm(point)), 1.0) else "screw"
     return kind, (0.0 if kind == "rotation" else pitch), d, point
 
 
-def wrench_matrix(derivation, leg_screws):
+def wrench_matrix(derivation: Derivation, leg_screws: Sequence[np.ndarray]) -> np.ndarray:
     """Rows: an orthonormal basis of each leg's dual space (the complement of its passive screws)."""
     rows = []
     for leg, s in zip(derivation.legs, leg_screws):
@@ -90,19 +99,18 @@ def wrench_matrix(derivation, leg_screws):
     return np.vstack(rows)
 
 
-def leg_singularities(derivation, leg_screws):
+def leg_singularities(derivation: Derivation, leg_screws: Sequence[np.ndarray]) -> list[tuple[str, list[str]]]:
     """``[(leg, joints)]`` for every leg whose real joint screws are dependent here."""
     out = []
     for leg, s in zip(derivation.legs, leg_screws):
         idx = leg.indices("active", "passive")
         real = s[idx]
         if real.shape[0] and real.shape[0] <= real.shape[1] and relative_rank_gap(real) < SINGULAR_TOL:
-            null = np.linalg.svd(real.T)[2][-1]
-            out.append((leg.name, [leg.names[idx[i]] for i in range(len(idx)) if abs(null[i]) > 1e-6]))
+            out.append((leg.name, null_support(real, [leg.names[i] for i in idx])))
     return out
 
 
-def check_legs(derivation, leg_screws, config_text):
+def check_legs(derivation: Derivation, leg_screws: Sequence[np.ndarray], config_text: str) -> None:
     """Raise if a leg's real joint screws are dependent at this configuration."""
     for name, joints in leg_singularities(derivation, leg_screws):
         raise DegenerateLegError(
@@ -113,7 +121,7 @@ def check_legs(derivation, leg_screws, config_text):
         )
 
 
-def constraint_gap(derivation, leg_screws):
+def constraint_gap(derivation: Derivation, leg_screws: Sequence[np.ndarray]) -> float | None:
     """σ_min/σ_max of the legs' constraint wrenches (duals of the dummies), or None if there are none."""
     rows = []
     for leg, s in zip(derivation.legs, leg_screws):
@@ -125,11 +133,11 @@ def constraint_gap(derivation, leg_screws):
 
 
 def _clean(x, scale):
-    """Round numerical noise (relative 1e-12) to zero, for display."""
-    return 0.0 if abs(x) <= 1e-12 * max(scale, 1.0) else x
+    """Round numerical noise (relative ``ROUNDOFF``) to zero, for display."""
+    return 0.0 if abs(x) <= tolerances.ROUNDOFF * max(scale, 1.0) else x
 
 
-def twist_at(derivation, leg_screws, config_text, tol=SINGULAR_TOL):
+def twist_at(derivation: Derivation, leg_screws: Sequence[np.ndarray], config_text: str, tol: float = SINGULAR_TOL) -> Twist:
     """The uncontrollable twist at a configuration (raises :class:`NotSingularError` if regular)."""
     check_legs(derivation, leg_screws, config_text)
     w = wrench_matrix(derivation, leg_screws)
