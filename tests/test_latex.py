@@ -8,12 +8,11 @@ from pathlib import Path
 
 import pytest
 import sympy as sp
+from tools import require_tool
 
 import gasing
 from gasing import cli, models
 from gasing.export import latex, linebreak
-
-from tools import require_tool
 
 ROOT = Path(__file__).resolve().parent.parent
 COMMITTED = sorted(p for p in ROOT.glob("**/*.tex") if not any(part.startswith(".") or part in ("_build", "build")

@@ -7,14 +7,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from tools import require_tool
 
 import gasing
 from gasing.errors import GasingError
 from gasing.export import codegen, octave
 from gasing.export.escape import octave_comment
 from gasing.mechanism.spec import parse_spec
-
-from tools import require_tool
 
 DERIVATIONS = Path(__file__).resolve().parent.parent / "derivations"
 REFERENCE = ["four_bar", "rrprr_3sps", "planar_3rrr"]
