@@ -58,7 +58,7 @@ def main(argv=None):
         an = gasing.analyze(gasing.models.bundled(name), numeric=args.numeric)
         t_derive = time.process_time() - t
         t = time.process_time()
-        an.condition, an.reduced, an.constraint, an.closures, an.factors  # noqa: B018 - first use
+        an.conditions, an.reduced, an.constraint, an.closures, an.factors  # noqa: B018 - first use
         t_expr = time.process_time() - t
         cells, worst = [], 0.0
         for fmt, write in formats.items():
