@@ -263,3 +263,18 @@ def test_out_of_range_parameters_and_geometry_are_refused_not_misdiagnosed(tmp_p
         scaled = gasing.analyze(models.four_bar().with_parameters(a=2 * k, b=2 * k, c=2 * k, d=3 * k), numeric=True)
         ratio = sp.simplify(scaled.condition / small.condition.subs(dict(zip(small.variables, scaled.variables))))
         assert ratio.is_number and ratio != 0  # the same condition up to a constant factor
+
+
+def test_lambdified_functions_raise_gasing_errors(rr):
+    """Bad arguments to lambdify and to the function it returns are one-line gasing errors
+    that still subclass the built-ins raised before (ValueError, TypeError)."""
+    with pytest.raises(gasing.ConfigurationError, match="which must be") as info:
+        rr.lambdify("bogus")
+    assert isinstance(info.value, ValueError)
+    f = rr.lambdify()
+    with pytest.raises(gasing.GasingError, match="expected 5 configuration values") as info:
+        f(0.1, 0.2)
+    assert isinstance(info.value, TypeError)
+    with pytest.raises(gasing.GasingError, match="substituted by numeric=True") as info:
+        f(0.1, 0.2, 1.5, 0.3, 0.4, r_b=3)
+    assert isinstance(info.value, TypeError)

@@ -337,12 +337,21 @@ class Analysis:
         names = [v.name for v in self.variables]
         stacked = which in ("constraint", "closure", "conditions")
 
+        substituted = {p.name for p in self.parameters} - set(defaults)
+
         def f(*values, **params):
             if len(values) != len(names):
-                raise TypeError(f"expected {len(names)} configuration values ({', '.join(names)}), got {len(values)}")
+                raise ArgumentTypeError(
+                    f"{f.__name__}: expected {len(names)} configuration values ({', '.join(names)}), got {len(values)}"
+                )
             unknown = set(params) - set(defaults)
             if unknown:
-                raise TypeError(f"unknown parameter(s) {', '.join(sorted(unknown))}; free: {', '.join(defaults) or 'none'}")
+                fixed = sorted(unknown & substituted)
+                hint = f" ({', '.join(fixed)} substituted by numeric=True)" if fixed else ""
+                raise ArgumentTypeError(
+                    f"{f.__name__}: unknown parameter(s) {shorten(', '.join(sorted(unknown)))}{hint}; "
+                    f"free: {', '.join(defaults) or 'none'}"
+                )
             p = {**defaults, **params}
             out = fn(*values, *(p[q.name] for q in free))
             if stacked:
@@ -364,8 +373,8 @@ class Analysis:
             return list(self.conditions)
         if which == "closure":
             return [c for _, c in self.closures]
-        raise ValueError(
-            f"which must be 'condition', 'conditions', 'reduced', 'constraint' or 'closure', got {which!r}"
+        raise ConfigurationError(
+            f"which must be 'condition', 'conditions', 'reduced', 'constraint' or 'closure', got {shorten(repr(which))}"
         )
 
     def _config(self, config):
