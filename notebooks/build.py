@@ -510,9 +510,13 @@ With the `scale` extra (`pip install 'gasing[scale]'`) the scan runs on `dask.di
 designs × samples are the same as on numpy, so the tables are identical.
 """),
     code(r"""
+import logging
+
 from distributed import LocalCluster
 
-with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None) as cluster:
+logging.getLogger("distributed").setLevel(logging.ERROR)  # dask's shutdown chatter is not a result
+with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None,
+                  silence_logs=logging.ERROR) as cluster:
     on_dask = symbolic.scan(designs, over, samples=samples, eps=1e-3, scheduler=cluster.scheduler_address)
 print("backend:", on_dask.backend)
 print("identical to numpy:", all(np.array_equal(getattr(result, k), getattr(on_dask, k))

@@ -182,8 +182,12 @@ def _client(scheduler, workers, processes):
         return scheduler, None
     if scheduler not in (None, "local"):
         return Client(scheduler), "client"
+    import logging
+
+    # the cluster is gasing's own: its connection chatter (INFO records with tracebacks when
+    # in-process comms close at shutdown) is not the user's business
     cluster = LocalCluster(n_workers=workers or 2, threads_per_worker=1, processes=processes,
-                           dashboard_address=None)
+                           dashboard_address=None, silence_logs=logging.ERROR)
     return Client(cluster), cluster
 
 
