@@ -471,15 +471,17 @@ def _note(factor):
 # -- rendering, shared ---------------------------------------------------------------
 
 
-def _number(value):
+def number(value):
+    """A float literal valid in Python, C and Octave (always with a point or exponent)."""
     text = repr(float(value))
     return text if ("e" in text or "." in text) else text + ".0"
 
 
-def _render(fn, generators, node, names):
-    """Text of a node (valid Python and C): named temporaries by name, the rest inline,
-    parenthesised wherever the grouping differs from left-to-right evaluation, so that
-    Python and C compute the same operations in the same order."""
+def render(fn, generators, node, names, times="*"):
+    """Text of a node: named temporaries by name, the rest inline, parenthesised wherever
+    the grouping differs from left-to-right evaluation, so that every target computes the
+    same operations in the same order. ``times`` is the product operator (``*`` for
+    Python and C, ``.*`` for Octave, where unary minus binds tighter than ``.*`` too)."""
     graph = fn.graph
 
     def text(n, parent=0, right=False):
@@ -488,13 +490,13 @@ def _render(fn, generators, node, names):
         node_ = graph.nodes[n]
         op = node_[0]
         if op == "const":
-            return _number(node_[1])
+            return number(node_[1])
         if op == "gen":
             return generators[node_[1]]
         if op == "neg":
             s, prec = f"-{text(node_[1], 3)}", 3
         elif op == "mul":
-            s, prec = f"{text(node_[1], 2)}*{text(node_[2], 2, right=True)}", 2
+            s, prec = f"{text(node_[1], 2)}{times}{text(node_[2], 2, right=True)}", 2
         else:
             s, prec = f"{text(node_[1], 1)} {'+' if op == 'add' else '-'} {text(node_[2], 1, right=True)}", 1
         return f"({s})" if prec < parent or (right and prec == parent) else s
@@ -506,9 +508,9 @@ def _body(fn, generators, assign):
     """The temporaries (``assign(name, text)`` lines) and the outputs' texts."""
     names, lines = {}, []
     for t, n in fn.steps:
-        lines.append(assign(t, _render(fn, generators, n, names)))
+        lines.append(assign(t, render(fn, generators, n, names)))
         names[n] = t
-    return lines, [_render(fn, generators, n, names) for n in fn.outputs]
+    return lines, [render(fn, generators, n, names) for n in fn.outputs]
 
 
 def header_lines(source, command):
@@ -531,9 +533,9 @@ def _doc_lines(program, renamed=None, language=""):
             f"Renamed (reserved in {language}): " + ", ".join(f"{old} -> {new}" for old, new in renamed.items()) + "."
         )
     if program.parameters:
-        lines.append("Design parameters (defaults): " + ", ".join(f"{k} = {_number(v)}" for k, v in program.parameters.items()) + ".")
+        lines.append("Design parameters (defaults): " + ", ".join(f"{k} = {number(v)}" for k, v in program.parameters.items()) + ".")
     if program.fixed:
-        lines.append("Parameters fixed when deriving: " + ", ".join(f"{k} = {_number(v)}" for k, v in program.fixed.items()) + ".")
+        lines.append("Parameters fixed when deriving: " + ", ".join(f"{k} = {number(v)}" for k, v in program.fixed.items()) + ".")
     lines += [
         "",
         "condition: zero exactly at the singular configurations (the essential factor of the",
@@ -740,7 +742,7 @@ def _python_block_kernel(program, fn):
     def text(n):
         node = graph.nodes[n]
         if node[0] == "const":
-            return _number(node[1])
+            return number(node[1])
         if node[0] == "gen":
             return where.get(generators[node[1]], generators[node[1]])
         return where[n]
@@ -796,7 +798,7 @@ def _python_function(program, fn):
     out.append(f"    return {outs[0]}" if single else "    return (" + "".join(f"{o}, " for o in outs).rstrip() + ")")
     if fn.outputs:
         out += _python_block_kernel(program, fn)
-    keywords = ", ".join(f"{k}={_number(v)}" for k, v in program.parameters.items())
+    keywords = ", ".join(f"{k}={number(v)}" for k, v in program.parameters.items())
     arguments = ", ".join(program.arguments)
     out += ["", "", f"def {fn.name}({', '.join(program.variables)}{', *, ' + keywords if keywords else ''}):"]
     out.append(f'    """{_PYTHON_DOCS[fn.name]}"""')
@@ -840,7 +842,7 @@ def python_source(analysis_or_program, source="<analysis>", command="gasing deri
         "",
         f"NAME = {program.name!r}",
         f"VARIABLES = {tuple(program.variables)!r}",
-        "PARAMETERS = {" + ", ".join(f"{k!r}: {_number(v)}" for k, v in program.parameters.items()) + "}",
+        "PARAMETERS = {" + ", ".join(f"{k!r}: {number(v)}" for k, v in program.parameters.items()) + "}",
     ]
     if "closure" in program.functions:
         out.append(f"CLOSURES = {tuple(program.functions['closure'].labels)!r}")
@@ -966,7 +968,7 @@ def c_source(analysis_or_program, source="<analysis>", command="gasing derive --
         "#include <stddef.h>",
         "",
     ]
-    out += [f"#define {ident.upper()}_DEFAULT_{k} {_number(v)}" for k, v in defaults.items()]
+    out += [f"#define {ident.upper()}_DEFAULT_{k} {number(v)}" for k, v in defaults.items()]
     out += [
         f"#define {ident.upper()}_{name.upper()}_COUNT {len(fn.outputs)}"
         for name, fn in program.functions.items()

@@ -28,7 +28,7 @@ from __future__ import annotations
 import re
 
 from . import codegen
-from .codegen import CodegenError, _number
+from .codegen import CodegenError, number, render
 from .escape import octave_comment
 
 __all__ = ["octave_source", "OCTAVE_RESERVED"]
@@ -57,30 +57,6 @@ def _check(program):
         raise CodegenError(f"{program.identifier!r} cannot name an Octave function; rename the mechanism")
 
 
-def _render(fn, generators, node, names):
-    """Text of a node with element-wise operators, parenthesised like the Python and C
-    text (unary minus binds tighter than ``.*`` in Octave as in Python)."""
-    graph = fn.graph
-
-    def text(n, parent=0, right=False):
-        if n in names:
-            return names[n]
-        op, *args = graph.nodes[n]
-        if op == "const":
-            return _number(args[0])
-        if op == "gen":
-            return generators[args[0]]
-        if op == "neg":
-            s, prec = f"-{text(args[0], 3)}", 3
-        elif op == "mul":
-            s, prec = f"{text(args[0], 2)}.*{text(args[1], 2, right=True)}", 2
-        else:
-            s, prec = f"{text(args[0], 1)} {'+' if op == 'add' else '-'} {text(args[1], 1, right=True)}", 1
-        return f"({s})" if prec < parent or (right and prec == parent) else s
-
-    return text(node)
-
-
 def _trig(fn):
     lines = []
     for v, (c, s) in fn.trig.items():
@@ -97,9 +73,9 @@ def _kernel(program, fn):
     names, lines = {}, []
     for k, (_, n) in enumerate(fn.steps):
         t = f"tmp_{k}"
-        lines.append(f"  {t} = {_render(fn, program.generators, n, names)};")
+        lines.append(f"  {t} = {render(fn, program.generators, n, names, times='.*')};")
         names[n] = t
-    outs = [_render(fn, program.generators, n, names) for n in fn.outputs]
+    outs = [render(fn, program.generators, n, names, times='.*') for n in fn.outputs]
     head = f"function out = g_{fn.name}({', '.join(program.arguments)})"
     if fn.name == "condition":
         body = [f"  out = {outs[0]};"]
@@ -141,7 +117,7 @@ def octave_source(analysis_or_program, source="<analysis>", command="gasing deri
     out.append(f"    error('{ident}: expected the variables {', '.join(program.variables)}');")
     out.append("  end")
     for k, (name, value) in enumerate(program.parameters.items()):
-        out.append(f"  if nargin < {nvar + k + 1}, {name} = {_number(value)}; end")
+        out.append(f"  if nargin < {nvar + k + 1}, {name} = {number(value)}; end")
     out.append(f"  g_z = zeros(size({' + '.join(args)}));  % the broadcast size")
     call = f"({', '.join(args)})"
     for k, name in enumerate(outputs):
