@@ -35,8 +35,8 @@ __all__ = [
 
 #: Lazily imported public name -> the module that defines it.
 _LAZY = {
-    "analyze": ".singularity.analysis",
-    "Analysis": ".singularity.analysis",
+    "analyze": ".analysis",
+    "Analysis": ".analysis",
     "Twist": ".singularity.twist",
     "read_spec": ".mechanism.spec",
     **dict.fromkeys(
@@ -46,7 +46,7 @@ _LAZY = {
     ),
 }
 #: Lazily imported submodules.
-_SUBMODULES = frozenset({"models", "paper", "algebra", "mechanism", "singularity", "export", "cli", "errors", "listing", "values", "regions"})
+_SUBMODULES = frozenset({"analysis", "text", "models", "paper", "algebra", "mechanism", "singularity", "export", "cli", "errors", "listing", "values", "regions"})
 
 
 def __getattr__(name):

@@ -314,7 +314,7 @@ def _progress(what, stream):
 
 
 def _analyze(target, numeric, stderr):
-    from .singularity.analysis import analyze
+    from .analysis import analyze
 
     try:
         with _progress(f"deriving {target.mechanism.name}", stderr):

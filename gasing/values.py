@@ -24,7 +24,7 @@ import math
 import numbers
 
 from .errors import ArgumentTypeError, ConfigurationError
-from .export.escape import shorten
+from .text import shorten
 
 __all__ = ["VALUE_LIMIT", "GEOMETRY_LIMIT", "exact", "number", "tolerance"]
 

@@ -1,5 +1,5 @@
 """Rich display in Jupyter: HTML tables that say what the results say, escaped; a PNG
-drawing of a mechanism, at a configuration on its loop closures."""
+drawing of an analysed mechanism, at a configuration on its loop closures."""
 
 import html
 
@@ -61,11 +61,11 @@ def test_configuration_to_draw_is_on_the_closures(name):
         assert abs(float(c.subs(values).subs(an.parameters))) < 1e-9, label
 
 
-def test_mechanism_renders_as_png():
+def test_analysis_renders_as_png():
     pytest.importorskip("matplotlib")
-    png = models.four_bar()._repr_png_()
+    png = gasing.analyze(models.four_bar(), numeric=True)._repr_png_()
     assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 2000
-    assert png == models.four_bar()._repr_png_()  # deterministic
+    assert png == gasing.analyze(models.four_bar(), numeric=True)._repr_png_()  # deterministic
 
 
 def test_no_png_without_matplotlib(monkeypatch):
@@ -80,9 +80,10 @@ def test_no_png_without_matplotlib(monkeypatch):
 
     monkeypatch.setattr(builtins, "__import__", no_matplotlib)
     assert display.drawing_png(gasing.analyze(models.four_bar(), numeric=True)) is None
+    assert gasing.analyze(models.four_bar(), numeric=True)._repr_png_() is None
 
 
 def test_three_rps_draws():
     pytest.importorskip("matplotlib")
-    png = models.three_rps()._repr_png_()
+    png = gasing.analyze(models.three_rps(), numeric=True)._repr_png_()
     assert png is not None and png[:8] == b"\x89PNG\r\n\x1a\n"

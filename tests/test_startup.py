@@ -31,7 +31,7 @@ def test_import_gasing_is_light_and_names_resolve():
     assert not [m for m in HEAVY if m in _imported("import gasing")]
     for name in gasing.__all__:
         assert getattr(gasing, name) is not None, name
-    assert gasing.analyze is gasing.singularity.analysis.analyze
+    assert gasing.analyze is gasing.analysis.analyze
     assert isinstance(gasing.__version__, str) and gasing.__version__
     assert set(gasing.__all__) <= set(dir(gasing))
     with pytest.raises(AttributeError):

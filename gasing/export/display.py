@@ -1,8 +1,9 @@
 """Rich display in Jupyter: HTML tables of results, a small drawing of a mechanism.
 
-The ``_repr_html_`` methods of :class:`~gasing.Analysis`, :class:`Factor
-<gasing.singularity.factors.Factor>` and :class:`~gasing.Twist`, and
-``Mechanism._repr_png_``, call the functions here. Every piece of text from a mechanism
+``Analysis._repr_html_`` and ``Analysis._repr_png_`` call the functions here; a
+:class:`Factor <gasing.singularity.factors.Factor>` and a :class:`~gasing.Twist` render
+their own tables (with :mod:`gasing.text`), which :func:`factors_html` and
+:func:`twist_html` reuse. Every piece of text from a mechanism
 (its name, description, factor meanings) is HTML-escaped; formulas are LaTeX between
 ``\\(`` and ``\\)`` for the notebook's MathJax, and a formula too long to read in a table
 is given by its number of terms. matplotlib is imported only by :func:`drawing_png`, and
@@ -20,43 +21,24 @@ import html
 import io
 import math
 import random
+from collections.abc import Iterable
 
 import sympy as sp
 
 from ..errors import MechanismError
+from ..singularity.factors import Factor
+from ..singularity.twist import Twist
+from ..text import html_row, html_table
 
 __all__ = ["analysis_html", "factor_html", "factors_html", "twist_html", "mechanism_configuration", "drawing_png"]
 
-#: Longest LaTeX of a formula shown in a table cell; longer ones are given by their number of terms.
-CELL = 160
-
-
-def _math(expr):
-    text = sp.latex(expr)
-    if len(text) > CELL:
-        return f"<i>{len(sp.Add.make_args(sp.expand(expr)))} terms</i>"
-    return html.escape(rf"\({text}\)")
-
-
-def _row(cells, header=False):
-    tag = "th" if header else "td"
-    return "<tr>" + "".join(f"<{tag}>{c}</{tag}>" for c in cells) + "</tr>"
-
-
-def factor_row(factor):
-    return _row([
-        html.escape(factor.kind), _math(factor.expr), str(factor.multiplicity), html.escape(factor.meaning),
-    ])
-
-
-def factors_html(factors):
+def factors_html(factors: Iterable[Factor]) -> str:
     """A table of factors: kind, expression, multiplicity, meaning."""
-    rows = [_row(["kind", "factor", "multiplicity", "meaning"], header=True)]
-    rows += [factor_row(f) for f in factors]
-    return "<table>" + "".join(rows) + "</table>"
+    return html_table([f.html_cells() for f in factors], header=Factor.HTML_HEADER)
 
 
-def factor_html(factor):
+def factor_html(factor: Factor) -> str:
+    """One factor as a table (what ``Factor._repr_html_`` shows)."""
     return factors_html([factor])
 
 
@@ -78,10 +60,10 @@ def analysis_html(analysis):
     except MechanismError:  # redundant actuation: no single condition
         essential = f"none single: {len(analysis.conditions)} polynomials vanish together"
     summary = [
-        _row(["essential condition", essential]),
-        _row(["constraint singularity (Eq. 22)", f"{len(analysis.constraint)} polynomials vanishing together"
+        html_row(["essential condition", essential]),
+        html_row(["constraint singularity (Eq. 22)", f"{len(analysis.constraint)} polynomials vanishing together"
               if analysis.constraint else "none (no dummy joints)"]),
-        _row(["loop closures", ", ".join(html.escape(label) for label, _ in analysis.closures) or "none"]),
+        html_row(["loop closures", ", ".join(html.escape(label) for label, _ in analysis.closures) or "none"]),
     ]
     return (
         f"<div><p><b>{title}</b><br>variables: {variables}{params}</p>"
@@ -90,23 +72,10 @@ def analysis_html(analysis):
     )
 
 
-def _fmt(v):
-    return "∞" if math.isinf(v) else f"{v + 0.0:.4g}"
-
-
-def twist_html(twist):
-    """The uncontrollable twist as a table: kind, pitch, axis direction and point, and
-    the wrench the legs do not resist."""
-    vec = lambda v: "(" + ", ".join(_fmt(x) for x in v) + ")"  # noqa: E731
-    rows = [
-        _row(["kind", html.escape(twist.kind)]),
-        _row(["pitch", _fmt(twist.pitch)]),
-        _row(["axis direction", vec(twist.direction)]),
-        _row(["axis through", "—" if twist.point is None else vec(twist.point)]),
-        _row(["screw (ω; v)", vec(twist.screw)]),
-        _row(["wrench not resisted", vec(twist.wrench)]),
-    ]
-    return "<table>" + "".join(rows) + "</table>"
+def twist_html(twist: Twist) -> str:
+    """The uncontrollable twist as a table (what ``Twist._repr_html_`` shows): kind,
+    pitch, axis direction and point, and the wrench the legs do not resist."""
+    return twist._repr_html_()
 
 
 # -- a drawing ----------------------------------------------------------------------------

@@ -19,7 +19,8 @@ command line reach generated files only through these functions:
   collide with a reserved name of the target language: :data:`C_RESERVED` (keywords of C
   and C++, the macros and functions of ``<math.h>`` and the usual standard macros),
   :data:`PYTHON_RESERVED` (keywords and builtins);
-* :func:`shorten` — a long argument cut to a bounded length for an error message.
+* :func:`shorten`, :func:`printable`, :func:`one_line` — message helpers, defined in
+  :mod:`gasing.text` (the lowest layer) and kept here for the formats' writers.
 
 >>> import ast
 >>> evil = "x" + '"' * 3 + "\\nimport os"
@@ -38,6 +39,8 @@ from __future__ import annotations
 import keyword
 import re
 
+from ..text import MAX_ARGUMENT, escape_char, one_line, printable, shorten
+
 __all__ = [
     "shorten",
     "one_line",
@@ -55,46 +58,6 @@ __all__ = [
     "PYTHON_RESERVED",
     "MAX_ARGUMENT",
 ]
-
-#: Longest echo of an argument in a message (characters).
-MAX_ARGUMENT = 200
-
-
-def shorten(text, limit=MAX_ARGUMENT):
-    """``text`` if at most ``limit`` characters, else its start and end around the count
-    of characters left out (the result has at most ``limit`` characters)."""
-    text = str(text)
-    if len(text) <= limit:
-        return text
-    tail = max(limit // 4, 1)
-    note = f"...[{len(text)} more]..."  # at least as long as the note written
-    head = max(limit - tail - len(note), 1)
-    return text[:head] + f"...[{len(text) - head - tail} more]..." + text[-tail:]
-
-
-def _escape_char(ch):
-    code = ord(ch)
-    if code < 0x100:
-        return f"\\x{code:02x}"
-    if code < 0x10000:
-        return f"\\u{code:04x}"
-    return f"\\U{code:08x}"
-
-
-def printable(text):
-    """Text with every non-printable character (line ends, terminal escapes) written
-    ``\\xNN`` / ``\\uNNNN``: one line, nothing a terminal acts on."""
-    return "".join(ch if ch.isprintable() else _escape_char(ch) for ch in str(text))
-
-
-def one_line(text, limit=None):
-    """Text for one line of a terminal: whitespace runs become one space, other
-    non-printable characters (terminal escape sequences) are written ``\\xNN``; cut to
-    ``limit`` characters if given."""
-    text = " ".join(str(text).split())
-    text = "".join(ch if ch.isprintable() else _escape_char(ch) for ch in text)
-    return shorten(text, limit) if limit else text
-
 
 # -- Python ----------------------------------------------------------------------
 
@@ -116,7 +79,7 @@ def python_docstring(text):
         elif ch == "\n" or ch.isprintable():
             out.append(ch)
         else:
-            out.append(_escape_char(ch))
+            out.append(escape_char(ch))
     return '"""' + "".join(out) + '"""'
 
 
@@ -126,8 +89,8 @@ _CODING = re.compile(r"(coding)([:=])")
 def python_comment(text):
     """Text for one ``#`` comment line: no line end, no non-printable character and no
     encoding declaration (``coding:`` or ``coding=`` is written ``coding\\x3a``)."""
-    text = "".join(ch if ch.isprintable() else _escape_char(ch) for ch in str(text))
-    return _CODING.sub(lambda m: m.group(1) + _escape_char(m.group(2)), text)
+    text = "".join(ch if ch.isprintable() else escape_char(ch) for ch in str(text))
+    return _CODING.sub(lambda m: m.group(1) + escape_char(m.group(2)), text)
 
 
 # -- C ---------------------------------------------------------------------------

@@ -20,7 +20,7 @@ import sys
 from pathlib import Path
 
 from ..mechanism.spec import read_spec
-from ..singularity.analysis import analyze
+from ..analysis import analyze
 from . import codegen, latex, octave
 
 __all__ = ["COMMAND", "derived_files", "regenerate", "stale", "main"]

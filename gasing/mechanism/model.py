@@ -541,13 +541,6 @@ class Mechanism:
             params[by_name[k]] = sp.sympify(v)
         return Mechanism(**{**self.__dict__, "parameters": params})
 
-    def _repr_png_(self):
-        """A small drawing for Jupyter (matplotlib installed; derives the mechanism)."""
-        from ..export.display import drawing_png
-        from ..singularity.analysis import analyze
-
-        return drawing_png(analyze(self, numeric=True))
-
 
 def _joint_components(j):
     def flat(a):

@@ -48,7 +48,7 @@ from pathlib import Path
 import sympy as sp
 
 from ..errors import DegenerateLegError, GasingError, MechanismError, SpecError
-from ..export.escape import MAX_ARGUMENT, printable, shorten
+from ..text import MAX_ARGUMENT, printable, shorten
 from . import expr
 from .model import (
     LEG,

@@ -53,7 +53,8 @@ SUBSPACE_COORDINATES = {"planar": PLANAR_COORDINATES, "spherical": (0, 1, 2)}
 
 @dataclass
 class Derivation:
-    """Everything the engine derived, in ring form (internal; see :class:`Analysis`)."""
+    """Everything the engine derived, in ring form: the result the parts of an analysis
+    (:class:`~gasing.analysis.Analysis`) read."""
 
     mechanism: Mechanism
     ring: TrigRing
@@ -63,13 +64,11 @@ class Derivation:
     base: int
     reduced: Poly  # the wedge of the legs' primitive blades of non-freedom
     contents: dict[int, Poly | None]  # leg index -> g_j split off that leg's blade of non-freedom
-    base_content: Poly  # contents[base] (kept for the paper's Eq. 27)
     leg_duals: dict[int, tuple[Poly, ...]]  # leg index -> primitive dual, for a_j = 1 legs
     closures: list[tuple[str, Poly]]  # (label, closure equation)
     parametrisation: Poly | None = None  # content of the free pose's twist basis (or None)
     conditions: list[Poly] = field(default_factory=list)  # vanishing together (redundant actuation)
     redundancy: str = "none"
-    notes: list[str] = field(default_factory=list)
 
     @property
     def dimension(self) -> int:
@@ -590,7 +589,6 @@ def derive(mechanism: Mechanism, numeric: bool = False) -> Derivation:
         base=base,
         reduced=reduced,  # zero when redundant actuation leaves no single polynomial
         contents=contents,
-        base_content=contents.get(base, ring.one),
         leg_duals=leg_duals,
         closures=closure_equations(mechanism, ring, kin),
         parametrisation=parametrisation_content(mechanism, ring, kin),

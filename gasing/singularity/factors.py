@@ -18,6 +18,7 @@ A factor is
 
 from __future__ import annotations
 
+import html
 import random
 from collections.abc import Callable, Mapping
 from dataclasses import FrozenInstanceError
@@ -27,6 +28,7 @@ import numpy as np
 import sympy as sp
 
 from .. import tolerances
+from ..text import html_math, html_table
 from .numeric import null_support, real_roots, relative_rank_gap
 
 if TYPE_CHECKING:
@@ -34,7 +36,7 @@ if TYPE_CHECKING:
     from .derive import Derivation
     from .numeric import Evaluator
 
-__all__ = ["Factor", "factorise", "normalise", "sample_zero_set", "generator_kinds"]
+__all__ = ["Factor", "factorise", "normalise", "sample_zero_set", "generator_kinds", "math_cell"]
 
 
 class Factor:
@@ -76,14 +78,32 @@ class Factor:
         return (f"Factor(expr={self.expr!r}, multiplicity={self.multiplicity!r}, kind={self.kind!r}, "
                 f"meaning={self.meaning!r})")
 
-    def _repr_latex_(self):
+    def _latex(self, printer: Any) -> str:
         m = f"^{{{self.multiplicity}}}" if self.multiplicity > 1 else ""
-        return rf"$\left({sp.latex(self.expr)}\right){m}\ \text{{— {self.kind}: {self.meaning}}}$"
+        return rf"\left({printer._print(self.expr)}\right){m}\ \text{{— {self.kind}: {self.meaning}}}"
 
-    def _repr_html_(self):
-        from ..export.display import factor_html
+    def _sympystr(self, printer: Any) -> str:
+        m = f"**{self.multiplicity}" if self.multiplicity > 1 else ""
+        return f"({printer._print(self.expr)}){m}  # {self.kind}: {self.meaning}"
 
-        return factor_html(self)
+    def _repr_latex_(self) -> str:
+        return "$" + sp.latex(self) + "$"
+
+    #: The columns of :meth:`html_cells`.
+    HTML_HEADER = ("kind", "factor", "multiplicity", "meaning")
+
+    def html_cells(self) -> list[str]:
+        """The factor as HTML table cells: kind, expression, multiplicity, meaning (escaped)."""
+        return [html.escape(self.kind), math_cell(self.expr), str(self.multiplicity), html.escape(self.meaning)]
+
+    def _repr_html_(self) -> str:
+        return html_table([self.html_cells()], header=self.HTML_HEADER)
+
+
+def math_cell(expr: sp.Expr) -> str:
+    """An expression for an HTML table cell: its LaTeX, or its number of terms when too
+    long to read (see :func:`gasing.text.html_math`)."""
+    return html_math(sp.latex(expr), lambda: len(sp.Add.make_args(sp.expand(expr))))
 
 
 def normalise(ring: TrigRing, p: Poly) -> Poly:

@@ -17,12 +17,22 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
+import numpy as np
+import sympy as sp
+
+from .. import tolerances, values
 from ..algebra import exterior
+from ..errors import ArgumentTypeError, ConfigurationError, DummyInSpanError, UnknownNameError
+from ..text import describe, shorten
+from .numeric import floating_point, relative_rank_gap
+from .twist import SINGULAR_TOL, Twist, check_legs
 
 if TYPE_CHECKING:
     from ..mechanism.model import Leg
+    from .derive import Derivation
+    from .diagnosis import Diagnosis
 
-__all__ = ["LegSystem", "jacobi_sign", "duals", "joint_rates"]
+__all__ = ["LegSystem", "Legs", "jacobi_sign", "duals", "joint_rates"]
 
 
 def jacobi_sign(n: int, positions: Sequence[int]) -> int:
@@ -84,3 +94,119 @@ def joint_rates(screws: Sequence[Sequence], twist: Sequence) -> list:
             raise ZeroDivisionError(f"joint {k}: D_k · S_k = 0, the leg's screws are dependent")
         rates.append(num / den)
     return rates
+
+
+class Legs:
+    """The legs' view of a derivation: duals, blades of non-freedom, wrenches of constraint
+    (Eqs. 12-14, 18, 26) as sympy expressions, and joint rates at a configuration."""
+
+    def __init__(self, derivation: Derivation, diagnosis: Diagnosis):
+        self.derivation = derivation
+        self.diagnosis = diagnosis
+
+    def leg(self, name: object) -> LegSystem:
+        """The screw system of the leg called ``name`` (raises :class:`~gasing.errors.UnknownNameError`)."""
+        for system in self.derivation.legs:
+            if system.name == str(name):
+                return system
+        raise UnknownNameError(
+            f"no leg {shorten(repr(name))}; legs: {', '.join(s.name for s in self.derivation.legs)}"
+        )
+
+    def g6(self, v: Sequence) -> list[sp.Expr]:
+        """A twist-space vector as its 6 G6 coefficients (planar ones embedded in e3, e4, e5)."""
+        ring = self.derivation.ring
+        return exterior.embed([ring.to_expr(x) for x in v], self.derivation.dimension)
+
+    def joint_names(self, leg: object) -> list[str]:
+        """Names of a leg's elementary screws, in order (dummies last)."""
+        return list(self.leg(leg).names)
+
+    def duals(self, leg: object) -> dict[str, list[sp.Expr]]:
+        """The duals ``D_k`` of a leg's active and dummy joints (Eqs. 12-13), ``{joint: 6 coefficients}``."""
+        system = self.leg(leg)
+        ring = self.derivation.ring
+        return {system.names[k]: self.g6([ring.reduce(x) for x in exterior.joint_dual(system.screws, k, ring.zero)])
+                for k in system.actuated}
+
+    def blade_of_nonfreedom(self, leg: object) -> tuple[sp.Expr, dict[tuple[int, ...], sp.Expr]]:
+        """``(scalar, blade)`` with ``∧ D_k = scalar · (∧ passive S_i) I6^{-1}`` (Eqs. 18, 26)."""
+        system = self.leg(leg)
+        ring = self.derivation.ring
+        n = self.derivation.dimension
+        a = len(system.actuated)
+        det = ring.reduce(exterior.det([list(s) for s in system.screws], ring.zero))
+        scalar = ring.to_expr(ring.reduce(jacobi_sign(n, system.actuated) * det ** (a - 1)))
+        blade = exterior.complement(exterior.wedge_vectors(system.passive, ring.zero), n)
+        shift = 0 if n == 6 else 2  # planar: V = span(e3, e4, e5)
+        return scalar, {tuple(i + 1 + shift for i in k): ring.to_expr(ring.reduce(v)) for k, v in blade.items() if v}
+
+    def wrenches_of_constraint(self, leg: object) -> dict[str, list[sp.Expr]]:
+        """The wrenches ``C = D~`` (polars) of a leg's dummy joints (Eq. 14), ``{joint: (f; m_O)}``."""
+        system = self.leg(leg)
+        return {n: d[3:] + d[:3] for n, d in self.duals(leg).items()
+                if system.roles[system.names.index(n)] == "dummy"}
+
+    def joint_rates(self, config: object, twist: object) -> dict[str, dict[str, float]]:
+        """Joint rates of every leg for a platform twist at a configuration (Eq. 14; see
+        ``Analysis.joint_rates``)."""
+        diagnosis = self.diagnosis
+        cfg = diagnosis.configuration(config)
+        t = platform_twist(twist, self.derivation.dimension)
+        text = diagnosis.text(cfg)
+        out = {}
+        with floating_point(f"configuration {text}"):
+            screws = diagnosis.evaluator.screws(cfg)
+            check_legs(self.derivation, screws, text)
+            for system, s in zip(self.derivation.legs, screws):
+                if relative_rank_gap(s) > SINGULAR_TOL:
+                    leg_rates = [float(r) for r in joint_rates([list(r) for r in s], list(t))]
+                else:
+                    leg_rates = rates_dummy_in_span(system, s, t, text)
+                out[system.name] = dict(zip(system.names, leg_rates))
+        return out
+
+
+def platform_twist(twist: object, dimension: int) -> np.ndarray:
+    """A twist given from outside (a :class:`~.twist.Twist` or 6 numbers (ω; v_O)),
+    checked, as a vector of the twist space (3 components for a planar mechanism)."""
+    if isinstance(twist, Twist):
+        twist = twist.screw
+    what = f"joint_rates: the twist is a Twist or 6 numbers (ω; v_O), got {describe(twist)}"
+    if twist is None or isinstance(twist, (str, bytes, dict)):
+        raise ArgumentTypeError(what)
+    try:
+        t = np.asarray(twist, dtype=float)
+    except (TypeError, ValueError):
+        raise ArgumentTypeError(what) from None
+    if t.shape != (6,):
+        raise ConfigurationError(f"joint_rates: the twist needs 6 components (ω; v_O), got shape {t.shape}")
+    if not np.all(np.isfinite(t)) or np.abs(t).max() > values.VALUE_LIMIT:
+        raise ConfigurationError(
+            f"joint_rates: the twist's components must be finite, magnitude at most {values.VALUE_LIMIT:g}"
+        )
+    if dimension == 3:
+        if np.any(np.abs(t[[0, 1, 5]]) > tolerances.ROUNDOFF * max(1.0, np.abs(t).max())):
+            raise ConfigurationError("joint_rates: a planar twist has ω_x = ω_y = v_z = 0")
+        t = t[[2, 3, 4]]
+    return t
+
+
+def rates_dummy_in_span(leg: LegSystem, s: np.ndarray, twist: np.ndarray, text: str) -> list[float]:
+    """Rates where the completed leg is degenerate but its real screws are not: the
+    twist must be one the real joints make (unique rates), the dummies rest."""
+    real = leg.indices("active", "passive")
+    coeffs, *_ = np.linalg.lstsq(s[real].T, twist, rcond=None)
+    residual = np.linalg.norm(s[real].T @ coeffs - twist)
+    if residual > SINGULAR_TOL * max(np.linalg.norm(twist), tolerances.TINY) and np.linalg.norm(twist) > 0:
+        dummies = [leg.names[i] for i in leg.indices("dummy")]
+        raise DummyInSpanError(
+            f"joint_rates: at {text} the dummy joint(s) {', '.join(dummies)} of leg {leg.name!r} lie in the "
+            "span of its joint screws (D_k · S_k = 0) and the twist is not one the leg can make: its "
+            "joint rates are not defined for these dummy screws",
+            leg=leg.name,
+        )
+    out = [0.0] * len(leg.names)
+    for i, c in zip(real, coeffs):
+        out[i] = float(c) + 0.0
+    return out

@@ -7,8 +7,9 @@ the lengths, the parameters, the radicals).
 
 from __future__ import annotations
 
+import contextlib
 import math
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -21,7 +22,7 @@ from ..errors import ConfigurationError
 if TYPE_CHECKING:
     from .derive import Derivation
 
-__all__ = ["Evaluator", "relative_rank_gap", "null_support", "complement_basis", "real_roots"]
+__all__ = ["Evaluator", "floating_point", "relative_rank_gap", "null_support", "complement_basis", "real_roots"]
 
 
 class Evaluator:
@@ -66,6 +67,20 @@ class Evaluator:
             f = self.function(("leg", j), [list(s) for s in leg.screws])
             out.append(np.array(f(*vals), dtype=float))
         return out
+
+
+
+@contextlib.contextmanager
+def floating_point(where: str) -> Iterator[None]:
+    """Floating-point trouble (overflow, invalid values, a failed SVD) as one clear
+    ConfigurationError instead of numpy warnings and a wrong answer."""
+    try:
+        with np.errstate(over="raise", invalid="raise", divide="raise"):
+            yield
+    except (FloatingPointError, np.linalg.LinAlgError) as e:
+        raise ConfigurationError(
+            f"{where}: the numeric evaluation failed ({e}); the values are too large for double precision"
+        ) from None
 
 
 

@@ -11,20 +11,22 @@ spaces); what fails is not hidden but reported beside the result (:class:`Roots`
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
-from typing import TYPE_CHECKING
+from collections.abc import Callable, Iterable, Mapping
+from typing import Any
 
 import numpy as np
 import sympy as sp
 
-from .. import tolerances
-from ..errors import ConfigurationError, DegenerateLegError
+from .. import tolerances, values
+from ..algebra.ring import Poly, TrigRing
+from ..errors import ArgumentTypeError, ConfigurationError, DegenerateLegError
+from ..text import describe
+from .conditions import Conditions
+from .derive import Derivation
+from .diagnosis import Diagnosis
 from .factors import generator_kinds, univariate_in
 
-if TYPE_CHECKING:
-    from .analysis import Analysis
-
-__all__ = ["Roots", "solve", "solve_exact", "assemble"]
+__all__ = ["Roots", "Solver", "fixed_values"]
 
 #: A candidate root is kept when the relative rank gap of the legs' duals there is at most
 #: this (see :mod:`gasing.tolerances`).
@@ -51,24 +53,246 @@ class Roots(list):
         self.candidates = list(candidates)
         self.rejected = list(rejected)
 
-def _index(ring, var):
-    kinds = generator_kinds(ring)
-    return [i for i, k in kinds.items() if k[1] == var]
+def fixed_values(fixed: object, what: str) -> dict[Any, float] | None:
+    """Fixed values for solve/assemble: numbers or expression strings, checked like a
+    configuration's (names are checked by the solver)."""
+    if fixed is None:
+        return None
+    if not isinstance(fixed, Mapping):
+        raise ArgumentTypeError(f"{what}: expected a dict {{name: value}}, got {describe(fixed)}")
+    return {k: values.number(v, f"{what} {k.name if isinstance(k, sp.Symbol) else k}") for k, v in fixed.items()}
 
 
-def _fixed_generators(analysis, fixed):
+class Solver:
+    """Singular configurations along one variable, and assembly modes, of one derivation."""
+
+    def __init__(self, derivation: Derivation, conditions: Conditions, diagnosis: Diagnosis):
+        self.derivation = derivation
+        self.conditions = conditions
+        self.diagnosis = diagnosis
+        self.variables = diagnosis.variables
+        self.kinds = {v.symbol: v.kind for v in derivation.mechanism.variables}
+
+    def _symbols(self, fixed: Mapping, unknown: str) -> dict[sp.Symbol, float]:
+        """``{symbol: value}`` of fixed values by name; ``unknown`` the message for a
+        name that is none (``{!r}`` is the name)."""
+        out = {}
+        for k, v in fixed.items():
+            try:
+                out[self.diagnosis.symbol(k if isinstance(k, str) else k.name)] = float(v)
+            except KeyError:
+                raise ConfigurationError(unknown.format(k)) from None
+        return out
+
+    def _target(self, variable: str | sp.Symbol) -> sp.Symbol:
+        return self.diagnosis.symbol(variable) if isinstance(variable, str) else variable
+
+    def solve(self, variable: str | sp.Symbol, fixed: Mapping | None = None) -> Roots:
+        """Singular configurations along ``variable`` with the other variables fixed.
+
+        ``fixed`` gives the other configuration variables (all of them, less one per loop
+        closure), and optionally free parameters. Returns :class:`Roots`: full
+        configurations ``{name: float}`` sorted by ``variable``, each singular by the
+        numeric rank test, with ``.candidates`` and ``.rejected`` beside them.
+        """
+        fixed = fixed_values(fixed, "solve: fixed") or {}
+        target = self._target(variable)
+        if target not in self.variables:
+            raise ConfigurationError(f"solve: {target} is not a configuration variable")
+        fixed_syms = self._symbols(fixed, "solve: unknown name {!r} in fixed")
+        d = self.derivation
+        free = [v for v in self.variables if v not in fixed_syms and v != target]
+        closures = [c for _, c in d.closures]
+        if len(free) != len(closures):
+            need = len(self.variables) - 1 - len(closures)
+            raise ConfigurationError(
+                f"solve: fix {need} of the other variables "
+                f"({', '.join(v.name for v in self.variables if v != target)}); "
+                f"{len(fixed_syms)} given"
+            )
+        gens = generator_values(d.ring, self.diagnosis.parameters, fixed_syms)
+        condition = self.conditions.element
+        base = {k.name: v for k, v in fixed_syms.items()}
+        if not closures:
+            candidates = [{**base, target.name: float(r)} for r in univariate_in(d.ring, condition, target, gens)]
+        elif len(closures) == 1:
+            candidates = self._with_closure(condition, closures[0], target, free[0], base, gens)
+        else:
+            raise ConfigurationError("solve: more than one loop closure is not supported yet")
+        return self._checked(candidates, target)
+
+    def _checked(self, candidates: list[dict[str, float]], target: sp.Symbol) -> Roots:
+        """The candidates that pass the rank test, sorted and de-duplicated, as :class:`Roots`."""
+        angles = {v.name for v, kind in self.kinds.items() if kind == "angle"}
+        wrapped, out, rejected = [], [], []
+        for cfg in candidates:
+            cfg = {k: (float(np.angle(np.exp(1j * v))) if k in angles else v) for k, v in cfg.items()}
+            wrapped.append(cfg)
+            try:
+                ev = self.diagnosis.evaluate(cfg)
+            except (DegenerateLegError, ConfigurationError) as err:
+                rejected.append((cfg, f"{type(err).__name__}: {err}"))
+                continue
+            if ev["normalized"] <= ACCEPT_GAP:
+                out.append(cfg)
+            else:
+                rejected.append((cfg, f"rank test: relative gap {ev['normalized']:.3g} > {ACCEPT_GAP:g}"))
+        out.sort(key=lambda c: c[target.name])
+        unique: list[dict[str, float]] = []
+        for c in out:
+            if not any(all(abs(c[k] - u[k]) < SAME_ROOT for k in c) for u in unique):
+                unique.append(c)
+        return Roots(unique, wrapped, rejected)
+
+    def _with_closure(self, condition: Poly, closure: Poly, target: sp.Symbol, other: sp.Symbol,
+                      base: dict[str, float], gens: dict[int, float]) -> list[dict[str, float]]:
+        """Solve {condition = 0, closure = 0} for (target, other) by a resultant."""
+        ring = self.derivation.ring
+        t1, t2 = sp.Symbol("_t1"), sp.Symbol("_t2")
+        f = bivariate(ring, condition, target, other, gens, t1, t2)
+        g = bivariate(ring, closure, target, other, gens, t1, t2)
+        res = sp.Poly(sp.resultant(f, g, t2), t1)
+        out = []
+        for r1 in real_poly_roots(res):
+            v1 = 2 * np.arctan(r1) if self.kinds[target] == "angle" else r1
+            # the other variable: common real roots of f(r1, t2) and g(r1, t2)
+            for r2 in real_poly_roots(sp.Poly(f.subs(t1, r1), t2)):
+                if abs(complex(g.subs({t1: r1, t2: r2}))) > tolerances.COMMON_ROOT_RESIDUAL * max(1.0, float(sum(abs(c) for c in sp.Poly(g.subs(t1, r1), t2).coeffs()))):
+                    continue
+                v2 = 2 * np.arctan(r2) if self.kinds[other] == "angle" else r2
+                out.append({**base, target.name: float(v1), other.name: float(v2)})
+        return out
+
+    def solve_exact(self, variable: str | sp.Symbol) -> tuple[list[sp.Expr], sp.Expr]:
+        """Closed-form singular values of a prismatic variable, as sympy expressions.
+
+        The essential condition is a polynomial in each length variable; up to degree 2
+        gasing gives its roots in closed form in the other variables (and the parameters). For the
+        5-dof manipulator it is *linear* in d3, so the singular set is the graph
+        ``d3 = -B/A`` over the four angles, and where A = B = 0 (Fig. 4a: all angles zero)
+        every d3 is singular. Returns ``(roots, leading)``: the list of roots and the
+        leading coefficient, whose zero set is where the degree drops.
+        """
+        target = self._target(variable)
+        if self.kinds.get(target) != "length":
+            raise ConfigurationError(
+                f"solve_exact: {target} is not a length variable (angles: use solve() for numeric roots)"
+            )
+        ring = self.derivation.ring
+        x = ring.gen[target]
+        p = self.conditions.element
+        degree = p.degree(x)
+        if degree < 1:
+            raise ConfigurationError(f"solve_exact: the condition does not depend on {target}")
+        if degree > 2:
+            raise ConfigurationError(f"solve_exact: degree {degree} in {target}; use solve() for numeric roots")
+        coeffs = [ring.to_expr(p.coeff_wrt(x, k)) for k in range(degree, -1, -1)]
+        if degree == 1:
+            a, b = coeffs
+            return [-b / a], a
+        a, b, c = coeffs
+        disc = sp.sqrt(b**2 - 4 * a * c)
+        return [(-b - disc) / (2 * a), (-b + disc) / (2 * a)], a
+
+    def assemble(self, fixed: object) -> list[dict[str, float]]:
+        """Configurations that satisfy the loop closures, the variables in ``fixed`` fixed.
+
+        With one closure and one free variable the closure is a polynomial in that variable
+        (its half-angle tangent for an angle) whose real roots are the assembly modes; with
+        several, a damped Newton iteration from deterministic starts finds the assembly modes
+        it reaches (not guaranteed to be all of them). A mechanism without closures needs
+        every variable fixed and returns that configuration.
+        """
+        fixed_syms = self._symbols(dict(fixed_values(fixed, "assemble") or {}), "assemble: unknown name {!r}")
+        closures = [c for _, c in self.derivation.closures]
+        free = [v for v in self.variables if v not in fixed_syms]
+        if len(free) != len(closures):
+            raise ConfigurationError(
+                f"assemble: {len(closures)} loop closure(s) determine {len(closures)} variable(s); "
+                f"{len(free)} left free ({', '.join(v.name for v in free) or 'none'})"
+            )
+        base = {k.name: v for k, v in fixed_syms.items()}
+        if not closures:
+            return [base]
+        if len(closures) > 1:
+            return self._assemble_newton(fixed_syms, free)
+        ring = self.derivation.ring
+        gens = generator_values(ring, self.diagnosis.parameters, fixed_syms)
+        return [{**base, free[0].name: float(r)} for r in univariate_in(ring, closures[0], free[0], gens)]
+
+    def _assemble_newton(self, fixed_syms: dict[sp.Symbol, float], free: list[sp.Symbol],
+                         starts: int = 48, seed: int = 1) -> list[dict[str, float]]:
+        """Several closures: damped Newton from deterministic starts; distinct converged roots."""
+        residual, jacobian = closure_functions(self.conditions.closures, self.diagnosis.parameters, fixed_syms, free)
+        angle = [self.kinds[v] == "angle" for v in free]
+        rng = np.random.default_rng(seed)
+        found: list[np.ndarray] = []
+        for _ in range(starts):
+            x = np.array([rng.uniform(-np.pi, np.pi) if a else rng.uniform(0.2, 3.0) for a in angle])
+            x = damped_newton(residual, jacobian, x)
+            if np.max(np.abs(residual(x))) > tolerances.NEWTON_ACCEPT:
+                continue
+            x = np.array([np.angle(np.exp(1j * xi)) if a else xi for xi, a in zip(x, angle)])
+            if not any(same_point(x, y, angle) for y in found):
+                found.append(x)
+        base = {k.name: v for k, v in fixed_syms.items()}
+        out = [{**base, **{v.name: float(xi) for v, xi in zip(free, x)}} for x in found]
+        return sorted(out, key=lambda c: tuple(c[v.name] for v in free))
+
+
+Vector = Callable[[np.ndarray], np.ndarray]
+
+
+def closure_functions(closures: Iterable[tuple[str, sp.Expr]], parameters: Mapping[sp.Symbol, sp.Expr],
+                      fixed: Mapping[sp.Symbol, float], free: list[sp.Symbol]) -> tuple[Vector, Vector]:
+    """The closures' residual and Jacobian in the free variables, numpy functions of a vector."""
+    subs = {**fixed, **{p: v for p, v in parameters.items() if p not in fixed}}
+    exprs = [e.subs(subs) for _, e in closures]
+    f = sp.lambdify(free, exprs, "numpy")
+    J = sp.lambdify(free, [[sp.diff(e, v) for v in free] for e in exprs], "numpy")
+    return (lambda x: np.array(f(*x), dtype=float)), (lambda x: np.array(J(*x), dtype=float))
+
+
+def damped_newton(residual: Vector, jacobian: Vector, x: np.ndarray, steps: int = 60) -> np.ndarray:
+    """Newton's iteration from ``x``, least-squares steps capped at length 1 in every component."""
+    for _ in range(steps):
+        r = residual(x)
+        if np.max(np.abs(r)) < tolerances.NEWTON_CONVERGED:
+            break
+        try:
+            step = np.linalg.lstsq(jacobian(x), -r, rcond=None)[0]
+        except np.linalg.LinAlgError:
+            break
+        x = x + step * min(1.0, 1.0 / max(tolerances.NEWTON_STEP_FLOOR, np.max(np.abs(step))))
+    return x
+
+
+def same_point(x: np.ndarray, y: np.ndarray, angle: list[bool], tol: float = tolerances.SAME_POINT) -> bool:
+    """Whether two solutions agree in every variable (angles modulo 2π), relatively."""
+    for a, b, is_angle in zip(x, y, angle):
+        d = abs(np.angle(np.exp(1j * (a - b)))) if is_angle else abs(a - b)
+        if d > tol * max(1.0, abs(a)):
+            return False
+    return True
+
+
+def generator_index(ring: TrigRing, var: sp.Symbol) -> list[int]:
+    """The generator indices of a variable: (cos, sin) for an angle, one for a length."""
+    return [i for i, k in generator_kinds(ring).items() if k[1] == var]
+
+
+def generator_values(ring: TrigRing, parameters: Mapping[sp.Symbol, sp.Expr],
+                     fixed: Mapping[sp.Symbol, float]) -> dict[int, float]:
     """Generator index -> float for the fixed variables, parameters and radicals."""
-    ring = analysis.derivation.ring
-    kinds = generator_kinds(ring)
     out = {}
-    for i, (kind, sym) in kinds.items():
+    for i, (kind, sym) in generator_kinds(ring).items():
         if kind == "radical":
             out[i] = float(np.sqrt(sym))
         elif kind == "param":
-            out[i] = float(fixed.get(sym, analysis.parameters[sym]))
+            out[i] = float(fixed.get(sym, parameters[sym]))
         elif sym in fixed:
             v = float(fixed[sym])
-            pair = _index(ring, sym)
+            pair = generator_index(ring, sym)
             if kind == "angle":
                 out[pair[0]], out[pair[1]] = np.cos(v), np.sin(v)
             else:
@@ -76,108 +300,8 @@ def _fixed_generators(analysis, fixed):
     return out
 
 
-def solve(analysis: Analysis, variable: str | sp.Symbol, fixed: Mapping | None = None) -> Roots:
-    """Singular configurations along ``variable`` with the other variables fixed.
-
-    Parameters
-    ----------
-    variable : str or sympy.Symbol
-    fixed : dict
-        Values of the other configuration variables (all of them, less one per loop
-        closure), and optionally of free parameters.
-
-    Returns
-    -------
-    Roots
-        A list of full configurations ``{name: float}`` sorted by ``variable``, each
-        singular by the numeric rank test; ``.candidates`` are all the roots found before
-        that test and ``.rejected`` the ones it dropped, with the reason.
-    """
-    fixed = dict(fixed or {})
-    target = analysis.symbol(variable) if isinstance(variable, str) else variable
-    if target not in analysis.variables:
-        raise ConfigurationError(f"solve: {target} is not a configuration variable")
-    fixed_syms = {}
-    for k, v in fixed.items():
-        try:
-            fixed_syms[analysis.symbol(k if isinstance(k, str) else k.name)] = float(v)
-        except KeyError:
-            raise ConfigurationError(f"solve: unknown name {k!r} in fixed") from None
-    d = analysis.derivation
-    ring = d.ring
-    free = [v for v in analysis.variables if v not in fixed_syms and v != target]
-    closures = [c for _, c in d.closures]
-    if len(free) != len(closures):
-        need = len(analysis.variables) - 1 - len(closures)
-        raise ConfigurationError(
-            f"solve: fix {need} of the other variables "
-            f"({', '.join(v.name for v in analysis.variables if v != target)}); "
-            f"{len(fixed_syms)} given"
-        )
-    values = _fixed_generators(analysis, fixed_syms)
-    condition = analysis.condition_element
-    candidates = []
-    if not closures:
-        for r in univariate_in(ring, condition, target, values):
-            candidates.append({**{k.name: v for k, v in fixed_syms.items()}, target.name: float(r)})
-    elif len(closures) == 1:
-        candidates = _solve_with_closure(analysis, condition, closures[0], target, free[0], fixed_syms, values)
-    else:
-        raise ConfigurationError("solve: more than one loop closure is not supported yet")
-    return _checked(analysis, candidates, target)
-
-
-def _checked(analysis, candidates, target):
-    """The candidates that pass the rank test, sorted and de-duplicated, as :class:`Roots`."""
-    angles = _angles(analysis)
-    wrapped, out, rejected = [], [], []
-    for cfg in candidates:
-        cfg = {k: (float(np.angle(np.exp(1j * v))) if analysis.symbol(k) in angles else v) for k, v in cfg.items()}
-        wrapped.append(cfg)
-        try:
-            ev = analysis.evaluate(cfg)
-        except (DegenerateLegError, ConfigurationError) as err:
-            rejected.append((cfg, f"{type(err).__name__}: {err}"))
-            continue
-        if ev["normalized"] <= ACCEPT_GAP:
-            out.append(cfg)
-        else:
-            rejected.append((cfg, f"rank test: relative gap {ev['normalized']:.3g} > {ACCEPT_GAP:g}"))
-    out.sort(key=lambda c: c[target.name])
-    unique = []
-    for c in out:
-        if not any(all(abs(c[k] - u[k]) < SAME_ROOT for k in c) for u in unique):
-            unique.append(c)
-    return Roots(unique, wrapped, rejected)
-
-
-def _angles(analysis):
-    return {v.symbol for v in analysis.mechanism.variables if v.kind == "angle"}
-
-
-def _solve_with_closure(analysis, condition, closure, target, other, fixed_syms, values):
-    """Solve {condition = 0, closure = 0} for (target, other) by a resultant."""
-    ring = analysis.derivation.ring
-    t1, t2 = sp.Symbol("_t1"), sp.Symbol("_t2")
-    f = _bivariate(ring, condition, target, other, values, t1, t2)
-    g = _bivariate(ring, closure, target, other, values, t1, t2)
-    res = sp.Poly(sp.resultant(f, g, t2), t1)
-    roots1 = _real_poly_roots(res)
-    out = []
-    is_angle = {v.symbol: v.kind == "angle" for v in analysis.mechanism.variables}
-    for r1 in roots1:
-        v1 = 2 * np.arctan(r1) if is_angle[target] else r1
-        # the other variable: common real roots of f(r1, t2) and g(r1, t2)
-        fr = sp.Poly(f.subs(t1, r1), t2)
-        for r2 in _real_poly_roots(fr):
-            if abs(complex(g.subs({t1: r1, t2: r2}))) > tolerances.COMMON_ROOT_RESIDUAL * max(1.0, float(sum(abs(c) for c in sp.Poly(g.subs(t1, r1), t2).coeffs()))):
-                continue
-            v2 = 2 * np.arctan(r2) if is_angle[other] else r2
-            out.append({**{k.name: v for k, v in fixed_syms.items()}, target.name: float(v1), other.name: float(v2)})
-    return out
-
-
-def _real_poly_roots(poly):
+def real_poly_roots(poly: sp.Poly) -> list[float]:
+    """The real roots of a univariate sympy polynomial, numerically, rounded and distinct."""
     coeffs = [float(c) for c in poly.all_coeffs()]
     if len(coeffs) <= 1:
         return []
@@ -189,10 +313,11 @@ def _real_poly_roots(poly):
     return sorted(set(np.round(real, 12)))
 
 
-def _bivariate(ring, p, a, b, values, ta, tb):
+def bivariate(ring: TrigRing, p: Poly, a: sp.Symbol, b: sp.Symbol, values: Mapping[int, float],
+              ta: sp.Symbol, tb: sp.Symbol) -> sp.Expr:
     """``p`` as a sympy expression in (ta, tb): half-angle tangents for angles."""
     kinds = generator_kinds(ring)
-    ia, ib = _index(ring, a), _index(ring, b)
+    ia, ib = generator_index(ring, a), generator_index(ring, b)
     deg = {}
     for idx in (ia, ib):
         if len(idx) == 2:
@@ -212,111 +337,3 @@ def _bivariate(ring, p, a, b, values, ta, tb):
                 term *= (1 - t**2) ** ec * (2 * t) ** es * (1 + t**2) ** (deg[idx[0]] - ec - es)
         expr += term
     return sp.expand(expr)
-
-
-def solve_exact(analysis: Analysis, variable: str | sp.Symbol) -> tuple[list[sp.Expr], sp.Expr]:
-    """Closed-form singular values of a prismatic variable, as sympy expressions.
-
-    The essential condition is a polynomial in each length variable; up to degree 2
-    gasing gives its roots in closed form in the other variables (and the parameters). For the
-    5-dof manipulator it is *linear* in d3, so the singular set is the graph
-    ``d3 = -B/A`` over the four angles, and where A = B = 0 (Fig. 4a: all angles zero)
-    every d3 is singular. Returns ``(roots, leading)``: the list of roots and the
-    leading coefficient, whose zero set is where the degree drops.
-    """
-    target = analysis.symbol(variable) if isinstance(variable, str) else variable
-    kinds = {v.symbol: v.kind for v in analysis.mechanism.variables}
-    if kinds.get(target) != "length":
-        raise ConfigurationError(
-            f"solve_exact: {target} is not a length variable (angles: use solve() for numeric roots)"
-        )
-    ring = analysis.derivation.ring
-    x = ring.gen[target]
-    p = analysis.condition_element
-    degree = p.degree(x)
-    if degree < 1:
-        raise ConfigurationError(f"solve_exact: the condition does not depend on {target}")
-    if degree > 2:
-        raise ConfigurationError(f"solve_exact: degree {degree} in {target}; use solve() for numeric roots")
-    coeffs = [ring.to_expr(p.coeff_wrt(x, k)) for k in range(degree, -1, -1)]
-    if degree == 1:
-        a, b = coeffs
-        return [-b / a], a
-    a, b, c = coeffs
-    disc = sp.sqrt(b**2 - 4 * a * c)
-    return [(-b - disc) / (2 * a), (-b + disc) / (2 * a)], a
-
-
-def assemble(analysis: Analysis, fixed: Mapping) -> list[dict[str, float]]:
-    """Configurations that satisfy the loop closures, the variables in ``fixed`` fixed.
-
-    With one closure and one free variable the closure is a polynomial in that variable
-    (its half-angle tangent for an angle) whose real roots are the assembly modes; with
-    several, a damped Newton iteration from deterministic starts finds the assembly modes
-    it reaches (not guaranteed to be all of them). A mechanism without closures needs
-    every variable fixed and returns that configuration.
-    """
-    fixed_syms = {}
-    for k, v in dict(fixed).items():
-        try:
-            fixed_syms[analysis.symbol(k if isinstance(k, str) else k.name)] = float(v)
-        except KeyError:
-            raise ConfigurationError(f"assemble: unknown name {k!r}") from None
-    closures = [c for _, c in analysis.derivation.closures]
-    free = [v for v in analysis.variables if v not in fixed_syms]
-    if len(free) != len(closures):
-        raise ConfigurationError(
-            f"assemble: {len(closures)} loop closure(s) determine {len(closures)} variable(s); "
-            f"{len(free)} left free ({', '.join(v.name for v in free) or 'none'})"
-        )
-    base = {k.name: v for k, v in fixed_syms.items()}
-    if not closures:
-        return [base]
-    if len(closures) > 1:
-        return _assemble_newton(analysis, fixed_syms, free)
-    ring = analysis.derivation.ring
-    values = _fixed_generators(analysis, fixed_syms)
-    out = []
-    for r in univariate_in(ring, closures[0], free[0], values):
-        out.append({**base, free[0].name: float(r)})
-    return out
-
-
-def _assemble_newton(analysis, fixed_syms, free, starts=48, seed=1):
-    """Several closures: damped Newton from deterministic starts; distinct converged roots."""
-    exprs = [c for _, c in analysis.closures]
-    subs = {**fixed_syms, **{p: v for p, v in analysis.parameters.items() if p not in fixed_syms}}
-    exprs = [e.subs(subs) for e in exprs]
-    jac = [[sp.diff(e, v) for v in free] for e in exprs]
-    f = sp.lambdify(free, exprs, "numpy")
-    J = sp.lambdify(free, jac, "numpy")
-    kinds = {v.symbol: v.kind for v in analysis.mechanism.variables}
-    rng = np.random.default_rng(seed)
-    found = []
-    for _ in range(starts):
-        x = np.array([rng.uniform(-np.pi, np.pi) if kinds[v] == "angle" else rng.uniform(0.2, 3.0) for v in free])
-        for _ in range(60):
-            r = np.array(f(*x), dtype=float)
-            if np.max(np.abs(r)) < tolerances.NEWTON_CONVERGED:
-                break
-            try:
-                step = np.linalg.lstsq(np.array(J(*x), dtype=float), -r, rcond=None)[0]
-            except np.linalg.LinAlgError:
-                break
-            x = x + step * min(1.0, 1.0 / max(tolerances.NEWTON_STEP_FLOOR, np.max(np.abs(step))))
-        if np.max(np.abs(np.array(f(*x), dtype=float))) > tolerances.NEWTON_ACCEPT:
-            continue
-        x = np.array([np.angle(np.exp(1j * xi)) if kinds[v] == "angle" else xi for xi, v in zip(x, free)])
-        if not any(_same(x, y, free, kinds) for y in found):
-            found.append(x)
-    base = {k.name: v for k, v in fixed_syms.items()}
-    out = [{**base, **{v.name: float(xi) for v, xi in zip(free, x)}} for x in found]
-    return sorted(out, key=lambda c: tuple(c[v.name] for v in free))
-
-
-def _same(x, y, free, kinds, tol=tolerances.SAME_POINT):
-    for a, b, v in zip(x, y, free):
-        d = abs(np.angle(np.exp(1j * (a - b)))) if kinds[v] == "angle" else abs(a - b)
-        if d > tol * max(1.0, abs(a)):
-            return False
-    return True

@@ -10,9 +10,11 @@ the closed form.
 
 from __future__ import annotations
 
+import html
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -20,6 +22,7 @@ from numpy.typing import ArrayLike
 from .. import tolerances
 from ..algebra import exterior
 from ..errors import DegenerateLegError, NotSingularError
+from ..text import html_table
 from .numeric import complement_basis, null_support, relative_rank_gap
 
 if TYPE_CHECKING:
@@ -49,17 +52,40 @@ class Twist:
     wrench: tuple
     gap: float
 
-    def _repr_latex_(self):
+    def _latex(self, printer: Any = None) -> str:
         d = ", ".join(f"{_clean(x, 1.0):.4g}" for x in self.direction)
         scale = 1.0 if self.point is None else max(abs(x) for x in self.point)
         p = "" if self.point is None else r",\ \text{through } (" + ", ".join(f"{_clean(x, scale):.4g}" for x in self.point) + ")"
         h = r"\infty" if np.isinf(self.pitch) else f"{self.pitch:.4g}"
-        return rf"$\text{{{self.kind}}}:\ h = {h},\ \text{{axis }} ({d}){p}$"
+        return rf"\text{{{self.kind}}}:\ h = {h},\ \text{{axis }} ({d}){p}"
 
-    def _repr_html_(self):
-        from ..export.display import twist_html
+    def _sympystr(self, printer: Any = None) -> str:
+        p = "" if self.point is None else f" through {_vector(self.point)}"
+        return f"{self.kind}: pitch {_number(self.pitch)}, axis {_vector(self.direction)}{p}"
 
-        return twist_html(self)
+    def _repr_latex_(self) -> str:
+        return "$" + self._latex() + "$"
+
+    def _repr_html_(self) -> str:
+        """The twist as a table: kind, pitch, axis direction and point, and the wrench the
+        legs do not resist."""
+        rows = [
+            ["kind", html.escape(self.kind)],
+            ["pitch", _number(self.pitch)],
+            ["axis direction", _vector(self.direction)],
+            ["axis through", "—" if self.point is None else _vector(self.point)],
+            ["screw (ω; v)", _vector(self.screw)],
+            ["wrench not resisted", _vector(self.wrench)],
+        ]
+        return html_table(rows)
+
+
+def _number(v: float) -> str:
+    return "∞" if math.isinf(v) else f"{v + 0.0:.4g}"
+
+
+def _vector(v: Sequence[float]) -> str:
+    return "(" + ", ".join(_number(x) for x in v) + ")"
 
 
 def embed(t: ArrayLike, n: int) -> np.ndarray:

@@ -20,7 +20,7 @@ import random
 import sympy as sp
 
 from ..algebra import exterior
-from .derive import exact_value, random_rational_point
+from .derive import Derivation, exact_value, random_rational_point
 from .legs import jacobi_sign
 
 __all__ = ["rational_points", "literal_condition", "scalar_at", "reduced_at", "spurious_scalar"]
@@ -119,9 +119,9 @@ def reduced_at(analysis, point):
     return sp.expand(exact_value(d.ring, d.reduced, point))
 
 
-def spurious_scalar(analysis):
+def spurious_scalar(derivation: Derivation) -> sp.Expr:
     """The scalar of Eq. (15) / reduced as a sympy expression (dummy-dependent)."""
-    d = analysis.derivation
+    d = derivation
     ring = d.ring
     n = d.dimension
     total = ring.one

@@ -1,0 +1,362 @@
+"""The public result of a derivation: :func:`analyze` and :class:`Analysis`.
+
+:class:`Analysis` is a façade: each member delegates to one part with one job —
+
+* :class:`~gasing.singularity.derive.Derivation` — what the engine derived (ring form);
+* :class:`~gasing.singularity.conditions.Conditions` — the singularity polynomials and
+  their factors (Eqs. 15-27);
+* :class:`~gasing.singularity.diagnosis.Diagnosis` — configurations checked and
+  evaluated numerically (singular or not, the uncontrollable twist, the screws);
+* :class:`~gasing.singularity.solve.Solver` — singular configurations along a variable,
+  assembly modes;
+* :class:`~gasing.singularity.legs.Legs` — the legs' duals, blades of non-freedom,
+  wrenches of constraint and joint rates (Eqs. 12-14, 18, 26);
+
+and documents, drawings and regional answers to :mod:`gasing.export` and
+:mod:`gasing.regions`, the layers below this one.
+
+>>> import gasing
+>>> an = gasing.analyze(gasing.models.four_bar())
+>>> an.variables
+(theta1, theta2)
+>>> an.condition
+-a*sin(theta2) + d*sin(theta1)*cos(theta2) + d*sin(theta2)*cos(theta1)
+>>> [(f.kind, f.expr) for f in an.factors][:2]
+[('constant', -1), ('design', b)]
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Callable, Iterable, Mapping
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+from . import values
+from .algebra.ring import Poly
+from .errors import ArgumentTypeError, ConfigurationError, MechanismError
+from .export.display import analysis_html, drawing_png
+from .export.latex import analysis_latex
+from .mechanism.model import Mechanism
+from .regions import certify as regions_certify
+from .regions import path as regions_path
+from .regions import scan as regions_scan
+from .singularity.conditions import Conditions
+from .singularity.derive import Derivation, derive
+from .singularity.diagnosis import Diagnosis
+from .singularity.factors import Factor
+from .singularity.legs import Legs
+from .singularity.numeric import Evaluator
+from .singularity.solve import Roots, Solver
+from .singularity.twist import SINGULAR_TOL, Twist
+from .text import describe, shorten
+
+__all__ = ["analyze", "Analysis"]
+
+
+def analyze(mechanism: Mechanism, numeric: bool = False) -> Analysis:
+    """Derive the closed-form singularity conditions of a mechanism.
+
+    Parameters
+    ----------
+    mechanism : gasing.mechanism.Mechanism
+    numeric : bool
+        Substitute the default parameter values before deriving (faster, smaller).
+
+    Raises
+    ------
+    ArgumentTypeError
+        (a ``TypeError``) if ``mechanism`` is not a :class:`~gasing.mechanism.Mechanism`:
+        a bundled one is ``gasing.models.bundled(name)``, a spec file's
+        ``gasing.read_spec(path).mechanism``.
+    """
+    check_arguments(mechanism, numeric)
+    return Analysis(derive(mechanism, numeric=bool(numeric)), numeric=bool(numeric))
+
+
+def check_arguments(mechanism: object, numeric: object) -> None:
+    """What :func:`analyze` accepts: a Mechanism with identifier names and numbers in range, a bool."""
+    if not isinstance(mechanism, Mechanism):
+        if isinstance(mechanism, str):
+            name = repr(mechanism) if len(mechanism) <= 40 else "name"
+            hint = f"; for a bundled mechanism use gasing.models.bundled({name}), for a spec file gasing.read_spec(path).mechanism"
+        elif hasattr(mechanism, "mechanism") and isinstance(mechanism.mechanism, Mechanism):
+            hint = "; a spec's mechanism is spec.mechanism"
+        else:
+            hint = "; see gasing.models.bundled(name) or gasing.read_spec(path)"
+        raise ArgumentTypeError(f"analyze: expected a gasing.Mechanism, got {describe(mechanism)}{hint}")
+    if not isinstance(numeric, (bool, np.bool_)):
+        raise ArgumentTypeError(f"analyze: numeric must be True or False, got {describe(numeric)}")
+    for what, names in (("variable", [v.name for v in mechanism.variables]),
+                        ("parameter", [p.name for p in mechanism.parameters])):
+        for n in names:
+            if not n.isidentifier():
+                raise MechanismError(
+                    f"mechanism {shorten(repr(mechanism.name))}: {what} name {shorten(repr(n))} is not a name "
+                    "(letters, digits and _, not starting with a digit)"
+                )
+    check_magnitudes(mechanism)
+
+
+def check_magnitudes(mechanism: Mechanism) -> None:
+    """Parameter defaults and the numbers in the geometry within :data:`gasing.values.GEOMETRY_LIMIT`:
+    beyond it the double-precision checks of the derivation (independent screws) and of a
+    configuration cannot be trusted, and would give a wrong diagnosis instead of an error."""
+    where = f"mechanism {shorten(repr(mechanism.name))}"
+    for p, v in mechanism.parameters.items():
+        try:
+            values.number(sp.sympify(v), f"parameter {p.name}", values.GEOMETRY_LIMIT)
+        except (ConfigurationError, ArgumentTypeError) as e:
+            raise MechanismError(f"{where}: {e}") from None
+    for expr in mechanism.expressions():
+        for n in sp.sympify(expr).atoms(sp.Number):
+            if not n.is_finite or abs(n) > values.GEOMETRY_LIMIT:
+                raise MechanismError(
+                    f"{where}: the number {shorten(sp.sstr(n), 40)} in the geometry is out of range; numbers are "
+                    f"finite with magnitude at most {values.GEOMETRY_LIMIT:g} (scale the mechanism)"
+                )
+
+
+class Analysis:
+    """Closed-form singularity conditions of one mechanism (Eqs. 15-27).
+
+    Attributes
+    ----------
+    variables : tuple of sympy.Symbol
+        Configuration variables, in the mechanism's order.
+    parameters : dict
+        Design parameter symbol -> default value.
+    condition : sympy.Expr
+        The essential singularity polynomial: constant, design and leg-singularity
+        factors removed; in sin/cos of single variables and the prismatic variables,
+        with no cos squared.
+    factors : tuple of Factor
+        Every factor of the reduced condition, with what it means.
+    reduced : sympy.Expr
+        The reduced condition itself (the wedge of the legs' blades of non-freedom, Eqs. 21/27).
+    constraint : list of sympy.Expr
+        Expressions vanishing together exactly at constraint singularities (Eq. 22).
+    constraint_factors : list of (sympy.Expr, str)
+        Where a leg's own constraint wrenches degenerate.
+    closures : list of (str, sympy.Expr)
+        Loop-closure equations ``expr = 0``.
+    """
+
+    def __init__(self, derivation: Derivation, numeric: bool = False):
+        self.derivation = derivation  # the engine's record (ring form), for export and verification
+        self.numeric = numeric
+        self.mechanism: Mechanism = derivation.mechanism
+        self.evaluator = Evaluator(derivation)  # the numeric evaluator of the derivation's ring elements
+        self.report = Conditions(derivation, self.evaluator)
+        self.diagnosis = Diagnosis(derivation, self.evaluator, self.report, numeric)
+        self.solver = Solver(derivation, self.report, self.diagnosis)
+        self.legs = Legs(derivation, self.diagnosis)
+        self.variables: tuple[sp.Symbol, ...] = self.diagnosis.variables
+        self.parameters: dict[sp.Symbol, sp.Expr] = dict(self.mechanism.parameters)
+        self.redundancy: str = derivation.redundancy
+        self.factors: tuple[Factor, ...] = self.report.factors
+        self.closures: list[tuple[str, sp.Expr]] = self.report.closures
+
+    # -- the conditions (Conditions) -------------------------------------------------
+    @functools.cached_property
+    def condition(self) -> sp.Expr:
+        """The essential singularity polynomial; raises :class:`~gasing.errors.NoSingleConditionError`
+        for redundant actuation without one (use :attr:`conditions`)."""
+        return self.report.condition
+
+    @property
+    def condition_element(self) -> Poly | None:
+        """The essential condition as a ring element (``None`` for redundant actuation)."""
+        return self.report.element
+
+    @functools.cached_property
+    def conditions(self) -> list[sp.Expr]:
+        """The polynomials vanishing together exactly at the singularities: ``[condition]``, or the
+        maximal minors of the legs' stacked wrenches (:attr:`redundancy` ``"actuation"``, DESIGN §7)."""
+        return [self.condition] if self.condition_element is not None else self.report.conditions
+
+    @functools.cached_property
+    def reduced(self) -> sp.Expr:
+        """The reduced condition itself (Eqs. 21/27), all factors, expanded."""
+        return self.report.reduced
+
+    @functools.cached_property
+    def constraint(self) -> list[sp.Expr]:
+        """Expressions vanishing together exactly at constraint singularities (Eq. 22)."""
+        return self.report.constraint
+
+    @functools.cached_property
+    def constraint_factors(self) -> list[tuple[sp.Expr, str]]:
+        """``(expr, leg)`` split off the legs' constraint wrenches: that leg degenerates where it vanishes."""
+        return self.report.constraint_factors
+
+    @functools.cached_property
+    def leg_factors(self) -> tuple[Factor, ...]:
+        """Every leg's own singularities: the ``Factor(kind="leg")`` of :attr:`factors`."""
+        return self.report.of_kind("leg")
+
+    @functools.cached_property
+    def essential_factors(self) -> tuple[Factor, ...]:
+        """The essential factors alone (those :attr:`condition` is the product of)."""
+        return self.report.of_kind("essential")
+
+    @functools.cached_property
+    def dummy_scalar(self) -> sp.Expr:
+        """Π σ_j det(S^j)^(a_j-1) Π g_j: Eq. (15) over the reduced condition, a *spurious*,
+        dummy-dependent factor (see :mod:`gasing.singularity.verify`)."""
+        return self.report.dummy_scalar
+
+    def terms(self, which: str = "condition") -> int:
+        """Number of terms of the expanded polynomial (``"condition"`` or ``"reduced"``)."""
+        return self.report.terms(which)
+
+    # -- descriptions ------------------------------------------------------------------
+    @property
+    def name(self) -> str:
+        return self.mechanism.name
+
+    @property
+    def free_parameters(self) -> tuple[sp.Symbol, ...]:
+        """Parameters left symbolic in the closed form (none when ``numeric``)."""
+        return tuple(self.derivation.ring.parameters)
+
+    @property
+    def dimension(self) -> int:
+        return self.derivation.dimension
+
+    def symbol(self, name: str) -> sp.Symbol:
+        """The sympy symbol of a variable or parameter by name (raises
+        :class:`~gasing.errors.UnknownNameError`, a ``KeyError``, listing the names)."""
+        return self.diagnosis.symbol(name)
+
+    def __repr__(self) -> str:
+        return (f"<Analysis of {self.name}: condition with {self.terms()} terms in "
+                f"{', '.join(v.name for v in self.variables)}; {len(self.factors)} factors>")
+
+    def latex(self) -> str:
+        """The factored condition, the essential polynomial and the constraint conditions in LaTeX."""
+        return analysis_latex(self)
+
+    def _repr_latex_(self) -> str:
+        return self.report._repr_latex_()
+
+    def _repr_html_(self) -> str:
+        return analysis_html(self)
+
+    def _repr_png_(self) -> bytes | None:
+        """A small drawing for Jupyter (None without matplotlib, see :func:`gasing.export.display.drawing_png`)."""
+        return drawing_png(self)
+
+    # -- numeric (Diagnosis) -----------------------------------------------------------
+    def lambdify(self, which: str = "condition") -> Callable[..., np.ndarray]:
+        """A numpy-vectorised function ``f(*variables, **parameters)``, defaults filled in.
+
+        ``which`` is ``"condition"``, ``"reduced"``, ``"constraint"`` or ``"conditions"``
+        (an array stacked along the first axis) or ``"closure"``.
+        """
+        return self.diagnosis.lambdify(which)
+
+    def evaluate(self, config: Mapping) -> dict[str, Any]:
+        """The state of the mechanism at a configuration, numerically (SVD).
+
+        Returns a dict: ``singular`` (bool), ``condition`` (the closed form's value),
+        ``normalized`` (relative smallest singular value of the legs' dual spaces, in
+        [0, 1]: scale-aware), ``constraint`` (values of :attr:`constraint`),
+        ``constraint_singular`` (bool: the legs' constraint wrenches are dependent),
+        ``leg_singular`` (list of ``(leg, joints)`` whose own screws are dependent — a leg
+        singularity, where the mechanism is singular too).
+        """
+        return self.diagnosis.evaluate(config)
+
+    def is_singular(self, config: Mapping, tol: float = SINGULAR_TOL) -> bool:
+        """Whether a configuration is singular (numeric rank of the legs' dual spaces);
+        ``tol`` is the relative singular-value tolerance, in (0, 1)."""
+        return self.diagnosis.is_singular(config, tol)
+
+    def uncontrollable_twist(self, config: Mapping, tol: float = SINGULAR_TOL) -> Twist:
+        """The platform twist that runs away uncontrolled at a singular configuration;
+        raises :class:`~gasing.errors.NotSingularError` at a regular configuration."""
+        return self.diagnosis.uncontrollable_twist(config, tol)
+
+    def screws_at(self, config: Mapping) -> dict[str, dict[str, np.ndarray]]:
+        """Numeric joint screws of every leg at a configuration: ``{leg: {joint: 6-vector}}``."""
+        return self.diagnosis.screws_at(config)
+
+    # -- where (Solver) ----------------------------------------------------------------
+    def assemble(self, fixed: Mapping) -> list[dict[str, float]]:
+        """Configurations satisfying the loop closures with the given variables fixed
+        (regular or not): for the four-bar, ``assemble({"theta1": 0.5})`` gives both
+        assembly modes. See :meth:`~gasing.singularity.solve.Solver.assemble`."""
+        return self.solver.assemble(fixed)
+
+    def solve(self, variable: str | sp.Symbol, fixed: Mapping | None = None) -> Roots:
+        """Singular configurations along one variable, the others fixed (see
+        :meth:`~gasing.singularity.solve.Solver.solve`)."""
+        return self.solver.solve(variable, fixed)
+
+    def solve_exact(self, variable: str | sp.Symbol) -> tuple[list[sp.Expr], sp.Expr]:
+        """Closed-form singular values of a length variable: ``(roots, leading)`` (see
+        :meth:`~gasing.singularity.solve.Solver.solve_exact`)."""
+        return self.solver.solve_exact(variable)
+
+    # -- per leg (Legs: Eqs. 12-14, 18, 26) --------------------------------------------
+    def joint_names(self, leg: str) -> list[str]:
+        """Names of a leg's elementary screws, in order (dummies last)."""
+        return self.legs.joint_names(leg)
+
+    def duals(self, leg: str) -> dict[str, list[sp.Expr]]:
+        """The paper's duals ``D_k = (∧_{i≠k} S_i) I6^{-1}`` (Eqs. 12-13) of a leg's active and
+        dummy joints, ``{joint: 6 sympy coefficients}``. For a planar mechanism these are the
+        6-D duals with e126 appended (Eq. 16), which coincide with the planar computation."""
+        return self.legs.duals(leg)
+
+    def blade_of_nonfreedom(self, leg: str) -> tuple[sp.Expr, dict[tuple[int, ...], sp.Expr]]:
+        """``(scalar, blade)`` with ``∧ D_k = scalar · (∧ passive S_i) I6^{-1}`` (Eqs. 18, 26):
+        ``scalar`` is σ det(S)^(a-1) (Jacobi); ``blade`` maps 1-based G6 index tuples to the
+        coefficients of ``(∧ passive) I6^{-1}``."""
+        return self.legs.blade_of_nonfreedom(leg)
+
+    def wrenches_of_constraint(self, leg: str) -> dict[str, list[sp.Expr]]:
+        """The wrenches ``C = D~`` (polars) of a leg's dummy joints (Eq. 14), ``{joint: (f; m_O)}``."""
+        return self.legs.wrenches_of_constraint(leg)
+
+    def joint_rates(self, config: Mapping, twist: Twist | Iterable[float]) -> dict[str, dict[str, float]]:
+        """Joint rates of every leg for a platform twist at a configuration (Eq. 14).
+
+        ``twist`` is a :class:`~gasing.singularity.twist.Twist` (what
+        :meth:`uncontrollable_twist` returns) or 6 numbers (ω; v_O). Returns
+        ``{leg: {joint: rate}}``; dummy joints get zero rate exactly when the twist is one
+        the mechanism can make.
+
+        Where a leg's dummy screws fall in the span of its joint screws (``D_k · S_k = 0``:
+        the leg completed with dummies is degenerate though its real joints are not, so
+        :meth:`evaluate` reports no leg singularity — Fig. 4a is such a configuration), a
+        twist the leg can make gets the unique rates of its real joints and zero dummy
+        rates; any other twist raises :class:`~gasing.errors.DummyInSpanError` (a
+        ``ZeroDivisionError``): its rates are not defined for this choice of dummies.
+        Where the leg's real joints are themselves dependent (a leg singularity, as
+        ``evaluate()["leg_singular"]`` reports) :class:`~gasing.errors.DegenerateLegError`
+        is raised.
+        """
+        return self.legs.joint_rates(config, twist)
+
+    # -- regional answers (gasing.regions) ---------------------------------------------
+    def certify(self, box: Mapping, depth: int = 12, kinds: Iterable[str] = ("essential",),
+                limits: Mapping | None = None, **options: Any) -> Any:
+        """Certified singularity-free, singular and undecided sub-boxes of a box
+        (see :func:`gasing.regions.certify.certify`)."""
+        return regions_certify.certify(self, box, depth=depth, kinds=kinds, limits=limits, **options)
+
+    def check_path(self, waypoints: Any, **options: Any) -> Any:
+        """Every crossing and touch of the singularity along a path, rigorously
+        (see :func:`gasing.regions.path.check_path`)."""
+        return regions_path.check_path(self, waypoints, **options)
+
+    def scan(self, parameters: Any, over: Any, samples: int = 100_000, eps: float = 1e-3, certify: bool = False,
+             scheduler: Any = None, **options: Any) -> Any:
+        """The sampled distance to singularity of every design on a parameter grid
+        (see :func:`gasing.regions.scan.scan`)."""
+        return regions_scan.scan(self, parameters, over, samples=samples, eps=eps, certify=certify, scheduler=scheduler,
+                         **options)
