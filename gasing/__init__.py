@@ -12,12 +12,12 @@ The public names are imported on first use (PEP 562), so ``import gasing`` — a
 
 from importlib import import_module
 
-from ._version import __version__
+from ._version import __version__ as __version__
 from .errors import (
     ArgumentTypeError,
     ConfigurationError,
-    DummyInSpanError,
     DegenerateLegError,
+    DummyInSpanError,
     GasingError,
     MechanismError,
     NotSingularError,

@@ -36,7 +36,6 @@ import sympy as sp
 
 from . import values
 from .algebra.ring import Poly
-from .errors import ArgumentTypeError, ConfigurationError, MechanismError
 from .export.display import analysis_html, drawing_png
 from .export.latex import analysis_latex
 from .mechanism.model import Mechanism
@@ -51,7 +50,6 @@ from .singularity.legs import Legs
 from .singularity.numeric import Evaluator
 from .singularity.solve import Roots, Solver
 from .singularity.twist import SINGULAR_TOL, Twist
-from .text import describe, shorten
 
 __all__ = ["analyze", "Analysis"]
 
@@ -72,76 +70,18 @@ def analyze(mechanism: Mechanism, numeric: bool = False) -> Analysis:
         a bundled one is ``gasing.models.bundled(name)``, a spec file's
         ``gasing.read_spec(path).mechanism``.
     """
-    check_arguments(mechanism, numeric)
+    values.check_mechanism(mechanism, numeric)
     return Analysis(derive(mechanism, numeric=bool(numeric)), numeric=bool(numeric))
-
-
-def check_arguments(mechanism: object, numeric: object) -> None:
-    """What :func:`analyze` accepts: a Mechanism with identifier names and numbers in range, a bool."""
-    if not isinstance(mechanism, Mechanism):
-        if isinstance(mechanism, str):
-            name = repr(mechanism) if len(mechanism) <= 40 else "name"
-            hint = f"; for a bundled mechanism use gasing.models.bundled({name}), for a spec file gasing.read_spec(path).mechanism"
-        elif hasattr(mechanism, "mechanism") and isinstance(mechanism.mechanism, Mechanism):
-            hint = "; a spec's mechanism is spec.mechanism"
-        else:
-            hint = "; see gasing.models.bundled(name) or gasing.read_spec(path)"
-        raise ArgumentTypeError(f"analyze: expected a gasing.Mechanism, got {describe(mechanism)}{hint}")
-    if not isinstance(numeric, (bool, np.bool_)):
-        raise ArgumentTypeError(f"analyze: numeric must be True or False, got {describe(numeric)}")
-    for what, names in (("variable", [v.name for v in mechanism.variables]),
-                        ("parameter", [p.name for p in mechanism.parameters])):
-        for n in names:
-            if not n.isidentifier():
-                raise MechanismError(
-                    f"mechanism {shorten(repr(mechanism.name))}: {what} name {shorten(repr(n))} is not a name "
-                    "(letters, digits and _, not starting with a digit)"
-                )
-    check_magnitudes(mechanism)
-
-
-def check_magnitudes(mechanism: Mechanism) -> None:
-    """Parameter defaults and the numbers in the geometry within :data:`gasing.values.GEOMETRY_LIMIT`:
-    beyond it the double-precision checks of the derivation (independent screws) and of a
-    configuration cannot be trusted, and would give a wrong diagnosis instead of an error."""
-    where = f"mechanism {shorten(repr(mechanism.name))}"
-    for p, v in mechanism.parameters.items():
-        try:
-            values.number(sp.sympify(v), f"parameter {p.name}", values.GEOMETRY_LIMIT)
-        except (ConfigurationError, ArgumentTypeError) as e:
-            raise MechanismError(f"{where}: {e}") from None
-    for expr in mechanism.expressions():
-        for n in sp.sympify(expr).atoms(sp.Number):
-            if not n.is_finite or abs(n) > values.GEOMETRY_LIMIT:
-                raise MechanismError(
-                    f"{where}: the number {shorten(sp.sstr(n), 40)} in the geometry is out of range; numbers are "
-                    f"finite with magnitude at most {values.GEOMETRY_LIMIT:g} (scale the mechanism)"
-                )
 
 
 class Analysis:
     """Closed-form singularity conditions of one mechanism (Eqs. 15-27).
 
-    Attributes
-    ----------
-    variables : tuple of sympy.Symbol
-        Configuration variables, in the mechanism's order.
-    parameters : dict
-        Design parameter symbol -> default value.
-    condition : sympy.Expr
-        The essential singularity polynomial: constant, design and leg-singularity
-        factors removed; in sin/cos of single variables and the prismatic variables,
-        with no cos squared.
-    factors : tuple of Factor
-        Every factor of the reduced condition, with what it means.
-    reduced : sympy.Expr
-        The reduced condition itself (the wedge of the legs' blades of non-freedom, Eqs. 21/27).
-    constraint : list of sympy.Expr
-        Expressions vanishing together exactly at constraint singularities (Eq. 22).
-    constraint_factors : list of (sympy.Expr, str)
-        Where a leg's own constraint wrenches degenerate.
-    closures : list of (str, sympy.Expr)
-        Loop-closure equations ``expr = 0``.
+    ``variables`` (the configuration's symbols, in the mechanism's order), ``parameters``
+    (design parameter symbol -> default), ``factors`` (every factor of the reduced condition,
+    with what it means) and ``closures`` (``(label, expr)``: loop closures ``expr = 0``) are
+    attributes; :attr:`condition` is the essential polynomial — constant, design and leg
+    factors removed, in sin/cos of single angles and the lengths, no cos squared.
     """
 
     def __init__(self, derivation: Derivation, numeric: bool = False):
@@ -259,15 +199,8 @@ class Analysis:
         return self.diagnosis.lambdify(which)
 
     def evaluate(self, config: Mapping) -> dict[str, Any]:
-        """The state of the mechanism at a configuration, numerically (SVD).
-
-        Returns a dict: ``singular`` (bool), ``condition`` (the closed form's value),
-        ``normalized`` (relative smallest singular value of the legs' dual spaces, in
-        [0, 1]: scale-aware), ``constraint`` (values of :attr:`constraint`),
-        ``constraint_singular`` (bool: the legs' constraint wrenches are dependent),
-        ``leg_singular`` (list of ``(leg, joints)`` whose own screws are dependent — a leg
-        singularity, where the mechanism is singular too).
-        """
+        """The state at a configuration, numerically (SVD): ``singular``, ``condition``, ``normalized``
+        and more (see :meth:`~gasing.singularity.diagnosis.Diagnosis.evaluate`)."""
         return self.diagnosis.evaluate(config)
 
     def is_singular(self, config: Mapping, tol: float = SINGULAR_TOL) -> bool:
@@ -307,15 +240,12 @@ class Analysis:
         return self.legs.joint_names(leg)
 
     def duals(self, leg: str) -> dict[str, list[sp.Expr]]:
-        """The paper's duals ``D_k = (∧_{i≠k} S_i) I6^{-1}`` (Eqs. 12-13) of a leg's active and
-        dummy joints, ``{joint: 6 sympy coefficients}``. For a planar mechanism these are the
-        6-D duals with e126 appended (Eq. 16), which coincide with the planar computation."""
+        """The duals ``D_k`` (Eqs. 12-13) of a leg's active and dummy joints (see :meth:`~gasing.singularity.legs.Legs.duals`)."""
         return self.legs.duals(leg)
 
     def blade_of_nonfreedom(self, leg: str) -> tuple[sp.Expr, dict[tuple[int, ...], sp.Expr]]:
-        """``(scalar, blade)`` with ``∧ D_k = scalar · (∧ passive S_i) I6^{-1}`` (Eqs. 18, 26):
-        ``scalar`` is σ det(S)^(a-1) (Jacobi); ``blade`` maps 1-based G6 index tuples to the
-        coefficients of ``(∧ passive) I6^{-1}``."""
+        """``(scalar, blade)``: ``∧ D_k = scalar · (∧ passive S_i) I6^{-1}`` (Eqs. 18, 26; see
+        :meth:`~gasing.singularity.legs.Legs.blade_of_nonfreedom`)."""
         return self.legs.blade_of_nonfreedom(leg)
 
     def wrenches_of_constraint(self, leg: str) -> dict[str, list[sp.Expr]]:
@@ -323,23 +253,8 @@ class Analysis:
         return self.legs.wrenches_of_constraint(leg)
 
     def joint_rates(self, config: Mapping, twist: Twist | Iterable[float]) -> dict[str, dict[str, float]]:
-        """Joint rates of every leg for a platform twist at a configuration (Eq. 14).
-
-        ``twist`` is a :class:`~gasing.singularity.twist.Twist` (what
-        :meth:`uncontrollable_twist` returns) or 6 numbers (ω; v_O). Returns
-        ``{leg: {joint: rate}}``; dummy joints get zero rate exactly when the twist is one
-        the mechanism can make.
-
-        Where a leg's dummy screws fall in the span of its joint screws (``D_k · S_k = 0``:
-        the leg completed with dummies is degenerate though its real joints are not, so
-        :meth:`evaluate` reports no leg singularity — Fig. 4a is such a configuration), a
-        twist the leg can make gets the unique rates of its real joints and zero dummy
-        rates; any other twist raises :class:`~gasing.errors.DummyInSpanError` (a
-        ``ZeroDivisionError``): its rates are not defined for this choice of dummies.
-        Where the leg's real joints are themselves dependent (a leg singularity, as
-        ``evaluate()["leg_singular"]`` reports) :class:`~gasing.errors.DegenerateLegError`
-        is raised.
-        """
+        """Joint rates ``{leg: {joint: rate}}`` for a platform twist (a :class:`Twist` or 6 numbers
+        (ω; v_O)) at a configuration (Eq. 14; see :meth:`~gasing.singularity.legs.Legs.joint_rates`)."""
         return self.legs.joint_rates(config, twist)
 
     # -- regional answers (gasing.regions) ---------------------------------------------

@@ -22,11 +22,15 @@ from __future__ import annotations
 
 import math
 import numbers
+from typing import TYPE_CHECKING
 
-from .errors import ArgumentTypeError, ConfigurationError
-from .text import shorten
+from .errors import ArgumentTypeError, ConfigurationError, MechanismError
+from .text import describe, shorten
 
-__all__ = ["VALUE_LIMIT", "GEOMETRY_LIMIT", "exact", "number", "tolerance"]
+if TYPE_CHECKING:
+    from .mechanism.model import Mechanism
+
+__all__ = ["VALUE_LIMIT", "GEOMETRY_LIMIT", "exact", "number", "tolerance", "check_mechanism", "check_magnitudes"]
 
 #: Largest magnitude of a configuration value given from outside.
 VALUE_LIMIT = 1e6
@@ -110,3 +114,53 @@ def tolerance(value, what="tol"):
             f"floating-point noise hides every singularity), got {x:g}"
         )
     return x
+
+
+def check_mechanism(mechanism: object, numeric: object) -> None:
+    """What :func:`gasing.analyze` accepts: a Mechanism whose names are identifiers and whose
+    numbers are in range (:func:`check_magnitudes`), and ``numeric`` a bool."""
+    import numpy as np  # here, not at import: the command line imports this module
+
+    from .mechanism.model import Mechanism
+
+    if not isinstance(mechanism, Mechanism):
+        if isinstance(mechanism, str):
+            name = repr(mechanism) if len(mechanism) <= 40 else "name"
+            hint = f"; for a bundled mechanism use gasing.models.bundled({name}), for a spec file gasing.read_spec(path).mechanism"
+        elif hasattr(mechanism, "mechanism") and isinstance(mechanism.mechanism, Mechanism):
+            hint = "; a spec's mechanism is spec.mechanism"
+        else:
+            hint = "; see gasing.models.bundled(name) or gasing.read_spec(path)"
+        raise ArgumentTypeError(f"analyze: expected a gasing.Mechanism, got {describe(mechanism)}{hint}")
+    if not isinstance(numeric, (bool, np.bool_)):
+        raise ArgumentTypeError(f"analyze: numeric must be True or False, got {describe(numeric)}")
+    for what, names in (("variable", [v.name for v in mechanism.variables]),
+                        ("parameter", [p.name for p in mechanism.parameters])):
+        for n in names:
+            if not n.isidentifier():
+                raise MechanismError(
+                    f"mechanism {shorten(repr(mechanism.name))}: {what} name {shorten(repr(n))} is not a name "
+                    "(letters, digits and _, not starting with a digit)"
+                )
+    check_magnitudes(mechanism)
+
+
+def check_magnitudes(mechanism: Mechanism) -> None:
+    """Parameter defaults and the numbers in the geometry within :data:`GEOMETRY_LIMIT`:
+    beyond it the double-precision checks of the derivation (independent screws) and of a
+    configuration cannot be trusted, and would give a wrong diagnosis instead of an error."""
+    import sympy as sp
+
+    where = f"mechanism {shorten(repr(mechanism.name))}"
+    for p, v in mechanism.parameters.items():
+        try:
+            number(sp.sympify(v), f"parameter {p.name}", GEOMETRY_LIMIT)
+        except (ConfigurationError, ArgumentTypeError) as e:
+            raise MechanismError(f"{where}: {e}") from None
+    for expr in mechanism.expressions():
+        for n in sp.sympify(expr).atoms(sp.Number):
+            if not n.is_finite or abs(n) > GEOMETRY_LIMIT:
+                raise MechanismError(
+                    f"{where}: the number {shorten(sp.sstr(n), 40)} in the geometry is out of range; numbers are "
+                    f"finite with magnitude at most {GEOMETRY_LIMIT:g} (scale the mechanism)"
+                )

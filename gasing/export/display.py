@@ -25,7 +25,7 @@ from collections.abc import Iterable
 
 import sympy as sp
 
-from ..errors import MechanismError
+from ..errors import GasingError
 from ..singularity.factors import Factor
 from ..singularity.twist import Twist
 from ..text import html_row, html_table
@@ -54,10 +54,9 @@ def analysis_html(analysis):
         params = f"<br>parameters ({state}): {params}"
     else:
         params = ""
-    try:
-        analysis.condition
+    if analysis.condition_element is not None:
         essential = f"{analysis.terms()} terms"
-    except MechanismError:  # redundant actuation: no single condition
+    else:  # redundant actuation: no single condition
         essential = f"none single: {len(analysis.conditions)} polynomials vanish together"
     summary = [
         html_row(["essential condition", essential]),
@@ -91,8 +90,6 @@ def mechanism_configuration(analysis):
     """A configuration to draw a mechanism at: the variables at small angles (then half
     of them, zero, then :data:`TRIES` random ones) and a length of 1.5, those the loop closures determine assembled
     from the others (the last ones, else the first); None if it assembles at none."""
-    from ..errors import GasingError
-
     variables = analysis.mechanism.variables
     names = [v.name for v in variables]
     k = len(analysis.closures)

@@ -19,8 +19,8 @@ import argparse
 import sys
 from pathlib import Path
 
-from ..mechanism.spec import read_spec
 from ..analysis import analyze
+from ..mechanism.spec import read_spec
 from . import codegen, latex, octave
 
 __all__ = ["COMMAND", "derived_files", "regenerate", "stale", "main"]

@@ -110,7 +110,15 @@ class Diagnosis:
 
     # -- what the analysis answers ----------------------------------------------------
     def evaluate(self, config: object) -> dict[str, Any]:
-        """The state at a configuration (see ``Analysis.evaluate``)."""
+        """The state of the mechanism at a configuration, numerically (SVD).
+
+        Returns a dict: ``singular`` (bool), ``condition`` (the closed form's value),
+        ``normalized`` (relative smallest singular value of the legs' dual spaces, in
+        [0, 1]: scale-aware), ``constraint`` (values of :attr:`Conditions.constraint <.conditions.Conditions.constraint>`),
+        ``constraint_singular`` (bool: the legs' constraint wrenches are dependent),
+        ``leg_singular`` (list of ``(leg, joints)`` whose own screws are dependent — a leg
+        singularity, where the mechanism is singular too).
+        """
         cfg = self.configuration(config)
         ev, cond = self.evaluator, self.conditions
         with floating_point(f"configuration {self.text(cfg)}"):

@@ -123,14 +123,18 @@ class Legs:
         return list(self.leg(leg).names)
 
     def duals(self, leg: object) -> dict[str, list[sp.Expr]]:
-        """The duals ``D_k`` of a leg's active and dummy joints (Eqs. 12-13), ``{joint: 6 coefficients}``."""
+        """The paper's duals ``D_k = (∧_{i≠k} S_i) I6^{-1}`` (Eqs. 12-13) of a leg's active and
+        dummy joints, ``{joint: 6 sympy coefficients}``. For a planar mechanism these are the
+        6-D duals with e126 appended (Eq. 16), which coincide with the planar computation."""
         system = self.leg(leg)
         ring = self.derivation.ring
         return {system.names[k]: self.g6([ring.reduce(x) for x in exterior.joint_dual(system.screws, k, ring.zero)])
                 for k in system.actuated}
 
     def blade_of_nonfreedom(self, leg: object) -> tuple[sp.Expr, dict[tuple[int, ...], sp.Expr]]:
-        """``(scalar, blade)`` with ``∧ D_k = scalar · (∧ passive S_i) I6^{-1}`` (Eqs. 18, 26)."""
+        """``(scalar, blade)`` with ``∧ D_k = scalar · (∧ passive S_i) I6^{-1}`` (Eqs. 18, 26):
+        ``scalar`` is σ det(S)^(a-1) (Jacobi); ``blade`` maps 1-based G6 index tuples to the
+        coefficients of ``(∧ passive) I6^{-1}``."""
         system = self.leg(leg)
         ring = self.derivation.ring
         n = self.derivation.dimension
@@ -148,8 +152,23 @@ class Legs:
                 if system.roles[system.names.index(n)] == "dummy"}
 
     def joint_rates(self, config: object, twist: object) -> dict[str, dict[str, float]]:
-        """Joint rates of every leg for a platform twist at a configuration (Eq. 14; see
-        ``Analysis.joint_rates``)."""
+        """Joint rates of every leg for a platform twist at a configuration (Eq. 14).
+
+        ``twist`` is a :class:`~gasing.singularity.twist.Twist` (what
+        ``Analysis.uncontrollable_twist`` returns) or 6 numbers (ω; v_O). Returns
+        ``{leg: {joint: rate}}``; dummy joints get zero rate exactly when the twist is one
+        the mechanism can make.
+
+        Where a leg's dummy screws fall in the span of its joint screws (``D_k · S_k = 0``:
+        the leg completed with dummies is degenerate though its real joints are not, so
+        ``Analysis.evaluate`` reports no leg singularity — Fig. 4a is such a configuration), a
+        twist the leg can make gets the unique rates of its real joints and zero dummy
+        rates; any other twist raises :class:`~gasing.errors.DummyInSpanError` (a
+        ``ZeroDivisionError``): its rates are not defined for this choice of dummies.
+        Where the leg's real joints are themselves dependent (a leg singularity, as
+        ``evaluate()["leg_singular"]`` reports) :class:`~gasing.errors.DegenerateLegError`
+        is raised.
+        """
         diagnosis = self.diagnosis
         cfg = diagnosis.configuration(config)
         t = platform_twist(twist, self.derivation.dimension)

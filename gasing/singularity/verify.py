@@ -75,9 +75,7 @@ def literal_condition(analysis, point, method="galgebra"):
     blade = G.wedge(*vecs)
     if n == 6:
         return sp.expand(G.pseudoscalar_coefficient(blade))
-    from ..algebra._galgebra import g6
-
-    return sp.expand(g6().coefficient(blade, 3, 4, 5))
+    return sp.expand(G.blade_coefficients(blade, 3).get((3, 4, 5), sp.Integer(0)))  # planar: in span(e3, e4, e5)
 
 
 def _galgebra_duals(screws, positions, n):
