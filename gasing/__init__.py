@@ -11,6 +11,7 @@ The public names are imported on first use (PEP 562), so ``import gasing`` — a
 """
 
 from importlib import import_module
+from typing import Any
 
 from ._version import __version__ as __version__
 from .errors import (
@@ -49,7 +50,7 @@ _LAZY = {
 _SUBMODULES = frozenset({"analysis", "text", "models", "paper", "algebra", "mechanism", "singularity", "export", "cli", "errors", "listing", "values", "regions"})
 
 
-def __getattr__(name):
+def __getattr__(name: str) -> Any:
     if name in _LAZY:
         value = getattr(import_module(_LAZY[name], __name__), name)
     elif name in _SUBMODULES:
@@ -60,5 +61,5 @@ def __getattr__(name):
     return value
 
 
-def __dir__():
+def __dir__() -> list[str]:
     return sorted(set(globals()) | set(__all__))

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+
 __all__ = [
     "GasingError",
     "MechanismError",
@@ -32,7 +34,7 @@ class MechanismError(GasingError, ValueError):
 class DegenerateLegError(MechanismError):
     """A leg whose joint screws are linearly dependent (identically or at a configuration)."""
 
-    def __init__(self, message, leg=None, joints=()):
+    def __init__(self, message: str, leg: str | None = None, joints: Iterable[str] = ()):
         super().__init__(message)
         self.leg = leg
         self.joints = tuple(joints)
@@ -60,7 +62,7 @@ class UnknownNameError(ConfigurationError, KeyError):
     reads, unquoted, and a :class:`ConfigurationError` (what a configuration with an
     unknown name raised before)."""
 
-    def __str__(self):
+    def __str__(self) -> str:
         return str(self.args[0]) if self.args else ""
 
 
@@ -70,7 +72,7 @@ class DummyInSpanError(ConfigurationError, ZeroDivisionError):
     not) and the twist asked about is not one the leg can make: its joint rates are not
     defined for this choice of dummy screws."""
 
-    def __init__(self, message, leg=None):
+    def __init__(self, message: str, leg: str | None = None):
         super().__init__(message)
         self.leg = leg
 

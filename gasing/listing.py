@@ -22,7 +22,7 @@ BUILT_IN = (
 )
 
 
-def bundled():
+def bundled() -> list[tuple[str, str]]:
     """``[(name, description)]``: the Python-built mechanisms, then the bundled spec files
     (sorted by file name)."""
     out = list(BUILT_IN)

@@ -17,7 +17,9 @@ nothing in it knows any of them.
 from __future__ import annotations
 
 import functools
+from collections.abc import Callable
 from importlib import resources
+from importlib.resources.abc import Traversable
 
 import sympy as sp
 
@@ -38,7 +40,7 @@ from .mechanism.model import (
 __all__ = ["four_bar", "rrprr_3sps", "three_rps", "CATALOGUE", "BUNDLED", "bundled", "spec_path"]
 
 
-def four_bar(driven="1S1"):
+def four_bar(driven: str = "1S1") -> Mechanism:
     """The four-bar as a 1-dof planar parallel manipulator (Sec. 3.1, Figs. 1-2).
 
     Leg 1 is the crank ¹S1 at A = (0, 0) and the coupler joint ¹S2 at
@@ -80,7 +82,7 @@ def four_bar(driven="1S1"):
 SPS_ANGLES = {"2": 90, "3": 210, "4": 330}
 
 
-def rrprr_3sps():
+def rrprr_3sps() -> Mechanism:
     """The 5-dof manipulator with one RRPRR leg and three SPS legs (Sec. 3.2, Figs. 3-4).
 
     The platform pose is the RRPRR leg itself, Rz(θ1) Rx(θ2) Tz(d3) Rx(θ4) Ry(θ5);
@@ -125,7 +127,7 @@ def rrprr_3sps():
     )
 
 
-def three_rps():
+def three_rps() -> Mechanism:
     """The 3-RPS parallel manipulator (Lee and Shah, IEEE J. Robotics and Automation 4(3),
     1988), a design the paper never saw.
 
@@ -194,21 +196,21 @@ CATALOGUE = (
 )
 
 
-def spec_path(name):
+def spec_path(name: str) -> Traversable:
     """The bundled spec file of a catalogue mechanism (a ``Traversable`` in the package)."""
     if name not in CATALOGUE:
         raise MechanismError(f"unknown catalogue mechanism {name!r}; known: {', '.join(CATALOGUE)}")
     return resources.files(__package__).joinpath("specs", f"{name}.toml")
 
 
-def _catalogue_spec(name):
+def _catalogue_spec(name: str) -> Mechanism:
     from .mechanism.spec import parse_spec
 
     text = spec_path(name).read_text(encoding="utf-8")
     return parse_spec(text, f"{name}.toml").mechanism
 
 
-BUNDLED = {
+BUNDLED: dict[str, Callable[[], Mechanism]] = {
     "four_bar": four_bar,
     "rrprr_3sps": rrprr_3sps,
     "three_rps": three_rps,
@@ -216,7 +218,7 @@ BUNDLED = {
 }
 
 
-def bundled(name):
+def bundled(name: str) -> Mechanism:
     """A bundled mechanism by name: the paper's, the 3-RPS, or one of :data:`CATALOGUE`.
 
     >>> bundled("planar_five_bar").subspace

@@ -28,6 +28,8 @@ from .errors import ArgumentTypeError, ConfigurationError, MechanismError
 from .text import describe, shorten
 
 if TYPE_CHECKING:
+    import sympy as sp
+
     from .mechanism.model import Mechanism
 
 __all__ = ["VALUE_LIMIT", "GEOMETRY_LIMIT", "exact", "number", "tolerance", "check_mechanism", "check_magnitudes"]
@@ -40,7 +42,7 @@ VALUE_LIMIT = 1e6
 GEOMETRY_LIMIT = 1e4
 
 
-def exact(value, what, limit=VALUE_LIMIT):
+def exact(value: object, what: str, limit: float = VALUE_LIMIT) -> sp.Expr:
     """A value as an exact sympy number (a string is parsed by the safe expression
     language); raises :class:`ConfigurationError` for a value that is not a finite real
     number within ``limit`` (:data:`VALUE_LIMIT`), :class:`ArgumentTypeError` for another type."""
@@ -68,8 +70,9 @@ def exact(value, what, limit=VALUE_LIMIT):
     if isinstance(value, np.ndarray) and value.shape == ():
         value = value.item()
     if isinstance(value, numbers.Integral):
-        _check_range(float(value) if abs(value) < 2**1024 else math.inf, what, limit)
-        return sp.Integer(int(value))
+        i = int(value)
+        _check_range(float(i) if abs(i) < 2**1024 else math.inf, what, limit)
+        return sp.Integer(i)
     if isinstance(value, numbers.Real):
         x = float(value)
         _check_range(x, what, limit)
@@ -79,7 +82,7 @@ def exact(value, what, limit=VALUE_LIMIT):
     )
 
 
-def number(value, what, limit=VALUE_LIMIT):
+def number(value: object, what: str, limit: float = VALUE_LIMIT) -> float:
     """A value as a float (see :func:`exact`)."""
     if isinstance(value, (float, int)) and not isinstance(value, bool):
         x = float(value) if not isinstance(value, int) or abs(value) < 2**1024 else math.inf
@@ -88,7 +91,7 @@ def number(value, what, limit=VALUE_LIMIT):
     return float(exact(value, what, limit))
 
 
-def _check_range(x, what, limit=VALUE_LIMIT):
+def _check_range(x: float, what: str, limit: float = VALUE_LIMIT) -> None:
     if not math.isfinite(x):
         raise ConfigurationError(f"{what}: expected a finite number, got {x}")
     if abs(x) > limit:
@@ -103,7 +106,7 @@ def _check_range(x, what, limit=VALUE_LIMIT):
 MIN_TOLERANCE = 1e-14
 
 
-def tolerance(value, what="tol"):
+def tolerance(value: object, what: str = "tol") -> float:
     """A relative singular-value tolerance: a number in [MIN_TOLERANCE, 1)."""
     if isinstance(value, bool) or type(value).__name__ == "bool_" or not isinstance(value, numbers.Real):
         raise ArgumentTypeError(f"{what}: expected a number between {MIN_TOLERANCE:g} and 1, got {shorten(repr(value))}")

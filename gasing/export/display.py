@@ -21,12 +21,13 @@ import html
 import io
 import math
 import random
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 
 import sympy as sp
 
 from ..errors import GasingError
 from ..singularity.factors import Factor
+from ..singularity.results import Results
 from ..singularity.twist import Twist
 from ..text import html_row, html_table
 
@@ -42,7 +43,7 @@ def factor_html(factor: Factor) -> str:
     return factors_html([factor])
 
 
-def analysis_html(analysis):
+def analysis_html(analysis: Results) -> str:
     """The analysis as HTML: the mechanism, its variables, the factors of the reduced
     condition, the sizes of the essential, constraint and closure conditions."""
     m = analysis.mechanism
@@ -86,7 +87,7 @@ _LENGTH = 1.5
 TRIES = 8
 
 
-def mechanism_configuration(analysis):
+def mechanism_configuration(analysis: Results) -> dict[str, float] | None:
     """A configuration to draw a mechanism at: the variables at small angles (then half
     of them, zero, then :data:`TRIES` random ones) and a length of 1.5, those the loop closures determine assembled
     from the others (the last ones, else the first); None if it assembles at none."""
@@ -111,7 +112,8 @@ def mechanism_configuration(analysis):
     return None
 
 
-def drawing_png(analysis, config=None, size=(4.0, 3.2), dpi=80):
+def drawing_png(analysis: Results, config: Mapping[str, float] | None = None,
+                size: tuple[float, float] = (4.0, 3.2), dpi: int = 80) -> bytes | None:
     """PNG bytes of the mechanism drawn at ``config`` (default
     :func:`mechanism_configuration`) by :mod:`gasing.export.plot`; None when matplotlib is
     not installed or the mechanism does not assemble."""

@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import keyword
 import re
+from collections.abc import Callable, Collection, Iterable
 
 from ..text import MAX_ARGUMENT, escape_char, one_line, printable, shorten
 
@@ -62,7 +63,7 @@ __all__ = [
 # -- Python ----------------------------------------------------------------------
 
 
-def python_docstring(text):
+def python_docstring(text: object) -> str:
     """A triple-quoted Python literal whose value is exactly ``text``.
 
     Kept readable: newlines stay newlines and printable characters stay as they are;
@@ -86,7 +87,7 @@ def python_docstring(text):
 _CODING = re.compile(r"(coding)([:=])")
 
 
-def python_comment(text):
+def python_comment(text: object) -> str:
     """Text for one ``#`` comment line: no line end, no non-printable character and no
     encoding declaration (``coding:`` or ``coding=`` is written ``coding\\x3a``)."""
     text = "".join(ch if ch.isprintable() else escape_char(ch) for ch in str(text))
@@ -96,12 +97,12 @@ def python_comment(text):
 # -- C ---------------------------------------------------------------------------
 
 
-def _ascii_only(text, keep=lambda ch: True):
+def _ascii_only(text: object, keep: Callable[[str], bool] = lambda ch: True) -> str:
     return "".join(ch if " " <= ch <= "~" and keep(ch) else f"<U+{ord(ch):04X}>" for ch in str(text))
 
 
-def _break_pairs(text, pairs):
-    out = []
+def _break_pairs(text: str, pairs: Collection[str]) -> str:
+    out: list[str] = []
     for ch in text:
         if out and out[-1][-1] + ch in pairs:
             out.append(" ")
@@ -109,7 +110,7 @@ def _break_pairs(text, pairs):
     return "".join(out)
 
 
-def c_comment(text):
+def c_comment(text: object) -> str:
     """Text for one line of a C block comment (``/* ... */``).
 
     Printable ASCII only (anything else is ``<U+XXXX>``), a space between ``*`` and
@@ -184,7 +185,7 @@ PYTHON_BUILTINS = frozenset(
 PYTHON_RESERVED = frozenset(keyword.kwlist) | frozenset({"match", "case", "type", "_"}) | PYTHON_BUILTINS
 
 
-def safe_names(names, reserved, taken=()):
+def safe_names(names: Iterable[str], reserved: Collection[str], taken: Collection[str] = ()) -> dict[str, str]:
     """``{name: identifier}``: each name itself unless it is in ``reserved`` or ``taken``,
     else the name with ``_`` appended until it is neither reserved nor another name.
 
@@ -223,7 +224,7 @@ _TEXT_UNICODE = {
 _LATIN1 = frozenset(chr(c) for c in range(0xC0, 0x100)) - set("×÷ÐðÞþ")
 
 
-def latex_text(text):
+def latex_text(text: object) -> str:
     """Plain text as LaTeX text mode: the specials escaped, the usual symbols mapped,
     whitespace (newlines, tabs) a single space, any other character ``[U+XXXX]``."""
     out = []
@@ -240,7 +241,7 @@ def latex_text(text):
     return "".join(out).replace("[", "{[}").replace("]", "{]}")
 
 
-def latex_comment(text):
+def latex_comment(text: object) -> str:
     """Text for one ``%`` comment line: printable ASCII only (``<U+XXXX>`` otherwise)."""
     return _ascii_only(text)
 
@@ -248,7 +249,7 @@ def latex_comment(text):
 # -- Octave ----------------------------------------------------------------------
 
 
-def octave_comment(text):
+def octave_comment(text: object) -> str:
     """Text for one ``%`` comment line of Octave/MATLAB code: printable ASCII only, no
     block-comment marker (``%{``, ``%}``, ``#{``, ``#}``)."""
     return _break_pairs(_ascii_only(text), {"%{", "%}", "#{", "#}"})

@@ -14,24 +14,26 @@ Every expression is printed by a fresh ``sympy.latex`` call; there is no printin
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 
 import sympy as sp
 
 from .. import paper
 from ..errors import GasingError
 from ..paper import notation
+from ..singularity.results import Results
 from . import escape, linebreak, printing
 
 __all__ = ["analysis_latex", "factored_latex", "polynomial_latex", "equations_latex", "document", "text"]
 
 #: Terms of an expanded polynomial per displayed line (None: as many as fit the width).
-TERMS_PER_LINE = None
+TERMS_PER_LINE: int | None = None
 
 #: Polynomials with more terms than this are not printed; the document says where they are.
 MAX_TERMS = 400
 
 
-def text(s):
+def text(s: object) -> str:
     """Plain text made safe for LaTeX: every special escaped, the usual symbols mapped,
     nothing TeX could execute (see :func:`gasing.export.escape.latex_text`)."""
     return escape.latex_text(s)
@@ -58,12 +60,12 @@ def _check_names(expr):
             )
 
 
-def factored_latex(analysis):
+def factored_latex(analysis: Results) -> str:
     """``const · f1^m1 · f2^m2 ...`` as one LaTeX product."""
     return notation.factored(analysis.factors)
 
 
-def analysis_latex(analysis):
+def analysis_latex(analysis: Results) -> str:
     """A LaTeX fragment (an ``align*`` environment) for the analysis' results."""
     lines = [r"\begin{align*}"]
     lines.append(r"\text{reduced condition:}\quad & " + factored_latex(analysis) + r" = 0 \\")
@@ -91,7 +93,7 @@ def _terms_latex(expr):
     return out
 
 
-def polynomial_latex(expr, per_line=TERMS_PER_LINE):
+def polynomial_latex(expr: sp.Expr, per_line: int | None = TERMS_PER_LINE) -> str:
     """An expanded polynomial ``= 0`` in sympy's lexicographic term order: a
     ``multline*`` of lines that fit the page (:mod:`gasing.export.linebreak`), or of
     ``per_line`` terms a line; an ``equation*`` if it is one line."""
@@ -129,7 +131,7 @@ def _paper_equations(analysis):
         return ()
 
 
-def equations_latex(analysis):
+def equations_latex(analysis: Results) -> str:
     """The paper's equations as numbered displays (reference mechanisms only), then the
     factored reduced condition, its factors, the expanded essential polynomial and the
     constraint-singularity conditions."""
@@ -179,7 +181,7 @@ def equations_latex(analysis):
     return "\n\n".join(out) + "\n"
 
 
-def document(analysis, header=()):
+def document(analysis: Results, header: Iterable[str] = ()) -> str:
     """A standalone LaTeX document of :func:`equations_latex`; ``header`` lines become
     ``%`` comments at the top (provenance)."""
     m = analysis.mechanism

@@ -14,10 +14,15 @@ names and the computed values — and the value gasing computed for it:
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from .equation import Equation
 from .figures import fig1b_configuration, fig2_configuration, fig4_configurations
 from .four_bar import four_bar_equations
 from .rrprr import rrprr_equations
+
+if TYPE_CHECKING:
+    from ..singularity.results import Results
 
 __all__ = [
     "Equation",
@@ -33,7 +38,7 @@ __all__ = [
 _EQUATIONS = {"four_bar": four_bar_equations, "rrprr_3sps": rrprr_equations}
 
 
-def equations(analysis):
+def equations(analysis: Results) -> tuple[Equation, ...]:
     """The paper's equations for a reference mechanism, in order.
 
     ``four_bar`` gives Eqs. (16)-(22), ``rrprr_3sps`` Eqs. (23)-(27).

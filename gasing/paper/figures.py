@@ -4,14 +4,19 @@ four-bar's actuation singularity), Fig. 2 (its constraint singularity) and Figs.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from ..tolerances import DRAWN_PITCH
 
+if TYPE_CHECKING:
+    from ..singularity.results import Results
+
 __all__ = ["fig1b_configuration", "fig2_configuration", "fig4_configurations"]
 
 
-def fig1b_configuration(analysis):
+def fig1b_configuration(analysis: Results) -> dict[str, float]:
     """A singular configuration of the four-bar on its closure curve (D, C, B collinear)."""
     sols = analysis.solve("theta1")
     if not sols:
@@ -19,7 +24,7 @@ def fig1b_configuration(analysis):
     return max(sols, key=lambda c: c["theta1"])
 
 
-def fig2_configuration(analysis):
+def fig2_configuration(analysis: Results) -> dict[str, float]:
     """A constraint-singular configuration: all four pivots on the x axis (θ1 = θ2 = 0).
 
     It lies on the closure curve only when a + b = c + d (e.g. c = 1 with a = b = 2, d = 3);
@@ -34,7 +39,7 @@ def fig2_configuration(analysis):
     return {"theta1": 0.0, "theta2": 0.0, "c": c}
 
 
-def fig4_configurations(analysis, d3=1.5):
+def fig4_configurations(analysis: Results, d3: float = 1.5) -> dict[str, dict[str, float]]:
     """Configurations of Fig. 4: ``"a"`` pure rotation, ``"b"`` a general screw.
 
     ``"a"`` is θ1 = θ2 = θ4 = θ5 = 0 with the given d3; ``"b"`` is found with

@@ -10,13 +10,17 @@ elements and galgebra multivectors), then rendered from the computed values with
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import sympy as sp
 
 from ..algebra import exterior
 from ..singularity.legs import jacobi_sign
 from . import notation as tex
-from .equation import Equation
+from .equation import Equation, ring_dot
+
+if TYPE_CHECKING:
+    from ..singularity.results import Results
 
 __all__ = ["four_bar_equations"]
 
@@ -60,10 +64,6 @@ def _paper_dual(ring, leg6, name):
 
 def _exprs(ring, v):
     return tuple(ring.to_expr(x) for x in v)
-
-
-def _dot(ring, u, v):
-    return ring.reduce(exterior.dot(u, v, ring.zero))
 
 
 def _vector_blade(v):
@@ -132,7 +132,7 @@ def _eq18(fb):
     restricting = [fb.leg1.screws[len(fb.leg1.names) + i] for i in range(3)]
     p_blade = exterior.wedge_vectors([fb.leg1.screw(n) for n in fb.passive1] + restricting, ring.zero)
     nonfreedom = exterior.complement(p_blade, 6)
-    c = _dot(ring, fb.duals1[first], fb.leg1.screw(first))
+    c = ring_dot(ring, fb.duals1[first], fb.leg1.screw(first))
     rhs = {k: ring.reduce(v * c) for k, v in nonfreedom.items()}
     holds = all(ring.reduce(blade_duals.get(k, ring.zero) - rhs.get(k, ring.zero)) == 0
                 for k in set(blade_duals) | set(rhs))
@@ -163,7 +163,7 @@ def _eq20(fb):
     if len(fb.passive1) != 1 or not fb.driven1 or len(fb.passive2) != 2:
         return None
     first = fb.driven1[0]
-    c = ring.to_expr(_dot(ring, fb.duals1[first], fb.leg1.screw(first)))
+    c = ring.to_expr(ring_dot(ring, fb.duals1[first], fb.leg1.screw(first)))
 
     def vec(name, leg6):
         return G.vector(_exprs(ring, leg6.screw(name)))
@@ -223,7 +223,7 @@ def _eq22(fb):
     return Equation("22", "condition for constraint singularity (lines AB and DC coincide)", latex, value=b22)
 
 
-def four_bar_equations(analysis):
+def four_bar_equations(analysis: Results) -> tuple[Equation, ...]:
     """Eqs. (16)-(22) for the four-bar (Sec. 3.1)."""
     fb = _FourBar(analysis)
     eqs = [_eq16(fb), _eq17(fb)]

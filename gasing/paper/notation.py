@@ -9,7 +9,13 @@ blades. Rendering only — every function takes values that were computed elsewh
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Mapping, Sequence
+from typing import TYPE_CHECKING, Any
+
 import sympy as sp
+
+if TYPE_CHECKING:
+    from ..singularity.factors import Factor
 
 __all__ = [
     "DISPLAY_TERMS",
@@ -65,7 +71,7 @@ def _split(name):
     return leg, None, rest
 
 
-def label(name):
+def label(name: str) -> str:
     """``'1S2'`` -> ``{}^{1}S_{2}``; ``'2U.1'`` -> ``{}^{2}U_{1}``; ``'1Sd'`` -> ``{}^{1}S_{d}``;
     any other name upright: ``'1crank'`` -> ``{}^{1}\\mathrm{crank}``."""
     leg, kind, sub = _split(name)
@@ -74,7 +80,7 @@ def label(name):
     return f"{{}}^{{{leg}}}{kind}_{{{_safe(sub)}}}" if sub else f"{{}}^{{{leg}}}{kind}"
 
 
-def dual_label(name):
+def dual_label(name: str) -> str:
     """The label of the dual of a joint's screw: ``'1S1'`` -> ``{}^{1}D_{1}``,
     ``'1crank'`` -> ``{}^{1}D_{\\mathrm{crank}}``."""
     leg, kind, sub = _split(name)
@@ -84,7 +90,7 @@ def dual_label(name):
     return f"{{}}^{{{leg}}}D_{{{sub}}}" if sub else f"{{}}^{{{leg}}}D"
 
 
-def expression(expr):
+def expression(expr: Any) -> str:
     """An expression, or ``⟨n terms⟩`` when it has more than :data:`DISPLAY_TERMS`."""
     expr = sp.sympify(expr)
     n = len(sp.Add.make_args(sp.expand(expr)))
@@ -93,7 +99,7 @@ def expression(expr):
     return sp.latex(expr)
 
 
-def term(c, unit):
+def term(c: Any, unit: str) -> tuple[str, str]:
     """``c unit`` with the sign pulled out: (sign, body)."""
     c = sp.sympify(c)
     sign = "+"
@@ -107,7 +113,7 @@ def term(c, unit):
     return sign, f"{body}\\,{unit}"
 
 
-def join_terms(terms):
+def join_terms(terms: Iterable[tuple[str, str]]) -> str:
     """Signed terms joined into a sum (``0`` when there are none)."""
     out = ""
     for sign, body in terms:
@@ -118,17 +124,17 @@ def join_terms(terms):
     return out or "0"
 
 
-def vector(coeffs, basis=E6):
+def vector(coeffs: Iterable[Any], basis: Sequence[str] = E6) -> str:
     """``Σ c_i e_i`` for the nonzero coefficients."""
     return join_terms([term(c, e) for c, e in zip(coeffs, basis) if sp.sympify(c) != 0])
 
 
-def wedge(names, extra=""):
+def wedge(names: Iterable[str], extra: str = "") -> str:
     """``¹S2 ∧ ¹S4 ∧ ...`` of joint names, with an optional last factor (``e_{126}``)."""
     return WEDGE.join([label(n) for n in names] + ([extra] if extra else []))
 
 
-def blade(coefficients):
+def blade(coefficients: Mapping[tuple[int, ...], Any]) -> str:
     """A blade ``{(i, j, ...): c}`` (0-based indices) as ``Σ c e_{ij...}``."""
     return join_terms(
         [term(coefficients[k], "e_{" + "".join(str(i + 1) for i in k) + "}")
@@ -136,7 +142,7 @@ def blade(coefficients):
     )
 
 
-def factored(factors):
+def factored(factors: Iterable[Factor]) -> str:
     """``const · f1^m1 · f2^m2 ...`` as one LaTeX product, from :class:`Factor` objects."""
     parts = []
     sign = ""

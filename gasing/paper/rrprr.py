@@ -10,18 +10,19 @@ the sign"): with the ordering (¹S1, …, ¹S5, ¹Sd) of Eqs. (23)-(25), the pap
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import sympy as sp
 
 from ..algebra import exterior
 from ..singularity.legs import jacobi_sign
 from . import notation as tex
-from .equation import Equation
+from .equation import Equation, ring_dot
+
+if TYPE_CHECKING:
+    from ..singularity.results import Results
 
 __all__ = ["rrprr_equations"]
-
-
-def _dot(ring, u, v):
-    return ring.reduce(exterior.dot(u, v, ring.zero))
 
 
 def _sign_relation(ring, a, b):
@@ -82,7 +83,7 @@ def _eq26(leg):
     ring, act = leg.ring, leg.actuated
     sigma = jacobi_sign(6, [leg.index[n] for n in act])
     det = ring.reduce(exterior.det([list(s) for s in leg.screws], ring.zero))
-    dots = [_dot(ring, leg.duals[n], leg.screw(n)) for n in act]
+    dots = [ring_dot(ring, leg.duals[n], leg.screw(n)) for n in act]
     lam = ring.reduce(dots[0] * dots[-1])  # the paper's λ = (1S1·1D1)(1Sd·1Dd)
     det2 = ring.reduce(det * det)
     factor = ring.reduce(sigma * det2)  # D13d = factor · (1S2^1S4^1S5) I^{-1}
@@ -118,7 +119,7 @@ def _eq27(leg):
     """The reduced condition as det[¹S_i ∘ ʲC] (Eq. 27)."""
     analysis, d, ring = leg.analysis, leg.derivation, leg.ring
     others = [j for j in range(len(d.legs)) if j != d.base]
-    rows = [[ring.to_expr(_dot(ring, d.leg_duals[j], leg.screw(n))) for n in leg.passive] for j in others]
+    rows = [[ring.to_expr(ring_dot(ring, d.leg_duals[j], leg.screw(n))) for n in leg.passive] for j in others]
     matrix = sp.Matrix(rows).T  # rows: 1S_i, columns: jC
     latex = (
         rf"\left\{{\left[\left({tex.wedge(leg.passive)}\right)I_6^{{-1}}\right]\wedge "
@@ -133,7 +134,7 @@ def _eq27(leg):
     )
 
 
-def rrprr_equations(analysis):
+def rrprr_equations(analysis: Results) -> tuple[Equation, ...]:
     """Eqs. (23)-(27) for the 5-dof manipulator (Sec. 3.2)."""
     leg = _RRPRR(analysis)
     return tuple(_eqs23_25(leg) + [_eq26(leg), _eq27(leg)])

@@ -60,9 +60,8 @@ class Conditions:
         """The mechanism's name."""
         return self.derivation.mechanism.name
 
-    @functools.cached_property
-    def condition(self) -> sp.Expr:
-        """The essential singularity polynomial; raises
+    def single(self) -> Poly:
+        """The essential condition as a ring element; raises
         :class:`~gasing.errors.NoSingleConditionError` for redundant actuation without one."""
         if self.element is None:
             raise NoSingleConditionError(
@@ -70,7 +69,12 @@ class Conditions:
                 f"exactly at the singularities; they are where all {len(self.elements)} polynomials of "
                 "Analysis.conditions vanish together"
             )
-        return self.derivation.ring.to_expr(self.element)
+        return self.element
+
+    @functools.cached_property
+    def condition(self) -> sp.Expr:
+        """The essential singularity polynomial (see :meth:`single`)."""
+        return self.derivation.ring.to_expr(self.single())
 
     @functools.cached_property
     def conditions(self) -> list[sp.Expr]:

@@ -22,7 +22,7 @@ import html
 import random
 from collections.abc import Callable, Mapping
 from dataclasses import FrozenInstanceError
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 import sympy as sp
@@ -45,6 +45,8 @@ class Factor:
     (a large essential factor is a polynomial of thousands of terms)."""
 
     __slots__ = ("_expr", "_make", "multiplicity", "kind", "meaning")
+    _expr: sp.Expr | None
+    _make: Callable[[], sp.Expr] | None
     multiplicity: int
     kind: str  # "constant", "design", "leg", "parametrisation" or "essential"
     meaning: str
@@ -56,25 +58,25 @@ class Factor:
             object.__setattr__(self, name, value)
 
     @property
-    def expr(self):
+    def expr(self) -> sp.Expr:
         if self._make is not None:
             object.__setattr__(self, "_expr", self._make())
             object.__setattr__(self, "_make", None)
         return self._expr
 
-    def __setattr__(self, name, value):
+    def __setattr__(self, name: str, value: object) -> None:
         raise FrozenInstanceError(f"cannot assign to field {name!r}")
 
-    def _key(self):
+    def _key(self) -> tuple[sp.Expr, int, str, str]:
         return (self.expr, self.multiplicity, self.kind, self.meaning)
 
-    def __eq__(self, other):
+    def __eq__(self, other: object) -> bool:
         return isinstance(other, Factor) and self._key() == other._key()
 
-    def __hash__(self):
+    def __hash__(self) -> int:
         return hash(self._key())
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return (f"Factor(expr={self.expr!r}, multiplicity={self.multiplicity!r}, kind={self.kind!r}, "
                 f"meaning={self.meaning!r})")
 
@@ -90,7 +92,7 @@ class Factor:
         return "$" + sp.latex(self) + "$"
 
     #: The columns of :meth:`html_cells`.
-    HTML_HEADER = ("kind", "factor", "multiplicity", "meaning")
+    HTML_HEADER: ClassVar[tuple[str, ...]] = ("kind", "factor", "multiplicity", "meaning")
 
     def html_cells(self) -> list[str]:
         """The factor as HTML table cells: kind, expression, multiplicity, meaning (escaped)."""

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import sympy as sp
@@ -69,16 +69,16 @@ class LegSystem:
         return [i for i, r in enumerate(self.roles) if r in roles]
 
     @property
-    def passive(self):
+    def passive(self) -> list[tuple]:
         return [self.screws[i] for i in self.indices("passive")]
 
     @property
-    def actuated(self):
+    def actuated(self) -> list[int]:
         """Positions of the active and dummy joints: the duals of Eq. (15)."""
         return self.indices("active", "dummy")
 
 
-def duals(screws: Sequence[Sequence], zero=0) -> list[tuple]:
+def duals(screws: Sequence[Sequence], zero: Any = 0) -> list[tuple]:
     """The paper's duals ``D_k`` of every joint of a full leg (Eq. 13), as coordinate tuples."""
     return [exterior.joint_dual(screws, k, zero) for k in range(len(screws))]
 
@@ -217,7 +217,7 @@ def rates_dummy_in_span(leg: LegSystem, s: np.ndarray, twist: np.ndarray, text: 
     real = leg.indices("active", "passive")
     coeffs, *_ = np.linalg.lstsq(s[real].T, twist, rcond=None)
     residual = np.linalg.norm(s[real].T @ coeffs - twist)
-    if residual > SINGULAR_TOL * max(np.linalg.norm(twist), tolerances.TINY) and np.linalg.norm(twist) > 0:
+    if residual > SINGULAR_TOL * max(float(np.linalg.norm(twist)), tolerances.TINY) and np.linalg.norm(twist) > 0:
         dummies = [leg.names[i] for i in leg.indices("dummy")]
         raise DummyInSpanError(
             f"joint_rates: at {text} the dummy joint(s) {', '.join(dummies)} of leg {leg.name!r} lie in the "

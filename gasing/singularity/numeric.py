@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import contextlib
 import math
-from collections.abc import Iterator, Sequence
-from typing import TYPE_CHECKING
+from collections.abc import Callable, Hashable, Iterator, Mapping, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -33,9 +33,9 @@ class Evaluator:
         ring = derivation.ring
         self.ring = ring
         self.parameters = dict(derivation.mechanism.parameters)
-        self._cache: dict = {}
+        self._cache: dict[Hashable, Callable[..., Any]] = {}
 
-    def generator_values(self, config):
+    def generator_values(self, config: Mapping) -> list[Any]:
         """Float values of every generator, from ``{symbol: value}`` (angles in radians)."""
         ring = self.ring
         vals = []
@@ -53,13 +53,13 @@ class Evaluator:
             vals.append(math.sqrt(k))
         return vals
 
-    def function(self, key, elements):
+    def function(self, key: Hashable, elements: Any) -> Callable[..., Any]:
         """A numpy function of the generator values returning the elements (any nesting of lists)."""
         if key not in self._cache:
             self._cache[key] = lambda *values: _map(lambda p: evaluate_float(p, values), elements)
         return self._cache[key]
 
-    def screws(self, config):
+    def screws(self, config: Mapping) -> list[np.ndarray]:
         """Numeric screws of every leg (list of arrays, rows = screws) at a configuration."""
         vals = self.generator_values(config)
         out = []

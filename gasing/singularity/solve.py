@@ -111,7 +111,7 @@ class Solver:
                 f"{len(fixed_syms)} given"
             )
         gens = generator_values(d.ring, self.diagnosis.parameters, fixed_syms)
-        condition = self.conditions.element
+        condition = self.conditions.single()
         base = {k.name: v for k, v in fixed_syms.items()}
         if not closures:
             candidates = [{**base, target.name: float(r)} for r in univariate_in(d.ring, condition, target, gens)]
@@ -180,7 +180,7 @@ class Solver:
             )
         ring = self.derivation.ring
         x = ring.gen[target]
-        p = self.conditions.element
+        p = self.conditions.single()
         degree = p.degree(x)
         if degree < 1:
             raise ConfigurationError(f"solve_exact: the condition does not depend on {target}")

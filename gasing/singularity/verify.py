@@ -16,6 +16,8 @@ a single dual (:mod:`gasing.singularity.derive`).
 from __future__ import annotations
 
 import random
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any
 
 import sympy as sp
 
@@ -23,10 +25,13 @@ from ..algebra import exterior
 from .derive import Derivation, exact_value, random_rational_point
 from .legs import jacobi_sign
 
+if TYPE_CHECKING:
+    from .results import Results
+
 __all__ = ["rational_points", "literal_condition", "scalar_at", "reduced_at", "spurious_scalar"]
 
 
-def rational_points(analysis, count=20, seed=2008):
+def rational_points(analysis: Results, count: int = 20, seed: int = 2008) -> list[dict[Any, sp.Expr]]:
     """``count`` exact configurations (generator -> rational), angles on the unit circle."""
     rng = random.Random(seed)
     d = analysis.derivation
@@ -49,7 +54,7 @@ def _paper_duals(screws, positions):
     return [tuple(sp.expand(x) for x in exterior.joint_dual(screws, k, sp.Integer(0))) for k in positions]
 
 
-def literal_condition(analysis, point, method="galgebra"):
+def literal_condition(analysis: Results, point: Mapping, method: str = "galgebra") -> sp.Expr:
     """The coefficient of ``I`` in Eq. (15), ``D_{a1} ^ ... ^ D_{dq}``, at an exact point.
 
     ``method="galgebra"`` wedges G6 multivectors and multiplies by I6^{-1} (Eqs. 12-13);
@@ -93,7 +98,7 @@ def _galgebra_duals(screws, positions, n):
     return out
 
 
-def scalar_at(analysis, point):
+def scalar_at(analysis: Results, point: Mapping) -> sp.Expr:
     """``Π σ_j det(S^j)^(a_j-1) · Π g_j`` at an exact point."""
     d = analysis.derivation
     n = d.dimension
@@ -111,7 +116,7 @@ def scalar_at(analysis, point):
     return sp.expand(total)
 
 
-def reduced_at(analysis, point):
+def reduced_at(analysis: Results, point: Mapping) -> sp.Expr:
     """The reduced condition at an exact point."""
     d = analysis.derivation
     return sp.expand(exact_value(d.ring, d.reduced, point))
