@@ -135,50 +135,82 @@ def equations_latex(analysis: Results) -> str:
     """The paper's equations as numbered displays (reference mechanisms only), then the
     factored reduced condition, its factors, the expanded essential polynomial and the
     constraint-singularity conditions."""
-    out = []
-    eqs = _paper_equations(analysis)
-    if eqs:
-        out.append(r"\section*{The paper's equations, computed by gasing}")
-        for eq in eqs:
-            out.append(rf"\subsection*{{Eq.~({eq.number}): {text(eq.title)}}}")
-            out.append(linebreak.display(eq.latex, tag=eq.number))
+    out = _paper_section(analysis)
     out.append(r"\section*{The singularity condition}")
-    if analysis.factors:  # none for a redundantly actuated mechanism without a single condition
-        out.append("The reduced condition (passive joints only), factored:")
-        out.append(linebreak.display(factored_latex(analysis) + " = 0"))
-        items = []
-        for f in analysis.factors:
-            power = f"^{{{f.multiplicity}}}" if f.multiplicity > 1 else ""
-            expr = _printer_latex(f.expr)
-            if len(expr) > 120:
-                expr = rf"\text{{({len(sp.Add.make_args(sp.expand(f.expr)))} terms, below)}}"
-            items.append(rf"\item ${expr}{power}$ --- {text(f.kind)}: {text(f.meaning)}")
-        out.append("\n".join(["\\begin{itemize}", *items, "\\end{itemize}"]))
+    out += _factors_part(analysis) + _conditions_part(analysis) + _constraint_part(analysis)
+    out += _closures_part(analysis)
+    return "\n\n".join(out) + "\n"
+
+
+def _paper_section(analysis: Results) -> list[str]:
+    """The paper's equations, one subsection each (none for a mechanism not in the paper)."""
+    eqs = _paper_equations(analysis)
+    if not eqs:
+        return []
+    out = [r"\section*{The paper's equations, computed by gasing}"]
+    for eq in eqs:
+        out.append(rf"\subsection*{{Eq.~({eq.number}): {text(eq.title)}}}")
+        out.append(linebreak.display(eq.latex, tag=eq.number))
+    return out
+
+
+def _factors_part(analysis: Results) -> list[str]:
+    """The factored reduced condition and a list of its factors with their meaning (none
+    for a redundantly actuated mechanism without a single condition)."""
+    if not analysis.factors:
+        return []
+    items = []
+    for f in analysis.factors:
+        power = f"^{{{f.multiplicity}}}" if f.multiplicity > 1 else ""
+        expr = _printer_latex(f.expr)
+        if len(expr) > 120:
+            expr = rf"\text{{({len(sp.Add.make_args(sp.expand(f.expr)))} terms, below)}}"
+        items.append(rf"\item ${expr}{power}$ --- {text(f.kind)}: {text(f.meaning)}")
+    return [
+        "The reduced condition (passive joints only), factored:",
+        linebreak.display(factored_latex(analysis) + " = 0"),
+        "\n".join(["\\begin{itemize}", *items, "\\end{itemize}"]),
+    ]
+
+
+def _conditions_part(analysis: Results) -> list[str]:
+    """The essential condition expanded, or the polynomials of redundant actuation."""
     conditions = list(analysis.conditions)
     if len(conditions) == 1:
-        out.append(f"The essential condition, expanded ({analysis.terms()} terms):")
-        out.append(_elsewhere(conditions[0], "The essential condition") if _too_long(conditions[0])
-                   else polynomial_latex(conditions[0]))
-    else:
-        out.append(f"Redundant {text(analysis.redundancy)}: all of these vanish together ({analysis.terms()} terms):")
-        printed = [c for c in conditions if not _too_long(c)]
-        if printed:
-            out.append(linebreak.block([" ".join(_terms_latex(c)) + " = 0" for c in printed]))
-        out += [_elsewhere(c, f"Condition {i + 1}") for i, c in enumerate(conditions) if _too_long(c)]
-    if analysis.constraint:
-        out.append("Constraint singularity (Eq.~(22)): all of")
-        printed = [c for c in analysis.constraint if not _too_long(c)]
-        if printed:
-            out.append(linebreak.block([" ".join(_terms_latex(c)) + " = 0" for c in printed]))
-        for i, c in enumerate(analysis.constraint):
-            if _too_long(c):
-                out.append(_elsewhere(c, f"Constraint condition {i + 1}"))
-    if analysis.closures:
-        out.append("Loop closures:")
-        for label, c in analysis.closures:
-            out.append(rf"\noindent {text(label)}:")
-            out.append(_elsewhere(c, "This closure") if _too_long(c) else polynomial_latex(c))
-    return "\n\n".join(out) + "\n"
+        return [
+            f"The essential condition, expanded ({analysis.terms()} terms):",
+            _elsewhere(conditions[0], "The essential condition") if _too_long(conditions[0])
+            else polynomial_latex(conditions[0]),
+        ]
+    out = [f"Redundant {text(analysis.redundancy)}: all of these vanish together ({analysis.terms()} terms):"]
+    out += _printed_block(conditions)
+    return out + [_elsewhere(c, f"Condition {i + 1}") for i, c in enumerate(conditions) if _too_long(c)]
+
+
+def _constraint_part(analysis: Results) -> list[str]:
+    """The constraint-singularity conditions of Eq. (22), if there are dummy joints."""
+    if not analysis.constraint:
+        return []
+    out = ["Constraint singularity (Eq.~(22)): all of"] + _printed_block(analysis.constraint)
+    return out + [_elsewhere(c, f"Constraint condition {i + 1}") for i, c in enumerate(analysis.constraint)
+                  if _too_long(c)]
+
+
+def _printed_block(polynomials: list[sp.Expr]) -> list[str]:
+    """One block of the polynomials short enough to print, each ``= 0`` (none if none is)."""
+    printed = [c for c in polynomials if not _too_long(c)]
+    return [linebreak.block([" ".join(_terms_latex(c)) + " = 0" for c in printed])] if printed else []
+
+
+def _closures_part(analysis: Results) -> list[str]:
+    """The loop closures, each expanded under its label."""
+    if not analysis.closures:
+        return []
+    out = ["Loop closures:"]
+    for label, c in analysis.closures:
+        out.append(rf"\noindent {text(label)}:")
+        out.append(_elsewhere(c, "This closure") if _too_long(c) else polynomial_latex(c))
+    return out
 
 
 def document(analysis: Results, header: Iterable[str] = ()) -> str:
