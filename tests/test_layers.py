@@ -1,0 +1,105 @@
+"""The layering: a module imports only from its own layer or lower ones — at module level and
+inside functions alike — and no module imports another's private names.
+
+The layers, lowest first (README, "Developing gasing"): the leaves (errors, tolerances,
+_version, text), algebra, mechanism (with values and models, which read mechanisms),
+singularity, paper and regions, export, the Analysis façade, the command line.
+"""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import gasing
+
+ROOT = Path(gasing.__file__).parent
+
+#: Top-level module or package of gasing -> its layer.
+LAYER = {
+    "gasing": 0, "errors": 0, "tolerances": 0, "_version": 0, "text": 0, "listing": 0,
+    "algebra": 1,
+    "mechanism": 2, "values": 2, "models": 2,
+    "singularity": 3,
+    "paper": 4, "regions": 4,
+    "export": 5,
+    "analysis": 6,
+    "cli": 7,
+}
+
+#: Edges another change of this round removes (the command-line and regeneration modules
+#: move above the façade); listed so that no other upward import can come in meanwhile.
+PENDING = {
+    ("gasing.regions.cli", "gasing.cli"),
+    ("gasing.export.regen", "gasing.analysis"),
+}
+
+
+def _module_name(path: Path) -> str:
+    parts = list(path.relative_to(ROOT.parent).with_suffix("").parts)
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def _imports(path: Path):
+    """``(target module, imported names, line)`` for every gasing import in a file, at any depth."""
+    module = _module_name(path)
+    package = module.split(".") if path.name == "__init__.py" else module.split(".")[:-1]
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package[: len(package) - (node.level - 1)]
+                target = ".".join(base + ([node.module] if node.module else []))
+            else:
+                target = node.module or ""
+            if target.split(".")[0] == "gasing":
+                yield target, [a.name for a in node.names], node.lineno
+        elif isinstance(node, ast.Import):
+            for a in node.names:
+                if a.name.split(".")[0] == "gasing":
+                    yield a.name, [], node.lineno
+
+
+def _top(module: str) -> str:
+    parts = module.split(".")
+    return parts[1] if len(parts) > 1 else "gasing"
+
+
+def _is_module(dotted: str) -> bool:
+    path = ROOT.parent.joinpath(*dotted.split("."))
+    return path.with_suffix(".py").exists() or (path / "__init__.py").exists()
+
+
+def _files():
+    return sorted(ROOT.rglob("*.py"))
+
+
+def test_every_module_has_a_layer():
+    assert {_top(_module_name(p)) for p in _files()} <= set(LAYER)
+
+
+def test_no_upward_import():
+    upward = []
+    for path in _files():
+        module = _module_name(path)
+        for target, names, line in _imports(path):
+            targets = [target] if not names or not _is_module(f"{target}.{names[0]}") else [f"{target}.{n}" for n in names]
+            for t in targets:
+                if LAYER[_top(t)] > LAYER[_top(module)] and (module, t) not in PENDING:
+                    upward.append(f"{module}:{line} imports {t}")
+    assert not upward, upward
+
+
+def test_no_private_name_across_modules():
+    private = []
+    for path in _files():
+        module = _module_name(path)
+        if module.startswith("gasing.regions.cli"):
+            continue  # moves into the command-line package (see PENDING)
+        for target, names, line in _imports(path):
+            for n in names:
+                if n.startswith("_") and not n.startswith("__"):
+                    same_package = target.rsplit(".", 1)[0] == module.rsplit(".", 1)[0] or target == module.rsplit(".", 1)[0]
+                    if _is_module(f"{target}.{n}") and same_package:
+                        continue  # a package's private module, from inside the package
+                    private.append(f"{module}:{line} imports {n} from {target}")
+    assert not private, private
