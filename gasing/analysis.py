@@ -1,19 +1,11 @@
-"""The public result of a derivation: :func:`analyze` and :class:`Analysis`.
+"""The public result of a derivation: :func:`analyze` and :class:`Analysis`, a façade.
 
-:class:`Analysis` is a façade: each member delegates to one part with one job —
-
-* :class:`~gasing.singularity.derive.Derivation` — what the engine derived (ring form);
-* :class:`~gasing.singularity.conditions.Conditions` — the singularity polynomials and
-  their factors (Eqs. 15-27);
-* :class:`~gasing.singularity.diagnosis.Diagnosis` — configurations checked and
-  evaluated numerically (singular or not, the uncontrollable twist, the screws);
-* :class:`~gasing.singularity.solve.Solver` — singular configurations along a variable,
-  assembly modes;
-* :class:`~gasing.singularity.legs.Legs` — the legs' duals, blades of non-freedom,
-  wrenches of constraint and joint rates (Eqs. 12-14, 18, 26);
-
-and documents, drawings and regional answers to :mod:`gasing.export` and
-:mod:`gasing.regions`, the layers below this one.
+Each member of :class:`Analysis` delegates to one part with one job, in
+:mod:`gasing.singularity`: the derivation (``derive.Derivation``, ring form), the
+singularity polynomials and their factors (``conditions.Conditions``, Eqs. 15-27),
+configurations checked and evaluated numerically (``diagnosis.Diagnosis``), the solver
+(``solve.Solver``) and the legs' view (``legs.Legs``, Eqs. 12-14, 18, 26); documents,
+drawings and regional answers go to :mod:`gasing.export` and :mod:`gasing.regions`.
 
 >>> import gasing
 >>> an = gasing.analyze(gasing.models.four_bar())
@@ -55,21 +47,11 @@ __all__ = ["analyze", "Analysis"]
 
 
 def analyze(mechanism: Mechanism, numeric: bool = False) -> Analysis:
-    """Derive the closed-form singularity conditions of a mechanism.
-
-    Parameters
-    ----------
-    mechanism : gasing.mechanism.Mechanism
-    numeric : bool
-        Substitute the default parameter values before deriving (faster, smaller).
-
-    Raises
-    ------
-    ArgumentTypeError
-        (a ``TypeError``) if ``mechanism`` is not a :class:`~gasing.mechanism.Mechanism`:
-        a bundled one is ``gasing.models.bundled(name)``, a spec file's
-        ``gasing.read_spec(path).mechanism``.
-    """
+    """Derive the closed-form singularity conditions of a mechanism; ``numeric`` substitutes
+    the default parameter values first (faster, smaller). Raises
+    :class:`~gasing.errors.ArgumentTypeError` (a ``TypeError``) if ``mechanism`` is not a
+    :class:`~gasing.mechanism.Mechanism`: a bundled one is ``gasing.models.bundled(name)``, a
+    spec file's ``gasing.read_spec(path).mechanism``."""
     values.check_mechanism(mechanism, numeric)
     return Analysis(derive(mechanism, numeric=bool(numeric)), numeric=bool(numeric))
 
@@ -191,11 +173,9 @@ class Analysis:
 
     # -- numeric (Diagnosis) -----------------------------------------------------------
     def lambdify(self, which: str = "condition") -> Callable[..., np.ndarray]:
-        """A numpy-vectorised function ``f(*variables, **parameters)``, defaults filled in.
-
-        ``which`` is ``"condition"``, ``"reduced"``, ``"constraint"`` or ``"conditions"``
-        (an array stacked along the first axis) or ``"closure"``.
-        """
+        """A numpy-vectorised function ``f(*variables, **parameters)``, defaults filled in, of
+        ``"condition"``, ``"reduced"``, or (stacked along the first axis) ``"constraint"``,
+        ``"conditions"``, ``"closure"``."""
         return self.diagnosis.lambdify(which)
 
     def evaluate(self, config: Mapping) -> dict[str, Any]:
