@@ -3,7 +3,7 @@
 For a leg with (dummy-completed) screws S_1..S_N, the paper's dual of joint k is
 ``D_k = (S_1 ^ .. ^ S_{k-1} ^ S_{k+1} ^ .. ^ S_N) I^{-1}`` (Eqs. 12-13). It satisfies
 ``S_i · D_k = δ_ik (-1)^(k-1) det S``, i.e. ``D_k = (-1)^(k-1) adj(S) e_k``.
-By Jacobi's complementary-minor theorem the wedge of the duals of a set K of joints is
+By Jacobi's complementary-minor theorem the wedge of the duals of a set K of joints is::
 
     D_K = σ_K · det(S)^(|K|-1) · (S_{not K}) I^{-1},      (Eq. 18, Eq. 26)
 
