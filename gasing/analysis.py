@@ -162,7 +162,7 @@ class Analysis:
         return analysis_latex(self)
 
     def _repr_latex_(self) -> str:
-        return self.report._repr_latex_()
+        return "$" + sp.latex(sp.Eq(self.condition, 0)) + "$"
 
     def _repr_html_(self) -> str:
         return analysis_html(self)
