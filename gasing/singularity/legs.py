@@ -69,16 +69,16 @@ class LegSystem:
         return [i for i, r in enumerate(self.roles) if r in roles]
 
     @property
-    def passive(self) -> list[tuple]:
+    def passive(self):
         return [self.screws[i] for i in self.indices("passive")]
 
     @property
-    def actuated(self) -> list[int]:
+    def actuated(self):
         """Positions of the active and dummy joints: the duals of Eq. (15)."""
         return self.indices("active", "dummy")
 
 
-def duals(screws: Sequence[Sequence], zero: Any = 0) -> list[tuple]:
+def duals(screws: Sequence[Sequence], zero=0) -> list[tuple]:
     """The paper's duals ``D_k`` of every joint of a full leg (Eq. 13), as coordinate tuples."""
     return [exterior.joint_dual(screws, k, zero) for k in range(len(screws))]
 
