@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 import sympy as sp
 
 from ..algebra import exterior
+from ..algebra import g6 as G
 from ..singularity.legs import jacobi_sign
 from . import notation as tex
 from .equation import Equation, ring_dot
@@ -157,8 +158,6 @@ def _eq19(fb):
 
 def _eq20(fb):
     """Eq. (20): three members, each evaluated with galgebra's geometric product."""
-    from ..algebra import g6 as G
-
     ring = fb.ring
     if len(fb.passive1) != 1 or not fb.driven1 or len(fb.passive2) != 2:
         return None

@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING, Any
 import sympy as sp
 
 from ..algebra import exterior
+from ..algebra import g6 as G
 from .derive import Derivation, exact_value, random_rational_point
 from .legs import jacobi_sign
 
@@ -74,8 +75,6 @@ def literal_condition(analysis: Results, point: Mapping, method: str = "galgebra
             raise ValueError(f"method must be 'galgebra' or 'cofactor', got {method!r}")
     if method == "cofactor":
         return sp.expand(exterior.det([list(v) for v in duals], sp.Integer(0)))
-    from ..algebra import g6 as G
-
     vecs = [G.vector(exterior.embed(v, n)) for v in duals]
     blade = G.wedge(*vecs)
     if n == 6:
@@ -85,8 +84,6 @@ def literal_condition(analysis: Results, point: Mapping, method: str = "galgebra
 
 def _galgebra_duals(screws, positions, n):
     """Eq. (13) with galgebra: ``(∧_{i≠k} S_i) I6^{-1}``; planar legs get e126 appended (Eq. 16)."""
-    from ..algebra import g6 as G
-
     vecs = [G.vector(exterior.embed(s, n)) for s in screws]
     extra = [] if n == 6 else [G.restricting_subspace()]
     out = []
