@@ -33,6 +33,7 @@ from ..text import html_row, html_table
 
 __all__ = ["analysis_html", "factor_html", "factors_html", "twist_html", "mechanism_configuration", "drawing_png"]
 
+
 def factors_html(factors: Iterable[Factor]) -> str:
     """A table of factors: kind, expression, multiplicity, meaning."""
     return html_table([f.html_cells() for f in factors], header=Factor.HTML_HEADER)

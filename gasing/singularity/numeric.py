@@ -69,7 +69,6 @@ class Evaluator:
         return out
 
 
-
 @contextlib.contextmanager
 def floating_point(where: str) -> Iterator[None]:
     """Floating-point trouble (overflow, invalid values, a failed SVD) as one clear
@@ -81,7 +80,6 @@ def floating_point(where: str) -> Iterator[None]:
         raise ConfigurationError(
             f"{where}: the numeric evaluation failed ({e}); the values are too large for double precision"
         ) from None
-
 
 
 def _lookup(config, sym):

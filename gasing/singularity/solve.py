@@ -53,6 +53,7 @@ class Roots(list):
         self.candidates = list(candidates)
         self.rejected = list(rejected)
 
+
 def fixed_values(fixed: object, what: str) -> dict[Any, float] | None:
     """Fixed values for solve/assemble: numbers or expression strings, checked like a
     configuration's (names are checked by the solver)."""

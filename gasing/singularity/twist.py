@@ -180,6 +180,7 @@ def twist_at(derivation: Derivation, leg_screws: Sequence[np.ndarray], config_te
     s6 = s6 / (np.linalg.norm(s6[:3]) if kind != "translation" else np.linalg.norm(s6[3:]))
     wrench = np.concatenate([s6[3:], s6[:3]])
     wrench = wrench / np.linalg.norm(wrench)
+
     def clean(v):  # round floating-point noise (relative 1e-12) to exact zeros
         scale = max(float(np.max(np.abs(v))), 1.0)
         return tuple(_clean(float(x), scale) + 0.0 for x in v)
