@@ -41,8 +41,8 @@ def main(argv=None):
     print(f"  {platform.processor() or platform.machine()}, {os.cpu_count()} cpus, load average {', '.join(f'{x:.1f}' for x in os.getloadavg())}; python {platform.python_version()}, "
           f"gasing {gasing.__version__}, sympy {sympy.__version__}")
     formats = {
-        "text": lambda an, src: cli._text(an),
-        "json": lambda an, src: cli._json_derive(an, src),
+        "text": lambda an, src: cli.derive.text_report(an),
+        "json": lambda an, src: cli.derive.json_report(an, src),
         "latex": lambda an, src: latex.document(an, codegen.header_lines(src, "bench")),
         "python": lambda an, src: codegen.python_source(an, src, "bench"),
         "c": lambda an, src: codegen.c_source(an, src, "bench"),

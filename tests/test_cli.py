@@ -225,7 +225,7 @@ def test_help_has_examples():
 
 def test_the_help_examples_run(tmp_path, monkeypatch):
     monkeypatch.chdir(DERIVATIONS.parent)
-    examples = [line.split()[1:] for line in cli._EXAMPLES.splitlines() if line.startswith("  gasing ")]
+    examples = [line.split()[1:] for line in cli.EXAMPLES.splitlines() if line.startswith("  gasing ")]
     assert len(examples) >= 5
     for argv in examples:
         if "-o" in argv:
@@ -241,7 +241,7 @@ def test_version_names_gasing_and_sympy():
 
 
 def test_progress_goes_to_stderr(monkeypatch):
-    monkeypatch.setattr(cli, "PROGRESS_DELAY", 0.0)
+    monkeypatch.setattr(cli.common, "PROGRESS_DELAY", 0.0)
     code, out, err = run("derive", "four_bar", "--format", "json")
     assert code == 0
     json.loads(out)  # stdout stays clean

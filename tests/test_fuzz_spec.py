@@ -249,7 +249,7 @@ def no_derivation(monkeypatch):
     def stop(target, numeric, stderr):
         raise _Reached("reached the derivation")
 
-    monkeypatch.setattr(cli, "_analyze", stop)
+    monkeypatch.setattr(cli.common, "analyze", stop)
 
 
 def run_cli(argv):

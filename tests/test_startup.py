@@ -59,4 +59,4 @@ def test_version_single_source_and_sympy_version_without_import():
     import sympy
 
     assert gasing.__version__ == version("gasing")
-    assert cli._sympy_version() == sympy.__version__
+    assert cli.sympy_version() == sympy.__version__

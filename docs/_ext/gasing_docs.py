@@ -230,7 +230,7 @@ def cli_page():
     old = os.environ.get("COLUMNS")
     os.environ["COLUMNS"] = "100"
     try:
-        parser = cli._parser()
+        parser = cli.build_parser()
         lines = ["## gasing", "", "```text", parser.format_help().rstrip(), "```", ""]
         for action in parser._actions:
             if isinstance(action, argparse._SubParsersAction):

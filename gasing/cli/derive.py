@@ -1,0 +1,253 @@
+"""``gasing list`` and ``gasing derive``: the bundled mechanisms, and a mechanism's
+singularity conditions as text, JSON, LaTeX or generated code."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Any, TextIO
+
+from ..errors import NoSingleConditionError
+from ..export.escape import one_line
+from . import common
+
+if TYPE_CHECKING:
+    import sympy as sp
+
+    from .. import Analysis
+
+__all__ = [
+    "FORMATS", "LONG", "add_parsers", "list_mechanisms", "derive", "command_line", "text_report", "json_report",
+    "single_condition",
+]
+
+FORMATS = ("text", "latex", "python", "c", "octave", "json")
+
+#: Characters beyond which ``derive --format text`` lists an essential factor as "below".
+LONG = 300
+
+
+def add_parsers(sub: common.Subcommands) -> None:
+    """Add ``list`` and ``derive`` to the ``gasing`` subparsers."""
+    sub.add_parser(
+        "list", help="the bundled mechanisms", description="List the bundled mechanisms.",
+        epilog=common.EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    derive = sub.add_parser(
+        "derive",
+        help="derive the singularity conditions",
+        description="Derive the singularity conditions of a mechanism: the factored condition, the "
+        "constraint-singularity conditions and the loop closures (text, json), the paper's equations "
+        "and the expanded polynomial (latex), or code that imports nothing but numpy (python), "
+        "a C99 header (c) or a MATLAB/Octave function file (octave).",
+        epilog=common.EXAMPLES,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    derive.add_argument("target", metavar="TARGET", help="bundled mechanism name or spec file (.toml)")
+    derive.add_argument("--format", "-f", choices=FORMATS, default="text", help="output format (default: text)")
+    derive.add_argument("-o", "--output", metavar="FILE", help="write to FILE (latex: a standalone document)")
+    derive.add_argument(
+        "--numeric", action="store_true", help="substitute the parameter values before deriving (smaller, faster)"
+    )
+    derive.add_argument(
+        "--param", action="append", default=[], metavar="NAME=VALUE", type=common.parameter,
+        help="change a parameter's default (repeatable)",
+    )
+
+
+# -- list ----------------------------------------------------------------------------------
+
+
+def list_mechanisms(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+    """``gasing list``: one line per bundled mechanism, its name and description."""
+    from ..listing import bundled
+
+    entries = bundled()  # data: no mechanism is built, no sympy imported
+    width = max(len(n) for n, _ in entries)
+    for name, description in entries:
+        stdout.write(f"{name:<{width}}  {description}\n")
+    return common.EXIT_OK
+
+
+# -- derive --------------------------------------------------------------------------------
+
+
+def derive(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+    """``gasing derive``: the analysis of the target rendered in ``--format``."""
+    target = common.Target(args.target)
+    target.with_parameters(common.assignments(args.param, "--param"))
+    analysis = common.analyze(target, args.numeric, stderr)
+    render = RENDERERS[args.format]
+    with target.explained(), common.progress(f"writing {args.format}", stderr):
+        text = render(analysis, target.source, command_line(args), bool(args.output))
+    common.emit(text, args.output, stdout)
+    return common.EXIT_OK
+
+
+def command_line(args: argparse.Namespace) -> str:
+    """The ``gasing derive`` command that made a file, for its header."""
+    parts = ["gasing derive", args.target]
+    if args.format != "text":
+        parts.append(f"--format {args.format}")
+    if args.numeric:
+        parts.append("--numeric")
+    parts += [f"--param {p.text}" for p in args.param]
+    if args.output:
+        parts.append(f"-o {args.output}")
+    return " ".join(parts)
+
+
+def single_condition(analysis: Analysis) -> sp.Expr | None:
+    """The one singularity polynomial, or None for redundant actuation (``conditions`` then)."""
+    try:
+        return analysis.condition
+    except NoSingleConditionError:
+        return None
+
+
+# -- the renderers: (analysis, source, command line, standalone file?) -> text ---------------
+
+
+def text_report(analysis: Analysis) -> str:
+    """``--format text``: the mechanism, its factored condition with each factor's meaning,
+    the essential condition (or the conditions of redundant actuation), the constraint
+    singularity and the loop closures."""
+    lines = _mechanism_lines(analysis) + [""] + _factor_lines(analysis) + _condition_lines(analysis) + [""]
+    lines += _constraint_lines(analysis) + _closure_lines(analysis)
+    return "\n".join(lines) + "\n"
+
+
+def _mechanism_lines(analysis: Analysis) -> list[str]:
+    """The name and description, the variables, and the parameters' values."""
+    from ..export import printing
+
+    m = analysis.mechanism
+    # free text from a spec reaches the terminal as one line without control characters
+    lines = [one_line(f"{m.name}: {m.description}" if m.description else m.name)]
+    lines.append(f"variables: {', '.join(f'{v.name} ({v.kind})' for v in m.variables)}")
+    if analysis.parameters:
+        state = "substituted" if analysis.numeric else "symbolic"
+        lines.append(
+            f"parameters ({state}): " + ", ".join(f"{p} = {printing.sstr(v)}" for p, v in analysis.parameters.items())
+        )
+    return lines
+
+
+def _factor_lines(analysis: Analysis) -> list[str]:
+    """The reduced condition, factored: each factor's kind, expression (a long essential
+    factor only counted: it is printed below), multiplicity and meaning."""
+    import sympy as sp
+
+    from ..export import printing
+
+    if not analysis.factors:
+        return ["singularity condition: no single polynomial (the conditions below vanish together)"]
+    lines = ["singularity condition (the reduced condition, factored):"]
+    width = max(len(f.kind) for f in analysis.factors)
+    for f in analysis.factors:
+        power = f"  (multiplicity {f.multiplicity})" if f.multiplicity > 1 else ""
+        body = printing.sstr(f.expr)
+        if f.kind == "essential" and len(body) > LONG:
+            body = f"<{len(sp.Add.make_args(f.expr))} terms, below>"
+        lines.append(f"  {f.kind:<{width}}  {body}{power}")
+        if f.kind != "constant":
+            lines.append(f"  {'':<{width}}  -> {one_line(f.meaning)}")
+    return lines
+
+
+def _condition_lines(analysis: Analysis) -> list[str]:
+    """The essential condition, or for redundant actuation the conditions that vanish together."""
+    from ..export import printing
+
+    if single_condition(analysis) is not None:
+        return ["", f"essential condition ({analysis.terms()} terms):", f"  {printing.sstr(analysis.condition)} = 0"]
+    lines = ["", f"singularity ({analysis.redundancy} redundancy, {analysis.terms()} terms): all vanish together"]
+    return lines + [f"  {printing.sstr(c)} = 0" for c in analysis.conditions]
+
+
+def _constraint_lines(analysis: Analysis) -> list[str]:
+    """The constraint-singularity conditions (none without dummy joints)."""
+    from ..export import printing
+
+    if not analysis.constraint:
+        return ["constraint singularity: none (no dummy joints)"]
+    return ["constraint singularity (all vanish together):"] + [f"  {printing.sstr(c)} = 0" for c in analysis.constraint]
+
+
+def _closure_lines(analysis: Analysis) -> list[str]:
+    """The loop closures, each with its label."""
+    from ..export import printing
+
+    if not analysis.closures:
+        return []
+    return ["", "loop closures:"] + [f"  {one_line(label)}:  {printing.sstr(c)} = 0" for label, c in analysis.closures]
+
+
+def json_report(analysis: Analysis, source: str) -> str:
+    """``--format json``: the mechanism and every condition, expressions as sympy strings."""
+    from ..export import printing
+
+    m = analysis.mechanism
+    condition = single_condition(analysis)
+    data = {
+        "name": m.name,
+        "description": m.description,
+        "source": source,
+        "numeric": analysis.numeric,
+        "variables": [{"name": v.name, "kind": v.kind} for v in m.variables],
+        "parameters": {p.name: float(v) for p, v in analysis.parameters.items()},
+        "free_parameters": [p.name for p in analysis.free_parameters],
+        "condition": None if condition is None else printing.sstr(condition),
+        "conditions": [printing.sstr(c) for c in analysis.conditions],
+        "redundancy": analysis.redundancy,
+        "terms": analysis.terms(),
+        "factors": [
+            {"expression": printing.sstr(f.expr), "multiplicity": f.multiplicity, "kind": f.kind, "meaning": f.meaning}
+            for f in analysis.factors
+        ],
+        "constraint": [printing.sstr(c) for c in analysis.constraint],
+        "closures": [{"label": label, "expression": printing.sstr(c)} for label, c in analysis.closures],
+    }
+    return json.dumps(data, indent=2) + "\n"
+
+
+def _text(analysis: Analysis, source: str, command: str, standalone: bool) -> str:
+    return text_report(analysis)
+
+
+def _json(analysis: Analysis, source: str, command: str, standalone: bool) -> str:
+    return json_report(analysis, source)
+
+
+def _latex(analysis: Analysis, source: str, command: str, standalone: bool) -> str:
+    """The paper's equations; written to a file, a standalone document with a header."""
+    from ..export import codegen, latex
+
+    if standalone:
+        return latex.document(analysis, codegen.header_lines(source, command))
+    return latex.equations_latex(analysis)
+
+
+def _python(analysis: Analysis, source: str, command: str, standalone: bool) -> str:
+    from ..export import codegen
+
+    return codegen.python_source(analysis, source, command)
+
+
+def _c(analysis: Analysis, source: str, command: str, standalone: bool) -> str:
+    from ..export import codegen
+
+    return codegen.c_source(analysis, source, command)
+
+
+def _octave(analysis: Analysis, source: str, command: str, standalone: bool) -> str:
+    from ..export import octave
+
+    return octave.octave_source(analysis, source, command)
+
+
+#: ``--format`` -> its renderer.
+RENDERERS: dict[str, Callable[[Any, str, str, bool], str]] = {
+    "text": _text, "latex": _latex, "python": _python, "c": _c, "octave": _octave, "json": _json,
+}

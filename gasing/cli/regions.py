@@ -1,0 +1,304 @@
+"""``gasing certify``, ``gasing path`` and ``gasing scan``: the regional commands.
+
+Exit statuses (the project's one table, :data:`gasing.cli.EXIT_STATUSES`): 0 free, 3 a
+singularity found (it wins over undecided), 4 undecided remains, 2 a malformed argument,
+1 a runtime failure (a bad file, a box that does not fit the mechanism); errors are one line
+on stderr. Progress goes to stderr.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import time
+from collections.abc import Callable, Collection, Iterable, Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, TextIO
+
+from ..errors import GasingError
+from . import common
+
+if TYPE_CHECKING:
+    from .. import Analysis
+    from ..regions import Certification, PathCheck, Scan
+
+__all__ = ["STATUS_CODES", "add_parsers", "certify", "path", "scan", "number", "positive", "range_type",
+           "read_waypoints", "certification_text", "path_text", "scan_status"]
+
+#: Exit status of each verdict of a regional answer.
+STATUS_CODES = {"free": common.EXIT_OK, "singular": common.EXIT_SINGULAR, "undecided": common.EXIT_UNDECIDED}
+
+#: Witnesses of a singular box listed by ``certify`` in text (``--json`` lists them all).
+WITNESSES_SHOWN = 5
+
+_EXAMPLES = """\
+examples:
+  gasing certify rrprr_3sps --box theta1=-0.05:0.05 theta2=-0.05:0.05 theta4=-0.05:0.05 theta5=-0.05:0.05 d3=1.4:1.6 --depth 12
+  gasing path rrprr_3sps --waypoints path.csv --json
+  gasing scan rrprr_3sps --param r_b=1.5:3:11 --param r_p=0.5:1.5:11 --box theta1=-0.3:0.3 theta2=-0.3:0.3 \\
+      theta4=-0.3:0.3 theta5=-0.3:0.3 d3=1:2 --samples 20000 -o scan.csv
+
+Exit status: 0 free, 3 a singularity found, 4 undecided, other non-zero: an error.
+"""
+
+
+# -- arguments -------------------------------------------------------------------------------
+
+
+def add_parsers(sub: common.Subcommands) -> None:
+    """Add ``certify``, ``path`` and ``scan`` to the ``gasing`` subparsers."""
+    _add_certify(sub)
+    _add_path(sub)
+    _add_scan(sub)
+
+
+def _add_certify(sub: common.Subcommands) -> None:
+    c = sub.add_parser(
+        "certify", help="certify a box of configurations free of singularities",
+        description="Subdivide a box into sub-boxes proved free of singularities (interval arithmetic with "
+        "outward rounding), boxes holding a verified singular configuration, and boxes left undecided "
+        "at the depth limit.", epilog=_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+    c.add_argument("target", metavar="TARGET", help="bundled mechanism name or spec file (.toml)")
+    c.add_argument("--box", nargs="+", action="extend", required=True, metavar="NAME=LO:HI", type=range_type(2),
+                   help="range of every configuration variable (a design parameter may be given a range too)")
+    c.add_argument("--depth", type=int, default=12, help="bisections along any branch (default 12)")
+    c.add_argument("--kinds", nargs="+", default=["essential"], choices=["essential", "leg", "constraint"],
+                   help="kinds of singularity to certify against (default: essential)")
+    c.add_argument("--param", action="append", default=[], metavar="NAME=VALUE", type=common.parameter,
+                   help="change a parameter's value")
+    c.add_argument("--json", action="store_true", help="print JSON (every box and witness)")
+
+
+def _add_path(sub: common.Subcommands) -> None:
+    p = sub.add_parser(
+        "path", help="does a trajectory cross a singularity?",
+        description="Check a piecewise-linear path through the configuration variables (a CSV file with a "
+        "header row naming them) for crossings and touches of the singularity, rigorously.",
+        epilog=_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("target", metavar="TARGET", help="bundled mechanism name or spec file (.toml)")
+    p.add_argument("--waypoints", required=True, metavar="FILE.csv", help="CSV: header of variable names, one waypoint a row")
+    p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE", type=common.parameter,
+                   help="change a parameter's value")
+    p.add_argument("--json", action="store_true", help="print JSON")
+
+
+def _add_scan(sub: common.Subcommands) -> None:
+    s = sub.add_parser(
+        "scan", help="distance to singularity over a grid of designs",
+        description="For every design on a grid of parameter values, the sampled minimum relative condition "
+        "|F| / sum|terms| over a box of configurations, the share of samples closer than --eps, and whether "
+        "the condition changes sign (a certain singularity). Runs on numpy, or on dask with --workers or "
+        "--scheduler (pip install 'gasing[scale]').", epilog=_EXAMPLES,
+        formatter_class=argparse.RawDescriptionHelpFormatter)
+    s.add_argument("target", metavar="TARGET", help="bundled mechanism name or spec file (.toml)")
+    s.add_argument("--param", action="append", required=True, metavar="NAME=LO:HI:N", type=range_type(3),
+                   help="a scanned parameter")
+    s.add_argument("--box", nargs="+", action="extend", required=True, metavar="NAME=LO:HI", type=range_type(2),
+                   help="range of every configuration variable")
+    s.add_argument("--samples", type=positive, default=100_000, help="configurations per design (default 100000)")
+    s.add_argument("--eps", type=float, default=1e-3, help="relative-condition threshold (default 1e-3)")
+    s.add_argument("--seed", type=int, default=0, help="seed of the samples (default 0)")
+    where = s.add_mutually_exclusive_group()
+    where.add_argument("--scheduler", metavar="ADDRESS", help="an existing dask scheduler (tcp://host:port)")
+    where.add_argument("--workers", type=positive, metavar="K", help="a dask LocalCluster of K worker processes")
+    s.add_argument("-o", "--output", metavar="FILE", help="write the CSV table to FILE (default: stdout)")
+
+
+def number(text: str, what: str) -> float:
+    """A real number in the safe expression language (``pi/4``); an error names ``what``."""
+    from ..mechanism import expr as expressions
+
+    try:
+        v = expressions.parse(text.strip())
+    except expressions.ExpressionError as e:
+        raise GasingError(f"{what}: {e}") from None
+    if not v.is_number or not v.is_real:
+        raise GasingError(f"{what}: {text!r} is not a real number")
+    return float(v)
+
+
+def positive(text: str) -> int:
+    """argparse type: an integer >= 1."""
+    try:
+        n = int(text)
+    except ValueError:
+        n = 0
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected an integer of at least 1")
+    return n
+
+
+def range_type(parts: int) -> Callable[[str], tuple[str, tuple[Any, ...]]]:
+    """argparse type of ``NAME=LO:HI`` (parts 2) or ``NAME=LO:HI:N`` (parts 3): the name and
+    ``(lo, hi)`` or ``(lo, hi, n)``."""
+    form = "NAME=LO:HI" if parts == 2 else "NAME=LO:HI:N"
+
+    def parse(item: str) -> tuple[str, tuple[Any, ...]]:
+        name, sep, value = item.partition("=")
+        name = name.strip()
+        pieces = value.split(":")
+        if not sep or not name.isidentifier() or len(pieces) != parts:
+            raise argparse.ArgumentTypeError(f"{item!r}: expected {form}")
+        lo, hi = _bounds(item, name, pieces[:2])
+        return (name, (lo, hi)) if parts == 2 else (name, (lo, hi, _count(item, pieces[2])))
+
+    parse.__name__ = form
+    return parse
+
+
+def _bounds(item: str, name: str, pieces: Sequence[str]) -> tuple[float, float]:
+    """``LO`` and ``HI`` of a range argument: finite, LO <= HI (else a usage error)."""
+    try:
+        lo, hi = (number(x, name) for x in pieces)
+    except GasingError as e:
+        raise argparse.ArgumentTypeError(str(e)) from None
+    if not (math.isfinite(lo) and math.isfinite(hi)) or lo > hi:
+        raise argparse.ArgumentTypeError(f"{item!r}: expected finite bounds LO <= HI")
+    return lo, hi
+
+
+def _count(item: str, text: str) -> int:
+    """``N`` of a ``NAME=LO:HI:N`` argument: an integer >= 1 (else a usage error)."""
+    try:
+        n = int(text)
+    except ValueError:
+        n = 0
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"{item!r}: N must be an integer of at least 1")
+    return n
+
+
+# -- the commands ------------------------------------------------------------------------------
+
+
+def _prepare(args: argparse.Namespace, stderr: TextIO, ranged: Collection[str] = (),
+             fixed: Iterable[common.Assignment] = ()) -> tuple[common.Target, Analysis]:
+    """The target with its ``--param`` values, and its analysis: symbolic in the design
+    parameters given a range (``ranged``), else numeric."""
+    target = common.Target(args.target)
+    target.with_parameters(common.assignments(fixed, "--param"))
+    numeric = not any(n in target.parameter_names() for n in ranged)
+    return target, common.analyze(target, numeric, stderr)
+
+
+def _reporter(stderr: TextIO, what: str) -> Callable[[int, int, Any], None]:
+    """A certification's progress callback: the level and the boxes left, on stderr, once it takes a while."""
+    start = time.perf_counter()
+
+    def report(level: int, active: int, _: Any) -> None:
+        if time.perf_counter() - start > common.PROGRESS_DELAY:
+            print(f"gasing: {what}: level {level}, {active} boxes to refine", file=stderr, flush=True)
+
+    return report
+
+
+def certify(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+    """``gasing certify``: the box split into free, singular and undecided sub-boxes."""
+    box = common.by_name(args.box, "--box")
+    target, analysis = _prepare(args, stderr, box, args.param)
+    with target.explained():
+        result = analysis.certify(box, depth=args.depth, kinds=args.kinds, progress=_reporter(stderr, "certifying"))
+    if args.json:
+        stdout.write(json.dumps(result.as_dict(), indent=1) + "\n")
+    else:
+        stdout.write(certification_text(analysis.name, result))
+    return STATUS_CODES[result.status]
+
+
+def certification_text(name: str, result: Certification) -> str:
+    """A certification as text: the box, the summary, the first witnesses."""
+    ranges = ", ".join(f"{n} ∈ [{a:.6g}, {b:.6g}]" for n, (a, b) in result.box.items())
+    lines = [f"{name}: {ranges} ({', '.join(result.kinds)})", f"  {result.summary()}"]
+    for kind, w in list(zip(result.witness_kinds, result.witnesses))[:WITNESSES_SHOWN]:
+        lines.append(f"  witness ({kind}): " + ", ".join(f"{k}={v:.9g}" for k, v in w.items()))
+    if len(result.witnesses) > WITNESSES_SHOWN:
+        lines.append(f"  ... {len(result.witnesses) - WITNESSES_SHOWN} more witnesses (--json lists them all)")
+    return "\n".join(lines) + "\n"
+
+
+def read_waypoints(path: str | Path, names: Sequence[str]) -> list[dict[str, float]]:
+    """The waypoints of a CSV file: a header row naming every variable in ``names``, then
+    one waypoint a row (values in the safe expression language), at least two."""
+    path = Path(path)
+    with path.open(newline="") as fh:
+        rows = [r for r in csv.reader(fh) if any(x.strip() for x in r)]
+    if not rows:
+        raise GasingError(f"{path}: empty; expected a header row naming {', '.join(names)}")
+    header = _header(path, rows[0], names)
+    out = [_waypoint(path, k, header, row) for k, row in enumerate(rows[1:], start=2)]
+    if len(out) < 2:
+        raise GasingError(f"{path}: a path needs at least two waypoints, found {len(out)}")
+    return out
+
+
+def _header(path: Path, row: Sequence[str], names: Sequence[str]) -> list[str]:
+    """The column names of the header row: each a variable, every variable present."""
+    header = [h.strip() for h in row]
+    unknown = [h for h in header if h not in names]
+    if unknown:
+        raise GasingError(f"{path}: line 1: unknown column {unknown[0]!r}; variables are {', '.join(names)}")
+    missing = [n for n in names if n not in header]
+    if missing:
+        raise GasingError(f"{path}: line 1: no column for {', '.join(missing)}")
+    return header
+
+
+def _waypoint(path: Path, line: int, header: Sequence[str], row: Sequence[str]) -> dict[str, float]:
+    """One row of the file: a value for each column of the header."""
+    if len(row) != len(header):
+        raise GasingError(f"{path}: line {line}: {len(row)} values, the header has {len(header)}")
+    return {h: number(v, f"{path}: line {line}, column {h}") for h, v in zip(header, row)}
+
+
+def path(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+    """``gasing path``: the crossings and touches of the singularity along the waypoints."""
+    target, analysis = _prepare(args, stderr, (), args.param)
+    waypoints = read_waypoints(args.waypoints, [v.name for v in analysis.variables])
+    with target.explained():
+        result = analysis.check_path(waypoints)
+    if args.json:
+        stdout.write(json.dumps(result.as_dict(), indent=1) + "\n")
+    else:
+        stdout.write(path_text(analysis.name, result))
+    return STATUS_CODES[result.status]
+
+
+def path_text(name: str, result: PathCheck) -> str:
+    """A path check as text: the verdict and minimum distance, then each crossing or touch."""
+    lines = [f"{name}: {result.segments} segments, {result.status}; minimum distance {result.min_distance:.3g}"]
+    for c in result.crossings:
+        cfg = ", ".join(f"{k}={v:.9g}" for k, v in c.configuration.items())
+        tw = "" if c.twist is None else f"; uncontrollable {c.twist.kind}, pitch {c.twist.pitch:.6g}"
+        lines.append(f"  {c.kind} at t={c.t:.12g}: {cfg} (distance {c.distance:.2g}{tw})")
+    return "\n".join(lines) + "\n"
+
+
+def scan(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+    """``gasing scan``: the CSV table of the design grid, to ``-o`` or stdout."""
+    import numpy as np
+
+    grid = common.by_name(args.param, "--param")
+    box = common.by_name(args.box, "--box")
+    target, analysis = _prepare(args, stderr, grid)
+    parameters = {n: np.linspace(lo, hi, k) for n, (lo, hi, k) in grid.items()}
+    with target.explained():
+        result = analysis.scan(parameters, box, samples=args.samples, eps=args.eps, seed=args.seed,
+                               scheduler=args.scheduler, workers=args.workers, progress=stderr)
+    if args.output:
+        with open(args.output, "w") as fh:
+            result.to_csv(fh)
+    else:
+        result.to_csv(stdout)
+    print(f"gasing: scan of {result.min_distance.size} designs × {result.samples} samples on {result.backend} "
+          f"in {result.seconds:.1f} s", file=stderr)
+    return scan_status(result)
+
+
+def scan_status(result: Scan) -> int:
+    """A scan's exit status: singular if the condition changes sign for some design (a
+    certain singularity), else undecided if samples came closer than ``eps``, else free."""
+    if result.sign_change.any():
+        return STATUS_CODES["singular"]
+    return STATUS_CODES["undecided"] if (result.singular_fraction > 0).any() else STATUS_CODES["free"]
