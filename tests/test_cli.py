@@ -155,6 +155,38 @@ def test_check_regular_configuration():
     assert math.isclose(data["condition"], a.lambdify()(0.3, 0.2, 1.5, math.pi / 10, -0.2), rel_tol=1e-9)
 
 
+@pytest.mark.parametrize("angles, d3", [((0.0, 0.0, 0.0, 0.0), 1.5), ((0.3, 0.2, 0.2, -0.3), 0.7)])
+def test_check_accepts_a_negative_slider_displacement_a_pose_of_the_other_branch(angles, d3):
+    """d3 is the signed displacement of the RRPRR leg's slider, the pose Rz(θ1) Rx(θ2) Tz(d3)
+    Rx(θ4) Ry(θ5): Rx(π) maps z to -z, so (θ2, -d3, θ4) is the pose of (θ2 + π, d3, θ4 - π),
+    every joint axis on the same line. A negative d3 is a configuration, not an error: `check`
+    gives it the verdict of the independent model and of the other branch, twist included."""
+    import independent as ind
+
+    t1, t2, t4, t5 = angles
+    negative = {"theta1": t1, "theta2": t2, "d3": -d3, "theta4": t4, "theta5": t5}
+    branch = {"theta1": t1, "theta2": t2 + math.pi, "d3": d3, "theta4": t4 - math.pi, "theta5": t5}
+    _, _, _, rp_n, w_n = ind.rrprr_frames(*negative.values())
+    _, _, _, rp_b, w_b = ind.rrprr_frames(*branch.values())
+    assert np.allclose(rp_n, rp_b, atol=1e-12) and np.allclose(w_n, w_b, atol=1e-12)  # one platform pose
+    singular = bool(ind.rrprr_gap(*negative.values()) < 1e-9)
+    assert singular == (d3 == 1.5) and (singular or ind.rrprr_gap(*negative.values()) > 1e-8)
+    results = []
+    for config in (negative, branch):
+        code, out, err = run("check", "rrprr_3sps", "--at", *_config(config), "--json")
+        assert code == 0, err
+        results.append(json.loads(out))
+    for data in results:
+        assert data["singular"] is singular
+    assert math.isclose(results[0]["normalized"], results[1]["normalized"], rel_tol=1e-6, abs_tol=1e-12)
+    if singular:
+        (a, b) = (r["twist"] for r in results)
+        assert a["kind"] == b["kind"] == "rotation" and a["pitch"] == b["pitch"] == 0
+        assert np.allclose(np.abs(np.dot(a["direction"], b["direction"])), 1, atol=1e-9)  # one axis line
+        assert np.allclose(a["point"], b["point"], atol=1e-9)  # d3 r_b / (r_b - r_p) below the base: (0, 0, -3)
+        assert np.allclose(a["point"], [0, 0, -3], atol=1e-9)
+
+
 def test_check_four_bar_dead_position_and_parameter():
     a = gasing.analyze(gasing.models.four_bar())
     config = paper.fig1b_configuration(a)

@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 import json
 from collections.abc import Callable
-from typing import TYPE_CHECKING, Any, TextIO
+from typing import TYPE_CHECKING, TextIO
 
 from ..errors import NoSingleConditionError
 from ..export.escape import one_line
@@ -18,11 +18,9 @@ if TYPE_CHECKING:
     from .. import Analysis
 
 __all__ = [
-    "FORMATS", "LONG", "add_parsers", "list_mechanisms", "derive", "command_line", "text_report", "json_report",
+    "FORMATS", "RENDERERS", "LONG", "add_parsers", "list_mechanisms", "derive", "command_line", "text_report", "json_report",
     "single_condition",
 ]
-
-FORMATS = ("text", "latex", "python", "c", "octave", "json")
 
 #: Characters beyond which ``derive --format text`` lists an essential factor as "below".
 LONG = 300
@@ -106,7 +104,7 @@ def single_condition(analysis: Analysis) -> sp.Expr | None:
         return None
 
 
-# -- the renderers: (analysis, source, command line, standalone file?) -> text ---------------
+# -- the renderers (RENDERERS, below) --------------------------------------------------------
 
 
 def text_report(analysis: Analysis) -> str:
@@ -247,7 +245,10 @@ def _octave(analysis: Analysis, source: str, command: str, standalone: bool) -> 
     return octave.octave_source(analysis, source, command)
 
 
-#: ``--format`` -> its renderer.
-RENDERERS: dict[str, Callable[[Any, str, str, bool], str]] = {
+#: ``--format`` -> its renderer ``(analysis, source, command line, standalone file?) -> text``;
+#: a new export format is registered here.
+RENDERERS: dict[str, Callable[[Analysis, str, str, bool], str]] = {
     "text": _text, "latex": _latex, "python": _python, "c": _c, "octave": _octave, "json": _json,
 }
+#: The choices of ``--format``, in the order ``--help`` lists them.
+FORMATS = tuple(RENDERERS)
