@@ -51,8 +51,8 @@ MAX_MESSAGE = 1000
 
 #: Command name -> its function ``(args, stdout, stderr) -> exit status``.
 COMMANDS: dict[str, Callable[[argparse.Namespace, TextIO, TextIO], int]] = {
-    "list": derive.list_mechanisms, "derive": derive.derive, "check": check.check,
-    "certify": regions.certify, "path": regions.path, "scan": regions.scan,
+    "list": derive.list_mechanisms, "derive": derive.derive_conditions, "check": check.check_configuration,
+    "certify": regions.certify_box, "path": regions.check_path, "scan": regions.scan_designs,
 }
 
 

@@ -20,7 +20,7 @@ if TYPE_CHECKING:
 
     from .. import Analysis, Twist
 
-__all__ = ["DEFAULT_TOL", "tolerance", "add_parsers", "check", "Verdict", "configuration", "verdict_at",
+__all__ = ["DEFAULT_TOL", "tolerance", "add_parsers", "check_configuration", "Verdict", "configuration", "verdict_at",
            "verdict_text", "verdict_json", "twist_json"]
 
 #: Default of ``check --tol``: gasing.singularity.twist.SINGULAR_TOL (a test checks they agree;
@@ -67,7 +67,7 @@ def add_parsers(sub: common.Subcommands) -> None:
     )
 
 
-def check(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+def check_configuration(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     """``gasing check``: the verdict at ``--at``, as text or JSON; exit status 3 for a
     singular configuration with ``--fail-if-singular``."""
     target = common.Target(args.target)

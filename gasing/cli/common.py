@@ -230,7 +230,8 @@ def progress(what: str, stream: TextIO) -> Iterator[None]:
     finally:
         timer.cancel()
         if shown.is_set():
-            print(f"gasing: {one_line(what, 200)}: done in {time.perf_counter() - start:.1f} s", file=stream, flush=True)
+            seconds = time.perf_counter() - start
+            print(f"gasing: {one_line(what, 200)}: done in {seconds:.1f} s", file=stream, flush=True)
 
 
 def analyze(target: Target, numeric: bool, stderr: TextIO) -> Analysis:

@@ -18,8 +18,8 @@ if TYPE_CHECKING:
     from .. import Analysis
 
 __all__ = [
-    "FORMATS", "RENDERERS", "LONG", "add_parsers", "list_mechanisms", "derive", "command_line", "text_report", "json_report",
-    "single_condition",
+    "FORMATS", "RENDERERS", "LONG", "add_parsers", "list_mechanisms", "derive_conditions", "command_line",
+    "text_report", "json_report", "single_condition",
 ]
 
 #: Characters beyond which ``derive --format text`` lists an essential factor as "below".
@@ -71,7 +71,7 @@ def list_mechanisms(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) ->
 # -- derive --------------------------------------------------------------------------------
 
 
-def derive(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+def derive_conditions(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     """``gasing derive``: the analysis of the target rendered in ``--format``."""
     target = common.Target(args.target)
     target.with_parameters(common.assignments(args.param, "--param"))
@@ -170,7 +170,8 @@ def _constraint_lines(analysis: Analysis) -> list[str]:
 
     if not analysis.constraint:
         return ["constraint singularity: none (no dummy joints)"]
-    return ["constraint singularity (all vanish together):"] + [f"  {printing.sstr(c)} = 0" for c in analysis.constraint]
+    lines = ["constraint singularity (all vanish together):"]
+    return lines + [f"  {printing.sstr(c)} = 0" for c in analysis.constraint]
 
 
 def _closure_lines(analysis: Analysis) -> list[str]:

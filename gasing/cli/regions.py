@@ -24,8 +24,8 @@ if TYPE_CHECKING:
     from .. import Analysis
     from ..regions import Certification, PathCheck, Scan
 
-__all__ = ["STATUS_CODES", "add_parsers", "certify", "path", "scan", "number", "positive", "range_type",
-           "read_waypoints", "certification_text", "path_text", "scan_status"]
+__all__ = ["STATUS_CODES", "add_parsers", "certify_box", "check_path", "scan_designs", "number", "positive",
+           "range_type", "read_waypoints", "certification_text", "path_text", "scan_status"]
 
 #: Exit status of each verdict of a regional answer.
 STATUS_CODES = {"free": common.EXIT_OK, "singular": common.EXIT_SINGULAR, "undecided": common.EXIT_UNDECIDED}
@@ -78,7 +78,8 @@ def _add_path(sub: common.Subcommands) -> None:
         "header row naming them) for crossings and touches of the singularity, rigorously.",
         epilog=_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("target", metavar="TARGET", help="bundled mechanism name or spec file (.toml)")
-    p.add_argument("--waypoints", required=True, metavar="FILE.csv", help="CSV: header of variable names, one waypoint a row")
+    p.add_argument("--waypoints", required=True, metavar="FILE.csv",
+                   help="CSV: header of variable names, one waypoint a row")
     p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE", type=common.parameter,
                    help="change a parameter's value")
     p.add_argument("--json", action="store_true", help="print JSON")
@@ -194,7 +195,7 @@ def _reporter(stderr: TextIO, what: str) -> Callable[[int, int, Any], None]:
     return report
 
 
-def certify(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+def certify_box(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     """``gasing certify``: the box split into free, singular and undecided sub-boxes."""
     box = common.by_name(args.box, "--box")
     target, analysis = _prepare(args, stderr, box, args.param)
@@ -252,7 +253,7 @@ def _waypoint(path: Path, line: int, header: Sequence[str], row: Sequence[str]) 
     return {h: number(v, f"{path}: line {line}, column {h}") for h, v in zip(header, row)}
 
 
-def path(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+def check_path(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     """``gasing path``: the crossings and touches of the singularity along the waypoints."""
     target, analysis = _prepare(args, stderr, (), args.param)
     waypoints = read_waypoints(args.waypoints, [v.name for v in analysis.variables])
@@ -275,7 +276,7 @@ def path_text(name: str, result: PathCheck) -> str:
     return "\n".join(lines) + "\n"
 
 
-def scan(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+def scan_designs(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     """``gasing scan``: the CSV table of the design grid, to ``-o`` or stdout."""
     import numpy as np
 
