@@ -291,3 +291,30 @@ def test_console_script():
     assert done.returncode == 1 and len(done.stderr.splitlines()) == 1
     done = subprocess.run([exe, "check", "four_bar", "--at", "theta1=1", "--tol", "2"], capture_output=True, text=True)
     assert done.returncode == 2 and len(done.stderr.splitlines()) == 1
+
+
+def test_path_waypoints_with_blank_lines_and_a_byte_order_mark(tmp_path):
+    """A spreadsheet's CSV (a byte-order mark, blank lines) is the same path: the same crossing,
+    where the independent model is singular; an error names the file's own line."""
+    import independent as ind
+
+    rows = ["theta1,theta2,d3,theta4,theta5", "0.3,0.2,0.6,0.2,-0.3", "0.3,0.2,1.2,0.2,-0.3"]
+    plain, sheet = tmp_path / "plain.csv", tmp_path / "sheet.csv"
+    plain.write_text("\n".join(rows) + "\n", encoding="utf-8")
+    sheet.write_bytes(b"\xef\xbb\xbf" + "\r\n\r\n".join(rows).encode() + b"\r\n\r\n")
+    results = []
+    for f in (plain, sheet):
+        code, out, err = run("path", "rrprr_3sps", "--waypoints", str(f), "--json")
+        assert code == cli.EXIT_SINGULAR, err
+        results.append(json.loads(out))
+    assert results[0]["crossings"] == results[1]["crossings"] and len(results[0]["crossings"]) == 1
+    crossing = results[0]["crossings"][0]["configuration"]
+    assert 0.6 < crossing["d3"] < 1.2 and ind.rrprr_gap(*crossing.values()) < 1e-9
+    # the bad value is on the file's line 6 (the third record)
+    sheet.write_text("\n" + rows[0] + "\n\n" + rows[1] + "\n\n0.4,0.6,x1,0.3,0.2\n", encoding="utf-8")
+    code, out, err = run("path", "rrprr_3sps", "--waypoints", str(sheet))
+    assert code == cli.EXIT_FAILURE and out == "" and err.count("\n") == 1 and "line 6, column d3" in err
+    sheet.write_bytes(rows[0].encode() + b"\n0.3,0.2,0.6,0.2,-0.3\n0.3,0.2,\xff,0.2,-0.3\n")
+    code, out, err = run("path", "rrprr_3sps", "--waypoints", str(sheet))
+    assert code == cli.EXIT_FAILURE and err.count("\n") == 1 and "not UTF-8" in err and "line 3" in err
+    assert "internal error" not in err

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import io
 import json
 import math
 import time
@@ -18,6 +19,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
 from ..errors import GasingError
+from ..export.escape import shorten
 from . import common
 
 if TYPE_CHECKING:
@@ -221,28 +223,48 @@ def certification_text(name: str, result: Certification) -> str:
 
 def read_waypoints(path: str | Path, names: Sequence[str]) -> list[dict[str, float]]:
     """The waypoints of a CSV file: a header row naming every variable in ``names``, then
-    one waypoint a row (values in the safe expression language), at least two."""
+    one waypoint a row (values in the safe expression language), at least two; blank lines
+    are skipped, and an error names the file's line."""
     path = Path(path)
-    with path.open(newline="") as fh:
-        rows = [r for r in csv.reader(fh) if any(x.strip() for x in r)]
+    rows = _rows(path)
     if not rows:
         raise GasingError(f"{path}: empty; expected a header row naming {', '.join(names)}")
-    header = _header(path, rows[0], names)
-    out = [_waypoint(path, k, header, row) for k, row in enumerate(rows[1:], start=2)]
+    header = _header(path, *rows[0], names)
+    out = [_waypoint(path, line, header, row) for line, row in rows[1:]]
     if len(out) < 2:
         raise GasingError(f"{path}: a path needs at least two waypoints, found {len(out)}")
     return out
 
 
-def _header(path: Path, row: Sequence[str], names: Sequence[str]) -> list[str]:
+def _rows(path: Path) -> list[tuple[int, list[str]]]:
+    """The non-blank rows of a UTF-8 CSV file (a leading byte-order mark allowed), each with
+    its line in the file."""
+    try:
+        data = path.read_bytes()
+    except ValueError:  # a NUL character in the name
+        raise GasingError(f"{shorten(str(path))}: not a valid file name") from None
+    try:
+        text = data.decode("utf-8").removeprefix("\ufeff")
+    except UnicodeDecodeError as e:
+        line = data.count(b"\n", 0, e.start) + 1
+        raise GasingError(f"{shorten(str(path))}: not UTF-8 text (byte 0x{data[e.start]:02x} at offset {e.start}, "
+                          f"line {line}); save the waypoints as UTF-8") from None
+    reader = csv.reader(io.StringIO(text, newline=""))
+    try:
+        return [(reader.line_num, row) for row in reader if any(x.strip() for x in row)]
+    except csv.Error as e:
+        raise GasingError(f"{path}: line {reader.line_num}: {e}") from None
+
+
+def _header(path: Path, line: int, row: Sequence[str], names: Sequence[str]) -> list[str]:
     """The column names of the header row: each a variable, every variable present."""
     header = [h.strip() for h in row]
     unknown = [h for h in header if h not in names]
     if unknown:
-        raise GasingError(f"{path}: line 1: unknown column {unknown[0]!r}; variables are {', '.join(names)}")
+        raise GasingError(f"{path}: line {line}: unknown column {unknown[0]!r}; variables are {', '.join(names)}")
     missing = [n for n in names if n not in header]
     if missing:
-        raise GasingError(f"{path}: line 1: no column for {', '.join(missing)}")
+        raise GasingError(f"{path}: line {line}: no column for {', '.join(missing)}")
     return header
 
 
