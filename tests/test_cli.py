@@ -318,3 +318,19 @@ def test_path_waypoints_with_blank_lines_and_a_byte_order_mark(tmp_path):
     code, out, err = run("path", "rrprr_3sps", "--waypoints", str(sheet))
     assert code == cli.EXIT_FAILURE and err.count("\n") == 1 and "not UTF-8" in err and "line 3" in err
     assert "internal error" not in err
+
+
+def test_scan_threshold_and_seed_are_checked(tmp_path):
+    """ρ = |F| / Σ|terms| is never negative, so an --eps at or below 0 (or NaN) would count no
+    sample as close and could pass a design as free: a usage error; so is a seed numpy refuses."""
+    box = ["theta1=0.3:0.4", "theta2=0.5:0.6", "theta4=0.2:0.3", "theta5=0.1:0.2", "d3=1.4:1.6"]
+    scan = ["scan", "rrprr_3sps", "--param", "r_b=2:2.5:2", "--box", *box, "--samples", "200"]
+    for bad in (["--eps", "0"], ["--eps", "-1"], ["--eps", "nan"], ["--eps", "inf"], ["--seed", "-1"]):
+        code, out, err = run(*scan, *bad)
+        assert code == cli.EXIT_USAGE and out == "" and err.count("\n") == 1, (bad, err)
+    # a tiny positive eps and a large seed are fine: the share below eps is 0 where the sampled
+    # minimum of ρ exceeds eps (this box is away from the singular set: no sign change)
+    code, out, err = run(*scan, "--eps", "1e-300", "--seed", str(2**70))
+    assert code == cli.EXIT_OK, err
+    rows = [line.split(",") for line in out.splitlines()[1:]]
+    assert len(rows) == 2 and all(float(r[1]) > 1e-300 and float(r[2]) == 0 and r[3] == "false" for r in rows)

@@ -26,7 +26,7 @@ if TYPE_CHECKING:
     from .. import Analysis
     from ..regions import Certification, PathCheck, Scan
 
-__all__ = ["STATUS_CODES", "add_parsers", "certify_box", "check_path", "scan_designs", "number", "positive",
+__all__ = ["STATUS_CODES", "add_parsers", "certify_box", "check_path", "scan_designs", "number", "positive", "threshold", "seed",
            "range_type", "read_waypoints", "certification_text", "path_text", "scan_status"]
 
 #: Exit status of each verdict of a regional answer.
@@ -101,8 +101,8 @@ def _add_scan(sub: common.Subcommands) -> None:
     s.add_argument("--box", nargs="+", action="extend", required=True, metavar="NAME=LO:HI", type=range_type(2),
                    help="range of every configuration variable")
     s.add_argument("--samples", type=positive, default=100_000, help="configurations per design (default 100000)")
-    s.add_argument("--eps", type=float, default=1e-3, help="relative-condition threshold (default 1e-3)")
-    s.add_argument("--seed", type=int, default=0, help="seed of the samples (default 0)")
+    s.add_argument("--eps", type=threshold, default=1e-3, help="relative-condition threshold (default 1e-3)")
+    s.add_argument("--seed", type=seed, default=0, help="seed of the samples (default 0)")
     where = s.add_mutually_exclusive_group()
     where.add_argument("--scheduler", metavar="ADDRESS", help="an existing dask scheduler (tcp://host:port)")
     where.add_argument("--workers", type=positive, metavar="K", help="a dask LocalCluster of K worker processes")
@@ -130,6 +130,30 @@ def positive(text: str) -> int:
         n = 0
     if n < 1:
         raise argparse.ArgumentTypeError(f"{text!r}: expected an integer of at least 1")
+    return n
+
+
+def threshold(text: str) -> float:
+    """argparse type of ``scan --eps``: a positive finite number. The relative condition
+    |F| / sum|terms| is at least 0, so a threshold at or below 0 (or NaN) would count no sample
+    as close and let a design pass as free."""
+    try:
+        eps = float(text)
+    except ValueError:
+        eps = math.nan
+    if not (math.isfinite(eps) and eps > 0):
+        raise argparse.ArgumentTypeError(f"{shorten(repr(text))}: expected a positive number")
+    return eps
+
+
+def seed(text: str) -> int:
+    """argparse type of ``scan --seed``: an integer >= 0 (numpy's generators take no negative seed)."""
+    try:
+        n = int(text)
+    except ValueError:
+        n = -1
+    if n < 0:
+        raise argparse.ArgumentTypeError(f"{shorten(repr(text))}: expected an integer of at least 0")
     return n
 
 
