@@ -24,13 +24,12 @@ LAYER = {
     "paper": 4, "regions": 4,
     "export": 5,
     "analysis": 6,
-    "cli": 7,
+    "cli": 7, "__main__": 7,
 }
 
-#: Edges another change of this round removes (the command-line and regeneration modules
-#: move above the façade); listed so that no other upward import can come in meanwhile.
+#: An edge another change of this round removes (regeneration, a command over the façade,
+#: moves above it); listed so that no other upward import can come in meanwhile.
 PENDING = {
-    ("gasing.regions.cli", "gasing.cli"),
     ("gasing.export.regen", "gasing.analysis"),
 }
 
@@ -93,8 +92,6 @@ def test_no_private_name_across_modules():
     private = []
     for path in _files():
         module = _module_name(path)
-        if module.startswith("gasing.regions.cli"):
-            continue  # moves into the command-line package (see PENDING)
         for target, names, line in _imports(path):
             for n in names:
                 if n.startswith("_") and not n.startswith("__"):
