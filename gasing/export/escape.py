@@ -19,7 +19,8 @@ command line reach generated files only through these functions:
   collide with a reserved name of the target language: :data:`C_RESERVED` (keywords of C
   and C++, the macros and functions of ``<math.h>`` and the usual standard macros),
   :data:`PYTHON_RESERVED` (keywords and builtins);
-* :func:`shorten` — a long argument cut to a bounded length for an error message.
+* :func:`shorten`, :func:`printable`, :func:`one_line` — message helpers, defined in
+  :mod:`gasing.text` (the lowest layer) and kept here for the formats' writers.
 
 >>> import ast
 >>> evil = "x" + '"' * 3 + "\\nimport os"
@@ -37,6 +38,9 @@ from __future__ import annotations
 
 import keyword
 import re
+from collections.abc import Callable, Collection, Iterable
+
+from ..text import MAX_ARGUMENT, escape_char, one_line, printable, shorten
 
 __all__ = [
     "shorten",
@@ -56,50 +60,10 @@ __all__ = [
     "MAX_ARGUMENT",
 ]
 
-#: Longest echo of an argument in a message (characters).
-MAX_ARGUMENT = 200
-
-
-def shorten(text, limit=MAX_ARGUMENT):
-    """``text`` if at most ``limit`` characters, else its start and end around the count
-    of characters left out (the result has at most ``limit`` characters)."""
-    text = str(text)
-    if len(text) <= limit:
-        return text
-    tail = max(limit // 4, 1)
-    note = f"...[{len(text)} more]..."  # at least as long as the note written
-    head = max(limit - tail - len(note), 1)
-    return text[:head] + f"...[{len(text) - head - tail} more]..." + text[-tail:]
-
-
-def _escape_char(ch):
-    code = ord(ch)
-    if code < 0x100:
-        return f"\\x{code:02x}"
-    if code < 0x10000:
-        return f"\\u{code:04x}"
-    return f"\\U{code:08x}"
-
-
-def printable(text):
-    """Text with every non-printable character (line ends, terminal escapes) written
-    ``\\xNN`` / ``\\uNNNN``: one line, nothing a terminal acts on."""
-    return "".join(ch if ch.isprintable() else _escape_char(ch) for ch in str(text))
-
-
-def one_line(text, limit=None):
-    """Text for one line of a terminal: whitespace runs become one space, other
-    non-printable characters (terminal escape sequences) are written ``\\xNN``; cut to
-    ``limit`` characters if given."""
-    text = " ".join(str(text).split())
-    text = "".join(ch if ch.isprintable() else _escape_char(ch) for ch in text)
-    return shorten(text, limit) if limit else text
-
-
 # -- Python ----------------------------------------------------------------------
 
 
-def python_docstring(text):
+def python_docstring(text: object) -> str:
     """A triple-quoted Python literal whose value is exactly ``text``.
 
     Kept readable: newlines stay newlines and printable characters stay as they are;
@@ -116,29 +80,29 @@ def python_docstring(text):
         elif ch == "\n" or ch.isprintable():
             out.append(ch)
         else:
-            out.append(_escape_char(ch))
+            out.append(escape_char(ch))
     return '"""' + "".join(out) + '"""'
 
 
 _CODING = re.compile(r"(coding)([:=])")
 
 
-def python_comment(text):
+def python_comment(text: object) -> str:
     """Text for one ``#`` comment line: no line end, no non-printable character and no
     encoding declaration (``coding:`` or ``coding=`` is written ``coding\\x3a``)."""
-    text = "".join(ch if ch.isprintable() else _escape_char(ch) for ch in str(text))
-    return _CODING.sub(lambda m: m.group(1) + _escape_char(m.group(2)), text)
+    text = "".join(ch if ch.isprintable() else escape_char(ch) for ch in str(text))
+    return _CODING.sub(lambda m: m.group(1) + escape_char(m.group(2)), text)
 
 
 # -- C ---------------------------------------------------------------------------
 
 
-def _ascii_only(text, keep=lambda ch: True):
+def _ascii_only(text: object, keep: Callable[[str], bool] = lambda ch: True) -> str:
     return "".join(ch if " " <= ch <= "~" and keep(ch) else f"<U+{ord(ch):04X}>" for ch in str(text))
 
 
-def _break_pairs(text, pairs):
-    out = []
+def _break_pairs(text: str, pairs: Collection[str]) -> str:
+    out: list[str] = []
     for ch in text:
         if out and out[-1][-1] + ch in pairs:
             out.append(" ")
@@ -146,7 +110,7 @@ def _break_pairs(text, pairs):
     return "".join(out)
 
 
-def c_comment(text):
+def c_comment(text: object) -> str:
     """Text for one line of a C block comment (``/* ... */``).
 
     Printable ASCII only (anything else is ``<U+XXXX>``), a space between ``*`` and
@@ -221,7 +185,7 @@ PYTHON_BUILTINS = frozenset(
 PYTHON_RESERVED = frozenset(keyword.kwlist) | frozenset({"match", "case", "type", "_"}) | PYTHON_BUILTINS
 
 
-def safe_names(names, reserved, taken=()):
+def safe_names(names: Iterable[str], reserved: Collection[str], taken: Collection[str] = ()) -> dict[str, str]:
     """``{name: identifier}``: each name itself unless it is in ``reserved`` or ``taken``,
     else the name with ``_`` appended until it is neither reserved nor another name.
 
@@ -260,7 +224,7 @@ _TEXT_UNICODE = {
 _LATIN1 = frozenset(chr(c) for c in range(0xC0, 0x100)) - set("×÷ÐðÞþ")
 
 
-def latex_text(text):
+def latex_text(text: object) -> str:
     """Plain text as LaTeX text mode: the specials escaped, the usual symbols mapped,
     whitespace (newlines, tabs) a single space, any other character ``[U+XXXX]``."""
     out = []
@@ -277,7 +241,7 @@ def latex_text(text):
     return "".join(out).replace("[", "{[}").replace("]", "{]}")
 
 
-def latex_comment(text):
+def latex_comment(text: object) -> str:
     """Text for one ``%`` comment line: printable ASCII only (``<U+XXXX>`` otherwise)."""
     return _ascii_only(text)
 
@@ -285,7 +249,7 @@ def latex_comment(text):
 # -- Octave ----------------------------------------------------------------------
 
 
-def octave_comment(text):
+def octave_comment(text: object) -> str:
     """Text for one ``%`` comment line of Octave/MATLAB code: printable ASCII only, no
     block-comment marker (``%{``, ``%}``, ``#{``, ``#}``)."""
     return _break_pairs(_ascii_only(text), {"%{", "%}", "#{", "#}"})

@@ -16,17 +16,23 @@ a single dual (:mod:`gasing.singularity.derive`).
 from __future__ import annotations
 
 import random
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any
 
 import sympy as sp
 
 from ..algebra import exterior
-from .derive import exact_value, random_rational_point
+from ..algebra import g6 as G
+from .derive import Derivation, exact_value, random_rational_point
 from .legs import jacobi_sign
+
+if TYPE_CHECKING:
+    from .results import Results
 
 __all__ = ["rational_points", "literal_condition", "scalar_at", "reduced_at", "spurious_scalar"]
 
 
-def rational_points(analysis, count=20, seed=2008):
+def rational_points(analysis: Results, count: int = 20, seed: int = 2008) -> list[dict[Any, sp.Expr]]:
     """``count`` exact configurations (generator -> rational), angles on the unit circle."""
     rng = random.Random(seed)
     d = analysis.derivation
@@ -49,7 +55,7 @@ def _paper_duals(screws, positions):
     return [tuple(sp.expand(x) for x in exterior.joint_dual(screws, k, sp.Integer(0))) for k in positions]
 
 
-def literal_condition(analysis, point, method="galgebra"):
+def literal_condition(analysis: Results, point: Mapping, method: str = "galgebra") -> sp.Expr:
     """The coefficient of ``I`` in Eq. (15), ``D_{a1} ^ ... ^ D_{dq}``, at an exact point.
 
     ``method="galgebra"`` wedges G6 multivectors and multiplies by I6^{-1} (Eqs. 12-13);
@@ -69,21 +75,15 @@ def literal_condition(analysis, point, method="galgebra"):
             raise ValueError(f"method must be 'galgebra' or 'cofactor', got {method!r}")
     if method == "cofactor":
         return sp.expand(exterior.det([list(v) for v in duals], sp.Integer(0)))
-    from ..algebra import g6 as G
-
     vecs = [G.vector(exterior.embed(v, n)) for v in duals]
     blade = G.wedge(*vecs)
     if n == 6:
         return sp.expand(G.pseudoscalar_coefficient(blade))
-    from ..algebra._galgebra import g6
-
-    return sp.expand(g6().coefficient(blade, 3, 4, 5))
+    return sp.expand(G.blade_coefficients(blade, 3).get((3, 4, 5), sp.Integer(0)))  # planar: in span(e3, e4, e5)
 
 
 def _galgebra_duals(screws, positions, n):
     """Eq. (13) with galgebra: ``(∧_{i≠k} S_i) I6^{-1}``; planar legs get e126 appended (Eq. 16)."""
-    from ..algebra import g6 as G
-
     vecs = [G.vector(exterior.embed(s, n)) for s in screws]
     extra = [] if n == 6 else [G.restricting_subspace()]
     out = []
@@ -95,7 +95,7 @@ def _galgebra_duals(screws, positions, n):
     return out
 
 
-def scalar_at(analysis, point):
+def scalar_at(analysis: Results, point: Mapping) -> sp.Expr:
     """``Π σ_j det(S^j)^(a_j-1) · Π g_j`` at an exact point."""
     d = analysis.derivation
     n = d.dimension
@@ -113,15 +113,15 @@ def scalar_at(analysis, point):
     return sp.expand(total)
 
 
-def reduced_at(analysis, point):
+def reduced_at(analysis: Results, point: Mapping) -> sp.Expr:
     """The reduced condition at an exact point."""
     d = analysis.derivation
     return sp.expand(exact_value(d.ring, d.reduced, point))
 
 
-def spurious_scalar(analysis):
+def spurious_scalar(derivation: Derivation) -> sp.Expr:
     """The scalar of Eq. (15) / reduced as a sympy expression (dummy-dependent)."""
-    d = analysis.derivation
+    d = derivation
     ring = d.ring
     n = d.dimension
     total = ring.one
