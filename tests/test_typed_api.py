@@ -1,18 +1,13 @@
-"""The shape of the codebase, read from its syntax trees (no import of gasing).
+"""What a newcomer relies on without reading every file, read from the syntax trees (the
+import rules themselves are tests/test_layers.py):
 
-Three rules a newcomer relies on without reading every file:
-
-- **Layers.** A module imports only from its own layer or the layers below it, at module level
-  and inside functions alike (``LAYERS``: the basic helpers, then the algebra, the mechanism
-  descriptions, the derivation, the paper's equations and the regional answers, the exporters,
-  the :class:`~gasing.analysis.Analysis` façade, the command line).
-- **Private names stay home.** No module imports a ``_name`` from another module or reads
-  ``module._name`` of an imported gasing module.
 - **A typed public API.** Every public function and method (no leading underscore, not nested in
-  a function, in a public class) annotates its parameters and its return value, and no data-class
-  field is typed plain ``object``.
+  a function, in a public class of a public module) annotates its parameters and its return
+  value, and no data-class field is typed plain ``object``.
+- **Private attributes stay home.** No module reads ``module._name`` of a gasing module it
+  imported (the import form of the rule is in tests/test_layers.py).
 
-A violation is reported with its file and line, so the failing assertion says what to move.
+A violation is reported with its file and line, so the failing assertion says what to fix.
 """
 
 from __future__ import annotations
@@ -20,32 +15,7 @@ from __future__ import annotations
 import ast
 import pathlib
 
-import pytest
-
 ROOT = pathlib.Path(__file__).resolve().parent.parent / "gasing"
-
-#: the layers, lowest first; a module belongs to the longest prefix listed
-LAYERS: list[tuple[str, ...]] = [
-    ("gasing._version", "gasing.errors", "gasing.tolerances", "gasing.text", "gasing.listing"),
-    ("gasing.algebra",),
-    ("gasing.mechanism", "gasing.models", "gasing.values"),
-    ("gasing.singularity",),
-    ("gasing.paper", "gasing.regions"),
-    ("gasing.export",),
-    ("gasing.analysis",),
-    ("gasing.cli", "gasing.__main__", "gasing"),
-]
-
-
-def _rank(module: str) -> int:
-    best, rank = -1, None
-    for r, names in enumerate(LAYERS):
-        for name in names:
-            if (module == name or module.startswith(name + ".")) and len(name) > best:
-                best, rank = len(name), r
-    assert rank is not None, f"{module} is in no layer: add it to LAYERS"
-    return rank
-
 
 def _modules() -> dict[str, tuple[pathlib.Path, ast.Module]]:
     out = {}
@@ -87,36 +57,11 @@ def _where(path: pathlib.Path, line: int) -> str:
     return f"{path.relative_to(ROOT.parent)}:{line}"
 
 
-def test_every_import_goes_down_the_layers():
-    upward = []
-    for name, (path, tree) in MODULES.items():
-        mine = _rank(name)
-        for line, target, _ in _imports(name, path, tree):
-            if _rank(target) > mine:
-                upward.append(f"{_where(path, line)} {name} imports {target}")
-    assert not upward, "imports from a higher layer:\n" + "\n".join(upward)
-
-
-def test_no_private_name_crosses_a_module():
+def test_no_private_attribute_of_another_module_is_read():
     crossings = []
     for name, (path, tree) in MODULES.items():
-        aliases = {}
-        for line, target, names in _imports(name, path, tree):
-            if target == name:
-                continue
-            for n in names:
-                if n.startswith("_") and not n.startswith("__") and f"{target}.{n}" not in MODULES:
-                    crossings.append(f"{_where(path, line)} imports {target}.{n}")
-        for node in ast.walk(tree):
-            if isinstance(node, ast.ImportFrom):
-                for a in node.names:
-                    aliases[a.asname or a.name] = a.name
-            elif isinstance(node, ast.Import):
-                for a in node.names:
-                    if a.name.startswith("gasing"):
-                        aliases[a.asname or a.name.split(".")[0]] = a.name
         imported_modules = set()
-        for line, target, names in _imports(name, path, tree):
+        for _line, target, names in _imports(name, path, tree):
             for n in names:
                 if f"{target}.{n}" in MODULES:
                     imported_modules.add(n)
@@ -125,7 +70,7 @@ def test_no_private_name_crosses_a_module():
                     and node.value.id in imported_modules and node.attr.startswith("_")
                     and not node.attr.startswith("__")):
                 crossings.append(f"{_where(path, node.lineno)} reads {node.value.id}.{node.attr}")
-    assert not crossings, "private names used across modules:\n" + "\n".join(crossings)
+    assert not crossings, "private attributes read across modules:\n" + "\n".join(crossings)
 
 
 def _public_functions(tree: ast.Module):
@@ -152,7 +97,7 @@ def _missing_annotations(fn: ast.FunctionDef | ast.AsyncFunctionDef) -> list[str
 
 def test_the_public_api_is_annotated():
     untyped = []
-    for name, (path, tree) in MODULES.items():
+    for _name, (path, tree) in MODULES.items():
         if any(part.startswith("_") and part != "__init__" for part in path.relative_to(ROOT).parts):
             continue  # private modules (generated tables, the version) are not API
         for fn in _public_functions(tree):
@@ -164,7 +109,7 @@ def test_the_public_api_is_annotated():
 
 def test_data_class_fields_have_real_types():
     loose = []
-    for name, (path, tree) in MODULES.items():
+    for _name, (path, tree) in MODULES.items():
         for node in ast.walk(tree):
             if not isinstance(node, ast.ClassDef):
                 continue
@@ -176,10 +121,3 @@ def test_data_class_fields_have_real_types():
                     loose.append(f"{_where(path, item.lineno)} {node.name}.{ast.unparse(item.target)}")
     assert not loose, "data-class fields typed object:\n" + "\n".join(loose)
 
-
-@pytest.mark.parametrize("bad, rank", [("gasing.export.latex", 5), ("gasing.singularity.derive", 3)])
-def test_the_layer_table_places_modules_by_their_longest_prefix(bad, rank):
-    # the rule's own sanity: a module is placed by its package, and unknown modules are refused
-    assert _rank(bad) == rank
-    with pytest.raises(AssertionError):
-        _rank("elsewhere.module")
