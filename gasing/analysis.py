@@ -109,6 +109,16 @@ class Analysis:
         """Expressions vanishing together exactly at constraint singularities (Eq. 22)."""
         return self.report.constraint
 
+    @property
+    def constraint_free(self) -> bool:
+        """Provably no constraint singularity: no dummy joints, or Eq. (22)'s conditions never vanish together."""
+        return self.report.constraint_free
+
+    @property
+    def constraint_summary(self) -> str:
+        """One line on the constraint singularities: none (and why), or where Eq. (22) vanishes."""
+        return self.report.constraint_summary
+
     @functools.cached_property
     def constraint_factors(self) -> list[tuple[sp.Expr, str]]:
         """``(expr, leg)`` split off the legs' constraint wrenches: that leg degenerates where it vanishes."""

@@ -145,7 +145,7 @@ def catalogue_page(name, out_dir):
         "- **parameters**: " + (", ".join(f"`{p.name}` = {sp.sstr(v)}" for p, v in mechanism.parameters.items()) or "none"),
         f"- **legs**: {1 + len(mechanism.legs)}; **loop closures**: {len(an.closures)}",
         f"- **essential condition**: {essential}; **constraint singularity** (Eq. 22): "
-        + (f"{len(an.constraint)} polynomials vanishing together" if an.constraint else "none (no dummy joints)"),
+        + an.constraint_summary,
         f"- **derived in** {derive_time:.2f} s (symbolic parameters, in this documentation build)",
         "",
     ]

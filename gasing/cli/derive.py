@@ -18,12 +18,16 @@ if TYPE_CHECKING:
     from .. import Analysis
 
 __all__ = [
-    "FORMATS", "RENDERERS", "LONG", "add_parsers", "list_mechanisms", "derive_conditions", "command_line",
+    "FORMATS", "RENDERERS", "LONG", "TEXT_TERMS", "add_parsers", "list_mechanisms", "derive_conditions", "command_line",
     "text_report", "json_report", "single_condition",
 ]
 
 #: Characters beyond which ``derive --format text`` lists an essential factor as "below".
 LONG = 300
+
+#: Terms beyond which ``derive --format text`` shortens a constraint condition to its first
+#: terms (the 3-RPS's twenty run to about 1,000 terms each; the other formats give them whole).
+TEXT_TERMS = 200
 
 
 def add_parsers(sub: common.Subcommands) -> None:
@@ -165,13 +169,28 @@ def _condition_lines(analysis: Analysis) -> list[str]:
 
 
 def _constraint_lines(analysis: Analysis) -> list[str]:
-    """The constraint-singularity conditions (none without dummy joints)."""
+    """The constraint-singularity conditions, each longer than :data:`TEXT_TERMS` terms
+    shortened to its first terms; or why there is none."""
+    import sympy as sp
+
     from ..export import printing
 
-    if not analysis.constraint:
-        return ["constraint singularity: none (no dummy joints)"]
+    if analysis.constraint_free or not analysis.constraint:
+        return [f"constraint singularity: {analysis.constraint_summary}"]
     lines = ["constraint singularity (all vanish together):"]
-    return lines + [f"  {printing.sstr(c)} = 0" for c in analysis.constraint]
+    long = 0
+    for c in analysis.constraint:
+        terms = sp.Add.make_args(c)
+        if len(terms) <= TEXT_TERMS:
+            lines.append(f"  {printing.sstr(c)} = 0")
+        else:  # the 3-RPS's run to thousands of terms: a terminal page each
+            long += 1
+            head = printing.sstr(sp.Add(*terms[:3], evaluate=False))
+            lines.append(f"  {head} + ... ({len(terms)} terms) = 0")
+    if long:
+        lines.append(f"  ({long} of {len(analysis.constraint)} shortened to their first terms here: "
+                     "--format json gives them whole)")
+    return lines
 
 
 def _closure_lines(analysis: Analysis) -> list[str]:
@@ -206,6 +225,8 @@ def json_report(analysis: Analysis, source: str) -> str:
             for f in analysis.factors
         ],
         "constraint": [printing.sstr(c) for c in analysis.constraint],
+        "constraint_free": analysis.constraint_free,
+        "constraint_summary": analysis.constraint_summary,
         "closures": [{"label": label, "expression": printing.sstr(c)} for label, c in analysis.closures],
     }
     return json.dumps(data, indent=2) + "\n"

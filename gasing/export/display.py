@@ -63,7 +63,7 @@ def analysis_html(analysis: Results) -> str:
     summary = [
         html_row(["essential condition", essential]),
         html_row(["constraint singularity (Eq. 22)", f"{len(analysis.constraint)} polynomials vanishing together"
-              if analysis.constraint else "none (no dummy joints)"]),
+                  if analysis.constraint and not analysis.constraint_free else html.escape(analysis.constraint_summary)]),
         html_row(["loop closures", ", ".join(html.escape(label) for label, _ in analysis.closures) or "none"]),
     ]
     return (

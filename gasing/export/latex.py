@@ -188,7 +188,10 @@ def _conditions_part(analysis: Results) -> list[str]:
 
 
 def _constraint_part(analysis: Results) -> list[str]:
-    """The constraint-singularity conditions of Eq. (22), if there are dummy joints."""
+    """The constraint-singularity conditions of Eq. (22), if there are dummy joints; a line
+    saying why there are none where they provably never vanish together."""
+    if bool(analysis.constraint) == analysis.constraint_free:  # provably none, or Eq. (22) identically zero
+        return [f"Constraint singularity (Eq.~(22)): {text(analysis.constraint_summary)}."]
     if not analysis.constraint:
         return []
     out = ["Constraint singularity (Eq.~(22)): all of"] + _printed_block(analysis.constraint)

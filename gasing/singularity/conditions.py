@@ -22,10 +22,37 @@ from .factors import Factor, factorise, normalise
 from .numeric import Evaluator
 from .verify import spurious_scalar
 
-__all__ = ["Conditions", "WHICH"]
+__all__ = ["Conditions", "WHICH", "IDEAL_TEST_TERMS", "no_common_zero"]
 
 #: What :meth:`Conditions.expressions` (and ``Analysis.lambdify``) can give.
 WHICH = ("condition", "conditions", "reduced", "constraint", "closure")
+
+#: Largest constraint system (total terms) whose common zeros are decided by a Gröbner basis:
+#: small systems take milliseconds; sympy's Buchberger has no time limit, so larger ones (the
+#: 3-RPS: about 17,000 terms) are left undecided rather than risk an unbounded computation.
+IDEAL_TEST_TERMS = 60
+
+
+def no_common_zero(ring: Any, elements: list[Poly]) -> bool:
+    """True when the polynomials provably have no common zero, real or complex: their ideal
+    together with the ring's relations (cos² + sin² = 1 of each angle, r² = k of each √k)
+    contains 1, i.e. its reduced Gröbner basis is ``[1]``. False when that is not shown —
+    there is a common zero, or the system has more than :data:`IDEAL_TEST_TERMS` terms."""
+    if not elements or sum(len(e) for e in elements) > IDEAL_TEST_TERMS:
+        return False
+    used = {i for e in elements for m in e.monoms() for i, k in enumerate(m) if k}
+    syms = ring.gen_symbols
+    relations = []
+    for ic, is_ in list(ring.trig_pairs) + list(ring.constant_pairs):
+        if {ic, is_} & used:
+            used |= {ic, is_}
+            relations.append(syms[ic] ** 2 + syms[is_] ** 2 - 1)
+    for ir, k in ring.radical_index:
+        if ir in used:
+            relations.append(syms[ir] ** 2 - k)
+    gens = [syms[i] for i in sorted(used)]
+    basis = sp.groebner([e.as_expr() for e in elements] + relations, *gens, order="grevlex", domain="QQ")
+    return list(basis.exprs) == [1]
 
 
 class Conditions:
@@ -109,6 +136,35 @@ class Conditions:
     def constraint(self) -> list[sp.Expr]:
         """Expressions vanishing together exactly at constraint singularities (Eq. 22)."""
         return [self.derivation.ring.to_expr(c) for c in self.constraint_elements]
+
+    @functools.cached_property
+    def has_dummies(self) -> bool:
+        """Whether any leg has dummy (locked) joints, so that Eq. (22) exists at all."""
+        return any(leg.indices("dummy") for leg in self.derivation.legs)
+
+    @functools.cached_property
+    def constraint_free(self) -> bool:
+        """True when the mechanism provably has no constraint singularity anywhere: it has no
+        dummy joints, or the constraint conditions cannot vanish together
+        (:func:`no_common_zero`; the planar five-bar's cos θ1 and sin θ1). False when that is
+        not shown: the conditions may vanish together (see :attr:`constraint`)."""
+        if not self.has_dummies:
+            return True
+        return bool(self.constraint_elements) and no_common_zero(self.derivation.ring, self.constraint_elements)
+
+    @property
+    def constraint_summary(self) -> str:
+        """One line saying what is known of the constraint singularities (Eq. 22)."""
+        n = len(self.constraint_elements)
+        if not self.has_dummies:
+            return "none (no dummy joints)"
+        if not n:
+            return ("not derived: the wedge of the dummy duals (Eq. 22) vanishes identically "
+                    "(redundant constraints)")
+        if self.constraint_free:
+            return (f"none: the {n} conditions of Eq. (22) have no common zero "
+                    "(with cos^2 + sin^2 = 1 their ideal contains 1)")
+        return f"where all {n} conditions of Eq. (22) vanish together"
 
     @functools.cached_property
     def constraint_factors(self) -> list[tuple[sp.Expr, str]]:
