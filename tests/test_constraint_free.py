@@ -39,6 +39,7 @@ def test_known_systems():
     assert not no_common_zero(R, [c * c2 - s * s2])  # θ + φ = π/2
     assert not no_common_zero(R, [r3 * x - 3, x * x - 3])  # x = √3
     assert not no_common_zero(R, [])
+    assert no_common_zero(R, [R.one * 2, c])  # a non-zero constant never vanishes
 
 
 def test_cos_and_sin_of_a_sum_cannot_vanish_together():

@@ -40,6 +40,8 @@ def no_common_zero(ring: Any, elements: list[Poly]) -> bool:
     there is a common zero, or the system has more than :data:`IDEAL_TEST_TERMS` terms."""
     if not elements or sum(len(e) for e in elements) > IDEAL_TEST_TERMS:
         return False
+    if any(e.is_ground for e in elements):  # a non-zero constant never vanishes
+        return any(bool(e) for e in elements if e.is_ground)
     used = {i for e in elements for m in e.monoms() for i, k in enumerate(m) if k}
     syms = ring.gen_symbols
     relations = []
@@ -161,6 +163,9 @@ class Conditions:
         if not n:
             return ("not derived: the wedge of the dummy duals (Eq. 22) vanishes identically "
                     "(redundant constraints)")
+        if n == 1:
+            return ("none: the condition of Eq. (22) is a non-zero constant" if self.constraint_free
+                    else "where the condition of Eq. (22) vanishes")
         if self.constraint_free:
             return (f"none: the {n} conditions of Eq. (22) have no common zero "
                     "(with cos^2 + sin^2 = 1 their ideal contains 1)")
