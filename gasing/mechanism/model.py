@@ -20,7 +20,9 @@ Everything here is a small frozen value that validates itself on construction.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field
+from typing import Any, TypeAlias
 
 import sympy as sp
 
@@ -58,7 +60,18 @@ def symbol(name: str) -> sp.Symbol:
     return sp.Symbol(name, real=True)
 
 
-def _vector(value, what):
+#: Three numbers or sympy expressions (a point, a direction, a translation), stored as a tuple.
+Vector: TypeAlias = "tuple[sp.Expr, sp.Expr, sp.Expr]"
+#: A joint axis: a 3-vector, the leg's direction :data:`LEG`, or a :class:`Cross` of two axes.
+Axis: TypeAlias = "Vector | LegDirection | Cross"
+#: A loop closure: a :class:`Distance`, a :class:`Plane` or ``(label, expression = 0)``.
+Closure: TypeAlias = "Distance | Plane | tuple[str, sp.Expr]"
+#: An element of the platform pose chain.
+ChainElement: TypeAlias = "Revolute | Prismatic | Translate | Rotate"
+
+
+def _vector(value: Any, what: str) -> Vector:
+    """Three numbers or sympy expressions as a tuple (floats made rational); ``what`` names it in errors."""
     if isinstance(value, str):
         raise MechanismError(f"{what}: expected 3 numbers or expressions, got {value!r}")
     try:
@@ -67,37 +80,50 @@ def _vector(value, what):
         raise MechanismError(f"{what}: expected 3 numbers or expressions, got {value!r}") from None
     if len(items) != 3:
         raise MechanismError(f"{what}: expected 3 numbers, got {len(items)}")
-    out = []
+    out: list[sp.Expr] = []
     for c in items:
         if isinstance(c, str):
             raise MechanismError(f"{what}: component {c!r} is a string; pass sympy expressions")
         out.append(sp.nsimplify(c, rational=True) if isinstance(c, float) else sp.sympify(c))
-    return tuple(out)
+    return (out[0], out[1], out[2])
 
 
-class _LegDirection:
-    """The direction from a leg's base anchor to its platform anchor."""
+def _require_symbol(variable: Any, what: str) -> None:
+    """A pose-chain variable must be a sympy Symbol."""
+    if not isinstance(variable, sp.Symbol):
+        raise MechanismError(f"{what}: the variable must be a sympy Symbol")
 
-    def __repr__(self):
+
+def _require_chain_role(role: str, what: str) -> None:
+    """A joint of the pose chain is driven or passive (dummies complete the leg separately)."""
+    if role not in ("active", "passive"):
+        raise MechanismError(f"{what}: role must be 'active' or 'passive'")
+
+
+class LegDirection:
+    """The direction from a leg's base anchor to its platform anchor (the one instance is :data:`LEG`)."""
+
+    def __repr__(self) -> str:
         return "LEG"
 
 
-LEG = _LegDirection()
+LEG = LegDirection()
 
 
 @dataclass(frozen=True)
 class Cross:
     """An axis given as the cross product of two axes (each a 3-vector or ``LEG``)."""
 
-    first: object
-    second: object
+    first: Axis
+    second: Axis
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         object.__setattr__(self, "first", _axis(self.first, "Cross.first"))
         object.__setattr__(self, "second", _axis(self.second, "Cross.second"))
 
 
-def _axis(value, what):
+def _axis(value: Any, what: str) -> Axis:
+    """An axis as stored: ``LEG`` and ``Cross`` as they are, anything else a 3-vector."""
     if value is LEG or isinstance(value, Cross):
         return value
     return _vector(value, what)
@@ -126,12 +152,12 @@ class Joint:
     kind: str
     name: str
     role: str = "passive"
-    point: tuple | None = None
-    axis: object = None
-    axes: tuple | None = None
+    point: Vector | None = None
+    axis: Axis | None = None
+    axes: tuple[Axis, Axis] | None = None
     frame: str = "base"
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         where = f"joint {self.name!r}"
         if self.kind not in KINDS:
             raise MechanismError(f"{where}: kind must be one of {', '.join(KINDS)}, got {self.kind!r}")
@@ -152,9 +178,8 @@ class Joint:
         if self.kind == "U":
             if self.axes is None or len(tuple(self.axes)) != 2:
                 raise MechanismError(f"{where}: a U joint needs two axes")
-            object.__setattr__(
-                self, "axes", tuple(_axis(a, f"{where}.axes[{i}]") for i, a in enumerate(self.axes))
-            )
+            first, second = (_axis(a, f"{where}.axes[{i}]") for i, a in enumerate(self.axes))
+            object.__setattr__(self, "axes", (first, second))
         if self.kind in ("U", "S") and self.role != "passive":
             raise MechanismError(f"{where}: a {self.kind} joint can only be passive")
 
@@ -165,18 +190,17 @@ class Revolute:
     through ``point``, both in the frame reached by the elements before it."""
 
     variable: sp.Symbol
-    axis: tuple = (0, 0, 1)
-    point: tuple = (0, 0, 0)
+    axis: Vector = (0, 0, 1)
+    point: Vector = (0, 0, 0)
     role: str = "passive"
     name: str = ""
 
-    def __post_init__(self):
-        if not isinstance(self.variable, sp.Symbol):
-            raise MechanismError(f"revolute {self.name!r}: the variable must be a sympy Symbol")
-        object.__setattr__(self, "axis", _vector(self.axis, f"revolute {self.name!r}.axis"))
-        object.__setattr__(self, "point", _vector(self.point, f"revolute {self.name!r}.point"))
-        if self.role not in ("active", "passive"):
-            raise MechanismError(f"revolute {self.name!r}: role must be 'active' or 'passive'")
+    def __post_init__(self) -> None:
+        what = f"revolute {self.name!r}"
+        _require_symbol(self.variable, what)
+        object.__setattr__(self, "axis", _vector(self.axis, f"{what}.axis"))
+        object.__setattr__(self, "point", _vector(self.point, f"{what}.point"))
+        _require_chain_role(self.role, what)
 
 
 @dataclass(frozen=True)
@@ -184,16 +208,15 @@ class Prismatic:
     """A prismatic joint of the pose chain: translation by ``variable`` along ``axis``."""
 
     variable: sp.Symbol
-    axis: tuple = (0, 0, 1)
+    axis: Vector = (0, 0, 1)
     role: str = "passive"
     name: str = ""
 
-    def __post_init__(self):
-        if not isinstance(self.variable, sp.Symbol):
-            raise MechanismError(f"prismatic {self.name!r}: the variable must be a sympy Symbol")
-        object.__setattr__(self, "axis", _vector(self.axis, f"prismatic {self.name!r}.axis"))
-        if self.role not in ("active", "passive"):
-            raise MechanismError(f"prismatic {self.name!r}: role must be 'active' or 'passive'")
+    def __post_init__(self) -> None:
+        what = f"prismatic {self.name!r}"
+        _require_symbol(self.variable, what)
+        object.__setattr__(self, "axis", _vector(self.axis, f"{what}.axis"))
+        _require_chain_role(self.role, what)
 
 
 @dataclass(frozen=True)
@@ -202,24 +225,24 @@ class Translate:
     free, ``Translate(axis=..., variable=x)``: the platform moves by ``x`` along ``axis``
     without being a joint of any leg (a coordinate of a free pose, DESIGN §7)."""
 
-    vector: tuple | None = None
-    axis: tuple | None = None
+    vector: Vector | None = None
+    axis: Vector | None = None
     variable: sp.Symbol | None = None
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if self.variable is None:
             if self.vector is None or self.axis is not None:
                 raise MechanismError("translate: give a vector (constant), or an axis and a variable (free)")
             object.__setattr__(self, "vector", _vector(self.vector, "translate"))
             return
-        if not isinstance(self.variable, sp.Symbol):
-            raise MechanismError("translate: the variable must be a sympy Symbol")
+        _require_symbol(self.variable, "translate")
         if self.vector is not None or self.axis is None:
             raise MechanismError(f"translate {self.variable}: a free translation takes an axis and no vector")
         object.__setattr__(self, "axis", _vector(self.axis, f"translate {self.variable}.axis"))
 
     @property
-    def free(self):
+    def free(self) -> bool:
+        """Whether this is a coordinate of a free pose (it has a variable) rather than a constant."""
         return self.variable is not None
 
 
@@ -229,11 +252,11 @@ class Rotate:
     constant, ``Rotate(axis, angle)`` (any constant expression: ``3/5``, ``pi/7``), or free,
     ``Rotate(axis, variable=psi)`` (a coordinate of a free pose, DESIGN §7)."""
 
-    axis: tuple
-    angle: object = None
+    axis: Vector
+    angle: sp.Expr | None = None
     variable: sp.Symbol | None = None
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         what = f"rotate {self.variable}" if self.variable is not None else "rotate"
         object.__setattr__(self, "axis", _vector(self.axis, f"{what}.axis"))
         if self.variable is None:
@@ -241,13 +264,13 @@ class Rotate:
                 raise MechanismError("rotate: give an angle (constant) or a variable (free)")
             object.__setattr__(self, "angle", sp.sympify(self.angle))
             return
-        if not isinstance(self.variable, sp.Symbol):
-            raise MechanismError("rotate: the variable must be a sympy Symbol")
+        _require_symbol(self.variable, "rotate")
         if self.angle is not None:
             raise MechanismError(f"{what}: a free rotation takes a variable and no angle")
 
     @property
-    def free(self):
+    def free(self) -> bool:
+        """Whether this is a coordinate of a free pose (it has a variable) rather than a constant."""
         return self.variable is not None
 
 
@@ -260,11 +283,11 @@ class Leg:
     """
 
     name: str
-    joints: tuple
-    base_anchor: tuple | None = None
-    platform_anchor: tuple | None = None
+    joints: tuple[Joint, ...]
+    base_anchor: Vector | None = None
+    platform_anchor: Vector | None = None
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         joints = tuple(self.joints)
         if not joints:
             raise MechanismError(f"leg {self.name!r}: no joints")
@@ -301,8 +324,10 @@ class Leg:
                 object.__setattr__(self, "platform_anchor", last.point)
 
 
-def _mentions_leg(joint):
-    def has(a):
+def _mentions_leg(joint: Joint) -> bool:
+    """Whether an axis of the joint is (or is a cross product with) the leg's direction."""
+
+    def has(a: Axis | None) -> bool:
         if a is LEG:
             return True
         if isinstance(a, Cross):
@@ -320,11 +345,11 @@ class Distance:
     """
 
     label: str
-    base_point: tuple
-    platform_point: tuple
-    length: object
+    base_point: Vector
+    platform_point: Vector
+    length: sp.Expr
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         object.__setattr__(self, "base_point", _vector(self.base_point, f"closure {self.label!r}.base_point"))
         object.__setattr__(
             self, "platform_point", _vector(self.platform_point, f"closure {self.label!r}.platform_point")
@@ -338,11 +363,11 @@ class Plane:
     base-frame plane (an R-P-S leg keeps its sphere centre in the plane normal to its R axis)."""
 
     label: str
-    base_point: tuple
-    platform_point: tuple
-    normal: tuple
+    base_point: Vector
+    platform_point: Vector
+    normal: Vector
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         for attr in ("base_point", "platform_point", "normal"):
             object.__setattr__(self, attr, _vector(getattr(self, attr), f"closure {self.label!r}.{attr}"))
 
@@ -354,13 +379,14 @@ class Variable:
     symbol: sp.Symbol
     kind: str
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if self.kind not in ("angle", "length"):
             raise MechanismError(f"variable {self.symbol}: kind must be 'angle' or 'length'")
 
     @property
-    def name(self):
-        return self.symbol.name
+    def name(self) -> str:
+        """The variable's name."""
+        return str(self.symbol.name)
 
 
 @dataclass(frozen=True)
@@ -395,19 +421,29 @@ class Mechanism:
     """
 
     name: str
-    chain: tuple
-    legs: tuple = ()
-    chain_dummies: tuple = ()
+    chain: tuple[ChainElement, ...]
+    legs: tuple[Leg, ...] = ()
+    chain_dummies: tuple[Joint, ...] = ()
     chain_leg: str = "1"
-    parameters: dict = field(default_factory=dict)
+    parameters: dict[sp.Symbol, sp.Expr] = field(default_factory=dict)
     subspace: str = "spatial"
-    closures: tuple = ()
-    extra_variables: tuple = ()
+    closures: tuple[Closure, ...] = ()
+    extra_variables: tuple[Variable, ...] = ()
     description: str = ""
-    center: tuple = (0, 0, 0)
+    center: Vector = (0, 0, 0)
     redundant_actuation: bool = False
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
+        self._freeze_fields()
+        self._check_subspace()
+        self._check_pose_chain()
+        self._check_legs()
+        self._check_joint_names()
+        self._check_variables()
+        self._check_expressions()
+
+    def _freeze_fields(self) -> None:
+        """Sequences as tuples, closures as Distance / Plane / (label, expression), parameters sympified."""
         object.__setattr__(self, "chain", tuple(self.chain))
         object.__setattr__(self, "legs", tuple(self.legs))
         object.__setattr__(self, "chain_dummies", tuple(self.chain_dummies))
@@ -418,6 +454,9 @@ class Mechanism:
         )
         object.__setattr__(self, "extra_variables", tuple(self.extra_variables))
         object.__setattr__(self, "parameters", {sp.sympify(k): sp.sympify(v) for k, v in dict(self.parameters).items()})
+
+    def _check_subspace(self) -> None:
+        """The motion subspace is known, and only a spherical mechanism has a centre."""
         if self.subspace not in SUBSPACES:
             raise MechanismError(
                 f"mechanism {self.name!r}: subspace must be one of {', '.join(SUBSPACES)}, got {self.subspace!r}"
@@ -425,6 +464,9 @@ class Mechanism:
         object.__setattr__(self, "center", _vector(self.center, f"mechanism {self.name!r}: center"))
         if self.subspace != "spherical" and any(sp.sympify(c) != 0 for c in self.center):
             raise MechanismError(f"mechanism {self.name!r}: a center is only meaningful for a spherical mechanism")
+
+    def _check_pose_chain(self) -> None:
+        """The chain is a generating leg or a free pose (not both), and its dummies are dummy Joints."""
         for el in self.chain:
             if not isinstance(el, (Revolute, Prismatic, Translate, Rotate)):
                 raise MechanismError(f"mechanism {self.name!r}: {el!r} is not a pose-chain element")
@@ -439,17 +481,27 @@ class Mechanism:
         for d in self.chain_dummies:
             if not isinstance(d, Joint) or d.role != "dummy":
                 raise MechanismError(f"mechanism {self.name!r}: chain_dummies must be dummy Joints")
+
+    def _check_legs(self) -> None:
+        """Every anchored leg is a Leg, and no two legs (the generating one included) share a name."""
         for leg in self.legs:
             if not isinstance(leg, Leg):
                 raise MechanismError(f"mechanism {self.name!r}: {leg!r} is not a Leg")
         leg_names = ([self.chain_leg] if self.has_generating_leg else []) + [leg.name for leg in self.legs]
         if len(set(leg_names)) != len(leg_names):
             raise MechanismError(f"mechanism {self.name!r}: repeated leg names {leg_names}")
-        owner = {}  # joint name -> the leg it belongs to: names must be unique across the mechanism
+
+    def _joint_names_by_leg(self) -> list[tuple[str, list[str]]]:
+        """(leg name, its joint names) for the generating leg (with its dummies) and every anchored leg."""
         chain_joints = [el.name or el.variable.name for el in self.chain if isinstance(el, (Revolute, Prismatic))]
-        for leg_name, names in [(self.chain_leg, chain_joints + [d.name for d in self.chain_dummies])] + [
+        return [(self.chain_leg, chain_joints + [d.name for d in self.chain_dummies])] + [
             (leg.name, [j.name for j in leg.joints]) for leg in self.legs
-        ]:
+        ]
+
+    def _check_joint_names(self) -> None:
+        """Joint names are unique across the mechanism (they name joints in factors, twists and errors)."""
+        owner: dict[str, str] = {}  # joint name -> the leg it belongs to
+        for leg_name, names in self._joint_names_by_leg():
             for n in names:
                 if n in owner:
                     where = f"leg {owner[n]!r}" + (" (twice)" if owner[n] == leg_name else f" and leg {leg_name!r}")
@@ -458,7 +510,10 @@ class Mechanism:
                         "unique across the mechanism (they name the joints in factors, twists and errors)"
                     )
                 owner[n] = leg_name
-        seen = set()
+
+    def _check_variables(self) -> None:
+        """No configuration variable appears twice, and none is also a design parameter."""
+        seen: set[sp.Symbol] = set()
         for v in self.variables:
             if v.symbol in seen:
                 raise MechanismError(f"mechanism {self.name!r}: variable {v.name} is used twice")
@@ -468,7 +523,10 @@ class Mechanism:
             raise MechanismError(
                 f"mechanism {self.name!r}: {', '.join(sorted(s.name for s in clash))} is both a variable and a parameter"
             )
-        known = seen | set(self.parameters)
+
+    def _check_expressions(self) -> None:
+        """Every geometric expression is in the variables and parameters only."""
+        known = {v.symbol for v in self.variables} | set(self.parameters)
         for where, expr in self._expressions():
             unknown = sp.sympify(expr).free_symbols - known
             if unknown:
@@ -478,7 +536,7 @@ class Mechanism:
                 )
 
     @property
-    def variables(self):
+    def variables(self) -> tuple[Variable, ...]:
         """Configuration variables, chain order first, then the extra ones."""
         out = []
         for el in self.chain:
@@ -489,22 +547,18 @@ class Mechanism:
         return tuple(out) + self.extra_variables
 
     @property
-    def has_generating_leg(self):
+    def has_generating_leg(self) -> bool:
         """Whether the chain holds joints (a generating leg) rather than a free pose."""
         return any(isinstance(el, (Revolute, Prismatic)) for el in self.chain)
 
     @property
-    def dimension(self):
+    def dimension(self) -> int:
         """Dimension N of the twist space: 6 in space, 3 in the plane or about a point."""
         return DIMENSIONS[self.subspace]
 
-    def _expressions(self):
-        for i, el in enumerate(self.chain):
-            for attr in ("axis", "point", "vector"):
-                for c in getattr(el, attr, ()) or ():
-                    yield f"chain[{i + 1}].{attr}", c
-            if isinstance(el, Rotate) and el.angle is not None:
-                yield f"chain[{i + 1}].angle", el.angle
+    def _expressions(self) -> Iterator[tuple[str, sp.Expr]]:
+        """(where, expression) for every geometric expression, where as the errors name it."""
+        yield from self._chain_expressions()
         for leg in self.legs:
             for j in leg.joints:
                 for c in _joint_components(j):
@@ -517,21 +571,25 @@ class Mechanism:
                 yield f"dummy {j.name!r}", c
         for c in self.center:
             yield "center", c
-        for c in self.closures:
-            if isinstance(c, Distance):
-                for e in c.base_point + c.platform_point + (c.length,):
-                    yield f"closure {c.label!r}", e
-            elif isinstance(c, Plane):
-                for e in c.base_point + c.platform_point + c.normal:
-                    yield f"closure {c.label!r}", e
-            else:
-                yield f"closure {c[0]!r}", c[1]
+        for closure in self.closures:
+            label, components = _closure_components(closure)
+            for e in components:
+                yield f"closure {label!r}", e
 
-    def expressions(self):
+    def _chain_expressions(self) -> Iterator[tuple[str, sp.Expr]]:
+        """(where, expression) for the axes, points, vectors and angles of the pose chain."""
+        for i, el in enumerate(self.chain):
+            for attr in ("axis", "point", "vector"):
+                for c in getattr(el, attr, ()) or ():
+                    yield f"chain[{i + 1}].{attr}", c
+            if isinstance(el, Rotate) and el.angle is not None:
+                yield f"chain[{i + 1}].angle", el.angle
+
+    def expressions(self) -> list[sp.Expr]:
         """All geometric expressions (for collecting radicals)."""
         return [e for _, e in self._expressions()]
 
-    def with_parameters(self, **values):
+    def with_parameters(self, **values: Any) -> Mechanism:
         """A copy with some parameter defaults changed."""
         params = dict(self.parameters)
         by_name = {p.name: p for p in params}
@@ -549,15 +607,26 @@ class Mechanism:
         return drawing_png(analyze(self, numeric=True))
 
 
-def _joint_components(j):
-    def flat(a):
-        if a is None or a is LEG:
+def _closure_components(closure: Closure) -> tuple[str, tuple[sp.Expr, ...]]:
+    """A closure's label and the expressions it is made of."""
+    if isinstance(closure, Distance):
+        return closure.label, closure.base_point + closure.platform_point + (closure.length,)
+    if isinstance(closure, Plane):
+        return closure.label, closure.base_point + closure.platform_point + closure.normal
+    return closure[0], (closure[1],)
+
+
+def _joint_components(j: Joint) -> tuple[sp.Expr, ...]:
+    """The expressions of a joint's point and axes (the leg direction contributes none)."""
+
+    def flat(a: Axis | None) -> tuple[sp.Expr, ...]:
+        if a is None or isinstance(a, LegDirection):
             return ()
         if isinstance(a, Cross):
             return flat(a.first) + flat(a.second)
         return tuple(a)
 
-    out = tuple(j.point or ()) + flat(j.axis)
+    out: tuple[sp.Expr, ...] = tuple(j.point or ()) + flat(j.axis)
     for a in j.axes or ():
         out += flat(a)
     return out
