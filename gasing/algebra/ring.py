@@ -20,22 +20,30 @@ same names as sympy's ``PolyElement``: ``iterterms``, ``degree``, ``coeff_wrt``,
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from fractions import Fraction
+from typing import Any, NoReturn, TypeAlias
 
 import flint
 import numpy as np
 import sympy as sp
+from sympy.core.basic import _args_sortkey
 
 __all__ = ["TrigRing", "Poly", "unit_circle_point", "radicals_in"]
 
+#: An exponent tuple, one entry per generator of the ring.
+Monomial: TypeAlias = tuple[int, ...]
+#: A generator named by its element, its position or its name (``cos_theta1``).
+Generator: TypeAlias = "Poly | int | str | sp.Symbol"
 
-def unit_circle_point(t):
+
+def unit_circle_point(t: Any) -> tuple[sp.Rational, sp.Rational]:
     """Exact rational point (c, s) on the unit circle: c = (1-t²)/(1+t²), s = 2t/(1+t²)."""
     t = sp.Rational(t)
     return (1 - t**2) / (1 + t**2), 2 * t / (1 + t**2)
 
 
-def radicals_in(exprs):
+def radicals_in(exprs: Iterable[Any]) -> tuple[int, ...]:
     """The integers k with ``sqrt(k)`` in the expressions (rationals are made integral)."""
     found = set()
     for e in exprs:
@@ -50,7 +58,7 @@ def radicals_in(exprs):
     return tuple(sorted(found))
 
 
-def _fmpq(x):
+def _fmpq(x: Any) -> flint.fmpq:
     """A rational number (int, Fraction, sympy Rational, fmpq) as an ``fmpq``."""
     if isinstance(x, flint.fmpq):
         return x
@@ -65,7 +73,7 @@ def _fmpq(x):
     raise TypeError(f"not a rational number: {x!r}")
 
 
-def to_rational(q):
+def to_rational(q: flint.fmpq) -> sp.Rational:
     """An ``fmpq`` as a sympy Rational."""
     return sp.Rational(int(q.p), int(q.q))
 
@@ -74,55 +82,59 @@ class Poly:
     """An element of a :class:`TrigRing` (an ``fmpq_mpoly`` with its ring)."""
 
     __slots__ = ("p", "R", "_arrays", "_float_terms")
+    p: flint.fmpq_mpoly
+    R: TrigRing
+    _arrays: tuple[np.ndarray, np.ndarray] | None
+    _float_terms: list[tuple[float, tuple[tuple[int, int], ...]]] | None
 
-    def __init__(self, p, R):
+    def __init__(self, p: flint.fmpq_mpoly, R: TrigRing) -> None:
         self.p = p
         self.R = R
         self._arrays = None
         self._float_terms = None
 
     # -- arithmetic ----------------------------------------------------------------
-    def _other(self, x):
+    def _other(self, x: Any) -> Any:
         if isinstance(x, Poly):
             return x.p
         if isinstance(x, flint.fmpq_mpoly):
             return x
         return _fmpq(x)
 
-    def __add__(self, x):
+    def __add__(self, x: Any) -> Poly:
         return Poly(self.p + self._other(x), self.R)
 
     __radd__ = __add__
 
-    def __sub__(self, x):
+    def __sub__(self, x: Any) -> Poly:
         return Poly(self.p - self._other(x), self.R)
 
-    def __rsub__(self, x):
+    def __rsub__(self, x: Any) -> Poly:
         return Poly(self._other(x) - self.p, self.R)
 
-    def __mul__(self, x):
+    def __mul__(self, x: Any) -> Poly:
         return Poly(self.p * self._other(x), self.R)
 
     __rmul__ = __mul__
 
-    def __neg__(self):
+    def __neg__(self) -> Poly:
         return Poly(-self.p, self.R)
 
-    def __pos__(self):
+    def __pos__(self) -> Poly:
         return self
 
-    def __pow__(self, k):
+    def __pow__(self, k: int) -> Poly:
         return Poly(self.p ** int(k), self.R)
 
-    def __truediv__(self, x):
+    def __truediv__(self, x: Any) -> Poly:
         if isinstance(x, Poly):
             return self.exquo(x)
         return Poly(self.p / _fmpq(x), self.R)
 
-    def __bool__(self):
+    def __bool__(self) -> bool:
         return not self.p.is_zero()
 
-    def __eq__(self, x):
+    def __eq__(self, x: object) -> bool:
         if isinstance(x, Poly):
             return self.p == x.p
         try:
@@ -130,7 +142,7 @@ class Poly:
         except TypeError:
             return NotImplemented
 
-    def __hash__(self):
+    def __hash__(self) -> int:
         # cheap and consistent with ==: equal polynomials agree on all of these
         p = self.p
         if p.is_zero():
@@ -138,65 +150,64 @@ class Poly:
         lc = p.leading_coefficient()
         return hash((len(p), tuple(int(d) for d in p.degrees()), int(lc.p), int(lc.q)))
 
-    def __len__(self):
+    def __len__(self) -> int:
         return len(self.p)
 
-    def __str__(self):
+    def __str__(self) -> str:
         """FLINT's text (generators g0, g1, ... in the ring's order): fast and deterministic."""
         return str(self.p)
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return sp.sstr(self.R.to_expr(self))
 
     # -- the PolyElement-like interface --------------------------------------------
     @property
-    def ring(self):
+    def ring(self) -> TrigRing:
+        """The ring this element belongs to."""
         return self.R
 
-    def iterterms(self):
+    def iterterms(self) -> Iterator[tuple[Monomial, flint.fmpq]]:
         return zip(self.monoms(), self.p.coeffs())
 
-    def terms(self):
+    def terms(self) -> list[tuple[Monomial, flint.fmpq]]:
         return list(self.iterterms())
 
-    def itermonoms(self):
+    def itermonoms(self) -> Iterator[Monomial]:
         return iter(self.monoms())
 
-    def monoms(self):
+    def monoms(self) -> list[Monomial]:
         """Exponent tuples (Python ints), in the ring's lex order."""
         return [tuple(map(int, m)) for m in self.p.monoms()]
 
-    def coeffs(self):
+    def coeffs(self) -> list[flint.fmpq]:
         return self.p.coeffs()
 
     @property
-    def LC(self):
+    def LC(self) -> flint.fmpq:
         return self.p.leading_coefficient() if self else flint.fmpq(0)
 
     @property
-    def is_ground(self):
+    def is_ground(self) -> bool:
         return self.p.is_constant()
 
-    def degrees(self):
+    def degrees(self) -> Monomial:
         return tuple(map(int, self.p.degrees()))
 
-    def degree(self, x):
+    def degree(self, x: Generator) -> int:
         if not self:
             return -1
         return int(self.p.degrees()[self.R.index(x)])
 
-    def coeff_wrt(self, x, k):
+    def coeff_wrt(self, x: Generator, k: int) -> Poly:
         """The coefficient of ``x**k`` (a polynomial in the other generators)."""
         i = self.R.index(x)
-        out = {}
+        out: dict[Monomial, flint.fmpq] = {}
         for m, c in self.iterterms():
             if m[i] == k:
-                m = list(m)
-                m[i] = 0
-                out[tuple(m)] = c
+                out[m[:i] + (0,) + m[i + 1 :]] = c
         return self.R.from_dict(out)
 
-    def evaluate(self, x, value=None):
+    def evaluate(self, x: Any, value: Any = None) -> sp.Rational | Poly:
         """Substitute values for generators: ``evaluate(x, v)`` or ``evaluate([(x, v), ...])``.
 
         Returns a sympy Rational when every generator of the element got a value,
@@ -204,13 +215,13 @@ class Poly:
         """
         pairs = [(x, value)] if value is not None or not isinstance(x, (list, tuple)) else list(x)
         names = self.R._flint_names
-        subs = {names[self.R.index(g)]: _fmpq(v) for g, v in pairs}
+        subs: dict[str | int, flint.fmpq] = {names[self.R.index(g)]: _fmpq(v) for g, v in pairs}
         q = self.p.subs(subs) if subs else self.p
         if q.is_constant():
             return to_rational(q.leading_coefficient()) if not q.is_zero() else sp.Integer(0)
         return Poly(q, self.R)
 
-    def exquo(self, q):
+    def exquo(self, q: Any) -> Poly:
         """Exact division (raises ``ArithmeticError`` when not exact)."""
         other = self._other(q)
         try:
@@ -218,14 +229,14 @@ class Poly:
         except Exception as err:  # flint's DomainError
             raise ArithmeticError(f"division not exact: {err}") from None
 
-    def gcd(self, q):
+    def gcd(self, q: Any) -> Poly:
         return Poly(self.p.gcd(self._other(q)), self.R)
 
-    def factor_list(self):
+    def factor_list(self) -> tuple[flint.fmpq, list[tuple[Poly, int]]]:
         c, pairs = self.p.factor()
         return c, [(Poly(f, self.R), m) for f, m in pairs]
 
-    def primitive(self):
+    def primitive(self) -> tuple[flint.fmpq, Poly]:
         """``(content, primitive)`` with an integer-coefficient primitive part."""
         if not self:
             return flint.fmpq(0), self
@@ -235,7 +246,7 @@ class Poly:
         content = flint.fmpq(num, den)
         return content, Poly(self.p / content, self.R)
 
-    def as_expr(self):
+    def as_expr(self) -> sp.Expr:
         """The sympy expression in the generator symbols (``cos_theta1``, ``sqrt_3`` ...)."""
         syms = self.R.gen_symbols
         terms = []
@@ -245,7 +256,7 @@ class Poly:
         return sp.Add(*terms)
 
     # -- numeric -------------------------------------------------------------------
-    def float_arrays(self):
+    def float_arrays(self) -> tuple[np.ndarray, np.ndarray]:
         """``(exponents (T, n) int array, coefficients (T,) float array)`` (cached)."""
         if self._arrays is None:
             n = self.R.ngens
@@ -255,24 +266,17 @@ class Poly:
             self._arrays = (E, C)
         return self._arrays
 
-    def __call__(self, *values):
+    def __call__(self, *values: Any) -> Any:
         """Float value at generator values (floats or broadcastable arrays, generator order)."""
         return evaluate_float(self, values)
 
 
-def evaluate_float(p, values):
+def evaluate_float(p: Poly | Any, values: Sequence[Any]) -> Any:
     """The value of a ring element at float generator values (scalars or arrays)."""
     if not isinstance(p, Poly):
         return float(p)
     if len(p.p) <= 8 and all(isinstance(v, float) for v in values):
-        if p._float_terms is None:  # (coefficient, ((generator, exponent), ...)) per term, cached
-            p._float_terms = [(float(c), tuple((i, e) for i, e in enumerate(m) if e)) for m, c in p.iterterms()]
-        total = 0.0
-        for c, powers in p._float_terms:
-            for i, e in powers:
-                c *= values[i] ** e
-            total += c
-        return total
+        return _evaluate_few_terms(p, values)
     E, C = p.float_arrays()
     if not len(C):
         return 0.0 * np.asarray(values[0] if values else 0.0, dtype=float)
@@ -280,18 +284,73 @@ def evaluate_float(p, values):
     if all(a.ndim == 0 for a in arrays):
         V = np.array([float(a) for a in arrays])
         return float(C @ np.prod(V[None, :] ** E, axis=1))
+    return _evaluate_on_arrays(E, C, arrays)
+
+
+def _evaluate_few_terms(p: Poly, values: Sequence[float]) -> float:
+    """A small element at float scalars, term by term in Python (cheaper than numpy there)."""
+    if p._float_terms is None:  # (coefficient, ((generator, exponent), ...)) per term, cached
+        p._float_terms = [(float(c), tuple((i, e) for i, e in enumerate(m) if e)) for m, c in p.iterterms()]
     total = 0.0
-    powers = {}
+    for c, powers in p._float_terms:
+        for i, e in powers:
+            c *= values[i] ** e
+        total += c
+    return total
+
+
+def _evaluate_on_arrays(E: np.ndarray, C: np.ndarray, arrays: list[np.ndarray]) -> Any:
+    """Σ_t C_t Π_i x_i^E_ti over broadcast arrays, each power computed once."""
+    total: Any = 0.0
+    powers: dict[tuple[int, int], np.ndarray] = {}
     for row, c in zip(E, C):
         term = c
         for i, e in enumerate(row):
             if e:
-                key = (i, e)
+                key = (i, int(e))
                 if key not in powers:
                     powers[key] = arrays[i] ** int(e)
                 term = term * powers[key]
         total = total + term
     return total + 0.0 * np.broadcast_arrays(*arrays)[0]
+
+
+def _is_unusual(factor: sp.Expr) -> bool:
+    """A factor sympy's ``Mul`` may rewrite: not a symbol, a function or a power of one (√k is a
+    power of a number)."""
+    if not isinstance(factor, (sp.Pow, sp.Symbol, sp.Function)):
+        return True
+    return isinstance(factor, sp.Pow) and bool(factor.base.is_Number)
+
+
+def _canonical_term(coeff: sp.Rational, factors: list[sp.Expr]) -> tuple[sp.Expr, bool]:
+    """``coeff · Π factors`` as sympy stores it (factors in canonical order), built without
+    sympy's ``Mul`` unless a factor is unusual; returns ``(term, unusual)``."""
+    factors.sort(key=_args_sortkey)
+    unusual = any(_is_unusual(f) for f in factors)
+    if coeff != 1:
+        factors.insert(0, coeff)
+    if len(factors) == 1:
+        return factors[0], False  # a lone factor is kept as it is, whatever it is
+    if unusual:
+        return sp.Mul(*factors), True  # a number among the atoms: let sympy decide
+    return sp.Mul._from_args(factors, is_commutative=True), False
+
+
+def _canonical_sum(terms: list[sp.Expr], any_unusual: bool) -> sp.Expr:
+    """The sum of canonical terms as sympy stores it: numbers first, then the terms sorted."""
+    if not terms:
+        return sp.Integer(0)
+    if len(terms) == 1:
+        return terms[0]
+    rest = [t for t in terms if not t.is_Number]
+    if any_unusual or len(rest) + 1 < len(terms) or any(
+        not t.is_Mul and not t.is_Atom and not t.is_Pow and not t.is_Function for t in rest
+    ):
+        return sp.Add(*terms)  # numbers to add up, or anything unusual: let sympy decide
+    numbers = [t for t in terms if t.is_Number and t != 0]
+    rest.sort(key=_args_sortkey)
+    return sp.Add._from_args(numbers + rest) if numbers or len(rest) > 1 else rest[0]
 
 
 class TrigRing:
@@ -312,20 +371,21 @@ class TrigRing:
         ``cos² + sin² = 1``, printed as ``cos(α)``, ``sin(α)``.
     """
 
-    def __init__(self, angles=(), lengths=(), parameters=(), radicals=(), constants=()):
-        self.angles = tuple(angles)
-        self.lengths = tuple(lengths)
-        self.parameters = tuple(parameters)
-        self.radicals = tuple(radicals)
-        self.constants = tuple(constants)
-        names = []
-        for th in self.angles:
-            names += [f"cos_{th.name}", f"sin_{th.name}"]
-        names += [v.name for v in self.lengths]
-        names += [p.name for p in self.parameters]
-        names += [f"sqrt_{k}" for k in self.radicals]
-        for i, _ in enumerate(self.constants):
-            names += [f"cosk_{i}", f"sink_{i}"]
+    def __init__(
+        self,
+        angles: Iterable[sp.Symbol] = (),
+        lengths: Iterable[sp.Symbol] = (),
+        parameters: Iterable[sp.Symbol] = (),
+        radicals: Iterable[int] = (),
+        constants: Iterable[sp.Expr] = (),
+    ) -> None:
+        self.angles: tuple[sp.Symbol, ...] = tuple(angles)
+        self.lengths: tuple[sp.Symbol, ...] = tuple(lengths)
+        self.parameters: tuple[sp.Symbol, ...] = tuple(parameters)
+        self.radicals: tuple[int, ...] = tuple(radicals)
+        self.constants: tuple[sp.Expr, ...] = tuple(constants)
+        generators = self._generators()
+        names = [name for name, _ in generators]
         if len(set(names)) != len(names):
             raise ValueError(f"clashing generator names: {names}")
         self._names = tuple(names)
@@ -333,78 +393,69 @@ class TrigRing:
         # FLINT's own generator names are ASCII (g0, g1, ...): a variable may be any identifier
         self._flint_names = tuple(f"g{k}" for k in range(len(names)))
         self.ctx = flint.fmpq_mpoly_ctx.get(self._flint_names if names else ("_unused",), "lex")
-        self.gens = tuple(Poly(g, self) for g in self.ctx.gens())[: self.ngens]
-        self._index = {}
-        self.gen_symbols = tuple(sp.Symbol(n) for n in names)
-        gens = self.gens
-        i = 0
-        self.cos, self.sin = {}, {}
-        # generator indices (cos, sin) of each angle, (index, k) of each √k, (cos, sin) of each constant angle
-        self.trig_pairs = []
-        for th in self.angles:
-            self.cos[th], self.sin[th] = gens[i], gens[i + 1]
-            self.trig_pairs.append((i, i + 1))
-            i += 2
-        self.gen = {}
-        for v in self.lengths + self.parameters:
-            self.gen[v] = gens[i]
-            i += 1
-        self.radical = {}
-        self.radical_index = []
-        for k in self.radicals:
-            self.radical[k] = gens[i]
-            self.radical_index.append((i, k))
-            i += 1
-        self.constant_cos, self.constant_sin = {}, {}
-        self.constant_pairs = []
-        for a in self.constants:
-            self.constant_cos[a], self.constant_sin[a] = gens[i], gens[i + 1]
-            self.constant_pairs.append((i, i + 1))
-            i += 2
-        for k in range(len(gens)):
-            self._index[names[k]] = k
+        self.gens: tuple[Poly, ...] = tuple(Poly(g, self) for g in self.ctx.gens())[: self.ngens]
+        self._index = {name: k for k, name in enumerate(names)}
+        self.gen_symbols: tuple[sp.Symbol, ...] = tuple(sp.Symbol(n) for n in names)
+        self._name_generators()
         # the relations of the normal form, leading monomials c² and r²
-        self._relations = []
-        for ic, is_ in self.trig_pairs + self.constant_pairs:
-            c, s = gens[ic].p, gens[is_].p
-            self._relations.append((ic, c * c + s * s - 1))
-        for ir, k in self.radical_index:
-            r = gens[ir].p
-            self._relations.append((ir, r * r - k))
-        # sympy-side names of the generators (used to parse expressions)
-        self._sub = {}
-        for th in self.angles:
-            self._sub[sp.cos(th)] = sp.Symbol(f"cos_{th.name}")
-            self._sub[sp.sin(th)] = sp.Symbol(f"sin_{th.name}")
-        for v in self.lengths + self.parameters:
-            self._sub[v] = sp.Symbol(v.name)
-        for k in self.radicals:
-            self._sub[sp.sqrt(k)] = sp.Symbol(f"sqrt_{k}")
-        for i, a in enumerate(self.constants):
-            self._sub[sp.cos(a)] = sp.Symbol(f"cosk_{i}")
-            self._sub[sp.sin(a)] = sp.Symbol(f"sink_{i}")
-        self._back = {}
-        for th in self.angles:
-            self._back[sp.Symbol(f"cos_{th.name}")] = sp.cos(th)
-            self._back[sp.Symbol(f"sin_{th.name}")] = sp.sin(th)
-        for v in self.lengths + self.parameters:
-            self._back[sp.Symbol(v.name)] = v
-        for k in self.radicals:
-            self._back[sp.Symbol(f"sqrt_{k}")] = sp.sqrt(k)
-        for i, a in enumerate(self.constants):
-            self._back[sp.Symbol(f"cosk_{i}")] = sp.cos(a)
-            self._back[sp.Symbol(f"sink_{i}")] = sp.sin(a)
-        self._atoms = [self._back[g] for g in self.gen_symbols]
-        self._expr_cache = {}
+        self._relations = [(ic, self.gens[ic].p ** 2 + self.gens[is_].p ** 2 - 1)
+                           for ic, is_ in self.trig_pairs + self.constant_pairs]
+        self._relations += [(ir, self.gens[ir].p ** 2 - k) for ir, k in self.radical_index]
+        # sympy's atoms (cos θ, a length, √k, cos α ...) <-> the generator symbols
+        self._sub = {atom: sp.Symbol(name) for name, atom in generators}
+        self._back = {sp.Symbol(name): atom for name, atom in generators}
+        self._atoms = [atom for _, atom in generators]
+        self._expr_cache: dict[sp.Expr, Poly] = {}
         self.zero = Poly(self.ctx.constant(0), self)
         self.one = Poly(self.ctx.constant(1), self)
 
+    def _generators(self) -> list[tuple[str, sp.Expr]]:
+        """(name, sympy atom) of every generator in the ring's order: cos and sin of each angle,
+        the lengths, the parameters, √k of each radical, cos and sin of each constant angle."""
+        out: list[tuple[str, sp.Expr]] = []
+        for th in self.angles:
+            out += [(f"cos_{th.name}", sp.cos(th)), (f"sin_{th.name}", sp.sin(th))]
+        out += [(v.name, v) for v in self.lengths + self.parameters]
+        out += [(f"sqrt_{k}", sp.sqrt(k)) for k in self.radicals]
+        for i, a in enumerate(self.constants):
+            out += [(f"cosk_{i}", sp.cos(a)), (f"sink_{i}", sp.sin(a))]
+        return out
+
+    def _name_generators(self) -> None:
+        """The generators by role: ``cos``/``sin`` of each angle, ``gen`` of each length and
+        parameter, ``radical`` of each √k, ``constant_cos``/``constant_sin`` of each constant
+        angle; and their indices: ``trig_pairs`` (cos, sin), ``radical_index`` (index, k),
+        ``constant_pairs`` (cos, sin)."""
+        gens = self.gens
+        positions = iter(range(self.ngens))
+        self.cos: dict[sp.Symbol, Poly] = {}
+        self.sin: dict[sp.Symbol, Poly] = {}
+        self.trig_pairs: list[tuple[int, int]] = []
+        for th in self.angles:
+            ic, is_ = next(positions), next(positions)
+            self.cos[th], self.sin[th] = gens[ic], gens[is_]
+            self.trig_pairs.append((ic, is_))
+        self.gen: dict[sp.Symbol, Poly] = {v: gens[next(positions)] for v in self.lengths + self.parameters}
+        self.radical: dict[int, Poly] = {}
+        self.radical_index: list[tuple[int, int]] = []
+        for k in self.radicals:
+            i = next(positions)
+            self.radical[k] = gens[i]
+            self.radical_index.append((i, k))
+        self.constant_cos: dict[sp.Expr, Poly] = {}
+        self.constant_sin: dict[sp.Expr, Poly] = {}
+        self.constant_pairs: list[tuple[int, int]] = []
+        for a in self.constants:
+            ic, is_ = next(positions), next(positions)
+            self.constant_cos[a], self.constant_sin[a] = gens[ic], gens[is_]
+            self.constant_pairs.append((ic, is_))
+
     @property
-    def ring(self):
+    def ring(self) -> TrigRing:
         """The ring itself (sympy's ``PolyElement.ring`` spelling)."""
         return self
 
-    def index(self, x):
+    def index(self, x: Generator) -> int:
         """Position of a generator (a generator element, or its name)."""
         if isinstance(x, Poly):
             monoms = x.p.monoms()
@@ -416,11 +467,11 @@ class TrigRing:
         return self._index[str(x)]
 
     # -- other rings ---------------------------------------------------------------
-    def extended(self, lengths):
+    def extended(self, lengths: Iterable[sp.Symbol]) -> TrigRing:
         """This ring with more length generators (after its own lengths)."""
         return TrigRing(self.angles, self.lengths + tuple(lengths), self.parameters, self.radicals, self.constants)
 
-    def embed(self, x, other):
+    def embed(self, x: Poly | Any, other: TrigRing) -> Poly:
         """An element of this ring as an element of ``other`` (which has all its generators)."""
         if not isinstance(x, Poly):
             return other.ground(x)
@@ -429,7 +480,7 @@ class TrigRing:
         images = [other.gens[other.index(name)].p for name in self._names]
         return Poly(x.p.compose(*images, ctx=other.ctx), other)
 
-    def substitute(self, x, other, values):
+    def substitute(self, x: Poly, other: TrigRing, values: Mapping[str, Any]) -> Poly:
         """An element of this ring in ``other``: generators ``other`` lacks get ``values[name]``
         (elements of ``other``); the result is reduced to the normal form."""
         images = []
@@ -442,7 +493,7 @@ class TrigRing:
         return other.reduce(Poly(x.p.compose(*images, ctx=other.ctx), other))
 
     # -- conversion --------------------------------------------------------------
-    def from_dict(self, d):
+    def from_dict(self, d: Mapping[Monomial, Any]) -> Poly:
         """An element from ``{exponent tuple: rational coefficient}``."""
         if not d:
             return self.zero
@@ -450,10 +501,10 @@ class TrigRing:
             return self.ground(sum(_fmpq(c) for c in d.values()))
         return Poly(self.ctx.from_dict({tuple(m): _fmpq(c) for m, c in d.items()}), self)
 
-    def ground(self, q):
+    def ground(self, q: Any) -> Poly:
         return Poly(self.ctx.constant(_fmpq(q)), self)
 
-    def from_expr(self, expr, where="expression"):
+    def from_expr(self, expr: Any, where: str = "expression") -> Poly:
         """Convert a sympy expression (polynomial in sin/cos of the angles, the
         lengths, the parameters, the radicals and the constant angles) into the normal form."""
         expr = sp.sympify(expr)
@@ -464,7 +515,7 @@ class TrigRing:
         self._expr_cache[expr] = out
         return out
 
-    def _from_expr(self, expr, where):
+    def _from_expr(self, expr: sp.Expr, where: str) -> Poly:
         if expr.is_Number:
             return self.ground(expr) if expr.is_Rational else self._bad(expr, where)
         trig = [a for a in expr.atoms(sp.sin, sp.cos) if a.args[0].free_symbols]
@@ -485,14 +536,14 @@ class TrigRing:
             return self._bad(expr, where)
         return self.reduce(self.from_dict(dict(poly.terms())))
 
-    def _bad(self, expr, where):
+    def _bad(self, expr: sp.Expr, where: str) -> NoReturn:
         raise ValueError(
             f"{where}: {sp.sstr(expr.xreplace(self._back))} is not a polynomial in the "
             "sines and cosines of the angle variables, the length variables and the "
             "parameters (with rational coefficients and square roots of rationals)"
         )
 
-    def to_expr(self, p, fast=None):
+    def to_expr(self, p: Poly | Any, fast: bool | None = None) -> sp.Expr:
         """The sympy expression of an element, in cos/sin of the angles (built term by term).
 
         Large elements are assembled the way sympy itself would store them — each term's
@@ -502,18 +553,27 @@ class TrigRing:
         """
         if not isinstance(p, Poly):  # a plain number
             return to_rational(p) if isinstance(p, flint.fmpq) else sp.sympify(p)
-        atoms = self._atoms
         if fast is None:
             fast = len(p.p) > 64
         if not fast:
-            terms = []
-            for monom, coeff in p.iterterms():
-                factors = [atoms[i] ** e if e > 1 else atoms[i] for i, e in enumerate(monom) if e]
-                terms.append(sp.Mul(to_rational(coeff), *factors))
-            return sp.Add(*terms)
-        from sympy.core.basic import _args_sortkey
+            return self._expr_by_sympy(p)
+        terms, any_unusual = self._canonical_terms(p)
+        return _canonical_sum(terms, any_unusual)
 
-        powers = {}
+    def _expr_by_sympy(self, p: Poly) -> sp.Expr:
+        """``Add`` of ``Mul`` of the atoms, sympy deciding everything (small elements)."""
+        atoms = self._atoms
+        terms = []
+        for monom, coeff in p.iterterms():
+            factors = [atoms[i] ** e if e > 1 else atoms[i] for i, e in enumerate(monom) if e]
+            terms.append(sp.Mul(to_rational(coeff), *factors))
+        return sp.Add(*terms)
+
+    def _canonical_terms(self, p: Poly) -> tuple[list[sp.Expr], bool]:
+        """Every term as sympy stores it (factors in canonical order, each power built once);
+        and whether one needed sympy's own ``Mul`` (a number among the atoms, such as √k)."""
+        atoms = self._atoms
+        powers: dict[tuple[int, int], sp.Expr] = {}
         terms = []
         any_unusual = False
         for monom, coeff in p.iterterms():
@@ -524,33 +584,13 @@ class TrigRing:
                     if key not in powers:
                         powers[key] = atoms[i] ** e if e > 1 else atoms[i]
                     factors.append(powers[key])
-            factors.sort(key=_args_sortkey)
-            c = to_rational(coeff)
-            unusual = any(not isinstance(f, (sp.Pow, sp.Symbol, sp.Function)) for f in factors) or any(
-                isinstance(f, sp.Pow) and f.base.is_Number for f in factors
-            )
-            if c != 1:
-                factors.insert(0, c)
-            if len(factors) == 1:
-                terms.append(factors[0])
-            elif unusual:
-                any_unusual = True
-                terms.append(sp.Mul(*factors))  # a number among the atoms: let sympy decide
-            else:
-                terms.append(sp.Mul._from_args(factors, is_commutative=True))
-        if not terms:
-            return sp.Integer(0)
-        if len(terms) == 1:
-            return terms[0]
-        rest = [t for t in terms if not t.is_Number]
-        if any_unusual or len(rest) + 1 < len(terms) or any(not t.is_Mul and not t.is_Atom and not t.is_Pow and not t.is_Function for t in rest):
-            return sp.Add(*terms)  # numbers to add up, or anything unusual: let sympy decide
-        numbers = [t for t in terms if t.is_Number and t != 0]
-        rest.sort(key=_args_sortkey)
-        return sp.Add._from_args(numbers + rest) if numbers or len(rest) > 1 else rest[0]
+            term, unusual = _canonical_term(to_rational(coeff), factors)
+            terms.append(term)
+            any_unusual = any_unusual or unusual
+        return terms, any_unusual
 
     # -- normal form -------------------------------------------------------------
-    def reduce(self, p):
+    def reduce(self, p: Poly | Any) -> Poly:
         """Normal form: no cos squared, no radical squared (division by the relations)."""
         if not isinstance(p, Poly):
             return self.ground(p)
