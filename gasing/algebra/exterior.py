@@ -14,8 +14,18 @@ galgebra checks every one of these formulas in the tests.
 from __future__ import annotations
 
 import itertools
+from collections.abc import Iterable, Sequence
+from typing import Any, TypeAlias
+
+#: Sorted 0-based basis indices: ``(0, 2)`` is e1 ^ e3.
+Indices: TypeAlias = tuple[int, ...]
+#: A blade (or a multivector of one grade) in coordinates: sorted index tuple -> coefficient.
+Blade: TypeAlias = dict[Indices, Any]
+#: Rows of ring elements (screws, or any vectors).
+Matrix: TypeAlias = Sequence[Sequence[Any]]
 
 __all__ = [
+    "Blade",
     "permutation_sign",
     "det",
     "minors",
@@ -32,7 +42,7 @@ __all__ = [
 ]
 
 
-def permutation_sign(seq):
+def permutation_sign(seq: Iterable[int]) -> int:
     """Sign of the permutation that sorts ``seq`` (0 if an entry repeats)."""
     seq = list(seq)
     sign = 1
@@ -45,7 +55,7 @@ def permutation_sign(seq):
     return sign
 
 
-def det(rows, zero=0):
+def det(rows: Matrix, zero: Any = 0) -> Any:
     """Determinant of a square matrix of ring elements.
 
     Laplace expansion along the rows with memoised minors (exact, no division), which
@@ -56,9 +66,9 @@ def det(rows, zero=0):
         return 1
     if any(len(r) != n for r in rows):
         raise ValueError("det of a non-square matrix")
-    cache = {}
+    cache: dict[tuple[int, Indices], Any] = {}
 
-    def minor(row, cols):
+    def minor(row: int, cols: Indices) -> Any:
         # determinant of rows[row:] restricted to the columns ``cols``
         if row == n:
             return 1
@@ -82,40 +92,40 @@ def det(rows, zero=0):
     return minor(0, tuple(range(n)))
 
 
-def minors(rows, zero=0):
+def minors(rows: Matrix, zero: Any = 0) -> Blade:
     """All maximal minors of a k x N matrix: ``{sorted column tuple: minor}``."""
     k = len(rows)
     n = len(rows[0]) if rows else 0
-    out = {}
+    out: Blade = {}
     for cols in itertools.combinations(range(n), k):
         out[cols] = det([[r[c] for c in cols] for r in rows], zero)
     return out
 
 
-def wedge_vectors(rows, zero=0):
+def wedge_vectors(rows: Matrix, zero: Any = 0) -> Blade:
     """The blade ``v_1 ^ ... ^ v_k`` in coordinates (its Plücker coordinates)."""
     return {cols: m for cols, m in minors(rows, zero).items() if m}
 
 
-def dual_sign(n, q):
+def dual_sign(n: int, q: Sequence[int]) -> tuple[int, Indices]:
     """Sign s with ``e_Q I^{-1} = s · e_R`` for sorted Q, R = complement."""
     r = tuple(i for i in range(n) if i not in q)
     a = len(r)
     return permutation_sign(tuple(q) + r) * (-1) ** (a * (n - 1) + a * (a - 1) // 2), r
 
 
-def complement(blade, n):
+def complement(blade: Blade, n: int) -> Blade:
     """The dual ``A I^{-1}`` (Eq. 13) of a blade in coordinates."""
-    out = {}
+    out: Blade = {}
     for q, coeff in blade.items():
         s, r = dual_sign(n, q)
         out[r] = coeff if s > 0 else -coeff
     return out
 
 
-def wedge(a, b):
+def wedge(a: Blade, b: Blade) -> Blade:
     """Outer product of two blades (or any multivectors of one grade) in coordinates."""
-    out = {}
+    out: Blade = {}
     for i, ca in a.items():
         for j, cb in b.items():
             if set(i) & set(j):
@@ -127,7 +137,7 @@ def wedge(a, b):
     return {k: v for k, v in out.items() if v}
 
 
-def cofactor_vector(rows, zero=0):
+def cofactor_vector(rows: Matrix, zero: Any = 0) -> tuple[Any, ...]:
     """The dual ``(v_1 ^ ... ^ v_{N-1}) I^{-1}`` of N-1 vectors: ``(-1)^k minor_k``."""
     n = len(rows) + 1
     out = []
@@ -138,7 +148,7 @@ def cofactor_vector(rows, zero=0):
     return tuple(out)
 
 
-def joint_dual(screws, k, zero=0):
+def joint_dual(screws: Matrix, k: int, zero: Any = 0) -> tuple[Any, ...]:
     """The paper's dual ``D_k = (∧_{i≠k} S_i) I^{-1}`` of screw ``k`` of a full set (Eq. 13):
     the cofactor vector of the other screws, in their order."""
     return cofactor_vector([s for i, s in enumerate(screws) if i != k], zero)
@@ -148,7 +158,7 @@ def joint_dual(screws, k, zero=0):
 PLANAR_COORDINATES = (2, 3, 4)
 
 
-def embed_planar(v, zero=0):
+def embed_planar(v: Sequence[Any], zero: Any = 0) -> tuple[Any, ...]:
     """A planar twist-space vector (ω_z; v_x, v_y) as 6 coordinates (0, 0, ω_z, v_x, v_y, 0)."""
     out = [zero] * 6
     for x, i in zip(v, PLANAR_COORDINATES):
@@ -156,12 +166,12 @@ def embed_planar(v, zero=0):
     return tuple(out)
 
 
-def embed(v, n, zero=0):
+def embed(v: Sequence[Any], n: int, zero: Any = 0) -> tuple[Any, ...]:
     """A twist-space vector of dimension ``n`` (6, or 3 for planar) as its 6 coordinates."""
     return tuple(v) if n == 6 else embed_planar(v, zero)
 
 
-def dot(u, v, zero=0):
+def dot(u: Sequence[Any], v: Sequence[Any], zero: Any = 0) -> Any:
     """Euclidean inner product of two coordinate vectors."""
     total = zero
     for a, b in zip(u, v):

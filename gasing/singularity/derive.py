@@ -29,17 +29,19 @@ from __future__ import annotations
 import functools
 import math
 import random
-from collections.abc import Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import sympy as sp
 
 from .. import tolerances
 from ..algebra import exterior
+from ..algebra.exterior import Blade
 from ..algebra.ring import Poly, TrigRing, radicals_in, unit_circle_point
 from ..errors import DegenerateLegError, MechanismError
 from ..mechanism.kinematics import Kinematics, constant_angles
-from ..mechanism.model import Distance, Mechanism, Plane
+from ..mechanism.model import Distance, Leg, Mechanism, Plane, Vector
 from .legs import LegSystem
 from .numeric import null_support, relative_rank_gap
 
@@ -93,11 +95,13 @@ class Derivation:
         return self._constraint_blade[1]
 
 
-def _rng():
+def _rng() -> random.Random:
     return random.Random(20080625)
 
 
-def random_rational_point(ring, rng, values=None):
+def random_rational_point(
+    ring: TrigRing, rng: random.Random, values: Mapping[sp.Symbol, sp.Expr] | None = None
+) -> dict[Poly, sp.Rational]:
     """Exact rational values of all non-radical generators (angles on the unit circle)."""
     vals = {}
     for th in ring.angles:
@@ -116,7 +120,7 @@ def random_rational_point(ring, rng, values=None):
     return vals
 
 
-def exact_value(ring, p, point):
+def exact_value(ring: TrigRing, p: Poly | Any, point: Mapping[Poly, Any]) -> sp.Expr:
     """Evaluate a ring element exactly at ``point`` (generator -> rational); radicals stay exact."""
     subs = [(g, sp.QQ.convert(v)) for g, v in point.items()]
     q = p.evaluate(subs) if subs and hasattr(p, "evaluate") else p
@@ -126,12 +130,12 @@ def exact_value(ring, p, point):
     return sp.Rational(q) if q is not None else sp.Integer(0)
 
 
-def float_value(ring, p, values):
+def float_value(ring: TrigRing, p: Any, values: Sequence[float]) -> float:
     """Evaluate a ring element at float generator values (a list in generator order)."""
     return p(*values) if hasattr(p, "float_arrays") else float(p)
 
 
-def random_float_point(ring, rng):
+def random_float_point(ring: TrigRing, rng: random.Random) -> list[float]:
     """Float values of all generators at a random configuration (radicals exact)."""
     vals = []
     for _ in ring.angles:
@@ -145,12 +149,12 @@ def random_float_point(ring, rng):
     return vals
 
 
-def _gap(rows):
+def _gap(rows: list[list[float]]) -> float:
     """Relative smallest singular value of a float matrix (1 for no rows: nothing depends)."""
     return relative_rank_gap(rows) if rows else 1.0
 
 
-def _collect_radicals(mechanism, values):
+def _collect_radicals(mechanism: Mechanism, values: Mapping[sp.Symbol, sp.Expr]) -> tuple[int, ...]:
     exprs = [sp.sympify(e).xreplace(values) for e in mechanism.expressions()]
     for el in mechanism.chain:
         axis = getattr(el, "axis", None)
@@ -189,7 +193,9 @@ _LEAVES = {
 }
 
 
-def restrict(mechanism, ring, screw, where, center=None):
+def restrict(
+    mechanism: Mechanism, ring: TrigRing, screw: Sequence[Poly], where: str, center: Sequence[Poly] | None = None
+) -> tuple[Poly, ...]:
     """A screw in the mechanism's motion space: spatial as it is, planar in span(e3, e4, e5),
     spherical about the centre in span(e1, e2, e3). Raises when it leaves the space."""
     sub = mechanism.subspace
@@ -209,7 +215,7 @@ def restrict(mechanism, ring, screw, where, center=None):
     return tuple(s[i] for i in keep)
 
 
-def _leg_systems(mechanism, ring, kin):
+def _leg_systems(mechanism: Mechanism, ring: TrigRing, kin: Kinematics) -> list[LegSystem]:
     systems = []
     center = None
     if mechanism.subspace == "spherical":
@@ -247,7 +253,7 @@ def evaluate_rows(ring: TrigRing, rows: Sequence[Sequence[Poly]], point: Sequenc
 _DEPENDENT = tolerances.DEPENDENT
 
 
-def _check_legs(mechanism, ring, systems):
+def _check_legs(mechanism: Mechanism, ring: TrigRing, systems: list[LegSystem]) -> int:
     """Counts, dummy completion and identically-dependent screws, leg by leg.
 
     Returns the total number of duals (active and dummy joints).
@@ -255,45 +261,73 @@ def _check_legs(mechanism, ring, systems):
     n = mechanism.dimension
     rng = _rng()
     points = [random_float_point(ring, rng) for _ in range(2)]
-    zero = ring.zero
     for leg in systems:
-        if len(leg.screws) > n:
-            hint = " (model an S-P-S leg as U-P-S, as the paper does)" if mechanism.subspace == "spatial" else ""
-            raise MechanismError(
-                f"leg {leg.name!r}: {len(leg.screws)} joint screws ({', '.join(leg.names)}) in a "
-                f"{n}-dimensional twist space ({mechanism.subspace}); a leg can have at most {n}{hint}"
-            )
-        real_idx = leg.indices("active", "passive")
-        real = [leg.screws[i] for i in real_idx]
-        gaps = [_gap(evaluate_rows(ring, real, pt)) for pt in points]
-        if real and max(gaps) < _DEPENDENT:
-            involved = null_support(evaluate_rows(ring, real, points[0]), [leg.names[i] for i in real_idx])
-            raise DegenerateLegError(
-                f"leg {leg.name!r}: joint screws {', '.join(involved)} are linearly dependent in every "
-                "configuration; the leg's joints do not form a serial chain of independent axes",
-                leg=leg.name,
-                joints=involved,
-            )
-        if max(_gap(evaluate_rows(ring, leg.screws, pt)) for pt in points) < _DEPENDENT:
-            dummies = [leg.names[i] for i in leg.indices("dummy")]
-            raise DegenerateLegError(
-                f"leg {leg.name!r}: dummy screw(s) {', '.join(dummies)} depend on the leg's joints; "
-                "choose a dummy joint independent of them",
-                leg=leg.name,
-                joints=dummies,
-            )
-        k = 0
-        while len(leg.screws) < n:
-            candidate = tuple(ring.one if i == k else zero for i in range(n))
-            trial = leg.screws + [candidate]
-            if _gap(evaluate_rows(ring, trial, points[0])) > tolerances.INDEPENDENT_DUMMY:
-                leg.screws.append(candidate)
-                leg.names.append(f"{leg.name}Sd{leg.auto_dummies + 1}")
-                leg.roles.append("dummy")
-                leg.auto_dummies += 1
-            k += 1
-            if k > n:
-                raise MechanismError(f"leg {leg.name!r}: could not complete the leg with dummy screws")
+        _check_leg_size(mechanism, leg)
+        _check_independent_joints(ring, leg, points)
+        _check_independent_dummies(ring, leg, points)
+        _complete_with_dummies(ring, leg, n, points[0])
+    return _check_dual_count(mechanism, systems)
+
+
+def _check_leg_size(mechanism: Mechanism, leg: LegSystem) -> None:
+    """A leg has at most N joint screws in the N-dimensional twist space."""
+    n = mechanism.dimension
+    if len(leg.screws) > n:
+        hint = " (model an S-P-S leg as U-P-S, as the paper does)" if mechanism.subspace == "spatial" else ""
+        raise MechanismError(
+            f"leg {leg.name!r}: {len(leg.screws)} joint screws ({', '.join(leg.names)}) in a "
+            f"{n}-dimensional twist space ({mechanism.subspace}); a leg can have at most {n}{hint}"
+        )
+
+
+def _check_independent_joints(ring: TrigRing, leg: LegSystem, points: list[list[float]]) -> None:
+    """The leg's real (active and passive) screws are not dependent at every configuration
+    (dependent at both random points: a serial chain of dependent axes)."""
+    real_idx = leg.indices("active", "passive")
+    real = [leg.screws[i] for i in real_idx]
+    gaps = [_gap(evaluate_rows(ring, real, pt)) for pt in points]
+    if real and max(gaps) < _DEPENDENT:
+        involved = null_support(evaluate_rows(ring, real, points[0]), [leg.names[i] for i in real_idx])
+        raise DegenerateLegError(
+            f"leg {leg.name!r}: joint screws {', '.join(involved)} are linearly dependent in every "
+            "configuration; the leg's joints do not form a serial chain of independent axes",
+            leg=leg.name,
+            joints=involved,
+        )
+
+
+def _check_independent_dummies(ring: TrigRing, leg: LegSystem, points: list[list[float]]) -> None:
+    """The given dummy screws are independent of the leg's joints (at one of the random points)."""
+    if max(_gap(evaluate_rows(ring, leg.screws, pt)) for pt in points) < _DEPENDENT:
+        dummies = [leg.names[i] for i in leg.indices("dummy")]
+        raise DegenerateLegError(
+            f"leg {leg.name!r}: dummy screw(s) {', '.join(dummies)} depend on the leg's joints; "
+            "choose a dummy joint independent of them",
+            leg=leg.name,
+            joints=dummies,
+        )
+
+
+def _complete_with_dummies(ring: TrigRing, leg: LegSystem, n: int, point: list[float]) -> None:
+    """Add unit dummy screws e_k (k = 1, 2, ...) independent of the leg's screws at ``point``
+    until the leg has N screws (full mobility); they are named ``<leg>Sd1``, ``<leg>Sd2`` ..."""
+    k = 0
+    while len(leg.screws) < n:
+        candidate = tuple(ring.one if i == k else ring.zero for i in range(n))
+        trial = leg.screws + [candidate]
+        if _gap(evaluate_rows(ring, trial, point)) > tolerances.INDEPENDENT_DUMMY:
+            leg.screws.append(candidate)
+            leg.names.append(f"{leg.name}Sd{leg.auto_dummies + 1}")
+            leg.roles.append("dummy")
+            leg.auto_dummies += 1
+        k += 1
+        if k > n:
+            raise MechanismError(f"leg {leg.name!r}: could not complete the leg with dummy screws")
+
+
+def _check_dual_count(mechanism: Mechanism, systems: list[LegSystem]) -> int:
+    """Eq. (15) needs at least N duals (active and dummy joints); returns how many there are."""
+    n = mechanism.dimension
     total = sum(len(leg.actuated) for leg in systems)
     if total < n:
         active = sum(len(leg.indices("active")) for leg in systems)
@@ -306,7 +340,7 @@ def _check_legs(mechanism, ring, systems):
     return total
 
 
-def _content(values, zero):
+def _content(values: Iterable[Poly], zero: Poly) -> Poly:
     g = zero
     for x in values:
         if x:
@@ -316,7 +350,7 @@ def _content(values, zero):
     return g
 
 
-def _hidden_cosine(ring, p, ic, is_):
+def _hidden_cosine(ring: TrigRing, p: Poly, ic: int, is_: int) -> Poly | None:
     """``p / cos θ`` in the quotient ring when cos θ divides p there, else None.
 
     With p = A c + B (A, B free of c), cos θ divides p iff B vanishes at c = 0, s = ±1:
@@ -333,7 +367,7 @@ def _hidden_cosine(ring, p, ic, is_):
     return ring.reduce(p.coeff_wrt(c, 1) + c * b.exquo(1 - s * s))
 
 
-def split_content(ring, blade):
+def split_content(ring: TrigRing, blade: Blade) -> tuple[Blade, Poly]:
     """``blade = g · primitive``: g the gcd of the coordinates, with the cosines hidden by
     the normal form (cos θ dividing every coordinate in the quotient ring) taken out too.
 
@@ -362,7 +396,14 @@ def split_content(ring, blade):
     return blade, g
 
 
-def _leg_blade(mechanism, ring, kin, values, leg_system, roles=("passive",)):
+def _leg_blade(
+    mechanism: Mechanism,
+    ring: TrigRing,
+    kin: Kinematics,
+    values: Mapping[sp.Symbol, sp.Expr],
+    leg_system: LegSystem,
+    roles: tuple[str, ...] = ("passive",),
+) -> tuple[Blade, Poly]:
     """The complement ``(∧ S_i) I^{-1}`` of a leg's screws of the given roles (Eqs. 13, 18).
 
     ``roles`` selects the screws: the passive ones (the blade of non-freedom), or the real
@@ -373,52 +414,83 @@ def _leg_blade(mechanism, ring, kin, values, leg_system, roles=("passive",)):
     real coordinates are substituted afterwards (a composition in the ring); the result
     is the same blade, only computed faster. Returns ``(blade, content found on the way)``.
     """
-    n = mechanism.dimension
     idx = leg_system.indices(*roles)
-    leg = getattr(leg_system, "leg", None)
-    keys_p = []
-    if leg is not None and mechanism.subspace == "spatial":
-        for j in leg.joints:
-            if j.frame == "platform" and j.point is not None and j.point not in keys_p:
-                keys_p.append(j.point)
-        if leg.platform_anchor is not None and leg.platform_anchor not in keys_p:
-            keys_p.append(leg.platform_anchor)
-    if not keys_p:
-        screws = [leg_system.screws[i] for i in idx]
-        blade = exterior.complement(exterior.wedge_vectors(screws, ring.zero), n)
-        # the content of the unreduced coordinates first: reducing by r² = k (or c² + s² = 1)
-        # can hide a common factor that is plain in the products themselves
-        blade, g = split_content(ring, {k: v for k, v in blade.items() if v})
-        return {k: ring.reduce(v) for k, v in blade.items()}, ring.reduce(g)
+    leg = leg_system.leg
+    keys_p = _platform_points(leg) if leg is not None and mechanism.subspace == "spatial" else []
+    if leg is None or not keys_p:
+        return _complement_of_screws(ring, [leg_system.screws[i] for i in idx], mechanism.dimension)
+    return _complement_on_generic_points(mechanism, ring, kin, values, leg, idx, keys_p)
+
+
+def _platform_points(leg: Leg) -> list[Vector]:
+    """The distinct platform-frame points of an anchored leg (joint points, then its anchor)."""
+    keys_p: list[Vector] = []
+    for j in leg.joints:
+        if j.frame == "platform" and j.point is not None and j.point not in keys_p:
+            keys_p.append(j.point)
+    if leg.platform_anchor is not None and leg.platform_anchor not in keys_p:
+        keys_p.append(leg.platform_anchor)
+    return keys_p
+
+
+def _split_complement(ring: TrigRing, screws: list[tuple[Poly, ...]], n: int) -> tuple[Blade, Poly]:
+    """``(∧ screws) I^{-1}`` split as ``(primitive, content)``, coordinates as the products give them."""
+    blade = exterior.complement(exterior.wedge_vectors(screws, ring.zero), n)
+    return split_content(ring, {k: v for k, v in blade.items() if v})
+
+
+def _complement_of_screws(ring: TrigRing, screws: list[tuple[Poly, ...]], n: int) -> tuple[Blade, Poly]:
+    """``(∧ screws) I^{-1}`` as ``(primitive, content)``, both in normal form."""
+    # the content of the unreduced coordinates first: reducing by r² = k (or c² + s² = 1)
+    # can hide a common factor that is plain in the products themselves
+    blade, g = _split_complement(ring, screws, n)
+    return {k: ring.reduce(v) for k, v in blade.items()}, ring.reduce(g)
+
+
+def _complement_on_generic_points(
+    mechanism: Mechanism,
+    ring: TrigRing,
+    kin: Kinematics,
+    values: Mapping[sp.Symbol, sp.Expr],
+    leg: Leg,
+    idx: list[int],
+    keys_p: list[Vector],
+) -> tuple[Blade, Poly]:
+    """The complement of the screws ``idx`` of an anchored leg, with generic symbols
+    ``_P<i>x, _P<i>y, _P<i>z`` for the world coordinates of its platform points ``keys_p``;
+    the content is split off there (cheap and exact), then the real coordinates are substituted."""
     extra = [sp.Symbol(f"_P{i}{c}") for i in range(len(keys_p)) for c in "xyz"]
     aux = ring.extended(extra)
     aux_kin = Kinematics(mechanism, aux, values)
     gens = [aux.gen[s] for s in extra]
-    pmap = {k: tuple(gens[3 * i : 3 * i + 3]) for i, k in enumerate(keys_p)}
+    pmap = {k: (gens[3 * i], gens[3 * i + 1], gens[3 * i + 2]) for i, k in enumerate(keys_p)}
     platform = kin.platform
 
-    def direction(a):
+    def direction(a: Vector) -> tuple[Poly, ...]:
         return tuple(ring.embed(x, aux) for x in platform.direction(kin.vector(a, f"leg {leg.name!r}")))
 
     scr = [s for j in leg.joints for s in aux_kin.joint_screws(j, leg, None, pmap.__getitem__, direction)]
-    screws = [scr[i].screw for i in idx]
-    blade = exterior.complement(exterior.wedge_vectors(screws, aux.zero), n)
-    # the content on the generic symbols first (where the gcd is cheap and exact), then
-    # the real world coordinates of the platform points substituted in both parts
-    blade, g = split_content(aux, {k: v for k, v in blade.items() if v})
+    blade, g = _split_complement(aux, [scr[i].screw for i in idx], mechanism.dimension)
     world = {}
     for i, k in enumerate(keys_p):
         for c, x in zip("xyz", platform.point(kin.vector(k, f"leg {leg.name!r}"))):
             world[f"_P{i}{c}"] = x
     out = {}
-    for k, v in blade.items():
+    for key, v in blade.items():
         w = aux.substitute(v, ring, world)
         if w:
-            out[k] = w
+            out[key] = w
     return out, aux.substitute(g, ring, world)
 
 
-def primitive_complement(mechanism, ring, kin, values, leg_system, roles=("passive",)):
+def primitive_complement(
+    mechanism: Mechanism,
+    ring: TrigRing,
+    kin: Kinematics,
+    values: Mapping[sp.Symbol, sp.Expr],
+    leg_system: LegSystem,
+    roles: tuple[str, ...] = ("passive",),
+) -> tuple[Blade, Poly]:
     """The leg's blade ``(∧ S_i) I^{-1}`` split as ``g_j · C_j`` (content × primitive part).
 
     The same for every leg: the gcd of the blade's coordinates (and the cosines the
@@ -432,7 +504,7 @@ def primitive_complement(mechanism, ring, kin, values, leg_system, roles=("passi
     return {k: v * lc for k, v in blade.items()}, g * (1 / lc)
 
 
-def wedge_sign(n, grades_before, a_b, r):
+def wedge_sign(n: int, grades_before: int, a_b: int, r: int) -> int:
     """Sign relating ``∧_j (P_j I^{-1})`` (legs in order) to ``det M``, M = [c_k · p_i].
 
     The base leg's blade (grade a_b) moves to the front past ``grades_before`` vectors;
@@ -443,11 +515,11 @@ def wedge_sign(n, grades_before, a_b, r):
     return -1 if e % 2 else 1
 
 
-def _grade(blade):
+def _grade(blade: Blade) -> int:
     return len(next(iter(blade))) if blade else 0
 
 
-def wedge_blades(ring, blades, n):
+def wedge_blades(ring: TrigRing, blades: Sequence[Blade], n: int) -> Poly:
     """The coefficient of ``e_1 ^ ... ^ e_N`` in ``blades[0] ^ blades[1] ^ ...``.
 
     The blades are wedged smallest first (fewer and smaller products); the sign of the
@@ -460,7 +532,7 @@ def wedge_blades(ring, blades, n):
         for y in range(x + 1, len(order)):
             if order[x] > order[y] and (grades[order[x]] * grades[order[y]]) % 2:
                 sign = -sign
-    acc = {(): ring.one}
+    acc: Blade = {(): ring.one}
     for j in order:
         acc = {k: v for k, v in ((k, ring.reduce(v)) for k, v in exterior.wedge(acc, blades[j]).items()) if v}
         if not acc:
@@ -469,7 +541,9 @@ def wedge_blades(ring, blades, n):
     return value if sign > 0 else -value
 
 
-def reduced_condition(mechanism, ring, kin, values, systems):
+def reduced_condition(
+    mechanism: Mechanism, ring: TrigRing, kin: Kinematics, values: Mapping[sp.Symbol, sp.Expr], systems: list[LegSystem]
+) -> tuple[Poly, int, dict[int, Poly], dict[int, tuple[Poly, ...]], list[Blade]]:
     """The wedge of the legs' primitive blades of non-freedom (Eqs. 21, 27), legs in order.
 
     Every leg j is treated alike: its blade of non-freedom ``P_j I^{-1}`` (grade a_j, the
@@ -499,7 +573,9 @@ def reduced_condition(mechanism, ring, kin, values, systems):
     return wedge_blades(ring, blades, n), base, contents, leg_duals, blades
 
 
-def constraint_blade(mechanism, ring, kin, values, systems):
+def constraint_blade(
+    mechanism: Mechanism, ring: TrigRing, kin: Kinematics, values: Mapping[sp.Symbol, sp.Expr], systems: list[LegSystem]
+) -> tuple[list[Poly], dict[int, Poly]]:
     """Coefficients of the wedge of the dummy duals (Eq. 22), dummy-free.
 
     Leg by leg, the wedge of the dummy duals is σ det(S^j)^(q_j-1) (∧ real screws) I^{-1};
@@ -508,8 +584,8 @@ def constraint_blade(mechanism, ring, kin, values, systems):
     (they vanish together at a constraint singularity) and ``{leg: h_j}``, whose zero sets
     are where a leg's own constraint wrenches degenerate.
     """
-    blade = {(): ring.one}
-    contents = {}
+    blade: Blade = {(): ring.one}
+    contents: dict[int, Poly] = {}
     any_dummy = False
     for j, leg in enumerate(systems):
         if not leg.indices("dummy"):
@@ -523,7 +599,7 @@ def constraint_blade(mechanism, ring, kin, values, systems):
     return [blade[k] for k in sorted(blade) if blade[k]], contents
 
 
-def closure_equations(mechanism, ring, kin):
+def closure_equations(mechanism: Mechanism, ring: TrigRing, kin: Kinematics) -> list[tuple[str, Poly]]:
     out = []
     for c in mechanism.closures:
         if isinstance(c, Distance):
@@ -543,7 +619,7 @@ def closure_equations(mechanism, ring, kin):
     return out
 
 
-def parametrisation_content(mechanism, ring, kin):
+def parametrisation_content(mechanism: Mechanism, ring: TrigRing, kin: Kinematics) -> Poly | None:
     """The content of the wedge of the free pose's twist basis (None without free elements).
 
     Where it vanishes the pose variables stop being coordinates of the platform (the
