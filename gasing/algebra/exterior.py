@@ -35,6 +35,7 @@ __all__ = [
     "cofactor_vector",
     "dot",
     "dual_sign",
+    "grade",
     "joint_dual",
     "PLANAR_COORDINATES",
     "embed_planar",
@@ -105,6 +106,11 @@ def minors(rows: Matrix, zero: Any = 0) -> Blade:
 def wedge_vectors(rows: Matrix, zero: Any = 0) -> Blade:
     """The blade ``v_1 ^ ... ^ v_k`` in coordinates (its Plücker coordinates)."""
     return {cols: m for cols, m in minors(rows, zero).items() if m}
+
+
+def grade(blade: Blade) -> int:
+    """The grade of a blade in coordinates (0 for the empty blade, zero)."""
+    return len(next(iter(blade))) if blade else 0
 
 
 def dual_sign(n: int, q: Sequence[int]) -> tuple[int, Indices]:

@@ -504,6 +504,24 @@ def primitive_complement(
     return {k: v * lc for k, v in blade.items()}, g * (1 / lc)
 
 
+def primitive_blades(
+    mechanism: Mechanism, ring: TrigRing, kin: Kinematics, values: Mapping[sp.Symbol, sp.Expr], systems: list[LegSystem]
+) -> tuple[dict[int, Poly | None], dict[int, tuple[Poly, ...]], list[Blade]]:
+    """Every leg's blade of non-freedom split as ``g_j · C_j``: ``(contents {j: g_j},
+    leg_duals {j: C_j as a vector, for legs with one dual}, [C_j])``."""
+    n = mechanism.dimension
+    contents: dict[int, Poly | None] = {}
+    leg_duals: dict[int, tuple[Poly, ...]] = {}
+    blades: list[Blade] = []
+    for j, leg in enumerate(systems):
+        c, g = primitive_complement(mechanism, ring, kin, values, leg)
+        contents[j] = g
+        blades.append(c)
+        if len(leg.actuated) == 1:
+            leg_duals[j] = tuple(c.get((i,), ring.zero) for i in range(n))
+    return contents, leg_duals, blades
+
+
 def wedge_sign(n: int, grades_before: int, a_b: int, r: int) -> int:
     """Sign relating ``∧_j (P_j I^{-1})`` (legs in order) to ``det M``, M = [c_k · p_i].
 
@@ -515,10 +533,6 @@ def wedge_sign(n: int, grades_before: int, a_b: int, r: int) -> int:
     return -1 if e % 2 else 1
 
 
-def _grade(blade: Blade) -> int:
-    return len(next(iter(blade))) if blade else 0
-
-
 def wedge_blades(ring: TrigRing, blades: Sequence[Blade], n: int) -> Poly:
     """The coefficient of ``e_1 ^ ... ^ e_N`` in ``blades[0] ^ blades[1] ^ ...``.
 
@@ -526,7 +540,7 @@ def wedge_blades(ring: TrigRing, blades: Sequence[Blade], n: int) -> Poly:
     reordering, Π (-1)^(a_i a_j) over the pairs that swap, keeps the value of the order given.
     """
     order = sorted(range(len(blades)), key=lambda j: (len(blades[j]), j))
-    grades = [_grade(b) for b in blades]
+    grades = [exterior.grade(b) for b in blades]
     sign = 1
     for x in range(len(order)):
         for y in range(x + 1, len(order)):
@@ -543,7 +557,7 @@ def wedge_blades(ring: TrigRing, blades: Sequence[Blade], n: int) -> Poly:
 
 def reduced_condition(
     mechanism: Mechanism, ring: TrigRing, kin: Kinematics, values: Mapping[sp.Symbol, sp.Expr], systems: list[LegSystem]
-) -> tuple[Poly, int, dict[int, Poly], dict[int, tuple[Poly, ...]], list[Blade]]:
+) -> tuple[Poly, int, dict[int, Poly | None], dict[int, tuple[Poly, ...]], list[Blade]]:
     """The wedge of the legs' primitive blades of non-freedom (Eqs. 21, 27), legs in order.
 
     Every leg j is treated alike: its blade of non-freedom ``P_j I^{-1}`` (grade a_j, the
@@ -560,16 +574,9 @@ def reduced_condition(
     Returns ``(reduced, base, contents, leg_duals, blades)``.
     """
     n = mechanism.dimension
-    zero = ring.zero
     a = [len(s.actuated) for s in systems]
     base = max(range(len(systems)), key=lambda j: (a[j], -j))
-    contents, leg_duals, blades = {}, {}, []
-    for j, leg in enumerate(systems):
-        c, g = primitive_complement(mechanism, ring, kin, values, leg)
-        contents[j] = g
-        blades.append(c)
-        if a[j] == 1:
-            leg_duals[j] = tuple(c.get((i,), zero) for i in range(n))
+    contents, leg_duals, blades = primitive_blades(mechanism, ring, kin, values, systems)
     return wedge_blades(ring, blades, n), base, contents, leg_duals, blades
 
 
@@ -644,7 +651,8 @@ def derive(mechanism: Mechanism, numeric: bool = False) -> Derivation:
     systems = _leg_systems(mechanism, ring, kin)
     total = _check_legs(mechanism, ring, systems)
     n = mechanism.dimension
-    conditions, redundancy = [], "none"
+    conditions: list[Poly] = []
+    redundancy = "none"
     if total > n:
         reduced, base, contents, leg_duals, conditions, redundancy = redundant_conditions(
             mechanism, ring, kin, values, systems

@@ -19,12 +19,21 @@ from __future__ import annotations
 
 import itertools
 import random
+from collections.abc import Iterable, Iterator, Mapping
 
 import numpy as np
+import sympy as sp
 
 from .. import tolerances
 from ..algebra import exterior
+from ..algebra.exterior import Blade
+from ..algebra.ring import Poly, TrigRing
 from ..errors import DegenerateLegError, MechanismError
+from ..mechanism.kinematics import Kinematics
+from ..mechanism.model import Mechanism
+from .derive import evaluate_rows, primitive_blades, random_float_point
+from .factors import normalise
+from .legs import LegSystem
 from .numeric import complement_basis
 
 __all__ = ["redundant_conditions", "contraction"]
@@ -33,9 +42,9 @@ __all__ = ["redundant_conditions", "contraction"]
 _MAX_MINORS = 400
 
 
-def contraction(blade, rows, n):
+def contraction(blade: Blade, rows: Iterable[int], n: int) -> Blade:
     """``e_R ⌋ B`` for a blade B (sorted index tuples -> coefficients) and sorted indices R."""
-    out = {}
+    out: Blade = {}
     r = tuple(rows)
     for q, coeff in blade.items():
         if not set(r) <= set(q):
@@ -47,10 +56,8 @@ def contraction(blade, rows, n):
     return {k: v for k, v in out.items() if v}
 
 
-def _generic_rank(mechanism, ring, systems, roles):
+def _generic_rank(mechanism: Mechanism, ring: TrigRing, systems: list[LegSystem], roles: tuple[str, ...]) -> int:
     """Rank of the span of the legs' complements of the screws of ``roles`` at a random point."""
-    from .derive import evaluate_rows, random_float_point
-
     rng = random.Random(31)
     pt = random_float_point(ring, rng)
     rows = []
@@ -64,28 +71,38 @@ def _generic_rank(mechanism, ring, systems, roles):
     return int(np.sum(s > tolerances.REDUNDANCY_RANK * s[0]))
 
 
-def _grade(blade):
-    return len(next(iter(blade))) if blade else 0
-
-
-def redundant_conditions(mechanism, ring, kin, values, systems):
+def redundant_conditions(
+    mechanism: Mechanism, ring: TrigRing, kin: Kinematics, values: Mapping[sp.Symbol, sp.Expr], systems: list[LegSystem]
+) -> tuple[Poly, int, dict[int, Poly | None], dict[int, tuple[Poly, ...]], list[Poly], str]:
     """``(reduced, base, contents, leg_duals, conditions, redundancy)`` for T > N duals."""
-    from .derive import primitive_complement
-
     n = mechanism.dimension
-    contents, blades, leg_duals = {}, [], {}
-    for j, leg in enumerate(systems):
-        c, g = primitive_complement(mechanism, ring, kin, values, leg)
-        contents[j] = g
-        blades.append(c)
-        if len(leg.actuated) == 1:
-            leg_duals[j] = tuple(c.get((i,), ring.zero) for i in range(n))
-    a = [_grade(b) for b in blades]
+    contents, leg_duals, blades = primitive_blades(mechanism, ring, kin, values, systems)
+    a = [exterior.grade(b) for b in blades]
     base = max(range(len(systems)), key=lambda j: (a[j], -j))
+    redundancy = _redundancy_kind(mechanism, ring, systems)
+    _check_wrenches_span(mechanism, ring, systems)
+    minors = list(itertools.islice(_maximal_minors(ring, blades, n), _MAX_MINORS))
+    if not minors:
+        raise DegenerateLegError(
+            f"mechanism {mechanism.name!r}: every maximal minor of the legs' wrenches vanishes identically"
+        )
+    g = minors[0]
+    for m in minors[1:]:
+        g = g.gcd(m)
+    if not g.is_ground:
+        return g, base, contents, leg_duals, [g], redundancy
+    # no single polynomial: the minors, made primitive and without repeats
+    return ring.zero, base, contents, leg_duals, _distinct_primitive(ring, minors), redundancy
+
+
+def _redundancy_kind(mechanism: Mechanism, ring: TrigRing, systems: list[LegSystem]) -> str:
+    """``"actuation"`` when the drives outnumber the degrees of freedom (N minus the generic rank of
+    the legs' constraint wrenches), else ``"constraint"``; extra drives must be declared."""
+    n = mechanism.dimension
     dof = n - _generic_rank(mechanism, ring, systems, ("active", "passive"))
     drives = sum(len(leg.indices("active")) for leg in systems)
     redundancy = "actuation" if drives > dof else "constraint"
-    if redundancy == "actuation" and not getattr(mechanism, "redundant_actuation", False):
+    if redundancy == "actuation" and not mechanism.redundant_actuation:
         total = sum(len(leg.actuated) for leg in systems)
         dummies = sum(len(leg.indices("dummy")) for leg in systems)
         raise MechanismError(
@@ -94,52 +111,59 @@ def redundant_conditions(mechanism, ring, kin, values, systems):
             f"leave {dof} degrees of freedom, so the mechanism needs {dof} active joints (if the extra "
             "drives are intended, declare redundant_actuation = true)"
         )
+    return redundancy
+
+
+def _check_wrenches_span(mechanism: Mechanism, ring: TrigRing, systems: list[LegSystem]) -> None:
+    """The legs' wrenches (complements of their passive screws) span the twist space generically."""
+    n = mechanism.dimension
     if _generic_rank(mechanism, ring, systems, ("passive",)) < n:
         raise DegenerateLegError(
             f"mechanism {mechanism.name!r}: the legs' wrenches span less than the {n}-dimensional twist "
             "space in every configuration — the mechanism is singular everywhere"
         )
 
-    def sub_blades(j, k):
-        if k == 0:
-            yield {(): ring.one}
-            return
-        if k == a[j]:
-            yield blades[j]
-            return
-        for rows in itertools.combinations(range(n), a[j] - k):
-            b = contraction(blades[j], rows, n)
-            if b:
-                yield b
 
-    minors, g = [], None
-    splits = [s for s in itertools.product(*[range(x + 1) for x in a]) if sum(s) == n]
+def _sub_blades(ring: TrigRing, blade: Blade, k: int, n: int) -> Iterator[Blade]:
+    """The non-zero sub-blades of grade ``k`` of a blade (its contractions ``e_R ⌋ B``)."""
+    a = exterior.grade(blade)
+    if k == 0:
+        yield {(): ring.one}
+        return
+    if k == a:
+        yield blade
+        return
+    for rows in itertools.combinations(range(n), a - k):
+        b = contraction(blade, rows, n)
+        if b:
+            yield b
+
+
+def _maximal_minors(ring: TrigRing, blades: list[Blade], n: int) -> Iterator[Poly]:
+    """The non-zero maximal minors ``b_1 ^ ... ^ b_L`` (b_j a sub-blade of C_j of grade k_j,
+    Σ k_j = N) of the stacked wrenches, split by split."""
+    grades = [exterior.grade(b) for b in blades]
+    splits = [s for s in itertools.product(*[range(x + 1) for x in grades]) if sum(s) == n]
     for split in splits:
-        for choice in itertools.product(*[list(sub_blades(j, k)) for j, k in enumerate(split)]):
-            acc = {(): ring.one}
-            for b in choice:
-                acc = {key: ring.reduce(v) for key, v in exterior.wedge(acc, b).items()}
-                acc = {key: v for key, v in acc.items() if v}
-                if not acc:
-                    break
-            value = acc.get(tuple(range(n)))
-            if not value:
-                continue
-            minors.append(value)
-            g = value if g is None else g.gcd(value)
-            if len(minors) >= _MAX_MINORS:
-                break
-        if len(minors) >= _MAX_MINORS:
-            break
-    if not minors:
-        raise DegenerateLegError(
-            f"mechanism {mechanism.name!r}: every maximal minor of the legs' wrenches vanishes identically"
-        )
-    if not g.is_ground:
-        return g, base, contents, leg_duals, [g], redundancy
-    # no single polynomial: the minors, made primitive and without repeats
-    from .factors import normalise
+        for choice in itertools.product(*[list(_sub_blades(ring, blades[j], k, n)) for j, k in enumerate(split)]):
+            value = _top_coefficient(ring, choice, n)
+            if value:
+                yield value
 
+
+def _top_coefficient(ring: TrigRing, blades: Iterable[Blade], n: int) -> Poly | None:
+    """The coefficient of e_1 ^ ... ^ e_N in the wedge of the blades (None when it vanishes)."""
+    acc: Blade = {(): ring.one}
+    for b in blades:
+        acc = {key: ring.reduce(v) for key, v in exterior.wedge(acc, b).items()}
+        acc = {key: v for key, v in acc.items() if v}
+        if not acc:
+            break
+    return acc.get(tuple(range(n)))
+
+
+def _distinct_primitive(ring: TrigRing, minors: list[Poly]) -> list[Poly]:
+    """The minors made primitive (:func:`~.factors.normalise`), without repeats, smallest first."""
     seen, out = set(), []
     for m in minors:
         m = normalise(ring, m)
@@ -147,4 +171,4 @@ def redundant_conditions(mechanism, ring, kin, values, systems):
             seen.add(m)
             out.append(m)
     out.sort(key=lambda p: (len(p), str(p)))
-    return ring.zero, base, contents, leg_duals, out, redundancy
+    return out
