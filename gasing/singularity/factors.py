@@ -30,7 +30,9 @@ from .. import tolerances
 from .numeric import null_support, real_roots, relative_rank_gap
 
 if TYPE_CHECKING:
-    from ..algebra.ring import Poly, TrigRing
+    import flint
+
+    from ..algebra.ring import Monomial, Poly, TrigRing
     from .derive import Derivation
     from .numeric import Evaluator
 
@@ -124,16 +126,17 @@ def generator_kinds(ring: TrigRing) -> dict[int, tuple[str, Any]]:
 _NUMBERS = {"radical", "constant"}
 
 
-def _used(p):
+def _used(p: Poly) -> set[int]:
+    """The indices of the generators an element involves."""
     used = set()
     for monom in p.itermonoms():
         used |= {i for i, e in enumerate(monom) if e}
     return used
 
 
-def partial_evaluate(ring, p, fixed):
+def partial_evaluate(ring: TrigRing, p: Poly, fixed: Mapping[int, float]) -> tuple[list[int], dict[Monomial, float]]:
     """Evaluate the generators in ``fixed`` (index -> float); returns {free monomial: coeff}."""
-    out = {}
+    out: dict[Monomial, float] = {}
     free = [i for i in range(ring.ring.ngens) if i not in fixed]
     for monom, coeff in p.iterterms():
         c = float(coeff)
@@ -145,7 +148,7 @@ def partial_evaluate(ring, p, fixed):
     return free, out
 
 
-def univariate_in(ring, p, var, fixed_values):
+def univariate_in(ring: TrigRing, p: Poly, var: sp.Symbol, fixed_values: Mapping[int, float]) -> list[float]:
     """Real roots of ``p`` in one variable (angle: radians in (-π, π]; length: reals),
     with every other generator fixed to the floats in ``fixed_values`` (index -> value)."""
     kinds = generator_kinds(ring)
@@ -177,50 +180,76 @@ def univariate_in(ring, p, var, fixed_values):
 def sample_zero_set(ring: TrigRing, p: Poly, values: Mapping, count: int = 4, seed: int = 7) -> list[dict[int, float]]:
     """Up to ``count`` real points on ``p = 0``: (index -> float) generator assignments."""
     kinds = generator_kinds(ring)
-    used = _used(p)
-    rng = random.Random(seed)
-    var_gens = [i for i in used if kinds[i][0] in ("angle", "length")]
-    if not var_gens:
+    target = _variable_to_solve(kinds, _used(p))
+    if target is None:
         return []
-    # solve for a length if there is one (lowest degree first), else an angle
-    lengths = sorted({kinds[i][1] for i in var_gens if kinds[i][0] == "length"}, key=str)
-    angles = sorted({kinds[i][1] for i in var_gens if kinds[i][0] == "angle"}, key=str)
-    target = lengths[0] if lengths else angles[0]
-    points = []
+    rng = random.Random(seed)
+    points: list[dict[int, float]] = []
     for _ in range(40):
-        fixed = {}
-        for i, (kind, sym) in kinds.items():
-            if sym == target:
-                continue
-            if kind == "angle":
-                if i not in fixed:
-                    th = rng.uniform(-np.pi, np.pi)
-                    j = [k for k, v in kinds.items() if v[1] == sym]
-                    fixed[j[0]], fixed[j[1]] = np.cos(th), np.sin(th)
-            elif kind == "length":
-                fixed[i] = rng.uniform(0.3, 3.0)
-            elif kind == "param":
-                fixed[i] = float(values.get(sym, rng.uniform(0.5, 3.0)))
-            elif kind == "constant":
-                j = [k for k, v in kinds.items() if v[1] == sym]
-                fixed[j[0]], fixed[j[1]] = np.cos(float(sym)), np.sin(float(sym))
-            else:
-                fixed[i] = float(np.sqrt(sym))
-        for r in univariate_in(ring, p, target, fixed):
-            pt = dict(fixed)
-            j = [k for k, v in kinds.items() if v[1] == target]
-            if len(j) == 1:
-                pt[j[0]] = r
-            else:
-                pt[j[0]], pt[j[1]] = np.cos(r), np.sin(r)
-            points.append(pt)
-            break
+        fixed = _random_generator_values(kinds, target, values, rng)
+        roots = univariate_in(ring, p, target, fixed)
+        if roots:
+            points.append(_with_variable(fixed, _positions(kinds, target), roots[0]))
         if len(points) >= count:
             break
     return points
 
 
-def _dependent_joints(derivation, evaluator, leg_index, points):
+def _positions(kinds: Mapping[int, tuple[str, Any]], owner: Any) -> list[int]:
+    """The generator indices of one variable, parameter or constant (two for an angle)."""
+    return [k for k, v in kinds.items() if v[1] == owner]
+
+
+def _variable_to_solve(kinds: Mapping[int, tuple[str, Any]], used: set[int]) -> sp.Symbol | None:
+    """The variable a zero set is sampled along: a length if ``p`` has one, else an angle
+    (the first by name); None when ``p`` involves no variable."""
+    var_gens = [i for i in used if kinds[i][0] in ("angle", "length")]
+    if not var_gens:
+        return None
+    lengths = sorted({kinds[i][1] for i in var_gens if kinds[i][0] == "length"}, key=str)
+    angles = sorted({kinds[i][1] for i in var_gens if kinds[i][0] == "angle"}, key=str)
+    return lengths[0] if lengths else angles[0]
+
+
+def _random_generator_values(
+    kinds: Mapping[int, tuple[str, Any]], target: sp.Symbol, values: Mapping, rng: random.Random
+) -> dict[int, float]:
+    """Floats for every generator but ``target``'s: a random angle (its cos and sin), a random
+    length, a parameter's value (random when it has none), a constant angle's cos and sin, √k."""
+    fixed: dict[int, float] = {}
+    for i, (kind, sym) in kinds.items():
+        if sym == target:
+            continue
+        if kind == "angle":
+            if i not in fixed:
+                th = rng.uniform(-np.pi, np.pi)
+                j = _positions(kinds, sym)
+                fixed[j[0]], fixed[j[1]] = np.cos(th), np.sin(th)
+        elif kind == "length":
+            fixed[i] = rng.uniform(0.3, 3.0)
+        elif kind == "param":
+            fixed[i] = float(values.get(sym, rng.uniform(0.5, 3.0)))  # draws either way: same sequence
+        elif kind == "constant":
+            j = _positions(kinds, sym)
+            fixed[j[0]], fixed[j[1]] = np.cos(float(sym)), np.sin(float(sym))
+        else:
+            fixed[i] = float(np.sqrt(sym))
+    return fixed
+
+
+def _with_variable(fixed: dict[int, float], positions: list[int], root: float) -> dict[int, float]:
+    """The point ``fixed`` with the solved variable set to ``root`` (an angle as its cos and sin)."""
+    pt = dict(fixed)
+    if len(positions) == 1:
+        pt[positions[0]] = root
+    else:
+        pt[positions[0]], pt[positions[1]] = np.cos(root), np.sin(root)
+    return pt
+
+
+def _dependent_joints(
+    derivation: Derivation, evaluator: Evaluator, leg_index: int, points: list[dict[int, float]]
+) -> list[str]:
     """Names of the joints of one leg that are dependent at sample points of a zero set."""
     leg = derivation.legs[leg_index]
     f = evaluator.function(("leg", leg_index), [list(s) for s in leg.screws])
@@ -234,14 +263,15 @@ def _dependent_joints(derivation, evaluator, leg_index, points):
     return sorted(names)
 
 
-def _leg_meaning(derivation, evaluator, leg_index, f, note=""):
+def _leg_meaning(derivation: Derivation, evaluator: Evaluator, leg_index: int, f: Poly, note: str = "") -> str:
+    """What a leg factor means: the leg is singular, with the joints found dependent on its zero set."""
     params = dict(derivation.mechanism.parameters)
     joints = _dependent_joints(derivation, evaluator, leg_index, sample_zero_set(derivation.ring, f, params))
     what = f"joints {', '.join(joints)} dependent" if joints else "its joint screws dependent"
     return f"leg {derivation.legs[leg_index].name} singular ({what}){note}"
 
 
-def _extract_cosines(ring, p, factors):
+def _extract_cosines(ring: TrigRing, p: Poly, factors: list[tuple[Poly, int]]) -> Poly:
     """Split off the factors cos θ that the normal form hides.
 
     In Q[c, s]/(c² + s² - 1), cos θ divides f = A c + B (A, B free of c) iff f vanishes
@@ -264,7 +294,7 @@ def _extract_cosines(ring, p, factors):
     return p
 
 
-def factor_normal_form(ring, p):
+def factor_normal_form(ring: TrigRing, p: Poly) -> tuple[flint.fmpq, list[tuple[Poly, int]]]:
     """Exact factorisation of a normal-form element: ``(constant, [(factor, multiplicity)])``.
 
     A normal form is linear in every cosine (and every radical). Writing
@@ -275,10 +305,10 @@ def factor_normal_form(ring, p):
     what is left without a linear generator goes to sympy's ``factor_list``.
     """
     linear = [i for i, j in ring.trig_pairs + ring.constant_pairs] + [i for i, _ in ring.radical_index]
-    factors = []
+    factors: list[tuple[Poly, int]] = []
     const = ring.one.LC
 
-    def rec(f):
+    def rec(f: Poly) -> None:
         nonlocal const
         if f.is_ground:
             const *= f.LC if f else 0
@@ -300,7 +330,7 @@ def factor_normal_form(ring, p):
     p = _extract_cosines(ring, p, factors)
     rec(p)
     # merge repeated factors (a sympy factor_list never repeats; a monomial split may)
-    merged = {}
+    merged: dict[Poly, int] = {}
     for f, m in factors:
         c, f = f.primitive()
         if f.LC < 0:
@@ -312,6 +342,10 @@ def factor_normal_form(ring, p):
 
 ORDER = {"constant": 0, "design": 1, "parametrisation": 2, "leg": 3, "essential": 4}
 ESSENTIAL_MEANING = "singularity: the legs' passive twist systems share a twist (Eq. 15)"
+
+
+#: A classified factor before it is described: (primitive factor, multiplicity, kind, leg index or None).
+_Entry = tuple["Poly", int, str, "int | None"]
 
 
 def factorise(derivation: Derivation, evaluator: Evaluator) -> tuple[list[Factor], list[tuple[Poly, int]]]:
@@ -326,65 +360,20 @@ def factorise(derivation: Derivation, evaluator: Evaluator) -> tuple[list[Factor
     """
     ring = derivation.ring
     kinds = generator_kinds(ring)
-    entries = []  # (poly, multiplicity, kind, leg index or None)
     numbers = ring.one  # the numeric part: rational constants and factors of radicals
-    leg_polys = {}
-
-    def collect(p, kind_of, leg=None):
-        nonlocal numbers
-        const, pairs = factor_normal_form(ring, p)
-        numbers = numbers * const
-        for f, m in pairs:
-            used_kinds = {kinds[i][0] for i in _used(f)}
-            if used_kinds <= _NUMBERS:
-                numbers = ring.reduce(numbers * f**m)
-                continue
-            q = normalise(ring, f)
-            numbers = numbers * (f.LC / q.LC) ** m
-            kind = "design" if used_kinds <= _NUMBERS | {"param"} else kind_of
-            entries.append((q, m, kind, leg))
-
+    entries: list[_Entry] = []
     for j in sorted(derivation.contents):
         g = derivation.contents[j]
         if g is not None and not g.is_ground:
-            collect(g, "leg" if derivation.legs[j].actuated else "parametrisation", j)
+            kind_of = "leg" if derivation.legs[j].actuated else "parametrisation"
+            numbers = _classify(ring, kinds, g, kind_of, j, numbers, entries)
         elif g is not None:
             numbers = numbers * g.LC
-    for q, _, kind, j in entries:
-        if kind == "leg":
-            leg_polys[q] = derivation.legs[j].name
-    collect(derivation.reduced, "essential")
-    factors = []
-    for q, m, kind, j in entries:
-        expr = ring.to_expr(q) if len(q) <= 64 else (lambda q=q: ring.to_expr(q))
-        if kind == "design":
-            meaning = f"degenerate design where {sp.sstr(expr)} = 0"
-        elif kind == "leg":
-            meaning = _leg_meaning(derivation, evaluator, j, q)
-        elif kind == "parametrisation":
-            meaning = f"the pose variables of leg {derivation.legs[j].name} (a chain of passive joints) stop being coordinates of the platform"
-        else:
-            also = leg_polys.get(q)
-            meaning = ESSENTIAL_MEANING + (f" — where leg {also} is also singular" if also else "")
-        factors.append((q, Factor(expr, m, kind, meaning)))
-    if derivation.parametrisation is not None and not derivation.parametrisation.is_ground:
-        _, pairs = factor_normal_form(ring, derivation.parametrisation)
-        for f, m in pairs:
-            if {kinds[i][0] for i in _used(f)} <= _NUMBERS | {"param"}:
-                continue
-            q = normalise(ring, f)
-            factors.append((q, Factor(ring.to_expr(q), m, "parametrisation",
-                                      "the free pose's coordinates are singular here (e.g. the gimbal lock of "
-                                      "Euler angles); not a factor of Eq. (15), which the pose only parametrises")))
-    # merge equal design factors; everything else keeps its own entry
-    merged: list[tuple[Poly, Factor]] = []
-    for q, fac in factors:
-        for k, (q2, fac2) in enumerate(merged):
-            if fac.kind == fac2.kind == "design" and q == q2:
-                merged[k] = (q, Factor(fac.expr, fac.multiplicity + fac2.multiplicity, "design", fac.meaning))
-                break
-        else:
-            merged.append((q, fac))
+    leg_polys = {q: derivation.legs[j].name for q, _, kind, j in entries if kind == "leg" and j is not None}
+    numbers = _classify(ring, kinds, derivation.reduced, "essential", None, numbers, entries)
+    factors = [(entry[0], _factor(derivation, evaluator, entry, leg_polys)) for entry in entries]
+    factors += _parametrisation_factors(ring, kinds, derivation.parametrisation)
+    merged = _merge_design_factors(factors)
     out = []
     ratio = sp.nsimplify(ring.to_expr(ring.reduce(numbers)))
     if ratio != 1:
@@ -393,3 +382,78 @@ def factorise(derivation: Derivation, evaluator: Evaluator) -> tuple[list[Factor
     rest = [fac for _, fac in sorted(merged, key=lambda qf: (ORDER[qf[1].kind], len(qf[0]), str(qf[0]), qf[1].meaning))]
     essential_polys = [(f, fac.multiplicity) for f, fac in merged if fac.kind == "essential"]
     return out + rest, essential_polys
+
+
+def _classify(
+    ring: TrigRing,
+    kinds: Mapping[int, tuple[str, Any]],
+    p: Poly,
+    kind_of: str,
+    leg: int | None,
+    numbers: Poly,
+    entries: list[_Entry],
+) -> Poly:
+    """Factor ``p`` and append its factors to ``entries`` as ``kind_of`` (``design`` when they
+    involve parameters only); numeric factors go to ``numbers``, which is returned."""
+    const, pairs = factor_normal_form(ring, p)
+    numbers = numbers * const
+    for f, m in pairs:
+        used_kinds = {kinds[i][0] for i in _used(f)}
+        if used_kinds <= _NUMBERS:
+            numbers = ring.reduce(numbers * f**m)
+            continue
+        q = normalise(ring, f)
+        numbers = numbers * (f.LC / q.LC) ** m
+        kind = "design" if used_kinds <= _NUMBERS | {"param"} else kind_of
+        entries.append((q, m, kind, leg))
+    return numbers
+
+
+def _factor(derivation: Derivation, evaluator: Evaluator, entry: _Entry, leg_polys: Mapping[Poly, str]) -> Factor:
+    """The factor of an entry, with its expression (built on first use when large) and meaning."""
+    q, m, kind, j = entry
+    ring = derivation.ring
+    expr = ring.to_expr(q) if len(q) <= 64 else (lambda q=q: ring.to_expr(q))
+    if kind == "design":
+        meaning = f"degenerate design where {sp.sstr(expr)} = 0"
+    elif kind == "leg":
+        assert j is not None
+        meaning = _leg_meaning(derivation, evaluator, j, q)
+    elif kind == "parametrisation":
+        assert j is not None
+        meaning = f"the pose variables of leg {derivation.legs[j].name} (a chain of passive joints) stop being coordinates of the platform"
+    else:
+        also = leg_polys.get(q)
+        meaning = ESSENTIAL_MEANING + (f" — where leg {also} is also singular" if also else "")
+    return Factor(expr, m, kind, meaning)
+
+
+def _parametrisation_factors(
+    ring: TrigRing, kinds: Mapping[int, tuple[str, Any]], parametrisation: Poly | None
+) -> list[tuple[Poly, Factor]]:
+    """The factors of the free pose's parametrisation content that involve variables."""
+    if parametrisation is None or parametrisation.is_ground:
+        return []
+    out = []
+    _, pairs = factor_normal_form(ring, parametrisation)
+    for f, m in pairs:
+        if {kinds[i][0] for i in _used(f)} <= _NUMBERS | {"param"}:
+            continue
+        q = normalise(ring, f)
+        out.append((q, Factor(ring.to_expr(q), m, "parametrisation",
+                              "the free pose's coordinates are singular here (e.g. the gimbal lock of "
+                              "Euler angles); not a factor of Eq. (15), which the pose only parametrises")))
+    return out
+
+
+def _merge_design_factors(factors: list[tuple[Poly, Factor]]) -> list[tuple[Poly, Factor]]:
+    """Equal design factors merged (multiplicities added); everything else keeps its own entry."""
+    merged: list[tuple[Poly, Factor]] = []
+    for q, fac in factors:
+        for k, (q2, fac2) in enumerate(merged):
+            if fac.kind == fac2.kind == "design" and q == q2:
+                merged[k] = (q, Factor(fac.expr, fac.multiplicity + fac2.multiplicity, "design", fac.meaning))
+                break
+        else:
+            merged.append((q, fac))
+    return merged
