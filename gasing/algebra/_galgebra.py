@@ -17,17 +17,22 @@ from __future__ import annotations
 import contextlib
 import functools
 import io
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
+from typing import Any, TypeAlias
 
 import sympy as sp
 
 from .exterior import permutation_sign
 
-__all__ = ["PGA", "G6", "pga", "g6"]
+__all__ = ["PGA", "G6", "pga", "g6", "Multivector"]
+
+#: A galgebra multivector (``galgebra.mv.Mv``; galgebra ships no type information).
+Multivector: TypeAlias = Any
 
 
 @contextlib.contextmanager
-def _quiet():
+def _quiet() -> Iterator[None]:
     """Swallow whatever galgebra prints while an algebra is built."""
     with contextlib.redirect_stdout(io.StringIO()):
         yield
@@ -37,21 +42,22 @@ def _quiet():
 class PGA:
     """G(3,0,1) with basis e0 (null), e1, e2, e3 (Eq. 1)."""
 
-    ga: object
-    e0: object
-    e1: object
-    e2: object
-    e3: object
+    ga: Any  # galgebra's Ga
+    e0: Multivector
+    e1: Multivector
+    e2: Multivector
+    e3: Multivector
 
     @property
-    def I3(self):
+    def I3(self) -> Multivector:
         """Unit pseudoscalar of G3, ``e1 e2 e3``."""
         return self.e1 * self.e2 * self.e3
 
-    def scalar(self, value):
+    def scalar(self, value: Any) -> Multivector:
+        """The scalar ``value`` as a multivector."""
         return self.ga.mv(sp.sympify(value), "scalar")
 
-    def blade(self, *indices):
+    def blade(self, *indices: int) -> Multivector:
         """Basis blade ``e_i ^ e_j ^ ...`` for indices in 0..3 (any order)."""
         basis = (self.e0, self.e1, self.e2, self.e3)
         out = self.scalar(1)
@@ -59,7 +65,7 @@ class PGA:
             out = out ^ basis[i]
         return out
 
-    def coefficient(self, mv, *indices):
+    def coefficient(self, mv: Multivector, *indices: int) -> sp.Expr:
         """Coefficient of ``mv`` on the blade ``e_{indices}`` (order-aware)."""
         return _coefficient(self.ga, mv, indices)
 
@@ -68,25 +74,28 @@ class PGA:
 class G6:
     """Euclidean G6 with basis e1..e6 (Eq. 10); screws are its vectors."""
 
-    ga: object
-    basis: tuple
+    ga: Any  # galgebra's Ga
+    basis: tuple[Multivector, ...]
 
     @property
-    def I6(self):
+    def I6(self) -> Multivector:
+        """The unit pseudoscalar ``e1 e2 ... e6``."""
         out = self.basis[0]
         for e in self.basis[1:]:
             out = out * e
         return out
 
     @property
-    def I6_inv(self):
+    def I6_inv(self) -> Multivector:
         """I6^{-1} = -I6, since I6^2 = -1 (DESIGN §2)."""
         return -self.I6
 
-    def scalar(self, value):
+    def scalar(self, value: Any) -> Multivector:
+        """The scalar ``value`` as a multivector."""
         return self.ga.mv(sp.sympify(value), "scalar")
 
-    def vector(self, coefficients):
+    def vector(self, coefficients: Iterable[Any]) -> Multivector:
+        """The vector with the six given coefficients."""
         coefficients = [sp.sympify(c) for c in coefficients]
         out = self.scalar(0)
         for c, e in zip(coefficients, self.basis):
@@ -94,19 +103,19 @@ class G6:
                 out = out + c * e
         return out
 
-    def blade(self, *indices):
+    def blade(self, *indices: int) -> Multivector:
         """Basis blade for 1-based indices (e.g. ``blade(1, 2, 6)`` is e126)."""
         out = self.scalar(1)
         for i in indices:
             out = out ^ self.basis[i - 1]
         return out
 
-    def coefficient(self, mv, *indices):
+    def coefficient(self, mv: Multivector, *indices: int) -> sp.Expr:
         """Coefficient on ``e_{indices}`` for 1-based indices (order-aware)."""
         return _coefficient(self.ga, mv, tuple(i - 1 for i in indices))
 
 
-def _coefficient(ga, mv, indices):
+def _coefficient(ga: Any, mv: Multivector, indices: Iterable[int]) -> sp.Expr:
     """Coefficient of ``mv`` on the blade with the given 0-based basis indices."""
     indices = tuple(indices)
     sign = permutation_sign(indices)

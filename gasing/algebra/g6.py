@@ -15,10 +15,12 @@ coordinates (:mod:`gasing.algebra.exterior`).
 from __future__ import annotations
 
 import itertools
+from collections.abc import Iterable, Sequence
+from typing import Any
 
 import sympy as sp
 
-from ._galgebra import g6
+from ._galgebra import Multivector, g6
 
 __all__ = [
     "vector",
@@ -36,7 +38,7 @@ __all__ = [
 ]
 
 
-def vector(coefficients):
+def vector(coefficients: Iterable[Any]) -> Multivector:
     """The G6 vector with the six given coefficients (Eq. 10)."""
     coefficients = tuple(coefficients)
     if len(coefficients) != 6:
@@ -44,13 +46,13 @@ def vector(coefficients):
     return g6().vector(coefficients)
 
 
-def coordinates(v_mv):
+def coordinates(v_mv: Multivector) -> tuple[sp.Expr, ...]:
     """The six coefficients of a G6 vector."""
     a = g6()
     return tuple(a.coefficient(v_mv, i) for i in range(1, 7))
 
 
-def wedge(*blades):
+def wedge(*blades: Multivector) -> Multivector:
     """Outer product of G6 multivectors, left to right."""
     a = g6()
     out = a.scalar(1)
@@ -59,39 +61,39 @@ def wedge(*blades):
     return out
 
 
-def pseudoscalar_inverse():
+def pseudoscalar_inverse() -> Multivector:
     """``I6^{-1} = -e1 e2 e3 e4 e5 e6``."""
     return g6().I6_inv
 
 
-def dual(blade):
+def dual(blade: Multivector) -> Multivector:
     """``A I6^{-1}`` (Eq. 13)."""
     return blade * g6().I6_inv
 
 
-def inner(a_mv, b_mv):
+def inner(a_mv: Multivector, b_mv: Multivector) -> sp.Expr:
     """Scalar inner product of two G6 vectors (Euclidean metric)."""
     return sp.expand((a_mv | b_mv).scalar())
 
 
-def polar(v_mv):
+def polar(v_mv: Multivector) -> Multivector:
     """Elliptic polar: swap primary and secondary parts."""
     c = coordinates(v_mv)
     return vector(c[3:] + c[:3])
 
 
-def reciprocal(s_mv, w_mv):
+def reciprocal(s_mv: Multivector, w_mv: Multivector) -> sp.Expr:
     """Reciprocal product ``S∘W = v·c + b·w = S·W~``."""
     return inner(s_mv, polar(w_mv))
 
 
-def blade_coefficients(blade, grade):
+def blade_coefficients(blade: Multivector, grade: int) -> dict[tuple[int, ...], sp.Expr]:
     """Coefficients of a G6 blade on the sorted basis blades of ``grade``.
 
     Returns a dict mapping 1-based index tuples to non-zero coefficients.
     """
     a = g6()
-    out = {}
+    out: dict[tuple[int, ...], sp.Expr] = {}
     for idx in itertools.combinations(range(1, 7), grade):
         c = a.coefficient(blade, *idx)
         if c != 0:
@@ -99,17 +101,17 @@ def blade_coefficients(blade, grade):
     return out
 
 
-def pseudoscalar_coefficient(blade):
+def pseudoscalar_coefficient(blade: Multivector) -> sp.Expr:
     """The coefficient of a 6-blade on ``e1 e2 ... e6``."""
     return g6().coefficient(blade, 1, 2, 3, 4, 5, 6)
 
 
-def restricting_subspace(indices=(1, 2, 6)):
+def restricting_subspace(indices: Sequence[int] = (1, 2, 6)) -> Multivector:
     """The blade of a restricting subspace; ``e126`` for planar x-y motion (Eqs. 16-17)."""
     return g6().blade(*indices)
 
 
-def factor_blade(blade, grade):
+def factor_blade(blade: Multivector, grade: int) -> tuple[Multivector, ...]:
     """Factor a ``grade``-blade of G6 into ``grade`` explicit vectors.
 
     Returns vectors ``(f1, ..., fk)`` with ``f1 ^ ... ^ fk == blade``, found by

@@ -20,10 +20,13 @@ multivectors.
 from __future__ import annotations
 
 import functools
+from collections.abc import Iterable
+from typing import Any
 
 import sympy as sp
 
-from ._galgebra import pga
+from ._galgebra import Multivector, pga
+from .g6 import coordinates, vector
 
 __all__ = [
     "point",
@@ -54,14 +57,14 @@ _SCREW_BLADES = ((2, 3), (3, 1), (1, 2), (1, 0), (2, 0), (3, 0))
 _POINT_BLADES = ((1, 2, 3), (0, 2, 3), (0, 3, 1), (0, 1, 2))
 
 
-def _vec3(values, what):
+def _vec3(values: Iterable[Any], what: str) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     values = tuple(sp.sympify(v) for v in values)
     if len(values) != 3:
         raise ValueError(f"{what}: expected 3 components, got {len(values)}")
     return values
 
 
-def point(x):
+def point(x: Iterable[Any]) -> Multivector:
     """The point ``x`` as the trivector ``(1 + e0 x) I3`` (Eq. 3)."""
     a = pga()
     x1, x2, x3 = _vec3(x, "point")
@@ -71,7 +74,7 @@ def point(x):
     return out
 
 
-def point_coordinates(x_mv):
+def point_coordinates(x_mv: Multivector) -> tuple[sp.Expr, ...]:
     """Euclidean coordinates of a point trivector (divides by its e123 weight)."""
     a = pga()
     weight = a.coefficient(x_mv, *_POINT_BLADES[0])
@@ -80,7 +83,7 @@ def point_coordinates(x_mv):
     return tuple(sp.simplify(a.coefficient(x_mv, *b) / weight) for b in _POINT_BLADES[1:])
 
 
-def screw(v, b):
+def screw(v: Iterable[Any], b: Iterable[Any]) -> Multivector:
     """The general screw of Eq. 8 with primary part ``v`` and secondary part ``b``."""
     a = pga()
     coeffs = _vec3(v, "screw primary part") + _vec3(b, "screw secondary part")
@@ -91,72 +94,72 @@ def screw(v, b):
     return out
 
 
-def line(u, through=(0, 0, 0)):
+def line(u: Iterable[Any], through: Iterable[Any] = (0, 0, 0)) -> Multivector:
     """The line with direction ``u`` through a point, ``(u + m e0) I3`` with m = r × u (Eq. 7)."""
     u = sp.Matrix(_vec3(u, "line direction"))
     r = sp.Matrix(_vec3(through, "line point"))
     return screw(tuple(u), tuple(r.cross(u)))
 
 
-def screw_coordinates(s_mv):
+def screw_coordinates(s_mv: Multivector) -> tuple[sp.Expr, ...]:
     """The six coefficients (v1, v2, v3, b1, b2, b3) of a screw bivector (Eq. 8)."""
     a = pga()
     return tuple(a.coefficient(s_mv, *bl) for bl in _SCREW_BLADES)
 
 
-def translator(t):
+def translator(t: Iterable[Any]) -> Multivector:
     """``T = 1 + 1/2 e0 t`` (Eq. 2)."""
     a = pga()
     t1, t2, t3 = _vec3(t, "translation")
     return a.scalar(1) + sp.Rational(1, 2) * a.e0 * (t1 * a.e1 + t2 * a.e2 + t3 * a.e3)
 
 
-def rotor_half(n, ch, sh):
+def rotor_half(n: Iterable[Any], ch: sp.Expr, sh: sp.Expr) -> Multivector:
     """``R = ch - I3 n sh`` with ``ch = cos(θ/2)``, ``sh = sin(θ/2)`` given directly."""
     a = pga()
     n1, n2, n3 = _vec3(n, "rotation axis")
     return ch * a.scalar(1) - a.I3 * (n1 * a.e1 + n2 * a.e2 + n3 * a.e3) * sh
 
 
-def rotor(n, theta):
+def rotor(n: Iterable[Any], theta: Any) -> Multivector:
     """``R = cos(θ/2) - I3 n sin(θ/2)`` about the unit axis ``n`` (Eq. 4)."""
     theta = sp.sympify(theta)
     return rotor_half(n, sp.cos(theta / 2), sp.sin(theta / 2))
 
 
-def motor(t, n, theta):
+def motor(t: Iterable[Any], n: Iterable[Any], theta: Any) -> Multivector:
     """``Q = T R``: rotate by θ about ``n`` through the origin, then translate by ``t`` (Eq. 4)."""
     return translator(t) * rotor(n, theta)
 
 
-def motor_about_line(n, through, theta):
+def motor_about_line(n: Iterable[Any], through: Iterable[Any], theta: Any) -> Multivector:
     """Rotation by θ about the axis ``n`` through the point ``through``: ``T_p R T_{-p}``."""
     p = _vec3(through, "axis point")
     return translator(p) * rotor(n, theta) * translator(tuple(-c for c in p))
 
 
-def revolute_motor(u, through, theta):
+def revolute_motor(u: Iterable[Any], through: Iterable[Any], theta: Any) -> Multivector:
     """The motor of a revolute joint: rotation by θ about the line along ``u`` through a point.
 
     ``u`` is normalised (it may carry a square root), so any non-zero direction works.
     """
-    u = sp.Matrix(_vec3(u, "joint axis"))
-    norm = sp.sqrt(u.dot(u))
+    axis = sp.Matrix(_vec3(u, "joint axis"))
+    norm = sp.sqrt(axis.dot(axis))
     if norm == 0:
         raise ValueError("joint axis: zero direction")
-    return motor_about_line(tuple(u / norm), through, theta)
+    return motor_about_line(tuple(axis / norm), through, theta)
 
 
-def prismatic_motor(u, distance):
+def prismatic_motor(u: Iterable[Any], distance: Any) -> Multivector:
     """The motor of a prismatic joint: translation by ``distance`` along ``u`` (normalised)."""
-    u = sp.Matrix(_vec3(u, "joint axis"))
-    norm = sp.sqrt(u.dot(u))
+    axis = sp.Matrix(_vec3(u, "joint axis"))
+    norm = sp.sqrt(axis.dot(axis))
     if norm == 0:
         raise ValueError("joint axis: zero direction")
-    return translator(tuple(sp.sympify(distance) * u / norm))
+    return translator(tuple(sp.sympify(distance) * axis / norm))
 
 
-def compose(*motors):
+def compose(*motors: Multivector) -> Multivector:
     """The product ``Q1 Q2 ... Qn``: ``Qn`` acts first (Eq. 4: group composition is the geometric product)."""
     out = pga().scalar(1)
     for q in motors:
@@ -164,27 +167,23 @@ def compose(*motors):
     return out
 
 
-def reverse(mv):
+def reverse(mv: Multivector) -> Multivector:
     """The reverse ``X†``."""
     return mv.rev()
 
 
-def sandwich(q, x):
+def sandwich(q: Multivector, x: Multivector) -> Multivector:
     """``Q X Q†`` (Eqs. 5, 9)."""
     return q * x * q.rev()
 
 
-def to_g6(s_mv):
+def to_g6(s_mv: Multivector) -> Multivector:
     """The G6 vector of a screw bivector (Eq. 10): same six coefficients."""
-    from .g6 import vector
-
     return vector(screw_coordinates(s_mv))
 
 
-def from_g6(v_mv):
+def from_g6(v_mv: Multivector) -> Multivector:
     """The screw bivector of a G6 vector (inverse of Eq. 10)."""
-    from .g6 import coordinates
-
     c = coordinates(v_mv)
     return screw(c[:3], c[3:])
 
@@ -193,7 +192,7 @@ _CH, _SH = sp.symbols("ch sh")
 C, S = sp.symbols("c s")
 
 
-def half_angle_to_full(expr, ch=_CH, sh=_SH, c=C, s=S):
+def half_angle_to_full(expr: Any, ch: sp.Symbol = _CH, sh: sp.Symbol = _SH, c: sp.Symbol = C, s: sp.Symbol = S) -> sp.Expr:
     """Rewrite a form quadratic in (ch, sh) in c = cos θ, s = sin θ (DESIGN §3)."""
     poly = sp.Poly(sp.expand(expr), ch, sh)
     table = {
@@ -217,7 +216,7 @@ _M = sp.symbols("m1:4")
 _X = sp.symbols("x1:4")
 
 
-def _action_matrices(q):
+def _action_matrices(q: Multivector) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix, sp.Expr]:
     """Line (6x6) and point (3x3 + 3) matrices of the sandwich by ``q``."""
     moved_line = screw_coordinates(sandwich(q, screw(_U, _M)))
     line_matrix = sp.Matrix(6, 6, lambda i, j: sp.diff(moved_line[i], (_U + _M)[j]))
@@ -231,7 +230,7 @@ def _action_matrices(q):
 
 
 @functools.cache
-def rotation_action():
+def rotation_action() -> tuple[tuple[sp.Symbol, ...], sp.Matrix, sp.Matrix]:
     """Action of the rotor about a unit axis n through the origin, from galgebra.
 
     Returns ``(symbols, line_matrix, point_matrix)`` with ``symbols = (n1, n2, n3, c, s)``;
@@ -251,7 +250,7 @@ def rotation_action():
 
 
 @functools.cache
-def translation_action():
+def translation_action() -> tuple[tuple[sp.Symbol, ...], sp.Matrix, sp.Matrix, sp.Matrix]:
     """Action of the translator by (a1, a2, a3), from galgebra.
 
     Returns ``(symbols, line_matrix, point_matrix, offset)``.

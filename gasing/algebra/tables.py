@@ -18,7 +18,9 @@ from __future__ import annotations
 
 import functools
 import sys
+from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import sympy as sp
 
@@ -27,7 +29,7 @@ __all__ = ["compute", "generic_terms", "render", "PATH"]
 PATH = Path(__file__).with_name("_motor_tables.py")
 
 
-def compute():
+def compute() -> dict[str, Any]:
     """The tables from galgebra: ``{name: entries}``, each entry a list of
     ``(exponents, (numerator, denominator))``; matrices as rows of entries, the offset as
     one list of entries."""
@@ -36,11 +38,11 @@ def compute():
     rot_syms, rot_line, rot_point = pga.rotation_action()
     tr_syms, tr_line, _, tr_offset = pga.translation_action()
 
-    def entry(e, syms):
+    def entry(e: sp.Expr, syms: tuple[sp.Symbol, ...]) -> list[tuple[tuple[int, ...], tuple[int, int]]]:
         return [(tuple(int(x) for x in m), (int(sp.Rational(c).p), int(sp.Rational(c).q)))
                 for m, c in sp.Poly(e, *syms).terms()]
 
-    def matrix(m, syms):
+    def matrix(m: sp.Matrix, syms: tuple[sp.Symbol, ...]) -> list[list[list[tuple[tuple[int, ...], tuple[int, int]]]]]:
         return [[entry(m[i, j], syms) for j in range(m.cols)] for i in range(m.rows)]
 
     return {
@@ -51,7 +53,7 @@ def compute():
     }
 
 
-def render(tables):
+def render(tables: dict[str, Any]) -> str:
     """The text of :mod:`gasing.algebra._motor_tables` (deterministic)."""
     lines = [
         '"""Motor-action tables computed with galgebra by gasing.algebra.tables. Do not edit:',
@@ -69,11 +71,11 @@ def render(tables):
 
 
 @functools.cache
-def generic_terms():
+def generic_terms() -> dict[str, Any]:
     """The shipped tables with sympy coefficients, as ``sp.Poly(...).terms()`` gives them."""
     from . import _motor_tables as t
 
-    def entry(terms):
+    def entry(terms: Sequence[tuple[tuple[int, ...], tuple[int, int]]]) -> list[tuple[tuple[int, ...], sp.Rational]]:
         return [(monom, sp.Rational(p, q)) for monom, (p, q) in terms]
 
     return {
@@ -84,7 +86,8 @@ def generic_terms():
     }
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
+    """Rewrite the shipped tables, or with ``--check`` say whether they are stale (exit 1)."""
     argv = sys.argv[1:] if argv is None else argv
     text = render(compute())
     if "--check" in argv:

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from ..algebra import exterior
 
@@ -50,30 +50,32 @@ class LegSystem:
     name: str
     names: list[str]
     roles: list[str]  # "active", "passive" or "dummy", one per screw
-    screws: list[tuple]  # tuples of ring elements (Poly), or of exact numbers
+    screws: list[tuple[Any, ...]]  # tuples of ring elements (Poly), or of exact numbers
     auto_dummies: int = 0
     generating: bool = False
     leg: Leg | None = None  # the model's Leg for an anchored leg
 
     def indices(self, *roles: str) -> list[int]:
+        """Positions of the joints with one of the given roles."""
         return [i for i, r in enumerate(self.roles) if r in roles]
 
     @property
-    def passive(self):
+    def passive(self) -> list[tuple[Any, ...]]:
+        """The passive joints' screws."""
         return [self.screws[i] for i in self.indices("passive")]
 
     @property
-    def actuated(self):
+    def actuated(self) -> list[int]:
         """Positions of the active and dummy joints: the duals of Eq. (15)."""
         return self.indices("active", "dummy")
 
 
-def duals(screws: Sequence[Sequence], zero=0) -> list[tuple]:
+def duals(screws: Sequence[Sequence[Any]], zero: Any = 0) -> list[tuple[Any, ...]]:
     """The paper's duals ``D_k`` of every joint of a full leg (Eq. 13), as coordinate tuples."""
     return [exterior.joint_dual(screws, k, zero) for k in range(len(screws))]
 
 
-def joint_rates(screws: Sequence[Sequence], twist: Sequence) -> list:
+def joint_rates(screws: Sequence[Sequence[Any]], twist: Sequence[Any]) -> list[Any]:
     """Joint rates from a platform twist (Eq. 14): ``ω_k = (D_k · V_p) / (D_k · S_k)``."""
     ds = duals(screws)
     rates = []
