@@ -11,23 +11,33 @@ of another leg is moved by the whole pose.
 from __future__ import annotations
 
 import functools
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from typing import Any, TypeAlias
 
 import flint
 import sympy as sp
 
 from ..algebra import tables
-from ..algebra.ring import Poly
+from ..algebra.ring import Poly, TrigRing
 from ..errors import MechanismError
-from .model import LEG, Cross, Prismatic, Revolute, Rotate, Translate
+from .model import LEG, ChainElement, Cross, Joint, Leg, Mechanism, Prismatic, Revolute, Rotate, Translate, Vector
 
 __all__ = ["Motion", "Kinematics", "ElementaryScrew", "constant_angles"]
 
+#: A matrix of ring elements (or numbers), as rows.
+Matrix: TypeAlias = list[list[Any]]
+#: An entry of a shipped action matrix: ``[(exponents, coefficient)]`` over the generic symbols.
+Terms: TypeAlias = list[tuple[tuple[int, ...], Any]]
+#: A map from a platform-frame point or direction to its world coordinates.
+PointMap: TypeAlias = Callable[[Vector], tuple[Any, ...]]
 
-def _is_constant_trig(e):
+
+def _is_constant_trig(e: sp.Expr) -> bool:
+    """Whether ``e`` is cos or sin of a constant."""
     return isinstance(e, (sp.cos, sp.sin)) and not e.args[0].free_symbols
 
 
-def constant_angles(mechanism, values=None):
+def constant_angles(mechanism: Mechanism, values: Mapping[sp.Symbol, sp.Expr] | None = None) -> tuple[sp.Expr, ...]:
     """Constant angles α whose cos α, sin α stay symbolic (``cos(3/5)``, ``cos(pi/7)``).
 
     They become pairs of ring generators with cos² + sin² = 1 (DESIGN §7): exact, and
@@ -35,9 +45,9 @@ def constant_angles(mechanism, values=None):
     are not among them.
     """
     values = values or {}
-    found = []
+    found: list[sp.Expr] = []
 
-    def add(a):
+    def add(a: sp.Expr) -> None:
         if a not in found:
             found.append(a)
 
@@ -54,16 +64,16 @@ def constant_angles(mechanism, values=None):
 
 
 @functools.cache
-def _generic_terms():
+def _generic_terms() -> dict[str, Any]:
     """Poly term lists of the galgebra action matrices: shipped as data
     (:mod:`gasing.algebra.tables`, tested equal to what galgebra computes)."""
     return tables.generic_terms()
 
 
-_COMPILED: dict[tuple, object] = {}
+_COMPILED: dict[int, tuple[Terms, flint.fmpq_mpoly]] = {}
 
 
-def _compiled(terms, nvars):
+def _compiled(terms: Terms, nvars: int) -> flint.fmpq_mpoly:
     """The term list as one python-flint polynomial in ``nvars`` generic generators (cached)."""
     hit = _COMPILED.get(id(terms))
     if hit is None:
@@ -73,7 +83,7 @@ def _compiled(terms, nvars):
     return hit[1]
 
 
-def _instantiate(terms, values, one):
+def _instantiate(terms: Terms, values: Sequence[Any], one: Any) -> Any:
     """An entry of an action matrix at the given ring values (one composition in FLINT)."""
     ring = getattr(one, "R", None)
     if ring is not None and ring.ngens:
@@ -89,7 +99,7 @@ def _instantiate(terms, values, one):
     return out
 
 
-def _element_label(i, el):
+def _element_label(i: int, el: ChainElement) -> str:
     """``chain[3] (1S2)``: 1-based, like spec-file key paths, with the joint's name."""
     name = getattr(el, "name", "") or getattr(el, "variable", "")
     return f"chain[{i + 1}]" + (f" ({name})" if name else "")
@@ -100,31 +110,35 @@ class Motion:
 
     __slots__ = ("line", "rot", "trans")
 
-    def __init__(self, line, rot, trans):
+    def __init__(self, line: Matrix, rot: Matrix, trans: list[Any]) -> None:
         self.line, self.rot, self.trans = line, rot, trans
 
     @classmethod
-    def identity(cls, one):
+    def identity(cls, one: Any) -> Motion:
+        """The identity motion, with entries ``one`` and zero."""
         zero = 0 * one
         eye = lambda n: [[one if i == j else zero for j in range(n)] for i in range(n)]  # noqa: E731
         return cls(eye(6), eye(3), [zero, zero, zero])
 
-    def __matmul__(self, other):
+    def __matmul__(self, other: Motion) -> Motion:
         """``self @ other``: apply ``other`` first (the motor product ``Q_self Q_other``)."""
         return Motion(_matmul(self.line, other.line), _matmul(self.rot, other.rot),
                       [a + b for a, b in zip(_matvec(self.rot, other.trans), self.trans)])
 
-    def screw(self, s):
+    def screw(self, s: Sequence[Any]) -> tuple[Any, ...]:
+        """The screw ``s`` moved by this motion."""
         return tuple(_matvec(self.line, s))
 
-    def point(self, p):
+    def point(self, p: Sequence[Any]) -> tuple[Any, ...]:
+        """The point ``p`` moved by this motion."""
         return tuple(a + b for a, b in zip(_matvec(self.rot, p), self.trans))
 
-    def direction(self, d):
+    def direction(self, d: Sequence[Any]) -> tuple[Any, ...]:
+        """The direction ``d`` turned by this motion's rotation."""
         return tuple(_matvec(self.rot, d))
 
 
-def _matmul(a, b):
+def _matmul(a: Matrix, b: Matrix) -> Matrix:
     n, m, k = len(a), len(b), len(b[0])
     out = []
     for i in range(n):
@@ -140,7 +154,7 @@ def _matmul(a, b):
     return out
 
 
-def _matvec(a, v):
+def _matvec(a: Matrix, v: Sequence[Any]) -> list[Any]:
     out = []
     for row in a:
         total = 0 * row[0]
@@ -151,7 +165,7 @@ def _matvec(a, v):
     return out
 
 
-def _cross(u, v):
+def _cross(u: Sequence[Any], v: Sequence[Any]) -> tuple[Any, Any, Any]:
     return (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
 
 
@@ -160,10 +174,10 @@ class ElementaryScrew:
 
     __slots__ = ("name", "joint", "role", "screw")
 
-    def __init__(self, name, joint, role, screw):
+    def __init__(self, name: str, joint: str, role: str, screw: tuple[Any, ...]) -> None:
         self.name, self.joint, self.role, self.screw = name, joint, role, screw
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"ElementaryScrew({self.name!r}, {self.role})"
 
 
@@ -174,14 +188,15 @@ class Kinematics:
     parameters left out stay symbolic and must be generators of the ring.
     """
 
-    def __init__(self, mechanism, ring, values=None):
+    def __init__(self, mechanism: Mechanism, ring: TrigRing, values: Mapping[sp.Symbol, sp.Expr] | None = None) -> None:
         self.mechanism = mechanism
         self.ring = ring
         self.values = dict(values or {})
         self.one = ring.one
-        self._chain_motions = None
+        self._chain_motions: tuple[list[Motion], Motion] | None = None
 
-    def convert(self, expr, where):
+    def convert(self, expr: Any, where: str) -> Poly:
+        """An expression (parameters substituted) in the ring; ``where`` names it in errors."""
         expr = sp.sympify(expr)
         if self.values:
             expr = expr.xreplace(self.values)
@@ -190,21 +205,28 @@ class Kinematics:
         except ValueError as err:  # the ring knows nothing of mechanisms: say it as one
             raise MechanismError(str(err)) from None
 
-    def vector(self, v, where):
+    def vector(self, v: Iterable[Any] | None, where: str) -> tuple[Poly, ...]:
+        """The components of a vector in the ring (one the model requires: None is an error)."""
+        if v is None:
+            raise MechanismError(f"{where}: missing")
         return tuple(self.convert(c, where) for c in v)
 
     # -- elementary motions ------------------------------------------------------
-    def _unit_axis(self, axis, where):
-        axis = sp.Matrix([sp.sympify(a).xreplace(self.values) for a in axis])
-        norm2 = sp.simplify(axis.dot(axis))
+    def _unit_axis(self, axis: Iterable[Any] | None, where: str) -> tuple[Poly, ...]:
+        """The axis normalised (it must be numeric once the parameters are substituted)."""
+        if axis is None:
+            raise MechanismError(f"{where}: missing axis")
+        m = sp.Matrix([sp.sympify(a).xreplace(self.values) for a in axis])
+        norm2 = sp.simplify(m.dot(m))
         if norm2.free_symbols:
-            raise MechanismError(f"{where}: a rotation axis of the pose chain must be numeric, got {tuple(axis)}")
+            raise MechanismError(f"{where}: a rotation axis of the pose chain must be numeric, got {tuple(m)}")
         if norm2 == 0:
             raise MechanismError(f"{where}: zero rotation axis")
-        n = axis / sp.sqrt(norm2)
+        n = m / sp.sqrt(norm2)
         return self.vector(tuple(sp.radsimp(c) for c in n), where)
 
-    def rotation(self, axis, point, cos_sin, where):
+    def rotation(self, axis: Iterable[Any], point: Iterable[Any], cos_sin: tuple[Poly, Poly], where: str) -> Motion:
+        """The rotation about ``axis`` through ``point`` with the given cosine and sine."""
         g = _generic_terms()
         n = self._unit_axis(axis, where)
         c, s = cos_sin
@@ -218,13 +240,15 @@ class Kinematics:
             m = self.translation(p) @ m @ self.translation(tuple(-x for x in p))
         return m
 
-    def translation(self, vec):
+    def translation(self, vec: Sequence[Any]) -> Motion:
+        """The translation by ``vec`` (ring elements)."""
         g = _generic_terms()
         line = [[_instantiate(t, vec, self.one) for t in row] for row in g["tr_line"]]
         eye = Motion.identity(self.one)
         return Motion(line, eye.rot, list(vec))
 
-    def element_motion(self, i, el):
+    def element_motion(self, i: int, el: ChainElement) -> Motion:
+        """The motion of the ``i``-th element of the pose chain."""
         where = _element_label(i, el)
         if isinstance(el, Revolute):
             th = el.variable
@@ -250,7 +274,7 @@ class Kinematics:
             return self.rotation(el.axis, (0, 0, 0), cs, where)
         raise MechanismError(f"{where}: unknown element {el!r}")
 
-    def chain_motions(self):
+    def chain_motions(self) -> tuple[list[Motion], Motion]:
         """Prefix motions ``Q1 ... Q_{k-1}`` before each element, and the full pose."""
         if self._chain_motions is None:
             prefix = Motion.identity(self.one)
@@ -262,12 +286,12 @@ class Kinematics:
         return self._chain_motions
 
     @property
-    def platform(self):
+    def platform(self) -> Motion:
         """The platform pose ``Q = Q1 Q2 ... Qn``."""
         return self.chain_motions()[1]
 
     # -- joint screws ------------------------------------------------------------
-    def chain_screws(self):
+    def chain_screws(self) -> list[ElementaryScrew]:
         """Screws of the generating leg: each element's home axis moved by the motors before it."""
         prefixes, platform = self.chain_motions()
         out = []
@@ -288,7 +312,7 @@ class Kinematics:
             out += self.joint_screws(d, None, platform)
         return out
 
-    def free_screws(self):
+    def free_screws(self) -> list[tuple[Any, ...]]:
         """The twists of the free pose's coordinates: each free element's home axis moved by
         the elements before it (a rotation's line through the frame's origin, a translation's
         direction). Empty without free elements."""
@@ -303,19 +327,34 @@ class Kinematics:
             out.append(prefixes[i].screw(home))
         return out
 
-    def leg_screws(self, leg, platform_point=None, platform_direction=None):
+    def leg_screws(
+        self, leg: Leg, platform_point: PointMap | None = None, platform_direction: PointMap | None = None
+    ) -> list[ElementaryScrew]:
         """Screws of an anchored leg, in world coordinates."""
         return [s for j in leg.joints for s in self.joint_screws(j, leg, self.platform, platform_point, platform_direction)]
 
-    def leg_direction(self, leg, platform_point=None):
+    def leg_direction(self, leg: Leg, platform_point: PointMap | None = None) -> tuple[Any, ...]:
+        """The world direction from the leg's base anchor to its platform anchor."""
         base = self.vector(leg.base_anchor, f"leg {leg.name!r}.base_anchor")
+        if leg.platform_anchor is None:
+            raise MechanismError(f"leg {leg.name!r}.platform_anchor: missing")
         if platform_point is None:
             top = self.platform.point(self.vector(leg.platform_anchor, f"leg {leg.name!r}.platform_anchor"))
         else:
             top = platform_point(leg.platform_anchor)
         return tuple(a - b for a, b in zip(top, base))
 
-    def joint_screws(self, joint, leg, platform, platform_point=None, platform_direction=None):
+    def joint_screws(
+        self,
+        joint: Joint,
+        leg: Leg | None,
+        platform: Motion | None,
+        platform_point: PointMap | None = None,
+        platform_direction: PointMap | None = None,
+    ) -> list[ElementaryScrew]:
+        """The elementary screws of a joint in world coordinates (U: two, S: three); a
+        platform-frame joint moves with ``platform`` (or the maps given for its points and
+        directions)."""
         where = f"leg {leg.name!r} joint {joint.name!r}" if leg is not None else f"joint {joint.name!r}"
         zero = 0 * self.one
 
@@ -324,6 +363,7 @@ class Kinematics:
                 return self.vector(p, where)
             if platform_point is not None:
                 return platform_point(p)
+            assert platform is not None  # given unless both maps are
             return platform.point(self.vector(p, where))
 
         def to_world_direction(a):
@@ -337,6 +377,7 @@ class Kinematics:
                 return self.vector(a, where)
             if platform_direction is not None:
                 return platform_direction(a)
+            assert platform is not None  # given unless both maps are
             return platform.direction(self.vector(a, where))
 
         def revolute(axis, p):
@@ -352,7 +393,7 @@ class Kinematics:
         if joint.kind == "U":
             return [
                 ElementaryScrew(f"{joint.name}.{k + 1}", joint.name, joint.role, revolute(a, p))
-                for k, a in enumerate(joint.axes)
+                for k, a in enumerate(joint.axes or ())
             ]
         # S: three revolutes through the centre along the base axes
         axes = ((1, 0, 0), (0, 1, 0), (0, 0, 1))
