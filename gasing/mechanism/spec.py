@@ -42,8 +42,10 @@ import keyword
 import math
 import re
 import tomllib
+from collections.abc import Callable, Collection, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any, TypeVar
 
 import sympy as sp
 
@@ -53,6 +55,9 @@ from . import expr
 from .model import (
     LEG,
     SUBSPACES,
+    Axis,
+    ChainElement,
+    Closure,
     Cross,
     Distance,
     Joint,
@@ -64,10 +69,13 @@ from .model import (
     Rotate,
     Translate,
     Variable,
+    Vector,
     symbol,
 )
 
 __all__ = ["Spec", "parse_spec", "read_spec", "NAME_PATTERN", "MAX_SPEC_BYTES"]
+
+T = TypeVar("T")
 
 #: Largest spec file read (bytes): a spec is a few kilobytes.
 MAX_SPEC_BYTES = 1 << 20
@@ -119,29 +127,31 @@ class Spec:
 
     mechanism: Mechanism
     source: str
-    legs: dict = field(default_factory=dict)
+    legs: dict[str, str] = field(default_factory=dict)
 
-    def explain(self, error):
+    def explain(self, error: BaseException) -> str:
         """A one-line message for an engine error about this mechanism, naming the file
         and, for a degenerate leg, where that leg is written."""
-        where = self.legs.get(getattr(error, "leg", None)) if isinstance(error, DegenerateLegError) else None
+        where = self.legs.get(error.leg) if isinstance(error, DegenerateLegError) else None
         return f"{self.source}: {where}: {error}" if where else f"{self.source}: {error}"
 
 
 class _Reader:
     """Walks the TOML document, keeping the file name for messages."""
 
-    def __init__(self, source):
+    def __init__(self, source: str) -> None:
         self.source = source
-        self.names = {}  # expression names: parameter and variable symbols
+        self.names: dict[str, sp.Symbol] = {}  # expression names: parameter and variable symbols
 
-    def error(self, path, message):
+    def error(self, path: str, message: str) -> SpecError:
+        """The error at a key path (file name, path and message shortened and printable)."""
         source, path = printable(shorten(self.source)), printable(shorten(path))
         message = printable(shorten(message, 3 * MAX_ARGUMENT))
         return SpecError(f"{source}: {path}: {message}" if path else f"{source}: {message}")
 
     # -- shapes ------------------------------------------------------------------
-    def table(self, raw, path, allowed, required=()):
+    def table(self, raw: Any, path: str, allowed: Collection[str], required: Iterable[str] = ()) -> dict[str, Any]:
+        """A TOML table with only ``allowed`` keys and all ``required`` ones."""
         if not isinstance(raw, dict):
             raise self.error(path, f"expected a table, got {_describe(raw)}")
         for key in raw:
@@ -152,24 +162,28 @@ class _Reader:
                 raise self.error(path, f"missing key {key!r}")
         return raw
 
-    def array(self, raw, path):
+    def array(self, raw: Any, path: str) -> list[Any]:
+        """A TOML array (of tables)."""
         if not isinstance(raw, list):
             raise self.error(path, f"expected an array of tables, got {_describe(raw)}")
         return raw
 
-    def text(self, raw, path, choices=None):
+    def text(self, raw: Any, path: str, choices: Sequence[str] | None = None) -> str:
+        """A string, one of ``choices`` when given."""
         if not isinstance(raw, str):
             raise self.error(path, f"expected a string, got {_describe(raw)}")
         if choices is not None and raw not in choices:
             raise self.error(path, f"expected one of {', '.join(choices)}, got {_short(raw)}")
         return raw
 
-    def boolean(self, raw, path):
+    def boolean(self, raw: Any, path: str) -> bool:
+        """true or false."""
         if not isinstance(raw, bool):
             raise self.error(path, f"expected true or false, got {_describe(raw)}")
         return raw
 
-    def identifier(self, raw, path):
+    def identifier(self, raw: Any, path: str) -> str:
+        """A parameter or variable name: a letter then letters, digits or _, not reserved."""
         name = self.text(raw, path)
         if not NAME_PATTERN.match(name):
             raise self.error(path, f"{_short(name)} is not a name (a letter, then letters, digits or _)")
@@ -180,7 +194,7 @@ class _Reader:
         return name
 
     # -- values ------------------------------------------------------------------
-    def value(self, raw, path, names=None):
+    def value(self, raw: Any, path: str, names: Mapping[str, sp.Symbol] | None = None) -> sp.Expr:
         """A number or an expression string -> sympy expression."""
         if isinstance(raw, bool):
             raise self.error(path, f"expected a number or an expression, got {_describe(raw)}")
@@ -197,14 +211,16 @@ class _Reader:
                 raise self.error(path, str(e)) from None
         raise self.error(path, f"expected a number or an expression, got {_describe(raw)}")
 
-    def vector(self, raw, path):
+    def vector(self, raw: Any, path: str) -> Vector:
+        """Three numbers or expressions."""
         if not isinstance(raw, list):
             raise self.error(path, f"expected 3 numbers or expressions, got {_describe(raw)}")
         if len(raw) != 3:
             raise self.error(path, f"expected 3 numbers or expressions, got {len(raw)}")
         return tuple(self.value(c, f"{path}[{i + 1}]") for i, c in enumerate(raw))
 
-    def axis(self, raw, path):
+    def axis(self, raw: Any, path: str) -> Axis:
+        """An axis: 3 values, ``"LEG"`` or ``{cross = [a, b]}``."""
         if raw == "LEG":
             return LEG
         if isinstance(raw, dict):
@@ -217,7 +233,7 @@ class _Reader:
             raise self.error(path, f'expected 3 numbers or expressions, "LEG" or {{cross = [a, b]}}, got {_short(raw)}')
         return self.vector(raw, path)
 
-    def build(self, path, constructor, *args, **kwargs):
+    def build(self, path: str, constructor: Callable[..., T], *args: Any, **kwargs: Any) -> T:
         """Call a model constructor, reporting its MechanismError at ``path``."""
         try:
             return constructor(*args, **kwargs)
@@ -225,7 +241,8 @@ class _Reader:
             raise self.error(path, str(e)) from None
 
     # -- the document --------------------------------------------------------------
-    def document(self, doc, default_name):
+    def document(self, doc: dict[str, Any], default_name: str) -> tuple[Mechanism, dict[str, str]]:
+        """The mechanism of a whole document, and leg name -> key path."""
         self.table(doc, "", _TOP_KEYS)
         parameters = self.parameters(doc.get("parameters", {}))
         chain_raw = self.array(doc.get("chain", []), "chain")
@@ -284,26 +301,34 @@ class _Reader:
         )
         return mechanism, where
 
-    def unique_joint_names(self, chain_raw, chain, dummies, chain_leg, legs):
+    def unique_joint_names(
+        self,
+        chain_raw: list[Any],
+        chain: Sequence[ChainElement],
+        dummies: Sequence[Joint],
+        chain_leg: str,
+        legs: Sequence[Leg],
+    ) -> None:
         """Joint names are unique across the mechanism: a repeated one names both places."""
-        seen = {}
+        seen: dict[str, tuple[str, str]] = {}
         motions = [i for i, el in enumerate(chain_raw) if el.get("kind") in ("R", "P")]
         places = [(el.name or el.variable.name, f"chain[{i + 1}]", chain_leg) for i, el in zip(motions, (
             el for el in chain if isinstance(el, (Revolute, Prismatic))))]
         places += [(d.name, f"chain_dummies[{i + 1}].name", chain_leg) for i, d in enumerate(dummies)]
         for k, leg in enumerate(legs):
             places += [(j.name, f"legs[{k + 1}].joints[{i + 1}].name", leg.name) for i, j in enumerate(leg.joints)]
-        for name, path, leg in places:
+        for name, path, leg_name in places:
             if name in seen:
                 first, first_leg = seen[name]
                 raise self.error(
                     path,
-                    f"joint name {_short(name)} of leg {_short(leg)} is already used by {first} (leg "
+                    f"joint name {_short(name)} of leg {_short(leg_name)} is already used by {first} (leg "
                     f"{_short(first_leg)}); joint names must be unique across the mechanism",
                 )
-            seen[name] = (path, leg)
+            seen[name] = (path, leg_name)
 
-    def parameters(self, raw):
+    def parameters(self, raw: Any) -> dict[sp.Symbol, sp.Expr]:
+        """The ``[parameters]`` table: symbol -> default value (real constants)."""
         if not isinstance(raw, dict):
             raise self.error("parameters", f"expected a table name = default, got {_describe(raw)}")
         out = {}
@@ -319,8 +344,9 @@ class _Reader:
             self.names[name] = sym
         return out
 
-    def chain_variables(self, chain_raw):
-        found = {}
+    def chain_variables(self, chain_raw: list[Any]) -> dict[str, str]:
+        """The chain's variable names -> their key paths (each used once)."""
+        found: dict[str, str] = {}
         for i, el in enumerate(chain_raw):
             path = f"chain[{i + 1}]"
             if isinstance(el, dict) and el.get("kind") in ("R", "P", "translate", "rotate") and "variable" in el:
@@ -330,7 +356,8 @@ class _Reader:
                 found[name] = f"{path}.variable"
         return found
 
-    def extra_variables(self, raw, chain_variables):
+    def extra_variables(self, raw: Any, chain_variables: Mapping[str, str]) -> list[tuple[Variable, str]]:
+        """The ``[extra_variables]`` table: (variable, key path) pairs."""
         if not isinstance(raw, dict):
             raise self.error("extra_variables", f"expected a table name = \"angle\" | \"length\", got {_describe(raw)}")
         out = []
@@ -343,7 +370,8 @@ class _Reader:
             out.append((Variable(symbol(name), kind), path))
         return out
 
-    def chain_element(self, raw, path):
+    def chain_element(self, raw: Any, path: str) -> ChainElement:
+        """One element of the pose chain (R, P, translate, rotate; constant or free)."""
         if not isinstance(raw, dict):
             raise self.error(path, f"expected a table, got {_describe(raw)}")
         if "kind" not in raw:
@@ -388,7 +416,8 @@ class _Reader:
             path, Rotate, self.vector(raw["axis"], _join(path, "axis")), self.value(raw["angle"], _join(path, "angle"))
         )
 
-    def joint(self, raw, path, dummy=False):
+    def joint(self, raw: Any, path: str, dummy: bool = False) -> Joint:
+        """A joint of an anchored leg (or a dummy of the generating leg)."""
         if not isinstance(raw, dict):
             raise self.error(path, f"expected a table, got {_describe(raw)}")
         if "kind" not in raw:
@@ -398,7 +427,7 @@ class _Reader:
         self.table(raw, path, _JOINT_KEYS[kind], required[kind])
         roles = ("dummy",) if dummy else ("active", "passive", "dummy")
         role = self.text(raw.get("role", "dummy" if dummy else "passive"), _join(path, "role"), roles)
-        kwargs = {}
+        kwargs: dict[str, Any] = {}
         if "point" in raw:
             kwargs["point"] = self.vector(raw["point"], _join(path, "point"))
         if "axis" in raw:
@@ -418,22 +447,24 @@ class _Reader:
             **kwargs,
         )
 
-    def leg(self, raw, path):
+    def leg(self, raw: Any, path: str) -> Leg:
+        """An anchored leg."""
         self.table(raw, path, _LEG_KEYS, ("name", "joints"))
         name = raw["name"]
         if isinstance(name, int) and not isinstance(name, bool):
             name = str(name)
         name = self.text(name, _join(path, "name"))
-        joints = self.array(raw["joints"], _join(path, "joints"))
-        if not joints:
+        raw_joints = self.array(raw["joints"], _join(path, "joints"))
+        if not raw_joints:
             raise self.error(_join(path, "joints"), "a leg needs at least one joint")
-        joints = tuple(self.joint(j, f"{path}.joints[{i + 1}]") for i, j in enumerate(joints))
+        joints = tuple(self.joint(j, f"{path}.joints[{i + 1}]") for i, j in enumerate(raw_joints))
         anchors = {
             key: self.vector(raw[key], _join(path, key)) for key in ("base_anchor", "platform_anchor") if key in raw
         }
         return self.build(path, Leg, name, joints, **anchors)
 
-    def closure(self, raw, path):
+    def closure(self, raw: Any, path: str) -> Closure:
+        """A loop closure: an expression, a plane or a distance."""
         if not isinstance(raw, dict):
             raise self.error(path, f"expected a table, got {_describe(raw)}")
         if "expression" in raw:
@@ -441,14 +472,7 @@ class _Reader:
             return (self.text(raw["label"], _join(path, "label")), self.value(raw["expression"], _join(path, "expression")))
         if "normal" in raw:
             self.table(raw, path, _PLANE_KEYS, _PLANE_KEYS)
-            return self.build(
-                path,
-                Plane,
-                self.text(raw["label"], _join(path, "label")),
-                self.vector(raw["base_point"], _join(path, "base_point")),
-                self.vector(raw["platform_point"], _join(path, "platform_point")),
-                self.vector(raw["normal"], _join(path, "normal")),
-            )
+            return self.build(path, Plane, *self.closure_points(raw, path), self.vector(raw["normal"], _join(path, "normal")))
         if "length" not in raw and not any(k in raw for k in _DISTANCE_KEYS[1:3]):
             raise self.error(
                 path,
@@ -456,26 +480,29 @@ class _Reader:
                 "platform_point, length) or a plane (label, base_point, platform_point, normal)",
             )
         self.table(raw, path, _DISTANCE_KEYS, _DISTANCE_KEYS)
-        return self.build(
-            path,
-            Distance,
+        return self.build(path, Distance, *self.closure_points(raw, path), self.value(raw["length"], _join(path, "length")))
+
+    def closure_points(self, raw: dict[str, Any], path: str) -> tuple[str, Vector, Vector]:
+        """The label, base point and platform point that a distance and a plane closure share."""
+        return (
             self.text(raw["label"], _join(path, "label")),
             self.vector(raw["base_point"], _join(path, "base_point")),
             self.vector(raw["platform_point"], _join(path, "platform_point")),
-            self.value(raw["length"], _join(path, "length")),
         )
 
 
-def _short(value):
+def _short(value: Any) -> str:
     """A value as it is quoted in a message: its repr, cut to MAX_ARGUMENT characters."""
     return shorten(repr(value))
 
 
-def _join(path, key):
+def _join(path: str, key: str) -> str:
+    """The key path of ``key`` inside ``path``."""
     return f"{path}.{key}" if path else key
 
 
-def _describe(raw):
+def _describe(raw: Any) -> str:
+    """What a TOML value is, as a message says it (``the number 3``, ``a table``)."""
     if isinstance(raw, bool):
         return "true" if raw else "false"
     if isinstance(raw, (int, float)):
