@@ -183,6 +183,6 @@ def _toml(value):
 def test_a_key_without_a_schema_entry_is_an_error(monkeypatch):
     from gasing.mechanism import spec
 
-    monkeypatch.setattr(spec, "_LEG_KEYS", spec._LEG_KEYS + ("colour",))
+    monkeypatch.setattr(spec, "LEG_KEYS", spec.LEG_KEYS + ("colour",))
     with pytest.raises(KeyError, match=r"legs\[\]\.colour has no schema entry"):
         schema_module.schema()

@@ -1,7 +1,7 @@
 """A JSON Schema of the spec format, generated from the reader's own key tables.
 
-The keys come from :mod:`gasing.mechanism.spec` (``_TOP_KEYS``, ``_CHAIN_KEYS``,
-``_JOINT_KEYS``, ``_LEG_KEYS`` and the closure tables); this module says only what each
+The keys come from :mod:`gasing.mechanism.spec` (``TOP_KEYS``, ``CHAIN_KEYS``,
+``JOINT_KEYS``, ``LEG_KEYS`` and the closure tables); this module says only what each
 key holds (:data:`VALUES`) and which keys a table cannot do without (:data:`REQUIRED`).
 A key the reader accepts that has no entry in :data:`VALUES` is an error here, so the
 schema cannot silently fall behind the reader. ``gasing/spec.schema.json`` is the
@@ -25,7 +25,9 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from collections.abc import Iterable
 from pathlib import Path
+from typing import Any
 
 from . import expr, spec
 from .model import SUBSPACES
@@ -43,13 +45,14 @@ _VECTOR = {"$ref": "#/definitions/vector"}
 _AXIS = {"$ref": "#/definitions/axis"}
 
 
-def _text(description):
+def _text(description: str) -> dict[str, Any]:
+    """The schema of a string key with its documentation."""
     return {"type": "string", "description": description}
 
 
 #: What each key holds: ``{table: {key: schema fragment}}``; a fragment's description is
 #: the key's documentation in the reference (docs/ and editors' hover text).
-VALUES = {
+VALUES: dict[str, dict[str, dict[str, Any]]] = {
     "top": {
         "name": _text("The mechanism's name (default: the file's stem)."),
         "description": _text("One line describing the mechanism."),
@@ -149,24 +152,24 @@ VALUES = {
 }
 
 #: Keys a table cannot do without (the reader reports "missing key" otherwise).
-REQUIRED = {
+REQUIRED: dict[str, Any] = {
     "chain": {"R": ("kind", "variable"), "P": ("kind", "variable"), "translate": ("kind", "vector"),
               "rotate": ("kind", "axis", "angle")},
     "joint": {"R": ("kind", "name", "point", "axis"), "P": ("kind", "name", "axis"),
               "U": ("kind", "name", "point", "axes"), "S": ("kind", "name", "point")},
     "leg": ("name", "joints"),
-    "closure": {"expression": spec._EXPRESSION_KEYS, "distance": spec._DISTANCE_KEYS, "plane": spec._PLANE_KEYS},
+    "closure": {"expression": spec.EXPRESSION_KEYS, "distance": spec.DISTANCE_KEYS, "plane": spec.PLANE_KEYS},
 }
 
 
-def _chain_forms():
+def _chain_forms() -> dict[tuple[str, str | None], tuple[str, ...]]:
     """``{(kind, form): keys}`` of the pose chain's elements: one form per kind, or, where
-    the reader has them (``_CONSTANT_CHAIN_KEYS`` / ``_FREE_CHAIN_KEYS``), a constant and a
+    the reader has them (``CONSTANT_CHAIN_KEYS`` / ``FREE_CHAIN_KEYS``), a constant and a
     free form of translate and rotate, every key of a form required."""
-    constant = getattr(spec, "_CONSTANT_CHAIN_KEYS", {})
-    free = getattr(spec, "_FREE_CHAIN_KEYS", {})
-    out = {}
-    for kind, keys in spec._CHAIN_KEYS.items():
+    constant = spec.CONSTANT_CHAIN_KEYS
+    free = spec.FREE_CHAIN_KEYS
+    out: dict[tuple[str, str | None], tuple[str, ...]] = {}
+    for kind, keys in spec.CHAIN_KEYS.items():
         if kind in constant and kind in free:
             out[(kind, "constant")] = constant[kind]
             out[(kind, "free")] = free[kind]
@@ -175,14 +178,14 @@ def _chain_forms():
     return out
 
 
-def required_keys(table, variant=None):
+def required_keys(table: str, variant: str | None = None) -> tuple[str, ...]:
     """The keys the reader requires in a table of :func:`key_tables`."""
     if table == "top":
         return ("chain",)
     if table == "leg":
         return REQUIRED["leg"]
     if table == "chain":
-        kind, _, form = variant.partition(" ")
+        kind, _, form = (variant or "").partition(" ")
         forms = _chain_forms()
         if (kind, "constant") in forms:
             return forms[(kind, form or "constant")]
@@ -190,23 +193,24 @@ def required_keys(table, variant=None):
     return REQUIRED[table][variant]
 
 
-def key_tables():
+def key_tables() -> dict[tuple[str, str | None], tuple[str, ...]]:
     """The reader's key tables: ``{(table, variant): keys}`` with variant None where a
     table has one form (a chain element's variant is its kind, and ``"<kind> free"`` for
     the free form of translate and rotate)."""
-    tables = {("top", None): spec._TOP_KEYS, ("leg", None): spec._LEG_KEYS}
+    tables: dict[tuple[str, str | None], tuple[str, ...]] = {("top", None): spec.TOP_KEYS, ("leg", None): spec.LEG_KEYS}
     tables |= {("chain", kind if form != "free" else f"{kind} free"): keys
                for (kind, form), keys in _chain_forms().items()}
-    tables |= {("joint", k): keys for k, keys in spec._JOINT_KEYS.items()}
+    tables |= {("joint", k): keys for k, keys in spec.JOINT_KEYS.items()}
     tables |= {
-        ("closure", "expression"): spec._EXPRESSION_KEYS,
-        ("closure", "distance"): spec._DISTANCE_KEYS,
-        ("closure", "plane"): spec._PLANE_KEYS,
+        ("closure", "expression"): spec.EXPRESSION_KEYS,
+        ("closure", "distance"): spec.DISTANCE_KEYS,
+        ("closure", "plane"): spec.PLANE_KEYS,
     }
     return tables
 
 
-def _properties(table, keys, where):
+def _properties(table: str, keys: Iterable[str], where: str) -> dict[str, dict[str, Any]]:
+    """The schema fragments of a table's keys (every key must have one in :data:`VALUES`)."""
     out = {}
     for key in keys:
         if key not in VALUES[table]:
@@ -218,7 +222,15 @@ def _properties(table, keys, where):
     return out
 
 
-def _variant(table, kind, keys, required, extra=None, title=None):
+def _variant(
+    table: str,
+    kind: str,
+    keys: Iterable[str],
+    required: Iterable[str],
+    extra: dict[str, dict[str, Any]] | None = None,
+    title: str | None = None,
+) -> dict[str, Any]:
+    """The schema of one form of a table (a chain element's kind, a joint's kind, a closure's form)."""
     props = _properties(table, keys, f"{table}[{kind}]")
     if "kind" in props:
         props["kind"] = {**props["kind"], "const": kind}
@@ -234,28 +246,28 @@ def _variant(table, kind, keys, required, extra=None, title=None):
     }
 
 
-def schema():
+def schema() -> dict[str, Any]:
     """The JSON Schema (draft-07, which taplo reads) of a spec file, as a dict."""
-    top = _properties("top", spec._TOP_KEYS, "top")
+    top = _properties("top", spec.TOP_KEYS, "top")
     chain = [
         _variant("chain", kind, keys, required_keys("chain", kind if form != "free" else f"{kind} free"),
                  title=f"chain {kind}" + (f" ({form})" if form else ""))
         for (kind, form), keys in _chain_forms().items()
     ]
-    joints = [_variant("joint", k, keys, REQUIRED["joint"][k]) for k, keys in spec._JOINT_KEYS.items()]
+    joints = [_variant("joint", k, keys, REQUIRED["joint"][k]) for k, keys in spec.JOINT_KEYS.items()]
     dummies = [
         _variant("joint", k, keys, REQUIRED["joint"][k], {"role": {"enum": ["dummy"], "default": "dummy"}})
-        for k, keys in spec._JOINT_KEYS.items()
+        for k, keys in spec.JOINT_KEYS.items()
     ]
     closures = [
         _variant("closure", v, keys, REQUIRED["closure"][v])
-        for v, keys in (("expression", spec._EXPRESSION_KEYS), ("distance", spec._DISTANCE_KEYS),
-                        ("plane", spec._PLANE_KEYS))
+        for v, keys in (("expression", spec.EXPRESSION_KEYS), ("distance", spec.DISTANCE_KEYS),
+                        ("plane", spec.PLANE_KEYS))
     ]
     leg = {
         "title": "leg",
         "type": "object",
-        "properties": _properties("leg", spec._LEG_KEYS, "legs[]"),
+        "properties": _properties("leg", spec.LEG_KEYS, "legs[]"),
         "required": list(REQUIRED["leg"]),
         "additionalProperties": False,
     }
@@ -300,12 +312,13 @@ def schema():
     }
 
 
-def schema_text():
+def schema_text() -> str:
     """The schema as the shipped file's text (sorted keys nowhere: the reader's order)."""
     return json.dumps(schema(), indent=2, ensure_ascii=False) + "\n"
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
+    """Print the schema, or with ``--write`` rewrite the shipped file."""
     parser = argparse.ArgumentParser(prog="python -m gasing.mechanism.schema", description=__doc__.split("\n\n")[0])
     parser.add_argument("--write", action="store_true", help=f"rewrite {SCHEMA_PATH.name} in the package")
     args = parser.parse_args(argv)

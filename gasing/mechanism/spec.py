@@ -85,11 +85,13 @@ NAME_PATTERN = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 #: Prefixes gasing's polynomial ring uses for its generators.
 _GENERATOR_PREFIXES = ("cos_", "sin_", "sqrt_")
 
-_TOP_KEYS = (
+#: The keys each table of a spec file may hold (top level, chain elements, joints, legs,
+#: closures), in the reader's order; :mod:`gasing.mechanism.schema` is generated from them.
+TOP_KEYS = (
     "name", "description", "subspace", "center", "redundant_actuation", "chain_leg", "parameters", "chain",
     "chain_dummies", "legs", "closures", "extra_variables",
 )
-_CHAIN_KEYS = {
+CHAIN_KEYS = {
     "R": ("kind", "name", "variable", "axis", "point", "role"),
     "P": ("kind", "name", "variable", "axis", "role"),
     # constant: vector / angle; free (a coordinate of a free pose): axis and variable
@@ -98,18 +100,18 @@ _CHAIN_KEYS = {
 }
 #: The two forms of translate / rotate: a constant motion (a rigid link) or a free one
 #: (a coordinate of a free platform pose, moving the platform without being a joint).
-_CONSTANT_CHAIN_KEYS = {"translate": ("kind", "vector"), "rotate": ("kind", "axis", "angle")}
-_FREE_CHAIN_KEYS = {"translate": ("kind", "axis", "variable"), "rotate": ("kind", "axis", "variable")}
-_JOINT_KEYS = {
+CONSTANT_CHAIN_KEYS = {"translate": ("kind", "vector"), "rotate": ("kind", "axis", "angle")}
+FREE_CHAIN_KEYS = {"translate": ("kind", "axis", "variable"), "rotate": ("kind", "axis", "variable")}
+JOINT_KEYS = {
     "R": ("kind", "name", "role", "frame", "point", "axis"),
     "P": ("kind", "name", "role", "frame", "axis"),
     "U": ("kind", "name", "role", "frame", "point", "axes"),
     "S": ("kind", "name", "role", "frame", "point"),
 }
-_LEG_KEYS = ("name", "joints", "base_anchor", "platform_anchor")
-_DISTANCE_KEYS = ("label", "base_point", "platform_point", "length")
-_PLANE_KEYS = ("label", "base_point", "platform_point", "normal")
-_EXPRESSION_KEYS = ("label", "expression")
+LEG_KEYS = ("name", "joints", "base_anchor", "platform_anchor")
+DISTANCE_KEYS = ("label", "base_point", "platform_point", "length")
+PLANE_KEYS = ("label", "base_point", "platform_point", "normal")
+EXPRESSION_KEYS = ("label", "expression")
 
 
 @dataclass(frozen=True)
@@ -243,7 +245,7 @@ class _Reader:
     # -- the document --------------------------------------------------------------
     def document(self, doc: dict[str, Any], default_name: str) -> tuple[Mechanism, dict[str, str]]:
         """The mechanism of a whole document, and leg name -> key path."""
-        self.table(doc, "", _TOP_KEYS)
+        self.table(doc, "", TOP_KEYS)
         parameters = self.parameters(doc.get("parameters", {}))
         chain_raw = self.array(doc.get("chain", []), "chain")
         if not chain_raw:
@@ -375,10 +377,10 @@ class _Reader:
         if not isinstance(raw, dict):
             raise self.error(path, f"expected a table, got {_describe(raw)}")
         if "kind" not in raw:
-            raise self.error(path, f"missing key 'kind' (one of {', '.join(_CHAIN_KEYS)})")
-        kind = self.text(raw["kind"], _join(path, "kind"), tuple(_CHAIN_KEYS))
+            raise self.error(path, f"missing key 'kind' (one of {', '.join(CHAIN_KEYS)})")
+        kind = self.text(raw["kind"], _join(path, "kind"), tuple(CHAIN_KEYS))
         if kind == "R":
-            self.table(raw, path, _CHAIN_KEYS[kind], ("variable",))
+            self.table(raw, path, CHAIN_KEYS[kind], ("variable",))
             return self.build(
                 path,
                 Revolute,
@@ -389,7 +391,7 @@ class _Reader:
                 name=self.text(raw.get("name", ""), _join(path, "name")),
             )
         if kind == "P":
-            self.table(raw, path, _CHAIN_KEYS[kind], ("variable",))
+            self.table(raw, path, CHAIN_KEYS[kind], ("variable",))
             return self.build(
                 path,
                 Prismatic,
@@ -400,18 +402,18 @@ class _Reader:
             )
         if kind == "translate":
             if "variable" in raw:  # free: a coordinate of the platform pose
-                self.table(raw, path, _FREE_CHAIN_KEYS[kind], _FREE_CHAIN_KEYS[kind][1:])
+                self.table(raw, path, FREE_CHAIN_KEYS[kind], FREE_CHAIN_KEYS[kind][1:])
                 return self.build(
                     path, Translate, axis=self.vector(raw["axis"], _join(path, "axis")), variable=self.names[raw["variable"]]
                 )
-            self.table(raw, path, _CONSTANT_CHAIN_KEYS[kind], _CONSTANT_CHAIN_KEYS[kind][1:])
+            self.table(raw, path, CONSTANT_CHAIN_KEYS[kind], CONSTANT_CHAIN_KEYS[kind][1:])
             return self.build(path, Translate, self.vector(raw["vector"], _join(path, "vector")))
         if "variable" in raw:
-            self.table(raw, path, _FREE_CHAIN_KEYS[kind], _FREE_CHAIN_KEYS[kind][1:])
+            self.table(raw, path, FREE_CHAIN_KEYS[kind], FREE_CHAIN_KEYS[kind][1:])
             return self.build(
                 path, Rotate, self.vector(raw["axis"], _join(path, "axis")), variable=self.names[raw["variable"]]
             )
-        self.table(raw, path, _CONSTANT_CHAIN_KEYS[kind], _CONSTANT_CHAIN_KEYS[kind][1:])
+        self.table(raw, path, CONSTANT_CHAIN_KEYS[kind], CONSTANT_CHAIN_KEYS[kind][1:])
         return self.build(
             path, Rotate, self.vector(raw["axis"], _join(path, "axis")), self.value(raw["angle"], _join(path, "angle"))
         )
@@ -422,9 +424,9 @@ class _Reader:
             raise self.error(path, f"expected a table, got {_describe(raw)}")
         if "kind" not in raw:
             raise self.error(path, "missing key 'kind' (one of R, P, U, S)")
-        kind = self.text(raw["kind"], _join(path, "kind"), tuple(_JOINT_KEYS))
+        kind = self.text(raw["kind"], _join(path, "kind"), tuple(JOINT_KEYS))
         required = {"R": ("name", "point", "axis"), "P": ("name", "axis"), "U": ("name", "point", "axes"), "S": ("name", "point")}
-        self.table(raw, path, _JOINT_KEYS[kind], required[kind])
+        self.table(raw, path, JOINT_KEYS[kind], required[kind])
         roles = ("dummy",) if dummy else ("active", "passive", "dummy")
         role = self.text(raw.get("role", "dummy" if dummy else "passive"), _join(path, "role"), roles)
         kwargs: dict[str, Any] = {}
@@ -449,7 +451,7 @@ class _Reader:
 
     def leg(self, raw: Any, path: str) -> Leg:
         """An anchored leg."""
-        self.table(raw, path, _LEG_KEYS, ("name", "joints"))
+        self.table(raw, path, LEG_KEYS, ("name", "joints"))
         name = raw["name"]
         if isinstance(name, int) and not isinstance(name, bool):
             name = str(name)
@@ -468,18 +470,18 @@ class _Reader:
         if not isinstance(raw, dict):
             raise self.error(path, f"expected a table, got {_describe(raw)}")
         if "expression" in raw:
-            self.table(raw, path, _EXPRESSION_KEYS, _EXPRESSION_KEYS)
+            self.table(raw, path, EXPRESSION_KEYS, EXPRESSION_KEYS)
             return (self.text(raw["label"], _join(path, "label")), self.value(raw["expression"], _join(path, "expression")))
         if "normal" in raw:
-            self.table(raw, path, _PLANE_KEYS, _PLANE_KEYS)
+            self.table(raw, path, PLANE_KEYS, PLANE_KEYS)
             return self.build(path, Plane, *self.closure_points(raw, path), self.vector(raw["normal"], _join(path, "normal")))
-        if "length" not in raw and not any(k in raw for k in _DISTANCE_KEYS[1:3]):
+        if "length" not in raw and not any(k in raw for k in DISTANCE_KEYS[1:3]):
             raise self.error(
                 path,
                 "a closure is an expression (label, expression), a distance (label, base_point, "
                 "platform_point, length) or a plane (label, base_point, platform_point, normal)",
             )
-        self.table(raw, path, _DISTANCE_KEYS, _DISTANCE_KEYS)
+        self.table(raw, path, DISTANCE_KEYS, DISTANCE_KEYS)
         return self.build(path, Distance, *self.closure_points(raw, path), self.value(raw["length"], _join(path, "length")))
 
     def closure_points(self, raw: dict[str, Any], path: str) -> tuple[str, Vector, Vector]:
