@@ -164,7 +164,7 @@ def joint_dual(screws: Matrix, k: int, zero: Any = 0) -> tuple[Any, ...]:
 PLANAR_COORDINATES = (2, 3, 4)
 
 
-def embed_planar(v: Sequence[Any], zero: Any = 0) -> tuple[Any, ...]:
+def embed_planar(v: Iterable[Any], zero: Any = 0) -> tuple[Any, ...]:
     """A planar twist-space vector (ω_z; v_x, v_y) as 6 coordinates (0, 0, ω_z, v_x, v_y, 0)."""
     out = [zero] * 6
     for x, i in zip(v, PLANAR_COORDINATES):
@@ -172,12 +172,12 @@ def embed_planar(v: Sequence[Any], zero: Any = 0) -> tuple[Any, ...]:
     return tuple(out)
 
 
-def embed(v: Sequence[Any], n: int, zero: Any = 0) -> tuple[Any, ...]:
+def embed(v: Iterable[Any], n: int, zero: Any = 0) -> tuple[Any, ...]:
     """A twist-space vector of dimension ``n`` (6, or 3 for planar) as its 6 coordinates."""
     return tuple(v) if n == 6 else embed_planar(v, zero)
 
 
-def dot(u: Sequence[Any], v: Sequence[Any], zero: Any = 0) -> Any:
+def dot(u: Iterable[Any], v: Iterable[Any], zero: Any = 0) -> Any:
     """Euclidean inner product of two coordinate vectors."""
     total = zero
     for a, b in zip(u, v):

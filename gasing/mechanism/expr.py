@@ -80,13 +80,13 @@ _NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 _OPERATORS = ("**", "+", "-", "*", "/", "(", ")")
 
 
-def tokenize(text):
+def tokenize(text: str) -> list[Token]:
     """The tokens of ``text``, ending with an ``"end"`` token."""
     if not isinstance(text, str):
         raise ExpressionError(f"expected a string, got {type(text).__name__}")
     if len(text) > MAX_LENGTH:
         raise ExpressionError(f"expression longer than {MAX_LENGTH} characters")
-    tokens = []
+    tokens: list[Token] = []
     i = 0
     while i < len(text):
         ch = text[i]
@@ -113,7 +113,8 @@ def tokenize(text):
     return tokens
 
 
-def _number(token):
+def _number(token: Token) -> sp.Rational:
+    """The exact value of a number token (a decimal is exact: ``0.1`` is 1/10)."""
     mantissa, _, exponent = token.text.lower().partition("e")
     if exponent and abs(int(exponent)) > MAX_LITERAL_EXPONENT:
         raise ExpressionError(f"number {token.text} out of range at column {token.column}")
@@ -121,7 +122,9 @@ def _number(token):
 
 
 class _Parser:
-    def __init__(self, text, names):
+    """A recursive-descent parser of the expression language (one per expression)."""
+
+    def __init__(self, text: str, names: Mapping[str, sp.Expr]) -> None:
         self.tokens = tokenize(text)
         self.pos = 0
         self.names = names
@@ -129,32 +132,32 @@ class _Parser:
 
     # -- token stream ------------------------------------------------------------
     @property
-    def token(self):
+    def token(self) -> Token:
         return self.tokens[self.pos]
 
-    def accept(self, *ops):
+    def accept(self, *ops: str) -> Token | None:
         t = self.token
         if t.kind == "op" and t.text in ops:
             self.pos += 1
             return t
         return None
 
-    def expect(self, op):
+    def expect(self, op: str) -> None:
         if not self.accept(op):
             raise self.error(f"expected {op!r}")
 
-    def error(self, what):
+    def error(self, what: str) -> ExpressionError:
         t = self.token
         found = "the end of the expression" if t.kind == "end" else repr(t.text)
         return ExpressionError(f"{what}, found {found} at column {t.column}")
 
-    def nested(self):
+    def nested(self) -> None:
         self.depth += 1
         if self.depth > MAX_DEPTH:
             raise ExpressionError(f"expression nested deeper than {MAX_DEPTH} levels")
 
     # -- grammar -----------------------------------------------------------------
-    def parse(self):
+    def parse(self) -> sp.Expr:
         if self.token.kind == "end":
             raise ExpressionError("empty expression")
         value = self.expression()
@@ -162,7 +165,7 @@ class _Parser:
             raise self.error("expected an operator")
         return value
 
-    def expression(self):
+    def expression(self) -> sp.Expr:
         value = self.term()
         while True:
             if self.accept("+"):
@@ -172,7 +175,7 @@ class _Parser:
             else:
                 return value
 
-    def term(self):
+    def term(self) -> sp.Expr:
         value = self.unary()
         while True:
             if self.accept("*"):
@@ -185,7 +188,7 @@ class _Parser:
             else:
                 return value
 
-    def unary(self):
+    def unary(self) -> sp.Expr:
         self.nested()
         try:
             if self.accept("-"):
@@ -196,7 +199,7 @@ class _Parser:
         finally:
             self.depth -= 1
 
-    def power(self):
+    def power(self) -> sp.Expr:
         base = self.atom()
         t = self.accept("**")
         if not t:
@@ -214,7 +217,7 @@ class _Parser:
             raise ExpressionError(f"the power at column {t.column} is too large a number")
         return base**exponent
 
-    def atom(self):
+    def atom(self) -> sp.Expr:
         t = self.token
         if t.kind == "number":
             self.pos += 1
