@@ -589,6 +589,23 @@ class TrigRing:
             any_unusual = any_unusual or unusual
         return terms, any_unusual
 
+    def cosine_quotient(self, p: Poly, ic: int, is_: int) -> Poly | None:
+        """``p / cos θ`` in the quotient ring when cos θ divides ``p`` there without dividing it
+        as a polynomial, else None (``ic``, ``is_``: the generator indices of cos θ, sin θ).
+
+        With p = A c + B in normal form (A, B free of c), cos θ divides p iff B vanishes at
+        c = 0, s = ±1: then B = (1 - s²) B' = c² B' and p / c = A + c B', again a normal form.
+        """
+        c, s = self.gens[ic], self.gens[is_]
+        if p.degree(c) <= 0 and p.degree(s) < 2:
+            return None
+        b = p.coeff_wrt(c, 0)
+        if not b:
+            return None  # p = A c: a polynomial factor, found by a gcd or a factorisation
+        if b.evaluate(s, 1) or b.evaluate(s, -1):
+            return None
+        return self.reduce(p.coeff_wrt(c, 1) + c * b.exquo(1 - s * s))
+
     # -- normal form -------------------------------------------------------------
     def reduce(self, p: Poly | Any) -> Poly:
         """Normal form: no cos squared, no radical squared (division by the relations)."""

@@ -350,23 +350,6 @@ def _content(values: Iterable[Poly], zero: Poly) -> Poly:
     return g
 
 
-def _hidden_cosine(ring: TrigRing, p: Poly, ic: int, is_: int) -> Poly | None:
-    """``p / cos θ`` in the quotient ring when cos θ divides p there, else None.
-
-    With p = A c + B (A, B free of c), cos θ divides p iff B vanishes at c = 0, s = ±1:
-    then B = (1 - s²) B' = c² B' and p / c = A + c B' (see :mod:`.factors`).
-    """
-    c, s = ring.gens[ic], ring.gens[is_]
-    if p.degree(c) <= 0 and p.degree(s) < 2:
-        return None
-    b = p.coeff_wrt(c, 0)
-    if not b:
-        return None  # p = A c: a polynomial factor, found by the gcd
-    if b.evaluate(s, 1) or b.evaluate(s, -1):
-        return None
-    return ring.reduce(p.coeff_wrt(c, 1) + c * b.exquo(1 - s * s))
-
-
 def split_content(ring: TrigRing, blade: Blade) -> tuple[Blade, Poly]:
     """``blade = g · primitive``: g the gcd of the coordinates, with the cosines hidden by
     the normal form (cos θ dividing every coordinate in the quotient ring) taken out too.
@@ -384,7 +367,7 @@ def split_content(ring: TrigRing, blade: Blade) -> tuple[Blade, Poly]:
         while True:
             divided = {}
             for k, v in blade.items():
-                q = _hidden_cosine(ring, v, ic, is_)
+                q = ring.cosine_quotient(v, ic, is_)
                 if q is None:
                     break
                 divided[k] = q

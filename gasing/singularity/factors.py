@@ -281,16 +281,9 @@ def _extract_cosines(ring: TrigRing, p: Poly, factors: list[tuple[Poly, int]]) -
     like the gimbal lock of a sphere modelled as three revolutes.
     """
     for ic, is_ in ring.trig_pairs:
-        c, s = ring.gens[ic], ring.gens[is_]
-        while p and p.degree(c) == 1 or (p and p.degree(c) == 0 and p.degree(s) >= 2):
-            a, b = p.coeff_wrt(c, 1), p.coeff_wrt(c, 0)
-            if not b:
-                break  # f = A c: the ordinary factorisation finds c
-            if b.evaluate(s, 1) or b.evaluate(s, -1):
-                break
-            b1 = b.exquo(1 - s**2)
-            factors.append((c, 1))
-            p = ring.reduce(a + c * b1)
+        while (q := ring.cosine_quotient(p, ic, is_)) is not None:
+            factors.append((ring.gens[ic], 1))
+            p = q
     return p
 
 
