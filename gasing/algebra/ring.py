@@ -421,6 +421,14 @@ class TrigRing:
             out += [(f"cosk_{i}", sp.cos(a)), (f"sink_{i}", sp.sin(a))]
         return out
 
+    def generator_kinds(self) -> dict[int, tuple[str, Any]]:
+        """Generator index -> what it stands for: ``("angle", θ)`` (its cos and its sin),
+        ``("length", v)``, ``("param", p)``, ``("radical", k)`` or ``("constant", α)``."""
+        owners: list[tuple[str, Any]] = [("angle", th) for th in self.angles for _ in "cs"]
+        owners += [("length", v) for v in self.lengths] + [("param", p) for p in self.parameters]
+        owners += [("radical", k) for k in self.radicals] + [("constant", a) for a in self.constants for _ in "cs"]
+        return dict(enumerate(owners))
+
     def _name_generators(self) -> None:
         """The generators by role: ``cos``/``sin`` of each angle, ``gen`` of each length and
         parameter, ``radical`` of each √k, ``constant_cos``/``constant_sin`` of each constant

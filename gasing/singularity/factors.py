@@ -99,27 +99,9 @@ def normalise(ring: TrigRing, p: Poly) -> Poly:
 
 
 def generator_kinds(ring: TrigRing) -> dict[int, tuple[str, Any]]:
-    """Map generator index -> ('angle', θ) | ('length', v) | ('param', p) | ('radical', k)."""
-    kinds = {}
-    i = 0
-    for th in ring.angles:
-        kinds[i] = ("angle", th)
-        kinds[i + 1] = ("angle", th)
-        i += 2
-    for v in ring.lengths:
-        kinds[i] = ("length", v)
-        i += 1
-    for p in ring.parameters:
-        kinds[i] = ("param", p)
-        i += 1
-    for k in ring.radicals:
-        kinds[i] = ("radical", k)
-        i += 1
-    for a in ring.constants:
-        kinds[i] = ("constant", a)
-        kinds[i + 1] = ("constant", a)
-        i += 2
-    return kinds
+    """Map generator index -> ('angle', θ) | ('length', v) | ('param', p) | ('radical', k) | ('constant', α)
+    (:meth:`TrigRing.generator_kinds <gasing.algebra.ring.TrigRing.generator_kinds>`)."""
+    return ring.generator_kinds()
 
 
 #: Generator kinds whose factors are numbers (a radical, cos of a constant angle).
