@@ -358,7 +358,7 @@ class Kinematics:
         where = f"leg {leg.name!r} joint {joint.name!r}" if leg is not None else f"joint {joint.name!r}"
         zero = 0 * self.one
 
-        def to_world_point(p):
+        def to_world_point(p: Any) -> tuple[Any, ...]:  # a Vector (validated by Joint)
             if joint.frame == "base":
                 return self.vector(p, where)
             if platform_point is not None:
@@ -366,7 +366,7 @@ class Kinematics:
             assert platform is not None  # given unless both maps are
             return platform.point(self.vector(p, where))
 
-        def to_world_direction(a):
+        def to_world_direction(a: Any) -> tuple[Any, ...]:  # an Axis (validated by Joint)
             if a is LEG:
                 if leg is None:
                     raise MechanismError(f"{where}: an axis along the leg needs a leg")
@@ -380,7 +380,7 @@ class Kinematics:
             assert platform is not None  # given unless both maps are
             return platform.direction(self.vector(a, where))
 
-        def revolute(axis, p):
+        def revolute(axis: Any, p: Sequence[Any]) -> tuple[Any, ...]:
             u = to_world_direction(axis)
             return u + _cross(p, u)
 
