@@ -155,6 +155,38 @@ def test_check_regular_configuration():
     assert math.isclose(data["condition"], a.lambdify()(0.3, 0.2, 1.5, math.pi / 10, -0.2), rel_tol=1e-9)
 
 
+@pytest.mark.parametrize("angles, d3", [((0.0, 0.0, 0.0, 0.0), 1.5), ((0.3, 0.2, 0.2, -0.3), 0.7)])
+def test_check_accepts_a_negative_slider_displacement_a_pose_of_the_other_branch(angles, d3):
+    """d3 is the signed displacement of the RRPRR leg's slider, the pose Rz(θ1) Rx(θ2) Tz(d3)
+    Rx(θ4) Ry(θ5): Rx(π) maps z to -z, so (θ2, -d3, θ4) is the pose of (θ2 + π, d3, θ4 - π),
+    every joint axis on the same line. A negative d3 is a configuration, not an error: `check`
+    gives it the verdict of the independent model and of the other branch, twist included."""
+    import independent as ind
+
+    t1, t2, t4, t5 = angles
+    negative = {"theta1": t1, "theta2": t2, "d3": -d3, "theta4": t4, "theta5": t5}
+    branch = {"theta1": t1, "theta2": t2 + math.pi, "d3": d3, "theta4": t4 - math.pi, "theta5": t5}
+    _, _, _, rp_n, w_n = ind.rrprr_frames(*negative.values())
+    _, _, _, rp_b, w_b = ind.rrprr_frames(*branch.values())
+    assert np.allclose(rp_n, rp_b, atol=1e-12) and np.allclose(w_n, w_b, atol=1e-12)  # one platform pose
+    singular = bool(ind.rrprr_gap(*negative.values()) < 1e-9)
+    assert singular == (d3 == 1.5) and (singular or ind.rrprr_gap(*negative.values()) > 1e-8)
+    results = []
+    for config in (negative, branch):
+        code, out, err = run("check", "rrprr_3sps", "--at", *_config(config), "--json")
+        assert code == 0, err
+        results.append(json.loads(out))
+    for data in results:
+        assert data["singular"] is singular
+    assert math.isclose(results[0]["normalized"], results[1]["normalized"], rel_tol=1e-6, abs_tol=1e-12)
+    if singular:
+        (a, b) = (r["twist"] for r in results)
+        assert a["kind"] == b["kind"] == "rotation" and a["pitch"] == b["pitch"] == 0
+        assert np.allclose(np.abs(np.dot(a["direction"], b["direction"])), 1, atol=1e-9)  # one axis line
+        assert np.allclose(a["point"], b["point"], atol=1e-9)  # d3 r_b / (r_b - r_p) below the base: (0, 0, -3)
+        assert np.allclose(a["point"], [0, 0, -3], atol=1e-9)
+
+
 def test_check_four_bar_dead_position_and_parameter():
     a = gasing.analyze(gasing.models.four_bar())
     config = paper.fig1b_configuration(a)
@@ -225,7 +257,7 @@ def test_help_has_examples():
 
 def test_the_help_examples_run(tmp_path, monkeypatch):
     monkeypatch.chdir(DERIVATIONS.parent)
-    examples = [line.split()[1:] for line in cli._EXAMPLES.splitlines() if line.startswith("  gasing ")]
+    examples = [line.split()[1:] for line in cli.EXAMPLES.splitlines() if line.startswith("  gasing ")]
     assert len(examples) >= 5
     for argv in examples:
         if "-o" in argv:
@@ -241,7 +273,7 @@ def test_version_names_gasing_and_sympy():
 
 
 def test_progress_goes_to_stderr(monkeypatch):
-    monkeypatch.setattr(cli, "PROGRESS_DELAY", 0.0)
+    monkeypatch.setattr(cli.common, "PROGRESS_DELAY", 0.0)
     code, out, err = run("derive", "four_bar", "--format", "json")
     assert code == 0
     json.loads(out)  # stdout stays clean
@@ -259,3 +291,46 @@ def test_console_script():
     assert done.returncode == 1 and len(done.stderr.splitlines()) == 1
     done = subprocess.run([exe, "check", "four_bar", "--at", "theta1=1", "--tol", "2"], capture_output=True, text=True)
     assert done.returncode == 2 and len(done.stderr.splitlines()) == 1
+
+
+def test_path_waypoints_with_blank_lines_and_a_byte_order_mark(tmp_path):
+    """A spreadsheet's CSV (a byte-order mark, blank lines) is the same path: the same crossing,
+    where the independent model is singular; an error names the file's own line."""
+    import independent as ind
+
+    rows = ["theta1,theta2,d3,theta4,theta5", "0.3,0.2,0.6,0.2,-0.3", "0.3,0.2,1.2,0.2,-0.3"]
+    plain, sheet = tmp_path / "plain.csv", tmp_path / "sheet.csv"
+    plain.write_text("\n".join(rows) + "\n", encoding="utf-8")
+    sheet.write_bytes(b"\xef\xbb\xbf" + "\r\n\r\n".join(rows).encode() + b"\r\n\r\n")
+    results = []
+    for f in (plain, sheet):
+        code, out, err = run("path", "rrprr_3sps", "--waypoints", str(f), "--json")
+        assert code == cli.EXIT_SINGULAR, err
+        results.append(json.loads(out))
+    assert results[0]["crossings"] == results[1]["crossings"] and len(results[0]["crossings"]) == 1
+    crossing = results[0]["crossings"][0]["configuration"]
+    assert 0.6 < crossing["d3"] < 1.2 and ind.rrprr_gap(*crossing.values()) < 1e-9
+    # the bad value is on the file's line 6 (the third record)
+    sheet.write_text("\n" + rows[0] + "\n\n" + rows[1] + "\n\n0.4,0.6,x1,0.3,0.2\n", encoding="utf-8")
+    code, out, err = run("path", "rrprr_3sps", "--waypoints", str(sheet))
+    assert code == cli.EXIT_FAILURE and out == "" and err.count("\n") == 1 and "line 6, column d3" in err
+    sheet.write_bytes(rows[0].encode() + b"\n0.3,0.2,0.6,0.2,-0.3\n0.3,0.2,\xff,0.2,-0.3\n")
+    code, out, err = run("path", "rrprr_3sps", "--waypoints", str(sheet))
+    assert code == cli.EXIT_FAILURE and err.count("\n") == 1 and "not UTF-8" in err and "line 3" in err
+    assert "internal error" not in err
+
+
+def test_scan_threshold_and_seed_are_checked(tmp_path):
+    """ρ = |F| / Σ|terms| is never negative, so an --eps at or below 0 (or NaN) would count no
+    sample as close and could pass a design as free: a usage error; so is a seed numpy refuses."""
+    box = ["theta1=0.3:0.4", "theta2=0.5:0.6", "theta4=0.2:0.3", "theta5=0.1:0.2", "d3=1.4:1.6"]
+    scan = ["scan", "rrprr_3sps", "--param", "r_b=2:2.5:2", "--box", *box, "--samples", "200"]
+    for bad in (["--eps", "0"], ["--eps", "-1"], ["--eps", "nan"], ["--eps", "inf"], ["--seed", "-1"]):
+        code, out, err = run(*scan, *bad)
+        assert code == cli.EXIT_USAGE and out == "" and err.count("\n") == 1, (bad, err)
+    # a tiny positive eps and a large seed are fine: the share below eps is 0 where the sampled
+    # minimum of ρ exceeds eps (this box is away from the singular set: no sign change)
+    code, out, err = run(*scan, "--eps", "1e-300", "--seed", str(2**70))
+    assert code == cli.EXIT_OK, err
+    rows = [line.split(",") for line in out.splitlines()[1:]]
+    assert len(rows) == 2 and all(float(r[1]) > 1e-300 and float(r[2]) == 0 and r[3] == "false" for r in rows)
