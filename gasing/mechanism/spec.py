@@ -134,7 +134,8 @@ class Spec:
     def explain(self, error: BaseException) -> str:
         """A one-line message for an engine error about this mechanism, naming the file
         and, for a degenerate leg, where that leg is written."""
-        where = self.legs.get(error.leg) if isinstance(error, DegenerateLegError) else None
+        leg = error.leg if isinstance(error, DegenerateLegError) else None
+        where = self.legs.get(leg) if leg is not None else None
         return f"{self.source}: {where}: {error}" if where else f"{self.source}: {error}"
 
 
