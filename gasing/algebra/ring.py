@@ -353,6 +353,21 @@ def _canonical_sum(terms: list[sp.Expr], any_unusual: bool) -> sp.Expr:
     return sp.Add._from_args(numbers + rest) if numbers or len(rest) > 1 else rest[0]
 
 
+def _cosine_sine_generators(
+    gens: Sequence[Poly], angles: Iterable[sp.Expr], positions: Iterator[int]
+) -> tuple[dict[sp.Expr, Poly], dict[sp.Expr, Poly], list[tuple[int, int]]]:
+    """The cos and sin generators of each angle (variable or constant), at the next two
+    positions each: ``({angle: cos}, {angle: sin}, [(cos index, sin index)])``."""
+    cos: dict[sp.Expr, Poly] = {}
+    sin: dict[sp.Expr, Poly] = {}
+    pairs: list[tuple[int, int]] = []
+    for a in angles:
+        ic, is_ = next(positions), next(positions)
+        cos[a], sin[a] = gens[ic], gens[is_]
+        pairs.append((ic, is_))
+    return cos, sin, pairs
+
+
 class TrigRing:
     """Polynomial ring over QQ for a set of configuration variables and parameters.
 
@@ -436,13 +451,7 @@ class TrigRing:
         ``constant_pairs`` (cos, sin)."""
         gens = self.gens
         positions = iter(range(self.ngens))
-        self.cos: dict[sp.Symbol, Poly] = {}
-        self.sin: dict[sp.Symbol, Poly] = {}
-        self.trig_pairs: list[tuple[int, int]] = []
-        for th in self.angles:
-            ic, is_ = next(positions), next(positions)
-            self.cos[th], self.sin[th] = gens[ic], gens[is_]
-            self.trig_pairs.append((ic, is_))
+        self.cos, self.sin, self.trig_pairs = _cosine_sine_generators(gens, self.angles, positions)
         self.gen: dict[sp.Symbol, Poly] = {v: gens[next(positions)] for v in self.lengths + self.parameters}
         self.radical: dict[int, Poly] = {}
         self.radical_index: list[tuple[int, int]] = []
@@ -450,13 +459,9 @@ class TrigRing:
             i = next(positions)
             self.radical[k] = gens[i]
             self.radical_index.append((i, k))
-        self.constant_cos: dict[sp.Expr, Poly] = {}
-        self.constant_sin: dict[sp.Expr, Poly] = {}
-        self.constant_pairs: list[tuple[int, int]] = []
-        for a in self.constants:
-            ic, is_ = next(positions), next(positions)
-            self.constant_cos[a], self.constant_sin[a] = gens[ic], gens[is_]
-            self.constant_pairs.append((ic, is_))
+        self.constant_cos, self.constant_sin, self.constant_pairs = _cosine_sine_generators(
+            gens, self.constants, positions
+        )
 
     @property
     def ring(self) -> TrigRing:
