@@ -45,6 +45,11 @@ __all__ = [
     "Plane",
     "Mechanism",
     "symbol",
+    "LegDirection",
+    "Vector",
+    "Axis",
+    "Closure",
+    "ChainElement",
 ]
 
 ROLES = ("active", "passive", "dummy")
