@@ -19,8 +19,8 @@ import argparse
 import sys
 from pathlib import Path
 
+from ..analysis import analyze
 from ..mechanism.spec import read_spec
-from ..singularity.analysis import analyze
 from . import codegen, latex, octave
 
 __all__ = ["COMMAND", "derived_files", "regenerate", "stale", "main"]

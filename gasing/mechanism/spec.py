@@ -50,7 +50,7 @@ from typing import Any, TypeVar
 import sympy as sp
 
 from ..errors import DegenerateLegError, GasingError, MechanismError, SpecError
-from ..export.escape import MAX_ARGUMENT, printable, shorten
+from ..text import MAX_ARGUMENT, printable, shorten
 from . import expr
 from .model import (
     LEG,
