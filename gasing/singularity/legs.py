@@ -115,7 +115,7 @@ class Legs:
             f"no leg {shorten(repr(name))}; legs: {', '.join(s.name for s in self.derivation.legs)}"
         )
 
-    def g6(self, v: Sequence) -> list[sp.Expr]:
+    def g6(self, v: Sequence) -> tuple[sp.Expr, ...]:
         """A twist-space vector as its 6 G6 coefficients (planar ones embedded in e3, e4, e5)."""
         ring = self.derivation.ring
         return exterior.embed([ring.to_expr(x) for x in v], self.derivation.dimension)
@@ -124,7 +124,7 @@ class Legs:
         """Names of a leg's elementary screws, in order (dummies last)."""
         return list(self.leg(leg).names)
 
-    def duals(self, leg: object) -> dict[str, list[sp.Expr]]:
+    def duals(self, leg: object) -> dict[str, tuple[sp.Expr, ...]]:
         """The paper's duals ``D_k = (∧_{i≠k} S_i) I6^{-1}`` (Eqs. 12-13) of a leg's active and
         dummy joints, ``{joint: 6 sympy coefficients}``. For a planar mechanism these are the
         6-D duals with e126 appended (Eq. 16), which coincide with the planar computation."""
@@ -147,7 +147,7 @@ class Legs:
         shift = 0 if n == 6 else 2  # planar: V = span(e3, e4, e5)
         return scalar, {tuple(i + 1 + shift for i in k): ring.to_expr(ring.reduce(v)) for k, v in blade.items() if v}
 
-    def wrenches_of_constraint(self, leg: object) -> dict[str, list[sp.Expr]]:
+    def wrenches_of_constraint(self, leg: object) -> dict[str, tuple[sp.Expr, ...]]:
         """The wrenches ``C = D~`` (polars) of a leg's dummy joints (Eq. 14), ``{joint: (f; m_O)}``."""
         system = self.leg(leg)
         return {n: d[3:] + d[:3] for n, d in self.duals(leg).items()
