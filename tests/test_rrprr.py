@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 import gasing
 from gasing import paper
 from gasing.singularity import verify
-from gasing.singularity.derive import exact_value
+from gasing.singularity.points import exact_value
 
 NAMES = ("theta1", "theta2", "d3", "theta4", "theta5")
 th1, th2, d3, th4, th5 = (gasing.symbol(n) for n in NAMES)

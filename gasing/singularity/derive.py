@@ -21,31 +21,33 @@ The motion space is the whole screw space (6-D), the plane (span(e3, e4, e5),
 Eqs. 16-17) or the rotations about a centre c (span(e1, e2, e3) once c is moved to the
 origin, DESIGN §7). When the legs' duals outnumber its dimension (redundant constraints
 or actuation) the rank of their span is taken generically, and the condition is the set
-of maximal minors that vanish together (:mod:`.redundancy`).
+of maximal minors that vanish together (:mod:`.redundancy`). The legs' blades of non-freedom
+and their split are in :mod:`.blades`, the sample configurations in :mod:`.points`.
 """
 
 from __future__ import annotations
 
 import functools
-import math
 import random
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
 
 import sympy as sp
 
 from .. import tolerances
 from ..algebra import exterior
 from ..algebra.exterior import Blade
-from ..algebra.ring import Poly, TrigRing, radicals_in, unit_circle_point
+from ..algebra.ring import Poly, TrigRing, radicals_in
 from ..errors import DegenerateLegError, MechanismError
 from ..mechanism.kinematics import Kinematics, constant_angles
-from ..mechanism.model import Distance, Leg, Mechanism, Plane, Vector
+from ..mechanism.model import Distance, Mechanism, Plane
+from .blades import primitive_blades, primitive_complement, split_content
 from .legs import LegSystem
 from .numeric import null_support, relative_rank_gap
+from .points import evaluate_rows, random_float_point
+from .redundancy import redundant_conditions
 
-__all__ = ["Derivation", "derive", "PLANAR_COORDINATES", "SUBSPACE_COORDINATES", "split_content"]
+__all__ = ["Derivation", "derive", "PLANAR_COORDINATES", "SUBSPACE_COORDINATES"]
 
 # Planar twists live in span(e3, e4, e5) = (ω_z; v_x, v_y) (DESIGN §2); spherical ones,
 # about the centre moved to the origin, in span(e1, e2, e3) = ω.
@@ -96,56 +98,6 @@ class Derivation:
 
 def _rng() -> random.Random:
     return random.Random(20080625)
-
-
-def random_rational_point(
-    ring: TrigRing, rng: random.Random, values: Mapping[sp.Symbol, sp.Expr] | None = None
-) -> dict[Poly, sp.Rational]:
-    """Exact rational values of all non-radical generators (angles on the unit circle)."""
-    vals = {}
-    for th in ring.angles:
-        c, s = unit_circle_point(sp.Rational(rng.randint(-9, 9), rng.randint(10, 13)))
-        vals[ring.cos[th]] = c
-        vals[ring.sin[th]] = s
-    for a in ring.constants:  # any point of the circle satisfies the ring's relation
-        c, s = unit_circle_point(sp.Rational(rng.randint(-9, 9), rng.randint(10, 13)))
-        vals[ring.constant_cos[a]] = c
-        vals[ring.constant_sin[a]] = s
-    for v in ring.lengths:
-        vals[ring.gen[v]] = sp.Rational(rng.randint(7, 40), rng.randint(5, 9))
-    for p in ring.parameters:
-        default = (values or {}).get(p)
-        vals[ring.gen[p]] = sp.Rational(rng.randint(7, 40), rng.randint(5, 9)) if default is None else default
-    return vals
-
-
-def exact_value(ring: TrigRing, p: Poly | Any, point: Mapping[Poly, Any]) -> sp.Expr:
-    """Evaluate a ring element exactly at ``point`` (generator -> rational); radicals stay exact."""
-    subs = [(g, sp.QQ.convert(v)) for g, v in point.items()]
-    q = p.evaluate(subs) if subs and hasattr(p, "evaluate") else p
-    if hasattr(q, "as_expr"):
-        expr = q.as_expr()
-        return sp.expand(expr.xreplace({sp.Symbol(f"sqrt_{k}"): sp.sqrt(k) for k in ring.radicals}))
-    return sp.Rational(q) if q is not None else sp.Integer(0)
-
-
-def float_value(ring: TrigRing, p: Any, values: Sequence[float]) -> float:
-    """Evaluate a ring element at float generator values (a list in generator order)."""
-    return p(*values) if hasattr(p, "float_arrays") else float(p)
-
-
-def random_float_point(ring: TrigRing, rng: random.Random) -> list[float]:
-    """Float values of all generators at a random configuration (radicals exact)."""
-    vals = []
-    for _ in ring.angles:
-        th = rng.uniform(-3.0, 3.0)
-        vals += [math.cos(th), math.sin(th)]
-    vals += [rng.uniform(0.5, 3.0) for _ in ring.lengths]
-    vals += [rng.uniform(0.5, 3.0) for _ in ring.parameters]
-    vals += [math.sqrt(k) for k in ring.radicals]
-    for a in ring.constants:
-        vals += [math.cos(float(a)), math.sin(float(a))]
-    return vals
 
 
 def _gap(rows: list[list[float]]) -> float:
@@ -243,11 +195,6 @@ def _leg_systems(mechanism: Mechanism, ring: TrigRing, kin: Kinematics) -> list[
     return systems
 
 
-def evaluate_rows(ring: TrigRing, rows: Sequence[Sequence[Poly]], point: Sequence[float]) -> list[list[float]]:
-    """Float values of a matrix of ring elements at a point (generator index -> float)."""
-    return [[float_value(ring, x, point) for x in r] for r in rows]
-
-
 #: Below this relative singular value at two random configurations, screws are dependent.
 _DEPENDENT = tolerances.DEPENDENT
 
@@ -337,171 +284,6 @@ def _check_dual_count(mechanism: Mechanism, systems: list[LegSystem]) -> int:
             f"legs the mechanism needs {n - dummies} active joints"
         )
     return total
-
-
-def _content(values: Iterable[Poly], zero: Poly) -> Poly:
-    g = zero
-    for x in values:
-        if x:
-            g = x if not g else g.gcd(x)
-            if g.is_ground:
-                break
-    return g
-
-
-def split_content(ring: TrigRing, blade: Blade) -> tuple[Blade, Poly]:
-    """``blade = g · primitive``: g the gcd of the coordinates, with the cosines hidden by
-    the normal form (cos θ dividing every coordinate in the quotient ring) taken out too.
-
-    The same for every leg, whichever leg it is and wherever it comes in the mechanism
-    (DESIGN §7 "Leg factors, uniformly"). Returns ``(primitive, g)``, g monic.
-    """
-    blade = {k: v for k, v in blade.items() if v}
-    g = _content(blade.values(), ring.zero)
-    if not g:
-        return blade, ring.one
-    g = g * (1 / g.LC)
-    blade = {k: v.exquo(g) for k, v in blade.items()}
-    for ic, is_ in ring.trig_pairs:
-        while True:
-            divided = {}
-            for k, v in blade.items():
-                q = ring.cosine_quotient(v, ic, is_)
-                if q is None:
-                    break
-                divided[k] = q
-            else:
-                blade = divided
-                g = ring.reduce(g * ring.gens[ic])
-                continue
-            break
-    return blade, g
-
-
-def _leg_blade(
-    mechanism: Mechanism,
-    ring: TrigRing,
-    kin: Kinematics,
-    values: Mapping[sp.Symbol, sp.Expr],
-    leg_system: LegSystem,
-    roles: tuple[str, ...] = ("passive",),
-) -> tuple[Blade, Poly]:
-    """The complement ``(∧ S_i) I^{-1}`` of a leg's screws of the given roles (Eqs. 13, 18).
-
-    ``roles`` selects the screws: the passive ones (the blade of non-freedom), or the real
-    ones, active and passive (the leg's constraint wrenches, the duals of its dummies).
-
-    For an anchored leg of a spatial mechanism the blade is computed on generic symbols
-    for the world coordinates of the leg's platform points — small polynomials — and the
-    real coordinates are substituted afterwards (a composition in the ring); the result
-    is the same blade, only computed faster. Returns ``(blade, content found on the way)``.
-    """
-    idx = leg_system.indices(*roles)
-    leg = leg_system.leg
-    keys_p = _platform_points(leg) if leg is not None and mechanism.subspace == "spatial" else []
-    if leg is None or not keys_p:
-        return _complement_of_screws(ring, [leg_system.screws[i] for i in idx], mechanism.dimension)
-    return _complement_on_generic_points(mechanism, ring, kin, values, leg, idx, keys_p)
-
-
-def _platform_points(leg: Leg) -> list[Vector]:
-    """The distinct platform-frame points of an anchored leg (joint points, then its anchor)."""
-    keys_p: list[Vector] = []
-    for j in leg.joints:
-        if j.frame == "platform" and j.point is not None and j.point not in keys_p:
-            keys_p.append(j.point)
-    if leg.platform_anchor is not None and leg.platform_anchor not in keys_p:
-        keys_p.append(leg.platform_anchor)
-    return keys_p
-
-
-def _split_complement(ring: TrigRing, screws: list[tuple[Poly, ...]], n: int) -> tuple[Blade, Poly]:
-    """``(∧ screws) I^{-1}`` split as ``(primitive, content)``, coordinates as the products give them."""
-    blade = exterior.complement(exterior.wedge_vectors(screws, ring.zero), n)
-    return split_content(ring, {k: v for k, v in blade.items() if v})
-
-
-def _complement_of_screws(ring: TrigRing, screws: list[tuple[Poly, ...]], n: int) -> tuple[Blade, Poly]:
-    """``(∧ screws) I^{-1}`` as ``(primitive, content)``, both in normal form."""
-    # the content of the unreduced coordinates first: reducing by r² = k (or c² + s² = 1)
-    # can hide a common factor that is plain in the products themselves
-    blade, g = _split_complement(ring, screws, n)
-    return {k: ring.reduce(v) for k, v in blade.items()}, ring.reduce(g)
-
-
-def _complement_on_generic_points(
-    mechanism: Mechanism,
-    ring: TrigRing,
-    kin: Kinematics,
-    values: Mapping[sp.Symbol, sp.Expr],
-    leg: Leg,
-    idx: list[int],
-    keys_p: list[Vector],
-) -> tuple[Blade, Poly]:
-    """The complement of the screws ``idx`` of an anchored leg, with generic symbols
-    ``_P<i>x, _P<i>y, _P<i>z`` for the world coordinates of its platform points ``keys_p``;
-    the content is split off there (cheap and exact), then the real coordinates are substituted."""
-    extra = [sp.Symbol(f"_P{i}{c}") for i in range(len(keys_p)) for c in "xyz"]
-    aux = ring.extended(extra)
-    aux_kin = Kinematics(mechanism, aux, values)
-    gens = [aux.gen[s] for s in extra]
-    pmap = {k: (gens[3 * i], gens[3 * i + 1], gens[3 * i + 2]) for i, k in enumerate(keys_p)}
-    platform = kin.platform
-
-    def direction(a: Vector) -> tuple[Poly, ...]:
-        return tuple(ring.embed(x, aux) for x in platform.direction(kin.vector(a, f"leg {leg.name!r}")))
-
-    scr = [s for j in leg.joints for s in aux_kin.joint_screws(j, leg, None, pmap.__getitem__, direction)]
-    blade, g = _split_complement(aux, [scr[i].screw for i in idx], mechanism.dimension)
-    world = {}
-    for i, k in enumerate(keys_p):
-        for c, x in zip("xyz", platform.point(kin.vector(k, f"leg {leg.name!r}"))):
-            world[f"_P{i}{c}"] = x
-    out = {}
-    for key, v in blade.items():
-        w = aux.substitute(v, ring, world)
-        if w:
-            out[key] = w
-    return out, aux.substitute(g, ring, world)
-
-
-def primitive_complement(
-    mechanism: Mechanism,
-    ring: TrigRing,
-    kin: Kinematics,
-    values: Mapping[sp.Symbol, sp.Expr],
-    leg_system: LegSystem,
-    roles: tuple[str, ...] = ("passive",),
-) -> tuple[Blade, Poly]:
-    """The leg's blade ``(∧ S_i) I^{-1}`` split as ``g_j · C_j`` (content × primitive part).
-
-    The same for every leg: the gcd of the blade's coordinates (and the cosines the
-    normal form hides) is split off; for an anchored leg first on generic symbols for
-    its platform points, then once more after their real coordinates are substituted.
-    """
-    blade, g = _leg_blade(mechanism, ring, kin, values, leg_system, roles)
-    blade, g2 = split_content(ring, blade)
-    g = ring.reduce(g * g2)
-    lc = g.LC
-    return {k: v * lc for k, v in blade.items()}, g * (1 / lc)
-
-
-def primitive_blades(
-    mechanism: Mechanism, ring: TrigRing, kin: Kinematics, values: Mapping[sp.Symbol, sp.Expr], systems: list[LegSystem]
-) -> tuple[dict[int, Poly | None], dict[int, tuple[Poly, ...]], list[Blade]]:
-    """Every leg's blade of non-freedom split as ``g_j · C_j``: ``(contents {j: g_j},
-    leg_duals {j: C_j as a vector, for legs with one dual}, [C_j])``."""
-    n = mechanism.dimension
-    contents: dict[int, Poly | None] = {}
-    leg_duals: dict[int, tuple[Poly, ...]] = {}
-    blades: list[Blade] = []
-    for j, leg in enumerate(systems):
-        c, g = primitive_complement(mechanism, ring, kin, values, leg)
-        contents[j] = g
-        blades.append(c)
-        if len(leg.actuated) == 1:
-            leg_duals[j] = tuple(c.get((i,), ring.zero) for i in range(n))
-    return contents, leg_duals, blades
 
 
 def wedge_sign(n: int, grades_before: int, a_b: int, r: int) -> int:
@@ -626,8 +408,6 @@ def parametrisation_content(mechanism: Mechanism, ring: TrigRing, kin: Kinematic
 
 def derive(mechanism: Mechanism, numeric: bool = False) -> Derivation:
     """Run the engine on a mechanism; ``numeric`` substitutes the default parameters first."""
-    from .redundancy import redundant_conditions
-
     ring, values = build_ring(mechanism, numeric)
     kin = Kinematics(mechanism, ring, values)
     systems = _leg_systems(mechanism, ring, kin)

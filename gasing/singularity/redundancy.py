@@ -31,10 +31,11 @@ from ..algebra.ring import Poly, TrigRing
 from ..errors import DegenerateLegError, MechanismError
 from ..mechanism.kinematics import Kinematics
 from ..mechanism.model import Mechanism
-from .derive import evaluate_rows, primitive_blades, random_float_point
+from .blades import primitive_blades
 from .factors import normalise
 from .legs import LegSystem
 from .numeric import complement_basis
+from .points import evaluate_rows, random_float_point
 
 __all__ = ["redundant_conditions", "contraction"]
 

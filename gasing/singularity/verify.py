@@ -23,8 +23,9 @@ import sympy as sp
 
 from ..algebra import exterior
 from ..algebra import g6 as G
-from .derive import Derivation, exact_value, random_rational_point
+from .derive import Derivation
 from .legs import jacobi_sign
+from .points import exact_value, random_rational_point
 
 if TYPE_CHECKING:
     from .results import Results
