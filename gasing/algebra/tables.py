@@ -24,6 +24,8 @@ from typing import Any
 
 import sympy as sp
 
+from . import pga
+
 __all__ = ["compute", "generic_terms", "render", "PATH"]
 
 PATH = Path(__file__).with_name("_motor_tables.py")
@@ -33,8 +35,6 @@ def compute() -> dict[str, Any]:
     """The tables from galgebra: ``{name: entries}``, each entry a list of
     ``(exponents, (numerator, denominator))``; matrices as rows of entries, the offset as
     one list of entries."""
-    from . import pga
-
     rot_syms, rot_line, rot_point = pga.rotation_action()
     tr_syms, tr_line, _, tr_offset = pga.translation_action()
 
@@ -73,7 +73,7 @@ def render(tables: dict[str, Any]) -> str:
 @functools.cache
 def generic_terms() -> dict[str, Any]:
     """The shipped tables with sympy coefficients, as ``sp.Poly(...).terms()`` gives them."""
-    from . import _motor_tables as t
+    from . import _motor_tables as t  # the data, read on the first derivation (not at import)
 
     def entry(terms: Sequence[tuple[tuple[int, ...], tuple[int, int]]]) -> list[tuple[tuple[int, ...], sp.Rational]]:
         return [(monom, sp.Rational(p, q)) for monom, (p, q) in terms]
