@@ -358,13 +358,19 @@ class Kinematics:
         where = f"leg {leg.name!r} joint {joint.name!r}" if leg is not None else f"joint {joint.name!r}"
         zero = 0 * self.one
 
-        def to_world_point(p: Any) -> tuple[Any, ...]:  # a Vector (validated by Joint)
+        def in_world(
+            v: Any, given: PointMap | None, move: Callable[[Motion, Sequence[Any]], tuple[Any, ...]]
+        ) -> tuple[Any, ...]:
+            # a base-frame vector as it is; a platform-frame one through the map given, or moved by the pose
             if joint.frame == "base":
-                return self.vector(p, where)
-            if platform_point is not None:
-                return platform_point(p)
+                return self.vector(v, where)
+            if given is not None:
+                return given(v)
             assert platform is not None  # given unless both maps are
-            return platform.point(self.vector(p, where))
+            return move(platform, self.vector(v, where))
+
+        def to_world_point(p: Any) -> tuple[Any, ...]:  # a Vector (validated by Joint)
+            return in_world(p, platform_point, Motion.point)
 
         def to_world_direction(a: Any) -> tuple[Any, ...]:  # an Axis (validated by Joint)
             if a is LEG:
@@ -373,12 +379,7 @@ class Kinematics:
                 return self.leg_direction(leg, platform_point)
             if isinstance(a, Cross):
                 return _cross(to_world_direction(a.first), to_world_direction(a.second))
-            if joint.frame == "base":
-                return self.vector(a, where)
-            if platform_direction is not None:
-                return platform_direction(a)
-            assert platform is not None  # given unless both maps are
-            return platform.direction(self.vector(a, where))
+            return in_world(a, platform_direction, Motion.direction)
 
         def revolute(axis: Any, p: Sequence[Any]) -> tuple[Any, ...]:
             u = to_world_direction(axis)
