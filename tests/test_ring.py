@@ -49,3 +49,25 @@ def test_from_expr_rejects_non_polynomials():
 
 def test_radicals_found():
     assert radicals_in([sp.sqrt(3) / 2, sp.cos(sp.pi * 7 / 6), 1 + sp.sqrt(2)]) == (2, 3)
+
+
+def test_cosine_quotient_divides_by_the_cosine_the_normal_form_hides():
+    # cos θ1 (cos θ1 + d sin θ2) has the normal form 1 - sin² θ1 + d cos θ1 sin θ2: cos θ1
+    # divides it only in the quotient ring, and the quotient times cos θ1 gives it back
+    ic, is_ = R.trig_pairs[0]
+    q0 = c1 + R.gen[d] * R.sin[th2]
+    p = R.reduce(c1 * q0)
+    assert p.degree(c1) == 1 and p.coeff_wrt(c1, 0)  # not a polynomial multiple of c1
+    q = R.cosine_quotient(p, ic, is_)
+    assert q is not None and R.reduce(c1 * q) == p and q == R.reduce(q0)
+    # no cosine factor: sin θ1 + 2, and cos θ2 (a different angle's cosine)
+    assert R.cosine_quotient(R.reduce(s1 + 2), ic, is_) is None
+    assert R.cosine_quotient(R.cos[th2], ic, is_) is None
+
+
+def test_generator_kinds_follow_the_generators():
+    kinds = R.generator_kinds()
+    assert [kinds[i] for i in range(R.ngens)] == [
+        ("angle", th1), ("angle", th1), ("angle", th2), ("angle", th2), ("length", d), ("param", a), ("radical", 3)
+    ]
+    assert R.cos[th2] == R.gens[2] and R.gen[a] == R.gens[5] and R.radical[3] == R.gens[6]
