@@ -79,19 +79,19 @@ class Derivation:
         return self.mechanism.dimension
 
     @functools.cached_property
-    def _constraint_blade(self):
+    def _constraint_blade(self) -> tuple[list[Poly], dict[int, Poly]]:
         if self.redundancy != "none":
             return [], {}
         return constraint_blade(self.mechanism, self.ring, self.kinematics, self.values, self.legs)
 
     @property
-    def constraint(self):
+    def constraint(self) -> list[Poly]:
         """Ring elements: the coefficients of the wedge of the dummy duals (primitive), Eq. (22).
         Computed when first asked for (it can be far larger than the reduced condition)."""
         return self._constraint_blade[0]
 
     @property
-    def constraint_contents(self):
+    def constraint_contents(self) -> dict[int, Poly]:
         """Leg index -> h_j, split off that leg's constraint wrenches."""
         return self._constraint_blade[1]
 
