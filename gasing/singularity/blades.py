@@ -48,19 +48,21 @@ def split_content(ring: TrigRing, blade: Blade) -> tuple[Blade, Poly]:
     g = g * (1 / g.LC)
     blade = {k: v.exquo(g) for k, v in blade.items()}
     for ic, is_ in ring.trig_pairs:
-        while True:
-            divided = {}
-            for k, v in blade.items():
-                q = ring.cosine_quotient(v, ic, is_)
-                if q is None:
-                    break
-                divided[k] = q
-            else:
-                blade = divided
-                g = ring.reduce(g * ring.gens[ic])
-                continue
-            break
+        while (divided := _divided_by_cosine(ring, blade, ic, is_)) is not None:
+            blade = divided
+            g = ring.reduce(g * ring.gens[ic])
     return blade, g
+
+
+def _divided_by_cosine(ring: TrigRing, blade: Blade, ic: int, is_: int) -> Blade | None:
+    """Every coordinate divided by cos θ in the quotient ring, or None when one is not divisible."""
+    out: Blade = {}
+    for k, v in blade.items():
+        q = ring.cosine_quotient(v, ic, is_)
+        if q is None:
+            return None
+        out[k] = q
+    return out
 
 
 def _leg_blade(
