@@ -13,7 +13,7 @@ import pytest
 from gasing.errors import GasingError, SpecError
 from gasing.mechanism import schema as schema_module
 from gasing.mechanism.model import symbol
-from gasing.mechanism.spec import _Reader, parse_spec
+from gasing.mechanism.spec import Reader, parse_spec
 
 jsonschema = pytest.importorskip("jsonschema")
 
@@ -88,7 +88,7 @@ EXAMPLES = {
 
 
 def _read(method, raw):
-    reader = _Reader("t.toml")
+    reader = Reader("t.toml")
     reader.names = {"a": symbol("a"), "q": symbol("q")}
     call = {"chain_element": reader.chain_element, "joint": reader.joint, "leg": reader.leg,
             "closure": reader.closure}[method]
@@ -145,7 +145,7 @@ def test_bad_values_are_rejected_by_both(key, bad):
 
 def test_dummy_joints_must_be_dummies_in_both():
     joint = {"kind": "R", "name": "1Sd", "role": "active", "point": [0, 0, 0], "axis": [0, 0, 1]}
-    reader = _Reader("t.toml")
+    reader = Reader("t.toml")
     with pytest.raises(SpecError, match="role"):
         reader.joint(joint, "chain_dummies[1]", dummy=True)
     assert not _schema_ok(joint, "dummy_joint")

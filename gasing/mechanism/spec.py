@@ -139,8 +139,10 @@ class Spec:
         return f"{self.source}: {where}: {error}" if where else f"{self.source}: {error}"
 
 
-class _Reader:
-    """Walks the TOML document, keeping the file name for messages."""
+class Reader:
+    """Walks the TOML document, keeping the file name for messages: :func:`parse_spec` reads a
+    whole document with :meth:`document`; each table has its own method (``chain_element``,
+    ``joint``, ``leg``, ``closure``), which the schema's tests call one by one."""
 
     def __init__(self, source: str) -> None:
         self.source = source
@@ -537,7 +539,7 @@ def parse_spec(text: str, source: str = "<spec>") -> Spec:
         raise SpecError(f"{where_}: {printable(e)}") from None
     except RecursionError:
         raise SpecError(f"{where_}: the TOML is nested too deeply") from None
-    reader = _Reader(source)
+    reader = Reader(source)
     default_name = Path(source).stem if source and not source.startswith("<") else "mechanism"
     try:
         mechanism, where = reader.document(doc, default_name)
