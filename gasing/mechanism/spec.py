@@ -42,8 +42,10 @@ import keyword
 import math
 import re
 import tomllib
+from collections.abc import Callable, Collection, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any, TypeVar
 
 import sympy as sp
 
@@ -53,6 +55,9 @@ from . import expr
 from .model import (
     LEG,
     SUBSPACES,
+    Axis,
+    ChainElement,
+    Closure,
     Cross,
     Distance,
     Joint,
@@ -64,10 +69,13 @@ from .model import (
     Rotate,
     Translate,
     Variable,
+    Vector,
     symbol,
 )
 
 __all__ = ["Spec", "parse_spec", "read_spec", "NAME_PATTERN", "MAX_SPEC_BYTES"]
+
+T = TypeVar("T")
 
 #: Largest spec file read (bytes): a spec is a few kilobytes.
 MAX_SPEC_BYTES = 1 << 20
@@ -77,11 +85,13 @@ NAME_PATTERN = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 #: Prefixes gasing's polynomial ring uses for its generators.
 _GENERATOR_PREFIXES = ("cos_", "sin_", "sqrt_")
 
-_TOP_KEYS = (
+#: The keys each table of a spec file may hold (top level, chain elements, joints, legs,
+#: closures), in the reader's order; :mod:`gasing.mechanism.schema` is generated from them.
+TOP_KEYS = (
     "name", "description", "subspace", "center", "redundant_actuation", "chain_leg", "parameters", "chain",
     "chain_dummies", "legs", "closures", "extra_variables",
 )
-_CHAIN_KEYS = {
+CHAIN_KEYS = {
     "R": ("kind", "name", "variable", "axis", "point", "role"),
     "P": ("kind", "name", "variable", "axis", "role"),
     # constant: vector / angle; free (a coordinate of a free pose): axis and variable
@@ -90,18 +100,18 @@ _CHAIN_KEYS = {
 }
 #: The two forms of translate / rotate: a constant motion (a rigid link) or a free one
 #: (a coordinate of a free platform pose, moving the platform without being a joint).
-_CONSTANT_CHAIN_KEYS = {"translate": ("kind", "vector"), "rotate": ("kind", "axis", "angle")}
-_FREE_CHAIN_KEYS = {"translate": ("kind", "axis", "variable"), "rotate": ("kind", "axis", "variable")}
-_JOINT_KEYS = {
+CONSTANT_CHAIN_KEYS = {"translate": ("kind", "vector"), "rotate": ("kind", "axis", "angle")}
+FREE_CHAIN_KEYS = {"translate": ("kind", "axis", "variable"), "rotate": ("kind", "axis", "variable")}
+JOINT_KEYS = {
     "R": ("kind", "name", "role", "frame", "point", "axis"),
     "P": ("kind", "name", "role", "frame", "axis"),
     "U": ("kind", "name", "role", "frame", "point", "axes"),
     "S": ("kind", "name", "role", "frame", "point"),
 }
-_LEG_KEYS = ("name", "joints", "base_anchor", "platform_anchor")
-_DISTANCE_KEYS = ("label", "base_point", "platform_point", "length")
-_PLANE_KEYS = ("label", "base_point", "platform_point", "normal")
-_EXPRESSION_KEYS = ("label", "expression")
+LEG_KEYS = ("name", "joints", "base_anchor", "platform_anchor")
+DISTANCE_KEYS = ("label", "base_point", "platform_point", "length")
+PLANE_KEYS = ("label", "base_point", "platform_point", "normal")
+EXPRESSION_KEYS = ("label", "expression")
 
 
 @dataclass(frozen=True)
@@ -119,29 +129,34 @@ class Spec:
 
     mechanism: Mechanism
     source: str
-    legs: dict = field(default_factory=dict)
+    legs: dict[str, str] = field(default_factory=dict)
 
-    def explain(self, error):
+    def explain(self, error: BaseException) -> str:
         """A one-line message for an engine error about this mechanism, naming the file
         and, for a degenerate leg, where that leg is written."""
-        where = self.legs.get(getattr(error, "leg", None)) if isinstance(error, DegenerateLegError) else None
+        leg = error.leg if isinstance(error, DegenerateLegError) else None
+        where = self.legs.get(leg) if leg is not None else None
         return f"{self.source}: {where}: {error}" if where else f"{self.source}: {error}"
 
 
-class _Reader:
-    """Walks the TOML document, keeping the file name for messages."""
+class Reader:
+    """Walks the TOML document, keeping the file name for messages: :func:`parse_spec` reads a
+    whole document with :meth:`document`; each table has its own method (``chain_element``,
+    ``joint``, ``leg``, ``closure``), which the schema's tests call one by one."""
 
-    def __init__(self, source):
+    def __init__(self, source: str) -> None:
         self.source = source
-        self.names = {}  # expression names: parameter and variable symbols
+        self.names: dict[str, sp.Symbol] = {}  # expression names: parameter and variable symbols
 
-    def error(self, path, message):
+    def error(self, path: str, message: str) -> SpecError:
+        """The error at a key path (file name, path and message shortened and printable)."""
         source, path = printable(shorten(self.source)), printable(shorten(path))
         message = printable(shorten(message, 3 * MAX_ARGUMENT))
         return SpecError(f"{source}: {path}: {message}" if path else f"{source}: {message}")
 
     # -- shapes ------------------------------------------------------------------
-    def table(self, raw, path, allowed, required=()):
+    def table(self, raw: Any, path: str, allowed: Collection[str], required: Iterable[str] = ()) -> dict[str, Any]:
+        """A TOML table with only ``allowed`` keys and all ``required`` ones."""
         if not isinstance(raw, dict):
             raise self.error(path, f"expected a table, got {_describe(raw)}")
         for key in raw:
@@ -152,24 +167,28 @@ class _Reader:
                 raise self.error(path, f"missing key {key!r}")
         return raw
 
-    def array(self, raw, path):
+    def array(self, raw: Any, path: str) -> list[Any]:
+        """A TOML array (of tables)."""
         if not isinstance(raw, list):
             raise self.error(path, f"expected an array of tables, got {_describe(raw)}")
         return raw
 
-    def text(self, raw, path, choices=None):
+    def text(self, raw: Any, path: str, choices: Sequence[str] | None = None) -> str:
+        """A string, one of ``choices`` when given."""
         if not isinstance(raw, str):
             raise self.error(path, f"expected a string, got {_describe(raw)}")
         if choices is not None and raw not in choices:
             raise self.error(path, f"expected one of {', '.join(choices)}, got {_short(raw)}")
         return raw
 
-    def boolean(self, raw, path):
+    def boolean(self, raw: Any, path: str) -> bool:
+        """true or false."""
         if not isinstance(raw, bool):
             raise self.error(path, f"expected true or false, got {_describe(raw)}")
         return raw
 
-    def identifier(self, raw, path):
+    def identifier(self, raw: Any, path: str) -> str:
+        """A parameter or variable name: a letter then letters, digits or _, not reserved."""
         name = self.text(raw, path)
         if not NAME_PATTERN.match(name):
             raise self.error(path, f"{_short(name)} is not a name (a letter, then letters, digits or _)")
@@ -180,7 +199,7 @@ class _Reader:
         return name
 
     # -- values ------------------------------------------------------------------
-    def value(self, raw, path, names=None):
+    def value(self, raw: Any, path: str, names: Mapping[str, sp.Symbol] | None = None) -> sp.Expr:
         """A number or an expression string -> sympy expression."""
         if isinstance(raw, bool):
             raise self.error(path, f"expected a number or an expression, got {_describe(raw)}")
@@ -197,14 +216,16 @@ class _Reader:
                 raise self.error(path, str(e)) from None
         raise self.error(path, f"expected a number or an expression, got {_describe(raw)}")
 
-    def vector(self, raw, path):
+    def vector(self, raw: Any, path: str) -> Vector:
+        """Three numbers or expressions."""
         if not isinstance(raw, list):
             raise self.error(path, f"expected 3 numbers or expressions, got {_describe(raw)}")
         if len(raw) != 3:
             raise self.error(path, f"expected 3 numbers or expressions, got {len(raw)}")
         return tuple(self.value(c, f"{path}[{i + 1}]") for i, c in enumerate(raw))
 
-    def axis(self, raw, path):
+    def axis(self, raw: Any, path: str) -> Axis:
+        """An axis: 3 values, ``"LEG"`` or ``{cross = [a, b]}``."""
         if raw == "LEG":
             return LEG
         if isinstance(raw, dict):
@@ -217,7 +238,7 @@ class _Reader:
             raise self.error(path, f'expected 3 numbers or expressions, "LEG" or {{cross = [a, b]}}, got {_short(raw)}')
         return self.vector(raw, path)
 
-    def build(self, path, constructor, *args, **kwargs):
+    def build(self, path: str, constructor: Callable[..., T], *args: Any, **kwargs: Any) -> T:
         """Call a model constructor, reporting its MechanismError at ``path``."""
         try:
             return constructor(*args, **kwargs)
@@ -225,8 +246,9 @@ class _Reader:
             raise self.error(path, str(e)) from None
 
     # -- the document --------------------------------------------------------------
-    def document(self, doc, default_name):
-        self.table(doc, "", _TOP_KEYS)
+    def document(self, doc: dict[str, Any], default_name: str) -> tuple[Mechanism, dict[str, str]]:
+        """The mechanism of a whole document, and leg name -> key path."""
+        self.table(doc, "", TOP_KEYS)
         parameters = self.parameters(doc.get("parameters", {}))
         chain_raw = self.array(doc.get("chain", []), "chain")
         if not chain_raw:
@@ -284,26 +306,34 @@ class _Reader:
         )
         return mechanism, where
 
-    def unique_joint_names(self, chain_raw, chain, dummies, chain_leg, legs):
+    def unique_joint_names(
+        self,
+        chain_raw: list[Any],
+        chain: Sequence[ChainElement],
+        dummies: Sequence[Joint],
+        chain_leg: str,
+        legs: Sequence[Leg],
+    ) -> None:
         """Joint names are unique across the mechanism: a repeated one names both places."""
-        seen = {}
+        seen: dict[str, tuple[str, str]] = {}
         motions = [i for i, el in enumerate(chain_raw) if el.get("kind") in ("R", "P")]
         places = [(el.name or el.variable.name, f"chain[{i + 1}]", chain_leg) for i, el in zip(motions, (
             el for el in chain if isinstance(el, (Revolute, Prismatic))))]
         places += [(d.name, f"chain_dummies[{i + 1}].name", chain_leg) for i, d in enumerate(dummies)]
         for k, leg in enumerate(legs):
             places += [(j.name, f"legs[{k + 1}].joints[{i + 1}].name", leg.name) for i, j in enumerate(leg.joints)]
-        for name, path, leg in places:
+        for name, path, leg_name in places:
             if name in seen:
                 first, first_leg = seen[name]
                 raise self.error(
                     path,
-                    f"joint name {_short(name)} of leg {_short(leg)} is already used by {first} (leg "
+                    f"joint name {_short(name)} of leg {_short(leg_name)} is already used by {first} (leg "
                     f"{_short(first_leg)}); joint names must be unique across the mechanism",
                 )
-            seen[name] = (path, leg)
+            seen[name] = (path, leg_name)
 
-    def parameters(self, raw):
+    def parameters(self, raw: Any) -> dict[sp.Symbol, sp.Expr]:
+        """The ``[parameters]`` table: symbol -> default value (real constants)."""
         if not isinstance(raw, dict):
             raise self.error("parameters", f"expected a table name = default, got {_describe(raw)}")
         out = {}
@@ -319,8 +349,9 @@ class _Reader:
             self.names[name] = sym
         return out
 
-    def chain_variables(self, chain_raw):
-        found = {}
+    def chain_variables(self, chain_raw: list[Any]) -> dict[str, str]:
+        """The chain's variable names -> their key paths (each used once)."""
+        found: dict[str, str] = {}
         for i, el in enumerate(chain_raw):
             path = f"chain[{i + 1}]"
             if isinstance(el, dict) and el.get("kind") in ("R", "P", "translate", "rotate") and "variable" in el:
@@ -330,7 +361,8 @@ class _Reader:
                 found[name] = f"{path}.variable"
         return found
 
-    def extra_variables(self, raw, chain_variables):
+    def extra_variables(self, raw: Any, chain_variables: Mapping[str, str]) -> list[tuple[Variable, str]]:
+        """The ``[extra_variables]`` table: (variable, key path) pairs."""
         if not isinstance(raw, dict):
             raise self.error("extra_variables", f"expected a table name = \"angle\" | \"length\", got {_describe(raw)}")
         out = []
@@ -343,14 +375,15 @@ class _Reader:
             out.append((Variable(symbol(name), kind), path))
         return out
 
-    def chain_element(self, raw, path):
+    def chain_element(self, raw: Any, path: str) -> ChainElement:
+        """One element of the pose chain (R, P, translate, rotate; constant or free)."""
         if not isinstance(raw, dict):
             raise self.error(path, f"expected a table, got {_describe(raw)}")
         if "kind" not in raw:
-            raise self.error(path, f"missing key 'kind' (one of {', '.join(_CHAIN_KEYS)})")
-        kind = self.text(raw["kind"], _join(path, "kind"), tuple(_CHAIN_KEYS))
+            raise self.error(path, f"missing key 'kind' (one of {', '.join(CHAIN_KEYS)})")
+        kind = self.text(raw["kind"], _join(path, "kind"), tuple(CHAIN_KEYS))
         if kind == "R":
-            self.table(raw, path, _CHAIN_KEYS[kind], ("variable",))
+            self.table(raw, path, CHAIN_KEYS[kind], ("variable",))
             return self.build(
                 path,
                 Revolute,
@@ -361,7 +394,7 @@ class _Reader:
                 name=self.text(raw.get("name", ""), _join(path, "name")),
             )
         if kind == "P":
-            self.table(raw, path, _CHAIN_KEYS[kind], ("variable",))
+            self.table(raw, path, CHAIN_KEYS[kind], ("variable",))
             return self.build(
                 path,
                 Prismatic,
@@ -372,33 +405,34 @@ class _Reader:
             )
         if kind == "translate":
             if "variable" in raw:  # free: a coordinate of the platform pose
-                self.table(raw, path, _FREE_CHAIN_KEYS[kind], _FREE_CHAIN_KEYS[kind][1:])
+                self.table(raw, path, FREE_CHAIN_KEYS[kind], FREE_CHAIN_KEYS[kind][1:])
                 return self.build(
                     path, Translate, axis=self.vector(raw["axis"], _join(path, "axis")), variable=self.names[raw["variable"]]
                 )
-            self.table(raw, path, _CONSTANT_CHAIN_KEYS[kind], _CONSTANT_CHAIN_KEYS[kind][1:])
+            self.table(raw, path, CONSTANT_CHAIN_KEYS[kind], CONSTANT_CHAIN_KEYS[kind][1:])
             return self.build(path, Translate, self.vector(raw["vector"], _join(path, "vector")))
         if "variable" in raw:
-            self.table(raw, path, _FREE_CHAIN_KEYS[kind], _FREE_CHAIN_KEYS[kind][1:])
+            self.table(raw, path, FREE_CHAIN_KEYS[kind], FREE_CHAIN_KEYS[kind][1:])
             return self.build(
                 path, Rotate, self.vector(raw["axis"], _join(path, "axis")), variable=self.names[raw["variable"]]
             )
-        self.table(raw, path, _CONSTANT_CHAIN_KEYS[kind], _CONSTANT_CHAIN_KEYS[kind][1:])
+        self.table(raw, path, CONSTANT_CHAIN_KEYS[kind], CONSTANT_CHAIN_KEYS[kind][1:])
         return self.build(
             path, Rotate, self.vector(raw["axis"], _join(path, "axis")), self.value(raw["angle"], _join(path, "angle"))
         )
 
-    def joint(self, raw, path, dummy=False):
+    def joint(self, raw: Any, path: str, dummy: bool = False) -> Joint:
+        """A joint of an anchored leg (or a dummy of the generating leg)."""
         if not isinstance(raw, dict):
             raise self.error(path, f"expected a table, got {_describe(raw)}")
         if "kind" not in raw:
             raise self.error(path, "missing key 'kind' (one of R, P, U, S)")
-        kind = self.text(raw["kind"], _join(path, "kind"), tuple(_JOINT_KEYS))
+        kind = self.text(raw["kind"], _join(path, "kind"), tuple(JOINT_KEYS))
         required = {"R": ("name", "point", "axis"), "P": ("name", "axis"), "U": ("name", "point", "axes"), "S": ("name", "point")}
-        self.table(raw, path, _JOINT_KEYS[kind], required[kind])
+        self.table(raw, path, JOINT_KEYS[kind], required[kind])
         roles = ("dummy",) if dummy else ("active", "passive", "dummy")
         role = self.text(raw.get("role", "dummy" if dummy else "passive"), _join(path, "role"), roles)
-        kwargs = {}
+        kwargs: dict[str, Any] = {}
         if "point" in raw:
             kwargs["point"] = self.vector(raw["point"], _join(path, "point"))
         if "axis" in raw:
@@ -418,64 +452,62 @@ class _Reader:
             **kwargs,
         )
 
-    def leg(self, raw, path):
-        self.table(raw, path, _LEG_KEYS, ("name", "joints"))
+    def leg(self, raw: Any, path: str) -> Leg:
+        """An anchored leg."""
+        self.table(raw, path, LEG_KEYS, ("name", "joints"))
         name = raw["name"]
         if isinstance(name, int) and not isinstance(name, bool):
             name = str(name)
         name = self.text(name, _join(path, "name"))
-        joints = self.array(raw["joints"], _join(path, "joints"))
-        if not joints:
+        raw_joints = self.array(raw["joints"], _join(path, "joints"))
+        if not raw_joints:
             raise self.error(_join(path, "joints"), "a leg needs at least one joint")
-        joints = tuple(self.joint(j, f"{path}.joints[{i + 1}]") for i, j in enumerate(joints))
+        joints = tuple(self.joint(j, f"{path}.joints[{i + 1}]") for i, j in enumerate(raw_joints))
         anchors = {
             key: self.vector(raw[key], _join(path, key)) for key in ("base_anchor", "platform_anchor") if key in raw
         }
         return self.build(path, Leg, name, joints, **anchors)
 
-    def closure(self, raw, path):
+    def closure(self, raw: Any, path: str) -> Closure:
+        """A loop closure: an expression, a plane or a distance."""
         if not isinstance(raw, dict):
             raise self.error(path, f"expected a table, got {_describe(raw)}")
         if "expression" in raw:
-            self.table(raw, path, _EXPRESSION_KEYS, _EXPRESSION_KEYS)
+            self.table(raw, path, EXPRESSION_KEYS, EXPRESSION_KEYS)
             return (self.text(raw["label"], _join(path, "label")), self.value(raw["expression"], _join(path, "expression")))
         if "normal" in raw:
-            self.table(raw, path, _PLANE_KEYS, _PLANE_KEYS)
-            return self.build(
-                path,
-                Plane,
-                self.text(raw["label"], _join(path, "label")),
-                self.vector(raw["base_point"], _join(path, "base_point")),
-                self.vector(raw["platform_point"], _join(path, "platform_point")),
-                self.vector(raw["normal"], _join(path, "normal")),
-            )
-        if "length" not in raw and not any(k in raw for k in _DISTANCE_KEYS[1:3]):
+            self.table(raw, path, PLANE_KEYS, PLANE_KEYS)
+            return self.build(path, Plane, *self.closure_points(raw, path), self.vector(raw["normal"], _join(path, "normal")))
+        if "length" not in raw and not any(k in raw for k in DISTANCE_KEYS[1:3]):
             raise self.error(
                 path,
                 "a closure is an expression (label, expression), a distance (label, base_point, "
                 "platform_point, length) or a plane (label, base_point, platform_point, normal)",
             )
-        self.table(raw, path, _DISTANCE_KEYS, _DISTANCE_KEYS)
-        return self.build(
-            path,
-            Distance,
+        self.table(raw, path, DISTANCE_KEYS, DISTANCE_KEYS)
+        return self.build(path, Distance, *self.closure_points(raw, path), self.value(raw["length"], _join(path, "length")))
+
+    def closure_points(self, raw: dict[str, Any], path: str) -> tuple[str, Vector, Vector]:
+        """The label, base point and platform point that a distance and a plane closure share."""
+        return (
             self.text(raw["label"], _join(path, "label")),
             self.vector(raw["base_point"], _join(path, "base_point")),
             self.vector(raw["platform_point"], _join(path, "platform_point")),
-            self.value(raw["length"], _join(path, "length")),
         )
 
 
-def _short(value):
+def _short(value: Any) -> str:
     """A value as it is quoted in a message: its repr, cut to MAX_ARGUMENT characters."""
     return shorten(repr(value))
 
 
-def _join(path, key):
+def _join(path: str, key: str) -> str:
+    """The key path of ``key`` inside ``path``."""
     return f"{path}.{key}" if path else key
 
 
-def _describe(raw):
+def _describe(raw: Any) -> str:
+    """What a TOML value is, as a message says it (``the number 3``, ``a table``)."""
     if isinstance(raw, bool):
         return "true" if raw else "false"
     if isinstance(raw, (int, float)):
@@ -507,7 +539,7 @@ def parse_spec(text: str, source: str = "<spec>") -> Spec:
         raise SpecError(f"{where_}: {printable(e)}") from None
     except RecursionError:
         raise SpecError(f"{where_}: the TOML is nested too deeply") from None
-    reader = _Reader(source)
+    reader = Reader(source)
     default_name = Path(source).stem if source and not source.startswith("<") else "mechanism"
     try:
         mechanism, where = reader.document(doc, default_name)
