@@ -95,12 +95,18 @@ def test_tsai_3upu_keeps_its_constraint_singularities():
     assert an.constraint and not an.constraint_free
 
 
-def test_an_identically_vanishing_eq_22_is_not_called_none():
-    # the four-bar described as spatial: redundant constraints make the wedge of the dummy
-    # duals zero everywhere, which says nothing about where the constraint wrenches degenerate
-    an = gasing.analyze(replace(models.four_bar(), subspace="spatial"))
-    assert an.constraint == [] and not an.constraint_free
-    assert an.constraint_summary.startswith("not derived")
+def test_redundant_constraints_lose_rank_where_the_planar_eq_22_vanishes():
+    # the four-bar described as spatial: its legs' constraint wrenches are redundant (fz, mx, my
+    # twice over), so the wedge of the dummy duals vanishes everywhere; where their span loses
+    # rank is computed from the rank minors instead — and it is the planar four-bar's Eq. (22),
+    # lines AB and DC coinciding, derived there by the wedge itself
+    spatial = gasing.analyze(replace(models.four_bar(), subspace="spatial"))
+    planar = gasing.analyze(models.four_bar())
+    assert spatial.redundancy == "constraint" and planar.redundancy == "none"
+    assert spatial.derivation.constraint_complete
+    assert set(spatial.constraint) == set(planar.constraint) and len(planar.constraint) == 3
+    assert not spatial.constraint_free
+    assert spatial.constraint_summary == "where all 3 conditions of Eq. (22) vanish together"
 
 
 def _derive(*argv):

@@ -169,7 +169,10 @@ class Conditions:
         if self.constraint_free:
             return (f"none: the {n} conditions of Eq. (22) have no common zero "
                     "(with cos^2 + sin^2 = 1 their ideal contains 1)")
-        return f"where all {n} conditions of Eq. (22) vanish together"
+        cut = "" if self.derivation.constraint_complete else (
+            f" (the first {n} rank minors of the redundant constraint wrenches: their common zeros "
+            "contain the constraint singularities)")
+        return f"where all {n} conditions of Eq. (22) vanish together{cut}"
 
     @functools.cached_property
     def constraint_factors(self) -> list[tuple[sp.Expr, str]]:

@@ -45,7 +45,7 @@ from .blades import primitive_blades, primitive_complement, split_content
 from .legs import LegSystem
 from .numeric import null_support, relative_rank_gap
 from .points import evaluate_rows, random_float_point
-from .redundancy import redundant_conditions
+from .redundancy import constraint_rank_conditions, redundant_conditions
 
 __all__ = ["Derivation", "derive", "PLANAR_COORDINATES", "SUBSPACE_COORDINATES"]
 
@@ -79,21 +79,29 @@ class Derivation:
         return self.mechanism.dimension
 
     @functools.cached_property
-    def _constraint_blade(self) -> tuple[list[Poly], dict[int, Poly]]:
-        if self.redundancy != "none":
-            return [], {}
-        return constraint_blade(self.mechanism, self.ring, self.kinematics, self.values, self.legs)
+    def _constraint_blade(self) -> tuple[list[Poly], dict[int, Poly], bool]:
+        if self.redundancy != "none":  # Eq. (22) vanishes identically: where the span loses rank
+            return constraint_rank_conditions(self.mechanism, self.ring, self.kinematics, self.values, self.legs)
+        return (*constraint_blade(self.mechanism, self.ring, self.kinematics, self.values, self.legs), True)
 
     @property
     def constraint(self) -> list[Poly]:
-        """Ring elements: the coefficients of the wedge of the dummy duals (primitive), Eq. (22).
-        Computed when first asked for (it can be far larger than the reduced condition)."""
+        """Ring elements: the coefficients of the wedge of the dummy duals (primitive), Eq. (22);
+        with redundant constraints (where that wedge vanishes identically) the minors whose common
+        zeros are where the constraint wrenches lose rank. Computed when first asked for (it can
+        be far larger than the reduced condition)."""
         return self._constraint_blade[0]
 
     @property
     def constraint_contents(self) -> dict[int, Poly]:
         """Leg index -> h_j, split off that leg's constraint wrenches."""
         return self._constraint_blade[1]
+
+    @property
+    def constraint_complete(self) -> bool:
+        """False when redundant constraints gave more rank minors than were formed
+        (:func:`~.redundancy.constraint_rank_conditions`): the conditions are then a subset."""
+        return self._constraint_blade[2]
 
 
 def _rng() -> random.Random:

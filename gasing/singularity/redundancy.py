@@ -31,13 +31,13 @@ from ..algebra.ring import Poly, TrigRing
 from ..errors import DegenerateLegError, MechanismError
 from ..mechanism.kinematics import Kinematics
 from ..mechanism.model import Mechanism
-from .blades import primitive_blades
+from .blades import primitive_blades, primitive_complement
 from .factors import normalise
 from .legs import LegSystem
 from .numeric import complement_basis
 from .points import evaluate_rows, random_float_point
 
-__all__ = ["redundant_conditions", "contraction"]
+__all__ = ["constraint_rank_conditions", "redundant_conditions", "contraction"]
 
 #: Cap on the maximal minors formed (they are many for wide legs; the gcd settles early).
 _MAX_MINORS = 400
@@ -154,13 +154,61 @@ def _maximal_minors(ring: TrigRing, blades: list[Blade], n: int) -> Iterator[Pol
 
 def _top_coefficient(ring: TrigRing, blades: Iterable[Blade], n: int) -> Poly | None:
     """The coefficient of e_1 ^ ... ^ e_N in the wedge of the blades (None when it vanishes)."""
+    return _wedge(ring, blades).get(tuple(range(n)))
+
+
+def _wedge(ring: TrigRing, blades: Iterable[Blade]) -> Blade:
+    """The wedge of the blades, reduced, without zero coefficients (empty when it vanishes)."""
     acc: Blade = {(): ring.one}
     for b in blades:
         acc = {key: ring.reduce(v) for key, v in exterior.wedge(acc, b).items()}
         acc = {key: v for key, v in acc.items() if v}
         if not acc:
             break
-    return acc.get(tuple(range(n)))
+    return acc
+
+
+def constraint_rank_conditions(
+    mechanism: Mechanism, ring: TrigRing, kin: Kinematics, values: Mapping[sp.Symbol, sp.Expr], systems: list[LegSystem]
+) -> tuple[list[Poly], dict[int, Poly], bool]:
+    """Where the legs' constraint wrenches lose rank, when they are redundant (DESIGN §7).
+
+    With C_j the primitive blade of leg j's constraint wrenches (the complement of its real
+    screws, as in Eq. 22) and r the generic rank of their span, every wedge b_1 ^ ... ^ b_L of
+    sub-blades b_j of C_j with Σ k_j = r has as coefficients r×r minors of the stacked
+    constraint wrenches; all of them vanish together exactly where the span drops below r —
+    the constraint singularities. Without redundancy (r = Σ grades) they are the coefficients
+    of Eq. (22) itself. Returns ``(conditions, {leg: h_j}, complete)``: the minors made
+    primitive and without repeats, each leg's split-off content, and whether every minor was
+    formed (at most :data:`_MAX_MINORS`; fewer equations give a larger zero set, so a cut
+    list may report constraint singularities that are not).
+    """
+    blades: list[Blade] = []
+    contents: dict[int, Poly] = {}
+    for j, leg in enumerate(systems):
+        if leg.indices("dummy"):
+            c, contents[j] = primitive_complement(mechanism, ring, kin, values, leg, roles=("active", "passive"))
+            blades.append(c)
+    r = _generic_rank(mechanism, ring, systems, ("active", "passive"))
+    if not blades or r == 0:
+        return [], contents, True
+    minors: list[Poly] = []
+    for value in _rank_minors(ring, blades, r, mechanism.dimension):
+        minors.append(value)
+        if len(minors) > _MAX_MINORS:
+            return _distinct_primitive(ring, minors[:_MAX_MINORS]), contents, False
+    return _distinct_primitive(ring, minors), contents, True
+
+
+def _rank_minors(ring: TrigRing, blades: list[Blade], r: int, n: int) -> Iterator[Poly]:
+    """The non-zero r×r minors of the stacked wrenches of the blades (in an n-D space): every
+    coefficient of every wedge of sub-blades of grades k_j with Σ k_j = r."""
+    grades = [exterior.grade(b) for b in blades]
+    splits = [s for s in itertools.product(*[range(x + 1) for x in grades]) if sum(s) == r]
+    for split in splits:
+        subs = [list(_sub_blades(ring, blades[j], k, n)) for j, k in enumerate(split)]
+        for choice in itertools.product(*subs):
+            yield from _wedge(ring, choice).values()
 
 
 def _distinct_primitive(ring: TrigRing, minors: list[Poly]) -> list[Poly]:
