@@ -2,14 +2,21 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, TypeAlias
+
+import sympy as sp
 
 from ..algebra import exterior
 from ..algebra.ring import Poly, TrigRing
 
-__all__ = ["Equation", "ring_dot"]
+__all__ = ["Equation", "EquationValue", "ring_dot"]
+
+
+#: What an equation's value is: one expression (Eq. 21), a vector of them (a dual, Eqs. 23-25),
+#: or named parts (a blade's coefficients by index, Eq. 18's c, det and σ, Eq. 20's members).
+EquationValue: TypeAlias = sp.Expr | tuple[sp.Expr, ...] | Mapping[Any, Any] | None
 
 
 @dataclass(frozen=True)
@@ -24,7 +31,7 @@ class Equation:
     number: str
     title: str
     latex: str
-    value: object = field(default=None, compare=False, repr=False)
+    value: EquationValue = field(default=None, compare=False, repr=False)
     holds: bool | None = None
 
     def _repr_latex_(self) -> str:
