@@ -229,7 +229,7 @@ class Analysis:
         """Names of a leg's elementary screws, in order (dummies last)."""
         return self.legs.joint_names(leg)
 
-    def duals(self, leg: str) -> dict[str, list[sp.Expr]]:
+    def duals(self, leg: str) -> dict[str, tuple[sp.Expr, ...]]:
         """The duals ``D_k`` (Eqs. 12-13) of a leg's active and dummy joints (see :meth:`~gasing.singularity.legs.Legs.duals`)."""
         return self.legs.duals(leg)
 
@@ -238,7 +238,7 @@ class Analysis:
         :meth:`~gasing.singularity.legs.Legs.blade_of_nonfreedom`)."""
         return self.legs.blade_of_nonfreedom(leg)
 
-    def wrenches_of_constraint(self, leg: str) -> dict[str, list[sp.Expr]]:
+    def wrenches_of_constraint(self, leg: str) -> dict[str, tuple[sp.Expr, ...]]:
         """The wrenches ``C = D~`` (polars) of a leg's dummy joints (Eq. 14), ``{joint: (f; m_O)}``."""
         return self.legs.wrenches_of_constraint(leg)
 

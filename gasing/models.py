@@ -153,7 +153,7 @@ def three_rps() -> Mechanism:
         Revolute(p1, (1, 0, 0), name="1S.1"),
         Revolute(p2, (0, 1, 0), name="1S.2"),
         Revolute(p3, (0, 0, 1), name="1S.3"),
-        Translate(tuple(-c for c in top[0])),
+        Translate((-top[0][0], -top[0][1], -top[0][2])),
     )
     legs, closures = [], []
     for j in (1, 2):

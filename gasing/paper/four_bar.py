@@ -76,7 +76,7 @@ def _blade_exprs(ring, blade):
 
 
 def _wedge_of(vectors, ring):
-    blade = {(): ring.one}
+    blade: exterior.Blade = {(): ring.one}
     for v in vectors:
         blade = exterior.wedge(blade, _vector_blade(v))
     return blade
