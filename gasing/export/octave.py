@@ -27,8 +27,7 @@ from __future__ import annotations
 
 import re
 
-from . import codegen
-from .codegen import CodegenError, number, render
+from .codegen import CodegenError, doc_lines, header_lines, number, program_of, renamed, render
 from .escape import octave_comment
 
 __all__ = ["octave_source", "OCTAVE_RESERVED"]
@@ -88,15 +87,15 @@ def _kernel(program, fn):
 
 def octave_source(analysis_or_program, source="<analysis>", command="gasing derive --format octave"):
     """The text of a MATLAB/Octave function file (see the module's documentation)."""
-    program = codegen._program(analysis_or_program)
+    program = program_of(analysis_or_program)
     _check(program)
-    program, renamed = codegen._renamed(program, _reserved(program))
+    program, renaming = renamed(program, _reserved(program))
     ident = program.identifier
     args = program.arguments
     nvar = len(program.variables)
     outputs = [name for name in ("condition", "constraint", "closure") if name in program.functions]
-    doc = codegen._doc_lines(program, renamed, "Octave")
-    out = [f"% {octave_comment(line)}" for line in codegen.header_lines(source, command)]
+    doc = doc_lines(program, renaming, "Octave")
+    out = [f"% {octave_comment(line)}" for line in header_lines(source, command)]
     out.append("")
     out.append(f"function [{', '.join(outputs)}] = {ident}({', '.join(args)})")
     help_lines = [f"{ident.upper()}  {doc[0]}", ""]

@@ -1,0 +1,410 @@
+"""The code-generation plan of an analysis: generators, Horner forms, shared subexpressions.
+
+:func:`plan` reads the closed forms of an analysis as polynomials in the generators (the
+cosine and sine of each angle, the lengths, the free parameters), puts each in greedy
+Horner form in one hash-consed graph per function (:mod:`.graph`) and schedules the
+evaluation (:func:`schedule`: which nodes are named temporaries). The :class:`Program` it
+returns is what every renderer (Python, C, Octave) writes.
+"""
+
+from __future__ import annotations
+
+import keyword
+import re
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import sympy as sp
+
+from ...errors import GasingError
+from .. import escape
+from .graph import LEAVES, Graph, Monomial, Terms, horner
+
+__all__ = [
+    "CodegenError", "Function", "Program", "plan", "schedule", "FUNCTIONS", "MAX_INLINE_DEPTH", "TIE_BREAK_TERMS",
+    "C99_KEYWORDS",
+]
+
+#: Names refused outright (a keyword of C99 or of Python cannot name a variable in the
+#: generated code, and is almost surely a mistake). Other names reserved in the target
+#: language are renamed, see :func:`~gasing.export.codegen.render.renamed`.
+C99_KEYWORDS = frozenset(
+    """auto break case char const continue default do double else enum extern float for goto if inline
+    int long register restrict return short signed sizeof static struct switch typedef union unsigned void
+    volatile while""".split()
+)
+
+#: Deepest inline expression before it is given a name (readability, and Python's limit
+#: on nested parentheses).
+MAX_INLINE_DEPTH = 12
+
+FUNCTIONS = ("condition", "constraint", "closure")
+
+#: Terms of one function above which the Horner form is built with one tie-break, not two.
+TIE_BREAK_TERMS = 5000
+
+
+class CodegenError(GasingError, ValueError):
+    """Expressions that cannot be turned into code (an undeclared symbol, a bad name)."""
+
+
+@dataclass(frozen=True)
+class Function:
+    """The evaluation plan of one generated function.
+
+    ``steps`` are the named temporaries ``(name, node)`` in evaluation order, ``outputs``
+    the result nodes, ``nodes`` every arithmetic node evaluated, ``generators`` the
+    generator names the function reads, ``trig`` angle -> (cosine name or None, sine name
+    or None).
+    """
+
+    name: str
+    labels: tuple[str, ...]
+    graph: Graph = field(repr=False)
+    outputs: tuple[int, ...] = ()
+    steps: tuple[tuple[str, int], ...] = ()
+    nodes: tuple[int, ...] = ()
+    generators: tuple[str, ...] = ()
+    trig: dict[str, tuple[str | None, str | None]] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Program:
+    """What to generate for one analysis (shared by the Python and the C output).
+
+    Attributes
+    ----------
+    name, description : str
+    variables : tuple of str
+        Configuration variables, in the mechanism's order (angles in radians).
+    parameters : dict
+        Free design parameter name -> default (float).
+    fixed : dict
+        Parameters substituted before deriving (a numeric analysis) -> value.
+    generators : tuple of str
+        The polynomial's generators: ``cos_<angle>``, ``sin_<angle>``, lengths, parameters.
+    functions : dict
+        ``"condition"``, ``"constraint"``, ``"closure"`` -> :class:`Function`.
+    notes : tuple of str
+        The factors of the reduced condition left out of ``condition``, with their meaning.
+    """
+
+    name: str
+    description: str
+    variables: tuple[str, ...]
+    parameters: dict[str, float]
+    fixed: dict[str, float]
+    generators: tuple[str, ...]
+    functions: dict[str, Function] = field(repr=False)
+    notes: tuple[str, ...] = ()
+
+    @property
+    def identifier(self) -> str:
+        """The mechanism's name as a C identifier (prefix of the C functions)."""
+        ident = re.sub(r"\W", "_", self.name.lower(), flags=re.ASCII)
+        return ident if ident[:1].isalpha() else "m_" + ident
+
+    @property
+    def arguments(self) -> tuple[str, ...]:
+        """The variables, then the free parameters: every generated function's arguments."""
+        return self.variables + tuple(self.parameters)
+
+    def operations(self, function: str) -> dict[str, int]:
+        """Operations of one evaluation of ``function`` after CSE: add, sub, mul, neg, and
+        the transcendental calls (a tan for each angle needing both its cosine and sine)."""
+        fn = self.functions[function]
+        counts = {"add": 0, "sub": 0, "mul": 0, "neg": 0}
+        for n in fn.nodes:
+            counts[fn.graph.op(n)] += 1
+        counts["tan"] = sum(1 for c, s in fn.trig.values() if c and s)
+        counts["sin"] = sum(1 for c, s in fn.trig.values() if s and not c)
+        counts["cos"] = sum(1 for c, s in fn.trig.values() if c and not s)
+        return counts
+
+    def flops(self, function: str, trig: bool = True) -> int:
+        """Floating-point operations per evaluation after CSE, transcendental calls excluded;
+        with ``trig``, the 8 operations (one a division) turning each tan(θ/2) into cos θ, sin θ."""
+        ops = self.operations(function)
+        return ops["add"] + ops["sub"] + ops["mul"] + ops["neg"] + (8 * ops["tan"] if trig else 0)
+
+
+# -- the generators ------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Generators:
+    """The polynomial ring of the generated code.
+
+    ``symbols`` in order (cosine and sine of each angle, the lengths, the free
+    parameters), ``trig`` the substitution cos(θ) -> ``cos_θ``, sin(θ) -> ``sin_θ``,
+    ``angle_of`` generator index -> (angle name, "cos" or "sin"), ``declared`` the symbols
+    an expression may use.
+    """
+
+    symbols: tuple[sp.Symbol, ...]
+    trig: dict[Any, sp.Symbol]
+    angle_of: dict[int, tuple[str, str]]
+    declared: frozenset[sp.Symbol]
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """The generators' names, in order."""
+        return tuple(s.name for s in self.symbols)
+
+
+def _check_names(names: Iterable[str], what: str) -> None:
+    """Refuse a name that cannot be an argument in Python and C (naming it)."""
+    for n in names:
+        if not (n.isidentifier() and n.isascii()):
+            raise CodegenError(
+                f"{what} name {escape.shorten(repr(n))} is not an identifier (ASCII letters, digits, _); "
+                "rename it to generate code"
+            )
+        if keyword.iskeyword(n) or n in C99_KEYWORDS or n.startswith("_"):
+            raise CodegenError(
+                f"{what} name {n!r} is a keyword of the generated Python or C (or starts with _); rename it"
+            )
+
+
+def _generators(variables: Sequence[Any], free: Sequence[sp.Symbol]) -> Generators:
+    """The generators of an analysis' variables and free parameters (checking the names)."""
+    _check_names([v.name for v in variables], "variable")
+    _check_names([p.name for p in free], "parameter")
+    syms: list[sp.Symbol] = []
+    subs: dict[Any, sp.Symbol] = {}
+    angle_of: dict[int, tuple[str, str]] = {}
+    for v in variables:
+        if v.kind == "angle":
+            c, s = sp.Symbol(f"cos_{v.name}"), sp.Symbol(f"sin_{v.name}")
+            subs[sp.cos(v.symbol)], subs[sp.sin(v.symbol)] = c, s
+            angle_of[len(syms)], angle_of[len(syms) + 1] = (v.name, "cos"), (v.name, "sin")
+            syms += [c, s]
+    syms += [v.symbol for v in variables if v.kind == "length"] + list(free)
+    trig_names = {syms[i].name for i in angle_of}
+    clash = sorted(trig_names & ({v.name for v in variables} | {p.name for p in free}))
+    if clash:
+        raise CodegenError(
+            f"{', '.join(clash)} is both a name and the generated cosine or sine of an angle; rename it"
+        )
+    declared = frozenset({v.symbol for v in variables} | set(free))
+    return Generators(tuple(syms), subs, angle_of, declared)
+
+
+# -- reading the expressions -----------------------------------------------------------
+
+
+def _float(number: Any) -> float:
+    """A sympy number as the nearest float (through 30 digits, like every coefficient)."""
+    return float(sp.sympify(number).evalf(30))
+
+
+def _generator_power(factor: Any, index: dict[Any, int]) -> tuple[int, int] | None:
+    """(generator index, exponent) of a factor that is a positive power of a generator, else None."""
+    base, exp = factor.as_base_exp()
+    if base in index and exp.is_Integer and exp > 0:
+        return index[base], int(exp)
+    return None
+
+
+def _monomials(expr: Any, index: dict[Any, int]) -> Terms | None:
+    """``{monomial: float coefficient}`` of an expanded sum of monomials in the generators
+    (the engine's output), read term by term; None if ``expr`` is not of that form."""
+    out: dict[Monomial, float] = {}
+    values: dict[tuple[Any, ...], Any] = {}  # a term's irrational number factors -> their product to 30 digits
+    kinds: dict[Any, tuple[int, int] | None] = {}  # factor -> (generator, exponent), None for a number
+    for term in sp.Add.make_args(expr):
+        monom, numbers = [0] * len(index), []
+        for factor in sp.Mul.make_args(term):
+            if factor not in kinds:
+                kind = _generator_power(factor, index)
+                if kind is None and factor.free_symbols:
+                    return None  # not a monomial in the generators
+                kinds[factor] = kind
+            known = kinds[factor]
+            if known is None:
+                numbers.append(factor)
+            else:
+                monom[known[0]] += known[1]
+        rational = numbers.pop(0) if numbers and numbers[0].is_Rational else sp.Integer(1)
+        key_numbers = tuple(numbers)
+        if key_numbers not in values:
+            values[key_numbers] = sp.Mul(*key_numbers).evalf(30) if key_numbers else None
+        rest = values[key_numbers]
+        value = rational.p / rational.q if rest is None else float(rational * rest)
+        key = tuple(monom)
+        out[key] = out.get(key, 0.0) + value
+    return {m: v for m, v in out.items() if v}
+
+
+def _terms(expr: Any, gens: Generators, where: str) -> Terms:
+    """``{monomial: float}`` of an expression in the generators, after checking its symbols."""
+    expr = sp.sympify(expr)
+    syms = list(gens.symbols)
+    # the engine's output, an expanded sum of monomials in sin/cos of the angles and the other
+    # generators: read directly (every symbol in it is then a declared one)
+    trig_symbols = set(gens.trig.values())
+    atoms = {**{trig: syms.index(g) for trig, g in gens.trig.items()},
+             **{s: i for i, s in enumerate(syms) if s not in trig_symbols}}
+    fast = _monomials(expr, atoms)
+    if fast is not None:
+        return fast
+    missing = expr.free_symbols - gens.declared
+    if missing:
+        raise CodegenError(
+            f"{where} uses {', '.join(sorted(s.name for s in missing))}, which is not among the declared "
+            f"arguments ({', '.join(sorted(s.name for s in gens.declared))})"
+        )
+    poly_expr = expr.xreplace(gens.trig)
+    leftover = sorted(poly_expr.atoms(sp.Function), key=sp.default_sort_key)
+    if leftover:
+        raise CodegenError(
+            f"{where}: {sp.sstr(leftover[0])} is not the sine or cosine of one angle variable; only "
+            "polynomials in sin/cos of the angles, the lengths and the parameters can be generated"
+        )
+    exact = dict(sp.Poly(poly_expr, *syms).terms()) if syms else {(): poly_expr}
+    out = {}
+    for monom, coeff in exact.items():
+        value = _float(coeff)
+        if value:
+            out[tuple(monom)] = value
+    return out
+
+
+# -- scheduling ------------------------------------------------------------------------
+
+
+def _evaluation_order(graph: Graph, outputs: Sequence[int]) -> tuple[list[int], dict[int, int]]:
+    """The nodes the outputs need, children before parents, and how often each is read."""
+    uses: dict[int, int] = {}
+    order: list[int] = []
+
+    def visit(n: int) -> None:
+        uses[n] = uses.get(n, 0) + 1
+        if uses[n] > 1:
+            return
+        for child in graph.children(n):
+            visit(child)
+        order.append(n)
+
+    for n in outputs:
+        visit(n)
+    return order, uses
+
+
+def _named(graph: Graph, order: Sequence[int], uses: dict[int, int], outputs: Sequence[int]) -> list[int]:
+    """The nodes given a name: those read twice, and those nested deeper than MAX_INLINE_DEPTH."""
+    depth: dict[int, int] = {}
+    named = []
+    for n in order:  # children before parents
+        if graph.op(n) in LEAVES:
+            depth[n] = 0
+            continue
+        d = 1 + max(depth[c] for c in graph.children(n))
+        if uses[n] > 1 or (d > MAX_INLINE_DEPTH and n not in outputs):
+            named.append(n)
+            d = 0
+        depth[n] = d
+    return named
+
+
+def _trig_needs(used_gens: Sequence[int], generators: Sequence[str],
+                angle_of: dict[int, tuple[str, str]]) -> dict[str, tuple[str | None, str | None]]:
+    """Angle -> (its cosine's name or None, its sine's name or None), for the generators used."""
+    trig: dict[str, tuple[str | None, str | None]] = {}
+    for i in used_gens:
+        if i in angle_of:
+            angle, kind = angle_of[i]
+            c, s = trig.get(angle, (None, None))
+            trig[angle] = (generators[i], s) if kind == "cos" else (c, generators[i])
+    return trig
+
+
+def schedule(name: str, labels: Sequence[str], graph: Graph, outputs: Sequence[int], generators: Sequence[str],
+             angle_of: dict[int, tuple[str, str]]) -> Function:
+    """Evaluation order of the nodes the outputs need; name those used twice or nested deep."""
+    order, uses = _evaluation_order(graph, outputs)
+    named = _named(graph, order, uses, outputs)
+    used_gens = sorted({graph.nodes[n][1] for n in order if graph.op(n) == "gen"})
+    return Function(
+        name=name,
+        labels=tuple(labels),
+        graph=graph,
+        outputs=tuple(outputs),
+        steps=tuple((f"_x{k}", n) for k, n in enumerate(named)),
+        nodes=tuple(n for n in order if graph.op(n) not in LEAVES),
+        generators=tuple(generators[i] for i in used_gens),
+        trig=_trig_needs(used_gens, generators, angle_of),
+    )
+
+
+# -- the plan --------------------------------------------------------------------------
+
+
+def _conditions_instead(analysis: Any, which: Sequence[str]) -> tuple[str, ...]:
+    """``conditions(*q)`` (shape (K, ...)) in place of ``condition`` when a redundantly
+    actuated mechanism has no single polynomial (DESIGN §7)."""
+    if "condition" in which and analysis.redundancy != "none" and len(analysis.conditions) > 1:
+        return tuple("conditions" if name == "condition" else name for name in which)
+    return tuple(which)
+
+
+def _expressions(analysis: Any, name: str) -> tuple[list[Any], list[str]]:
+    """The expressions of one generated function and their labels."""
+    sources: dict[str, Callable[[], tuple[list[Any], list[str]]]] = {
+        "condition": lambda: ([analysis.condition], ["condition"]),
+        "conditions": lambda: (list(analysis.conditions), [f"conditions[{i}]" for i in range(len(analysis.conditions))]),
+        "constraint": lambda: (list(analysis.constraint), [f"constraint[{i}]" for i in range(len(analysis.constraint))]),
+        "closure": lambda: ([c for _, c in analysis.closures], [label for label, _ in analysis.closures]),
+    }
+    return sources[name]()
+
+
+def _function(name: str, exprs: Sequence[Any], labels: Sequence[str], gens: Generators) -> Function:
+    """The cheapest plan of one function over the tie-breaks of the Horner form."""
+    polys = [_terms(e, gens, f"{name} {label!r}") for e, label in zip(exprs, labels)]
+    candidates = []
+    # both tie-breaks on functions of moderate size; one above TIE_BREAK_TERMS terms, where the
+    # second costs as much again and gains little (0.5 % of the operations on the 3-RPS)
+    tie_breaks = (False, True) if sum(len(p) for p in polys) <= TIE_BREAK_TERMS else (True,)
+    for last_first in tie_breaks:
+        graph = Graph()
+        outputs = [horner(graph, p, len(gens.symbols), last_first) for p in polys]
+        candidates.append(schedule(name, labels, graph, outputs, gens.names, gens.angle_of))
+    return min(candidates, key=lambda f: len(f.nodes))  # first on a tie
+
+
+def _note(factor: Any) -> str:
+    """A factor left out of ``condition``, with its multiplicity and meaning."""
+    expr = sp.sstr(factor.expr)
+    if factor.multiplicity > 1:
+        expr = f"({expr})^{factor.multiplicity}" if len(sp.Add.make_args(factor.expr)) > 1 else f"{expr}^{factor.multiplicity}"
+    return f"{expr}  ({factor.kind})" if factor.kind == "constant" else f"{expr}  ({factor.kind}: {factor.meaning})"
+
+
+def plan(analysis: Any, which: Sequence[str] = FUNCTIONS) -> Program:
+    """The code-generation plan of an analysis (see :class:`Program`).
+
+    Raises
+    ------
+    CodegenError
+        If an expression uses a symbol that is neither a configuration variable nor a free
+        parameter (naming it), a function other than sin/cos of an angle, or a name that
+        cannot be an argument in Python and C.
+    """
+    mechanism = analysis.mechanism
+    variables = mechanism.variables
+    free = tuple(analysis.free_parameters)
+    gens = _generators(variables, free)
+    functions = {name: _function(name, *_expressions(analysis, name), gens)
+                 for name in _conditions_instead(analysis, which)}
+    return Program(
+        name=mechanism.name,
+        description=mechanism.description,
+        variables=tuple(v.name for v in variables),
+        parameters={p.name: float(analysis.parameters[p]) for p in free},
+        fixed={p.name: float(v) for p, v in analysis.parameters.items()} if analysis.numeric else {},
+        generators=gens.names,
+        functions=functions,
+        notes=tuple(_note(f) for f in analysis.factors if f.kind != "essential"),
+    )
