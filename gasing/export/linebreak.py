@@ -22,7 +22,8 @@ Everything here is a function of the text alone: the output is deterministic.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from collections.abc import Sequence
+from dataclasses import dataclass, field
 
 __all__ = ["WIDTH", "INDENT", "break_lines", "display", "block", "width"]
 
@@ -46,15 +47,18 @@ _COMMANDS = {
     "langle": 3.9, "rangle": 3.9, "infty": 10.0, "partial": 5.7, "ell": 4.2, "prime": 2.8,
 }
 _BINARY = {"+": 12.2, "-": 12.2, "=": 13.3}
+#: A control sequence: a backslash and a name, or one other character.
+_COMMAND = re.compile(r"\\([A-Za-z]+|.)")
 
 
-def width(text, scale=1.0):
+def width(text: str, scale: float = 1.0) -> float:
     """Estimated width in points of a LaTeX math text (an upper estimate, not TeX's)."""
     total, i, n = 0.0, 0, len(text)
     while i < n:
         c = text[i]
         if c == "\\":
-            m = re.match(r"\\([A-Za-z]+|.)", text[i:])
+            m = _COMMAND.match(text, i)
+            assert m is not None  # a backslash, then at least the end of the text
             name = m.group(1)
             i += len(m.group(0))
             if name in ("text", "mathrm", "operatorname", "textrm"):
@@ -90,7 +94,7 @@ def width(text, scale=1.0):
     return total
 
 
-def _braced(text, i):
+def _braced(text: str, i: int) -> tuple[str, int]:
     """The body of the brace group at ``text[i]`` (after spaces) and the index after it."""
     while i < len(text) and text[i] == " ":
         i += 1
@@ -118,11 +122,11 @@ def _braced(text, i):
 class _Tok:
     kind: str  # "atom", "op" (+ -), "rel" (=, \propto), "sep" (after \quad), "break" (\\), "group"
     text: str = ""
-    inner: list = None
+    inner: list[_Tok] = field(default_factory=list)
     open: str = ""
     close: str = ""
 
-    def full(self):
+    def full(self) -> str:
         if self.kind == "group":
             return self.open + "".join(t.full() for t in self.inner) + self.close
         return self.text
@@ -132,79 +136,107 @@ _DELIM = re.compile(r"\\(left|right)\s*(\\\{|\\\}|\\\||\\langle|\\rangle|\\lvert
 _BREAKING_ENVS = ("gathered", "aligned", "split")
 
 
-def _tokens(text):
-    out, i, n = [], 0, len(text)
-    while i < n:
-        c = text[i]
-        if c == "\\":
-            m = _DELIM.match(text, i)
-            if m and m.group(1) == "left":
-                j = _matching_right(text, i)
-                close = _DELIM.match(text, j)
-                out.append(
-                    _Tok("group", inner=_tokens(text[m.end() : j]), open=m.group(0), close=close.group(0))
-                )
-                i = close.end()
-                continue
-            m = re.match(r"\\([A-Za-z]+|.)", text[i:])
-            name = m.group(1)
-            if name == "begin":
-                env, after = _braced(text, i + len(m.group(0)))
-                end = text.index(rf"\end{{{env}}}", after)
-                if env in _BREAKING_ENVS:
-                    out += _tokens(text[after:end].replace("&", ""))
-                else:
-                    out.append(_Tok("atom", text[i : end + len(rf"\end{{{env}}}")]))
-                i = end + len(rf"\end{{{env}}}")
-                continue
-            if name == "\\":
-                out.append(_Tok("break", ""))
-                i += 2
-                continue
-            i += len(m.group(0))
-            if name in ("text", "frac", "sqrt", "mathrm", "operatorname"):
-                j = i
-                for _ in range(2 if name == "frac" else 1):
-                    _, j = _braced(text, j)
-                out.append(_Tok("atom", m.group(0) + text[i:j]))
-                i = j
-            elif name == "propto":
-                out.append(_Tok("rel", m.group(0)))
-            elif name in ("quad", "qquad") and out and out[-1].kind == "atom" and out[-1].text.rstrip() in (",", ";"):
-                out[-1] = _Tok("atom", out[-1].text + m.group(0))
-                out.append(_Tok("sep", ""))
-            else:
-                out.append(_Tok("atom", m.group(0)))
-        elif c == "{":
-            _, j = _braced(text, i)
-            out.append(_Tok("atom", text[i:j]))
-            i = j
-        elif c in "^_":
-            j = i + 1
-            if j < n and text[j] == "{":
-                _, j = _braced(text, j)
-            elif j < n and text[j] == "\\":
-                j += len(re.match(r"\\([A-Za-z]+|.)", text[j:]).group(0))
-            else:
-                j += 1
-            _glue(out, text[i:j])
-            i = j
-        elif c.isspace():
-            _glue(out, c)
-            i += 1
-        elif c in "+-":
-            out.append(_Tok("op", c))
-            i += 1
-        elif c == "=":
-            out.append(_Tok("rel", c))
-            i += 1
-        else:
-            out.append(_Tok("atom", c))
-            i += 1
+#: Commands whose brace arguments (one, two for a fraction) stay with them in one atom.
+_WITH_ARGUMENTS = ("text", "frac", "sqrt", "mathrm", "operatorname")
+
+
+def _tokens(text: str) -> list[_Tok]:
+    """The tokens of a LaTeX math text (groups holding their own tokens)."""
+    out: list[_Tok] = []
+    i = 0
+    while i < len(text):
+        i = _read_token(text, i, out)
     return out
 
 
-def _glue(out, text):
+def _read_token(text: str, i: int, out: list[_Tok]) -> int:
+    """Append the token at ``text[i]`` to ``out`` (or glue it to the last); the index after it."""
+    c = text[i]
+    if c == "\\":
+        return _read_command(text, i, out)
+    if c == "{":
+        _, j = _braced(text, i)
+        out.append(_Tok("atom", text[i:j]))
+        return j
+    if c in "^_":
+        return _read_script(text, i, out)
+    if c.isspace():
+        _glue(out, c)
+    elif c in "+-":
+        out.append(_Tok("op", c))
+    elif c == "=":
+        out.append(_Tok("rel", c))
+    else:
+        out.append(_Tok("atom", c))
+    return i + 1
+
+
+def _read_script(text: str, i: int, out: list[_Tok]) -> int:
+    """A superscript or subscript (braced, a command or one character), glued to the last token."""
+    j = i + 1
+    if j < len(text) and text[j] == "{":
+        _, j = _braced(text, j)
+    elif j < len(text) and text[j] == "\\":
+        j += len(_COMMAND.match(text, j).group(0))  # type: ignore[union-attr]
+    else:
+        j += 1
+    _glue(out, text[i:j])
+    return j
+
+
+def _read_command(text: str, i: int, out: list[_Tok]) -> int:
+    """A control sequence at ``text[i]``: a \\left group, an environment, a line break, a command."""
+    m = _DELIM.match(text, i)
+    if m and m.group(1) == "left":
+        return _read_group(text, i, m, out)
+    command = _COMMAND.match(text, i)
+    assert command is not None  # a backslash, then at least the end of the text
+    name = command.group(1)
+    if name == "begin":
+        return _read_environment(text, i + len(command.group(0)), i, out)
+    if name == "\\":
+        out.append(_Tok("break", ""))
+        return i + 2
+    i += len(command.group(0))
+    if name in _WITH_ARGUMENTS:
+        j = i
+        for _ in range(2 if name == "frac" else 1):
+            _, j = _braced(text, j)
+        out.append(_Tok("atom", command.group(0) + text[i:j]))
+        return j
+    if name == "propto":
+        out.append(_Tok("rel", command.group(0)))
+    elif name in ("quad", "qquad") and out and out[-1].kind == "atom" and out[-1].text.rstrip() in (",", ";"):
+        out[-1] = _Tok("atom", out[-1].text + command.group(0))  # a separator: break after it
+        out.append(_Tok("sep", ""))
+    else:
+        out.append(_Tok("atom", command.group(0)))
+    return i
+
+
+def _read_group(text: str, i: int, left: re.Match[str], out: list[_Tok]) -> int:
+    """A ``\\left ... \\right`` group, its inside tokenised (it may be opened later)."""
+    j = _matching_right(text, i)
+    close = _DELIM.match(text, j)
+    assert close is not None  # _matching_right found it there
+    out.append(_Tok("group", inner=_tokens(text[left.end() : j]), open=left.group(0), close=close.group(0)))
+    return close.end()
+
+
+def _read_environment(text: str, after_begin: int, i: int, out: list[_Tok]) -> int:
+    """``\\begin{env} ... \\end{env}``: the lines of a breaking environment become tokens
+    (its line breaks break opportunities), any other stays one atom."""
+    env, after = _braced(text, after_begin)
+    end_tag = rf"\end{{{env}}}"
+    end = text.index(end_tag, after)
+    if env in _BREAKING_ENVS:
+        out += _tokens(text[after:end].replace("&", ""))
+    else:
+        out.append(_Tok("atom", text[i : end + len(end_tag)]))
+    return end + len(end_tag)
+
+
+def _glue(out: list[_Tok], text: str) -> None:
     """Append text (a script, a space) to the previous token."""
     if out and out[-1].kind == "group":
         out[-1].close += text
@@ -214,7 +246,7 @@ def _glue(out, text):
         out.append(_Tok("atom", text))
 
 
-def _matching_right(text, i):
+def _matching_right(text: str, i: int) -> int:
     depth = 0
     for m in _DELIM.finditer(text, i):
         depth += 1 if m.group(1) == "left" else -1
@@ -226,7 +258,7 @@ def _matching_right(text, i):
 # -- layout -----------------------------------------------------------------------------
 
 
-def _opened(group):
+def _opened(group: _Tok) -> list[_Tok]:
     """A group's tokens with breakable delimiters in place of ``\\left``/``\\right``."""
     size = "Big" if "\\frac" in group.full() else "big"
     open_ = re.sub(r"^\\left\s*", rf"\\{size}l", group.open)
@@ -234,9 +266,11 @@ def _opened(group):
     return [_Tok("atom", open_), *group.inner, _Tok("atom", close)]
 
 
-def _segments(tokens):
+def _segments(tokens: Sequence[_Tok]) -> list[tuple[list[_Tok], bool]]:
     """Runs of tokens between break opportunities: ``[(tokens, forced)]``."""
-    segs, cur, forced = [], [], False
+    segs: list[tuple[list[_Tok], bool]] = []
+    cur: list[_Tok] = []
+    forced = False
     prev = None
     for t in tokens:
         if t.kind == "break":
@@ -261,11 +295,11 @@ def _segments(tokens):
     return segs
 
 
-def _text(tokens):
+def _text(tokens: Sequence[_Tok]) -> str:
     return "".join(t.full() for t in tokens)
 
 
-def break_lines(latex, width=WIDTH, indent=INDENT):
+def break_lines(latex: str, width: float = WIDTH, indent: float = INDENT) -> list[str]:
     """The lines of a formula, each at most ``width`` points wide as estimated (the
     continuation lines ``indent`` less); a continuation line starting with a binary
     operator starts with ``{}`` so that TeX spaces it as binary."""
@@ -275,7 +309,9 @@ def break_lines(latex, width=WIDTH, indent=INDENT):
         if not groups:
             break  # every segment fits, or a segment too wide has no group left to open
         tokens = _replace(tokens, max(groups, key=lambda g: _width([g])))
-    lines, cur, cur_width = [], [], 0.0
+    lines: list[list[_Tok]] = []
+    cur: list[_Tok] = []
+    cur_width = 0.0
     for seg, forced in _segments(tokens):
         w = _width(seg)
         limit = width - (indent if lines else 0.0)
@@ -295,7 +331,7 @@ def break_lines(latex, width=WIDTH, indent=INDENT):
     return out
 
 
-def _replace(tokens, group):
+def _replace(tokens: Sequence[_Tok], group: _Tok) -> list[_Tok]:
     """``tokens`` with ``group`` (found at any depth of opened groups) opened."""
     out = []
     for t in tokens:
@@ -308,18 +344,18 @@ def _replace(tokens, group):
     return out
 
 
-def _width(tokens):
+def _width(tokens: Sequence[_Tok]) -> float:
     return width(_text(tokens))
 
 
-def _join(lines, tag=None, first="&"):
+def _join(lines: Sequence[str], tag: str | None = None, first: str = "&") -> list[str]:
     rows = [f"{first}{lines[0]}"] + [rf"&\qquad {line}" for line in lines[1:]]
     if tag is not None:
         rows[-1] += rf" \tag{{{tag}}}"
     return rows
 
 
-def display(latex, tag=None, width=WIDTH):
+def display(latex: str, tag: str | None = None, width: float = WIDTH) -> str:
     """A displayed formula: an ``equation*`` when it fits on a line, else an ``align*``
     of its lines (``tag`` on the last)."""
     lines = break_lines(latex, width)
@@ -329,10 +365,10 @@ def display(latex, tag=None, width=WIDTH):
     return "\\begin{align*}\n" + " \\\\\n".join(_join(lines, tag)) + "\n\\end{align*}"
 
 
-def block(formulas, width=WIDTH):
+def block(formulas: Sequence[str], width: float = WIDTH) -> str:
     """Several formulas in one ``align*``, one after the other, each broken into lines:
     a compact list of equations (the constraint conditions of Eq. 22)."""
-    rows = []
+    rows: list[str] = []
     for k, latex in enumerate(formulas):
         lines = _join(break_lines(latex, width))
         if k:
