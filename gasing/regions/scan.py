@@ -31,6 +31,9 @@ from __future__ import annotations
 
 import sys
 import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import IO, Any
 
 import numpy as np
 
@@ -45,11 +48,17 @@ DELTA = 1e-10
 SAMPLE_CHUNK = 8192
 DESIGN_CHUNK = 128
 
+_Task = tuple[slice, int, int]  # (designs, sample chunk, samples in it)
+#: Per design of a task: min ρ, count ρ < eps, any F > δA, any F < −δA (numpy arrays).
+_Result = tuple[Any, Any, Any, Any]
+
 
 class Scan:
     """The result of :func:`scan`; arrays have the shape of the design grid."""
 
-    def __init__(self, axes, min_distance, singular_fraction, sign_change, certified_free, samples, eps, seconds, backend):
+    def __init__(self, axes: dict[str, np.ndarray], min_distance: np.ndarray, singular_fraction: np.ndarray,
+                 sign_change: np.ndarray, certified_free: np.ndarray | None, samples: int, eps: float, seconds: float,
+                 backend: str) -> None:
         self.axes = axes
         grids = np.meshgrid(*axes.values(), indexing="ij")
         self.designs = {n: g for n, g in zip(axes, grids)}
@@ -61,10 +70,11 @@ class Scan:
         self.samples, self.eps, self.seconds, self.backend = samples, eps, seconds, backend
 
     @property
-    def shape(self):
+    def shape(self) -> tuple[int, ...]:
+        """The shape of the design grid."""
         return self.min_distance.shape
 
-    def rows(self):
+    def rows(self) -> list[dict[str, Any]]:
         """One dict per design, in grid order."""
         out = []
         for idx in np.ndindex(*self.shape):
@@ -77,7 +87,7 @@ class Scan:
             out.append(row)
         return out
 
-    def to_csv(self, stream):
+    def to_csv(self, stream: IO[str]) -> None:
         """Write the table as CSV (``repr`` of floats: exact round trip)."""
         rows = self.rows()
         keys = list(rows[0]) if rows else []
@@ -85,23 +95,24 @@ class Scan:
         for r in rows:
             stream.write(",".join(repr(v) if isinstance(v, float) else str(v).lower() for v in r.values()) + "\n")
 
-    def best(self):
+    def best(self) -> dict[str, float]:
         """The design with the largest minimum distance."""
         idx = np.unravel_index(int(np.argmax(self.min_distance)), self.shape)
         return {n: float(g[idx]) for n, g in self.designs.items()}
 
-    def plot(self, values="free_fraction", ax=None):
+    def plot(self, values: str = "free_fraction", ax: Any = None) -> Any:
+        """Heat map of a two-parameter scan (:func:`~gasing.regions.plot.plot_scan`)."""
         from .plot import plot_scan
 
         return plot_scan(self, values, ax=ax)
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         shape = "×".join(str(s) for s in self.shape)
         return (f"<Scan of {shape} designs over {', '.join(self.axes)} × {self.samples} samples: min distance "
                 f"{self.min_distance.min():.3g}..{self.min_distance.max():.3g}, sign change in "
                 f"{int(self.sign_change.sum())} designs>")
 
-    def _repr_html_(self):
+    def _repr_html_(self) -> str:
         return (f"<p><b>Scan</b> of {'×'.join(str(s) for s in self.shape)} designs ({', '.join(self.axes)}), "
                 f"{self.samples} samples each, eps = {self.eps:g}: minimum distance "
                 f"{self.min_distance.min():.3g} to {self.min_distance.max():.3g}; a certain singularity "
@@ -109,9 +120,9 @@ class Scan:
                 f"{self.best()}</p>")
 
 
-def _tables(poly, n_config_slots, n_params):
+def _tables(poly: Polynomial, n_config_slots: int, n_params: int) -> dict[str, Any]:
     """Split a Polynomial over (configuration dims, parameter dims) into design/config parts."""
-    groups = {}
+    groups: dict[tuple[int, ...], list[tuple[tuple[int, ...], float]]] = {}
     consts = [0.5 * (a + b) for a, b in poly.constants]
     for e, c in zip(poly._exponents, poly._coeff_float):
         cfg, par, cst = e[:n_config_slots], e[n_config_slots:n_config_slots + n_params], e[n_config_slots + n_params:]
@@ -124,27 +135,30 @@ def _tables(poly, n_config_slots, n_params):
     }
 
 
-def _config_columns(x, kinds):
+def _config_columns(x: np.ndarray, kinds: list[str]) -> list[np.ndarray]:
+    """The generator columns of sampled configurations: cos and sin of an angle, a length itself."""
     cols = []
     for i, k in enumerate(kinds):
         cols += [np.cos(x[:, i]), np.sin(x[:, i])] if k == "angle" else [x[:, i]]
     return cols
 
 
-def _draw(lo, hi, seed, chunk, n):
+def _draw(lo: np.ndarray, hi: np.ndarray, seed: int, chunk: int, n: int) -> np.ndarray:
+    """The ``n`` samples of one chunk, uniform in the box (seeded by ``(seed, chunk)``)."""
     rng = np.random.default_rng([seed, chunk])
     return lo + rng.random((n, len(lo))) * (hi - lo)
 
 
-def sample_configurations(analysis, over, samples, seed=0):
+def sample_configurations(analysis: Any, over: dict[str, Any], samples: int, seed: int = 0) -> np.ndarray:
     """The configurations a scan draws (array (samples, n) in ``analysis.variables`` order)."""
     space = resolve(analysis, over, where="over")
-    chunks = [(c, min(SAMPLE_CHUNK, samples - c * SAMPLE_CHUNK)) for c in range(-(-samples // SAMPLE_CHUNK))]
+    chunks = _sample_chunks(samples)
     lo, hi = space.lo[: len(space.variables)], space.hi[: len(space.variables)]
     return np.concatenate([_draw(lo, hi, seed, c, n) for c, n in chunks])
 
 
-def _chunk(tables, kinds, lo, hi, seed, chunk, n, designs, eps):
+def _chunk(tables: dict[str, Any], kinds: list[str], lo: np.ndarray, hi: np.ndarray, seed: int, chunk: int, n: int,
+           designs: np.ndarray, eps: float) -> _Result:
     """(min ρ, count ρ < eps, any F > δA, any F < -δA) for designs × one sample chunk."""
     x = _draw(lo, hi, seed, chunk, n)
     cols = _config_columns(x, kinds)
@@ -173,7 +187,8 @@ def _chunk(tables, kinds, lo, hi, seed, chunk, n, designs, eps):
     return rho.min(0), (rho < eps).sum(0), (F > DELTA * A).any(0), (F < -DELTA * A).any(0)
 
 
-def _client(scheduler, workers, processes):
+def _client(scheduler: Any, workers: int | None, processes: bool) -> tuple[Any, Any]:
+    """``(client, owned)``: a given client (owned None), one for an address, or a LocalCluster's."""
     try:
         from distributed import Client, LocalCluster
     except ImportError:
@@ -191,7 +206,7 @@ def _client(scheduler, workers, processes):
     return Client(cluster), cluster
 
 
-def _progress(progress, total):
+def _progress(progress: Any, total: int) -> tuple[Callable[[], Any], Callable[[], Any]]:
     """(update, close) for a progress bar: tqdm on stderr, or lines on a given stream."""
     if not progress:
         return lambda: None, lambda: None
@@ -216,8 +231,137 @@ def _progress(progress, total):
         return update, lambda: None
 
 
-def scan(analysis, parameters, over, samples=100_000, eps=1e-3, certify=False, certify_depth=8,
-         scheduler=None, workers=None, processes=True, seed=0, progress=False):
+def _design_axes(analysis: Any, parameters: Any) -> dict[str, np.ndarray]:
+    """The grid's axes ``{parameter: values}``, checked against the free design parameters."""
+    if not isinstance(parameters, dict) or not parameters:
+        raise RegionError("scan: parameters must be a dict {name: values}")
+    free = [p.name for p in analysis.free_parameters]
+    axes = {}
+    for name, values in parameters.items():
+        if name not in free:
+            raise RegionError(f"scan: {name!r} is not a free design parameter of the analysis "
+                              f"({', '.join(free) or 'none: analyse with numeric=False'})")
+        v = np.atleast_1d(np.asarray(values, float))
+        if v.ndim != 1 or not v.size or not np.all(np.isfinite(v)):
+            raise RegionError(f"scan: values of {name} must be a non-empty list of finite numbers")
+        axes[name] = v
+    return axes
+
+
+def _check_request(analysis: Any, axes: dict[str, np.ndarray], over: dict[str, Any], samples: Any,
+                   workers: int | None) -> int:
+    """What a scan cannot do: loop closures, no samples, no workers, a scanned name in the box.
+    Returns the number of samples (an int)."""
+    if analysis.closures:
+        raise RegionError("scan: mechanisms with loop closures are not supported (samples must lie on the closures)")
+    samples = int(samples)
+    if samples < 1:
+        raise RegionError("scan: samples must be at least 1")
+    if workers is not None and int(workers) < 1:
+        raise RegionError(f"scan: workers must be at least 1, got {workers}")
+    for name in over:
+        if name in axes:
+            raise RegionError(f"scan: {name} is scanned; give the box over configuration variables only")
+    return samples
+
+
+@dataclass(frozen=True)
+class _Design:
+    """The closed form split for a scan, F = Σ_j P_j(p) G_j(q) (:func:`_tables`), the kinds of
+    the configuration variables and the box ``lo``..``hi`` the samples are drawn in."""
+
+    tables: dict[str, Any]
+    kinds: list[str]
+    lo: np.ndarray
+    hi: np.ndarray
+
+
+def _split_condition(analysis: Any, over: dict[str, Any], axes: dict[str, np.ndarray]) -> _Design:
+    """The essential condition over the box and the design axes, split into design and
+    configuration parts."""
+    space = resolve(analysis, {**over, **{n: (float(v.min()), float(v.max())) for n, v in axes.items()}}, where="over")
+    variables = [n for n in space.names if n not in axes]
+    kinds = [space.kinds[space.names.index(n)] for n in variables]
+    conds = conditions(analysis)
+    if len(conds) > 1:
+        raise RegionError("scan: a redundantly actuated mechanism (several conditions that vanish together) "
+                          "is not supported yet")
+    poly = Polynomial.from_expr(conds[0], variables + list(axes), kinds + ["length"] * len(axes), fixed=space.fixed)
+    n_slots = sum(2 if k == "angle" else 1 for k in kinds)
+    return _Design(
+        tables=_tables(poly, n_slots, len(axes)),
+        kinds=kinds,
+        lo=np.array([space.lo[space.names.index(n)] for n in variables]),
+        hi=np.array([space.hi[space.names.index(n)] for n in variables]),
+    )
+
+
+def _sample_chunks(samples: int) -> list[tuple[int, int]]:
+    """``(chunk index, samples in it)``: SAMPLE_CHUNK samples each, the last one the rest."""
+    return [(c, min(SAMPLE_CHUNK, samples - c * SAMPLE_CHUNK)) for c in range(-(-samples // SAMPLE_CHUNK))]
+
+
+def _run_here(design: _Design, tasks: list[_Task], grid: np.ndarray, seed: int, eps: float,
+              update: Callable[[], Any]) -> dict[int, _Result]:
+    """Every task on numpy in this process."""
+    results = {}
+    for k, (b, c, n) in enumerate(tasks):
+        results[k] = _chunk(design.tables, design.kinds, design.lo, design.hi, seed, c, n, grid[b], eps)
+        update()
+    return results
+
+
+def _run_dask(design: _Design, tasks: list[_Task], grid: np.ndarray, seed: int, eps: float,
+              update: Callable[[], Any], scheduler: Any, workers: int | None, processes: bool) -> dict[int, _Result]:
+    """Every task on a dask cluster (gasing's own LocalCluster, closed after, or the user's)."""
+    client, owned = _client(scheduler, workers, processes)
+    results = {}
+    try:
+        from distributed import as_completed
+
+        futures = {client.submit(_chunk, design.tables, design.kinds, design.lo, design.hi, seed, c, n, grid[b], eps,
+                                 pure=False): k
+                   for k, (b, c, n) in enumerate(tasks)}
+        for fut in as_completed(futures):
+            results[futures[fut]] = fut.result()
+            update()
+    finally:
+        if owned is not None:
+            client.close()
+            if owned != "client":
+                owned.close()
+    return results
+
+
+def _combine(tasks: list[_Task], results: dict[int, _Result], designs: int) -> _Result:
+    """Per design: min ρ, count ρ < eps, any F > δA, any F < −δA over its chunks."""
+    rho = np.full(designs, np.inf)
+    count = np.zeros(designs, dtype=np.int64)
+    pos = np.zeros(designs, bool)
+    neg = np.zeros(designs, bool)
+    for k, (b, _, _) in enumerate(tasks):
+        r = results[k]
+        rho[b] = np.minimum(rho[b], r[0])
+        count[b] += r[1]
+        pos[b] |= r[2]
+        neg[b] |= r[3]
+    return rho, count, pos, neg
+
+
+def _certified_free(analysis: Any, over: dict[str, Any], axes: dict[str, np.ndarray], grid: np.ndarray,
+                    depth: int) -> np.ndarray:
+    """The certified free volume fraction of every design (run here)."""
+    from .certify import certify as _certify
+
+    return np.array([
+        _certify(analysis, over, depth=depth, parameters={n: float(x) for n, x in zip(axes, design)}).fractions["free"]
+        for design in grid
+    ]).reshape(tuple(len(v) for v in axes.values()))
+
+
+def scan(analysis: Any, parameters: dict[str, Any], over: dict[str, Any], samples: int = 100_000, eps: float = 1e-3,
+         certify: bool = False, certify_depth: int = 8, scheduler: Any = None, workers: int | None = None,
+         processes: bool = True, seed: int = 0, progress: Any = False) -> Scan:
     """The sampled distance to singularity of every design on a grid (see the module docs).
 
     Parameters
@@ -239,88 +383,20 @@ def scan(analysis, parameters, over, samples=100_000, eps=1e-3, certify=False, c
         True: a tqdm bar on stderr (or lines, without tqdm); a stream: lines on it.
     """
     start = time.perf_counter()
-    if not isinstance(parameters, dict) or not parameters:
-        raise RegionError("scan: parameters must be a dict {name: values}")
-    free = [p.name for p in analysis.free_parameters]
-    axes = {}
-    for name, values in parameters.items():
-        if name not in free:
-            raise RegionError(f"scan: {name!r} is not a free design parameter of the analysis "
-                              f"({', '.join(free) or 'none: analyse with numeric=False'})")
-        v = np.atleast_1d(np.asarray(values, float))
-        if v.ndim != 1 or not v.size or not np.all(np.isfinite(v)):
-            raise RegionError(f"scan: values of {name} must be a non-empty list of finite numbers")
-        axes[name] = v
-    if analysis.closures:
-        raise RegionError("scan: mechanisms with loop closures are not supported (samples must lie on the closures)")
-    samples = int(samples)
-    if samples < 1:
-        raise RegionError("scan: samples must be at least 1")
-    if workers is not None and int(workers) < 1:
-        raise RegionError(f"scan: workers must be at least 1, got {workers}")
-    for name in over:
-        if name in axes:
-            raise RegionError(f"scan: {name} is scanned; give the box over configuration variables only")
-    space = resolve(analysis, {**over, **{n: (float(v.min()), float(v.max())) for n, v in axes.items()}}, where="over")
-    variables = [n for n in space.names if n not in axes]
-    names = variables + list(axes)
-    kinds = [space.kinds[space.names.index(n)] for n in variables]
-    conds = conditions(analysis)
-    if len(conds) > 1:
-        raise RegionError("scan: a redundantly actuated mechanism (several conditions that vanish together) "
-                          "is not supported yet")
-    poly = Polynomial.from_expr(conds[0], names, kinds + ["length"] * len(axes), fixed=space.fixed)
-    n_slots = sum(2 if k == "angle" else 1 for k in kinds)
-    tables = _tables(poly, n_slots, len(axes))
-    lo = np.array([space.lo[space.names.index(n)] for n in variables])
-    hi = np.array([space.hi[space.names.index(n)] for n in variables])
+    axes = _design_axes(analysis, parameters)
+    samples = _check_request(analysis, axes, over, samples, workers)
+    design = _split_condition(analysis, over, axes)
     grid = np.stack([g.reshape(-1) for g in np.meshgrid(*axes.values(), indexing="ij")], axis=1)
-    chunks = [(c, min(SAMPLE_CHUNK, samples - c * SAMPLE_CHUNK)) for c in range(-(-samples // SAMPLE_CHUNK))]
     blocks = [slice(s, min(s + DESIGN_CHUNK, len(grid))) for s in range(0, len(grid), DESIGN_CHUNK)]
-    tasks = [(b, c, n) for b in blocks for c, n in chunks]
+    tasks = [(b, c, n) for b in blocks for c, n in _sample_chunks(samples)]
     update, close = _progress(progress, len(tasks))
-    results = {}
-    backend = "numpy"
     if scheduler is None and workers is None:
-        for k, (b, c, n) in enumerate(tasks):
-            results[k] = _chunk(tables, kinds, lo, hi, seed, c, n, grid[b], eps)
-            update()
+        results, backend = _run_here(design, tasks, grid, seed, eps, update), "numpy"
     else:
-        client, owned = _client(scheduler, workers, processes)
-        backend = "dask"
-        try:
-            from distributed import as_completed
-
-            futures = {client.submit(_chunk, tables, kinds, lo, hi, seed, c, n, grid[b], eps, pure=False): k
-                       for k, (b, c, n) in enumerate(tasks)}
-            for fut in as_completed(futures):
-                results[futures[fut]] = fut.result()
-                update()
-        finally:
-            if owned is not None:
-                client.close()
-                if owned != "client":
-                    owned.close()
+        results, backend = _run_dask(design, tasks, grid, seed, eps, update, scheduler, workers, processes), "dask"
     close()
-    rho = np.full(len(grid), np.inf)
-    count = np.zeros(len(grid), dtype=np.int64)
-    pos = np.zeros(len(grid), bool)
-    neg = np.zeros(len(grid), bool)
-    for k, (b, c, n) in enumerate(tasks):
-        r = results[k]
-        rho[b] = np.minimum(rho[b], r[0])
-        count[b] += r[1]
-        pos[b] |= r[2]
-        neg[b] |= r[3]
+    rho, count, pos, neg = _combine(tasks, results, len(grid))
     shape = tuple(len(v) for v in axes.values())
-    certified = None
-    if certify:
-        from .certify import certify as _certify
-
-        certified = np.array([
-            _certify(analysis, over, depth=certify_depth,
-                     parameters={n: float(x) for n, x in zip(axes, design)}).fractions["free"]
-            for design in grid
-        ]).reshape(shape)
+    certified = _certified_free(analysis, over, axes, grid, certify_depth) if certify else None
     return Scan(axes, rho.reshape(shape), (count / samples).reshape(shape), (pos & neg).reshape(shape),
                 certified, samples, eps, time.perf_counter() - start, backend)
