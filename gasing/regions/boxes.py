@@ -13,7 +13,9 @@ from __future__ import annotations
 
 import math
 import weakref
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import sympy as sp
@@ -29,26 +31,28 @@ KINDS = ("essential", "leg", "constraint")
 class Space:
     """The dimensions of a box and the values held fixed."""
 
-    names: tuple  # box dimensions: configuration variables, then design parameters
-    kinds: tuple  # "angle" or "length" per dimension
-    variables: tuple  # configuration variable names (a prefix of names)
-    fixed: dict  # parameter name -> value held fixed (free parameters only)
+    names: tuple[str, ...]  # box dimensions: configuration variables, then design parameters
+    kinds: tuple[str, ...]  # "angle" or "length" per dimension
+    variables: tuple[str, ...]  # configuration variable names (a prefix of names)
+    fixed: dict[str, float]  # parameter name -> value held fixed (free parameters only)
     lo: np.ndarray
     hi: np.ndarray
 
-    def box(self, lo, hi):
+    def box(self, lo: Iterable[float], hi: Iterable[float]) -> dict[str, tuple[float, float]]:
+        """The box ``{name: (lo, hi)}`` of bounds in the order of ``names``."""
         return {n: (float(a), float(b)) for n, a, b in zip(self.names, lo, hi)}
 
-    def point(self, x):
+    def point(self, x: Iterable[float]) -> dict[str, float]:
         """A configuration dict (with the box's parameters) at a point."""
         return {n: float(v) for n, v in zip(self.names, x)}
 
-    def analysis_config(self, x):
+    def analysis_config(self, x: Iterable[float]) -> dict[str, float]:
         """The configuration as :meth:`Analysis.evaluate` takes it (fixed parameters added)."""
         return {**self.point(x), **{k: float(v) for k, v in self.fixed.items()}}
 
     @property
-    def volume_dims(self):
+    def volume_dims(self) -> np.ndarray:
+        """Per dimension: has the box a width there (not a fixed value)?"""
         return self.hi > self.lo
 
 
@@ -62,10 +66,11 @@ class Target:
 
     kind: str
     label: str
-    polynomials: tuple
+    polynomials: tuple[Polynomial, ...]
 
 
-def _bounds(name, value, where):
+def _bounds(name: str, value: Any, where: str) -> tuple[float, float]:
+    """``(lo, hi)`` of one dimension: a pair, or a number fixing it; finite and in order."""
     if isinstance(value, (int, float)) and not isinstance(value, bool):
         lo = hi = float(value)
     else:
@@ -80,15 +85,11 @@ def _bounds(name, value, where):
     return lo, hi
 
 
-def resolve(analysis, box, limits=None, parameters=None, where="box"):
-    """The :class:`Space` of a box over an analysis."""
-    if not isinstance(box, dict) or not box:
-        raise RegionError(f"{where}: expected a dict {{name: (lo, hi)}}")
+def _check_box_names(analysis: Any, box: dict[str, Any], where: str) -> None:
+    """Every name of the box a configuration variable or a free parameter; every variable given."""
     variables = [v.name for v in analysis.variables]
-    kinds = {v.name: v.kind for v in analysis.mechanism.variables}
     free = [p.name for p in analysis.free_parameters]
     all_params = [p.name for p in analysis.parameters]
-    box = {str(k): v for k, v in box.items()}
     for name in box:
         if name not in variables and name not in free:
             if name in all_params:
@@ -99,7 +100,10 @@ def resolve(analysis, box, limits=None, parameters=None, where="box"):
     missing = [v for v in variables if v not in box]
     if missing:
         raise RegionError(f"{where}: no range for {', '.join(missing)}")
-    bounds = {n: _bounds(n, box[n], where) for n in box}
+
+
+def _within_limits(bounds: dict[str, tuple[float, float]], limits: dict[str, Any] | None) -> None:
+    """Intersect the box's bounds with joint or stroke limits (in place)."""
     for name, value in (limits or {}).items():
         name = str(name)
         if name not in bounds:
@@ -109,6 +113,12 @@ def resolve(analysis, box, limits=None, parameters=None, where="box"):
         if lo > hi:
             raise RegionError(f"limits: {name} ∈ [{a:g}, {b:g}] leaves nothing of the box's [{bounds[name][0]:g}, {bounds[name][1]:g}]")
         bounds[name] = (lo, hi)
+
+
+def _fixed_parameters(analysis: Any, bounds: dict[str, tuple[float, float]],
+                      parameters: dict[str, Any] | None) -> dict[str, float]:
+    """The free parameters that are no dimension of the box: the given values, else the defaults."""
+    free = [p.name for p in analysis.free_parameters]
     fixed = {}
     for name, value in (parameters or {}).items():
         name = str(name)
@@ -120,7 +130,22 @@ def resolve(analysis, box, limits=None, parameters=None, where="box"):
     for p, v in analysis.parameters.items():
         if p.name in free and p.name not in bounds and p.name not in fixed:
             fixed[p.name] = v
-    names = tuple(variables + [p for p in free if p in bounds])
+    return fixed
+
+
+def resolve(analysis: Any, box: dict[str, Any], limits: dict[str, Any] | None = None,
+            parameters: dict[str, Any] | None = None, where: str = "box") -> Space:
+    """The :class:`Space` of a box over an analysis."""
+    if not isinstance(box, dict) or not box:
+        raise RegionError(f"{where}: expected a dict {{name: (lo, hi)}}")
+    box = {str(k): v for k, v in box.items()}
+    _check_box_names(analysis, box, where)
+    bounds = {n: _bounds(n, box[n], where) for n in box}
+    _within_limits(bounds, limits)
+    fixed = _fixed_parameters(analysis, bounds, parameters)
+    variables = [v.name for v in analysis.variables]
+    kinds = {v.name: v.kind for v in analysis.mechanism.variables}
+    names = tuple(variables + [p.name for p in analysis.free_parameters if p.name in bounds])
     return Space(
         names=names,
         kinds=tuple(kinds.get(n, "length") for n in names),
@@ -131,14 +156,15 @@ def resolve(analysis, box, limits=None, parameters=None, where="box"):
     )
 
 
-def _expr(item):
+def _expr(item: Any) -> Any:
+    """The expression of a factor (or the expression itself)."""
     return getattr(item, "expr", item)
 
 
-_CACHE = weakref.WeakKeyDictionary()
+_CACHE: weakref.WeakKeyDictionary[Any, dict[Any, Polynomial]] = weakref.WeakKeyDictionary()
 
 
-def _poly(space, expr, where, analysis=None):
+def _poly(space: Space, expr: Any, where: str, analysis: Any = None) -> Polynomial:
     """The Polynomial of an expression over the space (cached per analysis and space)."""
     expr = _expr(expr)
     key = (space.names, space.kinds, tuple(sorted((k, str(v)) for k, v in space.fixed.items())), expr)
@@ -148,13 +174,13 @@ def _poly(space, expr, where, analysis=None):
     return cache[key]
 
 
-def conditions(analysis):
+def conditions(analysis: Any) -> list[Any]:
     """The essential conditions: ``analysis.conditions`` (redundant mechanisms) or ``[condition]``."""
     many = getattr(analysis, "conditions", None)
     return list(many) if many else [analysis.condition]
 
 
-def targets(analysis, space, kinds=("essential",)):
+def targets(analysis: Any, space: Space, kinds: str | Sequence[str] = ("essential",)) -> tuple[list[Target], tuple[Polynomial, ...]]:
     """The :class:`Target` list for ``kinds`` and the closure polynomials."""
     kinds = (kinds,) if isinstance(kinds, str) else tuple(kinds)
     for k in kinds:

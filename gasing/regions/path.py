@@ -15,11 +15,14 @@ the SVD test finds it singular).
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
+from typing import Any
+
 import numpy as np
 
 from ..errors import ConfigurationError, GasingError
-from .boxes import resolve, targets
-from .intervals import U, RegionError
+from .boxes import Space, Target, resolve, targets
+from .intervals import Polynomial, RegionError, U
 
 __all__ = ["check_path", "PathCheck", "Crossing"]
 
@@ -31,13 +34,22 @@ class Crossing(tuple):
     uncontrollable twist there, or None), ``.distance`` (relative smallest singular value),
     ``.verified`` (the SVD test finds it singular), ``.segment``."""
 
-    def __new__(cls, t, configuration, kind, twist, distance, verified, segment):
+    t: float
+    configuration: dict[str, float]
+    kind: str
+    twist: Any
+    distance: float
+    verified: bool
+    segment: int
+
+    def __new__(cls, t: float, configuration: dict[str, float], kind: str, twist: Any, distance: float,
+                verified: bool, segment: int) -> Crossing:
         self = super().__new__(cls, (t, configuration))
         self.t, self.configuration, self.kind = t, configuration, kind
         self.twist, self.distance, self.verified, self.segment = twist, distance, verified, segment
         return self
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"Crossing(t={self.t:.12g}, kind={self.kind!r}, distance={self.distance:.3g})"
 
 
@@ -52,9 +64,10 @@ class PathCheck:
     the crossings, at ``min_distance_at``.
     """
 
-    def __init__(self, crossings, min_distance, min_distance_at, certified, segments, waypoints=None, analysis=None):
+    def __init__(self, crossings: list[Crossing], min_distance: float, min_distance_at: dict[str, float] | None,
+                 certified: bool, segments: int, waypoints: np.ndarray | None = None, analysis: Any = None) -> None:
         self.waypoints = waypoints
-        self._analysis = analysis
+        self.analysis = analysis
         self.crossings = crossings
         self.min_distance = min_distance
         self.min_distance_at = min_distance_at
@@ -62,16 +75,19 @@ class PathCheck:
         self.segments = segments
 
     @property
-    def free(self):
+    def free(self) -> bool:
+        """No crossing and no touch found."""
         return not self.crossings
 
     @property
-    def status(self):
+    def status(self) -> str:
+        """``"singular"`` (a crossing, or a verified touch), ``"undecided"`` or ``"free"``."""
         if any(c.kind == "crossing" or c.verified for c in self.crossings):
             return "singular"
         return "undecided" if self.crossings or not self.certified else "free"
 
-    def as_dict(self):
+    def as_dict(self) -> dict[str, Any]:
+        """JSON-ready: status, the distance and every crossing with its twist."""
         return {
             "status": self.status,
             "free": self.free,
@@ -87,18 +103,18 @@ class PathCheck:
             ],
         }
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         n = sum(c.kind == "crossing" for c in self.crossings)
         return (f"<PathCheck over {self.segments} segments: {self.status}, {n} crossing(s), "
                 f"{len(self.crossings) - n} touch(es), min distance {self.min_distance:.3g}>")
 
-    def plot(self, ax=None, samples=2001):
+    def plot(self, ax: Any = None, samples: int = 2001) -> Any:
         """The condition along the path (piecewise linear through the waypoints), crossings marked."""
         from .plot import plot_path
 
         return plot_path(self, ax=ax, samples=samples)
 
-    def _repr_html_(self):
+    def _repr_html_(self) -> str:
         rows = "".join(f"<tr><td>{c.t:.9g}</td><td>{c.kind}</td><td>{c.distance:.2e}</td><td>"
                        f"{'' if c.twist is None else c.twist.kind}</td></tr>" for c in self.crossings)
         return (f"<p><b>Path</b> ({self.segments} segments): <b>{self.status}</b>, minimum distance "
@@ -106,7 +122,8 @@ class PathCheck:
                                                  f"<th>twist</th></tr>{rows}</table>" if rows else ""))
 
 
-def _waypoints(analysis, waypoints, names):
+def _waypoints(analysis: Any, waypoints: Any, names: list[str]) -> np.ndarray:
+    """Waypoints given as an array, a list of dicts or a dict of columns, as an array (M, n)."""
     if isinstance(waypoints, dict):
         cols = []
         for n in names:
@@ -132,7 +149,9 @@ def _waypoints(analysis, waypoints, names):
     return arr
 
 
-def _check_closures(space, closures, labels, P, tol):
+def _check_closures(space: Space, closures: Sequence[Polynomial], labels: Sequence[str], P: np.ndarray,
+                    tol: float) -> None:
+    """Every waypoint and segment midpoint on every loop closure (else an error naming it)."""
     if not closures:
         return
     mids = 0.5 * (P[1:] + P[:-1])
@@ -148,7 +167,8 @@ def _check_closures(space, closures, labels, P, tol):
                 raise ConfigurationError(f"{where} ({cfg}) leaves the closure {label!r} (residual {r[k]:.3g})")
 
 
-def _excluded(poly, qa, d, t0, t1):
+def _excluded(poly: Polynomial, qa: np.ndarray, d: np.ndarray, t0: np.ndarray,
+              t1: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Sub-intervals [t0, t1] (local τ) of segments with start qa and direction d: excluded?
     And: monotone there with rigorously opposite end signs (exactly one crossing)."""
     x0, x1 = qa + t0[:, None] * d, qa + t1[:, None] * d
@@ -184,7 +204,8 @@ def _excluded(poly, qa, d, t0, t1):
     return (a > 0) | (b < 0), single
 
 
-def _roots(poly, qa, d, t0, t1, s0):
+def _roots(poly: Polynomial, qa: np.ndarray, d: np.ndarray, t0: np.ndarray, t1: np.ndarray,
+           s0: np.ndarray) -> np.ndarray:
     """Bisect rigorous sign changes on [t0, t1] (sign s0 at t0), all rows at once."""
     done = np.zeros(len(t0), bool)
     for _ in range(80):
@@ -200,8 +221,90 @@ def _roots(poly, qa, d, t0, t1, s0):
     return 0.5 * (t0 + t1)
 
 
-def check_path(analysis, waypoints, parameters=None, resolution=1e-10, tol=SINGULAR_TOL,
-               closure_tol=1e-6, distance_points=256, derivative=None, speed=None, max_intervals=10_000):
+def _path_points(analysis: Any, waypoints: Any, names: list[str]) -> np.ndarray:
+    """The waypoints as an array (M, n), at least two, all finite."""
+    P = _waypoints(analysis, waypoints, names)
+    if len(P) < 2:
+        raise RegionError("waypoints: a path needs at least two waypoints")
+    if not np.all(np.isfinite(P)):
+        k = int(np.flatnonzero(~np.all(np.isfinite(P), axis=1))[0])
+        raise RegionError(f"waypoint {k}: values must be finite")
+    return P
+
+
+def _condition_along(analysis: Any, P: np.ndarray, parameters: dict[str, Any] | None, closure_tol: float,
+                     where: str) -> tuple[Space, Polynomial]:
+    """The space of the path's bounding box and the essential condition over it, after
+    checking that the points ``P`` lie on the loop closures."""
+    names = [v.name for v in analysis.variables]
+    space = resolve(analysis, {n: (float(a), float(b)) for n, a, b in zip(names, P.min(0), P.max(0))},
+                    parameters=parameters, where=where)
+    tgts, closures = targets(analysis, space, ("essential",))
+    _single(tgts)
+    _check_closures(space, closures, [label for label, _ in analysis.closures], P, closure_tol)
+    return space, tgts[0].polynomials[0]
+
+
+def _open_pieces(poly: Polynomial, qa: np.ndarray, d: np.ndarray, resolution: float,
+                 max_intervals: int) -> list[tuple[int, float, float]]:
+    """Bisect every segment until each piece is excluded, holds exactly one simple crossing,
+    or is shorter than ``resolution``: the pieces left ``(segment, t0, t1)``."""
+    nseg = len(qa)
+    seg = np.arange(nseg)
+    t0, t1 = np.zeros(nseg), np.ones(nseg)
+    left: list[tuple[int, float, float]] = []
+    while len(seg):
+        excluded, single = _excluded(poly, qa[seg], d[seg], t0, t1)
+        keep = ~excluded
+        seg, t0, t1, single = seg[keep], t0[keep], t1[keep], single[keep]
+        small = ((t1 - t0) <= resolution) | single
+        left += list(zip(seg[small], t0[small], t1[small]))
+        seg, t0, t1 = seg[~small], t0[~small], t1[~small]
+        if 2 * len(seg) > max_intervals:
+            left += list(zip(seg, t0, t1))
+            break
+        m = 0.5 * (t0 + t1)
+        seg, t0, t1 = np.concatenate([seg, seg]), np.concatenate([t0, m]), np.concatenate([m, t1])
+    return left
+
+
+def _segment_event(poly: Polynomial, qa: np.ndarray, d: np.ndarray,
+                   pieces: list[tuple[int, float, float]]) -> tuple[str, int, float]:
+    """``(kind, segment, τ)`` of one cluster of pieces: a crossing (rigorously opposite signs
+    at its ends) refined by bisection, else a touch at a zero or the middle piece."""
+    # rigorous signs at every boundary of the cluster's pieces (segments meet at waypoints)
+    points = [(k, a) for k, a, _ in pieces] + [(pieces[-1][0], pieces[-1][2])]
+    signs = [poly.signs((qa[k] + t * d[k])[None])[0] for k, t in points]
+    kind = "crossing" if signs[0] * signs[-1] < 0 else "touch"
+    for i, (k, a, b) in enumerate(pieces):
+        if signs[i] * signs[i + 1] < 0:
+            tau = _roots(poly, qa[k][None], d[k][None], np.array([a]), np.array([b]), np.array([signs[i]]))[0]
+            return kind, k, float(tau)
+    zeros = [p for p, sg in zip(points, signs) if sg == 0]
+    k, a, b = pieces[len(pieces) // 2]
+    k, tau = zeros[len(zeros) // 2] if zeros else (k, 0.5 * (a + b))
+    return kind, k, tau
+
+
+def _closest(analysis: Any, space: Space, points: np.ndarray, count: int,
+             crossings: list[Crossing]) -> tuple[float, dict[str, float] | None]:
+    """The smallest SVD distance over ``count`` evenly spaced points and the crossings, and where."""
+    idx = np.unique(np.linspace(0, len(points) - 1, min(len(points), count)).round().astype(int))
+    best, at = np.inf, None
+    for i in idx:
+        g = _distance(analysis, space, points[i])
+        if g < best:
+            best, at = g, space.point(points[i])
+    for c in crossings:
+        if c.distance < best:
+            best, at = c.distance, c.configuration
+    return float(best), at
+
+
+def check_path(analysis: Any, waypoints: Any, parameters: dict[str, Any] | None = None, resolution: float = 1e-10,
+               tol: float = SINGULAR_TOL, closure_tol: float = 1e-6, distance_points: int = 256,
+               derivative: Callable[[float], Any] | None = None, speed: Any = None,
+               max_intervals: int = 10_000) -> PathCheck:
     """Every crossing and touch of the singularity along a piecewise-linear path.
 
     Parameters
@@ -226,74 +329,26 @@ def check_path(analysis, waypoints, parameters=None, resolution=1e-10, tol=SINGU
         When more sub-intervals than this are still open (the path runs *along* the
         singular set), they are reported as touches without further bisection.
     """
-    names = [v.name for v in analysis.variables]
     if callable(waypoints):
         return _check_callable(analysis, waypoints, derivative, speed, parameters, resolution, tol,
                                closure_tol, distance_points)
-    P = _waypoints(analysis, waypoints, names)
-    if len(P) < 2:
-        raise RegionError("waypoints: a path needs at least two waypoints")
-    if not np.all(np.isfinite(P)):
-        k = int(np.flatnonzero(~np.all(np.isfinite(P), axis=1))[0])
-        raise RegionError(f"waypoint {k}: values must be finite")
-    space = resolve(analysis, {n: (float(P[:, i].min()), float(P[:, i].max())) for i, n in enumerate(names)},
-                    parameters=parameters, where="waypoints")
-    tgts, closures = targets(analysis, space, ("essential",))
-    _single(tgts)
-    _check_closures(space, closures, [label for label, _ in analysis.closures], P, closure_tol)
-    poly = tgts[0].polynomials[0]
+    P = _path_points(analysis, waypoints, [v.name for v in analysis.variables])
+    space, poly = _condition_along(analysis, P, parameters, closure_tol, "waypoints")
     qa, d = P[:-1], P[1:] - P[:-1]
     nseg = len(qa)
-    seg = np.arange(nseg)
-    t0, t1 = np.zeros(nseg), np.ones(nseg)
-    left = []
-    while len(seg):
-        excluded, single = _excluded(poly, qa[seg], d[seg], t0, t1)
-        keep = ~excluded
-        seg, t0, t1, single = seg[keep], t0[keep], t1[keep], single[keep]
-        small = ((t1 - t0) <= resolution) | single
-        left += list(zip(seg[small], t0[small], t1[small]))
-        seg, t0, t1 = seg[~small], t0[~small], t1[~small]
-        if 2 * len(seg) > max_intervals:
-            left += list(zip(seg, t0, t1))
-            break
-        m = 0.5 * (t0 + t1)
-        seg, t0, t1 = np.concatenate([seg, seg]), np.concatenate([t0, m]), np.concatenate([m, t1])
     crossings = []
-    for pieces in _clusters(sorted(left)):
-        # rigorous signs at every boundary of the cluster's pieces (segments meet at waypoints)
-        points = [(k, a) for k, a, _ in pieces] + [(pieces[-1][0], pieces[-1][2])]
-        signs = [poly.signs((qa[k] + t * d[k])[None])[0] for k, t in points]
-        kind = "crossing" if signs[0] * signs[-1] < 0 else "touch"
-        where = None
-        for i, (k, a, b) in enumerate(pieces):
-            if signs[i] * signs[i + 1] < 0:
-                where = (k, float(_roots(poly, qa[k][None], d[k][None], np.array([a]), np.array([b]),
-                                         np.array([signs[i]]))[0]))
-                break
-        if where is None:
-            zeros = [p for p, sg in zip(points, signs) if sg == 0]
-            k, a, b = pieces[len(pieces) // 2]
-            where = zeros[len(zeros) // 2] if zeros else (k, 0.5 * (a + b))
-        k, tau = where
+    for pieces in _clusters(sorted(_open_pieces(poly, qa, d, resolution, max_intervals))):
+        kind, k, tau = _segment_event(poly, qa, d, pieces)
         crossings.append(_event(analysis, space, qa[k] + tau * d[k], (k + tau) / nseg, kind, tol, int(k)))
     crossings.sort(key=lambda c: c.t)
-    idx = np.unique(np.linspace(0, len(P) - 1, min(len(P), distance_points)).round().astype(int))
-    best, at = np.inf, None
-    for i in idx:
-        g = _distance(analysis, space, P[i])
-        if g < best:
-            best, at = g, space.point(P[i])
-    for c in crossings:
-        if c.distance < best:
-            best, at = c.distance, c.configuration
-    return PathCheck(crossings, float(best), at, True, nseg, P, analysis)
+    best, at = _closest(analysis, space, P, distance_points, crossings)
+    return PathCheck(crossings, best, at, True, nseg, P, analysis)
 
 
-def _clusters(left):
+def _clusters(left: Sequence[tuple[Any, Any, Any]]) -> list[list[tuple[int, float, float]]]:
     """Group contiguous sub-intervals ``(segment, t0, t1)`` — across segments too, where one
     ends at τ = 1 and the next starts at τ = 0 — into lists of pieces, one per segment."""
-    out = []
+    out: list[list[tuple[int, float, float]]] = []
     for k, a, b in left:
         k, a, b = int(k), float(a), float(b)
         if out:
@@ -308,14 +363,16 @@ def _clusters(left):
     return out
 
 
-def _distance(analysis, space, x):
+def _distance(analysis: Any, space: Space, x: np.ndarray) -> float:
+    """The relative smallest singular value at a point (0 where it cannot be evaluated)."""
     try:
         return float(analysis.evaluate(space.analysis_config(x))["normalized"])
     except GasingError:
         return 0.0
 
 
-def _event(analysis, space, x, t, kind, tol, segment):
+def _event(analysis: Any, space: Space, x: np.ndarray, t: float, kind: str, tol: float, segment: int) -> Crossing:
+    """The crossing or touch at a point: its distance, and the uncontrollable twist if singular."""
     cfg = space.point(x)
     g = _distance(analysis, space, x)
     twist = None
@@ -327,13 +384,14 @@ def _event(analysis, space, x, t, kind, tol, segment):
     return Crossing(float(t), cfg, kind, twist, g, g <= tol, segment)
 
 
-def _single(tgts):
+def _single(tgts: list[Target]) -> None:
+    """Refuse several conditions vanishing together (a redundantly actuated mechanism)."""
     if len(tgts[0].polynomials) > 1:
         raise RegionError("check_path: a redundantly actuated mechanism (several conditions that vanish together) "
                           "is not supported yet; certify boxes along the path instead")
 
 
-def _along(fn, t, n, what):
+def _along(fn: Callable[[float], Any], t: Any, n: int, what: str) -> np.ndarray:
     """Evaluate a path callable at the parameter values t: array (len(t), n)."""
     out = []
     for x in np.atleast_1d(t):
@@ -344,35 +402,27 @@ def _along(fn, t, n, what):
     return np.array(out)
 
 
-def _check_callable(analysis, fn, derivative, speed, parameters, resolution, tol, closure_tol, distance_points,
-                    pieces=256):
-    """A callable path: box enclosures q(m) ± L h of each piece, bisected like the segments."""
-    if derivative is None or not callable(derivative):
-        raise RegionError("check_path: a callable path needs its derivative (derivative=callable)")
-    names = [v.name for v in analysis.variables]
-    n = len(names)
-    grid = np.linspace(0.0, 1.0, pieces + 1)
-    P = _along(fn, grid, n, "path")
-    V = _along(derivative, grid, n, "derivative")
-    bound = None if speed is None else np.broadcast_to(np.asarray(speed, float), (n,))
-    del V  # the derivative is checked to be callable and well-formed here
-    space = resolve(analysis, {m: (float(a), float(b)) for m, a, b in zip(names, P.min(0), P.max(0))},
-                    parameters=parameters, where="path")
-    tgts, closures = targets(analysis, space, ("essential",))
-    _single(tgts)
-    _check_closures(space, closures, [label for label, _ in analysis.closures], P, closure_tol)
-    poly = tgts[0].polynomials[0]
+def _piece_speed(derivative: Callable[[float], Any], bound: np.ndarray | None, t0: np.ndarray, t1: np.ndarray,
+                 m: np.ndarray, n: int) -> np.ndarray:
+    """A bound on |q'| on each piece: ``speed`` as given, else 1.5 × the largest |q'| at its ends and middle."""
+    if bound is not None:
+        return np.broadcast_to(bound, (len(m), n))
+    return np.maximum(np.abs(_along(derivative, m, n, "derivative")),
+                      np.maximum(np.abs(_along(derivative, t0, n, "derivative")),
+                                 np.abs(_along(derivative, t1, n, "derivative")))) * 1.5
+
+
+def _open_callable_pieces(poly: Polynomial, fn: Callable[[float], Any], derivative: Callable[[float], Any],
+                          bound: np.ndarray | None, grid: np.ndarray, resolution: float,
+                          n: int) -> list[tuple[int, float, float]]:
+    """Bisect the pieces of a callable path (box enclosures q(m) ± L h) until each is excluded
+    or shorter than ``resolution``: the pieces left ``(0, t0, t1)``."""
     t0, t1 = grid[:-1].copy(), grid[1:].copy()
-    left = []
+    left: list[tuple[int, float, float]] = []
     while len(t0):
         m = 0.5 * (t0 + t1)
         qm = _along(fn, m, n, "path")
-        if bound is None:
-            L = np.maximum(np.abs(_along(derivative, m, n, "derivative")),
-                           np.maximum(np.abs(_along(derivative, t0, n, "derivative")),
-                                      np.abs(_along(derivative, t1, n, "derivative")))) * 1.5
-        else:
-            L = np.broadcast_to(bound, qm.shape)
+        L = _piece_speed(derivative, bound, t0, t1, m, n)
         h = (0.5 * (t1 - t0))[:, None] * L * (1 + 8 * U) + 1e-300
         a, b = poly.enclose(qm - h, qm + h)
         keep = ~((a > 0) | (b < 0))
@@ -382,30 +432,42 @@ def _check_callable(analysis, fn, derivative, speed, parameters, resolution, tol
         t0, t1 = t0[~small], t1[~small]
         m = 0.5 * (t0 + t1)
         t0, t1 = np.concatenate([t0, m]), np.concatenate([m, t1])
+    return left
+
+
+def _callable_event(poly: Polynomial, fn: Callable[[float], Any], a: float, b: float, n: int) -> tuple[str, float]:
+    """``(kind, t)`` of a cluster [a, b] of a callable path: a crossing refined by bisection on
+    rigorous signs, else a touch at its middle."""
+    s0, s1 = (poly.signs(_along(fn, [x], n, "path"))[0] for x in (a, b))
+    kind = "crossing" if s0 * s1 < 0 else "touch"
+    if kind == "crossing":
+        for _ in range(80):
+            m = 0.5 * (a + b)
+            if m <= a or m >= b:
+                break
+            sm = poly.signs(_along(fn, [m], n, "path"))[0]
+            if sm == 0:
+                a = b = m
+                break
+            a, b = (m, b) if sm == s0 else (a, m)
+    return kind, 0.5 * (a + b)
+
+
+def _check_callable(analysis: Any, fn: Callable[[float], Any], derivative: Callable[[float], Any] | None, speed: Any,
+                    parameters: dict[str, Any] | None, resolution: float, tol: float, closure_tol: float,
+                    distance_points: int, pieces: int = 256) -> PathCheck:
+    """A callable path: box enclosures q(m) ± L h of each piece, bisected like the segments."""
+    if derivative is None or not callable(derivative):
+        raise RegionError("check_path: a callable path needs its derivative (derivative=callable)")
+    n = len(analysis.variables)
+    grid = np.linspace(0.0, 1.0, pieces + 1)
+    P = _along(fn, grid, n, "path")
+    _along(derivative, grid, n, "derivative")  # the derivative is checked to be callable and well-formed here
+    bound = None if speed is None else np.broadcast_to(np.asarray(speed, float), (n,))
+    space, poly = _condition_along(analysis, P, parameters, closure_tol, "path")
     crossings = []
-    for cluster in _clusters(sorted(left)):
-        a, b = cluster[0][1], cluster[-1][2]
-        s0, s1 = (poly.signs(_along(fn, [x], n, "path"))[0] for x in (a, b))
-        kind = "crossing" if s0 * s1 < 0 else "touch"
-        if kind == "crossing":
-            for _ in range(80):
-                m = 0.5 * (a + b)
-                if m <= a or m >= b:
-                    break
-                sm = poly.signs(_along(fn, [m], n, "path"))[0]
-                if sm == 0:
-                    a = b = m
-                    break
-                a, b = (m, b) if sm == s0 else (a, m)
-        t = 0.5 * (a + b)
+    for cluster in _clusters(sorted(_open_callable_pieces(poly, fn, derivative, bound, grid, resolution, n))):
+        kind, t = _callable_event(poly, fn, cluster[0][1], cluster[-1][2], n)
         crossings.append(_event(analysis, space, _along(fn, [t], n, "path")[0], t, kind, tol, 0))
-    idx = np.unique(np.linspace(0, pieces, min(pieces + 1, distance_points)).round().astype(int))
-    best, at = np.inf, None
-    for i in idx:
-        g = _distance(analysis, space, P[i])
-        if g < best:
-            best, at = g, space.point(P[i])
-    for c in crossings:
-        if c.distance < best:
-            best, at = c.distance, c.configuration
-    return PathCheck(crossings, float(best), at, bound is not None, pieces, P, analysis)
+    best, at = _closest(analysis, space, P, distance_points, crossings)
+    return PathCheck(crossings, best, at, bound is not None, pieces, P, analysis)

@@ -3,8 +3,12 @@
 from __future__ import annotations
 
 import html
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from .boxes import Space
 
 __all__ = ["Certification", "STATUS_CODES"]
 
@@ -14,7 +18,8 @@ STATUS_CODES = {"free": 0, "singular": 3, "undecided": 4}
 COLOURS = {"free": "#4daf4a", "singular": "#e41a1c", "undecided": "#bbbbbb"}
 
 
-def _volumes(lo, hi, dims):
+def _volumes(lo: np.ndarray, hi: np.ndarray, dims: np.ndarray) -> np.ndarray:
+    """The volumes of boxes over the dimensions that have a width."""
     if not len(lo):
         return np.zeros(0)
     w = (hi - lo)[:, dims]
@@ -41,7 +46,9 @@ class Certification:
         undecided, else ``"free"`` (the whole box is certified free).
     """
 
-    def __init__(self, space, kinds, depth, free, singular, undecided, witnesses, truncated, seconds, analysis):
+    def __init__(self, space: Space, kinds: tuple[str, ...], depth: int, free: tuple[np.ndarray, np.ndarray],
+                 singular: tuple[np.ndarray, np.ndarray], undecided: tuple[np.ndarray, np.ndarray],
+                 witnesses: list[tuple[str, np.ndarray]], truncated: bool, seconds: float, analysis: Any) -> None:
         self._space = space
         self.kinds = kinds
         self.depth = depth
@@ -65,7 +72,18 @@ class Certification:
         self.fractions = {k: v / total for k, v in vol.items()}
 
     @property
-    def status(self):
+    def analysis(self) -> Any:
+        """The analysis whose box this certifies."""
+        return self._analysis
+
+    @property
+    def fixed(self) -> dict[str, float]:
+        """The free parameters held fixed (not dimensions of the box) and their values."""
+        return dict(self._space.fixed)
+
+    @property
+    def status(self) -> str:
+        """``"singular"``, ``"undecided"`` or ``"free"`` (see the class docs)."""
         if self.singular:
             return "singular"
         if self.undecided:
@@ -73,21 +91,21 @@ class Certification:
         return "free"
 
     @property
-    def is_free(self):
+    def is_free(self) -> bool:
         """True when the whole box is certified free."""
         return self.status == "free"
 
-    def arrays(self, which):
+    def arrays(self, which: str) -> tuple[np.ndarray, np.ndarray]:
         """``(lo, hi)`` arrays (N, D) of the free, singular or undecided boxes."""
         return self._arrays[which]
 
-    def contains(self, which, config):
+    def contains(self, which: str, config: dict[str, float]) -> bool:
         """Whether a configuration lies in one of the ``which`` boxes (closed boxes)."""
         x = np.array([float(config[n]) for n in self.dimensions])
         lo, hi = self._arrays[which]
         return bool(np.any(np.all((lo <= x) & (x <= hi), axis=1))) if len(lo) else False
 
-    def as_dict(self):
+    def as_dict(self) -> dict[str, Any]:
         """JSON-ready summary: status, fractions, counts, the boxes and the witnesses."""
         return {
             "status": self.status,
@@ -103,7 +121,8 @@ class Certification:
             "witnesses": [{"kind": k, "configuration": w} for k, w in zip(self.witness_kinds, self.witnesses)],
         }
 
-    def summary(self):
+    def summary(self) -> str:
+        """One line: the status, the counts and volume fractions of each kind of box, the depth."""
         f = self.fractions
         return (
             f"{self.status}: {len(self.free)} free ({f['free']:.2%}), {len(self.singular)} singular "
@@ -111,10 +130,10 @@ class Certification:
             f" at depth {self.depth}{' (stopped early: max_boxes)' if self.truncated else ''}"
         )
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"<Certification of {', '.join(self.dimensions)}: {self.summary()}>"
 
-    def _repr_html_(self):
+    def _repr_html_(self) -> str:
         rows = "".join(
             f"<tr><td style='color:{COLOURS[k]}'>■</td><td>{k}</td><td>{len(getattr(self, k))}</td>"
             f"<td>{self.fractions[k]:.2%}</td></tr>"
@@ -126,14 +145,15 @@ class Certification:
             f"<b>{self.status}</b></p><table><tr><th></th><th>boxes</th><th>count</th><th>volume</th></tr>{rows}</table>"
         )
 
-    def _repr_latex_(self):
+    def _repr_latex_(self) -> str:
         f = self.fractions
         return (
             rf"$\text{{{self.status}}}:\ \text{{free}}\ {100 * f['free']:.2f}\%,\ "
             rf"\text{{singular}}\ {100 * f['singular']:.2f}\%,\ \text{{undecided}}\ {100 * f['undecided']:.2f}\%$"
         )
 
-    def plot(self, x=None, y=None, ax=None, curve=True, witnesses=True):
+    def plot(self, x: str | None = None, y: str | None = None, ax: Any = None, curve: bool = True,
+             witnesses: bool = True) -> Any:
         """Boxes projected on the (x, y) plane, coloured, with the singular curve of the
         condition on the slice through the box's centre drawn over them (matplotlib)."""
         from .plot import plot_certification
