@@ -28,13 +28,11 @@ import time
 import numpy as np
 
 from ..errors import GasingError
+from ..tolerances import SINGULAR_TOL, TINY
 from .boxes import resolve, targets
 from .report import Certification
 
 __all__ = ["certify", "SINGULAR_TOL"]
-
-#: Relative smallest singular value at or below which a witness counts as singular.
-SINGULAR_TOL = 1e-7
 
 DEFAULT_DEPTH = 12
 
@@ -60,7 +58,7 @@ def _free_mask(tgts, closures, lo, hi, enclosure="best"):
             else:
                 (a, b), s = p.enclose(lo, hi, smear=True)
             if k == 0:  # each target's smear, relative: every target gets its dimensions split
-                smear += s / (s.max(1, keepdims=True) + 1e-300)
+                smear += s / (s.max(1, keepdims=True) + TINY)
             excluded |= (a > 0) | (b < 0)
         all_excluded &= excluded
     free |= all_excluded
@@ -73,7 +71,7 @@ def _split(lo, hi, smear, root_width):
     """Bisect each box along its widest-smear dimension (ties and zero smear: widest relative)."""
     width = hi - lo
     rel = np.where(root_width > 0, width / np.where(root_width > 0, root_width, 1.0), 0.0)
-    score = np.where(width > 0, smear + 1e-300 * rel, -1.0)
+    score = np.where(width > 0, smear + TINY * rel, -1.0)
     score = np.where(np.all(smear[:, width.any(0)] <= 0, axis=1)[:, None], rel, score)
     dim = np.argmax(score, axis=1)
     rows = np.arange(lo.shape[0])

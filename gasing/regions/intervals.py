@@ -35,7 +35,9 @@ True
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Mapping, Sequence
 from fractions import Fraction
+from typing import Any
 
 import numpy as np
 import sympy as sp
@@ -46,6 +48,9 @@ __all__ = ["Polynomial", "cos_sin_range", "TRIG_SLACK", "RegionError"]
 
 #: Absolute widening of np.cos/np.sin values (4 ulps of 1; libm is within 1 ulp).
 TRIG_SLACK = 4 * np.finfo(float).eps
+
+#: An interval enclosure per box: arrays ``(lo, hi)`` of equal shape.
+Interval = tuple[np.ndarray, np.ndarray]
 
 _DOWN, _UP = -np.inf, np.inf
 HALF_PI = np.pi / 2
@@ -58,11 +63,11 @@ class RegionError(GasingError, ValueError):
 # -- interval primitives on (lo, hi) arrays --------------------------------------------
 
 
-def _down(x):
+def _down(x: Any) -> Any:
     return np.nextafter(x, _DOWN)
 
 
-def _up(x):
+def _up(x: Any) -> Any:
     return np.nextafter(x, _UP)
 
 
@@ -71,13 +76,13 @@ TINY = 1e-290  # absolute slack for underflow
 PREFIX_DEPTH = 3  # partial products of up to this many factors are shared between terms
 
 
-def _mul(a, b):
+def _mul(a: Interval, b: Interval) -> Interval:
     """Interval product in round-to-nearest (the caller accounts for the rounding)."""
     p = (a[0] * b[0], a[0] * b[1], a[1] * b[0], a[1] * b[1])
     return np.minimum(np.minimum(p[0], p[1]), np.minimum(p[2], p[3])), np.maximum(np.maximum(p[0], p[1]), np.maximum(p[2], p[3]))
 
 
-def _pow(a, n):
+def _pow(a: Interval, n: int) -> Interval:
     """a**n in round-to-nearest (n - 1 roundings; even powers are >= 0)."""
     if n == 1:
         return a
@@ -88,11 +93,12 @@ def _pow(a, n):
     return _mul(_pow(a, n - 1), a)
 
 
-def _widen(lo, hi, err):
+def _widen(lo: np.ndarray, hi: np.ndarray, err: np.ndarray) -> Interval:
+    """``[lo - err, hi + err]``."""
     return lo - err, hi + err
 
 
-def cos_sin_range(lo, hi):
+def cos_sin_range(lo: Any, hi: Any) -> tuple[Interval, Interval]:
     """Rigorous enclosures ``(cos_lo, cos_hi), (sin_lo, sin_hi)`` of cos and sin over [lo, hi]."""
     lo, hi = np.asarray(lo, float), np.asarray(hi, float)
     c = np.stack([np.cos(lo), np.cos(hi)])
@@ -105,7 +111,7 @@ def cos_sin_range(lo, hi):
     k_hi = np.floor((hi + margin) / HALF_PI)
     full = (k_hi - k_lo) >= 3
 
-    def contains(r):  # some k ≡ r (mod 4) in [k_lo, k_hi]
+    def contains(r: int) -> np.ndarray:  # some k ≡ r (mod 4) in [k_lo, k_hi]
         first = k_lo + np.mod(r - k_lo, 4)
         return full | (first <= k_hi)
 
@@ -117,7 +123,7 @@ def cos_sin_range(lo, hi):
     return (clip(c_lo), clip(c_hi)), (clip(s_lo), clip(s_hi))
 
 
-def _number_interval(q):
+def _number_interval(q: Any) -> tuple[float, float]:
     """A number (float, int, Fraction or sympy number) as a float interval containing it."""
     if isinstance(q, float):
         return (q, q)
@@ -155,12 +161,13 @@ class Polynomial:
         Enclosures of the constants (fixed parameter values, square roots).
     """
 
-    def __init__(self, dimensions, kinds, terms, constants=()):
+    def __init__(self, dimensions: Iterable[str], kinds: Iterable[str], terms: Mapping[tuple[int, ...], Any],
+                 constants: Iterable[tuple[float, float]] = ()) -> None:
         self.dimensions = tuple(dimensions)
         self.kinds = tuple(kinds)
         self.constants = tuple(constants)
         self.terms = {k: Fraction(v) for k, v in terms.items() if v}
-        slots = []
+        slots: list[tuple[str, int]] = []
         for i, kind in enumerate(self.kinds):
             slots += [("cos", i), ("sin", i)] if kind == "angle" else [("len", i)]
         slots += [("const", j) for j in range(len(self.constants))]
@@ -169,16 +176,18 @@ class Polynomial:
         self._exponents = np.array(keys, dtype=int).reshape(len(keys), len(slots))
         self._coeffs = [_number_interval(self.terms[k]) for k in keys]
         self._coeff_float = np.array([float(self.terms[k]) for k in keys])
-        self._gradient = None
+        self._gradient: list[Polynomial] | None = None
 
     # -- construction ---------------------------------------------------------------
     @classmethod
-    def from_expr(cls, expr, dimensions, kinds, fixed=None, where="condition"):
+    def from_expr(cls, expr: Any, dimensions: Sequence[str], kinds: Sequence[str], fixed: Mapping[str, Any] | None = None,
+                  where: str = "condition") -> Polynomial:
         """From a sympy expression in sin/cos of the angle dimensions, the length dimensions,
         and the names in ``fixed`` (``{name: number}``: substituted as constants)."""
         expr = sp.sympify(expr)
         fixed = dict(fixed or {})
-        gens, slot_of = [], {}
+        gens: list[Any] = []
+        slot_of: dict[Any, Any] = {}
         by_name = {s.name: s for s in expr.free_symbols}
         for name, kind in zip(dimensions, kinds):
             sym = by_name.get(name, sp.Symbol(name))
@@ -190,7 +199,8 @@ class Polynomial:
                 g = sp.Dummy(name)
                 slot_of[sym] = g
                 gens.append(g)
-        constants, const_gens = [], []
+        constants: list[tuple[float, float]] = []
+        const_gens: list[Any] = []
         for name, value in fixed.items():
             if name not in by_name:
                 continue
@@ -219,15 +229,16 @@ class Polynomial:
         return cls(dimensions, kinds, terms, constants)
 
     @property
-    def is_zero(self):
+    def is_zero(self) -> bool:
+        """No terms: the zero polynomial."""
         return not self.terms
 
-    def derivative(self, i):
+    def derivative(self, i: int) -> Polynomial:
         """∂/∂x_i as a Polynomial (for an angle, −sin ∂/∂cos + cos ∂/∂sin)."""
-        out = {}
+        out: dict[tuple[int, ...], Any] = {}
         slot = {s: k for k, s in enumerate(self._slots)}
-        for m, c in self.terms.items():
-            m = list(m)
+        for monomial, c in self.terms.items():
+            m = list(monomial)
             if self.kinds[i] == "angle":
                 ic, is_ = slot[("cos", i)], slot[("sin", i)]
                 if m[ic]:
@@ -244,14 +255,16 @@ class Polynomial:
         return Polynomial(self.dimensions, self.kinds, out, self.constants)
 
     @property
-    def gradient(self):
+    def gradient(self) -> list[Polynomial]:
+        """The partial derivatives, one per dimension (built once)."""
         if self._gradient is None:
             self._gradient = [self.derivative(i) for i in range(len(self.dimensions))]
         return self._gradient
 
     # -- evaluation -----------------------------------------------------------------
-    def _generator_intervals(self, lo, hi):
-        gens = []
+    def _generator_intervals(self, lo: np.ndarray, hi: np.ndarray) -> list[Interval]:
+        """Enclosures of the generators (cos, sin, lengths, constants) over each box."""
+        gens: list[Interval] = []
         for kind, i in self._slots:
             if kind == "cos":
                 c, s = cos_sin_range(lo[:, i], hi[:, i])
@@ -263,7 +276,7 @@ class Polynomial:
                 gens.append((np.full(lo.shape[0], a), np.full(lo.shape[0], b)))
         return gens
 
-    def _sum_terms(self, gens, n, cache=None):
+    def _sum_terms(self, gens: list[Interval], n: int, cache: dict[str, Any] | None = None) -> Interval:
         """Rigorous enclosure of the sum of terms given generator enclosures (``cache``
         shares the generators' powers between polynomials over the same boxes)."""
         if not self.terms:
@@ -278,9 +291,10 @@ class Polynomial:
         lo, hi, mag = np.zeros(n), np.zeros(n), np.zeros(n)
         roundings = 0
         for e, (cl, ch) in zip(self._exponents, self._coeffs):
-            acc, m = None, None
+            acc: Interval | None = None
+            m: Any = None
             count = 1
-            key = ()
+            key: tuple[tuple[int, int], ...] = ()
             for g in np.flatnonzero(e):
                 k = int(e[g])
                 key = key + ((int(g), k),)
@@ -296,6 +310,7 @@ class Polynomial:
                 if len(key) <= PREFIX_DEPTH:
                     prefixes[key] = acc, m
             c = max(abs(cl), abs(ch))
+            term: Interval
             if acc is None:
                 term, m = (np.full(n, cl), np.full(n, ch)), np.full(n, c)
             elif cl == ch:
@@ -308,12 +323,12 @@ class Polynomial:
         err = 2.0 * (roundings + len(self.terms) + 2) * U * mag + TINY * (roundings + len(self.terms))
         return _widen(lo, hi, err)
 
-    def natural(self, lo, hi):
+    def natural(self, lo: Any, hi: Any) -> Interval:
         """The natural interval extension over boxes ``lo, hi`` (arrays (N, D))."""
         lo, hi = np.atleast_2d(np.asarray(lo, float)), np.atleast_2d(np.asarray(hi, float))
         return self._sum_terms(self._generator_intervals(lo, hi), lo.shape[0])
 
-    def enclose(self, lo, hi, smear=False, monotone=True):
+    def enclose(self, lo: Any, hi: Any, smear: bool = False, monotone: bool = True) -> Any:
         """A rigorous enclosure ``(lo, hi)`` of the polynomial over each box (arrays (N, D)).
 
         The natural extension intersected with the mean-value form; with ``monotone``,
@@ -334,9 +349,9 @@ class Polynomial:
             dec[:, i] = (d[1] < 0) & (widths[:, i] > 0)
         rows = np.flatnonzero((inc | dec).any(1)) if monotone else np.zeros(0, int)
         if len(rows):
-            l, h, up, down = lo[rows], hi[rows], inc[rows], dec[rows]
-            at_lo = np.where(up, l, np.where(down, h, l)), np.where(up, l, np.where(down, h, h))
-            at_hi = np.where(up, h, np.where(down, l, l)), np.where(up, h, np.where(down, l, h))
+            lo_r, hi_r, up, down = lo[rows], hi[rows], inc[rows], dec[rows]
+            at_lo = (np.where(up, lo_r, np.where(down, hi_r, lo_r)), np.where(up, lo_r, np.where(down, hi_r, hi_r)))
+            at_hi = (np.where(up, hi_r, np.where(down, lo_r, lo_r)), np.where(up, hi_r, np.where(down, lo_r, hi_r)))
             (lower, _), _ = self._enclose(*at_lo)
             (_, upper), _ = self._enclose(*at_hi)
             a = a.copy()
@@ -345,35 +360,29 @@ class Polynomial:
             b[rows] = np.minimum(b[rows], upper)
         return ((a, b), smears) if smear else (a, b)
 
-    def natural_and_gradient(self, lo, hi):
+    def natural_and_gradient(self, lo: np.ndarray, hi: np.ndarray) -> tuple[Interval, dict[int, Interval]]:
         """The natural extension over boxes and the gradient enclosures ``{dim: (lo, hi)}``."""
         n = lo.shape[0]
         gens = self._generator_intervals(lo, hi)
-        cache = {}
+        cache: dict[str, Any] = {}
         nat = self._sum_terms(gens, n, cache)
         widths = hi - lo
         grads = {i: g._sum_terms(gens, n, cache) for i, g in enumerate(self.gradient)
                  if np.any(widths[:, i] > 0) and not g.is_zero}
         return nat, grads
 
-    def _enclose(self, lo, hi):
+    def _enclose(self, lo: np.ndarray, hi: np.ndarray) -> tuple[Interval, dict[int, Interval]]:
         """Natural ∩ mean-value enclosure, and the gradient enclosures ``{dim: (lo, hi)}``."""
-        n = lo.shape[0]
-        gens = self._generator_intervals(lo, hi)
-        cache = {}
-        nat = self._sum_terms(gens, n, cache)
+        nat, grads = self.natural_and_gradient(lo, hi)
         widths = hi - lo
-        grads = {}
         if not np.any(widths > 0):
             return nat, grads
+        n = lo.shape[0]
         mid = np.clip(0.5 * (lo + hi), lo, hi)
         f_lo, f_hi = self._sum_terms(self._generator_intervals(mid, mid), n)
         mv_lo, mv_hi, mag = f_lo, f_hi, np.maximum(np.abs(f_lo), np.abs(f_hi))
         count = 1
-        for i, g in enumerate(self.gradient):
-            if not np.any(widths[:, i] > 0) or g.is_zero:
-                continue
-            d = grads[i] = g._sum_terms(gens, n, cache)
+        for i, d in grads.items():
             a, b = lo[:, i] - mid[:, i], hi[:, i] - mid[:, i]  # each within u|.| of the exact
             step = (a - 2 * U * np.abs(a), b + 2 * U * np.abs(b))
             p = _mul(d, step)
@@ -383,10 +392,10 @@ class Polynomial:
         mv_lo, mv_hi = _widen(mv_lo, mv_hi, 2.0 * (count + 2) * U * mag + TINY)
         return (np.maximum(nat[0], mv_lo), np.minimum(nat[1], mv_hi)), grads
 
-    def values(self, points):
+    def values(self, points: Any) -> np.ndarray:
         """Floating-point values at points (array (N, D)); not rigorous."""
         points = np.atleast_2d(np.asarray(points, float))
-        cols = []
+        cols: list[np.ndarray] = []
         for kind, i in self._slots:
             if kind == "cos":
                 cols += [np.cos(points[:, i]), np.sin(points[:, i])]
@@ -395,7 +404,7 @@ class Polynomial:
             elif kind == "const":
                 cols.append(np.full(points.shape[0], 0.5 * (self.constants[i][0] + self.constants[i][1])))
         out = np.zeros(points.shape[0])
-        powers = {}
+        powers: dict[tuple[int, int], np.ndarray] = {}
         for e, c in zip(self._exponents, self._coeff_float):
             term = np.full(points.shape[0], c)
             for g, k in enumerate(e):
@@ -406,15 +415,15 @@ class Polynomial:
             out = out + term
         return out
 
-    def gradient_values(self, points):
+    def gradient_values(self, points: Any) -> np.ndarray:
         """Floating-point gradient (N, D) at points; not rigorous."""
         points = np.atleast_2d(np.asarray(points, float))
         return np.stack([g.values(points) if not g.is_zero else np.zeros(points.shape[0]) for g in self.gradient], axis=1)
 
-    def signs(self, points):
+    def signs(self, points: Any) -> np.ndarray:
         """Rigorous signs at points: +1, -1, or 0 where the enclosure contains 0."""
         lo, hi = self.natural(points, points)
         return np.where(lo > 0, 1, np.where(hi < 0, -1, 0))
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"<Polynomial of {len(self.terms)} terms in {', '.join(self.dimensions)}>"

@@ -21,12 +21,11 @@ from typing import Any
 import numpy as np
 
 from ..errors import ConfigurationError, GasingError
+from ..tolerances import CLOSURE, SINGULAR_TOL, TINY
 from .boxes import Space, Target, resolve, targets
 from .intervals import Polynomial, RegionError, U
 
 __all__ = ["check_path", "PathCheck", "Crossing"]
-
-SINGULAR_TOL = 1e-7
 
 
 class Crossing(tuple):
@@ -172,7 +171,7 @@ def _excluded(poly: Polynomial, qa: np.ndarray, d: np.ndarray, t0: np.ndarray,
     """Sub-intervals [t0, t1] (local τ) of segments with start qa and direction d: excluded?
     And: monotone there with rigorously opposite end signs (exactly one crossing)."""
     x0, x1 = qa + t0[:, None] * d, qa + t1[:, None] * d
-    slack = 4 * U * (np.abs(qa) + np.abs(d)) + 1e-300  # |computed q(t) - exact q(t)| per coordinate
+    slack = 4 * U * (np.abs(qa) + np.abs(d)) + TINY  # |computed q(t) - exact q(t)| per coordinate
     lo, hi = np.minimum(x0, x1) - slack, np.maximum(x0, x1) + slack
     (a, b), grads = poly.natural_and_gradient(lo, hi)  # the τ mean-value form below is tighter than the box's
     m = 0.5 * (t0 + t1)
@@ -184,9 +183,9 @@ def _excluded(poly: Polynomial, qa: np.ndarray, d: np.ndarray, t0: np.ndarray,
         dl, dh = dl + np.minimum(*p), dh + np.maximum(*p)
         mag = mag + np.maximum(np.abs(p[0]), np.abs(p[1]))
         off = off + np.maximum(np.abs(g[0]), np.abs(g[1])) * slack[:, i]
-    err = 2 * (len(grads) + 2) * U * mag + 1e-300
+    err = 2 * (len(grads) + 2) * U * mag + TINY
     dl, dh = dl - err, dh + err
-    off = off * (1 + 8 * U) + 1e-300
+    off = off * (1 + 8 * U) + TINY
     h = 0.5 * (t1 - t0) * (1 + 4 * U)
     p = np.maximum(np.abs(dl), np.abs(dh)) * h
     lo_mv, hi_mv = fm[0] - p * (1 + 4 * U) - off, fm[1] + p * (1 + 4 * U) + off
@@ -302,7 +301,7 @@ def _closest(analysis: Any, space: Space, points: np.ndarray, count: int,
 
 
 def check_path(analysis: Any, waypoints: Any, parameters: dict[str, Any] | None = None, resolution: float = 1e-10,
-               tol: float = SINGULAR_TOL, closure_tol: float = 1e-6, distance_points: int = 256,
+               tol: float = SINGULAR_TOL, closure_tol: float = CLOSURE, distance_points: int = 256,
                derivative: Callable[[float], Any] | None = None, speed: Any = None,
                max_intervals: int = 10_000) -> PathCheck:
     """Every crossing and touch of the singularity along a piecewise-linear path.
@@ -423,7 +422,7 @@ def _open_callable_pieces(poly: Polynomial, fn: Callable[[float], Any], derivati
         m = 0.5 * (t0 + t1)
         qm = _along(fn, m, n, "path")
         L = _piece_speed(derivative, bound, t0, t1, m, n)
-        h = (0.5 * (t1 - t0))[:, None] * L * (1 + 8 * U) + 1e-300
+        h = (0.5 * (t1 - t0))[:, None] * L * (1 + 8 * U) + TINY
         a, b = poly.enclose(qm - h, qm + h)
         keep = ~((a > 0) | (b < 0))
         t0, t1 = t0[keep], t1[keep]

@@ -9,13 +9,16 @@ wrenches along the legs are the polars of the paper's duals
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 import sympy as sp
 
 from ...errors import ConfigurationError
 from ...mechanism.model import Prismatic, Revolute
 from ...singularity.numeric import complement_basis, relative_rank_gap
-from ...singularity.twist import SINGULAR_TOL, embed
+from ...singularity.twist import embed
+from ...tolerances import ROUNDOFF, SINGULAR_TOL, TINY
 
 __all__ = [
     "PAPER_LABELS",
@@ -50,8 +53,8 @@ PAPER_LABELS = {
     },
 }
 
-#: Below this norm (relative) a direction or a force is taken as zero when drawing.
-_NEGLIGIBLE = 1e-12
+#: Below this norm (relative) a direction or a force is taken as zero when drawing: round-off.
+_NEGLIGIBLE = ROUNDOFF
 
 
 # -- configurations ----------------------------------------------------------------
@@ -116,6 +119,22 @@ def chain_revolutes(analysis):
     return [el.name or el.variable.name for el in analysis.mechanism.chain if isinstance(el, Revolute)]
 
 
+def _chain_joints(analysis: Any, kinds: tuple[type, ...]) -> tuple[list[str], list[Any], Any]:
+    """Names and points (ring elements) of the pose chain's joints of the given kinds, each
+    moved by the motions before it (Eq. 9) — a prismatic joint's point is the origin of the
+    frame it slides in — and the platform motion."""
+    kin = analysis.derivation.kinematics
+    prefixes, platform = kin.chain_motions()
+    names, elements = [], []
+    for i, el in enumerate(analysis.mechanism.chain):
+        if isinstance(el, kinds):  # the joints (a free translate/rotate has a variable, no name)
+            names.append(el.name or el.variable.name)
+            p = el.point if isinstance(el, Revolute) else (0, 0, 0)
+            where = f"chain[{i}].point" if isinstance(el, Revolute) else f"chain[{i}]"
+            elements.append(prefixes[i].point(kin.vector(p, where)))
+    return names, elements, platform
+
+
 def joint_points(analysis, config):
     """World points of the mechanism's joints at a configuration.
 
@@ -133,12 +152,7 @@ def joint_points(analysis, config):
     d = analysis.derivation
     kin = d.kinematics
     mech = analysis.mechanism
-    prefixes, platform = kin.chain_motions()
-    names, elements = [], []
-    for i, el in enumerate(mech.chain):
-        if isinstance(el, Revolute):
-            names.append(el.name or el.variable.name)
-            elements.append(prefixes[i].point(kin.vector(el.point, f"chain[{i}].point")))
+    names, elements, platform = _chain_joints(analysis, (Revolute,))
     for leg in mech.legs:
         for j in leg.joints:
             if j.point is None or j.role == "dummy":
@@ -183,16 +197,8 @@ def joint_axes(analysis, config):
     (from :meth:`~gasing.Analysis.screws_at`); the point is the joint's point, or for a
     prismatic joint the origin of the frame it slides in.
     """
-    d = analysis.derivation
-    kin = d.kinematics
     mech = analysis.mechanism
-    prefixes, _ = kin.chain_motions()
-    names, elements = [], []
-    for i, el in enumerate(mech.chain):
-        if isinstance(el, (Revolute, Prismatic)):  # the joints (a free translate/rotate has a variable, no name)
-            names.append(el.name or el.variable.name)
-            p = el.point if isinstance(el, Revolute) else (0, 0, 0)
-            elements.append(prefixes[i].point(kin.vector(p, f"chain[{i}]")))
+    names, elements, _ = _chain_joints(analysis, (Revolute, Prismatic))
     points = _evaluate(analysis, elements, config)
     screws = analysis.screws_at(config)[mech.chain_leg]
     out = {}
@@ -280,7 +286,7 @@ def force_line(wrench):
     w = np.asarray(wrench, dtype=float)
     f, m = w[:3], w[3:]
     nf = np.linalg.norm(f)
-    if nf <= _NEGLIGIBLE * max(np.linalg.norm(m), 1e-300):
+    if nf <= _NEGLIGIBLE * max(np.linalg.norm(m), TINY):
         raise ValueError("force_line: a pure couple (f = 0) has no line of action")
     return np.cross(f, m) / nf**2, f / nf, float(f @ m / nf**2)
 

@@ -8,15 +8,11 @@ import numpy as np
 
 from ...errors import ConfigurationError
 from ...singularity.numeric import relative_rank_gap
-from ...singularity.twist import SINGULAR_TOL
+from ...tolerances import SAME_ROOT, SINGULAR_TOL, TINY
 from . import primitives as draw
 from .scene import pretty
 
 __all__ = ["closure_configurations", "plot_singular_set"]
-
-
-#: Roots of the closure closer than this (in the free variable) are one root.
-_SAME_ROOT = 1e-9
 
 
 def _bisect(g, a, b, fa):
@@ -70,7 +66,7 @@ def closure_configurations(analysis, free, fixed, n=1441):
     out = []
     for i in np.nonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) <= 0)[0]:
         root = _bisect(lambda t: float(g(np.array([t]))[0]), ts[i], ts[i + 1], vals[i])
-        if not any(abs(root - c[free]) < _SAME_ROOT for c in out):
+        if not any(abs(root - c[free]) < SAME_ROOT for c in out):
             out.append({**rest, **params, free: float(root)})
     return sorted(out, key=lambda c: c[free])
 
@@ -106,7 +102,7 @@ def _common_zeros(f, X, Y, args_of, tol=1e-9):
     Z = f(*args_of(X, Y))
     if Z.ndim == 2:
         Z = Z[None]
-    scale = np.maximum(np.abs(Z).reshape(len(Z), -1).max(axis=1), 1e-300)[:, None, None]
+    scale = np.maximum(np.abs(Z).reshape(len(Z), -1).max(axis=1), TINY)[:, None, None]
     G = np.sum((Z / scale) ** 2, axis=0)
     found = []
     cand = np.argwhere(G <= min(1e-3, np.quantile(G, 0.001) * 10 + 1e-14))
