@@ -26,6 +26,7 @@ line each, printable ASCII, no block-comment marker); a name that is reserved in
 from __future__ import annotations
 
 import re
+from typing import Any
 
 from .codegen import CodegenError, doc_lines, header_lines, number, program_of, renamed, render
 from .escape import octave_comment
@@ -85,7 +86,8 @@ def _kernel(program, fn):
     return ["", head, *keep, *_trig(fn), *lines, *body, "end"]
 
 
-def octave_source(analysis_or_program, source="<analysis>", command="gasing derive --format octave"):
+def octave_source(analysis_or_program: Any, source: str = "<analysis>",
+                  command: str = "gasing derive --format octave") -> str:
     """The text of a MATLAB/Octave function file (see the module's documentation)."""
     program = program_of(analysis_or_program)
     _check(program)

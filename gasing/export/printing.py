@@ -19,6 +19,8 @@ mechanism.
 
 from __future__ import annotations
 
+from typing import Any
+
 import sympy as sp
 from sympy.core.exprtools import decompose_power
 
@@ -28,17 +30,20 @@ _PLACEHOLDER = sp.Symbol("GASINGPLACEHOLDER")
 _PRIME = 1000003  # stands for a numerator in a printed pattern
 
 
-def ordered_terms(expr):
+def ordered_terms(expr: Any) -> list[tuple[tuple[Any, Any], Any]] | None:
     """``[((rational, other numbers), (factor, ...))]`` of an expanded polynomial in sympy's lexicographic
     term order (what ``expr.as_ordered_terms(order="lex")`` gives), factors in sympy's
     factor order; None when ``expr`` is not a sum of number × powers of non-numbers."""
-    gens = {}
-    parsed = []
-    info = {}  # factor -> None (a number) or (base, exponent, sort key); factors repeat
-    coefficients = {}  # the non-rational number factors -> (their product, its complex value)
+    gens: dict[Any, None] = {}
+    parsed: list[Any] = []
+    info: dict[Any, Any] = {}  # factor -> None (a number) or (base, exponent, sort key); factors repeat
+    coefficients: dict[tuple[Any, ...], tuple[Any, complex]] = {}  # the non-rational number factors -> (their product, its complex value)
     for term in sp.Add.make_args(expr):
-        coeff_parts, factors, powers = [], [], {}
+        coeff_parts: list[Any] = []
+        factors: list[Any] = []
+        powers: dict[Any, Any] = {}
         for factor in sp.Mul.make_args(term):
+            data: Any
             if factor in info:
                 data = info[factor]
             elif factor.is_number:
@@ -125,7 +130,7 @@ class _Printer:
         return text if abs(p) == 1 else text.replace(str(_PRIME), str(abs(p)))
 
 
-def sstr(expr):
+def sstr(expr: Any) -> str:
     """``sympy.sstr(expr)``, fast for an expanded polynomial."""
     expr = sp.sympify(expr)
     if not expr.is_Add or len(expr.args) == 2:  # small, or sympy's special "1 - x" ordering
@@ -145,7 +150,7 @@ def sstr(expr):
     return ("" if sign == "+" else sign) + " ".join(parts)
 
 
-def latex_terms(expr):
+def latex_terms(expr: Any) -> list[str]:
     """The LaTeX of each term of an expanded polynomial, in sympy's lexicographic order
     (each as ``sympy.latex(term)`` writes it, a negative one starting with ``-``)."""
     expr = sp.sympify(expr)
@@ -157,7 +162,7 @@ def latex_terms(expr):
     return [printer.term(coeff, factors) for coeff, factors in rows]
 
 
-def latex(expr):
+def latex(expr: Any) -> str:
     """``sympy.latex(expr, order="lex")``, fast for an expanded polynomial."""
     expr = sp.sympify(expr)
     if not expr.is_Add:

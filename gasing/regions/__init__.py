@@ -17,6 +17,7 @@ the same names are reached as ``an.certify`` / ``an.scan`` or from the modules.)
 """
 
 from importlib import import_module
+from typing import Any
 
 __all__ = [
     "check_path", "Certification", "PathCheck", "Crossing", "Scan",
@@ -32,7 +33,8 @@ _LAZY = {
 }
 
 
-def __getattr__(name):
+def __getattr__(name: str) -> Any:
+    """A public name, imported from its module on first use (PEP 562)."""
     if name not in _LAZY:
         raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
     value = getattr(import_module(_LAZY[name], __name__), name)

@@ -24,6 +24,8 @@ singularities) get a witness only where the SVD test itself confirms one.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -230,8 +232,10 @@ def _witnesses(analysis, space, tgts, closures, lo, hi, tol, rng):
     return found
 
 
-def certify(analysis, box, depth=DEFAULT_DEPTH, kinds=("essential",), limits=None, parameters=None,
-            tol=SINGULAR_TOL, max_boxes=200_000, seed=0, progress=None, enclosure="best"):
+def certify(analysis: Any, box: dict[str, Any], depth: int = DEFAULT_DEPTH, kinds: str | Sequence[str] = ("essential",),
+            limits: dict[str, Any] | None = None, parameters: dict[str, Any] | None = None, tol: float = SINGULAR_TOL,
+            max_boxes: int = 200_000, seed: int = 0, progress: Callable[[int, int, float | None], Any] | None = None,
+            enclosure: str = "best") -> Certification:
     """Partition a box into certified-free, singular and undecided sub-boxes.
 
     Parameters
@@ -297,12 +301,11 @@ def certify(analysis, box, depth=DEFAULT_DEPTH, kinds=("essential",), limits=Non
     found = _witnesses(analysis, space, tgts, closures, lo, hi, tol, rng)
     singular = sorted(found)
     undecided = [i for i in range(len(lo)) if i not in found]
-    free_lo, free_hi = np.concatenate(free_lo), np.concatenate(free_hi)
     return Certification(
         space=space,
         kinds=tuple(t.kind for t in tgts),
         depth=level,
-        free=(free_lo, free_hi),
+        free=(np.concatenate(free_lo), np.concatenate(free_hi)),
         singular=(lo[singular], hi[singular]),
         undecided=(lo[undecided], hi[undecided]),
         witnesses=[found[i] for i in singular],

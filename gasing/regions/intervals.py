@@ -63,14 +63,6 @@ class RegionError(GasingError, ValueError):
 # -- interval primitives on (lo, hi) arrays --------------------------------------------
 
 
-def _down(x: Any) -> Any:
-    return np.nextafter(x, _DOWN)
-
-
-def _up(x: Any) -> Any:
-    return np.nextafter(x, _UP)
-
-
 U = np.finfo(float).eps / 2  # unit roundoff
 TINY = 1e-290  # absolute slack for underflow
 PREFIX_DEPTH = 3  # partial products of up to this many factors are shared between terms

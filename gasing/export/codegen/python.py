@@ -87,7 +87,7 @@ def _trig_groups(fn: Function) -> tuple[list[tuple[str, str, str]], list[tuple[s
     both = [(v, c, s) for v, (c, s) in fn.trig.items() if c and s]
     single = [(kind, v, g) for v, (c, s) in fn.trig.items() if not (c and s)
               for kind, g in (("cos", c), ("sin", s)) if g]
-    return both, single  # type: ignore[return-value]
+    return both, single
 
 
 def _trig_scalar(fn: Function, indent: str) -> list[str]:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from . import primitives as draw
@@ -21,7 +23,8 @@ __all__ = ["draw_planar"]
 _LEG_COLOURS = ("tab:blue", "tab:green", "tab:purple", "tab:brown")
 
 
-def draw_planar(analysis, config, ax=None, forces=True, twist="auto", title=None, labels=True):
+def draw_planar(analysis: Any, config: dict[str, float], ax: Any = None, forces: bool = True, twist: bool | str = "auto",
+                title: str | None = None, labels: bool = True) -> Any:
     """Draw a planar mechanism (the four-bar of Figs. 1-2) at a configuration.
 
     Legs are drawn from their base pivot to their platform pivot, the platform (the

@@ -10,6 +10,9 @@ matplotlib is imported only when something is drawn.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import Any
+
 import numpy as np
 
 from .scene import clip_line
@@ -32,10 +35,13 @@ __all__ = [
     "twist_text",
 ]
 
+#: A point: 2 or 3 coordinates (planar primitives read the first two).
+Point = Sequence[float] | np.ndarray
+
 MISSING_MATPLOTLIB = "gasing.export.plot needs matplotlib; install it with: pip install 'gasing[plot]'"
 
 
-def pyplot():
+def pyplot() -> Any:
     """``matplotlib.pyplot``, or one clear ImportError saying how to install it."""
     try:
         import matplotlib.pyplot as plt
@@ -44,7 +50,7 @@ def pyplot():
     return plt
 
 
-def new_axes(ax=None, projection=None):
+def new_axes(ax: Any = None, projection: str | None = None) -> Any:
     """``ax``, or the axes of a new figure (3-D when ``projection="3d"``)."""
     plt = pyplot()
     if ax is None:
@@ -53,7 +59,7 @@ def new_axes(ax=None, projection=None):
     return ax
 
 
-def segment(ax, p, q, gid, planar=True, **style):
+def segment(ax: Any, p: Point, q: Point, gid: str, planar: bool = True, **style: Any) -> Any:
     """The straight segment from ``p`` to ``q``."""
     if planar:
         (line,) = ax.plot([p[0], q[0]], [p[1], q[1]], **style)
@@ -63,14 +69,15 @@ def segment(ax, p, q, gid, planar=True, **style):
     return line
 
 
-def link(ax, p, q, gid, colour, planar=True, width=4, **style):
+def link(ax: Any, p: Point, q: Point, gid: str, colour: str, planar: bool = True, width: float = 4,
+         **style: Any) -> Any:
     """A rigid link between two joint points (round caps in the plane)."""
     if planar:
         style.setdefault("solid_capstyle", "round")
     return segment(ax, p, q, gid, planar=planar, color=colour, lw=width, **style)
 
 
-def pivot(ax, p, gid, ground=False):
+def pivot(ax: Any, p: Point, gid: str, ground: bool = False) -> Any:
     """A planar joint: a filled triangle on the ground, an open circle elsewhere."""
     (m,) = ax.plot(*p[:2], marker="^" if ground else "o", ms=11 if ground else 9,
                    color="k" if ground else "white", mec="k", mew=1.5, zorder=5, ls="none")
@@ -78,7 +85,7 @@ def pivot(ax, p, gid, ground=False):
     return m
 
 
-def driven_ring(ax, p, gid):
+def driven_ring(ax: Any, p: Point, gid: str) -> Any:
     """The red ring that marks a driven joint in the plane."""
     (r,) = ax.plot(*p[:2], marker="o", ms=22, mfc="none", mec="tab:red", mew=2, zorder=4, ls="none",
                    label="driven joint")
@@ -86,7 +93,7 @@ def driven_ring(ax, p, gid):
     return r
 
 
-def polygon(ax, points, gid, colour, face=True):
+def polygon(ax: Any, points: Sequence[Point], gid: str, colour: str, face: bool = True) -> Any:
     """A closed 3-D polygon through ``points`` (the base or the platform), with a
     translucent face (gid ``"<gid> face"``) when it has three corners or more."""
     loop = [np.asarray(p) for p in points] + [np.asarray(points[0])]
@@ -101,12 +108,13 @@ def polygon(ax, points, gid, colour, face=True):
     return line
 
 
-def joint_axis(ax, p, u, half, gid):
+def joint_axis(ax: Any, p: np.ndarray, u: np.ndarray, half: float, gid: str) -> Any:
     """A stretch of a joint axis through ``p`` along ``u``, ``half`` either side."""
     return segment(ax, p - half * u, p + half * u, gid, planar=False, color="darkgreen", lw=1.3, ls="-.")
 
 
-def line_across(ax, p, u, box, gid, planar=False, **style):
+def line_across(ax: Any, p: np.ndarray, u: np.ndarray, box: tuple[np.ndarray, np.ndarray], gid: str,
+                planar: bool = False, **style: Any) -> Any:
     """The part of the line ``p + t u`` inside ``box = (lo, hi)``; None if it misses."""
     seg = clip_line(p, u, *box)
     if seg is None:
@@ -114,7 +122,8 @@ def line_across(ax, p, u, box, gid, planar=False, **style):
     return segment(ax, seg[0], seg[1], gid, planar=planar, **style)
 
 
-def force(ax, foot, u, size, gid, arrow_gid, dashed=False, label=None):
+def force(ax: Any, foot: np.ndarray, u: np.ndarray, size: float, gid: str, arrow_gid: str, dashed: bool = False,
+          label: str | None = None) -> tuple[Any, Any]:
     """A planar force: its line of action through ``foot`` along ``u``, across the scene
     (``size`` its extent), and an arrow at ``foot``. Returns (line, arrow)."""
     ends = foot - 1.5 * size * u, foot + 1.5 * size * u
@@ -126,12 +135,12 @@ def force(ax, foot, u, size, gid, arrow_gid, dashed=False, label=None):
     return line, arrow
 
 
-def twist_axis(ax, p, u, box):
+def twist_axis(ax: Any, p: np.ndarray, u: np.ndarray, box: tuple[np.ndarray, np.ndarray]) -> Any:
     """The axis of the uncontrollable twist, clipped to the scene box."""
     return line_across(ax, p, u, box, "twist axis", color="tab:red", lw=2.5)
 
 
-def twist_centre(ax, p):
+def twist_centre(ax: Any, p: Point) -> Any:
     """The instantaneous centre of a planar uncontrollable twist."""
     (c,) = ax.plot(p[0], p[1], marker="*", ms=16, color="gold", mec="k", zorder=7, ls="none",
                    label="centre of the uncontrollable twist")
@@ -139,7 +148,7 @@ def twist_centre(ax, p):
     return c
 
 
-def markers(ax, points, gid, **style):
+def markers(ax: Any, points: Any, gid: str, **style: Any) -> Any:
     """3-D marker points (e.g. where the twist axis meets the legs' lines)."""
     xs, ys, zs = np.array(points).reshape(-1, 3).T
     (m,) = ax.plot(xs, ys, zs, ls="none", **style)
@@ -147,7 +156,7 @@ def markers(ax, points, gid, **style):
     return m
 
 
-def twist_text(tw):
+def twist_text(tw: Any) -> str:
     """What a twist is, in words, for a title."""
     if tw.kind == "rotation":
         return "pure rotation (pitch h = 0)"

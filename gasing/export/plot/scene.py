@@ -9,6 +9,7 @@ wrenches along the legs are the polars of the paper's duals
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -58,7 +59,7 @@ _NEGLIGIBLE = ROUNDOFF
 
 
 # -- configurations ----------------------------------------------------------------
-def config_values(analysis, config):
+def config_values(analysis: Any, config: dict[Any, float]) -> tuple[dict[Any, float], dict[Any, float]]:
     """(variables -> float, free parameters -> float) from ``{name: value}``."""
     names = {v.name: v for v in analysis.variables}
     free = {p.name: p for p in analysis.free_parameters}
@@ -80,7 +81,7 @@ def config_values(analysis, config):
     return variables, params
 
 
-def pretty(name):
+def pretty(name: str) -> str:
     """A variable name with its Greek prefix as a letter: ``theta1`` -> ``θ1``."""
     greek = {"theta": "θ", "phi": "φ", "psi": "ψ", "alpha": "α"}
     for k, g in greek.items():
@@ -89,7 +90,7 @@ def pretty(name):
     return name
 
 
-def config_text(analysis, config):
+def config_text(analysis: Any, config: dict[Any, float]) -> str:
     """``θ1 = 30.0°, d3 = 1.5`` for a figure title."""
     v, _ = config_values(analysis, config)
     parts = []
@@ -114,12 +115,12 @@ def _evaluate(analysis, rows, config):
 
 
 # -- points and axes ---------------------------------------------------------------
-def chain_revolutes(analysis):
+def chain_revolutes(analysis: Any) -> list[str]:
     """Names of the pose chain's revolutes, in chain order."""
     return [el.name or el.variable.name for el in analysis.mechanism.chain if isinstance(el, Revolute)]
 
 
-def _chain_joints(analysis: Any, kinds: tuple[type, ...]) -> tuple[list[str], list[Any], Any]:
+def _chain_joints(analysis: Any, kinds: tuple[type[Revolute] | type[Prismatic], ...]) -> tuple[list[str], list[Any], Any]:
     """Names and points (ring elements) of the pose chain's joints of the given kinds, each
     moved by the motions before it (Eq. 9) — a prismatic joint's point is the origin of the
     frame it slides in — and the platform motion."""
@@ -135,7 +136,7 @@ def _chain_joints(analysis: Any, kinds: tuple[type, ...]) -> tuple[list[str], li
     return names, elements, platform
 
 
-def joint_points(analysis, config):
+def joint_points(analysis: Any, config: dict[Any, float]) -> dict[str, np.ndarray]:
     """World points of the mechanism's joints at a configuration.
 
     Returns ``{joint name: array(3)}`` for every revolute of the pose chain (its point,
@@ -167,13 +168,13 @@ def joint_points(analysis, config):
     return {n: np.asarray(v, dtype=float) for n, v in zip(names, values)}
 
 
-def paper_label(analysis):
+def paper_label(analysis: Any) -> Callable[[str], str]:
     """A function joint name -> the paper's letter for it (the name itself if none)."""
     names = {v: k for k, v in PAPER_LABELS.get(analysis.name, {}).items()}
     return lambda n: names.get(n, n)
 
 
-def paper_points(analysis, config):
+def paper_points(analysis: Any, config: dict[Any, float]) -> dict[str, np.ndarray]:
     """The joint points of a bundled model under the paper's letters.
 
     Four-bar: A, B, C, D (Fig. 1). 5-dof manipulator: O (base of the RRPRR leg),
@@ -190,7 +191,7 @@ def paper_points(analysis, config):
     return {label: pts[name] for label, name in labels.items()}
 
 
-def joint_axes(analysis, config):
+def joint_axes(analysis: Any, config: dict[Any, float]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """``{joint name: (point, unit direction)}`` of every real joint of the pose chain.
 
     The direction is the screw's ω for a revolute and its v for a prismatic joint
@@ -209,12 +210,12 @@ def joint_axes(analysis, config):
     return out
 
 
-def driven_joints(analysis):
+def driven_joints(analysis: Any) -> set[str]:
     """Names of the driven (active) joints of every leg."""
     return {n for leg in analysis.derivation.legs for i, n in enumerate(leg.names) if leg.roles[i] == "active"}
 
 
-def leg_chains(analysis, points):
+def leg_chains(analysis: Any, points: dict[str, Any]) -> dict[str, list[str]]:
     """Joint-point polylines of each leg, base to platform: {leg: [joint names]}."""
     mech = analysis.mechanism
     out = {mech.chain_leg: [n for n in chain_revolutes(analysis) if n in points]}
@@ -224,7 +225,8 @@ def leg_chains(analysis, points):
 
 
 # -- wrenches ----------------------------------------------------------------------
-def polar_wrenches(analysis, config, roles=("dummy",)):
+def polar_wrenches(analysis: Any, config: dict[Any, float],
+                   roles: Sequence[str] = ("dummy",)) -> dict[str, dict[str, np.ndarray]]:
     """The wrenches ``(f; m_O)`` that are the polars of the paper's duals, at a configuration.
 
     For every leg, the duals :meth:`~gasing.Analysis.duals` of its joints with the given
@@ -245,7 +247,8 @@ def polar_wrenches(analysis, config, roles=("dummy",)):
     return out
 
 
-def leg_wrenches(analysis, config, roles=("active", "passive")):
+def leg_wrenches(analysis: Any, config: dict[Any, float],
+                 roles: Sequence[str] = ("active", "passive")) -> dict[str, np.ndarray]:
     """Wrenches each leg transmits, computed numerically (SVD) from the joint screws.
 
     An independent check of :func:`polar_wrenches`. For every leg, an orthonormal basis
@@ -271,7 +274,7 @@ def leg_wrenches(analysis, config, roles=("active", "passive")):
     return out
 
 
-def wrenches_dependent(rows):
+def wrenches_dependent(rows: Sequence[np.ndarray]) -> bool:
     """Whether wrenches are linearly dependent (the legs' constraints coincide, Eq. 22)."""
     rows = [r / np.linalg.norm(r) for r in rows if np.any(r)]
     if len(rows) < 2:
@@ -280,18 +283,18 @@ def wrenches_dependent(rows):
 
 
 # -- lines -------------------------------------------------------------------------
-def force_line(wrench):
+def force_line(wrench: Any) -> tuple[np.ndarray, np.ndarray, float]:
     """``(point, unit direction, pitch)`` of a wrench ``(f; m_O)``: its axis (a line
     of force when the pitch is zero); ``point`` is the axis point nearest the origin."""
     w = np.asarray(wrench, dtype=float)
     f, m = w[:3], w[3:]
     nf = np.linalg.norm(f)
-    if nf <= _NEGLIGIBLE * max(np.linalg.norm(m), TINY):
+    if nf <= _NEGLIGIBLE * max(float(np.linalg.norm(m)), TINY):
         raise ValueError("force_line: a pure couple (f = 0) has no line of action")
     return np.cross(f, m) / nf**2, f / nf, float(f @ m / nf**2)
 
 
-def line_distance(p, u, q, v):
+def line_distance(p: Any, u: Any, q: Any, v: Any) -> float:
     """Distance between the lines through ``p`` along ``u`` and through ``q`` along ``v``."""
     p, u, q, v = (np.asarray(x, dtype=float) for x in (p, u, q, v))
     n = np.cross(u, v)
@@ -301,7 +304,7 @@ def line_distance(p, u, q, v):
     return float(abs((q - p) @ n) / np.linalg.norm(n))
 
 
-def closest_point(p, u, q, v):
+def closest_point(p: np.ndarray, u: np.ndarray, q: np.ndarray, v: np.ndarray) -> np.ndarray:
     """The point of the line (p, u) closest to the line (q, v) (lines not parallel)."""
     w = p - q
     a, b, c, d, e = u @ u, u @ v, v @ v, u @ w, v @ w
@@ -310,7 +313,8 @@ def closest_point(p, u, q, v):
     return p + t * u
 
 
-def clip_line(p, u, lo, hi):
+def clip_line(p: np.ndarray, u: np.ndarray, lo: np.ndarray,
+              hi: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
     """The segment of the line p + t u inside the box [lo, hi] (None if it misses the box)."""
     t0, t1 = -np.inf, np.inf
     for k in range(3):

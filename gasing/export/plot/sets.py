@@ -4,6 +4,9 @@ constraint-singular points of Eq. 22)."""
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import Any
+
 import numpy as np
 
 from ...errors import ConfigurationError
@@ -31,7 +34,7 @@ def _bisect(g, a, b, fa):
     return 0.5 * (a + b)
 
 
-def closure_configurations(analysis, free, fixed, n=1441):
+def closure_configurations(analysis: Any, free: str, fixed: dict[str, float], n: int = 1441) -> list[dict[str, float]]:
     """Configurations on the loop closure with every variable but ``free`` fixed.
 
     The closure (``lambdify("closure")``, one equation) is sampled along ``free`` —
@@ -63,7 +66,7 @@ def closure_configurations(analysis, free, fixed, n=1441):
 
     ts = np.linspace(lo, hi, n)
     vals = g(ts)
-    out = []
+    out: list[dict[str, float]] = []
     for i in np.nonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) <= 0)[0]:
         root = _bisect(lambda t: float(g(np.array([t]))[0]), ts[i], ts[i + 1], vals[i])
         if not any(abs(root - c[free]) < SAME_ROOT for c in out):
@@ -129,8 +132,10 @@ def _common_zeros(f, X, Y, args_of, tol=1e-9):
     return np.array(found).reshape(-1, 2)
 
 
-def plot_singular_set(analysis, x=None, y=None, fixed=None, ax=None, xlim=None, ylim=None, n=361,
-                      constraint=True, closure=True, points=(), legend=True):
+def plot_singular_set(analysis: Any, x: str | None = None, y: str | None = None, fixed: dict[str, float] | None = None,
+                      ax: Any = None, xlim: tuple[float, float] | None = None, ylim: tuple[float, float] | None = None,
+                      n: int = 361, constraint: bool = True, closure: bool = True,
+                      points: Sequence[dict[str, float]] = (), legend: bool = True) -> Any:
     """The singular set in the plane of two configuration variables, the others fixed.
 
     Draws the zero set of the essential condition (``lambdify("condition")``), of the

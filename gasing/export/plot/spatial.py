@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from . import primitives as draw
@@ -24,7 +26,8 @@ __all__ = ["draw_spatial"]
 _MEETS = 1e-9
 
 
-def draw_spatial(analysis, config, ax=None, twist="auto", axes=True, extend_legs=False, title=None, labels=True):
+def draw_spatial(analysis: Any, config: dict[str, float], ax: Any = None, twist: bool | str = "auto", axes: bool = True,
+                 extend_legs: bool = False, title: str | None = None, labels: bool = True) -> Any:
     """Draw a spatial mechanism (the 5-dof manipulator of Figs. 3-4) at a configuration.
 
     Base polygon through the legs' base points, platform polygon through their platform
