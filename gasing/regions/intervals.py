@@ -221,6 +221,16 @@ class Polynomial:
         return cls(dimensions, kinds, terms, constants)
 
     @property
+    def exponents(self) -> np.ndarray:
+        """The exponents, an int array (terms, generators), in sorted term order."""
+        return self._exponents
+
+    @property
+    def float_coefficients(self) -> np.ndarray:
+        """The coefficients rounded to floats, in the order of :attr:`exponents`."""
+        return self._coeff_float
+
+    @property
     def is_zero(self) -> bool:
         """No terms: the zero polynomial."""
         return not self.terms

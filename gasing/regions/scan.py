@@ -124,7 +124,7 @@ def _tables(poly: Polynomial, n_config_slots: int, n_params: int) -> dict[str, A
     """Split a Polynomial over (configuration dims, parameter dims) into design/config parts."""
     groups: dict[tuple[int, ...], list[tuple[tuple[int, ...], float]]] = {}
     consts = [0.5 * (a + b) for a, b in poly.constants]
-    for e, c in zip(poly._exponents, poly._coeff_float):
+    for e, c in zip(poly.exponents, poly.float_coefficients):
         cfg, par, cst = e[:n_config_slots], e[n_config_slots:n_config_slots + n_params], e[n_config_slots + n_params:]
         value = c * float(np.prod([v ** int(k) for v, k in zip(consts, cst)])) if len(cst) else c
         groups.setdefault(tuple(int(k) for k in par), []).append((tuple(int(k) for k in cfg), value))
