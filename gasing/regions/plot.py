@@ -6,6 +6,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .boxes import conditions
 from .report import COLOURS, Certification
 
 if TYPE_CHECKING:
@@ -48,10 +49,8 @@ def _draw_boxes(ax: Any, cert: Certification, ix: int, iy: int) -> None:
 
 def _has_curve(cert: Certification, x: str, y: str) -> bool:
     """Whether a zero curve can be drawn: one essential condition, certified, and a 2-D plane."""
-    an = cert.analysis
-    single = len(getattr(an, "conditions", None) or [None]) == 1
     (x0, x1), (y0, y1) = cert.box[x], cert.box[y]
-    return single and "essential" in cert.kinds and x1 > x0 and y1 > y0
+    return "essential" in cert.kinds and x1 > x0 and y1 > y0 and len(conditions(cert.analysis)) == 1
 
 
 def _draw_singular_curve(ax: Any, cert: Certification, x: str, y: str) -> None:
