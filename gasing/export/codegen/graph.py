@@ -44,7 +44,8 @@ class Graph:
 
     def op(self, n: int) -> str:
         """The operation of node ``n``."""
-        return str(self.nodes[n][0])
+        op: str = self.nodes[n][0]
+        return op
 
     def children(self, n: int) -> tuple[int, ...]:
         """The operands of an arithmetic node (none for a leaf)."""

@@ -170,6 +170,7 @@ class BlockKernel:
         self.buffers = _Buffers()
         self.lines: list[str] = []
         self.where: dict[Any, str] = {}  # node or generator name -> its text
+        self.outputs = set(fn.outputs)
         self.last = self._last_reads()
         self._trig()
         self.alive = self._generator_lifetimes()
@@ -180,8 +181,9 @@ class BlockKernel:
     def _last_reads(self) -> dict[int, int]:
         """Node -> position (1, 2, ... in evaluation order) of the node reading it last."""
         last = {}
-        for position, n in enumerate(self.fn.nodes, start=1):
-            for child in self.graph.children(n):
+        nodes = self.graph.nodes
+        for position, n in enumerate(self.fn.nodes, start=1):  # arithmetic nodes: operands after the op
+            for child in nodes[n][1:]:
                 last[child] = position
         return last
 
@@ -230,18 +232,19 @@ class BlockKernel:
         return direct
 
     def _text(self, n: int) -> str:
-        op, *operands = self.graph.nodes[n]
-        if op == "const":
-            return number(operands[0])
-        if op == "gen":
-            name = self.program.generators[operands[0]]
+        node = self.graph.nodes[n]
+        if node[0] == "const":
+            return number(node[1])
+        if node[0] == "gen":
+            name = self.program.generators[node[1]]
             return self.where.get(name, name)
         return self.where[n]
 
-    def _free_dead(self, n: int, position: int) -> None:
+    def _free_dead(self, operands: list[int], position: int) -> None:
         """Give back what is read at ``position`` for the last time (before a target is taken)."""
-        for ch in self.graph.children(n):
-            if self.graph.op(ch) not in LEAVES and self.last.get(ch) == position and ch not in self.fn.outputs:
+        nodes = self.graph.nodes
+        for ch in operands:
+            if nodes[ch][0] not in LEAVES and self.last.get(ch) == position and ch not in self.outputs:
                 self._release(self.where[ch])
         for g, end in list(self.alive.items()):
             if end == position:
@@ -251,9 +254,9 @@ class BlockKernel:
     def _operations(self) -> None:
         """One ufunc call with ``out=`` per arithmetic node."""
         for position, n in enumerate(self.fn.nodes, start=1):
-            op = self.graph.op(n)
-            args = [self._text(ch) for ch in self.graph.children(n)]
-            self._free_dead(n, position)
+            op, *operands = self.graph.nodes[n]
+            args = [self._text(ch) for ch in operands]
+            self._free_dead(operands, position)
             target = self.where[n] = self.direct[n] if n in self.direct else self._buffer()
             if op == "neg":
                 self.lines.append(f"_np.negative({args[0]}, {target})")

@@ -18,8 +18,6 @@ from .plan import Function, Program, plan
 
 __all__ = ["number", "render", "body", "header_lines", "doc_lines", "program_of", "renamed"]
 
-#: Binding strength of the operations (higher binds tighter).
-_PRECEDENCE = {"neg": 3, "mul": 2, "add": 1, "sub": 1}
 
 
 def number(value: float) -> str:
@@ -38,17 +36,18 @@ def render(fn: Function, generators: Sequence[str], node: int, names: dict[int, 
     def text(n: int, parent: int = 0, right: bool = False) -> str:
         if n in names:
             return names[n]
-        op, *operands = graph.nodes[n]
+        node = graph.nodes[n]
+        op = node[0]
         if op == "const":
-            return number(operands[0])
+            return number(node[1])
         if op == "gen":
-            return generators[operands[0]]
-        prec = _PRECEDENCE[op]
-        if op == "neg":
-            s = f"-{text(operands[0], prec)}"
+            return generators[node[1]]
+        if op == "neg":  # binds tightest (precedence 3), then the product (2), then sums (1)
+            s, prec = f"-{text(node[1], 3)}", 3
+        elif op == "mul":
+            s, prec = f"{text(node[1], 2)}{times}{text(node[2], 2, right=True)}", 2
         else:
-            sign = times if op == "mul" else f" {'+' if op == 'add' else '-'} "
-            s = f"{text(operands[0], prec)}{sign}{text(operands[1], prec, right=True)}"
+            s, prec = f"{text(node[1], 1)} {'+' if op == 'add' else '-'} {text(node[2], 1, right=True)}", 1
         return f"({s})" if prec < parent or (right and prec == parent) else s
 
     return text(node)
