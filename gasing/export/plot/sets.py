@@ -4,7 +4,7 @@ constraint-singular points of Eq. 22)."""
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -34,6 +34,28 @@ def _bisect(g, a, b, fa):
     return 0.5 * (a + b)
 
 
+def _split_fixed(analysis: Any, fixed: dict[str, float] | None) -> tuple[dict[str, float], dict[str, float]]:
+    """``(free parameters, the rest)`` of the values in ``fixed``, as floats."""
+    free = {p.name for p in analysis.free_parameters}
+    fixed = dict(fixed or {})
+    params = {k: float(v) for k, v in fixed.items() if k in free}
+    rest = {k: float(v) for k, v in fixed.items() if k not in free}
+    return params, rest
+
+
+def _sign_change_roots(g: Callable[[np.ndarray], np.ndarray], lo: float, hi: float, n: int) -> list[float]:
+    """The roots of ``g`` on [lo, hi] where its sign changes between ``n`` samples, refined
+    by bisection; roots closer than SAME_ROOT are one."""
+    ts = np.linspace(lo, hi, n)
+    vals = g(ts)
+    roots: list[float] = []
+    for i in np.nonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) <= 0)[0]:
+        root = _bisect(lambda t: float(g(np.array([t]))[0]), ts[i], ts[i + 1], vals[i])
+        if not any(abs(root - r) < SAME_ROOT for r in roots):
+            roots.append(float(root))
+    return roots
+
+
 def closure_configurations(analysis: Any, free: str, fixed: dict[str, float], n: int = 1441) -> list[dict[str, float]]:
     """Configurations on the loop closure with every variable but ``free`` fixed.
 
@@ -50,37 +72,26 @@ def closure_configurations(analysis: Any, free: str, fixed: dict[str, float], n:
     names = [v.name for v in analysis.variables]
     if free not in names:
         raise ConfigurationError(f"closure_configurations: {free!r} is not a configuration variable")
-    fixed = dict(fixed)
     kind = {v.name: v.kind for v in analysis.mechanism.variables}[free]
     lo, hi = (-np.pi, np.pi) if kind == "angle" else (0.0, 10.0)
     f = analysis.lambdify("closure")
-    params = {k: float(v) for k, v in fixed.items() if k in {p.name for p in analysis.free_parameters}}
-    rest = {k: float(v) for k, v in fixed.items() if k not in params}
+    params, rest = _split_fixed(analysis, fixed)
     missing = [m for m in names if m != free and m not in rest]
     if missing:
         raise ConfigurationError(f"closure_configurations: fix {', '.join(missing)}")
 
-    def g(t):
+    def g(t: np.ndarray) -> np.ndarray:
         t = np.asarray(t, dtype=float)
         return f(*[t if m == free else np.full_like(t, rest[m]) for m in names], **params)[0]
 
-    ts = np.linspace(lo, hi, n)
-    vals = g(ts)
-    out: list[dict[str, float]] = []
-    for i in np.nonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) <= 0)[0]:
-        root = _bisect(lambda t: float(g(np.array([t]))[0]), ts[i], ts[i + 1], vals[i])
-        if not any(abs(root - c[free]) < SAME_ROOT for c in out):
-            out.append({**rest, **params, free: float(root)})
+    out = [{**rest, **params, free: root} for root in _sign_change_roots(g, lo, hi, n)]
     return sorted(out, key=lambda c: c[free])
 
 
 # -- singular sets in a plane of two variables -------------------------------------
 def _grid_values(analysis, x, y, fixed, xlim, ylim, n):
     names = [v.name for v in analysis.variables]
-    fixed = dict(fixed or {})
-    free = {p.name for p in analysis.free_parameters}
-    params = {k: float(v) for k, v in fixed.items() if k in free}
-    rest = {k: float(v) for k, v in fixed.items() if k not in free}
+    params, rest = _split_fixed(analysis, fixed)
     others = [m for m in names if m not in (x, y)]
     missing = [m for m in others if m not in rest]
     unknown = set(rest) - set(others)
