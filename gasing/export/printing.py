@@ -30,6 +30,54 @@ _PLACEHOLDER = sp.Symbol("GASINGPLACEHOLDER")
 _PRIME = 1000003  # stands for a numerator in a printed pattern
 
 
+def _factor_data(factor: Any, info: dict[Any, Any]) -> Any:
+    """None for a number, ``(base, exponent, sort key)`` for a power of a non-number, False
+    for a factor no polynomial term has (cached in ``info``; factors repeat)."""
+    if factor in info:
+        return info[factor]
+    if factor.is_number:
+        info[factor] = None
+    elif not factor.is_commutative or factor.is_Add:
+        return False
+    else:
+        base, exp = decompose_power(factor)
+        info[factor] = (base, exp, factor.sort_key())
+    return info[factor]
+
+
+def _parse_term(term: Any, info: dict[Any, Any], coefficients: dict[tuple[Any, ...], tuple[Any, complex]]) -> Any:
+    """``(coefficient, its complex value, sorted factors, {base: exponent})`` of one term, or
+    None if it is not a number times powers of distinct non-numbers."""
+    coeff_parts: list[Any] = []
+    factors: list[Any] = []
+    powers: dict[Any, Any] = {}
+    for factor in sp.Mul.make_args(term):
+        data = _factor_data(factor, info)
+        if data is False:
+            return None
+        if data is None:
+            coeff_parts.append(factor)
+            continue
+        base, exp, _ = data
+        if exp <= 0 or base in powers:
+            return None
+        powers[base] = exp
+        factors.append(factor)
+    rational = sp.Integer(1)
+    if coeff_parts and coeff_parts[0].is_Rational:
+        rational = coeff_parts.pop(0)
+    parts = tuple(coeff_parts)
+    if parts not in coefficients:
+        rest = sp.Mul(*parts) if len(parts) != 1 else parts[0]
+        try:
+            coefficients[parts] = (rest, complex(rest))
+        except (TypeError, ValueError):
+            return None
+    rest, value = coefficients[parts]
+    factors.sort(key=lambda f: info[f][2])
+    return (rational, rest), value * (rational.p / rational.q), tuple(factors), powers
+
+
 def ordered_terms(expr: Any) -> list[tuple[tuple[Any, Any], Any]] | None:
     """``[((rational, other numbers), (factor, ...))]`` of an expanded polynomial in sympy's lexicographic
     term order (what ``expr.as_ordered_terms(order="lex")`` gives), factors in sympy's
@@ -39,43 +87,11 @@ def ordered_terms(expr: Any) -> list[tuple[tuple[Any, Any], Any]] | None:
     info: dict[Any, Any] = {}  # factor -> None (a number) or (base, exponent, sort key); factors repeat
     coefficients: dict[tuple[Any, ...], tuple[Any, complex]] = {}  # the non-rational number factors -> (their product, its complex value)
     for term in sp.Add.make_args(expr):
-        coeff_parts: list[Any] = []
-        factors: list[Any] = []
-        powers: dict[Any, Any] = {}
-        for factor in sp.Mul.make_args(term):
-            data: Any
-            if factor in info:
-                data = info[factor]
-            elif factor.is_number:
-                data = info[factor] = None
-            elif not factor.is_commutative or factor.is_Add:
-                return None
-            else:
-                base, exp = decompose_power(factor)
-                data = info[factor] = (base, exp, factor.sort_key())
-            if data is None:
-                coeff_parts.append(factor)
-                continue
-            base, exp, _ = data
-            if exp <= 0 or base in powers:
-                return None
-            powers[base] = exp
-            gens[base] = None
-            factors.append(factor)
-        rational = sp.Integer(1)
-        if coeff_parts and coeff_parts[0].is_Rational:
-            rational = coeff_parts.pop(0)
-        parts = tuple(coeff_parts)
-        if parts not in coefficients:
-            rest = sp.Mul(*parts) if len(parts) != 1 else parts[0]
-            try:
-                coefficients[parts] = (rest, complex(rest))
-            except (TypeError, ValueError):
-                return None
-        rest, value = coefficients[parts]
-        coeff, value = (rational, rest), value * (rational.p / rational.q)
-        factors.sort(key=lambda f: info[f][2])
-        parsed.append((coeff, value, tuple(factors), powers))
+        row = _parse_term(term, info, coefficients)
+        if row is None:
+            return None
+        gens.update(dict.fromkeys(row[3]))
+        parsed.append(row)
     order = sorted(gens, key=sp.default_sort_key)
     index = {g: i for i, g in enumerate(order)}
     keyed = []
