@@ -133,6 +133,53 @@ def _number_interval(q: Any) -> tuple[float, float]:
     return (float(np.nextafter(f, _DOWN)), float(np.nextafter(f, _UP)))
 
 
+# -- the generators of a box -----------------------------------------------------------
+
+
+def _dimension_generators(dimensions: Sequence[str], kinds: Sequence[str], by_name: dict[str, Any],
+                          slot_of: dict[Any, Any]) -> list[Any]:
+    """A placeholder per generator of the box's dimensions — cos and sin of an angle, a length
+    itself — recorded in ``slot_of`` (what each replaces)."""
+    gens = []
+    for name, kind in zip(dimensions, kinds):
+        sym = by_name.get(name, sp.Symbol(name))
+        if kind == "angle":
+            c, s = sp.Dummy(f"c_{name}"), sp.Dummy(f"s_{name}")
+            slot_of[sp.cos(sym)], slot_of[sp.sin(sym)] = c, s
+            gens += [c, s]
+        else:
+            g = sp.Dummy(name)
+            slot_of[sym] = g
+            gens.append(g)
+    return gens
+
+
+def _fixed_generators(fixed: dict[str, Any], by_name: dict[str, Any],
+                      slot_of: dict[Any, Any]) -> tuple[list[Any], list[tuple[float, float]]]:
+    """A constant generator and its enclosure for each fixed name the expression uses."""
+    gens, constants = [], []
+    for name, value in fixed.items():
+        if name not in by_name:
+            continue
+        g = sp.Dummy(name)
+        slot_of[by_name[name]] = g
+        gens.append(g)
+        constants.append(_number_interval(value))
+    return gens, constants
+
+
+def _square_root_generators(body: Any, slot_of: dict[Any, Any]) -> tuple[list[Any], list[tuple[float, float]]]:
+    """A constant generator and its enclosure for each square root of a rational (``sqrt(3)``)."""
+    gens, constants = [], []
+    for r in sorted(body.atoms(sp.Pow), key=sp.default_sort_key):
+        if r.exp == sp.Rational(1, 2) and r.base.is_Rational and r not in slot_of:
+            g = sp.Dummy(f"sqrt_{r.base}")
+            slot_of[r] = g
+            gens.append(g)
+            constants.append(_number_interval(r))
+    return gens, constants
+
+
 # -- polynomials over the generators of a box -------------------------------------------
 
 
@@ -177,38 +224,14 @@ class Polynomial:
         """From a sympy expression in sin/cos of the angle dimensions, the length dimensions,
         and the names in ``fixed`` (``{name: number}``: substituted as constants)."""
         expr = sp.sympify(expr)
-        fixed = dict(fixed or {})
-        gens: list[Any] = []
-        slot_of: dict[Any, Any] = {}
         by_name = {s.name: s for s in expr.free_symbols}
-        for name, kind in zip(dimensions, kinds):
-            sym = by_name.get(name, sp.Symbol(name))
-            if kind == "angle":
-                c, s = sp.Dummy(f"c_{name}"), sp.Dummy(f"s_{name}")
-                slot_of[sp.cos(sym)], slot_of[sp.sin(sym)] = c, s
-                gens += [c, s]
-            else:
-                g = sp.Dummy(name)
-                slot_of[sym] = g
-                gens.append(g)
-        constants: list[tuple[float, float]] = []
-        const_gens: list[Any] = []
-        for name, value in fixed.items():
-            if name not in by_name:
-                continue
-            g = sp.Dummy(name)
-            slot_of[by_name[name]] = g
-            const_gens.append(g)
-            constants.append(_number_interval(value))
+        slot_of: dict[Any, Any] = {}
+        gens = _dimension_generators(dimensions, kinds, by_name, slot_of)
+        const_gens, constants = _fixed_generators(dict(fixed or {}), by_name, slot_of)
         body = expr.xreplace(slot_of)
-        for r in sorted(body.atoms(sp.Pow), key=sp.default_sort_key):
-            if r.exp == sp.Rational(1, 2) and r.base.is_Rational and r not in slot_of:
-                g = sp.Dummy(f"sqrt_{r.base}")
-                slot_of[r] = g
-                const_gens.append(g)
-                constants.append(_number_interval(r))
+        root_gens, root_constants = _square_root_generators(body, slot_of)
         body = body.xreplace(slot_of)
-        all_gens = gens + const_gens
+        all_gens = gens + const_gens + root_gens
         leftover = body.free_symbols - set(all_gens)
         if leftover or body.has(sp.sin, sp.cos):
             what = ", ".join(sorted(str(s.name) for s in leftover)) or "a trigonometric term"
@@ -218,7 +241,7 @@ class Polynomial:
         except sp.PolynomialError as e:
             raise RegionError(f"{where}: not a polynomial in the box's generators ({e})") from None
         terms = {m: Fraction(int(c.numerator), int(c.denominator)) for m, c in poly.terms()}
-        return cls(dimensions, kinds, terms, constants)
+        return cls(dimensions, kinds, terms, constants + root_constants)
 
     @property
     def exponents(self) -> np.ndarray:
