@@ -28,7 +28,8 @@ from __future__ import annotations
 import re
 from typing import Any
 
-from .codegen import CodegenError, doc_lines, header_lines, number, program_of, renamed, render
+from .codegen import CodegenError
+from .codegen.render import doc_lines, header_lines, number, program_of, renamed, render
 from .escape import octave_comment
 
 __all__ = ["octave_source", "OCTAVE_RESERVED"]

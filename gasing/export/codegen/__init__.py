@@ -23,7 +23,8 @@ it in a file.
 The modules: :mod:`.graph` (the expression graph and the Horner form), :mod:`.plan` (the
 :class:`Program`: generators, functions, scheduling), :mod:`.render` (the node renderer
 and the header every format shares), :mod:`.python` (the numpy module), :mod:`.c` (the
-C99 header), :mod:`.files` (writing a file).
+C99 header), :mod:`.files` (writing a file). A new renderer (as :mod:`gasing.export.octave`)
+uses :mod:`.render`'s helpers: ``program_of``, ``renamed``, ``doc_lines``, ``body``.
 
 >>> import gasing
 >>> from gasing.export import codegen
@@ -40,10 +41,10 @@ from .c import C_RESERVED, c_definitions, c_source
 from .files import write
 from .plan import C99_KEYWORDS, FUNCTIONS, MAX_INLINE_DEPTH, TIE_BREAK_TERMS, CodegenError, Function, Program, plan
 from .python import BLOCK, PYTHON_OWN, PYTHON_RESERVED, python_source
-from .render import body, doc_lines, header_lines, number, program_of, renamed, render
+from .render import header_lines, number, render
 
 __all__ = [
     "CodegenError", "Program", "Function", "plan", "python_source", "c_source", "c_definitions", "header_lines",
-    "write", "BLOCK", "number", "render", "body", "doc_lines", "program_of", "renamed", "FUNCTIONS",
-    "MAX_INLINE_DEPTH", "TIE_BREAK_TERMS", "C99_KEYWORDS", "C_RESERVED", "PYTHON_OWN", "PYTHON_RESERVED",
+    "write", "BLOCK", "number", "render", "FUNCTIONS", "MAX_INLINE_DEPTH", "TIE_BREAK_TERMS", "C99_KEYWORDS",
+    "C_RESERVED", "PYTHON_OWN", "PYTHON_RESERVED",
 ]
