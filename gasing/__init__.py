@@ -11,13 +11,14 @@ The public names are imported on first use (PEP 562), so ``import gasing`` — a
 """
 
 from importlib import import_module
+from typing import Any
 
-from ._version import __version__
+from ._version import __version__ as __version__
 from .errors import (
     ArgumentTypeError,
     ConfigurationError,
-    DummyInSpanError,
     DegenerateLegError,
+    DummyInSpanError,
     GasingError,
     MechanismError,
     NotSingularError,
@@ -35,8 +36,8 @@ __all__ = [
 
 #: Lazily imported public name -> the module that defines it.
 _LAZY = {
-    "analyze": ".singularity.analysis",
-    "Analysis": ".singularity.analysis",
+    "analyze": ".analysis",
+    "Analysis": ".analysis",
     "Twist": ".singularity.twist",
     "read_spec": ".mechanism.spec",
     **dict.fromkeys(
@@ -46,10 +47,10 @@ _LAZY = {
     ),
 }
 #: Lazily imported submodules.
-_SUBMODULES = frozenset({"models", "paper", "algebra", "mechanism", "singularity", "export", "cli", "errors", "listing", "values", "regions"})
+_SUBMODULES = frozenset({"analysis", "text", "models", "paper", "algebra", "mechanism", "singularity", "export", "cli", "errors", "listing", "values", "regions"})
 
 
-def __getattr__(name):
+def __getattr__(name: str) -> Any:
     if name in _LAZY:
         value = getattr(import_module(_LAZY[name], __name__), name)
     elif name in _SUBMODULES:
@@ -60,5 +61,5 @@ def __getattr__(name):
     return value
 
 
-def __dir__():
+def __dir__() -> list[str]:
     return sorted(set(globals()) | set(__all__))

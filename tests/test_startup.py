@@ -31,7 +31,7 @@ def test_import_gasing_is_light_and_names_resolve():
     assert not [m for m in HEAVY if m in _imported("import gasing")]
     for name in gasing.__all__:
         assert getattr(gasing, name) is not None, name
-    assert gasing.analyze is gasing.singularity.analysis.analyze
+    assert gasing.analyze is gasing.analysis.analyze
     assert isinstance(gasing.__version__, str) and gasing.__version__
     assert set(gasing.__all__) <= set(dir(gasing))
     with pytest.raises(AttributeError):
@@ -59,4 +59,4 @@ def test_version_single_source_and_sympy_version_without_import():
     import sympy
 
     assert gasing.__version__ == version("gasing")
-    assert cli._sympy_version() == sympy.__version__
+    assert cli.sympy_version() == sympy.__version__

@@ -24,9 +24,9 @@ import sys
 from collections.abc import Callable
 from pathlib import Path
 
+from ..analysis import analyze
 from ..errors import GasingError
 from ..mechanism.spec import read_spec
-from ..singularity.analysis import analyze
 from . import codegen, latex, octave
 from .escape import one_line
 

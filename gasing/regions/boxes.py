@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 import weakref
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -102,7 +102,7 @@ def _check_box_names(analysis: Any, box: dict[str, Any], where: str) -> None:
         raise RegionError(f"{where}: no range for {', '.join(missing)}")
 
 
-def _within_limits(bounds: dict[str, tuple[float, float]], limits: dict[str, Any] | None) -> None:
+def _within_limits(bounds: dict[str, tuple[float, float]], limits: Mapping[str, Any] | None) -> None:
     """Intersect the box's bounds with joint or stroke limits (in place)."""
     for name, value in (limits or {}).items():
         name = str(name)
@@ -116,7 +116,7 @@ def _within_limits(bounds: dict[str, tuple[float, float]], limits: dict[str, Any
 
 
 def _fixed_parameters(analysis: Any, bounds: dict[str, tuple[float, float]],
-                      parameters: dict[str, Any] | None) -> dict[str, float]:
+                      parameters: Mapping[str, Any] | None) -> dict[str, float]:
     """The free parameters that are no dimension of the box: the given values, else the defaults."""
     free = [p.name for p in analysis.free_parameters]
     fixed = {}
@@ -133,8 +133,8 @@ def _fixed_parameters(analysis: Any, bounds: dict[str, tuple[float, float]],
     return fixed
 
 
-def resolve(analysis: Any, box: dict[str, Any], limits: dict[str, Any] | None = None,
-            parameters: dict[str, Any] | None = None, where: str = "box") -> Space:
+def resolve(analysis: Any, box: Mapping[str, Any], limits: Mapping[str, Any] | None = None,
+            parameters: Mapping[str, Any] | None = None, where: str = "box") -> Space:
     """The :class:`Space` of a box over an analysis."""
     if not isinstance(box, dict) or not box:
         raise RegionError(f"{where}: expected a dict {{name: (lo, hi)}}")
@@ -180,7 +180,8 @@ def conditions(analysis: Any) -> list[Any]:
     return list(many) if many else [analysis.condition]
 
 
-def targets(analysis: Any, space: Space, kinds: str | Sequence[str] = ("essential",)) -> tuple[list[Target], tuple[Polynomial, ...]]:
+def targets(analysis: Any, space: Space,
+            kinds: str | Iterable[str] = ("essential",)) -> tuple[list[Target], tuple[Polynomial, ...]]:
     """The :class:`Target` list for ``kinds`` and the closure polynomials."""
     kinds = (kinds,) if isinstance(kinds, str) else tuple(kinds)
     for k in kinds:

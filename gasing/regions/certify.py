@@ -24,7 +24,7 @@ singularities) get a witness only where the SVD test itself confirms one.
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Mapping
 from typing import Any
 
 import numpy as np
@@ -232,8 +232,9 @@ def _witnesses(analysis, space, tgts, closures, lo, hi, tol, rng):
     return found
 
 
-def certify(analysis: Any, box: dict[str, Any], depth: int = DEFAULT_DEPTH, kinds: str | Sequence[str] = ("essential",),
-            limits: dict[str, Any] | None = None, parameters: dict[str, Any] | None = None, tol: float = SINGULAR_TOL,
+def certify(analysis: Any, box: Mapping[str, Any], depth: int = DEFAULT_DEPTH, kinds: str | Iterable[str] = ("essential",),
+            limits: Mapping[str, Any] | None = None, parameters: Mapping[str, Any] | None = None,
+            tol: float = SINGULAR_TOL,
             max_boxes: int = 200_000, seed: int = 0, progress: Callable[[int, int, float | None], Any] | None = None,
             enclosure: str = "best") -> Certification:
     """Partition a box into certified-free, singular and undecided sub-boxes.

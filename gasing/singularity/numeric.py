@@ -7,9 +7,10 @@ the lengths, the parameters, the radicals).
 
 from __future__ import annotations
 
+import contextlib
 import math
-from collections.abc import Sequence
-from typing import TYPE_CHECKING
+from collections.abc import Callable, Hashable, Iterator, Mapping, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -21,7 +22,7 @@ from ..errors import ConfigurationError
 if TYPE_CHECKING:
     from .derive import Derivation
 
-__all__ = ["Evaluator", "relative_rank_gap", "null_support", "complement_basis", "real_roots"]
+__all__ = ["Evaluator", "floating_point", "relative_rank_gap", "null_support", "complement_basis", "real_roots"]
 
 
 class Evaluator:
@@ -32,9 +33,9 @@ class Evaluator:
         ring = derivation.ring
         self.ring = ring
         self.parameters = dict(derivation.mechanism.parameters)
-        self._cache: dict = {}
+        self._cache: dict[Hashable, Callable[..., Any]] = {}
 
-    def generator_values(self, config):
+    def generator_values(self, config: Mapping) -> list[Any]:
         """Float values of every generator, from ``{symbol: value}`` (angles in radians)."""
         ring = self.ring
         vals = []
@@ -52,13 +53,13 @@ class Evaluator:
             vals.append(math.sqrt(k))
         return vals
 
-    def function(self, key, elements):
+    def function(self, key: Hashable, elements: Any) -> Callable[..., Any]:
         """A numpy function of the generator values returning the elements (any nesting of lists)."""
         if key not in self._cache:
             self._cache[key] = lambda *values: _map(lambda p: evaluate_float(p, values), elements)
         return self._cache[key]
 
-    def screws(self, config):
+    def screws(self, config: Mapping) -> list[np.ndarray]:
         """Numeric screws of every leg (list of arrays, rows = screws) at a configuration."""
         vals = self.generator_values(config)
         out = []
@@ -67,6 +68,18 @@ class Evaluator:
             out.append(np.array(f(*vals), dtype=float))
         return out
 
+
+@contextlib.contextmanager
+def floating_point(where: str) -> Iterator[None]:
+    """Floating-point trouble (overflow, invalid values, a failed SVD) as one clear
+    ConfigurationError instead of numpy warnings and a wrong answer."""
+    try:
+        with np.errstate(over="raise", invalid="raise", divide="raise"):
+            yield
+    except (FloatingPointError, np.linalg.LinAlgError) as e:
+        raise ConfigurationError(
+            f"{where}: the numeric evaluation failed ({e}); the values are too large for double precision"
+        ) from None
 
 
 def _lookup(config, sym):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -23,7 +24,8 @@ __all__ = ["draw_planar"]
 _LEG_COLOURS = ("tab:blue", "tab:green", "tab:purple", "tab:brown")
 
 
-def draw_planar(analysis: Any, config: dict[str, float], ax: Any = None, forces: bool = True, twist: bool | str = "auto",
+def draw_planar(analysis: Any, config: Mapping[Any, float], ax: Any = None, forces: bool = True,
+                twist: bool | str | None = "auto",
                 title: str | None = None, labels: bool = True) -> Any:
     """Draw a planar mechanism (the four-bar of Figs. 1-2) at a configuration.
 

@@ -9,7 +9,7 @@ wrenches along the legs are the polars of the paper's duals
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -59,7 +59,7 @@ _NEGLIGIBLE = ROUNDOFF
 
 
 # -- configurations ----------------------------------------------------------------
-def config_values(analysis: Any, config: dict[Any, float]) -> tuple[dict[Any, float], dict[Any, float]]:
+def config_values(analysis: Any, config: Mapping[Any, float]) -> tuple[dict[Any, float], dict[Any, float]]:
     """(variables -> float, free parameters -> float) from ``{name: value}``."""
     names = {v.name: v for v in analysis.variables}
     free = {p.name: p for p in analysis.free_parameters}
@@ -90,7 +90,7 @@ def pretty(name: str) -> str:
     return name
 
 
-def config_text(analysis: Any, config: dict[Any, float]) -> str:
+def config_text(analysis: Any, config: Mapping[Any, float]) -> str:
     """``θ1 = 30.0°, d3 = 1.5`` for a figure title."""
     v, _ = config_values(analysis, config)
     parts = []
@@ -136,7 +136,7 @@ def _chain_joints(analysis: Any, kinds: tuple[type[Revolute] | type[Prismatic], 
     return names, elements, platform
 
 
-def joint_points(analysis: Any, config: dict[Any, float]) -> dict[str, np.ndarray]:
+def joint_points(analysis: Any, config: Mapping[Any, float]) -> dict[str, np.ndarray]:
     """World points of the mechanism's joints at a configuration.
 
     Returns ``{joint name: array(3)}`` for every revolute of the pose chain (its point,
@@ -174,7 +174,7 @@ def paper_label(analysis: Any) -> Callable[[str], str]:
     return lambda n: names.get(n, n)
 
 
-def paper_points(analysis: Any, config: dict[Any, float]) -> dict[str, np.ndarray]:
+def paper_points(analysis: Any, config: Mapping[Any, float]) -> dict[str, np.ndarray]:
     """The joint points of a bundled model under the paper's letters.
 
     Four-bar: A, B, C, D (Fig. 1). 5-dof manipulator: O (base of the RRPRR leg),
@@ -191,7 +191,7 @@ def paper_points(analysis: Any, config: dict[Any, float]) -> dict[str, np.ndarra
     return {label: pts[name] for label, name in labels.items()}
 
 
-def joint_axes(analysis: Any, config: dict[Any, float]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+def joint_axes(analysis: Any, config: Mapping[Any, float]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """``{joint name: (point, unit direction)}`` of every real joint of the pose chain.
 
     The direction is the screw's ω for a revolute and its v for a prismatic joint
@@ -225,7 +225,7 @@ def leg_chains(analysis: Any, points: dict[str, Any]) -> dict[str, list[str]]:
 
 
 # -- wrenches ----------------------------------------------------------------------
-def polar_wrenches(analysis: Any, config: dict[Any, float],
+def polar_wrenches(analysis: Any, config: Mapping[Any, float],
                    roles: Sequence[str] = ("dummy",)) -> dict[str, dict[str, np.ndarray]]:
     """The wrenches ``(f; m_O)`` that are the polars of the paper's duals, at a configuration.
 
@@ -247,7 +247,7 @@ def polar_wrenches(analysis: Any, config: dict[Any, float],
     return out
 
 
-def leg_wrenches(analysis: Any, config: dict[Any, float],
+def leg_wrenches(analysis: Any, config: Mapping[Any, float],
                  roles: Sequence[str] = ("active", "passive")) -> dict[str, np.ndarray]:
     """Wrenches each leg transmits, computed numerically (SVD) from the joint screws.
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -26,7 +27,8 @@ __all__ = ["draw_spatial"]
 _MEETS = 1e-9
 
 
-def draw_spatial(analysis: Any, config: dict[str, float], ax: Any = None, twist: bool | str = "auto", axes: bool = True,
+def draw_spatial(analysis: Any, config: Mapping[Any, float], ax: Any = None, twist: bool | str | None = "auto",
+                 axes: bool = True,
                  extend_legs: bool = False, title: str | None = None, labels: bool = True) -> Any:
     """Draw a spatial mechanism (the 5-dof manipulator of Figs. 3-4) at a configuration.
 
