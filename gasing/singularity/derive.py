@@ -21,29 +21,33 @@ The motion space is the whole screw space (6-D), the plane (span(e3, e4, e5),
 Eqs. 16-17) or the rotations about a centre c (span(e1, e2, e3) once c is moved to the
 origin, DESIGN §7). When the legs' duals outnumber its dimension (redundant constraints
 or actuation) the rank of their span is taken generically, and the condition is the set
-of maximal minors that vanish together (:mod:`.redundancy`).
+of maximal minors that vanish together (:mod:`.redundancy`). The legs' blades of non-freedom
+and their split are in :mod:`.blades`, the sample configurations in :mod:`.points`.
 """
 
 from __future__ import annotations
 
 import functools
-import math
 import random
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
 import sympy as sp
 
 from .. import tolerances
 from ..algebra import exterior
-from ..algebra.ring import Poly, TrigRing, radicals_in, unit_circle_point
+from ..algebra.exterior import Blade
+from ..algebra.ring import Poly, TrigRing, radicals_in
 from ..errors import DegenerateLegError, MechanismError
 from ..mechanism.kinematics import Kinematics, constant_angles
 from ..mechanism.model import Distance, Mechanism, Plane
+from .blades import primitive_blades, primitive_complement, split_content
 from .legs import LegSystem
 from .numeric import null_support, relative_rank_gap
+from .points import evaluate_rows, random_float_point
+from .redundancy import redundant_conditions
 
-__all__ = ["Derivation", "derive", "PLANAR_COORDINATES", "SUBSPACE_COORDINATES", "split_content"]
+__all__ = ["Derivation", "derive", "PLANAR_COORDINATES", "SUBSPACE_COORDINATES"]
 
 # Planar twists live in span(e3, e4, e5) = (ω_z; v_x, v_y) (DESIGN §2); spherical ones,
 # about the centre moved to the origin, in span(e1, e2, e3) = ω.
@@ -75,81 +79,33 @@ class Derivation:
         return self.mechanism.dimension
 
     @functools.cached_property
-    def _constraint_blade(self):
+    def _constraint_blade(self) -> tuple[list[Poly], dict[int, Poly]]:
         if self.redundancy != "none":
             return [], {}
         return constraint_blade(self.mechanism, self.ring, self.kinematics, self.values, self.legs)
 
     @property
-    def constraint(self):
+    def constraint(self) -> list[Poly]:
         """Ring elements: the coefficients of the wedge of the dummy duals (primitive), Eq. (22).
         Computed when first asked for (it can be far larger than the reduced condition)."""
         return self._constraint_blade[0]
 
     @property
-    def constraint_contents(self):
+    def constraint_contents(self) -> dict[int, Poly]:
         """Leg index -> h_j, split off that leg's constraint wrenches."""
         return self._constraint_blade[1]
 
 
-def _rng():
+def _rng() -> random.Random:
     return random.Random(20080625)
 
 
-def random_rational_point(ring, rng, values=None):
-    """Exact rational values of all non-radical generators (angles on the unit circle)."""
-    vals = {}
-    for th in ring.angles:
-        c, s = unit_circle_point(sp.Rational(rng.randint(-9, 9), rng.randint(10, 13)))
-        vals[ring.cos[th]] = c
-        vals[ring.sin[th]] = s
-    for a in ring.constants:  # any point of the circle satisfies the ring's relation
-        c, s = unit_circle_point(sp.Rational(rng.randint(-9, 9), rng.randint(10, 13)))
-        vals[ring.constant_cos[a]] = c
-        vals[ring.constant_sin[a]] = s
-    for v in ring.lengths:
-        vals[ring.gen[v]] = sp.Rational(rng.randint(7, 40), rng.randint(5, 9))
-    for p in ring.parameters:
-        default = (values or {}).get(p)
-        vals[ring.gen[p]] = sp.Rational(rng.randint(7, 40), rng.randint(5, 9)) if default is None else default
-    return vals
-
-
-def exact_value(ring, p, point):
-    """Evaluate a ring element exactly at ``point`` (generator -> rational); radicals stay exact."""
-    subs = [(g, sp.QQ.convert(v)) for g, v in point.items()]
-    q = p.evaluate(subs) if subs and hasattr(p, "evaluate") else p
-    if hasattr(q, "as_expr"):
-        expr = q.as_expr()
-        return sp.expand(expr.xreplace({sp.Symbol(f"sqrt_{k}"): sp.sqrt(k) for k in ring.radicals}))
-    return sp.Rational(q) if q is not None else sp.Integer(0)
-
-
-def float_value(ring, p, values):
-    """Evaluate a ring element at float generator values (a list in generator order)."""
-    return p(*values) if hasattr(p, "float_arrays") else float(p)
-
-
-def random_float_point(ring, rng):
-    """Float values of all generators at a random configuration (radicals exact)."""
-    vals = []
-    for _ in ring.angles:
-        th = rng.uniform(-3.0, 3.0)
-        vals += [math.cos(th), math.sin(th)]
-    vals += [rng.uniform(0.5, 3.0) for _ in ring.lengths]
-    vals += [rng.uniform(0.5, 3.0) for _ in ring.parameters]
-    vals += [math.sqrt(k) for k in ring.radicals]
-    for a in ring.constants:
-        vals += [math.cos(float(a)), math.sin(float(a))]
-    return vals
-
-
-def _gap(rows):
+def _gap(rows: list[list[float]]) -> float:
     """Relative smallest singular value of a float matrix (1 for no rows: nothing depends)."""
     return relative_rank_gap(rows) if rows else 1.0
 
 
-def _collect_radicals(mechanism, values):
+def _collect_radicals(mechanism: Mechanism, values: Mapping[sp.Symbol, sp.Expr]) -> tuple[int, ...]:
     exprs = [sp.sympify(e).xreplace(values) for e in mechanism.expressions()]
     for el in mechanism.chain:
         axis = getattr(el, "axis", None)
@@ -188,7 +144,9 @@ _LEAVES = {
 }
 
 
-def restrict(mechanism, ring, screw, where, center=None):
+def restrict(
+    mechanism: Mechanism, ring: TrigRing, screw: Sequence[Poly], where: str, center: Sequence[Poly] | None = None
+) -> tuple[Poly, ...]:
     """A screw in the mechanism's motion space: spatial as it is, planar in span(e3, e4, e5),
     spherical about the centre in span(e1, e2, e3). Raises when it leaves the space."""
     sub = mechanism.subspace
@@ -208,7 +166,7 @@ def restrict(mechanism, ring, screw, where, center=None):
     return tuple(s[i] for i in keep)
 
 
-def _leg_systems(mechanism, ring, kin):
+def _leg_systems(mechanism: Mechanism, ring: TrigRing, kin: Kinematics) -> list[LegSystem]:
     systems = []
     center = None
     if mechanism.subspace == "spherical":
@@ -237,16 +195,11 @@ def _leg_systems(mechanism, ring, kin):
     return systems
 
 
-def evaluate_rows(ring: TrigRing, rows: Sequence[Sequence[Poly]], point: Sequence[float]) -> list[list[float]]:
-    """Float values of a matrix of ring elements at a point (generator index -> float)."""
-    return [[float_value(ring, x, point) for x in r] for r in rows]
-
-
 #: Below this relative singular value at two random configurations, screws are dependent.
 _DEPENDENT = tolerances.DEPENDENT
 
 
-def _check_legs(mechanism, ring, systems):
+def _check_legs(mechanism: Mechanism, ring: TrigRing, systems: list[LegSystem]) -> int:
     """Counts, dummy completion and identically-dependent screws, leg by leg.
 
     Returns the total number of duals (active and dummy joints).
@@ -254,45 +207,73 @@ def _check_legs(mechanism, ring, systems):
     n = mechanism.dimension
     rng = _rng()
     points = [random_float_point(ring, rng) for _ in range(2)]
-    zero = ring.zero
     for leg in systems:
-        if len(leg.screws) > n:
-            hint = " (model an S-P-S leg as U-P-S, as the paper does)" if mechanism.subspace == "spatial" else ""
-            raise MechanismError(
-                f"leg {leg.name!r}: {len(leg.screws)} joint screws ({', '.join(leg.names)}) in a "
-                f"{n}-dimensional twist space ({mechanism.subspace}); a leg can have at most {n}{hint}"
-            )
-        real_idx = leg.indices("active", "passive")
-        real = [leg.screws[i] for i in real_idx]
-        gaps = [_gap(evaluate_rows(ring, real, pt)) for pt in points]
-        if real and max(gaps) < _DEPENDENT:
-            involved = null_support(evaluate_rows(ring, real, points[0]), [leg.names[i] for i in real_idx])
-            raise DegenerateLegError(
-                f"leg {leg.name!r}: joint screws {', '.join(involved)} are linearly dependent in every "
-                "configuration; the leg's joints do not form a serial chain of independent axes",
-                leg=leg.name,
-                joints=involved,
-            )
-        if max(_gap(evaluate_rows(ring, leg.screws, pt)) for pt in points) < _DEPENDENT:
-            dummies = [leg.names[i] for i in leg.indices("dummy")]
-            raise DegenerateLegError(
-                f"leg {leg.name!r}: dummy screw(s) {', '.join(dummies)} depend on the leg's joints; "
-                "choose a dummy joint independent of them",
-                leg=leg.name,
-                joints=dummies,
-            )
-        k = 0
-        while len(leg.screws) < n:
-            candidate = tuple(ring.one if i == k else zero for i in range(n))
-            trial = leg.screws + [candidate]
-            if _gap(evaluate_rows(ring, trial, points[0])) > tolerances.INDEPENDENT_DUMMY:
-                leg.screws.append(candidate)
-                leg.names.append(f"{leg.name}Sd{leg.auto_dummies + 1}")
-                leg.roles.append("dummy")
-                leg.auto_dummies += 1
-            k += 1
-            if k > n:
-                raise MechanismError(f"leg {leg.name!r}: could not complete the leg with dummy screws")
+        _check_leg_size(mechanism, leg)
+        _check_independent_joints(ring, leg, points)
+        _check_independent_dummies(ring, leg, points)
+        _complete_with_dummies(ring, leg, n, points[0])
+    return _check_dual_count(mechanism, systems)
+
+
+def _check_leg_size(mechanism: Mechanism, leg: LegSystem) -> None:
+    """A leg has at most N joint screws in the N-dimensional twist space."""
+    n = mechanism.dimension
+    if len(leg.screws) > n:
+        hint = " (model an S-P-S leg as U-P-S, as the paper does)" if mechanism.subspace == "spatial" else ""
+        raise MechanismError(
+            f"leg {leg.name!r}: {len(leg.screws)} joint screws ({', '.join(leg.names)}) in a "
+            f"{n}-dimensional twist space ({mechanism.subspace}); a leg can have at most {n}{hint}"
+        )
+
+
+def _check_independent_joints(ring: TrigRing, leg: LegSystem, points: list[list[float]]) -> None:
+    """The leg's real (active and passive) screws are not dependent at every configuration
+    (dependent at both random points: a serial chain of dependent axes)."""
+    real_idx = leg.indices("active", "passive")
+    real = [leg.screws[i] for i in real_idx]
+    gaps = [_gap(evaluate_rows(ring, real, pt)) for pt in points]
+    if real and max(gaps) < _DEPENDENT:
+        involved = null_support(evaluate_rows(ring, real, points[0]), [leg.names[i] for i in real_idx])
+        raise DegenerateLegError(
+            f"leg {leg.name!r}: joint screws {', '.join(involved)} are linearly dependent in every "
+            "configuration; the leg's joints do not form a serial chain of independent axes",
+            leg=leg.name,
+            joints=involved,
+        )
+
+
+def _check_independent_dummies(ring: TrigRing, leg: LegSystem, points: list[list[float]]) -> None:
+    """The given dummy screws are independent of the leg's joints (at one of the random points)."""
+    if max(_gap(evaluate_rows(ring, leg.screws, pt)) for pt in points) < _DEPENDENT:
+        dummies = [leg.names[i] for i in leg.indices("dummy")]
+        raise DegenerateLegError(
+            f"leg {leg.name!r}: dummy screw(s) {', '.join(dummies)} depend on the leg's joints; "
+            "choose a dummy joint independent of them",
+            leg=leg.name,
+            joints=dummies,
+        )
+
+
+def _complete_with_dummies(ring: TrigRing, leg: LegSystem, n: int, point: list[float]) -> None:
+    """Add unit dummy screws e_k (k = 1, 2, ...) independent of the leg's screws at ``point``
+    until the leg has N screws (full mobility); they are named ``<leg>Sd1``, ``<leg>Sd2`` ..."""
+    k = 0
+    while len(leg.screws) < n:
+        candidate = tuple(ring.one if i == k else ring.zero for i in range(n))
+        trial = leg.screws + [candidate]
+        if _gap(evaluate_rows(ring, trial, point)) > tolerances.INDEPENDENT_DUMMY:
+            leg.screws.append(candidate)
+            leg.names.append(f"{leg.name}Sd{leg.auto_dummies + 1}")
+            leg.roles.append("dummy")
+            leg.auto_dummies += 1
+        k += 1
+        if k > n:
+            raise MechanismError(f"leg {leg.name!r}: could not complete the leg with dummy screws")
+
+
+def _check_dual_count(mechanism: Mechanism, systems: list[LegSystem]) -> int:
+    """Eq. (15) needs at least N duals (active and dummy joints); returns how many there are."""
+    n = mechanism.dimension
     total = sum(len(leg.actuated) for leg in systems)
     if total < n:
         active = sum(len(leg.indices("active")) for leg in systems)
@@ -305,133 +286,7 @@ def _check_legs(mechanism, ring, systems):
     return total
 
 
-def _content(values, zero):
-    g = zero
-    for x in values:
-        if x:
-            g = x if not g else g.gcd(x)
-            if g.is_ground:
-                break
-    return g
-
-
-def _hidden_cosine(ring, p, ic, is_):
-    """``p / cos θ`` in the quotient ring when cos θ divides p there, else None.
-
-    With p = A c + B (A, B free of c), cos θ divides p iff B vanishes at c = 0, s = ±1:
-    then B = (1 - s²) B' = c² B' and p / c = A + c B' (see :mod:`.factors`).
-    """
-    c, s = ring.gens[ic], ring.gens[is_]
-    if p.degree(c) <= 0 and p.degree(s) < 2:
-        return None
-    b = p.coeff_wrt(c, 0)
-    if not b:
-        return None  # p = A c: a polynomial factor, found by the gcd
-    if b.evaluate(s, 1) or b.evaluate(s, -1):
-        return None
-    return ring.reduce(p.coeff_wrt(c, 1) + c * b.exquo(1 - s * s))
-
-
-def split_content(ring, blade):
-    """``blade = g · primitive``: g the gcd of the coordinates, with the cosines hidden by
-    the normal form (cos θ dividing every coordinate in the quotient ring) taken out too.
-
-    The same for every leg, whichever leg it is and wherever it comes in the mechanism
-    (DESIGN §7 "Leg factors, uniformly"). Returns ``(primitive, g)``, g monic.
-    """
-    blade = {k: v for k, v in blade.items() if v}
-    g = _content(blade.values(), ring.zero)
-    if not g:
-        return blade, ring.one
-    g = g * (1 / g.LC)
-    blade = {k: v.exquo(g) for k, v in blade.items()}
-    for ic, is_ in ring.trig_pairs:
-        while True:
-            divided = {}
-            for k, v in blade.items():
-                q = _hidden_cosine(ring, v, ic, is_)
-                if q is None:
-                    break
-                divided[k] = q
-            else:
-                blade = divided
-                g = ring.reduce(g * ring.gens[ic])
-                continue
-            break
-    return blade, g
-
-
-def _leg_blade(mechanism, ring, kin, values, leg_system, roles=("passive",)):
-    """The complement ``(∧ S_i) I^{-1}`` of a leg's screws of the given roles (Eqs. 13, 18).
-
-    ``roles`` selects the screws: the passive ones (the blade of non-freedom), or the real
-    ones, active and passive (the leg's constraint wrenches, the duals of its dummies).
-
-    For an anchored leg of a spatial mechanism the blade is computed on generic symbols
-    for the world coordinates of the leg's platform points — small polynomials — and the
-    real coordinates are substituted afterwards (a composition in the ring); the result
-    is the same blade, only computed faster. Returns ``(blade, content found on the way)``.
-    """
-    n = mechanism.dimension
-    idx = leg_system.indices(*roles)
-    leg = getattr(leg_system, "leg", None)
-    keys_p = []
-    if leg is not None and mechanism.subspace == "spatial":
-        for j in leg.joints:
-            if j.frame == "platform" and j.point is not None and j.point not in keys_p:
-                keys_p.append(j.point)
-        if leg.platform_anchor is not None and leg.platform_anchor not in keys_p:
-            keys_p.append(leg.platform_anchor)
-    if not keys_p:
-        screws = [leg_system.screws[i] for i in idx]
-        blade = exterior.complement(exterior.wedge_vectors(screws, ring.zero), n)
-        # the content of the unreduced coordinates first: reducing by r² = k (or c² + s² = 1)
-        # can hide a common factor that is plain in the products themselves
-        blade, g = split_content(ring, {k: v for k, v in blade.items() if v})
-        return {k: ring.reduce(v) for k, v in blade.items()}, ring.reduce(g)
-    extra = [sp.Symbol(f"_P{i}{c}") for i in range(len(keys_p)) for c in "xyz"]
-    aux = ring.extended(extra)
-    aux_kin = Kinematics(mechanism, aux, values)
-    gens = [aux.gen[s] for s in extra]
-    pmap = {k: tuple(gens[3 * i : 3 * i + 3]) for i, k in enumerate(keys_p)}
-    platform = kin.platform
-
-    def direction(a):
-        return tuple(ring.embed(x, aux) for x in platform.direction(kin.vector(a, f"leg {leg.name!r}")))
-
-    scr = [s for j in leg.joints for s in aux_kin.joint_screws(j, leg, None, pmap.__getitem__, direction)]
-    screws = [scr[i].screw for i in idx]
-    blade = exterior.complement(exterior.wedge_vectors(screws, aux.zero), n)
-    # the content on the generic symbols first (where the gcd is cheap and exact), then
-    # the real world coordinates of the platform points substituted in both parts
-    blade, g = split_content(aux, {k: v for k, v in blade.items() if v})
-    world = {}
-    for i, k in enumerate(keys_p):
-        for c, x in zip("xyz", platform.point(kin.vector(k, f"leg {leg.name!r}"))):
-            world[f"_P{i}{c}"] = x
-    out = {}
-    for k, v in blade.items():
-        w = aux.substitute(v, ring, world)
-        if w:
-            out[k] = w
-    return out, aux.substitute(g, ring, world)
-
-
-def primitive_complement(mechanism, ring, kin, values, leg_system, roles=("passive",)):
-    """The leg's blade ``(∧ S_i) I^{-1}`` split as ``g_j · C_j`` (content × primitive part).
-
-    The same for every leg: the gcd of the blade's coordinates (and the cosines the
-    normal form hides) is split off; for an anchored leg first on generic symbols for
-    its platform points, then once more after their real coordinates are substituted.
-    """
-    blade, g = _leg_blade(mechanism, ring, kin, values, leg_system, roles)
-    blade, g2 = split_content(ring, blade)
-    g = ring.reduce(g * g2)
-    lc = g.LC
-    return {k: v * lc for k, v in blade.items()}, g * (1 / lc)
-
-
-def wedge_sign(n, grades_before, a_b, r):
+def wedge_sign(n: int, grades_before: int, a_b: int, r: int) -> int:
     """Sign relating ``∧_j (P_j I^{-1})`` (legs in order) to ``det M``, M = [c_k · p_i].
 
     The base leg's blade (grade a_b) moves to the front past ``grades_before`` vectors;
@@ -442,24 +297,20 @@ def wedge_sign(n, grades_before, a_b, r):
     return -1 if e % 2 else 1
 
 
-def _grade(blade):
-    return len(next(iter(blade))) if blade else 0
-
-
-def wedge_blades(ring, blades, n):
+def wedge_blades(ring: TrigRing, blades: Sequence[Blade], n: int) -> Poly:
     """The coefficient of ``e_1 ^ ... ^ e_N`` in ``blades[0] ^ blades[1] ^ ...``.
 
     The blades are wedged smallest first (fewer and smaller products); the sign of the
     reordering, Π (-1)^(a_i a_j) over the pairs that swap, keeps the value of the order given.
     """
     order = sorted(range(len(blades)), key=lambda j: (len(blades[j]), j))
-    grades = [_grade(b) for b in blades]
+    grades = [exterior.grade(b) for b in blades]
     sign = 1
     for x in range(len(order)):
         for y in range(x + 1, len(order)):
             if order[x] > order[y] and (grades[order[x]] * grades[order[y]]) % 2:
                 sign = -sign
-    acc = {(): ring.one}
+    acc: Blade = {(): ring.one}
     for j in order:
         acc = {k: v for k, v in ((k, ring.reduce(v)) for k, v in exterior.wedge(acc, blades[j]).items()) if v}
         if not acc:
@@ -468,7 +319,9 @@ def wedge_blades(ring, blades, n):
     return value if sign > 0 else -value
 
 
-def reduced_condition(mechanism, ring, kin, values, systems):
+def reduced_condition(
+    mechanism: Mechanism, ring: TrigRing, kin: Kinematics, values: Mapping[sp.Symbol, sp.Expr], systems: list[LegSystem]
+) -> tuple[Poly, int, dict[int, Poly | None], dict[int, tuple[Poly, ...]], list[Blade]]:
     """The wedge of the legs' primitive blades of non-freedom (Eqs. 21, 27), legs in order.
 
     Every leg j is treated alike: its blade of non-freedom ``P_j I^{-1}`` (grade a_j, the
@@ -485,20 +338,15 @@ def reduced_condition(mechanism, ring, kin, values, systems):
     Returns ``(reduced, base, contents, leg_duals, blades)``.
     """
     n = mechanism.dimension
-    zero = ring.zero
     a = [len(s.actuated) for s in systems]
     base = max(range(len(systems)), key=lambda j: (a[j], -j))
-    contents, leg_duals, blades = {}, {}, []
-    for j, leg in enumerate(systems):
-        c, g = primitive_complement(mechanism, ring, kin, values, leg)
-        contents[j] = g
-        blades.append(c)
-        if a[j] == 1:
-            leg_duals[j] = tuple(c.get((i,), zero) for i in range(n))
+    contents, leg_duals, blades = primitive_blades(mechanism, ring, kin, values, systems)
     return wedge_blades(ring, blades, n), base, contents, leg_duals, blades
 
 
-def constraint_blade(mechanism, ring, kin, values, systems):
+def constraint_blade(
+    mechanism: Mechanism, ring: TrigRing, kin: Kinematics, values: Mapping[sp.Symbol, sp.Expr], systems: list[LegSystem]
+) -> tuple[list[Poly], dict[int, Poly]]:
     """Coefficients of the wedge of the dummy duals (Eq. 22), dummy-free.
 
     Leg by leg, the wedge of the dummy duals is σ det(S^j)^(q_j-1) (∧ real screws) I^{-1};
@@ -507,8 +355,8 @@ def constraint_blade(mechanism, ring, kin, values, systems):
     (they vanish together at a constraint singularity) and ``{leg: h_j}``, whose zero sets
     are where a leg's own constraint wrenches degenerate.
     """
-    blade = {(): ring.one}
-    contents = {}
+    blade: Blade = {(): ring.one}
+    contents: dict[int, Poly] = {}
     any_dummy = False
     for j, leg in enumerate(systems):
         if not leg.indices("dummy"):
@@ -522,7 +370,7 @@ def constraint_blade(mechanism, ring, kin, values, systems):
     return [blade[k] for k in sorted(blade) if blade[k]], contents
 
 
-def closure_equations(mechanism, ring, kin):
+def closure_equations(mechanism: Mechanism, ring: TrigRing, kin: Kinematics) -> list[tuple[str, Poly]]:
     out = []
     for c in mechanism.closures:
         if isinstance(c, Distance):
@@ -542,7 +390,7 @@ def closure_equations(mechanism, ring, kin):
     return out
 
 
-def parametrisation_content(mechanism, ring, kin):
+def parametrisation_content(mechanism: Mechanism, ring: TrigRing, kin: Kinematics) -> Poly | None:
     """The content of the wedge of the free pose's twist basis (None without free elements).
 
     Where it vanishes the pose variables stop being coordinates of the platform (the
@@ -560,14 +408,13 @@ def parametrisation_content(mechanism, ring, kin):
 
 def derive(mechanism: Mechanism, numeric: bool = False) -> Derivation:
     """Run the engine on a mechanism; ``numeric`` substitutes the default parameters first."""
-    from .redundancy import redundant_conditions
-
     ring, values = build_ring(mechanism, numeric)
     kin = Kinematics(mechanism, ring, values)
     systems = _leg_systems(mechanism, ring, kin)
     total = _check_legs(mechanism, ring, systems)
     n = mechanism.dimension
-    conditions, redundancy = [], "none"
+    conditions: list[Poly] = []
+    redundancy = "none"
     if total > n:
         reduced, base, contents, leg_duals, conditions, redundancy = redundant_conditions(
             mechanism, ring, kin, values, systems

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import sympy as sp
@@ -60,30 +60,32 @@ class LegSystem:
     name: str
     names: list[str]
     roles: list[str]  # "active", "passive" or "dummy", one per screw
-    screws: list[tuple]  # tuples of ring elements (Poly), or of exact numbers
+    screws: list[tuple[Any, ...]]  # tuples of ring elements (Poly), or of exact numbers
     auto_dummies: int = 0
     generating: bool = False
     leg: Leg | None = None  # the model's Leg for an anchored leg
 
     def indices(self, *roles: str) -> list[int]:
+        """Positions of the joints with one of the given roles."""
         return [i for i, r in enumerate(self.roles) if r in roles]
 
     @property
-    def passive(self):
+    def passive(self) -> list[tuple[Any, ...]]:
+        """The passive joints' screws."""
         return [self.screws[i] for i in self.indices("passive")]
 
     @property
-    def actuated(self):
+    def actuated(self) -> list[int]:
         """Positions of the active and dummy joints: the duals of Eq. (15)."""
         return self.indices("active", "dummy")
 
 
-def duals(screws: Sequence[Sequence], zero=0) -> list[tuple]:
+def duals(screws: Sequence[Sequence[Any]], zero: Any = 0) -> list[tuple[Any, ...]]:
     """The paper's duals ``D_k`` of every joint of a full leg (Eq. 13), as coordinate tuples."""
     return [exterior.joint_dual(screws, k, zero) for k in range(len(screws))]
 
 
-def joint_rates(screws: Sequence[Sequence], twist: Sequence) -> list:
+def joint_rates(screws: Sequence[Sequence[Any]], twist: Sequence[Any]) -> list[Any]:
     """Joint rates from a platform twist (Eq. 14): ``ω_k = (D_k · V_p) / (D_k · S_k)``."""
     ds = duals(screws)
     rates = []
@@ -113,7 +115,7 @@ class Legs:
             f"no leg {shorten(repr(name))}; legs: {', '.join(s.name for s in self.derivation.legs)}"
         )
 
-    def g6(self, v: Sequence) -> list[sp.Expr]:
+    def g6(self, v: Sequence) -> tuple[sp.Expr, ...]:
         """A twist-space vector as its 6 G6 coefficients (planar ones embedded in e3, e4, e5)."""
         ring = self.derivation.ring
         return exterior.embed([ring.to_expr(x) for x in v], self.derivation.dimension)
@@ -122,7 +124,7 @@ class Legs:
         """Names of a leg's elementary screws, in order (dummies last)."""
         return list(self.leg(leg).names)
 
-    def duals(self, leg: object) -> dict[str, list[sp.Expr]]:
+    def duals(self, leg: object) -> dict[str, tuple[sp.Expr, ...]]:
         """The paper's duals ``D_k = (∧_{i≠k} S_i) I6^{-1}`` (Eqs. 12-13) of a leg's active and
         dummy joints, ``{joint: 6 sympy coefficients}``. For a planar mechanism these are the
         6-D duals with e126 appended (Eq. 16), which coincide with the planar computation."""
@@ -145,7 +147,7 @@ class Legs:
         shift = 0 if n == 6 else 2  # planar: V = span(e3, e4, e5)
         return scalar, {tuple(i + 1 + shift for i in k): ring.to_expr(ring.reduce(v)) for k, v in blade.items() if v}
 
-    def wrenches_of_constraint(self, leg: object) -> dict[str, list[sp.Expr]]:
+    def wrenches_of_constraint(self, leg: object) -> dict[str, tuple[sp.Expr, ...]]:
         """The wrenches ``C = D~`` (polars) of a leg's dummy joints (Eq. 14), ``{joint: (f; m_O)}``."""
         system = self.leg(leg)
         return {n: d[3:] + d[:3] for n, d in self.duals(leg).items()
