@@ -24,17 +24,17 @@ singularities) get a witness only where the SVD test itself confirms one.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable, Iterable, Mapping
+from typing import Any
 
 import numpy as np
 
 from ..errors import GasingError
+from ..tolerances import SINGULAR_TOL, TINY
 from .boxes import resolve, targets
 from .report import Certification
 
 __all__ = ["certify", "SINGULAR_TOL"]
-
-#: Relative smallest singular value at or below which a witness counts as singular.
-SINGULAR_TOL = 1e-7
 
 DEFAULT_DEPTH = 12
 
@@ -60,7 +60,7 @@ def _free_mask(tgts, closures, lo, hi, enclosure="best"):
             else:
                 (a, b), s = p.enclose(lo, hi, smear=True)
             if k == 0:  # each target's smear, relative: every target gets its dimensions split
-                smear += s / (s.max(1, keepdims=True) + 1e-300)
+                smear += s / (s.max(1, keepdims=True) + TINY)
             excluded |= (a > 0) | (b < 0)
         all_excluded &= excluded
     free |= all_excluded
@@ -73,7 +73,7 @@ def _split(lo, hi, smear, root_width):
     """Bisect each box along its widest-smear dimension (ties and zero smear: widest relative)."""
     width = hi - lo
     rel = np.where(root_width > 0, width / np.where(root_width > 0, root_width, 1.0), 0.0)
-    score = np.where(width > 0, smear + 1e-300 * rel, -1.0)
+    score = np.where(width > 0, smear + TINY * rel, -1.0)
     score = np.where(np.all(smear[:, width.any(0)] <= 0, axis=1)[:, None], rel, score)
     dim = np.argmax(score, axis=1)
     rows = np.arange(lo.shape[0])
@@ -232,8 +232,11 @@ def _witnesses(analysis, space, tgts, closures, lo, hi, tol, rng):
     return found
 
 
-def certify(analysis, box, depth=DEFAULT_DEPTH, kinds=("essential",), limits=None, parameters=None,
-            tol=SINGULAR_TOL, max_boxes=200_000, seed=0, progress=None, enclosure="best"):
+def certify(analysis: Any, box: Mapping[str, Any], depth: int = DEFAULT_DEPTH, kinds: str | Iterable[str] = ("essential",),
+            limits: Mapping[str, Any] | None = None, parameters: Mapping[str, Any] | None = None,
+            tol: float = SINGULAR_TOL,
+            max_boxes: int = 200_000, seed: int = 0, progress: Callable[[int, int, float | None], Any] | None = None,
+            enclosure: str = "best") -> Certification:
     """Partition a box into certified-free, singular and undecided sub-boxes.
 
     Parameters
@@ -299,12 +302,11 @@ def certify(analysis, box, depth=DEFAULT_DEPTH, kinds=("essential",), limits=Non
     found = _witnesses(analysis, space, tgts, closures, lo, hi, tol, rng)
     singular = sorted(found)
     undecided = [i for i in range(len(lo)) if i not in found]
-    free_lo, free_hi = np.concatenate(free_lo), np.concatenate(free_hi)
     return Certification(
         space=space,
         kinds=tuple(t.kind for t in tgts),
         depth=level,
-        free=(free_lo, free_hi),
+        free=(np.concatenate(free_lo), np.concatenate(free_hi)),
         singular=(lo[singular], hi[singular]),
         undecided=(lo[undecided], hi[undecided]),
         witnesses=[found[i] for i in singular],

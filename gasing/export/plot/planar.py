@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Any
+
 import numpy as np
 
 from . import primitives as draw
@@ -21,7 +24,9 @@ __all__ = ["draw_planar"]
 _LEG_COLOURS = ("tab:blue", "tab:green", "tab:purple", "tab:brown")
 
 
-def draw_planar(analysis, config, ax=None, forces=True, twist="auto", title=None, labels=True):
+def draw_planar(analysis: Any, config: Mapping[Any, float], ax: Any = None, forces: bool = True,
+                twist: bool | str | None = "auto",
+                title: str | None = None, labels: bool = True) -> Any:
     """Draw a planar mechanism (the four-bar of Figs. 1-2) at a configuration.
 
     Legs are drawn from their base pivot to their platform pivot, the platform (the

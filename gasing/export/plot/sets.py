@@ -4,19 +4,18 @@ constraint-singular points of Eq. 22)."""
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
+from typing import Any
+
 import numpy as np
 
 from ...errors import ConfigurationError
 from ...singularity.numeric import relative_rank_gap
-from ...singularity.twist import SINGULAR_TOL
+from ...tolerances import SAME_ROOT, SINGULAR_TOL, TINY
 from . import primitives as draw
 from .scene import pretty
 
 __all__ = ["closure_configurations", "plot_singular_set"]
-
-
-#: Roots of the closure closer than this (in the free variable) are one root.
-_SAME_ROOT = 1e-9
 
 
 def _bisect(g, a, b, fa):
@@ -35,7 +34,29 @@ def _bisect(g, a, b, fa):
     return 0.5 * (a + b)
 
 
-def closure_configurations(analysis, free, fixed, n=1441):
+def _split_fixed(analysis: Any, fixed: dict[str, float] | None) -> tuple[dict[str, float], dict[str, float]]:
+    """``(free parameters, the rest)`` of the values in ``fixed``, as floats."""
+    free = {p.name for p in analysis.free_parameters}
+    fixed = dict(fixed or {})
+    params = {k: float(v) for k, v in fixed.items() if k in free}
+    rest = {k: float(v) for k, v in fixed.items() if k not in free}
+    return params, rest
+
+
+def _sign_change_roots(g: Callable[[np.ndarray], np.ndarray], lo: float, hi: float, n: int) -> list[float]:
+    """The roots of ``g`` on [lo, hi] where its sign changes between ``n`` samples, refined
+    by bisection; roots closer than SAME_ROOT are one."""
+    ts = np.linspace(lo, hi, n)
+    vals = g(ts)
+    roots: list[float] = []
+    for i in np.nonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) <= 0)[0]:
+        root = _bisect(lambda t: float(g(np.array([t]))[0]), ts[i], ts[i + 1], vals[i])
+        if not any(abs(root - r) < SAME_ROOT for r in roots):
+            roots.append(float(root))
+    return roots
+
+
+def closure_configurations(analysis: Any, free: str, fixed: dict[str, float], n: int = 1441) -> list[dict[str, float]]:
     """Configurations on the loop closure with every variable but ``free`` fixed.
 
     The closure (``lambdify("closure")``, one equation) is sampled along ``free`` —
@@ -51,37 +72,26 @@ def closure_configurations(analysis, free, fixed, n=1441):
     names = [v.name for v in analysis.variables]
     if free not in names:
         raise ConfigurationError(f"closure_configurations: {free!r} is not a configuration variable")
-    fixed = dict(fixed)
     kind = {v.name: v.kind for v in analysis.mechanism.variables}[free]
     lo, hi = (-np.pi, np.pi) if kind == "angle" else (0.0, 10.0)
     f = analysis.lambdify("closure")
-    params = {k: float(v) for k, v in fixed.items() if k in {p.name for p in analysis.free_parameters}}
-    rest = {k: float(v) for k, v in fixed.items() if k not in params}
+    params, rest = _split_fixed(analysis, fixed)
     missing = [m for m in names if m != free and m not in rest]
     if missing:
         raise ConfigurationError(f"closure_configurations: fix {', '.join(missing)}")
 
-    def g(t):
+    def g(t: np.ndarray) -> np.ndarray:
         t = np.asarray(t, dtype=float)
         return f(*[t if m == free else np.full_like(t, rest[m]) for m in names], **params)[0]
 
-    ts = np.linspace(lo, hi, n)
-    vals = g(ts)
-    out = []
-    for i in np.nonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) <= 0)[0]:
-        root = _bisect(lambda t: float(g(np.array([t]))[0]), ts[i], ts[i + 1], vals[i])
-        if not any(abs(root - c[free]) < _SAME_ROOT for c in out):
-            out.append({**rest, **params, free: float(root)})
+    out = [{**rest, **params, free: root} for root in _sign_change_roots(g, lo, hi, n)]
     return sorted(out, key=lambda c: c[free])
 
 
 # -- singular sets in a plane of two variables -------------------------------------
 def _grid_values(analysis, x, y, fixed, xlim, ylim, n):
     names = [v.name for v in analysis.variables]
-    fixed = dict(fixed or {})
-    free = {p.name for p in analysis.free_parameters}
-    params = {k: float(v) for k, v in fixed.items() if k in free}
-    rest = {k: float(v) for k, v in fixed.items() if k not in free}
+    params, rest = _split_fixed(analysis, fixed)
     others = [m for m in names if m not in (x, y)]
     missing = [m for m in others if m not in rest]
     unknown = set(rest) - set(others)
@@ -106,7 +116,7 @@ def _common_zeros(f, X, Y, args_of, tol=1e-9):
     Z = f(*args_of(X, Y))
     if Z.ndim == 2:
         Z = Z[None]
-    scale = np.maximum(np.abs(Z).reshape(len(Z), -1).max(axis=1), 1e-300)[:, None, None]
+    scale = np.maximum(np.abs(Z).reshape(len(Z), -1).max(axis=1), TINY)[:, None, None]
     G = np.sum((Z / scale) ** 2, axis=0)
     found = []
     cand = np.argwhere(G <= min(1e-3, np.quantile(G, 0.001) * 10 + 1e-14))
@@ -133,8 +143,10 @@ def _common_zeros(f, X, Y, args_of, tol=1e-9):
     return np.array(found).reshape(-1, 2)
 
 
-def plot_singular_set(analysis, x=None, y=None, fixed=None, ax=None, xlim=None, ylim=None, n=361,
-                      constraint=True, closure=True, points=(), legend=True):
+def plot_singular_set(analysis: Any, x: str | None = None, y: str | None = None, fixed: dict[str, float] | None = None,
+                      ax: Any = None, xlim: tuple[float, float] | None = None, ylim: tuple[float, float] | None = None,
+                      n: int = 361, constraint: bool = True, closure: bool = True,
+                      points: Sequence[dict[str, float]] = (), legend: bool = True) -> Any:
     """The singular set in the plane of two configuration variables, the others fixed.
 
     Draws the zero set of the essential condition (``lambdify("condition")``), of the
