@@ -55,7 +55,7 @@ def generated(analysis):
 def certify_fig4a(an):
     an.certify(FIG4A, depth=4)  # warm: tables and gradients built
     for depth in range(12, 23):
-        cert, seconds = timed(lambda: an.certify(FIG4A, depth=depth))
+        cert, seconds = timed(lambda d=depth: an.certify(FIG4A, depth=d))
         if cert.fractions["undecided"] < 0.01:
             break
     f = cert.fractions

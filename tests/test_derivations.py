@@ -12,7 +12,7 @@ import pytest
 import sympy as sp
 
 import gasing
-from gasing.export import regen
+from gasing.cli import regen
 
 DERIVATIONS = Path(__file__).resolve().parent.parent / "derivations"
 

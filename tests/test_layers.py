@@ -27,11 +27,8 @@ LAYER = {
     "cli": 7, "__main__": 7,
 }
 
-#: An edge another change of this round removes (regeneration, a command over the façade,
-#: moves above it); listed so that no other upward import can come in meanwhile.
-PENDING = {
-    ("gasing.export.regen", "gasing.analysis"),
-}
+#: Upward edges tolerated for now (none: add one only with the change that removes it).
+PENDING: set[tuple[str, str]] = set()
 
 
 def _module_name(path: Path) -> str:

@@ -1,11 +1,11 @@
-"""`python -m gasing.export.regen` on bad input: one line on stderr, a non-zero exit, no traceback."""
+"""`python -m gasing.cli.regen` on bad input: one line on stderr, a non-zero exit, no traceback."""
 
 import subprocess
 import sys
 
 import pytest
 
-from gasing.export import regen
+from gasing.cli import regen
 
 
 @pytest.mark.parametrize(
@@ -23,7 +23,7 @@ def test_a_bad_spec_is_one_line_and_exit_2(tmp_path, capsys, text, needle, check
     assert status == regen.ERROR_STATUS != 0
     *progress, line = err.strip().splitlines()
     assert progress == ([] if check else ["deriving bad.toml"]), err
-    assert line.startswith("python -m gasing.export.regen: error: ")
+    assert line.startswith("python -m gasing.cli.regen: error: ")
     assert "bad.toml" in line and needle in line
     assert "Traceback" not in err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.toml"]  # nothing written
@@ -39,7 +39,7 @@ def test_a_missing_directory_is_an_error(tmp_path, capsys):
 
 def test_the_module_run_as_a_program_prints_no_traceback(tmp_path):
     (tmp_path / "bad.toml").write_text('name = "x"\nfoo = 3\n')
-    done = subprocess.run([sys.executable, "-m", "gasing.export.regen", str(tmp_path)],
+    done = subprocess.run([sys.executable, "-m", "gasing.cli.regen", str(tmp_path)],
                           capture_output=True, text=True, timeout=120)
     assert done.returncode == regen.ERROR_STATUS
     assert "Traceback" not in done.stderr

@@ -29,7 +29,6 @@ import time
 from pathlib import Path
 
 import sympy as sp
-from gasing.errors import MechanismError
 from docutils import nodes
 from sphinx.util.docutils import SphinxDirective
 
@@ -85,7 +84,6 @@ _TITLES = {
 def spec_keys_page():
     from gasing.mechanism import schema
 
-    s = schema.schema()
     lines = [
         "# Spec keys",
         "",
@@ -97,7 +95,7 @@ def spec_keys_page():
     ]
     for (table, variant), keys in schema.key_tables().items():
         if table == "joint":
-            title = (f"`[[legs.joints]]` kind {variant}", f"A joint of an anchored leg (also `[[chain_dummies]]`, role dummy).")
+            title = (f"`[[legs.joints]]` kind {variant}", "A joint of an anchored leg (also `[[chain_dummies]]`, role dummy).")
         else:
             title = _TITLES.get((table, variant), (f"{table} {variant}", ""))
         required = schema.required_keys(table, variant)
@@ -132,11 +130,10 @@ def catalogue_page(name, out_dir):
     start = time.perf_counter()
     an = gasing.analyze(mechanism)
     derive_time = time.perf_counter() - start
-    try:
-        an.condition
+    if an.condition_element is not None:
         terms = an.terms()
         essential = f"{terms} terms"
-    except MechanismError:  # redundant actuation: no single condition
+    else:  # redundant actuation: no single condition
         terms = "—"
         essential = f"none single: {len(an.conditions)} polynomials vanish together"
     lines = [f"# {name}", "", mechanism.description + ("" if mechanism.description.endswith(".") else "."), ""]

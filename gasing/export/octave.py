@@ -71,7 +71,8 @@ def _trig(fn):
 
 def _kernel(program, fn):
     """A local function computing one of condition, constraint, closure."""
-    names, lines = {}, []
+    names: dict[Any, str] = {}
+    lines: list[str] = []
     for k, (_, n) in enumerate(fn.steps):
         t = f"tmp_{k}"
         lines.append(f"  {t} = {render(fn, program.generators, n, names, times='.*')};")

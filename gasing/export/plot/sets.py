@@ -99,8 +99,8 @@ def _grid_values(analysis, x, y, fixed, xlim, ylim, n):
         raise ConfigurationError(f"plot_singular_set: unknown or plotted name(s) in fixed: {', '.join(sorted(unknown))}")
     if missing:
         raise ConfigurationError(f"plot_singular_set: fix {', '.join(missing)}")
-    xs = np.linspace(*xlim, n)
-    ys = np.linspace(*ylim, n)
+    xs = np.linspace(xlim[0], xlim[1], n)
+    ys = np.linspace(ylim[0], ylim[1], n)
     X, Y = np.meshgrid(xs, ys)
     args = [X if m == x else Y if m == y else np.full_like(X, rest[m]) for m in names]
     return X, Y, args, params
@@ -118,7 +118,7 @@ def _common_zeros(f, X, Y, args_of, tol=1e-9):
         Z = Z[None]
     scale = np.maximum(np.abs(Z).reshape(len(Z), -1).max(axis=1), TINY)[:, None, None]
     G = np.sum((Z / scale) ** 2, axis=0)
-    found = []
+    found: list[np.ndarray] = []
     cand = np.argwhere(G <= min(1e-3, np.quantile(G, 0.001) * 10 + 1e-14))
     h = 1e-7 * max(float(np.ptp(X)), float(np.ptp(Y)), 1.0)
 
@@ -209,9 +209,9 @@ def _constraint_points(ax, analysis, X, Y, args, names, x, y, params, line_type)
                 for m, a in zip(names, args)]
 
     rest = _fixed_vars(args, names, x, y)
-    zeros = [z for z in _common_zeros(fc, X, Y, args_of)
-             if not _leg_degenerate(analysis, {**rest, x: z[0], y: z[1], **params})]
-    zeros = np.array(zeros).reshape(-1, 2)
+    kept = [z for z in _common_zeros(fc, X, Y, args_of)
+            if not _leg_degenerate(analysis, {**rest, x: z[0], y: z[1], **params})]
+    zeros = np.array(kept).reshape(-1, 2)
     style = dict(ls="none", marker="s", ms=9, mfc="none", mec="tab:purple", mew=2)
     (m,) = ax.plot(zeros[:, 0], zeros[:, 1], **style)
     m.set_gid("constraint singular")

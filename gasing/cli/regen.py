@@ -2,15 +2,16 @@
 
 For every ``NAME.toml`` in the directory, ``NAME.py`` (numpy module), ``NAME.h`` (C99
 header), ``NAME.m`` (MATLAB/Octave) and ``NAME.tex`` (standalone LaTeX) are written beside it, each with a header
-naming gasing's and sympy's versions, the spec and this command. The output depends on
-nothing but the specs and those versions: a test regenerates ``derivations/`` into a
-temporary directory and compares the bytes.
+naming gasing's version, the spec and this command. The output depends on nothing but the
+specs and gasing (gasing prints its own expressions: not sympy's printers or version): a test
+regenerates ``derivations/`` into a temporary directory and compares the bytes. It is a
+command over the :class:`~gasing.analysis.Analysis` façade, so it lives with the command line.
 
 Usage::
 
-    python -m gasing.export.regen derivations           # rewrite derivations/*.py, .h, .tex
-    python -m gasing.export.regen derivations --check   # exit 1 if any file would change
-    python -m gasing.export.regen derivations --out /tmp/derived
+    python -m gasing.cli.regen derivations           # rewrite derivations/*.py, .h, .tex
+    python -m gasing.cli.regen derivations --check   # exit 1 if any file would change
+    python -m gasing.cli.regen derivations --out /tmp/derived
 
 A spec that cannot be read, or a directory that cannot be, is one line on stderr and exit
 status 2 (no traceback); ``--check`` exits 1 when a derived file is stale.
@@ -26,13 +27,13 @@ from pathlib import Path
 
 from ..analysis import analyze
 from ..errors import GasingError
+from ..export import codegen, latex, octave
 from ..mechanism.spec import read_spec
-from . import codegen, latex, octave
-from .escape import one_line
+from ..text import one_line
 
 __all__ = ["COMMAND", "SUFFIXES", "derived_files", "regenerate", "stale", "main"]
 
-COMMAND = "python -m gasing.export.regen derivations"
+COMMAND = "python -m gasing.cli.regen derivations"
 
 #: The suffixes of the derived files (a spec's ``NAME.toml`` gives ``NAME`` + each).
 SUFFIXES = (".py", ".h", ".m", ".tex")
@@ -121,7 +122,7 @@ def _run(args: argparse.Namespace) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     """The command line: the exit status (0 done, 1 stale with ``--check``, 2 bad input)."""
-    parser = argparse.ArgumentParser(prog="python -m gasing.export.regen", description=__doc__.split("\n\n")[0])
+    parser = argparse.ArgumentParser(prog="python -m gasing.cli.regen", description=__doc__.split("\n\n")[0])
     parser.add_argument("spec_dir", nargs="?", default="derivations", help="directory of *.toml specs")
     parser.add_argument("--out", help="write here instead of beside the specs")
     parser.add_argument("--check", action="store_true", help="write nothing; exit 1 if a derived file is stale")
