@@ -31,6 +31,9 @@ __all__ = [
     "ZERO_PITCH",
     "CLOSURE",
     "DRAWN_PITCH",
+    "PROJECTED",
+    "ON_CLOSURE",
+    "DRAWN_SAME",
 ]
 
 #: Guard for a scale that may be zero (``max(scale, TINY)``): the smallest normal double is
@@ -102,5 +105,15 @@ ZERO_PITCH = 1e-7
 #: given to ~7 significant digits in specs and on the command line.
 CLOSURE = 1e-6
 
+#: Gauss–Newton onto the loop closures (a singular box's witness points) has converged when
+#: every closure residual is below this: unit-scale closures reach ~1e-16 in a few steps.
+PROJECTED = 1e-14
+#: A projected witness point lies on the closures when its residual is below this, three
+#: orders of magnitude above ``PROJECTED`` for points where the iteration converged slowly.
+ON_CLOSURE = 1e-11
+
 #: A pitch above this (in model units) is drawn as a screw, not as a rotation, in figures.
 DRAWN_PITCH = 1e-3
+#: In figures, two lines closer than this (relative to the drawing's size) meet, and a
+#: point found twice closer than this is one: far below what a picture can show.
+DRAWN_SAME = 1e-9

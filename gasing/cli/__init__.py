@@ -19,7 +19,7 @@ from collections.abc import Callable, Sequence
 from typing import Any, NoReturn, TextIO
 
 from ..errors import GasingError
-from ..export.escape import one_line
+from ..text import one_line
 from . import check, common, derive, regions
 from .check import DEFAULT_TOL
 from .common import (

@@ -12,7 +12,8 @@ from typing import TYPE_CHECKING, Any, NamedTuple, TextIO
 
 from .. import values
 from ..errors import GasingError
-from ..export.escape import one_line, shorten
+from ..text import one_line, shorten
+from ..tolerances import SINGULAR_TOL
 from . import common
 
 if TYPE_CHECKING:
@@ -25,7 +26,7 @@ __all__ = ["DEFAULT_TOL", "tolerance", "add_parsers", "check_configuration", "Ve
 
 #: Default of ``check --tol``: gasing.singularity.twist.SINGULAR_TOL (a test checks they agree;
 #: written here so that building the parser imports no numpy).
-DEFAULT_TOL = 1e-7
+DEFAULT_TOL = SINGULAR_TOL  # the library's: a verdict means the same from Python and the shell
 
 
 def tolerance(text: str) -> float:

@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING, Any, NoReturn, Protocol, TextIO, TypeVar
 
 from .. import values
 from ..errors import GasingError
-from ..export.escape import one_line, shorten
+from ..text import one_line, shorten
 
 if TYPE_CHECKING:
     import sympy as sp

@@ -9,7 +9,7 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, TextIO
 
 from ..errors import NoSingleConditionError
-from ..export.escape import one_line
+from ..text import one_line
 from . import common
 
 if TYPE_CHECKING:

@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
 from ..errors import GasingError
-from ..export.escape import shorten
+from ..text import shorten
 from . import common
 
 if TYPE_CHECKING:

@@ -30,7 +30,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import GasingError
-from ..tolerances import SINGULAR_TOL, TINY
+from ..tolerances import ON_CLOSURE, PROJECTED, ROUNDOFF, SINGULAR_TOL, TINY
 from .boxes import resolve, targets
 from .report import Certification
 
@@ -148,7 +148,7 @@ def _project(closures, x, iterations=30):
     """Gauss–Newton (minimum-norm steps) onto the closures, rows of x; returns x, residual."""
     for _ in range(iterations):
         r = np.stack([c.values(x) for c in closures], axis=1)
-        if np.all(np.abs(r) < 1e-14):
+        if np.all(np.abs(r) < PROJECTED):
             break
         J = np.stack([c.gradient_values(x) for c in closures], axis=1)  # (P, k, D)
         step = np.einsum("pdk,pk->pd", np.linalg.pinv(J), r)
@@ -162,7 +162,7 @@ def _closure_witness(poly, closures, lo, hi, rng, steps=64):
     pts = _candidates(lo[None], hi[None], rng)[0]
     pts, res = _project(closures, pts)
     scale = max(1.0, float(np.abs(hi).max()))
-    inside = (res < 1e-11) & np.all((pts >= lo - 1e-12 * scale) & (pts <= hi + 1e-12 * scale), axis=1)
+    inside = (res < ON_CLOSURE) & np.all((pts >= lo - ROUNDOFF * scale) & (pts <= hi + ROUNDOFF * scale), axis=1)
     pts = pts[inside]
     if len(pts) < 2:
         return None
@@ -172,8 +172,8 @@ def _closure_witness(poly, closures, lo, hi, rng, steps=64):
     pairs = [(p, q) for p in pts[s > 0][:8] for q in pts[s < 0][:8]]
     for p, q in pairs:
         path, _ = _project(closures, p + np.linspace(0, 1, steps + 1)[:, None] * (q - p))
-        inside = np.all((path >= lo - 1e-12 * scale) & (path <= hi + 1e-12 * scale))
-        jumps = np.abs(np.diff(path, axis=0)).max() <= 4 * np.abs(q - p).max() / steps + 1e-12
+        inside = np.all((path >= lo - ROUNDOFF * scale) & (path <= hi + ROUNDOFF * scale))
+        jumps = np.abs(np.diff(path, axis=0)).max() <= 4 * np.abs(q - p).max() / steps + ROUNDOFF
         if not (inside and jumps):
             continue
         sp_ = poly.signs(path)

@@ -64,7 +64,7 @@ class RegionError(GasingError, ValueError):
 
 
 U = np.finfo(float).eps / 2  # unit roundoff
-TINY = 1e-290  # absolute slack for underflow
+UNDERFLOW = 1e-290  # absolute slack for underflow (an interval bound's, not tolerances.TINY)
 PREFIX_DEPTH = 3  # partial products of up to this many factors are shared between terms
 
 
@@ -345,7 +345,7 @@ class Polynomial:
                 term, m = _mul(acc, (np.full(n, cl), np.full(n, ch))), m * c
             lo, hi, mag = lo + term[0], hi + term[1], mag + m
             roundings = max(roundings, count)
-        err = 2.0 * (roundings + len(self.terms) + 2) * U * mag + TINY * (roundings + len(self.terms))
+        err = 2.0 * (roundings + len(self.terms) + 2) * U * mag + UNDERFLOW * (roundings + len(self.terms))
         return _widen(lo, hi, err)
 
     def natural(self, lo: Any, hi: Any) -> Interval:
@@ -414,7 +414,7 @@ class Polynomial:
             mv_lo, mv_hi = mv_lo + p[0], mv_hi + p[1]
             mag = mag + np.maximum(np.abs(p[0]), np.abs(p[1]))
             count += 2
-        mv_lo, mv_hi = _widen(mv_lo, mv_hi, 2.0 * (count + 2) * U * mag + TINY)
+        mv_lo, mv_hi = _widen(mv_lo, mv_hi, 2.0 * (count + 2) * U * mag + UNDERFLOW)
         return (np.maximum(nat[0], mv_lo), np.minimum(nat[1], mv_hi)), grads
 
     def values(self, points: Any) -> np.ndarray:

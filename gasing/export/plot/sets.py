@@ -11,7 +11,7 @@ import numpy as np
 
 from ...errors import ConfigurationError
 from ...singularity.numeric import relative_rank_gap
-from ...tolerances import SAME_ROOT, SINGULAR_TOL, TINY
+from ...tolerances import DRAWN_SAME, SAME_ROOT, SINGULAR_TOL, TINY
 from . import primitives as draw
 from .scene import pretty
 
@@ -111,16 +111,27 @@ def _default_range(analysis, name):
     return (-np.pi, np.pi) if kind == "angle" else (0.05, 3.0)
 
 
-def _common_zeros(f, X, Y, args_of, tol=1e-9):
-    """Points where every component of ``f`` vanishes (isolated zeros, refined by Gauss-Newton)."""
+#: Grid points whose summed squared (scaled) components are below this start a refinement:
+#: at most 200 of them, the lowest 0.1 % of the grid when that is larger.
+_START = 1e-3
+#: ... and those within this of the lowest, so that a grid with exact zeros keeps its near-zeros.
+_START_FLOOR = 1e-14
+#: Forward-difference step of the refinement's Jacobian, relative to the plotted range
+#: (about √ε: the derivative's truncation and rounding errors balance there).
+_DIFFERENCE_STEP = 1e-7
+
+
+def _common_zeros(f, X, Y, args_of, tol=SAME_ROOT):
+    """Points where every component of ``f`` vanishes (isolated zeros, refined by Gauss-Newton):
+    a scaled residual below ``tol``, inside the grid, points closer than ``DRAWN_SAME`` one."""
     Z = f(*args_of(X, Y))
     if Z.ndim == 2:
         Z = Z[None]
     scale = np.maximum(np.abs(Z).reshape(len(Z), -1).max(axis=1), TINY)[:, None, None]
     G = np.sum((Z / scale) ** 2, axis=0)
     found: list[np.ndarray] = []
-    cand = np.argwhere(G <= min(1e-3, np.quantile(G, 0.001) * 10 + 1e-14))
-    h = 1e-7 * max(float(np.ptp(X)), float(np.ptp(Y)), 1.0)
+    cand = np.argwhere(G <= min(_START, np.quantile(G, 0.001) * 10 + _START_FLOOR))
+    h = _DIFFERENCE_STEP * max(float(np.ptp(X)), float(np.ptp(Y)), 1.0)
 
     def vec(p):
         v = f(*args_of(np.array([p[0]]), np.array([p[1]])))
@@ -135,10 +146,12 @@ def _common_zeros(f, X, Y, args_of, tol=1e-9):
             J = np.stack([(vec(p + h * e) - r) / h for e in np.eye(2)], axis=1)
             step, *_ = np.linalg.lstsq(J, -r, rcond=None)
             p = p + step
-            if np.linalg.norm(step) < 1e-14:
+            if np.linalg.norm(step) < TINY + DRAWN_SAME * h:
                 break
-        if np.max(np.abs(vec(p))) < tol and X.min() - 1e-9 <= p[0] <= X.max() + 1e-9 and Y.min() - 1e-9 <= p[1] <= Y.max() + 1e-9:
-            if not any(np.linalg.norm(p - q) < 1e-6 for q in found):
+        slack = DRAWN_SAME * max(float(np.ptp(X)), float(np.ptp(Y)), 1.0)
+        inside = X.min() - slack <= p[0] <= X.max() + slack and Y.min() - slack <= p[1] <= Y.max() + slack
+        if np.max(np.abs(vec(p))) < tol and inside:
+            if not any(np.linalg.norm(p - q) < 1e3 * slack for q in found):
                 found.append(p)
     return np.array(found).reshape(-1, 2)
 

@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 
+from ...tolerances import DRAWN_SAME
 from . import primitives as draw
 from .scene import (
     PAPER_LABELS,
@@ -24,7 +25,6 @@ from .scene import (
 __all__ = ["draw_spatial"]
 
 #: The twist axis meets a leg's line when their distance is below this fraction of the scene.
-_MEETS = 1e-9
 
 
 def draw_spatial(analysis: Any, config: Mapping[Any, float], ax: Any = None, twist: bool | str | None = "auto",
@@ -135,7 +135,7 @@ def _draw_twist(ax, tw, lines, box, size):
     """The twist axis and where it meets the lines of the legs."""
     p, u = np.asarray(tw.point), np.asarray(tw.direction)
     draw.twist_axis(ax, p, u, box)
-    meets = [closest_point(p, u, q, v) for q, v in lines.values() if line_distance(p, u, q, v) <= _MEETS * size]
+    meets = [closest_point(p, u, q, v) for q, v in lines.values() if line_distance(p, u, q, v) <= DRAWN_SAME * size]
     if meets:
         draw.markers(ax, meets, "twist meets legs", marker="o", ms=7, mfc="none", mec="tab:red", mew=2)
 
