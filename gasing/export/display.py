@@ -22,6 +22,7 @@ import io
 import math
 import random
 from collections.abc import Iterable, Mapping
+from typing import TYPE_CHECKING
 
 import sympy as sp
 
@@ -30,6 +31,9 @@ from ..singularity.factors import Factor
 from ..singularity.results import Results
 from ..singularity.twist import Twist
 from ..text import html_row, html_table
+
+if TYPE_CHECKING:
+    from ..singularity.results import Results
 
 __all__ = ["analysis_html", "factor_html", "factors_html", "twist_html", "mechanism_configuration", "drawing_png"]
 

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterable
+from typing import TYPE_CHECKING
 
 import sympy as sp
 
@@ -23,6 +24,9 @@ from ..errors import GasingError
 from ..paper import notation
 from ..singularity.results import Results
 from . import escape, linebreak, printing
+
+if TYPE_CHECKING:
+    from ..singularity.results import Results
 
 __all__ = ["analysis_latex", "factored_latex", "polynomial_latex", "equations_latex", "document", "text"]
 

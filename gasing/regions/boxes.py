@@ -15,12 +15,15 @@ import math
 import weakref
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import sympy as sp
 
 from .intervals import Polynomial, RegionError
+
+if TYPE_CHECKING:
+    from ..singularity.results import Results
 
 __all__ = ["Space", "Target", "resolve", "targets", "KINDS"]
 
@@ -85,7 +88,7 @@ def _bounds(name: str, value: Any, where: str) -> tuple[float, float]:
     return lo, hi
 
 
-def _check_box_names(analysis: Any, box: dict[str, Any], where: str) -> None:
+def _check_box_names(analysis: Results, box: dict[str, Any], where: str) -> None:
     """Every name of the box a configuration variable or a free parameter; every variable given."""
     variables = [v.name for v in analysis.variables]
     free = [p.name for p in analysis.free_parameters]
@@ -115,7 +118,7 @@ def _within_limits(bounds: dict[str, tuple[float, float]], limits: Mapping[str, 
         bounds[name] = (lo, hi)
 
 
-def _fixed_parameters(analysis: Any, bounds: dict[str, tuple[float, float]],
+def _fixed_parameters(analysis: Results, bounds: dict[str, tuple[float, float]],
                       parameters: Mapping[str, Any] | None) -> dict[str, float]:
     """The free parameters that are no dimension of the box: the given values, else the defaults."""
     free = [p.name for p in analysis.free_parameters]
@@ -133,7 +136,7 @@ def _fixed_parameters(analysis: Any, bounds: dict[str, tuple[float, float]],
     return fixed
 
 
-def resolve(analysis: Any, box: Mapping[str, Any], limits: Mapping[str, Any] | None = None,
+def resolve(analysis: Results, box: Mapping[str, Any], limits: Mapping[str, Any] | None = None,
             parameters: Mapping[str, Any] | None = None, where: str = "box") -> Space:
     """The :class:`Space` of a box over an analysis."""
     if not isinstance(box, dict) or not box:
@@ -164,7 +167,7 @@ def _expr(item: Any) -> Any:
 _CACHE: weakref.WeakKeyDictionary[Any, dict[Any, Polynomial]] = weakref.WeakKeyDictionary()
 
 
-def _poly(space: Space, expr: Any, where: str, analysis: Any = None) -> Polynomial:
+def _poly(space: Space, expr: Any, where: str, analysis: Results | None = None) -> Polynomial:
     """The Polynomial of an expression over the space (cached per analysis and space)."""
     expr = _expr(expr)
     key = (space.names, space.kinds, tuple(sorted((k, str(v)) for k, v in space.fixed.items())), expr)
@@ -174,13 +177,13 @@ def _poly(space: Space, expr: Any, where: str, analysis: Any = None) -> Polynomi
     return cache[key]
 
 
-def conditions(analysis: Any) -> list[Any]:
+def conditions(analysis: Results) -> list[Any]:
     """The essential conditions: ``analysis.conditions`` (redundant mechanisms) or ``[condition]``."""
     many = getattr(analysis, "conditions", None)
     return list(many) if many else [analysis.condition]
 
 
-def targets(analysis: Any, space: Space,
+def targets(analysis: Results, space: Space,
             kinds: str | Iterable[str] = ("essential",)) -> tuple[list[Target], tuple[Polynomial, ...]]:
     """The :class:`Target` list for ``kinds`` and the closure polynomials."""
     kinds = (kinds,) if isinstance(kinds, str) else tuple(kinds)

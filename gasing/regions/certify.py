@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Iterable, Mapping
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -33,6 +33,9 @@ from ..errors import GasingError
 from ..tolerances import ON_CLOSURE, PROJECTED, ROUNDOFF, SINGULAR_TOL, TINY
 from .boxes import resolve, targets
 from .report import Certification
+
+if TYPE_CHECKING:
+    from ..singularity.results import Results
 
 __all__ = ["certify", "SINGULAR_TOL"]
 
@@ -232,7 +235,7 @@ def _witnesses(analysis, space, tgts, closures, lo, hi, tol, rng):
     return found
 
 
-def certify(analysis: Any, box: Mapping[str, Any], depth: int = DEFAULT_DEPTH, kinds: str | Iterable[str] = ("essential",),
+def certify(analysis: Results, box: Mapping[str, Any], depth: int = DEFAULT_DEPTH, kinds: str | Iterable[str] = ("essential",),
             limits: Mapping[str, Any] | None = None, parameters: Mapping[str, Any] | None = None,
             tol: float = SINGULAR_TOL,
             max_boxes: int = 200_000, seed: int = 0, progress: Callable[[int, int, float | None], Any] | None = None,

@@ -16,7 +16,7 @@ the SVD test finds it singular).
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -24,6 +24,9 @@ from ..errors import ConfigurationError, GasingError
 from ..tolerances import CLOSURE, SINGULAR_TOL, TINY
 from .boxes import Space, Target, resolve, targets
 from .intervals import Polynomial, RegionError, U
+
+if TYPE_CHECKING:
+    from ..singularity.results import Results
 
 __all__ = ["check_path", "PathCheck", "Crossing"]
 
@@ -64,7 +67,7 @@ class PathCheck:
     """
 
     def __init__(self, crossings: list[Crossing], min_distance: float, min_distance_at: dict[str, float] | None,
-                 certified: bool, segments: int, waypoints: np.ndarray | None = None, analysis: Any = None) -> None:
+                 certified: bool, segments: int, waypoints: np.ndarray | None = None, analysis: Results | None = None) -> None:
         self.waypoints = waypoints
         self.analysis = analysis
         self.crossings = crossings
@@ -121,7 +124,7 @@ class PathCheck:
                                                  f"<th>twist</th></tr>{rows}</table>" if rows else ""))
 
 
-def _waypoints(analysis: Any, waypoints: Any, names: list[str]) -> np.ndarray:
+def _waypoints(analysis: Results, waypoints: Any, names: list[str]) -> np.ndarray:
     """Waypoints given as an array, a list of dicts or a dict of columns, as an array (M, n)."""
     if isinstance(waypoints, dict):
         cols = []
@@ -220,7 +223,7 @@ def _roots(poly: Polynomial, qa: np.ndarray, d: np.ndarray, t0: np.ndarray, t1: 
     return 0.5 * (t0 + t1)
 
 
-def _path_points(analysis: Any, waypoints: Any, names: list[str]) -> np.ndarray:
+def _path_points(analysis: Results, waypoints: Any, names: list[str]) -> np.ndarray:
     """The waypoints as an array (M, n), at least two, all finite."""
     P = _waypoints(analysis, waypoints, names)
     if len(P) < 2:
@@ -231,7 +234,7 @@ def _path_points(analysis: Any, waypoints: Any, names: list[str]) -> np.ndarray:
     return P
 
 
-def _condition_along(analysis: Any, P: np.ndarray, parameters: dict[str, Any] | None, closure_tol: float,
+def _condition_along(analysis: Results, P: np.ndarray, parameters: dict[str, Any] | None, closure_tol: float,
                      where: str) -> tuple[Space, Polynomial]:
     """The space of the path's bounding box and the essential condition over it, after
     checking that the points ``P`` lie on the loop closures."""
@@ -285,7 +288,7 @@ def _segment_event(poly: Polynomial, qa: np.ndarray, d: np.ndarray,
     return kind, k, tau
 
 
-def _closest(analysis: Any, space: Space, points: np.ndarray, count: int,
+def _closest(analysis: Results, space: Space, points: np.ndarray, count: int,
              crossings: list[Crossing]) -> tuple[float, dict[str, float] | None]:
     """The smallest SVD distance over ``count`` evenly spaced points and the crossings, and where."""
     idx = np.unique(np.linspace(0, len(points) - 1, min(len(points), count)).round().astype(int))
@@ -300,7 +303,7 @@ def _closest(analysis: Any, space: Space, points: np.ndarray, count: int,
     return float(best), at
 
 
-def check_path(analysis: Any, waypoints: Any, parameters: dict[str, Any] | None = None, resolution: float = 1e-10,
+def check_path(analysis: Results, waypoints: Any, parameters: dict[str, Any] | None = None, resolution: float = 1e-10,
                tol: float = SINGULAR_TOL, closure_tol: float = CLOSURE, distance_points: int = 256,
                derivative: Callable[[float], Any] | None = None, speed: Any = None,
                max_intervals: int = 10_000) -> PathCheck:
@@ -362,7 +365,7 @@ def _clusters(left: Sequence[tuple[Any, Any, Any]]) -> list[list[tuple[int, floa
     return out
 
 
-def _distance(analysis: Any, space: Space, x: np.ndarray) -> float:
+def _distance(analysis: Results, space: Space, x: np.ndarray) -> float:
     """The relative smallest singular value at a point (0 where it cannot be evaluated)."""
     try:
         return float(analysis.evaluate(space.analysis_config(x))["normalized"])
@@ -370,7 +373,7 @@ def _distance(analysis: Any, space: Space, x: np.ndarray) -> float:
         return 0.0
 
 
-def _event(analysis: Any, space: Space, x: np.ndarray, t: float, kind: str, tol: float, segment: int) -> Crossing:
+def _event(analysis: Results, space: Space, x: np.ndarray, t: float, kind: str, tol: float, segment: int) -> Crossing:
     """The crossing or touch at a point: its distance, and the uncontrollable twist if singular."""
     cfg = space.point(x)
     g = _distance(analysis, space, x)
@@ -452,7 +455,7 @@ def _callable_event(poly: Polynomial, fn: Callable[[float], Any], a: float, b: f
     return kind, 0.5 * (a + b)
 
 
-def _check_callable(analysis: Any, fn: Callable[[float], Any], derivative: Callable[[float], Any] | None, speed: Any,
+def _check_callable(analysis: Results, fn: Callable[[float], Any], derivative: Callable[[float], Any] | None, speed: Any,
                     parameters: dict[str, Any] | None, resolution: float, tol: float, closure_tol: float,
                     distance_points: int, pieces: int = 256) -> PathCheck:
     """A callable path: box enclosures q(m) ± L h of each piece, bisected like the segments."""

@@ -117,6 +117,8 @@ def plot_path(result: PathCheck, ax: Any = None, samples: int = 2001) -> Any:
     plt = _pyplot()
     P = np.asarray(result.waypoints, float)
     an = result.analysis
+    if an is None:
+        raise ValueError("plot_path needs the path check of an analysis (Analysis.check_path)")
     t = np.linspace(0.0, 1.0, samples)
     u = t * (len(P) - 1)
     k = np.minimum(u.astype(int), len(P) - 2)

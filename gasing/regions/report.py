@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 if TYPE_CHECKING:
+    from ..singularity.results import Results
     from .boxes import Space
 
 __all__ = ["Certification", "STATUS_CODES"]
@@ -48,7 +49,7 @@ class Certification:
 
     def __init__(self, space: Space, kinds: tuple[str, ...], depth: int, free: tuple[np.ndarray, np.ndarray],
                  singular: tuple[np.ndarray, np.ndarray], undecided: tuple[np.ndarray, np.ndarray],
-                 witnesses: list[tuple[str, np.ndarray]], truncated: bool, seconds: float, analysis: Any) -> None:
+                 witnesses: list[tuple[str, np.ndarray]], truncated: bool, seconds: float, analysis: Results) -> None:
         self._space = space
         self.kinds = kinds
         self.depth = depth

@@ -33,12 +33,15 @@ import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import IO, Any
+from typing import IO, TYPE_CHECKING, Any
 
 import numpy as np
 
 from .boxes import conditions, resolve
 from .intervals import Polynomial, RegionError
+
+if TYPE_CHECKING:
+    from ..singularity.results import Results
 
 __all__ = ["scan", "Scan", "DELTA", "sample_configurations"]
 
@@ -149,7 +152,7 @@ def _draw(lo: np.ndarray, hi: np.ndarray, seed: int, chunk: int, n: int) -> np.n
     return lo + rng.random((n, len(lo))) * (hi - lo)
 
 
-def sample_configurations(analysis: Any, over: dict[str, Any], samples: int, seed: int = 0) -> np.ndarray:
+def sample_configurations(analysis: Results, over: dict[str, Any], samples: int, seed: int = 0) -> np.ndarray:
     """The configurations a scan draws (array (samples, n) in ``analysis.variables`` order)."""
     space = resolve(analysis, over, where="over")
     chunks = _sample_chunks(samples)
@@ -231,7 +234,7 @@ def _progress(progress: Any, total: int) -> tuple[Callable[[], Any], Callable[[]
         return update, lambda: None
 
 
-def _design_axes(analysis: Any, parameters: Any) -> dict[str, np.ndarray]:
+def _design_axes(analysis: Results, parameters: Any) -> dict[str, np.ndarray]:
     """The grid's axes ``{parameter: values}``, checked against the free design parameters."""
     if not isinstance(parameters, dict) or not parameters:
         raise RegionError("scan: parameters must be a dict {name: values}")
@@ -248,7 +251,7 @@ def _design_axes(analysis: Any, parameters: Any) -> dict[str, np.ndarray]:
     return axes
 
 
-def _check_request(analysis: Any, axes: dict[str, np.ndarray], over: dict[str, Any], samples: Any,
+def _check_request(analysis: Results, axes: dict[str, np.ndarray], over: dict[str, Any], samples: Any,
                    workers: int | None) -> int:
     """What a scan cannot do: loop closures, no samples, no workers, a scanned name in the box.
     Returns the number of samples (an int)."""
@@ -276,7 +279,7 @@ class _Design:
     hi: np.ndarray
 
 
-def _split_condition(analysis: Any, over: dict[str, Any], axes: dict[str, np.ndarray]) -> _Design:
+def _split_condition(analysis: Results, over: dict[str, Any], axes: dict[str, np.ndarray]) -> _Design:
     """The essential condition over the box and the design axes, split into design and
     configuration parts."""
     space = resolve(analysis, {**over, **{n: (float(v.min()), float(v.max())) for n, v in axes.items()}}, where="over")
@@ -348,7 +351,7 @@ def _combine(tasks: list[_Task], results: dict[int, _Result], designs: int) -> _
     return rho, count, pos, neg
 
 
-def _certified_free(analysis: Any, over: dict[str, Any], axes: dict[str, np.ndarray], grid: np.ndarray,
+def _certified_free(analysis: Results, over: dict[str, Any], axes: dict[str, np.ndarray], grid: np.ndarray,
                     depth: int) -> np.ndarray:
     """The certified free volume fraction of every design (run here)."""
     from .certify import certify as _certify
@@ -359,7 +362,7 @@ def _certified_free(analysis: Any, over: dict[str, Any], axes: dict[str, np.ndar
     ]).reshape(tuple(len(v) for v in axes.values()))
 
 
-def scan(analysis: Any, parameters: dict[str, Any], over: dict[str, Any], samples: int = 100_000, eps: float = 1e-3,
+def scan(analysis: Results, parameters: dict[str, Any], over: dict[str, Any], samples: int = 100_000, eps: float = 1e-3,
          certify: bool = False, certify_depth: int = 8, scheduler: Any = None, workers: int | None = None,
          processes: bool = True, seed: int = 0, progress: Any = False) -> Scan:
     """The sampled distance to singularity of every design on a grid (see the module docs).

@@ -13,13 +13,16 @@ import keyword
 import re
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import sympy as sp
 
 from ...errors import GasingError
 from .. import escape
 from .graph import LEAVES, Graph, Monomial, Terms, horner
+
+if TYPE_CHECKING:
+    from ...singularity.results import Results
 
 __all__ = [
     "CodegenError", "Function", "Program", "plan", "schedule", "FUNCTIONS", "MAX_INLINE_DEPTH", "TIE_BREAK_TERMS",
@@ -341,7 +344,7 @@ def schedule(name: str, labels: Sequence[str], graph: Graph, outputs: Sequence[i
 # -- the plan --------------------------------------------------------------------------
 
 
-def _conditions_instead(analysis: Any, which: Sequence[str]) -> tuple[str, ...]:
+def _conditions_instead(analysis: Results, which: Sequence[str]) -> tuple[str, ...]:
     """``conditions(*q)`` (shape (K, ...)) in place of ``condition`` when a redundantly
     actuated mechanism has no single polynomial (DESIGN §7)."""
     if "condition" in which and analysis.redundancy != "none" and len(analysis.conditions) > 1:
@@ -349,7 +352,7 @@ def _conditions_instead(analysis: Any, which: Sequence[str]) -> tuple[str, ...]:
     return tuple(which)
 
 
-def _expressions(analysis: Any, name: str) -> tuple[list[Any], list[str]]:
+def _expressions(analysis: Results, name: str) -> tuple[list[Any], list[str]]:
     """The expressions of one generated function and their labels."""
     sources: dict[str, Callable[[], tuple[list[Any], list[str]]]] = {
         "condition": lambda: ([analysis.condition], ["condition"]),
@@ -382,7 +385,7 @@ def _note(factor: Any) -> str:
     return f"{expr}  ({factor.kind})" if factor.kind == "constant" else f"{expr}  ({factor.kind}: {factor.meaning})"
 
 
-def plan(analysis: Any, which: Sequence[str] = FUNCTIONS) -> Program:
+def plan(analysis: Results, which: Sequence[str] = FUNCTIONS) -> Program:
     """The code-generation plan of an analysis (see :class:`Program`).
 
     Raises

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -19,12 +19,15 @@ from .scene import (
     wrenches_dependent,
 )
 
+if TYPE_CHECKING:
+    from ...singularity.results import Results
+
 __all__ = ["draw_planar"]
 
 _LEG_COLOURS = ("tab:blue", "tab:green", "tab:purple", "tab:brown")
 
 
-def draw_planar(analysis: Any, config: Mapping[Any, float], ax: Any = None, forces: bool = True,
+def draw_planar(analysis: Results, config: Mapping[Any, float], ax: Any = None, forces: bool = True,
                 twist: bool | str | None = "auto",
                 title: str | None = None, labels: bool = True) -> Any:
     """Draw a planar mechanism (the four-bar of Figs. 1-2) at a configuration.

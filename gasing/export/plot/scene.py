@@ -10,7 +10,7 @@ wrenches along the legs are the polars of the paper's duals
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import sympy as sp
@@ -20,6 +20,9 @@ from ...mechanism.model import Prismatic, Revolute
 from ...singularity.numeric import complement_basis, relative_rank_gap
 from ...singularity.twist import embed
 from ...tolerances import ROUNDOFF, SINGULAR_TOL, TINY
+
+if TYPE_CHECKING:
+    from ...singularity.results import Results
 
 __all__ = [
     "PAPER_LABELS",
@@ -59,7 +62,7 @@ _NEGLIGIBLE = ROUNDOFF
 
 
 # -- configurations ----------------------------------------------------------------
-def config_values(analysis: Any, config: Mapping[Any, float]) -> tuple[dict[Any, float], dict[Any, float]]:
+def config_values(analysis: Results, config: Mapping[Any, float]) -> tuple[dict[Any, float], dict[Any, float]]:
     """(variables -> float, free parameters -> float) from ``{name: value}``."""
     names = {v.name: v for v in analysis.variables}
     free = {p.name: p for p in analysis.free_parameters}
@@ -90,7 +93,7 @@ def pretty(name: str) -> str:
     return name
 
 
-def config_text(analysis: Any, config: Mapping[Any, float]) -> str:
+def config_text(analysis: Results, config: Mapping[Any, float]) -> str:
     """``θ1 = 30.0°, d3 = 1.5`` for a figure title."""
     v, _ = config_values(analysis, config)
     parts = []
@@ -115,12 +118,12 @@ def _evaluate(analysis, rows, config):
 
 
 # -- points and axes ---------------------------------------------------------------
-def chain_revolutes(analysis: Any) -> list[str]:
+def chain_revolutes(analysis: Results) -> list[str]:
     """Names of the pose chain's revolutes, in chain order."""
     return [el.name or el.variable.name for el in analysis.mechanism.chain if isinstance(el, Revolute)]
 
 
-def _chain_joints(analysis: Any, kinds: tuple[type[Revolute] | type[Prismatic], ...]) -> tuple[list[str], list[Any], Any]:
+def _chain_joints(analysis: Results, kinds: tuple[type[Revolute] | type[Prismatic], ...]) -> tuple[list[str], list[Any], Any]:
     """Names and points (ring elements) of the pose chain's joints of the given kinds, each
     moved by the motions before it (Eq. 9) — a prismatic joint's point is the origin of the
     frame it slides in — and the platform motion."""
@@ -136,7 +139,7 @@ def _chain_joints(analysis: Any, kinds: tuple[type[Revolute] | type[Prismatic], 
     return names, elements, platform
 
 
-def joint_points(analysis: Any, config: Mapping[Any, float]) -> dict[str, np.ndarray]:
+def joint_points(analysis: Results, config: Mapping[Any, float]) -> dict[str, np.ndarray]:
     """World points of the mechanism's joints at a configuration.
 
     Returns ``{joint name: array(3)}`` for every revolute of the pose chain (its point,
@@ -168,13 +171,13 @@ def joint_points(analysis: Any, config: Mapping[Any, float]) -> dict[str, np.nda
     return {n: np.asarray(v, dtype=float) for n, v in zip(names, values)}
 
 
-def paper_label(analysis: Any) -> Callable[[str], str]:
+def paper_label(analysis: Results) -> Callable[[str], str]:
     """A function joint name -> the paper's letter for it (the name itself if none)."""
     names = {v: k for k, v in PAPER_LABELS.get(analysis.name, {}).items()}
     return lambda n: names.get(n, n)
 
 
-def paper_points(analysis: Any, config: Mapping[Any, float]) -> dict[str, np.ndarray]:
+def paper_points(analysis: Results, config: Mapping[Any, float]) -> dict[str, np.ndarray]:
     """The joint points of a bundled model under the paper's letters.
 
     Four-bar: A, B, C, D (Fig. 1). 5-dof manipulator: O (base of the RRPRR leg),
@@ -191,7 +194,7 @@ def paper_points(analysis: Any, config: Mapping[Any, float]) -> dict[str, np.nda
     return {label: pts[name] for label, name in labels.items()}
 
 
-def joint_axes(analysis: Any, config: Mapping[Any, float]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+def joint_axes(analysis: Results, config: Mapping[Any, float]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """``{joint name: (point, unit direction)}`` of every real joint of the pose chain.
 
     The direction is the screw's ω for a revolute and its v for a prismatic joint
@@ -210,12 +213,12 @@ def joint_axes(analysis: Any, config: Mapping[Any, float]) -> dict[str, tuple[np
     return out
 
 
-def driven_joints(analysis: Any) -> set[str]:
+def driven_joints(analysis: Results) -> set[str]:
     """Names of the driven (active) joints of every leg."""
     return {n for leg in analysis.derivation.legs for i, n in enumerate(leg.names) if leg.roles[i] == "active"}
 
 
-def leg_chains(analysis: Any, points: dict[str, Any]) -> dict[str, list[str]]:
+def leg_chains(analysis: Results, points: dict[str, Any]) -> dict[str, list[str]]:
     """Joint-point polylines of each leg, base to platform: {leg: [joint names]}."""
     mech = analysis.mechanism
     out = {mech.chain_leg: [n for n in chain_revolutes(analysis) if n in points]}
@@ -225,7 +228,7 @@ def leg_chains(analysis: Any, points: dict[str, Any]) -> dict[str, list[str]]:
 
 
 # -- wrenches ----------------------------------------------------------------------
-def polar_wrenches(analysis: Any, config: Mapping[Any, float],
+def polar_wrenches(analysis: Results, config: Mapping[Any, float],
                    roles: Sequence[str] = ("dummy",)) -> dict[str, dict[str, np.ndarray]]:
     """The wrenches ``(f; m_O)`` that are the polars of the paper's duals, at a configuration.
 
@@ -247,7 +250,7 @@ def polar_wrenches(analysis: Any, config: Mapping[Any, float],
     return out
 
 
-def leg_wrenches(analysis: Any, config: Mapping[Any, float],
+def leg_wrenches(analysis: Results, config: Mapping[Any, float],
                  roles: Sequence[str] = ("active", "passive")) -> dict[str, np.ndarray]:
     """Wrenches each leg transmits, computed numerically (SVD) from the joint screws.
 

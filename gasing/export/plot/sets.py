@@ -5,7 +5,7 @@ constraint-singular points of Eq. 22)."""
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -14,6 +14,9 @@ from ...singularity.numeric import relative_rank_gap
 from ...tolerances import DRAWN_SAME, SAME_ROOT, SINGULAR_TOL, TINY
 from . import primitives as draw
 from .scene import pretty
+
+if TYPE_CHECKING:
+    from ...singularity.results import Results
 
 __all__ = ["closure_configurations", "plot_singular_set"]
 
@@ -34,7 +37,7 @@ def _bisect(g, a, b, fa):
     return 0.5 * (a + b)
 
 
-def _split_fixed(analysis: Any, fixed: dict[str, float] | None) -> tuple[dict[str, float], dict[str, float]]:
+def _split_fixed(analysis: Results, fixed: dict[str, float] | None) -> tuple[dict[str, float], dict[str, float]]:
     """``(free parameters, the rest)`` of the values in ``fixed``, as floats."""
     free = {p.name for p in analysis.free_parameters}
     fixed = dict(fixed or {})
@@ -56,7 +59,7 @@ def _sign_change_roots(g: Callable[[np.ndarray], np.ndarray], lo: float, hi: flo
     return roots
 
 
-def closure_configurations(analysis: Any, free: str, fixed: dict[str, float], n: int = 1441) -> list[dict[str, float]]:
+def closure_configurations(analysis: Results, free: str, fixed: dict[str, float], n: int = 1441) -> list[dict[str, float]]:
     """Configurations on the loop closure with every variable but ``free`` fixed.
 
     The closure (``lambdify("closure")``, one equation) is sampled along ``free`` —
@@ -156,7 +159,7 @@ def _common_zeros(f, X, Y, args_of, tol=SAME_ROOT):
     return np.array(found).reshape(-1, 2)
 
 
-def plot_singular_set(analysis: Any, x: str | None = None, y: str | None = None, fixed: dict[str, float] | None = None,
+def plot_singular_set(analysis: Results, x: str | None = None, y: str | None = None, fixed: dict[str, float] | None = None,
                       ax: Any = None, xlim: tuple[float, float] | None = None, ylim: tuple[float, float] | None = None,
                       n: int = 361, constraint: bool = True, closure: bool = True,
                       points: Sequence[dict[str, float]] = (), legend: bool = True) -> Any:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -22,12 +22,15 @@ from .scene import (
     polar_wrenches,
 )
 
+if TYPE_CHECKING:
+    from ...singularity.results import Results
+
 __all__ = ["draw_spatial"]
 
 #: The twist axis meets a leg's line when their distance is below this fraction of the scene.
 
 
-def draw_spatial(analysis: Any, config: Mapping[Any, float], ax: Any = None, twist: bool | str | None = "auto",
+def draw_spatial(analysis: Results, config: Mapping[Any, float], ax: Any = None, twist: bool | str | None = "auto",
                  axes: bool = True,
                  extend_legs: bool = False, title: str | None = None, labels: bool = True) -> Any:
     """Draw a spatial mechanism (the 5-dof manipulator of Figs. 3-4) at a configuration.
