@@ -249,6 +249,28 @@ def test_constant_angle_is_exact():
         assert sp.expand(verify.literal_condition(an, pt, "cofactor") - s * r) == 0
 
 
+def test_a_turned_base_changes_no_numeric_answer():
+    # turning the whole base by a constant angle moves nothing relative to the linkage: the
+    # assembly modes, the verdicts, the wrench-rank gap and the singular configurations are
+    # the four-bar's (these numeric paths used to fail on the ring's constant generators)
+    an = gasing.analyze(rotated_four_bar(sp.Rational(3, 5)), numeric=True)
+    ref = gasing.analyze(models.four_bar(), numeric=True)
+    for theta1 in (0.5, -1.2, 1.0):  # (at 2.0 the four-bar does not assemble)
+        modes, ref_modes = an.assemble({"theta1": theta1}), ref.assemble({"theta1": theta1})
+        assert len(modes) == len(ref_modes) == 2
+        for m, r in zip(sorted(modes, key=lambda c: c["theta2"]), sorted(ref_modes, key=lambda c: c["theta2"])):
+            assert np.isclose(m["theta2"], r["theta2"])
+            e, f = an.evaluate(m), ref.evaluate(r)
+            assert e["singular"] == f["singular"] and np.isclose(e["normalized"], f["normalized"])
+            assert an.is_singular(m) == ref.is_singular(r)
+            assert set(an.screws_at(m)) == set(ref.screws_at(r))
+    roots, ref_roots = an.solve("theta1"), ref.solve("theta1")
+    assert len(roots) == len(ref_roots) >= 2
+    for c, r in zip(roots, ref_roots):
+        assert np.isclose(c["theta1"], r["theta1"]) and np.isclose(c["theta2"], r["theta2"])
+        assert an.is_singular(c)
+
+
 def test_constant_angle_in_a_spec_file():
     text = """
 name = "turned_slider"

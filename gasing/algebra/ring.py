@@ -444,6 +444,25 @@ class TrigRing:
         owners += [("radical", k) for k in self.radicals] + [("constant", a) for a in self.constants for _ in "cs"]
         return dict(enumerate(owners))
 
+    def float_values(self, values: Mapping[sp.Symbol, Any]) -> dict[int, Any]:
+        """Generator index -> float (or numpy array) value, from values of the ring's symbols:
+        an angle gives its cos and sin, a length or parameter itself, √k and a constant angle's
+        cos and sin are known. Generators whose symbol has no value are left out."""
+        out: dict[int, Any] = {}
+        for i, (kind, owner) in self.generator_kinds().items():
+            if i in out:
+                continue
+            if kind == "radical":
+                out[i] = math.sqrt(owner)
+            elif kind == "constant":
+                out[i], out[i + 1] = math.cos(float(owner)), math.sin(float(owner))
+            elif owner in values:
+                if kind == "angle":
+                    out[i], out[i + 1] = np.cos(values[owner]), np.sin(values[owner])
+                else:
+                    out[i] = values[owner]
+        return out
+
     def _name_generators(self) -> None:
         """The generators by role: ``cos``/``sin`` of each angle, ``gen`` of each length and
         parameter, ``radical`` of each √k, ``constant_cos``/``constant_sin`` of each constant

@@ -8,7 +8,6 @@ the lengths, the parameters, the radicals).
 from __future__ import annotations
 
 import contextlib
-import math
 from collections.abc import Callable, Hashable, Iterator, Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
@@ -38,20 +37,11 @@ class Evaluator:
     def generator_values(self, config: Mapping) -> list[Any]:
         """Float values of every generator, from ``{symbol: value}`` (angles in radians)."""
         ring = self.ring
-        vals = []
-        for th in ring.angles:
-            v = _lookup(config, th)
-            vals += [np.cos(v), np.sin(v)]
-        for v in ring.lengths:
-            vals.append(np.asarray(_lookup(config, v), dtype=float))
+        given: dict[Any, Any] = {v: np.asarray(_lookup(config, v), dtype=float) for v in ring.angles + ring.lengths}
         for p in ring.parameters:
-            if p in config or p.name in config:
-                vals.append(np.asarray(_lookup(config, p), dtype=float))
-            else:
-                vals.append(float(self.parameters[p]))
-        for k in ring.radicals:
-            vals.append(math.sqrt(k))
-        return vals
+            given[p] = np.asarray(_lookup(config, p), dtype=float) if p in config or p.name in config else float(self.parameters[p])
+        values = ring.float_values(given)
+        return [values[i] for i in range(ring.ngens)]
 
     def function(self, key: Hashable, elements: Any) -> Callable[..., Any]:
         """A numpy function of the generator values returning the elements (any nesting of lists)."""

@@ -284,21 +284,10 @@ def generator_index(ring: TrigRing, var: sp.Symbol) -> list[int]:
 
 def generator_values(ring: TrigRing, parameters: Mapping[sp.Symbol, sp.Expr],
                      fixed: Mapping[sp.Symbol, float]) -> dict[int, float]:
-    """Generator index -> float for the fixed variables, parameters and radicals."""
-    out = {}
-    for i, (kind, sym) in generator_kinds(ring).items():
-        if kind == "radical":
-            out[i] = float(np.sqrt(sym))
-        elif kind == "param":
-            out[i] = float(fixed.get(sym, parameters[sym]))
-        elif sym in fixed:
-            v = float(fixed[sym])
-            pair = generator_index(ring, sym)
-            if kind == "angle":
-                out[pair[0]], out[pair[1]] = np.cos(v), np.sin(v)
-            else:
-                out[i] = v
-    return out
+    """Generator index -> float for the fixed variables, parameters, radicals and constant angles."""
+    values = {p: float(fixed.get(p, parameters[p])) for p in ring.parameters}
+    values.update({v: float(x) for v, x in fixed.items() if v not in values})
+    return {i: float(x) for i, x in ring.float_values(values).items()}
 
 
 def real_poly_roots(poly: sp.Poly) -> list[float]:
