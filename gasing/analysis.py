@@ -203,9 +203,10 @@ class Analysis:
         raises :class:`~gasing.errors.NotSingularError` at a regular configuration."""
         return self.diagnosis.uncontrollable_twist(config, tol)
 
-    def screws_at(self, config: Mapping) -> dict[str, dict[str, np.ndarray]]:
-        """Numeric joint screws of every leg at a configuration: ``{leg: {joint: 6-vector}}``."""
-        return self.diagnosis.screws_at(config)
+    def screws_at(self, config: Mapping, closures: bool = True) -> dict[str, dict[str, np.ndarray]]:
+        """Numeric joint screws of every leg, ``{leg: {joint: 6-vector}}``, on the loop closures
+        (``closures=False``: at any joint values, each leg an open chain)."""
+        return self.diagnosis.screws_at(config, closures)
 
     # -- where (Solver) ----------------------------------------------------------------
     def assemble(self, fixed: Mapping) -> list[dict[str, float]]:

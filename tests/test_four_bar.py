@@ -7,6 +7,7 @@ import sympy as sp
 
 import gasing
 from gasing import paper
+from gasing.errors import ConfigurationError
 from gasing.singularity import verify
 
 th1, th2 = gasing.symbol("theta1"), gasing.symbol("theta2")
@@ -203,3 +204,15 @@ def test_assemble_gives_both_modes_on_the_closure(four_bar_numeric):
 def test_evaluate_flags_a_leg_singularity_without_raising(rrprr_numeric):
     ev = rrprr_numeric.evaluate(dict(theta1=0.3, theta2=0.2, d3=0.0, theta4=0.1, theta5=0.2))
     assert ev["singular"] and ev["leg_singular"] == [("1", ["1S2", "1S4"])]
+    # is_singular follows the same rule (it used to look at the rank gap only)
+    assert rrprr_numeric.is_singular(dict(theta1=0.3, theta2=0.2, d3=0.0, theta4=0.1, theta5=0.2))
+
+
+def test_every_configuration_question_checks_the_loop_closures(four_bar_numeric):
+    # θ1 = 0.5, θ2 = 0.1 is not an assembly of the four-bar: every question refuses it
+    off = {"theta1": 0.5, "theta2": 0.1}
+    an = four_bar_numeric
+    for ask in (an.evaluate, an.is_singular, an.screws_at, an.uncontrollable_twist,
+                lambda c: an.joint_rates(c, [0, 0, 1, 0, 0, 0])):
+        with pytest.raises(ConfigurationError, match="violates the closure"):
+            ask(off)

@@ -103,7 +103,7 @@ def test_five_dof_points_follow_design(five_dof):
 def test_joint_points_lie_on_their_screw_axes(four_bar, five_dof):
     """Each revolute's point p satisfies v_O = p × ω of its screw from screws_at."""
     for an, cfg in (
-        (four_bar, {"theta1": 0.7, "theta2": -1.1}),
+        (four_bar, four_bar.assemble({"theta1": 0.7})[0]),  # on the loop closure (screws_at checks it)
         (five_dof, dict(theta1=0.3, theta2=-0.8, d3=1.2, theta4=0.5, theta5=-0.4)),
     ):
         pts = plot.joint_points(an, cfg)
@@ -133,7 +133,8 @@ def test_joint_axes_are_the_chain_screws(five_dof):
 
 # -- wrenches and lines -----------------------------------------------------------------
 def test_constraint_forces_run_along_the_four_bar_legs(four_bar):
-    cfg = {"theta1": 1.0, "theta2": -0.84}
+    # the assembly mode near θ2 = -0.84, on the loop closure (screws_at checks it)
+    cfg = min(four_bar.assemble({"theta1": 1.0}), key=lambda c: abs(c["theta2"] + 0.84))
     p = plot.paper_points(four_bar, cfg)
     w = plot.leg_wrenches(four_bar, cfg)
     assert [len(w["1"]), len(w["2"])] == [1, 1]

@@ -143,9 +143,12 @@ class Diagnosis:
         }
 
     def is_singular(self, config: object, tol: float = SINGULAR_TOL) -> bool:
-        """Whether the relative smallest singular value of the legs' dual spaces is at most ``tol``."""
+        """Whether the mechanism is singular at a configuration: the relative smallest singular
+        value of the legs' dual spaces is at most ``tol``, or a leg is itself singular there —
+        the rule of ``evaluate()["singular"]`` (at the default ``tol``) and of ``gasing check``."""
         tol = values.tolerance(tol)
-        return self.evaluate(config)["normalized"] <= tol
+        state = self.evaluate(config)
+        return state["normalized"] <= tol or bool(state["leg_singular"])
 
     def uncontrollable_twist(self, config: object, tol: float = SINGULAR_TOL) -> Twist:
         """The twist that runs away at a singular configuration (see :func:`~.twist.twist_at`)."""
@@ -154,11 +157,17 @@ class Diagnosis:
         with floating_point(f"configuration {self.text(cfg)}"):
             return twist_at(self.derivation, screws, self.text(cfg), tol=tol)
 
-    def screws_at(self, config: object) -> dict[str, dict[str, np.ndarray]]:
-        """Numeric joint screws of every leg: ``{leg: {joint: 6-vector}}``."""
-        cfg = self.configuration(config)
-        with floating_point(f"configuration {self.text(cfg)}"):
-            screws = self.evaluator.screws(cfg)
+    def screws_at(self, config: object, closures: bool = True) -> dict[str, dict[str, np.ndarray]]:
+        """Numeric joint screws of every leg: ``{leg: {joint: 6-vector}}``, at a configuration
+        on the loop closures (else :class:`~gasing.errors.ConfigurationError`); with
+        ``closures=False`` at any joint values, each leg an open chain (figures of a whole
+        grid of configurations use this)."""
+        if closures:
+            _, screws = self.leg_screws(config)
+        else:
+            cfg = self.configuration(config)
+            with floating_point(f"configuration {self.text(cfg)}"):
+                screws = self.evaluator.screws(cfg)
         n = self.derivation.dimension
         return {leg.name: {j: embed(row, n) for j, row in zip(leg.names, s)} for leg, s in zip(self.derivation.legs, screws)}
 

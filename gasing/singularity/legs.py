@@ -172,12 +172,11 @@ class Legs:
         is raised.
         """
         diagnosis = self.diagnosis
-        cfg = diagnosis.configuration(config)
+        cfg, screws = diagnosis.leg_screws(config)  # on the loop closures, or a ConfigurationError
         t = platform_twist(twist, self.derivation.dimension)
         text = diagnosis.text(cfg)
         out = {}
         with floating_point(f"configuration {text}"):
-            screws = diagnosis.evaluator.screws(cfg)
             check_legs(self.derivation, screws, text)
             for system, s in zip(self.derivation.legs, screws):
                 if relative_rank_gap(s) > SINGULAR_TOL:

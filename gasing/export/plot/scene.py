@@ -204,7 +204,7 @@ def joint_axes(analysis: Results, config: Mapping[Any, float]) -> dict[str, tupl
     mech = analysis.mechanism
     names, elements, _ = _chain_joints(analysis, (Revolute, Prismatic))
     points = _evaluate(analysis, elements, config)
-    screws = analysis.screws_at(config)[mech.chain_leg]
+    screws = analysis.screws_at(config, closures=False)[mech.chain_leg]
     out = {}
     for n, p in zip(names, points):
         s = np.asarray(screws[n], dtype=float)
@@ -265,7 +265,7 @@ def leg_wrenches(analysis: Results, config: Mapping[Any, float],
     Returns ``{leg name: array (k, 6)}`` (k may be 0).
     """
     d = analysis.derivation
-    screws = analysis.screws_at(config)
+    screws = analysis.screws_at(config, closures=False)
     n = analysis.dimension
     out = {}
     for leg in d.legs:

@@ -252,7 +252,7 @@ def _fixed_vars(args, names, x, y):
 
 def _leg_degenerate(analysis, config):
     """Whether some leg's own (non-dummy) joint screws are dependent: a leg singularity."""
-    screws = analysis.screws_at(config)
+    screws = analysis.screws_at(config, closures=False)
     for leg in analysis.derivation.legs:
         rows = np.array([screws[leg.name][leg.names[i]] for i in leg.indices("active", "passive")])
         rows = rows[:, [2, 3, 4]] if analysis.dimension == 3 else rows
