@@ -31,9 +31,13 @@ from .algebra.ring import Poly
 from .export.display import analysis_html, drawing_png
 from .export.latex import analysis_latex
 from .mechanism.model import Mechanism
+from .regions import DEFAULT_DEPTH, SCAN_EPS, SCAN_SAMPLES
 from .regions import certify as regions_certify
 from .regions import path as regions_path
 from .regions import scan as regions_scan
+from .regions.path import PathCheck
+from .regions.report import Certification
+from .regions.scan import Scan
 from .singularity.conditions import Conditions
 from .singularity.derive import Derivation, derive
 from .singularity.diagnosis import Diagnosis
@@ -41,7 +45,8 @@ from .singularity.factors import Factor
 from .singularity.legs import Legs
 from .singularity.numeric import Evaluator
 from .singularity.solve import Roots, Solver
-from .singularity.twist import SINGULAR_TOL, Twist
+from .singularity.twist import Twist
+from .tolerances import SINGULAR_TOL
 
 __all__ = ["analyze", "Analysis"]
 
@@ -97,6 +102,8 @@ class Analysis:
     def conditions(self) -> list[sp.Expr]:
         """The polynomials vanishing together exactly at the singularities: ``[condition]``, or the
         maximal minors of the legs' stacked wrenches (:attr:`redundancy` ``"actuation"``, DESIGN §7)."""
+        # [self.condition], not the report's copy: what prints the analysis reads this, and a
+        # condition set on the analysis (a cached property) must be what it prints
         return [self.condition] if self.condition_element is not None else self.report.conditions
 
     @functools.cached_property
@@ -172,7 +179,7 @@ class Analysis:
         return analysis_latex(self)
 
     def _repr_latex_(self) -> str:
-        return "$" + sp.latex(sp.Eq(self.condition, 0)) + "$"
+        return self.report._repr_latex_()
 
     def _repr_html_(self) -> str:
         return analysis_html(self)
@@ -195,7 +202,7 @@ class Analysis:
 
     def is_singular(self, config: Mapping, tol: float = SINGULAR_TOL) -> bool:
         """Whether a configuration is singular (numeric rank of the legs' dual spaces);
-        ``tol`` is the relative singular-value tolerance, in (0, 1)."""
+        ``tol`` is the relative singular-value tolerance, in [1e-14, 1)."""
         return self.diagnosis.is_singular(config, tol)
 
     def uncontrollable_twist(self, config: Mapping, tol: float = SINGULAR_TOL) -> Twist:
@@ -249,19 +256,19 @@ class Analysis:
         return self.legs.joint_rates(config, twist)
 
     # -- regional answers (gasing.regions) ---------------------------------------------
-    def certify(self, box: Mapping, depth: int = 12, kinds: Iterable[str] = ("essential",),
-                limits: Mapping | None = None, **options: Any) -> Any:
+    def certify(self, box: Mapping, depth: int = DEFAULT_DEPTH, kinds: Iterable[str] = ("essential",),
+                limits: Mapping | None = None, **options: Any) -> Certification:
         """Certified singularity-free, singular and undecided sub-boxes of a box
         (see :func:`gasing.regions.certify.certify`)."""
         return regions_certify.certify(self, box, depth=depth, kinds=kinds, limits=limits, **options)
 
-    def check_path(self, waypoints: Any, **options: Any) -> Any:
+    def check_path(self, waypoints: Any, **options: Any) -> PathCheck:
         """Every crossing and touch of the singularity along a path, rigorously
         (see :func:`gasing.regions.path.check_path`)."""
         return regions_path.check_path(self, waypoints, **options)
 
-    def scan(self, parameters: Any, over: Any, samples: int = 100_000, eps: float = 1e-3, certify: bool = False,
-             scheduler: Any = None, **options: Any) -> Any:
+    def scan(self, parameters: dict[str, Any], over: dict[str, Any], samples: int = SCAN_SAMPLES, eps: float = SCAN_EPS,
+             certify: bool = False, scheduler: Any = None, **options: Any) -> Scan:
         """The sampled distance to singularity of every design on a parameter grid
         (see :func:`gasing.regions.scan.scan`)."""
         return regions_scan.scan(self, parameters, over, samples=samples, eps=eps, certify=certify, scheduler=scheduler,

@@ -89,8 +89,9 @@ COMMON_ROOT_RESIDUAL = 1e-6
 #: value there is below this relative to the largest coefficient.
 ROOT_AT_PI = 1e-9
 
-#: Newton's iteration in ``solve()`` stops when every residual is below this (absolute:
-#: the equations are normalised determinants of unit-scale screws).
+#: The damped Newton iteration of ``assemble()`` (several loop closures) stops when every
+#: residual is below this; each closure is divided by the size of its coefficients first, so
+#: the residuals are relative and the same in any unit of length.
 NEWTON_CONVERGED = 1e-13
 #: Newton's step is damped to length 1; this floor keeps the damping factor finite.
 NEWTON_STEP_FLOOR = 1e-12

@@ -84,3 +84,17 @@ def test_constraint_wrenches_are_forces_through_the_spheres_parallel_to_the_R_ax
         for name, s in screws.items():
             if "Sd" not in name:
                 assert abs(s[:3] @ w[3:] + s[3:] @ w[:3]) < 1e-9 * np.linalg.norm(w)
+
+
+@pytest.mark.slow
+def test_assembly_is_the_same_in_millimetres():
+    # the 3-RPS scaled by 1000 (mm instead of m) is the same mechanism: the same assembly
+    # modes in the angles (Newton's thresholds are relative to each closure's size)
+    unit = gasing.analyze(gasing.models.three_rps(), numeric=True)
+    mm_mech = gasing.models.three_rps().with_parameters(r_b=2000, r_p=1000)
+    mm = gasing.analyze(mm_mech, numeric=True)
+    modes = unit.assemble({"theta1": -0.5, "d1": 2.0, "phi3": 0.1})
+    mm_modes = mm.assemble({"theta1": -0.5, "d1": 2000.0, "phi3": 0.1})
+    assert modes and len(mm_modes) == len(modes)
+    for a, b in zip(modes, mm_modes):
+        assert np.isclose(a["phi1"], b["phi1"], atol=1e-9) and np.isclose(a["phi2"], b["phi2"], atol=1e-9)

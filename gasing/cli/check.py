@@ -24,9 +24,9 @@ if TYPE_CHECKING:
 __all__ = ["DEFAULT_TOL", "tolerance", "add_parsers", "check_configuration", "Verdict", "configuration", "verdict_at",
            "verdict_text", "verdict_json", "twist_json"]
 
-#: Default of ``check --tol``: gasing.singularity.twist.SINGULAR_TOL (a test checks they agree;
-#: written here so that building the parser imports no numpy).
-DEFAULT_TOL = SINGULAR_TOL  # the library's: a verdict means the same from Python and the shell
+#: Default of ``check --tol``: the library's :data:`gasing.tolerances.SINGULAR_TOL`, so that a
+#: verdict means the same from Python and from the shell (gasing.tolerances imports no numpy).
+DEFAULT_TOL = SINGULAR_TOL
 
 
 def tolerance(text: str) -> float:

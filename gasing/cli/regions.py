@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
 from ..errors import GasingError
+from ..regions import DEFAULT_DEPTH, SCAN_EPS
 from ..text import shorten
 from . import common
 
@@ -65,7 +66,7 @@ def _add_certify(sub: common.Subcommands) -> None:
     c.add_argument("target", metavar="TARGET", help="bundled mechanism name or spec file (.toml)")
     c.add_argument("--box", nargs="+", action="extend", required=True, metavar="NAME=LO:HI", type=range_type(2),
                    help="range of every configuration variable (a design parameter may be given a range too)")
-    c.add_argument("--depth", type=int, default=12, help="bisections along any branch (default 12)")
+    c.add_argument("--depth", type=int, default=DEFAULT_DEPTH, help=f"bisections along any branch (default {DEFAULT_DEPTH})")
     c.add_argument("--kinds", nargs="+", default=["essential"], choices=["essential", "leg", "constraint"],
                    help="kinds of singularity to certify against (default: essential)")
     c.add_argument("--param", action="append", default=[], metavar="NAME=VALUE", type=common.parameter,
@@ -101,7 +102,7 @@ def _add_scan(sub: common.Subcommands) -> None:
     s.add_argument("--box", nargs="+", action="extend", required=True, metavar="NAME=LO:HI", type=range_type(2),
                    help="range of every configuration variable")
     s.add_argument("--samples", type=positive, default=100_000, help="configurations per design (default 100000)")
-    s.add_argument("--eps", type=threshold, default=1e-3, help="relative-condition threshold (default 1e-3)")
+    s.add_argument("--eps", type=threshold, default=SCAN_EPS, help=f"relative-condition threshold (default {SCAN_EPS:g})")
     s.add_argument("--seed", type=seed, default=0, help="seed of the samples (default 0)")
     where = s.add_mutually_exclusive_group()
     where.add_argument("--scheduler", metavar="ADDRESS", help="an existing dask scheduler (tcp://host:port)")

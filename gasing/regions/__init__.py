@@ -20,9 +20,17 @@ from importlib import import_module
 from typing import Any
 
 __all__ = [
+    "DEFAULT_DEPTH", "SCAN_SAMPLES", "SCAN_EPS",
     "check_path", "Certification", "PathCheck", "Crossing", "Scan",
     "Polynomial", "RegionError", "sample_configurations",
 ]
+
+#: The defaults the library, the façade and the command line share (one home for each):
+#: bisections along any branch of a certification; configurations sampled per design and the
+#: relative-condition threshold ρ = |F| / Σ|terms| of a scan.
+DEFAULT_DEPTH = 12
+SCAN_SAMPLES = 100_000
+SCAN_EPS = 1e-3
 
 #: Public name -> the module that defines it.
 _LAZY = {

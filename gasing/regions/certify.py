@@ -31,6 +31,7 @@ import numpy as np
 
 from ..errors import GasingError
 from ..tolerances import ON_CLOSURE, PROJECTED, ROUNDOFF, SINGULAR_TOL, TINY
+from . import DEFAULT_DEPTH
 from .boxes import resolve, targets
 from .report import Certification
 
@@ -39,7 +40,6 @@ if TYPE_CHECKING:
 
 __all__ = ["certify", "SINGULAR_TOL"]
 
-DEFAULT_DEPTH = 12
 
 
 def _excluded(poly, lo, hi):

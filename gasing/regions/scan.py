@@ -37,6 +37,7 @@ from typing import IO, TYPE_CHECKING, Any
 
 import numpy as np
 
+from . import SCAN_EPS, SCAN_SAMPLES
 from .boxes import conditions, resolve
 from .intervals import Polynomial, RegionError
 
@@ -362,7 +363,7 @@ def _certified_free(analysis: Results, over: dict[str, Any], axes: dict[str, np.
     ]).reshape(tuple(len(v) for v in axes.values()))
 
 
-def scan(analysis: Results, parameters: dict[str, Any], over: dict[str, Any], samples: int = 100_000, eps: float = 1e-3,
+def scan(analysis: Results, parameters: dict[str, Any], over: dict[str, Any], samples: int = SCAN_SAMPLES, eps: float = SCAN_EPS,
          certify: bool = False, certify_depth: int = 8, scheduler: Any = None, workers: int | None = None,
          processes: bool = True, seed: int = 0, progress: Any = False) -> Scan:
     """The sampled distance to singularity of every design on a grid (see the module docs).

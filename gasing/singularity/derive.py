@@ -32,6 +32,7 @@ import random
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
+import numpy as np
 import sympy as sp
 
 from .. import tolerances
@@ -109,8 +110,15 @@ def _rng() -> random.Random:
 
 
 def _gap(rows: list[list[float]]) -> float:
-    """Relative smallest singular value of a float matrix (1 for no rows: nothing depends)."""
-    return relative_rank_gap(rows) if rows else 1.0
+    """Relative smallest singular value of a float matrix (1 for no rows: nothing depends),
+    each column scaled to unit size first: a change of units, which keeps the rank, so that
+    moments in millimetres weigh no more than directions (a 3-RPS of radius 1000 completes its
+    legs with dummies as the one of radius 1 does)."""
+    if not rows:
+        return 1.0
+    m = np.asarray(rows, dtype=float)
+    size = np.abs(m).max(axis=0)
+    return relative_rank_gap(m / np.where(size > 0, size, 1.0))
 
 
 def _collect_radicals(mechanism: Mechanism, values: Mapping[sp.Symbol, sp.Expr]) -> tuple[int, ...]:

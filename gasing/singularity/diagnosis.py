@@ -18,10 +18,11 @@ import sympy as sp
 from .. import tolerances, values
 from ..errors import ArgumentTypeError, ConfigurationError, UnknownNameError
 from ..text import describe, shorten
+from ..tolerances import SINGULAR_TOL
 from .conditions import Conditions
 from .derive import Derivation
 from .numeric import Evaluator, floating_point, relative_rank_gap
-from .twist import SINGULAR_TOL, Twist, constraint_gap, embed, leg_singularities, twist_at, wrench_matrix
+from .twist import Twist, constraint_gap, embed, leg_singularities, twist_at, wrench_matrix
 
 __all__ = ["Diagnosis"]
 

@@ -24,8 +24,9 @@ from .. import tolerances, values
 from ..algebra import exterior
 from ..errors import ArgumentTypeError, ConfigurationError, DummyInSpanError, UnknownNameError
 from ..text import describe, shorten
+from ..tolerances import SINGULAR_TOL
 from .numeric import floating_point, relative_rank_gap
-from .twist import SINGULAR_TOL, Twist, check_legs
+from .twist import Twist, check_legs
 
 if TYPE_CHECKING:
     from ..mechanism.model import Leg

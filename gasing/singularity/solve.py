@@ -19,7 +19,7 @@ import sympy as sp
 
 from .. import tolerances, values
 from ..algebra.ring import Poly, TrigRing
-from ..errors import ArgumentTypeError, ConfigurationError, DegenerateLegError
+from ..errors import ArgumentTypeError, ConfigurationError
 from ..text import describe
 from .conditions import Conditions
 from .derive import Derivation
@@ -36,7 +36,7 @@ SAME_ROOT = tolerances.SAME_ROOT
 
 
 class Roots(list):
-    """The singular configurations :func:`solve` found (a list, as before), with what it
+    """The singular configurations :meth:`Solver.solve` found (a list, as before), with what it
     dropped beside them.
 
     Attributes
@@ -44,8 +44,8 @@ class Roots(list):
     candidates : list of dict
         Every real root of the closed form (with the closures) before the rank check.
     rejected : list of (dict, str)
-        The candidates that were dropped, each with the reason: the rank test's gap, a leg
-        singular there, or a configuration off the closures.
+        The candidates that were dropped, each with the reason: the rank test's gap above
+        :data:`~gasing.tolerances.ACCEPT_GAP`, or a configuration off the closures.
     """
 
     def __init__(self, accepted: Iterable[dict] = (), candidates: Iterable[dict] = (), rejected: Iterable[tuple[dict, str]] = ()):
@@ -123,7 +123,8 @@ class Solver:
         return self._checked(candidates, target)
 
     def _checked(self, candidates: list[dict[str, float]], target: sp.Symbol) -> Roots:
-        """The candidates that pass the rank test, sorted and de-duplicated, as :class:`Roots`."""
+        """The candidates that pass the rank test, sorted and de-duplicated, as :class:`Roots`
+    (a candidate off the closures is rejected with the ``ConfigurationError``'s message)."""
         angles = {v.name for v, kind in self.kinds.items() if kind == "angle"}
         wrapped, out, rejected = [], [], []
         for cfg in candidates:
@@ -131,7 +132,7 @@ class Solver:
             wrapped.append(cfg)
             try:
                 ev = self.diagnosis.evaluate(cfg)
-            except (DegenerateLegError, ConfigurationError) as err:
+            except ConfigurationError as err:
                 rejected.append((cfg, f"{type(err).__name__}: {err}"))
                 continue
             if ev["normalized"] <= ACCEPT_GAP:
@@ -246,9 +247,15 @@ Vector = Callable[[np.ndarray], np.ndarray]
 
 def closure_functions(closures: Iterable[tuple[str, sp.Expr]], parameters: Mapping[sp.Symbol, sp.Expr],
                       fixed: Mapping[sp.Symbol, float], free: list[sp.Symbol]) -> tuple[Vector, Vector]:
-    """The closures' residual and Jacobian in the free variables, numpy functions of a vector."""
+    """The closures' residual and Jacobian in the free variables, numpy functions of a vector;
+    each closure divided by the size of its coefficients (as ``check_closure`` measures it),
+    so that Newton's absolute thresholds mean the same in metres and in millimetres."""
     subs = {**fixed, **{p: v for p, v in parameters.items() if p not in fixed}}
-    exprs = [e.subs(subs) for _, e in closures]
+    exprs = []
+    for _, e in closures:
+        e = sp.expand(e.subs(subs))
+        size = sum(abs(float(c)) for c in e.as_coefficients_dict().values())
+        exprs.append(e / max(1.0, size))
     f = sp.lambdify(free, exprs, "numpy")
     J = sp.lambdify(free, [[sp.diff(e, v) for v in free] for e in exprs], "numpy")
     return (lambda x: np.array(f(*x), dtype=float)), (lambda x: np.array(J(*x), dtype=float))

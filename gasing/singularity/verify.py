@@ -9,8 +9,8 @@ Eqs. 12-15), and with coordinate cofactors — so that tests can prove
 
 exactly at rational points on the unit circle (DESIGN §3). σ_j is the Jacobi sign
 (:func:`~gasing.singularity.legs.jacobi_sign`), det(S^j) the leg's screw determinant
-(dummies included: the *spurious*, dummy-dependent factor) and g_j the factor split off
-a single dual (:mod:`gasing.singularity.derive`).
+(dummies included: the *spurious*, dummy-dependent factor) and g_j the content split off
+leg j's blade of non-freedom (:mod:`gasing.singularity.blades`).
 """
 
 from __future__ import annotations
