@@ -179,21 +179,14 @@ def three_rps() -> Mechanism:
     )
 
 
-#: The catalogue: spec files shipped in ``gasing/specs`` (each names its literature
-#: reference in its description and gives its geometry in comments), by file name —
-#: the order ``gasing list`` shows them in (:mod:`gasing.listing`).
-CATALOGUE = (
-    "agile_eye",
-    "general_gough_stewart",
-    "octahedral_gough_stewart",
-    "planar_3rpr",
-    "planar_3rrr",
-    "planar_4rrr",
-    "planar_five_bar",
-    "schoenflies_rrrp_3ups",
-    "three_prs",
-    "tsai_3upu",
-)
+#: The catalogue: every spec file shipped in ``gasing/specs`` (each names its literature
+#: reference in its description and gives its geometry in comments), by file name, sorted —
+#: the order ``gasing list`` shows them in (:mod:`gasing.listing`). A new spec file there is
+#: a new bundled mechanism; nothing else to register.
+CATALOGUE: tuple[str, ...] = tuple(sorted(
+    entry.name[: -len(".toml")] for entry in resources.files(__package__).joinpath("specs").iterdir()
+    if entry.name.endswith(".toml")
+))
 
 
 def spec_path(name: str) -> Traversable:
