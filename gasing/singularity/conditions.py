@@ -14,7 +14,7 @@ from typing import Any
 
 import sympy as sp
 
-from ..algebra.ring import Poly
+from ..algebra.ring import Poly, TrigRing
 from ..errors import ConfigurationError, NoSingleConditionError
 from ..text import html_table, shorten
 from .derive import Derivation
@@ -33,7 +33,7 @@ WHICH = ("condition", "conditions", "reduced", "constraint", "closure")
 IDEAL_TEST_TERMS = 60
 
 
-def no_common_zero(ring: Any, elements: list[Poly]) -> bool:
+def no_common_zero(ring: TrigRing, elements: list[Poly]) -> bool:
     """True when the polynomials provably have no common zero, real or complex: their ideal
     together with the ring's relations (cos² + sin² = 1 of each angle, r² = k of each √k)
     contains 1, i.e. its reduced Gröbner basis is ``[1]``. False when that is not shown —

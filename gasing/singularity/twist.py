@@ -46,10 +46,10 @@ class Twist:
 
     kind: str
     pitch: float
-    direction: tuple
-    point: tuple | None
-    screw: tuple
-    wrench: tuple
+    direction: tuple[float, ...]  # unit, 3 components
+    point: tuple[float, ...] | None  # 3 components; None for a translation
+    screw: tuple[float, ...]  # (ω; v_O), 6 components
+    wrench: tuple[float, ...]  # its polar (the wrench the legs do not resist), 6 components
     gap: float
 
     def _latex(self, printer: Any = None) -> str:
