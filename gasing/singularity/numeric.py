@@ -103,11 +103,11 @@ def null_support(rows: ArrayLike, names: Sequence[str], tol: float = tolerances.
 
 def complement_basis(rows: ArrayLike, tol: float = tolerances.COMPLEMENT_RANK) -> np.ndarray:
     """Orthonormal basis of the Euclidean orthogonal complement of the row space."""
-    rows = np.atleast_2d(np.asarray(rows, dtype=float))
-    n = rows.shape[1]
-    if rows.shape[0] == 0:
+    m: np.ndarray = np.atleast_2d(np.asarray(rows, dtype=float))
+    n = m.shape[1]
+    if m.shape[0] == 0:
         return np.eye(n)
-    u, s, vt = np.linalg.svd(rows)
+    u, s, vt = np.linalg.svd(m)
     rank = int(np.sum(s > tol * max(s[0], tolerances.TINY)))
     return vt[rank:]
 
