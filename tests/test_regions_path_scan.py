@@ -146,6 +146,20 @@ def test_scan_matches_the_generated_module_and_the_independent_model(rrprr):
             assert result.sign_change[i, j] == (np.any(det[clear] > 0) and np.any(det[clear] < 0))
 
 
+def _same_table(a: str, b: str) -> None:
+    """Two scan CSVs: the same designs, counts and signs exactly, distances to 1e-12 relative
+    (a dask worker's distances once differed from this process's in the last bit, in CI with
+    numpy 1.24)."""
+    rows_a, rows_b = [r.split(",") for r in a.splitlines()], [r.split(",") for r in b.splitlines()]
+    assert len(rows_a) == len(rows_b) > 1 and rows_a[0] == rows_b[0]
+    for ra, rb in zip(rows_a[1:], rows_b[1:]):
+        for head, x, y in zip(rows_a[0], ra, rb):
+            if head == "min_distance":
+                assert float(x) == pytest.approx(float(y), rel=1e-12), head
+            else:
+                assert x == y, head
+
+
 @pytest.mark.slow
 def test_dask_and_numpy_scans_are_identical(rrprr):
     pytest.importorskip("distributed")
@@ -153,12 +167,13 @@ def test_dask_and_numpy_scans_are_identical(rrprr):
     local = rrprr.scan(params, SCAN_BOX, samples=20_000)
     dask = rrprr.scan(params, SCAN_BOX, samples=20_000, workers=2, processes=False)
     assert dask.backend == "dask" and local.backend == "numpy"
-    for name in ("min_distance", "singular_fraction", "sign_change"):
+    for name in ("singular_fraction", "sign_change"):
         assert np.array_equal(getattr(local, name), getattr(dask, name)), name
+    np.testing.assert_allclose(local.min_distance, dask.min_distance, rtol=1e-12, atol=0)
     out_l, out_d = io.StringIO(), io.StringIO()
     local.to_csv(out_l)
     dask.to_csv(out_d)
-    assert out_l.getvalue() == out_d.getvalue()
+    _same_table(out_l.getvalue(), out_d.getvalue())
     # the command line on an existing cluster, by address
     from distributed import LocalCluster
 
@@ -166,7 +181,8 @@ def test_dask_and_numpy_scans_are_identical(rrprr):
     with LocalCluster(n_workers=1, threads_per_worker=1, processes=False, dashboard_address=None) as cluster:
         code, out, _ = run("scan", "rrprr_3sps", "--param", "r_b=1.5:3:7", "--param", "r_p=0.5:1.5:5", "--box", *box,
                            "--samples", "20000", "--scheduler", cluster.scheduler_address)
-    assert code == 3 and out == out_l.getvalue()
+    assert code == 3
+    _same_table(out, out_l.getvalue())
 
 
 def test_scan_with_certification(rrprr):
