@@ -83,6 +83,7 @@ def test_no_png_without_matplotlib(monkeypatch):
     assert gasing.analyze(models.four_bar(), numeric=True)._repr_png_() is None
 
 
+@pytest.mark.slow  # about 1 s: the 3-RPS derived and drawn
 def test_three_rps_draws():
     pytest.importorskip("matplotlib")
     png = gasing.analyze(models.three_rps(), numeric=True)._repr_png_()

@@ -63,6 +63,7 @@ def test_eq15_literal_equals_scalar_times_eq27_at_20_rational_points(rrprr_numer
     assert checked == 20
 
 
+@pytest.mark.slow  # about 0.5 s: exact Eq. (15) with symbolic parameters
 def test_eq15_identity_with_symbolic_parameters(rrprr):
     for pt in verify.rational_points(rrprr, 4, seed=11):
         s, r = verify.scalar_at(rrprr, pt), verify.reduced_at(rrprr, pt)
