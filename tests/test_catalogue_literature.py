@@ -10,6 +10,8 @@ from catalogue_helpers import REGULAR, conditions_of, derived, function_of, mode
 from independent_catalogue import relative_sigma, unit
 from test_catalogue import NEEDS_ENGINE
 
+from gasing.errors import ConfigurationError
+
 
 def needs_engine(name):
     if name in NEEDS_ENGINE:
@@ -297,3 +299,32 @@ def test_tsai_3upu_leg_factors_vanish_where_a_leg_is_along_its_first_u_axis():
             assert sum(abs(float(g(q))) < 1e-12 * scale for g in legs) == 1
             ev = an.evaluate(dict(zip(m.names, q)))
             assert [leg for leg, _ in ev["leg_singular"]] == [str(i + 1)]
+
+
+@needs_engine("agile_eye")
+def test_agile_eye_joint_rates_are_the_spherical_chains_own():
+    """A platform rotation ω about the centre: leg i's rates solve θ̇_u u + θ̇_w ŵ + θ̇_v v = ω
+    (angular velocities of a spherical chain add), solved here with the model's own axes.
+    (joint_rates refused every spherical twist before, and screws_at put ω where a planar twist
+    goes: both took a 3-D space to be planar; an axis given as a cross product of directions
+    gave a rate per |u × v| instead of per unit axis.)"""
+    an, m = derived("agile_eye"), model("agile_eye")
+    rng = np.random.default_rng(11)
+    for q in rng.uniform(-1.0, 1.0, size=(6, 3)):
+        omega = rng.normal(size=3)
+        rates = an.joint_rates(dict(zip(m.names, q)), [*omega, 0.0, 0.0, 0.0])
+        screws = an.screws_at(dict(zip(m.names, q)))
+        for i, (u, w, v) in enumerate(m.axes(q)):
+            # the joint screws are the model's lines through the centre (the origin): (axis; 0)
+            for name, axis in ((f"{i + 1}u", u), (f"{i + 1}v", v)):
+                np.testing.assert_allclose(screws[str(i + 1)][name], [*axis, 0.0, 0.0, 0.0], atol=1e-12)
+            w = w / np.linalg.norm(w)
+            expected = np.linalg.solve(np.column_stack([u, w, v]), omega)
+            got = rates[str(i + 1)]
+            leg = str(i + 1)
+            assert got[f"{leg}u"] == pytest.approx(expected[0], abs=1e-9)
+            assert got[f"{leg}v"] == pytest.approx(expected[2], abs=1e-9)
+            assert got[f"{leg}w"] == pytest.approx(expected[1], abs=1e-9)
+    # a twist that is not a rotation about the centre is refused, naming the centre
+    with pytest.raises(ConfigurationError, match="rotation about its centre"):
+        an.joint_rates(dict(zip(m.names, (0.1, 0.2, 0.3))), [0.1, 0.2, 0.3, 1.0, 0.0, 0.0])

@@ -38,6 +38,7 @@ __all__ = [
     "grade",
     "joint_dual",
     "PLANAR_COORDINATES",
+    "SUBSPACE_COORDINATES",
     "embed_planar",
     "embed",
 ]
@@ -172,9 +173,21 @@ def embed_planar(v: Iterable[Any], zero: Any = 0) -> tuple[Any, ...]:
     return tuple(out)
 
 
-def embed(v: Iterable[Any], n: int, zero: Any = 0) -> tuple[Any, ...]:
-    """A twist-space vector of dimension ``n`` (6, or 3 for planar) as its 6 coordinates."""
-    return tuple(v) if n == 6 else embed_planar(v, zero)
+#: The coordinates a 3-D motion space keeps: planar twists (ω_z; v_x, v_y) in span(e3, e4, e5),
+#: spherical ones (ω, about the centre moved to the origin) in span(e1, e2, e3).
+SUBSPACE_COORDINATES = {"planar": PLANAR_COORDINATES, "spherical": (0, 1, 2)}
+
+
+def embed(v: Iterable[Any], n: int, zero: Any = 0, subspace: str = "planar") -> tuple[Any, ...]:
+    """A vector of a motion space of dimension ``n`` (6, or 3 for planar and spherical) as its 6
+    coordinates, zero elsewhere (for a spherical space: in the frame with the centre at the
+    origin — exactly right for duals; a screw's moment about the origin is :func:`~gasing.singularity.twist.embed`'s)."""
+    if n == 6:
+        return tuple(v)
+    out = [zero] * 6
+    for x, i in zip(v, SUBSPACE_COORDINATES[subspace]):
+        out[i] = x
+    return tuple(out)
 
 
 def dot(u: Iterable[Any], v: Iterable[Any], zero: Any = 0) -> Any:

@@ -444,6 +444,11 @@ class TrigRing:
         owners += [("radical", k) for k in self.radicals] + [("constant", a) for a in self.constants for _ in "cs"]
         return dict(enumerate(owners))
 
+    def positions(self, owner: Any) -> list[int]:
+        """The generator indices of a variable, parameter, radical or constant angle: (cos, sin)
+        for an angle, one index otherwise (see :meth:`generator_kinds`)."""
+        return [i for i, (_, o) in self.generator_kinds().items() if o == owner]
+
     def float_values(self, values: Mapping[sp.Symbol, Any]) -> dict[int, Any]:
         """Generator index -> float (or numpy array) value, from values of the ring's symbols:
         an angle gives its cos and sin, a length or parameter itself, √k and a constant angle's

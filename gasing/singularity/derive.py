@@ -53,7 +53,7 @@ __all__ = ["Derivation", "derive", "PLANAR_COORDINATES", "SUBSPACE_COORDINATES"]
 # Planar twists live in span(e3, e4, e5) = (ω_z; v_x, v_y) (DESIGN §2); spherical ones,
 # about the centre moved to the origin, in span(e1, e2, e3) = ω.
 PLANAR_COORDINATES = exterior.PLANAR_COORDINATES
-SUBSPACE_COORDINATES = {"planar": PLANAR_COORDINATES, "spherical": (0, 1, 2)}
+SUBSPACE_COORDINATES = exterior.SUBSPACE_COORDINATES
 
 
 @dataclass

@@ -22,7 +22,7 @@ from ..tolerances import SINGULAR_TOL
 from .conditions import Conditions
 from .derive import Derivation
 from .numeric import Evaluator, floating_point, relative_rank_gap
-from .twist import Twist, constraint_gap, embed, leg_singularities, twist_at, wrench_matrix
+from .twist import Twist, constraint_gap, embed_screw, leg_singularities, twist_at, wrench_matrix
 
 __all__ = ["Diagnosis"]
 
@@ -169,8 +169,8 @@ class Diagnosis:
             cfg = self.configuration(config)
             with floating_point(f"configuration {self.text(cfg)}"):
                 screws = self.evaluator.screws(cfg)
-        n = self.derivation.dimension
-        return {leg.name: {j: embed(row, n) for j, row in zip(leg.names, s)} for leg, s in zip(self.derivation.legs, screws)}
+        d = self.derivation
+        return {leg.name: {j: embed_screw(d, row) for j, row in zip(leg.names, s)} for leg, s in zip(d.legs, screws)}
 
     def lambdify(self, which: str = "condition") -> Callable[..., np.ndarray]:
         """A numpy-vectorised function ``f(*variables, **parameters)`` of the expression(s)

@@ -155,8 +155,7 @@ def partial_evaluate(ring: TrigRing, p: Poly, fixed: Mapping[int, float]) -> tup
 def univariate_in(ring: TrigRing, p: Poly, var: sp.Symbol, fixed_values: Mapping[int, float]) -> list[float]:
     """Real roots of ``p`` in one variable (angle: radians in (-π, π]; length: reals),
     with every other generator fixed to the floats in ``fixed_values`` (index -> value)."""
-    kinds = generator_kinds(ring)
-    idx = [i for i, k in kinds.items() if k[1] == var]
+    idx = ring.positions(var)
     free, terms = partial_evaluate(ring, p, {i: v for i, v in fixed_values.items() if i not in idx})
     if len(idx) == 1:  # a length: ordinary polynomial
         deg = max((m[0] for m in terms), default=0)

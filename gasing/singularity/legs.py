@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import sympy as sp
+from numpy.typing import ArrayLike
 
 from .. import tolerances, values
 from ..algebra import exterior
@@ -26,7 +27,7 @@ from ..errors import ArgumentTypeError, ConfigurationError, DummyInSpanError, Un
 from ..text import describe, shorten
 from ..tolerances import SINGULAR_TOL
 from .numeric import floating_point, relative_rank_gap
-from .twist import Twist, check_legs
+from .twist import Twist, center_of, check_legs, embed_screw
 
 if TYPE_CHECKING:
     from ..mechanism.model import Leg
@@ -117,9 +118,11 @@ class Legs:
         )
 
     def g6(self, v: Sequence) -> tuple[sp.Expr, ...]:
-        """A twist-space vector as its 6 G6 coefficients (planar ones embedded in e3, e4, e5)."""
+        """A dual of the motion space as its 6 G6 coefficients (planar ones in e3, e4, e5,
+        spherical ones in e1, e2, e3 of the frame with the centre at the origin)."""
         ring = self.derivation.ring
-        return exterior.embed([ring.to_expr(x) for x in v], self.derivation.dimension)
+        return exterior.embed([ring.to_expr(x) for x in v], self.derivation.dimension, sp.Integer(0),
+                              self.derivation.mechanism.subspace)
 
     def joint_names(self, leg: object) -> list[str]:
         """Names of a leg's elementary screws, in order (dummies last)."""
@@ -174,7 +177,7 @@ class Legs:
         """
         diagnosis = self.diagnosis
         cfg, screws = diagnosis.leg_screws(config)  # on the loop closures, or a ConfigurationError
-        t = platform_twist(twist, self.derivation.dimension)
+        t = platform_twist(twist, self.derivation.mechanism.subspace, center_of(self.derivation))
         text = diagnosis.text(cfg)
         out = {}
         with floating_point(f"configuration {text}"):
@@ -184,13 +187,28 @@ class Legs:
                     leg_rates = [float(r) for r in joint_rates([list(r) for r in s], list(t))]
                 else:
                     leg_rates = rates_dummy_in_span(system, s, t, text)
-                out[system.name] = dict(zip(system.names, leg_rates))
+                # per unit axis: a joint whose screw is k times a unit screw (an axis given as a
+                # cross product of two directions) turns k times faster than its rate here
+                lengths = [axis_length(embed_screw(self.derivation, row)) for row in s]
+                out[system.name] = {n: r * k for n, r, k in zip(system.names, leg_rates, lengths)}
         return out
 
 
-def platform_twist(twist: object, dimension: int) -> np.ndarray:
+def axis_length(screw: np.ndarray) -> float:
+    """The length of a joint screw's axis direction: |ω| for a revolute, |v| for a prismatic
+    (ω = 0); 1 for a zero screw."""
+    w = float(np.linalg.norm(screw[:3]))
+    if w > tolerances.ROUNDOFF * max(1.0, float(np.abs(screw).max())):
+        return w
+    v = float(np.linalg.norm(screw[3:]))
+    return v if v > 0 else 1.0
+
+
+def platform_twist(twist: object, subspace: str = "spatial", center: ArrayLike | None = None) -> np.ndarray:
     """A twist given from outside (a :class:`~.twist.Twist` or 6 numbers (ω; v_O)),
-    checked, as a vector of the twist space (3 components for a planar mechanism)."""
+    checked, as a vector of the mechanism's twist space: 6 components (spatial); (ω_z, v_x, v_y)
+    (planar); ω (spherical: a rotation about the centre, v at the centre zero), the
+    coordinates the legs' screws are restricted to (:func:`~.derive.restrict`)."""
     if isinstance(twist, Twist):
         twist = twist.screw
     what = f"joint_rates: the twist is a Twist or 6 numbers (ω; v_O), got {describe(twist)}"
@@ -206,10 +224,20 @@ def platform_twist(twist: object, dimension: int) -> np.ndarray:
         raise ConfigurationError(
             f"joint_rates: the twist's components must be finite, magnitude at most {values.VALUE_LIMIT:g}"
         )
-    if dimension == 3:
-        if np.any(np.abs(t[[0, 1, 5]]) > tolerances.ROUNDOFF * max(1.0, np.abs(t).max())):
+    size = max(1.0, float(np.abs(t).max()))
+    if subspace == "planar":
+        if np.any(np.abs(t[[0, 1, 5]]) > tolerances.ROUNDOFF * size):
             raise ConfigurationError("joint_rates: a planar twist has ω_x = ω_y = v_z = 0")
-        t = t[[2, 3, 4]]
+        return t[list(exterior.PLANAR_COORDINATES)]
+    if subspace == "spherical":
+        c = np.asarray(center if center is not None else (0.0, 0.0, 0.0), dtype=float)
+        v_center = t[3:] - np.cross(c, t[:3])  # v_c = v_O + ω × c, as restrict() moves a screw
+        if np.any(np.abs(v_center) > tolerances.ROUNDOFF * size):
+            raise ConfigurationError(
+                f"joint_rates: a spherical mechanism's twist is a rotation about its centre {tuple(c.tolist())} "
+                "(the velocity there, v_O + ω × c, must be zero)"
+            )
+        return t[:3]
     return t
 
 

@@ -112,6 +112,11 @@ def complement_basis(rows: ArrayLike, tol: float = tolerances.COMPLEMENT_RANK) -
     return vt[rank:]
 
 
+def wrap_angle(x: Any) -> Any:
+    """An angle (or array of them) wrapped to (-π, π]."""
+    return np.angle(np.exp(1j * np.asarray(x)))
+
+
 def real_roots(coefficients: ArrayLike, tol: float = tolerances.REAL_ROOT_IMAG) -> np.ndarray:
     """Real roots of a polynomial given by coefficients (highest degree first)."""
     c = np.trim_zeros(np.asarray(coefficients, dtype=float), "f")

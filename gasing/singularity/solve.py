@@ -25,6 +25,7 @@ from .conditions import Conditions
 from .derive import Derivation
 from .diagnosis import Diagnosis
 from .factors import generator_kinds, univariate_in
+from .numeric import real_roots, wrap_angle
 
 __all__ = ["Roots", "Solver", "fixed_values"]
 
@@ -128,7 +129,7 @@ class Solver:
         angles = {v.name for v, kind in self.kinds.items() if kind == "angle"}
         wrapped, out, rejected = [], [], []
         for cfg in candidates:
-            cfg = {k: (float(np.angle(np.exp(1j * v))) if k in angles else v) for k, v in cfg.items()}
+            cfg = {k: (float(wrap_angle(v)) if k in angles else v) for k, v in cfg.items()}
             wrapped.append(cfg)
             try:
                 ev = self.diagnosis.evaluate(cfg)
@@ -234,7 +235,7 @@ class Solver:
             x = damped_newton(residual, jacobian, x)
             if np.max(np.abs(residual(x))) > tolerances.NEWTON_ACCEPT:
                 continue
-            x = np.array([np.angle(np.exp(1j * xi)) if a else xi for xi, a in zip(x, angle)])
+            x = np.array([wrap_angle(xi) if a else xi for xi, a in zip(x, angle)])
             if not any(same_point(x, y, angle) for y in found):
                 found.append(x)
         base = {k.name: v for k, v in fixed_syms.items()}
@@ -278,7 +279,7 @@ def damped_newton(residual: Vector, jacobian: Vector, x: np.ndarray, steps: int 
 def same_point(x: np.ndarray, y: np.ndarray, angle: list[bool], tol: float = tolerances.SAME_POINT) -> bool:
     """Whether two solutions agree in every variable (angles modulo 2π), relatively."""
     for a, b, is_angle in zip(x, y, angle):
-        d = abs(np.angle(np.exp(1j * (a - b)))) if is_angle else abs(a - b)
+        d = abs(wrap_angle(a - b)) if is_angle else abs(a - b)
         if d > tol * max(1.0, abs(a)):
             return False
     return True
@@ -286,7 +287,7 @@ def same_point(x: np.ndarray, y: np.ndarray, angle: list[bool], tol: float = tol
 
 def generator_index(ring: TrigRing, var: sp.Symbol) -> list[int]:
     """The generator indices of a variable: (cos, sin) for an angle, one for a length."""
-    return [i for i, k in generator_kinds(ring).items() if k[1] == var]
+    return ring.positions(var)
 
 
 def generator_values(ring: TrigRing, parameters: Mapping[sp.Symbol, sp.Expr],
@@ -297,17 +298,15 @@ def generator_values(ring: TrigRing, parameters: Mapping[sp.Symbol, sp.Expr],
     return {i: float(x) for i, x in ring.float_values(values).items()}
 
 
+#: Digits the resultant's roots are rounded to before duplicates are merged (SAME_ROOT, 1e-9,
+#: is well above the rounding).
+ROOT_DIGITS = 12
+
+
 def real_poly_roots(poly: sp.Poly) -> list[float]:
     """The real roots of a univariate sympy polynomial, numerically, rounded and distinct."""
-    coeffs = [float(c) for c in poly.all_coeffs()]
-    if len(coeffs) <= 1:
-        return []
-    c = np.trim_zeros(np.array(coeffs), "f")
-    if c.size <= 1:
-        return []
-    roots = np.roots(c / np.max(np.abs(c)))
-    real = roots[np.abs(roots.imag) < tolerances.RESULTANT_ROOT_IMAG * np.maximum(1, np.abs(roots))].real
-    return sorted(set(np.round(real, 12)))
+    real = real_roots([float(c) for c in poly.all_coeffs()], tolerances.RESULTANT_ROOT_IMAG)
+    return sorted(set(np.round(real, ROOT_DIGITS)))
 
 
 def bivariate(ring: TrigRing, p: Poly, a: sp.Symbol, b: sp.Symbol, values: Mapping[int, float],

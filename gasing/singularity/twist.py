@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import sympy as sp
 from numpy.typing import ArrayLike
 
 from .. import tolerances
@@ -28,7 +29,8 @@ from .numeric import complement_basis, null_support, relative_rank_gap
 if TYPE_CHECKING:
     from .derive import Derivation
 
-__all__ = ["Twist", "twist_at", "wrench_matrix", "embed", "leg_singularities", "constraint_gap"]
+__all__ = ["Twist", "twist_at", "wrench_matrix", "embed", "embed_screw", "center_of", "leg_singularities",
+           "constraint_gap"]
 
 #: Relative smallest singular value below which a configuration counts as singular
 #: (an alias of :data:`gasing.tolerances.SINGULAR_TOL`).
@@ -88,12 +90,29 @@ def _vector(v: Sequence[float]) -> str:
     return "(" + ", ".join(_number(x) for x in v) + ")"
 
 
-def embed(t: ArrayLike, n: int) -> np.ndarray:
-    """A twist-space vector as 6 floats (ω; v_O); planar (ω_z; v_x, v_y) goes in the plane."""
+def embed(t: ArrayLike, n: int, subspace: str = "planar", center: ArrayLike | None = None) -> np.ndarray:
+    """A twist-space vector as 6 floats (ω; v_O): planar (ω_z; v_x, v_y) in the plane; spherical
+    ω a rotation about ``center`` (v_O = c × ω; without a centre, the moved frame's (ω; 0))."""
     t = np.asarray(t, dtype=float)
     if n == 6:
         return t
-    return np.array(exterior.embed_planar(t, 0.0))
+    out = np.array(exterior.embed(t, n, 0.0, subspace))
+    if subspace == "spherical" and center is not None:
+        out[3:] = np.cross(np.asarray(center, dtype=float), out[:3])
+    return out
+
+
+def center_of(derivation: Derivation) -> np.ndarray | None:
+    """A spherical mechanism's centre as floats (parameters substituted), else None."""
+    mech = derivation.mechanism
+    if mech.subspace != "spherical":
+        return None
+    return np.array([float(sp.sympify(x).xreplace(derivation.values).xreplace(mech.parameters)) for x in mech.center])
+
+
+def embed_screw(derivation: Derivation, t: ArrayLike) -> np.ndarray:
+    """A screw of the derivation's motion space (restricted coordinates) as 6 world floats (ω; v_O)."""
+    return embed(t, derivation.dimension, derivation.mechanism.subspace, center_of(derivation))
 
 
 def _normalise_sign(vec, lead):
@@ -173,7 +192,7 @@ def twist_at(derivation: Derivation, leg_screws: Sequence[np.ndarray], config_te
             f"not a singular configuration: {config_text} (relative smallest singular value {gap:.3g} > {tol:g})"
         )
     t = np.linalg.svd(w)[2][-1]
-    s6 = embed(t, derivation.dimension)
+    s6 = embed_screw(derivation, t)
     kind, pitch, d, point = classify(s6)
     s6 = _normalise_sign(s6, d)
     kind, pitch, d, point = classify(s6)

@@ -15,10 +15,11 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import sympy as sp
 
+from ...algebra.exterior import SUBSPACE_COORDINATES
 from ...errors import ConfigurationError
 from ...mechanism.model import Prismatic, Revolute
 from ...singularity.numeric import complement_basis, relative_rank_gap
-from ...singularity.twist import embed
+from ...singularity.twist import center_of, embed
 from ...tolerances import ROUNDOFF, SINGULAR_TOL, TINY
 
 if TYPE_CHECKING:
@@ -270,11 +271,24 @@ def leg_wrenches(analysis: Results, config: Mapping[Any, float],
     out = {}
     for leg in d.legs:
         rows = [np.asarray(screws[leg.name][leg.names[i]], dtype=float) for i in leg.indices(*roles)]
-        rows = [r[[2, 3, 4]] if n == 3 else r for r in rows]
+        rows = [_restricted(r, analysis) for r in rows]
         basis = complement_basis(np.array(rows).reshape(len(rows), n)) if rows else np.eye(n)
-        duals = [embed(b, n) for b in basis]
+        duals = [embed(b, n, analysis.mechanism.subspace) for b in basis]  # duals: zero elsewhere
         out[leg.name] = np.array([np.concatenate([x[3:], x[:3]]) for x in duals]).reshape(len(duals), 6)
     return out
+
+
+def _restricted(screw: np.ndarray, analysis: Results) -> np.ndarray:
+    """A world screw (ω; v_O) in the motion space's coordinates (the spherical centre moved to
+    the origin first, as the derivation does)."""
+    sub = analysis.mechanism.subspace
+    if sub == "spatial":
+        return screw
+    if sub == "spherical":
+        c = center_of(analysis.derivation)
+        assert c is not None  # a spherical mechanism has a centre
+        screw = np.concatenate([screw[:3], screw[3:] - np.cross(c, screw[:3])])
+    return screw[list(SUBSPACE_COORDINATES[sub])]
 
 
 def wrenches_dependent(rows: Sequence[np.ndarray]) -> bool:
