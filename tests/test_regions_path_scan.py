@@ -147,15 +147,15 @@ def test_scan_matches_the_generated_module_and_the_independent_model(rrprr):
 
 
 def _same_table(a: str, b: str) -> None:
-    """Two scan CSVs: the same designs, counts and signs exactly, distances to 1e-12 relative
-    (a dask worker's distances once differed from this process's in the last bit, in CI with
-    numpy 1.24)."""
+    """Two scan CSVs: the same designs, counts and signs exactly, distances ρ = |F| / Σ|terms|
+    (at most 1) to 1e-13 absolute: ρ's own rounding error is about terms × ε ≈ 1e-14, and a dask
+    worker's ρ differed from this process's by up to 6e-17 (in CI with numpy 1.24)."""
     rows_a, rows_b = [r.split(",") for r in a.splitlines()], [r.split(",") for r in b.splitlines()]
     assert len(rows_a) == len(rows_b) > 1 and rows_a[0] == rows_b[0]
     for ra, rb in zip(rows_a[1:], rows_b[1:]):
         for head, x, y in zip(rows_a[0], ra, rb):
             if head == "min_distance":
-                assert float(x) == pytest.approx(float(y), rel=1e-12), head
+                assert abs(float(x) - float(y)) <= 1e-13, head
             else:
                 assert x == y, head
 
@@ -169,7 +169,7 @@ def test_dask_and_numpy_scans_are_identical(rrprr):
     assert dask.backend == "dask" and local.backend == "numpy"
     for name in ("singular_fraction", "sign_change"):
         assert np.array_equal(getattr(local, name), getattr(dask, name)), name
-    np.testing.assert_allclose(local.min_distance, dask.min_distance, rtol=1e-12, atol=0)
+    np.testing.assert_allclose(local.min_distance, dask.min_distance, rtol=0, atol=1e-13)
     out_l, out_d = io.StringIO(), io.StringIO()
     local.to_csv(out_l)
     dask.to_csv(out_d)

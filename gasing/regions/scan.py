@@ -24,9 +24,9 @@ each sample's G_j is computed once for every design (the vectorised evaluation, 
 of designs × samples). Chunks are the same whatever runs them — numpy here, or
 ``dask.distributed`` (the ``scale`` extra): a ``LocalCluster`` with ``workers=K``, or an
 existing cluster by ``scheduler`` address — and are combined by min, integer sums and
-logical or, so every backend gives the same results: counts and signs exactly, distances to
-the last bit (a dask worker's once differed from this process's in the last bit, in CI with
-numpy 1.24).
+logical or, so every backend gives the same results: counts and signs exactly, distances
+to their rounding error (a dask worker's ρ differed from this process's by up to 6e-17, in CI
+with numpy 1.24).
 """
 
 from __future__ import annotations
