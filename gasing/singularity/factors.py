@@ -189,18 +189,13 @@ def sample_zero_set(ring: TrigRing, p: Poly, values: Mapping, count: int = 4, se
     rng = random.Random(seed)
     points: list[dict[int, float]] = []
     for _ in range(40):
-        fixed = _random_generator_values(kinds, target, values, rng)
+        fixed = _random_generator_values(ring, kinds, target, values, rng)
         roots = univariate_in(ring, p, target, fixed)
         if roots:
-            points.append(_with_variable(fixed, _positions(kinds, target), roots[0]))
+            points.append(_with_variable(fixed, ring.positions(target), roots[0]))
         if len(points) >= count:
             break
     return points
-
-
-def _positions(kinds: Mapping[int, tuple[str, Any]], owner: Any) -> list[int]:
-    """The generator indices of one variable, parameter or constant (two for an angle)."""
-    return [k for k, v in kinds.items() if v[1] == owner]
 
 
 def _variable_to_solve(kinds: Mapping[int, tuple[str, Any]], used: set[int]) -> sp.Symbol | None:
@@ -215,29 +210,23 @@ def _variable_to_solve(kinds: Mapping[int, tuple[str, Any]], used: set[int]) -> 
 
 
 def _random_generator_values(
-    kinds: Mapping[int, tuple[str, Any]], target: sp.Symbol, values: Mapping, rng: random.Random
+    ring: TrigRing, kinds: Mapping[int, tuple[str, Any]], target: sp.Symbol, values: Mapping, rng: random.Random
 ) -> dict[int, float]:
-    """Floats for every generator but ``target``'s: a random angle (its cos and sin), a random
-    length, a parameter's value (random when it has none), a constant angle's cos and sin, √k."""
-    fixed: dict[int, float] = {}
-    for i, (kind, sym) in kinds.items():
-        if sym == target:
+    """Floats for every generator but ``target``'s (:meth:`TrigRing.float_values` of): a random
+    angle, a random length, a parameter's value (random when it has none); a constant angle's
+    cos and sin and √k are known."""
+    drawn: dict[Any, float] = {}
+    for kind, sym in kinds.values():  # generator order: one draw per angle, length, parameter
+        if sym == target or sym in drawn:
             continue
         if kind == "angle":
-            if i not in fixed:
-                th = rng.uniform(-np.pi, np.pi)
-                j = _positions(kinds, sym)
-                fixed[j[0]], fixed[j[1]] = np.cos(th), np.sin(th)
+            drawn[sym] = rng.uniform(-np.pi, np.pi)
         elif kind == "length":
-            fixed[i] = rng.uniform(0.3, 3.0)
+            drawn[sym] = rng.uniform(0.3, 3.0)
         elif kind == "param":
-            fixed[i] = float(values.get(sym, rng.uniform(0.5, 3.0)))  # draws either way: same sequence
-        elif kind == "constant":
-            j = _positions(kinds, sym)
-            fixed[j[0]], fixed[j[1]] = np.cos(float(sym)), np.sin(float(sym))
-        else:
-            fixed[i] = float(np.sqrt(sym))
-    return fixed
+            drawn[sym] = float(values.get(sym, rng.uniform(0.5, 3.0)))  # draws either way: same sequence
+    skip = set(ring.positions(target))
+    return {i: float(v) for i, v in ring.float_values(drawn).items() if i not in skip}
 
 
 def _with_variable(fixed: dict[int, float], positions: list[int], root: float) -> dict[int, float]:

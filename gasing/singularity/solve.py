@@ -285,11 +285,6 @@ def same_point(x: np.ndarray, y: np.ndarray, angle: list[bool], tol: float = tol
     return True
 
 
-def generator_index(ring: TrigRing, var: sp.Symbol) -> list[int]:
-    """The generator indices of a variable: (cos, sin) for an angle, one for a length."""
-    return ring.positions(var)
-
-
 def generator_values(ring: TrigRing, parameters: Mapping[sp.Symbol, sp.Expr],
                      fixed: Mapping[sp.Symbol, float]) -> dict[int, float]:
     """Generator index -> float for the fixed variables, parameters, radicals and constant angles."""
@@ -313,7 +308,7 @@ def bivariate(ring: TrigRing, p: Poly, a: sp.Symbol, b: sp.Symbol, values: Mappi
               ta: sp.Symbol, tb: sp.Symbol) -> sp.Expr:
     """``p`` as a sympy expression in (ta, tb): half-angle tangents for angles."""
     kinds = generator_kinds(ring)
-    ia, ib = generator_index(ring, a), generator_index(ring, b)
+    ia, ib = ring.positions(a), ring.positions(b)
     deg = {}
     for idx in (ia, ib):
         if len(idx) == 2:
