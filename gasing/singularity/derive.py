@@ -80,6 +80,14 @@ class Derivation:
         return self.mechanism.dimension
 
     @functools.cached_property
+    def center(self) -> np.ndarray | None:
+        """A spherical mechanism's centre as floats (parameters substituted), else None."""
+        mech = self.mechanism
+        if mech.subspace != "spherical":
+            return None
+        return np.array([float(sp.sympify(x).xreplace(self.values).xreplace(mech.parameters)) for x in mech.center])
+
+    @functools.cached_property
     def _constraint_blade(self) -> tuple[list[Poly], dict[int, Poly], bool]:
         if self.redundancy != "none":  # Eq. (22) vanishes identically: where the span loses rank
             return constraint_rank_conditions(self.mechanism, self.ring, self.kinematics, self.values, self.legs)

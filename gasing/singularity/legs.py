@@ -27,7 +27,7 @@ from ..errors import ArgumentTypeError, ConfigurationError, DummyInSpanError, Un
 from ..text import describe, shorten
 from ..tolerances import SINGULAR_TOL
 from .numeric import floating_point, relative_rank_gap
-from .twist import Twist, center_of, check_legs, embed_screw
+from .twist import Twist, check_legs, embed_screw, restrict_twist
 
 if TYPE_CHECKING:
     from ..mechanism.model import Leg
@@ -177,7 +177,7 @@ class Legs:
         """
         diagnosis = self.diagnosis
         cfg, screws = diagnosis.leg_screws(config)  # on the loop closures, or a ConfigurationError
-        t = platform_twist(twist, self.derivation.mechanism.subspace, center_of(self.derivation))
+        t = platform_twist(twist, self.derivation.mechanism.subspace, self.derivation.center)
         text = diagnosis.text(cfg)
         out = {}
         with floating_point(f"configuration {text}"):
@@ -224,21 +224,16 @@ def platform_twist(twist: object, subspace: str = "spatial", center: ArrayLike |
         raise ConfigurationError(
             f"joint_rates: the twist's components must be finite, magnitude at most {values.VALUE_LIMIT:g}"
         )
-    size = max(1.0, float(np.abs(t).max()))
-    if subspace == "planar":
-        if np.any(np.abs(t[[0, 1, 5]]) > tolerances.ROUNDOFF * size):
+    restricted, outside = restrict_twist(t, subspace, center)
+    if np.any(np.abs(outside) > tolerances.ROUNDOFF * max(1.0, float(np.abs(t).max()))):
+        if subspace == "planar":
             raise ConfigurationError("joint_rates: a planar twist has ω_x = ω_y = v_z = 0")
-        return t[list(exterior.PLANAR_COORDINATES)]
-    if subspace == "spherical":
-        c = np.asarray(center if center is not None else (0.0, 0.0, 0.0), dtype=float)
-        v_center = t[3:] - np.cross(c, t[:3])  # v_c = v_O + ω × c, as restrict() moves a screw
-        if np.any(np.abs(v_center) > tolerances.ROUNDOFF * size):
-            raise ConfigurationError(
-                f"joint_rates: a spherical mechanism's twist is a rotation about its centre {tuple(c.tolist())} "
-                "(the velocity there, v_O + ω × c, must be zero)"
-            )
-        return t[:3]
-    return t
+        c = tuple((np.zeros(3) if center is None else np.asarray(center, dtype=float)).tolist())
+        raise ConfigurationError(
+            f"joint_rates: a spherical mechanism's twist is a rotation about its centre {c} "
+            "(the velocity there, v_O + ω × c, must be zero)"
+        )
+    return restricted
 
 
 def rates_dummy_in_span(leg: LegSystem, s: np.ndarray, twist: np.ndarray, text: str) -> list[float]:

@@ -17,7 +17,6 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import sympy as sp
 from numpy.typing import ArrayLike
 
 from .. import tolerances
@@ -29,7 +28,7 @@ from .numeric import complement_basis, null_support, relative_rank_gap
 if TYPE_CHECKING:
     from .derive import Derivation
 
-__all__ = ["Twist", "twist_at", "wrench_matrix", "embed", "embed_screw", "center_of", "leg_singularities",
+__all__ = ["Twist", "twist_at", "wrench_matrix", "embed", "embed_screw", "restrict_twist", "leg_singularities",
            "constraint_gap"]
 
 #: Relative smallest singular value below which a configuration counts as singular
@@ -102,17 +101,23 @@ def embed(t: ArrayLike, n: int, subspace: str = "planar", center: ArrayLike | No
     return out
 
 
-def center_of(derivation: Derivation) -> np.ndarray | None:
-    """A spherical mechanism's centre as floats (parameters substituted), else None."""
-    mech = derivation.mechanism
-    if mech.subspace != "spherical":
-        return None
-    return np.array([float(sp.sympify(x).xreplace(derivation.values).xreplace(mech.parameters)) for x in mech.center])
-
-
 def embed_screw(derivation: Derivation, t: ArrayLike) -> np.ndarray:
     """A screw of the derivation's motion space (restricted coordinates) as 6 world floats (ω; v_O)."""
-    return embed(t, derivation.dimension, derivation.mechanism.subspace, center_of(derivation))
+    return embed(t, derivation.dimension, derivation.mechanism.subspace, derivation.center)
+
+
+def restrict_twist(t: ArrayLike, subspace: str, center: ArrayLike | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """A world screw (ω; v_O) in a motion space's coordinates, and its components outside the
+    space (zero for a screw of the space): the inverse of :func:`embed`. A spherical screw is
+    moved to the centre first (v_c = v_O + ω × c), as :func:`~.derive.restrict` moves the legs'."""
+    s = np.asarray(t, dtype=float)
+    if subspace == "spatial":
+        return s, np.zeros(0)
+    if subspace == "spherical":
+        c = np.zeros(3) if center is None else np.asarray(center, dtype=float)
+        s = np.concatenate([s[:3], s[3:] - np.cross(c, s[:3])])
+    keep = exterior.SUBSPACE_COORDINATES[subspace]
+    return s[list(keep)], s[[i for i in range(6) if i not in keep]]
 
 
 def _normalise_sign(vec, lead):

@@ -15,11 +15,10 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import sympy as sp
 
-from ...algebra.exterior import SUBSPACE_COORDINATES
 from ...errors import ConfigurationError
 from ...mechanism.model import Prismatic, Revolute
 from ...singularity.numeric import complement_basis, relative_rank_gap
-from ...singularity.twist import center_of, embed
+from ...singularity.twist import embed, restrict_twist
 from ...tolerances import ROUNDOFF, SINGULAR_TOL, TINY
 
 if TYPE_CHECKING:
@@ -281,14 +280,7 @@ def leg_wrenches(analysis: Results, config: Mapping[Any, float],
 def _restricted(screw: np.ndarray, analysis: Results) -> np.ndarray:
     """A world screw (ω; v_O) in the motion space's coordinates (the spherical centre moved to
     the origin first, as the derivation does)."""
-    sub = analysis.mechanism.subspace
-    if sub == "spatial":
-        return screw
-    if sub == "spherical":
-        c = center_of(analysis.derivation)
-        assert c is not None  # a spherical mechanism has a centre
-        screw = np.concatenate([screw[:3], screw[3:] - np.cross(c, screw[:3])])
-    return screw[list(SUBSPACE_COORDINATES[sub])]
+    return restrict_twist(screw, analysis.mechanism.subspace, analysis.derivation.center)[0]
 
 
 def wrenches_dependent(rows: Sequence[np.ndarray]) -> bool:
