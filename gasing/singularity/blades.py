@@ -20,7 +20,7 @@ from ..mechanism.kinematics import Kinematics
 from ..mechanism.model import Leg, Mechanism, Vector
 from .legs import LegSystem
 
-__all__ = ["split_content", "primitive_complement", "primitive_blades"]
+__all__ = ["split_content", "primitive_complement", "primitive_blades", "constraint_blades", "wedge_reduced"]
 
 
 def _content(values: Iterable[Poly], zero: Poly) -> Poly:
@@ -189,3 +189,30 @@ def primitive_blades(
         if len(leg.actuated) == 1:
             leg_duals[j] = tuple(c.get((i,), ring.zero) for i in range(n))
     return contents, leg_duals, blades
+
+
+def constraint_blades(
+    mechanism: Mechanism, ring: TrigRing, kin: Kinematics, values: Mapping[sp.Symbol, sp.Expr], systems: list[LegSystem]
+) -> tuple[list[Blade], dict[int, Poly]]:
+    """Every leg with dummy joints: the primitive blade of its constraint wrenches (the
+    complement of its real screws; the wedge of its dummy duals, Eq. 22, up to σ det(S^j)^(q_j-1))
+    and ``{leg index: h_j}``, the content split off, whose zero set is where the leg's own
+    constraint wrenches degenerate."""
+    blades: list[Blade] = []
+    contents: dict[int, Poly] = {}
+    for j, leg in enumerate(systems):
+        if leg.indices("dummy"):
+            c, contents[j] = primitive_complement(mechanism, ring, kin, values, leg, roles=("active", "passive"))
+            blades.append(c)
+    return blades, contents
+
+
+def wedge_reduced(ring: TrigRing, blades: Iterable[Blade]) -> Blade:
+    """The wedge of the blades, reduced, without zero coefficients (empty when it vanishes)."""
+    acc: Blade = {(): ring.one}
+    for b in blades:
+        acc = {key: ring.reduce(v) for key, v in exterior.wedge(acc, b).items()}
+        acc = {key: v for key, v in acc.items() if v}
+        if not acc:
+            break
+    return acc

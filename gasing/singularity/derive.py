@@ -42,7 +42,7 @@ from ..algebra.ring import Poly, TrigRing, radicals_in
 from ..errors import DegenerateLegError, MechanismError
 from ..mechanism.kinematics import Kinematics, constant_angles
 from ..mechanism.model import Distance, Mechanism, Plane
-from .blades import primitive_blades, primitive_complement, split_content
+from .blades import constraint_blades, primitive_blades, split_content, wedge_reduced
 from .legs import LegSystem
 from .numeric import null_support, relative_rank_gap
 from .points import evaluate_rows, random_float_point
@@ -379,19 +379,11 @@ def constraint_blade(
     (they vanish together at a constraint singularity) and ``{leg: h_j}``, whose zero sets
     are where a leg's own constraint wrenches degenerate.
     """
-    blade: Blade = {(): ring.one}
-    contents: dict[int, Poly] = {}
-    any_dummy = False
-    for j, leg in enumerate(systems):
-        if not leg.indices("dummy"):
-            continue
-        any_dummy = True
-        c, h = primitive_complement(mechanism, ring, kin, values, leg, roles=("active", "passive"))
-        contents[j] = h
-        blade = {k: ring.reduce(v) for k, v in exterior.wedge(blade, c).items()}
-    if not any_dummy:
+    blades, contents = constraint_blades(mechanism, ring, kin, values, systems)
+    if not blades:  # no dummy joints
         return [], {}
-    return [blade[k] for k in sorted(blade) if blade[k]], contents
+    blade = wedge_reduced(ring, blades)
+    return [blade[k] for k in sorted(blade)], contents
 
 
 def closure_equations(mechanism: Mechanism, ring: TrigRing, kin: Kinematics) -> list[tuple[str, Poly]]:

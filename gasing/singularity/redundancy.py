@@ -31,7 +31,7 @@ from ..algebra.ring import Poly, TrigRing
 from ..errors import DegenerateLegError, MechanismError
 from ..mechanism.kinematics import Kinematics
 from ..mechanism.model import Mechanism
-from .blades import primitive_blades, primitive_complement
+from .blades import constraint_blades, primitive_blades, wedge_reduced
 from .factors import normalise
 from .legs import LegSystem
 from .numeric import complement_basis
@@ -154,18 +154,7 @@ def _maximal_minors(ring: TrigRing, blades: list[Blade], n: int) -> Iterator[Pol
 
 def _top_coefficient(ring: TrigRing, blades: Iterable[Blade], n: int) -> Poly | None:
     """The coefficient of e_1 ^ ... ^ e_N in the wedge of the blades (None when it vanishes)."""
-    return _wedge(ring, blades).get(tuple(range(n)))
-
-
-def _wedge(ring: TrigRing, blades: Iterable[Blade]) -> Blade:
-    """The wedge of the blades, reduced, without zero coefficients (empty when it vanishes)."""
-    acc: Blade = {(): ring.one}
-    for b in blades:
-        acc = {key: ring.reduce(v) for key, v in exterior.wedge(acc, b).items()}
-        acc = {key: v for key, v in acc.items() if v}
-        if not acc:
-            break
-    return acc
+    return wedge_reduced(ring, blades).get(tuple(range(n)))
 
 
 def constraint_rank_conditions(
@@ -183,12 +172,7 @@ def constraint_rank_conditions(
     formed (at most :data:`_MAX_MINORS`; fewer equations give a larger zero set, so a cut
     list may report constraint singularities that are not).
     """
-    blades: list[Blade] = []
-    contents: dict[int, Poly] = {}
-    for j, leg in enumerate(systems):
-        if leg.indices("dummy"):
-            c, contents[j] = primitive_complement(mechanism, ring, kin, values, leg, roles=("active", "passive"))
-            blades.append(c)
+    blades, contents = constraint_blades(mechanism, ring, kin, values, systems)
     r = _generic_rank(mechanism, ring, systems, ("active", "passive"))
     if not blades or r == 0:
         return [], contents, True
@@ -208,7 +192,7 @@ def _rank_minors(ring: TrigRing, blades: list[Blade], r: int, n: int) -> Iterato
     for split in splits:
         subs = [list(_sub_blades(ring, blades[j], k, n)) for j, k in enumerate(split)]
         for choice in itertools.product(*subs):
-            yield from _wedge(ring, choice).values()
+            yield from wedge_reduced(ring, choice).values()
 
 
 def _distinct_primitive(ring: TrigRing, minors: list[Poly]) -> list[Poly]:
