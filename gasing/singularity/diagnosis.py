@@ -102,11 +102,14 @@ class Diagnosis:
                     f"configuration {self.text(config)} violates the closure {label!r} (residual {r:.3g})"
                 )
 
-    def leg_screws(self, config: object) -> tuple[dict[sp.Symbol, float], list[np.ndarray]]:
-        """The checked configuration and the numeric screws of every leg there (on the closures)."""
+    def leg_screws(self, config: object, closures: bool = True) -> tuple[dict[sp.Symbol, float], list[np.ndarray]]:
+        """The checked configuration and the numeric screws of every leg there: on the loop
+        closures (else :class:`~gasing.errors.ConfigurationError`), or with ``closures=False``
+        at any joint values."""
         cfg = self.configuration(config)
         with floating_point(f"configuration {self.text(cfg)}"):
-            self.check_closure(cfg)
+            if closures:
+                self.check_closure(cfg)
             return cfg, self.evaluator.screws(cfg)
 
     # -- what the analysis answers ----------------------------------------------------
@@ -163,12 +166,7 @@ class Diagnosis:
         on the loop closures (else :class:`~gasing.errors.ConfigurationError`); with
         ``closures=False`` at any joint values, each leg an open chain (figures of a whole
         grid of configurations use this)."""
-        if closures:
-            _, screws = self.leg_screws(config)
-        else:
-            cfg = self.configuration(config)
-            with floating_point(f"configuration {self.text(cfg)}"):
-                screws = self.evaluator.screws(cfg)
+        _, screws = self.leg_screws(config, closures)
         d = self.derivation
         return {leg.name: {j: embed_screw(d, row) for j, row in zip(leg.names, s)} for leg, s in zip(d.legs, screws)}
 
