@@ -125,7 +125,7 @@ class Solver:
 
     def _checked(self, candidates: list[dict[str, float]], target: sp.Symbol) -> Roots:
         """The candidates that pass the rank test, sorted and de-duplicated, as :class:`Roots`
-    (a candidate off the closures is rejected with the ``ConfigurationError``'s message)."""
+        (a candidate off the closures is rejected with the ``ConfigurationError``'s message)."""
         angles = {v.name for v, kind in self.kinds.items() if kind == "angle"}
         wrapped, out, rejected = [], [], []
         for cfg in candidates:
