@@ -21,23 +21,15 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Callable, Iterable, Mapping
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import sympy as sp
 
 from . import values
 from .algebra.ring import Poly
-from .export.display import analysis_html, drawing_png
-from .export.latex import analysis_latex
 from .mechanism.model import Mechanism
 from .regions import DEFAULT_DEPTH, SCAN_EPS, SCAN_SAMPLES
-from .regions import certify as regions_certify
-from .regions import path as regions_path
-from .regions import scan as regions_scan
-from .regions.path import PathCheck
-from .regions.report import Certification
-from .regions.scan import Scan
 from .singularity.conditions import Conditions
 from .singularity.derive import Derivation, derive
 from .singularity.diagnosis import Diagnosis
@@ -47,6 +39,14 @@ from .singularity.numeric import Evaluator
 from .singularity.solve import Roots, Solver
 from .singularity.twist import Twist
 from .tolerances import SINGULAR_TOL
+
+if TYPE_CHECKING:
+    from .regions.path import PathCheck
+    from .regions.report import Certification
+    from .regions.scan import Scan
+
+# Documents, drawings and regional answers are imported where they are asked for (downward,
+# as the layers allow): deriving a condition, the common case, loads none of them.
 
 __all__ = ["analyze", "Analysis"]
 
@@ -176,16 +176,19 @@ class Analysis:
 
     def latex(self) -> str:
         """The factored condition, the essential polynomial and the constraint conditions in LaTeX."""
+        from .export.latex import analysis_latex
         return analysis_latex(self)
 
     def _repr_latex_(self) -> str:
         return self.report._repr_latex_()
 
     def _repr_html_(self) -> str:
+        from .export.display import analysis_html
         return analysis_html(self)
 
     def _repr_png_(self) -> bytes | None:
         """A small drawing for Jupyter (None without matplotlib, see :func:`gasing.export.display.drawing_png`)."""
+        from .export.display import drawing_png
         return drawing_png(self)
 
     # -- numeric (Diagnosis) -----------------------------------------------------------
@@ -260,16 +263,19 @@ class Analysis:
                 limits: Mapping | None = None, **options: Any) -> Certification:
         """Certified singularity-free, singular and undecided sub-boxes of a box
         (see :func:`gasing.regions.certify.certify`)."""
-        return regions_certify.certify(self, box, depth=depth, kinds=kinds, limits=limits, **options)
+        from .regions.certify import certify
+        return certify(self, box, depth=depth, kinds=kinds, limits=limits, **options)
 
     def check_path(self, waypoints: Any, **options: Any) -> PathCheck:
         """Every crossing and touch of the singularity along a path, rigorously
         (see :func:`gasing.regions.path.check_path`)."""
-        return regions_path.check_path(self, waypoints, **options)
+        from .regions.path import check_path
+        return check_path(self, waypoints, **options)
 
     def scan(self, parameters: dict[str, Any], over: dict[str, Any], samples: int = SCAN_SAMPLES, eps: float = SCAN_EPS,
              certify: bool = False, scheduler: Any = None, **options: Any) -> Scan:
         """The sampled distance to singularity of every design on a parameter grid
         (see :func:`gasing.regions.scan.scan`)."""
-        return regions_scan.scan(self, parameters, over, samples=samples, eps=eps, certify=certify, scheduler=scheduler,
+        from .regions.scan import scan
+        return scan(self, parameters, over, samples=samples, eps=eps, certify=certify, scheduler=scheduler,
                          **options)
