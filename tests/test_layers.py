@@ -19,11 +19,11 @@ ROOT = Path(gasing.__file__).parent
 LAYER = {
     "gasing": 0, "errors": 0, "tolerances": 0, "_version": 0, "text": 0, "listing": 0,
     "algebra": 1,
-    "mechanism": 2, "values": 2, "models": 2,
+    "mechanism": 2, "values": 2, "models": 2, "importers": 2,
     "singularity": 3,
     "paper": 4, "regions": 4,
     "export": 5,
-    "analysis": 6,
+    "analysis": 6, "batch": 6,
     "cli": 7, "__main__": 7,
 }
 
