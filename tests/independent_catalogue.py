@@ -731,6 +731,61 @@ class ThreeRPS(Model):
         return out
 
 
+class Translational3CRR(Model):
+    """translational_3crr: leg i along e_i, its plane coordinates (e_{i+1}, e_{i+2}); the C axis
+    through (-a, -a) of that plane, the elbow l1 from it, the platform origin l2 from the elbow.
+    Chart: the pose (x, y, z); each elbow from the two circles (branch ±1, the same for all legs)."""
+
+    name = "translational_3crr"
+    names = ("x", "y", "z", "phi1", "phi2", "phi3")
+    dof = 3
+    branches = (1, -1)
+    p_center = np.array([0.0, 0.0, 0.0])
+    p_scale = np.array([0.45, 0.45, 0.45])
+
+    def __init__(self, a=1.0, l1=1.0, l2=1.0):
+        self.a, self.l1, self.l2 = a, l1, l2
+        self.e = np.eye(3)
+
+    def plane(self, i, v):
+        """The plane coordinates (e_{i+1}, e_{i+2}) of a point, and back."""
+        return np.array([v[(i + 1) % 3], v[(i + 2) % 3]])
+
+    def point(self, i, along, uv):
+        out = np.zeros(3)
+        out[i], out[(i + 1) % 3], out[(i + 2) % 3] = along, uv[0], uv[1]
+        return out
+
+    def elbows(self, q):
+        O, phis = np.asarray(q[:3], float), q[3:]
+        return [self.point(i, O[i], np.array([-self.a, -self.a]) + self.l1 * np.array([np.cos(f), np.sin(f)]))
+                for i, f in enumerate(phis)]
+
+    def chart(self, p, branch=1, near=None):
+        O = np.asarray(p, float)
+        phis = []
+        for i in range(3):
+            A, P = np.array([-self.a, -self.a, 0.0]), np.append(self.plane(i, O), 0.0)
+            B = circle_intersection(A, self.l1, P, self.l2, branch)
+            if B is None:
+                return None
+            phis.append(np.arctan2(B[1] - A[1], B[0] - A[0]))
+        return np.concatenate([O, phis])
+
+    def closure(self, q):
+        O = np.asarray(q[:3], float)
+        return np.array([np.linalg.norm(O - B) - self.l2 for B in self.elbows(q)])
+
+    def legs(self, q):
+        O = np.asarray(q[:3], float)
+        out = []
+        for i, B in enumerate(self.elbows(q)):
+            e = self.e[i]
+            A = self.point(i, 0.0, np.array([-self.a, -self.a]))
+            out.append((np.array([revolute(e, A), revolute(e, B), revolute(e, O)]), np.array([prismatic(e)])))
+        return out
+
+
 MODELS = {
     m.name: m
     for m in (
@@ -747,5 +802,6 @@ MODELS = {
         Octahedral(),
         General66(),
         ThreePRS(),
+        Translational3CRR(),
     )
 }

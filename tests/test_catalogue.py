@@ -33,7 +33,7 @@ NEEDS_ENGINE = {}
 NEEDS_ENGINE_FACTORS = dict(NEEDS_ENGINE)
 REDUNDANT = {"planar_4rrr"}
 #: Mechanisms without parallel singularities apart from their legs' own (see the Agile Eye tests).
-NO_TYPE2 = {"agile_eye"}
+NO_TYPE2 = {"agile_eye", "translational_3crr"}
 
 
 def params(names, table):

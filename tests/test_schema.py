@@ -74,6 +74,8 @@ EXAMPLES = {
                               "point": [1, 0, 0], "axes": [[1, 0, 0], {"cross": [[1, 0, 0], [0, 0, 1]]}]},
     ("joint", "joint", "S"): {"kind": "S", "name": "2S", "role": "passive", "frame": "platform",
                               "point": [0, "a", 0]},
+    ("joint", "joint", "C"): {"kind": "C", "name": "2C", "role": "active", "frame": "base",
+                              "point": [1, 0, 0], "axis": [1, 0, 0]},
     ("leg", "leg", None): {"name": "2", "base_anchor": [0, 0, 0], "platform_anchor": [1, 0, 0], "joints": [
         {"kind": "R", "name": "2R", "point": [0, 0, 0], "axis": [0, 0, 1]},
         {"kind": "P", "name": "2P", "role": "active", "axis": "LEG"},

@@ -20,6 +20,7 @@ import sympy as sp
 from ..algebra import tables
 from ..algebra.ring import Poly, TrigRing
 from ..errors import MechanismError
+from .joints import BASE_AXES, JOINT_KINDS, Elementary
 from .model import LEG, ChainElement, Cross, Joint, Leg, Mechanism, Prismatic, Revolute, Rotate, Translate, Vector
 
 __all__ = ["Motion", "Kinematics", "ElementaryScrew", "constant_angles"]
@@ -170,7 +171,7 @@ def _cross(u: Sequence[Any], v: Sequence[Any]) -> tuple[Any, Any, Any]:
 
 
 class ElementaryScrew:
-    """One elementary joint screw of a leg: a U gives two, an S three."""
+    """One elementary joint screw of a leg: a U gives two, an S three, a C two."""
 
     __slots__ = ("name", "joint", "role", "screw")
 
@@ -352,7 +353,8 @@ class Kinematics:
         platform_point: PointMap | None = None,
         platform_direction: PointMap | None = None,
     ) -> list[ElementaryScrew]:
-        """The elementary screws of a joint in world coordinates (U: two, S: three); a
+        """The elementary screws of a joint in world coordinates, as its kind's entry of
+        :data:`~gasing.mechanism.joints.JOINT_KINDS` lists them (U: two, S: three, C: two); a
         platform-frame joint moves with ``platform`` (or the maps given for its points and
         directions)."""
         where = f"leg {leg.name!r} joint {joint.name!r}" if leg is not None else f"joint {joint.name!r}"
@@ -381,25 +383,22 @@ class Kinematics:
                 return _cross(to_world_direction(a.first), to_world_direction(a.second))
             return in_world(a, platform_direction, Motion.direction)
 
-        def revolute(axis: Any, p: Sequence[Any]) -> tuple[Any, ...]:
-            u = to_world_direction(axis)
-            return u + _cross(p, u)
+        def direction(e: Elementary) -> tuple[Any, ...]:
+            if e.axis in BASE_AXES:  # a base axis (a spherical joint's), whatever the joint's frame
+                return self.vector(BASE_AXES[e.axis], where)
+            if e.axis == "axis":
+                return to_world_direction(joint.axis)
+            return to_world_direction((joint.axes or ())[int(e.axis[5])])
 
-        if joint.kind == "R":
-            return [ElementaryScrew(joint.name, joint.name, joint.role, revolute(joint.axis, to_world_point(joint.point)))]
-        if joint.kind == "P":
-            u = to_world_direction(joint.axis)
-            return [ElementaryScrew(joint.name, joint.name, joint.role, (zero, zero, zero) + tuple(u))]
-        p = to_world_point(joint.point)
-        if joint.kind == "U":
-            return [
-                ElementaryScrew(f"{joint.name}.{k + 1}", joint.name, joint.role, revolute(a, p))
-                for k, a in enumerate(joint.axes or ())
-            ]
-        # S: three revolutes through the centre along the base axes
-        axes = ((1, 0, 0), (0, 1, 0), (0, 0, 1))
+        kind = JOINT_KINDS[joint.kind]
+        p = to_world_point(joint.point) if kind.needs_point else None
         out = []
-        for k, a in enumerate(axes):
-            u = self.vector(a, where)
-            out.append(ElementaryScrew(f"{joint.name}.{k + 1}", joint.name, joint.role, u + _cross(p, u)))
+        for e, name, role in zip(kind.screws, kind.screw_names(joint.name), kind.screw_roles(joint.role)):
+            u = direction(e)
+            if e.motion == "rotation":
+                assert p is not None  # a kind with a rotation requires a point (JointKind.needs_point)
+                screw = u + _cross(p, u)
+            else:
+                screw = (zero, zero, zero) + tuple(u)
+            out.append(ElementaryScrew(name, joint.name, role, screw))
         return out

@@ -10,7 +10,8 @@ A mechanism is described the way the paper treats it (Sec. 3):
   follow the pose;
 * each joint is ``active`` (driven), ``passive``, or ``dummy`` (driven but locked,
   added so that a leg has full mobility);
-* U and S joints are two and three intersecting revolutes;
+* U and S joints are two and three intersecting revolutes, a C joint a revolute and a slider
+  on one axis (every kind is an entry of :data:`~gasing.mechanism.joints.JOINT_KINDS`);
 * a restricting subspace makes a mechanism planar (``e1 ^ e2 ^ e6``, Eqs. 16-17);
 * design parameters are sympy symbols with default values; loop-closure equations
   are recorded where a leg imposes them.
@@ -27,6 +28,7 @@ from typing import Any, TypeAlias
 import sympy as sp
 
 from ..errors import MechanismError
+from .joints import JOINT_KINDS
 
 __all__ = [
     "ROLES",
@@ -53,7 +55,8 @@ __all__ = [
 ]
 
 ROLES = ("active", "passive", "dummy")
-KINDS = ("R", "P", "U", "S")
+#: The joint kinds of an anchored leg (:data:`~gasing.mechanism.joints.JOINT_KINDS`).
+KINDS = tuple(JOINT_KINDS)
 FRAMES = ("base", "platform")
 SUBSPACES = ("spatial", "planar", "spherical")
 #: Dimension of the twist space of each motion subspace.
@@ -140,14 +143,16 @@ class Joint:
 
     Parameters
     ----------
-    kind : {"R", "P", "U", "S"}
+    kind : {"R", "P", "U", "S", "C"}
+        A key of :data:`~gasing.mechanism.joints.JOINT_KINDS`, which says what each kind needs.
     name : str
         The paper's label, e.g. ``"2S1"``.
     role : {"active", "passive", "dummy"}
+        The roles the kind allows (U, S: passive; C: active or passive, active driving its slider).
     point : 3-vector, optional
-        A point on the axis (R), the centre (U, S).
+        A point on the axis (R, C), the centre (U, S).
     axis : 3-vector, ``LEG`` or ``Cross``, optional
-        Direction (R, P); for U the pair ``axes`` is used instead.
+        Direction (R, P, C); for U the pair ``axes`` is used instead.
     axes : pair of axes, optional
         The two axes of a U joint.
     frame : {"base", "platform"}
@@ -164,29 +169,29 @@ class Joint:
 
     def __post_init__(self) -> None:
         where = f"joint {self.name!r}"
-        if self.kind not in KINDS:
+        kind = JOINT_KINDS.get(self.kind) if isinstance(self.kind, str) else None
+        if kind is None:
             raise MechanismError(f"{where}: kind must be one of {', '.join(KINDS)}, got {self.kind!r}")
         if self.role not in ROLES:
             raise MechanismError(f"{where}: role must be one of {', '.join(ROLES)}, got {self.role!r}")
         if self.frame not in FRAMES:
             raise MechanismError(f"{where}: frame must be 'base' or 'platform', got {self.frame!r}")
-        if self.kind in ("R", "U", "S"):
-            if self.point is None:
-                raise MechanismError(f"{where}: a {self.kind} joint needs a point")
+        needs = {"point": "a point", "axis": "an axis", "axes": "two axes"}
+        for key in ("point", "axis", "axes"):
+            if key in kind.required and getattr(self, key) is None:
+                raise MechanismError(f"{where}: a {self.kind} joint needs {needs[key]}")
+        if self.point is not None:
             object.__setattr__(self, "point", _vector(self.point, f"{where}.point"))
-        elif self.point is not None:
-            object.__setattr__(self, "point", _vector(self.point, f"{where}.point"))
-        if self.kind in ("R", "P"):
-            if self.axis is None:
-                raise MechanismError(f"{where}: a {self.kind} joint needs an axis")
+        if "axis" in kind.geometry:
             object.__setattr__(self, "axis", _axis(self.axis, f"{where}.axis"))
-        if self.kind == "U":
+        if "axes" in kind.geometry:
             if self.axes is None or len(tuple(self.axes)) != 2:
-                raise MechanismError(f"{where}: a U joint needs two axes")
+                raise MechanismError(f"{where}: a {self.kind} joint needs two axes")
             first, second = (_axis(a, f"{where}.axes[{i}]") for i, a in enumerate(self.axes))
             object.__setattr__(self, "axes", (first, second))
-        if self.kind in ("U", "S") and self.role != "passive":
-            raise MechanismError(f"{where}: a {self.kind} joint can only be passive")
+        if self.role not in kind.roles:
+            only = "can only be passive" if kind.roles == ("passive",) else f"can be {' or '.join(kind.roles)}"
+            raise MechanismError(f"{where}: a {self.kind} joint {only}, got {self.role!r}")
 
 
 @dataclass(frozen=True)

@@ -30,6 +30,7 @@ from pathlib import Path
 from typing import Any
 
 from . import expr, spec
+from .joints import JOINT_KINDS
 from .model import SUBSPACES
 
 __all__ = ["VALUES", "REQUIRED", "SCHEMA_PATH", "schema", "schema_text", "key_tables", "required_keys"]
@@ -120,14 +121,16 @@ VALUES: dict[str, dict[str, dict[str, Any]]] = {
         "angle": {**_VALUE, "description": "The fixed rotation angle (radians)."},
     },
     "joint": {
-        "kind": {"description": "R, P, U or S."},
+        "kind": {"description": ", ".join(f"{k.letter} ({k.name})" for k in JOINT_KINDS.values()) + "."},
         "name": _text("The joint's name (e.g. 2S1)."),
         "role": {"enum": ["active", "passive", "dummy"], "default": "passive",
-                 "description": "Driven (active), passive, or dummy (locked, completes the leg)."},
+                 "description": "Driven (active), passive, or dummy (locked, completes the leg); the roles "
+                 "a kind allows: " + "; ".join(f"{k.letter} {', '.join(k.roles)}" for k in JOINT_KINDS.values())
+                 + " (an active C drives its translation)."},
         "frame": {"enum": ["base", "platform"], "default": "base",
                   "description": "Whether point and axis are fixed in the base or move with the platform."},
-        "point": {**_VECTOR, "description": "The joint's centre or a point on its axis."},
-        "axis": {**_AXIS, "description": "The joint axis: 3 values, \"LEG\" (along the leg) or {cross = [a, b]}."},
+        "point": {**_VECTOR, "description": "The joint's centre (U, S) or a point on its axis (R, C)."},
+        "axis": {**_AXIS, "description": "The joint axis (R, P, C): 3 values, \"LEG\" (along the leg) or {cross = [a, b]}."},
         "axes": {"type": "array", "minItems": 2, "maxItems": 2, "items": _AXIS,
                  "description": "The two axes of a universal joint, base side first."},
     },
@@ -155,8 +158,7 @@ VALUES: dict[str, dict[str, dict[str, Any]]] = {
 REQUIRED: dict[str, Any] = {
     "chain": {"R": ("kind", "variable"), "P": ("kind", "variable"), "translate": ("kind", "vector"),
               "rotate": ("kind", "axis", "angle")},
-    "joint": {"R": ("kind", "name", "point", "axis"), "P": ("kind", "name", "axis"),
-              "U": ("kind", "name", "point", "axes"), "S": ("kind", "name", "point")},
+    "joint": spec.JOINT_REQUIRED,  # from the joint kinds' table
     "leg": ("name", "joints"),
     "closure": {"expression": spec.EXPRESSION_KEYS, "distance": spec.DISTANCE_KEYS, "plane": spec.PLANE_KEYS},
 }
@@ -254,10 +256,19 @@ def schema() -> dict[str, Any]:
                  title=f"chain {kind}" + (f" ({form})" if form else ""))
         for (kind, form), keys in _chain_forms().items()
     ]
-    joints = [_variant("joint", k, keys, REQUIRED["joint"][k]) for k, keys in spec.JOINT_KEYS.items()]
-    dummies = [
-        _variant("joint", k, keys, REQUIRED["joint"][k], {"role": {"enum": ["dummy"], "default": "dummy"}})
+    def kind_text(k: str) -> dict[str, Any]:
+        return {"description": f"{k} ({JOINT_KINDS[k].name}): {JOINT_KINDS[k].text}."}
+
+    joints = [
+        _variant("joint", k, keys, REQUIRED["joint"][k],
+                 {"kind": kind_text(k), "role": {"enum": list(JOINT_KINDS[k].roles)}})
         for k, keys in spec.JOINT_KEYS.items()
+    ]
+    dummies = [
+        _variant("joint", k, keys, REQUIRED["joint"][k],
+                 {"kind": kind_text(k), "role": {"enum": ["dummy"], "default": "dummy"}})
+        for k, keys in spec.JOINT_KEYS.items()
+        if "dummy" in JOINT_KINDS[k].roles
     ]
     closures = [
         _variant("closure", v, keys, REQUIRED["closure"][v])

@@ -52,6 +52,7 @@ import sympy as sp
 from ..errors import DegenerateLegError, GasingError, MechanismError, SpecError
 from ..text import MAX_ARGUMENT, printable, shorten
 from . import expr
+from .joints import JOINT_KINDS
 from .model import (
     LEG,
     SUBSPACES,
@@ -102,12 +103,9 @@ CHAIN_KEYS = {
 #: (a coordinate of a free platform pose, moving the platform without being a joint).
 CONSTANT_CHAIN_KEYS = {"translate": ("kind", "vector"), "rotate": ("kind", "axis", "angle")}
 FREE_CHAIN_KEYS = {"translate": ("kind", "axis", "variable"), "rotate": ("kind", "axis", "variable")}
-JOINT_KEYS = {
-    "R": ("kind", "name", "role", "frame", "point", "axis"),
-    "P": ("kind", "name", "role", "frame", "axis"),
-    "U": ("kind", "name", "role", "frame", "point", "axes"),
-    "S": ("kind", "name", "role", "frame", "point"),
-}
+#: A joint's keys and required keys, by kind: from the joint kinds' table (:mod:`.joints`).
+JOINT_KEYS = {letter: kind.keys for letter, kind in JOINT_KINDS.items()}
+JOINT_REQUIRED = {letter: ("kind", "name") + kind.required for letter, kind in JOINT_KINDS.items()}
 LEG_KEYS = ("name", "joints", "base_anchor", "platform_anchor")
 DISTANCE_KEYS = ("label", "base_point", "platform_point", "length")
 PLANE_KEYS = ("label", "base_point", "platform_point", "normal")
@@ -426,10 +424,9 @@ class Reader:
         if not isinstance(raw, dict):
             raise self.error(path, f"expected a table, got {_describe(raw)}")
         if "kind" not in raw:
-            raise self.error(path, "missing key 'kind' (one of R, P, U, S)")
+            raise self.error(path, f"missing key 'kind' (one of {', '.join(JOINT_KEYS)})")
         kind = self.text(raw["kind"], _join(path, "kind"), tuple(JOINT_KEYS))
-        required = {"R": ("name", "point", "axis"), "P": ("name", "axis"), "U": ("name", "point", "axes"), "S": ("name", "point")}
-        self.table(raw, path, JOINT_KEYS[kind], required[kind])
+        self.table(raw, path, JOINT_KEYS[kind], JOINT_REQUIRED[kind][1:])
         roles = ("dummy",) if dummy else ("active", "passive", "dummy")
         role = self.text(raw.get("role", "dummy" if dummy else "passive"), _join(path, "role"), roles)
         kwargs: dict[str, Any] = {}

@@ -3,6 +3,8 @@ blades. Rendering only — every function takes values that were computed elsewh
 
 >>> label("1S2"), label("2U.1"), dual_label("1Sd"), dual_label("2U.1")
 ('{}^{1}S_{2}', '{}^{2}U_{1}', '{}^{1}D_{d}', '{}^{2}D_{U1}')
+>>> label("3C.2"), dual_label("3C.2")
+('{}^{3}C_{2}', '{}^{3}D_{C2}')
 >>> label("1crank"), label("1S\\\\input{x}")
 ('{}^{1}\\\\mathrm{crank}', '{}^{1}S_{?input?x?}')
 """
@@ -13,6 +15,8 @@ from collections.abc import Iterable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 import sympy as sp
+
+from ..mechanism.joints import JOINT_KINDS
 
 if TYPE_CHECKING:
     from ..singularity.factors import Factor
@@ -40,8 +44,9 @@ E6 = tuple(f"e_{{{i}}}" for i in range(1, 7))
 WEDGE = r" \wedge "
 
 
-#: Kinds of joint the paper writes as a letter with a subscript: ¹S₂, ²U₁, ¹D₁.
-_PAPER_KINDS = "SUPRD"
+#: Letters the paper writes with a subscript: its screws S (¹S₂) and duals D (¹D₁), and every
+#: joint kind's letter (²U₁, ³C₂; :data:`~gasing.mechanism.joints.JOINT_KINDS`).
+_PAPER_KINDS = "SD" + "".join(k for k in JOINT_KINDS if k not in "SD")
 
 
 def _safe(text):
