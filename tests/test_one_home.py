@@ -7,6 +7,7 @@ import numpy as np
 import sympy as sp
 
 from gasing.algebra import exterior
+from gasing.algebra.space import MotionSpace
 from gasing.singularity import legs, numeric, twist
 
 
@@ -29,9 +30,9 @@ def test_joint_dual_is_the_cofactor_identity_of_eq_13():
 
 
 def test_planar_embedding_puts_omega_z_vx_vy_in_place():
-    assert exterior.embed_planar((1, 2, 3)) == (0, 0, 1, 2, 3, 0)
-    assert exterior.embed((1, 2, 3, 4, 5, 6), 6) == (1, 2, 3, 4, 5, 6)
-    assert exterior.embed((7, 8, 9), 3, sp.Integer(0)) == (0, 0, 7, 8, 9, 0)
+    assert MotionSpace("planar").embed((1, 2, 3)) == (0, 0, 1, 2, 3, 0)
+    assert MotionSpace("spatial").embed((1, 2, 3, 4, 5, 6)) == (1, 2, 3, 4, 5, 6)
+    assert MotionSpace("planar").embed((7, 8, 9), sp.Integer(0)) == (0, 0, 7, 8, 9, 0)
     e = twist.embed([0.5, -1.0, 2.0], 3)
     assert isinstance(e, np.ndarray) and e.tolist() == [0.0, 0.0, 0.5, -1.0, 2.0, 0.0]
     # a planar twist (ω_z; v_x, v_y) embedded is a 3-D twist about z: ω ⟂ v, in the plane

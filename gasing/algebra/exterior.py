@@ -1,6 +1,7 @@
 """Coordinate exterior algebra over any commutative ring: the engine's fast path.
 
-A screw is a tuple of N ring elements (N = 6 in space, 3 in the plane); a blade is a
+A screw is a tuple of N ring elements (N = 6 in space, 3 in the plane or about a point: the
+coordinates of :class:`~gasing.algebra.space.MotionSpace`); a blade is a
 dict mapping sorted 0-based index tuples to coefficients. The dual by the
 pseudoscalar's inverse (Eq. 13) has the closed form used here:
 
@@ -37,10 +38,6 @@ __all__ = [
     "dual_sign",
     "grade",
     "joint_dual",
-    "PLANAR_COORDINATES",
-    "SUBSPACE_COORDINATES",
-    "embed_planar",
-    "embed",
 ]
 
 
@@ -159,35 +156,6 @@ def joint_dual(screws: Matrix, k: int, zero: Any = 0) -> tuple[Any, ...]:
     """The paper's dual ``D_k = (∧_{i≠k} S_i) I^{-1}`` of screw ``k`` of a full set (Eq. 13):
     the cofactor vector of the other screws, in their order."""
     return cofactor_vector([s for i, s in enumerate(screws) if i != k], zero)
-
-
-#: Positions of a planar twist (ω_z; v_x, v_y) among the six coordinates (ω; v_O) of G6.
-PLANAR_COORDINATES = (2, 3, 4)
-
-
-def embed_planar(v: Iterable[Any], zero: Any = 0) -> tuple[Any, ...]:
-    """A planar twist-space vector (ω_z; v_x, v_y) as 6 coordinates (0, 0, ω_z, v_x, v_y, 0)."""
-    out = [zero] * 6
-    for x, i in zip(v, PLANAR_COORDINATES):
-        out[i] = x
-    return tuple(out)
-
-
-#: The coordinates a 3-D motion space keeps: planar twists (ω_z; v_x, v_y) in span(e3, e4, e5),
-#: spherical ones (ω, about the centre moved to the origin) in span(e1, e2, e3).
-SUBSPACE_COORDINATES = {"planar": PLANAR_COORDINATES, "spherical": (0, 1, 2)}
-
-
-def embed(v: Iterable[Any], n: int, zero: Any = 0, subspace: str = "planar") -> tuple[Any, ...]:
-    """A vector of a motion space of dimension ``n`` (6, or 3 for planar and spherical) as its 6
-    coordinates, zero elsewhere (for a spherical space: in the frame with the centre at the
-    origin — exactly right for duals; a screw's moment about the origin is :func:`~gasing.singularity.twist.embed`'s)."""
-    if n == 6:
-        return tuple(v)
-    out = [zero] * 6
-    for x, i in zip(v, SUBSPACE_COORDINATES[subspace]):
-        out[i] = x
-    return tuple(out)
 
 
 def dot(u: Iterable[Any], v: Iterable[Any], zero: Any = 0) -> Any:

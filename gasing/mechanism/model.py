@@ -27,6 +27,7 @@ from typing import Any, TypeAlias
 
 import sympy as sp
 
+from ..algebra.space import DIMENSIONS, SUBSPACES, MotionSpace
 from ..errors import MechanismError
 from .joints import JOINT_KINDS
 
@@ -58,9 +59,6 @@ ROLES = ("active", "passive", "dummy")
 #: The joint kinds of an anchored leg (:data:`~gasing.mechanism.joints.JOINT_KINDS`).
 KINDS = tuple(JOINT_KINDS)
 FRAMES = ("base", "platform")
-SUBSPACES = ("spatial", "planar", "spherical")
-#: Dimension of the twist space of each motion subspace.
-DIMENSIONS = {"spatial": 6, "planar": 3, "spherical": 3}
 
 
 def symbol(name: str) -> sp.Symbol:
@@ -565,6 +563,12 @@ class Mechanism:
     def dimension(self) -> int:
         """Dimension N of the twist space: 6 in space, 3 in the plane or about a point."""
         return DIMENSIONS[self.subspace]
+
+    @property
+    def space(self) -> MotionSpace:
+        """The motion space (:class:`~gasing.algebra.space.MotionSpace`), its centre as sympy
+        expressions (parameters symbolic)."""
+        return MotionSpace(self.subspace, self.center if self.subspace == "spherical" else None)
 
     def _expressions(self) -> Iterator[tuple[str, sp.Expr]]:
         """(where, expression) for every geometric expression, where as the errors name it."""

@@ -29,9 +29,9 @@ from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
+from ..algebra.space import SUBSPACES
 from . import expr, spec
 from .joints import JOINT_KINDS
-from .model import SUBSPACES
 
 __all__ = ["VALUES", "REQUIRED", "SCHEMA_PATH", "schema", "schema_text", "key_tables", "required_keys"]
 

@@ -49,13 +49,13 @@ from typing import Any, TypeVar
 
 import sympy as sp
 
+from ..algebra.space import SUBSPACES
 from ..errors import DegenerateLegError, GasingError, MechanismError, SpecError
 from ..text import MAX_ARGUMENT, printable, shorten
 from . import expr
 from .joints import JOINT_KINDS
 from .model import (
     LEG,
-    SUBSPACES,
     Axis,
     ChainElement,
     Closure,

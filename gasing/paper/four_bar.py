@@ -16,6 +16,7 @@ import sympy as sp
 
 from ..algebra import exterior
 from ..algebra import g6 as G
+from ..algebra.space import MotionSpace
 from ..singularity.legs import jacobi_sign
 from . import notation as tex
 from .equation import Equation, ring_dot
@@ -25,8 +26,10 @@ if TYPE_CHECKING:
 
 __all__ = ["four_bar_equations"]
 
-#: The restricting subspace e126 (Eqs. 16-17): G6 indices of e1, e2, e6.
-_RESTRICTING = (0, 1, 5)
+#: The plane's motion space: twists (ω_z; v_x, v_y) in span(e3, e4, e5).
+_PLANE = MotionSpace("planar")
+#: The restricting subspace e126 (Eqs. 16-17): the G6 indices outside the plane's, e1, e2, e6.
+_RESTRICTING = _PLANE.outside
 _E126 = "e_{126}"
 
 
@@ -52,7 +55,7 @@ def _leg6(ring, leg):
     zero, one = ring.zero, ring.one
     screws = []
     for s in leg.screws:
-        screws.append(exterior.embed_planar(s, zero))
+        screws.append(_PLANE.embed(s, zero))
     screws += [tuple(one if k == i else zero for k in range(6)) for i in _RESTRICTING]
     return _Leg6(tuple(leg.names), dict(zip(leg.names, leg.roles)), tuple(screws))
 
@@ -210,7 +213,7 @@ def _eq21(fb):
     """²S1 ^ ²S2 ^ ¹S2 = 0, the 3x3 determinant of the passive screws in span(e3, e4, e5)."""
     ring = fb.ring
     rows = [fb.leg2.screw(n) for n in fb.passive2] + [fb.leg1.screw(n) for n in fb.passive1]
-    value = ring.to_expr(ring.reduce(exterior.det([[r[i] for i in exterior.PLANAR_COORDINATES] for r in rows], ring.zero)))
+    value = ring.to_expr(ring.reduce(exterior.det([list(_PLANE.restrict(r)[0]) for r in rows], ring.zero)))
     latex = rf"{tex.wedge(fb.passive2 + fb.passive1)} = {tex.join_terms([tex.term(value, 'e_{345}')])} = 0"
     return Equation("21", "the singularity condition in the passive joints only (D, C, B collinear)", latex,
                     value=value)

@@ -39,6 +39,7 @@ from .. import tolerances
 from ..algebra import exterior
 from ..algebra.exterior import Blade
 from ..algebra.ring import Poly, TrigRing, radicals_in
+from ..algebra.space import MotionSpace
 from ..errors import DegenerateLegError, MechanismError
 from ..mechanism.kinematics import Kinematics, constant_angles
 from ..mechanism.model import Distance, Mechanism, Plane
@@ -48,12 +49,7 @@ from .numeric import null_support, relative_rank_gap
 from .points import evaluate_rows, random_float_point
 from .redundancy import constraint_rank_conditions, redundant_conditions
 
-__all__ = ["Derivation", "derive", "PLANAR_COORDINATES", "SUBSPACE_COORDINATES"]
-
-# Planar twists live in span(e3, e4, e5) = (ω_z; v_x, v_y) (DESIGN §2); spherical ones,
-# about the centre moved to the origin, in span(e1, e2, e3) = ω.
-PLANAR_COORDINATES = exterior.PLANAR_COORDINATES
-SUBSPACE_COORDINATES = exterior.SUBSPACE_COORDINATES
+__all__ = ["Derivation", "derive"]
 
 
 @dataclass
@@ -86,6 +82,12 @@ class Derivation:
         if mech.subspace != "spherical":
             return None
         return np.array([float(sp.sympify(x).xreplace(self.values).xreplace(mech.parameters)) for x in mech.center])
+
+    @functools.cached_property
+    def space(self) -> MotionSpace:
+        """The motion space, its centre (spherical) as floats: restricts and embeds numeric screws."""
+        c = self.center
+        return MotionSpace(self.mechanism.subspace, None if c is None else tuple(float(x) for x in c))
 
     @functools.cached_property
     def _constraint_blade(self) -> tuple[list[Poly], dict[int, Poly], bool]:
@@ -168,33 +170,28 @@ _LEAVES = {
 }
 
 
-def restrict(
-    mechanism: Mechanism, ring: TrigRing, screw: Sequence[Poly], where: str, center: Sequence[Poly] | None = None
-) -> tuple[Poly, ...]:
-    """A screw in the mechanism's motion space: spatial as it is, planar in span(e3, e4, e5),
-    spherical about the centre in span(e1, e2, e3). Raises when it leaves the space."""
-    sub = mechanism.subspace
-    if sub == "spatial":
-        return tuple(screw)
-    s = list(screw)
-    if sub == "spherical":
-        c = center if center is not None else tuple(ring.from_expr(x) for x in mechanism.center)
-        u = s[:3]
-        # move the centre to the origin: m' = m - c × u
-        cxu = (c[1] * u[2] - c[2] * u[1], c[2] * u[0] - c[0] * u[2], c[0] * u[1] - c[1] * u[0])
-        s = u + [ring.reduce(m - x) for m, x in zip(s[3:], cxu)]
-    keep = SUBSPACE_COORDINATES[sub]
-    if any(s[i] for i in range(6) if i not in keep):
+def exact_space(mechanism: Mechanism, kin: Kinematics) -> MotionSpace:
+    """The mechanism's motion space with its centre in the ring (parameters as the derivation has them)."""
+    if mechanism.subspace != "spherical":
+        return mechanism.space
+    return mechanism.space.with_center(kin.vector(mechanism.center, "center"))
+
+
+def restrict(mechanism: Mechanism, space: MotionSpace, ring: TrigRing, screw: Sequence[Poly], where: str) -> tuple[Poly, ...]:
+    """A screw in the mechanism's motion space (:meth:`~gasing.algebra.space.MotionSpace.restrict`:
+    spatial as it is, planar in span(e3, e4, e5), spherical about the centre in span(e1, e2, e3)).
+    Raises when it leaves the space."""
+    inside, outside = space.restrict(screw, ring.reduce)
+    if any(outside):
+        sub = mechanism.subspace
         text = _LEAVES[sub].format(c=tuple(mechanism.center) if sub == "spherical" else None)
         raise MechanismError(f"{where}: {text}")
-    return tuple(s[i] for i in keep)
+    return inside
 
 
 def _leg_systems(mechanism: Mechanism, ring: TrigRing, kin: Kinematics) -> list[LegSystem]:
     systems = []
-    center = None
-    if mechanism.subspace == "spherical":
-        center = kin.vector(mechanism.center, "center")
+    space = exact_space(mechanism, kin)
     chain = kin.chain_screws()
     if mechanism.has_generating_leg:
         systems.append(
@@ -202,7 +199,7 @@ def _leg_systems(mechanism: Mechanism, ring: TrigRing, kin: Kinematics) -> list[
                 mechanism.chain_leg,
                 [s.name for s in chain],
                 [s.role for s in chain],
-                [restrict(mechanism, ring, s.screw, f"leg {mechanism.chain_leg!r} joint {s.name!r}", center) for s in chain],
+                [restrict(mechanism, space, ring, s.screw, f"leg {mechanism.chain_leg!r} joint {s.name!r}") for s in chain],
                 generating=True,
             )
         )
@@ -212,7 +209,7 @@ def _leg_systems(mechanism: Mechanism, ring: TrigRing, kin: Kinematics) -> list[
             leg.name,
             [s.name for s in scr],
             [s.role for s in scr],
-            [restrict(mechanism, ring, s.screw, f"leg {leg.name!r} joint {s.name!r}", center) for s in scr],
+            [restrict(mechanism, space, ring, s.screw, f"leg {leg.name!r} joint {s.name!r}") for s in scr],
         )
         system.leg = leg
         systems.append(system)
@@ -415,8 +412,8 @@ def parametrisation_content(mechanism: Mechanism, ring: TrigRing, kin: Kinematic
     basis = kin.free_screws()
     if not basis:
         return None
-    center = kin.vector(mechanism.center, "center") if mechanism.subspace == "spherical" else None
-    rows = [restrict(mechanism, ring, s, "the free pose", center) for s in basis]
+    space = exact_space(mechanism, kin)
+    rows = [restrict(mechanism, space, ring, s, "the free pose") for s in basis]
     blade = {k: ring.reduce(v) for k, v in exterior.wedge_vectors(rows, ring.zero).items()}
     _, g = split_content(ring, blade)
     return g

@@ -121,8 +121,7 @@ class Legs:
         """A dual of the motion space as its 6 G6 coefficients (planar ones in e3, e4, e5,
         spherical ones in e1, e2, e3 of the frame with the centre at the origin)."""
         ring = self.derivation.ring
-        return exterior.embed([ring.to_expr(x) for x in v], self.derivation.dimension, sp.Integer(0),
-                              self.derivation.mechanism.subspace)
+        return self.derivation.mechanism.space.embed([ring.to_expr(x) for x in v], sp.Integer(0))
 
     def joint_names(self, leg: object) -> list[str]:
         """Names of a leg's elementary screws, in order (dummies last)."""
@@ -140,7 +139,8 @@ class Legs:
     def blade_of_nonfreedom(self, leg: object) -> tuple[sp.Expr, dict[tuple[int, ...], sp.Expr]]:
         """``(scalar, blade)`` with ``∧ D_k = scalar · (∧ passive S_i) I6^{-1}`` (Eqs. 18, 26):
         ``scalar`` is σ det(S)^(a-1) (Jacobi); ``blade`` maps 1-based G6 index tuples to the
-        coefficients of ``(∧ passive) I6^{-1}``."""
+        coefficients of ``(∧ passive) I6^{-1}``, in the coordinates :meth:`duals` uses (the motion
+        space's: e3, e4, e5 planar, e1, e2, e3 spherical)."""
         system = self.leg(leg)
         ring = self.derivation.ring
         n = self.derivation.dimension
@@ -148,8 +148,9 @@ class Legs:
         det = ring.reduce(exterior.det([list(s) for s in system.screws], ring.zero))
         scalar = ring.to_expr(ring.reduce(jacobi_sign(n, system.actuated) * det ** (a - 1)))
         blade = exterior.complement(exterior.wedge_vectors(system.passive, ring.zero), n)
-        shift = 0 if n == 6 else 2  # planar: V = span(e3, e4, e5)
-        return scalar, {tuple(i + 1 + shift for i in k): ring.to_expr(ring.reduce(v)) for k, v in blade.items() if v}
+        space = self.derivation.mechanism.space
+        return scalar, {tuple(i + 1 for i in space.g6_indices(k)): ring.to_expr(ring.reduce(v))
+                        for k, v in blade.items() if v}
 
     def wrenches_of_constraint(self, leg: object) -> dict[str, tuple[sp.Expr, ...]]:
         """The wrenches ``C = D~`` (polars) of a leg's dummy joints (Eq. 14), ``{joint: (f; m_O)}``."""

@@ -20,7 +20,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import tolerances
-from ..algebra import exterior
+from ..algebra.space import MotionSpace
 from ..errors import DegenerateLegError, NotSingularError
 from ..text import html_table
 from .numeric import complement_basis, null_support, relative_rank_gap
@@ -90,34 +90,30 @@ def _vector(v: Sequence[float]) -> str:
 
 
 def embed(t: ArrayLike, n: int, subspace: str = "planar", center: ArrayLike | None = None) -> np.ndarray:
-    """A twist-space vector as 6 floats (ω; v_O): planar (ω_z; v_x, v_y) in the plane; spherical
-    ω a rotation about ``center`` (v_O = c × ω; without a centre, the moved frame's (ω; 0))."""
+    """A twist-space vector as 6 floats (ω; v_O) (:meth:`~gasing.algebra.space.MotionSpace.embed_twist`):
+    planar (ω_z; v_x, v_y) in the plane; spherical ω a rotation about ``center`` (v_O = c × ω;
+    without a centre, the moved frame's (ω; 0)). ``n`` is the space's dimension (6: as it is)."""
     t = np.asarray(t, dtype=float)
     if n == 6:
         return t
-    out = np.array(exterior.embed(t, n, 0.0, subspace))
-    if subspace == "spherical" and center is not None:
-        out[3:] = np.cross(np.asarray(center, dtype=float), out[:3])
-    return out
+    c = None if center is None else tuple(np.asarray(center, dtype=float).tolist())
+    return np.array(MotionSpace(subspace, c).embed_twist(t.tolist(), 0.0), dtype=float)
 
 
 def embed_screw(derivation: Derivation, t: ArrayLike) -> np.ndarray:
     """A screw of the derivation's motion space (restricted coordinates) as 6 world floats (ω; v_O)."""
-    return embed(t, derivation.dimension, derivation.mechanism.subspace, derivation.center)
+    return np.array(derivation.space.embed_twist(np.asarray(t, dtype=float).tolist(), 0.0), dtype=float)
 
 
 def restrict_twist(t: ArrayLike, subspace: str, center: ArrayLike | None = None) -> tuple[np.ndarray, np.ndarray]:
     """A world screw (ω; v_O) in a motion space's coordinates, and its components outside the
-    space (zero for a screw of the space): the inverse of :func:`embed`. A spherical screw is
-    moved to the centre first (v_c = v_O + ω × c), as :func:`~.derive.restrict` moves the legs'."""
+    space (zero for a screw of the space): the inverse of :func:`embed`
+    (:meth:`~gasing.algebra.space.MotionSpace.restrict`; a spherical screw is moved to the centre
+    first, v_c = v_O + ω × c, as the derivation moves the legs')."""
     s = np.asarray(t, dtype=float)
-    if subspace == "spatial":
-        return s, np.zeros(0)
-    if subspace == "spherical":
-        c = np.zeros(3) if center is None else np.asarray(center, dtype=float)
-        s = np.concatenate([s[:3], s[3:] - np.cross(c, s[:3])])
-    keep = exterior.SUBSPACE_COORDINATES[subspace]
-    return s[list(keep)], s[[i for i in range(6) if i not in keep]]
+    c = None if center is None else tuple(np.asarray(center, dtype=float).tolist())
+    inside, outside = MotionSpace(subspace, c).restrict(s.tolist())
+    return np.array(inside, dtype=float), np.array(outside, dtype=float)
 
 
 def _normalise_sign(vec, lead):

@@ -23,6 +23,7 @@ import sympy as sp
 
 from ..algebra import exterior
 from ..algebra import g6 as G
+from ..algebra.space import MotionSpace
 from .derive import Derivation
 from .legs import jacobi_sign
 from .points import exact_value, random_rational_point
@@ -76,16 +77,21 @@ def literal_condition(analysis: Results, point: Mapping, method: str = "galgebra
             raise ValueError(f"method must be 'galgebra' or 'cofactor', got {method!r}")
     if method == "cofactor":
         return sp.expand(exterior.det([list(v) for v in duals], sp.Integer(0)))
-    vecs = [G.vector(exterior.embed(v, n)) for v in duals]
+    vecs = [G.vector(_paper_space(n).embed(v)) for v in duals]
     blade = G.wedge(*vecs)
     if n == 6:
         return sp.expand(G.pseudoscalar_coefficient(blade))
     return sp.expand(G.blade_coefficients(blade, 3).get((3, 4, 5), sp.Integer(0)))  # planar: in span(e3, e4, e5)
 
 
+def _paper_space(n):
+    """The paper's G6 form: a 3-D twist space in span(e3, e4, e5), with e126 appended (Eq. 16)."""
+    return MotionSpace("spatial" if n == 6 else "planar")
+
+
 def _galgebra_duals(screws, positions, n):
     """Eq. (13) with galgebra: ``(∧_{i≠k} S_i) I6^{-1}``; planar legs get e126 appended (Eq. 16)."""
-    vecs = [G.vector(exterior.embed(s, n)) for s in screws]
+    vecs = [G.vector(_paper_space(n).embed(s)) for s in screws]
     extra = [] if n == 6 else [G.restricting_subspace()]
     out = []
     for k in positions:
