@@ -1,5 +1,6 @@
 """The layering: a module imports only from its own layer or lower ones — at module level and
-inside functions alike — and no module imports another's private names.
+inside functions alike — no module imports another's private names, and no modules import each
+other in a circle (inside a package too; function-level and TYPE_CHECKING imports included).
 
 The layers, lowest first (README, "Developing gasing"): the leaves (errors, tolerances,
 _version, text), algebra, mechanism (with values and models, which read mechanisms),
@@ -97,3 +98,72 @@ def test_no_private_name_across_modules():
                         continue  # a package's private module, from inside the package
                     private.append(f"{module}:{line} imports {n} from {target}")
     assert not private, private
+
+
+def _module_graph() -> dict[str, set[str]]:
+    """Module -> the gasing modules it imports, at any depth (``from pkg import mod`` is an edge
+    to the module, ``from pkg import name`` one to the package)."""
+    graph: dict[str, set[str]] = {}
+    for path in _files():
+        module = _module_name(path)
+        edges = graph.setdefault(module, set())
+        for target, names, _ in _imports(path):
+            modules = [f"{target}.{n}" for n in names if _is_module(f"{target}.{n}")]
+            if len(modules) < len(names) or not names:
+                modules.append(target)
+            edges.update(m for m in modules if m != module)
+    return graph
+
+
+def _circles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected components of more than one module (Tarjan, iteratively)."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    on_stack: set[str] = set()
+    out: list[list[str]] = []
+    for root in sorted(graph):
+        if root in index:
+            continue
+        work = [(root, iter(sorted(graph.get(root, ()))))]
+        index[root] = low[root] = len(index)
+        stack.append(root)
+        on_stack.add(root)
+        while work:
+            node, children = work[-1]
+            for child in children:
+                if child not in index:
+                    index[child] = low[child] = len(index)
+                    stack.append(child)
+                    on_stack.add(child)
+                    work.append((child, iter(sorted(graph.get(child, ())))))
+                    break
+                if child in on_stack:
+                    low[node] = min(low[node], index[child])
+            else:
+                work.pop()
+                if work:
+                    low[work[-1][0]] = min(low[work[-1][0]], low[node])
+                if low[node] == index[node]:
+                    component = []
+                    while True:
+                        m = stack.pop()
+                        on_stack.discard(m)
+                        component.append(m)
+                        if m == node:
+                            break
+                    if len(component) > 1:
+                        out.append(sorted(component))
+    return out
+
+
+def test_the_circle_finder_finds_circles():
+    graph = {"a": {"b"}, "b": {"c"}, "c": {"a", "d"}, "d": set(), "e": {"e", "d"}}
+    assert _circles(graph) == [["a", "b", "c"]]
+    assert _circles({"x": {"y"}, "y": {"x"}}) == [["x", "y"]]
+
+
+def test_no_import_circle():
+    """No modules of gasing import each other in a circle, however deep the import is written."""
+    circles = _circles(_module_graph())
+    assert not circles, circles

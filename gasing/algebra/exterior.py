@@ -38,6 +38,7 @@ __all__ = [
     "dual_sign",
     "grade",
     "joint_dual",
+    "jacobi_sign",
 ]
 
 
@@ -156,6 +157,21 @@ def joint_dual(screws: Matrix, k: int, zero: Any = 0) -> tuple[Any, ...]:
     """The paper's dual ``D_k = (∧_{i≠k} S_i) I^{-1}`` of screw ``k`` of a full set (Eq. 13):
     the cofactor vector of the other screws, in their order."""
     return cofactor_vector([s for i, s in enumerate(screws) if i != k], zero)
+
+
+def jacobi_sign(n: int, positions: Sequence[int]) -> int:
+    """σ with ``D_{k1} ^ ... ^ D_{ka} = σ det(S)^(a-1) (∧_{i∉K} S_i) I^{-1}`` (Jacobi's
+    complementary-minor theorem, Eqs. 18 and 26), D_k the duals of :func:`joint_dual`.
+
+    ``positions`` are the 0-based positions of the joints in K, in the order of the
+    wedge. Derived at S = identity (both sides are polynomial identities).
+    """
+    positions = tuple(positions)
+    # D_k = (-1)^k e_k (0-based) at S = I; the wedge of those in the given order:
+    sign_duals = (-1) ** sum(positions) * permutation_sign(positions)
+    rest = tuple(i for i in range(n) if i not in positions)
+    s_dual, _ = dual_sign(n, rest)  # e_rest I^{-1} = s_dual e_{sorted K}
+    return sign_duals * s_dual
 
 
 def dot(u: Iterable[Any], v: Iterable[Any], zero: Any = 0) -> Any:

@@ -16,8 +16,8 @@ import sympy as sp
 
 from ..algebra import exterior
 from ..algebra import g6 as G
+from ..algebra.exterior import jacobi_sign
 from ..algebra.space import MotionSpace
-from ..singularity.legs import jacobi_sign
 from . import notation as tex
 from .equation import Equation, ring_dot
 

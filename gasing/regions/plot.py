@@ -2,16 +2,12 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
 from .boxes import conditions
-from .report import COLOURS, Certification
-
-if TYPE_CHECKING:
-    from .path import PathCheck
-    from .scan import Scan
+from .drawable import COLOURS, Certification, PathCheck, Scan  # protocols: no import circle with the results
 
 __all__ = ["plot_certification", "plot_scan", "plot_path"]
 

@@ -7,6 +7,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .drawable import COLOURS  # the colours' home, shared with the pictures
+
 if TYPE_CHECKING:
     from ..singularity.results import Results
     from .boxes import Space
@@ -15,8 +17,6 @@ __all__ = ["Certification", "STATUS_CODES"]
 
 #: Exit statuses of the command line (the project's one table).
 STATUS_CODES = {"free": 0, "singular": 3, "undecided": 4}
-
-COLOURS = {"free": "#4daf4a", "singular": "#e41a1c", "undecided": "#bbbbbb"}
 
 
 def _volumes(lo: np.ndarray, hi: np.ndarray, dims: np.ndarray) -> np.ndarray:

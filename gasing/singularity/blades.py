@@ -9,7 +9,7 @@ split the same way, gives its constraint wrenches (Eq. 22).
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable
 
 import sympy as sp
 
@@ -17,8 +17,8 @@ from ..algebra import exterior
 from ..algebra.exterior import Blade
 from ..algebra.ring import Poly, TrigRing
 from ..mechanism.kinematics import Kinematics
-from ..mechanism.model import Leg, Mechanism, Vector
-from .legs import LegSystem
+from ..mechanism.model import Leg, Vector
+from .record import Context, LegSystem
 
 __all__ = ["split_content", "primitive_complement", "primitive_blades", "constraint_blades", "wedge_reduced"]
 
@@ -65,14 +65,7 @@ def _divided_by_cosine(ring: TrigRing, blade: Blade, ic: int, is_: int) -> Blade
     return out
 
 
-def _leg_blade(
-    mechanism: Mechanism,
-    ring: TrigRing,
-    kin: Kinematics,
-    values: Mapping[sp.Symbol, sp.Expr],
-    leg_system: LegSystem,
-    roles: tuple[str, ...] = ("passive",),
-) -> tuple[Blade, Poly]:
+def _leg_blade(ctx: Context, leg_system: LegSystem, roles: tuple[str, ...] = ("passive",)) -> tuple[Blade, Poly]:
     """The complement ``(∧ S_i) I^{-1}`` of a leg's screws of the given roles (Eqs. 13, 18).
 
     ``roles`` selects the screws: the passive ones (the blade of non-freedom), or the real
@@ -85,10 +78,10 @@ def _leg_blade(
     """
     idx = leg_system.indices(*roles)
     leg = leg_system.leg
-    keys_p = _platform_points(leg) if leg is not None and mechanism.subspace == "spatial" else []
+    keys_p = _platform_points(leg) if leg is not None and ctx.mechanism.subspace == "spatial" else []
     if leg is None or not keys_p:
-        return _complement_of_screws(ring, [leg_system.screws[i] for i in idx], mechanism.dimension)
-    return _complement_on_generic_points(mechanism, ring, kin, values, leg, idx, keys_p)
+        return _complement_of_screws(ctx.ring, [leg_system.screws[i] for i in idx], ctx.dimension)
+    return _complement_on_generic_points(ctx, leg, idx, keys_p)
 
 
 def _platform_points(leg: Leg) -> list[Vector]:
@@ -116,21 +109,14 @@ def _complement_of_screws(ring: TrigRing, screws: list[tuple[Poly, ...]], n: int
     return {k: ring.reduce(v) for k, v in blade.items()}, ring.reduce(g)
 
 
-def _complement_on_generic_points(
-    mechanism: Mechanism,
-    ring: TrigRing,
-    kin: Kinematics,
-    values: Mapping[sp.Symbol, sp.Expr],
-    leg: Leg,
-    idx: list[int],
-    keys_p: list[Vector],
-) -> tuple[Blade, Poly]:
+def _complement_on_generic_points(ctx: Context, leg: Leg, idx: list[int], keys_p: list[Vector]) -> tuple[Blade, Poly]:
     """The complement of the screws ``idx`` of an anchored leg, with generic symbols
     ``_P<i>x, _P<i>y, _P<i>z`` for the world coordinates of its platform points ``keys_p``;
     the content is split off there (cheap and exact), then the real coordinates are substituted."""
+    ring, kin = ctx.ring, ctx.kinematics
     extra = [sp.Symbol(f"_P{i}{c}") for i in range(len(keys_p)) for c in "xyz"]
     aux = ring.extended(extra)
-    aux_kin = Kinematics(mechanism, aux, values)
+    aux_kin = Kinematics(ctx.mechanism, aux, ctx.values)
     gens = [aux.gen[s] for s in extra]
     pmap = {k: (gens[3 * i], gens[3 * i + 1], gens[3 * i + 2]) for i, k in enumerate(keys_p)}
     platform = kin.platform
@@ -139,7 +125,7 @@ def _complement_on_generic_points(
         return tuple(ring.embed(x, aux) for x in platform.direction(kin.vector(a, f"leg {leg.name!r}")))
 
     scr = [s for j in leg.joints for s in aux_kin.joint_screws(j, leg, None, pmap.__getitem__, direction)]
-    blade, g = _split_complement(aux, [scr[i].screw for i in idx], mechanism.dimension)
+    blade, g = _split_complement(aux, [scr[i].screw for i in idx], ctx.dimension)
     world = {}
     for i, k in enumerate(keys_p):
         for c, x in zip("xyz", platform.point(kin.vector(k, f"leg {leg.name!r}"))):
@@ -152,67 +138,71 @@ def _complement_on_generic_points(
     return out, aux.substitute(g, ring, world)
 
 
-def primitive_complement(
-    mechanism: Mechanism,
-    ring: TrigRing,
-    kin: Kinematics,
-    values: Mapping[sp.Symbol, sp.Expr],
-    leg_system: LegSystem,
-    roles: tuple[str, ...] = ("passive",),
-) -> tuple[Blade, Poly]:
+def primitive_complement(ctx: Context, leg_system: LegSystem, roles: tuple[str, ...] = ("passive",)) -> tuple[Blade, Poly]:
     """The leg's blade ``(∧ S_i) I^{-1}`` split as ``g_j · C_j`` (content × primitive part).
 
     The same for every leg: the gcd of the blade's coordinates (and the cosines the
     normal form hides) is split off; for an anchored leg first on generic symbols for
     its platform points, then once more after their real coordinates are substituted.
     """
-    blade, g = _leg_blade(mechanism, ring, kin, values, leg_system, roles)
+    ring = ctx.ring
+    blade, g = _leg_blade(ctx, leg_system, roles)
     blade, g2 = split_content(ring, blade)
     g = ring.reduce(g * g2)
     lc = g.LC
     return {k: v * lc for k, v in blade.items()}, g * (1 / lc)
 
 
-def primitive_blades(
-    mechanism: Mechanism, ring: TrigRing, kin: Kinematics, values: Mapping[sp.Symbol, sp.Expr], systems: list[LegSystem]
-) -> tuple[dict[int, Poly | None], dict[int, tuple[Poly, ...]], list[Blade]]:
+def primitive_blades(ctx: Context) -> tuple[dict[int, Poly | None], dict[int, tuple[Poly, ...]], list[Blade]]:
     """Every leg's blade of non-freedom split as ``g_j · C_j``: ``(contents {j: g_j},
     leg_duals {j: C_j as a vector, for legs with one dual}, [C_j])``."""
-    n = mechanism.dimension
+    n, zero = ctx.dimension, ctx.ring.zero
     contents: dict[int, Poly | None] = {}
     leg_duals: dict[int, tuple[Poly, ...]] = {}
     blades: list[Blade] = []
-    for j, leg in enumerate(systems):
-        c, g = primitive_complement(mechanism, ring, kin, values, leg)
+    for j, leg in enumerate(ctx.systems):
+        c, g = primitive_complement(ctx, leg)
         contents[j] = g
         blades.append(c)
         if len(leg.actuated) == 1:
-            leg_duals[j] = tuple(c.get((i,), ring.zero) for i in range(n))
+            leg_duals[j] = tuple(c.get((i,), zero) for i in range(n))
     return contents, leg_duals, blades
 
 
-def constraint_blades(
-    mechanism: Mechanism, ring: TrigRing, kin: Kinematics, values: Mapping[sp.Symbol, sp.Expr], systems: list[LegSystem]
-) -> tuple[list[Blade], dict[int, Poly]]:
+def constraint_blades(ctx: Context) -> tuple[list[Blade], dict[int, Poly]]:
     """Every leg with dummy joints: the primitive blade of its constraint wrenches (the
     complement of its real screws; the wedge of its dummy duals, Eq. 22, up to σ det(S^j)^(q_j-1))
     and ``{leg index: h_j}``, the content split off, whose zero set is where the leg's own
     constraint wrenches degenerate."""
     blades: list[Blade] = []
     contents: dict[int, Poly] = {}
-    for j, leg in enumerate(systems):
+    for j, leg in enumerate(ctx.systems):
         if leg.indices("dummy"):
-            c, contents[j] = primitive_complement(mechanism, ring, kin, values, leg, roles=("active", "passive"))
+            c, contents[j] = primitive_complement(ctx, leg, roles=("active", "passive"))
             blades.append(c)
     return blades, contents
 
 
 def wedge_reduced(ring: TrigRing, blades: Iterable[Blade]) -> Blade:
-    """The wedge of the blades, reduced, without zero coefficients (empty when it vanishes)."""
+    """The wedge of the blades, in the order given, reduced, without zero coefficients (empty
+    when it vanishes).
+
+    The blades are wedged smallest first (fewer and smaller products); the sign of the
+    reordering, Π (-1)^(a_i a_j) over the pairs of grades that swap, keeps the value of the
+    order given.
+    """
+    blades = list(blades)
+    order = sorted(range(len(blades)), key=lambda j: (len(blades[j]), j))
+    grades = [exterior.grade(b) for b in blades]
+    sign = 1
+    for x in range(len(order)):
+        for y in range(x + 1, len(order)):
+            if order[x] > order[y] and (grades[order[x]] * grades[order[y]]) % 2:
+                sign = -sign
     acc: Blade = {(): ring.one}
-    for b in blades:
-        acc = {key: ring.reduce(v) for key, v in exterior.wedge(acc, b).items()}
+    for j in order:
+        acc = {key: ring.reduce(v) for key, v in exterior.wedge(acc, blades[j]).items()}
         acc = {key: v for key, v in acc.items() if v}
         if not acc:
-            break
-    return acc
+            return acc
+    return acc if sign > 0 else {key: -v for key, v in acc.items()}

@@ -27,10 +27,9 @@ and their split are in :mod:`.blades`, the sample configurations in :mod:`.point
 
 from __future__ import annotations
 
-import functools
+import dataclasses
 import random
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
 
 import numpy as np
 import sympy as sp
@@ -44,75 +43,12 @@ from ..errors import DegenerateLegError, MechanismError
 from ..mechanism.kinematics import Kinematics, constant_angles
 from ..mechanism.model import Distance, Mechanism, Plane
 from .blades import constraint_blades, primitive_blades, split_content, wedge_reduced
-from .legs import LegSystem
 from .numeric import null_support, relative_rank_gap
 from .points import evaluate_rows, random_float_point
+from .record import ConstraintBlade, Context, Derivation, LegSystem
 from .redundancy import constraint_rank_conditions, redundant_conditions
 
 __all__ = ["Derivation", "derive"]
-
-
-@dataclass
-class Derivation:
-    """Everything the engine derived, in ring form: the result the parts of an analysis
-    (:class:`~gasing.analysis.Analysis`) read."""
-
-    mechanism: Mechanism
-    ring: TrigRing
-    kinematics: Kinematics
-    values: dict[sp.Symbol, sp.Expr]  # parameters substituted (all of them when numeric)
-    legs: list[LegSystem]
-    base: int
-    reduced: Poly  # the wedge of the legs' primitive blades of non-freedom
-    contents: dict[int, Poly | None]  # leg index -> g_j split off that leg's blade of non-freedom
-    leg_duals: dict[int, tuple[Poly, ...]]  # leg index -> primitive dual, for a_j = 1 legs
-    closures: list[tuple[str, Poly]]  # (label, closure equation)
-    parametrisation: Poly | None = None  # content of the free pose's twist basis (or None)
-    conditions: list[Poly] = field(default_factory=list)  # vanishing together (redundant actuation)
-    redundancy: str = "none"
-
-    @property
-    def dimension(self) -> int:
-        return self.mechanism.dimension
-
-    @functools.cached_property
-    def center(self) -> np.ndarray | None:
-        """A spherical mechanism's centre as floats (parameters substituted), else None."""
-        mech = self.mechanism
-        if mech.subspace != "spherical":
-            return None
-        return np.array([float(sp.sympify(x).xreplace(self.values).xreplace(mech.parameters)) for x in mech.center])
-
-    @functools.cached_property
-    def space(self) -> MotionSpace:
-        """The motion space, its centre (spherical) as floats: restricts and embeds numeric screws."""
-        c = self.center
-        return MotionSpace(self.mechanism.subspace, None if c is None else tuple(float(x) for x in c))
-
-    @functools.cached_property
-    def _constraint_blade(self) -> tuple[list[Poly], dict[int, Poly], bool]:
-        if self.redundancy != "none":  # Eq. (22) vanishes identically: where the span loses rank
-            return constraint_rank_conditions(self.mechanism, self.ring, self.kinematics, self.values, self.legs)
-        return (*constraint_blade(self.mechanism, self.ring, self.kinematics, self.values, self.legs), True)
-
-    @property
-    def constraint(self) -> list[Poly]:
-        """Ring elements: the coefficients of the wedge of the dummy duals (primitive), Eq. (22);
-        with redundant constraints (where that wedge vanishes identically) the minors whose common
-        zeros are where the constraint wrenches lose rank. Computed when first asked for (it can
-        be far larger than the reduced condition)."""
-        return self._constraint_blade[0]
-
-    @property
-    def constraint_contents(self) -> dict[int, Poly]:
-        """Leg index -> h_j, split off that leg's constraint wrenches."""
-        return self._constraint_blade[1]
-
-    @property
-    def constraint_complete(self) -> bool:
-        """False when redundant constraints gave more rank minors than were formed
-        (:func:`~.redundancy.constraint_rank_conditions`): the conditions are then a subset."""
-        return self._constraint_blade[2]
 
 
 def _rng() -> random.Random:
@@ -189,30 +125,22 @@ def restrict(mechanism: Mechanism, space: MotionSpace, ring: TrigRing, screw: Se
     return inside
 
 
-def _leg_systems(mechanism: Mechanism, ring: TrigRing, kin: Kinematics) -> list[LegSystem]:
+def _draft_systems(ctx: Context) -> list[LegSystem]:
+    """Every leg's joint screws in the motion space, before dummy completion."""
+    mechanism, kin = ctx.mechanism, ctx.kinematics
     systems = []
-    space = exact_space(mechanism, kin)
+
+    def screws(found: list, leg_name: str) -> list[tuple[Poly, ...]]:
+        return [restrict(mechanism, ctx.space, ctx.ring, s.screw, f"leg {leg_name!r} joint {s.name!r}") for s in found]
+
     chain = kin.chain_screws()
     if mechanism.has_generating_leg:
-        systems.append(
-            LegSystem(
-                mechanism.chain_leg,
-                [s.name for s in chain],
-                [s.role for s in chain],
-                [restrict(mechanism, space, ring, s.screw, f"leg {mechanism.chain_leg!r} joint {s.name!r}") for s in chain],
-                generating=True,
-            )
-        )
+        systems.append(LegSystem(mechanism.chain_leg, tuple(s.name for s in chain), tuple(s.role for s in chain),
+                                 tuple(screws(chain, mechanism.chain_leg)), generating=True))
     for leg in mechanism.legs:
         scr = kin.leg_screws(leg)
-        system = LegSystem(
-            leg.name,
-            [s.name for s in scr],
-            [s.role for s in scr],
-            [restrict(mechanism, space, ring, s.screw, f"leg {leg.name!r} joint {s.name!r}") for s in scr],
-        )
-        system.leg = leg
-        systems.append(system)
+        systems.append(LegSystem(leg.name, tuple(s.name for s in scr), tuple(s.role for s in scr),
+                                 tuple(screws(scr, leg.name)), leg=leg))
     return systems
 
 
@@ -220,20 +148,20 @@ def _leg_systems(mechanism: Mechanism, ring: TrigRing, kin: Kinematics) -> list[
 _DEPENDENT = tolerances.DEPENDENT
 
 
-def _check_legs(mechanism: Mechanism, ring: TrigRing, systems: list[LegSystem]) -> int:
-    """Counts, dummy completion and identically-dependent screws, leg by leg.
-
-    Returns the total number of duals (active and dummy joints).
-    """
+def _complete_legs(ctx: Context, drafts: list[LegSystem]) -> tuple[tuple[LegSystem, ...], int]:
+    """Counts, identically-dependent screws and dummy completion, leg by leg: the legs' systems
+    complete, and the total number of duals (active and dummy joints)."""
+    mechanism, ring = ctx.mechanism, ctx.ring
     n = mechanism.dimension
     rng = _rng()
     points = [random_float_point(ring, rng) for _ in range(2)]
-    for leg in systems:
+    systems = []
+    for leg in drafts:
         _check_leg_size(mechanism, leg)
         _check_independent_joints(ring, leg, points)
         _check_independent_dummies(ring, leg, points)
-        _complete_with_dummies(ring, leg, n, points[0])
-    return _check_dual_count(mechanism, systems)
+        systems.append(_complete_with_dummies(ring, leg, n, points[0]))
+    return tuple(systems), _check_dual_count(mechanism, systems)
 
 
 def _check_leg_size(mechanism: Mechanism, leg: LegSystem) -> None:
@@ -275,21 +203,24 @@ def _check_independent_dummies(ring: TrigRing, leg: LegSystem, points: list[list
         )
 
 
-def _complete_with_dummies(ring: TrigRing, leg: LegSystem, n: int, point: list[float]) -> None:
-    """Add unit dummy screws e_k (k = 1, 2, ...) independent of the leg's screws at ``point``
-    until the leg has N screws (full mobility); they are named ``<leg>Sd1``, ``<leg>Sd2`` ..."""
-    k = 0
-    while len(leg.screws) < n:
+def _complete_with_dummies(ring: TrigRing, leg: LegSystem, n: int, point: list[float]) -> LegSystem:
+    """The leg completed with unit dummy screws e_k (k = 1, 2, ...) independent of its screws at
+    ``point`` until it has N screws (full mobility); they are named ``<leg>Sd1``, ``<leg>Sd2`` ..."""
+    screws, names, roles = list(leg.screws), list(leg.names), list(leg.roles)
+    added = k = 0
+    while len(screws) < n:
         candidate = tuple(ring.one if i == k else ring.zero for i in range(n))
-        trial = leg.screws + [candidate]
-        if _gap(evaluate_rows(ring, trial, point)) > tolerances.INDEPENDENT_DUMMY:
-            leg.screws.append(candidate)
-            leg.names.append(f"{leg.name}Sd{leg.auto_dummies + 1}")
-            leg.roles.append("dummy")
-            leg.auto_dummies += 1
+        if _gap(evaluate_rows(ring, screws + [candidate], point)) > tolerances.INDEPENDENT_DUMMY:
+            added += 1
+            screws.append(candidate)
+            names.append(f"{leg.name}Sd{added}")
+            roles.append("dummy")
         k += 1
         if k > n:
             raise MechanismError(f"leg {leg.name!r}: could not complete the leg with dummy screws")
+    if not added:
+        return leg
+    return dataclasses.replace(leg, names=tuple(names), roles=tuple(roles), screws=tuple(screws), auto_dummies=added)
 
 
 def _check_dual_count(mechanism: Mechanism, systems: list[LegSystem]) -> int:
@@ -307,42 +238,7 @@ def _check_dual_count(mechanism: Mechanism, systems: list[LegSystem]) -> int:
     return total
 
 
-def wedge_sign(n: int, grades_before: int, a_b: int, r: int) -> int:
-    """Sign relating ``∧_j (P_j I^{-1})`` (legs in order) to ``det M``, M = [c_k · p_i].
-
-    The base leg's blade (grade a_b) moves to the front past ``grades_before`` vectors;
-    then (P_b I^{-1}) ^ C = (-1)^{(N-r) r} C ^ (P_b I^{-1}) = (-1)^{(N-r) r} (C ⌋ P_b) I^{-1},
-    C ⌋ P_b = (-1)^{r(r-1)/2} det[c_k · p_i], and I^{-1} = (-1)^{N(N-1)/2} I.
-    """
-    e = a_b * grades_before + (n - r) * r + r * (r - 1) // 2 + n * (n - 1) // 2
-    return -1 if e % 2 else 1
-
-
-def wedge_blades(ring: TrigRing, blades: Sequence[Blade], n: int) -> Poly:
-    """The coefficient of ``e_1 ^ ... ^ e_N`` in ``blades[0] ^ blades[1] ^ ...``.
-
-    The blades are wedged smallest first (fewer and smaller products); the sign of the
-    reordering, Π (-1)^(a_i a_j) over the pairs that swap, keeps the value of the order given.
-    """
-    order = sorted(range(len(blades)), key=lambda j: (len(blades[j]), j))
-    grades = [exterior.grade(b) for b in blades]
-    sign = 1
-    for x in range(len(order)):
-        for y in range(x + 1, len(order)):
-            if order[x] > order[y] and (grades[order[x]] * grades[order[y]]) % 2:
-                sign = -sign
-    acc: Blade = {(): ring.one}
-    for j in order:
-        acc = {k: v for k, v in ((k, ring.reduce(v)) for k, v in exterior.wedge(acc, blades[j]).items()) if v}
-        if not acc:
-            return ring.zero
-    value = acc.get(tuple(range(n)), ring.zero)
-    return value if sign > 0 else -value
-
-
-def reduced_condition(
-    mechanism: Mechanism, ring: TrigRing, kin: Kinematics, values: Mapping[sp.Symbol, sp.Expr], systems: list[LegSystem]
-) -> tuple[Poly, int, dict[int, Poly | None], dict[int, tuple[Poly, ...]], list[Blade]]:
+def reduced_condition(ctx: Context) -> tuple[Poly, int, dict[int, Poly | None], dict[int, tuple[Poly, ...]], list[Blade]]:
     """The wedge of the legs' primitive blades of non-freedom (Eqs. 21, 27), legs in order.
 
     Every leg j is treated alike: its blade of non-freedom ``P_j I^{-1}`` (grade a_j, the
@@ -354,20 +250,19 @@ def reduced_condition(
 
     independent of the order of the legs (up to sign) and of which leg generates the pose.
     With single duals (a_j = 1) for all legs but one (leg b), this is the determinant of
-    reciprocal products of Eq. (27), det[ᵇS_i ∘ ʲC], divided by g_b.
+    reciprocal products of Eq. (27), det[ᵇS_i ∘ ʲC], divided by g_b (up to sign).
 
     Returns ``(reduced, base, contents, leg_duals, blades)``.
     """
-    n = mechanism.dimension
+    systems = ctx.systems
     a = [len(s.actuated) for s in systems]
     base = max(range(len(systems)), key=lambda j: (a[j], -j))
-    contents, leg_duals, blades = primitive_blades(mechanism, ring, kin, values, systems)
-    return wedge_blades(ring, blades, n), base, contents, leg_duals, blades
+    contents, leg_duals, blades = primitive_blades(ctx)
+    top = wedge_reduced(ctx.ring, blades).get(tuple(range(ctx.dimension)), ctx.ring.zero)
+    return top, base, contents, leg_duals, blades
 
 
-def constraint_blade(
-    mechanism: Mechanism, ring: TrigRing, kin: Kinematics, values: Mapping[sp.Symbol, sp.Expr], systems: list[LegSystem]
-) -> tuple[list[Poly], dict[int, Poly]]:
+def constraint_blade(ctx: Context) -> tuple[list[Poly], dict[int, Poly]]:
     """Coefficients of the wedge of the dummy duals (Eq. 22), dummy-free.
 
     Leg by leg, the wedge of the dummy duals is σ det(S^j)^(q_j-1) (∧ real screws) I^{-1};
@@ -376,14 +271,24 @@ def constraint_blade(
     (they vanish together at a constraint singularity) and ``{leg: h_j}``, whose zero sets
     are where a leg's own constraint wrenches degenerate.
     """
-    blades, contents = constraint_blades(mechanism, ring, kin, values, systems)
+    blades, contents = constraint_blades(ctx)
     if not blades:  # no dummy joints
         return [], {}
-    blade = wedge_reduced(ring, blades)
+    blade = wedge_reduced(ctx.ring, blades)
     return [blade[k] for k in sorted(blade)], contents
 
 
-def closure_equations(mechanism: Mechanism, ring: TrigRing, kin: Kinematics) -> list[tuple[str, Poly]]:
+def constraint_conditions(ctx: Context, redundancy: str) -> ConstraintBlade:
+    """The constraint's conditions (Eq. 22), or with redundant constraints — where that wedge
+    vanishes identically — the rank minors of the legs' constraint wrenches (:mod:`.redundancy`)."""
+    if redundancy != "none":
+        return constraint_rank_conditions(ctx)
+    return (*constraint_blade(ctx), True)
+
+
+def closure_equations(ctx: Context) -> list[tuple[str, Poly]]:
+    """The loop closures (Distance, Plane or an expression) as ring elements, with their labels."""
+    mechanism, ring, kin = ctx.mechanism, ctx.ring, ctx.kinematics
     out = []
     for c in mechanism.closures:
         if isinstance(c, Distance):
@@ -403,17 +308,17 @@ def closure_equations(mechanism: Mechanism, ring: TrigRing, kin: Kinematics) -> 
     return out
 
 
-def parametrisation_content(mechanism: Mechanism, ring: TrigRing, kin: Kinematics) -> Poly | None:
+def parametrisation_content(ctx: Context) -> Poly | None:
     """The content of the wedge of the free pose's twist basis (None without free elements).
 
     Where it vanishes the pose variables stop being coordinates of the platform (the
     gimbal lock of Euler angles): a factor of kind "parametrisation" (DESIGN §7).
     """
-    basis = kin.free_screws()
+    ring = ctx.ring
+    basis = ctx.kinematics.free_screws()
     if not basis:
         return None
-    space = exact_space(mechanism, kin)
-    rows = [restrict(mechanism, space, ring, s, "the free pose") for s in basis]
+    rows = [restrict(ctx.mechanism, ctx.space, ring, s, "the free pose") for s in basis]
     blade = {k: ring.reduce(v) for k, v in exterior.wedge_vectors(rows, ring.zero).items()}
     _, g = split_content(ring, blade)
     return g
@@ -423,17 +328,16 @@ def derive(mechanism: Mechanism, numeric: bool = False) -> Derivation:
     """Run the engine on a mechanism; ``numeric`` substitutes the default parameters first."""
     ring, values = build_ring(mechanism, numeric)
     kin = Kinematics(mechanism, ring, values)
-    systems = _leg_systems(mechanism, ring, kin)
-    total = _check_legs(mechanism, ring, systems)
+    draft = Context(mechanism, ring, kin, values, space=exact_space(mechanism, kin))
+    systems, total = _complete_legs(draft, _draft_systems(draft))
+    ctx = draft.with_systems(systems)
     n = mechanism.dimension
     conditions: list[Poly] = []
     redundancy = "none"
     if total > n:
-        reduced, base, contents, leg_duals, conditions, redundancy = redundant_conditions(
-            mechanism, ring, kin, values, systems
-        )
+        reduced, base, contents, leg_duals, conditions, redundancy = redundant_conditions(ctx)
     else:
-        reduced, base, contents, leg_duals, _ = reduced_condition(mechanism, ring, kin, values, systems)
+        reduced, base, contents, leg_duals, _ = reduced_condition(ctx)
     if not reduced and not conditions:
         raise DegenerateLegError(
             f"mechanism {mechanism.name!r}: the reduced condition vanishes identically — the "
@@ -441,17 +345,14 @@ def derive(mechanism: Mechanism, numeric: bool = False) -> Derivation:
             "share a twist)"
         )
     return Derivation(
-        mechanism=mechanism,
-        ring=ring,
-        kinematics=kin,
-        values=values,
-        legs=systems,
+        context=ctx,
         base=base,
         reduced=reduced,  # zero when redundant actuation leaves no single polynomial
         contents=contents,
         leg_duals=leg_duals,
-        closures=closure_equations(mechanism, ring, kin),
-        parametrisation=parametrisation_content(mechanism, ring, kin),
+        closures=closure_equations(ctx),
+        constraint_of=constraint_conditions,
+        parametrisation=parametrisation_content(ctx),
         conditions=conditions if conditions else [reduced],
         redundancy=redundancy,
     )

@@ -35,8 +35,8 @@ if TYPE_CHECKING:
     import flint
 
     from ..algebra.ring import Monomial, Poly, TrigRing
-    from .derive import Derivation
     from .numeric import Evaluator
+    from .record import Derivation
 
 __all__ = ["Factor", "factorise", "normalise", "sample_zero_set", "generator_kinds", "math_cell"]
 

@@ -14,7 +14,6 @@ remaining (passive) screws, dualised, is the leg's *blade of non-freedom*.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -27,59 +26,16 @@ from ..errors import ArgumentTypeError, ConfigurationError, DummyInSpanError, Un
 from ..text import describe, shorten
 from ..tolerances import SINGULAR_TOL
 from .numeric import floating_point, relative_rank_gap
+from .record import Derivation, LegSystem
 from .twist import Twist, check_legs, embed_screw, restrict_twist
 
 if TYPE_CHECKING:
-    from ..mechanism.model import Leg
-    from .derive import Derivation
     from .diagnosis import Diagnosis
 
+#: Jacobi's sign (Eqs. 18, 26); its home is the exterior algebra.
+jacobi_sign = exterior.jacobi_sign
+
 __all__ = ["LegSystem", "Legs", "jacobi_sign", "duals", "joint_rates"]
-
-
-def jacobi_sign(n: int, positions: Sequence[int]) -> int:
-    """σ with ``D_{k1} ^ ... ^ D_{ka} = σ det(S)^(a-1) (∧_{i∉K} S_i) I^{-1}``.
-
-    ``positions`` are the 0-based positions of the joints in K, in the order of the
-    wedge. Derived at S = identity (both sides are polynomial identities).
-    """
-    positions = tuple(positions)
-    # D_k = (-1)^k e_k (0-based) at S = I; the wedge of those in the given order:
-    sign_duals = (-1) ** sum(positions) * exterior.permutation_sign(positions)
-    rest = tuple(i for i in range(n) if i not in positions)
-    s_dual, _ = exterior.dual_sign(n, rest)  # e_rest I^{-1} = s_dual e_{sorted K}
-    return sign_duals * s_dual
-
-
-@dataclass
-class LegSystem:
-    """The screws of one leg after expansion (U -> 2, S -> 3) and dummy completion.
-
-    ``screws`` are in the twist space V (6-D, or 3-D for planar mechanisms);
-    ``names`` and ``roles`` run alongside; ``auto_dummies`` counts dummies gasing added.
-    """
-
-    name: str
-    names: list[str]
-    roles: list[str]  # "active", "passive" or "dummy", one per screw
-    screws: list[tuple[Any, ...]]  # tuples of ring elements (Poly), or of exact numbers
-    auto_dummies: int = 0
-    generating: bool = False
-    leg: Leg | None = None  # the model's Leg for an anchored leg
-
-    def indices(self, *roles: str) -> list[int]:
-        """Positions of the joints with one of the given roles."""
-        return [i for i, r in enumerate(self.roles) if r in roles]
-
-    @property
-    def passive(self) -> list[tuple[Any, ...]]:
-        """The passive joints' screws."""
-        return [self.screws[i] for i in self.indices("passive")]
-
-    @property
-    def actuated(self) -> list[int]:
-        """Positions of the active and dummy joints: the duals of Eq. (15)."""
-        return self.indices("active", "dummy")
 
 
 def duals(screws: Sequence[Sequence[Any]], zero: Any = 0) -> list[tuple[Any, ...]]:

@@ -19,7 +19,7 @@ from ..algebra.ring import evaluate_float
 from ..errors import ConfigurationError
 
 if TYPE_CHECKING:
-    from .derive import Derivation
+    from .record import Derivation
 
 __all__ = ["Evaluator", "floating_point", "relative_rank_gap", "null_support", "complement_basis", "real_roots"]
 

@@ -7,7 +7,6 @@ the numeric rank tests (dependent screws, generic rank).
 
 from __future__ import annotations
 
-import math
 import random
 from collections.abc import Mapping, Sequence
 from typing import Any
@@ -56,17 +55,14 @@ def float_value(ring: TrigRing, p: Any, values: Sequence[float]) -> float:
 
 
 def random_float_point(ring: TrigRing, rng: random.Random) -> list[float]:
-    """Float values of all generators at a random configuration (radicals exact)."""
-    vals = []
-    for _ in ring.angles:
-        th = rng.uniform(-3.0, 3.0)
-        vals += [math.cos(th), math.sin(th)]
-    vals += [rng.uniform(0.5, 3.0) for _ in ring.lengths]
-    vals += [rng.uniform(0.5, 3.0) for _ in ring.parameters]
-    vals += [math.sqrt(k) for k in ring.radicals]
-    for a in ring.constants:
-        vals += [math.cos(float(a)), math.sin(float(a))]
-    return vals
+    """Float values of all generators at a random configuration (angles in [-3, 3], lengths and
+    parameters in [0.5, 3]; radicals and constant angles exact), in generator order: the ring's
+    own layout (:meth:`~gasing.algebra.ring.TrigRing.float_values`)."""
+    values: dict[sp.Symbol, float] = {th: rng.uniform(-3.0, 3.0) for th in ring.angles}
+    values |= {v: rng.uniform(0.5, 3.0) for v in ring.lengths}
+    values |= {p: rng.uniform(0.5, 3.0) for p in ring.parameters}
+    by_index = ring.float_values(values)
+    return [float(by_index[i]) for i in range(ring.ngens)]
 
 
 def evaluate_rows(ring: TrigRing, rows: Sequence[Sequence[Poly]], point: Sequence[float]) -> list[list[float]]:

@@ -19,23 +19,21 @@ from __future__ import annotations
 
 import itertools
 import random
-from collections.abc import Iterable, Iterator, Mapping
+from collections.abc import Iterable, Iterator, Sequence
 
 import numpy as np
-import sympy as sp
 
 from .. import tolerances
 from ..algebra import exterior
 from ..algebra.exterior import Blade
 from ..algebra.ring import Poly, TrigRing
 from ..errors import DegenerateLegError, MechanismError
-from ..mechanism.kinematics import Kinematics
 from ..mechanism.model import Mechanism
 from .blades import constraint_blades, primitive_blades, wedge_reduced
 from .factors import normalise
-from .legs import LegSystem
 from .numeric import complement_basis
 from .points import evaluate_rows, random_float_point
+from .record import Context, LegSystem
 
 __all__ = ["constraint_rank_conditions", "redundant_conditions", "contraction"]
 
@@ -57,7 +55,7 @@ def contraction(blade: Blade, rows: Iterable[int], n: int) -> Blade:
     return {k: v for k, v in out.items() if v}
 
 
-def _generic_rank(mechanism: Mechanism, ring: TrigRing, systems: list[LegSystem], roles: tuple[str, ...]) -> int:
+def _generic_rank(mechanism: Mechanism, ring: TrigRing, systems: Sequence[LegSystem], roles: tuple[str, ...]) -> int:
     """Rank of the span of the legs' complements of the screws of ``roles`` at a random point."""
     rng = random.Random(31)
     pt = random_float_point(ring, rng)
@@ -73,11 +71,12 @@ def _generic_rank(mechanism: Mechanism, ring: TrigRing, systems: list[LegSystem]
 
 
 def redundant_conditions(
-    mechanism: Mechanism, ring: TrigRing, kin: Kinematics, values: Mapping[sp.Symbol, sp.Expr], systems: list[LegSystem]
+    ctx: Context,
 ) -> tuple[Poly, int, dict[int, Poly | None], dict[int, tuple[Poly, ...]], list[Poly], str]:
     """``(reduced, base, contents, leg_duals, conditions, redundancy)`` for T > N duals."""
+    mechanism, ring, systems = ctx.mechanism, ctx.ring, ctx.systems
     n = mechanism.dimension
-    contents, leg_duals, blades = primitive_blades(mechanism, ring, kin, values, systems)
+    contents, leg_duals, blades = primitive_blades(ctx)
     a = [exterior.grade(b) for b in blades]
     base = max(range(len(systems)), key=lambda j: (a[j], -j))
     redundancy = _redundancy_kind(mechanism, ring, systems)
@@ -96,7 +95,7 @@ def redundant_conditions(
     return ring.zero, base, contents, leg_duals, _distinct_primitive(ring, minors), redundancy
 
 
-def _redundancy_kind(mechanism: Mechanism, ring: TrigRing, systems: list[LegSystem]) -> str:
+def _redundancy_kind(mechanism: Mechanism, ring: TrigRing, systems: Sequence[LegSystem]) -> str:
     """``"actuation"`` when the drives outnumber the degrees of freedom (N minus the generic rank of
     the legs' constraint wrenches), else ``"constraint"``; extra drives must be declared."""
     n = mechanism.dimension
@@ -115,7 +114,7 @@ def _redundancy_kind(mechanism: Mechanism, ring: TrigRing, systems: list[LegSyst
     return redundancy
 
 
-def _check_wrenches_span(mechanism: Mechanism, ring: TrigRing, systems: list[LegSystem]) -> None:
+def _check_wrenches_span(mechanism: Mechanism, ring: TrigRing, systems: Sequence[LegSystem]) -> None:
     """The legs' wrenches (complements of their passive screws) span the twist space generically."""
     n = mechanism.dimension
     if _generic_rank(mechanism, ring, systems, ("passive",)) < n:
@@ -157,9 +156,7 @@ def _top_coefficient(ring: TrigRing, blades: Iterable[Blade], n: int) -> Poly | 
     return wedge_reduced(ring, blades).get(tuple(range(n)))
 
 
-def constraint_rank_conditions(
-    mechanism: Mechanism, ring: TrigRing, kin: Kinematics, values: Mapping[sp.Symbol, sp.Expr], systems: list[LegSystem]
-) -> tuple[list[Poly], dict[int, Poly], bool]:
+def constraint_rank_conditions(ctx: Context) -> tuple[list[Poly], dict[int, Poly], bool]:
     """Where the legs' constraint wrenches lose rank, when they are redundant (DESIGN §7).
 
     With C_j the primitive blade of leg j's constraint wrenches (the complement of its real
@@ -172,7 +169,8 @@ def constraint_rank_conditions(
     formed (at most :data:`_MAX_MINORS`; fewer equations give a larger zero set, so a cut
     list may report constraint singularities that are not).
     """
-    blades, contents = constraint_blades(mechanism, ring, kin, values, systems)
+    mechanism, ring, systems = ctx.mechanism, ctx.ring, ctx.systems
+    blades, contents = constraint_blades(ctx)
     r = _generic_rank(mechanism, ring, systems, ("active", "passive"))
     if not blades or r == 0:
         return [], contents, True

@@ -26,7 +26,7 @@ from ..text import html_table
 from .numeric import complement_basis, null_support, relative_rank_gap
 
 if TYPE_CHECKING:
-    from .derive import Derivation
+    from .record import Derivation
 
 __all__ = ["Twist", "twist_at", "wrench_matrix", "embed", "embed_screw", "restrict_twist", "leg_singularities",
            "constraint_gap"]

@@ -17,19 +17,26 @@ from __future__ import annotations
 
 import random
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 import sympy as sp
 
 from ..algebra import exterior
 from ..algebra import g6 as G
+from ..algebra.exterior import jacobi_sign
 from ..algebra.space import MotionSpace
-from .derive import Derivation
-from .legs import jacobi_sign
 from .points import exact_value, random_rational_point
+from .record import Derivation
 
-if TYPE_CHECKING:
-    from .results import Results
+
+class Results(Protocol):
+    """What the verification reads of an analysis (:class:`~.results.Results` has it; named here,
+    not imported, so that verify, below the results, makes no import circle)."""
+
+    @property
+    def derivation(self) -> Derivation: ...
+    @property
+    def parameters(self) -> dict[sp.Symbol, sp.Expr]: ...
 
 __all__ = ["rational_points", "literal_condition", "scalar_at", "reduced_at", "spurious_scalar"]
 
