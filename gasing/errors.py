@@ -80,3 +80,9 @@ class DummyInSpanError(ConfigurationError, ZeroDivisionError):
 class NoSingleConditionError(MechanismError):
     """A redundantly actuated mechanism has no single singularity polynomial: its singular
     set is where all of ``Analysis.conditions`` vanish together."""
+
+
+class TooLargeError(MechanismError, MemoryError):
+    """A derivation whose polynomials outgrow the budget (terms of one polynomial, the size of one
+    product, the process's memory): stopped before it exhausts the machine; the message names the
+    size and the limit (gasing.algebra.budget)."""

@@ -18,6 +18,8 @@ import itertools
 from collections.abc import Iterable, Sequence
 from typing import Any, TypeAlias
 
+from . import budget
+
 #: Sorted 0-based basis indices: ``(0, 2)`` is e1 ^ e3.
 Indices: TypeAlias = tuple[int, ...]
 #: A blade (or a multivector of one grade) in coordinates: sorted index tuple -> coefficient.
@@ -84,9 +86,10 @@ def det(rows: Matrix, zero: Any = 0) -> Any:
             sub = minor(row + 1, cols[:pos] + cols[pos + 1 :])
             if not sub:
                 continue
+            budget.product(entry, sub, "a determinant")
             term = entry * sub
             total = total + term if pos % 2 == 0 else total - term
-        cache[key] = total
+        cache[key] = budget.result(total, "a determinant")
         return total
 
     return minor(0, tuple(range(n)))
@@ -137,9 +140,10 @@ def wedge(a: Blade, b: Blade) -> Blade:
                 continue
             s = permutation_sign(i + j)
             key = tuple(sorted(i + j))
+            budget.product(ca, cb, "a wedge of blades")
             term = ca * cb if s > 0 else -(ca * cb)
             out[key] = out[key] + term if key in out else term
-    return {k: v for k, v in out.items() if v}
+    return {k: budget.result(v, "a wedge of blades") for k, v in out.items() if v}
 
 
 def cofactor_vector(rows: Matrix, zero: Any = 0) -> tuple[Any, ...]:

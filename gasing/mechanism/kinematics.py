@@ -17,7 +17,7 @@ from typing import Any, TypeAlias
 import flint
 import sympy as sp
 
-from ..algebra import tables
+from ..algebra import budget, tables
 from ..algebra.ring import Poly, TrigRing
 from ..errors import MechanismError
 from .joints import BASE_AXES, JOINT_KINDS, Elementary
@@ -149,8 +149,9 @@ def _matmul(a: Matrix, b: Matrix) -> Matrix:
             for t in range(m):
                 x, y = a[i][t], b[t][j]
                 if x and y:
+                    budget.product(x, y, "the pose chain's motions")
                     total = total + x * y
-            row.append(total)
+            row.append(budget.result(total, "the pose chain's motions"))
         out.append(row)
     return out
 
@@ -161,8 +162,9 @@ def _matvec(a: Matrix, v: Sequence[Any]) -> list[Any]:
         total = 0 * row[0]
         for x, y in zip(row, v):
             if x and y:
+                budget.product(x, y, "a moved screw")
                 total = total + x * y
-        out.append(total)
+        out.append(budget.result(total, "a moved screw"))
     return out
 
 

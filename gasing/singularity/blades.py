@@ -13,7 +13,7 @@ from collections.abc import Iterable
 
 import sympy as sp
 
-from ..algebra import exterior
+from ..algebra import budget, exterior
 from ..algebra.exterior import Blade
 from ..algebra.ring import Poly, TrigRing
 from ..mechanism.kinematics import Kinematics
@@ -201,7 +201,8 @@ def wedge_reduced(ring: TrigRing, blades: Iterable[Blade]) -> Blade:
                 sign = -sign
     acc: Blade = {(): ring.one}
     for j in order:
-        acc = {key: ring.reduce(v) for key, v in exterior.wedge(acc, blades[j]).items()}
+        acc = {key: budget.result(ring.reduce(v), "the wedge of the legs' blades")
+               for key, v in exterior.wedge(acc, blades[j]).items()}
         acc = {key: v for key, v in acc.items() if v}
         if not acc:
             return acc
