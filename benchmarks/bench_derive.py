@@ -90,7 +90,7 @@ def cold(statement, setup):
 def reciprocal_matrix(gens, one):
     """det[¹S_i ∘ ʲC] entries (i = 2, 4, 5; j = 2, 3, 4) from rotation matrices with entries in
     any commutative ring: ``gens`` = (c1, s1, c2, s2, c4, s4, c5, s5, d3, r3), r3 = √3;
-    r_b = 2, r_p = 1 (DESIGN §4)."""
+    r_b = 2, r_p = 1 (docs/design.md §4)."""
     c1, s1, c2, s2, c4, s4, c5, s5, d3, r3 = gens
     zero = 0 * one
 

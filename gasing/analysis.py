@@ -101,7 +101,7 @@ class Analysis:
     @functools.cached_property
     def conditions(self) -> list[sp.Expr]:
         """The polynomials vanishing together exactly at the singularities: ``[condition]``, or the
-        maximal minors of the legs' stacked wrenches (:attr:`redundancy` ``"actuation"``, DESIGN §7)."""
+        maximal minors of the legs' stacked wrenches (:attr:`redundancy` ``"actuation"``, docs/design.md §7)."""
         # [self.condition], not the report's copy: what prints the analysis reads this, and a
         # condition set on the analysis (a cached property) must be what it prints
         return [self.condition] if self.condition_element is not None else self.report.conditions

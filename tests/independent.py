@@ -1,6 +1,6 @@
 """An independent numeric model of the reference mechanisms: plain numpy, no GA, no gasing.
 
-Joint screws are built from DESIGN §4's geometry with rotation matrices; the singularity
+Joint screws are built from docs/design.md §4's geometry with rotation matrices; the singularity
 test is the rank of the wrench matrix — for each leg, an orthonormal basis of the
 wrenches reciprocal to its passive joints (SVD), stacked — by SVD.
 """
@@ -47,7 +47,7 @@ def wrench_gap(passive_per_leg):
     return s[-1] / s[0]
 
 
-# -- four-bar (DESIGN §4) ---------------------------------------------------------------
+# -- four-bar (docs/design.md §4) ---------------------------------------------------------------
 
 
 def four_bar_points(t1, t2, a=2.0, b=2.0, d=3.0):
@@ -94,7 +94,7 @@ def four_bar_passive_driven_2s1(t1, t2, a=2.0, b=2.0, d=3.0):
     ]
 
 
-# -- the 5-dof RRPRR + 3 SPS manipulator (DESIGN §4) -------------------------------------
+# -- the 5-dof RRPRR + 3 SPS manipulator (docs/design.md §4) -------------------------------------
 
 ALPHAS = np.radians([90.0, 210.0, 330.0])
 

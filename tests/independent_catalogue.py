@@ -620,7 +620,7 @@ class ThreePRS(Model):
 
 
 class FourBar(Model):
-    """four_bar (DESIGN §4): a = b = c = 2, d = 3. Chart: the rocker angle ψ of D→C, the
+    """four_bar (docs/design.md §4): a = b = c = 2, d = 3. Chart: the rocker angle ψ of D→C, the
     elbow B from the two circles (the crank's dead points, D, C, B collinear, are interior)."""
 
     name = "four_bar"
@@ -652,7 +652,7 @@ class FourBar(Model):
 
 
 class RRPRR(Model):
-    """rrprr_3sps (DESIGN §4): the RRPRR leg and three SPS legs modelled U-P-S, U axes x, y."""
+    """rrprr_3sps (docs/design.md §4): the RRPRR leg and three SPS legs modelled U-P-S, U axes x, y."""
 
     name = "rrprr_3sps"
     names = ("theta1", "theta2", "d3", "theta4", "theta5")

@@ -150,7 +150,7 @@ def _Rz(a):
 
 
 def reciprocal_matrix(t1, t2, d3, t4, t5, r_b=2.0, r_p=1.0):
-    """[¹S_i ∘ ʲC] for the passive joints ¹S2, ¹S4, ¹S5 and the three SPS lines (DESIGN §4)."""
+    """[¹S_i ∘ ʲC] for the passive joints ¹S2, ¹S4, ¹S5 and the three SPS lines (docs/design.md §4)."""
     x, y = np.array([1.0, 0, 0]), np.array([0, 1.0, 0])
     R12 = _Rz(t1) @ _Rx(t2)
     W = R12 @ [0, 0, d3]

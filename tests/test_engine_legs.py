@@ -62,7 +62,7 @@ def test_every_leg_has_its_leg_factors(reference):
 
 # -- another generating leg ------------------------------------------------------------------
 def four_bar_from_the_rocker():
-    """The four-bar of DESIGN §4 with the rocker D-C as the pose chain and the crank A-B anchored.
+    """The four-bar of docs/design.md §4 with the rocker D-C as the pose chain and the crank A-B anchored.
 
     Chain: R(φ1) at D, link c, R(φ2) at C, then a half turn: the platform frame sits at C with
     its x axis along C -> B, so that B = (b, 0, 0) in it. ¹S1 at A is still the driven joint.

@@ -1,4 +1,4 @@
-"""G(3,0,1) conventions of DESIGN §2, each checked with galgebra's products."""
+"""G(3,0,1) conventions of docs/design.md §2, each checked with galgebra's products."""
 
 import math
 import subprocess

@@ -1,7 +1,7 @@
 """gasing.export.plot: the data drawn is the mechanism's geometry and gasing's results.
 
 Every assertion is on the numbers behind a picture (points, line ends, contour
-vertices), never on pixels; points are checked against DESIGN §4's formulas.
+vertices), never on pixels; points are checked against docs/design.md §4's formulas.
 """
 
 import sys
@@ -53,7 +53,7 @@ from independent import rot  # noqa: E402  (the independent numpy model's rotati
 
 
 def four_bar_design(t1, t2, a=2, b=2, d=3):
-    """DESIGN §4: A, B, C, D of the four-bar."""
+    """docs/design.md §4: A, B, C, D of the four-bar."""
     A = np.zeros(3)
     B = a * np.array([np.cos(t1), np.sin(t1), 0])
     C = B + b * np.array([np.cos(t1 + t2), np.sin(t1 + t2), 0])
@@ -61,7 +61,7 @@ def four_bar_design(t1, t2, a=2, b=2, d=3):
 
 
 def five_dof_design(t1, t2, d3, t4, t5, r_b=2, r_p=1):
-    """DESIGN §4: pose Rz(θ1) Rx(θ2) Tz(d3) Rx(θ4) Ry(θ5); SPS anchors at 90°, 210°, 330°."""
+    """docs/design.md §4: pose Rz(θ1) Rx(θ2) Tz(d3) Rx(θ4) Ry(θ5); SPS anchors at 90°, 210°, 330°."""
     R12 = rot("z", t1) @ rot("x", t2)
     W = R12 @ np.array([0, 0, d3])
     R = R12 @ rot("x", t4) @ rot("y", t5)
@@ -126,7 +126,7 @@ def test_joint_axes_are_the_chain_screws(five_dof):
     np.testing.assert_allclose(axes["1S2"][1], R12 @ [1, 0, 0], atol=1e-12)
     np.testing.assert_allclose(axes["1S3"][1], R12 @ [0, 0, 1], atol=1e-12)
     np.testing.assert_allclose(axes["1S4"][0], R12 @ [0, 0, 1.2], atol=1e-12)
-    # J2 ∥ J4 ⟂ P (DESIGN §4)
+    # J2 ∥ J4 ⟂ P (docs/design.md §4)
     assert abs(axes["1S2"][1] @ axes["1S4"][1]) == pytest.approx(1)
     assert abs(axes["1S3"][1] @ axes["1S4"][1]) < 1e-12
 

@@ -1,4 +1,4 @@
-"""The polynomial ring and its normal form (DESIGN §3)."""
+"""The polynomial ring and its normal form (docs/design.md §3)."""
 
 import sympy as sp
 from hypothesis import given, settings

@@ -27,7 +27,7 @@ def test_model_variables_and_parameters(rrprr):
 
 
 def test_factor_structure(rrprr, rrprr_numeric):
-    """constant × d3 × r_b × r_p² × one essential factor (DESIGN §3)."""
+    """constant × d3 × r_b × r_p² × one essential factor (docs/design.md §3)."""
     kinds = [(f.kind, f.expr, f.multiplicity) for f in rrprr.factors]
     assert ("leg", d3, 1) in kinds
     assert ("design", r_b, 1) in kinds and ("design", r_p, 2) in kinds

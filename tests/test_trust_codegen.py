@@ -82,7 +82,7 @@ IDENT = st.one_of(
 
 @st.composite
 def mechanisms(draw):
-    """The four-bar (DESIGN §4) with every name and every free text drawn."""
+    """The four-bar (docs/design.md §4) with every name and every free text drawn."""
     names = draw(st.lists(IDENT, min_size=6, max_size=6, unique=True))
     # a name and a name + "_" would both be fine; the renaming must keep them apart
     th1, th2, a, b, c, d = (gasing.symbol(n) for n in names)

@@ -1,6 +1,6 @@
 """The one place gasing talks to galgebra.
 
-galgebra has two habits gasing must not inherit (DESIGN §2):
+galgebra has two habits gasing must not inherit (docs/design.md §2):
 
 * building the degenerate algebra G(3,0,1) prints
   ``!!!!If I**2 = 0, I cannot be normalized!!!!`` to stdout, and its ``I()``,
@@ -87,7 +87,7 @@ class G6:
 
     @property
     def I6_inv(self) -> Multivector:
-        """I6^{-1} = -I6, since I6^2 = -1 (DESIGN §2)."""
+        """I6^{-1} = -I6, since I6^2 = -1 (docs/design.md §2)."""
         return -self.I6
 
     def scalar(self, value: Any) -> Multivector:

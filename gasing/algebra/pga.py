@@ -1,6 +1,6 @@
 """Rigid motions in the degenerate algebra G(3,0,1) (Tanev, Eqs. 2-9).
 
-Conventions (DESIGN §2, each one a test):
+Conventions (docs/design.md §2, each one a test):
 
 * point (Eq. 3): ``x = (1 + e0 x) I3 = e123 + x1 e023 + x2 e031 + x3 e012``;
 * translator (Eq. 2): ``T = 1 + 1/2 e0 a`` moves a point by ``+a``;
@@ -11,7 +11,7 @@ Conventions (DESIGN §2, each one a test):
 Besides the multivector functions, this module gives the *action matrices* of the
 elementary motors, computed once by galgebra on generic coefficients: a sandwich is
 linear in what it moves and quadratic in ``cos(θ/2), sin(θ/2)``, so with
-``ch² = (1+c)/2, sh² = (1-c)/2, ch·sh = s/2`` (DESIGN §3) it is a matrix whose
+``ch² = (1+c)/2, sh² = (1-c)/2, ch·sh = s/2`` (docs/design.md §3) it is a matrix whose
 entries are polynomials in ``c = cos θ``, ``s = sin θ``. The derivation engine
 composes those matrices in a polynomial ring instead of multiplying trigonometric
 multivectors.
@@ -193,7 +193,7 @@ C, S = sp.symbols("c s")
 
 
 def half_angle_to_full(expr: Any, ch: sp.Symbol = _CH, sh: sp.Symbol = _SH, c: sp.Symbol = C, s: sp.Symbol = S) -> sp.Expr:
-    """Rewrite a form quadratic in (ch, sh) in c = cos θ, s = sin θ (DESIGN §3)."""
+    """Rewrite a form quadratic in (ch, sh) in c = cos θ, s = sin θ (docs/design.md §3)."""
     poly = sp.Poly(sp.expand(expr), ch, sh)
     table = {
         (2, 0): (1 + c) / 2,

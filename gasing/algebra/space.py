@@ -1,6 +1,6 @@
 """The motion space of a mechanism: its dimension, its coordinates among G6's, its centre.
 
-A screw is written in G6 as 6 coordinates (ω; v_O) (DESIGN §2). A mechanism moves in
+A screw is written in G6 as 6 coordinates (ω; v_O) (docs/design.md §2). A mechanism moves in
 
 * the whole screw space (``spatial``, 6-D);
 * the plane (``planar``): twists (ω_z; v_x, v_y), the coordinates e3, e4, e5 (Eqs. 16-17);

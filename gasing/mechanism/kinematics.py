@@ -41,7 +41,7 @@ def _is_constant_trig(e: sp.Expr) -> bool:
 def constant_angles(mechanism: Mechanism, values: Mapping[sp.Symbol, sp.Expr] | None = None) -> tuple[sp.Expr, ...]:
     """Constant angles α whose cos α, sin α stay symbolic (``cos(3/5)``, ``cos(pi/7)``).
 
-    They become pairs of ring generators with cos² + sin² = 1 (DESIGN §7): exact, and
+    They become pairs of ring generators with cos² + sin² = 1 (docs/design.md §7): exact, and
     printed as they are. Angles whose cosine sympy writes with square roots (π/6, π/5)
     are not among them.
     """

@@ -231,7 +231,7 @@ class Prismatic:
 class Translate:
     """A translation of the pose chain: constant, ``Translate(vector)`` (a rigid link), or
     free, ``Translate(axis=..., variable=x)``: the platform moves by ``x`` along ``axis``
-    without being a joint of any leg (a coordinate of a free pose, DESIGN §7)."""
+    without being a joint of any leg (a coordinate of a free pose, docs/design.md §7)."""
 
     vector: Vector | None = None
     axis: Vector | None = None
@@ -258,7 +258,7 @@ class Translate:
 class Rotate:
     """A rotation of the pose chain about ``axis`` (through the origin of the frame reached):
     constant, ``Rotate(axis, angle)`` (any constant expression: ``3/5``, ``pi/7``), or free,
-    ``Rotate(axis, variable=psi)`` (a coordinate of a free pose, DESIGN §7)."""
+    ``Rotate(axis, variable=psi)`` (a coordinate of a free pose, docs/design.md §7)."""
 
     axis: Vector
     angle: sp.Expr | None = None

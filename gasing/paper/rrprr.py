@@ -1,7 +1,7 @@
 """Eqs. (23)-(27): the 5-dof manipulator with one RRPRR and three SPS legs (Sec. 3.2).
 
 Each equation is computed first, then rendered from the computed values with
-:mod:`.notation`. One finding is made explicit rather than copied (DESIGN §3: "establish
+:mod:`.notation`. One finding is made explicit rather than copied (docs/design.md §3: "establish
 the sign"): with the ordering (¹S1, …, ¹S5, ¹Sd) of Eqs. (23)-(25), the paper's
 λ = (¹S1·¹D1)(¹Sd·¹Dd) relates to det(¹S) by a sign that gasing computes, and
 ``D13d = σ det(¹S)² (¹S2 ^ ¹S4 ^ ¹S5) I6^{-1}`` with σ from Jacobi's theorem

@@ -1,4 +1,4 @@
-"""Rigorous interval enclosures of gasing's closed forms, vectorised over boxes (DESIGN §8).
+"""Rigorous interval enclosures of gasing's closed forms, vectorised over boxes (docs/design.md §8).
 
 A closed form is a polynomial in the cosines and sines of the angle variables, the lengths,
 the design parameters and a few constants (``sqrt(3)``). :class:`Polynomial` holds it as a

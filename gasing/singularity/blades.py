@@ -1,7 +1,7 @@
 """The legs' blades of non-freedom, each split as content × primitive part (Eqs. 13, 18, 26).
 
 For leg j the complement ``(∧ passive S_i) I^{-1}`` of its passive screws is split the same
-way for every leg, ``g_j · C_j`` (DESIGN §7, "leg factors, uniformly"): g_j vanishes where
+way for every leg, ``g_j · C_j`` (docs/design.md §7, "leg factors, uniformly"): g_j vanishes where
 the leg's own screws degenerate, and the wedge of the primitive parts C_j is the reduced
 condition (:mod:`.derive`). The complement of a leg's real (active and passive) screws,
 split the same way, gives its constraint wrenches (Eq. 22).
@@ -39,7 +39,7 @@ def split_content(ring: TrigRing, blade: Blade) -> tuple[Blade, Poly]:
     the normal form (cos θ dividing every coordinate in the quotient ring) taken out too.
 
     The same for every leg, whichever leg it is and wherever it comes in the mechanism
-    (DESIGN §7 "Leg factors, uniformly"). Returns ``(primitive, g)``, g monic.
+    (docs/design.md §7 "Leg factors, uniformly"). Returns ``(primitive, g)``, g monic.
     """
     blade = {k: v for k, v in blade.items() if v}
     g = _content(blade.values(), ring.zero)

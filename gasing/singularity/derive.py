@@ -7,7 +7,7 @@ are linearly dependent. Leg by leg, the wedge of those duals is (Jacobi, Eqs. 18
 
 where P_j is the wedge of the leg's *passive* screws and a_j the number of its active
 and dummy joints. Every leg's blade of non-freedom is split the same way into its
-content and a primitive part, ``P_j I^{-1} = g_j · C_j`` (DESIGN §7, "leg factors,
+content and a primitive part, ``P_j I^{-1} = g_j · C_j`` (docs/design.md §7, "leg factors,
 uniformly"): g_j vanishes exactly where the leg's own screws degenerate (a U joint
 whose axes turn coplanar with the leg, two axes of a leg aligning). So
 
@@ -19,7 +19,7 @@ generates the pose (Eqs. 20-21, 27).
 
 The motion space is the whole screw space (6-D), the plane (span(e3, e4, e5),
 Eqs. 16-17) or the rotations about a centre c (span(e1, e2, e3) once c is moved to the
-origin, DESIGN §7). When the legs' duals outnumber its dimension (redundant constraints
+origin, docs/design.md §7). When the legs' duals outnumber its dimension (redundant constraints
 or actuation) the rank of their span is taken generically, and the condition is the set
 of maximal minors that vanish together (:mod:`.redundancy`). The legs' blades of non-freedom
 and their split are in :mod:`.blades`, the sample configurations in :mod:`.points`.
@@ -312,7 +312,7 @@ def parametrisation_content(ctx: Context) -> Poly | None:
     """The content of the wedge of the free pose's twist basis (None without free elements).
 
     Where it vanishes the pose variables stop being coordinates of the platform (the
-    gimbal lock of Euler angles): a factor of kind "parametrisation" (DESIGN §7).
+    gimbal lock of Euler angles): a factor of kind "parametrisation" (docs/design.md §7).
     """
     ring = ctx.ring
     basis = ctx.kinematics.free_screws()

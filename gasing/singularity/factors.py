@@ -1,4 +1,4 @@
-"""Factoring the reduced condition and saying what each factor means (DESIGN §3).
+"""Factoring the reduced condition and saying what each factor means (docs/design.md §3).
 
 A factor is
 

@@ -1,7 +1,7 @@
 """Sample configurations of a derivation's ring, and ring elements evaluated there.
 
 Exact rational points put every angle on the unit circle (c = (1-t²)/(1+t²),
-s = 2t/(1+t²), DESIGN §3), so identities checked there are exact; float points are for
+s = 2t/(1+t²), docs/design.md §3), so identities checked there are exact; float points are for
 the numeric rank tests (dependent screws, generic rank).
 """
 

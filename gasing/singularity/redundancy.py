@@ -1,4 +1,4 @@
-"""Redundant constraints and redundant actuation (DESIGN §7).
+"""Redundant constraints and redundant actuation (docs/design.md §7).
 
 When the legs' duals outnumber the dimension N of the twist space, the wedge of all of
 them (Eq. 15) vanishes identically. The mechanism is singular where the span of the legs'
@@ -157,7 +157,7 @@ def _top_coefficient(ring: TrigRing, blades: Iterable[Blade], n: int) -> Poly | 
 
 
 def constraint_rank_conditions(ctx: Context) -> tuple[list[Poly], dict[int, Poly], bool]:
-    """Where the legs' constraint wrenches lose rank, when they are redundant (DESIGN §7).
+    """Where the legs' constraint wrenches lose rank, when they are redundant (docs/design.md §7).
 
     With C_j the primitive blade of leg j's constraint wrenches (the complement of its real
     screws, as in Eq. 22) and r the generic rank of their span, every wedge b_1 ^ ... ^ b_L of

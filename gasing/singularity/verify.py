@@ -7,7 +7,7 @@ Eqs. 12-15), and with coordinate cofactors — so that tests can prove
     Eq. (15) = scalar · reduced condition,
     scalar   = Π_j σ_j det(S^j)^(a_j - 1) · Π_j g_j,
 
-exactly at rational points on the unit circle (DESIGN §3). σ_j is the Jacobi sign
+exactly at rational points on the unit circle (docs/design.md §3). σ_j is the Jacobi sign
 (:func:`~gasing.singularity.legs.jacobi_sign`), det(S^j) the leg's screw determinant
 (dummies included: the *spurious*, dummy-dependent factor) and g_j the content split off
 leg j's blade of non-freedom (:mod:`gasing.singularity.blades`).

@@ -2,7 +2,7 @@
 
 The conditions of an :class:`~gasing.singularity.analysis.Analysis` are polynomials in
 the cosines and sines of the angle variables, the length variables and the free design
-parameters (the engine's normal form, DESIGN §3). Code generation works on exactly that:
+parameters (the engine's normal form, docs/design.md §3). Code generation works on exactly that:
 
 1. the cosine and sine of each angle are computed once, at the top of each function —
    from a single ``tan(θ/2)`` when both are needed (one transcendental call instead of

@@ -346,7 +346,7 @@ def schedule(name: str, labels: Sequence[str], graph: Graph, outputs: Sequence[i
 
 def _conditions_instead(analysis: Results, which: Sequence[str]) -> tuple[str, ...]:
     """``conditions(*q)`` (shape (K, ...)) in place of ``condition`` when a redundantly
-    actuated mechanism has no single polynomial (DESIGN §7)."""
+    actuated mechanism has no single polynomial (docs/design.md §7)."""
     if "condition" in which and analysis.redundancy != "none" and len(analysis.conditions) > 1:
         return tuple("conditions" if name == "condition" else name for name in which)
     return tuple(which)
