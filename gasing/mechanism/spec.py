@@ -49,6 +49,7 @@ from typing import Any, TypeVar
 
 import sympy as sp
 
+from ..algebra.names import GENERATOR_PREFIXES
 from ..algebra.space import SUBSPACES
 from ..errors import DegenerateLegError, GasingError, MechanismError, SpecError
 from ..text import MAX_ARGUMENT, printable, shorten
@@ -83,8 +84,6 @@ MAX_SPEC_BYTES = 1 << 20
 
 #: What a parameter or variable may be called.
 NAME_PATTERN = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
-#: Prefixes gasing's polynomial ring uses for its generators.
-_GENERATOR_PREFIXES = ("cos_", "sin_", "sqrt_")
 
 #: The keys each table of a spec file may hold (top level, chain elements, joints, legs,
 #: closures), in the reader's order; :mod:`gasing.mechanism.schema` is generated from them.
@@ -192,8 +191,8 @@ class Reader:
             raise self.error(path, f"{_short(name)} is not a name (a letter, then letters, digits or _)")
         if name in expr.RESERVED or name == "LEG" or keyword.iskeyword(name):
             raise self.error(path, f"{_short(name)} is reserved")
-        if name.startswith(_GENERATOR_PREFIXES):
-            raise self.error(path, f"{_short(name)}: names beginning with cos_, sin_ or sqrt_ are reserved")
+        if name.startswith(GENERATOR_PREFIXES):
+            raise self.error(path, f"{_short(name)}: names beginning with {', '.join(GENERATOR_PREFIXES)} are reserved")
         return name
 
     # -- values ------------------------------------------------------------------

@@ -13,6 +13,7 @@ from typing import Any
 
 import sympy as sp
 
+from ..algebra.names import radical_name
 from ..algebra.ring import Poly, TrigRing, unit_circle_point
 
 __all__ = ["random_rational_point", "exact_value", "float_value", "random_float_point", "evaluate_rows"]
@@ -45,7 +46,7 @@ def exact_value(ring: TrigRing, p: Poly | Any, point: Mapping[Poly, Any]) -> sp.
     q = p.evaluate(subs) if subs and hasattr(p, "evaluate") else p
     if hasattr(q, "as_expr"):
         expr = q.as_expr()
-        return sp.expand(expr.xreplace({sp.Symbol(f"sqrt_{k}"): sp.sqrt(k) for k in ring.radicals}))
+        return sp.expand(expr.xreplace({sp.Symbol(radical_name(k)): sp.sqrt(k) for k in ring.radicals}))
     return sp.Rational(q) if q is not None else sp.Integer(0)
 
 
