@@ -122,3 +122,16 @@ def test_isotropic_as_the_literature_says(an):
         v = rng.normal(size=3)
         rates = an.joint_rates(_config(q), [0.0, 0.0, 0.0, *v])
         np.testing.assert_allclose([rates[leg][f"{leg}C.2"] for leg in "123"], v, atol=1e-10)
+
+
+def test_the_docs_joint_table_is_the_joint_kinds_table():
+    """docs/spec-format.md lists every kind with its keys and roles as JOINT_KINDS has them."""
+    import re
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parent.parent / "docs" / "spec-format.md").read_text(encoding="utf-8")
+    rows = re.findall(r"^\| `(\w)` \| (\w+) \| ([\w, ]+) \| ([\w, ]+) \|", text, flags=re.M)
+    assert [r[0] for r in rows] == list(JOINT_KINDS)
+    for letter, name, keys, roles in rows:
+        kind = JOINT_KINDS[letter]
+        assert (name, tuple(keys.split(", ")), tuple(roles.split(", "))) == (kind.name, kind.geometry, kind.roles)
