@@ -1,5 +1,6 @@
 """Mechanisms: joints, legs, the platform pose chain, and their joint screws."""
 
+from .joints import JOINT_KINDS, JointKind
 from .kinematics import ElementaryScrew, Kinematics, Motion
 from .model import (
     FRAMES,
@@ -23,5 +24,5 @@ from .model import (
 __all__ = [
     "FRAMES", "KINDS", "LEG", "ROLES", "Cross", "Distance", "Plane", "Joint", "Leg", "Mechanism",
     "Prismatic", "Revolute", "Rotate", "Translate", "Variable", "symbol",
-    "ElementaryScrew", "Kinematics", "Motion",
+    "ElementaryScrew", "Kinematics", "Motion", "JOINT_KINDS", "JointKind",
 ]
