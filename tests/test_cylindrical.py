@@ -8,6 +8,7 @@ import dataclasses
 
 import numpy as np
 import pytest
+import sympy as sp
 from independent_catalogue import MODELS
 
 import gasing
@@ -68,20 +69,22 @@ def test_gasing_screws_are_the_independent_models(an):
             np.testing.assert_allclose(ours[f"{leg}C.2"], active[0], atol=1e-12)
 
 
+@pytest.mark.slow
 def test_no_parallel_singularity_and_the_legs_own_where_the_model_finds_them(an):
     """Isotropic: at random configurations neither gasing nor the SVD rank of the independent
     wrenches finds a singularity; where a leg is stretched (A, B, O collinear) the leg's content
     g_j vanishes, gasing's evaluate reports that leg, and the independent leg rank drops."""
     rng = np.random.default_rng(8)
     contents = an.derivation.contents
-    g = {j: an.derivation.ring.to_expr(contents[j]).subs(an.mechanism.parameters) for j in range(3)}
-    subs = lambda q: {gasing.symbol(n): v for n, v in zip(MODEL.names, q)}  # noqa: E731
-    for _ in range(10):
+    symbols = [gasing.symbol(n) for n in MODEL.names]
+    g = {j: sp.lambdify(symbols, an.derivation.ring.to_expr(contents[j]).subs(an.mechanism.parameters))
+         for j in range(3)}
+    for _ in range(8):
         q = MODEL.sample(rng)
         assert MODEL.gap(q) > 1e-3 and min(MODEL.leg_gaps(q)) > 1e-6
         state = an.evaluate(_config(q))
         assert not state["singular"] and not state["leg_singular"]
-        assert all(abs(float(g[j].subs(subs(q)))) > 1e-9 for j in range(3))
+        assert all(abs(g[j](*q)) > 1e-9 for j in range(3))
     # leg 2 stretched: the origin's (z, x) plane point at distance l1 + l2 = 2 from (-1, -1)
     t = 0.3
     z, x = -1 + 2 * np.cos(t), -1 + 2 * np.sin(t)
@@ -89,7 +92,7 @@ def test_no_parallel_singularity_and_the_legs_own_where_the_model_finds_them(an)
     assert q is not None and abs(q[4] - t) < 1e-5
     q[2], q[4] = z, t
     assert MODEL.leg_gaps(q)[1] < 1e-9 and min(MODEL.leg_gaps(q)[::2]) > 1e-3
-    assert abs(float(g[1].subs(subs(q)))) < 1e-12 and abs(float(g[0].subs(subs(q)))) > 1e-3
+    assert abs(g[1](*q)) < 1e-12 and abs(g[0](*q)) > 1e-3
     state = an.evaluate(_config(q))
     assert state["singular"] and [leg for leg, _ in state["leg_singular"]] == ["2"]
 

@@ -10,6 +10,7 @@ singularity, paper and regions, export, the Analysis façade, the command line.
 from __future__ import annotations
 
 import ast
+import functools
 from pathlib import Path
 
 import gasing
@@ -37,11 +38,17 @@ def _module_name(path: Path) -> str:
     return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
 
 
+@functools.cache
+def _tree(path: Path) -> ast.Module:
+    """A file's syntax tree (parsed once for all the tests here)."""
+    return ast.parse(path.read_text(encoding="utf-8"))
+
+
 def _imports(path: Path):
     """``(target module, imported names, line)`` for every gasing import in a file, at any depth."""
     module = _module_name(path)
     package = module.split(".") if path.name == "__init__.py" else module.split(".")[:-1]
-    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+    for node in ast.walk(_tree(path)):
         if isinstance(node, ast.ImportFrom):
             if node.level:
                 base = package[: len(package) - (node.level - 1)]
