@@ -41,6 +41,7 @@ from .singularity.twist import Twist
 from .tolerances import SINGULAR_TOL
 
 if TYPE_CHECKING:
+    from .regions.clearance import Clearance
     from .regions.path import PathCheck
     from .regions.report import Certification
     from .regions.scan import Scan
@@ -279,3 +280,16 @@ class Analysis:
         from .regions.scan import scan
         return scan(self, parameters, over, samples=samples, eps=eps, certify=certify, scheduler=scheduler,
                          **options)
+
+    def clearance(self, config: Mapping, over: Iterable[str] | None = None, scale: Mapping | None = None,
+                  shape: str = "box", **options: Any) -> Clearance:
+        """Certified two-sided clearance of a configuration: ``r_in`` proved free, ``r_out`` a
+        verified singular witness, gap <= ``tol`` (see :func:`gasing.regions.clearance.clearance`)."""
+        from .regions.clearance import clearance
+        return clearance(self, config, over=over, scale=scale, shape=shape, **options)
+
+    def closest_singularity(self, config: Mapping, **options: Any) -> Clearance:
+        """The closest singular configuration and the certificate that none lies nearer than
+        ``(1 - tol)`` of its distance (see :func:`gasing.regions.clearance.closest_singularity`)."""
+        from .regions.clearance import closest_singularity
+        return closest_singularity(self, config, **options)

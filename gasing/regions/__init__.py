@@ -23,6 +23,7 @@ __all__ = [
     "DEFAULT_DEPTH", "SCAN_SAMPLES", "SCAN_EPS",
     "check_path", "Certification", "PathCheck", "Crossing", "Scan",
     "Polynomial", "RegionError", "sample_configurations",
+    "Clearance",
 ]
 
 #: The defaults the library, the façade and the command line share (one home for each):
@@ -38,6 +39,7 @@ _LAZY = {
     "Scan": ".scan", "sample_configurations": ".scan",
     "Certification": ".report",
     "Polynomial": ".intervals", "RegionError": ".intervals",
+    "Clearance": ".clearance",
 }
 
 
