@@ -285,7 +285,7 @@ joints = [
     {{ kind = "R", name = "{j}R2", frame = "platform", point = [{q(p[0])}, {q(p[1])}, 0], axis = [0, 0, 1] }},
 ]
 """ for j, (a, p) in enumerate(zip(A, C), start=1))
-    spec = f"""name = "moved_3rpr"
+    spec = """name = "moved_3rpr"
 subspace = "planar"
 [[chain]]
 kind = "translate"

@@ -21,6 +21,7 @@ from typing import Any, NoReturn, TextIO
 from ..errors import GasingError
 from ..text import one_line
 from . import check, common, derive, regions
+from . import clearance as clearance_cli
 from .check import DEFAULT_TOL
 from .common import (
     EXAMPLES,
@@ -53,6 +54,7 @@ MAX_MESSAGE = 1000
 COMMANDS: dict[str, Callable[[argparse.Namespace, TextIO, TextIO], int]] = {
     "list": derive.list_mechanisms, "derive": derive.derive_conditions, "check": check.check_configuration,
     "certify": regions.certify_box, "path": regions.check_path, "scan": regions.scan_designs,
+    "clearance": clearance_cli.clearance_command,
 }
 
 
@@ -112,6 +114,7 @@ def build_parser() -> Parser:
     derive.add_parsers(sub)
     check.add_parsers(sub)
     regions.add_parsers(sub)
+    clearance_cli.add_parsers(sub)
     return parser
 
 
