@@ -326,3 +326,69 @@ def test_clearance_is_invariant_under_rigid_motion_and_unit(rpr, m, tx, ty, k):
     # the true clearance lies in both [r_in, r_out]: the two intervals overlap
     assert new.r_in <= ref.r_out * (1 + 1e-9) and ref.r_in <= new.r_out * (1 + 1e-9)
     assert new.gap <= new.tol + 1e-12
+
+
+# -- clearance along a path ----------------------------------------------------------------------
+
+
+PATH = [{"x": 1.0, "y": 1.0, "phi": 0.3}, {"x": 1.5, "y": 1.2, "phi": 0.3}, {"x": 1.5, "y": 1.5, "phi": 0.2}]
+
+
+@pytest.mark.slow
+def test_path_clearance_per_segment_and_overall(rpr):
+    check = rpr.check_path(PATH, clearance=True)
+    pc = check.clearance
+    assert check.free and len(pc.segments) == 2
+    assert pc.r_in == min(c.r_in for c in pc.segments) and pc.r_out == min(c.r_out for c in pc.segments)
+    seg = pc.segments[pc.segment]
+    assert seg.r_out == pc.r_out and pc.witness == seg.witness
+    # the witness is model-singular and lies at r_out from the path (at the reported parameter)
+    model = MODELS["planar_3rpr"]
+    assert model.gap(np.array([pc.witness[n] for n in model.names])) < 1e-6
+    k, tau = pc.segment, seg.attained_at
+    names = model.names
+    a, b = (np.array([PATH[j][n] for n in names]) for j in (k, k + 1))
+    q = dict(zip(names, a + tau * (b - a)))
+    point = type(seg)(**{**seg.__dict__, "center": q, "center_end": None})
+    assert point.distance(pc.witness) == pytest.approx(pc.r_out, rel=1e-6)
+    # no point of the path is nearer a singularity than r_in: each segment's points' own
+    # clearance, and the model's sign in the tube around the path
+    for j, c in enumerate(pc.segments):
+        assert_bounds(c)
+        a, b = (np.array([PATH[i][n] for n in names]) for i in (j, j + 1))
+        rng = np.random.default_rng(j)
+        base = a + rng.uniform(0, 1, (2000, 1)) * (b - a)
+        u = rng.uniform(-1, 1, (2000, 3))
+        u[:1000, 0] = np.sign(u[:1000, 0])  # half on the tube's surface
+        offs = u * c.r_in * (1 - 1e-9) * np.array([c.scale[n] for n in names])
+        dets = rpr_det(base + offs)
+        assert np.all(np.sign(dets) == np.sign(rpr_det(a)[0]))
+        assert c.recheck(rpr)
+    assert "clearance" in check.as_dict()
+
+
+@pytest.mark.slow
+def test_a_segment_is_never_clearer_than_its_ends(rpr):
+    pc = rpr.check_path(PATH[:2], clearance=True).clearance
+    ends = [rpr.clearance(p) for p in PATH[:2]]
+    assert pc.r_in <= min(e.r_out for e in ends)
+
+
+def test_clearance_of_a_callable_path_is_refused(rpr):
+    with pytest.raises(RegionError, match="piecewise-linear"):
+        rpr.check_path(lambda t: [1.0, 1.0, 0.3 + t], derivative=lambda t: [0, 0, 1.0], clearance=True)
+
+
+def test_path_clearance_in_the_orientation_alone(rpr):
+    """Turning the platform at a fixed position: the clearance of the turn is the distance in φ
+    from the turned interval to the nearest singular orientation (found by the model's sign)."""
+    turn = [{"x": 1.0, "y": 1.0, "phi": 0.3}, {"x": 1.0, "y": 1.0, "phi": 0.5}]
+    pc = rpr.check_path(turn, clearance={"over": ["phi"]}).clearance
+    c = pc.segments[0]
+    assert_bounds(c)
+    phi = np.linspace(-1.5, 2.0, 350_001)
+    dets = rpr_det(np.stack([np.ones_like(phi), np.ones_like(phi), phi], axis=1))
+    flips = phi[np.flatnonzero(np.sign(dets[1:]) != np.sign(dets[:-1]))]
+    true = min(min(abs(f - 0.3), abs(f - 0.5)) if not 0.3 <= f <= 0.5 else 0.0 for f in flips)
+    assert c.r_in <= true + 1e-5 and true <= c.r_out + 1e-5
+    assert c.attained_at in (0.0, 1.0) or 0 <= c.attained_at <= 1

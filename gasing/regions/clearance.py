@@ -48,7 +48,7 @@ from .intervals import Polynomial, RegionError
 if TYPE_CHECKING:
     from ..singularity.results import Results
 
-__all__ = ["clearance", "closest_singularity", "Clearance", "characteristic_length", "default_scale",
+__all__ = ["clearance", "closest_singularity", "segment_clearance", "path_clearance", "Clearance", "PathClearance", "characteristic_length", "default_scale",
            "distances", "SHAPES", "CLEARANCE_TOL", "CLEARANCE_KINDS", "MAX_RADIUS"]
 
 SHAPES = ("box", "ball")
@@ -108,6 +108,16 @@ class Clearance:
     #: :attr:`dimensions`: a partition of the searched box of radius ``max_radius``.
     certificate: dict[str, tuple[np.ndarray, np.ndarray]] = field(default_factory=dict, repr=False)
     dimensions: tuple[str, ...] = ()
+    #: For the clearance of a path segment: its end (``center`` is its start), else None.
+    center_end: dict[str, float] | None = None
+    #: For a path segment: the parameter τ in [0, 1] of its point nearest the witness.
+    attained_at: float | None = None
+
+    def _centre(self) -> _Centre:
+        a = np.array([self.center[n] for n in self.dimensions])
+        b = None if self.center_end is None else np.array([self.center_end[n] for n in self.dimensions])
+        idx = np.array([self.dimensions.index(n) for n in self.over], dtype=int)
+        return _Centre(a, b, np.array([self.scale[n] for n in self.over]), idx, self.shape)
 
     @property
     def gap(self) -> float:
@@ -122,9 +132,10 @@ class Clearance:
                 for n in self.over}
 
     def distance(self, config: Mapping[str, float]) -> float:
-        """The scaled distance of a configuration from :attr:`center` in this clearance's metric."""
-        z = np.array([(float(config[n]) - self.center[n]) / self.scale[n] for n in self.over])
-        return float(np.abs(z).max() if self.shape == "box" else np.sqrt(np.sum(z * z)))
+        """The scaled distance of a configuration from :attr:`center` (or from the segment
+        to :attr:`center_end`) in this clearance's metric."""
+        x = np.array([[float(config.get(n, self.center[n])) for n in self.dimensions]])
+        return float(self._centre().distance(x)[0])
 
     def as_dict(self) -> dict[str, Any]:
         """JSON-ready (``r_out`` null when infinite)."""
@@ -158,19 +169,23 @@ class Clearance:
         """Verify the certificate again: every free box's enclosure excludes 0 for each kind (or
         a closure), every other box lies at distance >= ``r_in``, the boxes' volumes add up
         to the searched box's, and the witness passes the SVD test."""
-        space = resolve(analysis, {n: (v, v) for n, v in self.center.items()}, parameters=self.fixed)
-        space = _with_bounds(space, self)
+        lo0, hi0 = self.certificate["searched"]
+        space = resolve(analysis, {n: (float(a), float(b)) for n, a, b in zip(self.dimensions, lo0[0], hi0[0])},
+                        parameters=self.fixed)
         tgts, closures = targets(analysis, space, self.kinds)
         lo, hi = self.certificate["free"]
         if len(lo) and not _free(tgts, closures, lo, hi)[0].all():
             return False
-        c, s, idx = _metric(space, self.center, self.over, self.scale)
+        centre = self._centre()
         for key in ("aside", "outside"):
             a, b = self.certificate[key]
-            if len(a) and np.min(_box_distance(a, b, c, s, idx, self.shape)) < self.r_in:
+            if len(a) and np.min(centre.box_distance(a, b)[0]) < self.r_in:
                 return False
-        total = float(np.prod(2 * self.max_radius * s))
-        vol = sum(float(np.prod((b - a)[:, idx], axis=1).sum()) for a, b in self.certificate.values())
+        lo0, hi0 = self.certificate["searched"]
+        idx = centre.idx
+        total = float(np.prod((hi0 - lo0)[0, idx]))
+        vol = sum(float(np.prod((b - a)[:, idx], axis=1).sum()) for k, (a, b) in self.certificate.items()
+                  if k != "searched")
         if abs(vol - total) > 1e-9 * total:
             return False
         if self.witness is not None:
@@ -261,21 +276,75 @@ def distances(points: np.ndarray, c: np.ndarray, s: np.ndarray, idx: np.ndarray,
     return np.abs(z).max(1) if shape == "box" else np.sqrt(np.sum(z * z, axis=1))
 
 
-def _box_distance(lo: np.ndarray, hi: np.ndarray, c: np.ndarray, s: np.ndarray, idx: np.ndarray,
-                  shape: str) -> np.ndarray:
-    """Scaled distance from c to the nearest point of each box (0 when c is inside)."""
-    g = np.maximum(np.maximum(lo[:, idx] - c[idx], c[idx] - hi[:, idx]), 0.0) / s
-    return g.max(1) if shape == "box" else np.sqrt(np.sum(g * g, axis=1))
+GOLDEN = (math.sqrt(5) - 1) / 2
+GOLDEN_STEPS = 60  # the bracket of the minimiser shrinks to 0.618^60 ≈ 3e-13 of the segment
 
 
-def _with_bounds(space: Space, result: Clearance) -> Space:
-    """The space of a clearance's searched box (radius ``max_radius`` about the centre)."""
-    lo, hi = space.lo.copy(), space.hi.copy()
-    for n in result.over:
-        k = space.names.index(n)
-        lo[k] = result.center[n] - result.max_radius * result.scale[n]
-        hi[k] = result.center[n] + result.max_radius * result.scale[n]
-    return Space(space.names, space.kinds, space.variables, space.fixed, lo, hi)
+class _Centre:
+    """What the distance is measured from: a point ``a`` (``b`` None) or the segment a -> b.
+
+    For a segment, the distance to a point or a box is a convex function of the segment's
+    parameter τ (a norm of an affine map, or the distance to a convex set), minimised by
+    golden-section search; a box's distance is then lowered by L·(final bracket), L the
+    segment's length in the metric (the Lipschitz constant in τ), so it is a lower bound."""
+
+    def __init__(self, a: np.ndarray, b: np.ndarray | None, s: np.ndarray, idx: np.ndarray, shape: str) -> None:
+        self.a, self.b, self.s, self.idx, self.shape = a, b, s, idx, shape
+        self.d = None if b is None else b - a
+        self.length = 0.0 if self.d is None else float(self._norm((self.d[idx] / s)[None])[0])
+
+    def _norm(self, z: np.ndarray) -> np.ndarray:
+        return np.abs(z).max(1) if self.shape == "box" else np.sqrt(np.sum(z * z, axis=1))
+
+    def at(self, tau: np.ndarray) -> np.ndarray:
+        """Points of the centre at parameters τ (rows)."""
+        if self.d is None:
+            return np.repeat(self.a[None], len(tau), 0)
+        return self.a + tau[:, None] * self.d
+
+    def _minimise(self, f: Any, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Golden-section minimisation of convex f(τ) (rows): the value at the best τ, τ, bracket width."""
+        lo, hi = np.zeros(n), np.ones(n)
+        x1, x2 = hi - GOLDEN * (hi - lo), lo + GOLDEN * (hi - lo)
+        f1, f2 = f(x1), f(x2)
+        for _ in range(GOLDEN_STEPS):
+            left = f1 <= f2
+            hi = np.where(left, x2, hi)
+            lo = np.where(left, lo, x1)
+            nx1, nx2 = hi - GOLDEN * (hi - lo), lo + GOLDEN * (hi - lo)
+            x1, x2 = nx1, nx2
+            f1, f2 = f(x1), f(x2)
+        ends = [np.zeros(n), np.ones(n), x1, x2]
+        vals = [f(ends[0]), f(ends[1]), f1, f2]
+        k = np.argmin(np.stack(vals), axis=0)
+        rows = np.arange(n)
+        best_t = np.stack(ends)[k, rows]
+        best = np.stack(vals)[k, rows]
+        return best, best_t, hi - lo
+
+    def distance(self, x: np.ndarray) -> np.ndarray:
+        """Distances of points (N, D) from the centre."""
+        return self.nearest(x)[0]
+
+    def nearest(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Distances of points from the centre, and the parameters τ of the centre's nearest points."""
+        x = np.atleast_2d(x)
+        if self.d is None:
+            return self._norm((x[:, self.idx] - self.a[self.idx]) / self.s), np.zeros(len(x))
+        best, tau, _ = self._minimise(lambda t: self._norm((self.at(t)[:, self.idx] - x[:, self.idx]) / self.s), len(x))
+        return best, tau
+
+    def box_distance(self, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """A lower bound on the distance from the centre to each box, and the τ nearest it."""
+        i = self.idx
+
+        def gap(q: np.ndarray) -> np.ndarray:
+            return self._norm(np.maximum(np.maximum(lo[:, i] - q[:, i], q[:, i] - hi[:, i]), 0.0) / self.s)
+
+        if self.d is None:
+            return gap(self.at(np.zeros(len(lo)))), np.zeros(len(lo))
+        best, tau, width = self._minimise(lambda t: gap(self.at(t)), len(lo))
+        return np.maximum(best - self.length * width * (1 + 1e-9) - 1e-15, 0.0), tau
 
 
 # -- proofs and witnesses --------------------------------------------------------------------------
@@ -361,29 +430,21 @@ class _Search:
     """The state of one clearance search: the witness found so far and how to find more."""
 
     def __init__(self, analysis: Results, space: Space, tgts: Sequence[Target], closures: Sequence[Polynomial],
-                 c: np.ndarray, s: np.ndarray, idx: np.ndarray, shape: str, tol: float, rng: np.random.Generator):
+                 centre: _Centre, tol: float, rng: np.random.Generator):
         self.analysis, self.space, self.tgts, self.closures = analysis, space, tgts, closures
-        self.c, self.s, self.idx, self.shape, self.tol, self.rng = c, s, idx, shape, tol, rng
+        self.centre, self.tol, self.rng = centre, tol, rng
         self.U = math.inf
         self.witness: np.ndarray | None = None
         self.kind: str | None = None
-        # single-polynomial kinds without closures: a sign change from c proves a zero on the segment
-        self.segment: list[tuple[Target, int]] = []
-        if not closures:
-            for t in tgts:
-                if len(t.polynomials) == 1:
-                    sc = int(t.polynomials[0].signs(c[None])[0])
-                    if sc:
-                        self.segment.append((t, sc))
-
-    def distance(self, x: np.ndarray) -> np.ndarray:
-        return distances(x, self.c, self.s, self.idx, self.shape)
+        # single-polynomial kinds without closures: a sign change between the centre and a
+        # point proves a zero on the segment between them
+        self.segment: list[Target] = [] if closures else [t for t in tgts if len(t.polynomials) == 1]
 
     def offer(self, x: np.ndarray, kind: str) -> None:
         """Take singular-configuration candidates (rows), nearest first, until one is verified and nearer."""
         if not len(x):
             return
-        d = self.distance(x)
+        d = self.centre.distance(x)
         for k in np.argsort(d)[:8]:
             if d[k] >= self.U:
                 break
@@ -392,53 +453,125 @@ class _Search:
                 break
 
     def by_sign(self, points: np.ndarray) -> None:
-        """Points nearer than the witness where the condition has the sign opposite to c's
-        (rigorously): the sign change on the segment from c, refined and offered."""
-        points = points[self.distance(points) < self.U]
-        for t, sc in self.segment:
+        """Points nearer than the witness where the condition's rigorous sign is opposite to
+        its sign at the centre's nearest point: the sign change between them, refined and offered."""
+        d, tau = self.centre.nearest(points)
+        near = d < self.U
+        points, tau = points[near], tau[near]
+        anchors = self.centre.at(tau)
+        for t in self.segment:
             p = t.polynomials[0]
             if not len(points):
                 return
-            far = points[np.sign(p.values(points)) == -sc]
-            if not len(far):
+            va, vx = np.sign(p.values(anchors)), np.sign(p.values(points))
+            rows = np.flatnonzero(va * vx < 0)
+            if not len(rows):
                 continue
-            far = far[np.argsort(self.distance(far))[:16]]
-            far = far[p.signs(far) == -sc]
-            if len(far):
-                tt = _segment_roots(p, self.c, far, sc)
-                self.offer(self.c + tt[:, None] * (far - self.c), t.kind)
-            points = points[self.distance(points) < self.U]
+            rows = rows[np.argsort(self.centre.distance(points[rows]))[:16]]
+            sa, sx = p.signs(anchors[rows]), p.signs(points[rows])
+            ok = sa * sx < 0
+            rows, sa = rows[ok], sa[ok]
+            if len(rows):
+                tt = _segment_roots(p, anchors[rows], points[rows], sa)
+                self.offer(anchors[rows] + tt[:, None] * (points[rows] - anchors[rows]), t.kind)
 
     def by_newton(self, points: np.ndarray) -> None:
         """Gauss–Newton from the points onto each kind's zeros (and the closures), offered."""
-        live = self.idx
         for t in self.tgts:
-            if not self.closures and len(t.polynomials) == 1 and any(t is u for u, _ in self.segment):
+            if any(t is u for u in self.segment):
                 continue
-            x, res = _newton(list(self.closures) + list(t.polynomials), points.copy(), live)
-            ok = res < 1e-10
-            self.offer(x[ok], t.kind)
+            x, res = _newton(list(self.closures) + list(t.polynomials), points.copy(), self.centre.idx)
+            self.offer(x[res < 1e-10], t.kind)
 
     def rays(self, radius: float) -> None:
-        """The first witness: sign changes along rays from c (and Newton from the ray points)."""
-        m = len(self.idx)
-        dirs = self.rng.normal(size=(RAYS, m))
-        dirs = np.concatenate([dirs, np.eye(m), -np.eye(m)])
-        norm = np.abs(dirs).max(1) if self.shape == "box" else np.linalg.norm(dirs, axis=1)
-        dirs = dirs / norm[:, None] * self.s
-        steps = radius * np.arange(1, RAY_STEPS + 1) / RAY_STEPS
-        pts = np.repeat(self.c[None], len(dirs) * RAY_STEPS, 0)
-        pts[:, self.idx] += (dirs[:, None, :] * steps[None, :, None]).reshape(-1, m)
-        if self.segment:
-            for t, sc in self.segment:
-                v = t.polynomials[0].values(pts).reshape(len(dirs), RAY_STEPS)
-                flip = np.sign(v) == -sc
-                first = np.where(flip.any(1), flip.argmax(1), -1)
-                rows = np.flatnonzero(first >= 0)
-                self.by_sign(pts.reshape(len(dirs), RAY_STEPS, -1)[rows, first[rows]])
-        if not self.segment or len(self.segment) < len(self.tgts):
-            near = pts.reshape(len(dirs), RAY_STEPS, -1)[:, RAY_STEPS // 8]
+        """The first witness: sign changes along rays from the centre (and Newton from ray points)."""
+        idx, s = self.centre.idx, self.centre.s
+        m = len(idx)
+        origins = self.centre.at(np.linspace(0, 1, 5) if self.centre.d is not None else np.zeros(1))
+        per = max(RAYS // len(origins), 2 * m)
+        pts_all = []
+        for o in origins:
+            dirs = np.concatenate([self.rng.normal(size=(per, m)), np.eye(m), -np.eye(m)])
+            norm = np.abs(dirs).max(1) if self.centre.shape == "box" else np.linalg.norm(dirs, axis=1)
+            dirs = dirs / norm[:, None] * s
+            steps = radius * np.arange(1, RAY_STEPS + 1) / RAY_STEPS
+            pts = np.repeat(o[None], len(dirs) * RAY_STEPS, 0)
+            pts[:, idx] += (dirs[:, None, :] * steps[None, :, None]).reshape(-1, m)
+            pts_all.append(pts.reshape(len(dirs), RAY_STEPS, -1))
+        rays = np.concatenate(pts_all)
+        for t in self.segment:
+            p = t.polynomials[0]
+            v = np.sign(p.values(rays.reshape(-1, rays.shape[-1]))).reshape(rays.shape[:2])
+            v0 = np.sign(p.values(rays[:, 0]))
+            flip = v == -v0[:, None]
+            first = np.where(flip.any(1), flip.argmax(1), -1)
+            rows = np.flatnonzero(first >= 0)
+            self.by_sign(rays[rows, first[rows]])
+        if len(self.segment) < len(self.tgts):
+            near = rays[:, RAY_STEPS // 8]
             self.by_newton(near[self.rng.permutation(len(near))[:64]])
+
+
+def _branch_and_bound(analysis: Results, space: Space, tgts: Sequence[Target], closures: Sequence[Polynomial],
+                      search: _Search, tol: float, max_radius: float,
+                      max_boxes: int) -> tuple[float, str, int, dict[str, tuple[np.ndarray, np.ndarray]]]:
+    """Boxes nearest the centre first: proved free, set aside beyond (1 - tol)·U, or bisected.
+    Returns r_in, the status, the boxes worked on and the certificate."""
+    centre = search.centre
+    idx, shape = centre.idx, centre.shape
+    lo0, hi0 = space.lo, space.hi
+    empty = (np.zeros((0, len(lo0))), np.zeros((0, len(lo0))))
+    lo, hi = lo0[None].copy(), hi0[None].copy()
+    kept: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {"free": [], "aside": [], "outside": []}
+    width0 = hi0 - lo0
+    boxes = 0
+    status = "bounded"
+    while len(lo):
+        d, tau = centre.box_distance(lo, hi)
+        limit = min(max_radius, search.U * (1 - tol)) if math.isfinite(search.U) else max_radius
+        out = d >= max_radius if shape == "ball" else np.zeros(len(d), bool)
+        aside = (d >= limit) & ~out
+        kept["outside"].append((lo[out], hi[out]))
+        kept["aside"].append((lo[aside], hi[aside]))
+        work = ~(out | aside)
+        lo, hi, d, tau = lo[work], hi[work], d[work], tau[work]
+        if not len(lo):
+            break
+        if boxes >= max_boxes:
+            status = "undecided"
+            kept["aside"].append((lo, hi))
+            break
+        order = np.argsort(d, kind="stable")
+        now, later = order[:BATCH], order[BATCH:]
+        blo, bhi, btau = lo[now], hi[now], tau[now]
+        boxes += len(now)
+        free, smear = _free(tgts, closures, blo, bhi)
+        kept["free"].append((blo[free], bhi[free]))
+        blo, bhi, smear, btau = blo[~free], bhi[~free], smear[~free], btau[~free]
+        if len(blo):
+            q = centre.at(btau)
+            nearest = np.clip(q, blo, bhi)
+            farthest = np.where(np.abs(blo - q) > np.abs(bhi - q), blo, bhi)
+            search.by_sign(np.concatenate([nearest, 0.5 * (blo + bhi), farthest]))
+            if len(search.segment) < len(tgts):
+                search.by_newton(nearest[:NEWTON_PER_STEP])
+            tiny = np.all((bhi - blo)[:, idx] <= MIN_WIDTH * np.maximum(width0[idx], 1.0), axis=1)
+            if tiny.any():  # cannot be split further: left aside (their distance bounds r_in)
+                kept["aside"].append((blo[tiny], bhi[tiny]))
+                blo, bhi, smear = blo[~tiny], bhi[~tiny], smear[~tiny]
+            blo, bhi = _split(blo, bhi, smear, idx, centre.s)
+        lo, hi = np.concatenate([lo[later], blo]), np.concatenate([hi[later], bhi])
+    cert = {k: (np.concatenate([a for a, _ in v] or [empty[0]]), np.concatenate([b for _, b in v] or [empty[1]]))
+            for k, v in kept.items()}
+    cert["searched"] = (lo0[None].copy(), hi0[None].copy())
+    rest = np.concatenate([cert["aside"][0], cert["outside"][0]]), np.concatenate([cert["aside"][1], cert["outside"][1]])
+    r_in = float(np.min(centre.box_distance(*rest)[0])) if len(rest[0]) else max_radius
+    r_in = min(r_in, max_radius, search.U)
+    if status == "bounded" and not math.isfinite(search.U):
+        status = "free" if r_in >= max_radius else "undecided"
+    elif status == "bounded" and (search.U - r_in) > tol * search.U:
+        status = "undecided"
+    return r_in, status, boxes, cert
 
 
 def _resolve(analysis: Results, config: Mapping[str, Any], over: Iterable[str] | None, scale: Mapping[str, Any] | None,
@@ -524,84 +657,49 @@ def clearance(analysis: Results, config: Mapping[str, Any], over: Iterable[str] 
     kinds = (kinds,) if isinstance(kinds, str) else tuple(kinds)
     c = np.array([center[n] for n in space.names])
     _, s, idx = _metric(space, center, names, scales)
-    lo0, hi0 = c.copy(), c.copy()
-    lo0[idx] -= max_radius * s
-    hi0[idx] += max_radius * s
+    centre = _Centre(c, None, s, idx, shape)
+    return _run(analysis, space, centre, center, None, names, scales, kinds, tol, max_radius, max_boxes, seed, start)
+
+
+def _run(analysis: Results, space: Space, centre: _Centre, center: dict[str, float], end: dict[str, float] | None,
+         names: tuple[str, ...], scales: dict[str, float], kinds: tuple[str, ...], tol: float, max_radius: float,
+         max_boxes: int, seed: int, start: float) -> Clearance:
+    """The search about a point or a segment: the box of radius ``max_radius`` about it, the
+    witness rays, the branch and bound, the result."""
+    a, b = centre.a, centre.a if centre.b is None else centre.b
+    lo0, hi0 = np.minimum(a, b), np.maximum(a, b)
+    lo0[centre.idx] -= max_radius * centre.s
+    hi0[centre.idx] += max_radius * centre.s
     space = Space(space.names, space.kinds, space.variables, space.fixed, lo0, hi0)
     tgts, closures = targets(analysis, space, kinds)
-    try:
-        analysis.evaluate(space.analysis_config(c))  # on the closures, and evaluable
-    except GasingError as e:
-        raise ConfigurationError(f"clearance: {e}") from None
-    search = _Search(analysis, space, tgts, closures, c, s, idx, shape, tol, np.random.default_rng(seed))
+    for x in (a, b):
+        try:
+            analysis.evaluate(space.analysis_config(x))  # on the closures, and evaluable
+        except GasingError as e:
+            raise ConfigurationError(f"clearance: {e}") from None
+    search = _Search(analysis, space, tgts, closures, centre, tol, np.random.default_rng(seed))
 
     def result(r_in: float, status: str, boxes: int, cert: dict[str, tuple[np.ndarray, np.ndarray]]) -> Clearance:
-        x, w, wd = search.witness, None, None
+        x, w, wd, at = search.witness, None, None, None
         if x is not None:
             w = space.point(x)
             wd = float(analysis.evaluate(space.analysis_config(x))["normalized"])
-        return Clearance(mechanism=analysis.name, center=center, over=names, scale=scales, shape=shape, kinds=kinds,
-                         tol=float(tol), max_radius=float(max_radius), r_in=float(r_in), r_out=float(search.U),
-                         witness=w, witness_kind=search.kind, witness_distance=wd, status=status, boxes=boxes,
-                         seconds=time.perf_counter() - start, fixed=dict(space.fixed), certificate=cert,
-                         dimensions=space.names)
+            at = float(centre.nearest(x[None])[1][0]) if centre.b is not None else None
+        return Clearance(mechanism=analysis.name, center=center, over=names, scale=scales, shape=centre.shape,
+                         kinds=kinds, tol=float(tol), max_radius=float(max_radius), r_in=float(r_in),
+                         r_out=float(search.U), witness=w, witness_kind=search.kind, witness_distance=wd,
+                         status=status, boxes=boxes, seconds=time.perf_counter() - start, fixed=dict(space.fixed),
+                         certificate=cert, dimensions=space.names, center_end=end, attained_at=at)
 
-    empty = (np.zeros((0, len(c))), np.zeros((0, len(c))))
-    singular_here = any(_verified(analysis, space, c, t.kind, SINGULAR_TOL) for t in tgts) if tgts else False
-    if singular_here:
-        search.U, search.witness = 0.0, c.copy()
-        search.kind = next(t.kind for t in tgts if _verified(analysis, space, c, t.kind, SINGULAR_TOL))
-        return result(0.0, "bounded", 0, {"free": empty, "aside": (lo0[None], hi0[None]), "outside": empty})
+    for x in (a, b) if centre.b is not None else (a,):
+        kind = next((t.kind for t in tgts if _verified(analysis, space, x, t.kind, SINGULAR_TOL)), None)
+        if kind is not None:  # singular at the centre itself
+            search.U, search.witness, search.kind = 0.0, x.copy(), kind
+            empty = (np.zeros((0, len(a))), np.zeros((0, len(a))))
+            return result(0.0, "bounded", 0, {"free": empty, "aside": (lo0[None], hi0[None]), "outside": empty,
+                                              "searched": (lo0[None].copy(), hi0[None].copy())})
     search.rays(max_radius)
-
-    lo, hi = lo0[None].copy(), hi0[None].copy()
-    kept: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {"free": [], "aside": [], "outside": []}
-    width0 = hi0 - lo0
-    boxes = 0
-    status = "bounded"
-    while len(lo):
-        d = _box_distance(lo, hi, c, s, idx, shape)
-        limit = min(max_radius, search.U * (1 - tol)) if math.isfinite(search.U) else max_radius
-        out = d >= max_radius if shape == "ball" else np.zeros(len(d), bool)
-        aside = (d >= limit) & ~out
-        kept["outside"].append((lo[out], hi[out]))
-        kept["aside"].append((lo[aside], hi[aside]))
-        work = ~(out | aside)
-        lo, hi, d = lo[work], hi[work], d[work]
-        if not len(lo):
-            break
-        if boxes >= max_boxes:
-            status = "undecided"
-            kept["aside"].append((lo, hi))
-            break
-        order = np.argsort(d, kind="stable")
-        now, later = order[:BATCH], order[BATCH:]
-        blo, bhi, bd = lo[now], hi[now], d[now]
-        boxes += len(now)
-        free, smear = _free(tgts, closures, blo, bhi)
-        kept["free"].append((blo[free], bhi[free]))
-        blo, bhi, smear, bd = blo[~free], bhi[~free], smear[~free], bd[~free]
-        if len(blo):
-            nearest = np.clip(c, blo, bhi)
-            farthest = np.where(np.abs(blo - c) > np.abs(bhi - c), blo, bhi)
-            search.by_sign(np.concatenate([nearest, 0.5 * (blo + bhi), farthest]))
-            if closures or len(search.segment) < len(tgts):
-                search.by_newton(nearest[:NEWTON_PER_STEP])
-            tiny = np.all((bhi - blo)[:, idx] <= MIN_WIDTH * np.maximum(width0[idx], 1.0), axis=1)
-            if tiny.any():  # cannot be split further: left aside (their distance bounds r_in)
-                kept["aside"].append((blo[tiny], bhi[tiny]))
-                blo, bhi, smear = blo[~tiny], bhi[~tiny], smear[~tiny]
-            blo, bhi = _split(blo, bhi, smear, idx, s)
-        lo, hi = np.concatenate([lo[later], blo]), np.concatenate([hi[later], bhi])
-    cert = {k: (np.concatenate([a for a, _ in v] or [empty[0]]), np.concatenate([b for _, b in v] or [empty[1]]))
-            for k, v in kept.items()}
-    rest = np.concatenate([cert["aside"][0], cert["outside"][0]]), np.concatenate([cert["aside"][1], cert["outside"][1]])
-    r_in = float(np.min(_box_distance(*rest, c, s, idx, shape))) if len(rest[0]) else max_radius
-    r_in = min(r_in, max_radius, search.U)
-    if status == "bounded" and not math.isfinite(search.U):
-        status = "free" if r_in >= max_radius else "undecided"
-    elif status == "bounded" and (search.U - r_in) > tol * search.U:
-        status = "undecided"
+    r_in, status, boxes, cert = _branch_and_bound(analysis, space, tgts, closures, search, tol, max_radius, max_boxes)
     return result(r_in, status, boxes, cert)
 
 
@@ -624,6 +722,94 @@ def _split(lo: np.ndarray, hi: np.ndarray, smear: np.ndarray, idx: np.ndarray, s
         order, score = np.concatenate([order, order[keep2]]), np.concatenate([score, score[keep2]])
         rows = np.arange(len(lo))
     return lo, hi
+
+
+def segment_clearance(analysis: Results, start_config: Mapping[str, Any], end_config: Mapping[str, Any],
+                      over: Iterable[str] | None = None, scale: Mapping[str, Any] | None = None, shape: str = "box",
+                      tol: float = CLEARANCE_TOL, kinds: str | Iterable[str] = CLEARANCE_KINDS,
+                      max_radius: float = MAX_RADIUS, parameters: Mapping[str, Any] | None = None,
+                      max_boxes: int = 2_000_000, seed: int = 0) -> Clearance:
+    """The clearance of the straight segment between two configurations: ``r_in`` proved (no
+    singular configuration nearer than it to any point of the segment), ``r_out`` a verified
+    singular configuration at that distance from the segment, attained near the segment's
+    point τ = :attr:`Clearance.attained_at`. The scales default to those at ``start_config``."""
+    t0 = time.perf_counter()
+    space, center, names, scales = _resolve(analysis, start_config, over, scale, shape, tol, max_radius, parameters)
+    other, end, _, _ = _resolve(analysis, end_config, names, scales, shape, tol, max_radius, parameters)
+    kinds = (kinds,) if isinstance(kinds, str) else tuple(kinds)
+    a = np.array([center[n] for n in space.names])
+    b = np.array([end[n] for n in space.names])
+    _, s, idx = _metric(space, center, names, scales)
+    fixed = [k for k, n in enumerate(space.names) if n not in names]
+    if np.any(a[fixed] != b[fixed]):
+        raise RegionError("segment_clearance: the variables not measured (not in over) must agree at both ends")
+    centre = _Centre(a, b, s, idx, shape)
+    return _run(analysis, space, centre, center, end, names, scales, kinds, tol, max_radius, max_boxes, seed, t0)
+
+
+@dataclass(frozen=True, eq=False)
+class PathClearance:
+    """The certified clearance of a piecewise-linear path: one :class:`Clearance` per segment."""
+
+    segments: tuple[Clearance, ...]
+
+    @property
+    def r_in(self) -> float:
+        """Proved: no singular configuration nearer than this to any point of the path."""
+        return min(c.r_in for c in self.segments)
+
+    @property
+    def r_out(self) -> float:
+        """The distance from the path of the nearest verified singular configuration."""
+        return min(c.r_out for c in self.segments)
+
+    @property
+    def segment(self) -> int:
+        """The segment where the smallest clearance is attained (that of :attr:`r_out`)."""
+        return int(np.argmin([c.r_out if math.isfinite(c.r_out) else c.r_in for c in self.segments]))
+
+    @property
+    def witness(self) -> dict[str, float] | None:
+        """The verified singular configuration nearest the path."""
+        return self.segments[self.segment].witness
+
+    @property
+    def attained_at(self) -> float | None:
+        """The path parameter t in [0, 1] (segment k of M − 1 covering [k/(M−1), (k+1)/(M−1)])
+        of the path's point nearest :attr:`witness`."""
+        c = self.segments[self.segment]
+        return None if c.attained_at is None else (self.segment + c.attained_at) / len(self.segments)
+
+    @property
+    def status(self) -> str:
+        """``"bounded"`` when every segment's gap reached its tol (or it is free), else ``"undecided"``."""
+        return "undecided" if any(c.status == "undecided" for c in self.segments) else "bounded"
+
+    def as_dict(self) -> dict[str, Any]:
+        """JSON-ready: the overall bounds, where attained, and each segment's bounds."""
+        return {"status": self.status, "r_in": self.r_in, "r_out": self.r_out if math.isfinite(self.r_out) else None,
+                "segment": self.segment, "attained_at": self.attained_at, "witness": self.witness,
+                "segments": [{"r_in": c.r_in, "r_out": c.r_out if math.isfinite(c.r_out) else None, "gap": c.gap,
+                              "attained_at": c.attained_at, "witness": c.witness} for c in self.segments]}
+
+    def __repr__(self) -> str:
+        return (f"<PathClearance over {len(self.segments)} segments: r_in = {self.r_in:.6g}, r_out = {self.r_out:.6g}"
+                f" (segment {self.segment}), {self.status}>")
+
+
+def path_clearance(analysis: Results, waypoints: Sequence[Mapping[str, Any]] | np.ndarray, **options: Any) -> PathClearance:
+    """The certified clearance of every segment of a piecewise-linear path (waypoints as dicts
+    or rows in the order of the variables); the scales are those at the first waypoint."""
+    names = [v.name for v in analysis.variables]
+    rows = [dict(zip(names, map(float, w))) if not isinstance(w, Mapping) else dict(w) for w in waypoints]
+    if len(rows) < 2:
+        raise RegionError("path_clearance: a path needs at least two waypoints")
+    if options.get("scale") is None or set(options["scale"]) != set(options.get("over") or names):
+        _, _, over, scales = _resolve(analysis, rows[0], options.get("over"), options.get("scale"),
+                                      options.get("shape", "box"), options.get("tol", CLEARANCE_TOL),
+                                      options.get("max_radius", MAX_RADIUS), options.get("parameters"))
+        options = {**options, "scale": scales, "over": over}
+    return PathClearance(tuple(segment_clearance(analysis, a, b, **options) for a, b in zip(rows, rows[1:])))
 
 
 def closest_singularity(analysis: Results, config: Mapping[str, Any], **options: Any) -> Clearance:

@@ -75,6 +75,9 @@ class PathCheck:
         self.min_distance_at = min_distance_at
         self.certified = certified
         self.segments = segments
+        #: With ``check_path(..., clearance=True)``: the certified clearance of every segment
+        #: (:class:`~gasing.regions.clearance.PathClearance`), else None.
+        self.clearance: Any = None
 
     @property
     def free(self) -> bool:
@@ -89,8 +92,8 @@ class PathCheck:
         return "undecided" if self.crossings or not self.certified else "free"
 
     def as_dict(self) -> dict[str, Any]:
-        """JSON-ready: status, the distance and every crossing with its twist."""
-        return {
+        """JSON-ready: status, the distance and every crossing with its twist (and the clearance, if asked)."""
+        out = {
             "status": self.status,
             "free": self.free,
             "certified": self.certified,
@@ -104,6 +107,9 @@ class PathCheck:
                 for c in self.crossings
             ],
         }
+        if self.clearance is not None:
+            out["clearance"] = self.clearance.as_dict()
+        return out
 
     def __repr__(self) -> str:
         n = sum(c.kind == "crossing" for c in self.crossings)
@@ -306,7 +312,7 @@ def _closest(analysis: Results, space: Space, points: np.ndarray, count: int,
 def check_path(analysis: Results, waypoints: Any, parameters: dict[str, Any] | None = None, resolution: float = 1e-10,
                tol: float = SINGULAR_TOL, closure_tol: float = CLOSURE, distance_points: int = 256,
                derivative: Callable[[float], Any] | None = None, speed: Any = None,
-               max_intervals: int = 10_000) -> PathCheck:
+               max_intervals: int = 10_000, clearance: bool | dict[str, Any] = False) -> PathCheck:
     """Every crossing and touch of the singularity along a piecewise-linear path.
 
     Parameters
@@ -330,7 +336,14 @@ def check_path(analysis: Results, waypoints: Any, parameters: dict[str, Any] | N
     max_intervals : int
         When more sub-intervals than this are still open (the path runs *along* the
         singular set), they are reported as touches without further bisection.
+    clearance : bool or dict
+        Also the certified clearance of every segment (``.clearance``, a
+        :class:`~gasing.regions.clearance.PathClearance`: the minimum overall and where it is
+        attained); a dict passes options to :func:`~gasing.regions.clearance.path_clearance`
+        (``over``, ``scale``, ``shape``, ``tol``, ``kinds``). Piecewise-linear paths only.
     """
+    if callable(waypoints) and clearance:
+        raise RegionError("check_path: clearance=True needs waypoints (a piecewise-linear path), not a callable")
     if callable(waypoints):
         return _check_callable(analysis, waypoints, derivative, speed, parameters, resolution, tol,
                                closure_tol, distance_points)
@@ -344,7 +357,13 @@ def check_path(analysis: Results, waypoints: Any, parameters: dict[str, Any] | N
         crossings.append(_event(analysis, space, qa[k] + tau * d[k], (k + tau) / nseg, kind, tol, int(k)))
     crossings.sort(key=lambda c: c.t)
     best, at = _closest(analysis, space, P, distance_points, crossings)
-    return PathCheck(crossings, best, at, True, nseg, P, analysis)
+    result = PathCheck(crossings, best, at, True, nseg, P, analysis)
+    if clearance:
+        from .clearance import path_clearance
+
+        result.clearance = path_clearance(analysis, P, parameters=parameters,
+                                          **(clearance if isinstance(clearance, dict) else {}))
+    return result
 
 
 def _clusters(left: Sequence[tuple[Any, Any, Any]]) -> list[list[tuple[int, float, float]]]:
