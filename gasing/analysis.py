@@ -43,6 +43,7 @@ from .tolerances import SINGULAR_TOL
 if TYPE_CHECKING:
     from .regions.clearance import Clearance
     from .regions.path import PathCheck
+    from .regions.plan import PlannedPath
     from .regions.report import Certification
     from .regions.scan import Scan
 
@@ -293,3 +294,9 @@ class Analysis:
         ``(1 - tol)`` of its distance (see :func:`gasing.regions.clearance.closest_singularity`)."""
         from .regions.clearance import closest_singularity
         return closest_singularity(self, config, **options)
+
+    def plan_path(self, start: Mapping, goal: Mapping, box: Mapping, **options: Any) -> PlannedPath:
+        """Waypoints from ``start`` to ``goal`` whose whole path inside ``box`` is certified free, or
+        why not (see :func:`gasing.regions.plan.plan_path`)."""
+        from .regions.plan import plan_path
+        return plan_path(self, start, goal, box, **options)
