@@ -42,6 +42,7 @@ from .tolerances import SINGULAR_TOL
 
 if TYPE_CHECKING:
     from .regions.clearance import Clearance
+    from .regions.optimise import Optimisation
     from .regions.path import PathCheck
     from .regions.plan import PlannedPath
     from .regions.report import Certification
@@ -300,3 +301,10 @@ class Analysis:
         why not (see :func:`gasing.regions.plan.plan_path`)."""
         from .regions.plan import plan_path
         return plan_path(self, start, goal, box, **options)
+
+    def optimise(self, parameters: Mapping[str, Any], objective: str = "clearance", **options: Any) -> Optimisation:
+        """The design in a box of parameters maximising a certified objective (clearance at home,
+        certified free fraction, clearance along a path), with the sampled condition-number rule
+        as baseline (see :func:`gasing.regions.optimise.optimise`)."""
+        from .regions.optimise import optimise
+        return optimise(self, parameters, objective=objective, **options)

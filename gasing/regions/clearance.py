@@ -48,7 +48,8 @@ from .intervals import Polynomial, RegionError
 if TYPE_CHECKING:
     from ..singularity.results import Results
 
-__all__ = ["clearance", "closest_singularity", "segment_clearance", "path_clearance", "Clearance", "PathClearance", "characteristic_length", "default_scale",
+__all__ = ["clearance", "closest_singularity", "segment_clearance", "path_clearance", "Clearance", "PathClearance",
+           "project_to_closures", "characteristic_length", "default_scale",
            "distances", "SHAPES", "CLEARANCE_TOL", "CLEARANCE_KINDS", "MAX_RADIUS"]
 
 SHAPES = ("box", "ball")
@@ -424,6 +425,15 @@ def _newton(polys: Sequence[Polynomial], x: np.ndarray, live: np.ndarray, iterat
         x[:, live] -= step
     r = np.stack([p.values(x) for p in polys], axis=1) / size
     return x, np.abs(r).max(1)
+
+
+def project_to_closures(closures: Sequence[Polynomial], points: np.ndarray) -> np.ndarray:
+    """Points (rows) moved onto the loop closures by Gauss–Newton with minimum-norm steps;
+    rows that do not reach them (residual above 1e-10 relative) are dropped."""
+    if not closures:
+        return np.asarray(points, float)
+    x, res = _newton(list(closures), np.asarray(points, float).copy(), np.arange(points.shape[1]))
+    return x[res < 1e-10]
 
 
 class _Search:
