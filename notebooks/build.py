@@ -525,7 +525,134 @@ print(f"numpy {result.seconds:.2f} s, dask {on_dask.seconds:.2f} s")
 """, volatile=True),
 ]
 
+# -- 05: clearance (issue 21) ----------------------------------------------------------------
+CLEARANCE = [
+    md(r"""
+# How far from a singularity? Certified clearance, planned paths, optimised designs
+
+A robot designer asks "how far can I move from here before I meet a singularity, and which design
+gives me the most room?" — and usually answers it with a hand-tuned threshold on the condition
+number. `an.clearance(cfg)` answers it with two bounds: **r_in**, *proved* by interval arithmetic (no
+singular configuration nearer, loop closures honoured), and **r_out**, the distance of a singular
+configuration found and confirmed by the independent SVD rank test, with (r_out − r_in)/r_out at most 1 %.
+Distances are scaled: angles in radians, lengths in units of the mechanism's span (the largest distance
+between two revolute axes), unless `scale=` says otherwise; `shape="box"` measures the largest scaled
+coordinate difference, `shape="ball"` the Euclidean norm.
+"""),
+    code(r"""
+import math
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+import gasing
+from gasing.mechanism.spec import read_spec
+
+rpr = gasing.analyze(gasing.models.bundled("planar_3rpr"), numeric=True)
+home = {"x": 1.0, "y": 1.0, "phi": 0.3}
+box = rpr.clearance(home, over=["x", "y"], shape="box")
+ball = rpr.clearance(home, over=["x", "y"], shape="ball")
+for c in (box, ball):
+    print(f"{c.shape}: r_in = {c.r_in:.5f} (proved), r_out = {c.r_out:.5f} (witness), gap {c.gap:.2%}, "
+          f"units {c.scale['x']:.4f} per x, y; witness", {k: round(v, 5) for k, v in c.witness.items()})
+"""),
+    md(r"""
+## The clearance box and ball on a slice of the singular set
+
+At φ = 0.3 the singular set of the 3-RPR is a conic in (x, y) (Sefrioui and Gosselin). The certified box
+and ball touch it — within the 1 % gap — at their witnesses; the green cells are the sub-boxes proved free.
+"""),
+    code(r"""
+f = rpr.lambdify("condition")
+X, Y = np.meshgrid(np.linspace(-0.5, 2.5, 400), np.linspace(-0.5, 2.5, 400))
+fig, axes = plt.subplots(1, 2, figsize=(10, 4.6))
+for ax, c in zip(axes, (box, ball)):
+    ax.contour(X, Y, f(X, Y, 0.3 + 0 * X), levels=[0], colors="r")
+    c.plot("x", "y", ax=ax)
+    ax.set_title(f"{c.shape}: r_in = {c.r_in:.4f}, r_out = {c.r_out:.4f}")
+    ax.set_xlim(-0.5, 2.5)
+    ax.set_ylim(-0.5, 2.5)
+    ax.set_aspect("equal")
+fig.tight_layout()
+""", figure="clearance_slice.png"),
+    md(r"""
+## The 5-dof manipulator near Fig. 4a, all five variables
+
+At θ2 = 0.05 (the other angles 0, d3 = 1.5) the manipulator is regular; the closest singular
+configuration, over all five variables, is a certified 1 % away from the true distance.
+"""),
+    code(r"""
+rrprr = gasing.analyze(gasing.models.rrprr_3sps(), numeric=True)
+near = rrprr.closest_singularity({"theta1": 0.0, "theta2": 0.05, "d3": 1.5, "theta4": 0.0, "theta5": 0.0})
+print(f"r_in = {near.r_in:.5f}, r_out = {near.r_out:.5f}, gap {near.gap:.2%} ({near.witness_kind})")
+print("closest singular configuration:", {k: round(v, 5) for k, v in near.witness.items()})
+print("re-checked certificate:", near.recheck(rrprr))
+"""),
+    md(r"""
+## The non-singular assembly-mode change of Innocenti and Parenti-Castelli
+
+Their planar 3-RPR (ASME JMD 1998, Fig. 13; the numbers as in CuikSuite's `examples/SingFree/3RPR`) has
+two assembly modes at the leg lengths (14.98, 15.38, 12.00) with the same sign of the Jacobian's
+determinant. `an.plan_path` certifies the box, joins the certified-free sub-boxes that share a face, and
+returns waypoints whose whole path `check_path` proves free. The straight line between the modes
+crosses the singular set.
+"""),
+    code(r"""
+innocenti = gasing.analyze(read_spec("../tests/specs/innocenti_3rpr.toml").mechanism, numeric=True)
+start = {"x": 14.67394366, "y": -3.01260312, "phi": math.atan2(0.846133465853, -0.532971066723)}
+goal = {"x": -5.49566082, "y": -13.93549828, "phi": math.atan2(-0.0473136995614, 0.998880079806)}
+plan = innocenti.plan_path(start, goal, {"x": (-20, 20), "y": (-20, 20), "phi": (-0.5, 2.5)})
+print(plan.status, "-", plan.reason)
+for w in plan.waypoints:
+    print({k: round(v, 4) for k, v in w.items()})
+straight = innocenti.check_path([start, goal])
+print("the straight line:", straight.status, "with", sum(c.kind == "crossing" for c in straight.crossings), "crossing(s)")
+"""),
+    code(r"""
+P = np.array([[w[k] for k in ("x", "y", "phi")] for w in plan.waypoints])
+t = np.linspace(0, 1, 200)[:, None]
+dense = np.concatenate([a + t * (b - a) for a, b in zip(P, P[1:])])
+g = innocenti.lambdify("condition")
+fig, axes = plt.subplots(1, 2, figsize=(10, 4.2))
+axes[0].plot(dense[:, 0], dense[:, 1], "b-", label="planned (certified)")
+axes[0].plot([start["x"], goal["x"]], [start["y"], goal["y"]], "k--", label="straight line")
+axes[0].plot(P[:, 0], P[:, 1], "b.")
+axes[0].plot([start["x"]], [start["y"]], "go", label="mode 1")
+axes[0].plot([goal["x"]], [goal["y"]], "rs", label="mode 2")
+axes[0].set_xlabel("x")
+axes[0].set_ylabel("y")
+axes[0].legend(fontsize=8)
+line = np.array([[start[k] + s * (goal[k] - start[k]) for k in ("x", "y", "phi")] for s in np.linspace(0, 1, 400)])
+axes[1].plot(np.linspace(0, 1, len(dense)), np.sign(g(*dense.T)), "b-", label="planned path")
+axes[1].plot(np.linspace(0, 1, len(line)), np.sign(g(*line.T)) * 0.9, "k--", label="straight line (×0.9)")
+axes[1].set_xlabel("path parameter")
+axes[1].set_ylabel("sign of the condition")
+axes[1].legend(fontsize=8)
+fig.tight_layout()
+""", figure="clearance_innocenti.png"),
+    md(r"""
+## An optimised design against the sampled condition-number rule
+
+The four-bar (crank a, frame d) optimised for the certified clearance at the crank angle θ1 = 1 on the
+closure: a coarse grid, then a finer one around the best. The baseline, in the same run, is the rule of
+design-synthesis tools — reject a design where cond(J) > 10⁵ at 200 sampled configurations within 0.3 of
+home — and its pick is the design with the best sampled distance.
+"""),
+    code(r"""
+four_bar = gasing.analyze(gasing.models.four_bar())
+opt = four_bar.optimise({"a": (1.5, 2.5), "d": (2.5, 3.5)}, objective="clearance", at={"theta1": 1.0},
+                        grid=3, refine=1, radius=0.3, samples=200)
+print("certified optimum:", {k: round(v, 4) for k, v in opt.best.items()}, f"r_in = {opt.best_value:.4f}")
+print("sampled rule's pick:", opt.baseline_pick and {k: round(v, 4) for k, v in opt.baseline_pick.items()},
+      f"its certified r_in = {opt.baseline_pick_value:.4f}")
+print("designs the rule calls safe that the certificate refutes:", list(opt.refuted) or "none found")
+ax = opt.plot()
+ax.figure.tight_layout()
+""", figure="clearance_design.png"),
+]
+
 NOTEBOOKS = {"01_four_bar.ipynb": FOUR_BAR, "02_rrprr_3sps.ipynb": RRPRR, "03_regions.ipynb": REGIONS}
+NOTEBOOKS["05_clearance.ipynb"] = CLEARANCE
 
 
 def notebook(cells):

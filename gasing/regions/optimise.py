@@ -125,13 +125,17 @@ def _rational(v: float) -> Fraction:
     return Fraction(v).limit_denominator(10**6)
 
 
-def _home(an: Results, at: Mapping[str, float]) -> dict[str, float]:
+def _home(an: Results, at: Mapping[str, float], near: Mapping[str, float] | None = None) -> dict[str, float]:
+    """The home configuration: ``at`` itself, or its completion on the loop closures — the
+    assembly nearest ``near`` (values of the missing variables), else the first."""
     names = [v.name for v in an.variables]
     if all(n in at for n in names):
         return {n: float(at[n]) for n in names}
     sols = an.assemble(dict(at))
     if not sols:
         raise RegionError(f"optimise: no assembly with {at} for this design")
+    if near:
+        sols = sorted(sols, key=lambda q: max(abs(float(q[k]) - float(v)) for k, v in near.items()))
     return {n: float(sols[0][n]) for n in names}
 
 
@@ -150,7 +154,7 @@ def evaluate_design(mechanism: Mechanism, design: Mapping[str, float], objective
     an = analyze(mechanism.with_parameters(**values), numeric=True)
     opts = dict(options)
     at = opts.pop("at", None)
-    home = _home(an, at) if at is not None else None
+    home = _home(an, at, opts.pop("near", None)) if at is not None else None
     out: dict[str, Any] = {"design": dict(design)}
     cert: Any
     try:
@@ -210,7 +214,8 @@ def optimise(analysis: Results, parameters: Mapping[str, Sequence[float]], objec
     parameters : dict
         ``{name: (lo, hi)}`` of design parameters of ``analysis.mechanism``.
     objective : str
-        ``"clearance"`` (with ``at=``), ``"free_fraction"`` (with ``box=``), ``"path"`` (with
+        ``"clearance"`` (with ``at=``, and ``near=`` to choose the assembly that completes a
+        partial ``at``), ``"free_fraction"`` (with ``box=``), ``"path"`` (with
         ``waypoints=``); the other options go to the objective's function (``over``,
         ``scale``, ``tol``, ``max_radius``, ``depth`` ...).
     grid, refine : int
