@@ -74,7 +74,8 @@ def clearance_goal(name, an, home, over, goal_seconds, rng, samples):
     line(f"{name}: clearance ({', '.join(result.over)})", f"{seconds:.2f} s, {result.boxes} boxes",
          f"<= {goal_seconds:g} s", ok)
     line("  r_in (proved) / r_out (witness) / gap", f"{result.r_in:.6g} / {result.r_out:.6g} / {result.gap:.2%}")
-    line(f"  baseline: sampled upper bound ({samples:.0e} samples)", f"{est:.6g} in {est_s:.2f} s",
+    shown = "none found (inf)" if math.isinf(est) else f"{est:.6g}"
+    line(f"  baseline: sampled upper bound ({samples:.0e} samples)", f"{shown} in {est_s:.2f} s",
          "", "no certificate")
     return result
 
@@ -82,17 +83,29 @@ def clearance_goal(name, an, home, over, goal_seconds, rng, samples):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="smaller optimisation grid")
+    parser.add_argument("--only", choices=["clearance", "plan", "optimise"], help="one of the questions only")
     args = parser.parse_args(argv)
     rng = np.random.default_rng(0)
     print(f"gasing {gasing.__version__}; numpy {np.__version__}")
     line("question", "measured", "goal", "baseline / verdict")
 
+    if args.only in (None, "clearance"):
+        clearance_goals(rng)
+    if args.only in (None, "plan"):
+        plan_goal()
+    if args.only in (None, "optimise"):
+        optimise_goal(args.quick)
+
+
+def clearance_goals(rng):
     rrprr = gasing.analyze(gasing.models.rrprr_3sps(), numeric=True)
     clearance_goal("rrprr_3sps near Fig. 4a", rrprr, RRPRR_HOME, None, 2.0, rng, 100_000)
     octa = gasing.analyze(gasing.models.bundled("octahedral_gough_stewart"), numeric=True)
     clearance_goal("octahedral Gough-Stewart, orientation", octa, OCTA_HOME, ["psi", "theta", "phi"], 10.0, rng,
                    100_000)
 
+
+def plan_goal():
     innocenti = gasing.analyze(read_spec(ROOT / "tests" / "specs" / "innocenti_3rpr.toml").mechanism, numeric=True)
     plan, seconds = timed(lambda: innocenti.plan_path(START, GOAL, PLAN_BOX))
     line("Innocenti 3-RPR assembly-mode change", f"{plan.status} in {seconds:.1f} s, {len(plan.waypoints)} waypoints",
@@ -102,8 +115,10 @@ def main(argv=None):
     line("  baseline: the straight line between the modes",
          f"{sum(c.kind == 'crossing' for c in straight.crossings)} crossing(s)", "", straight.status)
 
+
+def optimise_goal(quick):
     three = gasing.analyze(gasing.models.bundled("three_rps"))
-    grid, refine = (2, 0) if args.quick else (3, 1)
+    grid, refine = (2, 0) if quick else (3, 1)
     opt, seconds = timed(lambda: three.optimise(
         {"r_b": (1.5, 2.5), "r_p": (0.75, 1.25)}, objective="clearance",
         at={"d1": 1.5, "phi1": 0.0, "phi3": 0.0}, near={"theta1": 0.0, "phi2": 0.0},

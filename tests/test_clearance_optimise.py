@@ -71,3 +71,16 @@ def test_one_design_is_evaluated_with_its_certificate_and_baseline():
     # the crank's dead position of the default four-bar (a = b = c = 2, d = 3): cos θ1 = -1/4
     assert math.cos(cert.witness["theta1"]) == pytest.approx(-0.25, abs=1e-6)
     assert out["baseline_safe"] and 0 < out["baseline_distance"] <= 1
+
+
+def test_a_mechanism_pickles_to_the_same_derivation():
+    """Designs travel to dask workers pickled: LEG axes must stay the one LEG instance."""
+    import pickle
+
+    from gasing.mechanism.model import LEG
+
+    assert pickle.loads(pickle.dumps(LEG)) is LEG
+    m = gasing.models.bundled("planar_3rpr")
+    a = gasing.analyze(pickle.loads(pickle.dumps(m)), numeric=True)
+    b = gasing.analyze(m, numeric=True)
+    assert sp.expand(a.condition - b.condition) == 0

@@ -111,6 +111,10 @@ class LegDirection:
     def __repr__(self) -> str:
         return "LEG"
 
+    def __reduce__(self) -> str:
+        """Pickled by name: unpickled, it is the one instance again (the engine tests ``is LEG``)."""
+        return "LEG"
+
 
 LEG = LegDirection()
 
