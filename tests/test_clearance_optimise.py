@@ -84,3 +84,11 @@ def test_a_mechanism_pickles_to_the_same_derivation():
     a = gasing.analyze(pickle.loads(pickle.dumps(m)), numeric=True)
     b = gasing.analyze(m, numeric=True)
     assert sp.expand(a.condition - b.condition) == 0
+
+
+def test_a_design_that_cannot_reach_home_is_the_worst_not_an_error():
+    from gasing.regions.optimise import evaluate_design
+
+    out = evaluate_design(gasing.models.four_bar(), {"d": 10.0}, "clearance", {"at": {"theta1": 1.0}}, 0.3, 10,
+                          1e5, 0)  # a + b + c = 6 < d: the four-bar does not close
+    assert out["value"] == -math.inf and not out["baseline_safe"] and "no assembly" in out["error"]

@@ -154,8 +154,12 @@ def evaluate_design(mechanism: Mechanism, design: Mapping[str, float], objective
     an = analyze(mechanism.with_parameters(**values), numeric=True)
     opts = dict(options)
     at = opts.pop("at", None)
-    home = _home(an, at, opts.pop("near", None)) if at is not None else None
     out: dict[str, Any] = {"design": dict(design)}
+    try:
+        home = _home(an, at, opts.pop("near", None)) if at is not None else None
+    except GasingError as e:  # this design cannot reach the home configuration: the worst design
+        return {**out, "value": -math.inf, "r_out": math.inf, "certificate": None, "error": str(e),
+                "baseline_distance": 0.0, "baseline_safe": False}
     cert: Any
     try:
         if objective == "clearance":
