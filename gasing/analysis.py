@@ -41,7 +41,10 @@ from .singularity.twist import Twist
 from .tolerances import SINGULAR_TOL
 
 if TYPE_CHECKING:
+    from .regions.clearance import Clearance
+    from .regions.optimise import Optimisation
     from .regions.path import PathCheck
+    from .regions.plan import PlannedPath
     from .regions.report import Certification
     from .regions.scan import Scan
 
@@ -279,3 +282,29 @@ class Analysis:
         from .regions.scan import scan
         return scan(self, parameters, over, samples=samples, eps=eps, certify=certify, scheduler=scheduler,
                          **options)
+
+    def clearance(self, config: Mapping, over: Iterable[str] | None = None, scale: Mapping | None = None,
+                  shape: str = "box", **options: Any) -> Clearance:
+        """Certified two-sided clearance of a configuration: ``r_in`` proved free, ``r_out`` a
+        verified singular witness, gap <= ``tol`` (see :func:`gasing.regions.clearance.clearance`)."""
+        from .regions.clearance import clearance
+        return clearance(self, config, over=over, scale=scale, shape=shape, **options)
+
+    def closest_singularity(self, config: Mapping, **options: Any) -> Clearance:
+        """The closest singular configuration and the certificate that none lies nearer than
+        ``(1 - tol)`` of its distance (see :func:`gasing.regions.clearance.closest_singularity`)."""
+        from .regions.clearance import closest_singularity
+        return closest_singularity(self, config, **options)
+
+    def plan_path(self, start: Mapping, goal: Mapping, box: Mapping, **options: Any) -> PlannedPath:
+        """Waypoints from ``start`` to ``goal`` whose whole path inside ``box`` is certified free, or
+        why not (see :func:`gasing.regions.plan.plan_path`)."""
+        from .regions.plan import plan_path
+        return plan_path(self, start, goal, box, **options)
+
+    def optimise(self, parameters: Mapping[str, Any], objective: str = "clearance", **options: Any) -> Optimisation:
+        """The design in a box of parameters maximising a certified objective (clearance at home,
+        certified free fraction, clearance along a path), with the sampled condition-number rule
+        as baseline (see :func:`gasing.regions.optimise.optimise`)."""
+        from .regions.optimise import optimise
+        return optimise(self, parameters, objective=objective, **options)
