@@ -2,12 +2,16 @@
 
 A revolute variable θ enters only through ``c = cos θ`` and ``s = sin θ`` with
 ``c² + s² = 1``; a prismatic variable is itself a generator; design parameters are
-generators when they stay symbolic; a square root of a rational (``sqrt(3)`` in an
-equilateral layout) is a generator ``r`` with ``r² = k``; the cosine and sine of a
+generators when they stay symbolic; the square roots of rationals (``sqrt(3)`` in an
+equilateral layout) are products of the generators ``r_p = √p``, ``r_p² = p``, one for each
+prime ``p`` dividing a square-free radicand (``√6 = r_2 r_3``); the cosine and sine of a
 constant angle outside ℚ(√·) (``cos(3/5)``) are a pair of generators with the same
 relation as a variable's. The *normal form* replaces ``c²`` by ``1 - s²`` and ``r²`` by
-``k``, so every element is at most linear in each cosine and each radical: a unique
-representative, and "no cos appears squared".
+``p``, so every element is at most linear in each cosine and each prime radical: a unique
+representative, and "no cos appears squared". (The square-free products of distinct primes'
+square roots are linearly independent over ℚ, so a basis of products of prime radicals makes
+the form unique where radicals depend on each other: √2·√3 − √6 is 0 in the ring, as it is in
+value. A radicand k is never a generator itself unless it is prime.)
 
 The arithmetic is FLINT's (``fmpq_mpoly``, lexicographic order): products, the division
 by the relations that gives the normal form, gcds and factorisations are done in C.
@@ -56,6 +60,28 @@ def radicals_in(exprs: Iterable[Any]) -> tuple[int, ...]:
             elif p.exp == -sp.Rational(1, 2) and p.base.is_Integer and p.base > 0:
                 found.add(int(p.base))
     return tuple(sorted(found))
+
+
+def prime_factors(k: int) -> tuple[int, ...]:
+    """The distinct primes dividing ``k >= 1``, ascending (the radical basis of ``√k``)."""
+    k = int(k)
+    if k < 1:
+        raise ValueError(f"a radicand must be a positive integer, got {k}")
+    return tuple(sorted(int(p) for p, _ in flint.fmpz(k).factor()))
+
+
+def square_free_part(q: Any) -> tuple[sp.Rational, int]:
+    """``(m, k)`` with ``√q = m·√k``, ``m`` rational and ``k`` a square-free integer (``q > 0``)."""
+    q = sp.Rational(q)
+    if q <= 0:
+        raise ValueError(f"not a positive rational: {q}")
+    n = int(q.p) * int(q.q)  # √(p/q) = √(p q) / q
+    square, k = 1, 1
+    for p, e in flint.fmpz(n).factor():
+        square *= int(p) ** (int(e) // 2)
+        if int(e) % 2:
+            k *= int(p)
+    return sp.Rational(square, int(q.q)), k
 
 
 def _fmpq(x: Any) -> flint.fmpq:
@@ -380,7 +406,9 @@ class TrigRing:
     parameters : sequence of sympy.Symbol
         Design parameters kept symbolic.
     radicals : sequence of int
-        Square-free integers ``k`` whose ``sqrt(k)`` appears in the geometry.
+        Positive integers ``k`` whose ``sqrt(k)`` appears in the geometry; the ring's radical
+        generators are the primes dividing them (:attr:`radicals`), and :meth:`sqrt` gives
+        the element of any ``√k`` built from them.
     constants : sequence of sympy.Expr
         Constant angles α (outside ℚ(√·)) whose ``cos α``, ``sin α`` are generators with
         ``cos² + sin² = 1``, printed as ``cos(α)``, ``sin(α)``.
@@ -397,7 +425,8 @@ class TrigRing:
         self.angles: tuple[sp.Symbol, ...] = tuple(angles)
         self.lengths: tuple[sp.Symbol, ...] = tuple(lengths)
         self.parameters: tuple[sp.Symbol, ...] = tuple(parameters)
-        self.radicals: tuple[int, ...] = tuple(radicals)
+        # the radical basis: the primes of the radicands given (√6 is r_2 r_3)
+        self.radicals: tuple[int, ...] = tuple(sorted({p for k in radicals for p in prime_factors(k)}))
         self.constants: tuple[sp.Expr, ...] = tuple(constants)
         generators = self._generators()
         names = [name for name, _ in generators]
@@ -487,6 +516,33 @@ class TrigRing:
             gens, self.constants, positions
         )
 
+    def sqrt(self, q: Any) -> Poly:
+        """The element ``√q`` of a positive rational ``q`` (``m · Π r_p``; raises ``ValueError``
+        when a prime of its square-free part is not among the ring's radicals)."""
+        m, k = square_free_part(q)
+        out = self.ground(m)
+        for p in prime_factors(k):
+            if p not in self.radical:
+                raise ValueError(f"sqrt({k}) needs sqrt({p}), which is not a generator of this ring")
+            out = out * self.radical[p]
+        return out
+
+    def _radical_symbols(self, expr: sp.Expr) -> dict[sp.Expr, sp.Expr]:
+        """Each power ``q**(±1/2)`` of a rational in ``expr`` -> its product of the generator
+        symbols of the prime radicals (sympy writes √6, the ring r_2 r_3)."""
+        symbol = {k: self.gen_symbols[i] for i, k in self.radical_index}
+        out: dict[sp.Expr, sp.Expr] = {}
+        for atom in expr.atoms(sp.Pow):
+            if not (atom.base.is_Rational and atom.base > 0 and atom.exp in (sp.Rational(1, 2), -sp.Rational(1, 2))):
+                continue
+            base = atom.base if atom.exp > 0 else 1 / atom.base  # q**(-1/2) = √(1/q)
+            m, k = square_free_part(base)
+            primes = prime_factors(k)
+            if any(p not in symbol for p in primes):
+                continue  # left as it is: refused below, naming it
+            out[atom] = sp.Mul(m, *(symbol[p] for p in primes))
+        return out
+
     @property
     def ring(self) -> TrigRing:
         """The ring itself (sympy's ``PolyElement.ring`` spelling)."""
@@ -559,9 +615,7 @@ class TrigRing:
         if trig:
             expr = sp.expand_trig(expr)
         expr = sp.expand(expr)
-        for k in self.radicals:
-            # sqrt(k)/k style terms come as k**(-1/2)
-            expr = expr.subs(sp.Pow(k, -sp.Rational(1, 2)), sp.sqrt(k) / k)
+        expr = expr.xreplace(self._radical_symbols(expr))  # √6 -> r_2 r_3, 3**(-1/2) -> r_3/3
         expr = expr.xreplace(self._sub)
         if not expr.free_symbols <= set(self.gen_symbols):
             return self._bad(expr, where)
