@@ -28,6 +28,7 @@ import sympy as sp
 
 from . import values
 from .algebra.ring import Poly
+from .algebra.trigpoly import TrigPoly
 from .mechanism.model import Mechanism
 from .regions import DEFAULT_DEPTH, SCAN_EPS, SCAN_SAMPLES
 from .singularity.conditions import Conditions
@@ -146,6 +147,32 @@ class Analysis:
         """Π σ_j det(S^j)^(a_j-1) Π g_j: Eq. (15) over the reduced condition, a *spurious*,
         dummy-dependent factor (see :mod:`gasing.singularity.verify`)."""
         return self.report.dummy_scalar
+
+    # -- the exact polynomials (TrigPoly; the sympy members above are views of them) -----
+    @property
+    def condition_poly(self) -> TrigPoly:
+        """:attr:`condition` as an exact :class:`~gasing.algebra.trigpoly.TrigPoly`."""
+        return self.report.condition_poly
+
+    @property
+    def conditions_polys(self) -> list[TrigPoly]:
+        """:attr:`conditions` as TrigPolys."""
+        return self.report.conditions_polys
+
+    @property
+    def reduced_poly(self) -> TrigPoly:
+        """:attr:`reduced` as a TrigPoly."""
+        return self.report.reduced_poly
+
+    @property
+    def constraint_polys(self) -> list[TrigPoly]:
+        """:attr:`constraint` as TrigPolys."""
+        return self.report.constraint_polys
+
+    @property
+    def closure_polys(self) -> list[tuple[str, TrigPoly]]:
+        """:attr:`closures` as ``(label, TrigPoly)``."""
+        return self.report.closure_polys
 
     def terms(self, which: str = "condition") -> int:
         """Number of terms of the expanded polynomial (``"condition"`` or ``"reduced"``)."""

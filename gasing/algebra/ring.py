@@ -33,6 +33,9 @@ import numpy as np
 import sympy as sp
 from sympy.core.basic import _args_sortkey
 
+from .trigpoly import Generator as GeneratorInfo
+from .trigpoly import TrigPoly
+
 __all__ = ["TrigRing", "Poly", "unit_circle_point", "radicals_in"]
 
 #: An exponent tuple, one entry per generator of the ring.
@@ -272,6 +275,11 @@ class Poly:
         content = flint.fmpq(num, den)
         return content, Poly(self.p / content, self.R)
 
+    def frozen(self) -> TrigPoly:
+        """The element as a :class:`~gasing.algebra.trigpoly.TrigPoly`: the same polynomial with
+        its generators' meaning, free of the ring (picklable)."""
+        return TrigPoly(self.R.descriptors, self.p)
+
     def as_expr(self) -> sp.Expr:
         """The sympy expression in the generator symbols (``cos_theta1``, ``sqrt_3`` ...)."""
         syms = self.R.gen_symbols
@@ -463,6 +471,22 @@ class TrigRing:
         out += [(f"sqrt_{k}", sp.sqrt(k)) for k in self.radicals]
         for i, a in enumerate(self.constants):
             out += [(f"cosk_{i}", sp.cos(a)), (f"sink_{i}", sp.sin(a))]
+        return out
+
+    @property
+    def descriptors(self) -> tuple[GeneratorInfo, ...]:
+        """What each generator stands for, in order (the generators of a
+        :class:`~gasing.algebra.trigpoly.TrigPoly`)."""
+        out = self.__dict__.get("_descriptors")
+        if out is None:
+            kinds = self.generator_kinds()
+            role = {i: kinds[i][0] for i in kinds}
+            for ic, is_ in self.trig_pairs:
+                role[ic], role[is_] = "cos", "sin"
+            for ic, is_ in self.constant_pairs:
+                role[ic], role[is_] = "cosk", "sink"
+            out = tuple(GeneratorInfo(role[i], kinds[i][1], self._names[i]) for i in range(self.ngens))
+            self.__dict__["_descriptors"] = out
         return out
 
     def generator_kinds(self) -> dict[int, tuple[str, Any]]:

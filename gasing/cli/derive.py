@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 import json
 from collections.abc import Callable
-from typing import TYPE_CHECKING, TextIO
+from typing import TYPE_CHECKING, Any, TextIO
 
 from ..errors import NoSingleConditionError
 from ..text import one_line
@@ -100,12 +100,36 @@ def command_line(args: argparse.Namespace) -> str:
     return " ".join(parts)
 
 
-def single_condition(analysis: Analysis) -> sp.Expr | None:
-    """The one singularity polynomial, or None for redundant actuation (``conditions`` then)."""
+def single_condition(analysis: Analysis) -> Any:
+    """The one singularity polynomial (its exact TrigPoly where the analysis has it, which the
+    printers read without building the sympy expression), or None for redundant actuation
+    (``conditions`` then)."""
+    from ..singularity.results import exact_polys
+
     try:
-        return analysis.condition
+        exact = exact_polys(analysis, "condition")
+        return exact[0] if exact else analysis.condition
     except NoSingleConditionError:
         return None
+
+
+def _printed(analysis: Analysis, which: str) -> list[Any]:
+    """What the printers read for ``"conditions"``, ``"constraint"`` or ``"closure"``: the
+    exact TrigPolys, or the sympy expressions when the analysis has none (or they were set)."""
+    from ..singularity.results import exact_polys
+
+    exact = exact_polys(analysis, which)
+    if exact is not None:
+        return exact
+    if which == "closure":
+        return [c for _, c in analysis.closures]
+    return list(getattr(analysis, which))
+
+
+def _factor_body(factor: Any) -> Any:
+    """A factor's exact polynomial, or its expression (the constant)."""
+    poly = getattr(factor, "poly", None)
+    return factor.expr if poly is None else poly
 
 
 # -- the renderers (RENDERERS, below) --------------------------------------------------------
@@ -149,9 +173,11 @@ def _factor_lines(analysis: Analysis) -> list[str]:
     width = max(len(f.kind) for f in analysis.factors)
     for f in analysis.factors:
         power = f"  (multiplicity {f.multiplicity})" if f.multiplicity > 1 else ""
-        body = printing.sstr(f.expr)
+        exact = _factor_body(f)
+        body = printing.sstr(exact)
         if f.kind == "essential" and len(body) > LONG:
-            body = f"<{len(sp.Add.make_args(f.expr))} terms, below>"
+            count = len(exact) if exact is not f.expr else len(sp.Add.make_args(f.expr))
+            body = f"<{count} terms, below>"
         lines.append(f"  {f.kind:<{width}}  {body}{power}")
         if f.kind != "constant":
             lines.append(f"  {'':<{width}}  -> {one_line(f.meaning)}")
@@ -162,10 +188,11 @@ def _condition_lines(analysis: Analysis) -> list[str]:
     """The essential condition, or for redundant actuation the conditions that vanish together."""
     from ..export import printing
 
-    if single_condition(analysis) is not None:
-        return ["", f"essential condition ({analysis.terms()} terms):", f"  {printing.sstr(analysis.condition)} = 0"]
+    condition = single_condition(analysis)
+    if condition is not None:
+        return ["", f"essential condition ({analysis.terms()} terms):", f"  {printing.sstr(condition)} = 0"]
     lines = ["", f"singularity ({analysis.redundancy} redundancy, {analysis.terms()} terms): all vanish together"]
-    return lines + [f"  {printing.sstr(c)} = 0" for c in analysis.conditions]
+    return lines + [f"  {printing.sstr(c)} = 0" for c in _printed(analysis, "conditions")]
 
 
 def _constraint_lines(analysis: Analysis) -> list[str]:
@@ -173,22 +200,26 @@ def _constraint_lines(analysis: Analysis) -> list[str]:
     shortened to its first terms; or why there is none."""
     import sympy as sp
 
+    from ..algebra.trigpoly import TrigPoly
     from ..export import printing
 
-    if analysis.constraint_free or not analysis.constraint:
+    constraint = _printed(analysis, "constraint")
+    if analysis.constraint_free or not constraint:
         return [f"constraint singularity: {analysis.constraint_summary}"]
     lines = ["constraint singularity (all vanish together):"]
     long = 0
-    for c in analysis.constraint:
-        terms = sp.Add.make_args(c)
-        if len(terms) <= TEXT_TERMS:
+    for c in constraint:
+        count = len(c) if isinstance(c, TrigPoly) else len(sp.Add.make_args(c))
+        if count <= TEXT_TERMS:
             lines.append(f"  {printing.sstr(c)} = 0")
         else:  # the 3-RPS's run to thousands of terms: a terminal page each
             long += 1
-            head = printing.sstr(sp.Add(*terms[:3], evaluate=False))
-            lines.append(f"  {head} + ... ({len(terms)} terms) = 0")
+            # the first three terms in the printed order
+            head = printing.sstr(c.head(3)) if isinstance(c, TrigPoly) else printing.sstr(
+                sp.Add(*c.as_ordered_terms(order="lex")[:3], evaluate=False))
+            lines.append(f"  {head} + ... ({count} terms) = 0")
     if long:
-        lines.append(f"  ({long} of {len(analysis.constraint)} shortened to their first terms here: "
+        lines.append(f"  ({long} of {len(constraint)} shortened to their first terms here: "
                      "--format json gives them whole)")
     return lines
 
@@ -199,7 +230,8 @@ def _closure_lines(analysis: Analysis) -> list[str]:
 
     if not analysis.closures:
         return []
-    return ["", "loop closures:"] + [f"  {one_line(label)}:  {printing.sstr(c)} = 0" for label, c in analysis.closures]
+    return ["", "loop closures:"] + [f"  {one_line(label)}:  {printing.sstr(c)} = 0"
+                                     for (label, _), c in zip(analysis.closures, _printed(analysis, "closure"))]
 
 
 def json_report(analysis: Analysis, source: str) -> str:
@@ -217,17 +249,18 @@ def json_report(analysis: Analysis, source: str) -> str:
         "parameters": {p.name: float(v) for p, v in analysis.parameters.items()},
         "free_parameters": [p.name for p in analysis.free_parameters],
         "condition": None if condition is None else printing.sstr(condition),
-        "conditions": [printing.sstr(c) for c in analysis.conditions],
+        "conditions": [printing.sstr(c) for c in _printed(analysis, "conditions")],
         "redundancy": analysis.redundancy,
         "terms": analysis.terms(),
         "factors": [
-            {"expression": printing.sstr(f.expr), "multiplicity": f.multiplicity, "kind": f.kind, "meaning": f.meaning}
+            {"expression": printing.sstr(_factor_body(f)), "multiplicity": f.multiplicity, "kind": f.kind, "meaning": f.meaning}
             for f in analysis.factors
         ],
-        "constraint": [printing.sstr(c) for c in analysis.constraint],
+        "constraint": [printing.sstr(c) for c in _printed(analysis, "constraint")],
         "constraint_free": analysis.constraint_free,
         "constraint_summary": analysis.constraint_summary,
-        "closures": [{"label": label, "expression": printing.sstr(c)} for label, c in analysis.closures],
+        "closures": [{"label": label, "expression": printing.sstr(c)}
+                     for (label, _), c in zip(analysis.closures, _printed(analysis, "closure"))],
     }
     return json.dumps(data, indent=2) + "\n"
 

@@ -13,6 +13,10 @@ the same text from the same expression, term by term:
   so fractions and radicals are written exactly as sympy writes them.
 
 An expression that is not an expanded sum of such terms is handed to sympy as it is.
+
+Each printer also takes a :class:`~gasing.algebra.trigpoly.TrigPoly`: its terms come from its
+table in the same order (:meth:`~gasing.algebra.trigpoly.TrigPoly.ordered_rows`), so the text
+is the same as the expression's, and the expression is never built.
 Tests compare these printers with ``sympy.sstr`` / ``sympy.latex`` on every bundled
 mechanism.
 """
@@ -23,6 +27,8 @@ from typing import Any
 
 import sympy as sp
 from sympy.core.exprtools import decompose_power
+
+from ..algebra.trigpoly import TrigPoly
 
 __all__ = ["sstr", "latex", "latex_terms", "ordered_terms"]
 
@@ -82,6 +88,8 @@ def ordered_terms(expr: Any) -> list[tuple[tuple[Any, Any], Any]] | None:
     """``[((rational, other numbers), (factor, ...))]`` of an expanded polynomial in sympy's lexicographic
     term order (what ``expr.as_ordered_terms(order="lex")`` gives), factors in sympy's
     factor order; None when ``expr`` is not a sum of number × powers of non-numbers."""
+    if isinstance(expr, TrigPoly):
+        return expr.ordered_rows()
     gens: dict[Any, None] = {}
     parsed: list[Any] = []
     info: dict[Any, Any] = {}  # factor -> None (a number) or (base, exponent, sort key); factors repeat
@@ -146,11 +154,23 @@ class _Printer:
         return text if abs(p) == 1 else text.replace(str(_PRIME), str(abs(p)))
 
 
+def _small(expr: Any) -> Any:
+    """A TrigPoly of at most two terms as its expression (sympy orders "1 - x" specially), or
+    any other argument sympified; a larger TrigPoly as it is."""
+    if isinstance(expr, TrigPoly):
+        return expr.expr if len(expr) <= 2 else expr
+    return sp.sympify(expr)
+
+
+def _is_sum(expr: Any) -> bool:
+    return isinstance(expr, TrigPoly) or bool(expr.is_Add)
+
+
 def sstr(expr: Any) -> str:
-    """``sympy.sstr(expr)``, fast for an expanded polynomial."""
-    expr = sp.sympify(expr)
-    if not expr.is_Add or len(expr.args) == 2:  # small, or sympy's special "1 - x" ordering
-        return sp.sstr(expr)
+    """``sympy.sstr(expr)``, fast for an expanded polynomial (an expression or a TrigPoly)."""
+    expr = _small(expr)
+    if not _is_sum(expr) or (not isinstance(expr, TrigPoly) and len(expr.args) == 2):
+        return sp.sstr(expr)  # small, or sympy's special "1 - x" ordering
     rows = ordered_terms(expr)
     if rows is None:
         return sp.sstr(expr)
@@ -169,8 +189,8 @@ def sstr(expr: Any) -> str:
 def latex_terms(expr: Any) -> list[str]:
     """The LaTeX of each term of an expanded polynomial, in sympy's lexicographic order
     (each as ``sympy.latex(term)`` writes it, a negative one starting with ``-``)."""
-    expr = sp.sympify(expr)
-    rows = ordered_terms(expr) if expr.is_Add else None
+    expr = _small(expr)
+    rows = ordered_terms(expr) if _is_sum(expr) else None
     if rows is None:
         terms = expr.as_ordered_terms(order="lex") if expr.is_Add else [expr]
         return [sp.latex(t, order="lex") for t in terms]
@@ -179,9 +199,9 @@ def latex_terms(expr: Any) -> list[str]:
 
 
 def latex(expr: Any) -> str:
-    """``sympy.latex(expr, order="lex")``, fast for an expanded polynomial."""
-    expr = sp.sympify(expr)
-    if not expr.is_Add:
+    """``sympy.latex(expr, order="lex")``, fast for an expanded polynomial (or a TrigPoly)."""
+    expr = _small(expr)
+    if not _is_sum(expr):
         return sp.latex(expr, order="lex")
     rows = ordered_terms(expr)
     if rows is None:

@@ -20,6 +20,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import sympy as sp
 
+from ..algebra.trigpoly import TrigPoly
+from ..singularity.results import exact_polys
 from .intervals import Polynomial, RegionError
 
 if TYPE_CHECKING:
@@ -168,17 +170,28 @@ _CACHE: weakref.WeakKeyDictionary[Any, dict[Any, Polynomial]] = weakref.WeakKeyD
 
 
 def _poly(space: Space, expr: Any, where: str, analysis: Results | None = None) -> Polynomial:
-    """The Polynomial of an expression over the space (cached per analysis and space)."""
-    expr = _expr(expr)
-    key = (space.names, space.kinds, tuple(sorted((k, str(v)) for k, v in space.fixed.items())), expr)
+    """The Polynomial of an expression over the space (cached per analysis and space): read from
+    the table of an exact TrigPoly (given, or a factor's ``.poly``), else parsed from sympy."""
+    exact = expr if isinstance(expr, TrigPoly) else getattr(expr, "poly", None)
+    if exact is None:
+        expr = _expr(expr)
+    key = (space.names, space.kinds, tuple(sorted((k, str(v)) for k, v in space.fixed.items())),
+           exact if exact is not None else expr)
     cache = _CACHE.setdefault(analysis, {}) if analysis is not None else {}
     if key not in cache:
-        cache[key] = Polynomial.from_expr(expr, space.names, space.kinds, fixed=space.fixed, where=where)
+        if exact is not None:
+            cache[key] = Polynomial.from_trigpoly(exact, space.names, space.kinds, fixed=space.fixed, where=where)
+        else:
+            cache[key] = Polynomial.from_expr(expr, space.names, space.kinds, fixed=space.fixed, where=where)
     return cache[key]
 
 
 def conditions(analysis: Results) -> list[Any]:
-    """The essential conditions: ``analysis.conditions`` (redundant mechanisms) or ``[condition]``."""
+    """The essential conditions: ``analysis.conditions`` (redundant mechanisms) or ``[condition]``
+    (their TrigPolys where the analysis has them)."""
+    exact = exact_polys(analysis, "conditions")
+    if exact:
+        return list(exact)
     many = getattr(analysis, "conditions", None)
     return list(many) if many else [analysis.condition]
 
@@ -201,9 +214,13 @@ def targets(analysis: Results, space: Space,
             if e in seen or e.is_number:
                 continue
             seen.add(e)
-            out.append(Target("leg", f.meaning, (_poly(space, e, f"leg factor {e}", analysis),)))
+            exact = getattr(f, "poly", None)
+            out.append(Target("leg", f.meaning, (_poly(space, exact if exact is not None else e, f"leg factor {e}", analysis),)))
     if "constraint" in kinds and analysis.constraint:
-        polys = tuple(_poly(space, c, "constraint", analysis) for c in analysis.constraint)
+        exact_constraint = exact_polys(analysis, "constraint")
+        polys = tuple(_poly(space, c, "constraint", analysis) for c in (exact_constraint or analysis.constraint))
         out.append(Target("constraint", "constraint singularity", polys))
-    closures = tuple(_poly(space, c, f"closure {label!r}", analysis) for label, c in analysis.closures)
+    exact_closures = exact_polys(analysis, "closure")
+    closures = tuple(_poly(space, c, f"closure {label!r}", analysis)
+                     for (label, _), c in zip(analysis.closures, exact_closures or [c for _, c in analysis.closures]))
     return out, closures

@@ -42,6 +42,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
+from ..algebra.trigpoly import TrigPoly
 from ..errors import GasingError
 
 __all__ = ["Polynomial", "cos_sin_range", "TRIG_SLACK", "RegionError"]
@@ -242,6 +243,50 @@ class Polynomial:
             raise RegionError(f"{where}: not a polynomial in the box's generators ({e})") from None
         terms = {m: Fraction(int(c.numerator), int(c.denominator)) for m, c in poly.terms()}
         return cls(dimensions, kinds, terms, constants + root_constants)
+
+    @classmethod
+    def from_trigpoly(cls, poly: TrigPoly, dimensions: Sequence[str], kinds: Sequence[str],
+                      fixed: Mapping[str, Any] | None = None, where: str = "condition") -> Polynomial:
+        """From an exact :class:`~gasing.algebra.trigpoly.TrigPoly`, reading its monomial table:
+        each generator becomes a slot of a dimension (an angle's cosine or sine, a length), a
+        fixed name's constant, or a constant of its own (a radical √p, a constant angle's cosine
+        or sine), enclosed exactly as :meth:`from_expr` encloses them."""
+        fixed = dict(fixed or {})
+        dimensions, kinds = tuple(dimensions), tuple(kinds)
+        column: dict[tuple[str, str], int] = {}
+        n_slots = 0
+        for name, kind in zip(dimensions, kinds):
+            if kind == "angle":
+                column[("cos", name)], column[("sin", name)] = n_slots, n_slots + 1
+                n_slots += 2
+            else:
+                column[("len", name)] = n_slots
+                n_slots += 1
+        used = poly.used()
+        where_to: dict[int, int] = {}
+        constants: list[tuple[float, float]] = []
+        for i in used:
+            g = poly.gens[i]
+            name = g.variable
+            key = (g.kind, name) if g.kind in ("cos", "sin") else ("len", name)
+            if name is not None and key in column:
+                where_to[i] = column[key]
+            elif name is not None and name in fixed and g.kind not in ("cos", "sin"):
+                where_to[i] = n_slots + len(constants)
+                constants.append(_number_interval(fixed[name]))
+            elif g.is_number:
+                where_to[i] = n_slots + len(constants)
+                constants.append(_number_interval(g.atom))
+            else:
+                what = name if g.kind not in ("cos", "sin") else f"{name} (an angle)"
+                raise RegionError(f"{where}: depends on {what}, which is neither a box dimension nor fixed")
+        width = n_slots + len(constants)
+        table = poly.table
+        E = np.zeros((len(table), width), dtype=np.int64)
+        for i, j in where_to.items():
+            E[:, j] = table.exponents[:, i]
+        terms = {tuple(row): Fraction(int(c.p), int(c.q)) for row, c in zip(E.tolist(), table.coefficients)}
+        return cls(dimensions, kinds, terms, constants)
 
     @property
     def exponents(self) -> np.ndarray:

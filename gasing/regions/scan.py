@@ -39,6 +39,7 @@ from typing import IO, TYPE_CHECKING, Any
 
 import numpy as np
 
+from ..algebra.trigpoly import TrigPoly
 from . import SCAN_EPS, SCAN_SAMPLES
 from .boxes import conditions, resolve
 from .intervals import Polynomial, RegionError
@@ -292,7 +293,8 @@ def _split_condition(analysis: Results, over: dict[str, Any], axes: dict[str, np
     if len(conds) > 1:
         raise RegionError("scan: a redundantly actuated mechanism (several conditions that vanish together) "
                           "is not supported yet")
-    poly = Polynomial.from_expr(conds[0], variables + list(axes), kinds + ["length"] * len(axes), fixed=space.fixed)
+    make = Polynomial.from_trigpoly if isinstance(conds[0], TrigPoly) else Polynomial.from_expr
+    poly = make(conds[0], variables + list(axes), kinds + ["length"] * len(axes), fixed=space.fixed)
     n_slots = sum(2 if k == "angle" else 1 for k in kinds)
     return _Design(
         tables=_tables(poly, n_slots, len(axes)),

@@ -15,6 +15,7 @@ from typing import Any
 import sympy as sp
 
 from ..algebra.ring import Poly, TrigRing
+from ..algebra.trigpoly import TrigPoly
 from ..errors import ConfigurationError, NoSingleConditionError
 from ..text import html_table, shorten
 from .derive import Derivation
@@ -180,6 +181,34 @@ class Conditions:
         d = self.derivation
         return [(d.ring.to_expr(normalise(d.ring, h)), d.legs[j].name)
                 for j, h in sorted(d.constraint_contents.items()) if not h.is_ground]
+
+    # -- the exact polynomials (TrigPoly): what printing, regions and codegen read ------
+    @functools.cached_property
+    def condition_poly(self) -> TrigPoly:
+        """The essential condition as a :class:`~gasing.algebra.trigpoly.TrigPoly` (see :meth:`single`)."""
+        return self.single().frozen()
+
+    @functools.cached_property
+    def conditions_polys(self) -> list[TrigPoly]:
+        """:attr:`conditions` as TrigPolys."""
+        if self.element is not None:
+            return [self.condition_poly]
+        return [c.frozen() for c in self.elements]
+
+    @functools.cached_property
+    def reduced_poly(self) -> TrigPoly:
+        """:attr:`reduced` as a TrigPoly."""
+        return self.derivation.reduced.frozen()
+
+    @functools.cached_property
+    def constraint_polys(self) -> list[TrigPoly]:
+        """:attr:`constraint` as TrigPolys."""
+        return [c.frozen() for c in self.constraint_elements]
+
+    @functools.cached_property
+    def closure_polys(self) -> list[tuple[str, TrigPoly]]:
+        """:attr:`closures` as ``(label, TrigPoly)``."""
+        return [(label, c.frozen()) for label, c in self.derivation.closures]
 
     def of_kind(self, kind: str) -> tuple[Factor, ...]:
         """The factors of one kind (``"essential"``, ``"leg"``, ``"design"``...)."""

@@ -35,6 +35,7 @@ if TYPE_CHECKING:
     import flint
 
     from ..algebra.ring import Monomial, Poly, TrigRing
+    from ..algebra.trigpoly import TrigPoly
     from .derive import Derivation
     from .numeric import Evaluator
 
@@ -44,19 +45,22 @@ __all__ = ["Factor", "factorise", "normalise", "sample_zero_set", "generator_kin
 class Factor:
     """One factor of the reduced condition (frozen): ``expr``, ``multiplicity``, ``kind``,
     ``meaning``. ``expr`` may be given as a function that builds it, called on first use
-    (a large essential factor is a polynomial of thousands of terms)."""
+    (a large essential factor is a polynomial of thousands of terms). ``poly`` is the exact
+    polynomial (a :class:`~gasing.algebra.trigpoly.TrigPoly`; None for the constant)."""
 
-    __slots__ = ("_expr", "_make", "multiplicity", "kind", "meaning")
+    __slots__ = ("_expr", "_make", "multiplicity", "kind", "meaning", "poly")
     _expr: sp.Expr | None
     _make: Callable[[], sp.Expr] | None
     multiplicity: int
     kind: str  # "constant", "design", "leg", "parametrisation" or "essential"
     meaning: str
+    poly: TrigPoly | None
 
-    def __init__(self, expr: sp.Expr | Callable[[], sp.Expr], multiplicity: int, kind: str, meaning: str):
+    def __init__(self, expr: sp.Expr | Callable[[], sp.Expr], multiplicity: int, kind: str, meaning: str,
+                 poly: TrigPoly | None = None):
         lazy = callable(expr) and not isinstance(expr, sp.Basic)
         for name, value in (("_expr", None if lazy else expr), ("_make", expr if lazy else None),
-                            ("multiplicity", multiplicity), ("kind", kind), ("meaning", meaning)):
+                            ("multiplicity", multiplicity), ("kind", kind), ("meaning", meaning), ("poly", poly)):
             object.__setattr__(self, name, value)
 
     @property
@@ -410,7 +414,7 @@ def _factor(derivation: Derivation, evaluator: Evaluator, entry: _Entry, leg_pol
     else:
         also = leg_polys.get(q)
         meaning = ESSENTIAL_MEANING + (f" — where leg {also} is also singular" if also else "")
-    return Factor(expr, m, kind, meaning)
+    return Factor(expr, m, kind, meaning, poly=q.frozen())
 
 
 def _parametrisation_factors(
@@ -427,7 +431,8 @@ def _parametrisation_factors(
         q = normalise(ring, f)
         out.append((q, Factor(ring.to_expr(q), m, "parametrisation",
                               "the free pose's coordinates are singular here (e.g. the gimbal lock of "
-                              "Euler angles); not a factor of Eq. (15), which the pose only parametrises")))
+                              "Euler angles); not a factor of Eq. (15), which the pose only parametrises",
+                              poly=q.frozen())))
     return out
 
 
@@ -437,7 +442,8 @@ def _merge_design_factors(factors: list[tuple[Poly, Factor]]) -> list[tuple[Poly
     for q, fac in factors:
         for k, (q2, fac2) in enumerate(merged):
             if fac.kind == fac2.kind == "design" and q == q2:
-                merged[k] = (q, Factor(fac.expr, fac.multiplicity + fac2.multiplicity, "design", fac.meaning))
+                merged[k] = (q, Factor(fac.expr, fac.multiplicity + fac2.multiplicity, "design", fac.meaning,
+                                         poly=fac.poly))
                 break
         else:
             merged.append((q, fac))

@@ -14,13 +14,14 @@ import numpy as np
 import sympy as sp
 
 from ..algebra.ring import Poly
+from ..algebra.trigpoly import TrigPoly
 from ..mechanism.model import Mechanism
 from .derive import Derivation
 from .factors import Factor
 from .solve import Roots
 from .twist import Twist
 
-__all__ = ["Results"]
+__all__ = ["Results", "exact_polys"]
 
 
 class Results(Protocol):
@@ -62,6 +63,14 @@ class Results(Protocol):
     def free_parameters(self) -> tuple[sp.Symbol, ...]: ...
     @property
     def leg_factors(self) -> tuple[Factor, ...]: ...
+    @property
+    def condition_poly(self) -> TrigPoly: ...
+    @property
+    def conditions_polys(self) -> list[TrigPoly]: ...
+    @property
+    def constraint_polys(self) -> list[TrigPoly]: ...
+    @property
+    def closure_polys(self) -> list[tuple[str, TrigPoly]]: ...
 
     def terms(self, which: str = "condition") -> int: ...
     def assemble(self, fixed: Mapping) -> list[dict[str, float]]: ...
@@ -71,3 +80,39 @@ class Results(Protocol):
     def lambdify(self, which: str = "condition") -> Callable[..., np.ndarray]: ...
     def screws_at(self, config: Mapping, closures: bool = True) -> dict[str, dict[str, np.ndarray]]: ...
     def duals(self, leg: str) -> dict[str, tuple[sp.Expr, ...]]: ...
+
+
+def _is_view(analysis: Any, which: str, own: Any) -> bool:
+    """Whether ``analysis.<which>`` (``own``, cached on the analysis) is still the view of its
+    report's exact polynomial, not a value set on the analysis since."""
+    report = getattr(analysis, "report", None)
+    cached = getattr(report, "__dict__", {})
+    member = {"closure": "closures"}.get(which, which)
+    if member == "closures":
+        return own is getattr(report, "closures", None)
+    if member == "conditions":
+        condition = analysis.__dict__.get("condition", cached.get("condition"))
+        return own is cached.get("conditions") or (
+            isinstance(own, list) and len(own) == 1 and own[0] is condition and _is_view(analysis, "condition", condition))
+    return own is cached.get(member)
+
+
+def exact_polys(analysis: Any, which: str) -> list[TrigPoly] | None:
+    """The exact polynomials (:class:`~gasing.algebra.trigpoly.TrigPoly`) of ``which`` —
+    ``"condition"`` (one), ``"conditions"``, ``"constraint"`` or ``"closure"`` — for a consumer
+    that reads the table instead of parsing sympy; None when the analysis has none, or when its
+    sympy member was set by hand since (then that expression is what counts)."""
+    names = {"condition": "condition_poly", "conditions": "conditions_polys", "constraint": "constraint_polys",
+             "closure": "closure_polys"}
+    if which not in names or not hasattr(type(analysis), names[which]):
+        return None
+    member = {"closure": "closures"}.get(which, which)
+    own = getattr(analysis, "__dict__", {}).get(member)
+    if own is not None and not _is_view(analysis, which, own):
+        return None
+    polys = getattr(analysis, names[which])
+    if which == "condition":
+        return [polys]
+    if which == "closure":
+        return [p for _, p in polys]
+    return list(polys)

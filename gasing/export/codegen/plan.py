@@ -17,7 +17,9 @@ from typing import TYPE_CHECKING, Any
 
 import sympy as sp
 
+from ...algebra.trigpoly import TrigPoly
 from ...errors import GasingError
+from ...singularity.results import exact_polys
 from .. import escape
 from .graph import LEAVES, Graph, Monomial, Terms, horner
 
@@ -240,8 +242,69 @@ def _monomials(expr: Any, index: dict[Any, int]) -> Terms | None:
     return {m: v for m, v in out.items() if v}
 
 
+def _number_value(poly: TrigPoly, numbers: Sequence[int], key: tuple[int, ...]) -> Any:
+    """The number part of a term (its radicals and constant cosines and sines, exponents ``key``),
+    as sympy folds it (√2·√3 is √6): None when there is none."""
+    factors = [poly.gens[i].atom ** e for i, e in zip(numbers, key) if e]
+    return sp.Mul(*factors) if factors else None
+
+
+def _poly_terms(poly: TrigPoly, gens: Generators, where: str) -> Terms:
+    """``{monomial: float}`` of an exact polynomial, read from its table: the generators of the
+    code by name, the number generators (radicals, constant angles) folded into the coefficient,
+    each coefficient the nearest double of the exact sum of the terms it gathers."""
+    column: dict[tuple[str, str], int] = {}
+    for i, sym in enumerate(gens.symbols):
+        if i in gens.angle_of:
+            angle, kind = gens.angle_of[i]
+            column[(kind, angle)] = i
+        else:
+            column[("plain", sym.name)] = i
+    numbers = [i for i, g in enumerate(poly.gens) if g.is_number]
+    where_to: dict[int, int] = {}
+    for i in poly.used():
+        g = poly.gens[i]
+        if g.is_number:
+            continue
+        key = (g.kind, g.variable) if g.kind in ("cos", "sin") else ("plain", g.variable)
+        if key not in column:
+            raise CodegenError(
+                f"{where} uses {g.variable}, which is not among the declared arguments "
+                f"({', '.join(sorted(s.name for s in gens.declared))})"
+            )
+        where_to[i] = column[key]
+    table = poly.table
+    n = len(gens.symbols)
+    groups: dict[Monomial, list[tuple[Any, tuple[int, ...]]]] = {}
+    for row, c in zip(table.exponents.tolist(), table.coefficients):
+        monom = [0] * n
+        for i, j in where_to.items():
+            monom[j] += row[i]
+        groups.setdefault(tuple(monom), []).append((c, tuple(row[i] for i in numbers)))
+    out: dict[Monomial, float] = {}
+    values: dict[tuple[int, ...], Any] = {}
+    for monom, parts in groups.items():
+        if len(parts) == 1 and not any(parts[0][1]):
+            c = parts[0][0]
+            value = int(c.p) / int(c.q)  # correctly rounded
+        else:
+            exact = []
+            for c, key in parts:
+                if key not in values:
+                    values[key] = _number_value(poly, numbers, key)
+                rational = sp.Rational(int(c.p), int(c.q))
+                exact.append(rational if values[key] is None else rational * values[key])
+            value = float(sp.Add(*exact).evalf(30)) if len(exact) > 1 else float(exact[0].evalf(30))
+        if value:
+            out[monom] = value
+    return out
+
+
 def _terms(expr: Any, gens: Generators, where: str) -> Terms:
-    """``{monomial: float}`` of an expression in the generators, after checking its symbols."""
+    """``{monomial: float}`` of an expression in the generators (or of an exact TrigPoly),
+    after checking its symbols."""
+    if isinstance(expr, TrigPoly):
+        return _poly_terms(expr, gens, where)
     expr = sp.sympify(expr)
     syms = list(gens.symbols)
     # the engine's output, an expanded sum of monomials in sin/cos of the angles and the other
@@ -353,7 +416,22 @@ def _conditions_instead(analysis: Results, which: Sequence[str]) -> tuple[str, .
 
 
 def _expressions(analysis: Results, name: str) -> tuple[list[Any], list[str]]:
-    """The expressions of one generated function and their labels."""
+    """The expressions of one generated function and their labels: the exact TrigPolys where
+    the analysis has them (read as tables), else the sympy expressions."""
+    exact = exact_polys(analysis, name)
+    if exact is None:
+        return _sympy_expressions(analysis, name)
+    if name == "closure":
+        labels = [label for label, _ in analysis.closures]
+    elif name == "condition":
+        labels = ["condition"]
+    else:
+        labels = [f"{name}[{i}]" for i in range(len(exact))]
+    return list(exact), labels
+
+
+def _sympy_expressions(analysis: Results, name: str) -> tuple[list[Any], list[str]]:
+    """The sympy expressions of one generated function and their labels."""
     sources: dict[str, Callable[[], tuple[list[Any], list[str]]]] = {
         "condition": lambda: ([analysis.condition], ["condition"]),
         "conditions": lambda: (list(analysis.conditions), [f"conditions[{i}]" for i in range(len(analysis.conditions))]),
