@@ -407,7 +407,7 @@ class TrigPoly:
         if not pairs:
             return self
         ctx = _context(len(self.gens))
-        subs = {}
+        subs: dict[str | int, Any] = {}
         for ic, is_ in pairs:
             c, s = rational_circle_point(float(self.gens[ic].owner))
             subs[ctx.names()[ic]], subs[ctx.names()[is_]] = c, s
@@ -476,7 +476,7 @@ class TrigPoly:
         numbers = [i for i, g in enumerate(self.gens) if g.is_number]
         order = sorted(symbolic, key=lambda i: sp.default_sort_key(self.gens[i].atom))
         power_cache: dict[tuple[int, int], tuple[sp.Expr, Any]] = {}
-        number_cache: dict[tuple[int, ...], tuple[sp.Expr, complex]] = {}
+        number_cache: dict[tuple[int, ...], tuple[sp.Expr, sp.Expr, complex]] = {}
         keyed = []
         for k, (row, c) in enumerate(zip(t.exponents, t.coefficients)):
             nkey = tuple(int(row[i]) for i in numbers)

@@ -13,8 +13,6 @@ from ..text import one_line
 from . import common
 
 if TYPE_CHECKING:
-    import sympy as sp
-
     from .. import Analysis
 
 __all__ = [

@@ -267,18 +267,18 @@ class Polynomial:
         constants: list[tuple[float, float]] = []
         for i in used:
             g = poly.gens[i]
-            name = g.variable
-            key = (g.kind, name) if g.kind in ("cos", "sin") else ("len", name)
-            if name is not None and key in column:
+            var = g.variable
+            key = (g.kind, str(var)) if g.kind in ("cos", "sin") else ("len", str(var))
+            if var is not None and key in column:
                 where_to[i] = column[key]
-            elif name is not None and name in fixed and g.kind not in ("cos", "sin"):
+            elif var is not None and var in fixed and g.kind not in ("cos", "sin"):
                 where_to[i] = n_slots + len(constants)
-                constants.append(_number_interval(fixed[name]))
+                constants.append(_number_interval(fixed[var]))
             elif g.is_number:
                 where_to[i] = n_slots + len(constants)
                 constants.append(_number_interval(g.atom))
             else:
-                what = name if g.kind not in ("cos", "sin") else f"{name} (an angle)"
+                what = str(var) if g.kind not in ("cos", "sin") else f"{var} (an angle)"
                 raise RegionError(f"{where}: depends on {what}, which is neither a box dimension nor fixed")
         width = n_slots + len(constants)
         table = poly.table

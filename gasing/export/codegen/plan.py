@@ -266,21 +266,21 @@ def _poly_terms(poly: TrigPoly, gens: Generators, where: str) -> Terms:
         g = poly.gens[i]
         if g.is_number:
             continue
-        key = (g.kind, g.variable) if g.kind in ("cos", "sin") else ("plain", g.variable)
-        if key not in column:
+        slot = (g.kind, str(g.variable)) if g.kind in ("cos", "sin") else ("plain", str(g.variable))
+        if slot not in column:
             raise CodegenError(
                 f"{where} uses {g.variable}, which is not among the declared arguments "
                 f"({', '.join(sorted(s.name for s in gens.declared))})"
             )
-        where_to[i] = column[key]
+        where_to[i] = column[slot]
     table = poly.table
     n = len(gens.symbols)
     groups: dict[Monomial, list[tuple[Any, tuple[int, ...]]]] = {}
     for row, c in zip(table.exponents.tolist(), table.coefficients):
-        monom = [0] * n
+        exps = [0] * n
         for i, j in where_to.items():
-            monom[j] += row[i]
-        groups.setdefault(tuple(monom), []).append((c, tuple(row[i] for i in numbers)))
+            exps[j] += row[i]
+        groups.setdefault(tuple(exps), []).append((c, tuple(row[i] for i in numbers)))
     out: dict[Monomial, float] = {}
     values: dict[tuple[int, ...], Any] = {}
     for monom, parts in groups.items():
@@ -289,11 +289,11 @@ def _poly_terms(poly: TrigPoly, gens: Generators, where: str) -> Terms:
             value = int(c.p) / int(c.q)  # correctly rounded
         else:
             exact = []
-            for c, key in parts:
-                if key not in values:
-                    values[key] = _number_value(poly, numbers, key)
+            for c, part in parts:
+                if part not in values:
+                    values[part] = _number_value(poly, numbers, part)
                 rational = sp.Rational(int(c.p), int(c.q))
-                exact.append(rational if values[key] is None else rational * values[key])
+                exact.append(rational if values[part] is None else rational * values[part])
             value = float(sp.Add(*exact).evalf(30)) if len(exact) > 1 else float(exact[0].evalf(30))
         if value:
             out[monom] = value
