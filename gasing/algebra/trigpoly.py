@@ -319,8 +319,10 @@ class TrigPoly:
 
     def evaluate(self, values: Mapping[Any, Any]) -> Any:
         """The value at float values (scalars or broadcastable arrays) of the variables and
-        parameters (angles in radians)."""
-        return self.evaluate_generators(self.generator_values(values))
+        parameters (angles in radians); an array has the broadcast shape of all the values given."""
+        out = self.evaluate_generators(self.generator_values(values))
+        shape = np.broadcast_shapes(*(np.shape(v) for v in values.values()))
+        return out if shape == () else out + np.zeros(shape)
 
     def evaluate_generators(self, gvals: Sequence[Any]) -> Any:
         """The value at values of the generators (in order; scalars or arrays)."""
@@ -422,7 +424,8 @@ class TrigPoly:
         while True:
             rad = [i for i in out.used() if out.gens[i].kind == "radical"]
             if not rad:
-                return out
+                keep = [k for k, g in enumerate(out.gens) if g.kind != "radical"]
+                return out if len(keep) == len(out.gens) else _project(out, out._p, keep)
             i = rad[0]
             ctx = _context(len(out.gens))
             r = ctx.gens()[i]
