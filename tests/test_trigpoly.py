@@ -19,10 +19,11 @@ from hypothesis import strategies as st
 
 import gasing
 from gasing.algebra.ring import TrigRing, unit_circle_point
-from gasing.algebra.trigpoly import TrigPoly, rational_circle_point
+from gasing.algebra.trigpoly import rational_circle_point
 from gasing.export import printing
-codegen_plan = importlib.import_module("gasing.export.codegen.plan")
 from gasing.regions.intervals import Polynomial
+
+codegen_plan = importlib.import_module("gasing.export.codegen.plan")
 
 th, ph, d, a = sp.symbols("theta phi d a", real=True)
 R = TrigRing([th, ph], [d], [a], [2, 3])
