@@ -1,12 +1,24 @@
 """Where is the mechanism singular? Real roots of the closed form in one variable.
 
-With every other variable fixed, the essential condition is a polynomial in one length,
-or — through the half-angle substitution c = (1-t²)/(1+t²), s = 2t/(1+t²) — in
-t = tan(θ/2) for an angle; its real roots are isolated with numpy. A mechanism with
-loop closures (the four-bar) leaves one more variable free per closure: the condition
-and the closure are solved together by eliminating the free variable with a resultant.
-Every root returned is checked against the numeric rank test (SVD of the legs' dual
-spaces); what fails is not hidden but reported beside the result (:class:`Roots`).
+With every other variable fixed, the essential condition is an exact polynomial in one
+length, or — through the half-angle substitution c = (1-t²)/(1+t²), s = 2t/(1+t²) — in
+t = tan(θ/2) for an angle (:meth:`~gasing.algebra.trigpoly.TrigPoly.univariate`). The fixed
+values are made exact first: a length or a parameter is the binary number its double is
+(an irrational default such as √2 its nearest double), an angle the rational point of the
+unit circle whose half-angle tangent is the double tan(θ/2) (within a few ulps of the angle).
+Radicals (√3 of a layout) are eliminated by resultants, and the roots of the conjugates that
+this adds are dropped by evaluating the polynomial with its radicals in ball arithmetic.
+The real roots are then isolated rigorously by FLINT (``complex_roots`` of the square-free
+factors: disjoint enclosures, real roots with an imaginary part exactly zero), refined until
+each enclosure is at most :data:`ROOT_WIDTH` · max(1, |x|) wide; θ = π is a root exactly when
+the degree in t drops. No tolerance on digits, no ``nsimplify``.
+
+A mechanism with loop closures (the four-bar) leaves one more variable free per closure:
+the condition and the closure are solved together by resultants in flint (eliminating each
+variable in turn), and the pairs of real roots on which both polynomials' ball enclosures
+contain 0 are kept. Every root returned is checked against the numeric rank test (SVD of the
+legs' dual spaces); what fails is not hidden but reported beside the result (:class:`Roots`),
+and :attr:`Roots.enclosures` gives the enclosure of each accepted root.
 """
 
 from __future__ import annotations
@@ -14,20 +26,27 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Mapping
 from typing import Any
 
+import flint
 import numpy as np
 import sympy as sp
 
 from .. import tolerances, values
-from ..algebra.ring import Poly, TrigRing
+from ..algebra.ring import TrigRing
+from ..algebra.trigpoly import TrigPoly, exact_rational
 from ..errors import ArgumentTypeError, ConfigurationError
 from ..text import describe
 from .conditions import Conditions
 from .derive import Derivation
 from .diagnosis import Diagnosis
-from .factors import generator_kinds, univariate_in
-from .numeric import real_roots, wrap_angle
+from .numeric import wrap_angle
 
-__all__ = ["Roots", "Solver", "fixed_values"]
+__all__ = ["Roots", "Solver", "fixed_values", "real_root_enclosures", "roots_of", "ROOT_WIDTH"]
+
+#: Every root :meth:`Solver.solve` returns is enclosed in an interval of at most this width
+#: times max(1, |root|) (radians for an angle).
+ROOT_WIDTH = 1e-12
+#: Working precisions (bits) tried in turn until every enclosure is narrow enough.
+PRECISIONS = (64, 128, 256, 512, 1024, 4096)
 
 #: A candidate root is kept when the relative rank gap of the legs' duals there is at most
 #: this (see :mod:`gasing.tolerances`).
@@ -49,10 +68,15 @@ class Roots(list):
         :data:`~gasing.tolerances.ACCEPT_GAP`, or a configuration off the closures.
     """
 
-    def __init__(self, accepted: Iterable[dict] = (), candidates: Iterable[dict] = (), rejected: Iterable[tuple[dict, str]] = ()):
+    def __init__(self, accepted: Iterable[dict] = (), candidates: Iterable[dict] = (), rejected: Iterable[tuple[dict, str]] = (),
+                 enclosures: Iterable[dict] = ()):
         super().__init__(accepted)
         self.candidates = list(candidates)
         self.rejected = list(rejected)
+        #: for each accepted root, ``{name: (lo, hi)}`` of the solved variables: an interval
+        #: that contains the exact root (of the polynomial at the exact fixed values), at most
+        #: ROOT_WIDTH · max(1, |x|) wide
+        self.enclosures = list(enclosures)
 
 
 def fixed_values(fixed: object, what: str) -> dict[Any, float] | None:
@@ -112,23 +136,28 @@ class Solver:
                 f"({', '.join(v.name for v in self.variables if v != target)}); "
                 f"{len(fixed_syms)} given"
             )
-        gens = generator_values(d.ring, self.diagnosis.parameters, fixed_syms)
-        condition = self.conditions.single()
+        exact = exact_values(d.ring, self.diagnosis.parameters, fixed_syms)
+        condition = self.conditions.single().frozen().fix(exact)
         base = {k.name: v for k, v in fixed_syms.items()}
         if not closures:
-            candidates = [{**base, target.name: float(r)} for r in univariate_in(d.ring, condition, target, gens)]
+            found = [({target.name: r}) for r in roots_of(condition, target.name, self.kinds[target])]
         elif len(closures) == 1:
-            candidates = self._with_closure(condition, closures[0], target, free[0], base, gens)
+            found = self._with_closure(condition, closures[0].frozen().fix(exact), target, free[0])
         else:
             raise ConfigurationError("solve: more than one loop closure is not supported yet")
-        return self._checked(candidates, target)
+        candidates = [{**base, **{k: _midpoint(b) for k, b in f.items()}} for f in found]
+        boxes = [{k: (float(b.lower()), float(b.upper())) for k, b in f.items()} for f in found]
+        return self._checked(candidates, target, boxes)
 
-    def _checked(self, candidates: list[dict[str, float]], target: sp.Symbol) -> Roots:
+    def _checked(self, candidates: list[dict[str, float]], target: sp.Symbol,
+                 boxes: list[dict[str, tuple[float, float]]] | None = None) -> Roots:
         """The candidates that pass the rank test, sorted and de-duplicated, as :class:`Roots`
-        (a candidate off the closures is rejected with the ``ConfigurationError``'s message)."""
+        (a candidate off the closures is rejected with the ``ConfigurationError``'s message);
+        ``boxes`` the enclosures of the candidates' solved variables."""
         angles = {v.name for v, kind in self.kinds.items() if kind == "angle"}
         wrapped, out, rejected = [], [], []
-        for cfg in candidates:
+        box_of: dict[int, dict[str, tuple[float, float]]] = {}
+        for n, cfg in enumerate(candidates):
             cfg = {k: (float(wrap_angle(v)) if k in angles else v) for k, v in cfg.items()}
             wrapped.append(cfg)
             try:
@@ -138,6 +167,8 @@ class Solver:
                 continue
             if ev["normalized"] <= ACCEPT_GAP:
                 out.append(cfg)
+                if boxes is not None:
+                    box_of[id(cfg)] = boxes[n]
             else:
                 rejected.append((cfg, f"rank test: relative gap {ev['normalized']:.3g} > {ACCEPT_GAP:g}"))
         out.sort(key=lambda c: c[target.name])
@@ -145,26 +176,30 @@ class Solver:
         for c in out:
             if not any(all(abs(c[k] - u[k]) < SAME_ROOT for k in c) for u in unique):
                 unique.append(c)
-        return Roots(unique, wrapped, rejected)
+        return Roots(unique, wrapped, rejected, [box_of[id(c)] for c in unique if id(c) in box_of])
 
-    def _with_closure(self, condition: Poly, closure: Poly, target: sp.Symbol, other: sp.Symbol,
-                      base: dict[str, float], gens: dict[int, float]) -> list[dict[str, float]]:
-        """Solve {condition = 0, closure = 0} for (target, other) by a resultant."""
-        ring = self.derivation.ring
-        t1, t2 = sp.Symbol("_t1"), sp.Symbol("_t2")
-        f = bivariate(ring, condition, target, other, gens, t1, t2)
-        g = bivariate(ring, closure, target, other, gens, t1, t2)
-        res = sp.Poly(sp.resultant(f, g, t2), t1)
-        out = []
-        for r1 in real_poly_roots(res):
-            v1 = 2 * np.arctan(r1) if self.kinds[target] == "angle" else r1
-            # the other variable: common real roots of f(r1, t2) and g(r1, t2)
-            for r2 in real_poly_roots(sp.Poly(f.subs(t1, r1), t2)):
-                if abs(complex(g.subs({t1: r1, t2: r2}))) > tolerances.COMMON_ROOT_RESIDUAL * max(1.0, float(sum(abs(c) for c in sp.Poly(g.subs(t1, r1), t2).coeffs()))):
-                    continue
-                v2 = 2 * np.arctan(r2) if self.kinds[other] == "angle" else r2
-                out.append({**base, target.name: float(v1), other.name: float(v2)})
-        return out
+    def _with_closure(self, condition: TrigPoly, closure: TrigPoly, target: sp.Symbol,
+                      other: sp.Symbol) -> list[dict[str, flint.arb]]:
+        """Solve {condition = 0, closure = 0} for (target, other), both exact in those two
+        variables: the real roots of the resultants eliminating each in turn, paired where
+        both polynomials' ball enclosures contain 0."""
+        names = (target.name, other.name)
+        kinds = (self.kinds[target], self.kinds[other])
+        f, g = (_bivariate(p.numbers_fixed().without_radicals(), names) for p in (condition, closure))
+        ctx = f.context()
+        pairs: list[tuple[flint.arb, flint.arb]] = []
+        for prec in PRECISIONS:
+            firsts = _resultant_roots(f, g, ctx.names()[1], prec)
+            seconds = _resultant_roots(f, g, ctx.names()[0], prec)
+            pairs = []
+            for r1 in firsts:
+                for r2 in seconds:
+                    if all(_arb_eval2(h, r1, r2).contains(0) for h in (f, g)) and _arb_contains_zero(
+                            condition, names, kinds, (r1, r2)) and _arb_contains_zero(closure, names, kinds, (r1, r2)):
+                        pairs.append((r1, r2))
+            if all(_narrow(r) for pair in pairs for r in pair):
+                break
+        return [{n: _from_half_angle(r, k) for n, r, k in zip(names, pair, kinds)} for pair in pairs]
 
     def solve_exact(self, variable: str | sp.Symbol) -> tuple[list[sp.Expr], sp.Expr]:
         """Closed-form singular values of a prismatic variable, as sympy expressions.
@@ -219,9 +254,9 @@ class Solver:
             return [base]
         if len(closures) > 1:
             return self._assemble_newton(fixed_syms, free)
-        ring = self.derivation.ring
-        gens = generator_values(ring, self.diagnosis.parameters, fixed_syms)
-        return [{**base, free[0].name: float(r)} for r in univariate_in(ring, closures[0], free[0], gens)]
+        exact = exact_values(self.derivation.ring, self.diagnosis.parameters, fixed_syms)
+        closure = closures[0].frozen().fix(exact)
+        return [{**base, free[0].name: _midpoint(r)} for r in roots_of(closure, free[0].name, self.kinds[free[0]])]
 
     def _assemble_newton(self, fixed_syms: dict[sp.Symbol, float], free: list[sp.Symbol],
                          starts: int = 48, seed: int = 1) -> list[dict[str, float]]:
@@ -285,46 +320,155 @@ def same_point(x: np.ndarray, y: np.ndarray, angle: list[bool], tol: float = tol
     return True
 
 
-def generator_values(ring: TrigRing, parameters: Mapping[sp.Symbol, sp.Expr],
-                     fixed: Mapping[sp.Symbol, float]) -> dict[int, float]:
-    """Generator index -> float for the fixed variables, parameters, radicals and constant angles."""
-    values = {p: float(fixed.get(p, parameters[p])) for p in ring.parameters}
-    values.update({v: float(x) for v, x in fixed.items() if v not in values})
-    return {i: float(x) for i, x in ring.float_values(values).items()}
+def exact_values(ring: TrigRing, parameters: Mapping[sp.Symbol, sp.Expr],
+                 fixed: Mapping[sp.Symbol, float]) -> dict[str, Any]:
+    """Name -> exact value for the fixed variables and the ring's parameters: rationals stay
+    exact, a double is the binary number it is (an irrational parameter its nearest double);
+    an angle stays a float (:meth:`~gasing.algebra.trigpoly.TrigPoly.fix` takes its rational
+    circle point)."""
+    out: dict[str, Any] = {}
+    for p in ring.parameters:
+        v = fixed.get(p, parameters.get(p))
+        out[p.name] = _exact(v)
+    for v, x in fixed.items():
+        if v.name not in out:
+            out[v.name] = x if v in ring.angles else _exact(x)
+    return out
 
 
-#: Digits the resultant's roots are rounded to before duplicates are merged (SAME_ROOT, 1e-9,
-#: is well above the rounding).
-ROOT_DIGITS = 12
+def _exact(v: Any) -> flint.fmpq:
+    """A value as an exact rational (a sympy Rational exactly, anything else through its double)."""
+    if isinstance(v, sp.Basic) and v.is_Rational:
+        return exact_rational(v)
+    return exact_rational(float(v))
 
 
-def real_poly_roots(poly: sp.Poly) -> list[float]:
-    """The real roots of a univariate sympy polynomial, numerically, rounded and distinct."""
-    real = real_roots([float(c) for c in poly.all_coeffs()], tolerances.RESULTANT_ROOT_IMAG)
-    return sorted(set(np.round(real, ROOT_DIGITS)))
+def _narrow(r: flint.arb) -> bool:
+    """An enclosure at most ROOT_WIDTH · max(1, |mid|) wide (in the solved coordinate)."""
+    return float(r.rad()) * 2 <= ROOT_WIDTH * max(1.0, abs(float(r.mid())))
 
 
-def bivariate(ring: TrigRing, p: Poly, a: sp.Symbol, b: sp.Symbol, values: Mapping[int, float],
-              ta: sp.Symbol, tb: sp.Symbol) -> sp.Expr:
-    """``p`` as a sympy expression in (ta, tb): half-angle tangents for angles."""
-    kinds = generator_kinds(ring)
-    ia, ib = ring.positions(a), ring.positions(b)
-    deg = {}
-    for idx in (ia, ib):
-        if len(idx) == 2:
-            deg[idx[0]] = max((m[idx[0]] + m[idx[1]] for m in p.itermonoms()), default=0)
-    expr = 0
-    for monom, coeff in p.iterterms():
-        term = sp.Rational(int(coeff.numerator), int(coeff.denominator))
-        for i, e in enumerate(monom):
-            if e and i not in ia and i not in ib:
-                v = values[i]
-                term *= (sp.nsimplify(v) if kinds[i][0] in ("param", "radical") else sp.Rational(v)) ** e
-        for idx, t in ((ia, ta), (ib, tb)):
-            if len(idx) == 1:
-                term *= t ** monom[idx[0]]
+def _midpoint(b: flint.arb) -> float:
+    return float(b.mid())
+
+
+def real_root_enclosures(poly: flint.fmpq_poly, prec: int = 64) -> list[flint.arb]:
+    """The real roots of an exact univariate, each once, as disjoint ``arb`` enclosures
+    (ascending), at the working precision ``prec`` (bits): FLINT's ``complex_roots`` of each
+    square-free factor — real roots come with an imaginary part exactly zero. The zero
+    polynomial has no isolated roots (``[]``)."""
+    if poly.is_zero() or poly.degree() < 1:
+        return []
+    old = flint.ctx.prec
+    try:
+        flint.ctx.prec = prec
+        out = []
+        for factor, _ in poly.factor_squarefree()[1]:
+            if factor.degree() < 1:
+                continue
+            found: list[Any] = list(factor.complex_roots())
+            for root, _ in found:
+                if root.imag.is_zero():
+                    out.append(root.real)
+    finally:
+        flint.ctx.prec = old
+    return sorted(out, key=lambda r: float(r.mid()))
+
+
+def roots_of(poly: TrigPoly, name: str, kind: str) -> list[flint.arb]:
+    """Enclosures of the real roots of ``poly`` (exact, in ``name`` and numbers only) in that
+    variable (an angle: radians in (-π, π]), each narrower than ROOT_WIDTH relative."""
+    with_numbers = poly
+    poly = poly.numbers_fixed().without_radicals()
+    uni = poly.univariate(name)
+    roots: list[flint.arb] = []
+    for prec in PRECISIONS:
+        found = [r for r in real_root_enclosures(uni, prec)
+                 if _arb_contains_zero(with_numbers, (name,), (kind,), (r,))]
+        roots = [_from_half_angle(r, kind) for r in found]
+        if all(_narrow(r) for r in roots):
+            break
+    if kind == "angle" and poly and uni.degree() < 2 * poly.half_angle_degree(name) and not with_numbers.fix({name: (flint.fmpq(-1), flint.fmpq(0))}):
+        roots.append(flint.arb.pi())  # θ = π (t = ∞): the degree in t dropped, and the value there is 0
+    return sorted(roots, key=lambda r: float(r.mid()))
+
+
+def _from_half_angle(r: flint.arb, kind: str) -> flint.arb:
+    """A root in t = tan(θ/2) as an enclosure of θ = 2 atan t (a length as it is)."""
+    return 2 * r.atan() if kind == "angle" else r
+
+
+def _arb_contains_zero(poly: TrigPoly, names: tuple[str, ...], kinds: tuple[str, ...],
+                       roots: tuple[flint.arb, ...]) -> bool:
+    """Whether the ball enclosure of ``poly`` (its radicals and constant angles as balls) at the
+    roots (half-angle tangents for angles) contains 0: False proves the point is no zero."""
+    values: list[flint.arb] = []
+    by_name = dict(zip(names, zip(kinds, roots)))
+    for g in poly.gens:
+        if g.kind == "radical":
+            values.append(flint.arb(int(g.owner)).sqrt())
+        elif g.kind in ("cosk", "sink"):
+            alpha = flint.arb(str(sp.N(g.owner, 40)))  # constant angles: outside ℚ(√·), rare
+            values.append(alpha.cos() if g.kind == "cosk" else alpha.sin())
+        elif g.variable in by_name:
+            kind, r = by_name[g.variable]
+            if g.kind == "cos":
+                values.append((1 - r * r) / (1 + r * r))
+            elif g.kind == "sin":
+                values.append(2 * r / (1 + r * r))
             else:
-                ec, es = monom[idx[0]], monom[idx[1]]
-                term *= (1 - t**2) ** ec * (2 * t) ** es * (1 + t**2) ** (deg[idx[0]] - ec - es)
-        expr += term
-    return sp.expand(expr)
+                values.append(r)
+        else:
+            values.append(flint.arb(0))  # not used: the polynomial is free of it
+    total = flint.arb(0)
+    for m, c in poly.terms():
+        term = flint.arb(c)
+        for v, e in zip(values, m):
+            if e:
+                term *= v ** e
+        total += term
+    return bool(total.contains(0))
+
+
+def _bivariate(poly: TrigPoly, names: tuple[str, str]) -> flint.fmpq_mpoly:
+    """``poly`` (exact, in two variables only) as an ``fmpq_mpoly`` in (x0, x1): the variable
+    itself for a length, t = tan(θ/2) for an angle, multiplied by (1 + t²)^D."""
+    ctx = flint.fmpq_mpoly_ctx.get(("x0", "x1"), "lex")
+    x = ctx.gens()
+    pieces = []
+    for k, name in enumerate(names):
+        idx = [i for i, g in enumerate(poly.gens) if g.variable == name]
+        pieces.append((idx, poly.half_angle_degree(name) if len(idx) == 2 else 0, x[k]))
+    other = [poly.gens[i].name for i in poly.used() if not any(i in idx for idx, _, _ in pieces)]
+    if other:
+        raise ValueError(f"not bivariate in {names}: it also depends on {', '.join(other)}")
+    total = ctx.constant(0)
+    for m, c in poly.terms():
+        term = ctx.constant(c)
+        for idx, deg, t in pieces:
+            if len(idx) == 1:
+                term *= t ** m[idx[0]]
+            else:
+                ec, es = m[idx[0]], m[idx[1]]
+                term *= (1 - t * t) ** ec * (2 * t) ** es * (1 + t * t) ** (deg - ec - es)
+        total += term
+    return total
+
+
+def _resultant_roots(f: flint.fmpq_mpoly, g: flint.fmpq_mpoly, eliminate: str, prec: int) -> list[flint.arb]:
+    """Real root enclosures of Res(f, g) with ``eliminate`` eliminated (a univariate in the other)."""
+    res = f.resultant(g, eliminate)
+    keep = 0 if eliminate == "x1" else 1
+    coeffs: dict[int, flint.fmpq] = {}
+    for m, c in zip(res.monoms(), res.coeffs()):
+        coeffs[int(m[keep])] = c
+    uni = flint.fmpq_poly([coeffs.get(k, 0) for k in range(max(coeffs, default=0) + 1)])
+    return real_root_enclosures(uni, prec)
+
+
+def _arb_eval2(h: flint.fmpq_mpoly, a: flint.arb, b: flint.arb) -> flint.arb:
+    """Ball enclosure of a bivariate at (a, b)."""
+    total = flint.arb(0)
+    for m, c in zip(h.monoms(), h.coeffs()):
+        total += flint.arb(c) * a ** int(m[0]) * b ** int(m[1])
+    return total
