@@ -20,9 +20,10 @@ from typing import TYPE_CHECKING
 import sympy as sp
 
 from .. import paper
+from ..algebra.trigpoly import TrigPoly
 from ..errors import GasingError
 from ..paper import notation
-from ..singularity.results import Results
+from ..singularity.results import Results, exact_polys
 from . import escape, linebreak, printing
 
 if TYPE_CHECKING:
@@ -56,7 +57,9 @@ def _printer_latex(expr):
 def _check_names(expr):
     """sympy prints a symbol's name as it is, so a name must be a plain identifier (what a
     spec file allows)."""
-    for s in sp.sympify(expr).free_symbols:
+    symbols = ([g.owner for g in expr.gens if not g.is_number] if isinstance(expr, TrigPoly)
+               else sp.sympify(expr).free_symbols)
+    for s in symbols:
         if not _NAME.match(s.name):
             raise GasingError(
                 f"name {escape.shorten(repr(s.name))} cannot be printed in LaTeX: "
@@ -114,13 +117,23 @@ def polynomial_latex(expr: sp.Expr, per_line: int | None = TERMS_PER_LINE) -> st
     return "\\begin{multline*}\n" + " \\\\\n".join(rows) + "\n\\end{multline*}"
 
 
+def _exact(analysis: Results, which: str) -> list:
+    """The exact TrigPolys of ``which`` (printed from their tables), else the sympy expressions."""
+    exact = exact_polys(analysis, which)
+    if exact is not None:
+        return exact
+    return [c for _, c in analysis.closures] if which == "closure" else list(getattr(analysis, which))
+
+
 def _too_long(expr):
     # the engine's polynomials are expanded already: count first, expand only if short
+    if isinstance(expr, TrigPoly):
+        return len(expr) > MAX_TERMS
     return len(sp.Add.make_args(expr)) > MAX_TERMS or len(sp.Add.make_args(sp.expand(expr))) > MAX_TERMS
 
 
 def _elsewhere(expr, what):
-    n = len(sp.Add.make_args(expr))  # expanded already (see _too_long)
+    n = len(expr) if isinstance(expr, TrigPoly) else len(sp.Add.make_args(expr))  # expanded already (see _too_long)
     return (
         rf"{what} has {n} terms, more than {MAX_TERMS}: it is not printed here. "
         r"\texttt{gasing derive TARGET --format json} gives it as text, "
@@ -166,9 +179,11 @@ def _factors_part(analysis: Results) -> list[str]:
     items = []
     for f in analysis.factors:
         power = f"^{{{f.multiplicity}}}" if f.multiplicity > 1 else ""
-        expr = _printer_latex(f.expr)
+        exact = f.expr if getattr(f, "poly", None) is None else f.poly
+        expr = _printer_latex(exact)
         if len(expr) > 120:
-            expr = rf"\text{{({len(sp.Add.make_args(sp.expand(f.expr)))} terms, below)}}"
+            count = len(exact) if isinstance(exact, TrigPoly) else len(sp.Add.make_args(sp.expand(f.expr)))
+            expr = rf"\text{{({count} terms, below)}}"
         items.append(rf"\item ${expr}{power}$ --- {text(f.kind)}: {text(f.meaning)}")
     return [
         "The reduced condition (passive joints only), factored:",
@@ -179,7 +194,7 @@ def _factors_part(analysis: Results) -> list[str]:
 
 def _conditions_part(analysis: Results) -> list[str]:
     """The essential condition expanded, or the polynomials of redundant actuation."""
-    conditions = list(analysis.conditions)
+    conditions = _exact(analysis, "conditions")
     if len(conditions) == 1:
         return [
             f"The essential condition, expanded ({analysis.terms()} terms):",
@@ -194,12 +209,13 @@ def _conditions_part(analysis: Results) -> list[str]:
 def _constraint_part(analysis: Results) -> list[str]:
     """The constraint-singularity conditions of Eq. (22), if there are dummy joints; a line
     saying why there are none where they provably never vanish together."""
-    if bool(analysis.constraint) == analysis.constraint_free:  # provably none, or Eq. (22) identically zero
+    constraint = _exact(analysis, "constraint")
+    if bool(constraint) == analysis.constraint_free:  # provably none, or Eq. (22) identically zero
         return [f"Constraint singularity (Eq.~(22)): {text(analysis.constraint_summary)}."]
-    if not analysis.constraint:
+    if not constraint:
         return []
-    out = ["Constraint singularity (Eq.~(22)): all of"] + _printed_block(analysis.constraint)
-    return out + [_elsewhere(c, f"Constraint condition {i + 1}") for i, c in enumerate(analysis.constraint)
+    out = ["Constraint singularity (Eq.~(22)): all of"] + _printed_block(constraint)
+    return out + [_elsewhere(c, f"Constraint condition {i + 1}") for i, c in enumerate(constraint)
                   if _too_long(c)]
 
 
@@ -214,7 +230,7 @@ def _closures_part(analysis: Results) -> list[str]:
     if not analysis.closures:
         return []
     out = ["Loop closures:"]
-    for label, c in analysis.closures:
+    for (label, _), c in zip(analysis.closures, _exact(analysis, "closure")):
         out.append(rf"\noindent {text(label)}:")
         out.append(_elsewhere(c, "This closure") if _too_long(c) else polynomial_latex(c))
     return out
