@@ -15,6 +15,7 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
+import flint
 import sympy as sp
 
 from ...algebra.trigpoly import TrigPoly
@@ -242,11 +243,25 @@ def _monomials(expr: Any, index: dict[Any, int]) -> Terms | None:
     return {m: v for m, v in out.items() if v}
 
 
+#: Bits of the ball arithmetic a coefficient with radicals is computed in before it is rounded
+#: to a double (the rounding is then the only error, barring a tie within 2^-120).
+COEFFICIENT_BITS = 128
+
+
 def _number_value(poly: TrigPoly, numbers: Sequence[int], key: tuple[int, ...]) -> Any:
-    """The number part of a term (its radicals and constant cosines and sines, exponents ``key``),
-    as sympy folds it (√2·√3 is √6): None when there is none."""
-    factors = [poly.gens[i].atom ** e for i, e in zip(numbers, key) if e]
-    return sp.Mul(*factors) if factors else None
+    """The number part of a term (its radicals and constant cosines and sines to the powers
+    ``key``) as a ball (``flint.arb``) at the current precision; None when there is none."""
+    value = None
+    for i, e in zip(numbers, key):
+        if e:
+            g = poly.gens[i]
+            if g.kind == "radical":
+                x = flint.arb(int(g.owner)).sqrt()
+            else:  # a constant angle's cosine or sine (outside ℚ(√·))
+                angle = flint.arb(sp.Float(g.owner, 60).__str__())
+                x = angle.cos() if g.kind == "cosk" else angle.sin()
+            value = x ** e if value is None else value * x ** e
+    return value
 
 
 def _poly_terms(poly: TrigPoly, gens: Generators, where: str) -> Terms:
@@ -283,20 +298,24 @@ def _poly_terms(poly: TrigPoly, gens: Generators, where: str) -> Terms:
         groups.setdefault(tuple(exps), []).append((c, tuple(row[i] for i in numbers)))
     out: dict[Monomial, float] = {}
     values: dict[tuple[int, ...], Any] = {}
-    for monom, parts in groups.items():
-        if len(parts) == 1 and not any(parts[0][1]):
-            c = parts[0][0]
-            value = int(c.p) / int(c.q)  # correctly rounded
-        else:
-            exact = []
-            for c, part in parts:
-                if part not in values:
-                    values[part] = _number_value(poly, numbers, part)
-                rational = sp.Rational(int(c.p), int(c.q))
-                exact.append(rational if values[part] is None else rational * values[part])
-            value = float(sp.Add(*exact).evalf(30)) if len(exact) > 1 else float(exact[0].evalf(30))
-        if value:
-            out[monom] = value
+    old = flint.ctx.prec
+    try:
+        flint.ctx.prec = COEFFICIENT_BITS
+        for monom, parts in groups.items():
+            if len(parts) == 1 and not any(parts[0][1]):
+                c = parts[0][0]
+                value = int(c.p) / int(c.q)  # correctly rounded
+            else:
+                total = flint.arb(0)
+                for c, part in parts:
+                    if part not in values:
+                        values[part] = _number_value(poly, numbers, part)
+                    total += flint.arb(c) if values[part] is None else flint.arb(c) * values[part]
+                value = float(total.mid())
+            if value:
+                out[monom] = value
+    finally:
+        flint.ctx.prec = old
     return out
 
 
