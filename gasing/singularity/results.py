@@ -110,6 +110,10 @@ def exact_polys(analysis: Any, which: str) -> list[TrigPoly] | None:
     own = getattr(analysis, "__dict__", {}).get(member)
     if own is not None and not _is_view(analysis, which, own):
         return None
+    if which == "conditions":  # [condition]: a condition set by hand counts too
+        condition = getattr(analysis, "__dict__", {}).get("condition")
+        if condition is not None and not _is_view(analysis, "condition", condition):
+            return None
     polys = getattr(analysis, names[which])
     if which == "condition":
         return [polys]
