@@ -56,10 +56,14 @@ def test_gcd_and_exact_division_agree_with_sympy(x, y, z):
 
 @given(polys)
 @settings(max_examples=40, deadline=None)
-def test_fast_expression_building_equals_sympys(x):
+def test_expression_building_equals_sympys(x):
+    # the ring's expression (public constructors, from the TrigPoly) equals sympy's own
+    # expansion of the same polynomial written over the atoms
     _, p = build(x)
-    fast, slow = R.to_expr(p, fast=True), R.to_expr(p, fast=False)
-    assert fast == slow and sp.srepr(fast) == sp.srepr(slow)
+    atoms = {sym: g.atom for sym, g in zip(R.gen_symbols, R.descriptors)}
+    expected = sp.expand(p.as_expr().xreplace(atoms))
+    built = R.to_expr(p)
+    assert built == expected and sp.srepr(built) == sp.srepr(expected)
 
 
 @given(polys)

@@ -31,7 +31,6 @@ from typing import Any, NoReturn, TypeAlias
 import flint
 import numpy as np
 import sympy as sp
-from sympy.core.basic import _args_sortkey
 
 from .trigpoly import Generator as GeneratorInfo
 from .trigpoly import TrigPoly
@@ -349,44 +348,6 @@ def _evaluate_on_arrays(E: np.ndarray, C: np.ndarray, arrays: list[np.ndarray]) 
     return total + 0.0 * np.broadcast_arrays(*arrays)[0]
 
 
-def _is_unusual(factor: sp.Expr) -> bool:
-    """A factor sympy's ``Mul`` may rewrite: not a symbol, a function or a power of one (√k is a
-    power of a number)."""
-    if not isinstance(factor, (sp.Pow, sp.Symbol, sp.Function)):
-        return True
-    return isinstance(factor, sp.Pow) and bool(factor.base.is_Number)
-
-
-def _canonical_term(coeff: sp.Rational, factors: list[sp.Expr]) -> tuple[sp.Expr, bool]:
-    """``coeff · Π factors`` as sympy stores it (factors in canonical order), built without
-    sympy's ``Mul`` unless a factor is unusual; returns ``(term, unusual)``."""
-    factors.sort(key=_args_sortkey)
-    unusual = any(_is_unusual(f) for f in factors)
-    if coeff != 1:
-        factors.insert(0, coeff)
-    if len(factors) == 1:
-        return factors[0], False  # a lone factor is kept as it is, whatever it is
-    if unusual:
-        return sp.Mul(*factors), True  # a number among the atoms: let sympy decide
-    return sp.Mul._from_args(factors, is_commutative=True), False
-
-
-def _canonical_sum(terms: list[sp.Expr], any_unusual: bool) -> sp.Expr:
-    """The sum of canonical terms as sympy stores it: numbers first, then the terms sorted."""
-    if not terms:
-        return sp.Integer(0)
-    if len(terms) == 1:
-        return terms[0]
-    rest = [t for t in terms if not t.is_Number]
-    if any_unusual or len(rest) + 1 < len(terms) or any(
-        not t.is_Mul and not t.is_Atom and not t.is_Pow and not t.is_Function for t in rest
-    ):
-        return sp.Add(*terms)  # numbers to add up, or anything unusual: let sympy decide
-    numbers = [t for t in terms if t.is_Number and t != 0]
-    rest.sort(key=_args_sortkey)
-    return sp.Add._from_args(numbers + rest) if numbers or len(rest) > 1 else rest[0]
-
-
 def _cosine_sine_generators(
     gens: Sequence[Poly], angles: Iterable[sp.Expr], positions: Iterator[int]
 ) -> tuple[dict[sp.Expr, Poly], dict[sp.Expr, Poly], list[tuple[int, int]]]:
@@ -659,50 +620,12 @@ class TrigRing:
         )
 
     def to_expr(self, p: Poly | Any, fast: bool | None = None) -> sp.Expr:
-        """The sympy expression of an element, in cos/sin of the angles (built term by term).
-
-        Large elements are assembled the way sympy itself would store them — each term's
-        factors and then the terms sorted by sympy's canonical order, so the expression is
-        the same (``==``) as ``Add(*[Mul(...)])`` — without re-deriving assumptions for each
-        product, which is what makes sympy slow on tens of thousands of terms.
-        """
+        """The sympy expression of an element, in cos/sin of the angles: the expression of its
+        :class:`~gasing.algebra.trigpoly.TrigPoly` (``Add`` of ``Mul`` of the atoms, sympy's
+        public constructors; ``fast`` is accepted for compatibility and ignored)."""
         if not isinstance(p, Poly):  # a plain number
             return to_rational(p) if isinstance(p, flint.fmpq) else sp.sympify(p)
-        if fast is None:
-            fast = len(p.p) > 64
-        if not fast:
-            return self._expr_by_sympy(p)
-        terms, any_unusual = self._canonical_terms(p)
-        return _canonical_sum(terms, any_unusual)
-
-    def _expr_by_sympy(self, p: Poly) -> sp.Expr:
-        """``Add`` of ``Mul`` of the atoms, sympy deciding everything (small elements)."""
-        atoms = self._atoms
-        terms = []
-        for monom, coeff in p.iterterms():
-            factors = [atoms[i] ** e if e > 1 else atoms[i] for i, e in enumerate(monom) if e]
-            terms.append(sp.Mul(to_rational(coeff), *factors))
-        return sp.Add(*terms)
-
-    def _canonical_terms(self, p: Poly) -> tuple[list[sp.Expr], bool]:
-        """Every term as sympy stores it (factors in canonical order, each power built once);
-        and whether one needed sympy's own ``Mul`` (a number among the atoms, such as √k)."""
-        atoms = self._atoms
-        powers: dict[tuple[int, int], sp.Expr] = {}
-        terms = []
-        any_unusual = False
-        for monom, coeff in p.iterterms():
-            factors = []
-            for i, e in enumerate(monom):
-                if e:
-                    key = (i, e)
-                    if key not in powers:
-                        powers[key] = atoms[i] ** e if e > 1 else atoms[i]
-                    factors.append(powers[key])
-            term, unusual = _canonical_term(to_rational(coeff), factors)
-            terms.append(term)
-            any_unusual = any_unusual or unusual
-        return terms, any_unusual
+        return p.frozen().expr
 
     def cosine_quotient(self, p: Poly, ic: int, is_: int) -> Poly | None:
         """``p / cos θ`` in the quotient ring when cos θ divides ``p`` there without dividing it
