@@ -331,20 +331,11 @@ class TrigPoly:
         if not len(t):
             shape = np.broadcast_shapes(*(a.shape for a in arrays)) if arrays else ()
             return 0.0 if shape == () else np.zeros(shape)
-        if all(a.ndim == 0 for a in arrays):
+        if all(a.ndim == 0 for a in arrays) and len(t) <= 10_000:
             V = np.array([float(a) for a in arrays]) if arrays else np.zeros(0)
             return float(t.floats @ np.prod(V[None, :] ** t.exponents, axis=1)) if arrays else float(t.floats.sum())
-        total: Any = 0.0
-        powers: dict[tuple[int, int], np.ndarray] = {}
-        for row, c in zip(t.exponents, t.floats):
-            term: Any = c
-            for i in np.flatnonzero(row):
-                key = (int(i), int(row[i]))
-                if key not in powers:
-                    powers[key] = arrays[key[0]] ** key[1]
-                term = term * powers[key]
-            total = total + term
-        return total + np.zeros(np.broadcast_shapes(*(a.shape for a in arrays)))
+        out = _evaluate_on_arrays(t.exponents, t.floats, arrays)
+        return float(out) if out.shape == () else out
 
     # -- exact operations ------------------------------------------------------------------
     def _relations(self) -> list[tuple[int, flint.fmpq_mpoly]]:
@@ -534,6 +525,36 @@ class TrigPoly:
                 terms.append(sp.Mul(sp.Rational(int(c.p), int(c.q)), *factors))
             e = self._cache["expr"] = sp.Add(*terms)
         return e
+
+
+#: Elements of the (terms × points) block evaluated at once on arrays.
+BLOCK = 1 << 20
+
+
+def _evaluate_on_arrays(E: np.ndarray, F: np.ndarray, arrays: Sequence[np.ndarray]) -> np.ndarray:
+    """Σ_t F_t Π_i x_i^E_ti over broadcast arrays, vectorised over blocks of terms (no
+    recursion, no generated code: any number of terms), each power of a generator computed once."""
+    shape = np.broadcast_shapes(*(a.shape for a in arrays))
+    flat = [np.broadcast_to(a, shape).ravel() for a in arrays]
+    n_points = int(np.prod(shape)) if shape else 1
+    used = [i for i in range(E.shape[1]) if E[:, i].any()]
+    powers = {}
+    for i in used:
+        top = int(E[:, i].max())
+        table = np.empty((top + 1, n_points))
+        table[0] = 1.0
+        for k in range(1, top + 1):
+            table[k] = table[k - 1] * flat[i]
+        powers[i] = table
+    out = np.zeros(n_points)
+    step = max(1, BLOCK // max(n_points, 1))
+    for start in range(0, len(F), step):
+        e = E[start:start + step]
+        acc = np.repeat(F[start:start + step, None], n_points, axis=1)
+        for i in used:
+            acc *= powers[i][e[:, i]]
+        out += acc.sum(axis=0)
+    return out.reshape(shape)
 
 
 def _project(source: TrigPoly, q: flint.fmpq_mpoly, keep: Sequence[int]) -> TrigPoly:

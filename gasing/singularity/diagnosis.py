@@ -170,12 +170,36 @@ class Diagnosis:
         d = self.derivation
         return {leg.name: {j: embed_screw(d, row) for j, row in zip(leg.names, s)} for leg, s in zip(d.legs, screws)}
 
+    def _evaluator_of(self, which: str, free: tuple[sp.Symbol, ...]) -> Callable[..., Any]:
+        """``fn(*variables, *free parameters)`` of the expression(s) ``which`` names, evaluated
+        from the exact polynomials' tables (no generated code: no recursion limit, any size);
+        a list for the stacked ones."""
+        c = self.conditions
+        sources: dict[str, Callable[[], Any]] = {
+            "condition": lambda: c.condition_poly,
+            "reduced": lambda: c.reduced_poly,
+            "constraint": lambda: list(c.constraint_polys),
+            "conditions": lambda: list(c.conditions_polys),
+            "closure": lambda: [q for _, q in c.closure_polys],
+        }
+        if which not in sources:
+            c.expressions(which)  # raises the ConfigurationError naming the choices
+        polys = sources[which]()
+        names = [v.name for v in self.variables] + [p.name for p in free]
+
+        def fn(*values: Any) -> Any:
+            point = dict(zip(names, values))
+            if isinstance(polys, list):
+                return [q.evaluate(point) for q in polys]
+            return polys.evaluate(point)
+
+        return fn
+
     def lambdify(self, which: str = "condition") -> Callable[..., np.ndarray]:
         """A numpy-vectorised function ``f(*variables, **parameters)`` of the expression(s)
         ``which`` names (:meth:`Conditions.expressions`), defaults filled in."""
-        exprs = self.conditions.expressions(which)
         free = tuple(self.derivation.ring.parameters)
-        fn = sp.lambdify(list(self.variables) + list(free), exprs, "numpy", cse=True)
+        fn = self._evaluator_of(which, free)
         defaults = {p.name: float(self.parameters[p]) for p in free}
         names = [v.name for v in self.variables]
         stacked = which in ("constraint", "closure", "conditions")

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import keyword
 import re
+import sys
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
@@ -364,16 +365,22 @@ def _evaluation_order(graph: Graph, outputs: Sequence[int]) -> tuple[list[int], 
     uses: dict[int, int] = {}
     order: list[int] = []
 
-    def visit(n: int) -> None:
+    def first_visit(n: int) -> bool:
         uses[n] = uses.get(n, 0) + 1
-        if uses[n] > 1:
-            return
-        for child in graph.children(n):
-            visit(child)
-        order.append(n)
+        return uses[n] == 1
 
-    for n in outputs:
-        visit(n)
+    # depth-first, children in order, iteratively: a graph may be deeper than Python's stack
+    for root in outputs:
+        stack = [(root, iter(graph.children(root)))] if first_visit(root) else []
+        while stack:
+            n, children = stack[-1]
+            for child in children:
+                if first_visit(child):
+                    stack.append((child, iter(graph.children(child))))
+                    break
+            else:
+                stack.pop()
+                order.append(n)
     return order, uses
 
 
@@ -467,9 +474,16 @@ def _function(name: str, exprs: Sequence[Any], labels: Sequence[str], gens: Gene
     # both tie-breaks on functions of moderate size; one above TIE_BREAK_TERMS terms, where the
     # second costs as much again and gains little (0.5 % of the operations on the 3-RPS)
     tie_breaks = (False, True) if sum(len(p) for p in polys) <= TIE_BREAK_TERMS else (True,)
+    # the greedy Horner form recurses once per power it factors out: as deep as the degrees
+    depth = sum(max((m[i] for p in polys for m in p), default=0) for i in range(len(gens.symbols)))
+    limit = sys.getrecursionlimit()
     for last_first in tie_breaks:
         graph = Graph()
-        outputs = [horner(graph, p, len(gens.symbols), last_first) for p in polys]
+        try:
+            sys.setrecursionlimit(max(limit, 4 * (depth + len(gens.symbols)) + 1000))
+            outputs = [horner(graph, p, len(gens.symbols), last_first) for p in polys]
+        finally:
+            sys.setrecursionlimit(limit)
         candidates.append(schedule(name, labels, graph, outputs, gens.names, gens.angle_of))
     return min(candidates, key=lambda f: len(f.nodes))  # first on a tie
 
