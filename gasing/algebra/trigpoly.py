@@ -91,11 +91,14 @@ class Generator:
 @dataclass(frozen=True)
 class Table:
     """The monomial table of a polynomial: ``exponents`` (T, n) int64, ``coefficients`` the exact
-    rationals (``flint.fmpq``) and ``floats`` their nearest doubles, in the polynomial's order."""
+    rationals (``flint.fmpq``), ``floats`` their nearest doubles and ``fractions`` them as
+    integer pairs, in the polynomial's order."""
 
     exponents: np.ndarray
     coefficients: tuple[Any, ...]
     floats: np.ndarray
+    #: the coefficients as (numerator, denominator) Python ints (they hash fast; an fmpq does not)
+    fractions: tuple[tuple[int, int], ...] = ()
 
     def __len__(self) -> int:
         return len(self.coefficients)
@@ -276,8 +279,9 @@ class TrigPoly:
             rows = list(self.terms())
             E = np.array([m for m, _ in rows], dtype=np.int64).reshape(len(rows), n)
             coeffs = tuple(c for _, c in rows)
-            F = np.array([int(c.p) / int(c.q) for c in coeffs], dtype=float)  # correctly rounded
-            t = self._cache["table"] = Table(E, coeffs, F)
+            fractions = tuple((int(c.p), int(c.q)) for c in coeffs)
+            F = np.array([p / q for p, q in fractions], dtype=float)  # correctly rounded
+            t = self._cache["table"] = Table(E, coeffs, F, fractions)
         return t
 
     def __str__(self) -> str:

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 import flint
+import numpy as np
 import sympy as sp
 
 from ...algebra.trigpoly import TrigPoly
@@ -291,33 +292,56 @@ def _poly_terms(poly: TrigPoly, gens: Generators, where: str) -> Terms:
         where_to[i] = column[slot]
     table = poly.table
     n = len(gens.symbols)
-    groups: dict[Monomial, list[tuple[Any, tuple[int, ...]]]] = {}
-    for row, c in zip(table.exponents.tolist(), table.coefficients):
-        exps = [0] * n
-        for i, j in where_to.items():
-            exps[j] += row[i]
-        groups.setdefault(tuple(exps), []).append((c, tuple(row[i] for i in numbers)))
+    E = np.zeros((len(table), n), dtype=np.int64)
+    for i, j in where_to.items():
+        E[:, j] += table.exponents[:, i]
+    keys = list(map(tuple, E.tolist()))
+    with_numbers: list[bool] = (table.exponents[:, numbers].any(axis=1) if numbers else np.zeros(len(table), bool)).tolist()
+    floats = table.floats.tolist()
+    count: dict[Monomial, int] = {}
+    for k in keys:
+        count[k] = count.get(k, 0) + 1
     out: dict[Monomial, float] = {}
+    rest: dict[Monomial, list[int]] = {}
+    for t, k in enumerate(keys):
+        if count[k] == 1 and not with_numbers[t]:
+            if floats[t]:
+                out[k] = floats[t]  # correctly rounded
+        else:
+            rest.setdefault(k, []).append(t)
+    if not rest:
+        return out
+    order = dict.fromkeys(keys)  # the table's order, which the Horner form's ties follow
     values: dict[tuple[int, ...], Any] = {}
+    parts = [tuple(row) for row in table.exponents[:, numbers].tolist()] if numbers else [()] * len(table)
+    single: dict[tuple[int, int, tuple[int, ...]], float] = {}  # (coefficient, number part) -> its double
     old = flint.ctx.prec
     try:
         flint.ctx.prec = COEFFICIENT_BITS
-        for monom, parts in groups.items():
-            if len(parts) == 1 and not any(parts[0][1]):
-                c = parts[0][0]
-                value = int(c.p) / int(c.q)  # correctly rounded
-            else:
-                total = flint.arb(0)
-                for c, part in parts:
-                    if part not in values:
-                        values[part] = _number_value(poly, numbers, part)
-                    total += flint.arb(c) if values[part] is None else flint.arb(c) * values[part]
-                value = float(total.mid())
+        for k, rows in rest.items():
+            if len(rows) == 1:  # one coefficient times a number: coefficients and numbers repeat
+                t = rows[0]
+                key = (*table.fractions[t], parts[t])
+                if key not in single:
+                    if parts[t] not in values:
+                        values[parts[t]] = _number_value(poly, numbers, parts[t])
+                    single[key] = float((flint.arb(table.coefficients[t]) * values[parts[t]]).mid())
+                if single[key]:
+                    out[k] = single[key]
+                continue
+            total = flint.arb(0)
+            for t in rows:
+                part = parts[t]
+                if part not in values:
+                    values[part] = _number_value(poly, numbers, part)
+                c = flint.arb(table.coefficients[t])
+                total += c if values[part] is None else c * values[part]
+            value = float(total.mid())
             if value:
-                out[monom] = value
+                out[k] = value
     finally:
         flint.ctx.prec = old
-    return out
+    return {k: out[k] for k in order if k in out}
 
 
 def _terms(expr: Any, gens: Generators, where: str) -> Terms:
