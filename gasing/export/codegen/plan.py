@@ -296,8 +296,8 @@ def _poly_terms(poly: TrigPoly, gens: Generators, where: str) -> Terms:
     for i, j in where_to.items():
         E[:, j] += table.exponents[:, i]
     keys = list(map(tuple, E.tolist()))
-    has_numbers = table.exponents[:, numbers].any(axis=1) if numbers else np.zeros(len(table), bool)
-    with_numbers: list[bool] = [bool(x) for x in has_numbers]
+    has_numbers = np.asarray(table.exponents[:, numbers].any(axis=1) if numbers else np.zeros(len(table), bool))
+    with_numbers: list[bool] = [bool(x) for x in has_numbers.ravel()]
     floats = table.floats.tolist()
     count: dict[Monomial, int] = {}
     for k in keys:
