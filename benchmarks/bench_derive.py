@@ -249,13 +249,50 @@ def verdict(ok):
     return "meets the goal" if ok else "MISSES the goal"
 
 
+def solve_points(count, seed=1):
+    """The 5-dof's singular d3 at ``count`` fixed angle sets: the exact, rigorous root isolation
+    (``solve``'s: exact fixed values, flint) against the float univariate and numpy's roots
+    (the numeric Eq. (27) root finding it replaced), and the whole ``solve`` with its rank test."""
+    import numpy as np
+
+    import gasing
+    from gasing.singularity.factors import univariate_in
+    from gasing.singularity.solve import exact_values, roots_of
+
+    an = gasing.analyze(gasing.models.rrprr_3sps(), numeric=True)
+    ring, cond = an.derivation.ring, an.condition_element
+    exact = cond.frozen()
+    names = ("theta1", "theta2", "theta4", "theta5")
+    points = [{an.symbol(n): float(v) for n, v in zip(names, p)}
+              for p in np.random.default_rng(seed).uniform(-1, 1, size=(count, 4))]
+    t = time.process_time()
+    n_exact = sum(len(roots_of(exact.fix(exact_values(ring, an.diagnosis.parameters, f)), "d3", "length")) for f in points)
+    t_exact = (time.process_time() - t) / count
+    t = time.process_time()
+    n_float = sum(len(univariate_in(ring, cond, an.symbol("d3"), ring.float_values(f))) for f in points)
+    t_float = (time.process_time() - t) / count
+    t = time.process_time()
+    for f in points[: max(1, count // 10)]:
+        an.solve("d3", {k.name: v for k, v in f.items()})
+    t_solve = (time.process_time() - t) / max(1, count // 10)
+    print(f"solve along d3 of rrprr_3sps at {count} fixed points (CPU ms per point; {machine()})")
+    print(f"  exact, rigorous (flint)   {t_exact * 1e3:7.2f} ms   {n_exact} roots")
+    print(f"  numeric (numpy roots)     {t_float * 1e3:7.2f} ms   {n_float} roots   (baseline)")
+    print(f"  ratio {t_exact / t_float:.1f}x (goal <= 10x); whole solve() with the rank test {t_solve * 1e3:.2f} ms")
+    return 0
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--repeat", type=int, default=7)
     ap.add_argument("--samples", type=int, default=10)
     ap.add_argument("--skip-naive", action="store_true")
     ap.add_argument("--skip-three-rps", action="store_true")
+    ap.add_argument("--solve-points", type=int, default=0,
+                    help="only time solve along d3 at this many fixed points: exact against numeric")
     args = ap.parse_args(argv)
+    if args.solve_points:
+        return solve_points(args.solve_points)
     import gasing
     from gasing.singularity.derive import derive
 
