@@ -473,31 +473,32 @@ class TrigPoly:
         symbolic = [i for i, g in enumerate(self.gens) if not g.is_number]
         numbers = [i for i, g in enumerate(self.gens) if g.is_number]
         order = sorted(symbolic, key=lambda i: sp.default_sort_key(self.gens[i].atom))
-        power_cache: dict[tuple[int, int], tuple[sp.Expr, Any]] = {}
+        # every power that occurs, built once and ranked once by sympy's factor order
+        powers: dict[tuple[int, int], sp.Expr] = {}
+        for i in symbolic:
+            for e in np.unique(t.exponents[:, i]).tolist():
+                if e:
+                    powers[(i, e)] = self.gens[i].atom ** e
+        ranked = sorted(powers, key=lambda ie: powers[ie].sort_key())
+        rank = {ie: r for r, ie in enumerate(ranked)}
         number_cache: dict[tuple[int, ...], tuple[sp.Expr, sp.Expr, complex]] = {}
+        rationals: dict[tuple[int, int, tuple[int, ...]], sp.Rational] = {}
         keyed = []
-        for k, (row, c) in enumerate(zip(t.exponents, t.coefficients)):
-            nkey = tuple(int(row[i]) for i in numbers)
+        for k, (row, (p, q)) in enumerate(zip(t.exponents.tolist(), t.fractions)):
+            nkey = tuple(row[i] for i in numbers)
             if nkey not in number_cache:
                 part = sp.Mul(*(self.gens[i].atom ** e for i, e in zip(numbers, nkey) if e))
-                rational, rest = part.as_coeff_Mul()
-                number_cache[nkey] = (rational, rest, complex(part))
+                nr, rest = part.as_coeff_Mul()
+                number_cache[nkey] = (nr, rest, complex(part))
             nr, rest, value = number_cache[nkey]
-            rational = sp.Rational(int(c.p), int(c.q)) * nr
-            factors = []
-            for i in symbolic:
-                e = int(row[i])
-                if e:
-                    key = (i, e)
-                    if key not in power_cache:
-                        f = self.gens[i].atom ** e
-                        power_cache[key] = (f, f.sort_key())
-                    factors.append(power_cache[key])
-            factors.sort(key=lambda fk: fk[1])
-            monom = tuple(-int(row[i]) for i in order)
-            v = value * (rational.p / rational.q)
+            rational = rationals.get((p, q, nkey))
+            if rational is None:  # coefficients repeat: each built once
+                rational = rationals[(p, q, nkey)] = sp.Rational(p, q) * nr
+            pairs = sorted(((i, row[i]) for i in symbolic if row[i]), key=rank.__getitem__)
+            monom = tuple(-row[i] for i in order)
+            v = value * (int(rational.p) / int(rational.q))
             keyed.append(((monom, (), ((bool(v.imag), v.imag), (v.real, v.imag))), (rational, rest),
-                          tuple(f for f, _ in factors), k))
+                          tuple(powers[ie] for ie in pairs), k))
         keyed.sort(key=lambda r: r[0])
         rows = [(coeff, factors) for _, coeff, factors, _ in keyed]
         self._cache["rows"] = rows
