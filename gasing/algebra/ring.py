@@ -2,12 +2,16 @@
 
 A revolute variable θ enters only through ``c = cos θ`` and ``s = sin θ`` with
 ``c² + s² = 1``; a prismatic variable is itself a generator; design parameters are
-generators when they stay symbolic; a square root of a rational (``sqrt(3)`` in an
-equilateral layout) is a generator ``r`` with ``r² = k``; the cosine and sine of a
+generators when they stay symbolic; the square roots of rationals (``sqrt(3)`` in an
+equilateral layout) are products of the generators ``r_p = √p``, ``r_p² = p``, one for each
+prime ``p`` dividing a square-free radicand (``√6 = r_2 r_3``); the cosine and sine of a
 constant angle outside ℚ(√·) (``cos(3/5)``) are a pair of generators with the same
 relation as a variable's. The *normal form* replaces ``c²`` by ``1 - s²`` and ``r²`` by
-``k``, so every element is at most linear in each cosine and each radical: a unique
-representative, and "no cos appears squared".
+``p``, so every element is at most linear in each cosine and each prime radical: a unique
+representative, and "no cos appears squared". (The square-free products of distinct primes'
+square roots are linearly independent over ℚ, so a basis of products of prime radicals makes
+the form unique where radicals depend on each other: √2·√3 − √6 is 0 in the ring, as it is in
+value. A radicand k is never a generator itself unless it is prime.)
 
 The arithmetic is FLINT's (``fmpq_mpoly``, lexicographic order): products, the division
 by the relations that gives the normal form, gcds and factorisations are done in C.
@@ -27,7 +31,9 @@ from typing import Any, NoReturn, TypeAlias
 import flint
 import numpy as np
 import sympy as sp
-from sympy.core.basic import _args_sortkey
+
+from .trigpoly import Generator as GeneratorInfo
+from .trigpoly import TrigPoly
 
 __all__ = ["TrigRing", "Poly", "unit_circle_point", "radicals_in"]
 
@@ -56,6 +62,28 @@ def radicals_in(exprs: Iterable[Any]) -> tuple[int, ...]:
             elif p.exp == -sp.Rational(1, 2) and p.base.is_Integer and p.base > 0:
                 found.add(int(p.base))
     return tuple(sorted(found))
+
+
+def prime_factors(k: int) -> tuple[int, ...]:
+    """The distinct primes dividing ``k >= 1``, ascending (the radical basis of ``√k``)."""
+    k = int(k)
+    if k < 1:
+        raise ValueError(f"a radicand must be a positive integer, got {k}")
+    return tuple(sorted(int(p) for p, _ in flint.fmpz(k).factor()))
+
+
+def square_free_part(q: Any) -> tuple[sp.Rational, int]:
+    """``(m, k)`` with ``√q = m·√k``, ``m`` rational and ``k`` a square-free integer (``q > 0``)."""
+    q = sp.Rational(q)
+    if q <= 0:
+        raise ValueError(f"not a positive rational: {q}")
+    n = int(q.p) * int(q.q)  # √(p/q) = √(p q) / q
+    square, k = 1, 1
+    for p, e in flint.fmpz(n).factor():
+        square *= int(p) ** (int(e) // 2)
+        if int(e) % 2:
+            k *= int(p)
+    return sp.Rational(square, int(q.q)), k
 
 
 def _fmpq(x: Any) -> flint.fmpq:
@@ -246,6 +274,11 @@ class Poly:
         content = flint.fmpq(num, den)
         return content, Poly(self.p / content, self.R)
 
+    def frozen(self) -> TrigPoly:
+        """The element as a :class:`~gasing.algebra.trigpoly.TrigPoly`: the same polynomial with
+        its generators' meaning, free of the ring (picklable)."""
+        return TrigPoly(self.R.descriptors, self.p)
+
     def as_expr(self) -> sp.Expr:
         """The sympy expression in the generator symbols (``cos_theta1``, ``sqrt_3`` ...)."""
         syms = self.R.gen_symbols
@@ -315,44 +348,6 @@ def _evaluate_on_arrays(E: np.ndarray, C: np.ndarray, arrays: list[np.ndarray]) 
     return total + 0.0 * np.broadcast_arrays(*arrays)[0]
 
 
-def _is_unusual(factor: sp.Expr) -> bool:
-    """A factor sympy's ``Mul`` may rewrite: not a symbol, a function or a power of one (√k is a
-    power of a number)."""
-    if not isinstance(factor, (sp.Pow, sp.Symbol, sp.Function)):
-        return True
-    return isinstance(factor, sp.Pow) and bool(factor.base.is_Number)
-
-
-def _canonical_term(coeff: sp.Rational, factors: list[sp.Expr]) -> tuple[sp.Expr, bool]:
-    """``coeff · Π factors`` as sympy stores it (factors in canonical order), built without
-    sympy's ``Mul`` unless a factor is unusual; returns ``(term, unusual)``."""
-    factors.sort(key=_args_sortkey)
-    unusual = any(_is_unusual(f) for f in factors)
-    if coeff != 1:
-        factors.insert(0, coeff)
-    if len(factors) == 1:
-        return factors[0], False  # a lone factor is kept as it is, whatever it is
-    if unusual:
-        return sp.Mul(*factors), True  # a number among the atoms: let sympy decide
-    return sp.Mul._from_args(factors, is_commutative=True), False
-
-
-def _canonical_sum(terms: list[sp.Expr], any_unusual: bool) -> sp.Expr:
-    """The sum of canonical terms as sympy stores it: numbers first, then the terms sorted."""
-    if not terms:
-        return sp.Integer(0)
-    if len(terms) == 1:
-        return terms[0]
-    rest = [t for t in terms if not t.is_Number]
-    if any_unusual or len(rest) + 1 < len(terms) or any(
-        not t.is_Mul and not t.is_Atom and not t.is_Pow and not t.is_Function for t in rest
-    ):
-        return sp.Add(*terms)  # numbers to add up, or anything unusual: let sympy decide
-    numbers = [t for t in terms if t.is_Number and t != 0]
-    rest.sort(key=_args_sortkey)
-    return sp.Add._from_args(numbers + rest) if numbers or len(rest) > 1 else rest[0]
-
-
 def _cosine_sine_generators(
     gens: Sequence[Poly], angles: Iterable[sp.Expr], positions: Iterator[int]
 ) -> tuple[dict[sp.Expr, Poly], dict[sp.Expr, Poly], list[tuple[int, int]]]:
@@ -380,7 +375,9 @@ class TrigRing:
     parameters : sequence of sympy.Symbol
         Design parameters kept symbolic.
     radicals : sequence of int
-        Square-free integers ``k`` whose ``sqrt(k)`` appears in the geometry.
+        Positive integers ``k`` whose ``sqrt(k)`` appears in the geometry; the ring's radical
+        generators are the primes dividing them (:attr:`radicals`), and :meth:`sqrt` gives
+        the element of any ``√k`` built from them.
     constants : sequence of sympy.Expr
         Constant angles α (outside ℚ(√·)) whose ``cos α``, ``sin α`` are generators with
         ``cos² + sin² = 1``, printed as ``cos(α)``, ``sin(α)``.
@@ -397,7 +394,8 @@ class TrigRing:
         self.angles: tuple[sp.Symbol, ...] = tuple(angles)
         self.lengths: tuple[sp.Symbol, ...] = tuple(lengths)
         self.parameters: tuple[sp.Symbol, ...] = tuple(parameters)
-        self.radicals: tuple[int, ...] = tuple(radicals)
+        # the radical basis: the primes of the radicands given (√6 is r_2 r_3)
+        self.radicals: tuple[int, ...] = tuple(sorted({p for k in radicals for p in prime_factors(k)}))
         self.constants: tuple[sp.Expr, ...] = tuple(constants)
         generators = self._generators()
         names = [name for name, _ in generators]
@@ -434,6 +432,22 @@ class TrigRing:
         out += [(f"sqrt_{k}", sp.sqrt(k)) for k in self.radicals]
         for i, a in enumerate(self.constants):
             out += [(f"cosk_{i}", sp.cos(a)), (f"sink_{i}", sp.sin(a))]
+        return out
+
+    @property
+    def descriptors(self) -> tuple[GeneratorInfo, ...]:
+        """What each generator stands for, in order (the generators of a
+        :class:`~gasing.algebra.trigpoly.TrigPoly`)."""
+        out = self.__dict__.get("_descriptors")
+        if out is None:
+            kinds = self.generator_kinds()
+            role = {i: kinds[i][0] for i in kinds}
+            for ic, is_ in self.trig_pairs:
+                role[ic], role[is_] = "cos", "sin"
+            for ic, is_ in self.constant_pairs:
+                role[ic], role[is_] = "cosk", "sink"
+            out = tuple(GeneratorInfo(role[i], kinds[i][1], self._names[i]) for i in range(self.ngens))
+            self.__dict__["_descriptors"] = out
         return out
 
     def generator_kinds(self) -> dict[int, tuple[str, Any]]:
@@ -486,6 +500,33 @@ class TrigRing:
         self.constant_cos, self.constant_sin, self.constant_pairs = _cosine_sine_generators(
             gens, self.constants, positions
         )
+
+    def sqrt(self, q: Any) -> Poly:
+        """The element ``√q`` of a positive rational ``q`` (``m · Π r_p``; raises ``ValueError``
+        when a prime of its square-free part is not among the ring's radicals)."""
+        m, k = square_free_part(q)
+        out = self.ground(m)
+        for p in prime_factors(k):
+            if p not in self.radical:
+                raise ValueError(f"sqrt({k}) needs sqrt({p}), which is not a generator of this ring")
+            out = out * self.radical[p]
+        return out
+
+    def _radical_symbols(self, expr: sp.Expr) -> dict[sp.Expr, sp.Expr]:
+        """Each power ``q**(±1/2)`` of a rational in ``expr`` -> its product of the generator
+        symbols of the prime radicals (sympy writes √6, the ring r_2 r_3)."""
+        symbol = {k: self.gen_symbols[i] for i, k in self.radical_index}
+        out: dict[sp.Expr, sp.Expr] = {}
+        for atom in expr.atoms(sp.Pow):
+            if not (atom.base.is_Rational and atom.base > 0 and atom.exp in (sp.Rational(1, 2), -sp.Rational(1, 2))):
+                continue
+            base = atom.base if atom.exp > 0 else 1 / atom.base  # q**(-1/2) = √(1/q)
+            m, k = square_free_part(base)
+            primes = prime_factors(k)
+            if any(p not in symbol for p in primes):
+                continue  # left as it is: refused below, naming it
+            out[atom] = sp.Mul(m, *(symbol[p] for p in primes))
+        return out
 
     @property
     def ring(self) -> TrigRing:
@@ -559,9 +600,7 @@ class TrigRing:
         if trig:
             expr = sp.expand_trig(expr)
         expr = sp.expand(expr)
-        for k in self.radicals:
-            # sqrt(k)/k style terms come as k**(-1/2)
-            expr = expr.subs(sp.Pow(k, -sp.Rational(1, 2)), sp.sqrt(k) / k)
+        expr = expr.xreplace(self._radical_symbols(expr))  # √6 -> r_2 r_3, 3**(-1/2) -> r_3/3
         expr = expr.xreplace(self._sub)
         if not expr.free_symbols <= set(self.gen_symbols):
             return self._bad(expr, where)
@@ -581,50 +620,12 @@ class TrigRing:
         )
 
     def to_expr(self, p: Poly | Any, fast: bool | None = None) -> sp.Expr:
-        """The sympy expression of an element, in cos/sin of the angles (built term by term).
-
-        Large elements are assembled the way sympy itself would store them — each term's
-        factors and then the terms sorted by sympy's canonical order, so the expression is
-        the same (``==``) as ``Add(*[Mul(...)])`` — without re-deriving assumptions for each
-        product, which is what makes sympy slow on tens of thousands of terms.
-        """
+        """The sympy expression of an element, in cos/sin of the angles: the expression of its
+        :class:`~gasing.algebra.trigpoly.TrigPoly` (``Add`` of ``Mul`` of the atoms, sympy's
+        public constructors; ``fast`` is accepted for compatibility and ignored)."""
         if not isinstance(p, Poly):  # a plain number
             return to_rational(p) if isinstance(p, flint.fmpq) else sp.sympify(p)
-        if fast is None:
-            fast = len(p.p) > 64
-        if not fast:
-            return self._expr_by_sympy(p)
-        terms, any_unusual = self._canonical_terms(p)
-        return _canonical_sum(terms, any_unusual)
-
-    def _expr_by_sympy(self, p: Poly) -> sp.Expr:
-        """``Add`` of ``Mul`` of the atoms, sympy deciding everything (small elements)."""
-        atoms = self._atoms
-        terms = []
-        for monom, coeff in p.iterterms():
-            factors = [atoms[i] ** e if e > 1 else atoms[i] for i, e in enumerate(monom) if e]
-            terms.append(sp.Mul(to_rational(coeff), *factors))
-        return sp.Add(*terms)
-
-    def _canonical_terms(self, p: Poly) -> tuple[list[sp.Expr], bool]:
-        """Every term as sympy stores it (factors in canonical order, each power built once);
-        and whether one needed sympy's own ``Mul`` (a number among the atoms, such as √k)."""
-        atoms = self._atoms
-        powers: dict[tuple[int, int], sp.Expr] = {}
-        terms = []
-        any_unusual = False
-        for monom, coeff in p.iterterms():
-            factors = []
-            for i, e in enumerate(monom):
-                if e:
-                    key = (i, e)
-                    if key not in powers:
-                        powers[key] = atoms[i] ** e if e > 1 else atoms[i]
-                    factors.append(powers[key])
-            term, unusual = _canonical_term(to_rational(coeff), factors)
-            terms.append(term)
-            any_unusual = any_unusual or unusual
-        return terms, any_unusual
+        return p.frozen().expr
 
     def cosine_quotient(self, p: Poly, ic: int, is_: int) -> Poly | None:
         """``p / cos θ`` in the quotient ring when cos θ divides ``p`` there without dividing it

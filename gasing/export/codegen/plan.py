@@ -11,13 +11,18 @@ from __future__ import annotations
 
 import keyword
 import re
+import sys
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
+import flint
+import numpy as np
 import sympy as sp
 
+from ...algebra.trigpoly import TrigPoly
 from ...errors import GasingError
+from ...singularity.results import exact_polys
 from .. import escape
 from .graph import LEAVES, Graph, Monomial, Terms, horner
 
@@ -240,8 +245,111 @@ def _monomials(expr: Any, index: dict[Any, int]) -> Terms | None:
     return {m: v for m, v in out.items() if v}
 
 
+#: Bits of the ball arithmetic a coefficient with radicals is computed in before it is rounded
+#: to a double (the rounding is then the only error, barring a tie within 2^-120).
+COEFFICIENT_BITS = 128
+
+
+def _number_value(poly: TrigPoly, numbers: Sequence[int], key: tuple[int, ...]) -> Any:
+    """The number part of a term (its radicals and constant cosines and sines to the powers
+    ``key``) as a ball (``flint.arb``) at the current precision; None when there is none."""
+    value = None
+    for i, e in zip(numbers, key):
+        if e:
+            g = poly.gens[i]
+            if g.kind == "radical":
+                x = flint.arb(int(g.owner)).sqrt()
+            else:  # a constant angle's cosine or sine (outside ℚ(√·))
+                angle = flint.arb(sp.Float(g.owner, 60).__str__())
+                x = angle.cos() if g.kind == "cosk" else angle.sin()
+            value = x ** e if value is None else value * x ** e
+    return value
+
+
+def _poly_terms(poly: TrigPoly, gens: Generators, where: str) -> Terms:
+    """``{monomial: float}`` of an exact polynomial, read from its table: the generators of the
+    code by name, the number generators (radicals, constant angles) folded into the coefficient,
+    each coefficient the nearest double of the exact sum of the terms it gathers."""
+    column: dict[tuple[str, str], int] = {}
+    for i, sym in enumerate(gens.symbols):
+        if i in gens.angle_of:
+            angle, kind = gens.angle_of[i]
+            column[(kind, angle)] = i
+        else:
+            column[("plain", sym.name)] = i
+    numbers = [i for i, g in enumerate(poly.gens) if g.is_number]
+    where_to: dict[int, int] = {}
+    for i in poly.used():
+        g = poly.gens[i]
+        if g.is_number:
+            continue
+        slot = (g.kind, str(g.variable)) if g.kind in ("cos", "sin") else ("plain", str(g.variable))
+        if slot not in column:
+            raise CodegenError(
+                f"{where} uses {g.variable}, which is not among the declared arguments "
+                f"({', '.join(sorted(s.name for s in gens.declared))})"
+            )
+        where_to[i] = column[slot]
+    table = poly.table
+    n = len(gens.symbols)
+    E = np.zeros((len(table), n), dtype=np.int64)
+    for i, j in where_to.items():
+        E[:, j] += table.exponents[:, i]
+    keys = list(map(tuple, E.tolist()))
+    has_numbers = np.asarray(table.exponents[:, numbers].any(axis=1) if numbers else np.zeros(len(table), bool))
+    with_numbers: list[bool] = [bool(x) for x in has_numbers.ravel()]
+    floats = table.floats.tolist()
+    count: dict[Monomial, int] = {}
+    for k in keys:
+        count[k] = count.get(k, 0) + 1
+    out: dict[Monomial, float] = {}
+    rest: dict[Monomial, list[int]] = {}
+    for t, k in enumerate(keys):
+        if count[k] == 1 and not with_numbers[t]:
+            if floats[t]:
+                out[k] = floats[t]  # correctly rounded
+        else:
+            rest.setdefault(k, []).append(t)
+    if not rest:
+        return out
+    order = dict.fromkeys(keys)  # the table's order, which the Horner form's ties follow
+    values: dict[tuple[int, ...], Any] = {}
+    parts = [tuple(row) for row in table.exponents[:, numbers].tolist()] if numbers else [()] * len(table)
+    single: dict[tuple[int, int, tuple[int, ...]], float] = {}  # (coefficient, number part) -> its double
+    old = flint.ctx.prec
+    try:
+        flint.ctx.prec = COEFFICIENT_BITS
+        for k, rows in rest.items():
+            if len(rows) == 1:  # one coefficient times a number: coefficients and numbers repeat
+                t = rows[0]
+                key = (*table.fractions[t], parts[t])
+                if key not in single:
+                    if parts[t] not in values:
+                        values[parts[t]] = _number_value(poly, numbers, parts[t])
+                    single[key] = float((flint.arb(table.coefficients[t]) * values[parts[t]]).mid())
+                if single[key]:
+                    out[k] = single[key]
+                continue
+            total = flint.arb(0)
+            for t in rows:
+                part = parts[t]
+                if part not in values:
+                    values[part] = _number_value(poly, numbers, part)
+                c = flint.arb(table.coefficients[t])
+                total += c if values[part] is None else c * values[part]
+            value = float(total.mid())
+            if value:
+                out[k] = value
+    finally:
+        flint.ctx.prec = old
+    return {k: out[k] for k in order if k in out}
+
+
 def _terms(expr: Any, gens: Generators, where: str) -> Terms:
-    """``{monomial: float}`` of an expression in the generators, after checking its symbols."""
+    """``{monomial: float}`` of an expression in the generators (or of an exact TrigPoly),
+    after checking its symbols."""
+    if isinstance(expr, TrigPoly):
+        return _poly_terms(expr, gens, where)
     expr = sp.sympify(expr)
     syms = list(gens.symbols)
     # the engine's output, an expanded sum of monomials in sin/cos of the angles and the other
@@ -282,16 +390,22 @@ def _evaluation_order(graph: Graph, outputs: Sequence[int]) -> tuple[list[int], 
     uses: dict[int, int] = {}
     order: list[int] = []
 
-    def visit(n: int) -> None:
+    def first_visit(n: int) -> bool:
         uses[n] = uses.get(n, 0) + 1
-        if uses[n] > 1:
-            return
-        for child in graph.children(n):
-            visit(child)
-        order.append(n)
+        return uses[n] == 1
 
-    for n in outputs:
-        visit(n)
+    # depth-first, children in order, iteratively: a graph may be deeper than Python's stack
+    for root in outputs:
+        stack = [(root, iter(graph.children(root)))] if first_visit(root) else []
+        while stack:
+            n, children = stack[-1]
+            for child in children:
+                if first_visit(child):
+                    stack.append((child, iter(graph.children(child))))
+                    break
+            else:
+                stack.pop()
+                order.append(n)
     return order, uses
 
 
@@ -353,7 +467,22 @@ def _conditions_instead(analysis: Results, which: Sequence[str]) -> tuple[str, .
 
 
 def _expressions(analysis: Results, name: str) -> tuple[list[Any], list[str]]:
-    """The expressions of one generated function and their labels."""
+    """The expressions of one generated function and their labels: the exact TrigPolys where
+    the analysis has them (read as tables), else the sympy expressions."""
+    exact = exact_polys(analysis, name)
+    if exact is None:
+        return _sympy_expressions(analysis, name)
+    if name == "closure":
+        labels = [label for label, _ in analysis.closures]
+    elif name == "condition":
+        labels = ["condition"]
+    else:
+        labels = [f"{name}[{i}]" for i in range(len(exact))]
+    return list(exact), labels
+
+
+def _sympy_expressions(analysis: Results, name: str) -> tuple[list[Any], list[str]]:
+    """The sympy expressions of one generated function and their labels."""
     sources: dict[str, Callable[[], tuple[list[Any], list[str]]]] = {
         "condition": lambda: ([analysis.condition], ["condition"]),
         "conditions": lambda: (list(analysis.conditions), [f"conditions[{i}]" for i in range(len(analysis.conditions))]),
@@ -370,9 +499,16 @@ def _function(name: str, exprs: Sequence[Any], labels: Sequence[str], gens: Gene
     # both tie-breaks on functions of moderate size; one above TIE_BREAK_TERMS terms, where the
     # second costs as much again and gains little (0.5 % of the operations on the 3-RPS)
     tie_breaks = (False, True) if sum(len(p) for p in polys) <= TIE_BREAK_TERMS else (True,)
+    # the greedy Horner form recurses once per power it factors out: as deep as the degrees
+    depth = sum(max((m[i] for p in polys for m in p), default=0) for i in range(len(gens.symbols)))
+    limit = sys.getrecursionlimit()
     for last_first in tie_breaks:
         graph = Graph()
-        outputs = [horner(graph, p, len(gens.symbols), last_first) for p in polys]
+        try:
+            sys.setrecursionlimit(max(limit, 4 * (depth + len(gens.symbols)) + 1000))
+            outputs = [horner(graph, p, len(gens.symbols), last_first) for p in polys]
+        finally:
+            sys.setrecursionlimit(limit)
         candidates.append(schedule(name, labels, graph, outputs, gens.names, gens.angle_of))
     return min(candidates, key=lambda f: len(f.nodes))  # first on a tie
 
