@@ -47,6 +47,23 @@ def wrench_gap(passive_per_leg):
     return s[-1] / s[0]
 
 
+def scale_free_gap(joints_per_leg, passive_per_leg):
+    """:func:`wrench_gap` in unit-free coordinates: the moments divided by L, the largest
+    |v_O|/|ω| of the rotational joint screws (1 if none), every screw then a unit row. The
+    same in metres and in millimetres (gasing's ``evaluate()["normalized"]``)."""
+    rows = np.vstack([np.atleast_2d(j) for j in joints_per_leg])
+    w, v = np.linalg.norm(rows[:, :3], axis=1), np.linalg.norm(rows[:, 3:], axis=1)
+    rot_rows = w > 1e-12 * np.maximum(v, 1e-300)
+    length = max((v[rot_rows] / w[rot_rows]).max(initial=0.0), 0.0)
+    scale = np.array([1, 1, 1] + [1 / length if length > 1e-12 else 1.0] * 3)
+
+    def unit(m):
+        m = np.atleast_2d(np.asarray(m, float)) * scale
+        return m / np.linalg.norm(m, axis=1, keepdims=True)
+
+    return wrench_gap([unit(p) for p in passive_per_leg])
+
+
 # -- four-bar (DESIGN §4) ---------------------------------------------------------------
 
 
@@ -144,6 +161,16 @@ def rrprr_passive(t1, t2, d3, t4, t5, r_b=2.0, r_p=1.0):
 
 def rrprr_gap(t1, t2, d3, t4, t5, r_b=2.0, r_p=1.0):
     return wrench_gap(rrprr_passive(t1, t2, d3, t4, t5, r_b, r_p))
+
+
+def rrprr_scaled_gap(t1, t2, d3, t4, t5, r_b=2.0, r_p=1.0):
+    """:func:`scale_free_gap` of the 5-dof manipulator (each SPS leg: its six rotations and the
+    slider along it)."""
+    passive = rrprr_passive(t1, t2, d3, t4, t5, r_b, r_p)
+    joints = [np.array(rrprr_screws(t1, t2, d3, t4, t5))]
+    for (base, top), p in zip(sps_points(t1, t2, d3, t4, t5, r_b, r_p), passive[1:]):
+        joints.append(np.vstack([p, prismatic((top - base) / np.linalg.norm(top - base))]))
+    return scale_free_gap(joints, passive)
 
 
 def rrprr_wrench_det(t1, t2, d3, t4, t5, r_b=2.0, r_p=1.0):

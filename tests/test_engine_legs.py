@@ -224,10 +224,22 @@ def gough_stewart():
 
 
 def test_gough_stewart_reduced_condition_is_the_line_determinant(gough_stewart):
-    f = gough_stewart.lambdify("reduced")
+    """The reduced condition over its leg and parametrisation factors (where a U joint's axes
+    turn coplanar with its leg, and the pose chain's gimbal lock: the lines' determinant sees
+    neither) is the six lines' determinant."""
+    an = gough_stewart
+    legs = sp.Mul(*[f.expr**f.multiplicity for f in an.factors if f.kind in ("leg", "parametrisation")])
+    legs = legs.xreplace(an.parameters)
+    legs_at = sp.lambdify(an.variables, legs, "numpy")
+    reduced_at = an.lambdify("reduced")
+
+    def f(*q):
+        return reduced_at(*q) / legs_at(*q)
+
     rng = np.random.default_rng(4)
     pts = [np.r_[rng.uniform(-0.5, 0.5, 2), rng.uniform(0.4, 1.5), rng.uniform(-1, 1, 3)] for _ in range(15)]
     pts.append(np.array(ISSUE_CONFIG))
+    pts = [p for p in pts if abs(legs_at(*p)) > 1e-6]  # the issue's configuration is on a leg factor
     assert ratio_constant(f, numpy_line_det, pts, rtol=1e-7)
 
 

@@ -206,7 +206,12 @@ def test_free_pose_gimbal_lock_is_a_parametrisation_factor():
     assert [leg.name for leg in an.derivation.legs] == ["1", "2", "3", "4", "5", "6"]
     rng = np.random.default_rng(5)
     pts = [np.r_[rng.uniform(-0.5, 0.5, 2), rng.uniform(0.4, 1.5), rng.uniform(-1, 1, 3)] for _ in range(12)]
-    assert ratio_constant(an.lambdify("reduced"), numpy_line_det, pts, rtol=1e-7)
+    # the reduced condition holds the legs' factors (where a U's axes turn coplanar with its
+    # leg), which the lines' determinant does not see, and not the gimbal lock
+    legs_at = sp.lambdify(an.variables, sp.Mul(*[f.expr**f.multiplicity for f in an.leg_factors]), "numpy")
+    reduced_at = an.lambdify("reduced")
+    pts = [p for p in pts if abs(legs_at(*p)) > 1e-6]
+    assert ratio_constant(lambda *q: reduced_at(*q) / legs_at(*q), numpy_line_det, pts, rtol=1e-7)
 
 
 def test_free_pose_in_a_spec_file():

@@ -242,7 +242,7 @@ def test_condition_is_linear_in_d3_and_fig4a_is_where_both_coefficients_vanish(r
 
 @pytest.mark.slow
 def test_dummy_scalar_relates_eq15_to_the_reduced_condition(rrprr_numeric):
-    """dummy_scalar × reduced condition = Eq. (15) as galgebra wedges the six duals."""
+    """dummy_scalar × Analysis.reduced = Eq. (15) as galgebra wedges the six duals."""
     ring = rrprr_numeric.derivation.ring
     checked = 0
     for pt in verify.rational_points(rrprr_numeric, 3, seed=9):
@@ -250,6 +250,7 @@ def test_dummy_scalar_relates_eq15_to_the_reduced_condition(rrprr_numeric):
         scalar = sp.nsimplify(sp.expand(rrprr_numeric.dummy_scalar.subs(subs)))
         literal = verify.literal_condition(rrprr_numeric, pt, "galgebra")
         assert literal != 0
-        assert sp.expand(literal - scalar * verify.reduced_at(rrprr_numeric, pt)) == 0
+        reduced = sp.nsimplify(sp.expand(rrprr_numeric.reduced.subs(subs)))
+        assert sp.expand(literal - scalar * reduced) == 0
         checked += 1
     assert checked == 3

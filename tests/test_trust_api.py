@@ -126,7 +126,7 @@ def test_the_largest_values_give_the_right_answer(rr):
     # and an independent rank test agrees away from it
     cfg = {"theta1": 0.3, "theta2": 0.2, "d3": 1e3, "theta4": 0.1, "theta5": 0.0}
     ours = rr.evaluate(cfg)["normalized"]
-    theirs = independent.rrprr_gap(*cfg.values())
+    theirs = independent.rrprr_scaled_gap(*cfg.values())  # the unit-free measure, by numpy alone
     assert math.isclose(ours, theirs, rel_tol=1e-5)
 
 

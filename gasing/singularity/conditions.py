@@ -70,18 +70,21 @@ class Conditions:
         ring = derivation.ring
         self.factors: tuple[Factor, ...]
         self.element: Poly | None
-        if derivation.reduced:
-            factors, essential = factorise(derivation, evaluator)
-            self.factors = tuple(factors)
-            product = ring.one
-            for f, m in essential:
-                product = product * f**m
-            self.element = ring.reduce(product) if essential else ring.one
-            self.elements: list[Poly] = [self.element]
-        else:  # redundant actuation: no single polynomial, the minors vanish together
-            self.factors = ()
+        factors, essential = factorise(derivation, evaluator)
+        self.factors = tuple(factors)
+        product = ring.one
+        for f, m in essential:
+            product = product * f**m
+        self.element = ring.reduce(product) if essential else ring.one
+        self.elements: list[Poly] = [self.element]
+        minors = list(derivation.conditions)
+        if derivation.reduced.is_ground and derivation.redundancy != "none" and not (
+            len(minors) == 1 and minors[0].is_ground
+        ) and not no_common_zero(ring, minors):
+            # redundancy whose minors have a constant gcd: no single polynomial, the minors
+            # vanish together (they may: not shown otherwise)
             self.element = None
-            self.elements = list(derivation.conditions)
+            self.elements = minors
         self.closures: list[tuple[str, sp.Expr]] = [(label, ring.to_expr(c)) for label, c in derivation.closures]
 
     @property
@@ -113,9 +116,26 @@ class Conditions:
         return [self.derivation.ring.to_expr(c) for c in self.elements]
 
     @functools.cached_property
+    def reduced_element(self) -> Poly:
+        """Eq. (15) without its dummy-dependent scalar (:attr:`dummy_scalar`), as a ring element:
+        the legs' contents Π_j g_j times the wedge of their primitive blades (Eqs. 21/27). It is
+        exactly the product of :attr:`factors` with their multiplicities — the constant factor
+        included — leaving out only a free pose's parametrisation factors (``in_reduced``
+        False)."""
+        d = self.derivation
+        ring = d.ring
+        p = d.reduced
+        for j in sorted(d.contents):
+            g = d.contents[j]
+            if g is not None:
+                p = ring.reduce(p * g)
+        return p
+
+    @functools.cached_property
     def reduced(self) -> sp.Expr:
-        """The reduced condition itself (Eqs. 21/27), all factors, expanded."""
-        return self.derivation.ring.to_expr(self.derivation.reduced)
+        """The reduced condition itself (Eqs. 21/27) with every leg factor, expanded: the product
+        of :attr:`factors` (see :attr:`reduced_element`)."""
+        return self.derivation.ring.to_expr(self.reduced_element)
 
     @functools.cached_property
     def constraint_elements(self) -> list[Poly]:
@@ -169,10 +189,7 @@ class Conditions:
         if self.constraint_free:
             return (f"none: the {n} conditions of Eq. (22) have no common zero "
                     "(with cos^2 + sin^2 = 1 their ideal contains 1)")
-        cut = "" if self.derivation.constraint_complete else (
-            f" (the first {n} rank minors of the redundant constraint wrenches: their common zeros "
-            "contain the constraint singularities)")
-        return f"where all {n} conditions of Eq. (22) vanish together{cut}"
+        return f"where all {n} conditions of Eq. (22) vanish together"
 
     @functools.cached_property
     def constraint_factors(self) -> list[tuple[sp.Expr, str]]:
@@ -187,12 +204,12 @@ class Conditions:
 
     @functools.cached_property
     def dummy_scalar(self) -> sp.Expr:
-        """Π σ_j det(S^j)^(a_j-1) Π g_j: Eq. (15) over the reduced condition (dummy-dependent)."""
-        return spurious_scalar(self.derivation)
+        """Π σ_j det(S^j)^(a_j-1): Eq. (15) over :attr:`reduced` (dummy-dependent)."""
+        return spurious_scalar(self.derivation, contents=False)
 
     def terms(self, which: str = "condition") -> int:
         """Number of terms of the expanded ``"condition"`` or ``"reduced"`` polynomial."""
-        p = {"condition": self.element, "reduced": self.derivation.reduced}[which]
+        p = {"condition": self.element, "reduced": self.reduced_element}[which]
         if p is None:
             return sum(len(c) for c in self.elements)
         return len(p)
@@ -216,7 +233,7 @@ class Conditions:
 
     # -- printing (sympy's protocol: a fresh printer per call, no state) ----------
     def _equations(self) -> list[sp.Eq]:
-        return [sp.Eq(c, 0) for c in self.conditions]
+        return [sp.Eq(c, 0, evaluate=False) for c in self.conditions]
 
     def _latex(self, printer: Any) -> str:
         return r" \wedge ".join(printer._print(e) for e in self._equations())
@@ -225,7 +242,9 @@ class Conditions:
         return " and ".join(f"{printer._print(c)} = 0" for c in self.conditions)
 
     def _repr_latex_(self) -> str:
-        return "$" + sp.latex(sp.Eq(self.condition, 0)) + "$"
+        if self.element is None:  # the polynomials that vanish together
+            return "$" + sp.latex(self) + "$"
+        return "$" + sp.latex(sp.Eq(self.condition, 0, evaluate=False)) + "$"
 
     def _repr_html_(self) -> str:
         return html_table([f.html_cells() for f in self.factors], header=Factor.HTML_HEADER)

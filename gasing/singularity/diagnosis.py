@@ -118,7 +118,8 @@ class Diagnosis:
 
         Returns a dict: ``singular`` (bool), ``condition`` (the closed form's value),
         ``normalized`` (relative smallest singular value of the legs' dual spaces, in
-        [0, 1]: scale-aware), ``constraint`` (values of :attr:`Conditions.constraint <.conditions.Conditions.constraint>`),
+        [0, 1], in scale-free coordinates: the same in metres and in millimetres, see
+        :mod:`.numeric`), ``constraint`` (values of :attr:`Conditions.constraint <.conditions.Conditions.constraint>`),
         ``constraint_singular`` (bool: the legs' constraint wrenches are dependent),
         ``leg_singular`` (list of ``(leg, joints)`` whose own screws are dependent — a leg
         singularity, where the mechanism is singular too).

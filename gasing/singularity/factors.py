@@ -29,7 +29,7 @@ import sympy as sp
 
 from .. import tolerances
 from ..text import html_math, html_table
-from .numeric import null_support, real_roots, relative_rank_gap
+from .numeric import null_support, real_roots, scaled_rank_gap
 
 if TYPE_CHECKING:
     import flint
@@ -43,21 +43,31 @@ __all__ = ["Factor", "factorise", "normalise", "sample_zero_set", "generator_kin
 
 class Factor:
     """One factor of the reduced condition (frozen): ``expr``, ``multiplicity``, ``kind``,
-    ``meaning``. ``expr`` may be given as a function that builds it, called on first use
-    (a large essential factor is a polynomial of thousands of terms)."""
+    ``meaning``, and ``in_reduced`` — whether it is a factor of ``Analysis.reduced``: every
+    factor is, except a free pose's parametrisation factors (the gimbal lock of the pose's
+    coordinates, which Eq. (15) does not contain). ``expr`` may be given as a function that
+    builds it, called on first use (a large essential factor is a polynomial of thousands of
+    terms). Factors copy, deepcopy and pickle (the expression is built first)."""
 
-    __slots__ = ("_expr", "_make", "multiplicity", "kind", "meaning")
+    __slots__ = ("_expr", "_make", "multiplicity", "kind", "meaning", "in_reduced")
     _expr: sp.Expr | None
     _make: Callable[[], sp.Expr] | None
     multiplicity: int
     kind: str  # "constant", "design", "leg", "parametrisation" or "essential"
     meaning: str
+    in_reduced: bool
 
-    def __init__(self, expr: sp.Expr | Callable[[], sp.Expr], multiplicity: int, kind: str, meaning: str):
+    def __init__(self, expr: sp.Expr | Callable[[], sp.Expr], multiplicity: int, kind: str, meaning: str,
+                 in_reduced: bool = True):
         lazy = callable(expr) and not isinstance(expr, sp.Basic)
         for name, value in (("_expr", None if lazy else expr), ("_make", expr if lazy else None),
-                            ("multiplicity", multiplicity), ("kind", kind), ("meaning", meaning)):
+                            ("multiplicity", multiplicity), ("kind", kind), ("meaning", meaning),
+                            ("in_reduced", bool(in_reduced))):
             object.__setattr__(self, name, value)
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        # the lazy builder is a closure over the ring (not picklable): hand over the expression
+        return (Factor, (self.expr, self.multiplicity, self.kind, self.meaning, self.in_reduced))
 
     @property
     def expr(self) -> sp.Expr:
@@ -69,8 +79,8 @@ class Factor:
     def __setattr__(self, name: str, value: object) -> None:
         raise FrozenInstanceError(f"cannot assign to field {name!r}")
 
-    def _key(self) -> tuple[sp.Expr, int, str, str]:
-        return (self.expr, self.multiplicity, self.kind, self.meaning)
+    def _key(self) -> tuple[sp.Expr, int, str, str, bool]:
+        return (self.expr, self.multiplicity, self.kind, self.meaning, self.in_reduced)
 
     def __eq__(self, other: object) -> bool:
         return isinstance(other, Factor) and self._key() == other._key()
@@ -79,8 +89,9 @@ class Factor:
         return hash(self._key())
 
     def __repr__(self) -> str:
+        extra = "" if self.in_reduced else ", in_reduced=False"
         return (f"Factor(expr={self.expr!r}, multiplicity={self.multiplicity!r}, kind={self.kind!r}, "
-                f"meaning={self.meaning!r})")
+                f"meaning={self.meaning!r}{extra})")
 
     def _latex(self, printer: Any) -> str:
         m = f"^{{{self.multiplicity}}}" if self.multiplicity > 1 else ""
@@ -250,7 +261,7 @@ def _dependent_joints(
     for pt in points:
         vals = [pt[i] for i in range(derivation.ring.ring.ngens)]
         m = np.array(f(*vals), dtype=float)[idx]
-        if m.shape[0] <= m.shape[1] and relative_rank_gap(m) < tolerances.LEG_DEPENDENT:
+        if m.shape[0] <= m.shape[1] and scaled_rank_gap(m, derivation.mechanism.subspace) < tolerances.LEG_DEPENDENT:
             names |= set(null_support(m, [leg.names[i] for i in idx]))
     return sorted(names)
 
@@ -427,7 +438,8 @@ def _parametrisation_factors(
         q = normalise(ring, f)
         out.append((q, Factor(ring.to_expr(q), m, "parametrisation",
                               "the free pose's coordinates are singular here (e.g. the gimbal lock of "
-                              "Euler angles); not a factor of Eq. (15), which the pose only parametrises")))
+                              "Euler angles); not a factor of Eq. (15), which the pose only parametrises",
+                              in_reduced=False)))
     return out
 
 

@@ -3,6 +3,18 @@
 Ring elements are evaluated numerically term by term (no ``lambdify``); a
 configuration ``{variable: value}`` becomes generator values (cos/sin of the angles,
 the lengths, the parameters, the radicals).
+
+**The scale-free rank measure** (:func:`screw_scale`, :func:`scale_free`). A screw's
+direction part is a number, its moment part a length: changing the unit of length by λ
+multiplies every moment coordinate by λ (a slider's screw (0; u) keeps its size, its
+joint rate takes the λ), so σ_min/σ_max of a matrix of screws, or of the wrenches
+reciprocal to them, would change with the unit. Every numeric rank question (is the
+configuration singular, is a leg singular, are the constraint wrenches dependent, the
+uncontrollable twist) is asked in scale-free coordinates instead: the moment coordinates
+divided by the characteristic length L of the configuration — the largest
+|moment|/|direction| of its rotational joint screws (the farthest joint axis from the
+origin, pitch included). L changes with the unit exactly as the moments do, so the measure
+is unit-free, and it is invariant under rotations of the world frame.
 """
 
 from __future__ import annotations
@@ -15,13 +27,15 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import tolerances
+from ..algebra.exterior import SUBSPACE_COORDINATES
 from ..algebra.ring import evaluate_float
 from ..errors import ConfigurationError
 
 if TYPE_CHECKING:
     from .derive import Derivation
 
-__all__ = ["Evaluator", "floating_point", "relative_rank_gap", "null_support", "complement_basis", "real_roots"]
+__all__ = ["Evaluator", "floating_point", "relative_rank_gap", "null_support", "complement_basis", "real_roots",
+           "screw_scale", "scale_free", "scaled_rank_gap", "configuration_scale"]
 
 
 class Evaluator:
@@ -92,6 +106,66 @@ def relative_rank_gap(matrix: ArrayLike) -> float:
     if s.size == 0 or s[0] == 0:
         return 0.0
     return float(s[-1] / s[0])
+
+
+def _moment_columns(subspace: str) -> list[int]:
+    """The coordinates of a motion space's screws that are moments (lengths): spatial (v; b)
+    columns 3-5, planar (ω_z; v_x, v_y) columns 1-2, spherical none."""
+    keep = SUBSPACE_COORDINATES.get(subspace, tuple(range(6)))
+    return [k for k, i in enumerate(keep) if i >= 3]
+
+
+def screw_scale(screws: Sequence[ArrayLike], subspace: str = "spatial") -> np.ndarray:
+    """The factors that take screws (rows, in the motion space's coordinates) to scale-free
+    coordinates: 1 for a direction coordinate, 1/L for a moment coordinate, with L the largest
+    |moment|/|direction| over the rotational rows of all ``screws`` (1 when there is none, or
+    when every rotational axis passes through the origin: then the rows' span does not change
+    with the unit)."""
+    moments = _moment_columns(subspace)
+    rows = [np.atleast_2d(np.asarray(m, dtype=float)) for m in screws if np.size(m)]
+    dim = rows[0].shape[1] if rows else len(SUBSPACE_COORDINATES.get(subspace, range(6)))
+    out = np.ones(dim)
+    if not moments or not rows:
+        return out
+    directions = [k for k in range(dim) if k not in moments]
+    m = np.vstack(rows)
+    v = np.linalg.norm(m[:, directions], axis=1)
+    b = np.linalg.norm(m[:, moments], axis=1)
+    rotational = v > tolerances.ROUNDOFF * np.maximum(b, tolerances.TINY)
+    length = float(np.max(b[rotational] / v[rotational])) if rotational.any() else 0.0
+    if length > tolerances.ROUNDOFF:
+        out[moments] = 1.0 / length
+    return out
+
+
+def scale_free(screws: Sequence[ArrayLike], scale: np.ndarray) -> list[np.ndarray]:
+    """The screws (each an array of rows) in scale-free coordinates (see :func:`screw_scale`),
+    every non-zero row made a unit vector (a row's size is its joint rate's unit: a slider's
+    (0; u) keeps its size when the unit of length changes, a revolute's moment does not; the
+    span, all that the rank questions ask about, is the same)."""
+    out = []
+    for m in screws:
+        if not np.size(m):
+            out.append(np.asarray(m, dtype=float))
+            continue
+        rows = np.atleast_2d(np.asarray(m, dtype=float)) * scale
+        norms = np.linalg.norm(rows, axis=1, keepdims=True)
+        out.append(rows / np.where(norms > 0, norms, 1.0))
+    return out
+
+
+def configuration_scale(derivation: Derivation, leg_screws: Sequence[np.ndarray]) -> np.ndarray:
+    """:func:`screw_scale` of a configuration: from every leg's joint (active and passive)
+    screws there, dummies left out (they are arbitrary)."""
+    joints = [s[leg.indices("active", "passive")] for leg, s in zip(derivation.legs, leg_screws)]
+    return screw_scale(joints, derivation.mechanism.subspace)
+
+
+def scaled_rank_gap(rows: ArrayLike, subspace: str = "spatial") -> float:
+    """σ_min/σ_max of a matrix of screws in scale-free coordinates (:func:`screw_scale` of the
+    rows themselves): the unit-free rank measure of one set of screws."""
+    m = np.atleast_2d(np.asarray(rows, dtype=float))
+    return relative_rank_gap(scale_free([m], screw_scale([m], subspace))[0])
 
 
 def null_support(rows: ArrayLike, names: Sequence[str], tol: float = tolerances.NULL_SUPPORT) -> list[str]:

@@ -7,12 +7,20 @@ sub-blade of C_j of grade ``k_j`` (a contraction ``e_R ⌋ C_j``, which spans C_
 sub-blades) and Σ k_j = N, every wedge ``b_1 ^ ... ^ b_L`` is a maximal minor of the
 stacked wrenches; the span is deficient exactly where all of them vanish together.
 
-The engine returns their greatest common divisor when it is not a constant — a single
+The engine returns their greatest common divisor as the reduced condition — a single
 polynomial whose zero set is the singular hypersurface (the four-bar described as
-spatial gives the planar four-bar's condition) — and otherwise the minors themselves
-(redundant actuation: a planar 4-RRR with four drives is singular only where all four
-3×3 minors vanish). The case is named by comparing the drives with the degrees of
-freedom, N minus the generic rank of the legs' constraint wrenches (at a random point).
+spatial gives the planar four-bar's condition). When the gcd is a constant the minors
+themselves are the conditions (redundant actuation: a planar 4-RRR with four drives is
+singular only where all four 3×3 minors vanish), unless one of them is a non-zero
+constant: then the span never loses rank and nothing but the legs' own singularities
+(their contents, split off before) is singular (an isotropic 3-CRR). The case is named by
+comparing the drives with the degrees of freedom, N minus the generic rank of the legs'
+constraint wrenches (at a random point).
+
+Every minor is formed — the answer is exact — except that the enumeration stops at the
+first non-zero constant minor (it decides the question: no common zero); more than
+:data:`MAX_MINORS` minors is refused with a one-line :class:`~gasing.errors.MechanismError`
+instead of a partial answer.
 """
 
 from __future__ import annotations
@@ -37,10 +45,11 @@ from .legs import LegSystem
 from .numeric import complement_basis
 from .points import evaluate_rows, random_float_point
 
-__all__ = ["constraint_rank_conditions", "redundant_conditions", "contraction"]
+__all__ = ["constraint_rank_conditions", "redundant_conditions", "contraction", "MAX_MINORS"]
 
-#: Cap on the maximal minors formed (they are many for wide legs; the gcd settles early).
-_MAX_MINORS = 400
+#: Most rank minors formed for one question; beyond it the derivation is refused (every minor
+#: is needed for an exact answer, and their number grows as a product of binomials).
+MAX_MINORS = 20000
 
 
 def contraction(blade: Blade, rows: Iterable[int], n: int) -> Blade:
@@ -82,18 +91,39 @@ def redundant_conditions(
     base = max(range(len(systems)), key=lambda j: (a[j], -j))
     redundancy = _redundancy_kind(mechanism, ring, systems)
     _check_wrenches_span(mechanism, ring, systems)
-    minors = list(itertools.islice(_maximal_minors(ring, blades, n), _MAX_MINORS))
+    minors = _all_minors(mechanism, _maximal_minors(ring, blades, n), "maximal minors of the legs' wrenches")
     if not minors:
         raise DegenerateLegError(
             f"mechanism {mechanism.name!r}: every maximal minor of the legs' wrenches vanishes identically"
         )
     g = minors[0]
     for m in minors[1:]:
+        if g.is_ground:
+            break
         g = g.gcd(m)
     if not g.is_ground:
         return g, base, contents, leg_duals, [g], redundancy
+    if minors[-1].is_ground:  # a non-zero constant minor: the span never loses rank
+        return minors[-1], base, contents, leg_duals, [ring.one], redundancy
     # no single polynomial: the minors, made primitive and without repeats
-    return ring.zero, base, contents, leg_duals, _distinct_primitive(ring, minors), redundancy
+    return g, base, contents, leg_duals, _distinct_primitive(ring, minors), redundancy
+
+
+def _all_minors(mechanism: Mechanism, minors: Iterator[Poly], what: str) -> list[Poly]:
+    """Every minor of the iterator, or those up to the first non-zero constant one (which
+    decides that they have no common zero; it is then the last of the list). More than
+    :data:`MAX_MINORS` is refused: a subset of the minors would give a larger zero set."""
+    out: list[Poly] = []
+    for m in minors:
+        out.append(m)
+        if m.is_ground:
+            break
+        if len(out) > MAX_MINORS:
+            raise MechanismError(
+                f"mechanism {mechanism.name!r}: more than {MAX_MINORS} {what} (too many to decide the "
+                "redundancy exactly); remove the redundant legs or joints, or substitute parameters"
+            )
+    return out
 
 
 def _redundancy_kind(mechanism: Mechanism, ring: TrigRing, systems: list[LegSystem]) -> str:
@@ -168,19 +198,18 @@ def constraint_rank_conditions(
     constraint wrenches; all of them vanish together exactly where the span drops below r —
     the constraint singularities. Without redundancy (r = Σ grades) they are the coefficients
     of Eq. (22) itself. Returns ``(conditions, {leg: h_j}, complete)``: the minors made
-    primitive and without repeats, each leg's split-off content, and whether every minor was
-    formed (at most :data:`_MAX_MINORS`; fewer equations give a larger zero set, so a cut
-    list may report constraint singularities that are not).
+    primitive and without repeats (just the constant when one of them is a non-zero constant:
+    no constraint singularity), each leg's split-off content, and whether every minor was
+    formed — always True: they all are, or more than :data:`MAX_MINORS` is refused.
     """
     blades, contents = constraint_blades(mechanism, ring, kin, values, systems)
     r = _generic_rank(mechanism, ring, systems, ("active", "passive"))
     if not blades or r == 0:
         return [], contents, True
-    minors: list[Poly] = []
-    for value in _rank_minors(ring, blades, r, mechanism.dimension):
-        minors.append(value)
-        if len(minors) > _MAX_MINORS:
-            return _distinct_primitive(ring, minors[:_MAX_MINORS]), contents, False
+    minors = _all_minors(mechanism, _rank_minors(ring, blades, r, mechanism.dimension),
+                         "rank minors of the legs' constraint wrenches")
+    if minors and minors[-1].is_ground:
+        return [ring.one], contents, True
     return _distinct_primitive(ring, minors), contents, True
 
 

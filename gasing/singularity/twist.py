@@ -23,7 +23,7 @@ from .. import tolerances
 from ..algebra import exterior
 from ..errors import DegenerateLegError, NotSingularError
 from ..text import html_table
-from .numeric import complement_basis, null_support, relative_rank_gap
+from .numeric import complement_basis, configuration_scale, null_support, relative_rank_gap, scale_free
 
 if TYPE_CHECKING:
     from .derive import Derivation
@@ -141,9 +141,11 @@ def classify(screw6: np.ndarray, scale: float = 1.0) -> tuple[str, float, np.nda
 
 
 def wrench_matrix(derivation: Derivation, leg_screws: Sequence[np.ndarray]) -> np.ndarray:
-    """Rows: an orthonormal basis of each leg's dual space (the complement of its passive screws)."""
+    """Rows: an orthonormal basis of each leg's dual space (the complement of its passive screws),
+    in scale-free coordinates (:mod:`.numeric`: moments over the configuration's length), so that
+    its σ_min/σ_max does not depend on the unit of length."""
     rows = []
-    for leg, s in zip(derivation.legs, leg_screws):
+    for leg, s in zip(derivation.legs, scale_free(leg_screws, configuration_scale(derivation, leg_screws))):
         passive = s[leg.indices("passive")]
         rows.append(complement_basis(passive))
     return np.vstack(rows)
@@ -152,7 +154,7 @@ def wrench_matrix(derivation: Derivation, leg_screws: Sequence[np.ndarray]) -> n
 def leg_singularities(derivation: Derivation, leg_screws: Sequence[np.ndarray]) -> list[tuple[str, list[str]]]:
     """``[(leg, joints)]`` for every leg whose real joint screws are dependent here."""
     out = []
-    for leg, s in zip(derivation.legs, leg_screws):
+    for leg, s in zip(derivation.legs, scale_free(leg_screws, configuration_scale(derivation, leg_screws))):
         idx = leg.indices("active", "passive")
         real = s[idx]
         if real.shape[0] and real.shape[0] <= real.shape[1] and relative_rank_gap(real) < SINGULAR_TOL:
@@ -174,7 +176,7 @@ def check_legs(derivation: Derivation, leg_screws: Sequence[np.ndarray], config_
 def constraint_gap(derivation: Derivation, leg_screws: Sequence[np.ndarray]) -> float | None:
     """σ_min/σ_max of the legs' constraint wrenches (duals of the dummies), or None if there are none."""
     rows = []
-    for leg, s in zip(derivation.legs, leg_screws):
+    for leg, s in zip(derivation.legs, scale_free(leg_screws, configuration_scale(derivation, leg_screws))):
         if leg.indices("dummy"):
             rows.append(complement_basis(s[leg.indices("active", "passive")]))
     if not rows:
@@ -196,7 +198,7 @@ def twist_at(derivation: Derivation, leg_screws: Sequence[np.ndarray], config_te
         raise NotSingularError(
             f"not a singular configuration: {config_text} (relative smallest singular value {gap:.3g} > {tol:g})"
         )
-    t = np.linalg.svd(w)[2][-1]
+    t = np.linalg.svd(w)[2][-1] / configuration_scale(derivation, leg_screws)  # back from scale-free coordinates
     s6 = embed_screw(derivation, t)
     kind, pitch, d, point = classify(s6)
     s6 = _normalise_sign(s6, d)

@@ -120,8 +120,10 @@ def reduced_at(analysis: Results, point: Mapping) -> sp.Expr:
     return sp.expand(exact_value(d.ring, d.reduced, point))
 
 
-def spurious_scalar(derivation: Derivation) -> sp.Expr:
-    """The scalar of Eq. (15) / reduced as a sympy expression (dummy-dependent)."""
+def spurious_scalar(derivation: Derivation, contents: bool = True) -> sp.Expr:
+    """The scalar of Eq. (15) over the derivation's reduced condition, ``Π σ_j det(S^j)^(a_j-1) Π g_j``,
+    as a sympy expression (dummy-dependent); ``contents=False`` leaves out the legs' contents
+    g_j: Eq. (15) over ``Analysis.reduced``, which holds them."""
     d = derivation
     ring = d.ring
     n = d.dimension
@@ -131,6 +133,6 @@ def spurious_scalar(derivation: Derivation) -> sp.Expr:
         total = total * jacobi_sign(n, leg.actuated)
         if a > 1:
             total = total * ring.reduce(exterior.det([list(s) for s in leg.screws], ring.zero)) ** (a - 1)
-        if j in d.contents:
+        if contents and d.contents.get(j) is not None:
             total = total * d.contents[j]
     return ring.to_expr(ring.reduce(total))

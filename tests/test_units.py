@@ -1,0 +1,155 @@
+"""Numeric answers do not depend on the unit of length (issue 18).
+
+Every bundled mechanism is rebuilt in "millimetres": every length of its geometry (joint
+points, translations, anchors, closure points and lengths, the centre) multiplied by 1000,
+and every length variable too. At random configurations on the loop closures (the
+independent model's sampler) the rank measure ``evaluate()["normalized"]``, the verdicts
+(singular, leg singular, constraint singular) and ``is_singular`` are the same in both, and
+so is the uncontrollable twist's pitch (a length: × 1000) where there is one.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+import sympy as sp
+from independent_catalogue import MODELS
+
+import gasing
+from gasing.mechanism.model import Distance, Leg, Plane, Revolute, Translate
+from gasing.singularity import numeric
+
+SCALE = 1000
+
+
+def _vec(v, lengths):
+    """A geometric vector in millimetres: λ · v(length variables / λ)."""
+    if v is None:
+        return None
+    sub = {s: s / SCALE for s in lengths}
+    return tuple(sp.expand(SCALE * sp.sympify(x).xreplace(sub)) for x in v)
+
+
+def _joint(j, lengths):
+    return dataclasses.replace(j, point=_vec(j.point, lengths)) if j.point is not None else j
+
+
+def millimetres(mech):
+    """The same mechanism with every length multiplied by 1000 (parameters keep their values:
+    the expressions they appear in are scaled)."""
+    lengths = [v.symbol for v in mech.variables if v.kind == "length"]
+    chain = []
+    for el in mech.chain:
+        if isinstance(el, Revolute):
+            el = dataclasses.replace(el, point=_vec(el.point, lengths))
+        elif isinstance(el, Translate) and el.vector is not None:
+            el = dataclasses.replace(el, vector=_vec(el.vector, lengths))
+        chain.append(el)
+    legs = []
+    for leg in mech.legs:
+        assert isinstance(leg, Leg)
+        legs.append(dataclasses.replace(leg, joints=tuple(_joint(j, lengths) for j in leg.joints),
+                                        base_anchor=_vec(leg.base_anchor, lengths),
+                                        platform_anchor=_vec(leg.platform_anchor, lengths)))
+    closures = []
+    for c in mech.closures:
+        if isinstance(c, Distance):
+            c = dataclasses.replace(c, base_point=_vec(c.base_point, lengths),
+                                    platform_point=_vec(c.platform_point, lengths),
+                                    length=_vec((c.length,), lengths)[0])
+        elif isinstance(c, Plane):
+            c = dataclasses.replace(c, base_point=_vec(c.base_point, lengths),
+                                    platform_point=_vec(c.platform_point, lengths))
+        else:
+            pytest.skip(f"{mech.name}: an expression closure cannot be rescaled generically")
+        closures.append(c)
+    return dataclasses.replace(mech, chain=tuple(chain), legs=tuple(legs), closures=tuple(closures),
+                               chain_dummies=tuple(_joint(j, lengths) for j in mech.chain_dummies),
+                               center=_vec(mech.center, lengths))
+
+
+def _same(a, b, rel=1e-12, floor=1e-15):
+    """Equal to ``rel`` relative, or to ``floor`` absolute: the SVD of a matrix of unit rows
+    rounds σ_min by ~1e-16 whatever its size, so a near-singular σ_min/σ_max ~ 1e-5 is only
+    reproducible to ~1e-11 relative."""
+    return abs(a - b) <= max(rel * max(abs(a), abs(b)), floor)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(gasing.models.BUNDLED))
+def test_metres_and_millimetres_give_the_same_answers(name):
+    mech = gasing.models.bundled(name)
+    an_m = gasing.analyze(mech, numeric=True)
+    an_mm = gasing.analyze(millimetres(mech), numeric=True)
+    lengths = {v.symbol.name for v in mech.variables if v.kind == "length"}
+    model = MODELS[name]
+    rng = np.random.default_rng(18)
+    checked = 0
+    for _ in range(6):
+        q = model.sample(rng)
+        cfg = dict(zip(model.names, map(float, q)))
+        cfg_mm = {k: (v * SCALE if k in lengths else v) for k, v in cfg.items()}
+        try:
+            ev_m = an_m.evaluate(cfg)
+        except gasing.errors.ConfigurationError:
+            continue  # the independent chart and gasing's closures disagree at round-off: skip
+        ev_mm = an_mm.evaluate(cfg_mm)
+        assert _same(ev_m["normalized"], ev_mm["normalized"]), (cfg, ev_m["normalized"], ev_mm["normalized"])
+        for key in ("singular", "constraint_singular", "leg_singular"):
+            assert ev_m[key] == ev_mm[key], (key, cfg)
+        assert an_m.is_singular(cfg) == an_mm.is_singular(cfg_mm)
+        checked += 1
+    assert checked >= 3
+
+
+def test_the_unscaled_measure_would_change_with_the_unit(rrprr_numeric):
+    """The reproduction of the issue: rrprr_3sps at one pose had 0.0198 in metres and 2.9e-5 in
+    millimetres (σ_min/σ_max of the raw wrench matrix); the scale-free one agrees to 1e-12."""
+    cfg = {"theta1": 0.3, "theta2": 0.4, "d3": 1.5, "theta4": -0.2, "theta5": 0.6}
+    d = rrprr_numeric.derivation
+    screws = rrprr_numeric.evaluator.screws(cfg)
+    mm = [s * np.array([1, 1, 1, SCALE, SCALE, SCALE]) for s in screws]  # moments in mm
+    mm = [np.array([r / np.linalg.norm(r[3:]) if not r[:3].any() else r for r in s]) for s in mm]  # sliders: (0; u)
+    from gasing.singularity.twist import wrench_matrix
+
+    raw = [numeric.relative_rank_gap(np.vstack([numeric.complement_basis(s[leg.indices("passive")])
+                                                for leg, s in zip(d.legs, x)])) for x in (screws, mm)]
+    assert not _same(raw[0], raw[1], 1e-2, 0.0)  # the raw measure moves with the unit
+    gaps = [numeric.relative_rank_gap(wrench_matrix(d, x)) for x in (screws, mm)]
+    assert _same(gaps[0], gaps[1])
+    assert _same(gaps[0], rrprr_numeric.evaluate(cfg)["normalized"])
+
+
+def test_screw_scale_is_the_largest_moment_over_direction():
+    rows = np.array([[0, 0, 1, 2, 0, 0], [0, 0, 0, 0, 0, 1], [1, 0, 0, 0, 0, 3]], dtype=float)
+    assert np.allclose(numeric.screw_scale([rows]), [1, 1, 1, 1 / 3, 1 / 3, 1 / 3])
+    through_origin = np.array([[0, 0, 1, 0, 0, 0], [0, 0, 0, 0, 0, 1]], dtype=float)
+    assert np.allclose(numeric.screw_scale([through_origin]), 1)
+    planar = np.array([[1, 0, 5], [0, 1, 0]], dtype=float)  # (ω_z; v_x, v_y)
+    assert np.allclose(numeric.screw_scale([planar], "planar"), [1, 1 / 5, 1 / 5])
+    assert np.allclose(numeric.screw_scale([planar[:, :3]], "spherical"), 1)
+
+
+def test_uncontrollable_twist_in_millimetres(rrprr_numeric):
+    """Fig. 4a's configuration: the same rotation axis; its point scales with the unit."""
+    an_mm = gasing.analyze(millimetres(gasing.models.rrprr_3sps()), numeric=True)
+    t_m = rrprr_numeric.uncontrollable_twist({"theta1": 0, "theta2": 0, "d3": 1.5, "theta4": 0, "theta5": 0})
+    t_mm = an_mm.uncontrollable_twist({"theta1": 0, "theta2": 0, "d3": 1500, "theta4": 0, "theta5": 0})
+    assert t_m.kind == t_mm.kind == "rotation"
+    assert np.allclose(t_m.direction, t_mm.direction, atol=1e-9)
+    assert np.allclose(np.array(t_m.point) * SCALE, t_mm.point, atol=1e-6)
+    assert _same(t_m.gap, t_mm.gap, 1e-6) or max(t_m.gap, t_mm.gap) < 1e-12
+
+
+def test_normalized_is_the_independent_unit_free_measure(rrprr_numeric):
+    """gasing's measure agrees with tests/independent.py's numpy-only one (L from the same joint
+    screws: d3 ≥ 4 puts the farthest axis at the platform's spheres in both models)."""
+    from independent import rrprr_scaled_gap
+
+    rng = np.random.default_rng(3)
+    for _ in range(8):
+        q = np.r_[rng.uniform(-1, 1, 2), rng.uniform(4, 6), rng.uniform(-1, 1, 2)]
+        cfg = dict(zip(("theta1", "theta2", "d3", "theta4", "theta5"), q))
+        assert _same(rrprr_numeric.evaluate(cfg)["normalized"], rrprr_scaled_gap(*q), 1e-9)
