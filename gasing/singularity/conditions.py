@@ -18,7 +18,7 @@ from ..algebra.ring import Poly, TrigRing
 from ..errors import ConfigurationError, NoSingleConditionError
 from ..text import html_table, shorten
 from .derive import Derivation
-from .factors import Factor, factorise, normalise
+from .factors import Factor, factor_normal_form, factorise, is_number, normalise
 from .numeric import Evaluator
 from .verify import spurious_scalar
 
@@ -193,10 +193,19 @@ class Conditions:
 
     @functools.cached_property
     def constraint_factors(self) -> list[tuple[sp.Expr, str]]:
-        """``(expr, leg)`` split off each leg's constraint wrenches (where it degenerates)."""
+        """``(expr, leg)`` split off each leg's constraint wrenches (where it degenerates); a
+        number (a radical of the layout: it never vanishes) is none."""
         d = self.derivation
-        return [(d.ring.to_expr(normalise(d.ring, h)), d.legs[j].name)
-                for j, h in sorted(d.constraint_contents.items()) if not h.is_ground]
+        out = []
+        for j, h in sorted(d.constraint_contents.items()):
+            _, pairs = factor_normal_form(d.ring, h)
+            keep = d.ring.one
+            for f, m in pairs:
+                if not is_number(d.ring, f):
+                    keep = keep * f**m
+            if not keep.is_ground:
+                out.append((d.ring.to_expr(normalise(d.ring, d.ring.reduce(keep))), d.legs[j].name))
+        return out
 
     def of_kind(self, kind: str) -> tuple[Factor, ...]:
         """The factors of one kind (``"essential"``, ``"leg"``, ``"design"``...)."""

@@ -38,7 +38,8 @@ if TYPE_CHECKING:
     from .derive import Derivation
     from .numeric import Evaluator
 
-__all__ = ["Factor", "factorise", "normalise", "sample_zero_set", "generator_kinds", "math_cell"]
+__all__ = ["Factor", "factorise", "factor_normal_form", "normalise", "sample_zero_set", "generator_kinds", "math_cell",
+           "is_number"]
 
 
 class Factor:
@@ -139,6 +140,13 @@ def generator_kinds(ring: TrigRing) -> dict[int, tuple[str, Any]]:
 
 #: Generator kinds whose factors are numbers (a radical, cos of a constant angle).
 _NUMBERS = {"radical", "constant"}
+
+
+def is_number(ring: TrigRing, p: Poly) -> bool:
+    """Whether a ring element is a number: it involves no generator but radicals and the cos and
+    sin of constant angles (never zero unless it is the zero element)."""
+    kinds = ring.generator_kinds()
+    return all(kinds[i][0] in _NUMBERS for i in _used(p))
 
 
 def _used(p: Poly) -> set[int]:
