@@ -86,6 +86,11 @@ class Analysis:
         self.factors: tuple[Factor, ...] = self.report.factors
         self.closures: list[tuple[str, sp.Expr]] = self.report.closures
 
+    def __reduce__(self) -> tuple[Any, ...]:
+        # copy, deepcopy and pickle: the mechanism, derived again (deterministic) on the other
+        # side — the ring's python-flint context cannot be pickled
+        return (analyze, (self.mechanism, self.numeric))
+
     # -- the conditions (Conditions) -------------------------------------------------
     @functools.cached_property
     def condition(self) -> sp.Expr:

@@ -111,6 +111,9 @@ class LegDirection:
     def __repr__(self) -> str:
         return "LEG"
 
+    def __reduce__(self) -> str:
+        return "LEG"  # the one instance, also after a copy or a pickle (the engine tests ``is LEG``)
+
 
 LEG = LegDirection()
 

@@ -54,6 +54,9 @@ class Crossing(tuple):
     def __repr__(self) -> str:
         return f"Crossing(t={self.t:.12g}, kind={self.kind!r}, distance={self.distance:.3g})"
 
+    def __reduce__(self) -> tuple[Any, ...]:  # copy, deepcopy and pickle: rebuilt from its fields
+        return (Crossing, (self.t, self.configuration, self.kind, self.twist, self.distance, self.verified, self.segment))
+
 
 class PathCheck:
     """The result of :func:`check_path`.

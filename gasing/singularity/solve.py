@@ -54,6 +54,17 @@ class Roots(list):
         self.candidates = list(candidates)
         self.rejected = list(rejected)
 
+    # equal to another Roots with the same candidates and rejections, never to a plain list
+    # (a subclass's __eq__ is tried first, on either side of ==)
+    def __eq__(self, other: object) -> bool:
+        return (isinstance(other, Roots) and list(self) == list(other) and self.candidates == other.candidates
+                and self.rejected == other.rejected)
+
+    def __ne__(self, other: object) -> bool:
+        return not self == other
+
+    __hash__ = None  # mutable, like a list
+
 
 def fixed_values(fixed: object, what: str) -> dict[Any, float] | None:
     """Fixed values for solve/assemble: numbers or expression strings, checked like a
