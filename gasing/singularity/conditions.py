@@ -10,6 +10,9 @@ itself through sympy's printing protocol (``sp.latex(conditions)``, ``sp.sstr``)
 from __future__ import annotations
 
 import functools
+import signal
+import threading
+from collections.abc import Callable
 from typing import Any
 
 import sympy as sp
@@ -32,16 +35,32 @@ WHICH = ("condition", "conditions", "reduced", "constraint", "closure")
 #: 3-RPS: about 17,000 terms) are left undecided rather than risk an unbounded computation.
 IDEAL_TEST_TERMS = 60
 
+#: Most generators (cosines, sines, lengths, parameters, radicals) such a system may involve.
+IDEAL_TEST_GENERATORS = 6
+
+#: Seconds the Gröbner basis may take (in the main thread, where a timer can stop it);
+#: past it the question is left undecided.
+IDEAL_TEST_SECONDS = 2.0
+
 
 def no_common_zero(ring: TrigRing, elements: list[Poly]) -> bool:
     """True when the polynomials provably have no common zero, real or complex: their ideal
     together with the ring's relations (cos² + sin² = 1 of each angle, r² = k of each √k)
     contains 1, i.e. its reduced Gröbner basis is ``[1]``. False when that is not shown —
-    there is a common zero, or the system has more than :data:`IDEAL_TEST_TERMS` terms."""
-    if not elements or sum(len(e) for e in elements) > IDEAL_TEST_TERMS:
+    there is a common zero, or the system is too large to decide in bounded time (more than
+    :data:`IDEAL_TEST_TERMS` terms or :data:`IDEAL_TEST_GENERATORS` generators, or a basis
+    not done in :data:`IDEAL_TEST_SECONDS`).
+
+    One non-constant element needs no basis: it always has a complex zero on the ring's
+    variety (a product of complex circles and lines, irreducible), because over a real field
+    the only units of the circle's coordinate ring are the constants — c + i·s is a unit only
+    over ℚ(i)."""
+    if not elements:
         return False
     if any(e.is_ground for e in elements):  # a non-zero constant never vanishes
         return any(bool(e) for e in elements if e.is_ground)
+    if len(elements) == 1 or sum(len(e) for e in elements) > IDEAL_TEST_TERMS:
+        return False
     used = {i for e in elements for m in e.monoms() for i, k in enumerate(m) if k}
     syms = ring.gen_symbols
     relations = []
@@ -52,9 +71,38 @@ def no_common_zero(ring: TrigRing, elements: list[Poly]) -> bool:
     for ir, k in ring.radical_index:
         if ir in used:
             relations.append(syms[ir] ** 2 - k)
+    if len(used) > IDEAL_TEST_GENERATORS:
+        return False
     gens = [syms[i] for i in sorted(used)]
-    basis = sp.groebner([e.as_expr() for e in elements] + relations, *gens, order="grevlex", domain="QQ")
-    return list(basis.exprs) == [1]
+    system = [e.as_expr() for e in elements] + relations
+    basis = within_seconds(IDEAL_TEST_SECONDS, lambda: sp.groebner(system, *gens, order="grevlex", domain="QQ"))
+    return basis is not None and list(basis.exprs) == [1]
+
+
+class _OutOfTime(Exception):
+    pass
+
+
+def within_seconds(seconds: float, work: Callable[[], Any]) -> Any:
+    """``work()``, or None when it takes more than ``seconds``: a real-time timer, in the main
+    thread, when no timer is running already (a caller's own budget — a test's alarm — then
+    bounds it); elsewhere ``work`` runs as the structural bounds before it allow."""
+    if (threading.current_thread() is not threading.main_thread() or not hasattr(signal, "setitimer")
+            or signal.getitimer(signal.ITIMER_REAL)[0]):
+        return work()
+
+    def stop(signum: int, frame: Any) -> None:
+        raise _OutOfTime
+
+    previous = signal.signal(signal.SIGALRM, stop)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        return work()
+    except _OutOfTime:
+        return None
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
 
 
 class Conditions:
@@ -78,11 +126,10 @@ class Conditions:
         self.element = ring.reduce(product) if essential else ring.one
         self.elements: list[Poly] = [self.element]
         minors = list(derivation.conditions)
-        if derivation.reduced.is_ground and derivation.redundancy != "none" and not (
-            len(minors) == 1 and minors[0].is_ground
-        ) and not no_common_zero(ring, minors):
-            # redundancy whose minors have a constant gcd: no single polynomial, the minors
-            # vanish together (they may: not shown otherwise)
+        single = len(minors) == 1 and (minors[0].is_ground or minors[0] == derivation.reduced)
+        if derivation.redundancy != "none" and not single and not no_common_zero(ring, minors):
+            # redundancy without a single polynomial (:mod:`.redundancy`): the minors vanish
+            # together exactly at the singularities (they may: not shown otherwise)
             self.element = None
             self.elements = minors
         self.closures: list[tuple[str, sp.Expr]] = [(label, ring.to_expr(c)) for label, c in derivation.closures]

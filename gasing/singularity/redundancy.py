@@ -7,13 +7,15 @@ sub-blade of C_j of grade ``k_j`` (a contraction ``e_R ⌋ C_j``, which spans C_
 sub-blades) and Σ k_j = N, every wedge ``b_1 ^ ... ^ b_L`` is a maximal minor of the
 stacked wrenches; the span is deficient exactly where all of them vanish together.
 
-The engine returns their greatest common divisor as the reduced condition — a single
-polynomial whose zero set is the singular hypersurface (the four-bar described as
-spatial gives the planar four-bar's condition). When the gcd is a constant the minors
-themselves are the conditions (redundant actuation: a planar 4-RRR with four drives is
-singular only where all four 3×3 minors vanish), unless one of them is a non-zero
-constant: then the span never loses rank and nothing but the legs' own singularities
-(their contents, split off before) is singular (an isotropic 3-CRR). The case is named by
+The engine returns their greatest common divisor g as the reduced condition. The minors
+vanish together on V(g) and where every m/g vanishes: when some m/g is a constant that is
+V(g) alone, a single polynomial (the four-bar described as spatial gives the planar
+four-bar's condition); otherwise the minors themselves are the conditions, vanishing
+together exactly at the singularities (redundant actuation: a planar 4-RRR with four
+drives is singular only where all four 3×3 minors vanish; a gcd of design parameters
+alone, r_b·r_p, does not make a single polynomial). When a minor is a non-zero constant
+the span never loses rank and nothing but the legs' own singularities (their contents,
+split off before) is singular (an isotropic 3-CRR). The case is named by
 comparing the drives with the degrees of freedom, N minus the generic rank of the legs'
 constraint wrenches (at a random point).
 
@@ -101,11 +103,12 @@ def redundant_conditions(
         if g.is_ground:
             break
         g = g.gcd(m)
-    if not g.is_ground:
-        return g, base, contents, leg_duals, [g], redundancy
     if minors[-1].is_ground:  # a non-zero constant minor: the span never loses rank
         return minors[-1], base, contents, leg_duals, [ring.one], redundancy
-    # no single polynomial: the minors, made primitive and without repeats
+    # the minors vanish together on V(g) and where all the m/g do: when one m/g is a constant
+    # that is V(g) alone, a single polynomial; otherwise the set of the minors themselves
+    if not g.is_ground and any(m.exquo(g).is_ground for m in minors):
+        return g, base, contents, leg_duals, [g], redundancy
     return g, base, contents, leg_duals, _distinct_primitive(ring, minors), redundancy
 
 
