@@ -28,6 +28,7 @@ import numpy as np
 import sympy as sp
 
 from .. import tolerances
+from ..algebra.ring import Poly as RingElement
 from ..text import html_math, html_table
 from .numeric import null_support, real_roots, scaled_rank_gap
 
@@ -298,6 +299,165 @@ def _extract_cosines(ring: TrigRing, p: Poly, factors: list[tuple[Poly, int]]) -
     return p
 
 
+#: Largest factor (terms) split further in the quotient ring, and largest polynomial (terms)
+#: its half-angle form may have: FLINT's multivariate factorisation cannot be interrupted, so
+#: larger ones keep their polynomial-ring factorisation (complete there, maybe not in the ring).
+QUOTIENT_TERMS = 1500
+HALF_ANGLE_TERMS = 40000
+
+
+def _half_angle_basis(ctx: Any, t: Any, d: int) -> dict[tuple[int, int], Any]:
+    """(1 - t²)^a (2t)^b (1 + t²)^(d-a-b): c^a s^b of degree ≤ d times (1 + t²)^d."""
+    return {(a, b): (1 - t * t) ** a * (2 * t) ** b * (1 + t * t) ** (d - a - b)
+            for a in range(d + 1) for b in range(d + 1 - a)}
+
+
+def quotient_factors(ring: TrigRing, p: Poly) -> tuple[Poly, list[tuple[Poly, int]]] | None:
+    """A factorisation of ``p`` in the quotient ring (cos² + sin² = 1 of each angle), which the
+    normal form (linear in each cosine) hides: ``(unit, [(factor, multiplicity)])`` with
+    ``p = unit · Π factor^multiplicity`` exactly (checked), or None when ``p`` is too large
+    (:data:`QUOTIENT_TERMS`, :data:`HALF_ANGLE_TERMS`) or involves no angle.
+
+    With t = tan(θ/2), c = (1 - t²)/(1 + t²) and s = 2t/(1 + t²), ``p · Π (1 + t²)^d`` is a
+    polynomial P in the t's (d the degree of p in c, s), factored by FLINT. A factor f of
+    degree k in t is the trigonometric polynomial f/(1 + t²)^⌈k/2⌉; two factors of odd degree
+    in the same t are merged into one when the degrees do not add up (the quotient ring is
+    not a unique factorisation domain: c² = (1 - s)(1 + s)), and a degree P lacks is a root
+    at θ = π, the factor 1 + cos θ. Squares and repeated factors come out as multiplicities.
+    """
+    import flint
+
+    if len(p) > QUOTIENT_TERMS:
+        return None
+    degs = p.degrees()
+    pairs = [(ic, is_) for ic, is_ in ring.trig_pairs if degs[ic] or degs[is_]]
+    if not pairs:
+        return None
+    angle_gens = {i for pr in pairs for i in pr}
+    others = [i for i in range(ring.ngens) if i not in angle_gens]
+    ctx = flint.fmpq_mpoly_ctx.get(tuple(f"g{i}" for i in others) + tuple(f"t{k}" for k in range(len(pairs))), "lex")
+    ts = ctx.gens()[len(others):]
+    d = [max((m[ic] + m[is_] for m in p.itermonoms()), default=0) for ic, is_ in pairs]
+    bases = [_half_angle_basis(ctx, t, dk) for t, dk in zip(ts, d)]
+    groups: dict[tuple[tuple[int, int], ...], dict[tuple[int, ...], Any]] = {}
+    for monom, coeff in p.iterterms():
+        key = tuple((monom[ic], monom[is_]) for ic, is_ in pairs)
+        rest = tuple(monom[i] for i in others) + (0,) * len(pairs)
+        groups.setdefault(key, {})[rest] = coeff
+    P = ctx.constant(0)
+    for key, rest_terms in groups.items():
+        term = ctx.from_dict(rest_terms)
+        for basis, ab in zip(bases, key):
+            term = term * basis[ab]
+        P = P + term
+        if len(P) > HALF_ANGLE_TERMS:
+            return None
+    _, found = P.factor()
+    units = [1 + t * t for t in ts]  # (1 + t²)/(1 + t²): a constant
+    items = [[f, m, [f.degrees()[len(others) + k] for k in range(len(pairs))]] for f, m in found]
+    items = _pair_odd_factors(items, d)
+    if items is None:
+        return None
+    proper = [it for it in items if not any(it[0] == u for u in units)]
+    lefts = [d[k] - sum(((fk[k] + 1) // 2) * m for _, m, fk in items) for k in range(len(pairs))]
+    if len(proper) == 1 and proper[0][1] == 1 and not any(lefts):
+        return None  # irreducible in the quotient ring too: nothing to map back
+    product = ring.one
+    out: list[tuple[Poly, int]] = []
+    for f, m, fdeg in items:
+        q = _from_half_angle(ring, f, others, pairs, [(k + 1) // 2 for k in fdeg])
+        if not q.is_ground:
+            out.append((q, m))
+        product = ring.reduce(product * q**m)
+    for k, (ic, _) in enumerate(pairs):
+        left = d[k] - sum(((fk[k] + 1) // 2) * m for _, m, fk in items)
+        if left > 0:  # roots at θ = π
+            out.append((ring.one + ring.gens[ic], left))
+            product = ring.reduce(product * (ring.one + ring.gens[ic]) ** left)
+    if not product:
+        return None
+    unit = p.LC / product.LC
+    if ring.reduce(product * unit) != p:  # the identity must hold exactly
+        return None
+    return ring.one * unit, out
+
+
+def _pair_odd_factors(items: list[list[Any]], d: list[int]) -> list[list[Any]] | None:
+    """Merge factors of odd degree in one t while their images' degrees exceed p's in that
+    angle (each merge of two odd factors saves one); None when that cannot be done."""
+    def excess(k: int) -> int:
+        return sum(((fk[k] + 1) // 2) * m for _, m, fk in items) - d[k]
+
+    for k in range(len(d)):
+        while excess(k) > 0:
+            odd = [i for i, (_, m, fk) in enumerate(items) if fk[k] % 2 and m]
+            if not odd:
+                return None
+            i = odd[0]
+            f, m, fk = items[i]
+            if m >= 2:
+                items[i][1] -= 2
+                items.append([f * f, 1, [2 * x for x in fk]])
+            elif len(odd) >= 2:
+                j = odd[1]
+                g, _, gk = items[j]
+                items[i][1] -= 1
+                items[j][1] -= 1
+                items.append([f * g, 1, [x + y for x, y in zip(fk, gk)]])
+            else:
+                return None
+            items = [it for it in items if it[1]]
+    return items
+
+
+def _from_half_angle(ring: TrigRing, f: Any, others: list[int], pairs: list[tuple[int, int]], m: list[int]) -> Poly:
+    """f(t)/Π(1 + t²)^m as a ring element: t^(2a)/(1+t²)^m = ((1-c)/2)^a ((1+c)/2)^(m-a) and
+    t^(2a+1)/(1+t²)^m = (s/2) ((1-c)/2)^a ((1+c)/2)^(m-1-a)."""
+    half = ring.one * _HALF
+    cache: dict[tuple[int, int, int], Poly] = {}
+
+    def image(k: int, j: int) -> Poly:
+        key = (k, j, m[k])
+        if key not in cache:
+            c, s = ring.gens[pairs[k][0]], ring.gens[pairs[k][1]]
+            a = j // 2
+            down, up = (ring.one - c) * half, (ring.one + c) * half
+            cache[key] = ring.reduce(down**a * up ** (m[k] - a) if j % 2 == 0 else s * half * down**a * up ** (m[k] - 1 - a))
+        return cache[key]
+
+    groups: dict[tuple[int, ...], dict[tuple[int, ...], Any]] = {}
+    n = len(others)
+    for exps, coeff in f.to_dict().items():
+        full = [0] * ring.ngens
+        for i, e in zip(others, exps[:n]):
+            full[i] = e
+        groups.setdefault(tuple(exps[n:]), {})[tuple(full)] = coeff
+    total = ring.zero
+    for js, terms in groups.items():
+        term = _ring_poly(ring, terms)
+        for k, j in enumerate(js):
+            term = term * image(k, j)
+        total = total + ring.reduce(term)
+    return ring.reduce(total)
+
+
+_HALF = sp.Rational(1, 2)
+
+
+def _ring_poly(ring: TrigRing, terms: dict[tuple[int, ...], Any]) -> Poly:
+    """A ring element from {exponents over all generators: coefficient}."""
+    if ring.ctx.nvars() == ring.ngens:
+        return RingElement(ring.ctx.from_dict(terms), ring)
+    out = ring.zero
+    for exps, coeff in terms.items():
+        mono = ring.one * coeff
+        for i, e in enumerate(exps):
+            if e:
+                mono = mono * ring.gens[i] ** e
+        out = out + mono
+    return out
+
+
 def factor_normal_form(ring: TrigRing, p: Poly) -> tuple[flint.fmpq, list[tuple[Poly, int]]]:
     """Exact factorisation of a normal-form element: ``(constant, [(factor, multiplicity)])``.
 
@@ -333,7 +493,18 @@ def factor_normal_form(ring: TrigRing, p: Poly) -> tuple[flint.fmpq, list[tuple[
 
     p = _extract_cosines(ring, p, factors)
     rec(p)
-    # merge repeated factors (a sympy factor_list never repeats; a monomial split may)
+    # each factor split further in the quotient ring where the normal form hides a product
+    split: list[tuple[Poly, int]] = []
+    for f, m in factors:
+        q = quotient_factors(ring, f)
+        if q is None or (len(q[1]) <= 1 and all(k == 1 for _, k in q[1])):
+            split.append((f, m))
+            continue
+        const *= q[0].LC ** m
+        split.extend((g, k * m) for g, k in q[1])
+    factors = split
+    # merge repeated factors (a sympy factor_list never repeats; a monomial split or a
+    # square in the quotient ring may)
     merged: dict[Poly, int] = {}
     for f, m in factors:
         c, f = f.primitive()
