@@ -354,10 +354,10 @@ def quotient_factors(ring: TrigRing, p: Poly) -> tuple[Poly, list[tuple[Poly, in
             return None
     _, found = P.factor()
     units = [1 + t * t for t in ts]  # (1 + t²)/(1 + t²): a constant
-    items = [[f, m, [f.degrees()[len(others) + k] for k in range(len(pairs))]] for f, m in found]
-    items = _pair_odd_factors(items, d)
-    if items is None:
+    paired = _pair_odd_factors([[f, m, [f.degrees()[len(others) + k] for k in range(len(pairs))]] for f, m in found], d)
+    if paired is None:
         return None
+    items: list[list[Any]] = paired
     proper = [it for it in items if not any(it[0] == u for u in units)]
     lefts = [d[k] - sum(((fk[k] + 1) // 2) * m for _, m, fk in items) for k in range(len(pairs))]
     if len(proper) == 1 and proper[0][1] == 1 and not any(lefts):
