@@ -333,11 +333,16 @@ def quotient_factors(ring: TrigRing, p: Poly) -> tuple[Poly, list[tuple[Poly, in
     pairs = [(ic, is_) for ic, is_ in ring.trig_pairs if degs[ic] or degs[is_]]
     if not pairs:
         return None
+    d = [max((m[ic] + m[is_] for m in p.itermonoms()), default=0) for ic, is_ in pairs]
+    if max(d) <= 1:
+        # trigonometric degree is additive (the ring is a domain): a product of degree at most
+        # one in every angle has each angle in one factor only, so it is a product of
+        # polynomials, which the polynomial-ring factorisation has already split
+        return None
     angle_gens = {i for pr in pairs for i in pr}
     others = [i for i in range(ring.ngens) if i not in angle_gens]
     ctx = flint.fmpq_mpoly_ctx.get(tuple(f"g{i}" for i in others) + tuple(f"t{k}" for k in range(len(pairs))), "lex")
     ts = ctx.gens()[len(others):]
-    d = [max((m[ic] + m[is_] for m in p.itermonoms()), default=0) for ic, is_ in pairs]
     bases = [_half_angle_basis(ctx, t, dk) for t, dk in zip(ts, d)]
     groups: dict[tuple[tuple[int, int], ...], dict[tuple[int, ...], Any]] = {}
     for monom, coeff in p.iterterms():
