@@ -90,3 +90,40 @@ def test_the_analysis_lists_a_planted_square():
     p = ring.reduce(an.condition_element * (c1 + s1) ** 2)
     got = _factors_back(ring, p)
     assert got[normalise(ring, c1 + s1)] == 2 and got[normalise(ring, an.condition_element)] == 1
+
+
+def test_division_over_the_radicals(rrprr_numeric):
+    """A factor with √3 in it, hidden in a product the normal form expands (r² = 3 folded in):
+    found by dividing with its conjugate's help; a non-factor is not."""
+    from gasing.singularity.factors import divide_in_quotient
+
+    ring = rrprr_numeric.derivation.ring
+    th1, th2 = rrprr_numeric.variables[:2]
+    c1, s1, c2, s2 = (ring.from_expr(f(v)) for v in (th1, th2) for f in (sp.cos, sp.sin))
+    r = ring.from_expr(sp.sqrt(3))
+    g, h = ring.reduce(r * c1 + s2 + 1), ring.reduce(c2 - r * s1 * c1)
+    f = ring.reduce(g * h * g)
+    q = divide_in_quotient(ring, f, g)
+    assert q is not None and ring.reduce(q * g) == f
+    assert ring.reduce(divide_in_quotient(ring, q, g) * g) == q
+    assert divide_in_quotient(ring, h, g) is None
+
+
+@pytest.mark.slow
+def test_three_ruu_actuation_and_constraint_singularities_apart():
+    """The 3-RUU's 604-term essential condition was one factor; in the quotient ring (with √3)
+    it is Eq. (22)'s single polynomial (a constraint singularity) times a 34-term one."""
+    from pathlib import Path
+
+    an = gasing.analyze(gasing.read_spec(Path(__file__).parent / "specs" / "three_ruu.toml").mechanism)
+    ring = an.derivation.ring
+    ess = an.essential_factors
+    assert len(ess) == 2 and len(an.condition_element) == 604
+    constraint = normalise(ring, an.report.constraint_elements[0])
+    polys = [normalise(ring, ring.from_expr(f.expr)) for f in ess]
+    assert constraint in polys
+    assert "constraint singularity" in ess[polys.index(constraint)].meaning
+    product = ring.one
+    for p, f in zip(polys, ess):
+        product = ring.reduce(product * p**f.multiplicity)
+    assert normalise(ring, product) == normalise(ring, an.condition_element)

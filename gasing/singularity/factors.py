@@ -325,7 +325,6 @@ def quotient_factors(ring: TrigRing, p: Poly) -> tuple[Poly, list[tuple[Poly, in
     not a unique factorisation domain: c² = (1 - s)(1 + s)), and a degree P lacks is a root
     at θ = π, the factor 1 + cos θ. Squares and repeated factors come out as multiplicities.
     """
-    import flint
 
     if len(p) > QUOTIENT_TERMS:
         return None
@@ -339,24 +338,10 @@ def quotient_factors(ring: TrigRing, p: Poly) -> tuple[Poly, list[tuple[Poly, in
         # one in every angle has each angle in one factor only, so it is a product of
         # polynomials, which the polynomial-ring factorisation has already split
         return None
-    angle_gens = {i for pr in pairs for i in pr}
-    others = [i for i in range(ring.ngens) if i not in angle_gens]
-    ctx = flint.fmpq_mpoly_ctx.get(tuple(f"g{i}" for i in others) + tuple(f"t{k}" for k in range(len(pairs))), "lex")
-    ts = ctx.gens()[len(others):]
-    bases = [_half_angle_basis(ctx, t, dk) for t, dk in zip(ts, d)]
-    groups: dict[tuple[tuple[int, int], ...], dict[tuple[int, ...], Any]] = {}
-    for monom, coeff in p.iterterms():
-        key = tuple((monom[ic], monom[is_]) for ic, is_ in pairs)
-        rest = tuple(monom[i] for i in others) + (0,) * len(pairs)
-        groups.setdefault(key, {})[rest] = coeff
-    P = ctx.constant(0)
-    for key, rest_terms in groups.items():
-        term = ctx.from_dict(rest_terms)
-        for basis, ab in zip(bases, key):
-            term = term * basis[ab]
-        P = P + term
-        if len(P) > HALF_ANGLE_TERMS:
-            return None
+    others, ctx, ts = _half_angle_context(ring, pairs)
+    P = _half_angle_form(p, pairs, others, ctx, ts, d)
+    if P is None:
+        return None
     _, found = P.factor()
     units = [1 + t * t for t in ts]  # (1 + t²)/(1 + t²): a constant
     paired = _pair_odd_factors([[f, m, [f.degrees()[len(others) + k] for k in range(len(pairs))]] for f, m in found], d)
@@ -385,6 +370,90 @@ def quotient_factors(ring: TrigRing, p: Poly) -> tuple[Poly, list[tuple[Poly, in
     if ring.reduce(product * unit) != p:  # the identity must hold exactly
         return None
     return ring.one * unit, out
+
+
+def _half_angle_context(ring: TrigRing, pairs: list[tuple[int, int]]) -> tuple[list[int], Any, Any]:
+    """The generators kept (all but the angles' cos and sin), a FLINT context of them and one t
+    per angle, and the t's."""
+    import flint
+
+    angle_gens = {i for pr in pairs for i in pr}
+    others = [i for i in range(ring.ngens) if i not in angle_gens]
+    ctx = flint.fmpq_mpoly_ctx.get(tuple(f"g{i}" for i in others) + tuple(f"t{k}" for k in range(len(pairs))), "lex")
+    return others, ctx, ctx.gens()[len(others):]
+
+
+def _angle_degrees(p: Poly, pairs: list[tuple[int, int]]) -> list[int]:
+    """The trigonometric degree of a normal form in each angle: the largest e_c + e_s."""
+    return [max((m[ic] + m[is_] for m in p.itermonoms()), default=0) for ic, is_ in pairs]
+
+
+def _half_angle_form(p: Poly, pairs: list[tuple[int, int]], others: list[int], ctx: Any, ts: Any,
+                     d: list[int]) -> Any:
+    """``p · Π (1 + t²)^d`` with c = (1 - t²)/(1 + t²), s = 2t/(1 + t²): a polynomial in the t's
+    and the other generators (None past :data:`HALF_ANGLE_TERMS` terms)."""
+    bases = [_half_angle_basis(ctx, t, dk) for t, dk in zip(ts, d)]
+    groups: dict[tuple[tuple[int, int], ...], dict[tuple[int, ...], Any]] = {}
+    for monom, coeff in p.iterterms():
+        key = tuple((monom[ic], monom[is_]) for ic, is_ in pairs)
+        rest = tuple(monom[i] for i in others) + (0,) * len(pairs)
+        groups.setdefault(key, {})[rest] = coeff
+    P = ctx.constant(0)
+    for key, rest_terms in groups.items():
+        term = ctx.from_dict(rest_terms)
+        for basis, ab in zip(bases, key):
+            term = term * basis[ab]
+        P = P + term
+        if len(P) > HALF_ANGLE_TERMS:
+            return None
+    return P
+
+
+def divide_in_quotient(ring: TrigRing, f: Poly, g: Poly) -> Poly | None:
+    """``q`` with ``f = q · g`` in the ring (cos² + sin² = 1, r² = k), or None when g does not
+    divide f there (or the forms are too large).
+
+    A factor the normal form hides — over the radicals too, which the factorisation of
+    :func:`quotient_factors` treats as free variables: g's conjugates (r → -r) make
+    N = g · ḡ free of the radicals, and g | f iff N | f · ḡ, which is polynomial division of
+    the half-angle forms."""
+    if g.is_ground or not f:
+        return None
+    cofactor = ring.one
+    for ir, _ in ring.radical_index:
+        if g.degree(ring.gens[ir]) or cofactor.degree(ring.gens[ir]):
+            conj = _flip(ring, g * cofactor, ir)
+            cofactor = ring.reduce(cofactor * conj)
+    norm = ring.reduce(g * cofactor)
+    if any(norm.degree(ring.gens[ir]) for ir, _ in ring.radical_index):
+        return None
+    F = ring.reduce(f * cofactor)
+    used = [i for i, e in enumerate(F.degrees()) if e] + [i for i, e in enumerate(norm.degrees()) if e]
+    pairs = [(ic, is_) for ic, is_ in ring.trig_pairs if ic in used or is_ in used]
+    if len(F) > QUOTIENT_TERMS * 4:
+        return None
+    others, ctx, ts = _half_angle_context(ring, pairs)
+    dF, dN = _angle_degrees(F, pairs), _angle_degrees(norm, pairs)
+    PF, PN = _half_angle_form(F, pairs, others, ctx, ts, dF), _half_angle_form(norm, pairs, others, ctx, ts, dN)
+    if PF is None or PN is None:
+        return None
+    q, rem = divmod(PF, PN)
+    if rem != 0:
+        return None
+    m = [a - b for a, b in zip(dF, dN)]
+    qdeg = q.degrees()[len(others):]
+    if any(k < 0 or j > 2 * k for j, k in zip(qdeg, m)):
+        return None
+    out = _from_half_angle(ring, q, others, pairs, m)
+    return out if ring.reduce(out * g) == f else None
+
+
+def _flip(ring: TrigRing, p: Poly, ir: int) -> Poly:
+    """p with the radical generator ``ir`` negated (its conjugate)."""
+    terms = {}
+    for monom, coeff in p.iterterms():
+        terms[tuple(monom)] = -coeff if monom[ir] % 2 else coeff
+    return _ring_poly(ring, terms)
 
 
 def _pair_odd_factors(items: list[list[Any]], d: list[int]) -> list[list[Any]] | None:
@@ -551,6 +620,7 @@ def factorise(derivation: Derivation, evaluator: Evaluator) -> tuple[list[Factor
             numbers = numbers * g.LC
     leg_polys = {q: derivation.legs[j].name for q, _, kind, j in entries if kind == "leg" and j is not None}
     numbers = _classify(ring, kinds, derivation.reduced, "essential", None, numbers, entries)
+    numbers = _split_hidden(derivation, kinds, numbers, entries, list(leg_polys))
     factors = [(entry[0], _factor(derivation, evaluator, entry, leg_polys)) for entry in entries]
     factors += _parametrisation_factors(ring, kinds, derivation.parametrisation)
     merged = _merge_design_factors(factors)
@@ -562,6 +632,71 @@ def factorise(derivation: Derivation, evaluator: Evaluator) -> tuple[list[Factor
     rest = [fac for _, fac in sorted(merged, key=lambda qf: (ORDER[qf[1].kind], len(qf[0]), str(qf[0]), qf[1].meaning))]
     essential_polys = [(f, fac.multiplicity) for f, fac in merged if fac.kind == "essential"]
     return out + rest, essential_polys
+
+
+#: Largest single constraint polynomial (terms) tried as a hidden factor of the essential ones.
+HIDDEN_CANDIDATE_TERMS = 300
+
+
+def _split_hidden(derivation: Derivation, kinds: Mapping[int, tuple[str, Any]], numbers: Poly,
+                  entries: list[_Entry], leg_polys: list[Poly]) -> Poly:
+    """Essential factors that a known polynomial divides in the quotient ring (radicals
+    included, :func:`divide_in_quotient`) split into it and their cofactor: the legs' factors
+    (a leg singularity inside the essential one) and a single constraint polynomial of
+    Eq. (22) (a constraint singularity merged with the actuation one, as for a 3-RUU).
+    Returns the numeric part, updated."""
+    ring = derivation.ring
+    candidates = list(leg_polys) + _single_constraint(derivation)
+    if not candidates:
+        return numbers
+    k = 0
+    while k < len(entries):
+        q, m, kind, leg = entries[k]
+        if kind != "essential" or len(q) > QUOTIENT_TERMS * 4:
+            k += 1
+            continue
+        for g in candidates:
+            if g == q or len(g) >= len(q):
+                continue
+            cof = divide_in_quotient(ring, q, g)
+            if cof is None:
+                continue
+            entries[k] = (g, m, "essential", None)
+            rest: list[_Entry] = []
+            numbers = _classify(ring, kinds, cof, "essential", None, numbers, rest)
+            entries[k + 1:k + 1] = [(f, mf * m, kf, lf) for f, mf, kf, lf in rest]
+            break
+        else:
+            k += 1
+    return _merge_entries(numbers, entries)
+
+
+def _single_constraint(derivation: Derivation) -> list[Poly]:
+    """``[c]`` when Eq. (22) is one polynomial c (normalised) small enough to try as a hidden
+    factor (:data:`HIDDEN_CANDIDATE_TERMS`), else ``[]``."""
+    ring = derivation.ring
+    if derivation.redundancy != "none" or not any(leg.indices("dummy") for leg in derivation.legs):
+        return []
+    constraint = [c for c in derivation.constraint if c]
+    if len(constraint) == 1 and not is_number(ring, constraint[0]) and len(constraint[0]) <= HIDDEN_CANDIDATE_TERMS:
+        return [normalise(ring, constraint[0])]
+    return []
+
+
+def _merge_entries(numbers: Poly, entries: list[_Entry]) -> Poly:
+    """Equal essential entries merged (multiplicities added), in place; ``numbers`` unchanged."""
+    seen: dict[Poly, int] = {}
+    out: list[_Entry] = []
+    for q, m, kind, leg in entries:
+        if kind == "essential" and q in seen:
+            i = seen[q]
+            out[i] = (q, out[i][1] + m, kind, leg)
+            continue
+        if kind == "essential":
+            seen[q] = len(out)
+        out.append((q, m, kind, leg))
+    entries[:] = out
+    return numbers
 
 
 def _classify(
@@ -605,6 +740,8 @@ def _factor(derivation: Derivation, evaluator: Evaluator, entry: _Entry, leg_pol
     else:
         also = leg_polys.get(q)
         meaning = ESSENTIAL_MEANING + (f" — where leg {also} is also singular" if also else "")
+        if q in _single_constraint(derivation):
+            meaning += " — a constraint singularity (Eq. 22 vanishes)"
     return Factor(expr, m, kind, meaning)
 
 
