@@ -34,6 +34,7 @@ __all__ = [
     "PROJECTED",
     "ON_CLOSURE",
     "DRAWN_SAME",
+    "HIDDEN_FACTOR",
 ]
 
 #: Guard for a scale that may be zero (``max(scale, TINY)``): the smallest normal double is
@@ -118,3 +119,8 @@ DRAWN_PITCH = 1e-3
 #: In figures, two lines closer than this (relative to the drawing's size) meet, and a
 #: point found twice closer than this is one: far below what a picture can show.
 DRAWN_SAME = 1e-9
+
+#: A candidate factor g is tried as a hidden factor of f (exact division in the quotient ring)
+#: only when |f| at points of g = 0 is below this relative to Σ|terms| there: an exact zero
+#: leaves double-precision round-off (~1e-15 per term); a non-factor leaves O(1).
+HIDDEN_FACTOR = 1e-9

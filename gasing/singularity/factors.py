@@ -29,6 +29,7 @@ import sympy as sp
 
 from .. import tolerances
 from ..algebra.ring import Poly as RingElement
+from ..algebra.ring import evaluate_float
 from ..text import html_math, html_table
 from .numeric import null_support, real_roots, scaled_rank_gap
 
@@ -656,7 +657,7 @@ def _split_hidden(derivation: Derivation, kinds: Mapping[int, tuple[str, Any]], 
             k += 1
             continue
         for g in candidates:
-            if g == q or len(g) >= len(q):
+            if g == q or len(g) >= len(q) or not _vanishes_where(ring, q, g, derivation.mechanism.parameters):
                 continue
             cof = divide_in_quotient(ring, q, g)
             if cof is None:
@@ -669,6 +670,19 @@ def _split_hidden(derivation: Derivation, kinds: Mapping[int, tuple[str, Any]], 
         else:
             k += 1
     return _merge_entries(numbers, entries)
+
+
+def _vanishes_where(ring: TrigRing, f: Poly, g: Poly, values: Mapping) -> bool:
+    """Whether ``f`` vanishes (to round-off) at two real points of ``g = 0``: necessary for
+    g | f, and far cheaper than the exact division it screens (True when no point is found)."""
+    points = sample_zero_set(ring, g, values, count=2)
+    for pt in points:
+        vals = [pt[i] for i in range(ring.ngens)]
+        scale = sum(abs(float(c)) * float(np.prod([abs(vals[i]) ** e for i, e in enumerate(m) if e]))
+                    for m, c in f.iterterms())
+        if abs(float(evaluate_float(f, vals))) > tolerances.HIDDEN_FACTOR * max(scale, tolerances.TINY):
+            return False
+    return True
 
 
 def _single_constraint(derivation: Derivation) -> list[Poly]:
