@@ -10,6 +10,9 @@ itself through sympy's printing protocol (``sp.latex(conditions)``, ``sp.sstr``)
 from __future__ import annotations
 
 import functools
+import signal
+import threading
+from collections.abc import Callable
 from typing import Any
 
 import sympy as sp
@@ -19,7 +22,7 @@ from ..algebra.trigpoly import TrigPoly
 from ..errors import ConfigurationError, NoSingleConditionError
 from ..text import html_table, shorten
 from .derive import Derivation
-from .factors import Factor, factorise, normalise
+from .factors import Factor, factor_normal_form, factorise, is_number, normalise
 from .numeric import Evaluator
 from .verify import spurious_scalar
 
@@ -33,16 +36,32 @@ WHICH = ("condition", "conditions", "reduced", "constraint", "closure")
 #: 3-RPS: about 17,000 terms) are left undecided rather than risk an unbounded computation.
 IDEAL_TEST_TERMS = 60
 
+#: Most generators (cosines, sines, lengths, parameters, radicals) such a system may involve.
+IDEAL_TEST_GENERATORS = 6
+
+#: Seconds the Gröbner basis may take (in the main thread, where a timer can stop it);
+#: past it the question is left undecided.
+IDEAL_TEST_SECONDS = 2.0
+
 
 def no_common_zero(ring: TrigRing, elements: list[Poly]) -> bool:
     """True when the polynomials provably have no common zero, real or complex: their ideal
     together with the ring's relations (cos² + sin² = 1 of each angle, r² = k of each √k)
     contains 1, i.e. its reduced Gröbner basis is ``[1]``. False when that is not shown —
-    there is a common zero, or the system has more than :data:`IDEAL_TEST_TERMS` terms."""
-    if not elements or sum(len(e) for e in elements) > IDEAL_TEST_TERMS:
+    there is a common zero, or the system is too large to decide in bounded time (more than
+    :data:`IDEAL_TEST_TERMS` terms or :data:`IDEAL_TEST_GENERATORS` generators, or a basis
+    not done in :data:`IDEAL_TEST_SECONDS`).
+
+    One non-constant element needs no basis: it always has a complex zero on the ring's
+    variety (a product of complex circles and lines, irreducible), because over a real field
+    the only units of the circle's coordinate ring are the constants — c + i·s is a unit only
+    over ℚ(i)."""
+    if not elements:
         return False
     if any(e.is_ground for e in elements):  # a non-zero constant never vanishes
         return any(bool(e) for e in elements if e.is_ground)
+    if len(elements) == 1 or sum(len(e) for e in elements) > IDEAL_TEST_TERMS:
+        return False
     used = {i for e in elements for m in e.monoms() for i, k in enumerate(m) if k}
     syms = ring.gen_symbols
     relations = []
@@ -53,9 +72,38 @@ def no_common_zero(ring: TrigRing, elements: list[Poly]) -> bool:
     for ir, k in ring.radical_index:
         if ir in used:
             relations.append(syms[ir] ** 2 - k)
+    if len(used) > IDEAL_TEST_GENERATORS:
+        return False
     gens = [syms[i] for i in sorted(used)]
-    basis = sp.groebner([e.as_expr() for e in elements] + relations, *gens, order="grevlex", domain="QQ")
-    return list(basis.exprs) == [1]
+    system = [e.as_expr() for e in elements] + relations
+    basis = within_seconds(IDEAL_TEST_SECONDS, lambda: sp.groebner(system, *gens, order="grevlex", domain="QQ"))
+    return basis is not None and list(basis.exprs) == [1]
+
+
+class _OutOfTime(Exception):
+    pass
+
+
+def within_seconds(seconds: float, work: Callable[[], Any]) -> Any:
+    """``work()``, or None when it takes more than ``seconds``: a real-time timer, in the main
+    thread, when no timer is running already (a caller's own budget — a test's alarm — then
+    bounds it); elsewhere ``work`` runs as the structural bounds before it allow."""
+    if (threading.current_thread() is not threading.main_thread() or not hasattr(signal, "setitimer")
+            or signal.getitimer(signal.ITIMER_REAL)[0]):
+        return work()
+
+    def stop(signum: int, frame: Any) -> None:
+        raise _OutOfTime
+
+    previous = signal.signal(signal.SIGALRM, stop)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        return work()
+    except _OutOfTime:
+        return None
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
 
 
 class Conditions:
@@ -71,18 +119,20 @@ class Conditions:
         ring = derivation.ring
         self.factors: tuple[Factor, ...]
         self.element: Poly | None
-        if derivation.reduced:
-            factors, essential = factorise(derivation, evaluator)
-            self.factors = tuple(factors)
-            product = ring.one
-            for f, m in essential:
-                product = product * f**m
-            self.element = ring.reduce(product) if essential else ring.one
-            self.elements: list[Poly] = [self.element]
-        else:  # redundant actuation: no single polynomial, the minors vanish together
-            self.factors = ()
+        factors, essential = factorise(derivation, evaluator)
+        self.factors = tuple(factors)
+        product = ring.one
+        for f, m in essential:
+            product = product * f**m
+        self.element = ring.reduce(product) if essential else ring.one
+        self.elements: list[Poly] = [self.element]
+        minors = list(derivation.conditions)
+        single = len(minors) == 1 and (minors[0].is_ground or minors[0] == derivation.reduced)
+        if derivation.redundancy != "none" and not single and not no_common_zero(ring, minors):
+            # redundancy without a single polynomial (:mod:`.redundancy`): the minors vanish
+            # together exactly at the singularities (they may: not shown otherwise)
             self.element = None
-            self.elements = list(derivation.conditions)
+            self.elements = minors
         self.closures: list[tuple[str, sp.Expr]] = [(label, ring.to_expr(c)) for label, c in derivation.closures]
 
     @property
@@ -114,9 +164,26 @@ class Conditions:
         return [self.derivation.ring.to_expr(c) for c in self.elements]
 
     @functools.cached_property
+    def reduced_element(self) -> Poly:
+        """Eq. (15) without its dummy-dependent scalar (:attr:`dummy_scalar`), as a ring element:
+        the legs' contents Π_j g_j times the wedge of their primitive blades (Eqs. 21/27). It is
+        exactly the product of :attr:`factors` with their multiplicities — the constant factor
+        included — leaving out only a free pose's parametrisation factors (``in_reduced``
+        False)."""
+        d = self.derivation
+        ring = d.ring
+        p = d.reduced
+        for j in sorted(d.contents):
+            g = d.contents[j]
+            if g is not None:
+                p = ring.reduce(p * g)
+        return p
+
+    @functools.cached_property
     def reduced(self) -> sp.Expr:
-        """The reduced condition itself (Eqs. 21/27), all factors, expanded."""
-        return self.derivation.ring.to_expr(self.derivation.reduced)
+        """The reduced condition itself (Eqs. 21/27) with every leg factor, expanded: the product
+        of :attr:`factors` (see :attr:`reduced_element`)."""
+        return self.derivation.ring.to_expr(self.reduced_element)
 
     @functools.cached_property
     def constraint_elements(self) -> list[Poly]:
@@ -170,17 +237,23 @@ class Conditions:
         if self.constraint_free:
             return (f"none: the {n} conditions of Eq. (22) have no common zero "
                     "(with cos^2 + sin^2 = 1 their ideal contains 1)")
-        cut = "" if self.derivation.constraint_complete else (
-            f" (the first {n} rank minors of the redundant constraint wrenches: their common zeros "
-            "contain the constraint singularities)")
-        return f"where all {n} conditions of Eq. (22) vanish together{cut}"
+        return f"where all {n} conditions of Eq. (22) vanish together"
 
     @functools.cached_property
     def constraint_factors(self) -> list[tuple[sp.Expr, str]]:
-        """``(expr, leg)`` split off each leg's constraint wrenches (where it degenerates)."""
+        """``(expr, leg)`` split off each leg's constraint wrenches (where it degenerates); a
+        number (a radical of the layout: it never vanishes) is none."""
         d = self.derivation
-        return [(d.ring.to_expr(normalise(d.ring, h)), d.legs[j].name)
-                for j, h in sorted(d.constraint_contents.items()) if not h.is_ground]
+        out = []
+        for j, h in sorted(d.constraint_contents.items()):
+            _, pairs = factor_normal_form(d.ring, h)
+            keep = d.ring.one
+            for f, m in pairs:
+                if not is_number(d.ring, f):
+                    keep = keep * f**m
+            if not keep.is_ground:
+                out.append((d.ring.to_expr(normalise(d.ring, d.ring.reduce(keep))), d.legs[j].name))
+        return out
 
     # -- the exact polynomials (TrigPoly): what printing, regions and codegen read ------
     @functools.cached_property
@@ -216,12 +289,12 @@ class Conditions:
 
     @functools.cached_property
     def dummy_scalar(self) -> sp.Expr:
-        """Π σ_j det(S^j)^(a_j-1) Π g_j: Eq. (15) over the reduced condition (dummy-dependent)."""
-        return spurious_scalar(self.derivation)
+        """Π σ_j det(S^j)^(a_j-1): Eq. (15) over :attr:`reduced` (dummy-dependent)."""
+        return spurious_scalar(self.derivation, contents=False)
 
     def terms(self, which: str = "condition") -> int:
         """Number of terms of the expanded ``"condition"`` or ``"reduced"`` polynomial."""
-        p = {"condition": self.element, "reduced": self.derivation.reduced}[which]
+        p = {"condition": self.element, "reduced": self.reduced_element}[which]
         if p is None:
             return sum(len(c) for c in self.elements)
         return len(p)
@@ -245,7 +318,7 @@ class Conditions:
 
     # -- printing (sympy's protocol: a fresh printer per call, no state) ----------
     def _equations(self) -> list[sp.Eq]:
-        return [sp.Eq(c, 0) for c in self.conditions]
+        return [sp.Eq(c, 0, evaluate=False) for c in self.conditions]
 
     def _latex(self, printer: Any) -> str:
         return r" \wedge ".join(printer._print(e) for e in self._equations())
@@ -254,7 +327,9 @@ class Conditions:
         return " and ".join(f"{printer._print(c)} = 0" for c in self.conditions)
 
     def _repr_latex_(self) -> str:
-        return "$" + sp.latex(sp.Eq(self.condition, 0)) + "$"
+        if self.element is None:  # the polynomials that vanish together
+            return "$" + sp.latex(self) + "$"
+        return "$" + sp.latex(sp.Eq(self.condition, 0, evaluate=False)) + "$"
 
     def _repr_html_(self) -> str:
         return html_table([f.html_cells() for f in self.factors], header=Factor.HTML_HEADER)

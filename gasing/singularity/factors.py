@@ -28,8 +28,10 @@ import numpy as np
 import sympy as sp
 
 from .. import tolerances
+from ..algebra.ring import Poly as RingElement
+from ..algebra.ring import evaluate_float
 from ..text import html_math, html_table
-from .numeric import null_support, real_roots, relative_rank_gap
+from .numeric import null_support, real_roots, scaled_rank_gap
 
 if TYPE_CHECKING:
     import flint
@@ -39,29 +41,39 @@ if TYPE_CHECKING:
     from .numeric import Evaluator
     from .record import Derivation
 
-__all__ = ["Factor", "factorise", "normalise", "sample_zero_set", "generator_kinds", "math_cell"]
+__all__ = ["Factor", "factorise", "factor_normal_form", "normalise", "sample_zero_set", "generator_kinds", "math_cell",
+           "is_number"]
 
 
 class Factor:
     """One factor of the reduced condition (frozen): ``expr``, ``multiplicity``, ``kind``,
-    ``meaning``. ``expr`` may be given as a function that builds it, called on first use
-    (a large essential factor is a polynomial of thousands of terms). ``poly`` is the exact
-    polynomial (a :class:`~gasing.algebra.trigpoly.TrigPoly`; None for the constant)."""
+    ``meaning``, and ``in_reduced`` — whether it is a factor of ``Analysis.reduced``: every
+    factor is, except a free pose's parametrisation factors (the gimbal lock of the pose's
+    coordinates, which Eq. (15) does not contain). ``expr`` may be given as a function that
+    builds it, called on first use (a large essential factor is a polynomial of thousands of
+    terms). ``poly`` is the exact polynomial (a :class:`~gasing.algebra.trigpoly.TrigPoly`;
+    None for the constant). Factors copy, deepcopy and pickle (the expression is built first)."""
 
-    __slots__ = ("_expr", "_make", "multiplicity", "kind", "meaning", "poly")
+    __slots__ = ("_expr", "_make", "multiplicity", "kind", "meaning", "in_reduced", "poly")
     _expr: sp.Expr | None
     _make: Callable[[], sp.Expr] | None
     multiplicity: int
     kind: str  # "constant", "design", "leg", "parametrisation" or "essential"
     meaning: str
+    in_reduced: bool
     poly: TrigPoly | None
 
     def __init__(self, expr: sp.Expr | Callable[[], sp.Expr], multiplicity: int, kind: str, meaning: str,
-                 poly: TrigPoly | None = None):
+                 in_reduced: bool = True, poly: TrigPoly | None = None):
         lazy = callable(expr) and not isinstance(expr, sp.Basic)
         for name, value in (("_expr", None if lazy else expr), ("_make", expr if lazy else None),
-                            ("multiplicity", multiplicity), ("kind", kind), ("meaning", meaning), ("poly", poly)):
+                            ("multiplicity", multiplicity), ("kind", kind), ("meaning", meaning),
+                            ("in_reduced", bool(in_reduced)), ("poly", poly)):
             object.__setattr__(self, name, value)
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        # the lazy builder is a closure over the ring (not picklable): hand over the expression
+        return (Factor, (self.expr, self.multiplicity, self.kind, self.meaning, self.in_reduced, self.poly))
 
     @property
     def expr(self) -> sp.Expr:
@@ -73,8 +85,8 @@ class Factor:
     def __setattr__(self, name: str, value: object) -> None:
         raise FrozenInstanceError(f"cannot assign to field {name!r}")
 
-    def _key(self) -> tuple[sp.Expr, int, str, str]:
-        return (self.expr, self.multiplicity, self.kind, self.meaning)
+    def _key(self) -> tuple[sp.Expr, int, str, str, bool]:
+        return (self.expr, self.multiplicity, self.kind, self.meaning, self.in_reduced)
 
     def __eq__(self, other: object) -> bool:
         return isinstance(other, Factor) and self._key() == other._key()
@@ -83,8 +95,9 @@ class Factor:
         return hash(self._key())
 
     def __repr__(self) -> str:
+        extra = "" if self.in_reduced else ", in_reduced=False"
         return (f"Factor(expr={self.expr!r}, multiplicity={self.multiplicity!r}, kind={self.kind!r}, "
-                f"meaning={self.meaning!r})")
+                f"meaning={self.meaning!r}{extra})")
 
     def _latex(self, printer: Any) -> str:
         m = f"^{{{self.multiplicity}}}" if self.multiplicity > 1 else ""
@@ -132,6 +145,13 @@ def generator_kinds(ring: TrigRing) -> dict[int, tuple[str, Any]]:
 
 #: Generator kinds whose factors are numbers (a radical, cos of a constant angle).
 _NUMBERS = {"radical", "constant"}
+
+
+def is_number(ring: TrigRing, p: Poly) -> bool:
+    """Whether a ring element is a number: it involves no generator but radicals and the cos and
+    sin of constant angles (never zero unless it is the zero element)."""
+    kinds = ring.generator_kinds()
+    return all(kinds[i][0] in _NUMBERS for i in _used(p))
 
 
 def _used(p: Poly) -> set[int]:
@@ -254,7 +274,7 @@ def _dependent_joints(
     for pt in points:
         vals = [pt[i] for i in range(derivation.ring.ring.ngens)]
         m = np.array(f(*vals), dtype=float)[idx]
-        if m.shape[0] <= m.shape[1] and relative_rank_gap(m) < tolerances.LEG_DEPENDENT:
+        if m.shape[0] <= m.shape[1] and scaled_rank_gap(m, derivation.mechanism.subspace) < tolerances.LEG_DEPENDENT:
             names |= set(null_support(m, [leg.names[i] for i in idx]))
     return sorted(names)
 
@@ -281,6 +301,239 @@ def _extract_cosines(ring: TrigRing, p: Poly, factors: list[tuple[Poly, int]]) -
             factors.append((ring.gens[ic], 1))
             p = q
     return p
+
+
+#: Largest factor (terms) split further in the quotient ring, and largest polynomial (terms)
+#: its half-angle form may have: FLINT's multivariate factorisation cannot be interrupted, so
+#: larger ones keep their polynomial-ring factorisation (complete there, maybe not in the ring).
+QUOTIENT_TERMS = 1500
+HALF_ANGLE_TERMS = 40000
+
+
+def _half_angle_basis(ctx: Any, t: Any, d: int) -> dict[tuple[int, int], Any]:
+    """(1 - t²)^a (2t)^b (1 + t²)^(d-a-b): c^a s^b of degree ≤ d times (1 + t²)^d."""
+    return {(a, b): (1 - t * t) ** a * (2 * t) ** b * (1 + t * t) ** (d - a - b)
+            for a in range(d + 1) for b in range(d + 1 - a)}
+
+
+def quotient_factors(ring: TrigRing, p: Poly) -> tuple[Poly, list[tuple[Poly, int]]] | None:
+    """A factorisation of ``p`` in the quotient ring (cos² + sin² = 1 of each angle), which the
+    normal form (linear in each cosine) hides: ``(unit, [(factor, multiplicity)])`` with
+    ``p = unit · Π factor^multiplicity`` exactly (checked), or None when ``p`` is too large
+    (:data:`QUOTIENT_TERMS`, :data:`HALF_ANGLE_TERMS`) or involves no angle.
+
+    With t = tan(θ/2), c = (1 - t²)/(1 + t²) and s = 2t/(1 + t²), ``p · Π (1 + t²)^d`` is a
+    polynomial P in the t's (d the degree of p in c, s), factored by FLINT. A factor f of
+    degree k in t is the trigonometric polynomial f/(1 + t²)^⌈k/2⌉; two factors of odd degree
+    in the same t are merged into one when the degrees do not add up (the quotient ring is
+    not a unique factorisation domain: c² = (1 - s)(1 + s)), and a degree P lacks is a root
+    at θ = π, the factor 1 + cos θ. Squares and repeated factors come out as multiplicities.
+    """
+
+    if len(p) > QUOTIENT_TERMS:
+        return None
+    degs = p.degrees()
+    pairs = [(ic, is_) for ic, is_ in ring.trig_pairs if degs[ic] or degs[is_]]
+    if not pairs:
+        return None
+    d = [max((m[ic] + m[is_] for m in p.itermonoms()), default=0) for ic, is_ in pairs]
+    if max(d) <= 1:
+        # trigonometric degree is additive (the ring is a domain): a product of degree at most
+        # one in every angle has each angle in one factor only, so it is a product of
+        # polynomials, which the polynomial-ring factorisation has already split
+        return None
+    others, ctx, ts = _half_angle_context(ring, pairs)
+    P = _half_angle_form(p, pairs, others, ctx, ts, d)
+    if P is None:
+        return None
+    _, found = P.factor()
+    units = [1 + t * t for t in ts]  # (1 + t²)/(1 + t²): a constant
+    paired = _pair_odd_factors([[f, m, [f.degrees()[len(others) + k] for k in range(len(pairs))]] for f, m in found], d)
+    if paired is None:
+        return None
+    items: list[list[Any]] = paired
+    proper = [it for it in items if not any(it[0] == u for u in units)]
+    lefts = [d[k] - sum(((fk[k] + 1) // 2) * m for _, m, fk in items) for k in range(len(pairs))]
+    if len(proper) == 1 and proper[0][1] == 1 and not any(lefts):
+        return None  # irreducible in the quotient ring too: nothing to map back
+    product = ring.one
+    out: list[tuple[Poly, int]] = []
+    for f, m, fdeg in items:
+        q = _from_half_angle(ring, f, others, pairs, [(k + 1) // 2 for k in fdeg])
+        if not q.is_ground:
+            out.append((q, m))
+        product = ring.reduce(product * q**m)
+    for k, (ic, _) in enumerate(pairs):
+        left = d[k] - sum(((fk[k] + 1) // 2) * m for _, m, fk in items)
+        if left > 0:  # roots at θ = π
+            out.append((ring.one + ring.gens[ic], left))
+            product = ring.reduce(product * (ring.one + ring.gens[ic]) ** left)
+    if not product:
+        return None
+    unit = p.LC / product.LC
+    if ring.reduce(product * unit) != p:  # the identity must hold exactly
+        return None
+    return ring.one * unit, out
+
+
+def _half_angle_context(ring: TrigRing, pairs: list[tuple[int, int]]) -> tuple[list[int], Any, Any]:
+    """The generators kept (all but the angles' cos and sin), a FLINT context of them and one t
+    per angle, and the t's."""
+    import flint
+
+    angle_gens = {i for pr in pairs for i in pr}
+    others = [i for i in range(ring.ngens) if i not in angle_gens]
+    ctx = flint.fmpq_mpoly_ctx.get(tuple(f"g{i}" for i in others) + tuple(f"t{k}" for k in range(len(pairs))), "lex")
+    return others, ctx, ctx.gens()[len(others):]
+
+
+def _angle_degrees(p: Poly, pairs: list[tuple[int, int]]) -> list[int]:
+    """The trigonometric degree of a normal form in each angle: the largest e_c + e_s."""
+    return [max((m[ic] + m[is_] for m in p.itermonoms()), default=0) for ic, is_ in pairs]
+
+
+def _half_angle_form(p: Poly, pairs: list[tuple[int, int]], others: list[int], ctx: Any, ts: Any,
+                     d: list[int]) -> Any:
+    """``p · Π (1 + t²)^d`` with c = (1 - t²)/(1 + t²), s = 2t/(1 + t²): a polynomial in the t's
+    and the other generators (None past :data:`HALF_ANGLE_TERMS` terms)."""
+    bases = [_half_angle_basis(ctx, t, dk) for t, dk in zip(ts, d)]
+    groups: dict[tuple[tuple[int, int], ...], dict[tuple[int, ...], Any]] = {}
+    for monom, coeff in p.iterterms():
+        key = tuple((monom[ic], monom[is_]) for ic, is_ in pairs)
+        rest = tuple(monom[i] for i in others) + (0,) * len(pairs)
+        groups.setdefault(key, {})[rest] = coeff
+    P = ctx.constant(0)
+    for key, rest_terms in groups.items():
+        term = ctx.from_dict(rest_terms)
+        for basis, ab in zip(bases, key):
+            term = term * basis[ab]
+        P = P + term
+        if len(P) > HALF_ANGLE_TERMS:
+            return None
+    return P
+
+
+def divide_in_quotient(ring: TrigRing, f: Poly, g: Poly) -> Poly | None:
+    """``q`` with ``f = q · g`` in the ring (cos² + sin² = 1, r² = k), or None when g does not
+    divide f there (or the forms are too large).
+
+    A factor the normal form hides — over the radicals too, which the factorisation of
+    :func:`quotient_factors` treats as free variables: g's conjugates (r → -r) make
+    N = g · ḡ free of the radicals, and g | f iff N | f · ḡ, which is polynomial division of
+    the half-angle forms."""
+    if g.is_ground or not f:
+        return None
+    cofactor = ring.one
+    for ir, _ in ring.radical_index:
+        if g.degree(ring.gens[ir]) or cofactor.degree(ring.gens[ir]):
+            conj = _flip(ring, g * cofactor, ir)
+            cofactor = ring.reduce(cofactor * conj)
+    norm = ring.reduce(g * cofactor)
+    if any(norm.degree(ring.gens[ir]) for ir, _ in ring.radical_index):
+        return None
+    F = ring.reduce(f * cofactor)
+    used = [i for i, e in enumerate(F.degrees()) if e] + [i for i, e in enumerate(norm.degrees()) if e]
+    pairs = [(ic, is_) for ic, is_ in ring.trig_pairs if ic in used or is_ in used]
+    if len(F) > QUOTIENT_TERMS * 4:
+        return None
+    others, ctx, ts = _half_angle_context(ring, pairs)
+    dF, dN = _angle_degrees(F, pairs), _angle_degrees(norm, pairs)
+    PF, PN = _half_angle_form(F, pairs, others, ctx, ts, dF), _half_angle_form(norm, pairs, others, ctx, ts, dN)
+    if PF is None or PN is None:
+        return None
+    q, rem = divmod(PF, PN)
+    if rem != 0:
+        return None
+    m = [a - b for a, b in zip(dF, dN)]
+    qdeg = q.degrees()[len(others):]
+    if any(k < 0 or j > 2 * k for j, k in zip(qdeg, m)):
+        return None
+    out = _from_half_angle(ring, q, others, pairs, m)
+    return out if ring.reduce(out * g) == f else None
+
+
+def _flip(ring: TrigRing, p: Poly, ir: int) -> Poly:
+    """p with the radical generator ``ir`` negated (its conjugate)."""
+    terms = {}
+    for monom, coeff in p.iterterms():
+        terms[tuple(monom)] = -coeff if monom[ir] % 2 else coeff
+    return _ring_poly(ring, terms)
+
+
+def _pair_odd_factors(items: list[list[Any]], d: list[int]) -> list[list[Any]] | None:
+    """Merge factors of odd degree in one t while their images' degrees exceed p's in that
+    angle (each merge of two odd factors saves one); None when that cannot be done."""
+    def excess(k: int) -> int:
+        return sum(((fk[k] + 1) // 2) * m for _, m, fk in items) - d[k]
+
+    for k in range(len(d)):
+        while excess(k) > 0:
+            odd = [i for i, (_, m, fk) in enumerate(items) if fk[k] % 2 and m]
+            if not odd:
+                return None
+            i = odd[0]
+            f, m, fk = items[i]
+            if m >= 2:
+                items[i][1] -= 2
+                items.append([f * f, 1, [2 * x for x in fk]])
+            elif len(odd) >= 2:
+                j = odd[1]
+                g, _, gk = items[j]
+                items[i][1] -= 1
+                items[j][1] -= 1
+                items.append([f * g, 1, [x + y for x, y in zip(fk, gk)]])
+            else:
+                return None
+            items = [it for it in items if it[1]]
+    return items
+
+
+def _from_half_angle(ring: TrigRing, f: Any, others: list[int], pairs: list[tuple[int, int]], m: list[int]) -> Poly:
+    """f(t)/Π(1 + t²)^m as a ring element: t^(2a)/(1+t²)^m = ((1-c)/2)^a ((1+c)/2)^(m-a) and
+    t^(2a+1)/(1+t²)^m = (s/2) ((1-c)/2)^a ((1+c)/2)^(m-1-a)."""
+    half = ring.one * _HALF
+    cache: dict[tuple[int, int, int], Poly] = {}
+
+    def image(k: int, j: int) -> Poly:
+        key = (k, j, m[k])
+        if key not in cache:
+            c, s = ring.gens[pairs[k][0]], ring.gens[pairs[k][1]]
+            a = j // 2
+            down, up = (ring.one - c) * half, (ring.one + c) * half
+            cache[key] = ring.reduce(down**a * up ** (m[k] - a) if j % 2 == 0 else s * half * down**a * up ** (m[k] - 1 - a))
+        return cache[key]
+
+    groups: dict[tuple[int, ...], dict[tuple[int, ...], Any]] = {}
+    n = len(others)
+    for exps, coeff in f.to_dict().items():
+        full = [0] * ring.ngens
+        for i, e in zip(others, exps[:n]):
+            full[i] = e
+        groups.setdefault(tuple(exps[n:]), {})[tuple(full)] = coeff
+    total = ring.zero
+    for js, terms in groups.items():
+        term = _ring_poly(ring, terms)
+        for k, j in enumerate(js):
+            term = term * image(k, j)
+        total = total + ring.reduce(term)
+    return ring.reduce(total)
+
+
+_HALF = sp.Rational(1, 2)
+
+
+def _ring_poly(ring: TrigRing, terms: dict[tuple[int, ...], Any]) -> Poly:
+    """A ring element from {exponents over all generators: coefficient}."""
+    if ring.ctx.nvars() == ring.ngens:
+        return RingElement(ring.ctx.from_dict(terms), ring)
+    out = ring.zero
+    for exps, coeff in terms.items():
+        mono = ring.one * coeff
+        for i, e in enumerate(exps):
+            if e:
+                mono = mono * ring.gens[i] ** e
+        out = out + mono
+    return out
 
 
 def factor_normal_form(ring: TrigRing, p: Poly) -> tuple[flint.fmpq, list[tuple[Poly, int]]]:
@@ -318,7 +571,18 @@ def factor_normal_form(ring: TrigRing, p: Poly) -> tuple[flint.fmpq, list[tuple[
 
     p = _extract_cosines(ring, p, factors)
     rec(p)
-    # merge repeated factors (a sympy factor_list never repeats; a monomial split may)
+    # each factor split further in the quotient ring where the normal form hides a product
+    split: list[tuple[Poly, int]] = []
+    for f, m in factors:
+        q = quotient_factors(ring, f)
+        if q is None or (len(q[1]) <= 1 and all(k == 1 for _, k in q[1])):
+            split.append((f, m))
+            continue
+        const *= q[0].LC ** m
+        split.extend((g, k * m) for g, k in q[1])
+    factors = split
+    # merge repeated factors (a sympy factor_list never repeats; a monomial split or a
+    # square in the quotient ring may)
     merged: dict[Poly, int] = {}
     for f, m in factors:
         c, f = f.primitive()
@@ -360,6 +624,7 @@ def factorise(derivation: Derivation, evaluator: Evaluator) -> tuple[list[Factor
             numbers = numbers * g.LC
     leg_polys = {q: derivation.legs[j].name for q, _, kind, j in entries if kind == "leg" and j is not None}
     numbers = _classify(ring, kinds, derivation.reduced, "essential", None, numbers, entries)
+    numbers = _split_hidden(derivation, kinds, numbers, entries, list(leg_polys))
     factors = [(entry[0], _factor(derivation, evaluator, entry, leg_polys)) for entry in entries]
     factors += _parametrisation_factors(ring, kinds, derivation.parametrisation)
     merged = _merge_design_factors(factors)
@@ -371,6 +636,84 @@ def factorise(derivation: Derivation, evaluator: Evaluator) -> tuple[list[Factor
     rest = [fac for _, fac in sorted(merged, key=lambda qf: (ORDER[qf[1].kind], len(qf[0]), str(qf[0]), qf[1].meaning))]
     essential_polys = [(f, fac.multiplicity) for f, fac in merged if fac.kind == "essential"]
     return out + rest, essential_polys
+
+
+#: Largest single constraint polynomial (terms) tried as a hidden factor of the essential ones.
+HIDDEN_CANDIDATE_TERMS = 300
+
+
+def _split_hidden(derivation: Derivation, kinds: Mapping[int, tuple[str, Any]], numbers: Poly,
+                  entries: list[_Entry], leg_polys: list[Poly]) -> Poly:
+    """Essential factors that a known polynomial divides in the quotient ring (radicals
+    included, :func:`divide_in_quotient`) split into it and their cofactor: the legs' factors
+    (a leg singularity inside the essential one) and a single constraint polynomial of
+    Eq. (22) (a constraint singularity merged with the actuation one, as for a 3-RUU).
+    Returns the numeric part, updated."""
+    ring = derivation.ring
+    candidates = list(leg_polys) + _single_constraint(derivation)
+    if not candidates:
+        return numbers
+    k = 0
+    while k < len(entries):
+        q, m, kind, leg = entries[k]
+        if kind != "essential" or len(q) > QUOTIENT_TERMS * 4:
+            k += 1
+            continue
+        for g in candidates:
+            if g == q or len(g) >= len(q) or not _vanishes_where(ring, q, g, derivation.mechanism.parameters):
+                continue
+            cof = divide_in_quotient(ring, q, g)
+            if cof is None:
+                continue
+            entries[k] = (g, m, "essential", None)
+            rest: list[_Entry] = []
+            numbers = _classify(ring, kinds, cof, "essential", None, numbers, rest)
+            entries[k + 1:k + 1] = [(f, mf * m, kf, lf) for f, mf, kf, lf in rest]
+            break
+        else:
+            k += 1
+    return _merge_entries(numbers, entries)
+
+
+def _vanishes_where(ring: TrigRing, f: Poly, g: Poly, values: Mapping) -> bool:
+    """Whether ``f`` vanishes (to round-off) at two real points of ``g = 0``: necessary for
+    g | f, and far cheaper than the exact division it screens (True when no point is found)."""
+    points = sample_zero_set(ring, g, values, count=2)
+    for pt in points:
+        vals = [pt[i] for i in range(ring.ngens)]
+        scale = sum(abs(float(c)) * float(np.prod([abs(vals[i]) ** e for i, e in enumerate(m) if e]))
+                    for m, c in f.iterterms())
+        if abs(float(evaluate_float(f, vals))) > tolerances.HIDDEN_FACTOR * max(scale, tolerances.TINY):
+            return False
+    return True
+
+
+def _single_constraint(derivation: Derivation) -> list[Poly]:
+    """``[c]`` when Eq. (22) is one polynomial c (normalised) small enough to try as a hidden
+    factor (:data:`HIDDEN_CANDIDATE_TERMS`), else ``[]``."""
+    ring = derivation.ring
+    if derivation.redundancy != "none" or not any(leg.indices("dummy") for leg in derivation.legs):
+        return []
+    constraint = [c for c in derivation.constraint if c]
+    if len(constraint) == 1 and not is_number(ring, constraint[0]) and len(constraint[0]) <= HIDDEN_CANDIDATE_TERMS:
+        return [normalise(ring, constraint[0])]
+    return []
+
+
+def _merge_entries(numbers: Poly, entries: list[_Entry]) -> Poly:
+    """Equal essential entries merged (multiplicities added), in place; ``numbers`` unchanged."""
+    seen: dict[Poly, int] = {}
+    out: list[_Entry] = []
+    for q, m, kind, leg in entries:
+        if kind == "essential" and q in seen:
+            i = seen[q]
+            out[i] = (q, out[i][1] + m, kind, leg)
+            continue
+        if kind == "essential":
+            seen[q] = len(out)
+        out.append((q, m, kind, leg))
+    entries[:] = out
+    return numbers
 
 
 def _classify(
@@ -414,6 +757,8 @@ def _factor(derivation: Derivation, evaluator: Evaluator, entry: _Entry, leg_pol
     else:
         also = leg_polys.get(q)
         meaning = ESSENTIAL_MEANING + (f" — where leg {also} is also singular" if also else "")
+        if q in _single_constraint(derivation):
+            meaning += " — a constraint singularity (Eq. 22 vanishes)"
     return Factor(expr, m, kind, meaning, poly=q.frozen())
 
 
@@ -432,7 +777,7 @@ def _parametrisation_factors(
         out.append((q, Factor(ring.to_expr(q), m, "parametrisation",
                               "the free pose's coordinates are singular here (e.g. the gimbal lock of "
                               "Euler angles); not a factor of Eq. (15), which the pose only parametrises",
-                              poly=q.frozen())))
+                              in_reduced=False, poly=q.frozen())))
     return out
 
 
