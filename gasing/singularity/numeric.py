@@ -27,7 +27,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import tolerances
-from ..algebra.exterior import SUBSPACE_COORDINATES
+from ..algebra.space import COORDINATES
 from ..algebra.ring import evaluate_float
 from ..errors import ConfigurationError
 
@@ -111,7 +111,7 @@ def relative_rank_gap(matrix: ArrayLike) -> float:
 def _moment_columns(subspace: str) -> list[int]:
     """The coordinates of a motion space's screws that are moments (lengths): spatial (v; b)
     columns 3-5, planar (ω_z; v_x, v_y) columns 1-2, spherical none."""
-    keep = SUBSPACE_COORDINATES.get(subspace, tuple(range(6)))
+    keep = COORDINATES.get(subspace, tuple(range(6)))
     return [k for k, i in enumerate(keep) if i >= 3]
 
 
@@ -123,7 +123,7 @@ def screw_scale(screws: Sequence[ArrayLike], subspace: str = "spatial") -> np.nd
     with the unit)."""
     moments = _moment_columns(subspace)
     rows = [np.atleast_2d(np.asarray(m, dtype=float)) for m in screws if np.size(m)]
-    dim = rows[0].shape[1] if rows else len(SUBSPACE_COORDINATES.get(subspace, range(6)))
+    dim = rows[0].shape[1] if rows else len(COORDINATES.get(subspace, range(6)))
     out = np.ones(dim)
     if not moments or not rows:
         return out
