@@ -20,19 +20,25 @@ gasing.errors.ConfigurationError: d3: 1e+200 is out of range; values are finite 
 
 from __future__ import annotations
 
+import contextlib
 import math
 import numbers
-from typing import TYPE_CHECKING
+import os
+import stat
+import sys
+from collections.abc import Iterator
+from typing import IO, TYPE_CHECKING
 
 from .errors import ArgumentTypeError, ConfigurationError, MechanismError
-from .text import describe, shorten
+from .text import describe, printable, shorten
 
 if TYPE_CHECKING:
     import sympy as sp
 
     from .mechanism.model import Mechanism
 
-__all__ = ["VALUE_LIMIT", "GEOMETRY_LIMIT", "exact", "number", "tolerance", "check_mechanism", "check_magnitudes"]
+__all__ = ["VALUE_LIMIT", "GEOMETRY_LIMIT", "exact", "number", "tolerance", "check_mechanism", "check_magnitudes",
+           "input_path", "open_input", "read_input"]
 
 #: Largest magnitude of a configuration value given from outside.
 VALUE_LIMIT = 1e6
@@ -167,3 +173,85 @@ def check_magnitudes(mechanism: Mechanism) -> None:
                     f"{where}: the number {shorten(sp.sstr(n), 40)} in the geometry is out of range; numbers are "
                     f"finite with magnitude at most {GEOMETRY_LIMIT:g} (scale the mechanism)"
                 )
+
+
+# -- input files -------------------------------------------------------------------------
+
+
+def input_path(path: object, what: str, error: type[Exception] = ArgumentTypeError) -> str:
+    """A file name given from outside as a string: a ``str`` or ``os.PathLike`` of one
+    (``"-"`` is stdin); anything else (None, a number, bytes) raises :class:`ArgumentTypeError`."""
+    if isinstance(path, os.PathLike):
+        path = os.fspath(path)
+    if not isinstance(path, str):
+        raise ArgumentTypeError(f"{what}: expected a file name (str or os.PathLike), got {describe(path)}")
+    if not path:
+        raise error(f"{what}: empty file name")
+    return path
+
+
+@contextlib.contextmanager
+def open_input(path: str, limit: int, what: str, error: type[Exception]) -> Iterator[IO[bytes]]:
+    """A binary stream of the input file ``path`` (``"-"``: stdin). Only a regular file (or
+    stdin) is read: a FIFO, a device or a folder raises ``error`` before anything is read (a
+    FIFO would block, ``/dev/zero`` never ends); a file larger than ``limit`` bytes raises
+    ``error`` naming the size and the limit. ``OSError`` propagates for a file that cannot
+    be opened."""
+    name = printable(shorten(path))
+    if path == "-":
+        yield _Capped(sys.stdin.buffer, limit, f"{what} from stdin", error)
+        return
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))  # a FIFO: no wait
+    except ValueError:  # a NUL character in the name
+        raise error(f"{name}: not a valid file name") from None
+    except OSError as e:
+        raise OSError(e.errno, e.strerror, name) from None
+    try:
+        info = os.fstat(fd)
+        if not stat.S_ISREG(info.st_mode):
+            kind = ("a FIFO" if stat.S_ISFIFO(info.st_mode) else "a device" if stat.S_ISCHR(info.st_mode)
+                    or stat.S_ISBLK(info.st_mode) else "a folder" if stat.S_ISDIR(info.st_mode) else "not a regular file")
+            raise error(f"{name}: {kind}; a {what} must be a regular file (or - for stdin)")
+        if info.st_size > limit:
+            raise error(f"{name}: {info.st_size} bytes, larger than the limit of {limit} bytes for a {what}")
+        os.set_blocking(fd, True)
+        stream = os.fdopen(fd, "rb")
+    except BaseException:
+        os.close(fd)
+        raise
+    with stream:
+        yield _Capped(stream, limit, f"{what} {name}", error)
+
+
+def read_input(path: str, limit: int, what: str, error: type[Exception]) -> bytes:
+    """The whole of the input file ``path`` (see :func:`open_input`), at most ``limit`` bytes."""
+    with open_input(path, limit, what, error) as f:
+        return f.read()
+
+
+class _Capped:
+    """A binary stream that raises ``error`` once more than ``limit`` bytes are read (a
+    file that grew after it was checked, or stdin)."""
+
+    def __init__(self, stream: IO[bytes], limit: int, what: str, error: type[Exception]) -> None:
+        self.stream, self.limit, self.what, self.error, self.count = stream, limit, what, error, 0
+
+    def _counted(self, data: bytes) -> bytes:
+        self.count += len(data)
+        if self.count > self.limit:
+            raise self.error(f"{self.what}: larger than the limit of {self.limit} bytes")
+        return data
+
+    def read(self, size: int = -1) -> bytes:
+        """Up to ``size`` bytes (all, at most ``limit`` + 1 read, when -1)."""
+        room = self.limit + 1 - self.count
+        return self._counted(self.stream.read(room if size < 0 else min(size, room)))
+
+    def readline(self, size: int = -1) -> bytes:
+        """One line, read no further than ``limit`` + 1 bytes in all."""
+        room = self.limit + 1 - self.count
+        return self._counted(self.stream.readline(room if size < 0 else min(size, room)))
+
+    def readable(self) -> bool:
+        return True

@@ -155,6 +155,8 @@ class Target:
     mechanism: Mechanism
     spec: Spec | None
     source: str
+    #: The spec file read (``"-"``: stdin), None for a bundled mechanism.
+    file: str | None
 
     def __init__(self, name: str) -> None:
         from .. import models
@@ -164,10 +166,12 @@ class Target:
             self.mechanism = models.bundled(name)
             self.spec = None
             self.source = name
-        elif name.endswith(".toml") or _exists(name):
-            self.spec = read_spec(name)
+            self.file = None
+        elif name == "-" or name.endswith(".toml") or _exists(name):
+            self.spec = read_spec(name)  # "-": stdin; a FIFO or a device is refused
             self.mechanism = self.spec.mechanism
             self.source = name
+            self.file = name
         else:
             raise GasingError(
                 f"{shorten(name)}: neither a bundled mechanism ({', '.join(sorted(models.BUNDLED))}) nor a spec file"
@@ -243,11 +247,12 @@ def analyze(target: Target, numeric: bool, stderr: TextIO) -> Analysis:
         return analyze_mechanism(target.mechanism, numeric=numeric)
 
 
-def emit(text: str, output: str | None, stdout: TextIO) -> None:
-    """Write a command's result to the file ``output`` (whole or not at all), else to ``stdout``."""
-    if output:
-        from ..export import codegen
+def emit(text: str, output: str | None, stdout: TextIO, inputs: Iterable[str | None] = ()) -> None:
+    """Write a command's result to the file ``output`` (:func:`gasing.cli.output.write_output`:
+    whole or not at all, never over one of the ``inputs``), else to ``stdout``."""
+    if output is not None:
+        from .output import write_output
 
-        codegen.write(output, text)
+        write_output(output, text, inputs)
     else:
         stdout.write(text if text.endswith("\n") else text + "\n")

@@ -77,13 +77,16 @@ def list_mechanisms(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) ->
 
 def derive_conditions(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     """``gasing derive``: the analysis of the target rendered in ``--format``."""
+    from .output import check_output
+
     target = common.Target(args.target)
+    check_output(args.output, [target.file])  # before the work: -o '' or -o the spec itself
     target.with_parameters(common.assignments(args.param, "--param"))
     analysis = common.analyze(target, args.numeric, stderr)
     render = RENDERERS[args.format]
     with target.explained(), common.progress(f"writing {args.format}", stderr):
-        text = render(analysis, target.source, command_line(args), bool(args.output))
-    common.emit(text, args.output, stdout)
+        text = render(analysis, target.source, command_line(args), args.output is not None)
+    common.emit(text, args.output, stdout, [target.file])
     return common.EXIT_OK
 
 
@@ -95,7 +98,7 @@ def command_line(args: argparse.Namespace) -> str:
     if args.numeric:
         parts.append("--numeric")
     parts += [f"--param {p.text}" for p in args.param]
-    if args.output:
+    if args.output is not None:
         parts.append(f"-o {args.output}")
     return " ".join(parts)
 

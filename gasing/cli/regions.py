@@ -13,14 +13,15 @@ import csv
 import io
 import json
 import math
+import re
 import time
-from collections.abc import Callable, Collection, Iterable, Sequence
+from collections.abc import Callable, Collection, Iterable, Iterator, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
 from ..errors import GasingError
 from ..regions import DEFAULT_DEPTH, SCAN_EPS
-from ..text import shorten
+from ..text import printable, shorten
 from . import common
 
 if TYPE_CHECKING:
@@ -246,65 +247,116 @@ def certification_text(name: str, result: Certification) -> str:
     return "\n".join(lines) + "\n"
 
 
-def read_waypoints(path: str | Path, names: Sequence[str]) -> list[dict[str, float]]:
-    """The waypoints of a CSV file: a header row naming every variable in ``names``, then
-    one waypoint a row (values in the safe expression language), at least two; blank lines
-    are skipped, and an error names the file's line."""
-    path = Path(path)
-    rows = _rows(path)
-    if not rows:
-        raise GasingError(f"{path}: empty; expected a header row naming {', '.join(names)}")
-    header = _header(path, *rows[0], names)
-    out = [_waypoint(path, line, header, row) for line, row in rows[1:]]
+#: Largest waypoint file read (bytes), and most waypoints in it: the rigorous check costs
+#: about 0.1 ms a waypoint, and each row is held in memory.
+MAX_WAYPOINT_BYTES = 32 << 20
+MAX_WAYPOINTS = 100_000
+
+_PLAIN = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d{1,3})?", re.ASCII)
+
+
+def read_waypoints(path: str | Path, names: Sequence[str], progress: TextIO | None = None) -> list[dict[str, float]]:
+    """The waypoints of a CSV file (``"-"``: stdin): a header row naming every variable in
+    ``names``, then one waypoint a row (values in the safe expression language, finite, at
+    most :data:`gasing.values.VALUE_LIMIT` in magnitude), at least two; blank lines are
+    skipped, and an error names the file's line. The file is read a line at a time: a
+    regular file (not a FIFO or a device) of at most :data:`MAX_WAYPOINT_BYTES` and
+    :data:`MAX_WAYPOINTS` rows; with ``progress`` (stderr) the rows read so far are reported
+    while it takes long."""
+    from .. import values
+
+    name = values.input_path(str(path) if isinstance(path, Path) else path, "--waypoints", GasingError)
+    shown = printable(shorten(name))
+    with values.open_input(name, MAX_WAYPOINT_BYTES, "waypoint file", GasingError) as stream:
+        rows = _numbered(csv.reader(_lines(stream, shown)))
+        try:
+            first = next(((n, r) for n, r in rows if any(x.strip() for x in r)), None)
+            if first is None:
+                raise GasingError(f"{shown}: empty; expected a header row naming {', '.join(names)}")
+            header = _header(shown, *first, names)
+            out: list[dict[str, float]] = []
+            start = last = time.perf_counter()
+            for line, row in rows:
+                if not any(x.strip() for x in row):
+                    continue
+                if len(out) >= MAX_WAYPOINTS:
+                    raise GasingError(f"{shown}: line {line}: more than {MAX_WAYPOINTS} waypoints, the limit of "
+                                      "a waypoint file; split the path")
+                out.append(_waypoint(shown, line, header, row))
+                if progress is not None and len(out) % 10_000 == 0:
+                    now = time.perf_counter()
+                    if now - start > common.PROGRESS_DELAY and now - last > common.PROGRESS_DELAY:
+                        last = now
+                        print(f"gasing: reading {shown}: {len(out)} waypoints", file=progress, flush=True)
+        except csv.Error as e:
+            raise GasingError(f"{shown}: {e}") from None
     if len(out) < 2:
-        raise GasingError(f"{path}: a path needs at least two waypoints, found {len(out)}")
+        raise GasingError(f"{shown}: a path needs at least two waypoints, found {len(out)}")
     return out
 
 
-def _rows(path: Path) -> list[tuple[int, list[str]]]:
-    """The non-blank rows of a UTF-8 CSV file (a leading byte-order mark allowed), each with
-    its line in the file."""
-    try:
-        data = path.read_bytes()
-    except ValueError:  # a NUL character in the name
-        raise GasingError(f"{shorten(str(path))}: not a valid file name") from None
-    try:
-        text = data.decode("utf-8").removeprefix("\ufeff")
-    except UnicodeDecodeError as e:
-        line = data.count(b"\n", 0, e.start) + 1
-        raise GasingError(f"{shorten(str(path))}: not UTF-8 text (byte 0x{data[e.start]:02x} at offset {e.start}, "
-                          f"line {line}); save the waypoints as UTF-8") from None
-    reader = csv.reader(io.StringIO(text, newline=""))
-    try:
-        return [(reader.line_num, row) for row in reader if any(x.strip() for x in row)]
-    except csv.Error as e:
-        raise GasingError(f"{path}: line {reader.line_num}: {e}") from None
+def _lines(stream: Any, shown: str) -> Iterator[str]:
+    """The lines of a UTF-8 byte stream (a leading byte-order mark dropped), decoded one at
+    a time; bytes that are not UTF-8 are an error naming the offset and the line."""
+    offset = 0
+    for number, raw in enumerate(iter(stream.readline, b""), 1):
+        try:
+            text = raw.decode("utf-8")
+        except UnicodeDecodeError as e:
+            raise GasingError(f"{shown}: not UTF-8 text (byte 0x{raw[e.start]:02x} at offset {offset + e.start}, "
+                              f"line {number}); save the waypoints as UTF-8") from None
+        yield text.removeprefix("\ufeff") if number == 1 else text
+        offset += len(raw)
 
 
-def _header(path: Path, line: int, row: Sequence[str], names: Sequence[str]) -> list[str]:
-    """The column names of the header row: each a variable, every variable present."""
+def _numbered(reader: Any) -> Iterator[tuple[int, list[str]]]:
+    """``(line, row)`` of a csv reader's rows: the line a row starts on (rows may span lines)."""
+    before = 0
+    for row in reader:
+        yield before + 1, row
+        before = reader.line_num
+
+
+def _header(path: str, line: int, row: Sequence[str], names: Sequence[str]) -> list[str]:
+    """The column names of the header row: each a variable, named once, every variable present."""
     header = [h.strip() for h in row]
     unknown = [h for h in header if h not in names]
     if unknown:
-        raise GasingError(f"{path}: line {line}: unknown column {unknown[0]!r}; variables are {', '.join(names)}")
+        raise GasingError(f"{path}: line {line}: unknown column {shorten(repr(unknown[0]))}; "
+                          f"variables are {', '.join(names)}")
+    twice = sorted({h for h in header if header.count(h) > 1})
+    if twice:
+        raise GasingError(f"{path}: line {line}: column {', '.join(twice)} given twice")
     missing = [n for n in names if n not in header]
     if missing:
         raise GasingError(f"{path}: line {line}: no column for {', '.join(missing)}")
     return header
 
 
-def _waypoint(path: Path, line: int, header: Sequence[str], row: Sequence[str]) -> dict[str, float]:
-    """One row of the file: a value for each column of the header."""
+def _waypoint(path: str, line: int, header: Sequence[str], row: Sequence[str]) -> dict[str, float]:
+    """One row of the file: a value for each column of the header, finite and within the
+    configuration limit."""
+    from .. import values
+
     if len(row) != len(header):
         raise GasingError(f"{path}: line {line}: {len(row)} values, the header has {len(header)}")
-    return {h: number(v, f"{path}: line {line}, column {h}") for h, v in zip(header, row)}
+    out = {}
+    for h, v in zip(header, row):
+        what = f"{path}: line {line}, column {h}"
+        text = v.strip()
+        try:  # plain decimals without the expression parser: a million of them in seconds
+            x = float(text) if len(text) < 40 and _PLAIN.fullmatch(text) else number(v, what)
+            out[h] = values.number(x, what)
+        except GasingError as e:
+            raise GasingError(str(e)) from None
+    return out
 
 
 def check_path(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     """``gasing path``: the crossings and touches of the singularity along the waypoints."""
     target, analysis = _prepare(args, stderr, (), args.param)
-    waypoints = read_waypoints(args.waypoints, [v.name for v in analysis.variables])
-    with target.explained():
+    waypoints = read_waypoints(args.waypoints, [v.name for v in analysis.variables], stderr)
+    with target.explained(), common.progress(f"checking {len(waypoints)} waypoints", stderr):
         result = analysis.check_path(waypoints)
     if args.json:
         stdout.write(json.dumps(result.as_dict(), indent=1) + "\n")
@@ -329,16 +381,17 @@ def scan_designs(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> in
 
     grid = common.by_name(args.param, "--param")
     box = common.by_name(args.box, "--box")
+    from .output import check_output
+
     target, analysis = _prepare(args, stderr, grid)
+    check_output(args.output, [target.file])
     parameters = {n: np.linspace(lo, hi, k) for n, (lo, hi, k) in grid.items()}
     with target.explained():
         result = analysis.scan(parameters, box, samples=args.samples, eps=args.eps, seed=args.seed,
                                scheduler=args.scheduler, workers=args.workers, progress=stderr)
-    if args.output:
-        with open(args.output, "w") as fh:
-            result.to_csv(fh)
-    else:
-        result.to_csv(stdout)
+    table = io.StringIO()
+    result.to_csv(table)
+    common.emit(table.getvalue(), args.output, stdout, [target.file])
     print(f"gasing: scan of {result.min_distance.size} designs × {result.samples} samples on {result.backend} "
           f"in {result.seconds:.1f} s", file=stderr)
     return scan_status(result)

@@ -556,12 +556,11 @@ def read_spec(path: str | Path) -> Spec:
     """Read a spec file: UTF-8 TOML (a leading byte-order mark is allowed), at most
     :data:`MAX_SPEC_BYTES`. A file that is not UTF-8 is a :class:`SpecError` naming the file
     and the first bad byte; ``OSError`` propagates when the file cannot be read."""
-    path = Path(path)
-    try:
-        with open(path, "rb") as f:
-            data = f.read(MAX_SPEC_BYTES + 1)
-    except ValueError:  # a NUL character in the name
-        raise SpecError(f"{printable(shorten(str(path)))}: not a valid file name") from None
+    from .. import values  # a regular file or "-" (stdin), under the size cap; never a FIFO
+
+    name = values.input_path(path, "read_spec", SpecError)
+    data = values.read_input(name, MAX_SPEC_BYTES, "spec file", SpecError)
+    path = Path(name) if name != "-" else Path("<stdin>")
     if len(data) > MAX_SPEC_BYTES:
         raise SpecError(f"{shorten(str(path))}: larger than {MAX_SPEC_BYTES} bytes; a spec file is a few kilobytes")
     try:
