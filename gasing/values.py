@@ -37,7 +37,7 @@ if TYPE_CHECKING:
 
     from .mechanism.model import Mechanism
 
-__all__ = ["VALUE_LIMIT", "GEOMETRY_LIMIT", "exact", "number", "tolerance", "check_mechanism", "check_magnitudes",
+__all__ = ["VALUE_LIMIT", "GEOMETRY_LIMIT", "exact", "number", "tolerance", "check_mechanism", "check_magnitudes", "check_closures",
            "input_path", "open_input", "read_input"]
 
 #: Largest magnitude of a configuration value given from outside.
@@ -152,6 +152,22 @@ def check_mechanism(mechanism: object, numeric: object) -> None:
                     "(letters, digits and _, not starting with a digit)"
                 )
     check_magnitudes(mechanism)
+    check_closures(mechanism)
+
+
+def check_closures(mechanism: Mechanism) -> None:
+    """A closure given as an expression must involve a configuration variable: a constant
+    one (``expression = "1"``) holds nowhere, or (zero) everywhere, and is a mistake."""
+    variables = {v.symbol for v in mechanism.variables}
+    for closure in mechanism.closures:
+        if isinstance(closure, tuple):
+            label, expr = closure
+            if not (getattr(expr, "free_symbols", set()) & variables):
+                raise MechanismError(
+                    f"mechanism {shorten(repr(mechanism.name))}: closure {shorten(repr(label))}: the expression "
+                    f"{shorten(str(expr), 60)} involves no configuration variable, so it holds "
+                    f"{'everywhere' if expr == 0 else 'nowhere'}; a closure relates the variables"
+                )
 
 
 def check_magnitudes(mechanism: Mechanism) -> None:
@@ -166,12 +182,25 @@ def check_magnitudes(mechanism: Mechanism) -> None:
             number(sp.sympify(v), f"parameter {p.name}", GEOMETRY_LIMIT)
         except (ConfigurationError, ArgumentTypeError) as e:
             raise MechanismError(f"{where}: {e}") from None
+    defaults = {p: sp.sympify(v) for p, v in mechanism.parameters.items()}
     for expr in mechanism.expressions():
-        for n in sp.sympify(expr).atoms(sp.Number):
+        expr = sp.sympify(expr)
+        for n in expr.atoms(sp.Number):
             if not n.is_finite or abs(n) > GEOMETRY_LIMIT:
                 raise MechanismError(
                     f"{where}: the number {shorten(sp.sstr(n), 40)} in the geometry is out of range; numbers are "
                     f"finite with magnitude at most {GEOMETRY_LIMIT:g} (scale the mechanism)"
+                )
+        value = expr.xreplace(defaults) if expr.free_symbols else expr
+        if value.is_number and not expr.is_Number:  # an expression of the parameters, evaluated
+            try:
+                x = abs(complex(value))
+            except (OverflowError, TypeError, ValueError):
+                x = math.inf
+            if not x <= GEOMETRY_LIMIT:
+                raise MechanismError(
+                    f"{where}: the geometry value {shorten(sp.sstr(expr), 60)} is {x:.3g} at the parameters' values, "
+                    f"out of range; geometry values are at most {GEOMETRY_LIMIT:g} in magnitude (scale the mechanism)"
                 )
 
 

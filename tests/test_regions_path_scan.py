@@ -195,7 +195,7 @@ def test_scan_with_certification(rrprr):
 
 
 def test_scan_errors(rrprr, rrprr_numeric, four_bar):
-    with pytest.raises(RegionError, match="not a free design parameter"):
+    with pytest.raises(RegionError, match="r_b was substituted .numeric=True."):
         rrprr_numeric.scan({"r_b": [1, 2]}, SCAN_BOX)
     with pytest.raises(RegionError, match="loop closures"):
         four_bar.scan({"a": [1, 2]}, {"theta1": (0, 1), "theta2": (0, 1)})

@@ -25,6 +25,7 @@ from .check import DEFAULT_TOL
 from .common import (
     EXAMPLES,
     EXIT_FAILURE,
+    EXIT_INTERRUPTED,
     EXIT_OK,
     EXIT_SINGULAR,
     EXIT_STATUSES,
@@ -42,7 +43,7 @@ from .common import (
 
 __all__ = [
     "main", "build_parser", "sympy_version", "version", "COMMANDS", "DEFAULT_TOL", "EXAMPLES", "MAX_MESSAGE",
-    "EXIT_OK", "EXIT_FAILURE", "EXIT_USAGE", "EXIT_SINGULAR", "EXIT_UNDECIDED", "EXIT_STATUSES",
+    "EXIT_OK", "EXIT_FAILURE", "EXIT_USAGE", "EXIT_SINGULAR", "EXIT_UNDECIDED", "EXIT_INTERRUPTED", "EXIT_STATUSES",
     "common", "derive", "check", "regions",
 ]
 
@@ -153,6 +154,9 @@ def main(argv: Sequence[str] | None = None, stdout: TextIO | None = None, stderr
     except UsageError as e:
         report(stderr, f"error: {e}")
         return EXIT_USAGE
+    except KeyboardInterrupt:  # Ctrl-C: one line, the shell's status for SIGINT
+        report(stderr, "interrupted")
+        return EXIT_INTERRUPTED
     except Exception as e:  # noqa: BLE001 - never a traceback; say what broke
         message = failure_message(e)
         if message is None:

@@ -84,6 +84,12 @@ def configuration(target: common.Target, given: dict[str, sp.Expr]) -> dict[str,
     """Split ``--at``: the design parameters among ``given`` change the target's values, the
     rest is the configuration (variable name -> float)."""
     parameters = target.parameter_names()
+    for k, v in given.items():
+        if k in parameters:  # a parameter among --at: the geometry's range, a usage error like --param's
+            try:
+                values.number(v, k, values.GEOMETRY_LIMIT)
+            except GasingError as e:
+                raise common.UsageError(f"argument --at: {e}") from None
     target.with_parameters({k: v for k, v in given.items() if k in parameters})
     return {k: float(v) for k, v in given.items() if k not in parameters}
 

@@ -28,7 +28,7 @@ if TYPE_CHECKING:
     from ..mechanism.spec import Spec
 
 __all__ = [
-    "EXIT_OK", "EXIT_FAILURE", "EXIT_USAGE", "EXIT_SINGULAR", "EXIT_UNDECIDED", "EXIT_STATUSES",
+    "EXIT_OK", "EXIT_FAILURE", "EXIT_USAGE", "EXIT_SINGULAR", "EXIT_UNDECIDED", "EXIT_INTERRUPTED", "EXIT_STATUSES",
     "EXAMPLES", "PROGRESS_DELAY", "UsageError", "Parser", "Subcommands", "Assignment", "assignment", "parameter",
     "by_name", "assignments", "Target", "progress", "analyze", "emit",
 ]
@@ -39,12 +39,14 @@ EXIT_FAILURE = 1
 EXIT_USAGE = 2
 EXIT_SINGULAR = 3
 EXIT_UNDECIDED = 4
+EXIT_INTERRUPTED = 130
 EXIT_STATUSES = (
     (EXIT_OK, "success (for a verdict: no singularity found)"),
     (EXIT_FAILURE, "runtime failure: bad spec, degenerate geometry, configuration off a closure"),
     (EXIT_USAGE, "usage error: unknown command or option, malformed or out-of-range argument"),
     (EXIT_SINGULAR, "a singularity was found (check --fail-if-singular)"),
     (EXIT_UNDECIDED, "undecided remains and no singularity was found"),
+    (EXIT_INTERRUPTED, "interrupted (Ctrl-C)"),
 )
 
 #: Seconds a derivation (or a certification) may take before progress is reported on stderr.

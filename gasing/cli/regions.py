@@ -67,7 +67,8 @@ def _add_certify(sub: common.Subcommands) -> None:
     c.add_argument("target", metavar="TARGET", help="bundled mechanism name or spec file (.toml)")
     c.add_argument("--box", nargs="+", action="extend", required=True, metavar="NAME=LO:HI", type=range_type(2),
                    help="range of every configuration variable (a design parameter may be given a range too)")
-    c.add_argument("--depth", type=int, default=DEFAULT_DEPTH, help=f"bisections along any branch (default {DEFAULT_DEPTH})")
+    c.add_argument("--depth", type=depth, default=DEFAULT_DEPTH,
+                   help=f"bisections along any branch, 0 to {MAX_DEPTH} (default {DEFAULT_DEPTH})")
     c.add_argument("--kinds", nargs="+", default=["essential"], choices=["essential", "leg", "constraint"],
                    help="kinds of singularity to certify against (default: essential)")
     c.add_argument("--param", action="append", default=[], metavar="NAME=VALUE", type=common.parameter,
@@ -106,7 +107,7 @@ def _add_scan(sub: common.Subcommands) -> None:
     s.add_argument("--eps", type=threshold, default=SCAN_EPS, help=f"relative-condition threshold (default {SCAN_EPS:g})")
     s.add_argument("--seed", type=seed, default=0, help="seed of the samples (default 0)")
     where = s.add_mutually_exclusive_group()
-    where.add_argument("--scheduler", metavar="ADDRESS", help="an existing dask scheduler (tcp://host:port)")
+    where.add_argument("--scheduler", metavar="ADDRESS", type=address, help="an existing dask scheduler (tcp://host:port)")
     where.add_argument("--workers", type=positive, metavar="K", help="a dask LocalCluster of K worker processes")
     s.add_argument("-o", "--output", metavar="FILE", help="write the CSV table to FILE (default: stdout)")
 
@@ -120,8 +121,11 @@ def number(text: str, what: str) -> float:
     except expressions.ExpressionError as e:
         raise GasingError(f"{what}: {e}") from None
     if not v.is_number or not v.is_real:
-        raise GasingError(f"{what}: {text!r} is not a real number")
-    return float(v)
+        raise GasingError(f"{what}: {shorten(repr(text))} is not a real number")
+    try:
+        return float(v)
+    except OverflowError:
+        return math.copysign(math.inf, 1 if v > 0 else -1)
 
 
 def positive(text: str) -> int:
@@ -133,6 +137,29 @@ def positive(text: str) -> int:
     if n < 1:
         raise argparse.ArgumentTypeError(f"{text!r}: expected an integer of at least 1")
     return n
+
+
+def depth(text: str) -> int:
+    """argparse type of ``certify --depth``: an integer from 0 to :data:`gasing.regions.boxes.MAX_DEPTH`."""
+    try:
+        n = int(text)
+    except ValueError:
+        n = -1
+    if not 0 <= n <= MAX_DEPTH:
+        raise argparse.ArgumentTypeError(f"{shorten(repr(text))}: expected an integer from 0 to {MAX_DEPTH}")
+    return n
+
+
+def address(text: str) -> str:
+    """argparse type of ``scan --scheduler``: a dask scheduler address, ``[protocol://]host[:port]``."""
+    if not _ADDRESS.fullmatch(text):
+        raise argparse.ArgumentTypeError(f"{shorten(repr(text))}: expected an address such as tcp://host:8786")
+    return text
+
+
+_ADDRESS = re.compile(r"(?:[a-z][a-z0-9+.-]*://)?(?:\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9_.-]+)(?::\d{1,5})?", re.ASCII)
+#: certify's deepest subdivision (gasing.regions.boxes.MAX_DEPTH, without importing numpy here).
+MAX_DEPTH = 200
 
 
 def threshold(text: str) -> float:
@@ -164,38 +191,49 @@ def range_type(parts: int) -> Callable[[str], tuple[str, tuple[Any, ...]]]:
     ``(lo, hi)`` or ``(lo, hi, n)``."""
     form = "NAME=LO:HI" if parts == 2 else "NAME=LO:HI:N"
 
+    from .. import values
+
+    limit = values.VALUE_LIMIT if parts == 2 else values.GEOMETRY_LIMIT  # a box; a parameter's range
+
     def parse(item: str) -> tuple[str, tuple[Any, ...]]:
         name, sep, value = item.partition("=")
         name = name.strip()
         pieces = value.split(":")
         if not sep or not name.isidentifier() or len(pieces) != parts:
-            raise argparse.ArgumentTypeError(f"{item!r}: expected {form}")
-        lo, hi = _bounds(item, name, pieces[:2])
+            raise argparse.ArgumentTypeError(f"{shorten(repr(item))}: expected {form}")
+        lo, hi = _bounds(item, name, pieces[:2], limit)
         return (name, (lo, hi)) if parts == 2 else (name, (lo, hi, _count(item, pieces[2])))
 
     parse.__name__ = form
     return parse
 
 
-def _bounds(item: str, name: str, pieces: Sequence[str]) -> tuple[float, float]:
-    """``LO`` and ``HI`` of a range argument: finite, LO <= HI (else a usage error)."""
+def _bounds(item: str, name: str, pieces: Sequence[str], limit: float) -> tuple[float, float]:
+    """``LO`` and ``HI`` of a range argument: finite, within ``limit`` in magnitude, LO <= HI
+    (else a usage error)."""
+    from .. import values
+
     try:
-        lo, hi = (number(x, name) for x in pieces)
+        lo, hi = (values.number(number(x, name), name, limit) for x in pieces)
     except GasingError as e:
         raise argparse.ArgumentTypeError(str(e)) from None
-    if not (math.isfinite(lo) and math.isfinite(hi)) or lo > hi:
-        raise argparse.ArgumentTypeError(f"{item!r}: expected finite bounds LO <= HI")
+    if lo > hi:
+        raise argparse.ArgumentTypeError(f"{shorten(repr(item))}: expected bounds LO <= HI")
     return lo, hi
 
 
+#: Largest grid of a scan (gasing.regions.scan.MAX_DESIGNS, without importing numpy here).
+MAX_DESIGNS = 1_000_000
+
+
 def _count(item: str, text: str) -> int:
-    """``N`` of a ``NAME=LO:HI:N`` argument: an integer >= 1 (else a usage error)."""
+    """``N`` of a ``NAME=LO:HI:N`` argument: an integer from 1 to :data:`MAX_DESIGNS` (else a usage error)."""
     try:
         n = int(text)
     except ValueError:
         n = 0
-    if n < 1:
-        raise argparse.ArgumentTypeError(f"{item!r}: N must be an integer of at least 1")
+    if not 1 <= n <= MAX_DESIGNS:
+        raise argparse.ArgumentTypeError(f"{shorten(repr(item))}: N must be an integer from 1 to {MAX_DESIGNS}")
     return n
 
 
@@ -381,6 +419,10 @@ def scan_designs(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> in
 
     grid = common.by_name(args.param, "--param")
     box = common.by_name(args.box, "--box")
+    designs = math.prod(n for _, _, n in grid.values())
+    if designs > MAX_DESIGNS:
+        raise common.UsageError(f"--param: a grid of {' × '.join(str(n) for _, _, n in grid.values())} = "
+                                f"{designs:.3g} designs, more than the limit of {MAX_DESIGNS}")
     from .output import check_output
 
     target, analysis = _prepare(args, stderr, grid)

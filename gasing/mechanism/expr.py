@@ -35,6 +35,7 @@ gasing.mechanism.expr.ExpressionError: unknown name '__import__' at column 1
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -43,7 +44,8 @@ import sympy as sp
 
 from ..errors import SpecError
 
-__all__ = ["ExpressionError", "FUNCTIONS", "CONSTANTS", "RESERVED", "parse", "tokenize", "Token"]
+__all__ = ["ExpressionError", "FUNCTIONS", "CONSTANTS", "RESERVED", "parse", "tokenize", "Token", "expansion",
+           "check_budget"]
 
 #: The functions an expression may call (one argument each).
 FUNCTIONS = {"sqrt": sp.sqrt, "sin": sp.sin, "cos": sp.cos}
@@ -60,6 +62,15 @@ MAX_EXPONENT = 100
 MAX_LITERAL_EXPONENT = 308
 #: Largest exact number a power may produce, in bits.
 MAX_BITS = 4096
+#: Most digits of a number literal (the limits of double precision need about 330).
+MAX_DIGITS = 400
+#: Largest numerator or denominator of a number in a finished expression, in bits: a number
+#: beyond it has no double-precision value (1e-600 would print as 0, 1e400 as inf).
+MAX_NUMBER_BITS = 1024
+#: Budget of an expression's expansion, estimated before anything is expanded: at most this
+#: many terms and this total degree (``(a+b+c+d)**100`` has 176,851 terms).
+MAX_TERMS = 10_000
+MAX_DEGREE = 100
 
 
 class ExpressionError(SpecError):
@@ -75,8 +86,9 @@ class Token:
     column: int  # 1-based
 
 
-_NUMBER = re.compile(r"(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
-_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+# ASCII only: \d alone would read Arabic-Indic digits, "1٠5" as 105
+_NUMBER = re.compile(r"(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?", re.ASCII)
+_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*", re.ASCII)
 _OPERATORS = ("**", "+", "-", "*", "/", "(", ")")
 
 
@@ -116,6 +128,9 @@ def tokenize(text: str) -> list[Token]:
 def _number(token: Token) -> sp.Rational:
     """The exact value of a number token (a decimal is exact: ``0.1`` is 1/10)."""
     mantissa, _, exponent = token.text.lower().partition("e")
+    digits = sum(ch.isdigit() for ch in mantissa)
+    if digits > MAX_DIGITS or len(exponent) > 6:
+        raise ExpressionError(f"number of {digits} digits at column {token.column}; at most {MAX_DIGITS}")
     if exponent and abs(int(exponent)) > MAX_LITERAL_EXPONENT:
         raise ExpressionError(f"number {token.text} out of range at column {token.column}")
     return sp.Rational(token.text) if ("." in mantissa or exponent) else sp.Integer(mantissa)
@@ -163,6 +178,12 @@ class _Parser:
         value = self.expression()
         if self.token.kind != "end":
             raise self.error("expected an operator")
+        for n in value.atoms(sp.Rational):
+            if max(n.p.bit_length(), n.q.bit_length()) > MAX_NUMBER_BITS:
+                magnitude = round((n.p.bit_length() - n.q.bit_length()) * math.log10(2))
+                raise ExpressionError(f"a number of magnitude about 1e{magnitude} is beyond double precision; "
+                                      "numbers have magnitudes from 1e-308 to 1e308")
+        check_budget(value)
         return value
 
     def expression(self) -> sp.Expr:
@@ -215,6 +236,7 @@ class _Parser:
             raise ExpressionError(f"fractional power of a negative number at column {t.column}")
         if base.is_Rational and max(base.p.bit_length(), base.q.bit_length()) * abs(exponent) > MAX_BITS:
             raise ExpressionError(f"the power at column {t.column} is too large a number")
+        check_budget(base, f" at column {t.column}", exponent)  # before sympy is asked for the power
         return base**exponent
 
     def atom(self) -> sp.Expr:
@@ -247,6 +269,65 @@ class _Parser:
             self.expect(")")
             return value
         raise self.error("expected a number, a name or '('")
+
+
+def expansion(expr: sp.Expr) -> tuple[int, int]:
+    """An upper bound on the number of terms and the total degree of ``expr`` expanded as a
+    polynomial in its symbols (and in sin/cos of them), computed without expanding: a sum
+    adds terms, a product multiplies them, an integer power ``p**n`` of t terms in k
+    generators of degree d has at most min(C(t+n-1, n), C(k+dn, k)) terms; sin and cos of
+    anything count as generators of degree 1."""
+    memo: dict[sp.Basic, tuple[int, int]] = {}
+
+    def size(e: sp.Basic) -> tuple[int, int]:
+        if e in memo:
+            return memo[e]
+        if not e.free_symbols:
+            out = (1, 0)
+        elif e.is_Symbol:
+            out = (1, 1)
+        elif e.is_Add:
+            parts = [size(a) for a in e.args]
+            out = (sum(t for t, _ in parts), max(d for _, d in parts))
+        elif e.is_Mul:
+            parts = [size(a) for a in e.args]
+            out = (math.prod(t for t, _ in parts), sum(d for _, d in parts))
+        elif e.is_Pow and e.exp.is_Integer:
+            out = _power_size(size(e.base), abs(int(e.exp)), len(e.base.free_symbols) + len(e.base.atoms(sp.Function)))
+        elif isinstance(e, sp.Function):  # sin, cos of something: a generator of its own
+            out = (1, 1)
+        else:  # a square root of a polynomial and the like: the polynomial itself bounds it
+            parts = [size(a) for a in e.args]
+            out = (math.prod(t for t, _ in parts), max(d for _, d in parts))
+        memo[e] = out
+        return out
+
+    return size(expr)
+
+
+def _power_size(base: tuple[int, int], n: int, generators: int) -> tuple[int, int]:
+    """Terms and degree of a power of a polynomial of ``base`` = (terms, degree) in ``generators``."""
+    terms, degree = base
+    if terms == 1 or n <= 1:
+        return terms ** min(n, 64) if n <= 1 else 1, degree * n
+    if degree * n > 100 * MAX_DEGREE:  # no binomial of astronomic arguments: it is refused anyway
+        return 10**18, degree * n
+    return min(math.comb(terms + n - 1, n), math.comb(max(generators, 1) + degree * n, max(generators, 1))), degree * n
+
+
+def check_budget(expr: sp.Expr, where: str = "", power: sp.Expr | None = None) -> None:
+    """Refuse an expression (or the power ``expr**power``) whose expansion would exceed
+    :data:`MAX_TERMS` terms or :data:`MAX_DEGREE` in degree, naming the size and the limit."""
+    terms, degree = (int(x) for x in expansion(expr))
+    if power is not None:
+        n = abs(power)
+        if not (power.is_Integer and expr.free_symbols):
+            return
+        terms, degree = _power_size((terms, degree), int(n), len(expr.free_symbols) + len(expr.atoms(sp.Function)))
+    if terms > MAX_TERMS or degree > MAX_DEGREE:
+        size = f"{terms:.3g}" if terms < 10**18 else "more than 1e18"
+        raise ExpressionError(f"the expression{where} expands to about {size} terms of degree {degree}; "
+                              f"the limit is {MAX_TERMS} terms and degree {MAX_DEGREE}")
 
 
 def parse(text: str, names: Mapping[str, sp.Expr] | None = None) -> sp.Expr:

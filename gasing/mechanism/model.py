@@ -26,7 +26,7 @@ from typing import Any, TypeAlias
 
 import sympy as sp
 
-from ..errors import MechanismError
+from ..errors import ArgumentTypeError, MechanismError
 
 __all__ = [
     "ROLES",
@@ -293,7 +293,10 @@ class Leg:
     platform_anchor: Vector | None = None
 
     def __post_init__(self) -> None:
-        joints = tuple(self.joints)
+        try:
+            joints = tuple(self.joints)
+        except TypeError:
+            raise ArgumentTypeError(f"leg {self.name!r}: joints must be a sequence of Joint, got {self.joints!r}") from None
         if not joints:
             raise MechanismError(f"leg {self.name!r}: no joints")
         for j in joints:

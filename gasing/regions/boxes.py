@@ -12,6 +12,7 @@ dimensions. Everything is read from the public Analysis (sympy expressions).
 from __future__ import annotations
 
 import math
+import numbers
 import weakref
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -20,14 +21,73 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import sympy as sp
 
+from .. import values
+from ..errors import ArgumentTypeError, ConfigurationError
+from ..text import describe
 from .intervals import Polynomial, RegionError
 
 if TYPE_CHECKING:
     from ..singularity.results import Results
 
-__all__ = ["Space", "Target", "resolve", "targets", "KINDS"]
+__all__ = ["Space", "Target", "resolve", "targets", "KINDS", "MAX_DEPTH", "MAX_BOXES", "integer", "real", "check_kinds"]
 
 KINDS = ("essential", "leg", "constraint")
+
+#: Bounds of certify's ``depth`` and ``max_boxes``: a level of two million boxes of ten
+#: dimensions holds some 300 MB of bounds and enclosures.
+MAX_DEPTH = 200
+MAX_BOXES = 2_000_000
+
+
+# -- the arguments of the regional entry points, checked where they come in ---------------
+
+
+def integer(value: Any, what: str, lo: int, hi: int) -> int:
+    """An integer argument in [lo, hi]: a bool or a non-integer (1.5) is an
+    :class:`ArgumentTypeError`, one out of range a :class:`RegionError` naming the range."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
+        raise ArgumentTypeError(f"{what}: expected an integer, got {describe(value)}")
+    n = int(value)
+    if not lo <= n <= hi:
+        raise RegionError(f"{what}: expected an integer from {lo} to {hi}, got {n}")
+    return n
+
+
+def real(value: Any, what: str, lo: float, hi: float, open_lo: bool = True, open_hi: bool = False) -> float:
+    """A real argument in the interval (lo, hi] (``open_lo``, ``open_hi`` say which ends are
+    excluded): a bool or a non-number is an :class:`ArgumentTypeError`, NaN or a value
+    outside a :class:`RegionError`."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise ArgumentTypeError(f"{what}: expected a number, got {describe(value)}")
+    x = float(value)
+    if not (x > lo if open_lo else x >= lo) or not (x < hi if open_hi else x <= hi) or math.isnan(x):
+        left, right = "(" if open_lo else "[", ")" if open_hi else "]"
+        raise RegionError(f"{what}: expected a number in {left}{lo:g}, {hi:g}{right}, got {x:g}")
+    return x
+
+
+def check_kinds(kinds: Any) -> tuple[str, ...]:
+    """The kinds of singularity asked for: a kind or a non-empty collection of :data:`KINDS`
+    (none asked would leave every box undecided)."""
+    kinds = (kinds,) if isinstance(kinds, str) else kinds
+    try:
+        kinds = tuple(kinds)
+    except TypeError:
+        raise ArgumentTypeError(f"kinds: expected kinds from {', '.join(KINDS)}, got {describe(kinds)}") from None
+    if not kinds:
+        raise RegionError(f"kinds: none given; choose from {', '.join(KINDS)}")
+    for k in kinds:
+        if not isinstance(k, str) or k not in KINDS:
+            raise RegionError(f"kinds: unknown kind {k!r}; choose from {', '.join(KINDS)}")
+    return kinds
+
+
+def _limit(name: str, analysis: Results | None) -> float:
+    """The largest magnitude of a dimension: :data:`~gasing.values.VALUE_LIMIT` for a
+    configuration variable, :data:`~gasing.values.GEOMETRY_LIMIT` for a design parameter."""
+    if analysis is not None and name in {p.name for p in analysis.parameters}:
+        return values.GEOMETRY_LIMIT
+    return values.VALUE_LIMIT
 
 
 @dataclass(frozen=True)
@@ -72,17 +132,23 @@ class Target:
     polynomials: tuple[Polynomial, ...]
 
 
-def _bounds(name: str, value: Any, where: str) -> tuple[float, float]:
-    """``(lo, hi)`` of one dimension: a pair, or a number fixing it; finite and in order."""
+def _bounds(name: str, value: Any, where: str, limit: float = values.VALUE_LIMIT) -> tuple[float, float]:
+    """``(lo, hi)`` of one dimension: a pair, or a number fixing it; finite, within
+    ``limit`` in magnitude and in order."""
     if isinstance(value, (int, float)) and not isinstance(value, bool):
         lo = hi = float(value)
     else:
         try:
             lo, hi = (float(v) for v in value)
         except (TypeError, ValueError):
-            raise RegionError(f"{where} {name}: expected (lo, hi) or a number, got {value!r}") from None
+            raise RegionError(f"{where} {name}: expected (lo, hi) or a number, got {describe(value)}") from None
     if not (math.isfinite(lo) and math.isfinite(hi)):
         raise RegionError(f"{where} {name}: bounds must be finite, got ({lo}, {hi})")
+    for x in (lo, hi):
+        try:
+            values.number(x, f"{where} {name}", limit)
+        except ConfigurationError as e:
+            raise RegionError(str(e)) from None
     if lo > hi:
         raise RegionError(f"{where} {name}: lower bound {lo:g} above upper bound {hi:g}")
     return lo, hi
@@ -111,7 +177,7 @@ def _within_limits(bounds: dict[str, tuple[float, float]], limits: Mapping[str, 
         name = str(name)
         if name not in bounds:
             raise RegionError(f"limits: {name!r} is not a dimension of the box ({', '.join(bounds)})")
-        a, b = _bounds(name, value, "limits")
+        a, b = _bounds(name, value, "limits", math.inf)
         lo, hi = max(bounds[name][0], a), min(bounds[name][1], b)
         if lo > hi:
             raise RegionError(f"limits: {name} ∈ [{a:g}, {b:g}] leaves nothing of the box's [{bounds[name][0]:g}, {bounds[name][1]:g}]")
@@ -129,7 +195,10 @@ def _fixed_parameters(analysis: Results, bounds: dict[str, tuple[float, float]],
             raise RegionError(f"parameters: {name!r} is not a free parameter ({', '.join(free) or 'none'})")
         if name in bounds:
             raise RegionError(f"parameters: {name} is also a dimension of the box")
-        fixed[name] = float(value)
+        try:
+            fixed[name] = values.number(value, f"parameters: {name}", values.GEOMETRY_LIMIT)
+        except ConfigurationError as e:
+            raise RegionError(str(e)) from None
     for p, v in analysis.parameters.items():
         if p.name in free and p.name not in bounds and p.name not in fixed:
             fixed[p.name] = v
@@ -143,7 +212,7 @@ def resolve(analysis: Results, box: Mapping[str, Any], limits: Mapping[str, Any]
         raise RegionError(f"{where}: expected a dict {{name: (lo, hi)}}")
     box = {str(k): v for k, v in box.items()}
     _check_box_names(analysis, box, where)
-    bounds = {n: _bounds(n, box[n], where) for n in box}
+    bounds = {n: _bounds(n, box[n], where, _limit(n, analysis)) for n in box}
     _within_limits(bounds, limits)
     fixed = _fixed_parameters(analysis, bounds, parameters)
     variables = [v.name for v in analysis.variables]
@@ -186,10 +255,7 @@ def conditions(analysis: Results) -> list[Any]:
 def targets(analysis: Results, space: Space,
             kinds: str | Iterable[str] = ("essential",)) -> tuple[list[Target], tuple[Polynomial, ...]]:
     """The :class:`Target` list for ``kinds`` and the closure polynomials."""
-    kinds = (kinds,) if isinstance(kinds, str) else tuple(kinds)
-    for k in kinds:
-        if k not in KINDS:
-            raise RegionError(f"kinds: unknown kind {k!r}; choose from {', '.join(KINDS)}")
+    kinds = check_kinds(kinds)
     out = []
     if "essential" in kinds:
         polys = tuple(_poly(space, c, "condition", analysis) for c in conditions(analysis))

@@ -235,6 +235,15 @@ def _witnesses(analysis, space, tgts, closures, lo, hi, tol, rng):
     return found
 
 
+def _arguments(depth: Any, max_boxes: Any, kinds: Any, tol: Any) -> tuple[int, int, tuple[str, ...], float]:
+    """certify's arguments, checked (:mod:`gasing.regions.boxes`): depth and max_boxes bounded integers."""
+    from .. import values
+    from .boxes import MAX_BOXES, MAX_DEPTH, check_kinds, integer
+
+    return (integer(depth, "certify: depth", 0, MAX_DEPTH), integer(max_boxes, "certify: max_boxes", 1, MAX_BOXES),
+            check_kinds(kinds), values.tolerance(tol, "certify: tol"))
+
+
 def certify(analysis: Results, box: Mapping[str, Any], depth: int = DEFAULT_DEPTH, kinds: str | Iterable[str] = ("essential",),
             limits: Mapping[str, Any] | None = None, parameters: Mapping[str, Any] | None = None,
             tol: float = SINGULAR_TOL,
@@ -275,8 +284,7 @@ def certify(analysis: Results, box: Mapping[str, Any], depth: int = DEFAULT_DEPT
     start = time.perf_counter()
     if enclosure not in ("best", "natural"):
         raise GasingError(f"certify: enclosure must be 'best' or 'natural', got {enclosure!r}")
-    if int(depth) != depth or depth < 0:
-        raise GasingError(f"certify: depth must be a non-negative integer, got {depth!r}")
+    depth, max_boxes, kinds, tol = _arguments(depth, max_boxes, kinds, tol)
     space = resolve(analysis, box, limits, parameters)
     tgts, closures = targets(analysis, space, kinds)
     rng = np.random.default_rng(seed)

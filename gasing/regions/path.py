@@ -15,14 +15,17 @@ the SVD test finds it singular).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+import numbers
+from collections.abc import Callable, Iterable, Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..errors import ConfigurationError, GasingError
+from ..errors import ArgumentTypeError, ConfigurationError, GasingError
+from ..text import describe, shorten
 from ..tolerances import CLOSURE, SINGULAR_TOL, TINY
-from .boxes import Space, Target, resolve, targets
+from ..values import VALUE_LIMIT, tolerance
+from .boxes import Space, Target, integer, real, resolve, targets
 from .intervals import Polynomial, RegionError, U
 
 if TYPE_CHECKING:
@@ -131,24 +134,47 @@ def _waypoints(analysis: Results, waypoints: Any, names: list[str]) -> np.ndarra
         for n in names:
             if n not in waypoints:
                 raise RegionError(f"waypoints: no column for {n}")
-            cols.append(np.asarray(waypoints[n], float))
+            cols.append(_floats(waypoints[n], f"waypoints: column {n}"))
         extra = set(waypoints) - set(names)
         if extra:
-            raise RegionError(f"waypoints: unknown column(s) {', '.join(sorted(extra))}")
+            raise RegionError(f"waypoints: unknown column(s) {shorten(', '.join(sorted(map(str, extra))))}")
         return np.stack(cols, axis=1)
+    if isinstance(waypoints, (str, bytes)) or not isinstance(waypoints, Iterable):
+        raise ArgumentTypeError(f"check_path: waypoints must be an array (M, {len(names)}), a list of dicts, a dict of "
+                                f"columns or a callable, got {describe(waypoints)}")
     rows = list(waypoints)
     if rows and isinstance(rows[0], dict):
         out = []
         for k, r in enumerate(rows):
+            if not isinstance(r, dict):
+                raise ArgumentTypeError(f"waypoint {k}: expected a dict like waypoint 0, got {describe(r)}")
             missing = [n for n in names if n not in r]
             if missing:
                 raise RegionError(f"waypoint {k}: no value for {', '.join(missing)}")
-            out.append([float(r[n]) for n in names])
+            out.append([_float(r[n], f"waypoint {k}: {n}") for n in names])
         return np.array(out)
-    arr = np.asarray(rows, float)
+    arr = _floats(rows, "waypoints")
     if arr.ndim != 2 or arr.shape[1] != len(names):
         raise RegionError(f"waypoints: expected rows of {len(names)} values ({', '.join(names)})")
     return arr
+
+
+def _float(value: Any, what: str) -> float:
+    """One waypoint value: a real number (a bool or a string is no number here)."""
+    if isinstance(value, (bool, np.bool_, str, bytes)) or not isinstance(value, (numbers.Real, np.ndarray)):
+        raise ArgumentTypeError(f"{what}: expected a number, got {describe(value)}")
+    return float(value)
+
+
+def _floats(value: Any, what: str) -> np.ndarray:
+    """An array of real numbers (not strings, not objects)."""
+    try:
+        arr = np.asarray(value)
+    except (TypeError, ValueError):
+        raise ArgumentTypeError(f"{what}: expected numbers, got {describe(value)}") from None
+    if arr.dtype.kind not in "iuf":
+        raise ArgumentTypeError(f"{what}: expected numbers, got an array of {arr.dtype}")
+    return arr.astype(float)
 
 
 def _check_closures(space: Space, closures: Sequence[Polynomial], labels: Sequence[str], P: np.ndarray,
@@ -231,6 +257,11 @@ def _path_points(analysis: Results, waypoints: Any, names: list[str]) -> np.ndar
     if not np.all(np.isfinite(P)):
         k = int(np.flatnonzero(~np.all(np.isfinite(P), axis=1))[0])
         raise RegionError(f"waypoint {k}: values must be finite")
+    big = np.abs(P) > VALUE_LIMIT
+    if big.any():
+        k, i = (int(x[0]) for x in np.nonzero(big))
+        raise RegionError(f"waypoint {k}: {names[i]} = {P[k, i]:g} is out of range; values are finite with magnitude "
+                          f"at most {VALUE_LIMIT:g}")
     return P
 
 
@@ -331,6 +362,8 @@ def check_path(analysis: Results, waypoints: Any, parameters: dict[str, Any] | N
         When more sub-intervals than this are still open (the path runs *along* the
         singular set), they are reported as touches without further bisection.
     """
+    resolution, tol, closure_tol, distance_points, max_intervals = _arguments(
+        resolution, tol, closure_tol, distance_points, max_intervals)
     if callable(waypoints):
         return _check_callable(analysis, waypoints, derivative, speed, parameters, resolution, tol,
                                closure_tol, distance_points)
@@ -345,6 +378,16 @@ def check_path(analysis: Results, waypoints: Any, parameters: dict[str, Any] | N
     crossings.sort(key=lambda c: c.t)
     best, at = _closest(analysis, space, P, distance_points, crossings)
     return PathCheck(crossings, best, at, True, nseg, P, analysis)
+
+
+def _arguments(resolution: Any, tol: Any, closure_tol: Any, distance_points: Any,
+               max_intervals: Any) -> tuple[float, float, float, int, int]:
+    """check_path's options, checked: resolution in (0, 1) (a piece of a segment; 0 would
+    bisect forever), tol a tolerance, closure_tol positive, the counts bounded integers."""
+    return (real(resolution, "check_path: resolution", 0.0, 1.0, open_hi=True), tolerance(tol, "check_path: tol"),
+            real(closure_tol, "check_path: closure_tol", 0.0, 1.0),
+            integer(distance_points, "check_path: distance_points", 0, 10**7),
+            integer(max_intervals, "check_path: max_intervals", 1, 10**8))
 
 
 def _clusters(left: Sequence[tuple[Any, Any, Any]]) -> list[list[tuple[int, float, float]]]:

@@ -31,6 +31,7 @@ with numpy 1.24).
 
 from __future__ import annotations
 
+import re
 import sys
 import time
 from collections.abc import Callable
@@ -39,8 +40,11 @@ from typing import IO, TYPE_CHECKING, Any
 
 import numpy as np
 
+from .. import values
+from ..errors import ArgumentTypeError
+from ..text import describe, shorten
 from . import SCAN_EPS, SCAN_SAMPLES
-from .boxes import conditions, resolve
+from .boxes import MAX_DEPTH, conditions, integer, real, resolve
 from .intervals import Polynomial, RegionError
 
 if TYPE_CHECKING:
@@ -53,6 +57,10 @@ DELTA = 1e-10
 
 SAMPLE_CHUNK = 8192
 DESIGN_CHUNK = 128
+#: Largest grid of designs, and largest number of evaluations (designs × samples), a scan
+#: accepts: checked before anything is allocated (a 10⁵ × 10⁵ grid would be 75 GiB).
+MAX_DESIGNS = 1_000_000
+MAX_EVALUATIONS = 10**11
 
 _Task = tuple[slice, int, int]  # (designs, sample chunk, samples in it)
 #: Per design of a task: min ρ, count ρ < eps, any F > δA, any F < −δA (numpy arrays).
@@ -202,7 +210,10 @@ def _client(scheduler: Any, workers: int | None, processes: bool) -> tuple[Any, 
     if hasattr(scheduler, "submit"):
         return scheduler, None
     if scheduler not in (None, "local"):
-        return Client(scheduler), "client"
+        try:
+            return Client(scheduler, timeout=30), "client"
+        except (OSError, ValueError, TimeoutError) as e:
+            raise RegionError(f"scan: cannot connect to the scheduler {shorten(repr(scheduler))}: {shorten(str(e))}") from None
     import logging
 
     # the cluster is gasing's own: its connection chatter (INFO records with tracebacks when
@@ -238,19 +249,36 @@ def _progress(progress: Any, total: int) -> tuple[Callable[[], Any], Callable[[]
 
 
 def _design_axes(analysis: Results, parameters: Any) -> dict[str, np.ndarray]:
-    """The grid's axes ``{parameter: values}``, checked against the free design parameters."""
+    """The grid's axes ``{parameter: values}``, checked against the free design parameters:
+    finite numbers within :data:`gasing.values.GEOMETRY_LIMIT`, at most :data:`MAX_DESIGNS`
+    designs in all."""
     if not isinstance(parameters, dict) or not parameters:
         raise RegionError("scan: parameters must be a dict {name: values}")
     free = [p.name for p in analysis.free_parameters]
+    known = [p.name for p in analysis.parameters]
     axes = {}
-    for name, values in parameters.items():
+    for name, given in parameters.items():
         if name not in free:
-            raise RegionError(f"scan: {name!r} is not a free design parameter of the analysis "
-                              f"({', '.join(free) or 'none: analyse with numeric=False'})")
-        v = np.atleast_1d(np.asarray(values, float))
+            if name in known:
+                raise RegionError(f"scan: parameter {shorten(name)} was substituted (numeric=True); "
+                                  "analyse with numeric=False to scan it")
+            raise RegionError(f"scan: {shorten(repr(name))} is not a design parameter of the mechanism "
+                              f"({', '.join(known) or 'it has none'})")
+        try:
+            v = np.atleast_1d(np.asarray(given, float))
+        except (TypeError, ValueError):
+            raise ArgumentTypeError(f"scan: values of {name} must be numbers, got {describe(given)}") from None
         if v.ndim != 1 or not v.size or not np.all(np.isfinite(v)):
             raise RegionError(f"scan: values of {name} must be a non-empty list of finite numbers")
+        big = np.abs(v) > values.GEOMETRY_LIMIT
+        if big.any():
+            raise RegionError(f"scan: {name} = {float(v[big][0]):g} is out of range; parameters are finite with "
+                              f"magnitude at most {values.GEOMETRY_LIMIT:g}")
         axes[name] = v
+    designs = int(np.prod([float(len(v)) for v in axes.values()]))
+    if designs > MAX_DESIGNS:
+        raise RegionError(f"scan: a grid of {' × '.join(str(len(v)) for v in axes.values())} = {designs:.3g} designs, "
+                          f"more than the limit of {MAX_DESIGNS}")
     return axes
 
 
@@ -260,15 +288,36 @@ def _check_request(analysis: Results, axes: dict[str, np.ndarray], over: dict[st
     Returns the number of samples (an int)."""
     if analysis.closures:
         raise RegionError("scan: mechanisms with loop closures are not supported (samples must lie on the closures)")
-    samples = int(samples)
-    if samples < 1:
-        raise RegionError("scan: samples must be at least 1")
-    if workers is not None and int(workers) < 1:
-        raise RegionError(f"scan: workers must be at least 1, got {workers}")
+    samples = integer(samples, "scan: samples", 1, MAX_EVALUATIONS)
+    designs = int(np.prod([len(v) for v in axes.values()]))
+    if designs * samples > MAX_EVALUATIONS:
+        raise RegionError(f"scan: {designs} designs × {samples} samples = {designs * samples:.3g} evaluations, "
+                          f"more than the limit of {MAX_EVALUATIONS:.0e}")
+    if workers is not None:
+        integer(workers, "scan: workers", 1, 1024)
+    if not isinstance(over, dict):
+        raise RegionError("scan: over must be a dict {variable: (lo, hi)}")
     for name in over:
         if name in axes:
             raise RegionError(f"scan: {name} is scanned; give the box over configuration variables only")
     return samples
+
+
+def _check_options(eps: Any, seed: Any, certify_depth: Any, scheduler: Any) -> float:
+    """eps positive and finite, seed a non-negative integer, certify_depth bounded, scheduler
+    None, "local", a client or an address ``[protocol://]host[:port]``. Returns eps."""
+    eps = real(eps, "scan: eps", 0.0, np.inf, open_hi=True)
+    integer(seed, "scan: seed", 0, 1 << 1024)  # numpy takes any size
+    integer(certify_depth, "scan: certify_depth", 0, MAX_DEPTH)
+    if scheduler is not None and not hasattr(scheduler, "submit"):
+        if not isinstance(scheduler, str):
+            raise ArgumentTypeError(f"scan: scheduler must be an address or a distributed.Client, got {describe(scheduler)}")
+        if scheduler != "local" and not _ADDRESS.fullmatch(scheduler):
+            raise RegionError(f"scan: scheduler {shorten(repr(scheduler))} is not an address such as tcp://host:8786")
+    return eps
+
+
+_ADDRESS = re.compile(r"(?:[a-z][a-z0-9+.-]*://)?(?:\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9_.-]+)(?::\d{1,5})?", re.ASCII)
 
 
 @dataclass(frozen=True)
@@ -391,6 +440,7 @@ def scan(analysis: Results, parameters: dict[str, Any], over: dict[str, Any], sa
     start = time.perf_counter()
     axes = _design_axes(analysis, parameters)
     samples = _check_request(analysis, axes, over, samples, workers)
+    eps = _check_options(eps, seed, certify_depth, scheduler)
     design = _split_condition(analysis, over, axes)
     grid = np.stack([g.reshape(-1) for g in np.meshgrid(*axes.values(), indexing="ij")], axis=1)
     blocks = [slice(s, min(s + DESIGN_CHUNK, len(grid))) for s in range(0, len(grid), DESIGN_CHUNK)]
