@@ -166,7 +166,8 @@ def check_closures(mechanism: Mechanism) -> None:
                 raise MechanismError(
                     f"mechanism {shorten(repr(mechanism.name))}: closure {shorten(repr(label))}: the expression "
                     f"{shorten(str(expr), 60)} involves no configuration variable, so it holds "
-                    f"{'everywhere' if expr == 0 else 'nowhere'}; a closure relates the variables"
+                    f"{'everywhere' if expr == 0 else 'nowhere' if expr.is_number else 'everywhere or nowhere'}; "
+                    "a closure relates the variables"
                 )
 
 

@@ -278,3 +278,101 @@ def test_lambdified_functions_raise_gasing_errors(rr):
     with pytest.raises(gasing.GasingError, match="substituted by numeric=True") as info:
         f(0.1, 0.2, 1.5, 0.3, 0.4, r_b=3)
     assert isinstance(info.value, TypeError)
+
+
+# -- issue #18: every API entry point raises a gasing error of the right built-in -----------
+
+BOX = {"theta1": (0.2, 0.3), "theta2": (0.2, 0.3), "d3": (1.0, 2.0), "theta4": (0.2, 0.3), "theta5": (0.2, 0.3)}
+PATH = np.array([[0.3, 0.2, 1.5, 0.31, -0.2], [0.35, 0.2, 1.5, 0.31, -0.2]])
+
+
+@pytest.fixture(scope="module")
+def symbolic():
+    return gasing.analyze(models.rrprr_3sps())
+
+
+def _raises(call, builtin, match):
+    """``call()`` raises a GasingError that is also ``builtin``, with ``match`` in its one-line message."""
+    with pytest.raises(gasing.GasingError) as info:
+        call()
+    assert isinstance(info.value, builtin), (type(info.value).__mro__, info.value)
+    message = str(info.value)
+    assert re.search(match, message) and "\n" not in message, message
+    return message
+
+
+@pytest.mark.parametrize("call, builtin, match", [
+    (lambda rr, s: rr.check_path(None), TypeError, "waypoints must be an array"),
+    (lambda rr, s: rr.check_path(np.array([["a"] * 5] * 2)), TypeError, "expected numbers"),
+    (lambda rr, s: rr.check_path([{"theta1": "a", "theta2": 0, "d3": 1, "theta4": 0, "theta5": 0}] * 2), TypeError,
+     "expected a number"),
+    (lambda rr, s: rr.check_path(PATH, resolution=0), ValueError, r"resolution: expected a number in \(0, 1\)"),
+    (lambda rr, s: rr.check_path(PATH, resolution=math.nan), ValueError, "resolution"),
+    (lambda rr, s: rr.check_path(PATH, resolution=True), TypeError, "resolution"),
+    (lambda rr, s: rr.check_path(PATH * [1, 1, 1e300, 1, 1]), ValueError, r"waypoint 0: d3 = 1.5e\+300 is out of range"),
+    (lambda rr, s: s.scan({"r_b": ["a"]}, BOX, samples=10), TypeError, "values of r_b must be numbers"),
+    (lambda rr, s: s.scan({"r_b": [2.0]}, BOX, samples=1.5), TypeError, "samples: expected an integer"),
+    (lambda rr, s: s.scan({"r_b": [2.0]}, BOX, samples=True), TypeError, "samples: expected an integer"),
+    (lambda rr, s: s.scan({"r_b": [2.0]}, BOX, samples=0), ValueError, "samples"),
+    (lambda rr, s: s.scan({"r_b": [2.0]}, BOX, samples=10, eps=math.nan), ValueError, "eps"),
+    (lambda rr, s: s.scan({"r_b": [2.0]}, BOX, samples=10, eps=-1), ValueError, "eps"),
+    (lambda rr, s: s.scan({"r_b": [1e9]}, BOX, samples=10), ValueError, r"r_b = 1e\+09 is out of range"),
+    (lambda rr, s: s.scan({"r_b": [2.0]}, BOX, samples=10, scheduler="not a url"), ValueError, "not an address"),
+    (lambda rr, s: s.scan({"r_b": np.linspace(1, 2, 10**5), "r_p": np.linspace(1, 2, 10**5)}, BOX, samples=10),
+     ValueError, r"100000 × 100000 = 1e\+10 designs, more than the limit"),
+    (lambda rr, s: rr.scan({"zz": [1.0]}, BOX, samples=10), ValueError, r"'zz' is not a design parameter .*\(r_b, r_p\)"),
+    (lambda rr, s: rr.scan({"r_b": [1.0]}, BOX, samples=10), ValueError, "r_b was substituted .numeric=True."),
+    (lambda rr, s: rr.certify(BOX, depth=True), TypeError, "depth: expected an integer"),
+    (lambda rr, s: rr.certify(BOX, depth=-1), ValueError, "depth"),
+    (lambda rr, s: rr.certify(BOX, depth=2.5), TypeError, "depth"),
+    (lambda rr, s: rr.certify(BOX, max_boxes=0), ValueError, "max_boxes: expected an integer from 1"),
+    (lambda rr, s: rr.certify(BOX, max_boxes=-5), ValueError, "max_boxes"),
+    (lambda rr, s: rr.certify(BOX, max_boxes=10**12), ValueError, "max_boxes"),
+    (lambda rr, s: rr.certify(BOX, kinds=()), ValueError, "kinds: none given"),
+    (lambda rr, s: rr.certify({**BOX, "theta1": (-1e308, 1e308)}), ValueError, r"theta1: -1e\+308 is out of range"),
+    (lambda rr, s: s.certify({**BOX, "r_b": (1, 1e5)}, depth=1), ValueError, r"r_b: 100000 is out of range"),
+    (lambda rr, s: gasing.read_spec(None), TypeError, "expected a file name"),
+    (lambda rr, s: gasing.read_spec(123), TypeError, "expected a file name"),
+    (lambda rr, s: gasing.read_spec(b"four_bar.toml"), TypeError, "expected a file name"),
+    (lambda rr, s: Leg("2", None), TypeError, "joints must be a sequence of Joint"),
+])
+def test_api_entry_points_raise_gasing_errors(rr, symbolic, call, builtin, match):
+    _raises(lambda: call(rr, symbolic), builtin, match)
+
+
+def test_a_constant_closure_is_refused():
+    m = models.four_bar()
+    for expression, holds in (("1", "nowhere"), ("0", "everywhere"), ("a - 2", "everywhere or nowhere")):
+        text = (DERIVATIONS / "four_bar.toml").read_text()
+        text += f'\n[[closures]]\nlabel = "k"\nexpression = "{expression}"\n'
+        from gasing.mechanism.spec import parse_spec
+
+        spec = parse_spec(text, "k.toml")
+        with pytest.raises(gasing.MechanismError, match=f"involves no configuration variable, so it holds {holds};"):
+            gasing.analyze(spec.mechanism)
+    assert gasing.analyze(m).closures  # the four-bar's own closure relates the variables
+
+
+def test_a_parameter_expression_is_checked_after_evaluation():
+    """``vector = ["a**100", 0, 0]`` (a = 2: 1.27e30) used to read as 'dummy screw depends on the leg's joints'."""
+    from gasing.mechanism.spec import parse_spec
+
+    text = (DERIVATIONS / "four_bar.toml").read_text().replace('vector = ["a", 0, 0]', 'vector = ["a**100", 0, 0]')
+    message = _raises(lambda: gasing.analyze(parse_spec(text, "p.toml").mechanism), ValueError,
+                      r"the geometry value a\*\*100 is 1.27e\+30 at the parameters' values, out of range")
+    assert "dummy" not in message
+
+
+def test_every_error_type_subclasses_gasing_error_and_a_builtin():
+    import inspect
+
+    from gasing import errors
+    from gasing.mechanism.expr import ExpressionError
+    from gasing.regions.intervals import RegionError
+
+    found = [c for _, c in inspect.getmembers(errors, inspect.isclass) if issubclass(c, errors.GasingError)]
+    for cls in found + [ExpressionError, RegionError]:
+        if cls is errors.GasingError:
+            continue
+        builtins = [b for b in cls.__mro__ if b.__module__ == "builtins" and b not in (Exception, BaseException, object)]
+        assert builtins, f"{cls.__name__} subclasses no built-in error beside Exception"

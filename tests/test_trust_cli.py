@@ -290,6 +290,7 @@ def test_o_keeps_the_whole_or_nothing_replace_of_a_regular_file(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["m.py"]
 
 
+@pytest.mark.slow
 def test_a_fifo_spec_or_waypoint_file_is_refused_not_waited_on(tmp_path):
     fifo = tmp_path / "spec.toml"
     os.mkfifo(fifo)
@@ -299,6 +300,7 @@ def test_a_fifo_spec_or_waypoint_file_is_refused_not_waited_on(tmp_path):
     assert result.returncode == cli.EXIT_FAILURE and "FIFO" in result.stderr, result.stderr
 
 
+@pytest.mark.slow
 def test_a_spec_on_stdin_is_read_under_the_cap():
     result = bounded("derive", "-", stdin=FOUR_BAR, seconds=60)
     assert result.returncode == 0 and result.stdout.startswith("four_bar: "), result.stderr
@@ -306,6 +308,7 @@ def test_a_spec_on_stdin_is_read_under_the_cap():
     assert result.returncode == cli.EXIT_FAILURE and "larger than" in result.stderr
 
 
+@pytest.mark.slow
 def test_waypoints_from_dev_zero_are_refused_within_budget():
     result = bounded("path", "rrprr_3sps", "--waypoints", "/dev/zero", seconds=60)
     assert result.returncode == cli.EXIT_FAILURE and "device" in result.stderr and "Traceback" not in result.stderr
@@ -334,3 +337,98 @@ def test_waypoint_file_caps_and_progress(tmp_path, monkeypatch):
     monkeypatch.setattr(cli.regions, "MAX_WAYPOINT_BYTES", 100)
     with pytest.raises(cli.regions.GasingError, match=r"larger than the limit of 100 bytes"):
         cli.regions.read_waypoints(path, names)
+
+
+# -- issue #18: inputs accepted or refused wrongly, exit statuses ------------------------------
+
+BOX_ARGS = ["theta1=0.2:0.3", "theta2=0.2:0.3", "d3=1:2", "theta4=0.2:0.3", "theta5=0.2:0.3"]
+
+
+@pytest.mark.parametrize("value", ["١", "1٠5", "१", "１"])
+def test_unicode_digits_are_not_numbers(value):
+    code, out, err = run("check", "four_bar", "--at", f"theta1={value}", "theta2=0")
+    assert code == cli.EXIT_USAGE and out == "" and "unexpected character" in err, err
+
+
+def test_unicode_digits_in_a_spec_are_refused(tmp_path):
+    spec = tmp_path / "u.toml"
+    spec.write_text(FOUR_BAR.replace("a = 2", 'a = "1٠5"'), encoding="utf-8")
+    code, _, err = run("derive", str(spec))
+    assert code == cli.EXIT_FAILURE and "unexpected character '٠'" in err
+
+
+@pytest.mark.parametrize("argv, status, match", [
+    (["certify", "rrprr_3sps", "--box", *BOX_ARGS, "--depth", "-1"], cli.EXIT_USAGE, "--depth"),
+    (["certify", "rrprr_3sps", "--box", *BOX_ARGS, "--depth", "1000"], cli.EXIT_USAGE, "--depth"),
+    (["check", "rrprr_3sps", "--at", *FIG4A, "r_b=1e5"], cli.EXIT_USAGE, r"r_b: 100000 is out of range"),
+    (["certify", "rrprr_3sps", "--box", "theta1=-1e308:1e308", *BOX_ARGS[1:]], cli.EXIT_USAGE,
+     r"theta1: -1e\+308 is out of range"),
+    (["scan", "rrprr_3sps", "--param", "r_b=1:1e9:2", "--box", *BOX_ARGS], cli.EXIT_USAGE, "r_b: 1e"),
+    (["scan", "rrprr_3sps", "--param", "r_b=1:2:100000", "--param", "r_p=0.5:1:100000", "--box", *BOX_ARGS],
+     cli.EXIT_USAGE, r"100000 × 100000 = 1e\+10 designs, more than the limit of 1000000"),
+    (["scan", "rrprr_3sps", "--param", "r_b=1:2:2", "--box", *BOX_ARGS, "--scheduler", "not a url"], cli.EXIT_USAGE,
+     "expected an address"),
+    (["check", "rrprr_3sps", "--at", "theta1=" + "9" * 9000, *FIG4A[1:]], cli.EXIT_USAGE, "at most 400"),
+    (["check", "rrprr_3sps", "--at", "theta1=1e-300*1e-300", *FIG4A[1:]], cli.EXIT_USAGE, "beyond double precision"),
+], ids=lambda v: " ".join(v)[:60] if isinstance(v, list) else str(v)[:20])
+def test_bad_arguments_exit_as_the_table_says(argv, status, match):
+    code, out, err = run(*argv)
+    assert code == status and out == "", (code, err)
+    assert re.search(match, err) and err.count("\n") == 0 and "internal error" not in err, err
+
+
+def test_a_waypoint_beyond_the_limits_is_named(tmp_path):
+    path = tmp_path / "w.csv"
+    path.write_text("theta1,theta2,d3,theta4,theta5\n0,0,1,0,0\n0,0,1e300,0,0\n")
+    code, out, err = run("path", "rrprr_3sps", "--waypoints", str(path))
+    assert code == cli.EXIT_FAILURE and out == ""
+    assert err == f"gasing: {path}: line 3, column d3: 1e+300 is out of range; values are finite with magnitude at most 1e+06"
+
+
+def test_a_duplicate_waypoint_column_is_named(tmp_path):
+    path = tmp_path / "w.csv"
+    path.write_text("theta1,theta2,theta1,d3,theta4,theta5\n0,0,0,1,0,0\n0,0,0,1,0,0\n")
+    code, _, err = run("path", "rrprr_3sps", "--waypoints", str(path))
+    assert code == cli.EXIT_FAILURE and "column theta1 given twice" in err and "no column" not in err
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("value, match", [
+    ("9" * 9000, "number of 9000 digits"), ("1e-300*1e-300 + d", "magnitude about 1e-600 is beyond double precision"),
+    ("((a+b+c+d)**100)**100", "expands to about .* terms of degree .*; the limit is 10000 terms and degree 100"),
+    ("(a+b+c+d)**100", r"expands to about 1.77e\+05 terms of degree 100"),
+], ids=lambda v: str(v)[:24])
+def test_spec_values_beyond_the_budgets_are_refused_within_the_tests_budget(tmp_path, value, match):
+    spec = spec_with(tmp_path, "big.toml")
+    spec.write_text(FOUR_BAR.replace('vector = ["a", 0, 0]', f'vector = ["{value}", 0, 0]'), encoding="utf-8")
+    result = bounded("derive", str(spec), seconds=60, memory=1536 << 20)
+    assert result.returncode == cli.EXIT_FAILURE and result.stdout == "", result.stderr
+    assert re.search(match, result.stderr) and "internal error" not in result.stderr, result.stderr
+
+
+def test_ctrl_c_is_one_line_and_exit_130(monkeypatch):
+    def interrupted(args, stdout, stderr):
+        raise KeyboardInterrupt
+
+    monkeypatch.setitem(cli.COMMANDS, "list", interrupted)
+    code, out, err = run("list")
+    assert code == 130 == cli.EXIT_INTERRUPTED and out == "" and err == "gasing: interrupted"
+
+
+@pytest.mark.slow
+def test_sigint_during_a_certification_exits_130_without_a_traceback():
+    import signal
+
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    box = ["theta1=-0.05:0.05", "theta2=-0.05:0.05", "theta4=-0.05:0.05", "theta5=-0.05:0.05", "d3=1.4:1.6"]
+    proc = subprocess.Popen([sys.executable, "-m", "gasing", "certify", "rrprr_3sps", "--box", *box, "--depth", "30"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env, cwd=ROOT)
+    try:
+        first = proc.stderr.readline()  # progress, once a step takes half a second: the work is under way
+        assert first.startswith("gasing: "), first
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        proc.kill()
+    assert proc.returncode == 130 and "Traceback" not in err and err.strip().splitlines()[-1] == "gasing: interrupted"
+    assert "KeyboardInterrupt" not in err
