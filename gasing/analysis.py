@@ -38,6 +38,7 @@ from .singularity.legs import Legs
 from .singularity.numeric import Evaluator
 from .singularity.solve import Roots, Solver
 from .singularity.twist import Twist
+from .text import one_line
 from .tolerances import SINGULAR_TOL
 
 if TYPE_CHECKING:
@@ -171,7 +172,7 @@ class Analysis:
         return self.diagnosis.symbol(name)
 
     def __repr__(self) -> str:
-        return (f"<Analysis of {self.name}: condition with {self.terms()} terms in "
+        return (f"<Analysis of {one_line(self.name)}: condition with {self.terms()} terms in "
                 f"{', '.join(v.name for v in self.variables)}; {len(self.factors)} factors>")
 
     def latex(self) -> str:

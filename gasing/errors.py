@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
+from .text import one_line
+
 __all__ = [
     "GasingError",
     "MechanismError",
@@ -24,7 +26,15 @@ class GasingError(Exception):
     (:class:`ArgumentTypeError` is a ``TypeError``, :class:`UnknownNameError` a
     ``KeyError``, :class:`DummyInSpanError` a ``ZeroDivisionError``), so that code
     catching the built-in keeps working.
+
+    The message prints as one line a terminal shows as it is: whatever it quotes from a
+    spec (a name, a label), line ends and control characters — terminal escape sequences —
+    are written ``\\xNN`` (:func:`gasing.text.one_line`, the one escaping policy of every
+    text gasing prints).
     """
+
+    def __str__(self) -> str:
+        return one_line(super().__str__())
 
 
 class MechanismError(GasingError, ValueError):
@@ -63,7 +73,7 @@ class UnknownNameError(ConfigurationError, KeyError):
     unknown name raised before)."""
 
     def __str__(self) -> str:
-        return str(self.args[0]) if self.args else ""
+        return one_line(self.args[0]) if self.args else ""
 
 
 class DummyInSpanError(ConfigurationError, ZeroDivisionError):

@@ -432,3 +432,74 @@ def test_sigint_during_a_certification_exits_130_without_a_traceback():
         proc.kill()
     assert proc.returncode == 130 and "Traceback" not in err and err.strip().splitlines()[-1] == "gasing: interrupted"
     assert "KeyboardInterrupt" not in err
+
+
+# -- issue #18: one escaping policy for every text output ---------------------------------------
+
+ESCAPES = "\x1b]0;owned\x07\x1b[2J\r"
+
+
+def test_terminal_escapes_reach_no_text_output(tmp_path):
+    """A spec named with terminal escapes: certify and path text, repr(Analysis) and API error
+    messages show them escaped (derive and check did already)."""
+    import gasing
+    from gasing.mechanism.spec import parse_spec
+
+    text = (ROOT / "derivations" / "rrprr_3sps.toml").read_text(encoding="utf-8")
+    spec = tmp_path / "esc.toml"
+    spec.write_text(re.sub(r'(?m)^name = .*$', lambda _: 'name = "rr\\u001b]0;owned\\u0007\\u001b[2J\\r"', text,
+                           count=1), encoding="utf-8")
+    code, out, err = run("certify", str(spec), "--box", *BOX_ARGS, "--depth", "2")
+    assert code in (0, 3, 4) and "\x1b" not in out + err and "\r" not in out and "\\x1b]0;owned" in out
+    waypoints = tmp_path / "w.csv"
+    waypoints.write_text(PATH_CSV)
+    code, out, err = run("path", str(spec), "--waypoints", str(waypoints))
+    assert code == 0 and "\x1b" not in out + err and "\\x1b[2J" in out, err
+    analysis = gasing.analyze(parse_spec(spec.read_text(encoding="utf-8"), str(spec)).mechanism, numeric=True)
+    assert "\x1b" not in repr(analysis) and "\\x1b" in repr(analysis)
+    with pytest.raises(gasing.GasingError) as info:
+        analysis.mechanism.with_parameters(**{"x" + ESCAPES: 1})
+    assert "\x1b" not in str(info.value) and "\r" not in str(info.value)
+    assert "\x1b" not in str(gasing.errors.SpecError("leg " + ESCAPES))  # every gasing error prints escaped
+
+
+@pytest.mark.parametrize("name", ["endspmd", "endarguments", "arguments", "spmd", "endparfor", "get", "set"])
+def test_octave_reserved_words_are_renamed(tmp_path, name):
+    from gasing.export import octave
+
+    spec = tmp_path / "o.toml"
+    spec.write_text(FOUR_BAR.replace("\nd = 3", f"\n{name} = 3").replace('"d"', f'"{name}"'), encoding="utf-8")
+    code, out, err = run("derive", str(spec), "--format", "octave")
+    assert code == 0, err
+    header = next(line for line in out.splitlines() if line.startswith("function ["))
+    assert f" {name}_)" in header and f"{name} -> {name}_" in out
+    assert name in octave.OCTAVE_RESERVED
+    assert not re.search(rf"(?m)^\s*{name}\b", out)  # never a statement that begins with the keyword
+
+
+def test_an_octave_function_name_is_capped():
+    import gasing
+    from gasing.export import octave
+    from gasing.mechanism.spec import parse_spec
+
+    long = parse_spec(re.sub(r'(?m)^name = .*$', f'name = "{"n" * 20_000}"', FOUR_BAR, count=1), "long.toml")
+    with pytest.raises(gasing.GasingError, match=f"has 20000 characters; MATLAB and Octave keep at most "
+                                                 f"{octave.NAME_LENGTH_MAX}") as info:
+        octave.octave_source(gasing.analyze(long.mechanism))
+    assert len(str(info.value)) < 400
+    ok = parse_spec(re.sub(r'(?m)^name = .*$', f'name = "{"n" * 63}"', FOUR_BAR, count=1), "ok.toml")
+    assert f"= {'n' * 63}(theta1" in octave.octave_source(gasing.analyze(ok.mechanism))
+
+
+def test_latex_with_a_double_quote_compiles(tmp_path):
+    from tools import require_tool
+
+    pdflatex = require_tool("pdflatex", "the LaTeX export is compiled")
+    spec = spec_with(tmp_path, "q.toml", description='the "quoted" four-bar <a|b> ~ \\ ^')
+    code, _, err = run("derive", str(spec), "--format", "latex", "-o", str(tmp_path / "q.tex"))
+    assert code == 0, err
+    tex = (tmp_path / "q.tex").read_text()
+    assert "textquotedbl" not in tex
+    build = subprocess.run([pdflatex, "-interaction=nonstopmode", "-halt-on-error", "q.tex"], cwd=tmp_path,
+                           capture_output=True, text=True, timeout=120)
+    assert build.returncode == 0, build.stdout[-2000:]

@@ -344,7 +344,7 @@ def test_the_issues_header_payloads(tmp_path):
 
 _LATEX_TOKEN = re.compile(
     r"""\\textbackslash\{\}|\\textasciitilde\{\}|\\textasciicircum\{\}|\\textless\{\}|\\textgreater\{\}"""
-    r"""|\\textbar\{\}|\\textquotedbl\{\}|\\[&%$#_{}]|\\S\{\}|\\textsuperscript\{[0-9j]\}|\{\[\}|\{\]\}"""
+    r"""|\\textbar\{\}|\{\\ttfamily\\char34\}|\\[&%$#_{}]|\\S\{\}|\\textsuperscript\{[0-9j]\}|\{\[\}|\{\]\}"""
     r"""|\$(?:\\[a-z]+|\^\\circ)\$|[ -Z\]a-z!'`]|[\u00c0-\u00ff]|[()*+,\-./:;=?@]"""
 )
 

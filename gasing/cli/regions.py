@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING, Any, TextIO
 
 from ..errors import GasingError
 from ..regions import DEFAULT_DEPTH, SCAN_EPS
-from ..text import printable, shorten
+from ..text import one_line, printable, shorten
 from . import common
 
 if TYPE_CHECKING:
@@ -277,7 +277,7 @@ def certify_box(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int
 def certification_text(name: str, result: Certification) -> str:
     """A certification as text: the box, the summary, the first witnesses."""
     ranges = ", ".join(f"{n} ∈ [{a:.6g}, {b:.6g}]" for n, (a, b) in result.box.items())
-    lines = [f"{name}: {ranges} ({', '.join(result.kinds)})", f"  {result.summary()}"]
+    lines = [f"{one_line(name)}: {ranges} ({', '.join(result.kinds)})", f"  {result.summary()}"]
     for kind, w in list(zip(result.witness_kinds, result.witnesses))[:WITNESSES_SHOWN]:
         lines.append(f"  witness ({kind}): " + ", ".join(f"{k}={v:.9g}" for k, v in w.items()))
     if len(result.witnesses) > WITNESSES_SHOWN:
@@ -405,7 +405,7 @@ def check_path(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
 
 def path_text(name: str, result: PathCheck) -> str:
     """A path check as text: the verdict and minimum distance, then each crossing or touch."""
-    lines = [f"{name}: {result.segments} segments, {result.status}; minimum distance {result.min_distance:.3g}"]
+    lines = [f"{one_line(name)}: {result.segments} segments, {result.status}; minimum distance {result.min_distance:.3g}"]
     for c in result.crossings:
         cfg = ", ".join(f"{k}={v:.9g}" for k, v in c.configuration.items())
         tw = "" if c.twist is None else f"; uncontrollable {c.twist.kind}, pitch {c.twist.pitch:.6g}"

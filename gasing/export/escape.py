@@ -210,7 +210,9 @@ def safe_names(names: Iterable[str], reserved: Collection[str], taken: Collectio
 _TEXT_SPECIALS = {
     "\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#", "_": r"\_",
     "{": r"\{", "}": r"\}", "~": r"\textasciitilde{}", "^": r"\textasciicircum{}",
-    "<": r"\textless{}", ">": r"\textgreater{}", "|": r"\textbar{}", '"': r"\textquotedbl{}",
+    "<": r"\textless{}", ">": r"\textgreater{}", "|": r"\textbar{}",
+    # the straight quote of the typewriter font: \textquotedbl needs T1 fontenc, unavailable in OT1
+    '"': r"{\ttfamily\char34}",
 }
 _TEXT_UNICODE = {
     "λ": r"$\lambda$", "θ": r"$\theta$", "σ": r"$\sigma$", "α": r"$\alpha$", "π": r"$\pi$",

@@ -28,23 +28,30 @@ from __future__ import annotations
 import re
 from typing import Any
 
+from ..text import shorten
 from .codegen import CodegenError
 from .codegen.render import doc_lines, header_lines, number, program_of, renamed, render
 from .escape import octave_comment
 
-__all__ = ["octave_source", "OCTAVE_RESERVED"]
+__all__ = ["octave_source", "OCTAVE_RESERVED", "NAME_LENGTH_MAX"]
 
 #: Octave/MATLAB keywords, the functions the generated code calls and the names it uses
 #: for itself: an argument with one of these names is renamed (a trailing ``_``, as in the
 #: Python and C output, :func:`gasing.export.escape.safe_names`).
 OCTAVE_RESERVED = frozenset(
-    """break case catch classdef continue do else elseif end end_try_catch end_unwind_protect endclassdef
-    endenumeration endevents endfor endfunction endif endmethods endparfor endproperties endswitch endwhile
-    enumeration events for function global if methods otherwise parfor persistent properties return spmd
-    switch try until unwind_protect unwind_protect_cleanup while nargin nargout error size zeros tan cos sin
-    cellfun cell false true ans pi i j e inf nan eps
+    # Octave's iskeyword() (Octave 9: arguments blocks and spmd included), MATLAB's, and the
+    # classdef block words get and set
+    """arguments break case catch classdef continue do else elseif end end_try_catch end_unwind_protect
+    endarguments endclassdef endenumeration endevents endfor endfunction endif endmethods endparfor
+    endproperties endspmd endswitch endwhile enumeration events for function get global if methods otherwise
+    parfor persistent properties return set spmd switch try until unwind_protect unwind_protect_cleanup while
+    nargin nargout error size zeros tan cos sin cellfun cell false true ans pi i j e inf nan eps
     condition constraint closure out g_z g_condition g_constraint g_closure g_cos_sin""".split()
 )
+
+#: Longest name MATLAB and Octave keep (``namelengthmax``): a longer function or argument
+#: name is cut there, and the file no longer names its function.
+NAME_LENGTH_MAX = 63
 
 
 def _reserved(program):
@@ -54,8 +61,13 @@ def _reserved(program):
 
 
 def _check(program):
-    if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", program.identifier) or program.identifier in OCTAVE_RESERVED:
-        raise CodegenError(f"{program.identifier!r} cannot name an Octave function; rename the mechanism")
+    ident = program.identifier
+    if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", ident) or ident in OCTAVE_RESERVED:
+        raise CodegenError(f"{shorten(repr(ident))} cannot name an Octave function; rename the mechanism")
+    for what, name in [("function", ident)] + [("argument", a) for a in program.arguments]:
+        if len(name) > NAME_LENGTH_MAX:
+            raise CodegenError(f"the {what} name {shorten(repr(name), 60)} has {len(name)} characters; MATLAB and "
+                               f"Octave keep at most {NAME_LENGTH_MAX} (namelengthmax): rename it")
 
 
 def _trig(fn):
@@ -94,6 +106,7 @@ def octave_source(analysis_or_program: Any, source: str = "<analysis>",
     program = program_of(analysis_or_program)
     _check(program)
     program, renaming = renamed(program, _reserved(program))
+    _check(program)  # the names renamed (a trailing _) still within namelengthmax
     ident = program.identifier
     args = program.arguments
     nvar = len(program.variables)
