@@ -37,7 +37,7 @@ if TYPE_CHECKING:
 
     from .mechanism.model import Mechanism
 
-__all__ = ["VALUE_LIMIT", "GEOMETRY_LIMIT", "exact", "number", "tolerance", "check_mechanism", "check_magnitudes", "check_closures",
+__all__ = ["VALUE_LIMIT", "GEOMETRY_LIMIT", "exact", "number", "tolerance", "check_mechanism", "check_magnitudes", "check_closures", "check_axes",
            "input_path", "open_input", "read_input"]
 
 #: Largest magnitude of a configuration value given from outside.
@@ -152,7 +152,42 @@ def check_mechanism(mechanism: object, numeric: object) -> None:
                     "(letters, digits and _, not starting with a digit)"
                 )
     check_magnitudes(mechanism)
+    check_axes(mechanism)
     check_closures(mechanism)
+
+
+#: Shortest axis accepted: an axis gives a direction, and one shorter than the reciprocal
+#: of :data:`GEOMETRY_LIMIT` would reach the double-precision screening of the screws as a
+#: zero (reported as dependent joints instead of what it is).
+MIN_AXIS = 1 / GEOMETRY_LIMIT
+
+
+def check_axes(mechanism: Mechanism) -> None:
+    """Every numeric axis (a joint's, a chain element's) at least :data:`MIN_AXIS` long at
+    the parameters' values, else a :class:`MechanismError` naming it: "axis too short"."""
+    import sympy as sp
+
+    defaults = {p: sp.sympify(v) for p, v in mechanism.parameters.items()}
+    where = f"mechanism {shorten(repr(mechanism.name))}"
+    owners = [(f"chain element {k + 1}", el) for k, el in enumerate(mechanism.chain)]
+    owners += [(f"joint {j.name}", j) for j in mechanism.chain_dummies]
+    owners += [(f"leg {leg.name} joint {j.name}", j) for leg in mechanism.legs for j in leg.joints]
+    for what, owner in owners:
+        axes = [getattr(owner, "axis", None)] + list(getattr(owner, "axes", None) or ())
+        for axis in axes:
+            if not isinstance(axis, tuple) or len(axis) != 3:
+                continue  # none, LEG or a cross product
+            try:
+                xs = [abs(complex(sp.sympify(c).xreplace(defaults))) for c in axis]
+            except (TypeError, ValueError, OverflowError):
+                continue  # symbolic (a variable in it): the derivation checks it
+            top = max(xs)
+            length = top * math.sqrt(sum((x / top) ** 2 for x in xs)) if top > 0 else 0.0
+            if length < MIN_AXIS:
+                raise MechanismError(
+                    f"{where}: {printable(shorten(what))}: axis too short (length {length:.3g}); an axis is a "
+                    f"direction of length at least {MIN_AXIS:g}, such as [0, 0, 1]"
+                )
 
 
 def check_closures(mechanism: Mechanism) -> None:

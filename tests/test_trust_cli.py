@@ -503,3 +503,30 @@ def test_latex_with_a_double_quote_compiles(tmp_path):
     build = subprocess.run([pdflatex, "-interaction=nonstopmode", "-halt-on-error", "q.tex"], cwd=tmp_path,
                            capture_output=True, text=True, timeout=120)
     assert build.returncode == 0, build.stdout[-2000:]
+
+
+# -- issue #18: text output of huge polynomials ---------------------------------------------------
+
+
+def test_huge_polynomials_are_summarised_in_text_unless_full():
+    import sympy as sp
+
+    from gasing.cli import derive
+
+    x, y = sp.symbols("x y")
+    big = sp.expand((1 + x + y) ** 30)  # 496 terms
+    short = derive.polynomial_text(big)
+    assert short.endswith(f" + ... ({len(big.args)} terms in all) = 0") and len(short) < 200
+    whole = derive.polynomial_text(big, full=True)
+    assert "..." not in whole and sp.expand(sp.sympify(whole.removesuffix(" = 0")) - big) == 0
+    small = sp.expand((1 + x) ** 3)
+    assert derive.polynomial_text(small) == derive.polynomial_text(small, full=True)
+
+
+@pytest.mark.slow
+def test_derive_text_summarises_a_large_condition_and_full_prints_it():
+    code, out, err = run("derive", "planar_4rrr", "--numeric")
+    assert code == 0, err
+    assert re.search(r"\+ \.\.\. \(\d+ terms in all\) = 0", out) and "--full prints them whole" in out
+    code, whole, err = run("derive", "planar_4rrr", "--numeric", "--full")
+    assert code == 0 and "terms in all" not in whole and len(whole) > 2 * len(out)

@@ -19,7 +19,7 @@ from collections.abc import Callable, Sequence
 from typing import Any, NoReturn, TextIO
 
 from ..errors import GasingError
-from ..text import one_line
+from ..text import one_line, shorten
 from . import check, common, derive, regions
 from .check import DEFAULT_TOL
 from .common import (
@@ -128,7 +128,9 @@ def failure_message(error: Exception) -> str | None:
     if isinstance(error, (GasingError, tomllib.TOMLDecodeError)):
         return str(error)
     if isinstance(error, OSError):
-        return f"{error.filename}: {error.strerror}" if error.filename and error.strerror else str(error)
+        if error.filename and error.strerror:  # the file name cut to 200 characters, as every echoed argument
+            return f"{shorten(str(error.filename))}: {error.strerror}"
+        return str(error)
     if isinstance(error, RecursionError):
         return "the input is nested too deeply"
     return None

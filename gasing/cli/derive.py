@@ -19,7 +19,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "FORMATS", "RENDERERS", "LONG", "TEXT_TERMS", "add_parsers", "list_mechanisms", "derive_conditions", "command_line",
-    "text_report", "json_report", "single_condition",
+    "text_report", "json_report", "single_condition", "polynomial_text",
 ]
 
 #: Characters beyond which ``derive --format text`` lists an essential factor as "below".
@@ -56,6 +56,10 @@ def add_parsers(sub: common.Subcommands) -> None:
         "--param", action="append", default=[], metavar="NAME=VALUE", type=common.parameter,
         help="change a parameter's default (repeatable)",
     )
+    derive.add_argument(
+        "--full", action="store_true",
+        help=f"text: print every polynomial whole (by default one of more than {TEXT_TERMS} terms is summarised)",
+    )
 
 
 # -- list ----------------------------------------------------------------------------------
@@ -85,7 +89,10 @@ def derive_conditions(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) 
     analysis = common.analyze(target, args.numeric, stderr)
     render = RENDERERS[args.format]
     with target.explained(), common.progress(f"writing {args.format}", stderr):
-        text = render(analysis, target.source, command_line(args), args.output is not None)
+        if args.format == "text":
+            text = text_report(analysis, args.full)
+        else:
+            text = render(analysis, target.source, command_line(args), args.output is not None)
     common.emit(text, args.output, stdout, [target.file])
     return common.EXIT_OK
 
@@ -114,13 +121,35 @@ def single_condition(analysis: Analysis) -> sp.Expr | None:
 # -- the renderers (RENDERERS, below) --------------------------------------------------------
 
 
-def text_report(analysis: Analysis) -> str:
+def text_report(analysis: Analysis, full: bool = False) -> str:
     """``--format text``: the mechanism, its factored condition with each factor's meaning,
     the essential condition (or the conditions of redundant actuation), the constraint
-    singularity and the loop closures."""
-    lines = _mechanism_lines(analysis) + [""] + _factor_lines(analysis) + _condition_lines(analysis) + [""]
-    lines += _constraint_lines(analysis) + _closure_lines(analysis)
+    singularity and the loop closures. A polynomial of more than :data:`TEXT_TERMS` terms
+    is summarised by its first terms and its size unless ``full`` (``--full``)."""
+    lines = _mechanism_lines(analysis) + [""] + _factor_lines(analysis) + _condition_lines(analysis, full) + [""]
+    lines += _constraint_lines(analysis, full) + _closure_lines(analysis, full)
+    if not full and any(_SUMMARISED in line for line in lines):
+        lines.append(f"(polynomials of more than {TEXT_TERMS} terms summarised: --full prints them whole, "
+                     "--format json too)")
     return "\n".join(lines) + "\n"
+
+
+_SUMMARISED = " terms in all) = 0"
+
+
+def polynomial_text(expr: sp.Expr, full: bool = False) -> str:
+    """``expr = 0`` for the text report: whole, or — more than :data:`TEXT_TERMS` terms and
+    not ``full`` — its first three terms and its number of terms (printing a polynomial of
+    10⁵ terms takes minutes and fills no useful screen)."""
+    import sympy as sp
+
+    from ..export import printing
+
+    terms = sp.Add.make_args(expr)
+    if full or len(terms) <= TEXT_TERMS:
+        return f"{printing.sstr(expr)} = 0"
+    head = printing.sstr(sp.Add(*terms[:3], evaluate=False))
+    return f"{head} + ... ({len(terms)}{_SUMMARISED}"
 
 
 def _mechanism_lines(analysis: Analysis) -> list[str]:
@@ -152,57 +181,41 @@ def _factor_lines(analysis: Analysis) -> list[str]:
     width = max(len(f.kind) for f in analysis.factors)
     for f in analysis.factors:
         power = f"  (multiplicity {f.multiplicity})" if f.multiplicity > 1 else ""
-        body = printing.sstr(f.expr)
-        if f.kind == "essential" and len(body) > LONG:
-            body = f"<{len(sp.Add.make_args(f.expr))} terms, below>"
+        terms = len(sp.Add.make_args(f.expr))
+        body = printing.sstr(f.expr) if terms <= TEXT_TERMS or f.kind != "essential" else ""
+        if f.kind == "essential" and (terms > TEXT_TERMS or len(body) > LONG):
+            body = f"<{terms} terms, below>"
+        elif terms > TEXT_TERMS:
+            body = polynomial_text(f.expr).removesuffix(" = 0")
         lines.append(f"  {f.kind:<{width}}  {body}{power}")
         if f.kind != "constant":
             lines.append(f"  {'':<{width}}  -> {one_line(f.meaning)}")
     return lines
 
 
-def _condition_lines(analysis: Analysis) -> list[str]:
+def _condition_lines(analysis: Analysis, full: bool = False) -> list[str]:
     """The essential condition, or for redundant actuation the conditions that vanish together."""
-    from ..export import printing
-
     if single_condition(analysis) is not None:
-        return ["", f"essential condition ({analysis.terms()} terms):", f"  {printing.sstr(analysis.condition)} = 0"]
+        return ["", f"essential condition ({analysis.terms()} terms):", f"  {polynomial_text(analysis.condition, full)}"]
     lines = ["", f"singularity ({analysis.redundancy} redundancy, {analysis.terms()} terms): all vanish together"]
-    return lines + [f"  {printing.sstr(c)} = 0" for c in analysis.conditions]
+    return lines + [f"  {polynomial_text(c, full)}" for c in analysis.conditions]
 
 
-def _constraint_lines(analysis: Analysis) -> list[str]:
+def _constraint_lines(analysis: Analysis, full: bool = False) -> list[str]:
     """The constraint-singularity conditions, each longer than :data:`TEXT_TERMS` terms
-    shortened to its first terms; or why there is none."""
-    import sympy as sp
-
-    from ..export import printing
-
+    shortened to its first terms (unless ``full``); or why there is none."""
     if analysis.constraint_free or not analysis.constraint:
         return [f"constraint singularity: {analysis.constraint_summary}"]
     lines = ["constraint singularity (all vanish together):"]
-    long = 0
-    for c in analysis.constraint:
-        terms = sp.Add.make_args(c)
-        if len(terms) <= TEXT_TERMS:
-            lines.append(f"  {printing.sstr(c)} = 0")
-        else:  # the 3-RPS's run to thousands of terms: a terminal page each
-            long += 1
-            head = printing.sstr(sp.Add(*terms[:3], evaluate=False))
-            lines.append(f"  {head} + ... ({len(terms)} terms) = 0")
-    if long:
-        lines.append(f"  ({long} of {len(analysis.constraint)} shortened to their first terms here: "
-                     "--format json gives them whole)")
-    return lines
+    # the 3-RPS's run to thousands of terms: a terminal page each
+    return lines + [f"  {polynomial_text(c, full)}" for c in analysis.constraint]
 
 
-def _closure_lines(analysis: Analysis) -> list[str]:
+def _closure_lines(analysis: Analysis, full: bool = False) -> list[str]:
     """The loop closures, each with its label."""
-    from ..export import printing
-
     if not analysis.closures:
         return []
-    return ["", "loop closures:"] + [f"  {one_line(label)}:  {printing.sstr(c)} = 0" for label, c in analysis.closures]
+    return ["", "loop closures:"] + [f"  {one_line(label)}:  {polynomial_text(c, full)}" for label, c in analysis.closures]
 
 
 def json_report(analysis: Analysis, source: str) -> str:
@@ -235,8 +248,8 @@ def json_report(analysis: Analysis, source: str) -> str:
     return json.dumps(data, indent=2) + "\n"
 
 
-def _text(analysis: Analysis, source: str, command: str, standalone: bool) -> str:
-    return text_report(analysis)
+def _text(analysis: Analysis, source: str, command: str, standalone: bool, full: bool = False) -> str:
+    return text_report(analysis, full)
 
 
 def _json(analysis: Analysis, source: str, command: str, standalone: bool) -> str:
