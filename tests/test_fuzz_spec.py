@@ -342,3 +342,62 @@ def test_command_line_on_mutated_specs(tmp_path_factory, doc):
     check_documented(argv, code, out, err, output)
     assert code == cli.EXIT_FAILURE  # a bad spec, or the sentinel after reading a good one
     assert err.startswith(f"gasing: {spec_file}") or "reached the derivation" in err
+
+
+# -- issue #18: the expression language's budgets, by its grammar ------------------------------
+
+import sympy as sp  # noqa: E402
+
+from gasing.mechanism import expr as _expr  # noqa: E402
+
+_SYMBOLS = sp.symbols("a b c d", real=True)
+_NAMES = {str(s): s for s in _SYMBOLS}
+
+
+@pytest.mark.slow
+@settings(FUZZ, max_examples=40)
+@given(st.integers(1, 4), st.integers(1, 24), st.integers(1, 3))
+def test_an_accepted_power_expands_within_the_budget(k, n, nesting):
+    """``(a + … )**n`` nested: accepted only if its expansion stays within the budget (the
+    estimate bounds the true size, counted by sympy's Poly), else refused naming the limit."""
+    text = "+".join("abcd"[:k])
+    for _ in range(nesting):
+        text = f"({text})**{n}"
+    start = time.perf_counter()
+    try:
+        value = _expr.parse(text, _NAMES)
+    except _expr.ExpressionError as e:
+        assert f"the limit is {_expr.MAX_TERMS} terms and degree {_expr.MAX_DEGREE}" in str(e)
+    else:
+        assert time.perf_counter() - start < HANG  # parsing expands nothing
+        terms, degree = _expr.expansion(value)
+        assert terms <= _expr.MAX_TERMS and degree <= _expr.MAX_DEGREE
+        poly = sp.Poly(value, *_SYMBOLS[:k])  # expanded: affordable within the budget
+        assert len(poly.terms()) <= terms and poly.total_degree() <= degree  # the estimate is an upper bound
+
+
+@pytest.mark.slow
+@FUZZ
+@given(st.text(st.characters(whitelist_categories=("Nd",)), min_size=1, max_size=5).filter(
+    lambda s: any(not ch.isascii() for ch in s)), st.sampled_from(["{}", "1{}", "{}.5", "2*{}", "1e{}"]))
+def test_digits_other_than_ascii_are_never_numbers(digits, form):
+    with pytest.raises(_expr.ExpressionError, match="unexpected character"):
+        _expr.parse(form.format(digits))
+
+
+@pytest.mark.slow
+@FUZZ
+@given(st.integers(-400, 400), st.integers(-400, 400))
+def test_products_of_literals_stay_within_double_precision(e1, e2):
+    """``1eX*1eY``: accepted exactly when the product's numerator and denominator fit a double's range."""
+    text = f"1e{e1}*1e{e2}"
+    if abs(e1) > _expr.MAX_LITERAL_EXPONENT or abs(e2) > _expr.MAX_LITERAL_EXPONENT:
+        with pytest.raises(_expr.ExpressionError, match="out of range"):
+            _expr.parse(text)
+        return
+    try:
+        value = _expr.parse(text)
+    except _expr.ExpressionError as e:
+        assert "beyond double precision" in str(e) and abs(e1 + e2) > 300
+    else:
+        assert value == sp.Rational(10) ** (e1 + e2) and math.isfinite(float(value)) and float(value) > 0

@@ -530,3 +530,22 @@ def test_derive_text_summarises_a_large_condition_and_full_prints_it():
     assert re.search(r"\+ \.\.\. \(\d+ terms in all\) = 0", out) and "--full prints them whole" in out
     code, whole, err = run("derive", "planar_4rrr", "--numeric", "--full")
     assert code == 0 and "terms in all" not in whole and len(whole) > 2 * len(out)
+
+
+# -- issue #18: messages that said the wrong thing -------------------------------------------------
+
+
+def test_an_axis_of_length_1e_300_is_too_short_not_dependent(tmp_path):
+    spec = tmp_path / "ax.toml"
+    spec.write_text(FOUR_BAR.replace("axis = [1, 0, 0]", 'axis = ["1e-300", 0, 0]', 1), encoding="utf-8")
+    code, _, err = run("derive", str(spec))
+    assert code == cli.EXIT_FAILURE and "axis too short (length 1e-300)" in err and "depend" not in err
+
+
+def test_long_paths_are_echoed_at_200_characters(tmp_path):
+    far = tmp_path / ("d" * 200) / ("e" * 200)
+    for argv in (["derive", str(far / "spec.toml")], ["derive", "four_bar", "-o", str(far / "out.txt")],
+                 ["path", "rrprr_3sps", "--waypoints", str(far / "w.csv")]):
+        code, _, err = run(*argv)
+        assert code == cli.EXIT_FAILURE and "more]" in err, err
+        assert len(err) < 300, (len(err), err)
