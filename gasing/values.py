@@ -169,7 +169,7 @@ def check_axes(mechanism: Mechanism) -> None:
 
     defaults = {p: sp.sympify(v) for p, v in mechanism.parameters.items()}
     where = f"mechanism {shorten(repr(mechanism.name))}"
-    owners = [(f"chain element {k + 1}", el) for k, el in enumerate(mechanism.chain)]
+    owners: list[tuple[str, object]] = [(f"chain element {k + 1}", el) for k, el in enumerate(mechanism.chain)]
     owners += [(f"joint {j.name}", j) for j in mechanism.chain_dummies]
     owners += [(f"leg {leg.name} joint {j.name}", j) for leg in mechanism.legs for j in leg.joints]
     for what, owner in owners:
@@ -256,7 +256,7 @@ def input_path(path: object, what: str, error: type[Exception] = ArgumentTypeErr
 
 
 @contextlib.contextmanager
-def open_input(path: str, limit: int, what: str, error: type[Exception]) -> Iterator[IO[bytes]]:
+def open_input(path: str, limit: int, what: str, error: type[Exception]) -> Iterator[_Capped]:
     """A binary stream of the input file ``path`` (``"-"``: stdin). Only a regular file (or
     stdin) is read: a FIFO, a device or a folder raises ``error`` before anything is read (a
     FIFO would block, ``/dev/zero`` never ends); a file larger than ``limit`` bytes raises
