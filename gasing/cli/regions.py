@@ -157,7 +157,8 @@ def address(text: str) -> str:
     return text
 
 
-_ADDRESS = re.compile(r"(?:[a-z][a-z0-9+.-]*://)?(?:\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9_.-]+)(?::\d{1,5})?", re.ASCII)
+_ADDRESS = re.compile(r"[a-z][a-z0-9+.-]*://[^\s/][^\s]*|(?:\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9_.-]+)(?::\d{1,5})?",
+                      re.ASCII)  # tcp://host:8786, inproc://host/pid/n, host:port
 #: certify's deepest subdivision (gasing.regions.boxes.MAX_DEPTH, without importing numpy here).
 MAX_DEPTH = 200
 

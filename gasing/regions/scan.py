@@ -317,7 +317,8 @@ def _check_options(eps: Any, seed: Any, certify_depth: Any, scheduler: Any) -> f
     return eps
 
 
-_ADDRESS = re.compile(r"(?:[a-z][a-z0-9+.-]*://)?(?:\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9_.-]+)(?::\d{1,5})?", re.ASCII)
+_ADDRESS = re.compile(r"[a-z][a-z0-9+.-]*://[^\s/][^\s]*|(?:\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9_.-]+)(?::\d{1,5})?",
+                      re.ASCII)  # tcp://host:8786, inproc://host/pid/n, host:port
 
 
 @dataclass(frozen=True)
