@@ -197,7 +197,14 @@ class Analysis:
         """A numpy-vectorised function ``f(*variables, **parameters)``, defaults filled in, of
         ``"condition"``, ``"reduced"``, or (stacked along the first axis) ``"constraint"``,
         ``"conditions"``, ``"closure"``."""
-        return self.diagnosis.lambdify(which)
+        fn = self.diagnosis.lambdify(which)
+
+        @functools.wraps(fn)
+        def checked(*args: Any, **params: Any) -> np.ndarray:
+            values.check_arrays(args + tuple(params.values()), fn.__name__)  # "a" is no angle
+            return fn(*args, **params)
+
+        return checked
 
     def evaluate(self, config: Mapping) -> dict[str, Any]:
         """The state at a configuration, numerically (SVD): ``singular``, ``condition``, ``normalized``

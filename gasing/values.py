@@ -38,7 +38,8 @@ if TYPE_CHECKING:
     from .mechanism.model import Mechanism
 
 __all__ = ["VALUE_LIMIT", "GEOMETRY_LIMIT", "exact", "number", "tolerance", "check_mechanism", "check_magnitudes", "check_closures", "check_axes",
-           "input_path", "open_input", "read_input"]
+           "input_path", "open_input", "read_input",
+           "check_arrays"]
 
 #: Largest magnitude of a configuration value given from outside.
 VALUE_LIMIT = 1e6
@@ -320,3 +321,19 @@ class _Capped:
 
     def readable(self) -> bool:
         return True
+
+
+def check_arrays(args: object, what: str) -> None:
+    """The arguments of a numeric function (:meth:`gasing.Analysis.lambdify`'s): numbers or
+    arrays of numbers. A string, bytes, None or an array of strings or objects raises
+    :class:`ArgumentTypeError` naming the argument; other array types (dask) pass unread."""
+    import numpy as np
+
+    for k, a in enumerate(args if isinstance(args, (list, tuple)) else [args]):
+        bad = a is None or isinstance(a, (str, bytes))
+        if not bad and isinstance(a, (list, tuple)):
+            a = np.asarray(a)
+        if not bad and isinstance(a, np.ndarray):
+            bad = a.dtype.kind not in "biufc"
+        if bad:
+            raise ArgumentTypeError(f"{what}: argument {k + 1} must be a number or an array of numbers, got {describe(a)}")

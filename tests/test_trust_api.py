@@ -376,3 +376,11 @@ def test_every_error_type_subclasses_gasing_error_and_a_builtin():
             continue
         builtins = [b for b in cls.__mro__ if b.__module__ == "builtins" and b not in (Exception, BaseException, object)]
         assert builtins, f"{cls.__name__} subclasses no built-in error beside Exception"
+
+
+@pytest.mark.parametrize("bad", ["a", None, b"1", ["a"], np.array(["a", "b"]), np.array([object()])])
+def test_a_lambdified_function_refuses_what_is_no_number(rr, bad):
+    f = rr.lambdify()
+    _raises(lambda: f(bad, 0.2, 1.5, 0.3, 0.4), TypeError, "argument 1 must be a number or an array of numbers")
+    _raises(lambda: f(0.1, 0.2, 1.5, 0.3, bad), TypeError, "argument 5 must be")
+    assert np.isfinite(f(0.1, 0.2, 1.5, 0.3, np.array([0.4, 0.5]))).all()
