@@ -39,6 +39,7 @@ from .singularity.legs import Legs
 from .singularity.numeric import Evaluator
 from .singularity.solve import Roots, Solver
 from .singularity.twist import Twist
+from .text import one_line
 from .tolerances import SINGULAR_TOL
 
 if TYPE_CHECKING:
@@ -206,7 +207,7 @@ class Analysis:
         return self.diagnosis.symbol(name)
 
     def __repr__(self) -> str:
-        return (f"<Analysis of {self.name}: condition with {self.terms()} terms in "
+        return (f"<Analysis of {one_line(self.name)}: condition with {self.terms()} terms in "
                 f"{', '.join(v.name for v in self.variables)}; {len(self.factors)} factors>")
 
     def latex(self) -> str:
@@ -231,7 +232,14 @@ class Analysis:
         """A numpy-vectorised function ``f(*variables, **parameters)``, defaults filled in, of
         ``"condition"``, ``"reduced"``, or (stacked along the first axis) ``"constraint"``,
         ``"conditions"``, ``"closure"``."""
-        return self.diagnosis.lambdify(which)
+        fn = self.diagnosis.lambdify(which)
+
+        @functools.wraps(fn)
+        def checked(*args: Any, **params: Any) -> np.ndarray:
+            values.check_arrays(args + tuple(params.values()), fn.__name__)  # "a" is no angle
+            return fn(*args, **params)
+
+        return checked
 
     def evaluate(self, config: Mapping) -> dict[str, Any]:
         """The state at a configuration, numerically (SVD): ``singular``, ``condition``, ``normalized``

@@ -19,13 +19,14 @@ from collections.abc import Callable, Sequence
 from typing import Any, NoReturn, TextIO
 
 from ..errors import GasingError
-from ..text import one_line
+from ..text import one_line, shorten
 from . import check, common, derive, regions
 from . import clearance as clearance_cli
 from .check import DEFAULT_TOL
 from .common import (
     EXAMPLES,
     EXIT_FAILURE,
+    EXIT_INTERRUPTED,
     EXIT_OK,
     EXIT_SINGULAR,
     EXIT_STATUSES,
@@ -43,7 +44,7 @@ from .common import (
 
 __all__ = [
     "main", "build_parser", "sympy_version", "version", "COMMANDS", "DEFAULT_TOL", "EXAMPLES", "MAX_MESSAGE",
-    "EXIT_OK", "EXIT_FAILURE", "EXIT_USAGE", "EXIT_SINGULAR", "EXIT_UNDECIDED", "EXIT_STATUSES",
+    "EXIT_OK", "EXIT_FAILURE", "EXIT_USAGE", "EXIT_SINGULAR", "EXIT_UNDECIDED", "EXIT_INTERRUPTED", "EXIT_STATUSES",
     "common", "derive", "check", "regions",
 ]
 
@@ -130,7 +131,9 @@ def failure_message(error: Exception) -> str | None:
     if isinstance(error, (GasingError, tomllib.TOMLDecodeError)):
         return str(error)
     if isinstance(error, OSError):
-        return f"{error.filename}: {error.strerror}" if error.filename and error.strerror else str(error)
+        if error.filename and error.strerror:  # the file name cut to 200 characters, as every echoed argument
+            return f"{shorten(str(error.filename))}: {error.strerror}"
+        return str(error)
     if isinstance(error, RecursionError):
         return "the input is nested too deeply"
     return None
@@ -156,6 +159,9 @@ def main(argv: Sequence[str] | None = None, stdout: TextIO | None = None, stderr
     except UsageError as e:
         report(stderr, f"error: {e}")
         return EXIT_USAGE
+    except KeyboardInterrupt:  # Ctrl-C: one line, the shell's status for SIGINT
+        report(stderr, "interrupted")
+        return EXIT_INTERRUPTED
     except Exception as e:  # noqa: BLE001 - never a traceback; say what broke
         message = failure_message(e)
         if message is None:

@@ -28,7 +28,7 @@ if TYPE_CHECKING:
     from ..mechanism.spec import Spec
 
 __all__ = [
-    "EXIT_OK", "EXIT_FAILURE", "EXIT_USAGE", "EXIT_SINGULAR", "EXIT_UNDECIDED", "EXIT_STATUSES",
+    "EXIT_OK", "EXIT_FAILURE", "EXIT_USAGE", "EXIT_SINGULAR", "EXIT_UNDECIDED", "EXIT_INTERRUPTED", "EXIT_STATUSES",
     "EXAMPLES", "PROGRESS_DELAY", "UsageError", "Parser", "Subcommands", "Assignment", "assignment", "parameter",
     "by_name", "assignments", "Target", "progress", "analyze", "emit",
 ]
@@ -39,12 +39,14 @@ EXIT_FAILURE = 1
 EXIT_USAGE = 2
 EXIT_SINGULAR = 3
 EXIT_UNDECIDED = 4
+EXIT_INTERRUPTED = 130
 EXIT_STATUSES = (
     (EXIT_OK, "success (for a verdict: no singularity found)"),
     (EXIT_FAILURE, "runtime failure: bad spec, degenerate geometry, configuration off a closure"),
     (EXIT_USAGE, "usage error: unknown command or option, malformed or out-of-range argument"),
     (EXIT_SINGULAR, "a singularity was found (check --fail-if-singular)"),
     (EXIT_UNDECIDED, "undecided remains and no singularity was found"),
+    (EXIT_INTERRUPTED, "interrupted (Ctrl-C)"),
 )
 
 #: Seconds a derivation (or a certification) may take before progress is reported on stderr.
@@ -155,6 +157,8 @@ class Target:
     mechanism: Mechanism
     spec: Spec | None
     source: str
+    #: The spec file read (``"-"``: stdin), None for a bundled mechanism.
+    file: str | None
 
     def __init__(self, name: str) -> None:
         from .. import models
@@ -164,10 +168,12 @@ class Target:
             self.mechanism = models.bundled(name)
             self.spec = None
             self.source = name
-        elif name.endswith(".toml") or _exists(name):
-            self.spec = read_spec(name)
+            self.file = None
+        elif name == "-" or name.endswith(".toml") or _exists(name):
+            self.spec = read_spec(name)  # "-": stdin; a FIFO or a device is refused
             self.mechanism = self.spec.mechanism
             self.source = name
+            self.file = name
         else:
             raise GasingError(
                 f"{shorten(name)}: neither a bundled mechanism ({', '.join(sorted(models.BUNDLED))}) nor a spec file"
@@ -243,11 +249,12 @@ def analyze(target: Target, numeric: bool, stderr: TextIO) -> Analysis:
         return analyze_mechanism(target.mechanism, numeric=numeric)
 
 
-def emit(text: str, output: str | None, stdout: TextIO) -> None:
-    """Write a command's result to the file ``output`` (whole or not at all), else to ``stdout``."""
-    if output:
-        from ..export import codegen
+def emit(text: str, output: str | None, stdout: TextIO, inputs: Iterable[str | None] = ()) -> None:
+    """Write a command's result to the file ``output`` (:func:`gasing.cli.output.write_output`:
+    whole or not at all, never over one of the ``inputs``), else to ``stdout``."""
+    if output is not None:
+        from .output import write_output
 
-        codegen.write(output, text)
+        write_output(output, text, inputs)
     else:
         stdout.write(text if text.endswith("\n") else text + "\n")

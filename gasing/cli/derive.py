@@ -17,7 +17,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "FORMATS", "RENDERERS", "LONG", "TEXT_TERMS", "add_parsers", "list_mechanisms", "derive_conditions", "command_line",
-    "text_report", "json_report", "single_condition",
+    "text_report", "json_report", "single_condition", "polynomial_text",
 ]
 
 #: Characters beyond which ``derive --format text`` lists an essential factor as "below".
@@ -54,6 +54,10 @@ def add_parsers(sub: common.Subcommands) -> None:
         "--param", action="append", default=[], metavar="NAME=VALUE", type=common.parameter,
         help="change a parameter's default (repeatable)",
     )
+    derive.add_argument(
+        "--full", action="store_true",
+        help=f"text: print every polynomial whole (by default one of more than {TEXT_TERMS} terms is summarised)",
+    )
 
 
 # -- list ----------------------------------------------------------------------------------
@@ -75,13 +79,19 @@ def list_mechanisms(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) ->
 
 def derive_conditions(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     """``gasing derive``: the analysis of the target rendered in ``--format``."""
+    from .output import check_output
+
     target = common.Target(args.target)
+    check_output(args.output, [target.file])  # before the work: -o '' or -o the spec itself
     target.with_parameters(common.assignments(args.param, "--param"))
     analysis = common.analyze(target, args.numeric, stderr)
     render = RENDERERS[args.format]
     with target.explained(), common.progress(f"writing {args.format}", stderr):
-        text = render(analysis, target.source, command_line(args), bool(args.output))
-    common.emit(text, args.output, stdout)
+        if args.format == "text":
+            text = text_report(analysis, args.full)
+        else:
+            text = render(analysis, target.source, command_line(args), args.output is not None)
+    common.emit(text, args.output, stdout, [target.file])
     return common.EXIT_OK
 
 
@@ -93,7 +103,7 @@ def command_line(args: argparse.Namespace) -> str:
     if args.numeric:
         parts.append("--numeric")
     parts += [f"--param {p.text}" for p in args.param]
-    if args.output:
+    if args.output is not None:
         parts.append(f"-o {args.output}")
     return " ".join(parts)
 
@@ -133,13 +143,49 @@ def _factor_body(factor: Any) -> Any:
 # -- the renderers (RENDERERS, below) --------------------------------------------------------
 
 
-def text_report(analysis: Analysis) -> str:
+def text_report(analysis: Analysis, full: bool = False) -> str:
     """``--format text``: the mechanism, its factored condition with each factor's meaning,
     the essential condition (or the conditions of redundant actuation), the constraint
-    singularity and the loop closures."""
-    lines = _mechanism_lines(analysis) + [""] + _factor_lines(analysis) + _condition_lines(analysis) + [""]
-    lines += _constraint_lines(analysis) + _closure_lines(analysis)
+    singularity and the loop closures. A polynomial of more than :data:`TEXT_TERMS` terms
+    is summarised by its first terms and its size unless ``full`` (``--full``)."""
+    lines = _mechanism_lines(analysis) + [""] + _factor_lines(analysis) + _condition_lines(analysis, full) + [""]
+    lines += _constraint_lines(analysis, full) + _closure_lines(analysis, full)
+    if not full and any(_SUMMARISED in line for line in lines):
+        lines.append(f"(polynomials of more than {TEXT_TERMS} terms summarised: --full prints them whole, "
+                     "--format json too)")
     return "\n".join(lines) + "\n"
+
+
+_SUMMARISED = " terms in all) = 0"
+
+
+def _term_count(poly: Any) -> int:
+    """The number of terms of an exact polynomial (a TrigPoly) or of a sympy expression."""
+    import sympy as sp
+
+    from ..algebra.trigpoly import TrigPoly
+
+    return len(poly) if isinstance(poly, TrigPoly) else len(sp.Add.make_args(poly))
+
+
+def polynomial_text(poly: Any, full: bool = False) -> str:
+    """``poly = 0`` for the text report (``poly`` a TrigPoly, read without building sympy, or
+    a sympy expression): whole, or — more than :data:`TEXT_TERMS` terms and not ``full`` —
+    its first three terms and its number of terms (printing a polynomial of 10⁵ terms takes
+    minutes and fills no useful screen)."""
+    import sympy as sp
+
+    from ..algebra.trigpoly import TrigPoly
+    from ..export import printing
+
+    terms = _term_count(poly)
+    if full or terms <= TEXT_TERMS:
+        return f"{printing.sstr(poly)} = 0"
+    if isinstance(poly, TrigPoly):
+        head = printing.sstr(poly.head(3))  # the first three terms in the printed order
+    else:
+        head = printing.sstr(sp.Add(*poly.as_ordered_terms(order="lex")[:3], evaluate=False))
+    return f"{head} + ... ({terms}{_SUMMARISED}"
 
 
 def _mechanism_lines(analysis: Analysis) -> list[str]:
@@ -172,63 +218,44 @@ def _factor_lines(analysis: Analysis) -> list[str]:
     for f in analysis.factors:
         power = f"  (multiplicity {f.multiplicity})" if f.multiplicity > 1 else ""
         exact = _factor_body(f)
-        body = printing.sstr(exact)
-        if f.kind == "essential" and len(body) > LONG:
-            count = len(exact) if exact is not f.expr else len(sp.Add.make_args(f.expr))
-            body = f"<{count} terms, below>"
+        terms = _term_count(exact)
+        if f.kind == "essential" and terms > TEXT_TERMS:
+            body = f"<{terms} terms, below>"
+        else:
+            body = polynomial_text(exact).removesuffix(" = 0")
+            if f.kind == "essential" and len(body) > LONG:
+                body = f"<{terms} terms, below>"
         lines.append(f"  {f.kind:<{width}}  {body}{power}")
         if f.kind != "constant":
             lines.append(f"  {'':<{width}}  -> {one_line(f.meaning)}")
     return lines
 
 
-def _condition_lines(analysis: Analysis) -> list[str]:
+def _condition_lines(analysis: Analysis, full: bool = False) -> list[str]:
     """The essential condition, or for redundant actuation the conditions that vanish together."""
-    from ..export import printing
-
     condition = single_condition(analysis)
     if condition is not None:
-        return ["", f"essential condition ({analysis.terms()} terms):", f"  {printing.sstr(condition)} = 0"]
+        return ["", f"essential condition ({analysis.terms()} terms):", f"  {polynomial_text(condition, full)}"]
     lines = ["", f"singularity ({analysis.redundancy} redundancy, {analysis.terms()} terms): all vanish together"]
-    return lines + [f"  {printing.sstr(c)} = 0" for c in _printed(analysis, "conditions")]
+    return lines + [f"  {polynomial_text(c, full)}" for c in _printed(analysis, "conditions")]
 
 
-def _constraint_lines(analysis: Analysis) -> list[str]:
+def _constraint_lines(analysis: Analysis, full: bool = False) -> list[str]:
     """The constraint-singularity conditions, each longer than :data:`TEXT_TERMS` terms
-    shortened to its first terms; or why there is none."""
-    import sympy as sp
-
-    from ..algebra.trigpoly import TrigPoly
-    from ..export import printing
-
+    shortened to its first terms (unless ``full``); or why there is none."""
     constraint = _printed(analysis, "constraint")
     if analysis.constraint_free or not constraint:
         return [f"constraint singularity: {analysis.constraint_summary}"]
     lines = ["constraint singularity (all vanish together):"]
-    long = 0
-    for c in constraint:
-        count = len(c) if isinstance(c, TrigPoly) else len(sp.Add.make_args(c))
-        if count <= TEXT_TERMS:
-            lines.append(f"  {printing.sstr(c)} = 0")
-        else:  # the 3-RPS's run to thousands of terms: a terminal page each
-            long += 1
-            # the first three terms in the printed order
-            head = printing.sstr(c.head(3)) if isinstance(c, TrigPoly) else printing.sstr(
-                sp.Add(*c.as_ordered_terms(order="lex")[:3], evaluate=False))
-            lines.append(f"  {head} + ... ({count} terms) = 0")
-    if long:
-        lines.append(f"  ({long} of {len(constraint)} shortened to their first terms here: "
-                     "--format json gives them whole)")
-    return lines
+    # the 3-RPS's run to thousands of terms: a terminal page each
+    return lines + [f"  {polynomial_text(c, full)}" for c in constraint]
 
 
-def _closure_lines(analysis: Analysis) -> list[str]:
+def _closure_lines(analysis: Analysis, full: bool = False) -> list[str]:
     """The loop closures, each with its label."""
-    from ..export import printing
-
     if not analysis.closures:
         return []
-    return ["", "loop closures:"] + [f"  {one_line(label)}:  {printing.sstr(c)} = 0"
+    return ["", "loop closures:"] + [f"  {one_line(label)}:  {polynomial_text(c, full)}"
                                      for (label, _), c in zip(analysis.closures, _printed(analysis, "closure"))]
 
 
@@ -263,8 +290,8 @@ def json_report(analysis: Analysis, source: str) -> str:
     return json.dumps(data, indent=2) + "\n"
 
 
-def _text(analysis: Analysis, source: str, command: str, standalone: bool) -> str:
-    return text_report(analysis)
+def _text(analysis: Analysis, source: str, command: str, standalone: bool, full: bool = False) -> str:
+    return text_report(analysis, full)
 
 
 def _json(analysis: Analysis, source: str, command: str, standalone: bool) -> str:

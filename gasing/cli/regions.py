@@ -13,14 +13,15 @@ import csv
 import io
 import json
 import math
+import re
 import time
-from collections.abc import Callable, Collection, Iterable, Sequence
+from collections.abc import Callable, Collection, Iterable, Iterator, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
 from ..errors import GasingError
 from ..regions import DEFAULT_DEPTH, SCAN_EPS
-from ..text import shorten
+from ..text import one_line, printable, shorten
 from . import common
 
 if TYPE_CHECKING:
@@ -66,7 +67,8 @@ def _add_certify(sub: common.Subcommands) -> None:
     c.add_argument("target", metavar="TARGET", help="bundled mechanism name or spec file (.toml)")
     c.add_argument("--box", nargs="+", action="extend", required=True, metavar="NAME=LO:HI", type=range_type(2),
                    help="range of every configuration variable (a design parameter may be given a range too)")
-    c.add_argument("--depth", type=int, default=DEFAULT_DEPTH, help=f"bisections along any branch (default {DEFAULT_DEPTH})")
+    c.add_argument("--depth", type=depth, default=DEFAULT_DEPTH,
+                   help=f"bisections along any branch, 0 to {MAX_DEPTH} (default {DEFAULT_DEPTH})")
     c.add_argument("--kinds", nargs="+", default=["essential"], choices=["essential", "leg", "constraint"],
                    help="kinds of singularity to certify against (default: essential)")
     c.add_argument("--param", action="append", default=[], metavar="NAME=VALUE", type=common.parameter,
@@ -105,7 +107,7 @@ def _add_scan(sub: common.Subcommands) -> None:
     s.add_argument("--eps", type=threshold, default=SCAN_EPS, help=f"relative-condition threshold (default {SCAN_EPS:g})")
     s.add_argument("--seed", type=seed, default=0, help="seed of the samples (default 0)")
     where = s.add_mutually_exclusive_group()
-    where.add_argument("--scheduler", metavar="ADDRESS", help="an existing dask scheduler (tcp://host:port)")
+    where.add_argument("--scheduler", metavar="ADDRESS", type=address, help="an existing dask scheduler (tcp://host:port)")
     where.add_argument("--workers", type=positive, metavar="K", help="a dask LocalCluster of K worker processes")
     s.add_argument("-o", "--output", metavar="FILE", help="write the CSV table to FILE (default: stdout)")
 
@@ -119,8 +121,11 @@ def number(text: str, what: str) -> float:
     except expressions.ExpressionError as e:
         raise GasingError(f"{what}: {e}") from None
     if not v.is_number or not v.is_real:
-        raise GasingError(f"{what}: {text!r} is not a real number")
-    return float(v)
+        raise GasingError(f"{what}: {shorten(repr(text))} is not a real number")
+    try:
+        return float(v)
+    except OverflowError:
+        return math.copysign(math.inf, 1 if v > 0 else -1)
 
 
 def positive(text: str) -> int:
@@ -132,6 +137,30 @@ def positive(text: str) -> int:
     if n < 1:
         raise argparse.ArgumentTypeError(f"{text!r}: expected an integer of at least 1")
     return n
+
+
+def depth(text: str) -> int:
+    """argparse type of ``certify --depth``: an integer from 0 to :data:`gasing.regions.boxes.MAX_DEPTH`."""
+    try:
+        n = int(text)
+    except ValueError:
+        n = -1
+    if not 0 <= n <= MAX_DEPTH:
+        raise argparse.ArgumentTypeError(f"{shorten(repr(text))}: expected an integer from 0 to {MAX_DEPTH}")
+    return n
+
+
+def address(text: str) -> str:
+    """argparse type of ``scan --scheduler``: a dask scheduler address, ``[protocol://]host[:port]``."""
+    if not _ADDRESS.fullmatch(text):
+        raise argparse.ArgumentTypeError(f"{shorten(repr(text))}: expected an address such as tcp://host:8786")
+    return text
+
+
+_ADDRESS = re.compile(r"[a-z][a-z0-9+.-]*://[^\s/][^\s]*|(?:\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9_.-]+)(?::\d{1,5})?",
+                      re.ASCII)  # tcp://host:8786, inproc://host/pid/n, host:port
+#: certify's deepest subdivision (gasing.regions.boxes.MAX_DEPTH, without importing numpy here).
+MAX_DEPTH = 200
 
 
 def threshold(text: str) -> float:
@@ -163,38 +192,49 @@ def range_type(parts: int) -> Callable[[str], tuple[str, tuple[Any, ...]]]:
     ``(lo, hi)`` or ``(lo, hi, n)``."""
     form = "NAME=LO:HI" if parts == 2 else "NAME=LO:HI:N"
 
+    from .. import values
+
+    limit = values.VALUE_LIMIT if parts == 2 else values.GEOMETRY_LIMIT  # a box; a parameter's range
+
     def parse(item: str) -> tuple[str, tuple[Any, ...]]:
         name, sep, value = item.partition("=")
         name = name.strip()
         pieces = value.split(":")
         if not sep or not name.isidentifier() or len(pieces) != parts:
-            raise argparse.ArgumentTypeError(f"{item!r}: expected {form}")
-        lo, hi = _bounds(item, name, pieces[:2])
+            raise argparse.ArgumentTypeError(f"{shorten(repr(item))}: expected {form}")
+        lo, hi = _bounds(item, name, pieces[:2], limit)
         return (name, (lo, hi)) if parts == 2 else (name, (lo, hi, _count(item, pieces[2])))
 
     parse.__name__ = form
     return parse
 
 
-def _bounds(item: str, name: str, pieces: Sequence[str]) -> tuple[float, float]:
-    """``LO`` and ``HI`` of a range argument: finite, LO <= HI (else a usage error)."""
+def _bounds(item: str, name: str, pieces: Sequence[str], limit: float) -> tuple[float, float]:
+    """``LO`` and ``HI`` of a range argument: finite, within ``limit`` in magnitude, LO <= HI
+    (else a usage error)."""
+    from .. import values
+
     try:
-        lo, hi = (number(x, name) for x in pieces)
+        lo, hi = (values.number(number(x, name), name, limit) for x in pieces)
     except GasingError as e:
         raise argparse.ArgumentTypeError(str(e)) from None
-    if not (math.isfinite(lo) and math.isfinite(hi)) or lo > hi:
-        raise argparse.ArgumentTypeError(f"{item!r}: expected finite bounds LO <= HI")
+    if lo > hi:
+        raise argparse.ArgumentTypeError(f"{shorten(repr(item))}: expected bounds LO <= HI")
     return lo, hi
 
 
+#: Largest grid of a scan (gasing.regions.scan.MAX_DESIGNS, without importing numpy here).
+MAX_DESIGNS = 1_000_000
+
+
 def _count(item: str, text: str) -> int:
-    """``N`` of a ``NAME=LO:HI:N`` argument: an integer >= 1 (else a usage error)."""
+    """``N`` of a ``NAME=LO:HI:N`` argument: an integer from 1 to :data:`MAX_DESIGNS` (else a usage error)."""
     try:
         n = int(text)
     except ValueError:
         n = 0
-    if n < 1:
-        raise argparse.ArgumentTypeError(f"{item!r}: N must be an integer of at least 1")
+    if not 1 <= n <= MAX_DESIGNS:
+        raise argparse.ArgumentTypeError(f"{shorten(repr(item))}: N must be an integer from 1 to {MAX_DESIGNS}")
     return n
 
 
@@ -238,7 +278,7 @@ def certify_box(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int
 def certification_text(name: str, result: Certification) -> str:
     """A certification as text: the box, the summary, the first witnesses."""
     ranges = ", ".join(f"{n} ∈ [{a:.6g}, {b:.6g}]" for n, (a, b) in result.box.items())
-    lines = [f"{name}: {ranges} ({', '.join(result.kinds)})", f"  {result.summary()}"]
+    lines = [f"{one_line(name)}: {ranges} ({', '.join(result.kinds)})", f"  {result.summary()}"]
     for kind, w in list(zip(result.witness_kinds, result.witnesses))[:WITNESSES_SHOWN]:
         lines.append(f"  witness ({kind}): " + ", ".join(f"{k}={v:.9g}" for k, v in w.items()))
     if len(result.witnesses) > WITNESSES_SHOWN:
@@ -246,65 +286,116 @@ def certification_text(name: str, result: Certification) -> str:
     return "\n".join(lines) + "\n"
 
 
-def read_waypoints(path: str | Path, names: Sequence[str]) -> list[dict[str, float]]:
-    """The waypoints of a CSV file: a header row naming every variable in ``names``, then
-    one waypoint a row (values in the safe expression language), at least two; blank lines
-    are skipped, and an error names the file's line."""
-    path = Path(path)
-    rows = _rows(path)
-    if not rows:
-        raise GasingError(f"{path}: empty; expected a header row naming {', '.join(names)}")
-    header = _header(path, *rows[0], names)
-    out = [_waypoint(path, line, header, row) for line, row in rows[1:]]
+#: Largest waypoint file read (bytes), and most waypoints in it: the rigorous check costs
+#: about 0.1 ms a waypoint, and each row is held in memory.
+MAX_WAYPOINT_BYTES = 32 << 20
+MAX_WAYPOINTS = 100_000
+
+_PLAIN = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d{1,3})?", re.ASCII)
+
+
+def read_waypoints(path: str | Path, names: Sequence[str], progress: TextIO | None = None) -> list[dict[str, float]]:
+    """The waypoints of a CSV file (``"-"``: stdin): a header row naming every variable in
+    ``names``, then one waypoint a row (values in the safe expression language, finite, at
+    most :data:`gasing.values.VALUE_LIMIT` in magnitude), at least two; blank lines are
+    skipped, and an error names the file's line. The file is read a line at a time: a
+    regular file (not a FIFO or a device) of at most :data:`MAX_WAYPOINT_BYTES` and
+    :data:`MAX_WAYPOINTS` rows; with ``progress`` (stderr) the rows read so far are reported
+    while it takes long."""
+    from .. import values
+
+    name = values.input_path(str(path) if isinstance(path, Path) else path, "--waypoints", GasingError)
+    shown = printable(shorten(name))
+    with values.open_input(name, MAX_WAYPOINT_BYTES, "waypoint file", GasingError) as stream:
+        rows = _numbered(csv.reader(_lines(stream, shown)))
+        try:
+            first = next(((n, r) for n, r in rows if any(x.strip() for x in r)), None)
+            if first is None:
+                raise GasingError(f"{shown}: empty; expected a header row naming {', '.join(names)}")
+            header = _header(shown, *first, names)
+            out: list[dict[str, float]] = []
+            start = last = time.perf_counter()
+            for line, row in rows:
+                if not any(x.strip() for x in row):
+                    continue
+                if len(out) >= MAX_WAYPOINTS:
+                    raise GasingError(f"{shown}: line {line}: more than {MAX_WAYPOINTS} waypoints, the limit of "
+                                      "a waypoint file; split the path")
+                out.append(_waypoint(shown, line, header, row))
+                if progress is not None and len(out) % 10_000 == 0:
+                    now = time.perf_counter()
+                    if now - start > common.PROGRESS_DELAY and now - last > common.PROGRESS_DELAY:
+                        last = now
+                        print(f"gasing: reading {shown}: {len(out)} waypoints", file=progress, flush=True)
+        except csv.Error as e:
+            raise GasingError(f"{shown}: {e}") from None
     if len(out) < 2:
-        raise GasingError(f"{path}: a path needs at least two waypoints, found {len(out)}")
+        raise GasingError(f"{shown}: a path needs at least two waypoints, found {len(out)}")
     return out
 
 
-def _rows(path: Path) -> list[tuple[int, list[str]]]:
-    """The non-blank rows of a UTF-8 CSV file (a leading byte-order mark allowed), each with
-    its line in the file."""
-    try:
-        data = path.read_bytes()
-    except ValueError:  # a NUL character in the name
-        raise GasingError(f"{shorten(str(path))}: not a valid file name") from None
-    try:
-        text = data.decode("utf-8").removeprefix("\ufeff")
-    except UnicodeDecodeError as e:
-        line = data.count(b"\n", 0, e.start) + 1
-        raise GasingError(f"{shorten(str(path))}: not UTF-8 text (byte 0x{data[e.start]:02x} at offset {e.start}, "
-                          f"line {line}); save the waypoints as UTF-8") from None
-    reader = csv.reader(io.StringIO(text, newline=""))
-    try:
-        return [(reader.line_num, row) for row in reader if any(x.strip() for x in row)]
-    except csv.Error as e:
-        raise GasingError(f"{path}: line {reader.line_num}: {e}") from None
+def _lines(stream: Any, shown: str) -> Iterator[str]:
+    """The lines of a UTF-8 byte stream (a leading byte-order mark dropped), decoded one at
+    a time; bytes that are not UTF-8 are an error naming the offset and the line."""
+    offset = 0
+    for number, raw in enumerate(iter(stream.readline, b""), 1):
+        try:
+            text = raw.decode("utf-8")
+        except UnicodeDecodeError as e:
+            raise GasingError(f"{shown}: not UTF-8 text (byte 0x{raw[e.start]:02x} at offset {offset + e.start}, "
+                              f"line {number}); save the waypoints as UTF-8") from None
+        yield text.removeprefix("\ufeff") if number == 1 else text
+        offset += len(raw)
 
 
-def _header(path: Path, line: int, row: Sequence[str], names: Sequence[str]) -> list[str]:
-    """The column names of the header row: each a variable, every variable present."""
+def _numbered(reader: Any) -> Iterator[tuple[int, list[str]]]:
+    """``(line, row)`` of a csv reader's rows: the line a row starts on (rows may span lines)."""
+    before = 0
+    for row in reader:
+        yield before + 1, row
+        before = reader.line_num
+
+
+def _header(path: str, line: int, row: Sequence[str], names: Sequence[str]) -> list[str]:
+    """The column names of the header row: each a variable, named once, every variable present."""
     header = [h.strip() for h in row]
     unknown = [h for h in header if h not in names]
     if unknown:
-        raise GasingError(f"{path}: line {line}: unknown column {unknown[0]!r}; variables are {', '.join(names)}")
+        raise GasingError(f"{path}: line {line}: unknown column {shorten(repr(unknown[0]))}; "
+                          f"variables are {', '.join(names)}")
+    twice = sorted({h for h in header if header.count(h) > 1})
+    if twice:
+        raise GasingError(f"{path}: line {line}: column {', '.join(twice)} given twice")
     missing = [n for n in names if n not in header]
     if missing:
         raise GasingError(f"{path}: line {line}: no column for {', '.join(missing)}")
     return header
 
 
-def _waypoint(path: Path, line: int, header: Sequence[str], row: Sequence[str]) -> dict[str, float]:
-    """One row of the file: a value for each column of the header."""
+def _waypoint(path: str, line: int, header: Sequence[str], row: Sequence[str]) -> dict[str, float]:
+    """One row of the file: a value for each column of the header, finite and within the
+    configuration limit."""
+    from .. import values
+
     if len(row) != len(header):
         raise GasingError(f"{path}: line {line}: {len(row)} values, the header has {len(header)}")
-    return {h: number(v, f"{path}: line {line}, column {h}") for h, v in zip(header, row)}
+    out = {}
+    for h, v in zip(header, row):
+        what = f"{path}: line {line}, column {h}"
+        text = v.strip()
+        try:  # plain decimals without the expression parser: a million of them in seconds
+            x = float(text) if len(text) < 40 and _PLAIN.fullmatch(text) else number(v, what)
+            out[h] = values.number(x, what)
+        except GasingError as e:
+            raise GasingError(str(e)) from None
+    return out
 
 
 def check_path(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     """``gasing path``: the crossings and touches of the singularity along the waypoints."""
     target, analysis = _prepare(args, stderr, (), args.param)
-    waypoints = read_waypoints(args.waypoints, [v.name for v in analysis.variables])
-    with target.explained():
+    waypoints = read_waypoints(args.waypoints, [v.name for v in analysis.variables], stderr)
+    with target.explained(), common.progress(f"checking {len(waypoints)} waypoints", stderr):
         result = analysis.check_path(waypoints)
     if args.json:
         stdout.write(json.dumps(result.as_dict(), indent=1) + "\n")
@@ -315,7 +406,7 @@ def check_path(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
 
 def path_text(name: str, result: PathCheck) -> str:
     """A path check as text: the verdict and minimum distance, then each crossing or touch."""
-    lines = [f"{name}: {result.segments} segments, {result.status}; minimum distance {result.min_distance:.3g}"]
+    lines = [f"{one_line(name)}: {result.segments} segments, {result.status}; minimum distance {result.min_distance:.3g}"]
     for c in result.crossings:
         cfg = ", ".join(f"{k}={v:.9g}" for k, v in c.configuration.items())
         tw = "" if c.twist is None else f"; uncontrollable {c.twist.kind}, pitch {c.twist.pitch:.6g}"
@@ -329,16 +420,21 @@ def scan_designs(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> in
 
     grid = common.by_name(args.param, "--param")
     box = common.by_name(args.box, "--box")
+    designs = math.prod(n for _, _, n in grid.values())
+    if designs > MAX_DESIGNS:
+        raise common.UsageError(f"--param: a grid of {' × '.join(str(n) for _, _, n in grid.values())} = "
+                                f"{designs:.3g} designs, more than the limit of {MAX_DESIGNS}")
+    from .output import check_output
+
     target, analysis = _prepare(args, stderr, grid)
+    check_output(args.output, [target.file])
     parameters = {n: np.linspace(lo, hi, k) for n, (lo, hi, k) in grid.items()}
     with target.explained():
         result = analysis.scan(parameters, box, samples=args.samples, eps=args.eps, seed=args.seed,
                                scheduler=args.scheduler, workers=args.workers, progress=stderr)
-    if args.output:
-        with open(args.output, "w") as fh:
-            result.to_csv(fh)
-    else:
-        result.to_csv(stdout)
+    table = io.StringIO()
+    result.to_csv(table)
+    common.emit(table.getvalue(), args.output, stdout, [target.file])
     print(f"gasing: scan of {result.min_distance.size} designs × {result.samples} samples on {result.backend} "
           f"in {result.seconds:.1f} s", file=stderr)
     return scan_status(result)
