@@ -207,9 +207,7 @@ def _mechanism_lines(analysis: Analysis) -> list[str]:
 def _factor_lines(analysis: Analysis) -> list[str]:
     """The reduced condition, factored: each factor's kind, expression (a long essential
     factor only counted: it is printed below), multiplicity and meaning."""
-    import sympy as sp
 
-    from ..export import printing
 
     if not analysis.factors:
         return ["singularity condition: no single polynomial (the conditions below vanish together)"]

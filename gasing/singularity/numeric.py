@@ -27,8 +27,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import tolerances
-from ..algebra.space import COORDINATES
 from ..algebra.ring import evaluate_float
+from ..algebra.space import COORDINATES
 from ..errors import ConfigurationError
 
 if TYPE_CHECKING:
