@@ -30,7 +30,7 @@ if TYPE_CHECKING:
 __all__ = [
     "EXIT_OK", "EXIT_FAILURE", "EXIT_USAGE", "EXIT_SINGULAR", "EXIT_UNDECIDED", "EXIT_INTERRUPTED", "EXIT_STATUSES",
     "EXAMPLES", "PROGRESS_DELAY", "UsageError", "Parser", "Subcommands", "Assignment", "assignment", "parameter",
-    "by_name", "assignments", "Target", "progress", "analyze", "emit",
+    "by_name", "assignments", "Target", "progress", "analyze",
 ]
 
 #: Exit statuses, the same for every command (scripts can rely on them).
@@ -247,14 +247,3 @@ def analyze(target: Target, numeric: bool, stderr: TextIO) -> Analysis:
 
     with target.explained(), progress(f"deriving {target.mechanism.name}", stderr):
         return analyze_mechanism(target.mechanism, numeric=numeric)
-
-
-def emit(text: str, output: str | None, stdout: TextIO, inputs: Iterable[str | None] = ()) -> None:
-    """Write a command's result to the file ``output`` (:func:`gasing.cli.output.write_output`:
-    whole or not at all, never over one of the ``inputs``), else to ``stdout``."""
-    if output is not None:
-        from .output import write_output
-
-        write_output(output, text, inputs)
-    else:
-        stdout.write(text if text.endswith("\n") else text + "\n")

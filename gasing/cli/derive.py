@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING, Any, TextIO
 
 from ..errors import NoSingleConditionError
 from ..text import one_line
-from . import common
+from . import common, output
 
 if TYPE_CHECKING:
     from .. import Analysis
@@ -91,7 +91,7 @@ def derive_conditions(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) 
             text = text_report(analysis, args.full)
         else:
             text = render(analysis, target.source, command_line(args), args.output is not None)
-    common.emit(text, args.output, stdout, [target.file])
+    output.emit(text, args.output, stdout, [target.file])
     return common.EXIT_OK
 
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 import os
 import stat
 from collections.abc import Iterable
+from typing import TextIO
 
 from ..text import shorten
 from .common import UsageError
@@ -69,3 +70,12 @@ def write_output(path: str, text: str, inputs: Iterable[str | None] = ()) -> Non
         codegen.write(real, text)
     except OSError as e:
         raise OSError(e.errno, e.strerror, shorten(path)) from None
+
+
+def emit(text: str, output: str | None, stdout: TextIO, inputs: Iterable[str | None] = ()) -> None:
+    """Write a command's result to the file ``output`` (:func:`write_output`: whole or not at
+    all, never over one of the ``inputs``), else to ``stdout``."""
+    if output is not None:
+        write_output(output, text, inputs)
+    else:
+        stdout.write(text if text.endswith("\n") else text + "\n")

@@ -22,7 +22,7 @@ from typing import TYPE_CHECKING, Any, TextIO
 from ..errors import GasingError
 from ..regions import DEFAULT_DEPTH, SCAN_EPS
 from ..text import one_line, printable, shorten
-from . import common
+from . import common, output
 
 if TYPE_CHECKING:
     from .. import Analysis
@@ -434,7 +434,7 @@ def scan_designs(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> in
                                scheduler=args.scheduler, workers=args.workers, progress=stderr)
     table = io.StringIO()
     result.to_csv(table)
-    common.emit(table.getvalue(), args.output, stdout, [target.file])
+    output.emit(table.getvalue(), args.output, stdout, [target.file])
     print(f"gasing: scan of {result.min_distance.size} designs × {result.samples} samples on {result.backend} "
           f"in {result.seconds:.1f} s", file=stderr)
     return scan_status(result)
