@@ -381,6 +381,8 @@ def roots_of(poly: TrigPoly, name: str, kind: str) -> list[flint.arb]:
     with_numbers = poly
     poly = poly.numbers_fixed().without_radicals()
     uni = poly.univariate(name)
+    if uni.is_zero():
+        return []  # zero for every value of the variable: no isolated roots (as before)
     roots: list[flint.arb] = []
     for prec in PRECISIONS:
         found = [r for r in real_root_enclosures(uni, prec)
