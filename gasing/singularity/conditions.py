@@ -270,8 +270,8 @@ class Conditions:
 
     @functools.cached_property
     def reduced_poly(self) -> TrigPoly:
-        """:attr:`reduced` as a TrigPoly."""
-        return self.derivation.reduced.frozen()
+        """:attr:`reduced` as a TrigPoly (the product of :attr:`factors`)."""
+        return self.reduced_element.frozen()
 
     @functools.cached_property
     def constraint_polys(self) -> list[TrigPoly]:
