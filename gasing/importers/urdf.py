@@ -1,0 +1,946 @@
+"""URDF plus loop closures -> :class:`~gasing.mechanism.Mechanism`.
+
+A closed-loop robot in the pinocchio ecosystem is a URDF *tree* and a list of pairs of frames
+that must coincide (the ``closed_loop`` list of a ``robot.yaml``, as in the
+``Gepetto/example-parallel-robots`` collection): ``type`` ``6d`` makes the two frames coincide
+(a weld), ``3d`` only their origins (a spherical joint at the common point); ``name_mot`` lists
+the actuated joints.
+
+The URDF conventions are followed exactly: a joint's ``origin`` (``xyz``, then ``rpy`` as
+fixed-axis roll-pitch-yaw, ``R = Rz(yaw) Ry(pitch) Rx(roll)``) places the joint frame in the
+parent link's frame, and its ``axis`` (default ``1 0 0``) is given in the joint frame; the
+child link's frame is the joint frame moved by the joint. A frame named in a closure is a
+link, or a joint (its child link's frame, as pinocchio places a joint's frame).
+
+What is imported is the closed-loop part, found from the graph: each closure closes the loop
+through the tree path between its two links; loops that share a joint form one group, and
+each group becomes one mechanism (its base the group's body nearest the root). Joints outside
+every loop are dropped and reported. Inside a loop, three consecutive revolutes with concurrent
+axes are a spherical joint, two adjacent coaxial revolutes are one (the body between them only
+spins: an idle freedom), and of two spherical joints at the ends of a rod the first becomes a
+universal joint across the rod (the rod's spin about its own axis is idle too). The loop is cut
+into a pose chain (revolute/prismatic joints only, the generating leg) and an anchored leg whose
+joints are written with as few joint angles as possible, closed by a distance (and a plane)
+constraint across one rigid link; a loop whose axes are all parallel is planar.
+
+Numbers are snapped (``tol``, default 1e-9): a length to a rational of denominator at most
+1000, an angle to a multiple of pi/12; what does not snap is rounded to the shortest decimal
+within ``tol`` (angles: an exact rotation whose half-angle tangent is that decimal). Every snap
+and rounding is reported. Nothing read is executed: XML is parsed with the standard library
+(no DTD, no entities), the closures with ``yaml.safe_load`` (or a dict).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import xml.etree.ElementTree as ET
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from fractions import Fraction
+from pathlib import Path
+from typing import Any
+
+import sympy as sp
+
+from ..errors import MechanismError, SpecError
+from ..mechanism.model import LEG, Cross, Distance, Joint, Leg, Mechanism, Plane, Prismatic, Revolute, Translate, Variable, symbol
+
+__all__ = ["read_urdf", "parse_urdf", "UrdfImport", "ImportedMechanism", "Snap", "DEFAULT_TOLERANCE"]
+
+#: Default snapping tolerance (absolute, in the file's units after ``scale``; radians for angles).
+DEFAULT_TOLERANCE = 1e-9
+#: Largest denominator of a snapped length.
+MAX_DENOMINATOR = 1000
+#: Largest URDF file read (bytes).
+MAX_BYTES = 16 * 2**20
+#: Joint types gasing imports, and the ones it refuses (with the reason).
+SUPPORTED = ("revolute", "continuous", "prismatic", "fixed")
+REFUSED = {
+    "floating": "a floating joint (6 free coordinates) is not a joint of a mechanism",
+    "planar": "a planar joint is not supported (model it as two prismatic joints and a revolute)",
+}
+_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
+_RESERVED = {"sqrt", "sin", "cos", "pi", "LEG", "E", "I", "oo", "nan", "zoo", "S", "N", "O", "Q"}
+
+
+# -- what an import returns -----------------------------------------------------------------
+@dataclass(frozen=True)
+class Snap:
+    """One number replaced by an exact value: where it was, the value read, the value used."""
+
+    where: str
+    read: str
+    exact: sp.Expr
+    kind: str  # "snapped" (a small rational or a multiple of pi/12) or "rounded"
+
+    def __str__(self) -> str:
+        return f"{self.where}: {self.read} -> {sp.sstr(self.exact)} ({self.kind})"
+
+
+@dataclass(frozen=True)
+class ImportedMechanism:
+    """One closed-loop group of a URDF as a mechanism, with what the import did to get it."""
+
+    name: str
+    mechanism: Mechanism
+    joints: tuple[str, ...]  # the URDF joints of the group (fixed ones included)
+    actuated: tuple[str, ...]
+    closures: tuple[tuple[str, str, str], ...]  # (frame A, frame B, "3d" | "6d")
+    variables: Mapping[str, tuple[tuple[str, int], ...]]  # gasing variable -> ((urdf joint, sign), ...)
+    notes: tuple[str, ...]
+
+    def configuration(self, joint_values: Mapping[str, float]) -> dict[str, float]:
+        """gasing's configuration from URDF joint values (``{joint: value}``; missing ones are 0)."""
+        return {v: sum(s * float(joint_values.get(j, 0.0)) for j, s in terms) for v, terms in self.variables.items()}
+
+
+@dataclass(frozen=True)
+class UrdfImport:
+    """A URDF with its closures, read: one mechanism per closed-loop group, and the report."""
+
+    robot: str
+    mechanisms: tuple[ImportedMechanism, ...]
+    refused: tuple[tuple[str, str], ...]  # (group name, one-line reason)
+    dropped: tuple[str, ...]  # joints outside every loop
+    snaps: tuple[Snap, ...]
+    tolerance: float
+    scale: float
+
+    @property
+    def mechanism(self) -> Mechanism:
+        """The one mechanism (an error naming the groups when there are several or none)."""
+        if len(self.mechanisms) == 1:
+            return self.mechanisms[0].mechanism
+        names = ", ".join(m.name for m in self.mechanisms) or "none"
+        why = "; ".join(f"{g}: {r}" for g, r in self.refused)
+        raise MechanismError(
+            f"URDF {self.robot!r}: {len(self.mechanisms)} mechanisms ({names}){'; refused ' + why if why else ''}; "
+            "use .mechanisms"
+        )
+
+    def get(self, name: str) -> Mechanism:
+        """The mechanism of the group called ``name``."""
+        for m in self.mechanisms:
+            if m.name == name:
+                return m.mechanism
+        raise MechanismError(f"URDF {self.robot!r}: no mechanism {name!r}; there are {', '.join(m.name for m in self.mechanisms)}")
+
+    def report(self) -> str:
+        """What the import did, in lines: mechanisms, refusals, dropped joints, every snap."""
+        lines = [f"URDF robot {self.robot!r}: {len(self.mechanisms)} mechanism(s), {len(self.refused)} group(s) refused"]
+        for m in self.mechanisms:
+            lines.append(
+                f"  {m.name}: {len(m.joints)} joints, actuated {', '.join(m.actuated) or 'none'}, "
+                f"{m.mechanism.subspace}, closures {', '.join(f'{a}={b} ({t})' for a, b, t in m.closures)}"
+            )
+            lines.extend(f"    {n}" for n in m.notes)
+        lines.extend(f"  refused {g}: {r}" for g, r in self.refused)
+        if self.dropped:
+            lines.append(f"  dropped (outside every loop): {', '.join(self.dropped)}")
+        snapped = [s for s in self.snaps if s.kind == "snapped"]
+        rounded = [s for s in self.snaps if s.kind == "rounded"]
+        lines.append(
+            f"  {len(snapped)} number(s) snapped, {len(rounded)} rounded (tolerance {self.tolerance:g}, scale {self.scale:g})"
+        )
+        lines.extend(f"    {s}" for s in self.snaps)
+        return "\n".join(lines)
+
+
+# -- exact numbers ----------------------------------------------------------------------------
+class Numbers:
+    """Snaps the numbers of a file to exact values and remembers every snap."""
+
+    def __init__(self, tol: float, exact: bool):
+        if not (isinstance(tol, (int, float)) and 0 < tol < 1e-2 and math.isfinite(tol)):
+            raise SpecError(f"tolerance {tol!r}: must be a number in (0, 0.01)")
+        self.tol = float(tol)
+        self.exact = exact
+        self.snaps: list[Snap] = []
+
+    def length(self, text: str, scale: Fraction, where: str) -> sp.Expr:
+        """A length (a coordinate of ``xyz``) times ``scale``, exactly."""
+        value = _decimal(text, where) * scale
+        if not self.exact:
+            return sp.Rational(value.numerator, value.denominator)
+        near = value.limit_denominator(MAX_DENOMINATOR)
+        if abs(float(value - near)) <= self.tol:
+            return self._use(where, text, sp.Rational(near.numerator, near.denominator), value, "snapped")
+        return self._use(where, text, _shortest(value, self.tol), value, "rounded")
+
+    def angle(self, text: str, where: str) -> tuple[sp.Expr, sp.Expr]:
+        """``(cos, sin)`` of an angle, exactly: a multiple of pi/12, else a rational point on the circle."""
+        value = _decimal(text, where)
+        f = float(value)
+        k = round(f / (math.pi / 12))
+        if abs(f - k * math.pi / 12) <= self.tol and self.exact:
+            a = sp.pi * sp.Rational(k, 12)
+            if k != 0 or value != 0:
+                self._use(where, text, a, None, "snapped")
+            return sp.nsimplify(sp.cos(a)), sp.nsimplify(sp.sin(a))
+        # the nearest rational point: c = (1 - t^2)/(1 + t^2), s = 2t/(1 + t^2) with t = tan(a/2),
+        # folded into (-pi/2, pi/2] so that t stays small
+        flip = abs(f) > math.pi / 2
+        g = f - math.copysign(math.pi, f) if flip else f
+        t = _shortest(Fraction(math.tan(g / 2)), self.tol / 4 if self.exact else 1e-16)
+        c = (1 - t**2) / (1 + t**2)
+        s = 2 * t / (1 + t**2)
+        if flip:
+            c, s = -c, -s
+        self._use(where, text, sp.Float(2 * math.atan(float(t)) + (math.copysign(math.pi, f) if flip else 0), 17), None,
+                  "rounded")
+        return c, s
+
+    def _use(self, where: str, text: str, exact: sp.Expr, value: Fraction | None, kind: str) -> sp.Expr:
+        if value is None or sp.Rational(value.numerator, value.denominator) != exact:
+            self.snaps.append(Snap(where, text, exact, kind))
+        return exact
+
+
+def _decimal(text: str, where: str) -> Fraction:
+    """A number of the file as an exact fraction (decimal notation only)."""
+    try:
+        value = Fraction(text)
+    except (ValueError, ZeroDivisionError):
+        raise SpecError(f"{where}: {text[:60]!r} is not a number") from None
+    if abs(value) > 1e6:
+        raise SpecError(f"{where}: {text[:60]!r} is out of range (magnitude at most 1e6)")
+    return value
+
+
+def _shortest(value: Fraction, tol: float) -> sp.Rational:
+    """The decimal with the fewest digits within ``tol`` of ``value``."""
+    for digits in range(0, 18):
+        q = 10**digits
+        r = Fraction(round(value * q), q)
+        if abs(float(value - r)) <= tol:
+            return sp.Rational(r.numerator, r.denominator)
+    return sp.Rational(value.numerator, value.denominator)
+
+
+# -- exact frames -----------------------------------------------------------------------------
+Mat = Any  # a sympy 3x3 Matrix
+Vec = Any  # a sympy 3x1 Matrix
+
+
+def _rpy(c: Sequence[tuple[sp.Expr, sp.Expr]]) -> Mat:
+    """URDF's fixed-axis roll-pitch-yaw: ``Rz(yaw) Ry(pitch) Rx(roll)``, from (cos, sin) pairs."""
+    (cr, sr), (cp, sp_), (cy, sy) = c
+    rx = sp.Matrix([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
+    ry = sp.Matrix([[cp, 0, sp_], [0, 1, 0], [-sp_, 0, cp]])
+    rz = sp.Matrix([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
+    return _simplify(rz * ry * rx)
+
+
+def _simplify(m: Any) -> Any:
+    return m.applyfunc(lambda e: sp.expand(sp.radsimp(sp.expand(e))))
+
+
+def _rotation(axis: Vec, c: sp.Expr, s: sp.Expr) -> Mat:
+    """Rotation by the angle of (cos, sin) about a unit ``axis`` (Rodrigues)."""
+    x, y, z = axis
+    k = sp.Matrix([[0, -z, y], [z, 0, -x], [-y, x, 0]])
+    return c * sp.eye(3) + s * k + (1 - c) * (axis * axis.T)
+
+
+def _floats(v: Any) -> list[float]:
+    return [float(sp.N(e, 17)) for e in v]
+
+
+# -- the URDF tree ----------------------------------------------------------------------------
+@dataclass
+class UJoint:
+    """A URDF joint, its numbers exact."""
+
+    name: str
+    type: str
+    parent: str
+    child: str
+    rotation: Mat
+    translation: Vec
+    axis: Vec
+    mimic: bool
+
+
+def parse_urdf(text: str, source: str = "<urdf>", *, tol: float = DEFAULT_TOLERANCE, scale: float = 1,
+               exact: bool = True) -> tuple[str, dict[str, UJoint], str, Numbers]:
+    """The robot name, its joints by name, the root link, and the snapping record."""
+    if "<!DOCTYPE" in text or "<!ENTITY" in text:
+        raise SpecError(f"{source}: a DOCTYPE or ENTITY declaration is not allowed in a URDF")
+    if "xacro" in text[:4096].lower() or "<xacro:" in text:
+        raise SpecError(f"{source}: xacro is not supported; expand it first (xacro robot.urdf.xacro > robot.urdf)")
+    try:
+        root = ET.fromstring(text)
+    except ET.ParseError as exc:
+        raise SpecError(f"{source}: not well-formed XML ({exc})") from None
+    if root.tag != "robot":
+        raise SpecError(f"{source}: the root element is <{root.tag}>, not <robot>")
+    try:
+        factor = Fraction(str(scale)) if not isinstance(scale, Fraction) else scale
+    except (ValueError, ZeroDivisionError):
+        raise SpecError(f"scale {scale!r}: not a number") from None
+    if not 0 < factor <= 1e4:
+        raise SpecError(f"scale {scale!r}: must be in (0, 1e4]")
+    numbers = Numbers(tol, exact)
+    links = [e.get("name") for e in root.findall("link")]
+    if any(n is None for n in links):
+        raise SpecError(f"{source}: a <link> without a name")
+    joints: dict[str, UJoint] = {}
+    children: set[str] = set()
+    for i, e in enumerate(root.findall("joint")):
+        name = e.get("name")
+        where = f"{source}: joint {name!r}" if name else f"{source}: joint[{i + 1}]"
+        if not name:
+            raise SpecError(f"{where}: no name")
+        if name in joints:
+            raise SpecError(f"{where}: defined twice")
+        kind = e.get("type") or ""
+        if kind not in SUPPORTED and kind not in REFUSED:
+            raise SpecError(f"{where}: unknown joint type {kind!r}")
+        parent, child = e.find("parent"), e.find("child")
+        if parent is None or child is None or not parent.get("link") or not child.get("link"):
+            raise SpecError(f"{where}: needs <parent link=...> and <child link=...>")
+        origin = e.find("origin")
+        xyz = (origin.get("xyz") if origin is not None else None) or "0 0 0"
+        rpy = (origin.get("rpy") if origin is not None else None) or "0 0 0"
+        axis_e = e.find("axis")
+        axis_text = (axis_e.get("xyz") if axis_e is not None else None) or "1 0 0"
+        parts = [xyz.split(), rpy.split(), axis_text.split()]
+        if any(len(p) != 3 for p in parts):
+            raise SpecError(f"{where}: origin xyz, rpy and axis xyz need 3 numbers each")
+        t = sp.Matrix([numbers.length(x, factor, f"{where} origin xyz[{k + 1}]") for k, x in enumerate(parts[0])])
+        r = _rpy([numbers.angle(a, f"{where} origin rpy[{k + 1}]") for k, a in enumerate(parts[1])])
+        axis = sp.Matrix([numbers.length(a, Fraction(1), f"{where} axis[{k + 1}]") for k, a in enumerate(parts[2])])
+        if kind in ("revolute", "continuous", "prismatic"):
+            norm2 = sp.nsimplify(sum(a**2 for a in axis))
+            if norm2 == 0:
+                raise SpecError(f"{where}: the axis is zero")
+            if norm2 != 1:
+                axis = axis / sp.sqrt(norm2)
+        joints[name] = UJoint(name, kind, parent.get("link") or "", child.get("link") or "", r, t, axis,
+                              e.find("mimic") is not None)
+        if joints[name].child in children:
+            raise SpecError(f"{where}: link {joints[name].child!r} has two parents (a URDF is a tree)")
+        children.add(joints[name].child)
+    roots = [n for n in links if n not in children]
+    if len(roots) != 1:
+        raise SpecError(f"{source}: the links form {len(roots)} trees ({', '.join(map(str, roots[:5]))}); a URDF has one root")
+    for j in joints.values():
+        for link in (j.parent, j.child):
+            if link not in links:
+                raise SpecError(f"{source}: joint {j.name!r} names the unknown link {link!r}")
+    return root.get("name") or "robot", joints, str(roots[0]), numbers
+
+
+# -- closures -----------------------------------------------------------------------------------
+def _closures(closures: Any, source: str) -> tuple[list[tuple[str, str, str]], list[str]]:
+    """``[(frame A, frame B, "3d" | "6d")]`` and the actuated joints, from a yaml path or a dict."""
+    if closures is None:
+        raise SpecError(f"{source}: no closures given (a robot.yaml path or a dict with closed_loop, type, name_mot)")
+    where = "closures"
+    if isinstance(closures, (str, Path)):
+        path = Path(closures)
+        where = str(path)
+        try:
+            raw = path.read_bytes()
+        except OSError as exc:
+            raise SpecError(f"{path}: cannot read ({exc.strerror or exc})") from None
+        if len(raw) > 2**20:
+            raise SpecError(f"{path}: larger than 1 MiB")
+        try:
+            text = raw.decode("utf-8-sig")
+        except UnicodeDecodeError:
+            raise SpecError(f"{path}: not UTF-8") from None
+        data = _load_yaml(text, where)
+    elif isinstance(closures, Mapping):
+        data = dict(closures)
+    else:
+        raise SpecError(f"closures: expected a yaml path or a dict, got {type(closures).__name__}")
+    if not isinstance(data, Mapping):
+        raise SpecError(f"{where}: expected a mapping with closed_loop, type and name_mot")
+    pairs = data.get("closed_loop")
+    kinds = data.get("type")
+    motors = data.get("name_mot", [])
+    if not isinstance(pairs, list) or not pairs:
+        raise SpecError(f"{where}: closed_loop must be a non-empty list of [frame A, frame B] pairs")
+    if not isinstance(kinds, list) or len(kinds) != len(pairs):
+        raise SpecError(f"{where}: type must list '3d' or '6d' for each of the {len(pairs)} closures")
+    if not isinstance(motors, list) or not all(isinstance(m, str) for m in motors):
+        raise SpecError(f"{where}: name_mot must be a list of joint names")
+    out = []
+    for i, (p, k) in enumerate(zip(pairs, kinds)):
+        if not (isinstance(p, list) and len(p) == 2 and all(isinstance(x, str) for x in p)):
+            raise SpecError(f"{where}: closed_loop[{i + 1}] must be two frame names")
+        kind = str(k).lower()
+        if kind not in ("3d", "6d"):
+            raise SpecError(f"{where}: type[{i + 1}] is {k!r}; expected '3d' or '6d'")
+        out.append((p[0], p[1], kind))
+    return out, list(motors)
+
+
+def _load_yaml(text: str, where: str) -> Any:
+    try:
+        import yaml
+    except ImportError:
+        raise SpecError(f"{where}: reading yaml needs pyyaml (pip install 'gasing[urdf]'), or pass the closures as a dict") from None
+    try:
+        return yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        raise SpecError(f"{where}: not valid yaml ({str(exc).splitlines()[0]})") from None
+
+
+# -- the loops ----------------------------------------------------------------------------------
+@dataclass
+class Item:
+    """One step along a loop, in the frame reached: a constant transform, a joint motion, a sphere."""
+
+    kind: str  # "const", "R", "P", "S"
+    rotation: Mat = None
+    translation: Vec = None
+    axis: Vec = None  # R, P: unit axis in the current frame
+    joints: tuple[tuple[str, int], ...] = ()  # (urdf joint, +1 forward / -1 backward)
+    active: bool = False
+
+
+@dataclass
+class LoopJoint:
+    """A joint of the loop as gasing sees it: R, P or S, the items that make it and the consts after it."""
+
+    kind: str
+    items: list[Item]
+    names: tuple[str, ...]
+    active: bool
+    after: list[Item] = field(default_factory=list)  # constant transforms to the next joint
+    idle_rod: bool = False  # an S whose rod's spin is idle: modelled as U across the rod
+
+
+def _path_to_root(joints_by_child: Mapping[str, UJoint], link: str) -> list[UJoint]:
+    out = []
+    while link in joints_by_child:
+        j = joints_by_child[link]
+        out.append(j)
+        link = j.parent
+    return out
+
+
+def _steps(path_down: Sequence[UJoint], motors: set[str]) -> list[Item]:
+    """Items from the top body down a tree path (joints parent -> child)."""
+    out: list[Item] = []
+    for j in path_down:
+        out.append(Item("const", rotation=j.rotation, translation=j.translation))
+        if j.type in ("revolute", "continuous"):
+            out.append(Item("R", axis=j.axis, joints=((j.name, 1),), active=j.name in motors))
+        elif j.type == "prismatic":
+            out.append(Item("P", axis=j.axis, joints=((j.name, 1),), active=j.name in motors))
+    return out
+
+
+def _reverse(items: Sequence[Item]) -> list[Item]:
+    """The same path walked the other way: inverses in reverse order."""
+    out: list[Item] = []
+    for it in reversed(items):
+        if it.kind == "const":
+            rt = it.rotation.T
+            out.append(Item("const", rotation=rt, translation=_simplify(-(rt * it.translation))))
+        else:
+            out.append(Item(it.kind, axis=it.axis, joints=tuple((n, -s) for n, s in it.joints), active=it.active))
+    return out
+
+
+def _compose(items: Sequence[Item]) -> tuple[Mat, Vec]:
+    r, t = sp.eye(3), sp.zeros(3, 1)
+    for it in items:
+        t = t + r * it.translation
+        r = r * it.rotation
+    return _simplify(r), _simplify(t)
+
+
+def _group(items: list[Item], notes: list[str]) -> list[LoopJoint]:
+    """Loop items -> loop joints: coaxial revolutes merged, three concurrent revolutes an S."""
+    # split into [leading consts], joint, consts, joint, consts ...
+    lead: list[Item] = []
+    seq: list[LoopJoint] = []
+    for it in items:
+        if it.kind == "const":
+            (seq[-1].after if seq else lead).append(it)
+        else:
+            seq.append(LoopJoint(it.kind, [it], tuple(n for n, _ in it.joints), it.active))
+    # the frame of each joint's axis, at zero joint values, relative to the loop start
+    def frames() -> list[tuple[Mat, Vec]]:
+        r, t = _compose(lead)
+        out = []
+        for lj in seq:
+            out.append((r, t))
+            rr, tt = _compose(lj.after)
+            t = t + r * tt
+            r = r * rr
+        return out
+
+    # three consecutive concurrent revolutes with no link between them: a spherical joint
+    fr = frames()
+    i = 0
+    out: list[LoopJoint] = []
+    while i < len(seq):
+        if i + 2 < len(seq) and all(seq[k].kind == "R" and len(seq[k].items) == 1 for k in range(i, i + 3)):
+            pts = [fr[k][1] for k in range(i, i + 3)]
+            axes = [fr[k][0] * seq[k].items[0].axis for k in range(i, i + 3)]
+            if _zero(pts[1] - pts[0]) and _zero(pts[2] - pts[0]) and abs(float(sp.N(sp.Matrix.hstack(*axes).det()))) > 1e-6:
+                if any(seq[k].active for k in range(i, i + 3)):
+                    raise MechanismError(f"joints {', '.join(n for k in range(i, i + 3) for n in seq[k].names)}: "
+                                         "an actuated joint inside a spherical group is not supported")
+                names = tuple(n for k in range(i, i + 3) for n in seq[k].names)
+                out.append(LoopJoint("S", [it for k in range(i, i + 3) for it in seq[k].items], names, False,
+                                     seq[i].after + seq[i + 1].after + seq[i + 2].after))
+                i += 3
+                continue
+        out.append(seq[i])
+        i += 1
+    seq = out
+    changed = True
+    while changed:  # merge two adjacent coaxial revolutes (the body between spins idly)
+        changed = False
+        fr = frames()
+        for i in range(len(seq) - 1):
+            a, b = seq[i], seq[i + 1]
+            if a.kind == b.kind == "R" and len(a.items) == len(b.items) == 1 and not (a.active and b.active):
+                (ra, ta), (rb, tb) = fr[i], fr[i + 1]
+                ua, ub = ra * a.items[0].axis, rb * b.items[0].axis
+                d = tb - ta
+                if _zero(ua.cross(ub)) and _zero(d.cross(ua)):
+                    notes.append(f"joints {', '.join(a.names)} and {', '.join(b.names)} are coaxial: one revolute "
+                                 "(the body between them only spins, an idle freedom)")
+                    item = a.items[0]
+                    sign = 1 if _zero(ua - ub) else -1
+                    merged = Item("R", axis=item.axis, joints=item.joints + tuple((n, s * sign) for n, s in b.items[0].joints),
+                                  active=a.active or b.active)
+                    # b's axis equals a's up to sign, and a's consts between them keep the line:
+                    # the merged joint sits where a is, then a's and b's consts follow
+                    seq[i : i + 2] = [LoopJoint("R", [merged], a.names + b.names, a.active or b.active, a.after + b.after)]
+                    changed = True
+                    break
+    out = seq
+    if lead:
+        out[0:0] = [LoopJoint("lead", [], (), False, lead)]
+    return out
+
+
+def _length(square: sp.Expr, notes: list[str], what: str) -> sp.Expr:
+    """The length whose square is ``square``: exact when that is a rational square, else the
+    shortest decimal within 1e-12 of it (a closure's length only; the condition never uses it)."""
+    square = sp.nsimplify(square)
+    root = sp.sqrt(square)
+    if root.is_Rational:
+        return root
+    value = float(sp.N(root, 30))
+    near = _shortest(Fraction(value), 1e-12 * max(1.0, value))
+    notes.append(f"{what}: length {value:.15g} rounded to {near} (within 1e-12)")
+    return near
+
+
+def _zero(v: Any) -> bool:
+    return all(abs(x) < 1e-12 for x in _floats(v))
+
+
+# -- building the mechanism ---------------------------------------------------------------------
+class Names:
+    """gasing names for URDF joint names: ``[A-Za-z][A-Za-z0-9_]*``, unique, not reserved."""
+
+    def __init__(self) -> None:
+        self.used: set[str] = set()
+
+    def __call__(self, raw: str) -> str:
+        name = re.sub(r"[^A-Za-z0-9_]", "_", raw)
+        if not name or not name[0].isalpha():
+            name = "j_" + name
+        if name in _RESERVED or name.startswith(("cos_", "sin_", "sqrt_")) or not _NAME.match(name):
+            name = "j_" + name
+        base, k = name, 2
+        while name in self.used:
+            name = f"{base}_{k}"
+            k += 1
+        self.used.add(name)
+        return name
+
+
+class Walker:
+    """Exact kinematics along loop joints: the frame reached as functions of joint variables."""
+
+    def __init__(self, rotation: Mat, translation: Vec):
+        self.r, self.t = rotation, translation
+
+    def const(self, items: Sequence[Item]) -> None:
+        for it in items:
+            self.t = self.t + self.r * it.translation
+            self.r = self.r * it.rotation
+
+    def move(self, it: Item, var: sp.Symbol | None) -> None:
+        """Move through a joint item by its variable (``None``: a joint at zero)."""
+        if var is None:
+            return
+        if it.kind == "R":
+            self.r = self.r * _rotation(it.axis, sp.cos(var), sp.sin(var))
+        elif it.kind == "P":
+            self.t = self.t + self.r * it.axis * var
+
+
+@dataclass
+class Built:
+    mechanism: Mechanism
+    variables: dict[str, tuple[tuple[str, int], ...]]
+    notes: list[str]
+
+
+def _variable(lj: LoopJoint, names: Names, table: dict[str, tuple[tuple[str, int], ...]]) -> sp.Symbol:
+    it = lj.items[0]
+    name = names("__".join(n for n, _ in it.joints))
+    table[name] = it.joints
+    return symbol(name)
+
+
+def _planar(seq: Sequence[LoopJoint], start: Mat) -> sp.Matrix | None:
+    """The common direction of every revolute axis (and normal to every slider), if there is one."""
+    w = Walker(start, sp.zeros(3, 1))
+    axes, sliders = [], []
+    for lj in seq:
+        if lj.kind == "S":
+            return None
+        for it in lj.items:
+            (axes if it.kind == "R" else sliders).append(_floats(w.r * it.axis))
+        w.const(lj.after)
+    if not axes:
+        return None
+    n = axes[0]
+    for a in axes:
+        if abs(abs(sum(x * y for x, y in zip(a, n))) - 1) > 1e-12:
+            return None
+    for s in sliders:
+        if abs(sum(x * y for x, y in zip(s, n))) > 1e-12:
+            return None
+    k = max(range(3), key=lambda i: abs(n[i]))
+    if abs(abs(n[k]) - 1) > 1e-12:
+        return None  # planar but not along a coordinate axis: treated as spatial
+    # a signed permutation that takes the common axis to z
+    perm = {0: [[0, 0, -1], [0, 1, 0], [1, 0, 0]], 1: [[1, 0, 0], [0, 0, -1], [0, 1, 0]], 2: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}[k]
+    return sp.Matrix(perm)
+
+
+
+@dataclass
+class Built:
+    """A mechanism built from one loop, with its variable table and notes."""
+
+    mechanism: Mechanism
+    variables: dict[str, tuple[tuple[str, int], ...]]
+    notes: list[str]
+
+
+def _choose_cut(joints: Sequence[LoopJoint], planar: bool) -> tuple[int, int, int] | None:
+    """``(cost, k, s)``: the chain is ``joints[:k]``; the anchored leg, from the base, is
+    ``reversed(joints[k:])``, cut between its joints ``s - 1`` (base side) and ``s`` (platform side)."""
+    m = len(joints)
+    best: tuple[int, int, int] | None = None
+    for k in range(1, m - 1):
+        if any(j.kind not in ("R", "P") for j in joints[:k]):
+            continue
+        leg = list(reversed(joints[k:]))
+        r = len(leg)
+        for s in range(1, r):
+            if any(j.kind not in ("R", "P") for j in leg[: s - 1] + leg[s + 1 :]):
+                continue
+            pair = (leg[s - 1].kind, leg[s].kind)
+            if not (pair in (("S", "S"), ("R", "S")) or (planar and pair == ("R", "R"))):
+                continue
+            cost = k + (s - 1) + (r - s - 1)
+            # prefer variables that are single URDF joints (a merged pair's is a sum)
+            used = list(joints[:k]) + leg[: s - 1] + leg[s + 1 :]
+            merged = sum(len(j.items[0].joints) > 1 for j in used)
+            if best is None or (cost + merged, -k) < (best[0], -best[1]):
+                best = (cost + merged, k, s)
+    return best
+
+
+def _build(name: str, seq: list[LoopJoint], names: Names, description: str) -> Built:
+    """One loop, ``C0 J1 C1 ... Jm Cm`` from the base around to it, as a pose chain ``J1 .. Jk``
+    (the platform is the body after ``Ck``) and an anchored leg ``Jm .. Jk+1`` from the base."""
+    notes: list[str] = []
+    lead = seq[0].after if seq and seq[0].kind == "lead" else []
+    joints = [lj for lj in seq if lj.kind != "lead"]
+    rot = _planar([LoopJoint("lead", [], (), False, lead)] + joints, sp.eye(3))
+    planar = rot is not None
+    start = rot if rot is not None else sp.eye(3)
+    cut = _choose_cut(joints, planar)
+    if cut is None:
+        kinds = "-".join(j.kind for j in joints)
+        raise MechanismError(f"loop {kinds}: no supported cut (a pose chain of R/P joints and a leg closed across one "
+                             "rigid link: sphere-sphere, revolute-sphere, or revolute-revolute in a plane)")
+    _, k, s = cut
+    table: dict[str, tuple[tuple[str, int], ...]] = {}
+
+    def var_of(lj: LoopJoint, sign: int = 1) -> sp.Symbol:
+        it = lj.items[0]
+        vname = names("q_" + "__".join(n for n, _ in it.joints))
+        table[vname] = tuple((n, sign * sg) for n, sg in it.joints)
+        return symbol(vname)
+
+    def role(lj: LoopJoint) -> str:
+        return "active" if lj.active else "passive"
+
+    def jname(lj: LoopJoint) -> str:
+        return names("_".join(lj.names))
+
+    # -- the pose chain: translations and joints, the constant rotations carried along (acc)
+    chain: list[Any] = []
+    acc = start
+
+    def consts(items: Sequence[Item]) -> None:
+        nonlocal acc
+        for c in items:
+            v = _simplify(acc * c.translation)
+            if any(x != 0 for x in v):
+                chain.append(Translate(tuple(v)))
+            acc = _simplify(acc * c.rotation)
+
+    consts(lead)
+    for lj in joints[:k]:
+        it = lj.items[0]
+        axis = tuple(_simplify(acc * it.axis))
+        var = var_of(lj)
+        if it.kind == "R":
+            chain.append(Revolute(var, axis=axis, role=role(lj), name=jname(lj)))
+        else:
+            chain.append(Prismatic(var, axis=axis, role=role(lj), name=jname(lj)))
+        consts(lj.after)
+    # true platform coordinates x -> the chain frame's: acc x
+
+    leg = list(reversed(joints[k:]))  # leg[i] = joints[m - 1 - i]
+    extra: list[Variable] = []
+    out_joints: list[Joint] = []
+    # base side: from the base, the loop walked backwards
+    w = Walker(start, sp.zeros(3, 1))
+    base_point: Vec = None
+    base_axis: Vec = None
+    for i in range(s):
+        lj = leg[i]
+        w.const(_reverse(lj.after))
+        p = _simplify(w.t)
+        if lj.kind == "S":
+            base_point = p
+            break
+        u = _simplify(w.r * lj.items[0].axis)
+        if i == s - 1:
+            base_point, base_axis = p, u
+        out_joints.append(Joint(lj.kind, jname(lj), role=role(lj), point=tuple(p) if lj.kind == "R" else None, axis=tuple(u)))
+        if i < s - 1:
+            var = var_of(lj)
+            extra.append(Variable(var, "angle" if lj.kind == "R" else "length"))
+            w.r = w.r * _rotation(lj.items[0].axis, sp.cos(var), -sp.sin(var)) if lj.kind == "R" else w.r
+            if lj.kind == "P":
+                w.t = w.t - w.r * lj.items[0].axis * var
+    # platform side: from the platform, the loop walked forwards (true platform coordinates)
+    pw = Walker(acc, sp.zeros(3, 1))
+    plat: list[Joint] = []
+    plat_point: Vec = None
+    for i in range(len(leg) - 1, s - 1, -1):
+        lj = leg[i]
+        p = _simplify(pw.t)
+        if lj.kind == "S":
+            plat.append(Joint("S", jname(lj), point=tuple(p), frame="platform"))
+            plat_point = p
+        else:
+            u = _simplify(pw.r * lj.items[0].axis)
+            plat.append(Joint(lj.kind, jname(lj), role=role(lj), point=tuple(p) if lj.kind == "R" else None,
+                              axis=tuple(u), frame="platform"))
+            if i == s:
+                plat_point = p
+            else:
+                var = var_of(lj)
+                extra.append(Variable(var, "angle" if lj.kind == "R" else "length"))
+                pw.move(lj.items[0], var)
+        pw.const(lj.after)
+    # the rigid link across the cut: leg[s] --(leg[s].after)--> leg[s-1], at zero joint values
+    link_r, link_t = _compose(leg[s].after)
+    pair = (leg[s - 1].kind, leg[s].kind)
+    label = f"{name}: link {'/'.join(leg[s].names)} - {'/'.join(leg[s - 1].names)}"
+    closures: list[Any] = []
+    base_joint: Joint | None = None
+    anchors: dict[str, Any] = {}
+    if pair == ("S", "S"):
+        length = _length(_simplify(link_t.T * link_t)[0], notes, label)
+        closures.append(Distance(label, tuple(base_point), tuple(plat_point), length))
+        d = _floats(link_t)
+        v = [0, 0, 0]
+        v[min(range(3), key=lambda i: abs(d[i]))] = 1
+        ax1 = Cross(LEG, tuple(v))
+        base_joint = Joint("U", jname(leg[s - 1]), point=tuple(base_point), axes=(ax1, Cross(LEG, ax1)))
+        anchors = {"base_anchor": tuple(base_point), "platform_anchor": tuple(plat_point)}
+        notes.append(f"the rod {'/'.join(leg[s].names)} - {'/'.join(leg[s - 1].names)} spins idly about itself: "
+                     "its first sphere is a universal joint across the rod")
+    elif pair == ("S", "R"):
+        raise MechanismError("internal: unsupported cut")
+    elif pair[0] in ("R",) and pair[1] == "S":
+        u_local = link_r * leg[s - 1].items[0].axis
+        h = _simplify(-(link_t.T * u_local))[0]
+        r2 = _simplify(link_t.T * link_t)[0] - h**2
+        foot = tuple(_simplify(base_point + h * base_axis))
+        closures.append(Plane(label + " (plane)", foot, tuple(plat_point), tuple(base_axis)))
+        closures.append(Distance(label, foot, tuple(plat_point), _length(r2, notes, label)))
+    else:  # two parallel revolutes in a plane
+        length = _length(_simplify(link_t.T * link_t)[0], notes, label)
+        closures.append(Distance(label, tuple(base_point), tuple(plat_point), length))
+    if base_joint is not None:
+        out_joints.append(base_joint)
+    elif pair[0] == "S":
+        out_joints.append(Joint("S", jname(leg[s - 1]), point=tuple(base_point)))
+    out_joints.extend(reversed(plat))
+    legs = (Leg(names("leg_" + "_".join(leg[0].names)), tuple(out_joints), **anchors),)
+    mech = Mechanism(
+        name=name,
+        chain=tuple(chain),
+        legs=legs,
+        chain_leg=names("chain_" + "_".join(joints[0].names)),
+        subspace="planar" if planar else "spatial",
+        closures=tuple(closures),
+        extra_variables=tuple(extra),
+        description=description,
+    )
+    return Built(mech, table, notes)
+
+
+# -- the graph: loops, groups, the mechanisms ---------------------------------------------------
+def _frame_link(frame: str, joints: Mapping[str, UJoint], links: set[str], where: str) -> str:
+    if frame in joints:
+        return joints[frame].child
+    if frame in links:
+        return frame
+    raise SpecError(f"{where}: frame {frame!r} is neither a link nor a joint of the URDF")
+
+
+def build(robot: str, joints: dict[str, UJoint], root: str, numbers: Numbers, pairs: Sequence[tuple[str, str, str]],
+          motors: Sequence[str], scale: float, source: str) -> UrdfImport:
+    """The mechanisms of a parsed URDF and its closures."""
+    by_child = {j.child: j for j in joints.values()}
+    links = {j.parent for j in joints.values()} | {j.child for j in joints.values()} | {root}
+    unknown = [m for m in motors if m not in joints]
+    if unknown:
+        raise SpecError(f"{source}: name_mot lists {', '.join(map(repr, unknown[:5]))}, not joints of the URDF")
+    motor_set = set(motors)
+    loops = []
+    for i, (fa, fb, kind) in enumerate(pairs):
+        a = _frame_link(fa, joints, links, f"closures[{i + 1}]")
+        b = _frame_link(fb, joints, links, f"closures[{i + 1}]")
+        up_a, up_b = _path_to_root(by_child, a), _path_to_root(by_child, b)
+        common = {j.name for j in up_a} & {j.name for j in up_b}
+        pa = [j for j in up_a if j.name not in common]
+        pb = [j for j in up_b if j.name not in common]
+        top = pa[-1].parent if pa else (pb[-1].parent if pb else a)
+        loops.append((fa, fb, kind, list(reversed(pa)), list(reversed(pb)), top))
+    # loops sharing a joint are one group (union-find over the loops)
+    parent = list(range(len(loops)))
+
+    def find(x: int) -> int:
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    owner: dict[str, int] = {}
+    for i, lp in enumerate(loops):
+        for j in lp[3] + lp[4]:
+            if j.type == "fixed":
+                continue
+            if j.name in owner:
+                parent[find(i)] = find(owner[j.name])
+            else:
+                owner[j.name] = i
+    groups: dict[int, list[int]] = {}
+    for i in range(len(loops)):
+        groups.setdefault(find(i), []).append(i)
+    names = Names()
+    mechanisms: list[ImportedMechanism] = []
+    refused: list[tuple[str, str]] = []
+    in_loops: set[str] = set()
+    for gi, members in enumerate(sorted(groups.values())):
+        gjoints = sorted({j.name for i in members for j in loops[i][3] + loops[i][4]})
+        in_loops |= set(gjoints)
+        gname = _group_name(robot, [loops[i] for i in members], gi, len(groups))
+        try:
+            imp = _import_group(gname, [loops[i] for i in members], joints, motor_set, names, robot)
+        except MechanismError as exc:
+            refused.append((gname, str(exc)))
+            continue
+        mechanisms.append(imp)
+    dropped = tuple(sorted(n for n, j in joints.items() if n not in in_loops and j.type != "fixed"))
+    return UrdfImport(robot, tuple(mechanisms), tuple(refused), dropped, tuple(numbers.snaps), numbers.tol, float(scale))
+
+
+def _group_name(robot: str, loops: Sequence[Any], index: int, count: int) -> str:
+    base = re.sub(r"[^A-Za-z0-9_]", "_", robot) or "robot"
+    if not base[0].isalpha():
+        base = "r_" + base
+    if count == 1:
+        return base
+    first = re.sub(r"[^A-Za-z0-9_]", "_", loops[0][0])
+    return f"{base}_{first}"
+
+
+def _import_group(gname: str, loops: Sequence[Any], joints: Mapping[str, UJoint], motors: set[str], names: Names,
+                  robot: str) -> ImportedMechanism:
+    """One group of loops sharing joints -> one mechanism (single loops only, for now)."""
+    members = [j for lp in loops for j in lp[3] + lp[4]]
+    for j in members:
+        if j.mimic:
+            raise MechanismError(f"joint {j.name!r} is a mimic joint (a coupling of two joint values): not supported")
+        if j.type in REFUSED:
+            raise MechanismError(f"joint {j.name!r}: {REFUSED[j.type]}")
+    if len(loops) > 1:
+        raise MechanismError(f"{len(loops)} closures ({', '.join(lp[0] + '=' + lp[1] for lp in loops)}) share joints: "
+                             "coupled loops are not supported (one closure per mechanism)")
+    fa, fb, kind, pa, pb, top = loops[0]
+    actuated = tuple(sorted(j.name for j in members if j.name in motors))
+    if not actuated:
+        raise MechanismError(f"loop {fa}={fb}: no actuated joint in it (name_mot)")
+    errors = []
+    for first, second in ((pa, pb), (pb, pa)):
+        items = _steps(first, motors)
+        if kind == "3d":
+            items.append(Item("S", joints=((f"{fa}={fb}", 1),)))
+        items += _reverse(_steps(second, motors))
+        notes: list[str] = []
+        try:
+            seq = _group(items, notes)
+            built = _build(gname, seq, names, f"imported from the URDF robot {robot!r}: closure {fa} = {fb} ({kind})")
+        except MechanismError as exc:
+            errors.append(str(exc))
+            continue
+        return ImportedMechanism(gname, built.mechanism, tuple(sorted(j.name for j in members)), actuated,
+                                 ((fa, fb, kind),), built.variables, tuple(notes + built.notes))
+    raise MechanismError(errors[-1])
+
+
+def read_urdf(urdf: str | Path, closures: Any = None, *, tol: float = DEFAULT_TOLERANCE, scale: float = 1,
+              exact: bool = True, name: str | None = None) -> UrdfImport:
+    """Read a URDF and its loop closures (a ``robot.yaml`` path or the same content as a dict).
+
+    Returns a :class:`UrdfImport`: ``.mechanisms`` (one per closed-loop group, each named),
+    ``.mechanism`` when there is exactly one, ``.refused``, ``.dropped``, ``.snaps`` and
+    ``.report()``. ``tol`` is the snapping tolerance, ``scale`` multiplies every length (1e-3 for
+    a file in millimetres), ``exact=False`` snaps nothing (every number its exact decimal value).
+    ``name`` names the robot (default: the file's stem, or its folder's name for ``robot.urdf``).
+    """
+    path = Path(urdf)
+    if path.suffix == ".xacro" or path.name.endswith(".urdf.xacro"):
+        raise SpecError(f"{path}: xacro is not supported; expand it first (xacro {path.name} > robot.urdf)")
+    try:
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise SpecError(f"{path}: cannot read ({exc.strerror or exc})") from None
+    if len(raw) > MAX_BYTES:
+        raise SpecError(f"{path}: larger than {MAX_BYTES // 2**20} MiB")
+    try:
+        text = raw.decode("utf-8-sig")
+    except UnicodeDecodeError:
+        raise SpecError(f"{path}: not UTF-8") from None
+    _, joints, root, numbers = parse_urdf(text, str(path), tol=tol, scale=scale, exact=exact)
+    pairs, motors = _closures(closures, str(path))
+    robot = name or (path.parent.name if path.stem == "robot" and path.parent.name else path.stem)
+    return build(robot, joints, root, numbers, pairs, motors, scale, str(path))
