@@ -21,6 +21,7 @@ from typing import Any, NoReturn, TextIO
 from ..errors import GasingError
 from ..text import one_line
 from . import check, common, derive, regions
+from . import importing
 from .check import DEFAULT_TOL
 from .common import (
     EXAMPLES,
@@ -54,6 +55,7 @@ COMMANDS: dict[str, Callable[[argparse.Namespace, TextIO, TextIO], int]] = {
     "list": derive.list_mechanisms, "derive": derive.derive_conditions, "check": check.check_configuration,
     "certify": regions.certify_box, "path": regions.check_path, "scan": regions.scan_designs,
 }
+COMMANDS["import"] = importing.import_urdf
 
 
 def sympy_version() -> str:
@@ -112,6 +114,7 @@ def build_parser() -> Parser:
     derive.add_parsers(sub)
     check.add_parsers(sub)
     regions.add_parsers(sub)
+    importing.add_parsers(sub)
     return parser
 
 

@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING, TextIO
 
 from ..errors import NoSingleConditionError
 from ..text import one_line
-from . import common
+from . import common, importing
 
 if TYPE_CHECKING:
     import sympy as sp
@@ -56,6 +56,7 @@ def add_parsers(sub: common.Subcommands) -> None:
         "--param", action="append", default=[], metavar="NAME=VALUE", type=common.parameter,
         help="change a parameter's default (repeatable)",
     )
+    importing.add_urdf_options(derive)
 
 
 # -- list ----------------------------------------------------------------------------------
@@ -77,7 +78,7 @@ def list_mechanisms(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) ->
 
 def derive_conditions(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     """``gasing derive``: the analysis of the target rendered in ``--format``."""
-    target = common.Target(args.target)
+    target = importing.UrdfTarget(args, stderr) if importing.is_urdf(args.target) else common.Target(args.target)
     target.with_parameters(common.assignments(args.param, "--param"))
     analysis = common.analyze(target, args.numeric, stderr)
     render = RENDERERS[args.format]

@@ -944,3 +944,82 @@ def read_urdf(urdf: str | Path, closures: Any = None, *, tol: float = DEFAULT_TO
     pairs, motors = _closures(closures, str(path))
     robot = name or (path.parent.name if path.stem == "robot" and path.parent.name else path.stem)
     return build(robot, joints, root, numbers, pairs, motors, scale, str(path))
+
+
+# -- a mechanism as a spec file ---------------------------------------------------------------
+def _toml_value(e: Any) -> str:
+    """One geometric value in the spec language: a TOML integer, or a quoted expression."""
+    e = sp.sympify(e)
+    if e.is_Integer:
+        return str(int(e))
+    return '"' + sp.sstr(e).replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def _toml_vector(v: Any) -> str:
+    return "[" + ", ".join(_toml_value(c) for c in v) + "]"
+
+
+def _toml_axis(a: Any) -> str:
+    if a is LEG:
+        return '"LEG"'
+    if isinstance(a, Cross):
+        return "{ cross = [" + _toml_axis(a.first) + ", " + _toml_axis(a.second) + "] }"
+    return _toml_vector(a)
+
+
+def _toml_string(text: str) -> str:
+    out = text.replace("\\", "\\\\").replace('"', '\\"')
+    return '"' + "".join(ch if ch.isprintable() else f"\\u{ord(ch):04x}" for ch in out) + '"'
+
+
+def to_toml(mechanism: Mechanism, header: str = "") -> str:
+    """The mechanism as a gasing spec file (read back by :func:`gasing.read_spec` to the same mechanism)."""
+    lines = [f"# {line}" for line in header.splitlines()] + [
+        f"name = {_toml_string(mechanism.name)}",
+        f"description = {_toml_string(mechanism.description)}",
+        f'subspace = "{mechanism.subspace}"',
+        f"chain_leg = {_toml_string(mechanism.chain_leg)}",
+    ]
+    if mechanism.extra_variables:
+        lines += ["", "[extra_variables]"] + [f'{v.name} = "{v.kind}"' for v in mechanism.extra_variables]
+    for el in mechanism.chain:
+        lines += ["", "[[chain]]"]
+        if isinstance(el, Translate):
+            lines += ['kind = "translate"', f"vector = {_toml_vector(el.vector)}"]
+        elif isinstance(el, (Revolute, Prismatic)):
+            kind = "R" if isinstance(el, Revolute) else "P"
+            lines += [f'kind = "{kind}"', f"name = {_toml_string(el.name)}", f'variable = "{el.variable.name}"',
+                      f"axis = {_toml_vector(el.axis)}", f'role = "{el.role}"']
+            if isinstance(el, Revolute) and any(c != 0 for c in el.point):
+                lines.append(f"point = {_toml_vector(el.point)}")
+        else:
+            raise MechanismError(f"to_toml: chain element {el!r} is not written by the importer")
+    for leg in mechanism.legs:
+        lines += ["", "[[legs]]", f"name = {_toml_string(leg.name)}"]
+        if leg.base_anchor is not None:
+            lines.append(f"base_anchor = {_toml_vector(leg.base_anchor)}")
+        if leg.platform_anchor is not None:
+            lines.append(f"platform_anchor = {_toml_vector(leg.platform_anchor)}")
+        for j in leg.joints:
+            lines += ["", "[[legs.joints]]", f'kind = "{j.kind}"', f"name = {_toml_string(j.name)}"]
+            if j.role != "passive":
+                lines.append(f'role = "{j.role}"')
+            if j.frame != "base":
+                lines.append(f'frame = "{j.frame}"')
+            if j.point is not None:
+                lines.append(f"point = {_toml_vector(j.point)}")
+            if j.axis is not None:
+                lines.append(f"axis = {_toml_axis(j.axis)}")
+            if j.axes is not None:
+                lines.append("axes = [" + ", ".join(_toml_axis(a) for a in j.axes) + "]")
+    for c in mechanism.closures:
+        lines += ["", "[[closures]]"]
+        if isinstance(c, Distance):
+            lines += [f"label = {_toml_string(c.label)}", f"base_point = {_toml_vector(c.base_point)}",
+                      f"platform_point = {_toml_vector(c.platform_point)}", f"length = {_toml_value(c.length)}"]
+        elif isinstance(c, Plane):
+            lines += [f"label = {_toml_string(c.label)}", f"base_point = {_toml_vector(c.base_point)}",
+                      f"platform_point = {_toml_vector(c.platform_point)}", f"normal = {_toml_vector(c.normal)}"]
+        else:
+            lines += [f"label = {_toml_string(c[0])}", f"expression = {_toml_value(c[1])}"]
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,216 @@
+"""gasing's verdicts on imported URDF robots against pinocchio's constraint Jacobian.
+
+pinocchio (a library nobody here wrote) reads the same robot.urdf, unsnapped. At
+configurations on the loop closures (solved with pinocchio's own kinematics), the actuated
+joints locked, the mechanism is singular where the closure constraint's Jacobian in the
+passive joints loses rank below its generic rank. gasing must say the same: regular where
+pinocchio has full rank, singular on gasing's singular set (found by solving gasing's
+condition together with pinocchio's closures), where pinocchio must show the rank loss.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import gasing
+from gasing.importers.urdf import read_urdf
+
+pin = pytest.importorskip("pinocchio")
+
+ROBOTS = Path(__file__).parent / "data" / "example-parallel-robots" / "robots"
+#: Rank loss relative to the largest singular value (pinocchio side).
+RANK_TOL = 1e-6
+
+
+class PinLoop:
+    """One imported loop group in pinocchio: closure residual, its Jacobian, solving."""
+
+    def __init__(self, robot: str, imported):
+        self.model = pin.buildModelFromUrdf(str(ROBOTS / robot / "robot.urdf"))
+        self.data = self.model.createData()
+        self.imp = imported
+        movable = [j for j in imported.joints if self.model.existJointName(j)]
+        self.index = {}
+        for j in movable:
+            jid = self.model.getJointId(j)
+            assert self.model.joints[jid].nq == 1, j
+            self.index[j] = (self.model.joints[jid].idx_q, self.model.joints[jid].idx_v)
+        self.names = sorted(self.index)
+        self.active = [j for j in self.names if j in imported.actuated]
+        self.passive = [j for j in self.names if j not in imported.actuated]
+        self.frames = [(self.model.getFrameId(a), self.model.getFrameId(b), kind) for a, b, kind in imported.closures]
+
+    def q_of(self, values: dict[str, float]) -> np.ndarray:
+        q = pin.neutral(self.model)
+        for j, v in values.items():
+            q[self.index[j][0]] = v
+        return q
+
+    def residual_jacobian(self, values: dict[str, float]) -> tuple[np.ndarray, np.ndarray]:
+        """Closure residual and its Jacobian in the group's joints (columns in ``self.names`` order)."""
+        q = self.q_of(values)
+        pin.forwardKinematics(self.model, self.data, q)
+        pin.updateFramePlacements(self.model, self.data)
+        pin.computeJointJacobians(self.model, self.data, q)
+        res, jac = [], []
+        cols = [self.index[j][1] for j in self.names]
+        for fa, fb, kind in self.frames:
+            ma, mb = self.data.oMf[fa], self.data.oMf[fb]
+            # origins' difference and the relative rotation, in world axes; the Jacobian is the
+            # difference of the two frames' velocities (at their origins, world axes)
+            ja = pin.getFrameJacobian(self.model, self.data, fa, pin.LOCAL_WORLD_ALIGNED)
+            jb = pin.getFrameJacobian(self.model, self.data, fb, pin.LOCAL_WORLD_ALIGNED)
+            rows = 6 if kind == "6d" else 3
+            r = mb.translation - ma.translation
+            if kind == "6d":
+                r = np.concatenate([r, ma.rotation @ pin.log3(ma.rotation.T @ mb.rotation)])
+            res.append(r)
+            jac.append((jb - ja)[:rows, cols])
+        return np.concatenate(res), np.vstack(jac)
+
+    def ratio(self, values: dict[str, float], rank: int) -> float:
+        """sigma_rank / sigma_1 of the Jacobian in the passive joints (actuated locked)."""
+        _, jac = self.residual_jacobian(values)
+        cols = [self.names.index(j) for j in self.passive]
+        s = np.linalg.svd(jac[:, cols], compute_uv=False)
+        return float(s[rank - 1] / s[0])
+
+    def generic_rank(self, values: dict[str, float]) -> int:
+        _, jac = self.residual_jacobian(values)
+        cols = [self.names.index(j) for j in self.passive]
+        s = np.linalg.svd(jac[:, cols], compute_uv=False)
+        return int(np.sum(s > 1e-8 * s[0]))
+
+    def solve(self, values: dict[str, float], free: list[str], extra=None, iterations: int = 60):
+        """Gauss-Newton on the joints ``free`` (others fixed): closures, and ``extra`` equations."""
+        v = dict(values)
+        cols = [self.names.index(j) for j in free]
+        for _ in range(iterations):
+            r, jac = self.residual_jacobian(v)
+            jac = jac[:, cols]
+            if extra is not None:
+                er, ej = extra(v, free)
+                r, jac = np.concatenate([r, er]), np.vstack([jac, ej])
+            if np.linalg.norm(r) < 1e-13:
+                return v
+            step = np.linalg.lstsq(jac, -r, rcond=None)[0]
+            if np.linalg.norm(step) > 0.3:
+                step *= 0.3 / np.linalg.norm(step)
+            for j, d in zip(free, step):
+                v[j] += d
+        r, _ = self.residual_jacobian(v)
+        return v if np.linalg.norm(r) < 1e-10 and (extra is None or np.linalg.norm(extra(v, free)[0]) < 1e-10) else None
+
+
+def _condition(analysis, imported):
+    f = analysis.lambdify()
+    order = [v.name for v in imported.mechanism.variables]
+
+    def value(joint_values: dict[str, float]) -> float:
+        cfg = imported.configuration(joint_values)
+        return float(f(*[cfg[n] for n in order]))
+
+    return value
+
+
+def _sign_changes(loop, base, param, free, cond, step=0.05, count=70):
+    """Points of the closures where ``cond`` changes sign along ``param`` (continuation from
+    ``base`` both ways, bisection to 1e-13)."""
+    out = []
+    for direction in (1, -1):
+        prev, fprev = base, cond(base)
+        for i in range(1, count):
+            v = dict(prev)
+            v[param] = base[param] + direction * i * step
+            w = loop.solve(v, free)
+            if w is None:
+                break
+            fw = cond(w)
+            if fw * fprev < 0:
+                lo, hi, flo = prev, w, fprev
+                for _ in range(60):
+                    mid = dict(lo)
+                    mid[param] = (lo[param] + hi[param]) / 2
+                    m = loop.solve(mid, free)
+                    if m is None:
+                        break
+                    fm = cond(m)
+                    if fm * flo < 0:
+                        hi = m
+                    else:
+                        lo, flo = m, fm
+                    if abs(hi[param] - lo[param]) < 1e-13:
+                        break
+                out.append(lo)
+            prev, fprev = w, fw
+    return out
+
+
+#: Mechanisms checked. Not here (see the README's import table): cassie_like's knee (no
+#: singular configuration on its assembly branch within reach of the search), battobot_6d's
+#: knee (the file's zero pose is far from assembled; the solver does not reach the loop) and
+#: digit_like's knee (a point of gasing's singular set where pinocchio keeps full rank,
+#: sigma ratio 2e-3: an open disagreement).
+CASES = [
+    ("5bar_linkage", 0),
+    ("cassie_like", 0),
+    ("talos_like", 0),
+]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("robot, index", CASES)
+def test_verdicts_agree_with_pinocchio(robot, index):
+    imp = read_urdf(ROBOTS / robot / "robot.urdf", ROBOTS / robot / "robot.yaml")
+    im = imp.mechanisms[index]
+    an = gasing.analyze(im.mechanism)
+    loop = PinLoop(robot, im)
+    rng = np.random.default_rng(17)
+    zero = loop.solve({j: 0.0 for j in loop.names}, loop.names)  # the nearest assembled pose
+    assert zero is not None
+    rank = loop.generic_rank(zero)
+    cond = _condition(an, im)
+
+    # regular: actuated joints moved at random, the passive ones solved by pinocchio
+    regular, starts = [], []
+    while len(regular) < 30 and len(starts) < 400:
+        v = dict(zero)
+        for j in loop.active:
+            v[j] += rng.uniform(-0.5, 0.5)
+        v = loop.solve(v, loop.passive)
+        starts.append(v)
+        if v is None:
+            continue
+        ratio = loop.ratio(v, rank)
+        if ratio < 1e-4:  # near a singularity: kept for the singular search below
+            continue
+        verdict = an.evaluate(im.configuration(v))["singular"]
+        assert not verdict, (robot, v, ratio)
+        regular.append(v)
+    assert len(regular) >= 10
+
+    # singular: gasing's condition solved together with pinocchio's closures. Along the curve
+    # where one passive joint moves (the other actuated joints fixed, the remaining one free),
+    # every sign change of the condition is bisected to a point of the singular set.
+    fixed = loop.active[:-1]
+    singular: list[dict] = []
+    for base in regular:
+        if len(singular) >= 12:
+            break
+        for param in loop.passive:
+            free = [j for j in loop.names if j not in fixed and j != param]
+            found = _sign_changes(loop, base, param, free, cond)
+            for w in found:
+                if any(max(abs(w[j] - u[j]) for j in loop.names) < 1e-6 for u in singular):
+                    continue
+                ratio = loop.ratio(w, rank)
+                assert ratio < RANK_TOL, (robot, w, ratio)  # pinocchio: rank loss on gasing's singular set
+                assert an.evaluate(im.configuration(w))["singular"], (robot, w)
+                singular.append(w)
+            if found:
+                break
+    assert len(singular) >= 10, (robot, len(singular))
+    assert len(regular) + len(singular) >= 40
