@@ -27,7 +27,7 @@ from .errors import (
 )
 
 __all__ = [
-    "analyze", "Analysis", "Twist", "models", "read_spec",
+    "analyze", "Analysis", "Twist", "models", "read_spec", "read_urdf",
     "Mechanism", "Leg", "Joint", "Revolute", "Prismatic", "Translate", "Rotate",
     "Distance", "Plane", "Cross", "LEG", "Variable", "symbol",
     "GasingError", "MechanismError", "DegenerateLegError", "SpecError",
@@ -40,6 +40,7 @@ _LAZY = {
     "Analysis": ".analysis",
     "Twist": ".singularity.twist",
     "read_spec": ".mechanism.spec",
+    "read_urdf": ".importers.urdf",
     **dict.fromkeys(
         ("Mechanism", "Leg", "Joint", "Revolute", "Prismatic", "Translate", "Rotate",
          "Distance", "Plane", "Cross", "LEG", "Variable", "symbol"),
@@ -47,7 +48,7 @@ _LAZY = {
     ),
 }
 #: Lazily imported submodules.
-_SUBMODULES = frozenset({"analysis", "text", "models", "paper", "algebra", "mechanism", "singularity", "export", "cli", "errors", "listing", "values", "regions"})
+_SUBMODULES = frozenset({"importers", "analysis", "text", "models", "paper", "algebra", "mechanism", "singularity", "export", "cli", "errors", "listing", "values", "regions"})
 
 
 def __getattr__(name: str) -> Any:

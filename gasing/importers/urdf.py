@@ -44,7 +44,20 @@ from typing import Any
 import sympy as sp
 
 from ..errors import MechanismError, SpecError
-from ..mechanism.model import LEG, Cross, Distance, Joint, Leg, Mechanism, Plane, Prismatic, Revolute, Translate, Variable, symbol
+from ..mechanism.model import (
+    LEG,
+    Cross,
+    Distance,
+    Joint,
+    Leg,
+    Mechanism,
+    Plane,
+    Prismatic,
+    Revolute,
+    Translate,
+    Variable,
+    symbol,
+)
 
 __all__ = ["read_urdf", "parse_urdf", "UrdfImport", "ImportedMechanism", "Snap", "DEFAULT_TOLERANCE"]
 

@@ -1,0 +1,156 @@
+"""The URDF importer: conventions, snapping, the loop graph, refusals, the spec round trip."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy as sp
+
+import gasing
+from gasing.errors import SpecError
+from gasing.importers.urdf import read_urdf, to_toml
+from gasing.mechanism.spec import parse_spec
+
+ROBOTS = Path(__file__).parent / "data" / "example-parallel-robots" / "robots"
+
+
+def _robot(name):
+    return read_urdf(ROBOTS / name / "robot.urdf", ROBOTS / name / "robot.yaml")
+
+
+def _write(tmp_path, joints, extra=""):
+    links = {j[2] for j in joints} | {j[3] for j in joints}
+    body = "".join(f'<link name="{n}"/>' for n in sorted(links))
+    for name, kind, parent, child, xyz, rpy in joints:
+        body += (f'<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/>'
+                 f'<origin xyz="{xyz}" rpy="{rpy}"/><axis xyz="0 0 1"/>{extra if name == "j2" else ""}</joint>')
+    path = tmp_path / "robot.urdf"
+    path.write_text(f'<robot name="t">{body}</robot>')
+    return path
+
+
+def four_bar(tmp_path, kind2="revolute", extra=""):
+    """A planar four-bar: crank j1 (2 long), coupler j2 (2), rocker j3 from (3, 0); closed at the
+    coupler's end, 6d, with noise and a pi/2 written as a float."""
+    return _write(tmp_path, [
+        ("j1", "revolute", "base", "a", "0 0 0", "0 0 1.5707963267948966"),
+        ("j2", kind2, "a", "b", "2.0000000000000004 1e-17 0", "0 0 -1.5707963267948966"),
+        ("j3", "revolute", "base", "c", "3 0 0", "0 0 0"),
+        ("j4", "revolute", "c", "d", "0 2 0", "0 0 0"),
+        ("tip", "fixed", "b", "b_end", "2 0 0", "0 0 0"),
+        ("out", "revolute", "b", "hand", "1 0 0", "0 0 0"),
+    ], extra)
+
+
+CLOSE = {"closed_loop": [["b_end", "d"]], "type": ["6d"], "name_mot": ["j1"]}
+
+
+def test_snaps_are_reported_and_exact(tmp_path):
+    imp = read_urdf(four_bar(tmp_path), CLOSE)
+    snapped = {s.where.split(": ", 1)[1]: s for s in imp.snaps}
+    assert snapped["joint 'j1' origin rpy[3]"].exact == sp.pi / 2
+    assert snapped["joint 'j2' origin xyz[1]"].exact == 2
+    assert snapped["joint 'j2' origin xyz[2]"].exact == 0
+    assert "joint 'j3' origin xyz[1]" not in snapped  # "3" is exact already: no snap
+    assert imp.dropped == ("out",)  # outside every loop
+
+
+def test_tolerance_decides_what_snaps(tmp_path):
+    path = four_bar(tmp_path)
+    tight = read_urdf(path, CLOSE, tol=1e-18)
+    assert all(s.kind == "rounded" or s.exact == 0 or s.exact.is_Rational is False for s in tight.snaps)
+    assert not any(s.where.endswith("xyz[1]") and s.exact == 2 and s.kind == "snapped" for s in tight.snaps)
+    loose = read_urdf(path, CLOSE)
+    assert any(s.exact == 2 and s.kind == "snapped" for s in loose.snaps)
+
+
+@pytest.mark.slow
+def test_four_bar_condition_is_collinearity(tmp_path):
+    """The imported four-bar is singular exactly where coupler and rocker are collinear."""
+    imp = read_urdf(four_bar(tmp_path), CLOSE)
+    im = imp.mechanisms[0]
+    an = gasing.analyze(im.mechanism)
+    rng = np.random.default_rng(3)
+    ratios = []
+    for _ in range(200):
+        t1, t3 = rng.uniform(-math.pi, math.pi, 2)
+        a, d = np.array([0.0, 0.0]), np.array([3.0, 0.0])
+        b = a + 2 * np.array([math.cos(t1 + math.pi / 2), math.sin(t1 + math.pi / 2)])
+        c = d + 2 * np.array([-math.sin(t3), math.cos(t3)])
+        dist = np.linalg.norm(c - b)
+        if not 0.2 < dist < 3.8:
+            continue
+        # the coupler's angle that closes the loop (one assembly mode)
+        ang = math.atan2(*(c - b)[::-1]) - (t1 + math.pi / 2) + math.pi / 2
+        joints = {"j1": t1, "j2": ang, "j3": t3}
+        cfg = im.configuration(joints)
+        cond = float(an.condition.subs({gasing.symbol(k): v for k, v in cfg.items()}))
+        u, w = c - b, c - d
+        cross = float(u[0] * w[1] - u[1] * w[0])
+        ratios.append(cond / cross)
+    ratios = np.array(ratios)
+    assert len(ratios) > 50
+    assert np.all(np.sign(ratios) == np.sign(ratios[0]))
+    assert np.max(np.abs(ratios)) / np.min(np.abs(ratios)) < 1e3
+
+
+@pytest.mark.parametrize("kind, word", [("floating", "floating"), ("planar", "planar")])
+def test_refused_joint_types(tmp_path, kind, word):
+    imp = read_urdf(four_bar(tmp_path, kind2=kind), CLOSE)
+    assert not imp.mechanisms and word in imp.refused[0][1]
+
+
+def test_mimic_refused(tmp_path):
+    imp = read_urdf(four_bar(tmp_path, extra='<mimic joint="j1"/>'), CLOSE)
+    assert "mimic" in imp.refused[0][1]
+
+
+def test_xacro_and_entities_refused(tmp_path):
+    x = tmp_path / "r.urdf.xacro"
+    x.write_text("<robot/>")
+    with pytest.raises(SpecError, match="xacro"):
+        read_urdf(x, CLOSE)
+    e = tmp_path / "e.urdf"
+    e.write_text('<!DOCTYPE r [<!ENTITY a "b">]><robot name="r"/>')
+    with pytest.raises(SpecError, match="ENTITY"):
+        read_urdf(e, CLOSE)
+
+
+def test_bad_closures(tmp_path):
+    path = four_bar(tmp_path)
+    with pytest.raises(SpecError, match="neither a link nor a joint"):
+        read_urdf(path, {"closed_loop": [["nope", "d"]], "type": ["6d"], "name_mot": ["j1"]})
+    with pytest.raises(SpecError, match="type"):
+        read_urdf(path, {"closed_loop": [["b_end", "d"]], "type": ["9d"], "name_mot": ["j1"]})
+    with pytest.raises(SpecError, match="name_mot"):
+        read_urdf(path, {"closed_loop": [["b_end", "d"]], "type": ["6d"], "name_mot": ["zz"]})
+
+
+def test_scale(tmp_path):
+    imp = read_urdf(four_bar(tmp_path), CLOSE, scale=0.001)
+    assert any(s.where.endswith("j3' origin xyz[1]") and s.exact == sp.Rational(3, 1000) for s in imp.snaps) or \
+        imp.mechanisms[0].mechanism.legs[0].joints[0].point[0] == sp.Rational(3, 1000)
+
+
+@pytest.mark.slow
+def test_five_bar_is_planar_and_spec_round_trip():
+    imp = _robot("5bar_linkage")
+    (im,) = imp.mechanisms
+    assert im.mechanism.subspace == "planar"
+    assert any("coaxial" in n for n in im.notes)
+    spec = parse_spec(to_toml(im.mechanism, imp.report()), "five.toml")
+    a = gasing.analyze(im.mechanism).condition
+    b = gasing.analyze(spec.mechanism).condition
+    assert sp.expand(a - b) == 0
+
+
+@pytest.mark.slow
+def test_groups_named_and_coupled_loops_refused():
+    imp = _robot("cassie_like")
+    assert [m.name for m in imp.mechanisms] == ["cassie_like_closedloop1_B", "cassie_like_closedloop2_A"]
+    assert set(imp.dropped) == {"motor_hip1", "motor_hip2", "motor_tigh"}
+    delta = _robot("robot_delta")
+    assert not delta.mechanisms and "coupled loops" in delta.refused[0][1]
