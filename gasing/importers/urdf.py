@@ -596,20 +596,6 @@ class Walker:
             self.t = self.t + self.r * it.axis * var
 
 
-@dataclass
-class Built:
-    mechanism: Mechanism
-    variables: dict[str, tuple[tuple[str, int], ...]]
-    notes: list[str]
-
-
-def _variable(lj: LoopJoint, names: Names, table: dict[str, tuple[tuple[str, int], ...]]) -> sp.Symbol:
-    it = lj.items[0]
-    name = names("__".join(n for n, _ in it.joints))
-    table[name] = it.joints
-    return symbol(name)
-
-
 def _planar(seq: Sequence[LoopJoint], start: Mat) -> sp.Matrix | None:
     """The common direction of every revolute axis (and normal to every slider), if there is one."""
     w = Walker(start, sp.zeros(3, 1))
