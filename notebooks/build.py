@@ -525,7 +525,162 @@ print(f"numpy {result.seconds:.2f} s, dask {on_dask.seconds:.2f} s")
 """, volatile=True),
 ]
 
+# -- 04: a robot from elsewhere ---------------------------------------------------------------
+BRING = [
+    md(r"""
+# Bring your robot: a URDF with loop closures
+
+A closed-loop robot in the pinocchio ecosystem is a URDF tree plus pairs of frames that must
+coincide. `Gepetto/example-parallel-robots` keeps 19 of them; gasing reads each `robot.urdf`
+with its `robot.yaml` (`closed_loop`, `type` 3d/6d, `name_mot`), snaps the CAD noise to exact
+values and derives the singularity condition. Then pinocchio — code nobody here wrote — checks
+the verdicts with its own kinematics of the unsnapped file.
+"""),
+    code(r"""
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pinocchio as pin
+
+import gasing
+
+ROBOTS = Path("..") / "tests" / "data" / "example-parallel-robots" / "robots"
+imp = gasing.read_urdf(ROBOTS / "5bar_linkage" / "robot.urdf", ROBOTS / "5bar_linkage" / "robot.yaml")
+report = imp.report().splitlines()
+print("\n".join(report[:4]))
+print(f"... {len(imp.snaps)} snaps, for instance:")
+for snap in imp.snaps[:6]:
+    print("  ", str(snap).split(": ", 1)[1])
+"""),
+    md(r"""
+## The singularity condition
+
+The five-bar's loop is cut into a pose chain (the driven `mot1`, then `free1`) and an anchored leg
+(`mot2`, `free2` and the merged coaxial pair where the loop was closed). gasing's variables are the
+URDF joint values.
+"""),
+    code(r"""
+(im,) = imp.mechanisms
+an = gasing.analyze(im.mechanism)
+print(im.variables)
+an
+"""),
+    md(r"""
+The essential factor vanishes exactly where the two distal links are collinear, the bundled
+`planar_five_bar`'s singular set. Below: along the curve where `mot1` is held and `mot2` turns,
+the condition and pinocchio's smallest relevant singular value of the closure Jacobian in the
+passive joints (the actuated joints locked) go to zero together.
+"""),
+    code(r"""
+model = pin.buildModelFromUrdf(str(ROBOTS / "5bar_linkage" / "robot.urdf"))
+data = model.createData()
+fa, fb = (model.getFrameId(f) for f in ("closedloop1_A", "closedloop1_B"))
+names = [n for n in im.joints if model.existJointName(n)]
+iq = {n: model.joints[model.getJointId(n)].idx_q for n in names}
+iv = {n: model.joints[model.getJointId(n)].idx_v for n in names}
+passive = [n for n in names if n not in im.actuated]
+
+
+def closure(values):
+    q = pin.neutral(model)
+    for n, v in values.items():
+        q[iq[n]] = v
+    pin.forwardKinematics(model, data, q)
+    pin.updateFramePlacements(model, data)
+    pin.computeJointJacobians(model, data, q)
+    ma, mb = data.oMf[fa], data.oMf[fb]
+    r = np.concatenate([mb.translation - ma.translation, ma.rotation @ pin.log3(ma.rotation.T @ mb.rotation)])
+    j = pin.getFrameJacobian(model, data, fb, pin.LOCAL_WORLD_ALIGNED) - pin.getFrameJacobian(
+        model, data, fa, pin.LOCAL_WORLD_ALIGNED)
+    return r, j
+
+
+def assemble(values, free):
+    v = dict(values)
+    for _ in range(100):
+        r, j = closure(v)
+        if np.linalg.norm(r) < 1e-13:
+            return v
+        step = np.linalg.lstsq(j[:, [iv[n] for n in free]], -r, rcond=1e-10)[0]
+        for n, d in zip(free, step):
+            v[n] += d
+    return None
+
+
+def pinocchio_ratio(values):
+    s = np.linalg.svd(closure(values)[1][:, [iv[n] for n in passive]], compute_uv=False)
+    return s[2] / s[0]  # a planar loop: rank 3 where regular
+
+
+condition = an.lambdify()
+order = [v.name for v in im.mechanism.variables]
+start = assemble({n: 0.0 for n in names}, names)
+curve, v = [], dict(start)
+for t in np.arange(0, 2.85, 0.01):
+    v["mot2"] = start["mot2"] + t
+    v = assemble(v, passive)
+    cfg = im.configuration(v)
+    curve.append((t, float(condition(*[cfg[n] for n in order])), pinocchio_ratio(v),
+                  an.evaluate(cfg)["normalized"]))
+curve = np.array(curve)
+fig, ax = plt.subplots(figsize=(7, 3.5))
+ax.plot(curve[:, 0], curve[:, 1] / np.abs(curve[:, 1]).max(), label="gasing condition (scaled)")
+ax.plot(curve[:, 0], curve[:, 2] / curve[:, 2].max(), "--", label="pinocchio: $\\sigma_3/\\sigma_1$ (scaled)")
+ax.set_xlabel("mot2 turned from the file's pose (rad), mot1 held")
+ax.legend()
+ax.set_title("5bar_linkage: gasing's condition and pinocchio's rank test")
+plt.show()
+""", figure="bring_your_robot.png"),
+    md(r"""
+## Verdicts at random configurations
+
+At configurations on the closures (pinocchio solves them), gasing's verdict and pinocchio's rank
+test agree; `tests/test_urdf_pinocchio.py` does this for every derived mechanism, on gasing's
+singular set as well.
+"""),
+    code(r"""
+rng = np.random.default_rng(4)
+agree = total = 0
+ratios, normalized = [], []
+while total < 40:
+    v = dict(start)
+    for n in im.actuated:
+        v[n] += rng.uniform(-0.6, 0.6)
+    v = assemble(v, passive)
+    if v is None:
+        continue
+    ratio = pinocchio_ratio(v)
+    result = an.evaluate(im.configuration(v))
+    total += 1
+    agree += (ratio < 1e-6) == result["singular"]
+    ratios.append(ratio)
+    normalized.append(result["normalized"])
+print(f"{agree} of {total} verdicts agree")
+fig, ax = plt.subplots(figsize=(4, 4))
+ax.loglog(ratios, normalized, "o")
+ax.set_xlabel("pinocchio $\\sigma_3/\\sigma_1$")
+ax.set_ylabel("gasing: normalized smallest singular value")
+plt.show()
+"""),
+    md(r"""
+## Several loops: one mechanism each
+
+`cassie_like` has a knee and an ankle loop; each becomes its own mechanism, named after its
+closure. The hip joints outside every loop are dropped, and the report says so.
+"""),
+    code(r"""
+cassie = gasing.read_urdf(ROBOTS / "cassie_like" / "robot.urdf", ROBOTS / "cassie_like" / "robot.yaml")
+print([m.name for m in cassie.mechanisms], "dropped:", cassie.dropped)
+for m in cassie.mechanisms:
+    a = gasing.analyze(m.mechanism)
+    print(m.name, "essential factor:", len(a.condition.as_ordered_terms()), "terms in", sorted(map(str, a.condition.free_symbols)))
+"""),
+]
+
+
 NOTEBOOKS = {"01_four_bar.ipynb": FOUR_BAR, "02_rrprr_3sps.ipynb": RRPRR, "03_regions.ipynb": REGIONS}
+NOTEBOOKS["04_bring_your_robot.ipynb"] = BRING
 
 
 def notebook(cells):

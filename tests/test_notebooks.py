@@ -17,6 +17,7 @@ EQUATIONS = {
     "01_four_bar.ipynb": [str(n) for n in range(16, 23)],
     "02_rrprr_3sps.ipynb": [str(n) for n in range(23, 28)],
     "03_regions.ipynb": [],  # regional answers: no paper equation
+    "04_bring_your_robot.ipynb": [],  # a URDF imported: no paper equation
 }
 
 

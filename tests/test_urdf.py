@@ -154,3 +154,41 @@ def test_groups_named_and_coupled_loops_refused():
     assert set(imp.dropped) == {"motor_hip1", "motor_hip2", "motor_tigh"}
     delta = _robot("robot_delta")
     assert not delta.mechanisms and "coupled loops" in delta.refused[0][1]
+
+
+@pytest.mark.slow
+def test_pi_over_12_layout_is_exact(tmp_path):
+    """A coupler turned by -pi/12 at its joint (written as a float): the snap is exact, the
+    geometry carries the radicals of cos(pi/12) = (sqrt(6) + sqrt(2))/4, and the condition still
+    vanishes exactly where coupler and rocker are collinear."""
+    path = _write(tmp_path, [
+        ("j1", "revolute", "base", "a", "0 0 0", "0 0 1.5707963267948966"),
+        ("j2", "revolute", "a", "b", "2 0 0", f"0 0 {-math.pi / 12!r}"),
+        ("j3", "revolute", "base", "c", "3 0 0", "0 0 0"),
+        ("j4", "revolute", "c", "d", "0 2 0", "0 0 0"),
+        ("tip", "fixed", "b", "b_end", "2 0 0", "0 0 0"),
+    ])
+    imp = read_urdf(path, CLOSE)
+    assert any(s.exact == -sp.pi / 12 for s in imp.snaps)
+    im = imp.mechanisms[0]
+    radicals = set().union(*(sp.sympify(e).atoms(sp.Pow) for e in im.mechanism.expressions()))
+    assert {sp.sqrt(2), sp.sqrt(6)} <= radicals
+    an = gasing.analyze(im.mechanism)
+    rng = np.random.default_rng(5)
+    ratios = []
+    for _ in range(200):
+        t1, t3 = rng.uniform(-math.pi, math.pi, 2)
+        b = 2 * np.array([math.cos(t1 + math.pi / 2), math.sin(t1 + math.pi / 2)])
+        d = np.array([3.0, 0.0])
+        c = d + 2 * np.array([-math.sin(t3), math.cos(t3)])
+        if not 0.2 < np.linalg.norm(c - b) < 3.8:
+            continue
+        ang = math.atan2(*(c - b)[::-1]) - (t1 + math.pi / 2) + math.pi / 12
+        cfg = im.configuration({"j1": t1, "j2": ang, "j3": t3})
+        cond = float(an.condition.subs({gasing.symbol(k): v for k, v in cfg.items()}))
+        u, w = c - b, c - d
+        ratios.append(cond / float(u[0] * w[1] - u[1] * w[0]))
+    ratios = np.array(ratios)
+    assert len(ratios) > 50
+    assert np.all(np.sign(ratios) == np.sign(ratios[0]))
+    assert np.max(np.abs(ratios)) / np.min(np.abs(ratios)) < 1e3

@@ -96,7 +96,7 @@ class PinLoop:
                 r, jac = np.concatenate([r, er]), np.vstack([jac, ej])
             if np.linalg.norm(r) < 1e-13:
                 return v
-            step = np.linalg.lstsq(jac, -r, rcond=None)[0]
+            step = np.linalg.lstsq(jac, -r, rcond=1e-10)[0]  # drop the rows a planar loop leaves at zero
             if np.linalg.norm(step) > 0.3:
                 step *= 0.3 / np.linalg.norm(step)
             for j, d in zip(free, step):
@@ -143,40 +143,71 @@ def _sign_changes(loop, base, param, free, cond, step=0.05, count=70):
                     else:
                         lo, flo = m, fm
                     if abs(hi[param] - lo[param]) < 1e-13:
+                        # bracketed to 1e-13 along one branch (no jump between assembly modes):
+                        # a point of the singular set
+                        if max(abs(hi[j] - lo[j]) for j in lo) < 1e-6:
+                            out.append(lo)
                         break
-                out.append(lo)
             prev, fprev = w, fw
     return out
 
 
-#: Mechanisms checked. Not here (see the README's import table): cassie_like's knee (no
-#: singular configuration on its assembly branch within reach of the search), battobot_6d's
-#: knee (the file's zero pose is far from assembled; the solver does not reach the loop) and
-#: digit_like's knee (a point of gasing's singular set where pinocchio keeps full rank,
-#: sigma ratio 2e-3: an open disagreement).
+def _normalised(cond):
+    """The condition divided by its gradient's norm (a distance to its zero set, to first
+    order) and its gradient, by central differences: one more equation for the solver."""
+
+    def extra(v, free):
+        h = 1e-6
+        base = cond(v)
+        grad = []
+        for j in free:
+            plus, minus = dict(v), dict(v)
+            plus[j] += h
+            minus[j] -= h
+            grad.append((cond(plus) - cond(minus)) / (2 * h))
+        g = np.array(grad)
+        scale = max(float(np.linalg.norm(g)), 1e-300)
+        return np.array([base / scale]), (g / scale)[None, :]
+
+    return extra
+
+
+#: (robot, mechanism index, whether the search must find >= 10 singular configurations).
+#: In the others no singular configuration is in reach of the search (a knee four-bar driven
+#: at its crank that never reaches a dead point on the assembly branch of the file's pose; the
+#: isostatic 6d five-bar, whose motors turn over 3 rad without one): there every configuration
+#: found on gasing's singular set must still agree, and >= 40 regular ones must.
 CASES = [
-    ("5bar_linkage", 0),
-    ("cassie_like", 0),
-    ("talos_like", 0),
+    ("5bar_linkage", 0, True),
+    ("5bar_linkage_iso3d", 0, True),
+    ("cassie_like", 0, True),
+    ("talos_like", 0, True),
+    ("digit_like", 0, True),
+    ("digit_like_2legs_6D", 1, True),
+    ("cassie_like", 1, False),
+    ("battobot_6d", 0, False),
+    ("digit_like_2legs_6D", 0, False),
+    ("5bar_linkage_iso6d", 0, False),
 ]
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("robot, index", CASES)
-def test_verdicts_agree_with_pinocchio(robot, index):
+@pytest.mark.parametrize("robot, index, reaches_singular", CASES)
+def test_verdicts_agree_with_pinocchio(robot, index, reaches_singular):
     imp = read_urdf(ROBOTS / robot / "robot.urdf", ROBOTS / robot / "robot.yaml")
     im = imp.mechanisms[index]
     an = gasing.analyze(im.mechanism)
     loop = PinLoop(robot, im)
     rng = np.random.default_rng(17)
-    zero = loop.solve({j: 0.0 for j in loop.names}, loop.names)  # the nearest assembled pose
+    zero = loop.solve({j: 0.0 for j in loop.names}, loop.names, iterations=400)  # the nearest assembled pose
     assert zero is not None
     rank = loop.generic_rank(zero)
     cond = _condition(an, im)
 
     # regular: actuated joints moved at random, the passive ones solved by pinocchio
     regular, starts = [], []
-    while len(regular) < 30 and len(starts) < 400:
+    target = 30 if reaches_singular else 40
+    while len(regular) < target and len(starts) < 400:
         v = dict(zero)
         for j in loop.active:
             v[j] += rng.uniform(-0.5, 0.5)
@@ -190,27 +221,45 @@ def test_verdicts_agree_with_pinocchio(robot, index):
         verdict = an.evaluate(im.configuration(v))["singular"]
         assert not verdict, (robot, v, ratio)
         regular.append(v)
-    assert len(regular) >= 10
+    assert len(regular) >= 10 if reaches_singular else len(regular) >= 40
 
     # singular: gasing's condition solved together with pinocchio's closures. Along the curve
     # where one passive joint moves (the other actuated joints fixed, the remaining one free),
     # every sign change of the condition is bisected to a point of the singular set.
     fixed = loop.active[:-1]
     singular: list[dict] = []
+
+    def accept(w):
+        if any(max(abs(w[j] - u[j]) for j in loop.names) < 1e-6 for u in singular):
+            return
+        ratio = loop.ratio(w, rank)
+        assert ratio < RANK_TOL, (robot, w, ratio)  # pinocchio: rank loss on gasing's singular set
+        assert an.evaluate(im.configuration(w))["singular"], (robot, w)
+        singular.append(w)
+
+    used = {j for terms in im.variables.values() for j, _ in terms}
     for base in regular:
         if len(singular) >= 12:
             break
-        for param in loop.passive:
+        for param in sorted(loop.passive, key=lambda j: (j not in used, j)):
             free = [j for j in loop.names if j not in fixed and j != param]
             found = _sign_changes(loop, base, param, free, cond)
             for w in found:
-                if any(max(abs(w[j] - u[j]) for j in loop.names) < 1e-6 for u in singular):
-                    continue
-                ratio = loop.ratio(w, rank)
-                assert ratio < RANK_TOL, (robot, w, ratio)  # pinocchio: rank loss on gasing's singular set
-                assert an.evaluate(im.configuration(w))["singular"], (robot, w)
-                singular.append(w)
+                accept(w)
             if found:
                 break
-    assert len(singular) >= 10, (robot, len(singular))
+    # and Newton on the closures with the condition as one more equation, from perturbed
+    # regular configurations (where no sign change was in reach of the continuation)
+    free = [j for j in loop.names if j not in fixed]
+    tries = 0
+    while len(singular) < 12 and tries < 60:
+        start = dict(regular[tries % len(regular)])
+        tries += 1
+        for j in loop.names:
+            start[j] += rng.normal(0, 0.3)
+        w = loop.solve(start, free, _normalised(cond), iterations=200)
+        if w is not None:
+            accept(w)
+    if reaches_singular:
+        assert len(singular) >= 10, (robot, len(singular))
     assert len(regular) + len(singular) >= 40

@@ -190,7 +190,7 @@ class Numbers:
             a = sp.pi * sp.Rational(k, 12)
             if k != 0 or value != 0:
                 self._use(where, text, a, None, "snapped")
-            return sp.nsimplify(sp.cos(a)), sp.nsimplify(sp.sin(a))
+            return sp.cos(a), sp.sin(a)
         # the nearest rational point: c = (1 - t^2)/(1 + t^2), s = 2t/(1 + t^2) with t = tan(a/2),
         # folded into (-pi/2, pi/2] so that t stays small
         flip = abs(f) > math.pi / 2
@@ -393,7 +393,7 @@ def _closures(closures: Any, source: str) -> tuple[list[tuple[str, str, str]], l
 
 def _load_yaml(text: str, where: str) -> Any:
     try:
-        import yaml
+        import yaml  # type: ignore[import-untyped]
     except ImportError:
         raise SpecError(f"{where}: reading yaml needs pyyaml (pip install 'gasing[urdf]'), or pass the closures as a dict") from None
     try:
@@ -599,7 +599,8 @@ class Walker:
 def _planar(seq: Sequence[LoopJoint], start: Mat) -> sp.Matrix | None:
     """The common direction of every revolute axis (and normal to every slider), if there is one."""
     w = Walker(start, sp.zeros(3, 1))
-    axes, sliders = [], []
+    axes: list[list[float]] = []
+    sliders: list[list[float]] = []
     for lj in seq:
         if lj.kind == "S":
             return None
@@ -767,9 +768,8 @@ def _build(name: str, seq: list[LoopJoint], names: Names, description: str) -> B
         length = _length(_simplify(link_t.T * link_t)[0], notes, label)
         closures.append(Distance(label, tuple(base_point), tuple(plat_point), length))
         d = _floats(link_t)
-        v = [0, 0, 0]
-        v[min(range(3), key=lambda i: abs(d[i]))] = 1
-        ax1 = Cross(LEG, tuple(v))
+        k_min = min(range(3), key=lambda i: abs(d[i]))
+        ax1 = Cross(LEG, (int(k_min == 0), int(k_min == 1), int(k_min == 2)))
         base_joint = Joint("U", jname(leg[s - 1]), point=tuple(base_point), axes=(ax1, Cross(LEG, ax1)))
         anchors = {"base_anchor": tuple(base_point), "platform_anchor": tuple(plat_point)}
         notes.append(f"the rod {'/'.join(leg[s].names)} - {'/'.join(leg[s - 1].names)} spins idly about itself: "
