@@ -634,6 +634,24 @@ class Built:
     notes: list[str]
 
 
+def _leg_cut(leg: Sequence[LoopJoint], planar: bool) -> tuple[int, int] | None:
+    """``(cost, s)`` for an anchored leg (joints from the base): cut between ``leg[s - 1]`` (base
+    side, written with the joint values before it) and ``leg[s]`` (platform side)."""
+    best: tuple[int, int] | None = None
+    r = len(leg)
+    for s in range(1, r):
+        if any(j.kind not in ("R", "P") for j in list(leg[: s - 1]) + list(leg[s + 1 :])):
+            continue
+        pair = (leg[s - 1].kind, leg[s].kind)
+        if not (pair in (("S", "S"), ("R", "S")) or (planar and pair == ("R", "R"))):
+            continue
+        used = list(leg[: s - 1]) + list(leg[s + 1 :])
+        cost = len(used) + sum(len(j.items[0].joints) > 1 for j in used)
+        if best is None or cost < best[0]:
+            best = (cost, s)
+    return best
+
+
 def _choose_cut(joints: Sequence[LoopJoint], planar: bool) -> tuple[int, int, int] | None:
     """``(cost, k, s)``: the chain is ``joints[:k]``; the anchored leg, from the base, is
     ``reversed(joints[k:])``, cut between its joints ``s - 1`` (base side) and ``s`` (platform side)."""
@@ -674,6 +692,15 @@ def _build(name: str, seq: list[LoopJoint], names: Names, description: str) -> B
         raise MechanismError(f"loop {kinds}: no supported cut (a pose chain of R/P joints and a leg closed across one "
                              "rigid link: sphere-sphere, revolute-sphere, or revolute-revolute in a plane)")
     _, k, s = cut
+    return _assemble(name, lead, joints[:k], [([], list(reversed(joints[k:])), s)], planar, start, names,
+                     description, notes)
+
+
+def _assemble(name: str, lead: list[Item], chain_joints: Sequence[LoopJoint],
+              legs_spec: Sequence[tuple[list[Item], list[LoopJoint], int]], planar: bool, start: Mat, names: Names,
+              description: str, notes: list[str]) -> Built:
+    """The mechanism: the pose chain ``chain_joints`` (after ``lead``) from the base to the platform,
+    and per anchored leg ``(platform-side lead, joints from the base, cut s)``."""
     table: dict[str, tuple[tuple[str, int], ...]] = {}
 
     def var_of(lj: LoopJoint, sign: int = 1) -> sp.Symbol:
@@ -701,7 +728,7 @@ def _build(name: str, seq: list[LoopJoint], names: Names, description: str) -> B
             acc = _simplify(acc * c.rotation)
 
     consts(lead)
-    for lj in joints[:k]:
+    for lj in chain_joints:
         it = lj.items[0]
         axis = tuple(_simplify(acc * it.axis))
         var = var_of(lj)
@@ -712,91 +739,93 @@ def _build(name: str, seq: list[LoopJoint], names: Names, description: str) -> B
         consts(lj.after)
     # true platform coordinates x -> the chain frame's: acc x
 
-    leg = list(reversed(joints[k:]))  # leg[i] = joints[m - 1 - i]
     extra: list[Variable] = []
-    out_joints: list[Joint] = []
-    # base side: from the base, the loop walked backwards
-    w = Walker(start, sp.zeros(3, 1))
-    base_point: Vec = None
-    base_axis: Vec = None
-    for i in range(s):
-        lj = leg[i]
-        w.const(_reverse(lj.after))
-        p = _simplify(w.t)
-        if lj.kind == "S":
-            base_point = p
-            break
-        u = _simplify(w.r * lj.items[0].axis)
-        if i == s - 1:
-            base_point, base_axis = p, u
-        out_joints.append(Joint(lj.kind, jname(lj), role=role(lj), point=tuple(p) if lj.kind == "R" else None, axis=tuple(u)))
-        if i < s - 1:
-            var = var_of(lj)
-            extra.append(Variable(var, "angle" if lj.kind == "R" else "length"))
-            w.r = w.r * _rotation(lj.items[0].axis, sp.cos(var), -sp.sin(var)) if lj.kind == "R" else w.r
-            if lj.kind == "P":
-                w.t = w.t - w.r * lj.items[0].axis * var
-    # platform side: from the platform, the loop walked forwards (true platform coordinates)
-    pw = Walker(acc, sp.zeros(3, 1))
-    plat: list[Joint] = []
-    plat_point: Vec = None
-    for i in range(len(leg) - 1, s - 1, -1):
-        lj = leg[i]
-        p = _simplify(pw.t)
-        if lj.kind == "S":
-            plat.append(Joint("S", jname(lj), point=tuple(p), frame="platform"))
-            plat_point = p
-        else:
-            u = _simplify(pw.r * lj.items[0].axis)
-            plat.append(Joint(lj.kind, jname(lj), role=role(lj), point=tuple(p) if lj.kind == "R" else None,
-                              axis=tuple(u), frame="platform"))
-            if i == s:
-                plat_point = p
-            else:
+    closures: list[Any] = []
+    legs: list[Leg] = []
+    for leg_lead, leg, s in legs_spec:
+        out_joints: list[Joint] = []
+        # base side: from the base, the loop walked backwards
+        w = Walker(start, sp.zeros(3, 1))
+        base_point: Vec = None
+        base_axis: Vec = None
+        for i in range(s):
+            lj = leg[i]
+            w.const(_reverse(lj.after))
+            p = _simplify(w.t)
+            if lj.kind == "S":
+                base_point = p
+                break
+            u = _simplify(w.r * lj.items[0].axis)
+            if i == s - 1:
+                base_point, base_axis = p, u
+            out_joints.append(Joint(lj.kind, jname(lj), role=role(lj), point=tuple(p) if lj.kind == "R" else None, axis=tuple(u)))
+            if i < s - 1:
                 var = var_of(lj)
                 extra.append(Variable(var, "angle" if lj.kind == "R" else "length"))
-                pw.move(lj.items[0], var)
-        pw.const(lj.after)
-    # the rigid link across the cut: leg[s] --(leg[s].after)--> leg[s-1], at zero joint values
-    link_r, link_t = _compose(leg[s].after)
-    pair = (leg[s - 1].kind, leg[s].kind)
-    label = f"{name}: link {'/'.join(leg[s].names)} - {'/'.join(leg[s - 1].names)}"
-    closures: list[Any] = []
-    base_joint: Joint | None = None
-    anchors: dict[str, Any] = {}
-    if pair == ("S", "S"):
-        length = _length(_simplify(link_t.T * link_t)[0], notes, label)
-        closures.append(Distance(label, tuple(base_point), tuple(plat_point), length))
-        d = _floats(link_t)
-        k_min = min(range(3), key=lambda i: abs(d[i]))
-        ax1 = Cross(LEG, (int(k_min == 0), int(k_min == 1), int(k_min == 2)))
-        base_joint = Joint("U", jname(leg[s - 1]), point=tuple(base_point), axes=(ax1, Cross(LEG, ax1)))
-        anchors = {"base_anchor": tuple(base_point), "platform_anchor": tuple(plat_point)}
-        notes.append(f"the rod {'/'.join(leg[s].names)} - {'/'.join(leg[s - 1].names)} spins idly about itself: "
-                     "its first sphere is a universal joint across the rod")
-    elif pair == ("S", "R"):
-        raise MechanismError("internal: unsupported cut")
-    elif pair[0] in ("R",) and pair[1] == "S":
-        u_local = link_r * leg[s - 1].items[0].axis
-        h = _simplify(-(link_t.T * u_local))[0]
-        r2 = _simplify(link_t.T * link_t)[0] - h**2
-        foot = tuple(_simplify(base_point + h * base_axis))
-        closures.append(Plane(label + " (plane)", foot, tuple(plat_point), tuple(base_axis)))
-        closures.append(Distance(label, foot, tuple(plat_point), _length(r2, notes, label)))
-    else:  # two parallel revolutes in a plane
-        length = _length(_simplify(link_t.T * link_t)[0], notes, label)
-        closures.append(Distance(label, tuple(base_point), tuple(plat_point), length))
-    if base_joint is not None:
-        out_joints.append(base_joint)
-    elif pair[0] == "S":
-        out_joints.append(Joint("S", jname(leg[s - 1]), point=tuple(base_point)))
-    out_joints.extend(reversed(plat))
-    legs = (Leg(names("leg_" + "_".join(leg[0].names)), tuple(out_joints), **anchors),)
+                w.r = w.r * _rotation(lj.items[0].axis, sp.cos(var), -sp.sin(var)) if lj.kind == "R" else w.r
+                if lj.kind == "P":
+                    w.t = w.t - w.r * lj.items[0].axis * var
+        # platform side: from the platform, the loop walked forwards (true platform coordinates)
+        pw = Walker(acc, sp.zeros(3, 1))
+        pw.const(leg_lead)
+        plat: list[Joint] = []
+        plat_point: Vec = None
+        for i in range(len(leg) - 1, s - 1, -1):
+            lj = leg[i]
+            p = _simplify(pw.t)
+            if lj.kind == "S":
+                plat.append(Joint("S", jname(lj), point=tuple(p), frame="platform"))
+                plat_point = p
+            else:
+                u = _simplify(pw.r * lj.items[0].axis)
+                plat.append(Joint(lj.kind, jname(lj), role=role(lj), point=tuple(p) if lj.kind == "R" else None,
+                                  axis=tuple(u), frame="platform"))
+                if i == s:
+                    plat_point = p
+                else:
+                    var = var_of(lj)
+                    extra.append(Variable(var, "angle" if lj.kind == "R" else "length"))
+                    pw.move(lj.items[0], var)
+            pw.const(lj.after)
+        # the rigid link across the cut: leg[s] --(leg[s].after)--> leg[s-1], at zero joint values
+        link_r, link_t = _compose(leg[s].after)
+        pair = (leg[s - 1].kind, leg[s].kind)
+        label = f"{name}: link {'/'.join(leg[s].names)} - {'/'.join(leg[s - 1].names)}"
+        base_joint: Joint | None = None
+        anchors: dict[str, Any] = {}
+        if pair == ("S", "S"):
+            length = _length(_simplify(link_t.T * link_t)[0], notes, label)
+            closures.append(Distance(label, tuple(base_point), tuple(plat_point), length))
+            d = _floats(link_t)
+            k_min = min(range(3), key=lambda i: abs(d[i]))
+            ax1 = Cross(LEG, (int(k_min == 0), int(k_min == 1), int(k_min == 2)))
+            base_joint = Joint("U", jname(leg[s - 1]), point=tuple(base_point), axes=(ax1, Cross(LEG, ax1)))
+            anchors = {"base_anchor": tuple(base_point), "platform_anchor": tuple(plat_point)}
+            notes.append(f"the rod {'/'.join(leg[s].names)} - {'/'.join(leg[s - 1].names)} spins idly about itself: "
+                         "its first sphere is a universal joint across the rod")
+        elif pair == ("S", "R"):
+            raise MechanismError("internal: unsupported cut")
+        elif pair[0] in ("R",) and pair[1] == "S":
+            u_local = link_r * leg[s - 1].items[0].axis
+            h = _simplify(-(link_t.T * u_local))[0]
+            r2 = _simplify(link_t.T * link_t)[0] - h**2
+            foot = tuple(_simplify(base_point + h * base_axis))
+            closures.append(Plane(label + " (plane)", foot, tuple(plat_point), tuple(base_axis)))
+            closures.append(Distance(label, foot, tuple(plat_point), _length(r2, notes, label)))
+        else:  # two parallel revolutes in a plane
+            length = _length(_simplify(link_t.T * link_t)[0], notes, label)
+            closures.append(Distance(label, tuple(base_point), tuple(plat_point), length))
+        if base_joint is not None:
+            out_joints.append(base_joint)
+        elif pair[0] == "S":
+            out_joints.append(Joint("S", jname(leg[s - 1]), point=tuple(base_point)))
+        out_joints.extend(reversed(plat))
+        legs.append(Leg(names("leg_" + "_".join(leg[0].names)), tuple(out_joints), **anchors))
     mech = Mechanism(
         name=name,
         chain=tuple(chain),
-        legs=legs,
-        chain_leg=names("chain_" + "_".join(joints[0].names)),
+        legs=tuple(legs),
+        chain_leg=names("chain_" + "_".join(chain_joints[0].names)),
         subspace="planar" if planar else "spatial",
         closures=tuple(closures),
         extra_variables=tuple(extra),
@@ -823,6 +852,7 @@ def build(robot: str, joints: dict[str, UJoint], root: str, numbers: Numbers, pa
     if unknown:
         raise SpecError(f"{source}: name_mot lists {', '.join(map(repr, unknown[:5]))}, not joints of the URDF")
     motor_set = set(motors)
+    depth = {link: len(_path_to_root(by_child, link)) for link in links}
     loops = []
     for i, (fa, fb, kind) in enumerate(pairs):
         a = _frame_link(fa, joints, links, f"closures[{i + 1}]")
@@ -863,7 +893,7 @@ def build(robot: str, joints: dict[str, UJoint], root: str, numbers: Numbers, pa
         in_loops |= set(gjoints)
         gname = _group_name(robot, [loops[i] for i in members], gi, len(groups))
         try:
-            imp = _import_group(gname, [loops[i] for i in members], joints, motor_set, names, robot)
+            imp = _import_group(gname, [loops[i] for i in members], joints, motor_set, names, robot, depth)
         except MechanismError as exc:
             refused.append((gname, str(exc)))
             continue
@@ -883,7 +913,7 @@ def _group_name(robot: str, loops: Sequence[Any], index: int, count: int) -> str
 
 
 def _import_group(gname: str, loops: Sequence[Any], joints: Mapping[str, UJoint], motors: set[str], names: Names,
-                  robot: str) -> ImportedMechanism:
+                  robot: str, depth: Mapping[str, int]) -> ImportedMechanism:
     """One group of loops sharing joints -> one mechanism (single loops only, for now)."""
     members = [j for lp in loops for j in lp[3] + lp[4]]
     for j in members:
@@ -892,8 +922,7 @@ def _import_group(gname: str, loops: Sequence[Any], joints: Mapping[str, UJoint]
         if j.type in REFUSED:
             raise MechanismError(f"joint {j.name!r}: {REFUSED[j.type]}")
     if len(loops) > 1:
-        raise MechanismError(f"{len(loops)} closures ({', '.join(lp[0] + '=' + lp[1] for lp in loops)}) share joints: "
-                             "coupled loops are not supported (one closure per mechanism)")
+        return _import_multi(gname, loops, joints, motors, names, robot, depth)
     fa, fb, kind, pa, pb, top = loops[0]
     actuated = tuple(sorted(j.name for j in members if j.name in motors))
     if not actuated:
@@ -914,6 +943,93 @@ def _import_group(gname: str, loops: Sequence[Any], joints: Mapping[str, UJoint]
         return ImportedMechanism(gname, built.mechanism, tuple(sorted(j.name for j in members)), actuated,
                                  ((fa, fb, kind),), built.variables, tuple(notes + built.notes))
     raise MechanismError(errors[-1])
+
+
+def _import_multi(gname: str, loops: Sequence[Any], joints: Mapping[str, UJoint], motors: set[str], names: Names,
+                  robot: str, depth: Mapping[str, int]) -> ImportedMechanism:
+    """Several closures sharing joints: a parallel mechanism when the loops meet in one body
+    (the platform) and every path between it and the base (the legs) is a serial chain."""
+    members = {j.name: j for lp in loops for j in lp[3] + lp[4]}
+    edges: list[tuple[str, str, Any]] = [(j.parent, j.child, j) for j in members.values()]
+    for fa, fb, kind, pa, pb, top in loops:
+        a = pa[-1].child if pa else top
+        b = pb[-1].child if pb else top
+        edges.append((a, b, (fa, fb, kind)))
+    adjacent: dict[str, list[int]] = {}
+    for i, (u, v, _) in enumerate(edges):
+        adjacent.setdefault(u, []).append(i)
+        adjacent.setdefault(v, []).append(i)
+    base = min((lp[5] for lp in loops), key=lambda n: depth.get(n, 0))
+    branch = sorted(n for n, es in adjacent.items() if len(es) >= 3 and n != base)
+    where = f"{len(loops)} closures ({', '.join(lp[0] + '=' + lp[1] for lp in loops)})"
+    if len(branch) != 1 or len(adjacent.get(base, ())) != len(adjacent[branch[0]]):
+        bodies = ", ".join(branch[:4]) or "none"
+        raise MechanismError(f"{where}: coupled loops (bodies {bodies} join them besides the base {base!r}): not a "
+                             "platform on serial legs, not supported")
+    platform = branch[0]
+    arcs: list[list[Item]] = []  # from the platform to the base
+    for e0 in adjacent[platform]:
+        items: list[Item] = []
+        node, edge = platform, e0
+        while True:
+            u, v, what = edges[edge]
+            nxt = v if u == node else u
+            if isinstance(what, UJoint):
+                step = _steps([what], motors)
+                items += step if what.parent == node else _reverse(step)
+            elif what[2] == "3d":
+                items.append(Item("S", joints=((f"{what[0]}={what[1]}", 1),)))
+            node = nxt
+            if node == base:
+                break
+            if node == platform or len(adjacent[node]) != 2:
+                raise MechanismError(f"{where}: the path from {platform!r} meets {node!r}: not a serial leg")
+            edge = next(i for i in adjacent[node] if i != edge)
+        arcs.append(items)
+    notes: list[str] = [f"platform {platform!r}, base {base!r}, {len(arcs)} legs"]
+    grouped = []
+    for items in arcs:
+        seq = _group(items, notes)
+        lead = seq[0].after if seq and seq[0].kind == "lead" else []
+        grouped.append((lead, [lj for lj in seq if lj.kind != "lead"], items))
+    # planar when every leg's revolute axes are parallel to one coordinate axis
+    rots = []
+    for _, _, items in grouped:
+        seq = _group(_reverse(items), [])
+        lead = seq[0].after if seq and seq[0].kind == "lead" else []
+        rots.append(_planar([LoopJoint("lead", [], (), False, lead)] + [lj for lj in seq if lj.kind != "lead"], sp.eye(3)))
+    planar = all(r is not None for r in rots) and all(r == rots[0] for r in rots)
+    start = rots[0] if planar else sp.eye(3)
+    best = None
+    for c, (_, cj, _items) in enumerate(grouped):
+        if any(j.kind not in ("R", "P") for j in cj):
+            continue
+        cuts = []
+        for o, (lead_o, oj, _) in enumerate(grouped):
+            if o == c:
+                continue
+            cut = _leg_cut(list(reversed(oj)), planar)
+            if cut is None:
+                break
+            cuts.append((lead_o, list(reversed(oj)), cut[1], cut[0]))
+        else:
+            cost = len(cj) + sum(x[3] for x in cuts)
+            if best is None or cost < best[0]:
+                best = (cost, c, cuts)
+    if best is None:
+        raise MechanismError(f"{where}: no leg of revolute/prismatic joints only for the pose chain, or a leg "
+                             "without a supported cut (sphere-sphere, revolute-sphere, revolute-revolute in a plane)")
+    _, c, cuts = best
+    chain_seq = _group(_reverse(grouped[c][2]), notes)
+    chain_lead = chain_seq[0].after if chain_seq and chain_seq[0].kind == "lead" else []
+    chain_joints = [lj for lj in chain_seq if lj.kind != "lead"]
+    actuated = tuple(sorted(n for n in members if n in motors))
+    if not actuated:
+        raise MechanismError(f"{where}: no actuated joint in them (name_mot)")
+    built = _assemble(gname, chain_lead, chain_joints, [(lead, leg, s) for lead, leg, s, _ in cuts], planar, start,
+                      names, f"imported from the URDF robot {robot!r}: {where}", notes)
+    return ImportedMechanism(gname, built.mechanism, tuple(sorted(members)), actuated,
+                             tuple((lp[0], lp[1], lp[2]) for lp in loops), built.variables, tuple(built.notes))
 
 
 def read_urdf(urdf: str | Path, closures: Any = None, *, tol: float = DEFAULT_TOLERANCE, scale: float = 1,
