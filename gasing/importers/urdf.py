@@ -346,7 +346,7 @@ def parse_urdf(text: str, source: str = "<urdf>", *, tol: float = DEFAULT_TOLERA
 
 
 # -- closures -----------------------------------------------------------------------------------
-def _closures(closures: Any, source: str) -> tuple[list[tuple[str, str, str]], list[str]]:
+def _closures(closures: Any, source: str) -> tuple[list[tuple[str, str, str]], list[str], dict[str, str]]:
     """``[(frame A, frame B, "3d" | "6d")]`` and the actuated joints, from a yaml path or a dict."""
     if closures is None:
         raise SpecError(f"{source}: no closures given (a robot.yaml path or a dict with closed_loop, type, name_mot)")
@@ -388,7 +388,19 @@ def _closures(closures: Any, source: str) -> tuple[list[tuple[str, str, str]], l
         if kind not in ("3d", "6d"):
             raise SpecError(f"{where}: type[{i + 1}] is {k!r}; expected '3d' or '6d'")
         out.append((p[0], p[1], kind))
-    return out, list(motors)
+    # the collection's joint replacements: joint_name[i] becomes a SPHERICAL, UJOINT_AB (a revolute
+    # about the joint frame's A axis, then one about its B axis, at the joint origin) or FIXED joint
+    names = data.get("joint_name", [])
+    types = data.get("joint_type", [])
+    if not isinstance(names, list) or not isinstance(types, list) or len(names) != len(types):
+        raise SpecError(f"{where}: joint_name and joint_type must be lists of the same length")
+    overrides: dict[str, str] = {}
+    for i, (n, t) in enumerate(zip(names, types)):
+        kind = str(t).upper()
+        if not isinstance(n, str) or not (kind in ("SPHERICAL", "FIXED") or re.fullmatch(r"UJOINT_[XYZ]{2}", kind)):
+            raise SpecError(f"{where}: joint_type[{i + 1}] is {t!r}; expected SPHERICAL, FIXED or UJOINT_ followed by two of X, Y, Z")
+        overrides[n] = kind
+    return out, list(motors), overrides
 
 
 def _load_yaml(text: str, where: str) -> Any:
@@ -441,7 +453,13 @@ def _steps(path_down: Sequence[UJoint], motors: set[str]) -> list[Item]:
     out: list[Item] = []
     for j in path_down:
         out.append(Item("const", rotation=j.rotation, translation=j.translation))
-        if j.type in ("revolute", "continuous"):
+        if j.type == "SPHERICAL":
+            out.append(Item("S", joints=((j.name, 1),)))
+        elif j.type.startswith("UJOINT_"):
+            for letter in j.type[-2:]:
+                e = sp.Matrix([int(letter == "X"), int(letter == "Y"), int(letter == "Z")])
+                out.append(Item("R", axis=e, joints=((f"{j.name}_{letter}", 1),)))
+        elif j.type in ("revolute", "continuous"):
             out.append(Item("R", axis=j.axis, joints=((j.name, 1),), active=j.name in motors))
         elif j.type == "prismatic":
             out.append(Item("P", axis=j.axis, joints=((j.name, 1),), active=j.name in motors))
@@ -1056,7 +1074,12 @@ def read_urdf(urdf: str | Path, closures: Any = None, *, tol: float = DEFAULT_TO
     except UnicodeDecodeError:
         raise SpecError(f"{path}: not UTF-8") from None
     _, joints, root, numbers = parse_urdf(text, str(path), tol=tol, scale=scale, exact=exact)
-    pairs, motors = _closures(closures, str(path))
+    pairs, motors, overrides = _closures(closures, str(path))
+    for n, kind in overrides.items():
+        if n not in joints:
+            raise SpecError(f"{path}: joint_name lists {n!r}, not a joint of the URDF")
+        if kind in ("SPHERICAL", "FIXED") or kind.startswith("UJOINT_"):
+            joints[n].type = "fixed" if kind == "FIXED" else kind
     robot = name or (path.parent.name if path.stem == "robot" and path.parent.name else path.stem)
     return build(robot, joints, root, numbers, pairs, motors, scale, str(path))
 
