@@ -58,6 +58,7 @@ def test_snaps_are_reported_and_exact(tmp_path):
     assert imp.dropped == ("out",)  # outside every loop
 
 
+@pytest.mark.slow
 def test_tolerance_decides_what_snaps(tmp_path):
     path = four_bar(tmp_path)
     tight = read_urdf(path, CLOSE, tol=1e-18)
@@ -192,3 +193,40 @@ def test_pi_over_12_layout_is_exact(tmp_path):
     assert len(ratios) > 50
     assert np.all(np.sign(ratios) == np.sign(ratios[0]))
     assert np.max(np.abs(ratios)) / np.min(np.abs(ratios)) < 1e3
+
+
+def _cli(*argv):
+    import io
+
+    from gasing.cli import main
+
+    out, err = io.StringIO(), io.StringIO()
+    status = main(list(argv), out, err)
+    return status, out.getvalue(), err.getvalue()
+
+
+@pytest.mark.slow
+def test_cli_needs_closures_and_refuses_in_one_line(tmp_path):
+    five = str(ROBOTS / "5bar_linkage" / "robot.urdf")
+    status, _, err = _cli("derive", five)
+    assert status == 2 and "--closures" in err and len(err.strip().splitlines()) == 1
+    delta = ROBOTS / "robot_delta"
+    status, out, err = _cli("derive", str(delta / "robot.urdf"), "--closures", str(delta / "robot.yaml"))
+    assert status == 1 and not out and "coupled loops" in err
+    status, _, err = _cli("derive", five, "--closures", str(ROBOTS / "5bar_linkage" / "robot.yaml"), "--exact", "maybe")
+    assert status == 2
+
+
+@pytest.mark.slow
+def test_cli_import_reads_back_to_the_same_condition(tmp_path):
+    robot = ROBOTS / "5bar_linkage"
+    spec = tmp_path / "five.toml"
+    status, out, err = _cli("import", str(robot / "robot.urdf"), "--closures", str(robot / "robot.yaml"), "-o", str(spec))
+    assert status == 0 and "snapped" in err and spec.exists()
+    from gasing.mechanism.spec import read_spec
+
+    imported = gasing.analyze(read_spec(spec).mechanism).condition
+    direct = gasing.analyze(_robot("5bar_linkage").mechanism).condition
+    assert sp.expand(imported - direct) == 0
+    status, out, _ = _cli("derive", str(robot / "robot.urdf"), "--closures", str(robot / "robot.yaml"), "--format", "json")
+    assert status == 0 and '"terms"' in out

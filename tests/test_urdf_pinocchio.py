@@ -172,30 +172,31 @@ def _normalised(cond):
     return extra
 
 
-#: (robot, mechanism index, whether the search must find >= 10 singular configurations).
+#: (robot, mechanism, whether the search must find >= 10 singular configurations).
 #: In the others no singular configuration is in reach of the search (a knee four-bar driven
 #: at its crank that never reaches a dead point on the assembly branch of the file's pose; the
 #: isostatic 6d five-bar, whose motors turn over 3 rad without one): there every configuration
 #: found on gasing's singular set must still agree, and >= 40 regular ones must.
 CASES = [
-    ("5bar_linkage", 0, True),
-    ("5bar_linkage_iso3d", 0, True),
-    ("cassie_like", 0, True),
-    ("talos_like", 0, True),
-    ("digit_like", 0, True),
-    ("digit_like_2legs_6D", 1, True),
-    ("cassie_like", 1, False),
-    ("battobot_6d", 0, False),
-    ("digit_like_2legs_6D", 0, False),
-    ("5bar_linkage_iso6d", 0, False),
+    ("5bar_linkage", "r_5bar_linkage", True),
+    ("5bar_linkage_iso3d", "r_5bar_linkage_iso3d", True),
+    ("cassie_like", "cassie_like_closedloop1_B", True),
+    ("talos_like", "talos_like", True),
+    ("digit_like", "digit_like_closedloop1_B", True),
+    ("digit_like", "digit_like_closedloop2_B", True),
+    ("digit_like_2legs_6D", "digit_like_2legs_6D_closedloop6_B", True),
+    ("digit_like_2legs_6D", "digit_like_2legs_6D_closedloop2_B", True),
+    ("cassie_like", "cassie_like_closedloop2_A", False),
+    ("digit_like_2legs_6D", "digit_like_2legs_6D_closedloop1_B", False),
+    ("5bar_linkage_iso6d", "r_5bar_linkage_iso6d", False),
 ]
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("robot, index, reaches_singular", CASES)
-def test_verdicts_agree_with_pinocchio(robot, index, reaches_singular):
+@pytest.mark.parametrize("robot, name, reaches_singular", CASES)
+def test_verdicts_agree_with_pinocchio(robot, name, reaches_singular):
     imp = read_urdf(ROBOTS / robot / "robot.urdf", ROBOTS / robot / "robot.yaml")
-    im = imp.mechanisms[index]
+    (im,) = [m for m in imp.mechanisms if m.name == name]
     an = gasing.analyze(im.mechanism)
     loop = PinLoop(robot, im)
     rng = np.random.default_rng(17)
