@@ -661,7 +661,7 @@ def _leg_cut(leg: Sequence[LoopJoint], planar: bool) -> tuple[int, int] | None:
         if any(j.kind not in ("R", "P") for j in list(leg[: s - 1]) + list(leg[s + 1 :])):
             continue
         pair = (leg[s - 1].kind, leg[s].kind)
-        if not (pair in (("S", "S"), ("R", "S")) or (planar and pair == ("R", "R"))):
+        if not (pair in (("S", "S"), ("R", "S"), ("S", "R")) or (planar and pair == ("R", "R"))):
             continue
         used = list(leg[: s - 1]) + list(leg[s + 1 :])
         cost = len(used) + sum(len(j.items[0].joints) > 1 for j in used)
@@ -684,7 +684,7 @@ def _choose_cut(joints: Sequence[LoopJoint], planar: bool) -> tuple[int, int, in
             if any(j.kind not in ("R", "P") for j in leg[: s - 1] + leg[s + 1 :]):
                 continue
             pair = (leg[s - 1].kind, leg[s].kind)
-            if not (pair in (("S", "S"), ("R", "S")) or (planar and pair == ("R", "R"))):
+            if not (pair in (("S", "S"), ("R", "S"), ("S", "R")) or (planar and pair == ("R", "R"))):
                 continue
             cost = k + (s - 1) + (r - s - 1)
             # prefer variables that are single URDF joints (a merged pair's is a sum)
@@ -755,7 +755,13 @@ def _assemble(name: str, lead: list[Item], chain_joints: Sequence[LoopJoint],
         else:
             chain.append(Prismatic(var, axis=axis, role=role(lj), name=jname(lj)))
         consts(lj.after)
-    # true platform coordinates x -> the chain frame's: acc x
+    # true platform coordinates x -> the chain frame's: acc x; the platform's pose in the base frame
+    pose = Walker(start, sp.zeros(3, 1))
+    pose.const(lead)
+    for lj, el in zip(chain_joints, [e for e in chain if isinstance(e, (Revolute, Prismatic))]):
+        pose.move(lj.items[0], el.variable)
+        pose.const(lj.after)
+    to_true = acc.T
 
     extra: list[Variable] = []
     closures: list[Any] = []
@@ -788,6 +794,7 @@ def _assemble(name: str, lead: list[Item], chain_joints: Sequence[LoopJoint],
         pw.const(leg_lead)
         plat: list[Joint] = []
         plat_point: Vec = None
+        plat_axis: Vec = None
         for i in range(len(leg) - 1, s - 1, -1):
             lj = leg[i]
             p = _simplify(pw.t)
@@ -799,7 +806,7 @@ def _assemble(name: str, lead: list[Item], chain_joints: Sequence[LoopJoint],
                 plat.append(Joint(lj.kind, jname(lj), role=role(lj), point=tuple(p) if lj.kind == "R" else None,
                                   axis=tuple(u), frame="platform"))
                 if i == s:
-                    plat_point = p
+                    plat_point, plat_axis = p, u
                 else:
                     var = var_of(lj)
                     extra.append(Variable(var, "angle" if lj.kind == "R" else "length"))
@@ -822,7 +829,18 @@ def _assemble(name: str, lead: list[Item], chain_joints: Sequence[LoopJoint],
             notes.append(f"the rod {'/'.join(leg[s].names)} - {'/'.join(leg[s - 1].names)} spins idly about itself: "
                          "its first sphere is a universal joint across the rod")
         elif pair == ("S", "R"):
-            raise MechanismError("internal: unsupported cut")
+            # a sphere on the base side, a revolute on the platform side: the centre stays in the
+            # plane normal to the revolute's axis, at its distance from it (expressions: the plane
+            # moves with the platform)
+            a = leg[s].items[0].axis
+            h = _simplify(link_t.T * a)[0]
+            r2 = _simplify(link_t.T * link_t)[0] - h**2
+            point = pose.t + pose.r * (to_true * plat_point)
+            axis = pose.r * (to_true * plat_axis)
+            rel = base_point - point
+            closures.append((label + " (plane)", sp.expand((rel.T * axis)[0] - h)))
+            off = rel - h * axis
+            closures.append((label, sp.expand((off.T * off)[0] - r2)))
         elif pair[0] in ("R",) and pair[1] == "S":
             u_local = link_r * leg[s - 1].items[0].axis
             h = _simplify(-(link_t.T * u_local))[0]
@@ -1076,8 +1094,8 @@ def read_urdf(urdf: str | Path, closures: Any = None, *, tol: float = DEFAULT_TO
     _, joints, root, numbers = parse_urdf(text, str(path), tol=tol, scale=scale, exact=exact)
     pairs, motors, overrides = _closures(closures, str(path))
     for n, kind in overrides.items():
-        if n not in joints:
-            raise SpecError(f"{path}: joint_name lists {n!r}, not a joint of the URDF")
+        if n not in joints:  # as the collection's loader does: a name the URDF lacks changes nothing
+            continue
         if kind in ("SPHERICAL", "FIXED") or kind.startswith("UJOINT_"):
             joints[n].type = "fixed" if kind == "FIXED" else kind
     robot = name or (path.parent.name if path.stem == "robot" and path.parent.name else path.stem)
