@@ -20,8 +20,7 @@ from typing import Any, NoReturn, TextIO
 
 from ..errors import GasingError
 from ..text import one_line
-from . import check, common, derive, regions
-from . import importing
+from . import check, common, derive, importing, regions
 from .check import DEFAULT_TOL
 from .common import (
     EXAMPLES,
