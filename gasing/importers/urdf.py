@@ -619,11 +619,13 @@ def _planar(seq: Sequence[LoopJoint], start: Mat) -> sp.Matrix | None:
     w = Walker(start, sp.zeros(3, 1))
     axes: list[list[float]] = []
     sliders: list[list[float]] = []
+    exact: list[tuple[str, Any]] = []
     for lj in seq:
         if lj.kind == "S":
             return None
         for it in lj.items:
             (axes if it.kind == "R" else sliders).append(_floats(w.r * it.axis))
+            exact.append((it.kind, _simplify(w.r * it.axis)))
         w.const(lj.after)
     if not axes:
         return None
@@ -637,6 +639,9 @@ def _planar(seq: Sequence[LoopJoint], start: Mat) -> sp.Matrix | None:
     k = max(range(3), key=lambda i: abs(n[i]))
     if abs(abs(n[k]) - 1) > 1e-12:
         return None  # planar but not along a coordinate axis: treated as spatial
+    for kind, a in exact:  # exactly (numbers not snapped: within rounding only, so spatial)
+        if (kind == "R" and any(a[i] != 0 for i in range(3) if i != k)) or (kind == "P" and a[k] != 0):
+            return None
     # a signed permutation that takes the common axis to z
     perm = {0: [[0, 0, -1], [0, 1, 0], [1, 0, 0]], 1: [[1, 0, 0], [0, 0, -1], [0, 1, 0]], 2: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}[k]
     return sp.Matrix(perm)
