@@ -230,3 +230,12 @@ def test_cli_import_reads_back_to_the_same_condition(tmp_path):
     assert sp.expand(imported - direct) == 0
     status, out, _ = _cli("derive", str(robot / "robot.urdf"), "--closures", str(robot / "robot.yaml"), "--format", "json")
     assert status == 0 and '"terms"' in out
+
+
+def test_exact_false_keeps_the_numbers(tmp_path):
+    imp = read_urdf(four_bar(tmp_path), CLOSE, exact=False)
+    assert not [s for s in imp.snaps if s.kind == "snapped"]
+    # the crank's link, turned by an exact rotation: its length is the file's, unrounded
+    links = [el.vector for el in imp.mechanisms[0].mechanism.chain if getattr(el, "vector", None)]
+    squares = {sp.expand(sum(c**2 for c in v)) for v in links}
+    assert sp.Rational("2.0000000000000004") ** 2 + sp.Rational("1e-17") ** 2 in squares
