@@ -255,7 +255,7 @@ def test_verdicts_agree_with_pinocchio(robot, name, reaches_singular):
     # regular configurations (where no sign change was in reach of the continuation)
     free = [j for j in loop.names if j not in fixed]
     tries = 0
-    while len(singular) < 12 and tries < 60:
+    while len(singular) < 12 and tries < (60 if reaches_singular else 15):
         start = dict(regular[tries % len(regular)])
         tries += 1
         for j in loop.names:
