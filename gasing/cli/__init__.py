@@ -20,7 +20,7 @@ from typing import Any, NoReturn, TextIO
 
 from ..errors import GasingError
 from ..text import one_line, shorten
-from . import check, common, derive, regions
+from . import check, common, derive, importing, regions
 from . import clearance as clearance_cli
 from .check import DEFAULT_TOL
 from .common import (
@@ -57,6 +57,7 @@ COMMANDS: dict[str, Callable[[argparse.Namespace, TextIO, TextIO], int]] = {
     "certify": regions.certify_box, "path": regions.check_path, "scan": regions.scan_designs,
     "clearance": clearance_cli.clearance_command,
 }
+COMMANDS["import"] = importing.import_urdf
 
 
 def sympy_version() -> str:
@@ -116,6 +117,7 @@ def build_parser() -> Parser:
     check.add_parsers(sub)
     regions.add_parsers(sub)
     clearance_cli.add_parsers(sub)
+    importing.add_parsers(sub)
     return parser
 
 

@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING, Any, TextIO
 
 from ..errors import NoSingleConditionError
 from ..text import one_line
-from . import common, output
+from . import common, importing, output
 
 if TYPE_CHECKING:
     from .. import Analysis
@@ -58,6 +58,7 @@ def add_parsers(sub: common.Subcommands) -> None:
         "--full", action="store_true",
         help=f"text: print every polynomial whole (by default one of more than {TEXT_TERMS} terms is summarised)",
     )
+    importing.add_urdf_options(derive)
 
 
 # -- list ----------------------------------------------------------------------------------
@@ -81,8 +82,9 @@ def derive_conditions(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) 
     """``gasing derive``: the analysis of the target rendered in ``--format``."""
     from .output import check_output
 
-    target = common.Target(args.target)
-    check_output(args.output, [target.file])  # before the work: -o '' or -o the spec itself
+    target = importing.UrdfTarget(args, stderr) if importing.is_urdf(args.target) else common.Target(args.target)
+    inputs = [target.file, getattr(args, "closures", None)]
+    check_output(args.output, inputs)  # before the work: -o '' or -o the spec (or URDF, closures) itself
     target.with_parameters(common.assignments(args.param, "--param"))
     analysis = common.analyze(target, args.numeric, stderr)
     render = RENDERERS[args.format]
@@ -91,7 +93,7 @@ def derive_conditions(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) 
             text = text_report(analysis, args.full)
         else:
             text = render(analysis, target.source, command_line(args), args.output is not None)
-    output.emit(text, args.output, stdout, [target.file])
+    output.emit(text, args.output, stdout, inputs)
     return common.EXIT_OK
 
 
