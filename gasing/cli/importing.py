@@ -90,7 +90,6 @@ def add_parsers(sub: common.Subcommands) -> None:
 def import_urdf(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     """``gasing import``: one spec file per imported mechanism, the report on stderr."""
     from ..importers.urdf import to_toml
-
     from .output import check_output, emit
 
     check_output(args.output, [args.target, args.closures])  # before the work: never over an input
