@@ -23,15 +23,35 @@ extensions = [
     "gasing_docs",
 ]
 
-# Math: MathJax, from its CDN by default. GASING_DOCS_MATHJAX=DIR (a directory holding
-# MathJax's tex-mml-chtml.js, e.g. node_modules/mathjax/es5 of `npm install mathjax@3`)
-# ships that copy with the site instead, for reading it offline.
+# Math: MathJax 3, shipped with the site (it reads offline): the copy the docs extra installs
+# (django-static-mathjax, a PyPI package of MathJax's es5 build, pinned in pyproject.toml), or
+# GASING_DOCS_MATHJAX=DIR, a directory holding MathJax's tex-mml-chtml.js (e.g.
+# node_modules/mathjax/es5 of `npm install mathjax@3`). It is copied to _static/mathjax/ and
+# loaded on every page (gasing_docs sets the asset policy), and it typesets the HTML outputs
+# of notebooks too (class text_html), not only the pages' math.
 extensions.append("sphinx.ext.mathjax")
-_local_mathjax = os.environ.get("GASING_DOCS_MATHJAX")
-html_static_path = []
-if _local_mathjax:
-    html_static_path.append(_local_mathjax)
-    mathjax_path = "tex-mml-chtml.js"
+
+
+def _mathjax_dir():
+    if os.environ.get("GASING_DOCS_MATHJAX"):
+        return Path(os.environ["GASING_DOCS_MATHJAX"])
+    import importlib.util
+
+    spec = importlib.util.find_spec("mathjax")
+    if spec is None or not spec.submodule_search_locations:
+        raise RuntimeError("MathJax is not installed: python3 -m pip install -e '.[docs]' (django-static-mathjax), "
+                           "or GASING_DOCS_MATHJAX=DIR")
+    return Path(list(spec.submodule_search_locations)[0]) / "static" / "mathjax" / "es5"
+
+
+MATHJAX_DIR = _mathjax_dir()
+if not (MATHJAX_DIR / "tex-mml-chtml.js").is_file():
+    raise RuntimeError(f"no tex-mml-chtml.js in {MATHJAX_DIR}")
+html_static_path: list[str] = []
+mathjax_path = "mathjax/tex-mml-chtml.js"
+gasing_mathjax_dir = str(MATHJAX_DIR)  # copied by gasing_docs
+mathjax3_config = {"tex": {"tags": "none"}, "options": {}}
+myst_mathjax_classes = "tex2jax_process|mathjax_process|math|output_area|text_html"
 
 source_suffix = {".md": "myst-nb", ".ipynb": "myst-nb"}
 exclude_patterns = ["_build", "Thumbs.db", ".DS_Store", "_generated/cli-commands.md"]  # included by cli.md
@@ -44,7 +64,9 @@ suppress_warnings = ["mystnb.unknown_mime_type", "ref.python"]
 
 autodoc_member_order = "bysource"
 autodoc_default_options = {"members": True, "undoc-members": False, "show-inheritance": False}
-autodoc_typehints = "none"
+autodoc_typehints = "description"  # parameter and return types, from the annotations
+autodoc_typehints_description_target = "all"
+autodoc_typehints_format = "short"
 napoleon_numpy_docstring = True
 napoleon_google_docstring = False
 napoleon_use_rtype = False

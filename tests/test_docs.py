@@ -36,3 +36,96 @@ def test_every_page_is_in_the_table_of_contents():
     for page in docs.glob("*.md"):
         if page.stem != "index":
             assert f"\n{page.stem}\n" in index, page.name
+
+
+# -- the built site, typeset in a browser ------------------------------------------------------
+# The docs stage of .ci/run builds the site and runs these with GASING_DOCS_SITE=docs/_build/html;
+# elsewhere they skip (they need the built site and Debian's chromium).
+
+import os  # noqa: E402
+import shutil  # noqa: E402
+import subprocess  # noqa: E402
+from html.parser import HTMLParser  # noqa: E402
+
+SITE = os.environ.get("GASING_DOCS_SITE")
+RAW_TEX = ("\\(", "\\[", "\\begin")
+
+
+class _Text(HTMLParser):
+    """The rendered text of a page outside code, scripts and typeset math, and MathJax's
+    error marks."""
+
+    SKIP = {"pre", "code", "script", "style", "mjx-container", "textarea"}
+
+    def __init__(self):
+        super().__init__()
+        self.depth, self.text, self.errors = 0, [], []
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "mjx-merror" or any(k == "data-mjx-error" for k, _ in attrs):
+            self.errors.append(dict(attrs).get("data-mjx-error", tag))
+        if tag in self.SKIP:
+            self.depth += 1
+
+    def handle_endtag(self, tag):
+        if tag in self.SKIP and self.depth:
+            self.depth -= 1
+
+    def handle_data(self, data):
+        if not self.depth:
+            self.text.append(data)
+
+
+def _browser():
+    found = shutil.which("chromium") or shutil.which("chromium-browser")
+    if found is None:
+        if os.environ.get("CI") == "true":
+            pytest.fail("chromium is not installed (APT_PACKAGES in .ci/run)")
+        pytest.skip("chromium is not installed")
+    return found
+
+
+def typeset_dom(page: Path) -> str:
+    """The page's DOM after MathJax ran, from headless chromium (no network: file://)."""
+    out = subprocess.run(
+        [_browser(), "--headless", "--no-sandbox", "--disable-gpu", "--virtual-time-budget=20000",
+         "--dump-dom", page.resolve().as_uri()],
+        capture_output=True, text=True, timeout=120, check=True)
+    return out.stdout
+
+
+def _pages():
+    if not SITE:
+        return []
+    root = Path(SITE)
+    return sorted(p for p in root.rglob("*.html") if "_static" not in p.parts and "_modules" not in p.parts
+                  and p.name not in ("search.html", "genindex.html", "py-modindex.html"))
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not SITE, reason="GASING_DOCS_SITE (a built site) not given")
+def test_every_page_of_the_built_site_typesets_its_math():
+    pages = _pages()
+    assert len(pages) > 20, pages
+    failures = []
+    for page in pages:
+        dom = typeset_dom(page)
+        html = page.read_text(encoding="utf-8")
+        if 'class="math notranslate' in html and "<mjx-container" not in dom:
+            failures.append(f"{page.relative_to(SITE)}: MathJax did not run")
+        parser = _Text()
+        parser.feed(dom)
+        text = "".join(parser.text)
+        raw = [t for t in RAW_TEX if t in text]
+        if raw or parser.errors:
+            failures.append(f"{page.relative_to(SITE)}: raw {raw}, MathJax errors {parser.errors[:3]}")
+    assert not failures, "\n".join(failures)
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not SITE, reason="GASING_DOCS_SITE (a built site) not given")
+def test_the_built_site_loads_mathjax_from_itself():
+    for page in _pages():
+        html = page.read_text(encoding="utf-8")
+        assert "cdn.jsdelivr" not in html and "mathjax/tex-mml-chtml.js" in html, page
+    assert (Path(SITE) / "_static" / "mathjax" / "tex-mml-chtml.js").is_file()

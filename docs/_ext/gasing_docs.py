@@ -30,6 +30,7 @@ from pathlib import Path
 
 import sympy as sp
 from docutils import nodes
+from sphinx.transforms.post_transforms import SphinxPostTransform
 from sphinx.util.docutils import SphinxDirective
 
 DOCS = Path(__file__).resolve().parent.parent
@@ -112,14 +113,147 @@ def spec_keys_page():
     return "\n".join(lines)
 
 
+# -- the citation page -------------------------------------------------------------------------
+
+
+def _bibtex_names(people):
+    return " and ".join(
+        f"{p['family-names']}, {p['given-names']}" if "family-names" in p else "{" + p["name"] + "}" for p in people)
+
+
+def citation_page():
+    """How to cite gasing and the paper, from ``CITATION.cff`` (nothing copied by hand)."""
+    import yaml
+
+    cff = yaml.safe_load((ROOT / "CITATION.cff").read_text(encoding="utf-8"))
+    paper = cff["preferred-citation"]
+    software = [
+        "@software{gasing,",
+        f"  title   = {{{{{cff['title']}}}}},",
+        f"  author  = {{{_bibtex_names(cff['authors'])}}},",
+        f"  version = {{{cff['version']}}},",
+        f"  license = {{{cff['license']}}},",
+        "}",
+    ]
+    article = [
+        "@inproceedings{tanev2008,",
+        f"  author    = {{{_bibtex_names(paper['authors'])}}},",
+        f"  title     = {{{{{paper['title']}}}}},",
+        f"  booktitle = {{{{{paper['collection-title']}}}}},",
+        f"  editor    = {{{_bibtex_names(paper['editors'])}}},",
+        f"  publisher = {{{paper['publisher']['name']}}},",
+        f"  year      = {{{paper['year']}}},",
+        f"  pages     = {{{paper['start']}--{paper['end']}}},",
+        "}",
+    ]
+    who = ", ".join(f"{p.get('given-names', '')} {p.get('family-names', '')}".strip() for p in paper["authors"])
+    return "\n".join([
+        "# Citing gasing",
+        "",
+        cff["message"],
+        "",
+        "## The method",
+        "",
+        f"{who}, *{paper['title']}*, in {', '.join(_plain(e) for e in paper['editors'])} (eds.), "
+        f"*{paper['collection-title']}*, {paper['publisher']['name']}, {paper['year']}, "
+        f"pp. {paper['start']}–{paper['end']}.",
+        "",
+        "```bibtex", *article, "```",
+        "",
+        "## The software",
+        "",
+        f"{cff['title']}, version {cff['version']} ({cff['license']} licence).",
+        "",
+        "```bibtex", *software, "```",
+        "",
+        "Generated from the repository's `CITATION.cff`, which GitHub and reference managers read too.",
+        "",
+    ])
+
+
+def _plain(person):
+    return f"{person.get('given-names', '')} {person.get('family-names', '')}".strip()
+
+
 # -- the catalogue -------------------------------------------------------------------------------
 
 
-def _math(expr, limit=300):
-    text = sp.latex(expr)
-    if len(text) > limit:
-        return f"*{len(sp.Add.make_args(sp.expand(expr)))} terms*"
-    return f"${text}$".replace("|", "\\|")
+#: Polynomials of more terms than this are folded away (a <details> the reader opens).
+COLLAPSE_TERMS = 6
+#: Polynomials of more terms than this are not printed on a page (the page says how to get them).
+PAGE_TERMS = 400
+#: Width of a displayed line on the page, in points of 10 pt Computer Modern (the body is ~ 46 em).
+PAGE_WIDTH = 400.0
+
+
+def _display(latex_text):
+    """Display math of a long formula, broken into lines (each line flush left, continued)."""
+    from gasing.export import linebreak
+
+    lines = linebreak.break_lines(latex_text, width=PAGE_WIDTH)
+    if len(lines) == 1:
+        return ["$$", lines[0], "$$"]
+    body = " \\\\\n".join(("&" if i == 0 else "&\\qquad ") + line for i, line in enumerate(lines))
+    return ["$$", "\\begin{aligned}", body, "\\end{aligned}", "$$"]
+
+
+def _polynomial_block(title, expr, terms, what):
+    """A titled polynomial, in full; folded away in a <details> beyond COLLAPSE_TERMS terms."""
+    from gasing.export import factored
+
+    if terms > PAGE_TERMS:
+        return [f"{title} ({terms} terms, not printed here: `gasing derive {what} --format json` gives it as text, "
+                "`--format latex` typeset.)", ""]
+    body = _display(factored.expr_latex(expr))
+    if terms <= COLLAPSE_TERMS:
+        return [f"{title}:", "", *body, ""]
+    return ["<details>", f"<summary>{title} ({terms} terms; click to show)</summary>", "", *body, "", "</details>", ""]
+
+
+def _md_meaning(meaning):
+    """A meaning in Markdown: joint names as ¹S₂ and "where x = 0" in math."""
+    from gasing.export import factored
+
+    return factored.meaning_latex(meaning, lambda t: t.replace("|", "\\|").replace("*", "\\*"))
+
+
+def factor_section(an, name):
+    """The reduced condition as a product of named factors, then each factor in full, once."""
+    from gasing.export import factored
+
+    shown = factored.shown_factors(an.factors)
+    lines = ["## The singularity condition", "",
+             "The reduced condition (passive joints only, the paper's Eqs. 21, 27), factored: the "
+             "mechanism is singular where a factor vanishes.", ""]
+    lines += _display(factored.product_latex(shown) + " = 0") + [""]
+    lines += ["| factor | power | kind | meaning |", "|---|---|---|---|"]
+    for f in shown:
+        if f.kind == "constant":
+            continue
+        what = "; ".join(_md_meaning(m) for m in f.meanings)
+        cell = f"${f.name_latex}$" if f.inline else f"${f.name_latex}$ (below, {f.terms} terms)"
+        lines.append(f"| {cell} | {f.power} | {', '.join(f.kinds)} | {what} |")
+    lines.append("")
+    named = [f for f in shown if not f.inline]
+    if named:
+        lines += ["where", ""]
+    for f in named:
+        lines += _polynomial_block(f"${f.name_latex}$, {f.kinds[0]}", f.expr, f.terms, name)
+    return lines
+
+
+def redundant_section(an, name):
+    """Redundant actuation: no single condition; every polynomial that vanishes there."""
+    from gasing.export import factored
+
+    lines = ["## The singularity condition", "",
+             f"Redundantly actuated ({an.redundancy}): there is no single condition. The mechanism is "
+             f"singular where all {len(an.conditions)} of these polynomials vanish together (the maximal "
+             "minors of its wrench matrix):", ""]
+    for i, c in enumerate(an.conditions, 1):
+        terms = len(sp.Add.make_args(c))
+        lines += _polynomial_block(f"$P_{{{i}}}$", factored.fold_trig(c) if terms <= 60 else c, terms, name)
+    return lines
 
 
 def catalogue_page(name, out_dir):
@@ -129,6 +263,7 @@ def catalogue_page(name, out_dir):
     mechanism = gasing.models.bundled(name)
     start = time.perf_counter()
     an = gasing.analyze(mechanism)
+    _ = an.factors, an.constraint_summary  # the constraint conditions (Eq. 22) are derived lazily: timed too
     derive_time = time.perf_counter() - start
     if an.condition_element is not None:
         terms = an.terms()
@@ -143,23 +278,25 @@ def catalogue_page(name, out_dir):
         f"- **legs**: {1 + len(mechanism.legs)}; **loop closures**: {len(an.closures)}",
         f"- **essential condition**: {essential}; **constraint singularity** (Eq. 22): "
         + an.constraint_summary,
-        f"- **derived in** {derive_time:.2f} s (symbolic parameters, in this documentation build)",
+        f"- **derived in** {derive_time:.2f} s (symbolic parameters, the constraint conditions included, "
+        "in this documentation build)",
         "",
     ]
+    config = display.mechanism_configuration(an)
     try:
-        png = display.drawing_png(an, size=(5.0, 4.0), dpi=90)
+        png = display.drawing_png(an, config, size=(6.0, 4.6), dpi=90)
     except Exception as e:  # noqa: BLE001 - a mechanism the drawing does not handle yet: say so on the page
         print(f"gasing_docs: no drawing of {name}: {type(e).__name__}: {e}", file=sys.stderr)
         png = None
         lines += [f"*(No drawing: {type(e).__name__} in `gasing.export.plot`.)*", ""]
     if png is not None:
         (out_dir / f"{name}.png").write_bytes(png)
-        lines += [f"```{{image}} {name}.png", f":alt: {name} at an assembled configuration", "```", ""]
-    lines += ["## The reduced condition, factored", "", "| kind | factor | multiplicity | meaning |", "|---|---|---|---|"]
-    for f in an.factors:
-        meaning = f.meaning.replace("|", "\\|")
-        lines.append(f"| {f.kind} | {_math(f.expr)} | {f.multiplicity} | {meaning} |")
-    lines += ["", "## Derive it yourself", "", "```bash", f"gasing derive {name}",
+        where = ", ".join(f"{k} = {v:.3g}" for k, v in config.items()) if config else ""
+        lines += [f"```{{figure}} {name}.png", f":alt: {name} at {where}", "", f"{name} at {where}.", "```", ""]
+    elif config is None:
+        lines += ["*(No drawing: no assembled configuration was found near the starting angles.)*", ""]
+    lines += factor_section(an, name) if an.factors else redundant_section(an, name)
+    lines += ["## Derive it yourself", "", "```bash", f"gasing derive {name}",
               f"gasing derive {name} --format latex -o {name}.tex",
               f"gasing derive {name} --format octave -o {name}.m", "```", ""]
     if an.closures:
@@ -218,8 +355,35 @@ def notebooks(out_dir):
     (out_dir / "index.md").write_text("\n".join(index), encoding="utf-8")
 
 
+#: Each command's own examples on the CLI page: (arguments, what it shows). Each is run when the
+#: page is built (``gasing-command``), so a documented example that fails fails the build.
+CLI_EXAMPLES = {
+    "list": [("list", "the bundled mechanisms", True)],
+    "derive": [
+        ("derive four_bar", "the condition, factored, each factor named and explained", True),
+        ("derive four_bar --param a=1 --param b=2 --param d=2", "with the design parameters substituted", True),
+        ("derive rrprr_3sps --format python -o rrprr_3sps.py", "a numpy module of the condition (also "
+         "`--format c`, `octave`, `latex`, `json`)", False),
+    ],
+    "check": [
+        ("check four_bar --at theta1=pi/2 theta2=-pi/2 c=sqrt(5)", "a configuration off the singularity "
+         "(`c` is the coupler length, chosen so that this configuration assembles)", True),
+        ("check four_bar --at theta1=pi/2 theta2=-pi/2 c=sqrt(5) --json", "the same as JSON", True),
+    ],
+    "certify": [("certify tsai_3upu --box x=-0.3:0.3 y=-0.3:0.3 z=0.5:1.5 --depth 6",
+                 "a box of configurations, cut until every piece is certified free or singular", True)],
+    "path": [("path planar_3rpr --waypoints docs/_generated/planar_3rpr_path.csv",
+              "a straight-line path through the waypoints of a CSV file (here x, y, phi from (0.2, 0.3, 0) "
+              "to (1.2, 0.8, 0.5)): it crosses the singularity, exit status 3", True)],
+    "scan": [("scan tsai_3upu --param a=1.5:3:4 --box x=-0.3:0.3 y=-0.3:0.3 z=0.5:1.5 --samples 2000",
+              "the distance to the singularity over a grid of designs (a CSV table)", True)],
+}
+
+
 def cli_page():
-    """Every command's ``--help``, as argparse prints it (at 100 columns), one section each."""
+    """The global ``--help`` once, then each command's usage and options (argparse's text at
+    100 columns, without the global examples every command repeats as its epilog) and
+    examples of that command, run when the page is built."""
     import argparse
 
     from gasing import cli
@@ -232,7 +396,18 @@ def cli_page():
         for action in parser._actions:
             if isinstance(action, argparse._SubParsersAction):
                 for name, sub in action.choices.items():
-                    lines += [f"## gasing {name}", "", "```text", sub.format_help().rstrip(), "```", ""]
+                    epilog, sub.epilog = sub.epilog, None
+                    try:
+                        text = sub.format_help().rstrip()
+                    finally:
+                        sub.epilog = epilog
+                    lines += [f"## gasing {name}", "", "```text", text, "```", ""]
+                    examples = CLI_EXAMPLES.get(name, [])
+                    if examples:
+                        lines += ["**Examples**", ""]
+                    for args, what, run in examples:
+                        block = ["```{gasing-command} " + args, "```"] if run else ["```console", f"$ gasing {args}", "```"]
+                        lines += [f"{what[0].upper()}{what[1:]}:", "", *block, ""]
     finally:
         if old is None:
             del os.environ["COLUMNS"]
@@ -251,6 +426,8 @@ def generate(app=None):
     OUT.mkdir(parents=True)
     (OUT / "spec-keys.md").write_text(spec_keys_page(), encoding="utf-8")
     (OUT / "cli-commands.md").write_text(cli_page(), encoding="utf-8")
+    (OUT / "planar_3rpr_path.csv").write_text("x,y,phi\n0.2,0.3,0\n1.2,0.8,0.5\n", encoding="utf-8")  # the CLI page's path example
+    (OUT / "citation.md").write_text(citation_page(), encoding="utf-8")
     catalogue(OUT / "catalogue")
     notebooks(OUT / "notebooks")
 
@@ -272,15 +449,63 @@ class GasingCommand(SphinxDirective):
         out, err = io.StringIO(), io.StringIO()
         with contextlib.chdir(ROOT):
             status = cli.main(args, stdout=out, stderr=err)
-        if status != 0:
+        if status not in (0, 3, 4):  # 3 and 4 are verdicts (singular, undecided), not failures
             raise self.error(f"gasing {self.arguments[0]} exited {status}: {err.getvalue().strip()}")
         text = f"$ gasing {self.arguments[0]}\n{out.getvalue().rstrip()}"
+        if status:
+            text += f"\n$ echo $?\n{status}"
         block = nodes.literal_block(text, text)
         block["language"] = "console"
         return [block]
 
 
+class TaggedDisplays(SphinxPostTransform):
+    """A display of several lines with its own ``\\tag`` (the paper's Eq. (20) of a notebook
+    output) is written out as it is: Sphinx would wrap it in a ``split`` environment, inside
+    which MathJax (and LaTeX) allow no ``\\tag``."""
+
+    default_priority = 100
+
+    def run(self, **kwargs):
+        for node in self.document.findall(nodes.math_block):
+            text = node.astext()
+            if r"\tag" in text and r"\\" in text and not node.get("nowrap"):
+                node["nowrap"] = True
+                node.children = [nodes.Text(r"\[" + text + r"\]")]
+
+
+def copy_mathjax(app, exception):
+    """MathJax into the site's ``_static/mathjax/`` (``mathjax_path`` points there)."""
+    if exception is None and app.builder.format == "html" and app.config.gasing_mathjax_dir:
+        shutil.copytree(app.config.gasing_mathjax_dir, Path(app.outdir) / "_static" / "mathjax", dirs_exist_ok=True)
+
+
+def _napoleon_properties():
+    """napoleon reads a property's docstring as an attribute's, ``TYPE: description``, so
+    "Provably no constraint singularity: no dummy joints, ..." came out as a type named
+    "Provably no constraint singularity". A property's type is its annotation (shown by
+    autodoc): its docstring is prose, kept whole."""
+    from sphinx.ext.napoleon.docstring import GoogleDocstring
+
+    original = GoogleDocstring._parse_attribute_docstring
+    if getattr(original, "gasing", False):
+        return
+
+    def parse(self):
+        if self._what == "property":
+            return list(self._consume_to_end())
+        return original(self)
+
+    parse.gasing = True
+    GoogleDocstring._parse_attribute_docstring = parse
+
+
 def setup(app):
+    _napoleon_properties()
+    app.add_config_value("gasing_mathjax_dir", "", "html")
+    app.set_html_assets_policy("always")  # MathJax on every page: notebook outputs and docstrings have math too
     app.connect("builder-inited", generate)
+    app.connect("build-finished", copy_mathjax)
+    app.add_post_transform(TaggedDisplays)
     app.add_directive("gasing-command", GasingCommand)
     return {"parallel_read_safe": True, "version": "1"}

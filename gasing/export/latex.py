@@ -21,9 +21,8 @@ import sympy as sp
 
 from .. import paper
 from ..errors import GasingError
-from ..paper import notation
 from ..singularity.results import Results
-from . import escape, linebreak, printing
+from . import escape, factored, linebreak, printing
 
 if TYPE_CHECKING:
     from ..singularity.results import Results
@@ -65,8 +64,9 @@ def _check_names(expr):
 
 
 def factored_latex(analysis: Results) -> str:
-    """``const · f1^m1 · f2^m2 ...`` as one LaTeX product."""
-    return notation.factored(analysis.factors)
+    """``const · f1^m1 · f2^m2 ...`` as one LaTeX product, every factor in full, equal
+    factors collected into one power (:func:`gasing.export.factored.product_latex`)."""
+    return factored.product_latex(factored.shown_factors(analysis.factors), full=True)
 
 
 def analysis_latex(analysis: Results) -> str:
@@ -119,11 +119,11 @@ def _too_long(expr):
     return len(sp.Add.make_args(expr)) > MAX_TERMS or len(sp.Add.make_args(sp.expand(expr))) > MAX_TERMS
 
 
-def _elsewhere(expr, what):
+def _elsewhere(analysis: Results, expr: sp.Expr, what: str) -> str:
     n = len(sp.Add.make_args(expr))  # expanded already (see _too_long)
     return (
         rf"{what} has {n} terms, more than {MAX_TERMS}: it is not printed here. "
-        r"\texttt{gasing derive TARGET --format json} gives it as text, "
+        rf"\texttt{{gasing derive {text(analysis.name)} --format json}} gives it as text, "
         r"\texttt{--format python}, \texttt{c} or \texttt{octave} as code."
     )
 
@@ -153,42 +153,105 @@ def _paper_section(analysis: Results) -> list[str]:
         return []
     out = [r"\section*{The paper's equations, computed by gasing}"]
     for eq in eqs:
-        out.append(rf"\subsection*{{Eq.~({eq.number}): {text(eq.title)}}}")
+        out.append(rf"\subsection*{{Eq.~({eq.number}): {factored.meaning_latex(eq.title, text)}}}")
         out.append(linebreak.display(eq.latex, tag=eq.number))
     return out
 
 
 def _factors_part(analysis: Results) -> list[str]:
-    """The factored reduced condition and a list of its factors with their meaning (none
-    for a redundantly actuated mechanism without a single condition)."""
+    """The factored reduced condition, each distinct factor named (:mod:`gasing.export.factored`)
+    and said once: what it means, and a long one in full under its name (none for a
+    redundantly actuated mechanism without a single condition)."""
     if not analysis.factors:
         return []
-    items = []
-    for f in analysis.factors:
-        power = f"^{{{f.multiplicity}}}" if f.multiplicity > 1 else ""
-        expr = _printer_latex(f.expr)
-        if len(expr) > 120:
-            expr = rf"\text{{({len(sp.Add.make_args(sp.expand(f.expr)))} terms, below)}}"
-        items.append(rf"\item ${expr}{power}$ --- {text(f.kind)}: {text(f.meaning)}")
-    return [
+    shown = factored.shown_factors(analysis.factors)
+    paper_polys = _paper_polynomials(analysis)
+    items, named = [], []
+    for s in shown:
+        if s.kind == "constant":
+            continue
+        power = f", to the power {s.power}" if s.power > 1 else ""
+        what = "; ".join(factored.meaning_latex(m, text) for m in s.meanings)
+        if s.inline:
+            items.append(rf"\item[${s.name_latex}$] ({text(', '.join(s.kinds))}{power}) {what}")
+        else:  # a display of its own, at the full width of the page (not indented as a list item)
+            named += [rf"\noindent${s.name_latex}$ ({text(', '.join(s.kinds))}{power}): {what}",
+                      _named_polynomial(analysis, s, paper_polys)]
+    out = [
         "The reduced condition (passive joints only), factored:",
-        linebreak.display(factored_latex(analysis) + " = 0"),
-        "\n".join(["\\begin{itemize}", *items, "\\end{itemize}"]),
+        linebreak.display(factored.product_latex(shown) + " = 0"),
     ]
+    if items or named:
+        out.append("where")
+    if items:
+        out.append("\n".join(["\\begin{description}", *items, "\\end{description}"]))
+    return out + named
+
+
+def _same_polynomial(a: sp.Expr, b: sp.Expr) -> bool:
+    """a = ±b exactly (both expanded already: cheap)."""
+    if len(sp.Add.make_args(a)) != len(sp.Add.make_args(b)):
+        return False
+    return sp.expand(a - b) == 0 or sp.expand(a + b) == 0
+
+
+def _paper_polynomials(analysis: Results) -> list[tuple[str, sp.Expr]]:
+    """(number, expression) of the paper's equations whose value is one polynomial."""
+    out = []
+    for eq in _paper_equations(analysis):
+        value = eq.value.get("condition") if isinstance(eq.value, dict) else eq.value
+        if isinstance(value, sp.Expr):
+            out.append((eq.number, value))
+    return out
+
+
+def _named_polynomial(analysis: Results, s: factored.Shown, paper_polys: list[tuple[str, sp.Expr]]) -> str:
+    """A named factor in full (``g_{1} = ...``), or where it is printed already / why not."""
+    for number, value in paper_polys:
+        if _same_polynomial(sp.expand(value), s.original):
+            return rf"${s.name_latex}$ is the polynomial of Eq.~({number}) ({s.terms} terms)."
+    if s.terms > MAX_TERMS:
+        return _elsewhere(analysis, s.original, f"${s.name_latex}$")
+    return linebreak.display(f"{s.name_latex} = {factored.expr_latex(s.expr)}")
+
+
+def _essential_by_name(analysis: Results, condition: sp.Expr) -> str | None:
+    """The essential condition as the product of the essential factors' names (``d_{4} F``)
+    where it is that product (up to sign); None where it is not, or a factor is not named."""
+    if not analysis.factors:
+        return None
+    shown = {s.original: s for s in factored.shown_factors(analysis.factors)}
+    essential = [f for f in analysis.factors if f.kind == "essential"]
+    if not essential or all(shown[f.expr].inline for f in essential):
+        return None
+    product = sp.Mul(*[f.expr ** f.multiplicity for f in essential])
+    if not _same_polynomial(condition, sp.expand(product)):
+        return None
+    names = []
+    for f in essential:
+        s = shown[f.expr]
+        base = s.name_latex if not (s.inline and len(sp.Add.make_args(s.expr)) > 1) else rf"\left({s.name_latex}\right)"
+        names.append(base + (f"^{{{f.multiplicity}}}" if f.multiplicity > 1 else ""))
+    return r" \, ".join(names)
 
 
 def _conditions_part(analysis: Results) -> list[str]:
-    """The essential condition expanded, or the polynomials of redundant actuation."""
+    """The essential condition (where it is a named factor printed above: its name), or the
+    polynomials of redundant actuation."""
     conditions = list(analysis.conditions)
     if len(conditions) == 1:
+        named = _essential_by_name(analysis, conditions[0])
+        if named:
+            return [rf"The essential condition is ${named} = 0$ ({analysis.terms()} terms, above)."]
         return [
             f"The essential condition, expanded ({analysis.terms()} terms):",
-            _elsewhere(conditions[0], "The essential condition") if _too_long(conditions[0])
+            _elsewhere(analysis, conditions[0], "The essential condition") if _too_long(conditions[0])
             else polynomial_latex(conditions[0]),
         ]
-    out = [f"Redundant {text(analysis.redundancy)}: all of these vanish together ({analysis.terms()} terms):"]
+    out = [f"Redundant {text(analysis.redundancy)}: there is no single condition; the mechanism is singular "
+           f"where all {len(conditions)} of these polynomials vanish together ({analysis.terms()} terms):"]
     out += _printed_block(conditions)
-    return out + [_elsewhere(c, f"Condition {i + 1}") for i, c in enumerate(conditions) if _too_long(c)]
+    return out + [_elsewhere(analysis, c, f"Condition {i + 1}") for i, c in enumerate(conditions) if _too_long(c)]
 
 
 def _constraint_part(analysis: Results) -> list[str]:
@@ -199,14 +262,24 @@ def _constraint_part(analysis: Results) -> list[str]:
     if not analysis.constraint:
         return []
     out = ["Constraint singularity (Eq.~(22)): all of"] + _printed_block(analysis.constraint)
-    return out + [_elsewhere(c, f"Constraint condition {i + 1}") for i, c in enumerate(analysis.constraint)
+    return out + [_elsewhere(analysis, c, f"Constraint condition {i + 1}") for i, c in enumerate(analysis.constraint)
                   if _too_long(c)]
 
 
 def _printed_block(polynomials: list[sp.Expr]) -> list[str]:
     """One block of the polynomials short enough to print, each ``= 0`` (none if none is)."""
     printed = [c for c in polynomials if not _too_long(c)]
-    return [linebreak.block([" ".join(_terms_latex(c)) + " = 0" for c in printed])] if printed else []
+    return [linebreak.block([_folded_latex(c) + " = 0" for c in printed])] if printed else []
+
+
+def _folded_latex(c: sp.Expr) -> str:
+    """A polynomial with its angle sums folded (``\\cos(\\theta_2 + \\theta_4)``) where it has
+    any, else term by term as it is."""
+    folded = factored.fold_trig(c) if len(sp.Add.make_args(c)) <= 60 else c
+    if folded is c or folded == c:
+        return " ".join(_terms_latex(c))
+    _check_names(folded)
+    return factored.expr_latex(folded)
 
 
 def _closures_part(analysis: Results) -> list[str]:
@@ -215,8 +288,8 @@ def _closures_part(analysis: Results) -> list[str]:
         return []
     out = ["Loop closures:"]
     for label, c in analysis.closures:
-        out.append(rf"\noindent {text(label)}:")
-        out.append(_elsewhere(c, "This closure") if _too_long(c) else polynomial_latex(c))
+        out.append(rf"\noindent {factored.label_latex(label, text)}:")
+        out.append(_elsewhere(analysis, c, "This closure") if _too_long(c) else polynomial_latex(c))
     return out
 
 

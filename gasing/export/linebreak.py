@@ -272,20 +272,23 @@ def _segments(tokens: Sequence[_Tok]) -> list[tuple[list[_Tok], bool]]:
     cur: list[_Tok] = []
     forced = False
     prev = None
+    named = False  # after a \quad: the name a "name = value" clause starts with stays with its "="
     for t in tokens:
         if t.kind == "break":
             if cur:
                 segs.append((cur, forced))
-            cur, forced, prev = [], True, None
+            cur, forced, prev, named = [], True, None, False
             continue
         binary = t.kind == "op" and prev is not None and prev.kind in ("atom", "group")
-        if (binary or t.kind == "rel") and cur:
+        if t.kind == "rel" and named:
+            named = False
+        elif (binary or t.kind == "rel") and cur:
             segs.append((cur, forced))
-            cur, forced = [], False
+            cur, forced, named = [], False, False
         if t.kind == "sep":
             if cur:
                 segs.append((cur, forced))
-            cur, forced, prev = [], False, None
+            cur, forced, prev, named = [], False, None, True
             continue
         cur.append(t)
         if t.text.strip() or t.kind == "group":

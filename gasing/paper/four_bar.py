@@ -181,7 +181,7 @@ def _eq20(fb):
         return all(sp.expand(sp.expand_trig(a.get(k, 0) - b.get(k, 0))) == 0 for k in keys)
 
     holds_first, holds_second = same(members[0], members[1]), same(members[1], members[2])
-    latex = _eq20_latex(fb, members)
+    latex = _eq20_latex(fb, members, holds_first and holds_second)
     return Equation(
         "20",
         "the chain of equalities reducing Eq. (19)"
@@ -192,18 +192,23 @@ def _eq20(fb):
     )
 
 
-def _eq20_latex(fb, members):
+def _eq20_latex(fb, members, chain=False):
+    """The three members; a chain ``M1 = M2 = M3 = value`` (the value once) where they are
+    equal, else each member ``= its own value``."""
     def fmt(m):
         return tex.blade({tuple(i - 1 for i in k): sp.expand(v) for k, v in m.items()})
 
     L = tex.label
     p1, (p21, p22) = fb.passive1[0], fb.passive2
-    return (
+    names = [
         rf"\left[c\left({L(p1)}\wedge e_{{126}}\right)I_6^{{-1}}\right]\wedge"
-        rf"\left[\left({L(p21)}\wedge {L(p22)}\wedge e_{{126}}\right)I_6^{{-1}}\right] = {fmt(members[0])}"
-        rf"\\ -c\left({L(p21)}\wedge {L(p22)}\wedge e_{{126}}\wedge {L(p1)}\right)I_6^{{-1}}e_{{126}}I_6^{{-1}} = {fmt(members[1])}"
-        rf"\\ c\left({L(p21)}\wedge {L(p22)}\wedge {L(p1)}\wedge e_{{126}}\right)e_{{126}} = {fmt(members[2])}"
-    )
+        rf"\left[\left({L(p21)}\wedge {L(p22)}\wedge e_{{126}}\right)I_6^{{-1}}\right]",
+        rf"-c\left({L(p21)}\wedge {L(p22)}\wedge e_{{126}}\wedge {L(p1)}\right)I_6^{{-1}}e_{{126}}I_6^{{-1}}",
+        rf"c\left({L(p21)}\wedge {L(p22)}\wedge {L(p1)}\wedge e_{{126}}\right)e_{{126}}",
+    ]
+    if chain:
+        return rf"{names[0]} \\ = {names[1]} \\ = {names[2]} \\ = {fmt(members[2])}"
+    return r" \\ ".join(f"{n} = {fmt(m)}" for n, m in zip(names, members))
 
 
 def _eq21(fb):

@@ -43,6 +43,24 @@ class Twist:
     ``kind`` is ``"rotation"`` (zero pitch), ``"translation"`` (ω = 0, pitch inf) or
     ``"screw"`` (finite non-zero pitch); ``direction`` is the unit axis direction,
     ``point`` the point of the axis nearest the origin (None for a translation).
+
+    Attributes
+    ----------
+    kind : str
+        ``"rotation"``, ``"translation"`` or ``"screw"``.
+    pitch : float
+        The pitch h = ω·v / ω·ω (length per radian); 0 for a rotation, inf for a translation.
+    direction : tuple of 3 floats
+        The unit direction of the axis (of ω; of v for a translation).
+    point : tuple of 3 floats or None
+        The point of the axis nearest the origin; None for a translation (no axis).
+    screw : tuple of 6 floats
+        (ω; v_O): the angular velocity and the velocity of the point at the origin.
+    wrench : tuple of 6 floats
+        Its polar: the wrench the legs do not resist at this configuration.
+    gap : float
+        σ_min / σ_max of the wrench matrix at the configuration: near 0, since a twist
+        exists only at a singularity (at most the tolerance asked for).
     """
 
     kind: str
