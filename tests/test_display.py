@@ -15,20 +15,42 @@ def four_bar():
     return gasing.analyze(models.four_bar())
 
 
-def test_analysis_html_lists_every_factor(four_bar):
+def test_analysis_html_lists_every_factor_by_name_in_mathml(four_bar):
     text = four_bar._repr_html_()
-    assert text.count("<tr>") == 1 + len(four_bar.factors) + 3
     for f in four_bar.factors:
-        assert html.escape(f.meaning) in text
+        assert html.escape(f.meaning) in text or f.kind == "constant"
     assert f"{four_bar.terms()} terms" in text
     assert "|C - D| = c" in text
     assert "3 polynomials" in text
+    # the condition reads without MathJax: MathML, no TeX delimiters
+    assert "<math" in text and "\\(" not in text and "\\[" not in text
+    # -b F = 0, and F in full, folded: -a sin(θ2) + d sin(θ1 + θ2)
+    assert "<mi>F</mi><mo>=</mo><mn>0</mn>" in text
+    assert "<mrow><msub><mi>&#952;</mi><mi>1</mi></msub><mo>+</mo><msub><mi>&#952;</mi><mi>2</mi></msub></mrow>" in text
 
 
-def test_long_formulas_are_counted_not_printed():
+def test_the_analysis_is_one_display_with_its_drawing(four_bar):
+    pytest.importorskip("matplotlib")
+    text = four_bar._repr_html_()
+    assert text.count("<img src='data:image/png;base64,") == 1
+    config = display.mechanism_configuration(four_bar)
+    caption = text.split("<figcaption>")[1].split("</figcaption>")[0]
+    assert all(name in caption for name in config)  # the drawing says which configuration it shows
+
+
+def test_long_factors_are_folded_away_not_dropped():
     an = gasing.analyze(models.rrprr_3sps())
     text = an._repr_html_()
-    assert "<i>58 terms</i>" in text and "theta_{5}" not in text.split("<i>58 terms</i>")[0][-20:]
+    assert "<details><summary>58 terms</summary>" in text
+    inside = text.split("<details><summary>58 terms</summary>")[1].split("</details>")[0]
+    assert inside.count("<mo>+</mo>") + inside.count("<mo>-</mo>") >= 50  # the 58 terms, written out
+
+
+def test_repeated_factors_are_one_row_with_their_power():
+    an = gasing.analyze(models.bundled("schoenflies_rrrp_3ups"))
+    text = display.analysis_html(an, picture=False)
+    assert "<msup><mrow><msub><mi>d</mi><mi>4</mi></msub></mrow><mn>4</mn></msup>" in text  # d4^4, not d4 d4 d4 d4
+    assert "<sup>2</sup>S<sub>1</sub>" in text  # joint 2S.1 as the paper writes it
 
 
 def test_free_text_is_escaped(four_bar):
@@ -42,7 +64,7 @@ def test_free_text_is_escaped(four_bar):
 
 def test_factor_and_twist_tables(four_bar):
     f = four_bar.factors[1]
-    assert f._repr_html_().count("<tr>") == 2 and r"\(b\)" in f._repr_html_()
+    assert f._repr_html_().count("<tr>") == 2 and "<mi>b</mi>" in display.factor_html(f)
     an = gasing.analyze(models.rrprr_3sps(), numeric=True)
     tw = an.uncontrollable_twist({"theta1": 0, "theta2": 0, "d3": 1.5, "theta4": 0, "theta5": 0})
     text = tw._repr_html_()

@@ -500,8 +500,40 @@ def _napoleon_properties():
     GoogleDocstring._parse_attribute_docstring = parse
 
 
+def _display_html(key):
+    """The HTML a notebook shows for one of the jupyter page's examples (a fixed table of
+    them: nothing from the page is evaluated)."""
+    import gasing
+
+    if key == "four_bar":
+        return gasing.analyze(gasing.models.four_bar())._repr_html_()
+    if key == "schoenflies":
+        return gasing.analyze(gasing.models.bundled("schoenflies_rrrp_3ups"))._repr_html_()
+    if key == "twist":
+        an = gasing.analyze(gasing.models.rrprr_3sps(), numeric=True)
+        return an.uncontrollable_twist({"theta1": 0, "theta2": 0, "d3": 1.5, "theta4": 0, "theta5": 0})._repr_html_()
+    if key == "certification":
+        an = gasing.analyze(gasing.models.bundled("tsai_3upu"), numeric=True)
+        return an.certify({"x": (-0.3, 0.3), "y": (-0.3, 0.3), "z": (-0.2, 0.6)}, depth=6)._repr_html_()
+    raise KeyError(key)
+
+
+class GasingDisplay(SphinxDirective):
+    """``.. gasing-display:: four_bar``: what Jupyter shows for that example (its HTML)."""
+
+    required_arguments = 1
+
+    def run(self):
+        try:
+            text = _display_html(self.arguments[0])
+        except KeyError:
+            raise self.error(f"gasing-display: no example {self.arguments[0]!r}") from None
+        return [nodes.raw("", f"<div class='gasing-display'>{text}</div>", format="html")]
+
+
 def setup(app):
     _napoleon_properties()
+    app.add_directive("gasing-display", GasingDisplay)
     app.add_config_value("gasing_mathjax_dir", "", "html")
     app.set_html_assets_policy("always")  # MathJax on every page: notebook outputs and docstrings have math too
     app.connect("builder-inited", generate)

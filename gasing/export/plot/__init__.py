@@ -29,6 +29,7 @@ test or a caller can find the data behind a picture.
 from __future__ import annotations
 
 from .planar import draw_planar
+from .primitives import STATE_COLOURS, legend
 from .scene import (
     PAPER_LABELS,
     force_line,
@@ -41,6 +42,7 @@ from .scene import (
 )
 from .sets import closure_configurations, plot_singular_set
 from .spatial import draw_spatial
+from .spherical import draw_spherical
 
 __all__ = [
     "PAPER_LABELS",
@@ -54,5 +56,8 @@ __all__ = [
     "closure_configurations",
     "draw_planar",
     "draw_spatial",
+    "draw_spherical",
+    "legend",
+    "STATE_COLOURS",
     "plot_singular_set",
 ]

@@ -76,12 +76,14 @@ def _draw_links(ax, pts, chains, label):
     """Ground between the base pivots, each leg's links, the platform between the legs' ends."""
     bases = [c[0] for c in chains.values() if c]
     tops = [c[-1] for c in chains.values() if c]
-    if len(bases) >= 2:
-        draw.segment(ax, pts[bases[0]], pts[bases[-1]], "ground", color="0.55", lw=1.5, ls="--", zorder=1)
+    ring = [(bases[i], bases[(i + 1) % len(bases)]) for i in range(len(bases))] if len(bases) >= 3 else []
+    for p, q in ring or ([(bases[0], bases[-1])] if len(bases) >= 2 else []):  # a closed base polygon
+        draw.segment(ax, pts[p], pts[q], "ground", color="0.55", lw=1.5, ls="--", zorder=1)
     for k, chain in enumerate(chains.values()):
         for p, q in zip(chain, chain[1:]):
             draw.link(ax, pts[p], pts[q], f"link {label(p)}{label(q)}", _LEG_COLOURS[k % 4], zorder=3)
-    for p, q in zip(tops, tops[1:]):
+    edges = list(zip(tops, tops[1:])) + ([(tops[-1], tops[0])] if len(tops) >= 3 else [])  # closed platform
+    for p, q in edges:
         draw.link(ax, pts[p], pts[q], "platform", "tab:orange", width=6, zorder=2)
 
 

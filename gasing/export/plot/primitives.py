@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 
+from ...regions.report import COLOURS as REGION_COLOURS
 from .scene import clip_line
 
 __all__ = [
@@ -163,3 +164,35 @@ def twist_text(tw: Any) -> str:
     if tw.kind == "translation":
         return "pure translation (pitch h = ∞)"
     return f"general screw, pitch h = {tw.pitch:.4g}"
+
+
+# -- one style for every picture -------------------------------------------------------------
+
+#: The colours of what a picture can say of a configuration or a box, shared by the drawings,
+#: the singular sets and the regions' plots (whose colours they are: :data:`gasing.regions.report.COLOURS`).
+STATE_COLOURS = {**REGION_COLOURS, "regular": REGION_COLOURS["free"]}
+
+#: What a legend calls an artist, by the start of its gid (the first match names it).
+LEGEND_NAMES = (
+    ("base", "base", "0.35", "-"), ("ground", "base (ground)", "0.55", "--"), ("platform", "platform", "tab:orange", "-"),
+    ("leg", "legs", "tab:blue", "-"), ("link", "legs", "tab:blue", "-"), ("axis", "joint axes", "0.4", "--"),
+    ("force", "wrenches of constraint", "tab:red", "-"), ("twist axis", "uncontrollable twist", "tab:red", "-."),
+    ("centre", "centre", "k", "none"),
+)
+
+
+def legend(ax: Any, loc: str = "upper right") -> Any:
+    """A legend of what the picture shows, one entry per kind of thing drawn (from the gids)."""
+    from matplotlib.lines import Line2D
+
+    gids = [a.get_gid() or "" for a in [*ax.lines, *ax.collections, *ax.patches]]
+    handles, seen = [], set()
+    for prefix, name, colour, style in LEGEND_NAMES:
+        if name in seen or not any(g == prefix or g.startswith(prefix + " ") for g in gids):
+            continue
+        seen.add(name)
+        marker = "o" if style == "none" else None
+        handles.append(Line2D([], [], color=colour, ls=style, marker=marker, lw=2, label=name))
+    if handles:
+        return ax.legend(handles=handles, loc=loc, fontsize=7, framealpha=0.85)
+    return None

@@ -99,7 +99,9 @@ def config_text(analysis: Results, config: Mapping[Any, float]) -> str:
     parts = []
     for w in analysis.mechanism.variables:
         s, x, kind = w.symbol, v[w.symbol], w.kind
-        parts.append(f"{pretty(s.name)} = {np.degrees(x):.1f}°" if kind == "angle" else f"{pretty(s.name)} = {x:.3g}")
+        x = float(x) + 0.0  # no "-0.0"
+        text = f"{np.degrees(x):.1f}°" if kind == "angle" else f"{x:.3g}"
+        parts.append(f"{pretty(s.name)} = {'0.0°' if text == '-0.0°' else text}")
     return ", ".join(parts)
 
 

@@ -93,8 +93,12 @@ def _scene_box(pts, tw):
 def _draw_body(ax, analysis, pts):
     """Base and platform polygons, the anchored legs, the generating leg; its polyline."""
     mech = analysis.mechanism
-    base = [leg.joints[0].name for leg in mech.legs if leg.joints[0].name in pts]
-    top = [leg.joints[-1].name for leg in mech.legs if leg.joints[-1].name in pts]
+    ends = [[j.name for j in leg.joints if j.name in pts] for leg in mech.legs]  # (a P joint has no point)
+    base = [e[0] for e in ends if e]
+    top = [e[-1] for e in ends if len(e) > 1]
+    chain = [n for n in chain_revolutes(analysis) if n in pts]
+    if len(base) < 3 and chain:  # the generating leg is a corner of the base and the platform too (3-RPS)
+        base, top = [chain[0], *base], [chain[-1], *top]
     for gid, names, colour in (("base", base, "0.35"), ("platform", top, "tab:orange")):
         if len(names) >= 2:
             draw.polygon(ax, [pts[n] for n in names], gid, colour)
