@@ -55,7 +55,7 @@ myst_mathjax_classes = "tex2jax_process|mathjax_process|math|output_area|text_ht
 
 source_suffix = {".md": "myst-nb", ".ipynb": "myst-nb"}
 exclude_patterns = ["_build", "Thumbs.db", ".DS_Store", "_generated/cli-commands.md"]  # included by cli.md
-myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence", "deflist"]
+myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence", "deflist", "attrs_inline"]
 myst_heading_anchors = 3
 nb_execution_mode = "off"  # notebooks render from their committed outputs
 nb_output_stderr = "remove"

@@ -429,9 +429,10 @@ for w in cert.witnesses[:3]:
           analysis.evaluate(w)["normalized"] < 1e-12)
 """, sized=True),
     md(r"""
-Projections of the boxes on two planes (free green, singular red, undecided grey; all boxes of the 5-D
-partition drawn over each other), with the singular curve of the slice through the box's centre. The
-Fig. 4a family is the line θ2 = θ4 = 0: never free.
+The boxes on two slices through the box's centre (free green, singular red, undecided grey: the
+boxes of the 5-D partition that the plane cuts, so what is free there shows free), with the singular
+curve of the same slice, and under each the certified shares of the whole box's volume. The Fig. 4a
+family is the line θ2 = θ4 = 0: never free.
 """),
     code(r"""
 fig, axes = plt.subplots(1, 2, figsize=(12, 4.6))
@@ -481,8 +482,9 @@ For each design, `analysis.scan` draws the same configurations in a box and repo
 relative condition |F| / Σ|terms| (scale-free, 0 at a singularity), the share of samples closer than
 `eps`, and whether the condition changes sign (then the box certainly holds a singularity). Here the
 workspace is θ1, θ2, θ4, θ5 ∈ [0.2, 0.6], d3 ∈ [1, 2] (away from the Fig. 4a family, which every design
-has); left, the share of samples farther than eps = 10⁻³ from singularity; right, the minimum distance,
-with the designs whose box certainly holds a singularity (a sign change) marked.
+has); left, the share of samples farther than eps = 10⁻³ from singularity (on a scale from 0 to 1);
+right, the minimum relative distance (unitless); on both, the designs whose box certainly holds a
+singularity (a sign change) are crossed out, whatever their share.
 """),
     code(r"""
 symbolic = gasing.analyze(gasing.models.rrprr_3sps())
@@ -494,10 +496,8 @@ result = symbolic.scan(designs, over, samples=samples, eps=1e-3)
 display(result)
 fig, axes = plt.subplots(1, 2, figsize=(12, 4.4))
 result.plot("free_fraction", ax=axes[0])
-result.plot("min_distance", ax=axes[1])
+result.plot("min_distance", ax=axes[1])  # both mark the designs whose condition changes sign (x)
 crossed = result.sign_change
-axes[1].plot(result.designs["r_p"][crossed], result.designs["r_b"][crossed], "rx", label="sign change")
-axes[1].legend(loc="upper right", fontsize=8)
 fig.tight_layout()
 print("designs whose box certainly holds a singularity:", int(crossed.sum()), "of", crossed.size)
 print("best design (largest minimum distance):", result.best())

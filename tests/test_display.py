@@ -3,6 +3,7 @@ drawing of an analysed mechanism, at a configuration on its loop closures."""
 
 import html
 
+import numpy as np
 import pytest
 
 import gasing
@@ -16,7 +17,7 @@ def four_bar():
 
 
 def test_analysis_html_lists_every_factor_by_name_in_mathml(four_bar):
-    text = four_bar._repr_html_()
+    text = display.analysis_html(four_bar, picture=False)
     for f in four_bar.factors:
         assert html.escape(f.meaning) in text or f.kind == "constant"
     assert f"{four_bar.terms()} terms" in text
@@ -29,6 +30,7 @@ def test_analysis_html_lists_every_factor_by_name_in_mathml(four_bar):
     assert "<mrow><msub><mi>&#952;</mi><mi>1</mi></msub><mo>+</mo><msub><mi>&#952;</mi><mi>2</mi></msub></mrow>" in text
 
 
+@pytest.mark.slow
 def test_the_analysis_is_one_display_with_its_drawing(four_bar):
     pytest.importorskip("matplotlib")
     text = four_bar._repr_html_()
@@ -40,7 +42,7 @@ def test_the_analysis_is_one_display_with_its_drawing(four_bar):
 
 def test_long_factors_are_folded_away_not_dropped():
     an = gasing.analyze(models.rrprr_3sps())
-    text = an._repr_html_()
+    text = display.analysis_html(an, picture=False)
     assert "<details><summary>58 terms</summary>" in text
     inside = text.split("<details><summary>58 terms</summary>")[1].split("</details>")[0]
     assert inside.count("<mo>+</mo>") + inside.count("<mo>-</mo>") >= 50  # the 58 terms, written out
@@ -58,7 +60,7 @@ def test_free_text_is_escaped(four_bar):
     import dataclasses
 
     evil = dataclasses.replace(evil, description="<script>alert(1)</script> & co")
-    text = display.analysis_html(gasing.analyze(evil))
+    text = display.analysis_html(gasing.analyze(evil), picture=False)
     assert "<script>" not in text and "&lt;script&gt;" in text and "&amp; co" in text
 
 
@@ -110,3 +112,57 @@ def test_three_rps_draws():
     pytest.importorskip("matplotlib")
     png = gasing.analyze(models.three_rps(), numeric=True)._repr_png_()
     assert png is not None and png[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+# -- drawings: spherical about the centre, the working side, closed polygons, a legend ---------
+
+
+@pytest.mark.slow
+def test_a_spherical_mechanism_is_drawn_in_3d_about_its_centre():
+    pytest.importorskip("matplotlib")
+    from matplotlib.figure import Figure
+
+    from gasing.export import plot
+
+    an = gasing.analyze(models.bundled("agile_eye"))
+    config = display.mechanism_configuration(an)
+    ax = Figure().add_subplot(projection="3d")
+    plot.draw_spherical(an, config, ax=ax)
+    axes = {line.get_gid(): line for line in ax.lines if (line.get_gid() or "").startswith("axis ")}
+    assert len(axes) == 9  # three joints in each of three legs, none collapsed to a point
+    screws = an.screws_at(config)
+    for leg in screws.values():
+        for name, s in leg.items():
+            xs, ys, zs = axes[f"axis {name}"].get_data_3d()
+            tip = np.array([xs[1], ys[1], zs[1]])
+            u = np.asarray(s[:3], float) / np.linalg.norm(s[:3])
+            assert abs(abs(tip @ u) - 1.15) < 1e-9  # along the joint's own axis, from the centre
+    platform = next(line for line in ax.lines if line.get_gid() == "platform")
+    xs, ys, zs = platform.get_data_3d()
+    assert len(xs) == 4 and (xs[0], ys[0], zs[0]) == (xs[-1], ys[-1], zs[-1])  # a closed triangle
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["three_rps", "three_prs"])
+def test_the_drawn_assembly_is_regular_with_the_platform_above_the_base(name):
+    an = gasing.analyze(models.bundled(name))
+    config = display.mechanism_configuration(an)
+    assert display.working_side(an, config) > 0
+    assert not an.evaluate(config)["singular"]
+
+
+@pytest.mark.slow
+def test_planar_platforms_are_closed_and_every_drawing_has_a_legend_and_its_configuration():
+    pytest.importorskip("matplotlib")
+    from matplotlib.figure import Figure
+
+    from gasing.export import plot
+
+    an = gasing.analyze(models.bundled("planar_3rpr"))
+    config = display.mechanism_configuration(an)
+    ax = Figure().add_subplot()
+    plot.draw_planar(an, config, ax=ax, forces=False, twist=None)
+    assert sum(1 for line in ax.lines if line.get_gid() == "platform") == 3  # three sides, not two
+    legend = plot.legend(ax)
+    assert {t.get_text() for t in legend.get_texts()} >= {"platform", "legs"}
+    assert "x = 1.5" in ax.get_title()

@@ -119,7 +119,8 @@ def _rounded(text):
 
 
 def text_outputs(nb, sized=True):
-    """Every text output of every code cell (plain, LaTeX, stdout), in order — except cells
+    """Every output of every code cell (plain, LaTeX, Markdown, HTML, stdout, and the pictures:
+    PNG outputs and those inside HTML), in order — except cells
     whose outputs vary by run (``volatile``: timings, addresses) and, unless ``sized``, cells
     whose outputs depend on the smaller sizes of a CI=true run."""
     out = []
@@ -132,10 +133,44 @@ def text_outputs(nb, sized=True):
         for o in c.outputs:
             if o.output_type == "stream":
                 out.append(("stream", o.name, _rounded(o.text)))
+            data = o.get("data", {})
             for key in ("text/plain", "text/latex", "text/markdown"):
-                if key in o.get("data", {}):
-                    out.append((c.source[:40], key, _rounded(o["data"][key])))
+                if key in data:
+                    out.append((c.source[:40], key, _rounded(data[key])))
+            if "text/html" in data:  # its pictures compared as pictures, below
+                html = _DATA_URI.sub("data:image/png;base64,…", data["text/html"])
+                out.append((c.source[:40], "text/html", _rounded(html)))
+            pictures = ([data["image/png"]] if "image/png" in data else []) + _DATA_URI_PNG.findall(data.get("text/html", ""))
+            for picture in pictures:
+                out.append((c.source[:40], "image/png", _Picture(picture)))
     return out
+
+
+_DATA_URI = re.compile(r"data:image/png;base64,[A-Za-z0-9+/=\n]+")
+_DATA_URI_PNG = re.compile(r"data:image/png;base64,([A-Za-z0-9+/=\n]+)")
+
+
+class _Picture:
+    """A PNG output compared as a picture: the same size, and the same 8 × 8 thumbnail of mean
+    colours within 0.08 (an antialiasing or font difference between matplotlib builds passes; a
+    different drawing does not)."""
+
+    def __init__(self, b64):
+        import io
+
+        from matplotlib.image import imread
+
+        image = imread(io.BytesIO(base64.b64decode(b64)), format="png")[..., :3]
+        self.shape = image.shape[:2]
+        h, w = (s // 8 * 8 for s in self.shape)
+        self.thumb = image[:h, :w].reshape(8, h // 8, 8, w // 8, 3).mean(axis=(1, 3))
+
+    def __eq__(self, other):
+        return (isinstance(other, _Picture) and self.shape == other.shape
+                and float(abs(self.thumb - other.thumb).max()) < 0.08)
+
+    def __repr__(self):
+        return f"<picture {self.shape[1]}x{self.shape[0]}>"
 
 
 @pytest.mark.parametrize("name", sorted(EQUATIONS))

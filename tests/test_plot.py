@@ -398,3 +398,85 @@ def test_missing_matplotlib_is_one_clear_error(monkeypatch, four_bar):
     monkeypatch.setitem(sys.modules, "matplotlib.pyplot", None)
     with pytest.raises(ImportError, match=r"pip install 'gasing\[plot\]'"):
         plot.draw_planar(four_bar, paper.fig1b_configuration(four_bar))
+
+
+# -- certified boxes: a slice, and the volume fractions readable from the figure ----------------
+
+
+def _rgb(colour):
+    from matplotlib.colors import to_rgb
+
+    return np.array(to_rgb(colour))
+
+
+@pytest.fixture(scope="module")
+def certified_tsai():
+    an = gasing.analyze(gasing.models.bundled("tsai_3upu"), numeric=True)
+    return an.certify({"x": (-0.3, 0.3), "y": (-0.3, 0.3), "z": (-0.2, 0.6)}, depth=7)
+
+
+def _rendered(cert, **kw):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(5.5, 4.8), dpi=100)
+    FigureCanvasAgg(fig)
+    ax = cert.plot(ax=fig.add_subplot(1, 1, 1), witnesses=False, curve=False, **kw)
+    fig.tight_layout()
+    fig.canvas.draw()
+    image = np.asarray(fig.canvas.buffer_rgba())[..., :3] / 255.0
+    return fig, ax, image
+
+
+def _pixels_of(image, bbox, colour):
+    """The share of the pixels inside a display bbox that have this colour."""
+    h = image.shape[0]
+    x0, x1 = int(np.ceil(bbox.x0)) + 1, int(np.floor(bbox.x1)) - 1
+    y0, y1 = h - int(np.floor(bbox.y1)) + 1, h - int(np.ceil(bbox.y0)) - 1
+    region = image[y0:y1, x0:x1]
+    return float(np.mean(np.all(np.abs(region - _rgb(colour)) < 0.02, axis=-1)))
+
+
+@pytest.mark.slow
+def test_the_figure_shows_the_certified_volume_fractions(certified_tsai):
+    from gasing.regions.report import COLOURS
+
+    cert = certified_tsai
+    assert cert.fractions["free"] > 0.5 and cert.fractions["undecided"] > 0  # something to read
+    fig, ax, image = _rendered(cert)
+    bar = next(a for a in fig.axes[0].child_axes)
+    bbox = bar.get_window_extent()
+    for which in ("free", "undecided", "singular"):
+        shown = _pixels_of(image, bbox, COLOURS[which])
+        assert abs(shown - cert.fractions[which]) < 0.03, (which, shown, cert.fractions[which])
+
+
+@pytest.mark.slow
+def test_the_slice_shows_what_the_boxes_through_its_point_are(certified_tsai):
+    from gasing.regions.report import COLOURS
+
+    cert = certified_tsai
+    at = {"z": 0.05}  # near the essential factor z = 0: a slice with undecided boxes on it
+    fig, ax, image = _rendered(cert, x="x", y="y", at=at)
+    x, y = ax.get_xlabel(), ax.get_ylabel()
+    (other,) = [n for n in cert.dimensions if n not in (x, y)]
+    assert other == "z" and "slice at z = 0.05" in ax.get_title()
+    rng = np.random.default_rng(3)
+    h = image.shape[0]
+    checked = 0
+    for _ in range(60):
+        p = {x: rng.uniform(*cert.box[x]), y: rng.uniform(*cert.box[y]), other: at[other]}
+        kinds = [k for k in ("free", "undecided", "singular") if cert.contains(k, p)]
+        if len(kinds) != 1:
+            continue  # on a box boundary
+        px, py = ax.transData.transform((p[x], p[y]))
+        colour = image[h - int(round(py)), int(round(px))]
+        near = [k for k in COLOURS if np.all(np.abs(colour - _rgb(COLOURS[k])) < 0.02)]
+        if not near:
+            continue  # a box edge (white) under the pixel
+        assert near == kinds, (p, near, kinds)
+        checked += 1
+    assert checked > 30

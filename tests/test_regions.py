@@ -224,7 +224,10 @@ def test_reports(fig4a):
 
     matplotlib.use("Agg")
     ax = fig4a.plot("theta1", "theta2")
-    assert ax.get_xlabel() == "theta1" and len(ax.patches) == sum(data["counts"].values())
+    from gasing.regions.plot import boxes_in_slice, slice_point
+
+    cut = boxes_in_slice(fig4a, "theta1", "theta2", slice_point(fig4a))  # the boxes the slice through the centre cuts
+    assert ax.get_xlabel() == "theta1" and len(ax.patches) == sum(len(lo) for lo, _ in cut.values()) > 0
 
 
 @pytest.mark.slow

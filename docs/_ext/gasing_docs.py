@@ -312,15 +312,17 @@ def catalogue(out_dir):
     for name in names:
         text, seconds, terms = catalogue_page(name, out_dir)
         (out_dir / f"{name}.md").write_text(text, encoding="utf-8")
-        rows.append(f"| [{name}]({name}.md) | {gasing.models.bundled(name).description.replace('|', '&#124;')} | {terms} | {seconds:.2f} s |")
+        thumb = f"[![{name}]({name}.png){{width=150px}}]({name}.md)" if (out_dir / f"{name}.png").exists() else ""
+        rows.append(f"| {thumb} | [{name}]({name}.md) | {gasing.models.bundled(name).description.replace('|', '&#124;')} "
+                    f"| {terms} | {seconds:.2f} s |")
     index = [
         "# Catalogue",
         "",
         "Every mechanism bundled with gasing (`gasing list`), derived when this documentation was",
         "built: the time is this build's.",
         "",
-        "| mechanism | | essential terms | derived in |",
-        "|---|---|---|---|",
+        "| | mechanism | | essential terms | derived in |",
+        "|---|---|---|---|---|",
         *rows,
         "",
         "```{toctree}",

@@ -24,6 +24,7 @@ from ..errors import ConfigurationError, GasingError
 from ..tolerances import CLOSURE, SINGULAR_TOL, TINY
 from .boxes import Space, Target, resolve, targets
 from .intervals import Polynomial, RegionError, U
+from .report import figure_png, img_tag
 
 if TYPE_CHECKING:
     from ..singularity.results import Results
@@ -119,9 +120,10 @@ class PathCheck:
     def _repr_html_(self) -> str:
         rows = "".join(f"<tr><td>{c.t:.9g}</td><td>{c.kind}</td><td>{c.distance:.2e}</td><td>"
                        f"{'' if c.twist is None else c.twist.kind}</td></tr>" for c in self.crossings)
+        picture = img_tag(figure_png(lambda ax: self.plot(ax=ax), size=(6, 3.2))) if self.analysis is not None else ""
         return (f"<p><b>Path</b> ({self.segments} segments): <b>{self.status}</b>, minimum distance "
                 f"{self.min_distance:.3g}</p>" + (f"<table><tr><th>t</th><th>kind</th><th>distance</th>"
-                                                 f"<th>twist</th></tr>{rows}</table>" if rows else ""))
+                                                 f"<th>twist</th></tr>{rows}</table>" if rows else "") + picture)
 
 
 def _waypoints(analysis: Results, waypoints: Any, names: list[str]) -> np.ndarray:

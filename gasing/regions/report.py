@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import base64
 import html
+import io
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -141,9 +143,12 @@ class Certification:
             for k in ("free", "singular", "undecided")
         )
         box = ", ".join(f"{html.escape(n)} ∈ [{a:.4g}, {b:.4g}]" for n, (a, b) in self.box.items())
+        png = self._repr_png_()
+        picture = img_tag(png)
         return (
             f"<p><b>Certification</b> ({html.escape(', '.join(self.kinds))}) of {box}, depth {self.depth}: "
             f"<b>{self.status}</b></p><table><tr><th></th><th>boxes</th><th>count</th><th>volume</th></tr>{rows}</table>"
+            f"{picture}"
         )
 
     def _repr_latex_(self) -> str:
@@ -154,9 +159,34 @@ class Certification:
         )
 
     def plot(self, x: str | None = None, y: str | None = None, ax: Any = None, curve: bool = True,
-             witnesses: bool = True) -> Any:
-        """Boxes projected on the (x, y) plane, coloured, with the singular curve of the
-        condition on the slice through the box's centre drawn over them (matplotlib)."""
+             witnesses: bool = True, at: dict[str, float] | None = None) -> Any:
+        """The boxes on the slice through ``at`` (default the box's centre) in the (x, y)
+        plane, coloured, with the singular curve of the condition on that slice, and a bar of
+        the certified volume fractions (matplotlib; :func:`gasing.regions.plot.plot_certification`)."""
         from .plot import plot_certification
 
-        return plot_certification(self, x, y, ax=ax, curve=curve, witnesses=witnesses)
+        return plot_certification(self, x, y, ax=ax, curve=curve, witnesses=witnesses, at=at)
+
+    def _repr_png_(self) -> bytes | None:
+        """The picture of :meth:`plot`, for Jupyter (None without matplotlib)."""
+        return figure_png(lambda ax: self.plot(ax=ax)) if len(self.dimensions) >= 2 else None
+
+
+def figure_png(draw: Any, size: tuple[float, float] = (5.5, 4.8), dpi: int = 80) -> bytes | None:
+    """PNG bytes of a figure ``draw(ax)`` fills (None without matplotlib): the pictures of the
+    regions' rich displays."""
+    try:
+        from matplotlib.figure import Figure
+    except ImportError:
+        return None
+    fig = Figure(figsize=size, dpi=dpi)
+    draw(fig.add_subplot(1, 1, 1))
+    fig.tight_layout()
+    out = io.BytesIO()
+    fig.savefig(out, format="png", metadata={"Software": None})
+    return out.getvalue()
+
+
+def img_tag(png: bytes | None) -> str:
+    """An ``<img>`` of PNG bytes (a data URI); '' for None."""
+    return "" if png is None else f"<img src='data:image/png;base64,{base64.b64encode(png).decode('ascii')}'>"

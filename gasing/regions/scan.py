@@ -42,6 +42,7 @@ import numpy as np
 from . import SCAN_EPS, SCAN_SAMPLES
 from .boxes import conditions, resolve
 from .intervals import Polynomial, RegionError
+from .report import figure_png, img_tag
 
 if TYPE_CHECKING:
     from ..singularity.results import Results
@@ -123,7 +124,8 @@ class Scan:
                 f"{self.samples} samples each, eps = {self.eps:g}: minimum distance "
                 f"{self.min_distance.min():.3g} to {self.min_distance.max():.3g}; a certain singularity "
                 f"(sign change) in {int(self.sign_change.sum())} of {self.sign_change.size} designs; best design "
-                f"{self.best()}</p>")
+                f"{self.best()}</p>"
+                + (img_tag(figure_png(lambda ax: self.plot("min_distance", ax=ax))) if len(self.axes) == 2 else ""))
 
 
 def _tables(poly: Polynomial, n_config_slots: int, n_params: int) -> dict[str, Any]:
