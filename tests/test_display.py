@@ -40,6 +40,7 @@ def test_the_analysis_is_one_display_with_its_drawing(four_bar):
     assert all(name in caption for name in config)  # the drawing says which configuration it shows
 
 
+@pytest.mark.slow
 def test_long_factors_are_folded_away_not_dropped():
     an = gasing.analyze(models.rrprr_3sps())
     text = display.analysis_html(an, picture=False)
@@ -48,6 +49,7 @@ def test_long_factors_are_folded_away_not_dropped():
     assert inside.count("<mo>+</mo>") + inside.count("<mo>-</mo>") >= 50  # the 58 terms, written out
 
 
+@pytest.mark.slow
 def test_repeated_factors_are_one_row_with_their_power():
     an = gasing.analyze(models.bundled("schoenflies_rrrp_3ups"))
     text = display.analysis_html(an, picture=False)

@@ -116,7 +116,7 @@ def test_every_page_of_the_built_site_typesets_its_math():
         parser = _Text()
         parser.feed(dom)
         text = "".join(parser.text)
-        raw = [t for t in RAW_TEX if t in text]
+        raw = [t for t in RAW_TEX if t in text] + re.findall(r"\$[^$\s][^$]{0,80}\$", text)[:3]  # $x$ left as text
         if raw or parser.errors:
             failures.append(f"{page.relative_to(SITE)}: raw {raw}, MathJax errors {parser.errors[:3]}")
     assert not failures, "\n".join(failures)

@@ -148,6 +148,7 @@ def test_the_shown_factors_multiply_to_the_factors_of_the_analysis(name):
     assert sum(s.power for s in shown) == sum(f.multiplicity for f in an.factors)
 
 
+@pytest.mark.slow
 def test_repeated_factors_are_one_power_and_named_factors_are_printed_once():
     an = gasing.analyze(models.bundled("schoenflies_rrrp_3ups"))
     product = factored.product_latex(factored.shown_factors(an.factors))
@@ -162,6 +163,7 @@ def test_repeated_factors_are_one_power_and_named_factors_are_printed_once():
     assert "${}^{2}S_{1}$" in text  # joint 2S.1 as the paper writes it
 
 
+@pytest.mark.slow
 def test_the_paper_s_polynomial_is_printed_once():
     an = gasing.analyze(models.bundled("rrprr_3sps"))
     text = latex.equations_latex(an)

@@ -20,6 +20,7 @@ fails the build.
 from __future__ import annotations
 
 import contextlib
+import html
 import io
 import os
 import shlex
@@ -197,8 +198,9 @@ def _display(latex_text):
     return ["$$", "\\begin{aligned}", body, "\\end{aligned}", "$$"]
 
 
-def _polynomial_block(title, expr, terms, what):
-    """A titled polynomial, in full; folded away in a <details> beyond COLLAPSE_TERMS terms."""
+def _polynomial_block(title, expr, terms, what, plain=None):
+    """A titled polynomial, in full; folded away in a <details> beyond COLLAPSE_TERMS terms
+    (whose summary is raw HTML: ``plain``, the title without math)."""
     from gasing.export import factored
 
     if terms > PAGE_TERMS:
@@ -207,7 +209,8 @@ def _polynomial_block(title, expr, terms, what):
     body = _display(factored.expr_latex(expr))
     if terms <= COLLAPSE_TERMS:
         return [f"{title}:", "", *body, ""]
-    return ["<details>", f"<summary>{title} ({terms} terms; click to show)</summary>", "", *body, "", "</details>", ""]
+    summary = html.escape(plain or title)
+    return ["<details>", f"<summary>{summary} ({terms} terms; click to show)</summary>", "", *body, "", "</details>", ""]
 
 
 def _md_meaning(meaning):
@@ -238,7 +241,8 @@ def factor_section(an, name):
     if named:
         lines += ["where", ""]
     for f in named:
-        lines += _polynomial_block(f"${f.name_latex}$, {f.kinds[0]}", f.expr, f.terms, name)
+        lines += _polynomial_block(f"${f.name_latex}$, {f.kinds[0]}", f.expr, f.terms, name,
+                                   plain=f"{factored.subscript_name(f.name)}, {f.kinds[0]}")
     return lines
 
 
@@ -252,7 +256,8 @@ def redundant_section(an, name):
              "minors of its wrench matrix):", ""]
     for i, c in enumerate(an.conditions, 1):
         terms = len(sp.Add.make_args(c))
-        lines += _polynomial_block(f"$P_{{{i}}}$", factored.fold_trig(c) if terms <= 60 else c, terms, name)
+        lines += _polynomial_block(f"$P_{{{i}}}$", factored.fold_trig(c) if terms <= 60 else c, terms, name,
+                                   plain=f"P{str(i).translate(str.maketrans('0123456789', '₀₁₂₃₄₅₆₇₈₉'))}")
     return lines
 
 
