@@ -367,7 +367,8 @@ print("|axis · J2| =", abs(u @ joint["1S2"][1]), " |axis · J4| =", abs(u @ joi
 p = plot.paper_points(analysis, fig4a)
 legs = {"1 (O-W)": (p["O"], p["W"])} | {f"{j} (B{j}-P{j})": (p[f"B{j}"], p[f"P{j}"]) for j in "234"}
 for name, (a, b) in legs.items():
-    print(f"distance from the twist axis to leg {name}: {plot.line_distance(twist_a.point, u, a, b - a):.2e}")
+    d = plot.line_distance(twist_a.point, u, a, b - a)
+    print(f"distance from the twist axis to leg {name}:", "0 (below 1e-12: rounding)" if d < 1e-12 else f"{d:.3g}")
 """),
     code(r"""
 twist_b = analysis.uncontrollable_twist(fig4b)
