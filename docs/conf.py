@@ -47,7 +47,8 @@ def _mathjax_dir():
 MATHJAX_DIR = _mathjax_dir()
 if not (MATHJAX_DIR / "tex-mml-chtml.js").is_file():
     raise RuntimeError(f"no tex-mml-chtml.js in {MATHJAX_DIR}")
-html_static_path: list[str] = []
+html_static_path: list[str] = ["_static"]
+html_css_files = ["gasing.css"]
 mathjax_path = "mathjax/tex-mml-chtml.js"
 gasing_mathjax_dir = str(MATHJAX_DIR)  # copied by gasing_docs
 mathjax3_config = {"tex": {"tags": "none"}, "options": {}}
