@@ -1,0 +1,596 @@
+"""The parroblib catalogue of parallel robots, read into :class:`~gasing.mechanism.Mechanism`.
+
+parroblib (``SchapplM/robsynth-parroblib``, MIT) lists symmetric parallel robots by name,
+``P3PRRR1G4P7A1``: three legs of the serial chain ``S4PRRR1`` from serroblib
+(``SchapplM/robsynth-serroblib``, MIT), the base coupling method G4 and the platform coupling
+method P7 (as ``@ParRob/align_base_coupling.m`` and ``align_platform_coupling.m`` of
+``SchapplM/robotics-toolbox`` define them), actuation number 1 of that kinematics. This module
+reads only the databases' CSV tables (semicolon separated), from a directory holding the two
+checkouts side by side as ``robsynth-parroblib/`` and ``robsynth-serroblib/``:
+
+* ``sym_<class>/sym_<class>_list.csv``: kinematics name -> leg chain;
+* ``sym_<class>/<base name>/actuation.csv``: the actuated joints of every leg, the label
+  "Rangverlust Plattform-FG" (the generic rank loss of the platform's degrees of freedom,
+  computed numerically by parroblib; 0 is a working robot) and the admissible values of the
+  free structural angles ("Wertebereich": ``p`` 0, ``o`` 90°, ``b`` either, ``a`` any);
+* ``mdl_<n>dof/S<n><joints>.csv`` of serroblib: the leg in modified Denavit–Hartenberg
+  parameters after Khalil–Kleinfinger with β and b,
+  ``T_i = Rz(β) Tz(b) Rx(α) Tx(a) Rz(θ) Tz(d)``, θ = q + offset for a revolute joint,
+  d = q + offset for a prismatic one, the joint axis being frame i's z-axis; then the constant
+  end-effector rotation ``phi_N_E`` (XYZ Euler angles, ``Rx Ry Rz``).
+
+A leg i starts at its base frame ``(r_0_Ai, R_0_0i)`` from the base coupling method and ends,
+through ``phi_N_E``, in the platform coupling frame ``B_i`` with ``(r_P_Bi, R_P_Bi)`` from the
+platform method; the closure is ``T_0_0i · Π T_j(q) · R_N_E = T_0_P(x) · T_P_Bi`` (position
+and orientation). The platform pose x is a free pose (:class:`~gasing.mechanism.Translate`,
+:class:`~gasing.mechanism.Rotate` with variables) of the robot's class: 2T0R ``x, y``; 2T1R
+``x, y, φz``; 3T0R ``x, y, z``; 3T1R ``x, y, z, φz``; 3T3R ``x, y, z`` and XYZ Euler angles.
+Every leg joint is a base-frame joint whose point and axis are the chain's forward kinematics
+in the leg's own variables ``q<leg>_<joint>`` (extra variables).
+
+The tables leave lengths (``a2``, ``d3``) and free angles (``theta1``, ``alpha2``) and the
+coupling methods' radii and angles symbolic: they get reproducible random rational values
+seeded by the robot's name (lengths in [1/2, 2]; angles with rational cosine and sine), so
+that what is derived is the generic robot. Angles the actuation table fixes (``p``, ``o``)
+take their fixed values.
+
+Nothing read is ever executed: every table cell is parsed by the small grammar of the tables
+(integers, ``pi``, ``pi/k``, their negatives, names ``[A-Za-z][A-Za-z0-9_]*``).
+"""
+
+from __future__ import annotations
+
+import csv
+import random
+import re
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import sympy as sp
+
+from ..errors import SpecError
+from ..mechanism.model import Joint, Leg, Mechanism, Rotate, Translate, Variable, symbol
+
+__all__ = [
+    "CLASSES",
+    "ChainJoint",
+    "SerialChain",
+    "Robot",
+    "read_robot",
+    "robot_names",
+    "build",
+    "mechanism",
+    "parse_name",
+    "rotation_x",
+    "rotation_y",
+    "rotation_z",
+    "euler_xyz",
+]
+
+#: The platform's degrees of freedom of each class: the free pose, in order.
+CLASSES: dict[str, tuple[str, ...]] = {
+    "2T0R": ("x", "y"),
+    "2T1R": ("x", "y", "phiz"),
+    "3T0R": ("x", "y", "z"),
+    "3T1R": ("x", "y", "z", "phiz"),
+    "3T3R": ("x", "y", "z", "phix", "phiy", "phiz"),
+}
+
+_NAME = re.compile(r"^P(?P<nleg>[1-9])(?P<joints>[RP]+)(?P<number>[0-9]+)(?P<variant>V[0-9]+)?"
+                   r"G(?P<base>[0-9]+)P(?P<platform>[0-9]+)A(?P<act>[0-9]+)$")
+_IDENT = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
+_CELL_LIMIT = 64
+_FILE_LIMIT = 64 * 1024 * 1024
+
+
+# -- small value types ---------------------------------------------------------------------------
+@dataclass(frozen=True)
+class ChainJoint:
+    """One row of a serroblib table: the joint type and its MDH cells (as written)."""
+
+    kind: str  # "R" or "P"
+    beta: str
+    b: str
+    alpha: str
+    a: str
+    theta: str
+    d: str
+    offset: str
+
+
+@dataclass(frozen=True)
+class SerialChain:
+    """A serroblib leg chain: its joints and the constant end-effector rotation ``phi_N_E``."""
+
+    name: str
+    joints: tuple[ChainJoint, ...]
+    phi_n_e: tuple[str, str, str]
+
+
+@dataclass(frozen=True)
+class Robot:
+    """One actuated parroblib robot, as its tables describe it."""
+
+    name: str
+    dof_class: str
+    nleg: int
+    chain: SerialChain
+    base_method: int
+    platform_method: int
+    actuation: tuple[tuple[int, ...], ...]  # per leg: the actuated joints, 1-based
+    rank_loss: int | None  # the label "Rangverlust Plattform-FG" (None: not given)
+    structural: str  # the first admissible combination of the free structural angles ("" if none)
+    structural_names: tuple[str, ...]  # the angles that combination is for ("theta1", "alpha2")
+
+
+def parse_name(name: str) -> dict[str, str]:
+    """The parts of an actuated robot's name (``nleg``, ``joints``, ``number``, ``variant``,
+    ``base``, ``platform``, ``act``); a :class:`~gasing.errors.SpecError` if it is not one."""
+    m = _NAME.match(name)
+    if not m:
+        raise SpecError(f"parroblib: {name[:80]!r} is not an actuated robot name like P3PRRR1G4P7A1")
+    return {k: (v or "") for k, v in m.groupdict().items()}
+
+
+# -- reading the tables --------------------------------------------------------------------------
+def _rows(path: Path) -> list[list[str]]:
+    """The rows of a semicolon-separated table (UTF-8, bounded in size)."""
+    try:
+        if path.stat().st_size > _FILE_LIMIT:
+            raise SpecError(f"{path}: larger than {_FILE_LIMIT} bytes")
+        text = path.read_text(encoding="utf-8", errors="strict")
+    except FileNotFoundError:
+        raise SpecError(f"{path}: no such file (is the parroblib/serroblib checkout complete?)") from None
+    except UnicodeDecodeError as err:
+        raise SpecError(f"{path}: not UTF-8 (byte {err.start})") from None
+    except OSError as err:
+        raise SpecError(f"{path}: cannot be read ({err.strerror})") from None
+    return [row for row in csv.reader(text.splitlines(), delimiter=";")]
+
+
+def _roots(data: str | Path) -> tuple[Path, Path]:
+    base = Path(data)
+    par, ser = base / "robsynth-parroblib", base / "robsynth-serroblib"
+    for p in (par, ser):
+        if not p.is_dir():
+            raise SpecError(f"parroblib: {p} is not a directory (DIR must hold robsynth-parroblib/ and "
+                            "robsynth-serroblib/ side by side)")
+    return par, ser
+
+
+def _class_dirs(par: Path) -> Iterator[tuple[str, Path]]:
+    for cls in CLASSES:
+        d = par / f"sym_{cls}"
+        if d.is_dir():
+            yield cls, d
+
+
+def _find_class(par: Path, base_name: str) -> tuple[str, Path]:
+    for cls, d in _class_dirs(par):
+        if (d / base_name / "actuation.csv").is_file():
+            return cls, d
+    for d in sorted(par.glob("sym_*")):
+        if (d / base_name).is_dir():
+            raise SpecError(f"parroblib: {base_name} is of class {d.name[4:]}, which gasing does not import "
+                            f"(supported: {', '.join(CLASSES)})")
+    raise SpecError(f"parroblib: no kinematics {base_name} in {par} (no sym_*/{base_name}/actuation.csv)")
+
+
+def read_serial_chain(ser: Path, chain_name: str) -> SerialChain:
+    """The leg chain ``chain_name`` (``S4PRRR1``, ``S5PRRRR8V1``) from serroblib's table."""
+    m = re.match(r"^S([1-9])([RP]+)[0-9]+(V[0-9]+)?$", chain_name)
+    if not m or len(m.group(2)) != int(m.group(1)):
+        raise SpecError(f"serroblib: {chain_name[:80]!r} is not a chain name like S4PRRR1")
+    n = int(m.group(1))
+    path = ser / f"mdl_{n}dof" / f"S{n}{m.group(2)}.csv"
+    for i, row in enumerate(_rows(path)):
+        if row and row[0] == chain_name:
+            if len(row) < 1 + 8 * n + 3:
+                raise SpecError(f"{path}: row {i + 1} ({chain_name}) has {len(row)} cells, expected at least {1 + 8 * n + 3}")
+            joints = []
+            for j in range(n):
+                cells = [c.strip() for c in row[1 + 8 * j: 9 + 8 * j]]
+                if cells[0] not in ("R", "P"):
+                    raise SpecError(f"{path}: row {i + 1} joint {j + 1}: type {cells[0][:20]!r} is not R or P")
+                joints.append(ChainJoint(*cells))
+            if "".join(jt.kind for jt in joints) != m.group(2):
+                raise SpecError(f"{path}: row {i + 1}: joint types do not match the name {chain_name}")
+            phi = tuple(c.strip() for c in row[1 + 8 * n: 4 + 8 * n])
+            return SerialChain(chain_name, tuple(joints), (phi[0], phi[1], phi[2]))
+    raise SpecError(f"{path}: no chain {chain_name}")
+
+
+def read_robot(name: str, data: str | Path) -> Robot:
+    """The robot ``name`` from the checkouts in ``data`` (see the module's docstring)."""
+    parts = parse_name(name)
+    par, ser = _roots(data)
+    base_name = f"P{parts['nleg']}{parts['joints']}{parts['number']}{parts['variant']}"
+    kin_name = f"{base_name}G{parts['base']}P{parts['platform']}"
+    cls, cdir = _find_class(par, base_name)
+    chain_name = ""
+    list_path = cdir / f"sym_{cls}_list.csv"
+    for row in _rows(list_path)[1:]:
+        if row and row[0] == kin_name:
+            chain_name = row[1].strip() if len(row) > 1 else ""
+            break
+    if not chain_name:
+        raise SpecError(f"{list_path}: no kinematics {kin_name}")
+    chain = read_serial_chain(ser, chain_name)
+    nleg, nj = int(parts["nleg"]), len(chain.joints)
+    act_path = cdir / base_name / "actuation.csv"
+    rows = _rows(act_path)
+    header = rows[0] if rows else []
+    for i, row in enumerate(rows[1:], start=2):
+        if not row or row[0] != name:
+            continue
+        if len(row) < 1 + nleg * nj + 1:
+            raise SpecError(f"{act_path}: row {i} ({name}) has {len(row)} cells, expected {1 + nleg * nj + 2}")
+        actuation = []
+        for leg in range(nleg):
+            flags = row[1 + leg * nj: 1 + (leg + 1) * nj]
+            if any(f.strip() not in ("0", "1") for f in flags):
+                raise SpecError(f"{act_path}: row {i}: actuation of leg {leg + 1} is not 0/1 flags")
+            actuation.append(tuple(j + 1 for j, f in enumerate(flags) if f.strip() == "1"))
+        label_cell = row[1 + nleg * nj].strip()
+        rank_loss = int(label_cell) if label_cell.isdigit() else None
+        structural = row[2 + nleg * nj].strip() if len(row) > 2 + nleg * nj else ""
+        names: tuple[str, ...] = ()
+        head = header[-1] if header else ""
+        if head.startswith("Wertebereich"):
+            names = tuple(s.strip() for s in head[len("Wertebereich"):].split(",") if s.strip())
+        first = structural.split(",")[0].strip()
+        if not re.fullmatch(r"[pobau]*", first):
+            raise SpecError(f"{act_path}: row {i}: structural angle code {first[:20]!r} is not of p, o, b, a, u")
+        return Robot(name, cls, nleg, chain, int(parts["base"]), int(parts["platform"]),
+                     tuple(actuation), rank_loss, first, names)
+    raise SpecError(f"{act_path}: no robot {name}")
+
+
+def robot_names(data: str | Path, dof_class: str) -> list[str]:
+    """Every actuated robot of a class (``"3T0R"``) in the checkout, in table order."""
+    if dof_class not in CLASSES:
+        raise SpecError(f"parroblib: class {dof_class[:20]!r} is not one of {', '.join(CLASSES)}")
+    par, _ = _roots(data)
+    out = []
+    for path in sorted((par / f"sym_{dof_class}").glob("*/actuation.csv")):
+        for row in _rows(path)[1:]:
+            if row and _NAME.match(row[0]):
+                out.append(row[0])
+    return out
+
+
+# -- exact geometry ------------------------------------------------------------------------------
+def _cell(text: str, where: str) -> sp.Expr | sp.Symbol:
+    """A table cell: an integer, ``pi``, ``pi/k``, ``k*pi`` and negatives, or a name."""
+    t = text.strip().replace(" ", "")
+    if len(t) > _CELL_LIMIT or not t:
+        raise SpecError(f"{where}: empty or overlong cell")
+    sign = 1
+    if t.startswith("-"):
+        sign, t = -1, t[1:]
+    if t.isdigit():
+        return sign * sp.Integer(int(t))
+    m = re.fullmatch(r"(?:([0-9]+)\*)?pi(?:/([0-9]+))?", t)
+    if m:
+        num = int(m.group(1)) if m.group(1) else 1
+        den = int(m.group(2)) if m.group(2) else 1
+        if den == 0:
+            raise SpecError(f"{where}: division by zero in {text[:20]!r}")
+        return sign * sp.Rational(num, den) * sp.pi
+    if _IDENT.match(t) and sign == 1:
+        return sp.Symbol(t)
+    raise SpecError(f"{where}: cannot read {text[:20]!r} (an integer, pi/k or a name)")
+
+
+@dataclass
+class _Angle:
+    """A constant angle as its exact cosine and sine."""
+
+    c: sp.Expr
+    s: sp.Expr
+
+    @classmethod
+    def of(cls, a: sp.Expr) -> _Angle:
+        return cls(sp.cos(a), sp.sin(a))
+
+
+def rotation_x(c: sp.Expr, s: sp.Expr) -> sp.Matrix:
+    """Rx for an angle with cosine ``c`` and sine ``s``."""
+    return sp.Matrix([[1, 0, 0], [0, c, -s], [0, s, c]])
+
+
+def rotation_y(c: sp.Expr, s: sp.Expr) -> sp.Matrix:
+    """Ry for an angle with cosine ``c`` and sine ``s``."""
+    return sp.Matrix([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+
+
+def rotation_z(c: sp.Expr, s: sp.Expr) -> sp.Matrix:
+    """Rz for an angle with cosine ``c`` and sine ``s``."""
+    return sp.Matrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+
+
+def _rx(a: sp.Expr) -> sp.Matrix:
+    return rotation_x(sp.cos(a), sp.sin(a))
+
+
+def _ry(a: sp.Expr) -> sp.Matrix:
+    return rotation_y(sp.cos(a), sp.sin(a))
+
+
+def _rz(a: sp.Expr) -> sp.Matrix:
+    return rotation_z(sp.cos(a), sp.sin(a))
+
+
+def euler_xyz(p1: sp.Expr, p2: sp.Expr, p3: sp.Expr) -> sp.Matrix:
+    """The rotation of XYZ Euler angles (robotics-toolbox ``eulxyz2r``): ``Rx(p1) Ry(p2) Rz(p3)``."""
+    return _rx(p1) * _ry(p2) * _rz(p3)
+
+
+@dataclass
+class _Values:
+    """The reproducible random values of a robot's symbolic parameters (seeded by its name)."""
+
+    rng: random.Random
+    lengths: dict[str, sp.Rational] = field(default_factory=dict)
+    angles: dict[str, _Angle] = field(default_factory=dict)
+
+    def length(self, key: str) -> sp.Rational:
+        if key not in self.lengths:
+            self.lengths[key] = sp.Rational(self.rng.randint(8, 32), 16)
+        return self.lengths[key]
+
+    def angle(self, key: str) -> _Angle:
+        """A generic angle: cosine and sine rational, (1 - t²)/(1 + t²) and 2t/(1 + t²)."""
+        if key not in self.angles:
+            t = sp.Rational(self.rng.choice([-1, 1]) * self.rng.randint(1, 12), self.rng.randint(13, 17))
+            self.angles[key] = _Angle((1 - t**2) / (1 + t**2), 2 * t / (1 + t**2))
+        return self.angles[key]
+
+
+def _structural_value(robot: Robot, name: str) -> str:
+    """The admissible-value code of a free structural angle ('a' when the tables do not say)."""
+    if name in robot.structural_names:
+        k = robot.structural_names.index(name)
+        if k < len(robot.structural):
+            return robot.structural[k]
+    return "a"
+
+
+def _mdh_angle(cell: sp.Expr, robot: Robot, vals: _Values) -> _Angle:
+    """A constant MDH angle (β, α, θ of a prismatic joint, an offset) exactly."""
+    if isinstance(cell, sp.Symbol):
+        code = _structural_value(robot, cell.name)
+        if code == "p" or code == "b":
+            return _Angle(sp.Integer(1), sp.Integer(0))
+        if code == "o":
+            return _Angle(sp.Integer(0), sp.Integer(1))
+        return vals.angle(cell.name)
+    return _Angle.of(cell)
+
+
+def _mdh_length(cell: sp.Expr, vals: _Values) -> sp.Expr:
+    return vals.length(cell.name) if isinstance(cell, sp.Symbol) else cell
+
+
+@dataclass(frozen=True)
+class _Frame:
+    R: sp.Matrix
+    p: sp.Matrix
+
+    def then(self, R: sp.Matrix | None = None, p: Sequence[sp.Expr] | None = None) -> _Frame:
+        """This frame followed by a rotation and then a translation in the new frame."""
+        R2 = self.R if R is None else self.R * R
+        p2 = self.p if p is None else self.p + R2 * sp.Matrix(p)
+        return _Frame(R2, p2)
+
+
+def _base_couplings(robot: Robot, vals: _Values) -> list[_Frame]:
+    """``(R_0_0i, r_0_Ai)`` of every leg after ``align_base_coupling`` (its numeric branch)."""
+    n, m = robot.nleg, robot.base_method
+    r = vals.length("base_radius")
+    out = []
+    if m in (5, 6, 7, 8):
+        if n != 6:
+            raise SpecError(f"parroblib {robot.name}: base coupling G{m} is defined for 6 legs only")
+        d = vals.length("base_pair_distance")
+        for i in range(3):
+            g = 2 * sp.pi * i / 3
+            for j in (1, 2):
+                pos = _rz(g) * sp.Matrix([r, (-1) ** j * d / 2, 0])
+                if m == 5:
+                    R = _rz(sp.pi / 2 + g)
+                elif m == 6:
+                    R = euler_xyz(-sp.pi / 2, -g, -sp.pi / 2)
+                elif m == 7:
+                    R = euler_xyz(-sp.pi / 2, -sp.pi / 2 - g, 0)
+                else:
+                    a = vals.angle("base_pyramid")
+                    R = _rz(sp.pi / 2 + g) * rotation_x(a.c, -a.s)
+                out.append(_Frame(R, pos))
+        return out
+    if m not in (1, 2, 3, 4, 9, 10):
+        raise SpecError(f"parroblib {robot.name}: base coupling method G{m} is not defined")
+    for i in range(n):
+        b = 2 * sp.pi * i / n
+        pos = _rz(b) * sp.Matrix([r, 0, 0])
+        if m == 1:
+            R = _rz(sp.pi / 2 + b)
+        elif m == 2:
+            R = euler_xyz(-sp.pi / 2, -b, -sp.pi / 2)
+        elif m == 3:
+            R = euler_xyz(-sp.pi / 2, -sp.pi / 2 - b, 0)
+        elif m == 4:
+            a = vals.angle("base_cone")
+            R = _rz(sp.pi / 2 + b) * rotation_x(a.c, -a.s)
+        elif m == 9:
+            R = euler_xyz(sp.pi / 2, 0, sp.pi / 2)
+        else:
+            R = sp.eye(3)
+        out.append(_Frame(R, pos))
+    return out
+
+
+def _platform_couplings(robot: Robot, vals: _Values) -> list[tuple[sp.Matrix, sp.Matrix | None]]:
+    """``(r_P_Bi, R_P_Bi)`` of every leg after ``align_platform_coupling``; ``R_P_Bi`` is
+    ``None`` for P7 (the orientation the leg's kinematics allows, found from the leg)."""
+    n, m = robot.nleg, robot.platform_method
+    r = vals.length("platform_radius")
+    out: list[tuple[sp.Matrix, sp.Matrix | None]] = []
+    if m in (4, 5, 6):
+        if n != 6:
+            raise SpecError(f"parroblib {robot.name}: platform coupling P{m} is defined for 6 legs only")
+        d = vals.length("platform_pair_distance")
+        for i in range(3):
+            g = 2 * sp.pi * i / 3
+            for j in (1, 2):
+                pos = _rz(g) * sp.Matrix([r, (-1) ** j * d / 2, 0])
+                R = {4: _rz(sp.pi / 2 + g), 5: euler_xyz(-sp.pi / 2, -g, -sp.pi / 2),
+                     6: euler_xyz(-sp.pi / 2, -sp.pi / 2 - g, 0)}[m]
+                out.append((pos, R))
+        return out
+    if m not in (1, 2, 3, 7, 8, 9, 10):
+        raise SpecError(f"parroblib {robot.name}: platform coupling method P{m} is not defined")
+    for i in range(n):
+        b = 2 * sp.pi * i / n
+        pos = _rz(b) * sp.Matrix([r, 0, 0])
+        R: sp.Matrix | None
+        if m == 1:
+            R = _rz(sp.pi / 2 + b)
+        elif m == 2:
+            R = euler_xyz(-sp.pi / 2, -b, -sp.pi / 2)
+        elif m == 3:
+            R = euler_xyz(-sp.pi / 2, -sp.pi / 2 - b, 0)
+        elif m == 7:
+            R = None
+        elif m == 8:
+            a = vals.angle("platform_psi")
+            R = _ry(sp.pi / 2) * rotation_x(a.c, a.s)
+        elif m == 9:
+            a = vals.angle("platform_tilt")
+            R = _rx(-sp.pi / 2) * _ry(-sp.pi / 2 - b) * rotation_x(a.c, -a.s)
+        else:
+            a = vals.angle("platform_tilt")
+            R = _rx(-sp.pi / 2) * _ry(-b) * _rz(-sp.pi / 2) * rotation_y(a.c, -a.s)
+        out.append((pos, R))
+    return out
+
+
+def _platform_rotation(dof_class: str, pose: dict[str, sp.Symbol]) -> sp.Matrix:
+    R = sp.eye(3)
+    for axis, rot in (("phix", rotation_x), ("phiy", rotation_y), ("phiz", rotation_z)):
+        if axis in pose:
+            R = R * rot(sp.cos(pose[axis]), sp.sin(pose[axis]))
+    return R
+
+
+@dataclass(frozen=True)
+class Built:
+    """A robot built: its mechanism, the values chosen for the tables' symbols (by name:
+    lengths as rationals, angles as (cos, sin)), and the robot's record."""
+
+    mechanism: Mechanism
+    robot: Robot
+    lengths: dict[str, sp.Rational]
+    angles: dict[str, tuple[sp.Expr, sp.Expr]]
+    pose: tuple[sp.Symbol, ...]
+    leg_variables: tuple[tuple[sp.Symbol, ...], ...]
+
+
+def build(robot: Robot, seed: str | None = None) -> Built:
+    """The mechanism of a robot record; the random values are seeded by ``seed`` (default
+    the robot's name), so the same robot always gives the same mechanism."""
+    vals = _Values(random.Random(f"gasing-parroblib:{seed if seed is not None else robot.name}"))
+    pose_names = CLASSES[robot.dof_class]
+    pose = {n: symbol(n) for n in pose_names}
+    chain: list[Translate | Rotate] = []
+    for n in pose_names:
+        s = pose[n]
+        if n in ("x", "y", "z"):
+            chain.append(Translate(axis={"x": (1, 0, 0), "y": (0, 1, 0), "z": (0, 0, 1)}[n], variable=s))
+        else:
+            chain.append(Rotate({"phix": (1, 0, 0), "phiy": (0, 1, 0), "phiz": (0, 0, 1)}[n], variable=s))
+    R_0_P = _platform_rotation(robot.dof_class, pose)
+    p_0_P = sp.Matrix([pose.get("x", 0), pose.get("y", 0), pose.get("z", 0)])
+    bases = _base_couplings(robot, vals)
+    tops = _platform_couplings(robot, vals)
+    # the chain's constant cells, once
+    where = f"serroblib {robot.chain.name}"
+    cells = []
+    for j, cj in enumerate(robot.chain.joints):
+        w = f"{where} joint {j + 1}"
+        cells.append({k: _cell(getattr(cj, k), f"{w} {k}") for k in ("beta", "b", "alpha", "a", "theta", "d", "offset")})
+    phi = [_cell(c, f"{where} phi_N_E") for c in robot.chain.phi_n_e]
+    R_N_E = euler_xyz(*phi)
+    legs, extra, closures, leg_vars = [], [], [], []
+    for i in range(robot.nleg):
+        frame = _Frame(bases[i].R, bases[i].p)
+        joints, qs = [], []
+        for j, (cj, c) in enumerate(zip(robot.chain.joints, cells)):
+            q = symbol(f"q{i + 1}_{j + 1}")
+            qs.append(q)
+            extra.append(Variable(q, "angle" if cj.kind == "R" else "length"))
+            beta = _mdh_angle(c["beta"], robot, vals)
+            alpha = _mdh_angle(c["alpha"], robot, vals)
+            frame = frame.then(rotation_z(beta.c, beta.s), (0, 0, _mdh_length(c["b"], vals)))
+            frame = frame.then(rotation_x(alpha.c, alpha.s), (_mdh_length(c["a"], vals), 0, 0))
+            point = tuple(frame.p)
+            axis = tuple(frame.R[:, 2])
+            role = "active" if (j + 1) in robot.actuation[i] else "passive"
+            joints.append(Joint(cj.kind, f"L{i + 1}J{j + 1}", role=role, point=point if cj.kind == "R" else None,
+                                axis=axis))
+            off = c["offset"]
+            if cj.kind == "R":
+                th = _Angle(sp.cos(q), sp.sin(q))
+                if off != 0:
+                    o = _mdh_angle(off, robot, vals)
+                    th = _Angle(th.c * o.c - th.s * o.s, th.s * o.c + th.c * o.s)
+                frame = frame.then(rotation_z(th.c, th.s), (0, 0, _mdh_length(c["d"], vals)))
+            else:
+                th = _mdh_angle(c["theta"], robot, vals)
+                frame = frame.then(rotation_z(th.c, th.s), (0, 0, q + _mdh_length(off, vals)))
+        end = frame.then(R_N_E)
+        r_P_B, R_P_B = tops[i]
+        if R_P_B is None:  # P7: the orientation the leg has, at a generic leg configuration
+            R_P_B = _p7_orientation(end.R, qs, R_0_P, pose, vals, i)
+        if i == 0 and "z" not in pose:
+            # a planar class: the platform sits at the height the legs reach (constant)
+            h = sp.nsimplify(sp.simplify(sp.expand(end.p[2] - (R_0_P * r_P_B)[2])))
+            if not (h.free_symbols & set(qs)) and h != 0:
+                chain.insert(0, Translate((0, 0, h)))
+                p_0_P = p_0_P + sp.Matrix([0, 0, h])
+        target_p = p_0_P + R_0_P * r_P_B
+        target_R = R_0_P * R_P_B
+        for k in range(3):
+            closures.append((f"leg {i + 1} position {'xyz'[k]}", end.p[k] - target_p[k]))
+        for a in range(3):
+            for b in range(3):
+                closures.append((f"leg {i + 1} orientation R[{a + 1},{b + 1}]", end.R[a, b] - target_R[a, b]))
+        legs.append(Leg(str(i + 1), tuple(joints)))
+        leg_vars.append(tuple(qs))
+    desc = (f"parroblib {robot.name}: {robot.nleg} x {robot.chain.name}, G{robot.base_method} "
+            f"P{robot.platform_method}, class {robot.dof_class}")
+    mech = Mechanism(name=robot.name, chain=tuple(chain), legs=tuple(legs), closures=tuple(closures),
+                     extra_variables=tuple(extra), description=desc)
+    return Built(mech, robot, dict(vals.lengths), {k: (v.c, v.s) for k, v in vals.angles.items()},
+                 tuple(pose[n] for n in pose_names), tuple(leg_vars))
+
+
+def _p7_orientation(R_end: sp.Matrix, qs: list[sp.Symbol], R_0_P: sp.Matrix, pose: dict[str, sp.Symbol],
+                    vals: _Values, leg: int) -> sp.Matrix:
+    """P7 couples each leg with the orientation its kinematics gives (``align_platform_coupling``
+    solves the legs' position kinematics and reads it off): here the leg's end orientation at
+    one generic leg configuration, with the platform at rest."""
+    subs: dict[sp.Symbol, sp.Expr] = {}
+    for k, q in enumerate(qs):
+        a = vals.angle(f"p7_leg{leg + 1}_q{k + 1}")
+        subs[sp.cos(q)] = a.c  # type: ignore[index]
+        subs[sp.sin(q)] = a.s  # type: ignore[index]
+    R = R_end.xreplace(subs)
+    rest = R_0_P.xreplace({s: 0 for s in pose.values()})
+    return sp.simplify(rest.T * R)
+
+
+def mechanism(name: str, data: str | Path, seed: str | None = None) -> Mechanism:
+    """The mechanism of the parroblib robot ``name`` read from ``data`` (see :func:`build`)."""
+    return build(read_robot(name, data), seed).mechanism
