@@ -35,11 +35,12 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from .errors import MechanismError
+from .errors import GasingError, MechanismError
 from .mechanism.kinematics import Kinematics
 from .mechanism.model import Distance, Mechanism, Plane
 
-__all__ = ["Verdict", "generic_verdict", "assemble_random", "screws_at", "rank"]
+__all__ = ["Verdict", "generic_verdict", "assemble_random", "screws_at", "rank", "Task", "Row", "COLUMNS",
+           "STATUSES", "evaluate", "run_one", "run", "write_csv", "sample"]
 
 #: Relative singular-value gap below which a direction counts as dependent.
 RANK_TOL = 1e-8
@@ -147,12 +148,31 @@ class _Model:
         if exprs:
             self._expr_fn = sp.lambdify(self.variables, exprs, modules="numpy", cse=True)
         self.n_closures = len(exprs) + len(self.geometric)
+        # the joints' coordinates, evaluated together (the numeric ring's cache is seeded with them)
+        self._joint_exprs: list[sp.Expr] = []
+        seen: set[sp.Expr] = set()
+        for leg in mechanism.legs:
+            for j in leg.joints:
+                for vec in (j.point, j.axis, *(j.axes or ())):
+                    if isinstance(vec, tuple):
+                        for c in vec:
+                            e = sp.sympify(c)
+                            if e.free_symbols and e not in seen:
+                                seen.add(e)
+                                self._joint_exprs.append(e)
+        self._joint_fn: Callable[..., Any] | None = None
+        if self._joint_exprs:
+            subs = [e.xreplace(self.params) for e in self._joint_exprs]
+            self._joint_fn = sp.lambdify(self.variables, subs, modules="numpy", cse=True)
 
     def point(self, v: np.ndarray) -> dict[sp.Symbol, float]:
         return {s: float(x) for s, x in zip(self.variables, v)}
 
     def kinematics(self, v: np.ndarray) -> Kinematics:
         ring = _NumericRing(self.point(v), self.params)
+        if self._joint_fn is not None:
+            values = np.asarray(self._joint_fn(*v), dtype=float).ravel()
+            ring.cache.update({e: _F(x) for e, x in zip(self._joint_exprs, values)})
         return Kinematics(self.mechanism, ring)  # type: ignore[arg-type]
 
     def residual(self, v: np.ndarray) -> np.ndarray:
@@ -352,3 +372,223 @@ def generic_verdict(mechanism: Mechanism, seed: int | str = 0, points: int = 3) 
                    "; ".join(reasons) or "regular")
 
 
+
+
+# -- catalogue runs -------------------------------------------------------------------------------
+#: The statuses a row can have.
+STATUSES = ("derived", "architecture singular", "refused", "over budget")
+
+#: The CSV columns, in order.
+COLUMNS = ("name", "status", "reason", "generic_rank_loss", "platform_rank_loss", "mobility", "terms",
+           "factor_kinds", "seconds", "peak_mb", "label", "agrees")
+
+
+@dataclass(frozen=True)
+class Task:
+    """One mechanism of a run: a parroblib robot (``kind="parroblib"``, ``source`` the data
+    directory), a spec file (``kind="spec"``) or a bundled model (``kind="bundled"``).
+    Plain data: it pickles, so it travels to dask workers."""
+
+    name: str
+    kind: str
+    source: str = ""
+    derive: bool = True
+
+
+@dataclass(frozen=True)
+class Row:
+    """The result of one mechanism: plain data (it pickles), one CSV row."""
+
+    name: str
+    status: str
+    reason: str = ""
+    generic_rank_loss: int | None = None
+    platform_rank_loss: int | None = None
+    mobility: str = ""
+    terms: int | None = None
+    factor_kinds: str = ""
+    seconds: float = 0.0
+    peak_mb: float | None = None
+    label: int | None = None
+    agrees: bool | None = None
+
+    def cells(self) -> list[str]:
+        """The row as CSV cells, in :data:`COLUMNS` order."""
+        def cell(x: Any) -> str:
+            if x is None:
+                return ""
+            if isinstance(x, bool):
+                return "yes" if x else "no"
+            if isinstance(x, float):
+                return f"{x:.3f}"
+            return str(x)
+        return [cell(getattr(self, c)) for c in COLUMNS]
+
+
+def _mechanism_of(task: Task) -> tuple[Mechanism, int | None]:
+    """The task's mechanism and its label (parroblib's rank loss, else None)."""
+    if task.kind == "parroblib":
+        from .importers import parroblib
+
+        robot = parroblib.read_robot(task.name, task.source)
+        return parroblib.build(robot).mechanism, robot.rank_loss
+    if task.kind == "spec":
+        from .mechanism.spec import read_spec
+
+        return read_spec(task.source).mechanism, None
+    if task.kind == "bundled":
+        from . import models
+
+        return models.bundled(task.name), None
+    raise MechanismError(f"task {task.name!r}: unknown kind {task.kind!r}")
+
+
+def evaluate(task: Task) -> Row:
+    """One mechanism, in this process: its verdict, then (when it is regular and the task asks)
+    its derivation. Every gasing error becomes a ``refused`` row; nothing raises."""
+    import time
+
+    start = time.perf_counter()
+    label: int | None = None
+    try:
+        mech, label = _mechanism_of(task)
+        verdict = generic_verdict(mech, seed=task.name)
+    except GasingError as err:
+        return Row(task.name, "refused", _one_line(str(err)), seconds=time.perf_counter() - start, label=label)
+    agrees = None if label is None else (verdict.platform_rank_loss if verdict.platform_rank_loss is not None
+                                         else verdict.generic_rank_loss) == label
+    common = dict(generic_rank_loss=verdict.generic_rank_loss, platform_rank_loss=verdict.platform_rank_loss,
+                  mobility=verdict.mobility, label=label, agrees=agrees)
+    if verdict.architecture_singular:
+        return Row(task.name, "architecture singular", verdict.reason, seconds=time.perf_counter() - start, **common)
+    terms, kinds = None, ""
+    if task.derive:
+        from .analysis import analyze
+
+        try:
+            an = analyze(mech, numeric=True)
+            terms = an.terms("condition") if an.redundancy != "actuation" else None
+            kinds = " ".join(sorted({f.kind for f in an.factors}))
+        except GasingError as err:
+            return Row(task.name, "refused", _one_line(str(err)), seconds=time.perf_counter() - start, **common)
+    return Row(task.name, "derived", "", terms=terms, factor_kinds=kinds, seconds=time.perf_counter() - start,
+               **common)
+
+
+def _one_line(text: str) -> str:
+    return " ".join(text.split())[:300]
+
+
+def _peak_mb() -> float:
+    import resource
+    import sys
+
+    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return rss / (1024 * 1024) if sys.platform == "darwin" else rss / 1024
+
+
+def _child(task: Task, memory_mb: int, conn: Any) -> None:  # pragma: no cover - runs in a child process
+    import resource
+
+    if memory_mb > 0:
+        limit = memory_mb * 1024 * 1024
+        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+    try:
+        row = evaluate(task)
+    except MemoryError:
+        row = Row(task.name, "over budget", f"memory over {memory_mb} MB")
+    except Exception as err:  # noqa: BLE001 - a row, whatever happens: the run never dies
+        row = Row(task.name, "refused", _one_line(f"internal error {type(err).__name__}: {err}"))
+    row = Row(**{**row.__dict__, "peak_mb": _peak_mb()})
+    conn.send(row)
+    conn.close()
+
+
+def run_one(task: Task, seconds: float = 60.0, memory_mb: int = 4096) -> Row:
+    """One mechanism in its own process with a time and memory budget (address space limited
+    with ``RLIMIT_AS``, killed at the timeout): over budget is a row, never an exception."""
+    import multiprocessing as mp
+    import time
+
+    ctx = mp.get_context("fork")
+    parent, child = ctx.Pipe(duplex=False)
+    start = time.perf_counter()
+    proc = ctx.Process(target=_child, args=(task, memory_mb, child), daemon=True)
+    proc.start()
+    child.close()
+    row: Row | None = None
+    if parent.poll(seconds):
+        try:
+            row = parent.recv()
+        except EOFError:
+            row = None
+    proc.join(1.0)
+    if proc.is_alive():
+        proc.kill()
+        proc.join()
+    elapsed = time.perf_counter() - start
+    if row is None:
+        if elapsed >= seconds:
+            return Row(task.name, "over budget", f"time over {seconds:g} s", seconds=elapsed)
+        return Row(task.name, "over budget", f"the process ended with status {proc.exitcode} "
+                   f"(memory over {memory_mb} MB?)", seconds=elapsed)
+    return Row(**{**row.__dict__, "seconds": elapsed})
+
+
+def run(tasks: Sequence[Task], seconds: float = 60.0, memory_mb: int = 4096, workers: int = 0,
+        scheduler: str | None = None, progress: Callable[[int, int, Row], None] | None = None) -> list[Row]:
+    """Every task with its budget, in order of the tasks: locally one after another
+    (``workers=0``), on a dask LocalCluster of ``workers`` single-threaded workers, or on
+    the dask scheduler at ``scheduler``. ``progress(done, total, row)`` after each."""
+    total = len(tasks)
+    rows: list[Row | None] = [None] * total
+    if not workers and not scheduler:
+        for i, t in enumerate(tasks):
+            rows[i] = run_one(t, seconds, memory_mb)
+            if progress:
+                progress(i + 1, total, rows[i])  # type: ignore[arg-type]
+        return [r for r in rows if r is not None]
+    try:
+        from dask.distributed import Client, LocalCluster, as_completed
+    except ImportError:
+        raise MechanismError("a dask run needs dask.distributed (pip install 'gasing[batch]')") from None
+    cluster = None
+    if scheduler:
+        client = Client(scheduler)
+    else:
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+        client = Client(cluster)
+    try:
+        futures = {client.submit(run_one, t, seconds, memory_mb, pure=False): i for i, t in enumerate(tasks)}
+        done = 0
+        for fut in as_completed(futures):
+            i = futures[fut]
+            try:
+                rows[i] = fut.result()
+            except Exception as err:  # noqa: BLE001 - a worker lost: the row says so
+                rows[i] = Row(tasks[i].name, "over budget", _one_line(f"worker failed: {err}"))
+            done += 1
+            if progress:
+                progress(done, total, rows[i])  # type: ignore[arg-type]
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    return [r for r in rows if r is not None]
+
+
+def write_csv(rows: Iterable[Row], stream: Any) -> None:
+    """The rows as CSV, with a header of :data:`COLUMNS`."""
+    import csv
+
+    w = csv.writer(stream, lineterminator="\n")
+    w.writerow(COLUMNS)
+    for r in rows:
+        w.writerow(r.cells())
+
+
+def sample(names: Sequence[str], k: int, seed: int | str = 0) -> list[str]:
+    """A reproducible random sample of ``k`` names (all of them when ``k`` is larger)."""
+    if k >= len(names):
+        return list(names)
+    return sorted(random.Random(f"gasing-sample:{seed}").sample(list(names), k))

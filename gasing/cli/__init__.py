@@ -20,7 +20,7 @@ from typing import Any, NoReturn, TextIO
 
 from ..errors import GasingError
 from ..text import one_line
-from . import check, common, derive, regions
+from . import batch, check, common, derive, regions
 from .check import DEFAULT_TOL
 from .common import (
     EXAMPLES,
@@ -43,7 +43,7 @@ from .common import (
 __all__ = [
     "main", "build_parser", "sympy_version", "version", "COMMANDS", "DEFAULT_TOL", "EXAMPLES", "MAX_MESSAGE",
     "EXIT_OK", "EXIT_FAILURE", "EXIT_USAGE", "EXIT_SINGULAR", "EXIT_UNDECIDED", "EXIT_STATUSES",
-    "common", "derive", "check", "regions",
+    "common", "derive", "check", "regions", "batch",
 ]
 
 #: Longest error line (characters); each echoed argument is cut to 200.
@@ -53,6 +53,7 @@ MAX_MESSAGE = 1000
 COMMANDS: dict[str, Callable[[argparse.Namespace, TextIO, TextIO], int]] = {
     "list": derive.list_mechanisms, "derive": derive.derive_conditions, "check": check.check_configuration,
     "certify": regions.certify_box, "path": regions.check_path, "scan": regions.scan_designs,
+    "batch": batch.run_batch,
 }
 
 
@@ -112,6 +113,7 @@ def build_parser() -> Parser:
     derive.add_parsers(sub)
     check.add_parsers(sub)
     regions.add_parsers(sub)
+    batch.add_parsers(sub)
     return parser
 
 
