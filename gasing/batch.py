@@ -376,7 +376,7 @@ def generic_verdict(mechanism: Mechanism, seed: int | str = 0, points: int = 3) 
 
 # -- catalogue runs -------------------------------------------------------------------------------
 #: The statuses a row can have.
-STATUSES = ("derived", "architecture singular", "refused", "over budget")
+STATUSES = ("derived", "regular", "architecture singular", "refused", "over budget")
 
 #: The CSV columns, in order.
 COLUMNS = ("name", "status", "reason", "generic_rank_loss", "platform_rank_loss", "mobility", "terms",
@@ -471,7 +471,7 @@ def evaluate(task: Task) -> Row:
             kinds = " ".join(sorted({f.kind for f in an.factors}))
         except GasingError as err:
             return Row(task.name, "refused", _one_line(str(err)), seconds=time.perf_counter() - start, **common)
-    return Row(task.name, "derived", "", terms=terms, factor_kinds=kinds, seconds=time.perf_counter() - start,
+    return Row(task.name, "derived" if task.derive else "regular", "", terms=terms, factor_kinds=kinds, seconds=time.perf_counter() - start,
                **common)
 
 
