@@ -28,6 +28,7 @@ import sympy as sp
 
 from . import values
 from .algebra.ring import Poly
+from .errors import ArchitectureSingularError, GasingError, MechanismError
 from .mechanism.model import Mechanism
 from .regions import DEFAULT_DEPTH, SCAN_EPS, SCAN_SAMPLES
 from .singularity.conditions import Conditions
@@ -41,6 +42,7 @@ from .singularity.twist import Twist
 from .tolerances import SINGULAR_TOL
 
 if TYPE_CHECKING:
+    from .batch import Verdict
     from .regions.path import PathCheck
     from .regions.report import Certification
     from .regions.scan import Scan
@@ -58,7 +60,29 @@ def analyze(mechanism: Mechanism, numeric: bool = False) -> Analysis:
     :class:`~gasing.mechanism.Mechanism`: a bundled one is ``gasing.models.bundled(name)``, a
     spec file's ``gasing.read_spec(path).mechanism``."""
     values.check_mechanism(mechanism, numeric)
-    return Analysis(derive(mechanism, numeric=bool(numeric)), numeric=bool(numeric))
+    try:
+        derivation = derive(mechanism, numeric=bool(numeric))
+    except MechanismError as err:
+        # the engine's "vanishes identically" / "the legs leave N degrees of freedom": a verdict
+        # when the numeric one at assembled configurations agrees that this is the architecture
+        raise _architecture_error(mechanism, err) from None
+    return Analysis(derivation, numeric=bool(numeric))
+
+
+def _architecture_error(mechanism: Mechanism, err: MechanismError) -> MechanismError:
+    """``err`` as an :class:`~gasing.errors.ArchitectureSingularError` when the mechanism is
+    architecturally singular (:func:`gasing.batch.generic_verdict`), else ``err`` itself."""
+    from .batch import generic_verdict
+
+    if isinstance(err, ArchitectureSingularError):
+        return err
+    try:
+        verdict = generic_verdict(mechanism, seed=mechanism.name)
+    except GasingError:
+        return err
+    if not verdict.architecture_singular:
+        return err
+    return ArchitectureSingularError(f"mechanism {mechanism.name!r}: {verdict.summary()}", verdict)
 
 
 class Analysis:
@@ -85,6 +109,25 @@ class Analysis:
         self.redundancy: str = derivation.redundancy
         self.factors: tuple[Factor, ...] = self.report.factors
         self.closures: list[tuple[str, sp.Expr]] = self.report.closures
+
+    # -- the architecture verdict (gasing.batch) ----------------------------------------
+    @functools.cached_property
+    def verdict(self) -> Verdict:
+        """The architecture verdict at random assembled configurations (:func:`gasing.batch.generic_verdict`)."""
+        from .batch import generic_verdict
+
+        return generic_verdict(self.mechanism, seed=self.mechanism.name)
+
+    @property
+    def architecture_singular(self) -> bool:
+        """Whether the mechanism is singular in every configuration it can be assembled in."""
+        return self.verdict.architecture_singular
+
+    @property
+    def generic_rank_loss(self) -> int:
+        """How many independent platform twists the drives leave uncontrolled in a generic
+        assembled configuration (0 for a mechanism that is not architecturally singular)."""
+        return self.verdict.generic_rank_loss
 
     # -- the conditions (Conditions) -------------------------------------------------
     @functools.cached_property

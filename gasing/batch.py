@@ -227,7 +227,7 @@ def assemble_random(model: _Model, rng: random.Random, tries: int = 12, iteratio
             JtJ, g = J.T @ J, J.T @ r
             improved = False
             while lam < 1e8:
-                step = np.linalg.solve(JtJ + lam * np.eye(len(v)), g)
+                step = np.linalg.lstsq(JtJ + lam * np.eye(len(v)), g, rcond=None)[0]
                 w = v - step
                 rw = model.residual(w)
                 if float(np.linalg.norm(rw)) < norm:

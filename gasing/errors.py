@@ -14,6 +14,7 @@ __all__ = [
     "ArgumentTypeError",
     "UnknownNameError",
     "DummyInSpanError",
+    "ArchitectureSingularError",
 ]
 
 
@@ -80,3 +81,14 @@ class DummyInSpanError(ConfigurationError, ZeroDivisionError):
 class NoSingleConditionError(MechanismError):
     """A redundantly actuated mechanism has no single singularity polynomial: its singular
     set is where all of ``Analysis.conditions`` vanish together."""
+
+
+class ArchitectureSingularError(DegenerateLegError):
+    """A mechanism singular in every configuration it can be assembled in (Eq. 15 vanishes on
+    the whole closure set, or its legs leave the platform the wrong mobility): its verdict,
+    :class:`gasing.batch.Verdict`, is the attribute ``verdict``. A :class:`DegenerateLegError`,
+    what the engine raised for such a mechanism before."""
+
+    def __init__(self, message: str, verdict: object = None):
+        super().__init__(message)
+        self.verdict = verdict

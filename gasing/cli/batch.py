@@ -141,3 +141,65 @@ class _Appender:
                 continue
             self.stream.write(line)
         return len(text)
+
+
+# -- derive's parroblib targets and the architecture verdict -------------------------------------
+class ParroblibTarget(common.Target):
+    """``parroblib:NAME`` with ``--data DIR``: the robot read from the catalogue's tables."""
+
+    def __init__(self, name: str, data: str | None) -> None:  # noqa: D107 - no super().__init__: not a file
+        from ..importers import parroblib
+
+        if not data:
+            raise common.UsageError(f"{shorten(name)}: a parroblib robot needs --data DIR (holding "
+                                    "robsynth-parroblib/ and robsynth-serroblib/)")
+        robot = parroblib.read_robot(name[len(PARROBLIB):], data)
+        self.robot = robot
+        self.mechanism = parroblib.build(robot).mechanism
+        self.spec = None
+        self.source = name
+
+
+def target(name: str, data: str | None) -> common.Target:
+    """The target of ``gasing derive``: ``parroblib:NAME``, else a bundled name or a spec file."""
+    if name.startswith(PARROBLIB):
+        return ParroblibTarget(name, data)
+    return common.Target(name)
+
+
+def verdict_of(error: BaseException) -> object | None:
+    """The architecture verdict carried by an error (or the error it re-words), else None."""
+    from ..errors import ArchitectureSingularError
+
+    e: BaseException | None = error
+    while e is not None:
+        if isinstance(e, ArchitectureSingularError):
+            return e.verdict
+        e = e.__context__
+    return None
+
+
+def verdict_data(verdict: object) -> dict[str, object]:
+    """A verdict as JSON data."""
+    from ..batch import Verdict
+
+    assert isinstance(verdict, Verdict)
+    return {"architecture_singular": verdict.architecture_singular, "generic_rank_loss": verdict.generic_rank_loss,
+            "platform_rank_loss": verdict.platform_rank_loss, "mobility": verdict.mobility,
+            "points": verdict.points, "summary": verdict.summary()}
+
+
+def emit_verdict(tgt: common.Target, verdict: object, args: argparse.Namespace, stdout: TextIO) -> int:
+    """An architecturally singular target: its verdict in one line (or JSON); exit 3."""
+    import json
+
+    data = verdict_data(verdict)
+    if args.format == "json":
+        doc = {"name": tgt.mechanism.name, "source": tgt.source, "architecture": data}
+        if isinstance(tgt, ParroblibTarget):
+            doc["label"] = tgt.robot.rank_loss
+        text = json.dumps(doc, indent=2) + "\n"
+    else:
+        text = f"{tgt.source}: {data['summary']}\n"
+    common.emit(text, args.output, stdout)
+    return common.EXIT_SINGULAR

@@ -8,9 +8,9 @@ import json
 from collections.abc import Callable
 from typing import TYPE_CHECKING, TextIO
 
-from ..errors import NoSingleConditionError
+from ..errors import GasingError, NoSingleConditionError
 from ..text import one_line
-from . import common
+from . import batch, common
 
 if TYPE_CHECKING:
     import sympy as sp
@@ -46,7 +46,10 @@ def add_parsers(sub: common.Subcommands) -> None:
         epilog=common.EXAMPLES,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    derive.add_argument("target", metavar="TARGET", help="bundled mechanism name or spec file (.toml)")
+    derive.add_argument("target", metavar="TARGET",
+                        help="bundled mechanism name, spec file (.toml) or parroblib:NAME (with --data)")
+    derive.add_argument("--data", metavar="DIR", help="parroblib:NAME: the directory holding robsynth-parroblib/ "
+                        "and robsynth-serroblib/")
     derive.add_argument("--format", "-f", choices=FORMATS, default="text", help="output format (default: text)")
     derive.add_argument("-o", "--output", metavar="FILE", help="write to FILE (latex: a standalone document)")
     derive.add_argument(
@@ -77,9 +80,24 @@ def list_mechanisms(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) ->
 
 def derive_conditions(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     """``gasing derive``: the analysis of the target rendered in ``--format``."""
-    target = common.Target(args.target)
+    target = batch.target(args.target, args.data)
     target.with_parameters(common.assignments(args.param, "--param"))
-    analysis = common.analyze(target, args.numeric, stderr)
+    if isinstance(target, batch.ParroblibTarget):  # the verdict first: cheap, and said loudly
+        from ..batch import generic_verdict
+
+        with target.explained(), common.progress(f"architecture of {target.mechanism.name}", stderr):
+            verdict = generic_verdict(target.mechanism, seed=target.mechanism.name)
+        if verdict.architecture_singular:
+            return batch.emit_verdict(target, verdict, args, stdout)
+    try:
+        analysis = common.analyze(target, args.numeric, stderr)
+    except GasingError as err:
+        found = batch.verdict_of(err)
+        if found is None:
+            raise
+        return batch.emit_verdict(target, found, args, stdout)
+    if isinstance(target, batch.ParroblibTarget):
+        analysis.__dict__["verdict"] = verdict  # known: the report includes it
     render = RENDERERS[args.format]
     with target.explained(), common.progress(f"writing {args.format}", stderr):
         text = render(analysis, target.source, command_line(args), bool(args.output))
@@ -229,6 +247,8 @@ def json_report(analysis: Analysis, source: str) -> str:
         "constraint_summary": analysis.constraint_summary,
         "closures": [{"label": label, "expression": printing.sstr(c)} for label, c in analysis.closures],
     }
+    if "verdict" in analysis.__dict__:  # the architecture verdict, where it was computed
+        data["architecture"] = batch.verdict_data(analysis.verdict)
     return json.dumps(data, indent=2) + "\n"
 
 

@@ -30,7 +30,11 @@ in the leg's own variables ``q<leg>_<joint>`` (extra variables).
 
 The tables leave lengths (``a2``, ``d3``) and free angles (``theta1``, ``alpha2``) and the
 coupling methods' radii and angles symbolic: they get reproducible random rational values
-seeded by the robot's name (lengths in [1/2, 2]; angles with rational cosine and sine), so
+seeded by the robot's name (links in [1, 2], coupling radii in [1/2, 1] so that the legs reach
+the platform; angles with rational cosine and sine). The couplings' other parameters are those
+``parroblib_create_robot_class.m`` sets: cone and pyramid angles 30°, pair distances half the
+radius, P8's offset and P9/P10's tilt 0; and, as it does, ``phi_N_E`` is dropped (identity) for
+a leg with more than one rotational degree of freedom., so
 that what is derived is the generic robot. Angles the actuation table fixes (``p``, ``o``)
 take their fixed values.
 
@@ -62,6 +66,7 @@ __all__ = [
     "build",
     "mechanism",
     "parse_name",
+    "structural_angles",
     "rotation_x",
     "rotation_y",
     "rotation_z",
@@ -106,6 +111,7 @@ class SerialChain:
     name: str
     joints: tuple[ChainJoint, ...]
     phi_n_e: tuple[str, str, str]
+    rotations: int = 0  # the leg's rotational end-effector degrees of freedom (serroblib's "EE-FG")
 
 
 @dataclass(frozen=True)
@@ -197,7 +203,9 @@ def read_serial_chain(ser: Path, chain_name: str) -> SerialChain:
             if "".join(jt.kind for jt in joints) != m.group(2):
                 raise SpecError(f"{path}: row {i + 1}: joint types do not match the name {chain_name}")
             phi = tuple(c.strip() for c in row[1 + 8 * n: 4 + 8 * n])
-            return SerialChain(chain_name, tuple(joints), (phi[0], phi[1], phi[2]))
+            dof = [c.strip() for c in row[4 + 8 * n: 10 + 8 * n]]
+            rotations = sum(1 for c in dof[3:6] if c == "1")
+            return SerialChain(chain_name, tuple(joints), (phi[0], phi[1], phi[2]), rotations)
     raise SpecError(f"{path}: no chain {chain_name}")
 
 
@@ -335,9 +343,10 @@ class _Values:
     lengths: dict[str, sp.Rational] = field(default_factory=dict)
     angles: dict[str, _Angle] = field(default_factory=dict)
 
-    def length(self, key: str) -> sp.Rational:
+    def length(self, key: str, low: int = 16, high: int = 32) -> sp.Rational:
+        """A generic length in [low/16, high/16] (links in [1, 2] by default)."""
         if key not in self.lengths:
-            self.lengths[key] = sp.Rational(self.rng.randint(8, 32), 16)
+            self.lengths[key] = sp.Rational(self.rng.randint(low, high), 16)
         return self.lengths[key]
 
     def angle(self, key: str) -> _Angle:
@@ -348,10 +357,25 @@ class _Values:
         return self.angles[key]
 
 
+def structural_angles(chain: SerialChain) -> tuple[str, ...]:
+    """The chain's free structural angles (symbolic α and θ cells), in table order: joint by
+    joint, α before θ — the order of the codes in "Wertebereich Winkel1"."""
+    out = []
+    for cj in chain.joints:
+        for cell in (cj.alpha, cj.theta):
+            t = cell.strip()
+            if _IDENT.match(t) and not re.fullmatch(r"q[0-9]+|pi", t) and t not in out:
+                out.append(t)
+    return tuple(out)
+
+
 def _structural_value(robot: Robot, name: str) -> str:
     """The admissible-value code of a free structural angle ('a' when the tables do not say)."""
-    if name in robot.structural_names:
-        k = robot.structural_names.index(name)
+    names = robot.structural_names
+    if not names or any(n.startswith("Winkel") for n in names):
+        names = structural_angles(robot.chain)
+    if name in names:
+        k = names.index(name)
         if k < len(robot.structural):
             return robot.structural[k]
     return "a"
@@ -388,12 +412,12 @@ class _Frame:
 def _base_couplings(robot: Robot, vals: _Values) -> list[_Frame]:
     """``(R_0_0i, r_0_Ai)`` of every leg after ``align_base_coupling`` (its numeric branch)."""
     n, m = robot.nleg, robot.base_method
-    r = vals.length("base_radius")
+    r = vals.length("base_radius", 8, 16)
     out = []
     if m in (5, 6, 7, 8):
         if n != 6:
             raise SpecError(f"parroblib {robot.name}: base coupling G{m} is defined for 6 legs only")
-        d = vals.length("base_pair_distance")
+        d = r / 2  # parroblib_create_robot_class: pair distance = radius / 2
         for i in range(3):
             g = 2 * sp.pi * i / 3
             for j in (1, 2):
@@ -405,8 +429,7 @@ def _base_couplings(robot: Robot, vals: _Values) -> list[_Frame]:
                 elif m == 7:
                     R = euler_xyz(-sp.pi / 2, -sp.pi / 2 - g, 0)
                 else:
-                    a = vals.angle("base_pyramid")
-                    R = _rz(sp.pi / 2 + g) * rotation_x(a.c, -a.s)
+                    R = _rz(sp.pi / 2 + g) * _rx(-sp.pi / 6)  # 30° (parroblib_create_robot_class)
                 out.append(_Frame(R, pos))
         return out
     if m not in (1, 2, 3, 4, 9, 10):
@@ -421,8 +444,7 @@ def _base_couplings(robot: Robot, vals: _Values) -> list[_Frame]:
         elif m == 3:
             R = euler_xyz(-sp.pi / 2, -sp.pi / 2 - b, 0)
         elif m == 4:
-            a = vals.angle("base_cone")
-            R = _rz(sp.pi / 2 + b) * rotation_x(a.c, -a.s)
+            R = _rz(sp.pi / 2 + b) * _rx(-sp.pi / 6)  # cone angle 30° (parroblib_create_robot_class)
         elif m == 9:
             R = euler_xyz(sp.pi / 2, 0, sp.pi / 2)
         else:
@@ -435,12 +457,12 @@ def _platform_couplings(robot: Robot, vals: _Values) -> list[tuple[sp.Matrix, sp
     """``(r_P_Bi, R_P_Bi)`` of every leg after ``align_platform_coupling``; ``R_P_Bi`` is
     ``None`` for P7 (the orientation the leg's kinematics allows, found from the leg)."""
     n, m = robot.nleg, robot.platform_method
-    r = vals.length("platform_radius")
+    r = vals.length("platform_radius", 8, 16)
     out: list[tuple[sp.Matrix, sp.Matrix | None]] = []
     if m in (4, 5, 6):
         if n != 6:
             raise SpecError(f"parroblib {robot.name}: platform coupling P{m} is defined for 6 legs only")
-        d = vals.length("platform_pair_distance")
+        d = r / 2  # parroblib_create_robot_class: pair distance = radius / 2
         for i in range(3):
             g = 2 * sp.pi * i / 3
             for j in (1, 2):
@@ -463,15 +485,12 @@ def _platform_couplings(robot: Robot, vals: _Values) -> list[tuple[sp.Matrix, sp
             R = euler_xyz(-sp.pi / 2, -sp.pi / 2 - b, 0)
         elif m == 7:
             R = None
-        elif m == 8:
-            a = vals.angle("platform_psi")
-            R = _ry(sp.pi / 2) * rotation_x(a.c, a.s)
-        elif m == 9:
-            a = vals.angle("platform_tilt")
-            R = _rx(-sp.pi / 2) * _ry(-sp.pi / 2 - b) * rotation_x(a.c, -a.s)
-        else:
-            a = vals.angle("platform_tilt")
-            R = _rx(-sp.pi / 2) * _ry(-b) * _rz(-sp.pi / 2) * rotation_y(a.c, -a.s)
+        elif m == 8:  # psi_offset 0 (parroblib_create_robot_class)
+            R = _ry(sp.pi / 2)
+        elif m == 9:  # tilt 0 (parroblib_create_robot_class)
+            R = _rx(-sp.pi / 2) * _ry(-sp.pi / 2 - b)
+        else:  # m == 10, tilt 0
+            R = _rx(-sp.pi / 2) * _ry(-b) * _rz(-sp.pi / 2)
         out.append((pos, R))
     return out
 
@@ -521,7 +540,8 @@ def build(robot: Robot, seed: str | None = None) -> Built:
         w = f"{where} joint {j + 1}"
         cells.append({k: _cell(getattr(cj, k), f"{w} {k}") for k in ("beta", "b", "alpha", "a", "theta", "d", "offset")})
     phi = [_cell(c, f"{where} phi_N_E") for c in robot.chain.phi_n_e]
-    R_N_E = euler_xyz(*phi)
+    # parroblib_create_robot_class keeps phi_N_E only for a leg with at most one rotation
+    R_N_E = euler_xyz(*phi) if robot.chain.rotations <= 1 else sp.eye(3)
     legs, extra, closures, leg_vars = [], [], [], []
     for i in range(robot.nleg):
         frame = _Frame(bases[i].R, bases[i].p)
