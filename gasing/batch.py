@@ -39,7 +39,7 @@ from .errors import GasingError, MechanismError
 from .mechanism.kinematics import Kinematics
 from .mechanism.model import Distance, Mechanism, Plane
 
-__all__ = ["Verdict", "generic_verdict", "assemble_random", "screws_at", "rank", "Task", "Row", "COLUMNS",
+__all__ = ["Verdict", "generic_verdict", "assemble_random", "assembled", "screws_at", "rank", "Task", "Row", "COLUMNS",
            "STATUSES", "evaluate", "run_one", "run", "write_csv", "sample"]
 
 #: Relative singular-value gap below which a direction counts as dependent.
@@ -208,7 +208,7 @@ def _random_start(model: _Model, rng: random.Random) -> np.ndarray:
                      for k in model.kinds])
 
 
-def assemble_random(model: _Model, rng: random.Random, tries: int = 12, iterations: int = 80) -> np.ndarray | None:
+def assemble_random(model: _Model, rng: random.Random, tries: int = 6, iterations: int = 60) -> np.ndarray | None:
     """A configuration on the loop closures, found by damped Gauss-Newton (Levenberg-Marquardt)
     from random starts; ``None`` if none converged."""
     if model.n_closures == 0:
@@ -241,6 +241,24 @@ def assemble_random(model: _Model, rng: random.Random, tries: int = 12, iteratio
         if float(np.linalg.norm(r)) < ASSEMBLY_TOL * 10:
             return v
     return None
+
+
+def assembled(mechanism: Mechanism, seed: int | str = 0,
+              extra: Callable[[dict[sp.Symbol, float]], Sequence[float]] | None = None,
+              tries: int = 12) -> dict[sp.Symbol, float] | None:
+    """A configuration on the mechanism's loop closures (and on ``extra(config) = 0`` when
+    given: a singularity condition, say), found from random starts; ``None`` if none was."""
+    model = _Model(mechanism)
+    if extra is not None:
+        base = model.residual
+
+        def residual(v: np.ndarray) -> np.ndarray:
+            return np.concatenate([base(v), np.asarray(extra(model.point(v)), dtype=float)])
+
+        model.residual = residual  # type: ignore[method-assign]
+        model.n_closures += 1
+    v = assemble_random(model, random.Random(f"gasing-assembled:{seed}"), tries=tries)
+    return None if v is None else model.point(v)
 
 
 def _project(mechanism: Mechanism, s: np.ndarray, center: np.ndarray | None) -> np.ndarray:
@@ -341,7 +359,7 @@ def _intersection_basis(spans: Sequence[np.ndarray], n: int) -> np.ndarray:
     return vt[k:]
 
 
-def generic_verdict(mechanism: Mechanism, seed: int | str = 0, points: int = 3) -> Verdict:
+def generic_verdict(mechanism: Mechanism, seed: int | str = 0, points: int = 2) -> Verdict:
     """The architecture verdict (module docstring): ranks at ``points`` random assembled
     configurations, the defaults of the design parameters substituted. Raises
     :class:`~gasing.errors.MechanismError` when no configuration on the closures is found."""

@@ -575,7 +575,7 @@ def build(robot: Robot, seed: str | None = None) -> Built:
             R_P_B = _p7_orientation(end.R, qs, R_0_P, pose, vals, i)
         if i == 0 and "z" not in pose:
             # a planar class: the platform sits at the height the legs reach (constant)
-            h = sp.nsimplify(sp.simplify(sp.expand(end.p[2] - (R_0_P * r_P_B)[2])))
+            h = sp.expand(end.p[2] - (R_0_P * r_P_B)[2])
             if not (h.free_symbols & set(qs)) and h != 0:
                 chain.insert(0, Translate((0, 0, h)))
                 p_0_P = p_0_P + sp.Matrix([0, 0, h])
@@ -608,7 +608,7 @@ def _p7_orientation(R_end: sp.Matrix, qs: list[sp.Symbol], R_0_P: sp.Matrix, pos
         subs[sp.sin(q)] = a.s  # type: ignore[index]
     R = R_end.xreplace(subs)
     rest = R_0_P.xreplace({s: 0 for s in pose.values()})
-    return sp.simplify(rest.T * R)
+    return (rest.T * R).applyfunc(sp.expand)
 
 
 def mechanism(name: str, data: str | Path, seed: str | None = None) -> Mechanism:

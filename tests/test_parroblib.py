@@ -1,0 +1,217 @@
+"""The parroblib importer checked against code nobody here wrote: parroblib's own tables, its
+rank-loss labels ("Rangverlust Plattform-FG") and its Maple-generated inverse Jacobians.
+
+The data are unmodified files of SchapplM/robsynth-parroblib and SchapplM/robsynth-serroblib
+(MIT, commits in tests/data/parroblib/README.md)."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy as sp
+
+import gasing
+from gasing.batch import assembled, generic_verdict
+from gasing.cli import main
+from gasing.errors import ArchitectureSingularError, SpecError
+from gasing.importers import maple, parroblib
+
+DATA = Path(__file__).parent / "data" / "parroblib"
+JINV = DATA / "robsynth-parroblib" / "sym_2T1R"
+
+
+# -- reading the tables (fast) ---------------------------------------------------------------------
+def test_name_parts():
+    parts = parroblib.parse_name("P3PRRRR8V1G4P2A1")
+    assert (parts["nleg"], parts["joints"], parts["number"], parts["variant"]) == ("3", "PRRRR", "8", "V1")
+    assert (parts["base"], parts["platform"], parts["act"]) == ("4", "2", "1")
+    for bad in ("P3PRRR1G4P7", "S4PRRR1", "P3PRRR1G4P7A1; rm", ""):
+        with pytest.raises(SpecError, match="not an actuated robot name"):
+            parroblib.parse_name(bad)
+
+
+def test_robot_record_is_what_the_tables_say():
+    r = parroblib.read_robot("P3PRRR1G4P7A1", DATA)
+    assert (r.dof_class, r.nleg, r.chain.name, r.base_method, r.platform_method) == ("3T0R", 3, "S4PRRR1", 4, 7)
+    assert r.actuation == ((1,), (1,), (1,))
+    assert r.rank_loss == 0
+    assert "".join(j.kind for j in r.chain.joints) == "PRRR"
+    assert [j.a for j in r.chain.joints] == ["0", "a2", "a3", "a4"]
+    assert parroblib.read_robot("P3PRRR1G1P1A1", DATA).rank_loss == 2
+    assert parroblib.read_robot("P4PRRR1G1P1A1", DATA).rank_loss == 3
+
+
+def test_class_listing():
+    names = parroblib.robot_names(DATA, "3T0R")
+    assert names == ["P3PRRR1G1P1A1", "P3PRRR1G2P2A1", "P3PRRR1G3P3A1", "P3PRRR1G4P7A1", "P3PRRR1G9P7A1"]
+    with pytest.raises(SpecError, match="class"):
+        parroblib.robot_names(DATA, "9T9R")
+
+
+def test_errors_are_one_line(tmp_path):
+    with pytest.raises(SpecError, match="robsynth-parroblib"):
+        parroblib.read_robot("P3PRRR1G4P7A1", tmp_path)
+    with pytest.raises(SpecError, match="no kinematics P3PRRR9"):
+        parroblib.read_robot("P3PRRR9G4P7A1", DATA)
+    with pytest.raises(SpecError, match="no robot P3PRRR1G4P7A9"):
+        parroblib.read_robot("P3PRRR1G4P7A9", DATA)
+    # a table cell outside the tables' grammar is refused, never evaluated
+    for side in ("robsynth-parroblib", "robsynth-serroblib"):
+        (tmp_path / side).mkdir()
+    par, ser = tmp_path / "robsynth-parroblib", tmp_path / "robsynth-serroblib"
+    (par / "sym_2T1R" / "P3RRR1").mkdir(parents=True)
+    for f in ("sym_2T1R/sym_2T1R_list.csv", "sym_2T1R/P3RRR1/actuation.csv"):
+        (par / f).write_text((DATA / "robsynth-parroblib" / f).read_text(encoding="utf-8"), encoding="utf-8")
+    (ser / "mdl_3dof").mkdir()
+    table = (DATA / "robsynth-serroblib" / "mdl_3dof" / "S3RRR.csv").read_text(encoding="utf-8")
+    (ser / "mdl_3dof" / "S3RRR.csv").write_text(table.replace(";a2;", ";__import__('os');", 1), encoding="utf-8")
+    with pytest.raises(SpecError, match=r"cannot read|cannot be read|is not"):
+        parroblib.mechanism("P3RRR1G1P1A1", tmp_path)
+
+
+def test_mdh_geometry_of_a_planar_leg():
+    """S3RRR1 (T_i = Rz(β) Tz(b) Rx(α) Tx(a) Rz(θ) Tz(d), θ = q): every axis is the base z-axis
+    (G1 couples the legs with z up); joint 2 sits a2 from joint 1 in the plane, at height d1."""
+    b = parroblib.build(parroblib.read_robot("P3RRR1G1P1A1", DATA))
+    lengths = b.lengths
+    for leg in b.mechanism.legs:
+        j1, j2, j3 = leg.joints
+        assert all(tuple(j.axis) == (0, 0, 1) for j in (j1, j2, j3))
+        d = sp.Matrix(j2.point) - sp.Matrix(j1.point)
+        assert sp.simplify(d[0] ** 2 + d[1] ** 2 - lengths["a2"] ** 2) == 0
+        assert sp.simplify(d[2] - lengths["d1"]) == 0
+        assert [j.role for j in leg.joints] == ["active", "passive", "passive"]
+    # base coupling G1: the legs' first axes on a circle of the base radius, 120° apart
+    firsts = [sp.Matrix(leg.joints[0].point) for leg in b.mechanism.legs]
+    r = lengths["base_radius"]
+    assert all(sp.simplify(p[0] ** 2 + p[1] ** 2 - r**2) == 0 for p in firsts)
+    assert sp.simplify(firsts[0].dot(firsts[1]) + r**2 / 2) == 0
+
+
+def test_random_values_are_reproducible_and_rational():
+    a = parroblib.build(parroblib.read_robot("P3PRRR1G4P7A1", DATA))
+    b = parroblib.build(parroblib.read_robot("P3PRRR1G4P7A1", DATA))
+    c = parroblib.build(parroblib.read_robot("P3PRRR1G4P7A1", DATA), seed="other")
+    assert a.lengths == b.lengths and a.angles == b.angles
+    assert a.lengths != c.lengths
+    assert all(isinstance(v, sp.Rational) for v in a.lengths.values())
+    for cs in a.angles.values():  # on the unit circle, exactly
+        assert sp.simplify(cs[0] ** 2 + cs[1] ** 2) == 1
+
+
+def test_maple_reader_is_a_parser_not_an_evaluator():
+    f = maple.read_function(JINV / "P3RRR1" / "hd_G1P1A1" / "P3RRR1G1P1A1_Jinv.m")
+    assert f.name == "P3RRR1G1P1A1_Jinv" and f.output == "Jinv"
+    assert f.inputs == ("xP", "qJ", "pkin", "koppelP", "legFrame")
+    tree = maple.parse_expression("-(t1 + 0.2e1 * sin(qJ(1,2))) ^ 2 / t3")
+    assert maple.evaluate(tree, {"t1": 1.0, "t3": 4.0, "qJ": np.array([[0.0, math.pi / 2]])}) == pytest.approx(-9 / 4)
+    for bad in ("system('ls')", "x = 1", "a(1.5)", "[1, 2; 3]", "'text'", "a; b"):
+        with pytest.raises(SpecError):
+            maple.parse_expression(bad)
+    with pytest.raises(SpecError, match="unknown name 'eval'"):  # indexing a name nobody defined
+        maple.evaluate(maple.parse_expression("eval(1)"), {})
+
+
+# -- the labels (slow: each robot is built and assembled) --------------------------------------------
+LABELLED = ["P3RRR1G1P1A1", "P3RPR1G1P1A1", "P3PRRR1G1P1A1", "P3PRRR1G2P2A1", "P3PRRR1G3P3A1",
+            "P3PRRR1G4P7A1", "P3PRRR1G9P7A1", "P4PRRR1G1P1A1"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", LABELLED)
+def test_verdict_agrees_with_the_label(name):
+    robot = parroblib.read_robot(name, DATA)
+    v = generic_verdict(parroblib.build(robot).mechanism, seed=name)
+    assert v.platform_rank_loss == robot.rank_loss
+    assert v.architecture_singular == (robot.rank_loss > 0)
+    assert v.mobility == "ok"
+
+
+@pytest.mark.slow
+def test_architecture_singular_is_a_verdict_not_an_engine_error(capsys):
+    m = parroblib.mechanism("P3PRRR1G1P1A1", DATA)
+    with pytest.raises(ArchitectureSingularError) as info:
+        gasing.analyze(m, numeric=True)
+    assert info.value.verdict.generic_rank_loss == 3 and info.value.verdict.platform_rank_loss == 2
+    assert main(["derive", "parroblib:P3PRRR1G1P1A1", "--data", str(DATA)]) == 3
+    out = capsys.readouterr().out.strip().splitlines()
+    assert len(out) == 1 and "architecture singular" in out[0]
+    assert main(["derive", "parroblib:P3PRRR1G1P1A1", "--data", str(DATA), "--format", "json"]) == 3
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["architecture"]["architecture_singular"] is True and doc["label"] == 2
+
+
+@pytest.mark.slow
+def test_derive_a_working_robot_with_its_verdict(capsys):
+    assert main(["derive", "parroblib:P3PRRR1G4P7A1", "--data", str(DATA), "--format", "json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["architecture"]["architecture_singular"] is False
+    assert doc["architecture"]["generic_rank_loss"] == 0
+    an = gasing.analyze(parroblib.mechanism("P3PRRR1G4P7A1", DATA), numeric=True)
+    assert an.architecture_singular is False and an.generic_rank_loss == 0
+
+
+# -- the Maple inverse Jacobians (slow: a derivation each) ---------------------------------------------
+#: robot -> the names of its Jinv's pkin vector (from the file's header) and its MDH cells' symbols.
+JINV_ROBOTS = {"P3RRR1G1P1A1": ["a2", "a3", "d1", "d2", "d3"], "P3RPR1G1P1A1": ["a2", "a3", "d1", "d3"]}
+
+
+def _jinv_inputs(built: parroblib.Built, cfg: dict, pkin_names: list[str]) -> dict:
+    """Jinv's arguments at a configuration: xP = (x, y, φz), qJ[j, i] = joint j of leg i,
+    pkin by name, koppelP the platform coupling points (P1), legFrame the XYZ Euler angles of
+    the legs' base frames (G1: (0, 0, π/2 + β_i))."""
+    by_name = {str(k): float(v) for k, v in cfg.items()}
+    n = built.robot.nleg
+    betas = [2 * math.pi * i / n for i in range(n)]
+    r_p = float(built.lengths["platform_radius"])
+    return {
+        "xP": np.array([by_name["x"], by_name["y"], by_name["phiz"]]),
+        "qJ": np.array([[by_name[f"q{i + 1}_{j + 1}"] for i in range(n)] for j in range(2)]),
+        "pkin": np.array([float(built.lengths.get(p, 0)) for p in pkin_names]),
+        "koppelP": np.array([[r_p * math.cos(b), r_p * math.sin(b), 0.0] for b in betas]),
+        "legFrame": np.array([[0.0, 0.0, math.pi / 2 + b] for b in betas]),
+    }
+
+
+def _hadamard(J: np.ndarray) -> float:
+    """|det J| over the product of its rows' norms: 0 singular, 1 orthogonal rows."""
+    return abs(float(np.linalg.det(J))) / float(np.prod(np.linalg.norm(J, axis=1)))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(JINV_ROBOTS))
+def test_condition_vanishes_where_the_maple_inverse_jacobian_is_singular(name):
+    built = parroblib.build(parroblib.read_robot(name, DATA))
+    jinv = maple.read_function(JINV / name[:6] / "hd_G1P1A1" / f"{name}_Jinv.m")
+    an = gasing.analyze(built.mechanism, numeric=True)
+    f = an.lambdify()
+    variables = an.variables
+
+    def condition(cfg):
+        return [float(f(*[cfg[v] for v in variables]))]
+
+    singular = regular = 0
+    for k in range(60):
+        if singular >= 10 and regular >= 10:
+            break
+        want_singular = k % 2 == 0
+        cfg = assembled(built.mechanism, seed=f"{name}:{k}", extra=condition if want_singular else None)
+        if cfg is None:
+            continue
+        J = np.asarray(jinv.evaluate(**_jinv_inputs(built, cfg, JINV_ROBOTS[name])), dtype=float)
+        if not np.all(np.isfinite(J)):
+            continue  # a leg singularity: the inverse Jacobian itself is undefined there
+        verdict = an.evaluate({str(v): cfg[v] for v in variables})
+        if verdict["leg_singular"]:
+            continue
+        if verdict["singular"]:
+            assert _hadamard(J) < 1e-6, (name, cfg)
+            singular += 1
+        else:
+            assert _hadamard(J) > 1e-6, (name, cfg)
+            regular += 1
+    assert singular >= 10 and regular >= 10, (singular, regular)
