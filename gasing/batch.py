@@ -39,7 +39,7 @@ from .errors import GasingError, MechanismError
 from .mechanism.kinematics import Kinematics
 from .mechanism.model import Distance, Mechanism, Plane
 
-__all__ = ["Verdict", "generic_verdict", "assemble_random", "assembled", "screws_at", "rank", "Task", "Row", "COLUMNS",
+__all__ = ["Verdict", "generic_verdict", "assemble_random", "assembled", "worker_main", "screws_at", "rank", "Task", "Row", "COLUMNS",
            "STATUSES", "evaluate", "run_one", "run", "write_csv", "sample"]
 
 #: Relative singular-value gap below which a direction counts as dependent.
@@ -516,10 +516,55 @@ def _child(task: Task, memory_mb: int, conn: Any) -> None:  # pragma: no cover -
     except MemoryError:
         row = Row(task.name, "over budget", f"memory over {memory_mb} MB")
     except Exception as err:  # noqa: BLE001 - a row, whatever happens: the run never dies
-        row = Row(task.name, "refused", _one_line(f"internal error {type(err).__name__}: {err}"))
+        text = f"{type(err).__name__}: {err}"
+        if memory_mb > 0 and (isinstance(err, SystemError) or "alloc" in text.lower() or "memory" in text.lower()):
+            # C extensions out of address space fail as SystemError or with their own messages
+            row = Row(task.name, "over budget", _one_line(f"memory over {memory_mb} MB ({text})"))
+        else:
+            row = Row(task.name, "refused", _one_line(f"internal error {text}"))
     row = Row(**{**row.__dict__, "peak_mb": _peak_mb()})
     conn.send(row)
     conn.close()
+
+
+def worker_main() -> None:  # pragma: no cover - runs in a child process
+    """The child of :func:`run_one` in a daemonic process (a dask worker): the task as JSON on
+    stdin, the row as JSON on stdout."""
+    import json
+    import sys
+
+    data = json.loads(sys.stdin.read())
+    memory_mb = int(data.pop("memory_mb"))
+
+    class _Conn:
+        def send(self, row: Row) -> None:
+            sys.stdout.write(json.dumps(row.__dict__))
+
+        def close(self) -> None:
+            sys.stdout.flush()
+
+    _child(Task(**data), memory_mb, _Conn())
+
+
+def _run_subprocess(task: Task, seconds: float, memory_mb: int) -> Row | None:
+    """:func:`run_one` by a fresh interpreter (daemonic processes may not fork children)."""
+    import json
+    import subprocess
+    import sys
+
+    payload = json.dumps({**task.__dict__, "memory_mb": memory_mb})
+    proc = subprocess.Popen([sys.executable, "-c", "from gasing.batch import worker_main; worker_main()"],
+                            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    try:
+        out, _ = proc.communicate(payload, timeout=seconds)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.communicate()
+        return None
+    try:
+        return Row(**json.loads(out))
+    except (ValueError, TypeError):
+        return None
 
 
 def run_one(task: Task, seconds: float = 60.0, memory_mb: int = 4096) -> Row:
@@ -527,6 +572,15 @@ def run_one(task: Task, seconds: float = 60.0, memory_mb: int = 4096) -> Row:
     with ``RLIMIT_AS``, killed at the timeout): over budget is a row, never an exception."""
     import multiprocessing as mp
     import time
+
+    if mp.current_process().daemon:  # a dask worker: a fresh interpreter per mechanism
+        start = time.perf_counter()
+        got = _run_subprocess(task, seconds, memory_mb)
+        elapsed = time.perf_counter() - start
+        if got is None:
+            reason = f"time over {seconds:g} s" if elapsed >= seconds else f"the process died (memory over {memory_mb} MB?)"
+            return Row(task.name, "over budget", reason, seconds=elapsed)
+        return Row(**{**got.__dict__, "seconds": elapsed})
 
     ctx = mp.get_context("fork")
     parent, child = ctx.Pipe(duplex=False)
