@@ -146,7 +146,7 @@ class _Model:
                 exprs.append(sp.sympify(c[1]).xreplace(self.params))
         self._expr_fn: Callable[..., Any] | None = None
         if exprs:
-            self._expr_fn = sp.lambdify(self.variables, exprs, modules="numpy", cse=True)
+            self._expr_fn = sp.lambdify(self.variables, exprs, modules="numpy", cse=True, docstring_limit=0)
         self.n_closures = len(exprs) + len(self.geometric)
         # the joints' coordinates, evaluated together (the numeric ring's cache is seeded with them)
         self._joint_exprs: list[sp.Expr] = []
@@ -163,7 +163,7 @@ class _Model:
         self._joint_fn: Callable[..., Any] | None = None
         if self._joint_exprs:
             subs = [e.xreplace(self.params) for e in self._joint_exprs]
-            self._joint_fn = sp.lambdify(self.variables, subs, modules="numpy", cse=True)
+            self._joint_fn = sp.lambdify(self.variables, subs, modules="numpy", cse=True, docstring_limit=0)
 
     def point(self, v: np.ndarray) -> dict[sp.Symbol, float]:
         return {s: float(x) for s, x in zip(self.variables, v)}
@@ -614,6 +614,7 @@ def run(tasks: Sequence[Task], seconds: float = 60.0, memory_mb: int = 4096, wor
     the dask scheduler at ``scheduler``. ``progress(done, total, row)`` after each."""
     total = len(tasks)
     rows: list[Row | None] = [None] * total
+    sp.lambdify([], 0, modules="numpy", docstring_limit=0)  # numpy's namespace once, before forking
     if not workers and not scheduler:
         for i, t in enumerate(tasks):
             rows[i] = run_one(t, seconds, memory_mb)

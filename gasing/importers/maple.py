@@ -17,7 +17,7 @@ import re
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Union
+
 
 import numpy as np
 
@@ -75,7 +75,7 @@ class MatrixLiteral:
     rows: tuple[tuple[Node, ...], ...]
 
 
-Node = Union[Num, Name, Index, Call, Unary, Binary, MatrixLiteral]
+Node = Num | Name | Index | Call | Unary | Binary | MatrixLiteral
 
 
 class _Parser:
