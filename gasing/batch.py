@@ -26,7 +26,9 @@ budget, locally or on dask.distributed; one :class:`Row` per mechanism.
 
 from __future__ import annotations
 
+import functools
 import math
+import os
 import random
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
@@ -527,6 +529,15 @@ def _child(task: Task, memory_mb: int, conn: Any) -> None:  # pragma: no cover -
     conn.close()
 
 
+@functools.cache
+def _warm_up() -> None:
+    """What every forked child would otherwise load again: numpy's namespace for lambdify and
+    the importer (once per process, before forking)."""
+    from .importers import parroblib  # noqa: F401
+
+    sp.lambdify([], 0, modules="numpy", docstring_limit=0)
+
+
 def worker_main() -> None:  # pragma: no cover - runs in a child process
     """The child of :func:`run_one` in a daemonic process (a dask worker): the task as JSON on
     stdin, the row as JSON on stdout."""
@@ -544,6 +555,61 @@ def worker_main() -> None:  # pragma: no cover - runs in a child process
             sys.stdout.flush()
 
     _child(Task(**data), memory_mb, _Conn())
+
+
+def _run_forked(task: Task, seconds: float, memory_mb: int) -> Row | None:
+    """:func:`run_one` by ``os.fork`` and a pipe (a daemonic process may fork this way): the
+    child evaluates and writes the row as JSON; killed at the timeout."""
+    import json
+    import select
+    import signal
+    import time
+
+    read_end, write_end = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # pragma: no cover - the child
+        os.close(read_end)
+        status = 0
+        try:
+            class _Conn:
+                def send(self, row: Row) -> None:
+                    data = json.dumps(row.__dict__).encode()
+                    while data:
+                        data = data[os.write(write_end, data):]
+
+                def close(self) -> None:
+                    os.close(write_end)
+
+            _child(task, memory_mb, _Conn())
+        except BaseException:  # noqa: BLE001 - the child must end here whatever happens
+            status = 1
+        os._exit(status)
+    os.close(write_end)
+    chunks: list[bytes] = []
+    deadline = time.monotonic() + seconds
+    try:
+        while True:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                break
+            ready, _, _ = select.select([read_end], [], [], left)
+            if not ready:
+                break
+            chunk = os.read(read_end, 1 << 16)
+            if not chunk:
+                break
+            chunks.append(chunk)
+    finally:
+        os.close(read_end)
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        os.waitpid(pid, 0)
+    try:
+        return Row(**json.loads(b"".join(chunks).decode()))
+    except (ValueError, TypeError):
+        return None
 
 
 def _run_subprocess(task: Task, seconds: float, memory_mb: int) -> Row | None:
@@ -573,9 +639,10 @@ def run_one(task: Task, seconds: float = 60.0, memory_mb: int = 4096) -> Row:
     import multiprocessing as mp
     import time
 
-    if mp.current_process().daemon:  # a dask worker: a fresh interpreter per mechanism
+    if mp.current_process().daemon:  # a dask worker: multiprocessing may not fork here
+        _warm_up()
         start = time.perf_counter()
-        got = _run_subprocess(task, seconds, memory_mb)
+        got = _run_forked(task, seconds, memory_mb) if hasattr(os, "fork") else _run_subprocess(task, seconds, memory_mb)
         elapsed = time.perf_counter() - start
         if got is None:
             reason = f"time over {seconds:g} s" if elapsed >= seconds else f"the process died (memory over {memory_mb} MB?)"
@@ -614,7 +681,7 @@ def run(tasks: Sequence[Task], seconds: float = 60.0, memory_mb: int = 4096, wor
     the dask scheduler at ``scheduler``. ``progress(done, total, row)`` after each."""
     total = len(tasks)
     rows: list[Row | None] = [None] * total
-    sp.lambdify([], 0, modules="numpy", docstring_limit=0)  # numpy's namespace once, before forking
+    _warm_up()
     if not workers and not scheduler:
         for i, t in enumerate(tasks):
             rows[i] = run_one(t, seconds, memory_mb)
@@ -624,7 +691,7 @@ def run(tasks: Sequence[Task], seconds: float = 60.0, memory_mb: int = 4096, wor
     try:
         from dask.distributed import Client, LocalCluster, as_completed
     except ImportError:
-        raise MechanismError("a dask run needs dask.distributed (pip install 'gasing[batch]')") from None
+        raise MechanismError("a dask run needs dask.distributed (pip install 'gasing[scale]')") from None
     cluster = None
     if scheduler:
         client = Client(scheduler)
