@@ -98,7 +98,7 @@ class _F(float):
     def __neg__(self) -> _F:
         return _F(-float(self))
 
-    def __pow__(self, e: Any) -> _F:
+    def __pow__(self, e: Any, mod: None = None) -> _F:
         return _F(float(self) ** float(e))
 
 
@@ -187,7 +187,7 @@ class _Model:
                 p = np.array(kin.platform.point(kin.vector(c.platform_point, "closure")), dtype=float)
                 b = np.array(kin.vector(c.base_point, "closure"), dtype=float)
                 if isinstance(c, Distance):
-                    length = float(kin.convert(c.length, "closure"))
+                    length = float(kin.convert(c.length, "closure"))  # type: ignore[arg-type]
                     out.append(float((p - b) @ (p - b)) - length**2)
                 else:
                     n = np.array(kin.vector(c.normal, "closure"), dtype=float)
@@ -281,7 +281,7 @@ def screws_at(model: _Model, v: np.ndarray) -> tuple[list[tuple[str, list[tuple[
     kin = model.kinematics(v)
     center = None
     if mech.subspace == "spherical":
-        center = np.array([float(kin.convert(c, "center")) for c in mech.center])
+        center = np.array([float(kin.convert(c, "center")) for c in mech.center])  # type: ignore[arg-type]
     legs: list[tuple[str, list[tuple[str, np.ndarray]]]] = []
     if mech.has_generating_leg:
         chain = [(e.role, _project(mech, np.array(e.screw, dtype=float), center)) for e in kin.chain_screws()]
@@ -445,6 +445,18 @@ class Row:
         return [cell(getattr(self, c)) for c in COLUMNS]
 
 
+def _label_of(task: Task) -> int | None:
+    """The task's label alone (parroblib's rank loss), read even where the robot cannot be built."""
+    if task.kind != "parroblib":
+        return None
+    from .importers import parroblib
+
+    try:
+        return parroblib.read_robot(task.name, task.source).rank_loss
+    except GasingError:
+        return None
+
+
 def _mechanism_of(task: Task) -> tuple[Mechanism, int | None]:
     """The task's mechanism and its label (parroblib's rank loss, else None)."""
     if task.kind == "parroblib":
@@ -471,14 +483,16 @@ def evaluate(task: Task) -> Row:
     start = time.perf_counter()
     label: int | None = None
     try:
+        label = _label_of(task)
         mech, label = _mechanism_of(task)
         verdict = generic_verdict(mech, seed=task.name)
     except GasingError as err:
         return Row(task.name, "refused", _one_line(str(err)), seconds=time.perf_counter() - start, label=label)
     agrees = None if label is None else (verdict.platform_rank_loss if verdict.platform_rank_loss is not None
                                          else verdict.generic_rank_loss) == label
-    common = dict(generic_rank_loss=verdict.generic_rank_loss, platform_rank_loss=verdict.platform_rank_loss,
-                  mobility=verdict.mobility, label=label, agrees=agrees)
+    common: dict[str, Any] = dict(generic_rank_loss=verdict.generic_rank_loss,
+                                  platform_rank_loss=verdict.platform_rank_loss, mobility=verdict.mobility,
+                                  label=label, agrees=agrees)
     if verdict.architecture_singular:
         return Row(task.name, "architecture singular", verdict.reason, seconds=time.perf_counter() - start, **common)
     terms, kinds = None, ""
@@ -491,8 +505,8 @@ def evaluate(task: Task) -> Row:
             kinds = " ".join(sorted({f.kind for f in an.factors}))
         except GasingError as err:
             return Row(task.name, "refused", _one_line(str(err)), seconds=time.perf_counter() - start, **common)
-    return Row(task.name, "derived" if task.derive else "regular", "", terms=terms, factor_kinds=kinds, seconds=time.perf_counter() - start,
-               **common)
+    return Row(task.name, "derived" if task.derive else "regular", "", terms=terms, factor_kinds=kinds,
+               seconds=time.perf_counter() - start, **common)
 
 
 def _one_line(text: str) -> str:

@@ -195,7 +195,7 @@ def emit_verdict(tgt: common.Target, verdict: object, args: argparse.Namespace, 
 
     data = verdict_data(verdict)
     if args.format == "json":
-        doc = {"name": tgt.mechanism.name, "source": tgt.source, "architecture": data}
+        doc: dict[str, object] = {"name": tgt.mechanism.name, "source": tgt.source, "architecture": data}
         if isinstance(tgt, ParroblibTarget):
             doc["label"] = tgt.robot.rank_loss
         text = json.dumps(doc, indent=2) + "\n"

@@ -17,7 +17,7 @@ import re
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-
+from typing import Any
 
 import numpy as np
 
@@ -224,7 +224,8 @@ def evaluate(node: Node, env: Mapping[str, object]) -> object:
             raise SpecError(f"{node.name}{node.indices}: index out of range") from None
     if isinstance(node, Call):
         args = [float(evaluate(a, env)) for a in node.args]  # type: ignore[arg-type]
-        return float(FUNCTIONS[node.function](*args))
+        fn: Any = FUNCTIONS[node.function]
+        return float(fn(*args))
     if isinstance(node, Unary):
         return -float(evaluate(node.operand, env))  # type: ignore[arg-type]
     if isinstance(node, Binary):

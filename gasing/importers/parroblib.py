@@ -467,9 +467,9 @@ def _platform_couplings(robot: Robot, vals: _Values) -> list[tuple[sp.Matrix, sp
             g = 2 * sp.pi * i / 3
             for j in (1, 2):
                 pos = _rz(g) * sp.Matrix([r, (-1) ** j * d / 2, 0])
-                R = {4: _rz(sp.pi / 2 + g), 5: euler_xyz(-sp.pi / 2, -g, -sp.pi / 2),
-                     6: euler_xyz(-sp.pi / 2, -sp.pi / 2 - g, 0)}[m]
-                out.append((pos, R))
+                pair_R = {4: _rz(sp.pi / 2 + g), 5: euler_xyz(-sp.pi / 2, -g, -sp.pi / 2),
+                          6: euler_xyz(-sp.pi / 2, -sp.pi / 2 - g, 0)}[m]
+                out.append((pos, pair_R))
         return out
     if m not in (1, 2, 3, 7, 8, 9, 10):
         raise SpecError(f"parroblib {robot.name}: platform coupling method P{m} is not defined")
@@ -604,8 +604,8 @@ def _p7_orientation(R_end: sp.Matrix, qs: list[sp.Symbol], R_0_P: sp.Matrix, pos
     subs: dict[sp.Symbol, sp.Expr] = {}
     for k, q in enumerate(qs):
         a = vals.angle(f"p7_leg{leg + 1}_q{k + 1}")
-        subs[sp.cos(q)] = a.c  # type: ignore[index]
-        subs[sp.sin(q)] = a.s  # type: ignore[index]
+        subs[sp.cos(q)] = a.c
+        subs[sp.sin(q)] = a.s
     R = R_end.xreplace(subs)
     rest = R_0_P.xreplace({s: 0 for s in pose.values()})
     return (rest.T * R).applyfunc(sp.expand)
