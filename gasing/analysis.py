@@ -69,6 +69,11 @@ def analyze(mechanism: Mechanism, numeric: bool = False) -> Analysis:
     return Analysis(derivation, numeric=bool(numeric))
 
 
+#: How the engine words a mechanism singular everywhere (singularity/derive.py, redundancy.py).
+_ARCHITECTURE_PHRASES = ("vanishes identically", "singular everywhere", "singular in every configuration",
+                         "the legs leave", "active joints", "every maximal minor")
+
+
 def _architecture_error(mechanism: Mechanism, err: MechanismError) -> MechanismError:
     """``err`` as an :class:`~gasing.errors.ArchitectureSingularError` when the mechanism is
     architecturally singular (:func:`gasing.batch.generic_verdict`), else ``err`` itself."""
@@ -76,13 +81,15 @@ def _architecture_error(mechanism: Mechanism, err: MechanismError) -> MechanismE
 
     if isinstance(err, ArchitectureSingularError):
         return err
+    if not any(phrase in str(err) for phrase in _ARCHITECTURE_PHRASES):
+        return err  # a modelling error (a dependent leg, too many joints): as the engine said it
     try:
         verdict = generic_verdict(mechanism, seed=mechanism.name)
     except GasingError:
         return err
     if not verdict.architecture_singular:
         return err
-    return ArchitectureSingularError(f"mechanism {mechanism.name!r}: {verdict.summary()}", verdict)
+    return ArchitectureSingularError(f"mechanism {mechanism.name!r}: {verdict.summary()} (the engine: {err})", verdict)
 
 
 class Analysis:

@@ -86,7 +86,7 @@ def test_over_time_budget_is_a_row():
 
 
 def test_over_memory_budget_is_a_row():
-    row = run_one(Task("rrprr_3sps", "bundled", derive=True), seconds=60, memory_mb=64)
+    row = run_one(Task("rrprr_3sps", "bundled", derive=True), seconds=60, memory_mb=1)
     assert row.status == "over budget", row
 
 
