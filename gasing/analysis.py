@@ -29,6 +29,7 @@ import sympy as sp
 from . import values
 from .algebra.ring import Poly
 from .algebra.trigpoly import TrigPoly
+from .errors import ArchitectureSingularError, GasingError, MechanismError
 from .mechanism.model import Mechanism
 from .regions import DEFAULT_DEPTH, SCAN_EPS, SCAN_SAMPLES
 from .singularity.conditions import Conditions
@@ -43,6 +44,7 @@ from .text import one_line
 from .tolerances import SINGULAR_TOL
 
 if TYPE_CHECKING:
+    from .batch import Verdict
     from .regions.clearance import Clearance
     from .regions.optimise import Optimisation
     from .regions.path import PathCheck
@@ -63,7 +65,36 @@ def analyze(mechanism: Mechanism, numeric: bool = False) -> Analysis:
     :class:`~gasing.mechanism.Mechanism`: a bundled one is ``gasing.models.bundled(name)``, a
     spec file's ``gasing.read_spec(path).mechanism``."""
     values.check_mechanism(mechanism, numeric)
-    return Analysis(derive(mechanism, numeric=bool(numeric)), numeric=bool(numeric))
+    try:
+        derivation = derive(mechanism, numeric=bool(numeric))
+    except MechanismError as err:
+        # the engine's "vanishes identically" / "the legs leave N degrees of freedom": a verdict
+        # when the numeric one at assembled configurations agrees that this is the architecture
+        raise _architecture_error(mechanism, err) from None
+    return Analysis(derivation, numeric=bool(numeric))
+
+
+#: How the engine words a mechanism singular everywhere (singularity/derive.py, redundancy.py).
+_ARCHITECTURE_PHRASES = ("vanishes identically", "singular everywhere", "singular in every configuration",
+                         "the legs leave", "active joints", "every maximal minor")
+
+
+def _architecture_error(mechanism: Mechanism, err: MechanismError) -> MechanismError:
+    """``err`` as an :class:`~gasing.errors.ArchitectureSingularError` when the mechanism is
+    architecturally singular (:func:`gasing.batch.generic_verdict`), else ``err`` itself."""
+    from .batch import generic_verdict
+
+    if isinstance(err, ArchitectureSingularError):
+        return err
+    if not any(phrase in str(err) for phrase in _ARCHITECTURE_PHRASES):
+        return err  # a modelling error (a dependent leg, too many joints): as the engine said it
+    try:
+        verdict = generic_verdict(mechanism, seed=mechanism.name)
+    except GasingError:
+        return err
+    if not verdict.architecture_singular:
+        return err
+    return ArchitectureSingularError(f"mechanism {mechanism.name!r}: {verdict.summary()} (the engine: {err})", verdict)
 
 
 class Analysis:
@@ -95,6 +126,25 @@ class Analysis:
         # copy, deepcopy and pickle: the mechanism, derived again (deterministic) on the other
         # side — the ring's python-flint context cannot be pickled
         return (analyze, (self.mechanism, self.numeric))
+
+    # -- the architecture verdict (gasing.batch) ----------------------------------------
+    @functools.cached_property
+    def verdict(self) -> Verdict:
+        """The architecture verdict at random assembled configurations (:func:`gasing.batch.generic_verdict`)."""
+        from .batch import generic_verdict
+
+        return generic_verdict(self.mechanism, seed=self.mechanism.name)
+
+    @property
+    def architecture_singular(self) -> bool:
+        """Whether the mechanism is singular in every configuration it can be assembled in."""
+        return self.verdict.architecture_singular
+
+    @property
+    def generic_rank_loss(self) -> int:
+        """How many independent platform twists the drives leave uncontrolled in a generic
+        assembled configuration (0 for a mechanism that is not architecturally singular)."""
+        return self.verdict.generic_rank_loss
 
     # -- the conditions (Conditions) -------------------------------------------------
     @functools.cached_property

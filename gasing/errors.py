@@ -16,6 +16,7 @@ __all__ = [
     "ArgumentTypeError",
     "UnknownNameError",
     "DummyInSpanError",
+    "ArchitectureSingularError",
 ]
 
 
@@ -96,3 +97,14 @@ class TooLargeError(MechanismError, MemoryError):
     """A derivation whose polynomials outgrow the budget (terms of one polynomial, the size of one
     product, the process's memory): stopped before it exhausts the machine; the message names the
     size and the limit (gasing.algebra.budget)."""
+
+
+class ArchitectureSingularError(DegenerateLegError):
+    """A mechanism singular in every configuration it can be assembled in (Eq. 15 vanishes on
+    the whole closure set, or its legs leave the platform the wrong mobility): its verdict,
+    :class:`gasing.batch.Verdict`, is the attribute ``verdict``. A :class:`DegenerateLegError`,
+    what the engine raised for such a mechanism before."""
+
+    def __init__(self, message: str, verdict: object = None):
+        super().__init__(message)
+        self.verdict = verdict

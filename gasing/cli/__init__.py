@@ -20,7 +20,7 @@ from typing import Any, NoReturn, TextIO
 
 from ..errors import GasingError
 from ..text import one_line, shorten
-from . import check, common, derive, importing, regions
+from . import batch, check, common, derive, importing, regions
 from . import clearance as clearance_cli
 from .check import DEFAULT_TOL
 from .common import (
@@ -45,7 +45,7 @@ from .common import (
 __all__ = [
     "main", "build_parser", "sympy_version", "version", "COMMANDS", "DEFAULT_TOL", "EXAMPLES", "MAX_MESSAGE",
     "EXIT_OK", "EXIT_FAILURE", "EXIT_USAGE", "EXIT_SINGULAR", "EXIT_UNDECIDED", "EXIT_INTERRUPTED", "EXIT_STATUSES",
-    "common", "derive", "check", "regions",
+    "common", "derive", "check", "regions", "batch",
 ]
 
 #: Longest error line (characters); each echoed argument is cut to 200.
@@ -56,6 +56,7 @@ COMMANDS: dict[str, Callable[[argparse.Namespace, TextIO, TextIO], int]] = {
     "list": derive.list_mechanisms, "derive": derive.derive_conditions, "check": check.check_configuration,
     "certify": regions.certify_box, "path": regions.check_path, "scan": regions.scan_designs,
     "clearance": clearance_cli.clearance_command,
+    "batch": batch.run_batch,
 }
 COMMANDS["import"] = importing.import_urdf
 
@@ -118,6 +119,7 @@ def build_parser() -> Parser:
     regions.add_parsers(sub)
     clearance_cli.add_parsers(sub)
     importing.add_parsers(sub)
+    batch.add_parsers(sub)
     return parser
 
 

@@ -8,9 +8,9 @@ import json
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any, TextIO
 
-from ..errors import NoSingleConditionError
+from ..errors import GasingError, NoSingleConditionError
 from ..text import one_line
-from . import common, importing, output
+from . import batch, common, importing, output
 
 if TYPE_CHECKING:
     from .. import Analysis
@@ -44,7 +44,10 @@ def add_parsers(sub: common.Subcommands) -> None:
         epilog=common.EXAMPLES,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    derive.add_argument("target", metavar="TARGET", help="bundled mechanism name or spec file (.toml)")
+    derive.add_argument("target", metavar="TARGET",
+                        help="bundled mechanism name, spec file (.toml) or parroblib:NAME (with --data)")
+    derive.add_argument("--data", metavar="DIR", help="parroblib:NAME: the directory holding robsynth-parroblib/ "
+                        "and robsynth-serroblib/")
     derive.add_argument("--format", "-f", choices=FORMATS, default="text", help="output format (default: text)")
     derive.add_argument("-o", "--output", metavar="FILE", help="write to FILE (latex: a standalone document)")
     derive.add_argument(
@@ -82,11 +85,26 @@ def derive_conditions(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) 
     """``gasing derive``: the analysis of the target rendered in ``--format``."""
     from .output import check_output
 
-    target = importing.UrdfTarget(args, stderr) if importing.is_urdf(args.target) else common.Target(args.target)
+    target = importing.UrdfTarget(args, stderr) if importing.is_urdf(args.target) else batch.target(args.target, args.data)
     inputs = [target.file, getattr(args, "closures", None)]
     check_output(args.output, inputs)  # before the work: -o '' or -o the spec (or URDF, closures) itself
     target.with_parameters(common.assignments(args.param, "--param"))
-    analysis = common.analyze(target, args.numeric, stderr)
+    if isinstance(target, batch.ParroblibTarget):  # the verdict first: cheap, and said loudly
+        from ..batch import generic_verdict
+
+        with target.explained(), common.progress(f"architecture of {target.mechanism.name}", stderr):
+            verdict = generic_verdict(target.mechanism, seed=target.mechanism.name)
+        if verdict.architecture_singular:
+            return batch.emit_verdict(target, verdict, args, stdout)
+    try:
+        analysis = common.analyze(target, args.numeric, stderr)
+    except GasingError as err:
+        found = batch.verdict_of(err)
+        if found is None:
+            raise
+        return batch.emit_verdict(target, found, args, stdout)
+    if isinstance(target, batch.ParroblibTarget):
+        analysis.__dict__["verdict"] = verdict  # known: the report includes it
     render = RENDERERS[args.format]
     with target.explained(), common.progress(f"writing {args.format}", stderr):
         if args.format == "text":
@@ -287,6 +305,8 @@ def json_report(analysis: Analysis, source: str) -> str:
         "closures": [{"label": label, "expression": printing.sstr(c)}
                      for (label, _), c in zip(analysis.closures, _printed(analysis, "closure"))],
     }
+    if "verdict" in analysis.__dict__:  # the architecture verdict, where it was computed
+        data["architecture"] = batch.verdict_data(analysis.verdict)
     return json.dumps(data, indent=2) + "\n"
 
 
