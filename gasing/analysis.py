@@ -44,13 +44,13 @@ from .text import one_line
 from .tolerances import SINGULAR_TOL
 
 if TYPE_CHECKING:
-    from .batch import Verdict
     from .regions.clearance import Clearance
     from .regions.optimise import Optimisation
     from .regions.path import PathCheck
     from .regions.plan import PlannedPath
     from .regions.report import Certification
     from .regions.scan import Scan
+    from .singularity.architecture import Verdict
 
 # Documents, drawings and regional answers are imported where they are asked for (downward,
 # as the layers allow): deriving a condition, the common case, loads none of them.
@@ -81,8 +81,8 @@ _ARCHITECTURE_PHRASES = ("vanishes identically", "singular everywhere", "singula
 
 def _architecture_error(mechanism: Mechanism, err: MechanismError) -> MechanismError:
     """``err`` as an :class:`~gasing.errors.ArchitectureSingularError` when the mechanism is
-    architecturally singular (:func:`gasing.batch.generic_verdict`), else ``err`` itself."""
-    from .batch import generic_verdict
+    architecturally singular (:func:`gasing.singularity.architecture.generic_verdict`), else ``err`` itself."""
+    from .singularity.architecture import generic_verdict
 
     if isinstance(err, ArchitectureSingularError):
         return err
@@ -127,11 +127,11 @@ class Analysis:
         # side — the ring's python-flint context cannot be pickled
         return (analyze, (self.mechanism, self.numeric))
 
-    # -- the architecture verdict (gasing.batch) ----------------------------------------
+    # -- the architecture verdict (singularity.architecture) ----------------------------------------
     @functools.cached_property
     def verdict(self) -> Verdict:
-        """The architecture verdict at random assembled configurations (:func:`gasing.batch.generic_verdict`)."""
-        from .batch import generic_verdict
+        """The architecture verdict at random assembled configurations (:func:`gasing.singularity.architecture.generic_verdict`)."""
+        from .singularity.architecture import generic_verdict
 
         return generic_verdict(self.mechanism, seed=self.mechanism.name)
 
@@ -282,14 +282,7 @@ class Analysis:
         """A numpy-vectorised function ``f(*variables, **parameters)``, defaults filled in, of
         ``"condition"``, ``"reduced"``, or (stacked along the first axis) ``"constraint"``,
         ``"conditions"``, ``"closure"``."""
-        fn = self.diagnosis.lambdify(which)
-
-        @functools.wraps(fn)
-        def checked(*args: Any, **params: Any) -> np.ndarray:
-            values.check_arrays(args + tuple(params.values()), fn.__name__)  # "a" is no angle
-            return fn(*args, **params)
-
-        return checked
+        return self.diagnosis.lambdify(which)
 
     def evaluate(self, config: Mapping) -> dict[str, Any]:
         """The state at a configuration, numerically (SVD): ``singular``, ``condition``, ``normalized``

@@ -19,6 +19,7 @@ from .. import tolerances, values
 from ..errors import ArgumentTypeError, ConfigurationError, UnknownNameError
 from ..text import describe, shorten
 from ..tolerances import SINGULAR_TOL
+from ..values import check_arrays
 from .conditions import Conditions
 from .derive import Derivation
 from .numeric import Evaluator, floating_point, relative_rank_gap
@@ -207,6 +208,7 @@ class Diagnosis:
         substituted = {p.name for p in self.parameters} - set(defaults)
 
         def f(*values: Any, **params: Any) -> np.ndarray:
+            check_arrays(values + tuple(params.values()), f.__name__)  # "a" is no angle
             if len(values) != len(names):
                 raise ArgumentTypeError(
                     f"{f.__name__}: expected {len(names)} configuration values ({', '.join(names)}), got {len(values)}"

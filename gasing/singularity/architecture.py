@@ -1,0 +1,384 @@
+"""The architecture verdict (:func:`generic_verdict`): is a mechanism singular in every
+configuration it can be assembled in?
+
+A mechanism is *architecturally singular* when Eq. (15) vanishes on the whole closure set. At a
+configuration, the platform twists the actuators do not control are those every leg can make
+with its drives locked, the intersection of the legs' passive-screw spans; their dimension is
+the rank loss ``N - rank`` of the legs' stacked passive duals (the wrenches of constraint and
+actuation, Eqs. 13-14). At random assembled configurations (the loop closures solved
+numerically from random starts) the largest rank is the generic one, so
+
+* ``generic_rank_loss`` = dim ∩_legs span(passive screws) at a generic assembled
+  configuration (0: Eq. (15) is not identically zero on the closures);
+* ``platform_rank_loss`` = the part of it inside the intended motion (the free pose's twists):
+  the rank loss of the inverse Jacobian in the platform's intended degrees of freedom, which is
+  what parroblib's label "Rangverlust Plattform-FG" counts;
+* ``mobility`` is ``"ok"`` when every leg can make every intended platform twist, else
+  ``"wrong"`` (the legs leave the platform fewer degrees of freedom than its pose has).
+
+The screws are gasing's own, from :class:`~gasing.mechanism.Kinematics` evaluated in
+double precision at the assembled configuration; ranks are taken with a relative gap.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+from ..errors import MechanismError
+from ..mechanism.kinematics import Kinematics
+from ..mechanism.model import Distance, Mechanism, Plane
+
+__all__ = ["Verdict", "generic_verdict", "assemble_random", "assembled", "screws_at", "rank", "RANK_TOL", "ASSEMBLY_TOL"]
+
+RANK_TOL = 1e-8
+#: Closure residual (relative to the geometry's scale) accepted as assembled.
+ASSEMBLY_TOL = 1e-11
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """The architecture verdict of a mechanism (see the module's docstring)."""
+
+    architecture_singular: bool
+    generic_rank_loss: int
+    platform_rank_loss: int | None  # None without a free pose (the intended motion is everything)
+    mobility: str  # "ok" | "wrong"
+    dimension: int
+    points: int  # assembled configurations the ranks were taken at
+    reason: str
+
+    def summary(self) -> str:
+        """The verdict in one line."""
+        if not self.architecture_singular:
+            return f"architecture: regular (generic rank loss 0 at {self.points} assembled configurations)"
+        return f"architecture singular: {self.reason}"
+
+
+# -- a numeric ring for gasing's own kinematics ----------------------------------------------------
+class _F(float):
+    """A float that also multiplies and adds exact rationals (the ring's coefficients)."""
+
+    def _o(self, other: Any) -> float:
+        return float(other)
+
+    def __add__(self, o: Any) -> _F:
+        return _F(float(self) + self._o(o))
+
+    __radd__ = __add__
+
+    def __sub__(self, o: Any) -> _F:
+        return _F(float(self) - self._o(o))
+
+    def __rsub__(self, o: Any) -> _F:
+        return _F(self._o(o) - float(self))
+
+    def __mul__(self, o: Any) -> _F:
+        return _F(float(self) * self._o(o))
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, o: Any) -> _F:
+        return _F(float(self) / self._o(o))
+
+    def __neg__(self) -> _F:
+        return _F(-float(self))
+
+    def __pow__(self, e: Any, mod: None = None) -> _F:
+        return _F(float(self) ** float(e))
+
+
+class _NumericRing:
+    """Duck-typed stand-in for :class:`~gasing.algebra.ring.TrigRing` at one configuration:
+    every generator is its value, so :class:`Kinematics` computes float screws."""
+
+    def __init__(self, point: dict[sp.Symbol, float], parameters: dict[sp.Symbol, sp.Expr]):
+        self.one = _F(1.0)
+        self.zero = _F(0.0)
+        self.cos = {s: _F(math.cos(v)) for s, v in point.items()}
+        self.sin = {s: _F(math.sin(v)) for s, v in point.items()}
+        self.gen = {s: _F(v) for s, v in point.items()}
+        self.constant_cos: dict[sp.Expr, _F] = {}
+        self.constant_sin: dict[sp.Expr, _F] = {}
+        self.subs: dict[sp.Basic, sp.Basic] = {s: sp.Float(v, 17) for s, v in point.items()}
+        self.subs.update({k: sp.sympify(v) for k, v in parameters.items()})
+        self.cache: dict[sp.Expr, _F] = {}
+
+    def from_expr(self, expr: Any, where: str = "expression") -> _F:
+        e = sp.sympify(expr)
+        hit = self.cache.get(e)
+        if hit is None:
+            try:
+                hit = _F(complex(e.xreplace(self.subs).evalf(17)).real)
+            except (TypeError, ValueError):
+                raise MechanismError(f"{where}: {str(e)[:80]} is not a number at the configuration") from None
+            self.cache[e] = hit
+        return hit
+
+
+# -- numeric model --------------------------------------------------------------------------------
+class _Model:
+    """A mechanism's closures as a fast numeric function of its variable vector."""
+
+    def __init__(self, mechanism: Mechanism):
+        self.mechanism = mechanism
+        self.params = {k: sp.sympify(v) for k, v in mechanism.parameters.items()}
+        self.variables = [v.symbol for v in mechanism.variables]
+        self.kinds = [v.kind for v in mechanism.variables]
+        exprs = []
+        self.geometric: list[Distance | Plane] = []
+        for c in mechanism.closures:
+            if isinstance(c, (Distance, Plane)):
+                self.geometric.append(c)
+            else:
+                exprs.append(sp.sympify(c[1]).xreplace(self.params))
+        self._expr_fn: Callable[..., Any] | None = None
+        if exprs:
+            self._expr_fn = sp.lambdify(self.variables, exprs, modules="numpy", cse=True, docstring_limit=0)
+        self.n_closures = len(exprs) + len(self.geometric)
+        # the joints' coordinates, evaluated together (the numeric ring's cache is seeded with them)
+        self._joint_exprs: list[sp.Expr] = []
+        seen: set[sp.Expr] = set()
+        for leg in mechanism.legs:
+            for j in leg.joints:
+                for vec in (j.point, j.axis, *(j.axes or ())):
+                    if isinstance(vec, tuple):
+                        for c in vec:
+                            e = sp.sympify(c)
+                            if e.free_symbols and e not in seen:
+                                seen.add(e)
+                                self._joint_exprs.append(e)
+        self._joint_fn: Callable[..., Any] | None = None
+        if self._joint_exprs:
+            subs = [e.xreplace(self.params) for e in self._joint_exprs]
+            self._joint_fn = sp.lambdify(self.variables, subs, modules="numpy", cse=True, docstring_limit=0)
+
+    def point(self, v: np.ndarray) -> dict[sp.Symbol, float]:
+        return {s: float(x) for s, x in zip(self.variables, v)}
+
+    def kinematics(self, v: np.ndarray) -> Kinematics:
+        ring = _NumericRing(self.point(v), self.params)
+        if self._joint_fn is not None:
+            values = np.asarray(self._joint_fn(*v), dtype=float).ravel()
+            ring.cache.update({e: _F(x) for e, x in zip(self._joint_exprs, values)})
+        return Kinematics(self.mechanism, ring)  # type: ignore[arg-type]
+
+    def residual(self, v: np.ndarray) -> np.ndarray:
+        out: list[float] = []
+        if self._expr_fn is not None:
+            out.extend(np.asarray(self._expr_fn(*v), dtype=float).ravel())
+        if self.geometric:
+            kin = self.kinematics(v)
+            for c in self.geometric:
+                p = np.array(kin.platform.point(kin.vector(c.platform_point, "closure")), dtype=float)
+                b = np.array(kin.vector(c.base_point, "closure"), dtype=float)
+                if isinstance(c, Distance):
+                    length = float(kin.convert(c.length, "closure"))  # type: ignore[arg-type]
+                    out.append(float((p - b) @ (p - b)) - length**2)
+                else:
+                    n = np.array(kin.vector(c.normal, "closure"), dtype=float)
+                    out.append(float((p - b) @ n))
+        return np.array(out, dtype=float)
+
+
+def _jacobian(f: Callable[[np.ndarray], np.ndarray], v: np.ndarray, r0: np.ndarray) -> np.ndarray:
+    h = 1e-7
+    cols = []
+    for i in range(len(v)):
+        w = v.copy()
+        w[i] += h
+        cols.append((f(w) - r0) / h)
+    return np.array(cols).T
+
+
+def _random_start(model: _Model, rng: random.Random) -> np.ndarray:
+    return np.array([rng.uniform(-math.pi, math.pi) if k == "angle" else rng.uniform(-1.0, 1.0)
+                     for k in model.kinds])
+
+
+def assemble_random(model: _Model, rng: random.Random, tries: int = 6, iterations: int = 60) -> np.ndarray | None:
+    """A configuration on the loop closures, found by damped Gauss-Newton (Levenberg-Marquardt)
+    from random starts; ``None`` if none converged."""
+    if model.n_closures == 0:
+        return _random_start(model, rng)
+    for _ in range(tries):
+        v = _random_start(model, rng)
+        r = model.residual(v)
+        lam = 1e-3
+        for _ in range(iterations):
+            norm = float(np.linalg.norm(r))
+            if not math.isfinite(norm):
+                break
+            if norm < ASSEMBLY_TOL:
+                return v
+            J = _jacobian(model.residual, v, r)
+            JtJ, g = J.T @ J, J.T @ r
+            improved = False
+            while lam < 1e8:
+                step = np.linalg.lstsq(JtJ + lam * np.eye(len(v)), g, rcond=None)[0]
+                w = v - step
+                rw = model.residual(w)
+                if float(np.linalg.norm(rw)) < norm:
+                    v, r = w, rw
+                    lam = max(lam / 10, 1e-12)
+                    improved = True
+                    break
+                lam *= 10
+            if not improved:
+                break
+        if float(np.linalg.norm(r)) < ASSEMBLY_TOL * 10:
+            return v
+    return None
+
+
+def assembled(mechanism: Mechanism, seed: int | str = 0,
+              extra: Callable[[dict[sp.Symbol, float]], Sequence[float]] | None = None,
+              tries: int = 12) -> dict[sp.Symbol, float] | None:
+    """A configuration on the mechanism's loop closures (and on ``extra(config) = 0`` when
+    given: a singularity condition, say), found from random starts; ``None`` if none was."""
+    model = _Model(mechanism)
+    if extra is not None:
+        base = model.residual
+
+        def residual(v: np.ndarray) -> np.ndarray:
+            return np.concatenate([base(v), np.asarray(extra(model.point(v)), dtype=float)])
+
+        model.residual = residual  # type: ignore[method-assign]
+        model.n_closures += 1
+    v = assemble_random(model, random.Random(f"gasing-assembled:{seed}"), tries=tries)
+    return None if v is None else model.point(v)
+
+
+def _project(mechanism: Mechanism, s: np.ndarray, center: np.ndarray | None) -> np.ndarray:
+    """A G6 screw (v; b) in the mechanism's motion-space coordinates."""
+    if mechanism.subspace == "planar":
+        return s[[2, 3, 4]]
+    if mechanism.subspace == "spherical":
+        assert center is not None
+        b = s[3:] - np.cross(center, s[:3])
+        return np.concatenate([s[:3], b])[[0, 1, 2]]
+    return s
+
+
+def screws_at(model: _Model, v: np.ndarray) -> tuple[list[tuple[str, list[tuple[str, np.ndarray]]]], list[np.ndarray]]:
+    """Every leg's (role, screw) list and the free pose's twists at configuration ``v``,
+    in motion-space coordinates (gasing's :class:`Kinematics`, in floats)."""
+    mech = model.mechanism
+    kin = model.kinematics(v)
+    center = None
+    if mech.subspace == "spherical":
+        center = np.array([float(kin.convert(c, "center")) for c in mech.center])  # type: ignore[arg-type]
+    legs: list[tuple[str, list[tuple[str, np.ndarray]]]] = []
+    if mech.has_generating_leg:
+        chain = [(e.role, _project(mech, np.array(e.screw, dtype=float), center)) for e in kin.chain_screws()]
+        legs.append((mech.chain_leg, chain))
+    for leg in mech.legs:
+        legs.append((leg.name, [(e.role, _project(mech, np.array(e.screw, dtype=float), center))
+                                for e in kin.leg_screws(leg)]))
+    free = [_project(mech, np.array(t, dtype=float), center) for t in kin.free_screws()]
+    return legs, free
+
+
+def rank(rows: Sequence[np.ndarray] | np.ndarray, tol: float = RANK_TOL) -> int:
+    """The numeric rank of a set of vectors (relative singular-value gap)."""
+    a = np.atleast_2d(np.asarray(rows, dtype=float))
+    if a.size == 0:
+        return 0
+    sv = np.linalg.svd(a, compute_uv=False)
+    if sv[0] == 0:
+        return 0
+    return int(np.sum(sv > tol * sv[0]))
+
+
+def _basis(rows: Sequence[np.ndarray], n: int, tol: float = RANK_TOL) -> np.ndarray:
+    """An orthonormal basis (rows) of the span of ``rows``."""
+    if not len(rows):
+        return np.zeros((0, n))
+    a = np.asarray(rows, dtype=float)
+    u, sv, vt = np.linalg.svd(a)
+    k = int(np.sum(sv > tol * sv[0])) if sv.size and sv[0] > 0 else 0
+    return vt[:k]
+
+
+def _intersection_dim(spans: Iterable[np.ndarray], n: int) -> int:
+    """dim of the intersection of subspaces given by basis rows: n - rank of their complements."""
+    comps = []
+    for b in spans:
+        if b.shape[0] == 0:
+            return 0
+        # the orthogonal complement of span(b)
+        _, sv, vt = np.linalg.svd(np.vstack([b, np.zeros((max(0, n - b.shape[0]), n))]))
+        comps.append(vt[b.shape[0]:])
+    stacked = np.vstack(comps) if comps else np.zeros((0, n))
+    return n - rank(stacked) if stacked.shape[0] else n
+
+
+def _losses(model: _Model, v: np.ndarray) -> tuple[int, int | None, bool]:
+    """(rank loss, intended rank loss, mobility ok) at one configuration."""
+    mech = model.mechanism
+    n = mech.dimension
+    legs, free = screws_at(model, v)
+    passive_spans, all_spans = [], []
+    for _, screws in legs:
+        passive_spans.append(_basis([s for role, s in screws if role == "passive"], n))
+        all_spans.append(_basis([s for role, s in screws if role != "dummy"], n))
+    loss = _intersection_dim(passive_spans, n)
+    if not free:
+        return loss, None, True
+    T = _basis(free, n)
+    mobility = all(rank(np.vstack([b, T])) == b.shape[0] for b in all_spans)
+    inter = _intersection_dim(passive_spans, n)
+    if inter == 0:
+        return loss, 0, mobility
+    # dim(T ∩ X) = dim T + dim X - dim(T + X), X the intersection of the passive spans
+    X = _intersection_basis(passive_spans, n)
+    both = rank(np.vstack([T, X]))
+    return loss, T.shape[0] + X.shape[0] - both, mobility
+
+
+def _intersection_basis(spans: Sequence[np.ndarray], n: int) -> np.ndarray:
+    comps = []
+    for b in spans:
+        _, sv, vt = np.linalg.svd(np.vstack([b, np.zeros((max(0, n - b.shape[0]), n))]))
+        comps.append(vt[b.shape[0]:])
+    stacked = np.vstack(comps)
+    _, sv, vt = np.linalg.svd(np.vstack([stacked, np.zeros((max(0, n - stacked.shape[0]), n))]))
+    k = int(np.sum(sv > RANK_TOL * sv[0])) if sv[0] > 0 else 0
+    return vt[k:]
+
+
+def generic_verdict(mechanism: Mechanism, seed: int | str = 0, points: int = 2) -> Verdict:
+    """The architecture verdict (module docstring): ranks at ``points`` random assembled
+    configurations, the defaults of the design parameters substituted. Raises
+    :class:`~gasing.errors.MechanismError` when no configuration on the closures is found."""
+    if not isinstance(mechanism, Mechanism):
+        raise MechanismError(f"generic_verdict: expected a Mechanism, got {type(mechanism).__name__}")
+    rng = random.Random(f"gasing-verdict:{seed}")
+    model = _Model(mechanism)
+    losses: list[tuple[int, int | None, bool]] = []
+    for _ in range(points):
+        v = assemble_random(model, rng)
+        if v is None:
+            continue
+        losses.append(_losses(model, v))
+    if not losses:
+        raise MechanismError(f"mechanism {mechanism.name!r}: no configuration satisfying its "
+                             f"{model.n_closures} loop closures was found from random starts")
+    loss = min(x[0] for x in losses)
+    intended = None if losses[0][1] is None else min(int(x[1] or 0) for x in losses)
+    mobility = "ok" if any(x[2] for x in losses) else "wrong"
+    n = mechanism.dimension
+    reasons = []
+    if mobility == "wrong":
+        reasons.append("the legs leave the platform fewer degrees of freedom than its pose has")
+    if loss:
+        reasons.append(f"generic rank loss {loss}: {loss} platform twist(s) every leg makes with its drives "
+                       f"locked, in every assembled configuration (Eq. 15 vanishes identically)")
+    return Verdict(bool(loss) or mobility == "wrong", loss, intended, mobility, n, len(losses),
+                   "; ".join(reasons) or "regular")
