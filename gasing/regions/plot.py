@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -66,7 +67,7 @@ def _draw_boxes(ax: Any, cert: Certification, ix: int, iy: int, point: dict[str,
                                    edgecolor="white", linewidth=0.3, gid=f"box {which}"))
 
 
-def _on_slice(cert: Certification, w: dict[str, float], x: str, y: str, point: dict[str, float]) -> bool:
+def _on_slice(cert: Certification, w: Mapping[str, float], x: str, y: str, point: Mapping[str, float]) -> bool:
     """Whether a witness lies within 2 % of the box's width of the slice in every other dimension."""
     return all(abs(w[n] - point[n]) <= 0.02 * (b - a) for n, (a, b) in cert.box.items() if n not in (x, y) and n in w)
 
@@ -173,7 +174,7 @@ def plot_scan(result: Scan, values: str = "free_fraction", ax: Any = None) -> An
     mesh = ax.pcolormesh(grids[1], grids[0], z, shading="nearest", cmap="viridis", vmin=0.0, vmax=vmax)
     bar_label, title = SCAN_LABELS.get(values, (values.replace("_", " "), values.replace("_", " ")))
     ax.figure.colorbar(mesh, ax=ax, label=bar_label)
-    crossed = np.asarray(result.sign_change, dtype=bool)
+    crossed = np.asarray(result.sign_change).astype(bool)
     if crossed.any():
         ax.plot(np.asarray(result.designs[names[1]])[crossed], np.asarray(result.designs[names[0]])[crossed],
                 "x", color="#e41a1c", ms=7, mew=1.5, ls="none", label="sign change: singular")
