@@ -31,7 +31,7 @@ from .intervals import Polynomial, RegionError
 if TYPE_CHECKING:
     from ..singularity.results import Results
 
-__all__ = ["Space", "Target", "resolve", "targets", "KINDS", "MAX_DEPTH", "MAX_BOXES", "integer", "real", "check_kinds"]
+__all__ = ["Space", "Target", "resolve", "targets", "closure_polynomials", "KINDS", "MAX_DEPTH", "MAX_BOXES", "integer", "real", "check_kinds"]
 
 KINDS = ("essential", "leg", "constraint")
 
@@ -286,7 +286,11 @@ def targets(analysis: Results, space: Space,
         exact_constraint = exact_polys(analysis, "constraint")
         polys = tuple(_poly(space, c, "constraint", analysis) for c in (exact_constraint or analysis.constraint))
         out.append(Target("constraint", "constraint singularity", polys))
+    return out, closure_polynomials(analysis, space)
+
+
+def closure_polynomials(analysis: Results, space: Space) -> tuple[Polynomial, ...]:
+    """The loop closures' polynomials over ``space`` (their TrigPolys where the analysis has them)."""
     exact_closures = exact_polys(analysis, "closure")
-    closures = tuple(_poly(space, c, f"closure {label!r}", analysis)
-                     for (label, _), c in zip(analysis.closures, exact_closures or [c for _, c in analysis.closures]))
-    return out, closures
+    return tuple(_poly(space, c, f"closure {label!r}", analysis)
+                 for (label, _), c in zip(analysis.closures, exact_closures or [c for _, c in analysis.closures]))

@@ -146,7 +146,7 @@ def evaluate_design(mechanism: Mechanism, design: Mapping[str, float], objective
     import sympy as sp
 
     from .. import analyze
-    from .boxes import resolve, targets
+    from .boxes import closure_polynomials, resolve
     from .certify import certify
     from .clearance import clearance, default_scale, path_clearance, project_to_closures
 
@@ -188,7 +188,7 @@ def evaluate_design(mechanism: Mechanism, design: Mapping[str, float], objective
     pts = c + rng.uniform(-1, 1, (samples, len(names))) * radius * scale
     if an.closures:
         space = resolve(an, {n: (float(v) - 1.0, float(v) + 1.0) for n, v in zip(names, c)})
-        _, closures = targets(an, space, ())
+        closures = closure_polynomials(an, space)
         pts = project_to_closures(closures, pts)
         pts = pts[np.abs((pts - c) / scale).max(1) <= radius]  # still in the box of radius ``radius``
     worst = math.inf
