@@ -173,7 +173,12 @@ def _child(task: Task, memory_mb: int, conn: Any) -> None:  # pragma: no cover -
             row = Row(task.name, "over budget", _one_line(f"memory over {memory_mb} MB ({text})"))
         else:
             row = Row(task.name, "refused", _one_line(f"internal error {text}"))
-    row = Row(**{**row.__dict__, "peak_mb": _peak_mb()})
+    peak = _peak_mb()
+    if memory_mb > 0 and peak > memory_mb and row.status != "over budget":
+        # the limit binds only new allocations: a result found in what the fork inherited
+        # (a cached derivation) still counts the memory it holds against the budget
+        row = Row(task.name, "over budget", f"memory over {memory_mb} MB (peak {peak:.0f} MB)")
+    row = Row(**{**row.__dict__, "peak_mb": peak})
     conn.send(row)
     conn.close()
 

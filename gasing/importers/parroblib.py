@@ -590,6 +590,9 @@ def build(robot: Robot, seed: str | None = None) -> Built:
         leg_vars.append(tuple(qs))
     desc = (f"parroblib {robot.name}: {robot.nleg} x {robot.chain.name}, G{robot.base_method} "
             f"P{robot.platform_method}, class {robot.dof_class}")
+    # an entry that holds identically (no variable, exactly zero: a leg that keeps that
+    # orientation entry by its architecture) closes nothing; a spec would be refused for it
+    closures = [(label, e) for label, e in closures if e.free_symbols or not sp.simplify(e) == 0]
     mech = Mechanism(name=robot.name, chain=tuple(chain), legs=tuple(legs), closures=tuple(closures),
                      extra_variables=tuple(extra), description=desc)
     return Built(mech, robot, dict(vals.lengths), {k: (v.c, v.s) for k, v in vals.angles.items()},
