@@ -556,7 +556,7 @@ ball = rpr.clearance(home, over=["x", "y"], shape="ball")
 for c in (box, ball):
     print(f"{c.shape}: r_in = {c.r_in:.5f} (proved), r_out = {c.r_out:.5f} (witness), gap {c.gap:.2%}, "
           f"units {c.scale['x']:.4f} per x, y; witness", {k: round(v, 5) for k, v in c.witness.items()})
-"""),
+""", volatile=True),  # the witness (so r_out) follows the search's rounding: numpy 1.26 and 2.x differ
     md(r"""
 ## The clearance box and ball on a slice of the singular set
 

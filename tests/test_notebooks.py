@@ -82,9 +82,9 @@ def test_committed_notebook_is_the_built_one_executed(name):
     assert problems(committed) == []
     shown = set(re.findall(r"\\tag\{(\d+)\}", latex_outputs(committed)))
     assert set(EQUATIONS[name]) <= shown
-    # the README pictures are the PNG outputs of the tagged cells
+    # the README pictures are the PNG outputs of the tagged cells (05 shows three)
     figures = build.figures(committed)
-    assert len(figures) == 1
+    assert figures
     for fig, data in figures.items():
         assert (NOTEBOOKS / "figures" / fig).read_bytes() == data
 
@@ -140,7 +140,7 @@ def text_outputs(nb, sized=True):
                 if key in data:
                     out.append((c.source[:40], key, _rounded(data[key])))
             if "text/html" in data:  # its pictures compared as pictures, below
-                html = _DATA_URI.sub("data:image/png;base64,…", data["text/html"])
+                html = _mathml(_DATA_URI.sub("data:image/png;base64,…", data["text/html"]))
                 out.append((c.source[:40], "text/html", _rounded(html)))
             pictures = ([data["image/png"]] if "image/png" in data else []) + _DATA_URI_PNG.findall(data.get("text/html", ""))
             for picture in pictures:
@@ -149,6 +149,12 @@ def text_outputs(nb, sized=True):
 
 
 _DATA_URI = re.compile(r"data:image/png;base64,[A-Za-z0-9+/=\n]+")
+
+
+def _mathml(html):
+    """sympy's MathML with its parentheses in one spelling: sympy 1.13 writes ``<mfenced>``, 1.14
+    ``<mrow><mo>(</mo> … <mo>)</mo></mrow>`` (the same formula)."""
+    return html.replace("<mfenced>", "<mrow><mo>(</mo>").replace("</mfenced>", "<mo>)</mo></mrow>")
 _DATA_URI_PNG = re.compile(r"data:image/png;base64,([A-Za-z0-9+/=\n]+)")
 
 
