@@ -10,7 +10,7 @@ Radicals (√3 of a layout) are eliminated by resultants, and the roots of the c
 this adds are dropped by evaluating the polynomial with its radicals in ball arithmetic.
 The real roots are then isolated rigorously by FLINT (``complex_roots`` of the square-free
 factors: disjoint enclosures, real roots with an imaginary part exactly zero), refined until
-each enclosure is at most :data:`ROOT_WIDTH` · max(1, |x|) wide; θ = π is a root exactly when
+each enclosure is at most :data:`ROOT_WIDTH` · max(1, abs(x)) wide; θ = π is a root exactly when
 the degree in t drops. No tolerance on digits, no ``nsimplify``.
 
 A mechanism with loop closures (the four-bar) leaves one more variable free per closure:
@@ -43,7 +43,7 @@ from .numeric import wrap_angle
 __all__ = ["Roots", "Solver", "fixed_values", "real_root_enclosures", "roots_of", "ROOT_WIDTH"]
 
 #: Every root :meth:`Solver.solve` returns is enclosed in an interval of at most this width
-#: times max(1, |root|) (radians for an angle).
+#: times max(1, abs(root)) (radians for an angle).
 ROOT_WIDTH = 1e-12
 #: Working precisions (bits) tried in turn until every enclosure is narrow enough.
 PRECISIONS = (64, 128, 256, 512, 1024, 4096)
@@ -75,7 +75,7 @@ class Roots(list):
         self.rejected = list(rejected)
         #: for each accepted root, ``{name: (lo, hi)}`` of the solved variables: an interval
         #: that contains the exact root (of the polynomial at the exact fixed values), at most
-        #: ROOT_WIDTH · max(1, |x|) wide
+        #: ROOT_WIDTH · max(1, abs(x)) wide
         self.enclosures = list(enclosures)
 
     # equal to another Roots with the same candidates and rejections, never to a plain list
