@@ -23,7 +23,7 @@ import sympy as sp
 
 from .. import values
 from ..algebra.trigpoly import TrigPoly
-from ..errors import ArgumentTypeError, ConfigurationError
+from ..errors import ArgumentTypeError, ConfigurationError, GasingError
 from ..singularity.results import exact_polys
 from ..text import describe
 from .intervals import Polynomial, RegionError
@@ -31,7 +31,7 @@ from .intervals import Polynomial, RegionError
 if TYPE_CHECKING:
     from ..singularity.results import Results
 
-__all__ = ["Space", "Target", "resolve", "targets", "closure_polynomials", "KINDS", "MAX_DEPTH", "MAX_BOXES", "integer", "real", "check_kinds"]
+__all__ = ["Space", "Target", "resolve", "targets", "closure_polynomials", "witness_verified", "KINDS", "MAX_DEPTH", "MAX_BOXES", "integer", "real", "check_kinds"]
 
 KINDS = ("essential", "leg", "constraint")
 
@@ -294,3 +294,17 @@ def closure_polynomials(analysis: Results, space: Space) -> tuple[Polynomial, ..
     exact_closures = exact_polys(analysis, "closure")
     return tuple(_poly(space, c, f"closure {label!r}", analysis)
                  for (label, _), c in zip(analysis.closures, exact_closures or [c for _, c in analysis.closures]))
+
+
+def witness_verified(analysis: Results, space: Space, x: np.ndarray, kind: str, tol: float) -> bool:
+    """The independent SVD test at a witness of ``kind`` (it also checks the loop closures):
+    certify's singular boxes and clearance's outer radius both rest on it."""
+    try:
+        ev = analysis.evaluate(space.analysis_config(x))
+    except GasingError:
+        return False
+    if kind == "leg":
+        return bool(ev["leg_singular"])
+    if kind == "constraint":
+        return bool(ev["constraint_singular"])
+    return ev["normalized"] <= tol or bool(ev["leg_singular"])

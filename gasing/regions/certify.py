@@ -32,7 +32,7 @@ import numpy as np
 from ..errors import GasingError
 from ..tolerances import ON_CLOSURE, PROJECTED, ROUNDOFF, SINGULAR_TOL, TINY
 from . import DEFAULT_DEPTH
-from .boxes import resolve, targets
+from .boxes import resolve, targets, witness_verified
 from .report import Certification
 
 if TYPE_CHECKING:
@@ -195,19 +195,6 @@ def _closure_witness(poly, closures, lo, hi, rng, steps=64):
     return None
 
 
-def _verified(analysis, space, x, kind, tol):
-    """The independent SVD test at a witness (which also checks the loop closures)."""
-    try:
-        ev = analysis.evaluate(space.analysis_config(x))
-    except GasingError:
-        return False
-    if kind == "leg":
-        return bool(ev["leg_singular"])
-    if kind == "constraint":
-        return bool(ev["constraint_singular"])
-    return ev["normalized"] <= tol or bool(ev["leg_singular"])
-
-
 def _witnesses(analysis, space, tgts, closures, lo, hi, tol, rng):
     """For leaf boxes: index -> (kind, witness) where a singular configuration is verified."""
     found = {}
@@ -230,7 +217,7 @@ def _witnesses(analysis, space, tgts, closures, lo, hi, tol, rng):
             for i in todo:
                 roots.setdefault(int(i), 0.5 * (lo[i] + hi[i]))
         for i, x in roots.items():
-            if _verified(analysis, space, x, t.kind, tol):
+            if witness_verified(analysis, space, x, t.kind, tol):
                 found[i] = (t.kind, x)
     return found
 

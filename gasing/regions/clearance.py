@@ -42,7 +42,7 @@ import numpy as np
 
 from ..errors import ConfigurationError, GasingError
 from ..tolerances import SINGULAR_TOL, TINY
-from .boxes import Space, Target, resolve, targets
+from .boxes import Space, Target, resolve, targets, witness_verified
 from .intervals import Polynomial, RegionError
 
 if TYPE_CHECKING:
@@ -190,7 +190,7 @@ class Clearance:
         if abs(vol - total) > 1e-9 * total:
             return False
         if self.witness is not None:
-            return _verified(analysis, space, np.array([self.witness[n] for n in space.names]),
+            return witness_verified(analysis, space, np.array([self.witness[n] for n in space.names]),
                              self.witness_kind or "essential", SINGULAR_TOL)
         return True
 
@@ -383,19 +383,6 @@ def _free(tgts: Sequence[Target], closures: Sequence[Polynomial], lo: np.ndarray
     return free, smear
 
 
-def _verified(analysis: Results, space: Space, x: np.ndarray, kind: str, tol: float) -> bool:
-    """The independent SVD test at a witness (it also checks the loop closures)."""
-    try:
-        ev = analysis.evaluate(space.analysis_config(x))
-    except GasingError:
-        return False
-    if kind == "leg":
-        return bool(ev["leg_singular"])
-    if kind == "constraint":
-        return bool(ev["constraint_singular"])
-    return ev["normalized"] <= tol or bool(ev["leg_singular"])
-
-
 def _segment_roots(poly: Polynomial, c: np.ndarray, x: np.ndarray, sc: int, iterations: int = 60) -> np.ndarray:
     """Parameters t in (0, 1] of a sign change on each segment c -> x (rows of x: the
     condition has sign sc at c and -sc at x), bisected on the condition's values; the point
@@ -458,7 +445,7 @@ class _Search:
         for k in np.argsort(d)[:8]:
             if d[k] >= self.U:
                 break
-            if _verified(self.analysis, self.space, x[k], kind, SINGULAR_TOL):
+            if witness_verified(self.analysis, self.space, x[k], kind, SINGULAR_TOL):
                 self.U, self.witness, self.kind = float(d[k]), x[k].copy(), kind
                 break
 
@@ -702,7 +689,7 @@ def _run(analysis: Results, space: Space, centre: _Centre, center: dict[str, flo
                          certificate=cert, dimensions=space.names, center_end=end, attained_at=at)
 
     for x in (a, b) if centre.b is not None else (a,):
-        kind = next((t.kind for t in tgts if _verified(analysis, space, x, t.kind, SINGULAR_TOL)), None)
+        kind = next((t.kind for t in tgts if witness_verified(analysis, space, x, t.kind, SINGULAR_TOL)), None)
         if kind is not None:  # singular at the centre itself
             search.U, search.witness, search.kind = 0.0, x.copy(), kind
             empty = (np.zeros((0, len(a))), np.zeros((0, len(a))))
