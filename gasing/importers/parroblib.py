@@ -409,6 +409,15 @@ class _Frame:
         return _Frame(R2, p2)
 
 
+def _pair_layout(r: sp.Expr) -> list[tuple[sp.Expr, sp.Matrix]]:
+    """``(γ, point)`` of the paired layouts (base G5–G8, platform P4–P6): three pairs at
+    γ = 0°, 120°, 240° on the radius ``r``, the two of a pair r/2 apart
+    (parroblib_create_robot_class: pair distance = radius / 2)."""
+    d = r / 2
+    return [(2 * sp.pi * i / 3, _rz(2 * sp.pi * i / 3) * sp.Matrix([r, (-1) ** j * d / 2, 0]))
+            for i in range(3) for j in (1, 2)]
+
+
 def _base_couplings(robot: Robot, vals: _Values) -> list[_Frame]:
     """``(R_0_0i, r_0_Ai)`` of every leg after ``align_base_coupling`` (its numeric branch)."""
     n, m = robot.nleg, robot.base_method
@@ -417,20 +426,16 @@ def _base_couplings(robot: Robot, vals: _Values) -> list[_Frame]:
     if m in (5, 6, 7, 8):
         if n != 6:
             raise SpecError(f"parroblib {robot.name}: base coupling G{m} is defined for 6 legs only")
-        d = r / 2  # parroblib_create_robot_class: pair distance = radius / 2
-        for i in range(3):
-            g = 2 * sp.pi * i / 3
-            for j in (1, 2):
-                pos = _rz(g) * sp.Matrix([r, (-1) ** j * d / 2, 0])
-                if m == 5:
-                    R = _rz(sp.pi / 2 + g)
-                elif m == 6:
-                    R = euler_xyz(-sp.pi / 2, -g, -sp.pi / 2)
-                elif m == 7:
-                    R = euler_xyz(-sp.pi / 2, -sp.pi / 2 - g, 0)
-                else:
-                    R = _rz(sp.pi / 2 + g) * _rx(-sp.pi / 6)  # 30° (parroblib_create_robot_class)
-                out.append(_Frame(R, pos))
+        for g, pos in _pair_layout(r):
+            if m == 5:
+                R = _rz(sp.pi / 2 + g)
+            elif m == 6:
+                R = euler_xyz(-sp.pi / 2, -g, -sp.pi / 2)
+            elif m == 7:
+                R = euler_xyz(-sp.pi / 2, -sp.pi / 2 - g, 0)
+            else:
+                R = _rz(sp.pi / 2 + g) * _rx(-sp.pi / 6)  # 30° (parroblib_create_robot_class)
+            out.append(_Frame(R, pos))
         return out
     if m not in (1, 2, 3, 4, 9, 10):
         raise SpecError(f"parroblib {robot.name}: base coupling method G{m} is not defined")
@@ -462,14 +467,10 @@ def _platform_couplings(robot: Robot, vals: _Values) -> list[tuple[sp.Matrix, sp
     if m in (4, 5, 6):
         if n != 6:
             raise SpecError(f"parroblib {robot.name}: platform coupling P{m} is defined for 6 legs only")
-        d = r / 2  # parroblib_create_robot_class: pair distance = radius / 2
-        for i in range(3):
-            g = 2 * sp.pi * i / 3
-            for j in (1, 2):
-                pos = _rz(g) * sp.Matrix([r, (-1) ** j * d / 2, 0])
-                pair_R = {4: _rz(sp.pi / 2 + g), 5: euler_xyz(-sp.pi / 2, -g, -sp.pi / 2),
-                          6: euler_xyz(-sp.pi / 2, -sp.pi / 2 - g, 0)}[m]
-                out.append((pos, pair_R))
+        for g, pos in _pair_layout(r):
+            pair_R = {4: _rz(sp.pi / 2 + g), 5: euler_xyz(-sp.pi / 2, -g, -sp.pi / 2),
+                      6: euler_xyz(-sp.pi / 2, -sp.pi / 2 - g, 0)}[m]
+            out.append((pos, pair_R))
         return out
     if m not in (1, 2, 3, 7, 8, 9, 10):
         raise SpecError(f"parroblib {robot.name}: platform coupling method P{m} is not defined")
