@@ -25,3 +25,15 @@ def test_the_rings_generators_are_named_by_the_names_module():
 def test_the_spec_reader_reserves_every_prefix(name):
     with pytest.raises(SpecError, match=rf"parameters\.{name}: .* are reserved"):
         parse_spec(f'[parameters]\n{name} = 1\n[[chain]]\nkind = "P"\nvariable = "x"\nrole = "active"\n', "t.toml")
+
+
+def test_no_module_spells_a_generator_name_itself():
+    # one home: a generator's name is made by gasing.algebra.names, never by an f-string elsewhere
+    import pathlib
+    import re
+
+    root = pathlib.Path(names.__file__).resolve().parent.parent
+    pattern = re.compile(r"""f["'](?:cos|sin|sqrt|cosk|sink|c|s)_\{""")
+    offenders = [f"{path.relative_to(root)}:{k}" for path in sorted(root.rglob("*.py")) if path.name != "names.py"
+                 for k, line in enumerate(path.read_text().splitlines(), 1) if pattern.search(line)]
+    assert offenders == []

@@ -120,6 +120,45 @@ def test_fix_and_univariate_are_exact(t, dv):
     assert sp.expand(expected - fixed.expr) == 0
 
 
+@given(st.integers(0, 10_000), st.sampled_from([("theta",), ("d",), ("theta", "a"), ("phi", "d", "a"), ()]))
+@settings(max_examples=8, deadline=None)
+def test_split_is_the_polynomial_in_those_generators(seed, dims):
+    rng = random.Random(seed)
+    p = _element(rng, 10).frozen()
+    parts = p.split(dims)
+    idx = p.split_generators(dims)
+    chosen = [p.gens[i] for i in idx]
+    assert [g.variable for g in chosen] == [v for v in ("theta", "theta", "phi", "phi", "d", "a")
+                                            if v in dims]
+    # against sympy: the polynomial in those generators' atoms, its coefficients in the others
+    atoms = [g.atom for g in chosen]
+    expected = dict(sp.Poly(p.expr, *atoms).terms()) if atoms else ({(): p.expr} if p else {})
+    assert set(parts) == set(expected)
+    assert list(parts) == sorted(parts, reverse=True)
+    for key, coeff in parts.items():
+        assert not set(coeff.variables()) & set(dims)
+        assert sp.expand(coeff.expr - expected[key]) == 0
+    # and exactly back: Σ Π gᵢ^eᵢ · coefficient is the polynomial
+    total = sp.Add(*(sp.Mul(*(a ** e for a, e in zip(atoms, key))) * c.expr for key, c in parts.items()))
+    assert sp.expand(total - p.expr) == 0
+
+
+def test_split_fixes_like_fix():
+    # fixing the split variables' values in the monomials gives the polynomial fixed there
+    p = _element(random.Random(5), 12).frozen()
+    c, s = flint.fmpq(3, 5), flint.fmpq(4, 5)
+    total = None
+    for (ec, es, ed), coeff in p.split(["theta", "d"]).items():
+        term = coeff.poly * (c ** ec * s ** es * flint.fmpq(-2, 3) ** ed)
+        total = term if total is None else total + term
+    fixed = p.fix({"theta": (c, s), "d": flint.fmpq(-2, 3)})
+    assert fixed.gens == next(iter(p.split(["theta", "d"]).values())).gens
+    assert fixed.poly == total
+    with pytest.raises(KeyError, match="not a variable"):
+        p.split(["nope"])
+    assert type(p).from_terms(p.gens, {}).split(["theta"]) == {}
+
+
 def test_rational_circle_point_is_on_the_circle_and_near_the_angle():
     for theta in (0.0, 0.3, -2.9, math.pi, 3.1, 1e-9):
         c, s = rational_circle_point(theta)

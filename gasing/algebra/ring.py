@@ -32,6 +32,7 @@ import flint
 import numpy as np
 import sympy as sp
 
+from .names import angle_names, constant_names, radical_name
 from .trigpoly import Generator as GeneratorInfo
 from .trigpoly import TrigPoly
 
@@ -427,11 +428,13 @@ class TrigRing:
         the lengths, the parameters, √k of each radical, cos and sin of each constant angle."""
         out: list[tuple[str, sp.Expr]] = []
         for th in self.angles:
-            out += [(f"cos_{th.name}", sp.cos(th)), (f"sin_{th.name}", sp.sin(th))]
+            cos_name, sin_name = angle_names(th.name)
+            out += [(cos_name, sp.cos(th)), (sin_name, sp.sin(th))]
         out += [(v.name, v) for v in self.lengths + self.parameters]
-        out += [(f"sqrt_{k}", sp.sqrt(k)) for k in self.radicals]
+        out += [(radical_name(k), sp.sqrt(k)) for k in self.radicals]
         for i, a in enumerate(self.constants):
-            out += [(f"cosk_{i}", sp.cos(a)), (f"sink_{i}", sp.sin(a))]
+            cos_name, sin_name = constant_names(i)
+            out += [(cos_name, sp.cos(a)), (sin_name, sp.sin(a))]
         return out
 
     @property

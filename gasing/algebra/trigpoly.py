@@ -397,6 +397,31 @@ class TrigPoly:
         keep = [i for i in range(len(self.gens)) if i not in subs]
         return _project(self, q, keep)
 
+    def split_generators(self, dims: Sequence[Any]) -> tuple[int, ...]:
+        """The indices of the generators of the variables or parameters ``dims`` (an angle's
+        cosine and sine, a length itself), in generator order: the key layout of :meth:`split`."""
+        idx: set[int] = set()
+        for d in dims:
+            idx.update(self._positions(d))
+        return tuple(sorted(idx))
+
+    def split(self, dims: Sequence[Any]) -> dict[tuple[int, ...], TrigPoly]:
+        """The polynomial as a polynomial in the generators of ``dims`` (variables or
+        parameters by name or Symbol) with coefficients in the others:
+        ``{exponents: coefficient}``, the exponents those of :meth:`split_generators` (in that
+        order), each coefficient a TrigPoly over the remaining generators (an angle's cosine
+        and sine leave together, so the layout holds). Exactly
+        ``self == Σ Π gᵢ^eᵢ · coefficient``; the keys in decreasing lexicographic order, the
+        zero polynomial splits into ``{}``."""
+        idx = self.split_generators(dims)
+        chosen = set(idx)
+        keep = [i for i in range(len(self.gens)) if i not in chosen]
+        gens = tuple(self.gens[i] for i in keep)
+        groups: dict[tuple[int, ...], dict[tuple[int, ...], flint.fmpq]] = {}
+        for m, c in self.terms():
+            groups.setdefault(tuple(m[i] for i in idx), {})[tuple(m[i] for i in keep)] = c
+        return {key: TrigPoly.from_terms(gens, groups[key]) for key in sorted(groups, reverse=True)}
+
     def numbers_fixed(self) -> TrigPoly:
         """The constant angles' cosines and sines substituted by the rational point of the
         circle nearest the angle (see :func:`rational_circle_point`); radicals stay exact."""

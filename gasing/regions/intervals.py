@@ -42,6 +42,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
+from ..algebra.names import angle_names, radical_name
 from ..algebra.trigpoly import TrigPoly
 from ..errors import GasingError
 
@@ -145,7 +146,7 @@ def _dimension_generators(dimensions: Sequence[str], kinds: Sequence[str], by_na
     for name, kind in zip(dimensions, kinds):
         sym = by_name.get(name, sp.Symbol(name))
         if kind == "angle":
-            c, s = sp.Dummy(f"c_{name}"), sp.Dummy(f"s_{name}")
+            c, s = (sp.Dummy(n) for n in angle_names(name))
             slot_of[sp.cos(sym)], slot_of[sp.sin(sym)] = c, s
             gens += [c, s]
         else:
@@ -174,7 +175,7 @@ def _square_root_generators(body: Any, slot_of: dict[Any, Any]) -> tuple[list[An
     gens, constants = [], []
     for r in sorted(body.atoms(sp.Pow), key=sp.default_sort_key):
         if r.exp == sp.Rational(1, 2) and r.base.is_Rational and r not in slot_of:
-            g = sp.Dummy(f"sqrt_{r.base}")
+            g = sp.Dummy(radical_name(r.base) if r.base.is_Integer else f"sqrt_({r.base})")
             slot_of[r] = g
             gens.append(g)
             constants.append(_number_interval(r))

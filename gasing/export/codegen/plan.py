@@ -20,6 +20,7 @@ import flint
 import numpy as np
 import sympy as sp
 
+from ...algebra.names import angle_names
 from ...algebra.trigpoly import TrigPoly
 from ...errors import GasingError
 from ...singularity.results import exact_polys
@@ -184,7 +185,7 @@ def _generators(variables: Sequence[Any], free: Sequence[sp.Symbol]) -> Generato
     angle_of: dict[int, tuple[str, str]] = {}
     for v in variables:
         if v.kind == "angle":
-            c, s = sp.Symbol(f"cos_{v.name}"), sp.Symbol(f"sin_{v.name}")
+            c, s = (sp.Symbol(n) for n in angle_names(v.name))
             subs[sp.cos(v.symbol)], subs[sp.sin(v.symbol)] = c, s
             angle_of[len(syms)], angle_of[len(syms) + 1] = (v.name, "cos"), (v.name, "sin")
             syms += [c, s]
