@@ -99,6 +99,9 @@ class Table:
     floats: np.ndarray
     #: the coefficients as (numerator, denominator) Python ints (they hash fast; an fmpq does not)
     fractions: tuple[tuple[int, int], ...] = ()
+    #: the exponents as tuples of Python ints, and the doubles as a list (what pure-Python readers read)
+    rows: tuple[tuple[int, ...], ...] = ()
+    float_list: tuple[float, ...] = ()
 
     def __len__(self) -> int:
         return len(self.coefficients)
@@ -256,10 +259,15 @@ class TrigPoly:
 
     def used(self) -> tuple[int, ...]:
         """Indices of the generators that occur."""
-        if not self:
-            return ()
-        degs = self._p.degrees()
-        return tuple(i for i in range(len(self.gens)) if int(degs[i]) > 0)
+        out = self._cache.get("used")
+        if out is None:
+            if not self:
+                out = ()
+            else:
+                degs = self._p.degrees()
+                out = tuple(i for i in range(len(self.gens)) if int(degs[i]) > 0)
+            self._cache["used"] = out
+        return out
 
     def terms(self) -> Iterator[tuple[tuple[int, ...], flint.fmpq]]:
         """``(exponents, coefficient)`` of each term, in the polynomial's (lex) order."""
@@ -277,11 +285,12 @@ class TrigPoly:
         if t is None:
             n = len(self.gens)
             rows = list(self.terms())
-            E = np.array([m for m, _ in rows], dtype=np.int64).reshape(len(rows), n)
+            monoms = tuple(m for m, _ in rows)
+            E = np.array(monoms, dtype=np.int64).reshape(len(rows), n)
             coeffs = tuple(c for _, c in rows)
             fractions = tuple((int(c.p), int(c.q)) for c in coeffs)
-            F = np.array([p / q for p, q in fractions], dtype=float)  # correctly rounded
-            t = self._cache["table"] = Table(E, coeffs, F, fractions)
+            floats = tuple(p / q for p, q in fractions)  # correctly rounded
+            t = self._cache["table"] = Table(E, coeffs, np.array(floats, dtype=float), fractions, monoms, floats)
         return t
 
     def __str__(self) -> str:

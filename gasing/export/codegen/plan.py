@@ -9,6 +9,7 @@ returns is what every renderer (Python, C, Octave) writes.
 
 from __future__ import annotations
 
+import functools
 import keyword
 import re
 import sys
@@ -141,6 +142,10 @@ class Program:
 # -- the generators ------------------------------------------------------------------
 
 
+#: Where a polynomial's generators go in the code (see :meth:`Generators.layout`).
+Layout = tuple[tuple[tuple[int, int], ...], frozenset[int], tuple[int, ...], bool]
+
+
 @dataclass(frozen=True)
 class Generators:
     """The polynomial ring of the generated code.
@@ -160,6 +165,42 @@ class Generators:
     def names(self) -> tuple[str, ...]:
         """The generators' names, in order."""
         return tuple(s.name for s in self.symbols)
+
+    @functools.cached_property
+    def columns(self) -> dict[tuple[str, str], int]:
+        """Generator slot -> its column: ``("cos"/"sin", angle)`` or ``("plain", name)``."""
+        return _columns(self)
+
+    @functools.cached_property
+    def _layouts(self) -> dict[int, tuple[Any, Layout]]:
+        return {}
+
+    def layout(self, descriptors: tuple[Any, ...]) -> Layout:
+        """How a polynomial's generators (its :class:`~gasing.algebra.trigpoly.Generator` tuple)
+        land in the code: ``((generator, column) of each variable generator that has a column,
+        in column order; the variable generators that have none; the number generators; whether
+        generator k is column k for every column)``; kept per tuple."""
+        known = self._layouts.get(id(descriptors))
+        if known is not None and known[0] is descriptors:
+            return known[1]
+        column = self.columns
+        where_to: dict[int, int] = {}
+        unslotted, numbers = [], []
+        for i, g in enumerate(descriptors):
+            if g.is_number:
+                numbers.append(i)
+                continue
+            slot = (g.kind, str(g.variable)) if g.kind in ("cos", "sin") else ("plain", str(g.variable))
+            if slot in column:
+                where_to[i] = column[slot]
+            else:
+                unslotted.append(i)
+        pairs = tuple(sorted(where_to.items(), key=lambda ij: ij[1]))
+        n = len(self.symbols)
+        identity = [i for i, _ in pairs] == list(range(n)) and [j for _, j in pairs] == list(range(n))
+        out = (pairs, frozenset(unslotted), tuple(numbers), identity)
+        self._layouts[id(descriptors)] = (descriptors, out)  # the tuple kept alive: its id stays its own
+        return out
 
 
 def _check_names(names: Iterable[str], what: str) -> None:
@@ -267,10 +308,8 @@ def _number_value(poly: TrigPoly, numbers: Sequence[int], key: tuple[int, ...]) 
     return value
 
 
-def _poly_terms(poly: TrigPoly, gens: Generators, where: str) -> Terms:
-    """``{monomial: float}`` of an exact polynomial, read from its table: the generators of the
-    code by name, the number generators (radicals, constant angles) folded into the coefficient,
-    each coefficient the nearest double of the exact sum of the terms it gathers."""
+def _columns(gens: Generators) -> dict[tuple[str, str], int]:
+    """Generator slot -> its column in the code: ``("cos"/"sin", angle)`` or ``("plain", name)``."""
     column: dict[tuple[str, str], int] = {}
     for i, sym in enumerate(gens.symbols):
         if i in gens.angle_of:
@@ -278,32 +317,80 @@ def _poly_terms(poly: TrigPoly, gens: Generators, where: str) -> Terms:
             column[(kind, angle)] = i
         else:
             column[("plain", sym.name)] = i
-    numbers = [i for i, g in enumerate(poly.gens) if g.is_number]
-    where_to: dict[int, int] = {}
-    for i in poly.used():
-        g = poly.gens[i]
-        if g.is_number:
-            continue
-        slot = (g.kind, str(g.variable)) if g.kind in ("cos", "sin") else ("plain", str(g.variable))
-        if slot not in column:
+    return column
+
+
+def _mapped_keys(table: Any, layout: Layout, n: int) -> list[Monomial]:
+    """The table's monomials over the code's ``n`` generators (the layout's pairs: the
+    polynomial's generator -> the code's column; the others, numbers or unused, dropped)."""
+    pairs, _, _, identity = layout
+    if identity:
+        return list(table.rows) if table.exponents.shape[1] == n else [row[:n] for row in table.rows]
+    if len(table) <= 32:
+        place = [0] * n
+        out = []
+        for row in table.rows:
+            for i, j in pairs:
+                place[j] = row[i]
+            out.append(tuple(place))
+        return out
+    picked = np.zeros((len(table), n), dtype=np.int64)
+    picked[:, [j for _, j in pairs]] = table.exponents[:, [i for i, _ in pairs]]
+    return list(map(tuple, picked.tolist()))
+
+
+def _poly_terms(poly: TrigPoly, gens: Generators, where: str) -> Terms:
+    """``{monomial: float}`` of an exact polynomial, read from its table: the generators of the
+    code by name, the number generators (radicals, constant angles) folded into the coefficient,
+    each coefficient the nearest double of the exact sum of the terms it gathers."""
+    layout = gens.layout(poly.gens)
+    _, unslotted, numbers, _ = layout
+    used = poly.used()
+    for i in used:
+        if i in unslotted:
+            g = poly.gens[i]
             raise CodegenError(
                 f"{where} uses {g.variable}, which is not among the declared arguments "
                 f"({', '.join(sorted(s.name for s in gens.declared))})"
             )
-        where_to[i] = column[slot]
+    numbers_used = any(i in numbers for i in used)
     table = poly.table
-    n = len(gens.symbols)
-    E = np.zeros((len(table), n), dtype=np.int64)
-    for i, j in where_to.items():
-        E[:, j] += table.exponents[:, i]
-    keys = list(map(tuple, E.tolist()))
-    has_numbers = np.asarray(table.exponents[:, numbers].any(axis=1) if numbers else np.zeros(len(table), bool))
-    with_numbers: list[bool] = [bool(x) for x in has_numbers.ravel()]
-    floats = table.floats.tolist()
+    keys = _mapped_keys(table, layout, len(gens.symbols))
+    if not numbers_used:
+        # distinct generators go to distinct columns: the monomials stay distinct, and each
+        # coefficient is one exact rational, whose double the table holds (correctly rounded)
+        return dict(zip(keys, table.float_list))
+    floats = table.float_list
+    parts = list(map(tuple, table.exponents[:, list(numbers)].tolist()))
+    values: dict[tuple[int, ...], Any] = {}
+    single: dict[tuple[int, int, tuple[int, ...]], float] = {}  # (coefficient, number part) -> its double
+    old = flint.ctx.prec
+    if len(set(keys)) == len(keys):  # each term alone at its monomial (a radical times a polynomial)
+        out: dict[Monomial, float] = {}
+        try:
+            flint.ctx.prec = COEFFICIENT_BITS
+            for t, k in enumerate(keys):
+                part = parts[t]
+                if not any(part):
+                    if floats[t]:
+                        out[k] = floats[t]  # correctly rounded
+                    continue
+                key = (*table.fractions[t], part)
+                v = single.get(key)
+                if v is None:  # coefficients and numbers repeat: each product computed once
+                    if part not in values:
+                        values[part] = _number_value(poly, numbers, part)
+                    v = single[key] = float((flint.arb(table.coefficients[t]) * values[part]).mid())
+                if v:
+                    out[k] = v
+        finally:
+            flint.ctx.prec = old
+        return out
+    with_numbers = [any(part) for part in parts]
     count: dict[Monomial, int] = {}
     for k in keys:
         count[k] = count.get(k, 0) + 1
-    out: dict[Monomial, float] = {}
+    out = {}
     rest: dict[Monomial, list[int]] = {}
     for t, k in enumerate(keys):
         if count[k] == 1 and not with_numbers[t]:
@@ -311,13 +398,7 @@ def _poly_terms(poly: TrigPoly, gens: Generators, where: str) -> Terms:
                 out[k] = floats[t]  # correctly rounded
         else:
             rest.setdefault(k, []).append(t)
-    if not rest:
-        return out
     order = dict.fromkeys(keys)  # the table's order, which the Horner form's ties follow
-    values: dict[tuple[int, ...], Any] = {}
-    parts = [tuple(row) for row in table.exponents[:, numbers].tolist()] if numbers else [()] * len(table)
-    single: dict[tuple[int, int, tuple[int, ...]], float] = {}  # (coefficient, number part) -> its double
-    old = flint.ctx.prec
     try:
         flint.ctx.prec = COEFFICIENT_BITS
         for k, rows in rest.items():
