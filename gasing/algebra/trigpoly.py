@@ -275,7 +275,7 @@ class TrigPoly:
             return iter(())
         if not self.gens:
             return iter([((), self._p.leading_coefficient())])
-        return zip((tuple(int(e) for e in m) for m in self._p.monoms()), self._p.coeffs())
+        return zip((tuple(map(int, m)) for m in self._p.monoms()), self._p.coeffs())
 
     # -- the table ----------------------------------------------------------------------
     @property
@@ -494,6 +494,51 @@ class TrigPoly:
         return total
 
     # -- printing order and the sympy view -------------------------------------------------
+    def _number_parts(self) -> tuple[list[int], dict[tuple[int, ...], tuple[sp.Expr, sp.Expr, complex]]]:
+        """The number generators, and per number part that occurs (their exponents) the
+        part as sympy folds it: ``(its rational, the rest, its complex value)``."""
+        numbers = [i for i, g in enumerate(self.gens) if g.is_number]
+        cache: dict[tuple[int, ...], tuple[sp.Expr, sp.Expr, complex]] = {}
+        if numbers:
+            keys = set(map(tuple, self.table.exponents[:, numbers].tolist()))
+        else:
+            keys = {()} if len(self) else set()
+        for nkey in keys:
+            part = sp.Mul(*(self.gens[i].atom ** e for i, e in zip(numbers, nkey) if e))
+            nr, rest = part.as_coeff_Mul()
+            cache[nkey] = (nr, rest, complex(part))
+        return numbers, cache
+
+    def printing_order(self) -> list[int]:
+        """The table's row indices in sympy's printing order (see :meth:`ordered_rows`):
+        computed from the exponents and the coefficients' values alone (no sympy term is built)."""
+        order = self._cache.get("order")
+        if order is not None:
+            return order
+        t = self.table
+        symbolic = [i for i, g in enumerate(self.gens) if not g.is_number]
+        by_key = sorted(symbolic, key=lambda i: sp.default_sort_key(self.gens[i].atom))
+        numbers, parts = self._number_parts()
+        if not len(t):
+            order: list[int] = []
+        else:
+            # each term's coefficient as sympy ranks it: the complex value of rational × number part
+            if numbers:
+                part_keys = list(map(tuple, t.exponents[:, numbers].tolist()))
+            else:
+                part_keys = [()] * len(t)
+            values = np.empty(len(t), dtype=complex)
+            for k, ((p, q), nkey) in enumerate(zip(t.fractions, part_keys)):
+                nr, _, value = parts[nkey]
+                values[k] = value * (p / q if nr == 1 else (p * int(nr.p)) / (q * int(nr.q)))
+            # Expr._parse_order: (negated lex monomial, noncommutative part, coefficient
+            # ((is complex, imag), (real, imag))); np.lexsort is stable and takes the primary key last
+            columns = [values.real, values.imag, values.imag != 0]
+            columns += [-t.exponents[:, i] for i in reversed(by_key)]
+            order = np.lexsort(columns).tolist()
+        self._cache["order"] = order
+        return order
+
     def ordered_rows(self) -> list[tuple[tuple[sp.Rational, sp.Expr], tuple[sp.Expr, ...]]]:
         """The terms as sympy prints them: ``[((rational, number part), (factor, ...))]`` in
         sympy's lexicographic order (``as_ordered_terms(order="lex")``; the symbols sorted by
@@ -501,12 +546,15 @@ class TrigPoly:
         cosines, which sympy folds: √2·√3 is √6), factors in sympy's order. Built from the
         table, without the expression."""
         rows = self._cache.get("rows")
-        if rows is not None:
-            return rows
+        if rows is None:
+            rows = self._cache["rows"] = self._rows(self.printing_order())
+        return rows
+
+    def _rows(self, indices: Sequence[int]) -> list[tuple[tuple[sp.Rational, sp.Expr], tuple[sp.Expr, ...]]]:
+        """The printed rows of the table's rows ``indices``, in that order."""
         t = self.table
         symbolic = [i for i, g in enumerate(self.gens) if not g.is_number]
-        numbers = [i for i, g in enumerate(self.gens) if g.is_number]
-        order = sorted(symbolic, key=lambda i: sp.default_sort_key(self.gens[i].atom))
+        numbers, parts = self._number_parts()
         # every power that occurs, built once and ranked once by sympy's factor order
         powers: dict[tuple[int, int], sp.Expr] = {}
         for i in symbolic:
@@ -515,36 +563,24 @@ class TrigPoly:
                     powers[(i, e)] = self.gens[i].atom ** e
         ranked = sorted(powers, key=lambda ie: powers[ie].sort_key())
         rank = {ie: r for r, ie in enumerate(ranked)}
-        number_cache: dict[tuple[int, ...], tuple[sp.Expr, sp.Expr, complex]] = {}
         rationals: dict[tuple[int, int, tuple[int, ...]], sp.Rational] = {}
-        keyed = []
-        for k, (row, (p, q)) in enumerate(zip(t.exponents.tolist(), t.fractions)):
+        out = []
+        for k in indices:
+            row, (p, q) = t.rows[k], t.fractions[k]
             nkey = tuple(row[i] for i in numbers)
-            if nkey not in number_cache:
-                part = sp.Mul(*(self.gens[i].atom ** e for i, e in zip(numbers, nkey) if e))
-                nr, rest = part.as_coeff_Mul()
-                number_cache[nkey] = (nr, rest, complex(part))
-            nr, rest, value = number_cache[nkey]
+            nr, rest, _ = parts[nkey]
             rational = rationals.get((p, q, nkey))
             if rational is None:  # coefficients repeat: each built once
                 rational = rationals[(p, q, nkey)] = sp.Rational(p, q) * nr
             pairs = sorted(((i, row[i]) for i in symbolic if row[i]), key=rank.__getitem__)
-            monom = tuple(-row[i] for i in order)
-            v = value * (int(rational.p) / int(rational.q))
-            keyed.append(((monom, (), ((bool(v.imag), v.imag), (v.real, v.imag))), (rational, rest),
-                          tuple(powers[ie] for ie in pairs), k))
-        keyed.sort(key=lambda r: r[0])
-        rows = [(coeff, factors) for _, coeff, factors, _ in keyed]
-        self._cache["rows"] = rows
-        self._cache["order"] = [k for *_, k in keyed]
-        return rows
+            out.append(((rational, rest), tuple(powers[ie] for ie in pairs)))
+        return out
 
     def head(self, k: int) -> TrigPoly:
         """The first ``k`` terms in the printed order (:meth:`ordered_rows`), as a TrigPoly."""
-        self.ordered_rows()
         t = self.table
-        chosen = self._cache["order"][:k]
-        return TrigPoly.from_terms(self.gens, {tuple(int(e) for e in t.exponents[i]): t.coefficients[i] for i in chosen})
+        chosen = self.printing_order()[:k]
+        return TrigPoly.from_terms(self.gens, {t.rows[i]: t.coefficients[i] for i in chosen})
 
     @property
     def expr(self) -> sp.Expr:
