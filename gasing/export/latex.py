@@ -276,22 +276,32 @@ def _constraint_part(analysis: Results) -> list[str]:
     if not constraint:
         return []
     # the short ones as sympy expressions (folded), the long ones counted from their tables only
-    short = [c.expr if isinstance(c, TrigPoly) else c for c in constraint if not _too_long(c)]
+    short = [c for c in constraint if not _too_long(c)]
     out = ["Constraint singularity (Eq.~(22)): all of"] + _printed_block(short)
     return out + [_elsewhere(analysis, c, f"Constraint condition {i + 1}") for i, c in enumerate(constraint)
                   if _too_long(c)]
 
 
-def _printed_block(polynomials: list[sp.Expr]) -> list[str]:
-    """One block of the polynomials short enough to print, each ``= 0`` (none if none is)."""
+def _printed_block(polynomials: list[Any]) -> list[str]:
+    """One block of the polynomials (sympy expressions or TrigPolys, counted from their tables)
+    short enough to print, each ``= 0`` (none if none is)."""
     printed = [c for c in polynomials if not _too_long(c)]
     return [linebreak.block([_folded_latex(c) + " = 0" for c in printed])] if printed else []
 
 
-def _folded_latex(c: sp.Expr) -> str:
-    """A polynomial with its angle sums folded (``\\cos(\\theta_2 + \\theta_4)``) where it has
-    any, else term by term as it is."""
-    folded = factored.fold_trig(c) if len(sp.Add.make_args(c)) <= 60 else c
+#: Terms of a polynomial above which its angle sums are not folded (printed term by term).
+FOLD_TERMS = 60
+
+
+def _folded_latex(c: Any) -> str:
+    """A polynomial (a sympy expression or a TrigPoly) with its angle sums folded
+    (``\\cos(\\theta_2 + \\theta_4)``) where it has any, else term by term as it is (a long
+    TrigPoly from its table, without its sympy expression)."""
+    if isinstance(c, TrigPoly):
+        if len(c) > FOLD_TERMS:
+            return " ".join(_terms_latex(c))
+        c = c.expr
+    folded = factored.fold_trig(c) if len(sp.Add.make_args(c)) <= FOLD_TERMS else c
     if folded is c or folded == c:
         return " ".join(_terms_latex(c))
     _check_names(folded)
