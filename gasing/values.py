@@ -21,13 +21,14 @@ gasing.errors.ConfigurationError: d3: 1e+200 is out of range; values are finite 
 from __future__ import annotations
 
 import contextlib
+import functools
 import math
 import numbers
 import os
 import stat
 import sys
 from collections.abc import Iterator
-from typing import IO, TYPE_CHECKING
+from typing import IO, TYPE_CHECKING, Any
 
 from .errors import ArgumentTypeError, ConfigurationError, MechanismError
 from .text import describe, printable, shorten
@@ -219,26 +220,33 @@ def check_magnitudes(mechanism: Mechanism) -> None:
             number(sp.sympify(v), f"parameter {p.name}", GEOMETRY_LIMIT)
         except (ConfigurationError, ArgumentTypeError) as e:
             raise MechanismError(f"{where}: {e}") from None
-    defaults = {p: sp.sympify(v) for p, v in mechanism.parameters.items()}
+    items = tuple((p, sp.sympify(v)) for p, v in mechanism.parameters.items())
     for expr in mechanism.expressions():
-        expr = sp.sympify(expr)
-        for n in expr.atoms(sp.Number):
-            if not n.is_finite or abs(n) > GEOMETRY_LIMIT:
-                raise MechanismError(
-                    f"{where}: the number {shorten(sp.sstr(n), 40)} in the geometry is out of range; numbers are "
-                    f"finite with magnitude at most {GEOMETRY_LIMIT:g} (scale the mechanism)"
-                )
-        value = expr.xreplace(defaults) if expr.free_symbols else expr
-        if value.is_number and not expr.is_Number:  # an expression of the parameters, evaluated
-            try:
-                x = abs(complex(value))
-            except (OverflowError, TypeError, ValueError):
-                x = math.inf
-            if not x <= GEOMETRY_LIMIT:
-                raise MechanismError(
-                    f"{where}: the geometry value {shorten(sp.sstr(expr), 60)} is {x:.3g} at the parameters' values, "
-                    f"out of range; geometry values are at most {GEOMETRY_LIMIT:g} in magnitude (scale the mechanism)"
-                )
+        problem = _magnitude_problem(sp.sympify(expr), items)
+        if problem is not None:
+            raise MechanismError(f"{where}: {problem}")
+
+
+@functools.lru_cache(maxsize=4096)
+def _magnitude_problem(expr: Any, items: tuple[tuple[Any, Any], ...]) -> str | None:
+    """What is out of range in one geometry expression at the parameter values ``items``, or
+    None (a pure function of sympy values: kept, so that a mechanism checked again is quick)."""
+    import sympy as sp
+
+    for n in expr.atoms(sp.Number):
+        if not n.is_finite or abs(n) > GEOMETRY_LIMIT:
+            return (f"the number {shorten(sp.sstr(n), 40)} in the geometry is out of range; numbers are "
+                    f"finite with magnitude at most {GEOMETRY_LIMIT:g} (scale the mechanism)")
+    value = expr.xreplace(dict(items)) if expr.free_symbols else expr
+    if value.is_number and not expr.is_Number:  # an expression of the parameters, evaluated
+        try:
+            x = abs(complex(value))
+        except (OverflowError, TypeError, ValueError):
+            x = math.inf
+        if not x <= GEOMETRY_LIMIT:
+            return (f"the geometry value {shorten(sp.sstr(expr), 60)} is {x:.3g} at the parameters' values, "
+                    f"out of range; geometry values are at most {GEOMETRY_LIMIT:g} in magnitude (scale the mechanism)")
+    return None
 
 
 # -- input files -------------------------------------------------------------------------

@@ -23,6 +23,7 @@ same names as sympy's ``PolyElement``: ``iterterms``, ``degree``, ``coeff_wrt``,
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Iterable, Iterator, Mapping, Sequence
 from fractions import Fraction
@@ -423,6 +424,20 @@ class TrigRing:
         self.zero = Poly(self.ctx.constant(0), self)
         self.one = Poly(self.ctx.constant(1), self)
 
+    @classmethod
+    def shared(
+        cls,
+        angles: Iterable[sp.Symbol] = (),
+        lengths: Iterable[sp.Symbol] = (),
+        parameters: Iterable[sp.Symbol] = (),
+        radicals: Iterable[int] = (),
+        constants: Iterable[sp.Expr] = (),
+    ) -> TrigRing:
+        """The ring of these generators, one per set of them in a process (the last
+        :data:`SHARED_RINGS` kept): a ring is immutable but for its cache of converted
+        expressions, which derivations of the same mechanism then share."""
+        return _shared_ring(tuple(angles), tuple(lengths), tuple(parameters), tuple(radicals), tuple(constants))
+
     def _generators(self) -> list[tuple[str, sp.Expr]]:
         """(name, sympy atom) of every generator in the ring's order: cos and sin of each angle,
         the lengths, the parameters, √k of each radical, cos and sin of each constant angle."""
@@ -662,3 +677,13 @@ class TrigRing:
                 q = divmod(q, rel)[1]
                 changed = True
         return Poly(q, self) if changed else p
+
+
+#: Rings kept by :meth:`TrigRing.shared` (each with its cache of converted expressions).
+SHARED_RINGS = 32
+
+
+@functools.lru_cache(maxsize=SHARED_RINGS)
+def _shared_ring(angles: tuple[sp.Symbol, ...], lengths: tuple[sp.Symbol, ...], parameters: tuple[sp.Symbol, ...],
+                 radicals: tuple[int, ...], constants: tuple[sp.Expr, ...]) -> TrigRing:
+    return TrigRing(angles, lengths, parameters, radicals, constants)

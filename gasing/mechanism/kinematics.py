@@ -184,6 +184,20 @@ class ElementaryScrew:
         return f"ElementaryScrew({self.name!r}, {self.role})"
 
 
+
+@functools.lru_cache(maxsize=1024)
+def _unit(axis: tuple[sp.Expr, ...]) -> tuple[sp.Expr, ...] | str:
+    """An axis (parameters substituted) normalised, radicals simplified; or what is wrong with
+    it (a pure function of sympy values: kept, simplify and radsimp are slow)."""
+    m = sp.Matrix(axis)
+    norm2 = sp.simplify(m.dot(m))
+    if norm2.free_symbols:
+        return f"a rotation axis of the pose chain must be numeric, got {tuple(m)}"
+    if norm2 == 0:
+        return "zero rotation axis"
+    n = m / sp.sqrt(norm2)
+    return tuple(sp.radsimp(c) for c in n)
+
 class Kinematics:
     """Joint screws of a mechanism in a :class:`~gasing.algebra.ring.TrigRing`.
 
@@ -219,14 +233,10 @@ class Kinematics:
         """The axis normalised (it must be numeric once the parameters are substituted)."""
         if axis is None:
             raise MechanismError(f"{where}: missing axis")
-        m = sp.Matrix([sp.sympify(a).xreplace(self.values) for a in axis])
-        norm2 = sp.simplify(m.dot(m))
-        if norm2.free_symbols:
-            raise MechanismError(f"{where}: a rotation axis of the pose chain must be numeric, got {tuple(m)}")
-        if norm2 == 0:
-            raise MechanismError(f"{where}: zero rotation axis")
-        n = m / sp.sqrt(norm2)
-        return self.vector(tuple(sp.radsimp(c) for c in n), where)
+        unit = _unit(tuple(sp.sympify(a).xreplace(self.values) for a in axis))
+        if isinstance(unit, str):
+            raise MechanismError(f"{where}: {unit}")
+        return self.vector(unit, where)
 
     def rotation(self, axis: Iterable[Any], point: Iterable[Any], cos_sin: tuple[Poly, Poly], where: str) -> Motion:
         """The rotation about ``axis`` through ``point`` with the given cosine and sine."""

@@ -28,6 +28,7 @@ and their split are in :mod:`.blades`, the sample configurations in :mod:`.point
 from __future__ import annotations
 
 import dataclasses
+import functools
 import random
 from collections.abc import Mapping, Sequence
 
@@ -68,19 +69,29 @@ def _gap(rows: list[list[float]]) -> float:
 
 
 def _collect_radicals(mechanism: Mechanism, values: Mapping[sp.Symbol, sp.Expr]) -> tuple[int, ...]:
-    exprs = [sp.sympify(e).xreplace(values) for e in mechanism.expressions()]
-    for el in mechanism.chain:
-        axis = getattr(el, "axis", None)
-        if axis is not None:
-            ax = sp.Matrix([sp.sympify(a).xreplace(values) for a in axis])
-            n2 = sp.simplify(ax.dot(ax))
-            if not n2.free_symbols and n2 != 0:
-                exprs += [sp.radsimp(c / sp.sqrt(n2)) for c in ax]
-        angle = getattr(el, "angle", None)
-        if angle is not None:
-            exprs += [sp.cos(angle), sp.sin(angle)]
-    exprs += list(values.values())
-    return radicals_in(exprs)
+    exprs = tuple(sp.sympify(e) for e in mechanism.expressions())
+    axes = tuple(tuple(sp.sympify(a) for a in axis) for axis in (getattr(el, "axis", None) for el in mechanism.chain)
+                 if axis is not None)
+    angles = tuple(angle for angle in (getattr(el, "angle", None) for el in mechanism.chain) if angle is not None)
+    return _radicals_of(exprs, axes, angles, tuple(values.items()))
+
+
+@functools.lru_cache(maxsize=256)
+def _radicals_of(exprs: tuple[sp.Expr, ...], axes: tuple[tuple[sp.Expr, ...], ...], angles: tuple[sp.Expr, ...],
+                 items: tuple[tuple[sp.Symbol, sp.Expr], ...]) -> tuple[int, ...]:
+    """The radicals of a mechanism's expressions, its chain's unit axes and its constant angles
+    at the values ``items`` (a pure function of sympy values: kept, a warm derivation reads it)."""
+    values = dict(items)
+    found = [e.xreplace(values) for e in exprs]
+    for axis in axes:
+        ax = sp.Matrix([a.xreplace(values) for a in axis])
+        n2 = sp.simplify(ax.dot(ax))
+        if not n2.free_symbols and n2 != 0:
+            found += [sp.radsimp(c / sp.sqrt(n2)) for c in ax]
+    for angle in angles:
+        found += [sp.cos(angle), sp.sin(angle)]
+    found += list(values.values())
+    return radicals_in(found)
 
 
 def build_ring(mechanism: Mechanism, numeric: bool) -> tuple[TrigRing, dict[sp.Symbol, sp.Expr]]:
@@ -90,7 +101,7 @@ def build_ring(mechanism: Mechanism, numeric: bool) -> tuple[TrigRing, dict[sp.S
     lengths = [v.symbol for v in mechanism.variables if v.kind == "length"]
     params = [] if numeric else list(mechanism.parameters)
     try:
-        ring = TrigRing(
+        ring = TrigRing.shared(
             angles, lengths, params, _collect_radicals(mechanism, values), constant_angles(mechanism, values)
         )
     except ValueError as err:
