@@ -29,7 +29,7 @@ from collections import Counter
 import gasing
 name, numeric = sys.argv[1], sys.argv[2] == "1"
 mechanism = gasing.models.bundled(name)
-start = time.perf_counter()
+start, cpu = time.perf_counter(), time.process_time()
 an = gasing.analyze(mechanism, numeric=numeric)
 conditions = list(getattr(an, "conditions", None) or [an.condition])
 if len(conditions) == 1:
@@ -39,10 +39,10 @@ else:
     terms = [len(Add.make_args(expand(c))) for c in conditions]
 kinds = Counter(f.kind for f in an.factors)
 legs = len(an.leg_factors)
-elapsed = time.perf_counter() - start
+elapsed, cpu = time.perf_counter() - start, time.process_time() - cpu
 dof = len(mechanism.variables) - len(mechanism.closures)
 print(json.dumps({
-    "seconds": elapsed, "dof": dof, "subspace": mechanism.subspace, "terms": terms,
+    "seconds": elapsed, "cpu": cpu, "dof": dof, "subspace": mechanism.subspace, "terms": terms,
     "kinds": dict(kinds), "leg_factors": legs, "description": mechanism.description,
     "redundancy": getattr(an, "redundancy", None),
 }))
@@ -52,6 +52,9 @@ ORDER = ("constant", "design", "parametrisation", "leg", "essential")
 
 
 def run_once(name, numeric, timeout):
+    import resource
+
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     try:
         out = subprocess.run(
@@ -65,6 +68,8 @@ def run_once(name, numeric, timeout):
         return {"error": last[:120] + ("…" if len(last) > 120 else "")}
     result = json.loads(out.stdout.strip().splitlines()[-1])
     result["process"] = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    result["process_cpu"] = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     return result
 
 
@@ -78,6 +83,8 @@ def measure(name, numeric, runs, timeout):
     best = dict(results[0])
     best["seconds"] = statistics.median(r["seconds"] for r in results)
     best["process"] = statistics.median(r["process"] for r in results)
+    best["cpu"] = statistics.median(r["cpu"] for r in results)
+    best["process_cpu"] = statistics.median(r["process_cpu"] for r in results)
     return best
 
 
@@ -86,7 +93,7 @@ def fmt_time(r, timeout):
         return f"> {timeout:g} s"
     if "error" in r:
         return "error"
-    return f"{r['seconds']:.2f} s"
+    return f"{r['seconds']:.2f} s ({r['cpu']:.2f})"
 
 
 def fmt_factors(r):
@@ -118,10 +125,11 @@ def main(argv=None):
     args = parser.parse_args(argv)
     names = args.only or list(gasing.models.BUNDLED)
     print(f"gasing {gasing.__version__}; median of {args.runs} fresh processes per figure; "
-          "derive = gasing.analyze alone, whole process = interpreter start, import, derive; goal ≤ 10 s\n")
+          "derive = gasing.analyze alone, whole process = interpreter start, import, derive; wall seconds "
+          "(CPU seconds in parentheses: the machine may be shared); goal ≤ 10 s\n")
     print("| mechanism | dof | subspace | derive (numeric) | whole process (numeric) | derive (symbolic) | terms | factors | reference |")
     print("|---|---|---|---|---|---|---|---|---|")
-    worst = 0.0  # the slowest whole fresh process, numeric
+    worst = worst_cpu = 0.0  # the slowest whole fresh process, numeric (wall, CPU)
     for name in names:
         num = measure(name, True, args.runs, args.timeout)
         sym = measure(name, False, args.runs, args.timeout)
@@ -129,17 +137,18 @@ def main(argv=None):
         if "seconds" not in base:
             why = base.get("error", f"> {args.timeout:g} s")
             print(f"| `{name}` | | | {fmt_time(num, args.timeout)} | | {fmt_time(sym, args.timeout)} | | {why} | |")
-            worst = float("inf")
+            worst = worst_cpu = float("inf")
             continue
         worst = max(worst, num.get("process", float("inf")))
+        worst_cpu = max(worst_cpu, num.get("process_cpu", float("inf")))
         terms = " + ".join(str(t) for t in base["terms"])
         if len(base["terms"]) > 1:
             terms = f"{len(base['terms'])} polynomials: {terms}"
         print(
             f"| `{name}` | {base['dof']} | {base['subspace']} | {fmt_time(num, args.timeout)} | "
-            f"{num['process']:.2f} s | {fmt_time(sym, args.timeout)} | {terms} | {fmt_factors(base)} | {reference(base['description'])} |"
+            f"{num['process']:.2f} s ({num['process_cpu']:.2f}) | {fmt_time(sym, args.timeout)} | {terms} | {fmt_factors(base)} | {reference(base['description'])} |"
         )
-    print(f"\nslowest fresh process (numeric): {worst:.2f} s (goal ≤ 10 s)")
+    print(f"\nslowest fresh process (numeric): {worst:.2f} s wall, {worst_cpu:.2f} s CPU (goal ≤ 10 s; issue 19: ≤ 1.5 s)")
     return 0
 
 
