@@ -116,8 +116,8 @@ def tables(args):
     names = args.only or list(gasing.models.BUNDLED)
     print("table reading: the exact polynomial's table against parsing the sympy expression (CPU s, the first call: what gasing derive makes)")
     print(f"  {'mechanism':<24} {'terms':>6} {'regions sympy':>14} {'regions table':>14} {'ratio':>7}"
-          f" {'codegen sympy':>14} {'codegen table':>14} {'ratio':>7}")
-    worst = float("inf")
+          f" {'codegen sympy':>14} {'codegen table':>14} {'ratio':>7} {'best5':>7}")
+    worst = worst_steady = float("inf")
     for name in names:
         an = gasing.analyze(gasing.models.bundled(name), numeric=args.numeric)
         try:
@@ -132,11 +132,17 @@ def tables(args):
         gens = plan._generators(an.mechanism.variables, tuple(an.free_parameters))
         c_sym, _ = _cpu(lambda: [plan._terms(e, gens, "bench") for e in exprs])  # noqa: B023
         c_tab, _ = _cpu(lambda: [plan._terms(p, gens, "bench") for p in polys])  # noqa: B023
+        # the same again, best of 5: the steady cost of a call, without the first call's warm-up
+        b_sym, _ = _cpu(lambda: [plan._terms(e, gens, "bench") for e in exprs], 5)  # noqa: B023
+        b_tab, _ = _cpu(lambda: [plan._terms(p, gens, "bench") for p in polys], 5)  # noqa: B023
         ratios = (r_sym / max(r_tab, 1e-9), c_sym / max(c_tab, 1e-9))
+        steady = b_sym / max(b_tab, 1e-9)
         worst = min(worst, *ratios)
+        worst_steady = min(worst_steady, ratios[0], steady)
         print(f"  {name:<24} {sum(len(p) for p in polys):>6} {r_sym:>12.4f} s {r_tab:>12.4f} s {ratios[0]:>6.1f}x"
-              f" {c_sym:>12.4f} s {c_tab:>12.4f} s {ratios[1]:>6.1f}x")
-    print(f"  goal >= 10x: {'met' if worst >= 10 else 'MISSED'} (worst {worst:.1f}x)")
+              f" {c_sym:>12.4f} s {c_tab:>12.4f} s {ratios[1]:>6.1f}x {steady:>6.1f}x")
+    print(f"  goal >= 10x, first calls: {'met' if worst >= 10 else 'MISSED'} (worst {worst:.1f}x); "
+          f"codegen best of 5: {'met' if worst_steady >= 10 else 'MISSED'} (worst {worst_steady:.1f}x)")
     return 0
 
 
