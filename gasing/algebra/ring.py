@@ -37,7 +37,7 @@ from .names import angle_names, constant_names, radical_name
 from .trigpoly import Generator as GeneratorInfo
 from .trigpoly import TrigPoly
 
-__all__ = ["TrigRing", "Poly", "unit_circle_point", "radicals_in"]
+__all__ = ["TrigRing", "Poly", "unit_circle_point", "radicals_in", "evaluate_float_scalars"]
 
 #: An exponent tuple, one entry per generator of the ring.
 Monomial: TypeAlias = tuple[int, ...]
@@ -320,6 +320,16 @@ def evaluate_float(p: Poly | Any, values: Sequence[Any]) -> Any:
         V = np.array([float(a) for a in arrays])
         return float(C @ np.prod(V[None, :] ** E, axis=1))
     return _evaluate_on_arrays(E, C, arrays)
+
+
+def evaluate_float_scalars(p: Poly | Any, values: Sequence[float]) -> float:
+    """:func:`evaluate_float` at Python floats (the caller has checked they are): the same
+    value, without checking them again per element."""
+    if not isinstance(p, Poly):
+        return float(p)
+    if len(p.p) <= 8:
+        return _evaluate_few_terms(p, values)
+    return float(evaluate_float(p, values))
 
 
 def _evaluate_few_terms(p: Poly, values: Sequence[float]) -> float:

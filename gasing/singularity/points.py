@@ -14,7 +14,7 @@ from typing import Any
 import sympy as sp
 
 from ..algebra.names import radical_name
-from ..algebra.ring import Poly, TrigRing, unit_circle_point
+from ..algebra.ring import Poly, TrigRing, evaluate_float_scalars, unit_circle_point
 
 __all__ = ["random_rational_point", "exact_value", "float_value", "random_float_point", "evaluate_rows"]
 
@@ -68,4 +68,6 @@ def random_float_point(ring: TrigRing, rng: random.Random) -> list[float]:
 
 def evaluate_rows(ring: TrigRing, rows: Sequence[Sequence[Poly]], point: Sequence[float]) -> list[list[float]]:
     """Float values of a matrix of ring elements at a point (generator index -> float)."""
+    if all(isinstance(v, float) for v in point):  # checked once for the matrix, not per element
+        return [[evaluate_float_scalars(x, point) for x in r] for r in rows]
     return [[float_value(ring, x, point) for x in r] for r in rows]
