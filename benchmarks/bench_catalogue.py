@@ -96,6 +96,11 @@ def fmt_time(r, timeout):
     return f"{r['seconds']:.2f} s ({r['cpu']:.2f})"
 
 
+def _process(r):
+    """The whole process's seconds (CPU), or why there are none (the numeric derivation failed)."""
+    return f"{r['process']:.2f} s ({r['process_cpu']:.2f})" if "process" in r else r.get("error", "timeout")
+
+
 def fmt_factors(r):
     kinds = r["kinds"]
     parts = []
@@ -146,7 +151,7 @@ def main(argv=None):
             terms = f"{len(base['terms'])} polynomials: {terms}"
         print(
             f"| `{name}` | {base['dof']} | {base['subspace']} | {fmt_time(num, args.timeout)} | "
-            f"{num['process']:.2f} s ({num['process_cpu']:.2f}) | {fmt_time(sym, args.timeout)} | {terms} | {fmt_factors(base)} | {reference(base['description'])} |"
+            f"{_process(num)} | {fmt_time(sym, args.timeout)} | {terms} | {fmt_factors(base)} | {reference(base['description'])} |"
         )
     print(f"\nslowest fresh process (numeric): {worst:.2f} s wall, {worst_cpu:.2f} s CPU (goal ≤ 10 s; issue 19: ≤ 1.5 s)")
     return 0
