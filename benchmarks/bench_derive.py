@@ -66,12 +66,20 @@ def machine():
             f"sympy {sp.__version__}, numpy {numpy.__version__}, python-flint {fl}")
 
 
-def median_time(f, repeat):
-    times, out = [], None
+#: CPU seconds (median, ``time.process_time``) of the last measurement of each function timed,
+#: by its label: the machine may be shared, and wall time then measures the others' load.
+CPU: dict[str, float] = {}
+
+
+def median_time(f, repeat, label=None):
+    times, cpus, out = [], [], None
     for _ in range(repeat):
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         out = f()
         times.append(time.perf_counter() - t)
+        cpus.append(time.process_time() - c)
+    if label:
+        CPU[label] = statistics.median(cpus)
     return statistics.median(times), out
 
 
@@ -307,9 +315,9 @@ def main(argv=None):
     ctx, fgens, frel = flint_ring()
     flint_pipeline(ctx, fgens, frel), sympy_polyring_pipeline(R, gens, rel)
 
-    t_gas, d = median_time(lambda: derive(gasing.models.rrprr_3sps(), numeric=True), args.repeat)
-    t_pr, p_pr = median_time(lambda: sympy_polyring_pipeline(R, gens, rel), args.repeat)
-    t_dm, p_dm = median_time(lambda: sympy_domainmatrix_pipeline(R, gens, rel), args.repeat)
+    t_gas, d = median_time(lambda: derive(gasing.models.rrprr_3sps(), numeric=True), args.repeat, "gasing")
+    t_pr, p_pr = median_time(lambda: sympy_polyring_pipeline(R, gens, rel), args.repeat, "polyring")
+    t_dm, p_dm = median_time(lambda: sympy_domainmatrix_pipeline(R, gens, rel), args.repeat, "domainmatrix")
     t_fl, p_fl = median_time(lambda: flint_pipeline(ctx, fgens, frel), args.repeat)
     reference = to_sympy_ring(d.ring.to_expr(d.reduced), R)
     known = [to_sympy_ring(f.expr, R) for f in an.factors if f.kind != "essential"]
@@ -347,11 +355,15 @@ def main(argv=None):
     print()
 
     print(f"full analysis: gasing.analyze (reduced condition, factored, classified, constraints), warm, median of {args.repeat}")
-    t_an, an = median_time(lambda: gasing.analyze(gasing.models.rrprr_3sps(), numeric=True), args.repeat)
+    t_an, an = median_time(lambda: gasing.analyze(gasing.models.rrprr_3sps(), numeric=True), args.repeat, "analyze")
     t_sym, an_sym = median_time(lambda: gasing.analyze(gasing.models.rrprr_3sps()), args.repeat)
     print(f"  rrprr_3sps numeric=True                       : {t_an * 1e3:9.2f} ms   (goal <= {GOALS['analyze_5dof'] * 1e3:.0f} ms: "
           f"{verdict(t_an <= GOALS['analyze_5dof'])}); best sympy pipeline for the reduced condition alone "
           f"{best_sympy * 1e3:.2f} ms ({best_sympy / t_an:.2f} x)")
+    cpu_best = min(CPU["polyring"], CPU["domainmatrix"])
+    print(f"  CPU (process_time, median)                    : analyze {CPU['analyze'] * 1e3:.2f} ms, derive "
+          f"{CPU['gasing'] * 1e3:.2f} ms, best sympy pipeline {cpu_best * 1e3:.2f} ms (analyze "
+          f"{cpu_best / CPU['analyze']:.2f} x, derive {cpu_best / CPU['gasing']:.2f} x)")
     print(f"  rrprr_3sps symbolic r_b, r_p                  : {t_sym * 1e3:9.2f} ms   essential factor {an.terms()} terms "
           f"(numeric), {an_sym.terms()} (symbolic)")
     c_an = cold("gasing.analyze(m, numeric=True)", setup_g)
