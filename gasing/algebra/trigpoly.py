@@ -512,16 +512,15 @@ class TrigPoly:
     def printing_order(self) -> list[int]:
         """The table's row indices in sympy's printing order (see :meth:`ordered_rows`):
         computed from the exponents and the coefficients' values alone (no sympy term is built)."""
-        order = self._cache.get("order")
-        if order is not None:
-            return order
+        known: list[int] | None = self._cache.get("order")
+        if known is not None:
+            return known
         t = self.table
+        order: list[int] = []
         symbolic = [i for i, g in enumerate(self.gens) if not g.is_number]
         by_key = sorted(symbolic, key=lambda i: sp.default_sort_key(self.gens[i].atom))
         numbers, parts = self._number_parts()
-        if not len(t):
-            order: list[int] = []
-        else:
+        if len(t):
             # each term's coefficient as sympy ranks it: the complex value of rational × number part
             if numbers:
                 part_keys = list(map(tuple, t.exponents[:, numbers].tolist()))
