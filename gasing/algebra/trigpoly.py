@@ -561,18 +561,33 @@ class TrigPoly:
                 if e:
                     powers[(i, e)] = self.gens[i].atom ** e
         ranked = sorted(powers, key=lambda ie: powers[ie].sort_key())
-        rank = {ie: r for r, ie in enumerate(ranked)}
+        by_rank = [powers[ie] for ie in ranked]
+        # each term's factors in rank order, for all terms at once: the rank of every
+        # (generator, exponent) it has, absent ones last; argsort per row (ranks are distinct)
+        idx = np.asarray(indices, dtype=np.int64)
+        E = t.exponents[idx][:, symbolic] if len(idx) else np.zeros((0, len(symbolic)), dtype=np.int64)
+        absent = len(ranked)
+        R = np.full(E.shape, absent, dtype=np.int64)
+        for c, i in enumerate(symbolic):
+            top = int(E[:, c].max()) if len(E) else 0
+            lut = np.full(top + 1, absent, dtype=np.int64)
+            for r, (gi, e) in enumerate(ranked):
+                if gi == i:
+                    lut[e] = r
+            R[:, c] = lut[E[:, c]]
+        R.sort(axis=1)
+        counts: list[int] = (R < absent).sum(axis=1).tolist()
+        sorted_ranks: list[list[int]] = R.tolist()
         rationals: dict[tuple[int, int, tuple[int, ...]], sp.Rational] = {}
         out = []
-        for k in indices:
+        for k, ranks, n in zip(indices, sorted_ranks, counts):
             row, (p, q) = t.rows[k], t.fractions[k]
             nkey = tuple(row[i] for i in numbers)
             nr, rest, _ = parts[nkey]
             rational = rationals.get((p, q, nkey))
             if rational is None:  # coefficients repeat: each built once
                 rational = rationals[(p, q, nkey)] = sp.Rational(p, q) * nr
-            pairs = sorted(((i, row[i]) for i in symbolic if row[i]), key=rank.__getitem__)
-            out.append(((rational, rest), tuple(powers[ie] for ie in pairs)))
+            out.append(((rational, rest), tuple(by_rank[r] for r in ranks[:n])))
         return out
 
     def head(self, k: int) -> TrigPoly:
