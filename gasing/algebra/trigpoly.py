@@ -28,7 +28,7 @@ import math
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any
+from typing import Any, cast
 
 import flint
 import numpy as np
@@ -576,8 +576,8 @@ class TrigPoly:
                     lut[e] = r
             R[:, c] = lut[E[:, c]]
         R.sort(axis=1)
-        counts: list[int] = (R < absent).sum(axis=1).tolist()
-        sorted_ranks: list[list[int]] = R.tolist()
+        counts = cast(list[int], (R < absent).sum(axis=1).tolist())
+        sorted_ranks = cast(list[list[int]], R.tolist())
         rationals: dict[tuple[int, int, tuple[int, ...]], sp.Rational] = {}
         out = []
         for k, ranks, n in zip(indices, sorted_ranks, counts):
