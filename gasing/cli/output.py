@@ -1,18 +1,15 @@
 """Where a command's result goes: ``-o FILE``, written safely.
 
-* A regular file (or a new one) is replaced whole or not at all: the text goes to a
-  temporary file beside it, then is renamed over it (:func:`gasing.export.codegen.write`).
-* A symbolic link is written through: the file it points to is replaced, the link stays.
-* Anything else that exists — a device (``/dev/null``, ``/dev/full``), a FIFO, a terminal —
-  is written to in place, as a shell's ``>`` would: it is never replaced by a regular file.
-* ``-o ''`` and ``-o`` naming one of the command's input files (the spec, the waypoints)
-  are usage errors: nothing is written.
+The file is written by :func:`gasing.export.codegen.write`, the one home of the policy (and
+the API's writer): a regular file is replaced whole or not at all, a symbolic link is written
+through, a device or a FIFO is written in place, never replaced by a regular file. This module
+adds the command line's own checks: ``-o ''`` and ``-o`` naming one of the command's input
+files (the spec, the waypoints) are usage errors, and nothing is written.
 """
 
 from __future__ import annotations
 
 import os
-import stat
 from collections.abc import Iterable
 from typing import TextIO
 
@@ -43,31 +40,12 @@ def check_output(path: str | None, inputs: Iterable[str | None] = ()) -> None:
 
 def write_output(path: str, text: str, inputs: Iterable[str | None] = ()) -> None:
     """Write ``text`` (UTF-8) to ``path`` as the module docstring says; ``OSError``
-    (no space on ``/dev/full``, a missing folder) propagates naming ``path``."""
+    (no space on ``/dev/full``, a missing folder) propagates naming ``path``, shortened."""
     check_output(path, inputs)
-    data = text.encode("utf-8")
-    try:
-        real = os.path.realpath(path)  # through symbolic links, to the file itself
-        mode = os.stat(real).st_mode
-    except FileNotFoundError:
-        mode = None
-    except ValueError:  # a NUL character
-        raise OSError(22, "not a valid file name", shorten(path)) from None
-    except OSError as e:  # a loop of links, a folder that cannot be read
-        raise OSError(e.errno, e.strerror, shorten(path)) from None
-    if mode is not None and stat.S_ISDIR(mode):
-        raise OSError(21, "Is a directory", shorten(path))
-    if mode is not None and not stat.S_ISREG(mode):  # a device, a FIFO: written in place
-        try:
-            with open(real, "wb") as f:
-                f.write(data)
-        except OSError as e:
-            raise OSError(e.errno, e.strerror, shorten(path)) from None
-        return
-    from ..export import codegen
+    from ..export import codegen  # here, not at the top: `gasing list` and `--help` import no sympy
 
     try:
-        codegen.write(real, text)
+        codegen.write(path, text)
     except OSError as e:
         raise OSError(e.errno, e.strerror, shorten(path)) from None
 
