@@ -272,61 +272,158 @@ class _Parser:
 
 
 def expansion(expr: sp.Expr) -> tuple[int, int]:
-    """An upper bound on the number of terms and the total degree of ``expr`` expanded as a
-    polynomial in its symbols (and in sin/cos of them), computed without expanding: a sum
-    adds terms, a product multiplies them, an integer power ``p**n`` of t terms in k
-    generators of degree d has at most min(C(t+n-1, n), C(k+dn, k)) terms; sin and cos of
-    anything count as generators of degree 1."""
-    memo: dict[sp.Basic, tuple[int, int]] = {}
+    """An upper bound on the number of terms and the total degree of ``expr`` expanded as the
+    ring does it (``sympy.expand(sympy.expand_trig(expr))``), computed without expanding.
 
-    def size(e: sp.Basic) -> tuple[int, int]:
-        if e in memo:
-            return memo[e]
-        if not e.free_symbols:
-            out = (1, 0)
-        elif e.is_Symbol:
-            out = (1, 1)
-        elif e.is_Add:
-            parts = [size(a) for a in e.args]
-            out = (sum(t for t, _ in parts), max(d for _, d in parts))
-        elif e.is_Mul:
-            parts = [size(a) for a in e.args]
-            out = (math.prod(t for t, _ in parts), sum(d for _, d in parts))
-        elif e.is_Pow and e.exp.is_Integer:
-            out = _power_size(size(e.base), abs(int(e.exp)), len(e.base.free_symbols) + len(e.base.atoms(sp.Function)))
-        elif isinstance(e, sp.Function):  # sin, cos of something: a generator of its own
-            out = (1, 1)
-        else:  # a square root of a polynomial and the like: the polynomial itself bounds it
-            parts = [size(a) for a in e.args]
-            out = (math.prod(t for t, _ in parts), max(d for _, d in parts))
-        memo[e] = out
-        return out
-
-    return size(expr)
+    The degree is counted in the expansion's generators that carry a variable (symbols, and
+    sin/cos of a symbol after the multiple-angle and addition formulas); the terms count
+    every term of the expanded sum. A sum adds terms, a product multiplies them, an integer
+    power ``p**n`` of t terms in k generators of degree d has at most
+    min(C(t+n-1, n), C(k+dn, k)) terms. sin and cos follow sympy's ``expand_trig`` exactly:
+    ``sin(a + b)`` is ``sin a cos b + cos a sin b`` (term counts multiply and add), ``sin(n x)``
+    and ``cos(n x)`` for an integer n are Chebyshev polynomials of degree abs(n) in sin x, cos x
+    (ceil(abs(n)/2) and abs(n)//2 + 1 terms); a constant (``cos(1)``, ``sqrt(2)``) is a term of degree 0.
+    The arguments of what stays unexpanded (``sqrt(p)``, ``sin(x*y)``) are expanded too: their
+    sizes bound the result as well. sin or cos of an expression holding sin or cos of a
+    variable has no bound (its Chebyshev degree is a coefficient of the inner expansion):
+    :func:`check_budget` refuses it.
+    """
+    size = _Sizes().of(expr)
+    return size.bounded_terms, size.bounded_degree
 
 
-def _power_size(base: tuple[int, int], n: int, generators: int) -> tuple[int, int]:
-    """Terms and degree of a power of a polynomial of ``base`` = (terms, degree) in ``generators``."""
-    terms, degree = base
-    if terms == 1 or n <= 1:
-        return terms ** min(n, 64) if n <= 1 else 1, degree * n
-    if degree * n > 100 * MAX_DEGREE:  # no binomial of astronomic arguments: it is refused anyway
-        return 10**18, degree * n
-    return min(math.comb(terms + n - 1, n), math.comb(max(generators, 1) + degree * n, max(generators, 1))), degree * n
+#: A count beyond any budget (the estimates stop growing there: no astronomic integers).
+_HUGE = 10**18
+
+
+@dataclass(frozen=True)
+class _Size:
+    """An expansion's bounds: ``terms``; ``degree`` in the generators with variables and
+    ``full`` counting constant generators too; ``gens``, the generators; ``inner``, the
+    largest (terms, degree) of an argument expanded inside an unexpanded atom; ``nested``,
+    sin/cos of an expression in sin/cos of a variable (unbounded)."""
+
+    terms: int
+    degree: int
+    full: int
+    gens: frozenset[sp.Basic]
+    inner: tuple[int, int] = (1, 0)
+    nested: bool = False
+
+    @property
+    def bounded_terms(self) -> int:
+        return _HUGE if self.nested else max(self.terms, self.inner[0])
+
+    @property
+    def bounded_degree(self) -> int:
+        return _HUGE if self.nested else max(self.degree, self.inner[1])
+
+
+def _cap(n: int) -> int:
+    return min(n, _HUGE)
+
+
+def _combine(parts: list[_Size], terms: int, degree: int, full: int) -> _Size:
+    return _Size(_cap(terms), min(degree, _HUGE), min(full, _HUGE), frozenset().union(*(p.gens for p in parts)),
+                 max((p.inner for p in parts), default=(1, 0)), any(p.nested for p in parts))
+
+
+class _Sizes:
+    """:func:`expansion`'s walk over an expression (memoised per subexpression)."""
+
+    def __init__(self) -> None:
+        self.memo: dict[sp.Basic, _Size] = {}
+
+    def of(self, e: sp.Basic) -> _Size:
+        hit = self.memo.get(e)
+        if hit is None:
+            hit = self.memo[e] = self._of(e)
+        return hit
+
+    def _atom(self, e: sp.Basic, args: list[_Size] | None = None) -> _Size:
+        """One generator (a symbol, a constant, an unexpanded function or root), its arguments expanded inside."""
+        args = args or []
+        inner = max([(a.bounded_terms, a.bounded_degree) for a in args] + [(1, 0)])
+        return _Size(1, 1 if e.free_symbols else 0, 1, frozenset([e]), inner, any(a.nested for a in args))
+
+    def _of(self, e: sp.Basic) -> _Size:
+        if e.is_Rational:
+            return _Size(1, 0, 0, frozenset())
+        if e.is_Symbol or e.is_Atom:
+            return self._atom(e)
+        if e.is_Add:
+            parts = [self.of(a) for a in e.args]
+            return _combine(parts, sum(p.terms for p in parts), max(p.degree for p in parts), max(p.full for p in parts))
+        if e.is_Mul:
+            parts = [self.of(a) for a in e.args]
+            return _combine(parts, math.prod(p.terms for p in parts), sum(p.degree for p in parts),
+                            sum(p.full for p in parts))
+        if e.is_Pow and e.exp.is_Integer:
+            return self.power(self.of(e.base), abs(int(e.exp)))
+        if isinstance(e, (sp.sin, sp.cos)):
+            arg = e.args[0]
+            if arg.free_symbols and any(t.args[0].free_symbols for t in arg.atoms(sp.sin, sp.cos)):
+                return _Size(1, 1, 1, frozenset([e]), nested=True)
+            sin_part, cos_part = self.trig(arg)
+            part = sin_part if isinstance(e, sp.sin) else cos_part
+            inner = self.of(arg)
+            return _Size(part.terms, part.degree, part.full, part.gens,
+                         max(part.inner, (inner.bounded_terms, inner.bounded_degree)), inner.nested)
+        return self._atom(e, [self.of(a) for a in e.args])  # sqrt(p), abs(x): one term, p expanded inside
+
+    def power(self, base: _Size, n: int) -> _Size:
+        """Bounds of ``base**n`` expanded (multinomial, and monomials of bounded degree)."""
+        if base.terms == 1 or n <= 1:
+            terms = base.terms if n == 1 else 1
+        elif base.full * n > 100 * MAX_DEGREE or base.terms > _HUGE // 2:  # refused anyway: no astronomic binomials
+            terms = _HUGE
+        else:
+            k = max(len(base.gens), 1)
+            terms = min(math.comb(base.terms + n - 1, n), math.comb(k + base.full * n, k))
+        return _Size(_cap(terms), min(base.degree * n, _HUGE), min(base.full * n, _HUGE), base.gens, base.inner,
+                     base.nested)
+
+    def trig(self, arg: sp.Expr) -> tuple[_Size, _Size]:
+        """Bounds of ``expand_trig(sin(arg))`` and of ``cos(arg)``, following sympy's recursion
+        (``arg`` holds no sin/cos of a variable)."""
+        if not arg.free_symbols:  # a constant: sin(1) or a number
+            atom = _Size(1, 0, 1, frozenset([sp.sin(arg), sp.cos(arg)]))
+            return atom, atom
+        if arg.is_Add:
+            first, rest = arg.as_two_terms()
+            (s1, c1), (s2, c2) = self.trig(first), self.trig(rest)
+            parts = [s1, c1, s2, c2]
+            degree = max(s1.degree, c1.degree) + max(s2.degree, c2.degree)
+            full = max(s1.full, c1.full) + max(s2.full, c2.full)
+            return (_combine(parts, s1.terms * c2.terms + s2.terms * c1.terms, degree, full),
+                    _combine(parts, c1.terms * c2.terms + s1.terms * s2.terms, degree, full))
+        n, rest = arg.as_coeff_Mul(rational=True)
+        if arg.is_Mul and n.is_Integer:  # a Chebyshev polynomial in sin(rest), cos(rest)
+            k = abs(int(n))  # sin(k x): ceil(k/2) terms (odd k: T_k(sin x); even: cos x U_(k-1)(sin x))
+            gens = frozenset([sp.sin(rest), sp.cos(rest)])  # cos(k x) = T_k(cos x): k//2 + 1 terms
+            return _Size(_cap((k + 1) // 2), k, k, gens), _Size(_cap(k // 2 + 1), k, k, gens)
+        atom = _Size(1, 1, 1, frozenset([sp.sin(arg), sp.cos(arg)]))
+        return atom, atom
 
 
 def check_budget(expr: sp.Expr, where: str = "", power: sp.Expr | None = None) -> None:
     """Refuse an expression (or the power ``expr**power``) whose expansion would exceed
-    :data:`MAX_TERMS` terms or :data:`MAX_DEGREE` in degree, naming the size and the limit."""
-    terms, degree = (int(x) for x in expansion(expr))
+    :data:`MAX_TERMS` terms or :data:`MAX_DEGREE` in degree, naming the size and the limit;
+    refuse sin/cos of an expression in sin/cos of a variable (its expansion has no bound)."""
+    sizes = _Sizes()
+    size = sizes.of(expr)
     if power is not None:
-        n = abs(power)
-        if not (power.is_Integer and expr.free_symbols):
+        if not power.is_Integer:
             return
-        terms, degree = _power_size((terms, degree), int(n), len(expr.free_symbols) + len(expr.atoms(sp.Function)))
+        size = sizes.power(size, abs(int(power)))
+    if size.nested:
+        raise ExpressionError(f"sin or cos of an expression in sin or cos of a variable{where}: its expansion "
+                              "has no bound (and it is no polynomial in the sines and cosines of the variables)")
+    terms, degree = size.bounded_terms, size.bounded_degree
     if terms > MAX_TERMS or degree > MAX_DEGREE:
-        size = f"{terms:.3g}" if terms < 10**18 else "more than 1e18"
-        raise ExpressionError(f"the expression{where} expands to about {size} terms of degree {degree}; "
+        size_text = f"{terms:.3g}" if terms < _HUGE else "more than 1e18"
+        degree_text = f"{degree}" if degree < _HUGE else "more than 1e18"
+        raise ExpressionError(f"the expression{where} expands to about {size_text} terms of degree {degree_text}; "
                               f"the limit is {MAX_TERMS} terms and degree {MAX_DEGREE}")
 
 
