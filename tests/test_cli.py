@@ -273,11 +273,16 @@ def test_version_names_gasing_and_sympy():
 
 
 def test_progress_goes_to_stderr(monkeypatch):
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+
     monkeypatch.setattr(cli.common, "PROGRESS_DELAY", 0.0)
-    code, out, err = run("derive", "four_bar", "--format", "json")
+    out, err = io.StringIO(), Terminal()
+    code = cli.main(["derive", "four_bar", "--format", "json"], stdout=out, stderr=err)
     assert code == 0
-    json.loads(out)  # stdout stays clean
-    assert "deriving four_bar" in err
+    json.loads(out.getvalue())  # stdout stays clean
+    assert "deriving four_bar" in err.getvalue()  # on a terminal (tests/test_progress.py: elsewhere nothing)
 
 
 @pytest.mark.slow

@@ -417,19 +417,34 @@ def test_ctrl_c_is_one_line_and_exit_130(monkeypatch):
 
 @pytest.mark.slow
 def test_sigint_during_a_certification_exits_130_without_a_traceback():
+    import pty
     import signal
 
     env = dict(os.environ, PYTHONPATH=str(ROOT))
     box = ["theta1=-0.05:0.05", "theta2=-0.05:0.05", "theta4=-0.05:0.05", "theta5=-0.05:0.05", "d3=1.4:1.6"]
+    leader, follower = pty.openpty()  # progress is shown on a terminal only
     proc = subprocess.Popen([sys.executable, "-m", "gasing", "certify", "rrprr_3sps", "--box", *box, "--depth", "30"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env, cwd=ROOT)
+                            stdout=subprocess.DEVNULL, stderr=follower, env=env, cwd=ROOT)
+    os.close(follower)
+    seen = b""
     try:
-        first = proc.stderr.readline()  # progress, once a step takes half a second: the work is under way
-        assert first.startswith("gasing: "), first
+        while b"\n" not in seen:  # progress, once a step takes half a second: the work is under way
+            seen += os.read(leader, 4096)
+        assert seen.startswith(b"gasing: "), seen
         proc.send_signal(signal.SIGINT)
-        _, err = proc.communicate(timeout=60)
+        proc.wait(timeout=60)
+        while True:
+            try:
+                chunk = os.read(leader, 4096)
+            except OSError:  # the child closed the terminal
+                break
+            if not chunk:
+                break
+            seen += chunk
     finally:
         proc.kill()
+        os.close(leader)
+    err = seen.decode("utf-8", "replace").replace("\r\n", "\n")
     assert proc.returncode == 130 and "Traceback" not in err and err.strip().splitlines()[-1] == "gasing: interrupted"
     assert "KeyboardInterrupt" not in err
 

@@ -50,7 +50,7 @@ def add_parsers(sub: common.Subcommands) -> None:
     p.add_argument("--scheduler", metavar="ADDRESS", help="run on the dask scheduler at ADDRESS")
     p.add_argument("--no-derive", action="store_true", help="the verdict only (skip the derivation)")
     p.add_argument("-o", "--output", metavar="FILE", help="write the CSV to FILE (default: stdout)")
-    p.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    p.add_argument("--quiet", action="store_true", help="no progress on stderr (shown on a terminal only)")
 
 
 def tasks_from(args: argparse.Namespace) -> list[Task]:
@@ -109,7 +109,7 @@ def run_batch(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
         if out is not None:
             write_csv([row], _Appender(out, first=done == 1))
             out.flush()
-        if not args.quiet:
+        if not args.quiet and common.on_terminal(stderr):
             print(f"[{done}/{total}] {row.name}: {row.status} ({row.seconds:.1f} s)", file=stderr)
             sys.stderr.flush()
 

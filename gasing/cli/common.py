@@ -30,7 +30,7 @@ if TYPE_CHECKING:
 __all__ = [
     "EXIT_OK", "EXIT_FAILURE", "EXIT_USAGE", "EXIT_SINGULAR", "EXIT_UNDECIDED", "EXIT_INTERRUPTED", "EXIT_STATUSES",
     "EXAMPLES", "PROGRESS_DELAY", "UsageError", "Parser", "Subcommands", "Assignment", "assignment", "parameter",
-    "by_name", "assignments", "Target", "progress", "analyze",
+    "by_name", "assignments", "Target", "progress", "on_terminal", "analyze",
 ]
 
 #: Exit statuses, the same for every command (scripts can rely on them).
@@ -49,7 +49,8 @@ EXIT_STATUSES = (
     (EXIT_INTERRUPTED, "interrupted (Ctrl-C)"),
 )
 
-#: Seconds a derivation (or a certification) may take before progress is reported on stderr.
+#: Seconds a derivation (or a certification) may take before progress is reported on stderr
+#: (on a terminal only: :func:`on_terminal`).
 PROGRESS_DELAY = 0.5
 
 #: The examples and the exit statuses closing ``gasing --help`` and the help of ``list``,
@@ -218,9 +219,22 @@ def _exists(name: str) -> bool:
 # -- the work -----------------------------------------------------------------------------
 
 
+def on_terminal(stream: Any) -> bool:
+    """Whether ``stream`` is a terminal: progress is shown there only, never in a file, a
+    pipe or a captured stream (a log or a script reads the result lines alone)."""
+    try:
+        return bool(stream.isatty())
+    except (AttributeError, ValueError, OSError):  # no isatty, or a closed stream
+        return False
+
+
 @contextlib.contextmanager
 def progress(what: str, stream: TextIO) -> Iterator[None]:
-    """Report on ``stream`` when the block takes more than PROGRESS_DELAY seconds."""
+    """Report on ``stream`` when the block takes more than PROGRESS_DELAY seconds, if
+    ``stream`` is a terminal (:func:`on_terminal`); elsewhere nothing is printed."""
+    if not on_terminal(stream):
+        yield
+        return
     start = time.perf_counter()
     shown = threading.Event()
 

@@ -252,11 +252,13 @@ def _prepare(args: argparse.Namespace, stderr: TextIO, ranged: Collection[str] =
 
 
 def _reporter(stderr: TextIO, what: str) -> Callable[[int, int, Any], None]:
-    """A certification's progress callback: the level and the boxes left, on stderr, once it takes a while."""
+    """A certification's progress callback: the level and the boxes left, on stderr (a
+    terminal only), once it takes a while."""
     start = time.perf_counter()
+    shown = common.on_terminal(stderr)
 
     def report(level: int, active: int, _: Any) -> None:
-        if time.perf_counter() - start > common.PROGRESS_DELAY:
+        if shown and time.perf_counter() - start > common.PROGRESS_DELAY:
             print(f"gasing: {what}: level {level}, {active} boxes to refine", file=stderr, flush=True)
 
     return report
@@ -300,8 +302,8 @@ def read_waypoints(path: str | Path, names: Sequence[str], progress: TextIO | No
     most :data:`gasing.values.VALUE_LIMIT` in magnitude), at least two; blank lines are
     skipped, and an error names the file's line. The file is read a line at a time: a
     regular file (not a FIFO or a device) of at most :data:`MAX_WAYPOINT_BYTES` and
-    :data:`MAX_WAYPOINTS` rows; with ``progress`` (stderr) the rows read so far are reported
-    while it takes long."""
+    :data:`MAX_WAYPOINTS` rows; with ``progress`` (stderr, a terminal) the rows read so far
+    are reported while it takes long."""
     from .. import values
 
     name = values.input_path(str(path) if isinstance(path, Path) else path, "--waypoints", GasingError)
@@ -394,7 +396,8 @@ def _waypoint(path: str, line: int, header: Sequence[str], row: Sequence[str]) -
 def check_path(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     """``gasing path``: the crossings and touches of the singularity along the waypoints."""
     target, analysis = _prepare(args, stderr, (), args.param)
-    waypoints = read_waypoints(args.waypoints, [v.name for v in analysis.variables], stderr)
+    waypoints = read_waypoints(args.waypoints, [v.name for v in analysis.variables],
+                               stderr if common.on_terminal(stderr) else None)
     with target.explained(), common.progress(f"checking {len(waypoints)} waypoints", stderr):
         result = analysis.check_path(waypoints)
     if args.json:
@@ -431,7 +434,8 @@ def scan_designs(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> in
     parameters = {n: np.linspace(lo, hi, k) for n, (lo, hi, k) in grid.items()}
     with target.explained():
         result = analysis.scan(parameters, box, samples=args.samples, eps=args.eps, seed=args.seed,
-                               scheduler=args.scheduler, workers=args.workers, progress=stderr)
+                               scheduler=args.scheduler, workers=args.workers,
+                               progress=stderr if common.on_terminal(stderr) else False)
     table = io.StringIO()
     result.to_csv(table)
     output.emit(table.getvalue(), args.output, stdout, [target.file])
