@@ -153,3 +153,58 @@ def test_normalized_is_the_independent_unit_free_measure(rrprr_numeric):
         q = np.r_[rng.uniform(-1, 1, 2), rng.uniform(4, 6), rng.uniform(-1, 1, 2)]
         cfg = dict(zip(("theta1", "theta2", "d3", "theta4", "theta5"), q))
         assert _same(rrprr_numeric.evaluate(cfg)["normalized"], rrprr_scaled_gap(*q), 1e-9)
+
+
+# -- issue #18, the leftovers: the derivation's rank checks and joint rates use the same measure --
+
+REGULAR = {"theta1": 0.3, "theta2": 0.4, "d3": 1.5, "theta4": -0.2, "theta5": 0.6}
+
+
+@pytest.fixture(scope="module")
+def rrprr_millimetres():
+    return gasing.analyze(millimetres(gasing.models.rrprr_3sps()), numeric=True)
+
+
+def _in_millimetres(rows):
+    """Screw rows with lengths in mm: moments × 1000; a slider's (0; u) keeps its unit axis."""
+    mm = np.asarray(rows, dtype=float) * np.array([1, 1, 1, SCALE, SCALE, SCALE])
+    return np.array([r / np.linalg.norm(r[3:]) if not r[:3].any() and r[3:].any() else r for r in mm])
+
+
+def test_the_derivations_rank_check_is_unit_free(rrprr_numeric):
+    """derive's dependence and dummy checks (derive._gap) give the same figure in metres and in
+    millimetres to 1e-12 relative; the column scaling they used before did not (a slider's
+    moment column is not scaled with the revolutes')."""
+    from gasing.singularity import derive
+
+    checked = 0
+    for leg, s in zip(rrprr_numeric.derivation.legs, rrprr_numeric.evaluator.screws(REGULAR)):
+        for rows in (s, s[leg.indices("active", "passive")]):
+            mm = _in_millimetres(rows)
+            assert _same(derive._gap(rows.tolist(), "spatial"), derive._gap(mm.tolist(), "spatial"))
+            checked += 1
+        if leg.name == "1":  # the RRPRR leg, a slider among revolutes: the old measure moved
+            def columns(m):
+                return numeric.relative_rank_gap(m / np.abs(m).max(axis=0))
+            assert not _same(columns(s), columns(_in_millimetres(s)), 1e-3, 0.0)
+    assert checked == 8
+
+
+def test_joint_rates_do_not_depend_on_the_unit(rrprr_numeric, rrprr_millimetres):
+    """The same twist in mm/s: revolute rates equal to 1e-12 relative, the slider's × 1000. Near
+    Fig. 4a (ε = 1e-4) the last round's joint_rates answered in metres and raised DummyInSpanError
+    in millimetres (it asked the raw σ_min/σ_max of the leg's screws)."""
+    twist = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
+    twist_mm = twist[:3] + [SCALE * x for x in twist[3:]]
+    eps = 1e-4
+    near = {"theta1": eps, "theta2": eps, "d3": 1.5, "theta4": eps, "theta5": eps}
+    sliders = {"1S3", "2P", "3P", "4P"}  # the P joints (metres per second)
+    for cfg, rel in ((REGULAR, 1e-12), (near, 1e-9)):
+        rates = rrprr_numeric.joint_rates(cfg, twist)
+        rates_mm = rrprr_millimetres.joint_rates(dict(cfg, d3=cfg["d3"] * SCALE), twist_mm)
+        assert rates.keys() == rates_mm.keys()
+        for leg in rates:
+            assert rates[leg].keys() == rates_mm[leg].keys()
+            for joint, r in rates[leg].items():
+                expected = r * SCALE if joint in sliders else r
+                assert _same(expected, rates_mm[leg][joint], rel, 1e-12), (cfg, leg, joint, r, rates_mm[leg][joint])

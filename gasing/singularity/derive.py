@@ -31,7 +31,6 @@ import dataclasses
 import random
 from collections.abc import Mapping, Sequence
 
-import numpy as np
 import sympy as sp
 
 from .. import tolerances
@@ -43,7 +42,7 @@ from ..errors import DegenerateLegError, MechanismError
 from ..mechanism.kinematics import Kinematics, constant_angles
 from ..mechanism.model import Distance, Mechanism, Plane
 from .blades import constraint_blades, primitive_blades, split_content, wedge_reduced
-from .numeric import null_support, relative_rank_gap
+from .numeric import null_support, scaled_rank_gap
 from .points import evaluate_rows, random_float_point
 from .record import ConstraintBlade, Context, Derivation, LegSystem
 from .redundancy import constraint_rank_conditions, redundant_conditions
@@ -55,16 +54,14 @@ def _rng() -> random.Random:
     return random.Random(20080625)
 
 
-def _gap(rows: list[list[float]]) -> float:
-    """Relative smallest singular value of a float matrix (1 for no rows: nothing depends),
-    each column scaled to unit size first: a change of units, which keeps the rank, so that
-    moments in millimetres weigh no more than directions (a 3-RPS of radius 1000 completes its
-    legs with dummies as the one of radius 1 does)."""
+def _gap(rows: list[list[float]], subspace: str) -> float:
+    """The scale-free rank measure (:func:`~gasing.singularity.numeric.scaled_rank_gap`: moments
+    over the largest moment arm, every row a unit vector) of a float matrix of screws, 1 for no
+    rows (nothing depends): the same in metres and in millimetres, so that a 3-RPS of radius 1000
+    completes its legs with dummies as the one of radius 1 does."""
     if not rows:
         return 1.0
-    m = np.asarray(rows, dtype=float)
-    size = np.abs(m).max(axis=0)
-    return relative_rank_gap(m / np.where(size > 0, size, 1.0))
+    return scaled_rank_gap(rows, subspace)
 
 
 def _collect_radicals(mechanism: Mechanism, values: Mapping[sp.Symbol, sp.Expr]) -> tuple[int, ...]:
@@ -158,9 +155,9 @@ def _complete_legs(ctx: Context, drafts: list[LegSystem]) -> tuple[tuple[LegSyst
     systems = []
     for leg in drafts:
         _check_leg_size(mechanism, leg)
-        _check_independent_joints(ring, leg, points)
-        _check_independent_dummies(ring, leg, points)
-        systems.append(_complete_with_dummies(ring, leg, n, points[0]))
+        _check_independent_joints(ring, leg, points, mechanism.subspace)
+        _check_independent_dummies(ring, leg, points, mechanism.subspace)
+        systems.append(_complete_with_dummies(ring, leg, n, points[0], mechanism.subspace))
     return tuple(systems), _check_dual_count(mechanism, systems)
 
 
@@ -175,12 +172,12 @@ def _check_leg_size(mechanism: Mechanism, leg: LegSystem) -> None:
         )
 
 
-def _check_independent_joints(ring: TrigRing, leg: LegSystem, points: list[list[float]]) -> None:
+def _check_independent_joints(ring: TrigRing, leg: LegSystem, points: list[list[float]], subspace: str) -> None:
     """The leg's real (active and passive) screws are not dependent at every configuration
     (dependent at both random points: a serial chain of dependent axes)."""
     real_idx = leg.indices("active", "passive")
     real = [leg.screws[i] for i in real_idx]
-    gaps = [_gap(evaluate_rows(ring, real, pt)) for pt in points]
+    gaps = [_gap(evaluate_rows(ring, real, pt), subspace) for pt in points]
     if real and max(gaps) < _DEPENDENT:
         involved = null_support(evaluate_rows(ring, real, points[0]), [leg.names[i] for i in real_idx])
         raise DegenerateLegError(
@@ -191,9 +188,9 @@ def _check_independent_joints(ring: TrigRing, leg: LegSystem, points: list[list[
         )
 
 
-def _check_independent_dummies(ring: TrigRing, leg: LegSystem, points: list[list[float]]) -> None:
+def _check_independent_dummies(ring: TrigRing, leg: LegSystem, points: list[list[float]], subspace: str) -> None:
     """The given dummy screws are independent of the leg's joints (at one of the random points)."""
-    if max(_gap(evaluate_rows(ring, leg.screws, pt)) for pt in points) < _DEPENDENT:
+    if max(_gap(evaluate_rows(ring, leg.screws, pt), subspace) for pt in points) < _DEPENDENT:
         dummies = [leg.names[i] for i in leg.indices("dummy")]
         raise DegenerateLegError(
             f"leg {leg.name!r}: dummy screw(s) {', '.join(dummies)} depend on the leg's joints; "
@@ -203,14 +200,14 @@ def _check_independent_dummies(ring: TrigRing, leg: LegSystem, points: list[list
         )
 
 
-def _complete_with_dummies(ring: TrigRing, leg: LegSystem, n: int, point: list[float]) -> LegSystem:
+def _complete_with_dummies(ring: TrigRing, leg: LegSystem, n: int, point: list[float], subspace: str) -> LegSystem:
     """The leg completed with unit dummy screws e_k (k = 1, 2, ...) independent of its screws at
     ``point`` until it has N screws (full mobility); they are named ``<leg>Sd1``, ``<leg>Sd2`` ..."""
     screws, names, roles = list(leg.screws), list(leg.names), list(leg.roles)
     added = k = 0
     while len(screws) < n:
         candidate = tuple(ring.one if i == k else ring.zero for i in range(n))
-        if _gap(evaluate_rows(ring, screws + [candidate], point)) > tolerances.INDEPENDENT_DUMMY:
+        if _gap(evaluate_rows(ring, screws + [candidate], point), subspace) > tolerances.INDEPENDENT_DUMMY:
             added += 1
             screws.append(candidate)
             names.append(f"{leg.name}Sd{added}")

@@ -25,7 +25,7 @@ from ..algebra import exterior
 from ..errors import ArgumentTypeError, ConfigurationError, DummyInSpanError, UnknownNameError
 from ..text import describe, shorten
 from ..tolerances import SINGULAR_TOL
-from .numeric import floating_point, relative_rank_gap
+from .numeric import configuration_scale, floating_point, relative_rank_gap, scale_free
 from .record import Derivation, LegSystem
 from .twist import Twist, check_legs, embed_screw, restrict_twist
 
@@ -139,11 +139,12 @@ class Legs:
         out = {}
         with floating_point(f"configuration {text}"):
             check_legs(self.derivation, screws, text)
-            for system, s in zip(self.derivation.legs, screws):
-                if relative_rank_gap(s) > SINGULAR_TOL:
+            scale = configuration_scale(self.derivation, screws)  # the one scale-free measure (numeric)
+            for system, s, unit_free in zip(self.derivation.legs, screws, scale_free(screws, scale)):
+                if relative_rank_gap(unit_free) > SINGULAR_TOL:
                     leg_rates = [float(r) for r in joint_rates([list(r) for r in s], list(t))]
                 else:
-                    leg_rates = rates_dummy_in_span(system, s, t, text)
+                    leg_rates = rates_dummy_in_span(system, s, t, text, scale)
                 # per unit axis: a joint whose screw is k times a unit screw (an axis given as a
                 # cross product of two directions) turns k times faster than its rate here
                 lengths = [axis_length(embed_screw(self.derivation, row)) for row in s]
@@ -193,9 +194,14 @@ def platform_twist(twist: object, subspace: str = "spatial", center: ArrayLike |
     return restricted
 
 
-def rates_dummy_in_span(leg: LegSystem, s: np.ndarray, twist: np.ndarray, text: str) -> list[float]:
+def rates_dummy_in_span(leg: LegSystem, s: np.ndarray, twist: np.ndarray, text: str,
+                        scale: np.ndarray | None = None) -> list[float]:
     """Rates where the completed leg is degenerate but its real screws are not: the
-    twist must be one the real joints make (unique rates), the dummies rest."""
+    twist must be one the real joints make (unique rates), the dummies rest. The residual is
+    measured in the scale-free coordinates of ``scale`` (:func:`~.numeric.screw_scale`), so
+    that the answer does not change with the unit of length."""
+    if scale is not None:
+        s, twist = np.asarray(s, dtype=float) * scale, np.asarray(twist, dtype=float) * scale
     real = leg.indices("active", "passive")
     coeffs, *_ = np.linalg.lstsq(s[real].T, twist, rcond=None)
     residual = np.linalg.norm(s[real].T @ coeffs - twist)
