@@ -35,6 +35,8 @@ def polar(s):
 def reciprocal_basis(twists):
     """Wrenches (f; τ_O) reciprocal to the given twists (ω; v): (polar of) their Euclidean complement."""
     m = np.atleast_2d(np.asarray(twists, float))
+    if not m.size:  # no twists (a leg whose joints are all driven): every wrench
+        return np.eye(6)
     _, s, vt = np.linalg.svd(m)
     rank = int(np.sum(s > 1e-12 * s[0]))
     return np.array([polar(v) for v in vt[rank:]])

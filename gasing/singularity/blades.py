@@ -96,7 +96,11 @@ def _platform_points(leg: Leg) -> list[Vector]:
 
 
 def _split_complement(ring: TrigRing, screws: list[tuple[Poly, ...]], n: int) -> tuple[Blade, Poly]:
-    """``(∧ screws) I^{-1}`` split as ``(primitive, content)``, coordinates as the products give them."""
+    """``(∧ screws) I^{-1}`` split as ``(primitive, content)``, coordinates as the products give them.
+    No screws (a leg whose joints are all driven): the empty wedge is the scalar 1, its
+    complement the pseudoscalar ``I^{-1}``, and the content is 1."""
+    if not screws:
+        return exterior.complement({(): ring.one}, n), ring.one
     blade = exterior.complement(exterior.wedge_vectors(screws, ring.zero), n)
     return split_content(ring, {k: v for k, v in blade.items() if v})
 
