@@ -38,6 +38,29 @@ def test_every_page_is_in_the_table_of_contents():
             assert f"\n{page.stem}\n" in index, page.name
 
 
+def test_docs_generated_is_not_committed_and_the_docs_say_where_it_comes_from():
+    """docs/_generated (issue #18): ignored by git, never tracked, written by the Sphinx
+    extension; every page the docs link into it is one the extension writes."""
+    import subprocess
+
+    git = ["git", "-C", str(ROOT)]
+    if subprocess.run([*git, "rev-parse"], capture_output=True).returncode != 0:
+        pytest.skip("not a git checkout")
+    assert subprocess.run([*git, "check-ignore", "-q", "docs/_generated/spec-keys.md"]).returncode == 0
+    assert subprocess.run([*git, "ls-files", "docs/_generated"], capture_output=True, text=True).stdout == ""
+    source = (ROOT / "docs" / "_ext" / "gasing_docs.py").read_text(encoding="utf-8")
+    written = set(re.findall(r'OUT / "([^"]+)"', source))
+    assert {"spec-keys.md", "catalogue", "notebooks", "citation.md", "cli-commands.md"} <= written
+    pages = {p.name: p.read_text(encoding="utf-8") for p in (ROOT / "docs").glob("*.md")}
+    pages["conf.py"] = (ROOT / "docs" / "conf.py").read_text(encoding="utf-8")
+    linked = {m for text in pages.values() for m in re.findall(r"_generated/([A-Za-z0-9_.-]+)", text)}
+    assert linked, "no link into _generated found"
+    for name in linked:
+        assert name in written or f"{name}.md" in written, f"docs link _generated/{name}, which nothing writes"
+    index = pages["index.md"]
+    assert "docs/_generated/" in index and "not committed" in index and "gasing_docs.py" in index
+
+
 # -- the built site, typeset in a browser ------------------------------------------------------
 # The docs stage of .ci/run builds the site and runs these with GASING_DOCS_SITE=docs/_build/html;
 # elsewhere they skip (they need the built site and Debian's chromium).

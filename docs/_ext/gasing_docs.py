@@ -1,7 +1,8 @@
 """Sphinx extension: the generated pages of gasing's documentation, and a directive that
 runs a ``gasing`` command and shows what it printed.
 
-On ``builder-inited`` it writes ``docs/_generated/``:
+On ``builder-inited`` it writes ``docs/_generated/`` (not committed: it is in ``.gitignore``,
+and every build writes it afresh; ``GASING_DOCS_REUSE=1`` keeps one already there):
 
 * ``spec-keys.md`` — the spec format's keys, from the reader's own key tables
   (:func:`gasing.mechanism.schema.key_tables`) and what each holds
@@ -10,7 +11,9 @@ On ``builder-inited`` it writes ``docs/_generated/``:
   whatever is bundled): variables, parameters, the factors of the reduced condition, the
   sizes of the conditions, the time the derivation took in this build, and a drawing;
 * ``notebooks/`` — the committed notebooks and their figures, rendered from their
-  committed outputs (not executed again).
+  committed outputs (not executed again);
+* ``cli-commands.md`` (included by cli.md), ``citation.md``, and ``planar_3rpr_path.csv``
+  (the waypoints of the CLI page's ``path`` example).
 
 ``.. gasing-command:: derive four_bar`` runs ``gasing derive four_bar`` in-process when the
 page is built and shows the command and its output: a documented command that fails
