@@ -208,3 +208,28 @@ def test_joint_rates_do_not_depend_on_the_unit(rrprr_numeric, rrprr_millimetres)
             for joint, r in rates[leg].items():
                 expected = r * SCALE if joint in sliders else r
                 assert _same(expected, rates_mm[leg][joint], rel, 1e-12), (cfg, leg, joint, r, rates_mm[leg][joint])
+
+
+@pytest.mark.slow
+def test_solve_path_and_certify_witnesses_do_not_depend_on_the_unit(rrprr_numeric, rrprr_millimetres):
+    """The issue's list: solve's acceptance gap, certify's witness check and path's verification
+    read the same scale-free measure: the same roots (× 1000), crossings, boxes and witnesses."""
+    rng = np.random.default_rng(5)
+    for angles in rng.uniform(-1, 1, size=(3, 4)):
+        fixed = dict(zip(("theta1", "theta2", "theta4", "theta5"), angles))
+        roots, roots_mm = rrprr_numeric.solve("d3", fixed), rrprr_millimetres.solve("d3", fixed)
+        assert len(roots) == len(roots_mm) >= 1 and len(roots.candidates) == len(roots_mm.candidates)
+        for r, r_mm in zip(roots, roots_mm):
+            assert _same(r["d3"] * SCALE, r_mm["d3"], 1e-9)
+    a, b = [0.05, 0.1, 1.2, -0.1, 0.2], [-0.05, -0.1, 1.8, 0.1, -0.2]
+    path = rrprr_numeric.check_path([a, b])
+    path_mm = rrprr_millimetres.check_path([[*a[:2], a[2] * SCALE, *a[3:]], [*b[:2], b[2] * SCALE, *b[3:]]])
+    assert path.status == path_mm.status == "singular"
+    assert [(c.kind, c.verified) for c in path.crossings] == [(c.kind, c.verified) for c in path_mm.crossings]
+    assert all(_same(c.t, c_mm.t, 1e-9) for c, c_mm in zip(path.crossings, path_mm.crossings))
+    box = {"theta1": (-0.05, 0.05), "theta2": (-0.05, 0.05), "d3": (1.4, 1.6), "theta4": (-0.05, 0.05),
+           "theta5": (-0.05, 0.05)}
+    cert = rrprr_numeric.certify(box, depth=3)
+    cert_mm = rrprr_millimetres.certify(dict(box, d3=(1400, 1600)), depth=3)
+    assert cert.summary() == cert_mm.summary() and cert.status == cert_mm.status
+    assert len(cert.witnesses) == len(cert_mm.witnesses) >= 1
