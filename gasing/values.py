@@ -27,7 +27,7 @@ import os
 import stat
 import sys
 from collections.abc import Iterator
-from typing import IO, TYPE_CHECKING
+from typing import IO, TYPE_CHECKING, Any
 
 from .errors import ArgumentTypeError, ConfigurationError, MechanismError
 from .text import describe, printable, shorten
@@ -39,7 +39,7 @@ if TYPE_CHECKING:
 
 __all__ = ["VALUE_LIMIT", "GEOMETRY_LIMIT", "exact", "number", "tolerance", "check_mechanism", "check_magnitudes", "check_closures", "check_axes",
            "input_path", "open_input", "read_input",
-           "check_arrays"]
+           "check_arrays", "as_float"]
 
 #: Largest magnitude of a configuration value given from outside.
 VALUE_LIMIT = 1e6
@@ -89,6 +89,15 @@ def exact(value: object, what: str, limit: float = VALUE_LIMIT) -> sp.Expr:
     )
 
 
+def as_float(value: Any) -> float:
+    """``float(value)``, with a real beyond double precision (an int of 400 digits, a huge
+    Fraction) as ±inf instead of an OverflowError: range checks then name it."""
+    try:
+        return float(value)
+    except OverflowError:
+        return math.inf if value > 0 else -math.inf
+
+
 def number(value: object, what: str, limit: float = VALUE_LIMIT) -> float:
     """A value as a float (see :func:`exact`)."""
     if isinstance(value, (float, int)) and not isinstance(value, bool):
@@ -117,7 +126,7 @@ def tolerance(value: object, what: str = "tol") -> float:
     """A relative singular-value tolerance: a number in [MIN_TOLERANCE, 1)."""
     if isinstance(value, bool) or type(value).__name__ == "bool_" or not isinstance(value, numbers.Real):
         raise ArgumentTypeError(f"{what}: expected a number between {MIN_TOLERANCE:g} and 1, got {shorten(repr(value))}")
-    x = float(value)
+    x = as_float(value)
     if not (MIN_TOLERANCE <= x < 1.0):
         raise ConfigurationError(
             f"{what}: expected a number between {MIN_TOLERANCE:g} and 1 (1 excluded; below {MIN_TOLERANCE:g} "
@@ -325,12 +334,17 @@ class _Capped:
 
 def check_arrays(args: object, what: str) -> None:
     """The arguments of a numeric function (:meth:`gasing.Analysis.lambdify`'s): numbers or
-    arrays of numbers. A string, bytes, None or an array of strings or objects raises
-    :class:`ArgumentTypeError` naming the argument; other array types (dask) pass unread."""
+    arrays of numbers. A string, bytes, None, a mapping, an object that is no number or an
+    array of strings or objects raises :class:`ArgumentTypeError` naming the argument, an
+    integer beyond double precision a :class:`ConfigurationError`; other array types (dask,
+    anything with ``__array__``) pass unread."""
     import numpy as np
 
     for k, a in enumerate(args if isinstance(args, (list, tuple)) else [args]):
-        bad = a is None or isinstance(a, (str, bytes))
+        bad = a is None or isinstance(a, (str, bytes, dict, set, frozenset)) or not (
+            isinstance(a, (numbers.Number, list, tuple, np.ndarray, np.generic)) or hasattr(a, "__array__"))
+        if isinstance(a, numbers.Integral) and not isinstance(a, (bool, np.bool_)) and abs(int(a)) >= 2**1024:
+            raise ConfigurationError(f"{what}: argument {k + 1} is beyond double precision, got {describe(a)}")
         if not bad and isinstance(a, (list, tuple)):
             a = np.asarray(a)
         if not bad and isinstance(a, np.ndarray):

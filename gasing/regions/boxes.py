@@ -61,7 +61,7 @@ def real(value: Any, what: str, lo: float, hi: float, open_lo: bool = True, open
     outside a :class:`RegionError`."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
         raise ArgumentTypeError(f"{what}: expected a number, got {describe(value)}")
-    x = float(value)
+    x = values.as_float(value)
     if not (x > lo if open_lo else x >= lo) or not (x < hi if open_hi else x <= hi) or math.isnan(x):
         left, right = "(" if open_lo else "[", ")" if open_hi else "]"
         raise RegionError(f"{what}: expected a number in {left}{lo:g}, {hi:g}{right}, got {x:g}")

@@ -24,7 +24,7 @@ import numpy as np
 from ..errors import ArgumentTypeError, ConfigurationError, GasingError
 from ..text import describe, shorten
 from ..tolerances import CLOSURE, SINGULAR_TOL, TINY
-from ..values import VALUE_LIMIT, tolerance
+from ..values import VALUE_LIMIT, as_float, tolerance
 from .boxes import Space, Target, integer, real, resolve, targets
 from .intervals import Polynomial, RegionError, U
 from .report import figure_png, img_tag
@@ -145,10 +145,17 @@ def _waypoints(analysis: Results, waypoints: Any, names: list[str]) -> np.ndarra
         for n in names:
             if n not in waypoints:
                 raise RegionError(f"waypoints: no column for {n}")
-            cols.append(_floats(waypoints[n], f"waypoints: column {n}"))
+            col = _floats(waypoints[n], f"waypoints: column {n}")
+            if col.ndim != 1:
+                raise RegionError(f"waypoints: column {n}: expected a sequence of values, got an array of shape "
+                                  f"{col.shape}")
+            cols.append(col)
         extra = set(waypoints) - set(names)
         if extra:
             raise RegionError(f"waypoints: unknown column(s) {shorten(', '.join(sorted(map(str, extra))))}")
+        if len({c.shape[0] for c in cols}) > 1:
+            raise RegionError("waypoints: the columns have different lengths (" +
+                              ", ".join(f"{n}: {c.shape[0]}" for n, c in zip(names, cols)) + ")")
         return np.stack(cols, axis=1)
     if isinstance(waypoints, (str, bytes)) or not isinstance(waypoints, Iterable):
         raise ArgumentTypeError(f"check_path: waypoints must be an array (M, {len(names)}), a list of dicts, a dict of "
@@ -172,9 +179,11 @@ def _waypoints(analysis: Results, waypoints: Any, names: list[str]) -> np.ndarra
 
 def _float(value: Any, what: str) -> float:
     """One waypoint value: a real number (a bool or a string is no number here)."""
-    if isinstance(value, (bool, np.bool_, str, bytes)) or not isinstance(value, (numbers.Real, np.ndarray)):
+    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf":
+        value = value[()]
+    if isinstance(value, (bool, np.bool_, str, bytes)) or not isinstance(value, numbers.Real):
         raise ArgumentTypeError(f"{what}: expected a number, got {describe(value)}")
-    return float(value)
+    return as_float(value)
 
 
 def _floats(value: Any, what: str) -> np.ndarray:

@@ -19,7 +19,7 @@ import sympy as sp
 
 from ..algebra.ring import Poly, TrigRing
 from ..algebra.trigpoly import TrigPoly
-from ..errors import ConfigurationError, NoSingleConditionError
+from ..errors import ConfigurationError, NoSingleConditionError, UnknownNameError
 from ..text import html_table, shorten
 from .derive import Derivation
 from .factors import Factor, factor_normal_form, factorise, is_number, normalise
@@ -293,7 +293,10 @@ class Conditions:
         return spurious_scalar(self.derivation, contents=False)
 
     def terms(self, which: str = "condition") -> int:
-        """Number of terms of the expanded ``"condition"`` or ``"reduced"`` polynomial."""
+        """Number of terms of the expanded ``"condition"`` or ``"reduced"`` polynomial (another
+        ``which`` raises :class:`~gasing.errors.UnknownNameError`, a KeyError)."""
+        if not isinstance(which, str) or which not in ("condition", "reduced"):
+            raise UnknownNameError(f"terms: which must be 'condition' or 'reduced', got {shorten(repr(which))}")
         p = {"condition": self.element, "reduced": self.reduced_element}[which]
         if p is None:
             return sum(len(c) for c in self.elements)

@@ -184,7 +184,7 @@ class Diagnosis:
             "conditions": lambda: list(c.conditions_polys),
             "closure": lambda: [q for _, q in c.closure_polys],
         }
-        if which not in sources:
+        if not isinstance(which, str) or which not in sources:
             c.expressions(which)  # raises the ConfigurationError naming the choices
         polys = sources[which]()
         names = [v.name for v in self.variables] + [p.name for p in free]
