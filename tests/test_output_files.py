@@ -114,3 +114,52 @@ def test_one_home_for_the_file_writing_policy():
                    if any(word in p.read_text(encoding="utf-8") for word in ("os.replace(", "mkstemp(")))
     assert homes == ["export/codegen/files.py"], homes
     assert "codegen.write(" in (PACKAGE / "cli" / "output.py").read_text(encoding="utf-8")
+
+
+# -- gasing batch -o: the same policy (it wrote with open(..., "w"), before the spec was read) ----
+
+def _batch(*argv):
+    import io
+
+    from gasing import cli
+
+    out, err = io.StringIO(), io.StringIO()
+    return cli.main(["batch", *argv, "--no-derive", "--quiet"], stdout=out, stderr=err), out.getvalue(), err.getvalue()
+
+
+def test_batch_o_equal_to_a_spec_is_refused_and_the_spec_kept(tmp_path):
+    from gasing import cli
+
+    spec = tmp_path / "m.toml"
+    text = (PACKAGE / "specs" / "planar_3rpr.toml").read_text(encoding="utf-8")
+    spec.write_text(text, encoding="utf-8")
+    code, out, err = _batch(str(spec), "-o", str(spec))
+    assert code == cli.EXIT_USAGE and "input file" in err and out == ""
+    assert spec.read_text(encoding="utf-8") == text
+    code, out, err = _batch(str(tmp_path), "-o", str(tmp_path / "." / "m.toml"))  # a directory holding it
+    assert code == cli.EXIT_USAGE and spec.read_text(encoding="utf-8") == text
+
+
+@pytest.mark.slow
+def test_batch_o_into_a_fifo_is_one_csv_and_through_a_symlink_keeps_the_link(tmp_path):
+    fifo = tmp_path / "rows.fifo"
+    os.mkfifo(fifo)
+    got: list[bytes] = []
+
+    def read():
+        with open(fifo, "rb") as f:
+            got.append(f.read())
+
+    reader = threading.Thread(target=read, daemon=True)
+    reader.start()
+    assert _batch("planar_3rpr", "agile_eye", "-o", str(fifo))[0] == 0
+    reader.join(60)
+    lines = got[0].decode().splitlines()
+    assert len(lines) == 3 and lines[0].startswith("name,") and lines[1].startswith("planar_3rpr,")
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
+    real, link = tmp_path / "rows.csv", tmp_path / "link.csv"
+    real.write_text("old")
+    link.symlink_to(real)
+    assert _batch("planar_3rpr", "-o", str(link))[0] == 0
+    assert link.is_symlink() and real.read_text().splitlines()[1].startswith("planar_3rpr,")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["link.csv", "rows.csv", "rows.fifo"]

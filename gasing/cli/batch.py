@@ -49,7 +49,9 @@ def add_parsers(sub: common.Subcommands) -> None:
     p.add_argument("--workers", type=int, default=0, metavar="K", help="run on a dask LocalCluster of K workers")
     p.add_argument("--scheduler", metavar="ADDRESS", help="run on the dask scheduler at ADDRESS")
     p.add_argument("--no-derive", action="store_true", help="the verdict only (skip the derivation)")
-    p.add_argument("-o", "--output", metavar="FILE", help="write the CSV to FILE (default: stdout)")
+    p.add_argument("-o", "--output", metavar="FILE",
+                   help="write the CSV to FILE: row by row as they finish, then whole in task order (a FIFO or "
+                   "a device: once, at the end); never a spec file it reads (default: stdout)")
     p.add_argument("--quiet", action="store_true", help="no progress on stderr (shown on a terminal only)")
 
 
@@ -103,7 +105,11 @@ def run_batch(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
         raise common.UsageError("batch: --timeout must be positive; --memory, --workers and --sample not negative")
     output.check_output(args.output)  # -o '' refused before the work
     tasks = tasks_from(args)
-    out = open(args.output, "w", encoding="utf-8") if args.output else None  # noqa: SIM115 - closed below
+    output.check_output(args.output, [t.source for t in tasks if t.kind == "spec"])  # never over a spec
+    # a regular (or new) file gets the rows as they finish — a long run keeps what it did — and
+    # is then replaced whole, in task order; a FIFO or a device is written once, at the end
+    progressive = bool(args.output) and _regular_or_new(args.output)
+    out = open(args.output, "w", encoding="utf-8") if progressive else None  # noqa: SIM115 - closed below
 
     def progress(done: int, total: int, row: Row) -> None:
         if out is not None:
@@ -119,14 +125,28 @@ def run_batch(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     finally:
         if out is not None:
             out.close()
-    if out is not None:  # rewritten in task order, whole
-        with open(args.output, "w", encoding="utf-8") as f:
-            write_csv(rows, f)
+    if args.output:  # rewritten in task order, whole (export.codegen.write: the safe writer)
+        buf = io.StringIO()
+        write_csv(rows, buf)
+        output.write_output(args.output, buf.getvalue())
     else:
         buf = io.StringIO()
         write_csv(rows, buf)
         stdout.write(buf.getvalue())
     return common.EXIT_OK
+
+
+def _regular_or_new(path: str) -> bool:
+    """Whether ``path`` (through links) is a regular file or names none yet."""
+    import os
+    import stat
+
+    try:
+        return stat.S_ISREG(os.stat(path).st_mode)
+    except FileNotFoundError:
+        return True
+    except (OSError, ValueError):
+        return False  # written at the end, where the writer names the problem
 
 
 class _Appender:
