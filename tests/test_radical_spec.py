@@ -40,3 +40,24 @@ def test_a_product_of_dependent_radicals_is_accepted_in_a_spec(tmp_path):
     expected2 = float(symbolic.condition.xreplace(subs2).evalf(30))
     got2 = float(product.condition.xreplace({s: other[s.name] for s in product.condition.free_symbols}).evalf(30))
     assert math.isclose(got2 / expected2, ratio, rel_tol=1e-12)
+
+
+def test_a_15_and_75_degree_layout_beside_sqrt3_has_a_unique_normal_form():
+    """The issue's case: cos 15° = (√6 + √2)/4 and cos 75° = (√6 − √2)/4 beside √3. Identities
+    among them are ring zeros, and a non-zero combination is no ring zero."""
+    from gasing.algebra.ring import TrigRing, radicals_in
+
+    th = sp.Symbol("theta1", real=True)
+    c15, c75, s15, s75 = (sp.cos(sp.pi / 12), sp.cos(5 * sp.pi / 12), sp.sin(sp.pi / 12), sp.sin(5 * sp.pi / 12))
+    exprs = [c15, c75, s15, s75, sp.sqrt(3)]
+    ring = TrigRing([th], [], [], sorted(radicals_in(exprs)))
+    assert ring.radicals == (2, 3)
+    zeros = [c15 * c75 - sp.Rational(1, 4), sp.sqrt(3) * c15 - (3 * sp.sqrt(2) + sp.sqrt(6)) / 4, c15 - s75,
+             c15**2 + s15**2 - 1, 2 * c15 * s15 - sp.Rational(1, 2),
+             sp.sqrt(3) * (c15 * sp.cos(th) + s15 * sp.sin(th)) - (3 * sp.sqrt(2) + sp.sqrt(6)) / 4 * sp.cos(th)
+             - (3 * sp.sqrt(2) - sp.sqrt(6)) / 4 * sp.sin(th)]
+    for z in zeros:
+        assert sp.N(z.subs(th, 0.37), 30) == 0 or abs(sp.N(z.subs(th, 0.37), 30)) < 1e-25  # the test's own check
+        assert not ring.from_expr(z), z
+    for nz in (c15 - c75, sp.sqrt(3) * c15 - sp.sqrt(6) / 4, c15 * sp.cos(th) - c75):
+        assert ring.from_expr(nz), nz
