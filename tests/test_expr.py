@@ -156,4 +156,9 @@ def _extend(children):
 @given(st.recursive(_leaves, _extend, max_leaves=12))
 def test_round_trip(pair):
     text, value = pair
-    assert parse(text, NAMES) == value
+    try:
+        parsed = parse(text, NAMES)
+    except ExpressionError as e:  # sin of sin(5 a) and the like: the expansion budget's bound (#18)
+        assert "the limit is" in str(e), str(e)
+        return
+    assert parsed == value

@@ -5,7 +5,8 @@ The estimate (``gasing.mechanism.expr.expansion``) is checked against what the r
 an accepted expression — ``sympy.expand(sympy.expand_trig(e))``, as
 ``TrigRing.from_expr`` — on expressions drawn from the language's grammar with hypothesis;
 it is exact for the multiple-angle and addition formulas; and the expressions whose expansion
-used to run away under sin/cos are refused before anything is expanded.
+used to run away under sin/cos (nested ones included: their multiples are the inner expansion's
+coefficients) are refused before anything is expanded.
 """
 
 from __future__ import annotations
@@ -71,12 +72,7 @@ def test_the_estimate_bounds_the_expansion_the_ring_makes(text):
     except expr.ExpressionError as e:
         assert time.perf_counter() - start < HANG
         message = str(e)
-        if "no bound" in message:  # sin/cos of an expression in sin/cos of a variable, and only that
-            parsed = sp.parse_expr(text, local_dict={"a": A, "b": B}, evaluate=False)  # the test's own reading
-            assert any(t.args[0].atoms(sp.sin, sp.cos) and any(u.args[0].free_symbols
-                       for u in t.args[0].atoms(sp.sin, sp.cos)) for t in parsed.atoms(sp.sin, sp.cos)), text
-        else:
-            assert "the limit is" in message or "division by zero" in message, message
+        assert "the limit is" in message or "division by zero" in message, message
         return
     terms, degree = expr.expansion(value)
     assert time.perf_counter() - start < HANG
@@ -104,8 +100,9 @@ def test_sums_of_angles_are_estimated_exactly(n):
     ("sin(101*a)", r"degree 101; the limit is 10000 terms and degree 100"),
     ("cos(1000000*a)", r"5e\+05 terms of degree 1000000"),
     ("cos(a+b+a*b+a**2+b**2+a**3+b**3+a**4+b**4+a*b**2+a**2*b+a**3*b+a*b**3+a**2*b**2+a**4*b)", r"1.64e\+04 terms"),
-    ("cos(2*cos(20*a))", "sin or cos of an expression in sin or cos of a variable"),
-    ("sin(a + sin(b))", "sin or cos of an expression in sin or cos of a variable"),
+    ("cos(2*cos(20*a))", "more than 1e18 terms"),
+    ("sin(a + sin(30*b))", "more than 1e18 terms"),
+    ("cos(3*cos(3*a)*sin(2*b) + 5*sin(4*a))", "the limit is 10000 terms"),
     ("sqrt(((a+b+2)**40)*((a+b+3)**40))", "the limit is 10000 terms"),
     ("(sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7)+sqrt(11))**100", r"4.6e\+06 terms of degree 0"),
     ("(cos(a)+sin(a)+cos(b)+sin(b)+a+b)**20", "the limit is 10000 terms"),
@@ -130,4 +127,4 @@ def test_a_spec_with_a_runaway_trig_value_is_refused_within_the_tests_budget(tmp
     result = subprocess.run([sys.executable, "-m", "gasing", "derive", str(spec)], capture_output=True, text=True,
                             timeout=60, env=dict(os.environ, PYTHONPATH=str(ROOT)), cwd=ROOT)
     assert result.returncode == 1 and result.stdout == ""
-    assert "chain[2].vector[1]" in result.stderr and "no bound" in result.stderr, result.stderr
+    assert "chain[2].vector[1]" in result.stderr and "the limit is 10000 terms" in result.stderr, result.stderr

@@ -279,14 +279,15 @@ def expansion(expr: sp.Expr) -> tuple[int, int]:
     sin/cos of a symbol after the multiple-angle and addition formulas); the terms count
     every term of the expanded sum. A sum adds terms, a product multiplies them, an integer
     power ``p**n`` of t terms in k generators of degree d has at most
-    min(C(t+n-1, n), C(k+dn, k)) terms. sin and cos follow sympy's ``expand_trig`` exactly:
+    min(C(t+n-1, n), C(k+dn, k)) terms. sin and cos follow sympy's ``expand_trig``:
     ``sin(a + b)`` is ``sin a cos b + cos a sin b`` (term counts multiply and add), ``sin(n x)``
     and ``cos(n x)`` for an integer n are Chebyshev polynomials of degree abs(n) in sin x, cos x
-    (ceil(abs(n)/2) and abs(n)//2 + 1 terms); a constant (``cos(1)``, ``sqrt(2)``) is a term of degree 0.
-    The arguments of what stays unexpanded (``sqrt(p)``, ``sin(x*y)``) are expanded too: their
-    sizes bound the result as well. sin or cos of an expression holding sin or cos of a
-    variable has no bound (its Chebyshev degree is a coefficient of the inner expansion):
-    :func:`check_budget` refuses it.
+    (ceil(abs(n)/2) and abs(n)//2 + 1 terms); a constant (``cos(1)``, ``sqrt(2)``) is a term of
+    degree 0. The arguments of what stays unexpanded (``sqrt(p)``, ``sin(x*y)``) are expanded
+    too: their sizes bound the result as well. For sin or cos of an expression holding sin or
+    cos of a variable, the multiples are the inner expansion's coefficients: a bound L on their
+    sum (the sum of the absolute coefficients, tracked alongside) gives at most
+    2^(T-1) (L//2 + 1)^T terms of degree L + T for T summands.
     """
     size = _Sizes().of(expr)
     return size.bounded_terms, size.bounded_degree
@@ -300,32 +301,41 @@ _HUGE = 10**18
 class _Size:
     """An expansion's bounds: ``terms``; ``degree`` in the generators with variables and
     ``full`` counting constant generators too; ``gens``, the generators; ``inner``, the
-    largest (terms, degree) of an argument expanded inside an unexpanded atom; ``nested``,
-    sin/cos of an expression in sin/cos of a variable (unbounded)."""
+    largest (terms, degree) of an argument expanded inside an unexpanded atom; ``l1``, a bound
+    (at least 1) on the sum of the absolute values of the expansion's rational coefficients."""
 
     terms: int
     degree: int
     full: int
     gens: frozenset[sp.Basic]
     inner: tuple[int, int] = (1, 0)
-    nested: bool = False
+    l1: int = 1
 
     @property
     def bounded_terms(self) -> int:
-        return _HUGE if self.nested else max(self.terms, self.inner[0])
+        return max(self.terms, self.inner[0])
 
     @property
     def bounded_degree(self) -> int:
-        return _HUGE if self.nested else max(self.degree, self.inner[1])
+        return max(self.degree, self.inner[1])
 
 
 def _cap(n: int) -> int:
     return min(n, _HUGE)
 
 
-def _combine(parts: list[_Size], terms: int, degree: int, full: int) -> _Size:
+def _power_capped(base: int, n: int) -> int:
+    """``base**n``, capped at :data:`_HUGE` (no astronomic integers)."""
+    if base <= 1:
+        return base
+    if n * math.log2(base) > 62:
+        return _HUGE
+    return _cap(base**n)
+
+
+def _combine(parts: list[_Size], terms: int, degree: int, full: int, l1: int) -> _Size:
     return _Size(_cap(terms), min(degree, _HUGE), min(full, _HUGE), frozenset().union(*(p.gens for p in parts)),
-                 max((p.inner for p in parts), default=(1, 0)), any(p.nested for p in parts))
+                 max((p.inner for p in parts), default=(1, 0)), _cap(l1))
 
 
 class _Sizes:
@@ -344,31 +354,39 @@ class _Sizes:
         """One generator (a symbol, a constant, an unexpanded function or root), its arguments expanded inside."""
         args = args or []
         inner = max([(a.bounded_terms, a.bounded_degree) for a in args] + [(1, 0)])
-        return _Size(1, 1 if e.free_symbols else 0, 1, frozenset([e]), inner, any(a.nested for a in args))
+        l1 = 1
+        if not e.free_symbols:  # a constant generator: sqrt(2)**2 folds to 2, so count its size
+            try:
+                l1 = max(1, math.ceil(abs(complex(e))))
+            except (TypeError, ValueError, OverflowError):
+                l1 = _HUGE
+        return _Size(1, 1 if e.free_symbols else 0, 1, frozenset([e]), inner, _cap(l1))
 
     def _of(self, e: sp.Basic) -> _Size:
         if e.is_Rational:
-            return _Size(1, 0, 0, frozenset())
+            return _Size(1, 0, 0, frozenset(), l1=_cap(max(1, math.ceil(abs(e.p) / e.q))))
         if e.is_Symbol or e.is_Atom:
             return self._atom(e)
         if e.is_Add:
             parts = [self.of(a) for a in e.args]
-            return _combine(parts, sum(p.terms for p in parts), max(p.degree for p in parts), max(p.full for p in parts))
+            return _combine(parts, sum(p.terms for p in parts), max(p.degree for p in parts),
+                            max(p.full for p in parts), sum(p.l1 for p in parts))
         if e.is_Mul:
             parts = [self.of(a) for a in e.args]
             return _combine(parts, math.prod(p.terms for p in parts), sum(p.degree for p in parts),
-                            sum(p.full for p in parts))
+                            sum(p.full for p in parts), math.prod(p.l1 for p in parts))
         if e.is_Pow and e.exp.is_Integer:
             return self.power(self.of(e.base), abs(int(e.exp)))
         if isinstance(e, (sp.sin, sp.cos)):
             arg = e.args[0]
-            if arg.free_symbols and any(t.args[0].free_symbols for t in arg.atoms(sp.sin, sp.cos)):
-                return _Size(1, 1, 1, frozenset([e]), nested=True)
-            sin_part, cos_part = self.trig(arg)
-            part = sin_part if isinstance(e, sp.sin) else cos_part
             inner = self.of(arg)
+            if arg.free_symbols and any(t.args[0].free_symbols for t in arg.atoms(sp.sin, sp.cos)):
+                part = self.nested_trig(inner)
+            else:
+                sin_part, cos_part = self.trig(arg)
+                part = sin_part if isinstance(e, sp.sin) else cos_part
             return _Size(part.terms, part.degree, part.full, part.gens,
-                         max(part.inner, (inner.bounded_terms, inner.bounded_degree)), inner.nested)
+                         max(part.inner, (inner.bounded_terms, inner.bounded_degree)), part.l1)
         return self._atom(e, [self.of(a) for a in e.args])  # sqrt(p), abs(x): one term, p expanded inside
 
     def power(self, base: _Size, n: int) -> _Size:
@@ -381,11 +399,12 @@ class _Sizes:
             k = max(len(base.gens), 1)
             terms = min(math.comb(base.terms + n - 1, n), math.comb(k + base.full * n, k))
         return _Size(_cap(terms), min(base.degree * n, _HUGE), min(base.full * n, _HUGE), base.gens, base.inner,
-                     base.nested)
+                     _power_capped(base.l1, n))
 
     def trig(self, arg: sp.Expr) -> tuple[_Size, _Size]:
         """Bounds of ``expand_trig(sin(arg))`` and of ``cos(arg)``, following sympy's recursion
-        (``arg`` holds no sin/cos of a variable)."""
+        (``arg`` holds no sin/cos of a variable). The sum of absolute coefficients of a
+        Chebyshev polynomial of degree k is at most (1 + √2)^k, and the addition formula doubles it."""
         if not arg.free_symbols:  # a constant: sin(1) or a number
             atom = _Size(1, 0, 1, frozenset([sp.sin(arg), sp.cos(arg)]))
             return atom, atom
@@ -395,30 +414,39 @@ class _Sizes:
             parts = [s1, c1, s2, c2]
             degree = max(s1.degree, c1.degree) + max(s2.degree, c2.degree)
             full = max(s1.full, c1.full) + max(s2.full, c2.full)
-            return (_combine(parts, s1.terms * c2.terms + s2.terms * c1.terms, degree, full),
-                    _combine(parts, c1.terms * c2.terms + s1.terms * s2.terms, degree, full))
+            l1 = 2 * max(s1.l1, c1.l1) * max(s2.l1, c2.l1)
+            return (_combine(parts, s1.terms * c2.terms + s2.terms * c1.terms, degree, full, l1),
+                    _combine(parts, c1.terms * c2.terms + s1.terms * s2.terms, degree, full, l1))
         n, rest = arg.as_coeff_Mul(rational=True)
         if arg.is_Mul and n.is_Integer:  # a Chebyshev polynomial in sin(rest), cos(rest)
             k = abs(int(n))  # sin(k x): ceil(k/2) terms (odd k: T_k(sin x); even: cos x U_(k-1)(sin x))
             gens = frozenset([sp.sin(rest), sp.cos(rest)])  # cos(k x) = T_k(cos x): k//2 + 1 terms
-            return _Size(_cap((k + 1) // 2), k, k, gens), _Size(_cap(k // 2 + 1), k, k, gens)
+            l1 = _cap(math.ceil((1 + math.sqrt(2)) ** k)) if k < 48 else _HUGE  # Σ|coeff| of T_k, U_(k-1)
+            return (_Size(_cap((k + 1) // 2), k, k, gens, l1=l1), _Size(_cap(k // 2 + 1), k, k, gens, l1=l1))
         atom = _Size(1, 1, 1, frozenset([sp.sin(arg), sp.cos(arg)]))
         return atom, atom
+
+    def nested_trig(self, arg: _Size) -> _Size:
+        """Bounds of sin or cos of an expression holding sin or cos of a variable, from the
+        argument's bounds: at most T = ``arg.terms`` summands whose integer multiples sum to at
+        most L = ``arg.l1`` (each summand's generators are new atoms)."""
+        t, total = arg.terms, arg.l1
+        if t >= 64 or total > 100 * MAX_DEGREE:
+            return _Size(_HUGE, _HUGE, _HUGE, arg.gens, l1=_HUGE)
+        terms = _cap(2 ** (t - 1) * _power_capped(total // 2 + 1, t))
+        l1 = _cap(2 ** (t - 1) * _power_capped(3, total))  # (1 + √2)^k < 3^k
+        return _Size(terms, total + t, total + t, arg.gens, l1=l1)
 
 
 def check_budget(expr: sp.Expr, where: str = "", power: sp.Expr | None = None) -> None:
     """Refuse an expression (or the power ``expr**power``) whose expansion would exceed
-    :data:`MAX_TERMS` terms or :data:`MAX_DEGREE` in degree, naming the size and the limit;
-    refuse sin/cos of an expression in sin/cos of a variable (its expansion has no bound)."""
+    :data:`MAX_TERMS` terms or :data:`MAX_DEGREE` in degree, naming the size and the limit."""
     sizes = _Sizes()
     size = sizes.of(expr)
     if power is not None:
         if not power.is_Integer:
             return
         size = sizes.power(size, abs(int(power)))
-    if size.nested:
-        raise ExpressionError(f"sin or cos of an expression in sin or cos of a variable{where}: its expansion "
-                              "has no bound (and it is no polynomial in the sines and cosines of the variables)")
     terms, degree = size.bounded_terms, size.bounded_degree
     if terms > MAX_TERMS or degree > MAX_DEGREE:
         size_text = f"{terms:.3g}" if terms < _HUGE else "more than 1e18"
