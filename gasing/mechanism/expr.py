@@ -272,61 +272,186 @@ class _Parser:
 
 
 def expansion(expr: sp.Expr) -> tuple[int, int]:
-    """An upper bound on the number of terms and the total degree of ``expr`` expanded as a
-    polynomial in its symbols (and in sin/cos of them), computed without expanding: a sum
-    adds terms, a product multiplies them, an integer power ``p**n`` of t terms in k
-    generators of degree d has at most min(C(t+n-1, n), C(k+dn, k)) terms; sin and cos of
-    anything count as generators of degree 1."""
-    memo: dict[sp.Basic, tuple[int, int]] = {}
+    """An upper bound on the number of terms and the total degree of ``expr`` expanded as the
+    ring does it (``sympy.expand(sympy.expand_trig(expr))``), computed without expanding.
 
-    def size(e: sp.Basic) -> tuple[int, int]:
-        if e in memo:
-            return memo[e]
-        if not e.free_symbols:
-            out = (1, 0)
-        elif e.is_Symbol:
-            out = (1, 1)
-        elif e.is_Add:
-            parts = [size(a) for a in e.args]
-            out = (sum(t for t, _ in parts), max(d for _, d in parts))
-        elif e.is_Mul:
-            parts = [size(a) for a in e.args]
-            out = (math.prod(t for t, _ in parts), sum(d for _, d in parts))
-        elif e.is_Pow and e.exp.is_Integer:
-            out = _power_size(size(e.base), abs(int(e.exp)), len(e.base.free_symbols) + len(e.base.atoms(sp.Function)))
-        elif isinstance(e, sp.Function):  # sin, cos of something: a generator of its own
-            out = (1, 1)
-        else:  # a square root of a polynomial and the like: the polynomial itself bounds it
-            parts = [size(a) for a in e.args]
-            out = (math.prod(t for t, _ in parts), max(d for _, d in parts))
-        memo[e] = out
-        return out
-
-    return size(expr)
+    The degree is counted in the expansion's generators that carry a variable (symbols, and
+    sin/cos of a symbol after the multiple-angle and addition formulas); the terms count
+    every term of the expanded sum. A sum adds terms, a product multiplies them, an integer
+    power ``p**n`` of t terms in k generators of degree d has at most
+    min(C(t+n-1, n), C(k+dn, k)) terms. sin and cos follow sympy's ``expand_trig``:
+    ``sin(a + b)`` is ``sin a cos b + cos a sin b`` (term counts multiply and add), ``sin(n x)``
+    and ``cos(n x)`` for an integer n are Chebyshev polynomials of degree abs(n) in sin x, cos x
+    (ceil(abs(n)/2) and abs(n)//2 + 1 terms); a constant (``cos(1)``, ``sqrt(2)``) is a term of
+    degree 0. The arguments of what stays unexpanded (``sqrt(p)``, ``sin(x*y)``) are expanded
+    too: their sizes bound the result as well. For sin or cos of an expression holding sin or
+    cos of a variable, the multiples are the inner expansion's coefficients: a bound L on their
+    sum (the sum of the absolute coefficients, tracked alongside) gives at most
+    2^(T-1) (L//2 + 1)^T terms of degree L + T for T summands.
+    """
+    size = _Sizes().of(expr)
+    return size.bounded_terms, size.bounded_degree
 
 
-def _power_size(base: tuple[int, int], n: int, generators: int) -> tuple[int, int]:
-    """Terms and degree of a power of a polynomial of ``base`` = (terms, degree) in ``generators``."""
-    terms, degree = base
-    if terms == 1 or n <= 1:
-        return terms ** min(n, 64) if n <= 1 else 1, degree * n
-    if degree * n > 100 * MAX_DEGREE:  # no binomial of astronomic arguments: it is refused anyway
-        return 10**18, degree * n
-    return min(math.comb(terms + n - 1, n), math.comb(max(generators, 1) + degree * n, max(generators, 1))), degree * n
+#: A count beyond any budget (the estimates stop growing there: no astronomic integers).
+_HUGE = 10**18
+
+
+@dataclass(frozen=True)
+class _Size:
+    """An expansion's bounds: ``terms``; ``degree`` in the generators with variables and
+    ``full`` counting constant generators too; ``gens``, the generators; ``inner``, the
+    largest (terms, degree) of an argument expanded inside an unexpanded atom; ``l1``, a bound
+    (at least 1) on the sum of the absolute values of the expansion's rational coefficients."""
+
+    terms: int
+    degree: int
+    full: int
+    gens: frozenset[sp.Basic]
+    inner: tuple[int, int] = (1, 0)
+    l1: int = 1
+
+    @property
+    def bounded_terms(self) -> int:
+        return max(self.terms, self.inner[0])
+
+    @property
+    def bounded_degree(self) -> int:
+        return max(self.degree, self.inner[1])
+
+
+def _cap(n: int) -> int:
+    return min(n, _HUGE)
+
+
+def _power_capped(base: int, n: int) -> int:
+    """``base**n``, capped at :data:`_HUGE` (no astronomic integers)."""
+    if base <= 1:
+        return base
+    if n * math.log2(base) > 62:
+        return _HUGE
+    return _cap(base**n)
+
+
+def _combine(parts: list[_Size], terms: int, degree: int, full: int, l1: int) -> _Size:
+    return _Size(_cap(terms), min(degree, _HUGE), min(full, _HUGE), frozenset().union(*(p.gens for p in parts)),
+                 max((p.inner for p in parts), default=(1, 0)), _cap(l1))
+
+
+class _Sizes:
+    """:func:`expansion`'s walk over an expression (memoised per subexpression)."""
+
+    def __init__(self) -> None:
+        self.memo: dict[sp.Basic, _Size] = {}
+
+    def of(self, e: sp.Basic) -> _Size:
+        hit = self.memo.get(e)
+        if hit is None:
+            hit = self.memo[e] = self._of(e)
+        return hit
+
+    def _atom(self, e: sp.Basic, args: list[_Size] | None = None) -> _Size:
+        """One generator (a symbol, a constant, an unexpanded function or root), its arguments expanded inside."""
+        args = args or []
+        inner = max([(a.bounded_terms, a.bounded_degree) for a in args] + [(1, 0)])
+        l1 = 1
+        if not e.free_symbols:  # a constant generator: sqrt(2)**2 folds to 2, so count its size
+            try:
+                l1 = max(1, math.ceil(abs(complex(e))))
+            except (TypeError, ValueError, OverflowError):
+                l1 = _HUGE
+        return _Size(1, 1 if e.free_symbols else 0, 1, frozenset([e]), inner, _cap(l1))
+
+    def _of(self, e: sp.Basic) -> _Size:
+        if e.is_Rational:
+            return _Size(1, 0, 0, frozenset(), l1=_cap(max(1, math.ceil(abs(e.p) / e.q))))
+        if e.is_Symbol or e.is_Atom:
+            return self._atom(e)
+        if e.is_Add:
+            parts = [self.of(a) for a in e.args]
+            return _combine(parts, sum(p.terms for p in parts), max(p.degree for p in parts),
+                            max(p.full for p in parts), sum(p.l1 for p in parts))
+        if e.is_Mul:
+            parts = [self.of(a) for a in e.args]
+            return _combine(parts, math.prod(p.terms for p in parts), sum(p.degree for p in parts),
+                            sum(p.full for p in parts), math.prod(p.l1 for p in parts))
+        if e.is_Pow and e.exp.is_Integer:
+            return self.power(self.of(e.base), abs(int(e.exp)))
+        if isinstance(e, (sp.sin, sp.cos)):
+            arg = e.args[0]
+            inner = self.of(arg)
+            if arg.free_symbols and any(t.args[0].free_symbols for t in arg.atoms(sp.sin, sp.cos)):
+                part = self.nested_trig(inner)
+            else:
+                sin_part, cos_part = self.trig(arg)
+                part = sin_part if isinstance(e, sp.sin) else cos_part
+            return _Size(part.terms, part.degree, part.full, part.gens,
+                         max(part.inner, (inner.bounded_terms, inner.bounded_degree)), part.l1)
+        return self._atom(e, [self.of(a) for a in e.args])  # sqrt(p), abs(x): one term, p expanded inside
+
+    def power(self, base: _Size, n: int) -> _Size:
+        """Bounds of ``base**n`` expanded (multinomial, and monomials of bounded degree)."""
+        if base.terms == 1 or n <= 1:
+            terms = base.terms if n == 1 else 1
+        elif base.full * n > 100 * MAX_DEGREE or base.terms > _HUGE // 2:  # refused anyway: no astronomic binomials
+            terms = _HUGE
+        else:
+            k = max(len(base.gens), 1)
+            terms = min(math.comb(base.terms + n - 1, n), math.comb(k + base.full * n, k))
+        return _Size(_cap(terms), min(base.degree * n, _HUGE), min(base.full * n, _HUGE), base.gens, base.inner,
+                     _power_capped(base.l1, n))
+
+    def trig(self, arg: sp.Expr) -> tuple[_Size, _Size]:
+        """Bounds of ``expand_trig(sin(arg))`` and of ``cos(arg)``, following sympy's recursion
+        (``arg`` holds no sin/cos of a variable). The sum of absolute coefficients of a
+        Chebyshev polynomial of degree k is at most (1 + √2)^k, and the addition formula doubles it."""
+        if not arg.free_symbols:  # a constant: sin(1) or a number
+            atom = _Size(1, 0, 1, frozenset([sp.sin(arg), sp.cos(arg)]))
+            return atom, atom
+        if arg.is_Add:
+            first, rest = arg.as_two_terms()
+            (s1, c1), (s2, c2) = self.trig(first), self.trig(rest)
+            parts = [s1, c1, s2, c2]
+            degree = max(s1.degree, c1.degree) + max(s2.degree, c2.degree)
+            full = max(s1.full, c1.full) + max(s2.full, c2.full)
+            l1 = 2 * max(s1.l1, c1.l1) * max(s2.l1, c2.l1)
+            return (_combine(parts, s1.terms * c2.terms + s2.terms * c1.terms, degree, full, l1),
+                    _combine(parts, c1.terms * c2.terms + s1.terms * s2.terms, degree, full, l1))
+        n, rest = arg.as_coeff_Mul(rational=True)
+        if arg.is_Mul and n.is_Integer:  # a Chebyshev polynomial in sin(rest), cos(rest)
+            k = abs(int(n))  # sin(k x): ceil(k/2) terms (odd k: T_k(sin x); even: cos x U_(k-1)(sin x))
+            gens = frozenset([sp.sin(rest), sp.cos(rest)])  # cos(k x) = T_k(cos x): k//2 + 1 terms
+            l1 = _cap(math.ceil((1 + math.sqrt(2)) ** k)) if k < 48 else _HUGE  # Σ|coeff| of T_k, U_(k-1)
+            return (_Size(_cap((k + 1) // 2), k, k, gens, l1=l1), _Size(_cap(k // 2 + 1), k, k, gens, l1=l1))
+        atom = _Size(1, 1, 1, frozenset([sp.sin(arg), sp.cos(arg)]))
+        return atom, atom
+
+    def nested_trig(self, arg: _Size) -> _Size:
+        """Bounds of sin or cos of an expression holding sin or cos of a variable, from the
+        argument's bounds: at most T = ``arg.terms`` summands whose integer multiples sum to at
+        most L = ``arg.l1`` (each summand's generators are new atoms)."""
+        t, total = arg.terms, arg.l1
+        if t >= 64 or total > 100 * MAX_DEGREE:
+            return _Size(_HUGE, _HUGE, _HUGE, arg.gens, l1=_HUGE)
+        terms = _cap(2 ** (t - 1) * _power_capped(total // 2 + 1, t))
+        l1 = _cap(2 ** (t - 1) * _power_capped(3, total))  # (1 + √2)^k < 3^k
+        return _Size(terms, total + t, total + t, arg.gens, l1=l1)
 
 
 def check_budget(expr: sp.Expr, where: str = "", power: sp.Expr | None = None) -> None:
     """Refuse an expression (or the power ``expr**power``) whose expansion would exceed
     :data:`MAX_TERMS` terms or :data:`MAX_DEGREE` in degree, naming the size and the limit."""
-    terms, degree = (int(x) for x in expansion(expr))
+    sizes = _Sizes()
+    size = sizes.of(expr)
     if power is not None:
-        n = abs(power)
-        if not (power.is_Integer and expr.free_symbols):
+        if not power.is_Integer:
             return
-        terms, degree = _power_size((terms, degree), int(n), len(expr.free_symbols) + len(expr.atoms(sp.Function)))
+        size = sizes.power(size, abs(int(power)))
+    terms, degree = size.bounded_terms, size.bounded_degree
     if terms > MAX_TERMS or degree > MAX_DEGREE:
-        size = f"{terms:.3g}" if terms < 10**18 else "more than 1e18"
-        raise ExpressionError(f"the expression{where} expands to about {size} terms of degree {degree}; "
+        size_text = f"{terms:.3g}" if terms < _HUGE else "more than 1e18"
+        degree_text = f"{degree}" if degree < _HUGE else "more than 1e18"
+        raise ExpressionError(f"the expression{where} expands to about {size_text} terms of degree {degree_text}; "
                               f"the limit is {MAX_TERMS} terms and degree {MAX_DEGREE}")
 
 
