@@ -72,13 +72,18 @@ def test_lambdify_of_a_100000_term_condition(four_bar):
 def test_generated_module_of_a_condition_deeper_than_the_recursion_limit(four_bar):
     # sin θ2 up to the power 1500: the Horner form nests deeper than Python's default limit
     big = _synthetic(four_bar.condition_poly.gens, 400, 1500, seed=3)
-    assert max(m[3] for m, _ in big.terms()) > sys.getrecursionlimit()
     an = gasing.analyze(gasing.models.four_bar(), numeric=True)
     an.report.__dict__["condition_poly"] = big
     an.report.__dict__["conditions_polys"] = [big]
-    limit = sys.getrecursionlimit()
-    source = python_source(an)
-    assert sys.getrecursionlimit() == limit  # restored
+    # Python's default limit (1000), whatever an earlier import (jedi sets 3000) left behind
+    before = sys.getrecursionlimit()
+    sys.setrecursionlimit(1000)
+    try:
+        assert max(m[3] for m, _ in big.terms()) > sys.getrecursionlimit()
+        source = python_source(an)
+        assert sys.getrecursionlimit() == 1000  # restored
+    finally:
+        sys.setrecursionlimit(before)
     namespace: dict = {}
     exec(compile(source, "generated", "exec"), namespace)  # noqa: S102 - our own generated module
     t1, t2 = 0.4, -0.7
