@@ -71,8 +71,14 @@ PREFIX_DEPTH = 3  # partial products of up to this many factors are shared betwe
 
 def _mul(a: Interval, b: Interval) -> Interval:
     """Interval product in round-to-nearest (the caller accounts for the rounding)."""
-    p = (a[0] * b[0], a[0] * b[1], a[1] * b[0], a[1] * b[1])
-    return np.minimum(np.minimum(p[0], p[1]), np.minimum(p[2], p[3])), np.maximum(np.maximum(p[0], p[1]), np.maximum(p[2], p[3]))
+    p1, p2, p3, p4 = a[0] * b[0], a[0] * b[1], a[1] * b[0], a[1] * b[1]
+    lo = np.minimum(p1, p2)
+    np.minimum(lo, p3, out=lo)
+    np.minimum(lo, p4, out=lo)
+    np.maximum(p1, p2, out=p1)
+    np.maximum(p1, p3, out=p1)
+    np.maximum(p1, p4, out=p1)
+    return lo, p1
 
 
 def _pow(a: Interval, n: int) -> Interval:
@@ -184,6 +190,160 @@ def _square_root_generators(body: Any, slot_of: dict[Any, Any]) -> tuple[list[An
 # -- polynomials over the generators of a box -------------------------------------------
 
 
+CHUNK = 1 << 13  # box-by-term entries evaluated at once (a cache-sized block: measured fastest)
+
+
+class _Bundle:
+    """The monomial tables of several polynomials over the same generators, stacked, and
+    evaluated as interval enclosures over many boxes at once.
+
+    The generators are grouped by dimension (an angle's cosine and sine together, a length
+    alone); the constants' powers are folded into the coefficients (box-independent). Per
+    group, the enclosures of the distinct monomials in its generators are computed once per
+    box and gathered for every term; the product over groups is one vectorised interval
+    product per group, the sum per polynomial one segmented sum. The rounding is bounded
+    as term by term (any order of the same K multiplications obeys the same γ_K): per
+    polynomial ``2 γ_K Σ_t mag(term_t)``, K the largest number of roundings of a term plus
+    the number of terms; ``mag(term_t)`` = |c_t| Π mag(g)^e, read from the computed term
+    (within a relative γ_K of it, inflated for that)."""
+
+    def __init__(self, polys: Sequence[Polynomial]) -> None:
+        live = [p for p in polys if not p.is_zero]
+        self.n_out = len(polys)
+        self.which = np.array([k for k, p in enumerate(polys) if not p.is_zero], dtype=int)
+        slots = polys[0]._slots
+        E = np.concatenate([p._exponents for p in live]) if live else np.zeros((0, len(slots)), int)
+        cl = np.array([c[0] for p in live for c in p._coeffs], float)
+        ch = np.array([c[1] for p in live for c in p._coeffs], float)
+        sizes = np.array([len(p.terms) for p in live], int)
+        self.starts = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(int) if live else np.zeros(0, int)
+        count = 1 + np.where(E > 0, E + 1, 0).sum(1) if len(E) else np.zeros(0, int)
+        roundings = np.maximum.reduceat(count, self.starts) if live else np.zeros(0)
+        self.k_err = 2.0 * (roundings + sizes + 2) * U * (1 + 1e-10)
+        self.k_under = UNDERFLOW * (roundings + sizes + 1)
+        self.T = len(E)
+        # constants folded into the coefficients
+        constants = polys[0].constants
+        for j, (kind, i) in enumerate(slots):
+            if kind == "const" and len(E) and E[:, j].any():
+                a, b = _pow((np.full(len(E), constants[i][0]), np.full(len(E), constants[i][1])), 1)
+                for row in np.flatnonzero(E[:, j]):
+                    pa, pb = _pow((a[row:row + 1], b[row:row + 1]), int(E[row, j]))
+                    cl[row], ch[row] = (min(cl[row] * pa[0], cl[row] * pb[0], ch[row] * pa[0], ch[row] * pb[0]),
+                                        max(cl[row] * pa[0], cl[row] * pb[0], ch[row] * pa[0], ch[row] * pb[0]))
+        self.cl, self.ch = cl, ch
+        cf = np.array([float(c) for p in live for c in p._coeff_float], float)
+        for j, (kind, i) in enumerate(slots):
+            if kind == "const" and len(E):
+                cf = cf * (0.5 * (constants[i][0] + constants[i][1])) ** E[:, j]
+        self.cf = cf
+        self.point = bool(np.all(cl == ch))
+        self.neg = cl < 0
+        # groups: the slots of one dimension; per group, its distinct monomials and each term's
+        self.groups: list[tuple[list[int], np.ndarray, np.ndarray]] = []
+        dims: dict[int, list[int]] = {}
+        for j, (kind, i) in enumerate(slots):
+            if kind != "const":
+                dims.setdefault(i, []).append(j)
+        for cols in dims.values():
+            sub = E[:, cols]
+            if not len(E) or not sub.any():
+                continue
+            uniq, where = np.unique(sub, axis=0, return_inverse=True)
+            self.groups.append((cols, uniq, where.reshape(-1)))
+        self.groups.sort(key=lambda g: len(g[1]))
+        # the partial products shared between terms: level k holds the distinct products of
+        # the first k + 1 groups' monomials, each its parent's (level k - 1) times one monomial
+        self.levels: list[tuple[np.ndarray, np.ndarray]] = []
+        self.final = np.zeros(len(E), int)
+        if self.groups:
+            W = np.stack([w for _, _, w in self.groups], axis=1)
+            previous: np.ndarray = np.zeros(len(E), int)
+            for k in range(W.shape[1]):
+                uniq_k, first, inv = np.unique(W[:, :k + 1], axis=0, return_index=True, return_inverse=True)
+                inv = inv.reshape(-1)
+                parent = previous[first]
+                self.levels.append((parent, uniq_k[:, k]))
+                previous = inv
+            self.final = previous
+
+    def _group_table(self, gens: list[Interval], cols: list[int], uniq: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """Enclosures (n, U) of the group's distinct monomials over the boxes: per generator a
+        table of its powers' enclosures, gathered and multiplied."""
+        acc: Interval | None = None
+        for j, ks in zip(cols, uniq.T):
+            top = int(ks.max())
+            if top == 0:
+                continue
+            lo_p, hi_p = [np.ones(n)], [np.ones(n)]
+            for k in range(1, top + 1):
+                a, b = _pow(gens[j], k)
+                lo_p.append(a)
+                hi_p.append(b)
+            f = (np.stack(lo_p, 1)[:, ks], np.stack(hi_p, 1)[:, ks])
+            acc = f if acc is None else _mul(acc, f)
+        return (np.ones((n, len(uniq))), np.ones((n, len(uniq)))) if acc is None else acc
+
+    def values(self, cols: list[np.ndarray], n: int) -> list[np.ndarray]:
+        """Floating-point values of each polynomial at n points whose generator values are ``cols`` (not rigorous)."""
+        out = [np.zeros(n) for _ in range(self.n_out)]
+        if not len(self.which) or n == 0:
+            return out
+        tables = []
+        for gcols, uniq, _ in self.groups:
+            t = np.ones((n, len(uniq)))
+            for j, k in zip(gcols, uniq.T):
+                t *= cols[j][:, None] ** k[None, :]
+            tables.append(t)
+        step = max(1, CHUNK // max(self.T, 1))
+        res = np.empty((n, len(self.which)))
+        for r0 in range(0, n, step):
+            r1 = min(n, r0 + step)
+            acc = None
+            for k, (parent, mono) in enumerate(self.levels):
+                f = tables[k][r0:r1][:, mono]
+                acc = f if acc is None else acc[:, parent] * f
+            terms = self.cf[None, :] * (np.ones((r1 - r0, self.T)) if acc is None else acc[:, self.final])
+            res[r0:r1] = np.add.reduceat(terms, self.starts, axis=1)
+        for j, w in enumerate(self.which):
+            out[w] = res[:, j]
+        return out
+
+    def evaluate(self, gens: list[Interval], n: int) -> list[Interval]:
+        """Enclosures of each polynomial over the n boxes whose generator enclosures are ``gens``."""
+        out: list[Interval] = [(np.zeros(n), np.zeros(n)) for _ in range(self.n_out)]
+        if not len(self.which) or n == 0:
+            return out
+        tables = [self._group_table(gens, cols, uniq, n) for cols, uniq, _ in self.groups]
+        T = self.T
+        step = max(1, CHUNK // max(T, 1))
+        k = len(self.which)
+        lo_all, hi_all, mag_all = np.empty((n, k)), np.empty((n, k)), np.empty((n, k))
+        for r0 in range(0, n, step):
+            r1 = min(n, r0 + step)
+            acc: Interval | None = None
+            for k, (parent, mono) in enumerate(self.levels):
+                tl, th = tables[k]
+                f = (tl[r0:r1][:, mono], th[r0:r1][:, mono])
+                acc = f if acc is None else _mul((acc[0][:, parent], acc[1][:, parent]), f)
+            acc_lo, acc_hi = (None, None) if acc is None else (acc[0][:, self.final], acc[1][:, self.final])
+            if acc_lo is None or acc_hi is None:  # constants only
+                t_lo, t_hi = np.broadcast_to(self.cl, (r1 - r0, T)), np.broadcast_to(self.ch, (r1 - r0, T))
+            elif self.point:
+                a, b = acc_lo * self.cl, acc_hi * self.cl
+                t_lo, t_hi = np.where(self.neg, b, a), np.where(self.neg, a, b)
+            else:
+                t_lo, t_hi = _mul((acc_lo, acc_hi), (np.broadcast_to(self.cl, acc_lo.shape),
+                                                    np.broadcast_to(self.ch, acc_lo.shape)))
+            lo_all[r0:r1] = np.add.reduceat(t_lo, self.starts, axis=1)
+            hi_all[r0:r1] = np.add.reduceat(t_hi, self.starts, axis=1)
+            mag_all[r0:r1] = np.add.reduceat(np.maximum(np.abs(t_lo), np.abs(t_hi)), self.starts, axis=1)
+        err = self.k_err * mag_all + self.k_under
+        for j, w in enumerate(self.which):
+            out[w] = _widen(lo_all[:, j], hi_all[:, j], err[:, j])
+        return out
+
+
 class Polynomial:
     """A closed form as exact monomials over the generators of a box's dimensions.
 
@@ -217,6 +377,7 @@ class Polynomial:
         self._coeffs = [_number_interval(self.terms[k]) for k in keys]
         self._coeff_float = np.array([float(self.terms[k]) for k in keys])
         self._gradient: list[Polynomial] | None = None
+        self._bundles: dict[tuple[int, ...], _Bundle] | None = None
 
     # -- construction ---------------------------------------------------------------
     @classmethod
@@ -333,12 +494,17 @@ class Polynomial:
 
     # -- evaluation -----------------------------------------------------------------
     def _generator_intervals(self, lo: np.ndarray, hi: np.ndarray) -> list[Interval]:
-        """Enclosures of the generators (cos, sin, lengths, constants) over each box."""
+        """Enclosures of the generators (cos, sin, lengths, constants) over each box (the
+        angles' cosines and sines in one vectorised call)."""
+        angles = [i for kind, i in self._slots if kind == "cos"]
+        if angles:
+            (cl, ch), (sl, sh) = cos_sin_range(lo[:, angles], hi[:, angles])
+        column = {i: k for k, i in enumerate(angles)}
         gens: list[Interval] = []
         for kind, i in self._slots:
             if kind == "cos":
-                c, s = cos_sin_range(lo[:, i], hi[:, i])
-                gens += [c, s]
+                k = column[i]
+                gens += [(cl[:, k], ch[:, k]), (sl[:, k], sh[:, k])]
             elif kind == "len":
                 gens.append((lo[:, i].astype(float), hi[:, i].astype(float)))
             elif kind == "const":
@@ -346,52 +512,17 @@ class Polynomial:
                 gens.append((np.full(lo.shape[0], a), np.full(lo.shape[0], b)))
         return gens
 
-    def _sum_terms(self, gens: list[Interval], n: int, cache: dict[str, Any] | None = None) -> Interval:
-        """Rigorous enclosure of the sum of terms given generator enclosures (``cache``
-        shares the generators' powers between polynomials over the same boxes)."""
-        if not self.terms:
-            return np.zeros(n), np.zeros(n)
-        cache = {} if cache is None else cache
-        if "mags" not in cache:
-            cache["mags"] = [np.maximum(np.abs(g[0]), np.abs(g[1])) for g in gens]
-        mags = cache["mags"]
-        powers = cache.setdefault("powers", {})
-        mag_powers = cache.setdefault("mag_powers", {})
-        prefixes = cache.setdefault("prefixes", {})
-        lo, hi, mag = np.zeros(n), np.zeros(n), np.zeros(n)
-        roundings = 0
-        for e, (cl, ch) in zip(self._exponents, self._coeffs):
-            acc: Interval | None = None
-            m: Any = None
-            count = 1
-            key: tuple[tuple[int, int], ...] = ()
-            for g in np.flatnonzero(e):
-                k = int(e[g])
-                key = key + ((int(g), k),)
-                count += k + 1
-                if key in prefixes:
-                    acc, m = prefixes[key]
-                    continue
-                if (g, k) not in powers:
-                    powers[(g, k)] = _pow(gens[g], k)
-                    mag_powers[(g, k)] = mags[g] ** k
-                acc = powers[(g, k)] if acc is None else _mul(acc, powers[(g, k)])
-                m = mag_powers[(g, k)] if m is None else m * mag_powers[(g, k)]
-                if len(key) <= PREFIX_DEPTH:
-                    prefixes[key] = acc, m
-            c = max(abs(cl), abs(ch))
-            term: Interval
-            if acc is None:
-                term, m = (np.full(n, cl), np.full(n, ch)), np.full(n, c)
-            elif cl == ch:
-                a, b = acc[0] * cl, acc[1] * cl
-                term, m = ((a, b) if cl >= 0 else (b, a)), m * c
-            else:
-                term, m = _mul(acc, (np.full(n, cl), np.full(n, ch))), m * c
-            lo, hi, mag = lo + term[0], hi + term[1], mag + m
-            roundings = max(roundings, count)
-        err = 2.0 * (roundings + len(self.terms) + 2) * U * mag + UNDERFLOW * (roundings + len(self.terms))
-        return _widen(lo, hi, err)
+    def _bundle(self, dims: tuple[int, ...]) -> _Bundle:
+        """The polynomial and its partial derivatives along ``dims`` as one table (built once)."""
+        if self._bundles is None:
+            self._bundles = {}
+        if dims not in self._bundles:
+            self._bundles[dims] = _Bundle([self] + [self.gradient[i] for i in dims])
+        return self._bundles[dims]
+
+    def _sum_terms(self, gens: list[Interval], n: int) -> Interval:
+        """Rigorous enclosure of the sum of terms given generator enclosures."""
+        return self._bundle(()).evaluate(gens, n)[0]
 
     def natural(self, lo: Any, hi: Any) -> Interval:
         """The natural interval extension over boxes ``lo, hi`` (arrays (N, D))."""
@@ -431,15 +562,14 @@ class Polynomial:
         return ((a, b), smears) if smear else (a, b)
 
     def natural_and_gradient(self, lo: np.ndarray, hi: np.ndarray) -> tuple[Interval, dict[int, Interval]]:
-        """The natural extension over boxes and the gradient enclosures ``{dim: (lo, hi)}``."""
+        """The natural extension over boxes and the gradient enclosures ``{dim: (lo, hi)}``
+        (the polynomial and its partial derivatives evaluated together, one table)."""
         n = lo.shape[0]
         gens = self._generator_intervals(lo, hi)
-        cache: dict[str, Any] = {}
-        nat = self._sum_terms(gens, n, cache)
         widths = hi - lo
-        grads = {i: g._sum_terms(gens, n, cache) for i, g in enumerate(self.gradient)
-                 if np.any(widths[:, i] > 0) and not g.is_zero}
-        return nat, grads
+        dims = [i for i, g in enumerate(self.gradient) if np.any(widths[:, i] > 0) and not g.is_zero]
+        out = self._bundle(tuple(dims)).evaluate(gens, n)
+        return out[0], dict(zip(dims, out[1:]))
 
     def _enclose(self, lo: np.ndarray, hi: np.ndarray) -> tuple[Interval, dict[int, Interval]]:
         """Natural ∩ mean-value enclosure, and the gradient enclosures ``{dim: (lo, hi)}``."""
@@ -462,9 +592,8 @@ class Polynomial:
         mv_lo, mv_hi = _widen(mv_lo, mv_hi, 2.0 * (count + 2) * U * mag + UNDERFLOW)
         return (np.maximum(nat[0], mv_lo), np.minimum(nat[1], mv_hi)), grads
 
-    def values(self, points: Any) -> np.ndarray:
-        """Floating-point values at points (array (N, D)); not rigorous."""
-        points = np.atleast_2d(np.asarray(points, float))
+    def _columns(self, points: np.ndarray) -> list[np.ndarray]:
+        """The generators' values at points (cos, sin, lengths; constants at their midpoints)."""
         cols: list[np.ndarray] = []
         for kind, i in self._slots:
             if kind == "cos":
@@ -473,22 +602,19 @@ class Polynomial:
                 cols.append(points[:, i])
             elif kind == "const":
                 cols.append(np.full(points.shape[0], 0.5 * (self.constants[i][0] + self.constants[i][1])))
-        out = np.zeros(points.shape[0])
-        powers: dict[tuple[int, int], np.ndarray] = {}
-        for e, c in zip(self._exponents, self._coeff_float):
-            term = np.full(points.shape[0], c)
-            for g, k in enumerate(e):
-                if k:
-                    if (g, k) not in powers:
-                        powers[(g, k)] = cols[g] ** int(k)
-                    term = term * powers[(g, k)]
-            out = out + term
-        return out
+        return cols
+
+    def values(self, points: Any) -> np.ndarray:
+        """Floating-point values at points (array (N, D)); not rigorous."""
+        points = np.atleast_2d(np.asarray(points, float))
+        return self._bundle(()).values(self._columns(points), points.shape[0])[0]
 
     def gradient_values(self, points: Any) -> np.ndarray:
         """Floating-point gradient (N, D) at points; not rigorous."""
         points = np.atleast_2d(np.asarray(points, float))
-        return np.stack([g.values(points) if not g.is_zero else np.zeros(points.shape[0]) for g in self.gradient], axis=1)
+        dims = tuple(range(len(self.dimensions)))
+        out = self._bundle(dims).values(self._columns(points), points.shape[0])
+        return np.stack(out[1:], axis=1)
 
     def signs(self, points: Any) -> np.ndarray:
         """Rigorous signs at points: +1, -1, or 0 where the enclosure contains 0."""
