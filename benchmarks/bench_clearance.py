@@ -39,8 +39,11 @@ PLAN_BOX = {"x": (-20, 20), "y": (-20, 20), "phi": (-0.5, 2.5)}
 
 
 def timed(f):
-    t = time.perf_counter()
+    """f() with its wall time; the CPU time of this process is kept in timed.cpu (the machine
+    may be shared: the wall time then counts other processes' turns too)."""
+    t, c = time.perf_counter(), time.process_time()
     out = f()
+    timed.cpu = time.process_time() - c
     return out, time.perf_counter() - t
 
 
@@ -71,7 +74,7 @@ def clearance_goal(name, an, home, over, goal_seconds, rng, samples):
     result, seconds = timed(lambda: an.clearance(home, over=over))
     est, est_s = timed(lambda: sampled_estimate(an, result, samples, rng))
     ok = "met" if seconds <= goal_seconds and result.gap <= 0.01 else "MISSED"
-    line(f"{name}: clearance ({', '.join(result.over)})", f"{seconds:.2f} s, {result.boxes} boxes",
+    line(f"{name}: clearance ({', '.join(result.over)})", f"{seconds:.2f} s (CPU {timed.cpu:.2f} s), {result.boxes} boxes",
          f"<= {goal_seconds:g} s", ok)
     line("  r_in (proved) / r_out (witness) / gap", f"{result.r_in:.6g} / {result.r_out:.6g} / {result.gap:.2%}")
     shown = "none found (inf)" if math.isinf(est) else f"{est:.6g}"
@@ -108,7 +111,8 @@ def clearance_goals(rng):
 def plan_goal():
     innocenti = gasing.analyze(read_spec(ROOT / "tests" / "specs" / "innocenti_3rpr.toml").mechanism, numeric=True)
     plan, seconds = timed(lambda: innocenti.plan_path(START, GOAL, PLAN_BOX))
-    line("Innocenti 3-RPR assembly-mode change", f"{plan.status} in {seconds:.1f} s, {len(plan.waypoints)} waypoints",
+    line("Innocenti 3-RPR assembly-mode change",
+         f"{plan.status} in {seconds:.1f} s (CPU {timed.cpu:.1f} s), {len(plan.waypoints)} waypoints",
          "<= 60 s", "met" if plan.free and seconds <= 60 else "MISSED")
     line("  certified free boxes searched / depth", f"{plan.boxes} / {plan.depth}")
     straight = innocenti.check_path([START, GOAL])
@@ -125,7 +129,8 @@ def optimise_goal(quick):
         grid=grid, refine=refine, radius=0.2, samples=200, tol=0.05, max_radius=1.0, workers=2))
     ok = "met" if seconds <= 60 and (opt.baseline_pick_value is None or opt.best_value >= opt.baseline_pick_value) \
         else "MISSED"
-    line(f"three_rps optimise r_b, r_p ({len(opt.designs)} designs, {opt.backend})", f"{seconds:.1f} s", "<= 60 s", ok)
+    line(f"three_rps optimise r_b, r_p ({len(opt.designs)} designs, {opt.backend})",
+         f"{seconds:.1f} s (CPU: here {timed.cpu:.1f} s, designs {opt.cpu_seconds:.1f} s)", "<= 60 s", ok)
     best = ", ".join(f"{k}={v:.4g}" for k, v in opt.best.items())
     line("  certified optimum (r_in at home, 5 % gap)", f"{best}: {opt.best_value:.4g}")
     pick = "none safe" if opt.baseline_pick is None else ", ".join(f"{k}={v:.4g}" for k, v in opt.baseline_pick.items())

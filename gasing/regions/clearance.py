@@ -49,7 +49,7 @@ if TYPE_CHECKING:
     from ..singularity.results import Results
 
 __all__ = ["clearance", "closest_singularity", "segment_clearance", "path_clearance", "Clearance", "PathClearance",
-           "project_to_closures", "characteristic_length", "default_scale",
+           "project_to_closures", "gauss_newton", "characteristic_length", "default_scale",
            "distances", "SHAPES", "CLEARANCE_TOL", "CLEARANCE_KINDS", "MAX_RADIUS"]
 
 SHAPES = ("box", "ball")
@@ -64,6 +64,7 @@ BATCH = 4096  # boxes worked on per step (nearest first)
 RAYS = 384  # rays of the first search for a witness
 RAY_STEPS = 64  # points per ray
 NEWTON_PER_STEP = 6  # boxes per step that get a Gauss–Newton witness attempt
+NEWTON_ITERATIONS = 15  # its iterations (it converges in a few from a nearby start, or not at all)
 MIN_WIDTH = 1e-13  # relative scaled width below which a box is not bisected
 
 
@@ -171,8 +172,9 @@ class Clearance:
         a closure), every other box lies at distance >= ``r_in``, the boxes' volumes add up
         to the searched box's, and the witness passes the SVD test."""
         lo0, hi0 = self.certificate["searched"]
+        free_here = {p.name for p in analysis.free_parameters}  # a numeric analysis of the design has none
         space = resolve(analysis, {n: (float(a), float(b)) for n, a, b in zip(self.dimensions, lo0[0], hi0[0])},
-                        parameters=self.fixed)
+                        parameters={k: v for k, v in self.fixed.items() if k in free_here})
         tgts, closures = targets(analysis, space, self.kinds)
         lo, hi = self.certificate["free"]
         if len(lo) and not _free(tgts, closures, lo, hi)[0].all():
@@ -399,19 +401,31 @@ def _segment_roots(poly: Polynomial, c: np.ndarray, x: np.ndarray, sc: int, iter
 
 def _newton(polys: Sequence[Polynomial], x: np.ndarray, live: np.ndarray, iterations: int = 40) -> tuple[np.ndarray, np.ndarray]:
     """Gauss–Newton with minimum-norm steps onto the common zeros of ``polys`` (rows of x),
-    moving only the dimensions ``live``; each equation divided by its size at the start."""
+    moving only the dimensions ``live``; each equation divided by its size at the start.
+    Rows stop once converged (every residual below 1e-15)."""
     size = np.array([max(1.0, float(np.abs(p.float_coefficients).sum())) for p in polys])
+    x = np.array(x, float)
+    active = np.arange(len(x))
     for _ in range(iterations):
-        r = np.stack([p.values(x) for p in polys], axis=1) / size
-        if np.all(np.abs(r) < 1e-15):
+        xa = x[active]
+        r = np.stack([p.values(xa) for p in polys], axis=1) / size
+        going = np.any(np.abs(r) >= 1e-15, axis=1)
+        active, xa, r = active[going], xa[going], r[going]
+        if not len(active):
             break
-        J = np.stack([p.gradient_values(x)[:, live] for p in polys], axis=1) / size[None, :, None]
+        J = np.stack([p.gradient_values(xa)[:, live] for p in polys], axis=1) / size[None, :, None]
         step = np.einsum("pdk,pk->pd", np.linalg.pinv(J), r)
         step = np.clip(step, -0.5, 0.5)
-        x = x.copy()
-        x[:, live] -= step
+        xa[:, live] -= step
+        x[active] = xa
     r = np.stack([p.values(x) for p in polys], axis=1) / size
     return x, np.abs(r).max(1)
+
+
+def gauss_newton(polys: Sequence[Polynomial], x: np.ndarray, live: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Gauss–Newton with minimum-norm steps onto the common zeros of ``polys`` from the rows of
+    x, moving only the dimensions ``live``: the points reached and their largest relative residuals."""
+    return _newton(polys, np.asarray(x, float), np.asarray(live, int))
 
 
 def project_to_closures(closures: Sequence[Polynomial], points: np.ndarray) -> np.ndarray:
@@ -477,7 +491,7 @@ class _Search:
         for t in self.tgts:
             if any(t is u for u in self.segment):
                 continue
-            x, res = _newton(list(self.closures) + list(t.polynomials), points.copy(), self.centre.idx)
+            x, res = _newton(list(self.closures) + list(t.polynomials), points.copy(), self.centre.idx, NEWTON_ITERATIONS)
             self.offer(x[res < 1e-10], t.kind)
 
     def rays(self, radius: float) -> None:

@@ -291,10 +291,17 @@ class _Bundle:
             return out
         tables = []
         for gcols, uniq, _ in self.groups:
-            t = np.ones((n, len(uniq)))
-            for j, k in zip(gcols, uniq.T):
-                t *= cols[j][:, None] ** k[None, :]
-            tables.append(t)
+            t: np.ndarray | None = None
+            for j, ks in zip(gcols, uniq.T):
+                top = int(ks.max())
+                if top == 0:
+                    continue
+                P = np.empty((n, top + 1))
+                P[:, 0] = 1.0
+                for k in range(1, top + 1):
+                    P[:, k] = P[:, k - 1] * cols[j]
+                t = P[:, ks] if t is None else t * P[:, ks]
+            tables.append(np.ones((n, len(uniq))) if t is None else t)
         step = max(1, CHUNK // max(self.T, 1))
         res = np.empty((n, len(self.which)))
         for r0 in range(0, n, step):

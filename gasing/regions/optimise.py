@@ -45,7 +45,7 @@ if TYPE_CHECKING:
     from ..mechanism.model import Mechanism
     from ..singularity.results import Results
 
-__all__ = ["optimise", "Optimisation", "OBJECTIVES", "COND_LIMIT", "evaluate_design"]
+__all__ = ["optimise", "Optimisation", "OBJECTIVES", "COND_LIMIT", "DESIGN_BOXES", "evaluate_design", "sampled_gap"]
 
 OBJECTIVES = ("clearance", "free_fraction", "path")
 #: The sampled rule's threshold on cond(J) (SchapplM/robsynth-structdimsynth's 1e5).
@@ -73,6 +73,7 @@ class Optimisation:
     seconds: float
     backend: str
     witnesses: tuple[Any, ...] = field(default=(), repr=False)  # r_out per design (clearance objectives)
+    cpu_seconds: float = 0.0  # CPU time of the designs' evaluations, summed over the processes that ran them
 
     def as_dict(self) -> dict[str, Any]:
         """JSON-ready (the certificate summarised)."""
@@ -139,10 +140,118 @@ def _home(an: Results, at: Mapping[str, float], near: Mapping[str, float] | None
     return {n: float(sols[0][n]) for n in names}
 
 
+#: Default bound on the boxes of one design's clearance search (bounded work per design:
+#: an unfinished search still proves its r_in, the status says "undecided").
+DESIGN_BOXES = 20_000
+
+#: Per process: the symbolic analysis of each mechanism the designs vary (derived once, every
+#: design a substitution of parameter values into its closed forms).
+_ANALYSES: dict[str, Results] = {}
+
+
+def _key(mechanism: Mechanism) -> str:
+    import hashlib
+    import pickle
+
+    return hashlib.sha256(pickle.dumps(mechanism)).hexdigest()
+
+
+def _symbolic(mechanism: Mechanism, names: Sequence[str]) -> Results | None:
+    """The cached symbolic analysis of the mechanism, when the design's parameters are free in it."""
+    from .. import analyze
+
+    key = _key(mechanism)
+    if key not in _ANALYSES:
+        _ANALYSES[key] = analyze(mechanism)
+    an = _ANALYSES[key]
+    return an if set(names) <= {p.name for p in an.free_parameters} else None
+
+
+def _home_on_closures(an: Results, at: Mapping[str, float], near: Mapping[str, float] | None,
+                      design: Mapping[str, float]) -> dict[str, float] | None:
+    """The home configuration of a design, chosen as :func:`_home` chooses it — the assembly
+    nearest ``near`` (the largest difference; within 1e-9 a tie), ties and no ``near`` the first in the order of
+    the free variables' values (angles in (-π, π]). One closure: the analysis' exact
+    :meth:`~gasing.Analysis.assemble`. Several: vectorised Gauss–Newton on the closures'
+    polynomials from ``at`` with ``near`` and from 48 seeded starts (no closure functions
+    to generate per design). None when none converges (the caller then asks a numeric
+    analysis of the design)."""
+    from ..singularity.numeric import wrap_angle
+    from .boxes import closure_polynomials, resolve
+    from .clearance import gauss_newton
+
+    names = [v.name for v in an.variables]
+    if all(n in at for n in names):
+        return {n: float(at[n]) for n in names}
+    if len(an.closures) <= 1:
+        try:
+            home = _home(an, {**at, **design}, near)
+        except GasingError:
+            return None
+        return {n: home[n] for n in names}
+    near = dict(near or {})
+    x0 = np.array([float(at[n]) if n in at else float(near.get(n, 0.0)) for n in names])
+    space = resolve(an, {n: (v - 1.0, v + 1.0) for n, v in zip(names, x0)}, parameters=design)
+    closures = closure_polynomials(an, space)
+    live = np.array([i for i, n in enumerate(names) if n not in at], dtype=int)
+    angle = np.array([space.kinds[i] == "angle" for i in range(len(names))])
+    rng = np.random.default_rng(1)
+    starts = np.repeat(x0[None], 49, 0)
+    for i in live:
+        starts[1:, i] = rng.uniform(-np.pi, np.pi, 48) if angle[i] else rng.uniform(0.2, 3.0, 48)
+    x, res = gauss_newton(list(closures), starts, live)
+    x = x[res < 1e-12]
+    x[:, angle] = wrap_angle(x[:, angle])
+    x = x[np.lexsort(tuple(x[:, i] for i in live[::-1]))] if len(x) else x  # the order assemble returns
+    if near and len(x):
+        cols = [names.index(k) for k in near if k in names]
+        gap = np.max(np.abs(x[:, cols] - np.array([float(near[names[i]]) for i in cols])), 1)
+        x = x[np.argsort(np.round(gap, 9), kind="stable")]  # within 1e-9: a tie, not rounding's choice
+    for row in x:
+        home = {n: float(v) for n, v in zip(names, row)}
+        try:
+            an.evaluate({**home, **design})  # on the closures by the analysis' own check
+        except GasingError:
+            continue
+        return home
+    return None
+
+
+def sampled_gap(an: Results, config: Mapping[str, float]) -> float:
+    """The sampled rule's measure at a configuration: the relative smallest singular value of
+    the legs' wrench matrix, ``evaluate(config)["normalized"]`` alone (the rule needs nothing
+    else: no closed form, leg or constraint test), on the loop closures (else a
+    :class:`~gasing.errors.ConfigurationError`)."""
+    from ..singularity.numeric import floating_point, relative_rank_gap
+    from ..singularity.twist import wrench_matrix
+
+    d: Any = getattr(an, "diagnosis", None)  # the Analysis façade's numeric side
+    if d is None:
+        return float(an.evaluate(config)["normalized"])
+    _, screws = d.leg_screws(config)
+    with floating_point("sampled rule"):
+        return relative_rank_gap(wrench_matrix(d.derivation, screws))
+
+
 def evaluate_design(mechanism: Mechanism, design: Mapping[str, float], objective: str, options: Mapping[str, Any],
                     radius: float, samples: int, cond_limit: float, seed: int) -> dict[str, Any]:
     """One design: its certified objective and certificate, and the sampled rule's verdict
-    (module-level, so that dask workers can run it)."""
+    (module-level, so that dask workers can run it).
+
+    The mechanism is analysed once per process with its parameters symbolic; a design is
+    that analysis with the design's values substituted (``parameters=``), exact rationals
+    read as floats. The sampled rule stops at the first sample over ``cond_limit``: the
+    design is then rejected, and its ``baseline_distance`` is that sample's. ``"cpu"`` is
+    the process's CPU time spent on it."""
+    cpu0 = time.process_time()
+    out = _evaluate_design(mechanism, design, objective, options, radius, samples, cond_limit, seed)
+    out["cpu"] = time.process_time() - cpu0
+    return out
+
+
+def _evaluate_design(mechanism: Mechanism, design: Mapping[str, float], objective: str, options: Mapping[str, Any],
+                     radius: float, samples: int, cond_limit: float, seed: int) -> dict[str, Any]:
+    """:func:`evaluate_design` without the CPU clock."""
     import sympy as sp
 
     from .. import analyze
@@ -150,28 +259,38 @@ def evaluate_design(mechanism: Mechanism, design: Mapping[str, float], objective
     from .certify import certify
     from .clearance import clearance, default_scale, path_clearance, project_to_closures
 
-    values = {k: sp.Rational(_rational(v).numerator, _rational(v).denominator) for k, v in design.items()}
-    an = analyze(mechanism.with_parameters(**values), numeric=True)
+    exact = {k: _rational(v) for k, v in design.items()}
+    values = {k: float(q) for k, q in exact.items()}
+    an = _symbolic(mechanism, list(design))
     opts = dict(options)
     at = opts.pop("at", None)
+    near = opts.pop("near", None)
     out: dict[str, Any] = {"design": dict(design)}
-    try:
-        home = _home(an, at, opts.pop("near", None)) if at is not None else None
-    except GasingError as e:  # this design cannot reach the home configuration: the worst design
-        return {**out, "value": -math.inf, "r_out": math.inf, "certificate": None, "error": str(e),
-                "baseline_distance": 0.0, "baseline_safe": False}
+    home = None
+    if at is not None and an is not None:
+        home = _home_on_closures(an, at, near, values)
+    if an is None or (at is not None and home is None):  # a numeric analysis of the design, its assembly
+        an = analyze(mechanism.with_parameters(**{k: sp.Rational(q.numerator, q.denominator) for k, q in exact.items()}),
+                     numeric=True)
+        values = {}
+        try:
+            home = _home(an, at, near) if at is not None else None
+        except GasingError as e:  # this design cannot reach the home configuration: the worst design
+            return {**out, "value": -math.inf, "r_out": math.inf, "certificate": None, "error": str(e),
+                    "baseline_distance": 0.0, "baseline_safe": False}
+    params = {"parameters": values} if values else {}
     cert: Any
     try:
         if objective == "clearance":
             if home is None:
                 raise RegionError("optimise: objective 'clearance' needs at= (the home configuration)")
-            cert = clearance(an, home, **opts)
+            cert = clearance(an, home, **{"max_boxes": DESIGN_BOXES, **params, **opts})
             out.update(value=cert.r_in, r_out=cert.r_out, certificate=cert)
         elif objective == "free_fraction":
-            cert = certify(an, opts.pop("box"), **opts)
+            cert = certify(an, opts.pop("box"), parameters=values or None, **opts)
             out.update(value=cert.fractions["free"], r_out=math.inf, certificate=cert)
         else:
-            cert = path_clearance(an, opts.pop("waypoints"), **opts)
+            cert = path_clearance(an, opts.pop("waypoints"), **{"max_boxes": DESIGN_BOXES, **params, **opts})
             out.update(value=cert.r_in, r_out=cert.r_out, certificate=cert)
     except GasingError as e:
         out.update(value=-math.inf, r_out=math.inf, certificate=None, error=str(e))
@@ -184,20 +303,23 @@ def evaluate_design(mechanism: Mechanism, design: Mapping[str, float], objective
     names = [v.name for v in an.variables]
     c = np.array([home[n] for n in names])
     given = dict(options.get("scale") or {})
-    scale = np.array([float(given[n]) if n in given else v for n, v in default_scale(an, home, names).items()])
+    scale = np.array([float(given[n]) if n in given else v
+                      for n, v in default_scale(an, {**home, **values}, names).items()])
     pts = c + rng.uniform(-1, 1, (samples, len(names))) * radius * scale
     if an.closures:
-        space = resolve(an, {n: (float(v) - 1.0, float(v) + 1.0) for n, v in zip(names, c)})
+        space = resolve(an, {n: (float(v) - 1.0, float(v) + 1.0) for n, v in zip(names, c)}, parameters=values or None)
         closures = closure_polynomials(an, space)
         pts = project_to_closures(closures, pts)
         pts = pts[np.abs((pts - c) / scale).max(1) <= radius]  # still in the box of radius ``radius``
     worst = math.inf
     for p in pts:
         try:
-            g = float(an.evaluate(dict(zip(names, p)))["normalized"])
+            g = sampled_gap(an, {**dict(zip(names, p)), **values})
         except GasingError:
             continue  # off the closures after projection: not a sample
         worst = min(worst, g)
+        if worst <= 1.0 / cond_limit:
+            break  # rejected: the rule's verdict is decided
     out["baseline_distance"] = worst
     out["baseline_safe"] = bool(worst > 1.0 / cond_limit)
     return out
@@ -210,7 +332,8 @@ def _grid(bounds: Mapping[str, tuple[float, float]], n: int) -> list[dict[str, f
 
 def optimise(analysis: Results, parameters: Mapping[str, Sequence[float]], objective: str = "clearance",
              grid: int = 5, refine: int = 1, radius: float = 0.2, samples: int = 200, cond_limit: float = COND_LIMIT,
-             workers: int | None = None, scheduler: Any = None, seed: int = 0, **options: Any) -> Optimisation:
+             workers: int | None = None, scheduler: Any = None, seed: int = 0, budget: float | None = None,
+             **options: Any) -> Optimisation:
     """Maximise a certified objective over a box of design parameters (see the module docs).
 
     Parameters
@@ -230,6 +353,10 @@ def optimise(analysis: Results, parameters: Mapping[str, Sequence[float]], objec
     workers, scheduler :
         Run the designs on a dask ``LocalCluster`` of ``workers`` processes, or on an existing
         scheduler (address or ``distributed.Client``); default: this process (numpy).
+    budget : float
+        Seconds: no refinement round starts after this (the coarse grid always runs). The
+        work of each design is bounded by ``max_boxes`` (default :data:`DESIGN_BOXES`) of
+        its clearance search, whose ``r_in`` stays proved when it stops early.
     """
     t0 = time.perf_counter()
     if objective not in OBJECTIVES:
@@ -251,11 +378,15 @@ def optimise(analysis: Results, parameters: Mapping[str, Sequence[float]], objec
     if int(grid) != grid or grid < 2:
         raise RegionError(f"optimise: grid must be an integer of at least 2, got {grid!r}")
     mechanism = analysis.mechanism
+    if analysis.free_parameters:  # symbolic: this process's designs substitute into it
+        _ANALYSES.setdefault(_key(mechanism), analysis)
     run, backend, close = _runner(workers, scheduler)
     results: list[dict[str, Any]] = []
     try:
         box = dict(bounds)
-        for _ in range(int(refine) + 1):
+        for round_ in range(int(refine) + 1):
+            if round_ and budget is not None and time.perf_counter() - t0 > budget:
+                break
             designs = [d for d in _grid(box, int(grid)) if all(d != r["design"] for r in results)]
             results += run(designs, mechanism, objective, options, radius, samples, cond_limit, seed)
             best = max(results, key=lambda r: r["value"])
@@ -275,7 +406,7 @@ def optimise(analysis: Results, parameters: Mapping[str, Sequence[float]], objec
         baseline_pick=None if pick is None else pick["design"],
         baseline_pick_value=None if pick is None else float(pick["value"]), refuted=refuted, radius=float(radius),
         samples=int(samples), seconds=time.perf_counter() - t0, backend=backend,
-        witnesses=tuple(r["r_out"] for r in results))
+        witnesses=tuple(r["r_out"] for r in results), cpu_seconds=float(sum(r.get("cpu", 0.0) for r in results)))
 
 
 def _runner(workers: int | None, scheduler: Any) -> tuple[Any, str, Any]:
