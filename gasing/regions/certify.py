@@ -235,7 +235,7 @@ def certify(analysis: Results, box: Mapping[str, Any], depth: int = DEFAULT_DEPT
             limits: Mapping[str, Any] | None = None, parameters: Mapping[str, Any] | None = None,
             tol: float = SINGULAR_TOL,
             max_boxes: int = 200_000, seed: int = 0, progress: Callable[[int, int, float | None], Any] | None = None,
-            enclosure: str = "best") -> Certification:
+            enclosure: str = "best", witnesses: bool = True) -> Certification:
     """Partition a box into certified-free, singular and undecided sub-boxes.
 
     Parameters
@@ -263,6 +263,9 @@ def certify(analysis: Results, box: Mapping[str, Any], depth: int = DEFAULT_DEPT
     enclosure : str
         ``"best"`` (natural ∩ mean-value ∩ monotonicity forms) or ``"natural"`` (the plain
         interval extension alone: a baseline, as rigorous and much looser).
+    witnesses : bool
+        Look for a verified singular configuration in each leaf box (False: every leaf box
+        not proved free is undecided — for callers that need the free boxes alone).
 
     Returns
     -------
@@ -297,7 +300,7 @@ def certify(analysis: Results, box: Mapping[str, Any], depth: int = DEFAULT_DEPT
             break
         lo, hi = _split(lo, hi, smear, root_width)
         level += 1
-    found = _witnesses(analysis, space, tgts, closures, lo, hi, tol, rng)
+    found = _witnesses(analysis, space, tgts, closures, lo, hi, tol, rng) if witnesses else {}
     singular = sorted(found)
     undecided = [i for i in range(len(lo)) if i not in found]
     return Certification(

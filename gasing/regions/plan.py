@@ -93,16 +93,43 @@ class PlannedPath:
         return ax
 
 
-def _neighbours(lo: np.ndarray, hi: np.ndarray, i: int) -> np.ndarray:
-    """The boxes sharing a face (of positive (D-1)-volume) with box i."""
-    touch = (hi[i] == lo) | (lo[i] == hi)  # (N, D): touching along a dimension
-    overlap = (lo[i] < hi) & (lo < hi[i])  # strictly overlapping
-    live = hi[i] > lo[i]
-    n_touch = (touch & live).sum(1)
-    n_overlap = (overlap | ~live).sum(1)
-    ok = (n_touch == 1) & (n_overlap == lo.shape[1] - 1)
+def _neighbours(lo: np.ndarray, hi: np.ndarray, i: int, faces: list[tuple[dict[float, list[int]], dict[float, list[int]]]] | None = None) -> np.ndarray:
+    """The boxes sharing a face (of positive (D-1)-volume) with box i (``faces``: per
+    dimension, the boxes by their lower and by their upper bound, to look only at those
+    that can touch box i)."""
+    if faces is not None:
+        cand = sorted({j for d, (by_lo, by_hi) in enumerate(faces)
+                       for j in by_lo.get(float(hi[i, d]), []) + by_hi.get(float(lo[i, d]), [])})
+        rows = np.array(cand, dtype=int)
+        if not len(rows):
+            return rows
+        ok = _touching(lo[rows], hi[rows], lo[i], hi[i]) & (rows != i)
+        return rows[ok]
+    ok = _touching(lo, hi, lo[i], hi[i])
     ok[i] = False
     return np.flatnonzero(ok)
+
+
+def _touching(lo: np.ndarray, hi: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Which boxes share a face of positive (D-1)-volume with the box [a, b]."""
+    touch = (b == lo) | (a == hi)  # (N, D): touching along a dimension
+    overlap = (a < hi) & (lo < b)  # strictly overlapping
+    live = b > a
+    n_touch = (touch & live).sum(1)
+    n_overlap = (overlap | ~live).sum(1)
+    return (n_touch == 1) & (n_overlap == lo.shape[1] - 1)
+
+
+def _faces(lo: np.ndarray, hi: np.ndarray) -> list[tuple[dict[float, list[int]], dict[float, list[int]]]]:
+    out = []
+    for d in range(lo.shape[1]):
+        by_lo: dict[float, list[int]] = {}
+        by_hi: dict[float, list[int]] = {}
+        for j, (u, v) in enumerate(zip(lo[:, d].tolist(), hi[:, d].tolist())):
+            by_lo.setdefault(u, []).append(j)
+            by_hi.setdefault(v, []).append(j)
+        out.append((by_lo, by_hi))
+    return out
 
 
 def _containing(lo: np.ndarray, hi: np.ndarray, x: np.ndarray) -> np.ndarray:
@@ -116,6 +143,7 @@ def _route(lo: np.ndarray, hi: np.ndarray, a: np.ndarray, b: np.ndarray) -> list
         return None
     parent = {int(s): -1 for s in starts}
     queue = deque(int(s) for s in starts)
+    faces = _faces(lo, hi)
     while queue:
         i = queue.popleft()
         if i in goals:
@@ -123,7 +151,7 @@ def _route(lo: np.ndarray, hi: np.ndarray, a: np.ndarray, b: np.ndarray) -> list
             while parent[out[-1]] >= 0:
                 out.append(parent[out[-1]])
             return out[::-1]
-        for j in _neighbours(lo, hi, i):
+        for j in _neighbours(lo, hi, i, faces):
             j = int(j)
             if j not in parent:
                 parent[j] = i
@@ -179,7 +207,7 @@ def plan_path(analysis: Results, start: Mapping[str, float], goal: Mapping[str, 
                            "between them crosses a singularity", 0, 0, time.perf_counter() - t0, bounds)
     depth, count = 0, 0
     for depth in depths:
-        cert = certify(analysis, dict(box), depth=depth, kinds=kinds, max_boxes=max_boxes)
+        cert = certify(analysis, dict(box), depth=depth, kinds=kinds, max_boxes=max_boxes, witnesses=False)
         lo, hi = cert.arrays("free")
         count = len(lo)
         route = _route(lo, hi, a, b)
