@@ -408,12 +408,13 @@ def _newton(polys: Sequence[Polynomial], x: np.ndarray, live: np.ndarray, iterat
     active = np.arange(len(x))
     for _ in range(iterations):
         xa = x[active]
-        r = np.stack([p.values(xa) for p in polys], axis=1) / size
+        both = [p.value_and_gradient(xa) for p in polys]
+        r = np.stack([v for v, _ in both], axis=1) / size
         going = np.any(np.abs(r) >= 1e-15, axis=1)
         active, xa, r = active[going], xa[going], r[going]
         if not len(active):
             break
-        J = np.stack([p.gradient_values(xa)[:, live] for p in polys], axis=1) / size[None, :, None]
+        J = np.stack([g[going][:, live] for _, g in both], axis=1) / size[None, :, None]
         step = np.einsum("pdk,pk->pd", np.linalg.pinv(J), r)
         step = np.clip(step, -0.5, 0.5)
         xa[:, live] -= step

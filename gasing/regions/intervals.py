@@ -616,6 +616,13 @@ class Polynomial:
         points = np.atleast_2d(np.asarray(points, float))
         return self._bundle(()).values(self._columns(points), points.shape[0])[0]
 
+    def value_and_gradient(self, points: Any) -> tuple[np.ndarray, np.ndarray]:
+        """Floating-point values (N,) and gradient (N, D) at points, from one table; not rigorous."""
+        points = np.atleast_2d(np.asarray(points, float))
+        dims = tuple(range(len(self.dimensions)))
+        out = self._bundle(dims).values(self._columns(points), points.shape[0])
+        return out[0], np.stack(out[1:], axis=1)
+
     def gradient_values(self, points: Any) -> np.ndarray:
         """Floating-point gradient (N, D) at points; not rigorous."""
         points = np.atleast_2d(np.asarray(points, float))
