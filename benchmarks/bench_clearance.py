@@ -72,9 +72,10 @@ def sampled_estimate(an, result, n, rng):
 def clearance_goal(name, an, home, over, goal_seconds, rng, samples):
     an.clearance(home, over=over, max_radius=0.05)  # warm: interval tables and gradients built
     result, seconds = timed(lambda: an.clearance(home, over=over))
+    cpu = timed.cpu
     est, est_s = timed(lambda: sampled_estimate(an, result, samples, rng))
     ok = "met" if seconds <= goal_seconds and result.gap <= 0.01 else "MISSED"
-    line(f"{name}: clearance ({', '.join(result.over)})", f"{seconds:.2f} s (CPU {timed.cpu:.2f} s), {result.boxes} boxes",
+    line(f"{name}: clearance ({', '.join(result.over)})", f"{seconds:.2f} s (CPU {cpu:.2f} s), {result.boxes} boxes",
          f"<= {goal_seconds:g} s", ok)
     line("  r_in (proved) / r_out (witness) / gap", f"{result.r_in:.6g} / {result.r_out:.6g} / {result.gap:.2%}")
     shown = "none found (inf)" if math.isinf(est) else f"{est:.6g}"
@@ -111,8 +112,9 @@ def clearance_goals(rng):
 def plan_goal():
     innocenti = gasing.analyze(read_spec(ROOT / "tests" / "specs" / "innocenti_3rpr.toml").mechanism, numeric=True)
     plan, seconds = timed(lambda: innocenti.plan_path(START, GOAL, PLAN_BOX))
+    cpu = timed.cpu
     line("Innocenti 3-RPR assembly-mode change",
-         f"{plan.status} in {seconds:.1f} s (CPU {timed.cpu:.1f} s), {len(plan.waypoints)} waypoints",
+         f"{plan.status} in {seconds:.1f} s (CPU {cpu:.1f} s), {len(plan.waypoints)} waypoints",
          "<= 60 s", "met" if plan.free and seconds <= 60 else "MISSED")
     line("  certified free boxes searched / depth", f"{plan.boxes} / {plan.depth}")
     straight = innocenti.check_path([START, GOAL])

@@ -392,3 +392,28 @@ def test_path_clearance_in_the_orientation_alone(rpr):
     true = min(min(abs(f - 0.3), abs(f - 0.5)) if not 0.3 <= f <= 0.5 else 0.0 for f in flips)
     assert c.r_in <= true + 1e-5 and true <= c.r_out + 1e-5
     assert c.attained_at in (0.0, 1.0) or 0 <= c.attained_at <= 1
+
+
+# -- the octahedral Gough-Stewart platform: orientation at a fixed position (slow) ------------------
+
+OCTA_CENTER = {"x": 0.0, "y": 0.0, "z": 1.5, "psi": 0.1, "theta": 0.1, "phi": 0.1}
+
+
+@pytest.mark.slow
+def test_octahedral_orientation_clearance_at_ten_thousand_samples():
+    """Jiang and Gosselin's question: the orientations about a pose, the position held. The
+    witness is singular for the independent model (its six leg lines dependent), and at 10^4
+    orientations within r_in, half in the shell, the lines' determinant keeps the centre's sign."""
+    an = gasing.analyze(gasing.models.bundled("octahedral_gough_stewart"), numeric=True)
+    c = an.clearance(OCTA_CENTER, over=["psi", "theta", "phi"])
+    assert_bounds(c)
+    model = MODELS["octahedral_gough_stewart"]
+    w = np.array([c.witness[n] for n in model.names])
+    assert model.gap(w) < 1e-6
+    assert w[:3] == pytest.approx([OCTA_CENTER[n] for n in ("x", "y", "z")], abs=0)  # the position held
+    pts = shell_samples(c, 10_000, np.random.default_rng(13))
+    assert np.all(pts[:, :3] == np.array([OCTA_CENTER[n] for n in ("x", "y", "z")]))
+    dets = np.linalg.det(np.array([model.lines(p) for p in pts]))
+    centre = np.linalg.det(model.lines(np.array([OCTA_CENTER[n] for n in model.names])))
+    assert np.all(np.sign(dets) == np.sign(centre))
+    assert min(model.gap(p) for p in pts[:100]) > 0
