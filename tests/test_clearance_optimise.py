@@ -92,3 +92,24 @@ def test_a_design_that_cannot_reach_home_is_the_worst_not_an_error():
     out = evaluate_design(gasing.models.four_bar(), {"d": 10.0}, "clearance", {"at": {"theta1": 1.0}}, 0.3, 10,
                           1e5, 0)  # a + b + c = 6 < d: the four-bar does not close
     assert out["value"] == -math.inf and not out["baseline_safe"] and "no assembly" in out["error"]
+
+
+def test_the_sampled_rule_reads_the_svd_test_of_evaluate(four_bar_symbolic):
+    """The baseline's measure, one sample and many at once, is evaluate()["normalized"]; and it
+    falls towards 0 at the four-bar's dead position (cos θ1 = -1/4 for a = b = c = 2, d = 3)."""
+    from gasing.regions.optimise import sampled_gap, sampled_gaps
+
+    design = {"d": 3.0}
+    t1 = np.array([0.3, 1.0, 1.5, math.acos(-0.25) - 1e-8])
+    rows = []
+    for t in t1:
+        cfg = four_bar_symbolic.assemble({"theta1": float(t), **design})[0]
+        rows.append([cfg["theta1"], cfg["theta2"]])
+    rows = np.array(rows)
+    many = sampled_gaps(four_bar_symbolic, ["theta1", "theta2"], rows, design)
+    for row, g in zip(rows, many):
+        cfg = {"theta1": row[0], "theta2": row[1], **design}
+        one = sampled_gap(four_bar_symbolic, cfg)
+        assert one == pytest.approx(four_bar_symbolic.evaluate(cfg)["normalized"], rel=1e-12, abs=1e-15)
+        assert g == pytest.approx(one, rel=1e-12, abs=1e-15)
+    assert many[-1] < 1e-3 < many[:-1].min()

@@ -45,7 +45,7 @@ if TYPE_CHECKING:
     from ..mechanism.model import Mechanism
     from ..singularity.results import Results
 
-__all__ = ["optimise", "Optimisation", "OBJECTIVES", "COND_LIMIT", "DESIGN_BOXES", "evaluate_design", "sampled_gap"]
+__all__ = ["optimise", "Optimisation", "OBJECTIVES", "COND_LIMIT", "DESIGN_BOXES", "evaluate_design", "sampled_gap", "sampled_gaps"]
 
 OBJECTIVES = ("clearance", "free_fraction", "path")
 #: The sampled rule's threshold on cond(J) (SchapplM/robsynth-structdimsynth's 1e5).
@@ -233,6 +233,29 @@ def sampled_gap(an: Results, config: Mapping[str, float]) -> float:
         return relative_rank_gap(wrench_matrix(d.derivation, screws))
 
 
+def sampled_gaps(an: Results, names: Sequence[str], points: np.ndarray, values: Mapping[str, float]) -> np.ndarray | None:
+    """:func:`sampled_gap` at many configurations (rows of ``points`` over ``names``, on the
+    loop closures) at once: the legs' screws evaluated on arrays, then one SVD per sample.
+    None when the analysis has no numeric side to evaluate on arrays (the caller then takes
+    the samples one by one)."""
+    from ..singularity.numeric import floating_point, relative_rank_gap
+    from ..singularity.twist import wrench_matrix
+
+    d: Any = getattr(an, "diagnosis", None)
+    ev = getattr(d, "evaluator", None)
+    if ev is None:
+        return None
+    n = len(points)
+    config: dict[str, Any] = {**{k: float(v) for k, v in values.items()}, **{m: points[:, i] for i, m in enumerate(names)}}
+    with floating_point("sampled rule"):
+        vals = ev.generator_values(config)
+        screws = []
+        for j, leg in enumerate(d.derivation.legs):
+            raw = ev.function(("leg", j), [list(row) for row in leg.screws])(*vals)
+            screws.append(np.array([[np.broadcast_to(np.asarray(x, float), (n,)) for x in row] for row in raw]))
+        return np.array([relative_rank_gap(wrench_matrix(d.derivation, [s[:, :, k] for s in screws])) for k in range(n)])
+
+
 def evaluate_design(mechanism: Mechanism, design: Mapping[str, float], objective: str, options: Mapping[str, Any],
                     radius: float, samples: int, cond_limit: float, seed: int) -> dict[str, Any]:
     """One design: its certified objective and certificate, and the sampled rule's verdict
@@ -312,9 +335,10 @@ def _evaluate_design(mechanism: Mechanism, design: Mapping[str, float], objectiv
         pts = project_to_closures(closures, pts)
         pts = pts[np.abs((pts - c) / scale).max(1) <= radius]  # still in the box of radius ``radius``
     worst = math.inf
-    for p in pts:
+    gaps = sampled_gaps(an, names, pts, values) if len(pts) else None
+    for k, p in enumerate(pts):
         try:
-            g = sampled_gap(an, {**dict(zip(names, p)), **values})
+            g = gaps[k] if gaps is not None else sampled_gap(an, {**dict(zip(names, p)), **values})
         except GasingError:
             continue  # off the closures after projection: not a sample
         worst = min(worst, g)
