@@ -113,3 +113,12 @@ def test_the_sampled_rule_reads_the_svd_test_of_evaluate(four_bar_symbolic):
         assert one == pytest.approx(four_bar_symbolic.evaluate(cfg)["normalized"], rel=1e-12, abs=1e-15)
         assert g == pytest.approx(one, rel=1e-12, abs=1e-15)
     assert many[-1] < 1e-3 < many[:-1].min()
+
+
+@pytest.mark.slow
+def test_a_spent_budget_stops_the_refinement_after_the_coarse_grid(four_bar_symbolic):
+    opt = four_bar_symbolic.optimise({"d": (2.5, 3.5)}, objective="clearance", at={"theta1": 1.0}, grid=2,
+                                     refine=3, radius=0.3, samples=20, budget=0.0, max_boxes=2000)
+    assert [d["d"] for d in opt.designs] == [2.5, 3.5]  # the coarse grid only
+    assert opt.best_value == max(opt.values) and opt.cpu_seconds > 0
+    assert opt.certificate.recheck(four_bar_symbolic)
