@@ -28,7 +28,8 @@ from typing import Any
 
 from ..errors import TooLargeError
 
-__all__ = ["TERM_LIMIT", "PRODUCT_LIMIT", "LARGE", "memory_limit", "address_limit", "resident", "product", "result",
+__all__ = ["TERM_LIMIT", "PRODUCT_LIMIT", "LARGE", "FACTOR_TERMS", "HALF_ANGLE_TERMS", "memory_limit", "address_limit",
+           "resident", "product", "result", "factoring_affordable",
            "check_memory"]
 
 #: Terms of one polynomial of the derivation.
@@ -126,3 +127,28 @@ def result(p: Any, where: str) -> Any:
     if n >= LARGE:
         check_memory(where)
     return p
+
+
+#: Terms of the largest polynomial factored in the quotient ring (its half-angle form factored
+#: by FLINT, which cannot be interrupted): measured on this project's machine, a factor of
+#: about 4,300 terms (the 3-UPU wrist's, three angles of degree 4-6) takes a few seconds.
+FACTOR_TERMS = 6_000
+#: Terms of the largest half-angle form (a polynomial in tan(θ/2)) factored or divided.
+HALF_ANGLE_TERMS = 60_000
+
+
+def factoring_affordable(terms: int, what: str = "a factorisation", half_angle_terms: int | None = None) -> bool:
+    """Whether factoring (or dividing, or taking the square root of) a polynomial of ``terms``
+    terms in the quotient ring is within the budget: :data:`FACTOR_TERMS` terms, a half-angle
+    form of at most :data:`HALF_ANGLE_TERMS` terms when it is known, and the process's memory
+    below :func:`memory_limit` (checked for large polynomials). Beyond it the caller keeps the
+    polynomial-ring factorisation (complete there; the quotient ring's may be finer), it does
+    not fail: ``what`` names the step for the memory check's message."""
+    if terms > FACTOR_TERMS or (half_angle_terms is not None and half_angle_terms > HALF_ANGLE_TERMS):
+        return False
+    if terms >= LARGE:
+        try:
+            check_memory(f"factoring: {what} of {terms} terms")
+        except TooLargeError:
+            return False
+    return True

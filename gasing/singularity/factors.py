@@ -28,6 +28,7 @@ import numpy as np
 import sympy as sp
 
 from .. import tolerances
+from ..algebra import budget
 from ..algebra.ring import Poly as RingElement
 from ..algebra.ring import evaluate_float
 from ..text import html_math, html_table
@@ -303,11 +304,10 @@ def _extract_cosines(ring: TrigRing, p: Poly, factors: list[tuple[Poly, int]]) -
     return p
 
 
-#: Largest factor (terms) split further in the quotient ring, and largest polynomial (terms)
-#: its half-angle form may have: FLINT's multivariate factorisation cannot be interrupted, so
-#: larger ones keep their polynomial-ring factorisation (complete there, maybe not in the ring).
-QUOTIENT_TERMS = 1500
-HALF_ANGLE_TERMS = 40000
+#: The quotient-ring steps' sizes are bounded by the factoring budget
+#: (:func:`gasing.algebra.budget.factoring_affordable`): FLINT's multivariate factorisation
+#: cannot be interrupted, so a larger factor keeps its polynomial-ring factorisation (complete
+#: there, maybe not in the quotient ring).
 
 
 def _half_angle_basis(ctx: Any, t: Any, d: int) -> dict[tuple[int, int], Any]:
@@ -320,7 +320,7 @@ def quotient_factors(ring: TrigRing, p: Poly) -> tuple[Poly, list[tuple[Poly, in
     """A factorisation of ``p`` in the quotient ring (cos² + sin² = 1 of each angle), which the
     normal form (linear in each cosine) hides: ``(unit, [(factor, multiplicity)])`` with
     ``p = unit · Π factor^multiplicity`` exactly (checked), or None when ``p`` is too large
-    (:data:`QUOTIENT_TERMS`, :data:`HALF_ANGLE_TERMS`) or involves no angle.
+    (beyond :func:`gasing.algebra.budget.factoring_affordable`) or involves no angle.
 
     With t = tan(θ/2), c = (1 - t²)/(1 + t²) and s = 2t/(1 + t²), ``p · Π (1 + t²)^d`` is a
     polynomial P in the t's (d the degree of p in c, s), factored by FLINT. A factor f of
@@ -330,7 +330,7 @@ def quotient_factors(ring: TrigRing, p: Poly) -> tuple[Poly, list[tuple[Poly, in
     at θ = π, the factor 1 + cos θ. Squares and repeated factors come out as multiplicities.
     """
 
-    if len(p) > QUOTIENT_TERMS:
+    if not budget.factoring_affordable(len(p), "a quotient-ring factorisation"):
         return None
     degs = p.degrees()
     pairs = [(ic, is_) for ic, is_ in ring.trig_pairs if degs[ic] or degs[is_]]
@@ -395,7 +395,7 @@ def _angle_degrees(p: Poly, pairs: list[tuple[int, int]]) -> list[int]:
 def _half_angle_form(p: Poly, pairs: list[tuple[int, int]], others: list[int], ctx: Any, ts: Any,
                      d: list[int]) -> Any:
     """``p · Π (1 + t²)^d`` with c = (1 - t²)/(1 + t²), s = 2t/(1 + t²): a polynomial in the t's
-    and the other generators (None past :data:`HALF_ANGLE_TERMS` terms)."""
+    and the other generators (None past :data:`gasing.algebra.budget.HALF_ANGLE_TERMS` terms)."""
     bases = [_half_angle_basis(ctx, t, dk) for t, dk in zip(ts, d)]
     groups: dict[tuple[tuple[int, int], ...], dict[tuple[int, ...], Any]] = {}
     for monom, coeff in p.iterterms():
@@ -408,7 +408,7 @@ def _half_angle_form(p: Poly, pairs: list[tuple[int, int]], others: list[int], c
         for basis, ab in zip(bases, key):
             term = term * basis[ab]
         P = P + term
-        if len(P) > HALF_ANGLE_TERMS:
+        if len(P) > budget.HALF_ANGLE_TERMS:
             return None
     return P
 
@@ -434,7 +434,7 @@ def divide_in_quotient(ring: TrigRing, f: Poly, g: Poly) -> Poly | None:
     F = ring.reduce(f * cofactor)
     used = [i for i, e in enumerate(F.degrees()) if e] + [i for i, e in enumerate(norm.degrees()) if e]
     pairs = [(ic, is_) for ic, is_ in ring.trig_pairs if ic in used or is_ in used]
-    if len(F) > QUOTIENT_TERMS * 4:
+    if not budget.factoring_affordable(len(F), "a division in the quotient ring"):
         return None
     others, ctx, ts = _half_angle_context(ring, pairs)
     dF, dN = _angle_degrees(F, pairs), _angle_degrees(norm, pairs)
@@ -462,26 +462,31 @@ def _flip(ring: TrigRing, p: Poly, ir: int) -> Poly:
 
 def _pair_odd_factors(items: list[list[Any]], d: list[int]) -> list[list[Any]] | None:
     """Merge factors of odd degree in one t while their images' degrees exceed p's in that
-    angle (each merge of two odd factors saves one); None when that cannot be done."""
+    angle (each merge of two odd factors saves one); None when that cannot be done.
+
+    Two distinct odd factors are merged before one is squared, as many copies at once as
+    both have: (1 + t)² G² (G odd) becomes ((1 + t) G)², the square of a trigonometric
+    polynomial (the 3-UPU wrist's det², issue 18), not (1 + sin θ) · G²/(1 + t²)^k, two
+    irreducible factors that each hide the square; and (1 - t)² (1 + t)² becomes cos² θ, not
+    (1 - sin θ)(1 + sin θ)."""
     def excess(k: int) -> int:
         return sum(((fk[k] + 1) // 2) * m for _, m, fk in items) - d[k]
 
     for k in range(len(d)):
-        while excess(k) > 0:
-            odd = [i for i, (_, m, fk) in enumerate(items) if fk[k] % 2 and m]
-            if not odd:
-                return None
-            i = odd[0]
-            f, m, fk = items[i]
-            if m >= 2:
-                items[i][1] -= 2
-                items.append([f * f, 1, [2 * x for x in fk]])
-            elif len(odd) >= 2:
-                j = odd[1]
-                g, _, gk = items[j]
-                items[i][1] -= 1
-                items[j][1] -= 1
-                items.append([f * g, 1, [x + y for x, y in zip(fk, gk)]])
+        while (over := excess(k)) > 0:
+            odd = sorted((i for i, (_, m, fk) in enumerate(items) if fk[k] % 2 and m), key=lambda i: -items[i][1])
+            if len(odd) >= 2:
+                i, j = odd[0], odd[1]
+                (f, m, fk), (g, mg, gk) = items[i], items[j]
+                n = min(m, mg, over)
+                items[i][1] -= n
+                items[j][1] -= n
+                items.append([f * g, n, [x + y for x, y in zip(fk, gk)]])
+            elif odd and items[odd[0]][1] >= 2:
+                f, m, fk = items[odd[0]]
+                n = min(m // 2, over)
+                items[odd[0]][1] -= 2 * n
+                items.append([f * f, n, [2 * x for x in fk]])
             else:
                 return None
             items = [it for it in items if it[1]]
@@ -590,6 +595,86 @@ def factor_normal_form(ring: TrigRing, p: Poly) -> tuple[flint.fmpq, list[tuple[
             f, c = -f, -c
         const *= c**m
         merged[f] = merged.get(f, 0) + m  # the final sign is fixed by normalise()
+    unit, out = hidden_squares(ring, list(merged.items()))
+    return const * unit, out
+
+
+def _angle_pairs(ring: TrigRing, p: Poly) -> list[tuple[int, int]]:
+    """The (cos, sin) generator pairs of the angles an element involves."""
+    degs = p.degrees()
+    return [(ic, is_) for ic, is_ in ring.trig_pairs if degs[ic] or degs[is_]]
+
+
+def hidden_squares(ring: TrigRing, factors: list[tuple[Poly, int]]) -> tuple[flint.fmpq, list[tuple[Poly, int]]]:
+    """Squares hidden across irreducible factors: ``(constant, factors)`` with the same product.
+
+    An irreducible f of the quotient ring may be, in half-angle form, a square:
+    f = c · H²/(1 + t²)^d, d its trigonometric degree (1 + sin θ = (1 + t)²/(1 + t²); its root
+    H is not a trigonometric polynomial when d is odd). Two such factors whose degrees have the
+    same parity in every angle multiply to c · P², P = H_f H_g/(1 + t²)^((d_f + d_g)/2) a
+    trigonometric polynomial: f^a g^b = c^n P^(2n) f^(a-n) g^(b-n), n = min(a, b) (the 3-UPU
+    wrist with a 120° layout: det² came out as (1 + sin θ) times a 48-term factor, each never
+    negative). A factor whose degrees are all even is c · P² itself. Factors larger than
+    :func:`gasing.algebra.budget.factoring_affordable` allows are left as they are; every
+    replacement is checked exactly in the ring."""
+    import flint
+    from flint.utils.flint_exceptions import DomainError
+
+    const = flint.fmpq(1)
+    roots: list[tuple[int, Any, tuple[int, ...]]] = []  # (index, H, parity of the degrees)
+    pairs_all = sorted({pr for f, _ in factors for pr in _angle_pairs(ring, f)})
+    if not pairs_all:
+        return const, factors
+    others, ctx, ts = _half_angle_context(ring, pairs_all)
+    for i, (f, _) in enumerate(factors):
+        if not _angle_pairs(ring, f) or not budget.factoring_affordable(len(f), "a square root"):
+            continue
+        d = _angle_degrees(f, pairs_all)
+        F = _half_angle_form(f, pairs_all, others, ctx, ts, d)
+        if F is None or F.is_zero():
+            continue
+        try:
+            H = (F / F.leading_coefficient()).sqrt()
+        except DomainError:  # not a square
+            continue
+        roots.append((i, H, tuple(k % 2 for k in d)))
+    polys = [f for f, _ in factors]
+    mults = [m for _, m in factors]
+    extra: list[tuple[Poly, int]] = []
+    used: set[int] = set()
+    for a, (i, Hi, par) in enumerate(roots):
+        if i in used:
+            continue
+        js: tuple[int, ...]
+        partner = None if not any(par) else next((r for r in roots[a + 1:] if r[2] == par and r[0] not in used), None)
+        if not any(par):
+            H, n, js = Hi, mults[i], (i,)
+        elif partner is not None:
+            H, n, js = Hi * partner[1], min(mults[i], mults[partner[0]]), (i, partner[0])
+        else:
+            continue
+        fg = ring.one
+        for j in js:
+            fg = ring.reduce(fg * polys[j])
+        dk = _angle_degrees(fg, pairs_all)
+        P = _from_half_angle(ring, H, others, pairs_all, [k // 2 for k in dk])
+        P2 = ring.reduce(P * P)
+        if P.is_ground or not P2:
+            continue
+        c = fg.LC / P2.LC
+        if ring.reduce(P2 * c) != fg:  # the identity must hold exactly
+            continue
+        const *= c**n
+        for j in js:
+            mults[j] -= n
+            used.add(j)
+        _, P = P.primitive()
+        const *= (P2.LC / ring.reduce(P * P).LC) ** n
+        extra.append((P, 2 * n))
+    result = [(f, m) for f, m in zip(polys, mults) if m] + extra
+    merged: dict[Poly, int] = {}
+    for f, m in result:
+        merged[f] = merged.get(f, 0) + m
     return const, list(merged.items())
 
 
@@ -625,7 +710,9 @@ def factorise(derivation: Derivation, evaluator: Evaluator) -> tuple[list[Factor
     leg_polys = {q: derivation.legs[j].name for q, _, kind, j in entries if kind == "leg" and j is not None}
     numbers = _classify(ring, kinds, derivation.reduced, "essential", None, numbers, entries)
     numbers = _split_hidden(derivation, kinds, numbers, entries, list(leg_polys))
-    factors = [(entry[0], _factor(derivation, evaluator, entry, leg_polys)) for entry in entries]
+    axes = _axis_norms(derivation)
+    numbers = _split_axis_norms(derivation, kinds, numbers, entries, axes)
+    factors = [(entry[0], _factor(derivation, evaluator, entry, leg_polys, axes)) for entry in entries]
     factors += _parametrisation_factors(ring, kinds, derivation.parametrisation)
     merged = _merge_design_factors(factors)
     out = []
@@ -656,7 +743,7 @@ def _split_hidden(derivation: Derivation, kinds: Mapping[int, tuple[str, Any]], 
     k = 0
     while k < len(entries):
         q, m, kind, leg = entries[k]
-        if kind != "essential" or len(q) > QUOTIENT_TERMS * 4:
+        if kind != "essential" or not budget.factoring_affordable(len(q), "a hidden factor's division"):
             k += 1
             continue
         for g in candidates:
@@ -673,6 +760,147 @@ def _split_hidden(derivation: Derivation, kinds: Mapping[int, tuple[str, Any]], 
         else:
             k += 1
     return _merge_entries(numbers, entries)
+
+
+def _axis_norms(derivation: Derivation) -> dict[Poly, tuple[int, str]]:
+    """The irreducible factors (normalised, not numbers) of each joint axis's squared length
+    |u|², for the legs' active and passive screws: {factor: (leg index, joint screw name)}
+    (the first screw wins).
+
+    An axis written as a cross product (a U joint's ``{cross = [OA, "LEG"]}``) is zero where
+    its two vectors are parallel; its squared length is a sum of squares that never changes
+    sign, so its real zeros (the axis zero: the leg's screws dependent) are not found by a
+    sign change, and the content of the leg's blade (a gcd of Plücker coordinates) need not
+    contain it; but Eq. (15) does (the 3-UPU wrist's Π |OA_i × A_iB_i|², issue 18)."""
+    ring = derivation.ring
+    kinds = generator_kinds(ring)
+    out: dict[Poly, tuple[int, str]] = {}
+    for j, leg in enumerate(derivation.legs):
+        for i in leg.indices("active", "passive"):
+            u = _axis(derivation.mechanism.subspace, leg.screws[i])
+            if u is None:
+                continue
+            norm = ring.reduce(sum((ring.one * x * x for x in u), ring.zero))
+            if not norm or norm.is_ground or is_number(ring, norm):
+                continue
+            _, pairs = factor_normal_form(ring, norm)
+            for f, _ in pairs:
+                if not ({kinds[k][0] for k in _used(f)} <= _NUMBERS | {"param"}):
+                    out.setdefault(normalise(ring, f), (j, leg.names[i]))
+    return out
+
+
+def _axis(subspace: str, screw: tuple[Any, ...]) -> tuple[Any, ...] | None:
+    """A joint screw's axis direction: a 6-D screw's primary part, or its secondary part when
+    that is zero (a slider); a spherical screw itself; a planar slider's (v_x, v_y) (a planar
+    revolute's ω_z is constant: None)."""
+    if len(screw) == 6:
+        v = screw[:3]
+        return v if any(v) else screw[3:]
+    if subspace == "spherical":
+        return screw
+    return None if screw[0] else screw[1:]
+
+
+def _split_axis_norms(derivation: Derivation, kinds: Mapping[int, tuple[str, Any]], numbers: Poly,
+                      entries: list[_Entry], axes: Mapping[Poly, tuple[int, str]]) -> Poly:
+    """Essential factors that are, or are divisible in the quotient ring by, a factor of a
+    joint axis's squared length (:func:`_axis_norms`) become ``leg`` factors of that leg
+    (their cofactor stays essential). Returns the numeric part, updated."""
+    if not axes:
+        return numbers
+    ring = derivation.ring
+    k = 0
+    while k < len(entries):
+        q, m, kind, leg = entries[k]
+        if kind != "essential":
+            k += 1
+            continue
+        if q in axes:
+            entries[k] = (q, m, "leg", axes[q][0])
+            k += 1
+            continue
+        for g, (j, _) in axes.items():
+            if g == q or not _degrees_fit(ring, g, q) or not _vanishes_at_complex_zeros(ring, q, g):
+                continue
+            cof = divide_in_quotient(ring, q, g)
+            if cof is None:
+                continue
+            entries[k] = (g, m, "leg", j)
+            rest: list[_Entry] = []
+            numbers = _classify(ring, kinds, cof, "essential", None, numbers, rest)
+            entries[k + 1:k + 1] = [(f, mf * m, kf, lf) for f, mf, kf, lf in rest]
+            break
+        else:
+            k += 1
+    return _merge_entries(numbers, entries)
+
+
+def _vanishes_at_complex_zeros(ring: TrigRing, f: Poly, g: Poly, seed: int = 5) -> bool:
+    """Whether ``f`` vanishes (to round-off, :data:`gasing.tolerances.HIDDEN_FACTOR` of the sum
+    of its terms' sizes) at the complex zeros of ``g`` along one variable, every other generator
+    at random real values, twice: necessary for g | f, and it screens a squared axis length
+    (a sum of squares: no real zero to sample) before the exact division. True when ``g``
+    involves no variable."""
+    kinds = generator_kinds(ring)
+    target = _variable_to_solve(kinds, _used(g))
+    if target is None:
+        return True
+    rng = random.Random(seed)
+    idx = ring.positions(target)
+    for _ in range(2):
+        fixed = _random_generator_values(ring, kinds, target, {}, rng)
+        _, terms = partial_evaluate(ring, g, fixed)
+        roots = _complex_roots(terms, len(idx) == 2)
+        if not len(roots):
+            return True
+        for t in roots[:2]:
+            point: dict[int, complex] = dict(fixed)
+            if len(idx) == 1:
+                point[idx[0]] = complex(t)
+            else:
+                point[idx[0]], point[idx[1]] = (1 - t * t) / (1 + t * t), 2 * t / (1 + t * t)
+            value, size = 0j, 0.0
+            for monom, coeff in f.iterterms():
+                term = complex(float(coeff))
+                for i, e in enumerate(monom):
+                    if e:
+                        term *= point[i] ** e
+                value += term
+                size += abs(term)
+            if abs(value) > tolerances.HIDDEN_FACTOR * max(size, tolerances.TINY):
+                return False
+    return True
+
+
+def _complex_roots(terms: Mapping[Monomial, float], angle: bool) -> np.ndarray:
+    """The complex roots of a univariate element given as {exponents: coefficient}: a length's
+    (exponents (e,)) or an angle's in t = tan(θ/2) (exponents (e_c, e_s), times (1 + t²)^D)."""
+    P = np.polynomial.polynomial
+    if not angle:
+        deg = max((m[0] for m in terms), default=0)
+        coeffs = np.zeros(deg + 1)
+        for m, c in terms.items():
+            coeffs[m[0]] += c
+    else:
+        D = max((m[0] + m[1] for m in terms), default=0)
+        coeffs = np.zeros(2 * D + 1)
+        for (ec, es), c in terms.items():
+            term = P.polymul(P.polymul(P.polypow([1.0, 0.0, -1.0], ec), P.polypow([0.0, 2.0], es)),
+                             P.polypow([1.0, 0.0, 1.0], D - ec - es))
+            coeffs[: len(term)] += float(c) * term
+    coeffs = np.trim_zeros(coeffs, "b")
+    if len(coeffs) < 2 or not np.all(np.isfinite(coeffs)):
+        return np.zeros(0, complex)
+    roots = P.polyroots(coeffs)
+    return roots[np.abs(1 + roots * roots) > 1e-6] if angle else roots  # t = ±i is no angle
+
+
+def _degrees_fit(ring: TrigRing, g: Poly, f: Poly) -> bool:
+    """Whether g involves no generator f lacks but radicals (necessary for g | f in the ring:
+    a radical of g may cancel against its conjugate in f)."""
+    radicals = {i for i, _ in ring.radical_index}
+    return all(b or not a or i in radicals for i, (a, b) in enumerate(zip(g.degrees(), f.degrees())))
 
 
 def _vanishes_where(ring: TrigRing, f: Poly, g: Poly, values: Mapping) -> bool:
@@ -741,13 +969,17 @@ def _classify(
     return numbers
 
 
-def _factor(derivation: Derivation, evaluator: Evaluator, entry: _Entry, leg_polys: Mapping[Poly, str]) -> Factor:
+def _factor(derivation: Derivation, evaluator: Evaluator, entry: _Entry, leg_polys: Mapping[Poly, str],
+            axes: Mapping[Poly, tuple[int, str]] | None = None) -> Factor:
     """The factor of an entry, with its expression (built on first use when large) and meaning."""
     q, m, kind, j = entry
     ring = derivation.ring
     expr = ring.to_expr(q) if len(q) <= 64 else (lambda q=q: ring.to_expr(q))
     if kind == "design":
         meaning = f"degenerate design where {sp.sstr(expr)} = 0"
+    elif kind == "leg" and axes and q in axes and axes[q][0] == j:
+        meaning = (f"leg {derivation.legs[j].name} singular (the axis of {axes[q][1]} is zero: a factor of its squared "
+                   "length, never negative, zero only where that axis vanishes)")
     elif kind == "leg":
         assert j is not None
         meaning = _leg_meaning(derivation, evaluator, j, q)
