@@ -224,6 +224,12 @@ class Analysis:
         return self.report.reduced_poly
 
     @property
+    def squarefree_poly(self) -> TrigPoly:
+        """The distinct essential factors' product, each once (the condition's zero set, with
+        sign changes where a square only touches zero; certify reads it)."""
+        return self.report.squarefree_poly
+
+    @property
     def constraint_polys(self) -> list[TrigPoly]:
         """:attr:`constraint` as TrigPolys."""
         return self.report.constraint_polys

@@ -448,6 +448,53 @@ class Tsai3UPU(Model):
         return 1.0
 
 
+class Wrist3UPU(Model):
+    """three_upu_wrist: A_i = a e_i, B_i⁰ = b (e_(i+1) + 2 e_(i+2)) (platform frame), centre O;
+    outer U axes along OA_i and OB_i, inner axes n_i ∥ OA_i × A_iB_i; pose Rz Ry Rx."""
+
+    name = "three_upu_wrist"
+    names = ("psi", "theta", "phi")
+    dof = 3
+    constraint_rank = 3
+    p_center = np.zeros(3)
+    p_scale = np.array([np.pi, 1.2, np.pi])
+
+    def __init__(self, a=2.0, b=1.0):
+        e = np.eye(3)
+        self.A = [a * e[i] for i in range(3)]
+        self.B0 = [b * (e[(i + 1) % 3] + 2 * e[(i + 2) % 3]) for i in range(3)]
+
+    def rotation(self, q):
+        psi, theta, phi = q
+        return rot("z", psi) @ rot("y", theta) @ rot("x", phi)
+
+    def geometry(self, q):
+        """Per leg (A, B, d, m): the base and platform U centres, the leg A→B and its moment
+        m = OA × AB (the inner axes' direction)."""
+        R = self.rotation(q)
+        out = []
+        for A, B0 in zip(self.A, self.B0):
+            B = R @ B0
+            d = B - A
+            out.append((A, B, d, np.cross(A, d)))
+        return out
+
+    def legs(self, q):
+        out = []
+        for A, B, d, m in self.geometry(q):
+            n = m / np.linalg.norm(m) if np.linalg.norm(m) > 1e-300 else np.zeros(3)
+            out.append((np.array([revolute(unit(A), A), revolute(n, A), revolute(n, B), revolute(unit(B), B)]),
+                        np.array([prismatic(unit(d))])))
+        return out
+
+    def moments(self, q):
+        """The rows m_i = OA_i × A_iB_i."""
+        return np.array([m for *_, m in self.geometry(q)])
+
+    def parametrisation_gap(self, q):
+        return pose_jacobian_gap(lambda psi, theta, phi: (self.rotation((psi, theta, phi)), np.zeros(3)), q)
+
+
 class Schoenflies(Model):
     """schoenflies_rrrp_3ups: RRRP leg (l1 = l2 = 1, P along z) and UPS legs r_b = 2, r_p = 1."""
 
@@ -798,6 +845,7 @@ MODELS = {
         Planar3RPR(),
         AgileEye(),
         Tsai3UPU(),
+        Wrist3UPU(),
         Schoenflies(),
         Octahedral(),
         General66(),

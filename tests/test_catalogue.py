@@ -34,6 +34,9 @@ NEEDS_ENGINE_FACTORS = dict(NEEDS_ENGINE)
 REDUNDANT = {"planar_4rrr"}
 #: Mechanisms without parallel singularities apart from their legs' own (see the Agile Eye tests).
 NO_TYPE2 = {"agile_eye", "translational_3crr"}
+#: Mechanisms whose condition is a square (it touches zero without changing sign): the 3-UPU
+#: wrist's det[m_i]² (tests/test_factor_quotient_wrist.py); its zeros are the independent model's.
+SQUARE_CONDITION = {"three_upu_wrist"}
 #: Mechanisms whose leg factors change sign only between assembly branches: the factor (a leg
 #: stretched) vanishes where two branches of the closure set meet (a fold, the workspace's
 #: boundary), so a search for sign changes along one branch finds no point (300 assembled
@@ -179,6 +182,8 @@ def test_slice_roots_agree(name):
     if name in NO_TYPE2:
         # the Agile Eye: det ≤ 0 everywhere, zero only where a leg folds (v_i ∥ u_i)
         assert found_gasing == 0, found_gasing
+    elif name in SQUARE_CONDITION:
+        assert found_gasing == 0 and found_independent >= 2, (found_gasing, found_independent)
     else:
         assert found_gasing >= 2 and found_independent >= 2, (found_gasing, found_independent)
 

@@ -271,7 +271,10 @@ def targets(analysis: Results, space: Space,
     kinds = check_kinds(kinds)
     out = []
     if "essential" in kinds:
-        polys = tuple(_poly(space, c, "condition", analysis) for c in conditions(analysis))
+        found = conditions(analysis)
+        if len(found) == 1 and exact_polys(analysis, "conditions") and hasattr(type(analysis), "squarefree_poly"):
+            found = [getattr(analysis, "squarefree_poly")]  # a square factor once: it changes sign where the condition touches 0
+        polys = tuple(_poly(space, c, "condition", analysis) for c in found)
         out.append(Target("essential", "singularity", polys))
     if "leg" in kinds:
         seen = set()

@@ -121,6 +121,7 @@ class Conditions:
         self.element: Poly | None
         factors, essential = factorise(derivation, evaluator)
         self.factors = tuple(factors)
+        self._essential = essential
         product = ring.one
         for f, m in essential:
             product = product * f**m
@@ -260,6 +261,19 @@ class Conditions:
     def condition_poly(self) -> TrigPoly:
         """The essential condition as a :class:`~gasing.algebra.trigpoly.TrigPoly` (see :meth:`single`)."""
         return self.single().frozen()
+
+    @functools.cached_property
+    def squarefree_poly(self) -> TrigPoly:
+        """The essential condition without its multiplicities: the product of the distinct essential
+        factors, each once (a TrigPoly; same zero set as :attr:`condition_poly`). Where a factor
+        is a square (the 3-UPU wrist's det², which never changes sign), this product changes
+        sign where the condition only touches zero: certify's witnesses need the sign change."""
+        ring = self.derivation.ring
+        self.single()
+        product = ring.one
+        for f, _ in self._essential:
+            product = product * f
+        return ring.reduce(product).frozen()
 
     @functools.cached_property
     def conditions_polys(self) -> list[TrigPoly]:
