@@ -16,7 +16,7 @@ import numbers
 import weakref
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 import sympy as sp
@@ -273,7 +273,8 @@ def targets(analysis: Results, space: Space,
     if "essential" in kinds:
         found = conditions(analysis)
         if len(found) == 1 and exact_polys(analysis, "conditions") and hasattr(type(analysis), "squarefree_poly"):
-            found = [getattr(analysis, "squarefree_poly")]  # a square factor once: it changes sign where the condition touches 0
+            # a square factor once (the 3-UPU wrist's det²): it changes sign where the condition only touches 0
+            found = [cast(Any, analysis).squarefree_poly]
         polys = tuple(_poly(space, c, "condition", analysis) for c in found)
         out.append(Target("essential", "singularity", polys))
     if "leg" in kinds:
