@@ -599,6 +599,71 @@ def factor_normal_form(ring: TrigRing, p: Poly) -> tuple[flint.fmpq, list[tuple[
     return const * unit, out
 
 
+def _root_over_radical(ring: TrigRing, f: Poly, F: Any, others: list[int], ctx: Any) -> Any:
+    """H with F = λ H² modulo r² = k (λ rational), for a half-angle form F linear in one radical
+    generator r of ``f``; None when there is no such H (or ``f`` has no radical, or several).
+
+    Writing F = A + r B and H ∝ X + r Y: A = λ(X² + kY²), B = 2λXY, so A² - kB² = λ²(X² - kY²)²
+    is a square S² over Q, (A + S)/2 = λX² (or (A - S)/2 = λkY²) a rational multiple u of a
+    square X'², and then H = X' + r B/(2u X'), F = u H² exactly (r² = k)."""
+    from flint.utils.flint_exceptions import DomainError
+
+    used = [(ir, k) for ir, k in ring.radical_index if f.degree(ring.gens[ir])]
+    if len(used) != 1:
+        return None
+    ir, k = used[0]
+    pos = others.index(ir)
+    parts: list[dict[tuple[int, ...], Any]] = [{}, {}]
+    for exps, coeff in F.to_dict().items():
+        if exps[pos] > 1:
+            return None
+        parts[exps[pos]][exps[:pos] + (0,) + exps[pos + 1:]] = coeff
+    A, B = ctx.from_dict(parts[0]), ctx.from_dict(parts[1])
+    if B.is_zero() or A.is_zero():
+        return None
+    r = ctx.gens()[pos]
+    try:
+        S = ((A * A - B * B * int(k)) / (A * A - B * B * int(k)).leading_coefficient()).sqrt()
+    except DomainError:
+        return None
+    found = []
+    for U2 in (A + _scaled_root(A, B, S, k), A - _scaled_root(A, B, S, k)):  # 2λX² or 2λkY²
+        if U2.is_zero():
+            continue
+        u2 = U2.leading_coefficient()  # 2u
+        try:
+            X = (U2 / u2).sqrt()
+        except DomainError:
+            continue
+        q, rem = divmod(B, X * u2)
+        if rem.is_zero():
+            found.append((len(q), len(X) + len(q), X + r * q))
+    # the two roots differ by the unit r/k: the one with fewer radical terms (√3 c + s, not 3c + √3 s)
+    return min(found, key=lambda x: x[:2])[2] if found else None
+
+
+def _scaled_root(A: Any, B: Any, S: Any, k: Any) -> Any:
+    """S scaled so that S² = A² - kB² (S is a root up to a rational constant; the constant is
+    fixed by the leading terms, A² - kB² = λ²(X² - kY²)² having a rational square root)."""
+    N = A * A - B * B * int(k)
+    c = N.leading_coefficient() / (S * S).leading_coefficient()
+    num, den = int(c.p), int(c.q)
+    rn, rd = _isqrt_exact(num), _isqrt_exact(den)
+    if rn is None or rd is None:
+        return S * 0
+    return S * rn / rd
+
+
+def _isqrt_exact(n: int) -> int | None:
+    """√n when n is a perfect square (n ≥ 0), else None."""
+    import math
+
+    if n < 0:
+        return None
+    r = math.isqrt(n)
+    return r if r * r == n else None
+
+
 def _angle_pairs(ring: TrigRing, p: Poly) -> list[tuple[int, int]]:
     """The (cos, sin) generator pairs of the angles an element involves."""
     degs = p.degrees()
@@ -635,8 +700,10 @@ def hidden_squares(ring: TrigRing, factors: list[tuple[Poly, int]]) -> tuple[fli
             continue
         try:
             H = (F / F.leading_coefficient()).sqrt()
-        except DomainError:  # not a square
-            continue
+        except DomainError:  # not a square over Q: maybe over Q(√k)
+            H = _root_over_radical(ring, f, F, others, ctx)
+            if H is None:
+                continue
         roots.append((i, H, tuple(k % 2 for k in d)))
     polys = [f for f, _ in factors]
     mults = [m for _, m in factors]
@@ -669,6 +736,8 @@ def hidden_squares(ring: TrigRing, factors: list[tuple[Poly, int]]) -> tuple[fli
             mults[j] -= n
             used.add(j)
         _, P = P.primitive()
+        if P.LC < 0:  # as factor_normal_form's other factors: primitive, positive leading coefficient
+            P = -P
         const *= (P2.LC / ring.reduce(P * P).LC) ** n
         extra.append((P, 2 * n))
     result = [(f, m) for f, m in zip(polys, mults) if m] + extra
