@@ -136,7 +136,8 @@ def _elsewhere(analysis: Results, expr: Any, what: str) -> str:
     n = len(expr) if isinstance(expr, TrigPoly) else len(sp.Add.make_args(expr))  # expanded already (see _too_long)
     return (
         rf"{what} has {n} terms, more than {MAX_TERMS}: it is not printed here. "
-        rf"\texttt{{gasing derive {text(analysis.name)} --format json}} gives it as text, "
+        # the command on a line of its own: a long mechanism name cannot overfill the line
+        rf"\newline\texttt{{gasing derive {text(analysis.name)} --format json}} gives it as text, "
         r"\texttt{--format python}, \texttt{c} or \texttt{octave} as code."
     )
 

@@ -59,10 +59,14 @@ def _gap(rows: list[list[float]]) -> float:
     """Relative smallest singular value of a float matrix (1 for no rows: nothing depends),
     each column scaled to unit size first: a change of units, which keeps the rank, so that
     moments in millimetres weigh no more than directions (a 3-RPS of radius 1000 completes its
-    legs with dummies as the one of radius 1 does)."""
+    legs with dummies as the one of radius 1 does); each row scaled to unit size before (a screw
+    times a number: an axis written as a cross product OA × LEG has a length of order length²,
+    which in millimetres made a unit dummy look dependent, the 3-UPU wrist's)."""
     if not rows:
         return 1.0
     m = np.asarray(rows, dtype=float)
+    rsize = np.abs(m).max(axis=1, keepdims=True)
+    m = m / np.where(rsize > 0, rsize, 1.0)
     size = np.abs(m).max(axis=0)
     return relative_rank_gap(m / np.where(size > 0, size, 1.0))
 
