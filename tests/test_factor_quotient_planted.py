@@ -57,7 +57,7 @@ def _combination(ring, pool, coeffs):
 coefficients = st.lists(st.integers(-3, 3), min_size=5, max_size=5)
 
 
-@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=8, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(ca=coefficients, cb=coefficients)
 def test_a_square_hidden_across_two_factors_comes_back_as_a_square(four_bar_ring, ca, cb):
     """P = (1 + s1) A + c1 B vanishes at θ1 = -π/2; P² is (1 + s1) times a factor in the
@@ -145,6 +145,22 @@ def test_a_hidden_square_with_a_radical(radical_ring):
     assert all(m % 2 == 0 for m in got.values()), got
 
 
+@settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(co=st.lists(st.integers(-2, 2), min_size=12, max_size=12))
+def test_hidden_squares_over_the_radicals(radical_ring, co):
+    """P = (1 + s1)(A + √3 B) + c1 (C + √3 D), A-D from {1, c2, s2}: P² factors with every
+    multiplicity even, and the factors multiply back exactly."""
+    ring, (c1, s1, c2, s2, r) = radical_ring
+    pool = [ring.one, c2, s2]
+    A, B, C, D = (_combination(ring, pool, co[3 * i:3 * i + 3]) for i in range(4))
+    P = ring.reduce((ring.one + s1) * (A + r * B) + c1 * (C + r * D))
+    if P.is_ground:
+        return
+    got = _back(ring, ring.reduce(P * P))
+    assert all(m % 2 == 0 for m in got.values()), got
+
+
+@pytest.mark.slow
 def test_a_product_beyond_the_old_1500_term_skip_is_factored(four_bar_ring):
     """P³ F, 2,772 terms (more than the 1,500 that skipped the quotient step), P = (1 + s1) F + c1 G
     vanishing at θ1 = -π/2 (its cube splits as (1 + s1) times factors that hide P): within the

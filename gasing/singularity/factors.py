@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import html
 import random
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import FrozenInstanceError
 from typing import TYPE_CHECKING, Any, ClassVar
 
@@ -599,6 +599,24 @@ def factor_normal_form(ring: TrigRing, p: Poly) -> tuple[flint.fmpq, list[tuple[
     return const * unit, out
 
 
+def _square_groups(roots: list[tuple[int, Any, tuple[int, ...]]]) -> Iterator[tuple[tuple[int, ...], Any]]:
+    """Groups of factors whose half-angle roots multiply to a trigonometric polynomial: their
+    degrees' parities add up to zero in every angle (one factor of even degrees alone, pairs,
+    then up to four: (1 + sin θ1)(1 + sin θ2) Q with Q odd in both); ``(indices, root product)``,
+    smallest groups first (a caller skips groups that overlap one it took)."""
+    import itertools
+
+    largest = 4 if len(roots) <= 12 else 2
+    for size in range(1, largest + 1):
+        for group in itertools.combinations(roots, size):
+            if any(sum(par[k] for _, _, par in group) % 2 for k in range(len(group[0][2]))):
+                continue
+            H = group[0][1]
+            for _, Hj, _ in group[1:]:
+                H = H * Hj
+            yield tuple(i for i, _, _ in group), H
+
+
 def _root_over_radical(ring: TrigRing, f: Poly, F: Any, others: list[int], ctx: Any) -> Any:
     """H with F = λ H² modulo r² = k (λ rational), for a half-angle form F linear in one radical
     generator r of ``f``; None when there is no such H (or ``f`` has no radical, or several).
@@ -709,17 +727,10 @@ def hidden_squares(ring: TrigRing, factors: list[tuple[Poly, int]]) -> tuple[fli
     mults = [m for _, m in factors]
     extra: list[tuple[Poly, int]] = []
     used: set[int] = set()
-    for a, (i, Hi, par) in enumerate(roots):
-        if i in used:
+    for js, H in _square_groups(roots):
+        if any(j in used for j in js):
             continue
-        js: tuple[int, ...]
-        partner = None if not any(par) else next((r for r in roots[a + 1:] if r[2] == par and r[0] not in used), None)
-        if not any(par):
-            H, n, js = Hi, mults[i], (i,)
-        elif partner is not None:
-            H, n, js = Hi * partner[1], min(mults[i], mults[partner[0]]), (i, partner[0])
-        else:
-            continue
+        n = min(mults[j] for j in js)
         fg = ring.one
         for j in js:
             fg = ring.reduce(fg * polys[j])
