@@ -599,6 +599,31 @@ def factor_normal_form(ring: TrigRing, p: Poly) -> tuple[flint.fmpq, list[tuple[
     return const * unit, out
 
 
+def _sign_sample(ring: TrigRing, count: int = 12, seed: int = 11) -> np.ndarray:
+    """Generator values (count × generators) at random real configurations: random angles,
+    lengths and parameters, the radicals' and constant angles' own values."""
+    rng = random.Random(seed)
+    rows = []
+    for _ in range(count):
+        drawn: dict[Any, float] = {}
+        for kind, sym in ring.generator_kinds().values():
+            if sym in drawn:
+                continue
+            if kind == "angle":
+                drawn[sym] = rng.uniform(-np.pi, np.pi)
+            elif kind in ("length", "param"):
+                drawn[sym] = rng.uniform(-3.0, 3.0)
+        vals = ring.float_values(drawn)
+        rows.append([float(vals.get(i, 0.0)) for i in range(ring.ngens)])
+    return np.array(rows)
+
+
+def _one_sign(f: Poly, points: np.ndarray) -> bool:
+    """Whether ``f`` takes one sign (or zero) at the sample points."""
+    values = evaluate_float(f, [points[:, i] for i in range(points.shape[1])])
+    return not (np.any(values > 0) and np.any(values < 0))
+
+
 def _square_groups(roots: list[tuple[int, Any, tuple[int, ...]]]) -> Iterator[tuple[tuple[int, ...], Any]]:
     """Groups of factors whose half-angle roots multiply to a trigonometric polynomial: their
     degrees' parities add up to zero in every angle (one factor of even degrees alone, pairs,
@@ -709,8 +734,11 @@ def hidden_squares(ring: TrigRing, factors: list[tuple[Poly, int]]) -> tuple[fli
     if not pairs_all:
         return const, factors
     others, ctx, ts = _half_angle_context(ring, pairs_all)
+    signs = _sign_sample(ring)
     for i, (f, _) in enumerate(factors):
         if not _angle_pairs(ring, f) or not budget.factoring_affordable(len(f), "a square root"):
+            continue
+        if not _one_sign(f, signs):  # c·H² never changes sign: a cheap screen before any root
             continue
         d = _angle_degrees(f, pairs_all)
         F = _half_angle_form(f, pairs_all, others, ctx, ts, d)
