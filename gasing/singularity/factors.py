@@ -6,10 +6,12 @@ A factor is
 * ``design`` — it involves design parameters only: the design is degenerate where it
   vanishes (a zero radius, a zero link length);
 * ``leg`` — on its zero set a leg's own passive screws are dependent (a leg
-  singularity, e.g. d3 = 0 makes ¹S2 and ¹S4 coincide): exactly the factors of the
-  content of the leg's passive blade (the gcd of its Plücker coordinates), split off every
-  leg alike; the joints involved are named by sampling the zero set and checking the
-  screws (SVD);
+  singularity, e.g. d3 = 0 makes ¹S2 and ¹S4 coincide): the factors of the content of the
+  leg's passive blade (the gcd of its Plücker coordinates), split off every leg alike, and
+  the factors of the reduced condition that are factors of a joint axis's squared length
+  (an axis written as a cross product, zero where its two vectors are parallel: the 3-UPU
+  wrist's |OA_i × A_iB_i|², never negative); the joints involved are named by sampling the
+  zero set and checking the screws (SVD), or are the joint whose axis vanishes;
 * ``parametrisation`` — where the pose variables stop being coordinates of the platform
   (the gimbal lock of Euler angles): the content of a free pose's twist basis, or of a
   chain leg without active or dummy joints (a pose written as a passive chain);
@@ -549,7 +551,9 @@ def factor_normal_form(ring: TrigRing, p: Poly) -> tuple[flint.fmpq, list[tuple[
     factor containing x, and the others divide both A and B: so ``f = h · (f / h)``
     with ``h = gcd(A, B)``, the cofactor is irreducible, and only h (free of x) is
     left to factor. A gcd is far cheaper than multivariate factorisation (Wang);
-    what is left without a linear generator goes to sympy's ``factor_list``.
+    what is left without a linear generator goes to sympy's ``factor_list``. Each factor is
+    then split further in the quotient ring (:func:`quotient_factors`), and squares hidden
+    across factors are put together (:func:`hidden_squares`).
     """
     linear = [i for i, j in ring.trig_pairs + ring.constant_pairs] + [i for i, _ in ring.radical_index]
     factors: list[tuple[Poly, int]] = []
@@ -801,8 +805,11 @@ def factorise(derivation: Derivation, evaluator: Evaluator) -> tuple[list[Factor
     factors of that leg, or ``parametrisation`` factors for a chain without active or
     dummy joints), the free pose's parametrisation content, and the reduced condition
     (``design`` and ``essential`` factors). A factor of the reduced condition equal to a
-    leg factor is a genuine singularity that coincides with the leg's, and stays essential.
-    Returns ``(factors, essential polys [(f, m)])``.
+    leg factor is a genuine singularity that coincides with the leg's, and stays essential;
+    one that divides a joint axis's squared length is that leg's own (:func:`_axis_norms`).
+    Factoring is complete in the quotient ring within the budget (:func:`factor_normal_form`,
+    :func:`quotient_factors`, :func:`hidden_squares`). Returns ``(factors, essential polys
+    [(f, m)])``.
     """
     ring = derivation.ring
     kinds = generator_kinds(ring)
