@@ -130,8 +130,10 @@ def result(p: Any, where: str) -> Any:
 
 
 #: Terms of the largest polynomial factored in the quotient ring (its half-angle form factored
-#: by FLINT, which cannot be interrupted): measured on this project's machine, a factor of
-#: about 4,300 terms (the 3-UPU wrist's, three angles of degree 4-6) takes a few seconds.
+#: by FLINT, which cannot be interrupted). Measured on this project's 2-core machine under load
+#: (benchmarks/bench_factor.py's cases; products of the 120° 3-UPU wrist's factors, three angles
+#: of degree 10-14): 1,598 terms 0.25 s CPU, 2,370 terms 0.43 s, 5,159 terms (a 20,819-term
+#: half-angle form) 1.8-5.1 s. Beyond this a factor keeps its polynomial-ring factorisation.
 FACTOR_TERMS = 6_000
 #: Terms of the largest half-angle form (a polynomial in tan(θ/2)) factored or divided.
 HALF_ANGLE_TERMS = 60_000
