@@ -123,6 +123,9 @@ def test_the_120_degree_wrist_too_with_radicals():
     spec = Path(__file__).parent / "specs" / "three_upu_wrist_120.toml"
     an = gasing.analyze(gasing.read_spec(spec).mechanism, numeric=True)
     _check_identity(an, _layout_120())
+    # √3 and the other numbers of the layout are never factors of a kind that can vanish (#18)
+    assert all(not sp.sympify(e).is_number for e, _ in an.constraint_factors)
+    assert all(f.kind == "constant" for f in an.factors if sp.sympify(f.expr).is_number)
 
 
 def _circle(t):
