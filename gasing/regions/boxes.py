@@ -16,7 +16,7 @@ import numbers
 import weakref
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 import sympy as sp
@@ -271,7 +271,11 @@ def targets(analysis: Results, space: Space,
     kinds = check_kinds(kinds)
     out = []
     if "essential" in kinds:
-        polys = tuple(_poly(space, c, "condition", analysis) for c in conditions(analysis))
+        found = conditions(analysis)
+        if len(found) == 1 and exact_polys(analysis, "conditions") and hasattr(type(analysis), "squarefree_poly"):
+            # a square factor once (the 3-UPU wrist's det²): it changes sign where the condition only touches 0
+            found = [cast(Any, analysis).squarefree_poly]
+        polys = tuple(_poly(space, c, "condition", analysis) for c in found)
         out.append(Target("essential", "singularity", polys))
     if "leg" in kinds:
         seen = set()
