@@ -153,8 +153,9 @@ def test_groups_named_and_coupled_loops_refused():
     imp = _robot("cassie_like")
     assert [m.name for m in imp.mechanisms] == ["cassie_like_closedloop1_B", "cassie_like_closedloop2_A"]
     assert set(imp.dropped) == {"motor_hip1", "motor_hip2", "motor_tigh"}
-    delta = _robot("robot_delta")
-    assert not delta.mechanisms and "coupled loops" in delta.refused[0][1]
+    disney = _robot("disney_like")
+    assert not disney.mechanisms and "coupled loops" in disney.refused[0][1]
+    assert "not planar" in disney.refused[0][1] and "\n" not in disney.refused[0][1]
 
 
 @pytest.mark.slow
@@ -210,8 +211,8 @@ def test_cli_needs_closures_and_refuses_in_one_line(tmp_path):
     five = str(ROBOTS / "5bar_linkage" / "robot.urdf")
     status, _, err = _cli("derive", five)
     assert status == 2 and "--closures" in err and len(err.strip().splitlines()) == 1
-    delta = ROBOTS / "robot_delta"
-    status, out, err = _cli("derive", str(delta / "robot.urdf"), "--closures", str(delta / "robot.yaml"))
+    disney = ROBOTS / "disney_like"
+    status, out, err = _cli("derive", str(disney / "robot.urdf"), "--closures", str(disney / "robot.yaml"))
     assert status == 1 and not out and "coupled loops" in err
     status, _, err = _cli("derive", five, "--closures", str(ROBOTS / "5bar_linkage" / "robot.yaml"), "--exact", "maybe")
     assert status == 2

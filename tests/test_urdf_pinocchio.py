@@ -28,7 +28,9 @@ RANK_TOL = 1e-6
 class PinLoop:
     """One imported loop group in pinocchio: closure residual, its Jacobian, solving."""
 
-    def __init__(self, robot: str, imported):
+    def __init__(self, robot: str, imported, length: float = 1.0):
+        self.length = length  # translation rows divided by it: a unit-free rank test
+        self.branch_rows = False  # with the import's branch as equations (solving only)
         self.model = pin.buildModelFromUrdf(str(ROBOTS / robot / "robot.urdf"))
         self.data = self.model.createData()
         self.imp = imported
@@ -67,19 +69,46 @@ class PinLoop:
             r = mb.translation - ma.translation
             if kind == "6d":
                 r = np.concatenate([r, ma.rotation @ pin.log3(ma.rotation.T @ mb.rotation)])
-            res.append(r)
-            jac.append((jb - ja)[:rows, cols])
+            scale = np.array([1 / self.length] * 3 + [1.0] * (rows - 3))
+            res.append(r * scale)
+            jac.append((jb - ja)[:rows, cols] * scale[:, None])
+        if self.branch_rows:  # the links' relative orientations the import assumes (a parallelogram branch)
+            for (la, lb), ref in zip(self.branch_frames, self.branch_ref):
+                ma, mb = self.data.oMf[la], self.data.oMf[lb]
+                ja = pin.getFrameJacobian(self.model, self.data, la, pin.LOCAL_WORLD_ALIGNED)
+                jb = pin.getFrameJacobian(self.model, self.data, lb, pin.LOCAL_WORLD_ALIGNED)
+                res.append(mb.rotation @ pin.log3(ref.T @ ma.rotation.T @ mb.rotation))  # world axes
+                jac.append((jb - ja)[3:, cols])
         return np.concatenate(res), np.vstack(jac)
+
+    def keep_branch(self, values: dict[str, float]) -> None:
+        """From now on, solve on the branch of ``values`` (the import's ``branch`` pairs of links)."""
+        self.branch_frames = [(self.model.getFrameId(a), self.model.getFrameId(b)) for a, b in self.imp.branch]
+        self.branch_ref = [self.relative(values, a, b) for a, b in self.imp.branch]
+        self.branch_rows = True
+
+    def relative(self, values: dict[str, float], a: str, b: str) -> np.ndarray:
+        q = self.q_of(values)
+        pin.forwardKinematics(self.model, self.data, q)
+        pin.updateFramePlacements(self.model, self.data)
+        return self.data.oMf[self.model.getFrameId(a)].rotation.T @ self.data.oMf[self.model.getFrameId(b)].rotation
+
+    def closure_jacobian(self, values: dict[str, float]) -> np.ndarray:
+        keep, self.branch_rows = self.branch_rows, False
+        try:
+            return self.residual_jacobian(values)[1]
+        finally:
+            self.branch_rows = keep
 
     def ratio(self, values: dict[str, float], rank: int) -> float:
         """sigma_rank / sigma_1 of the Jacobian in the passive joints (actuated locked)."""
-        _, jac = self.residual_jacobian(values)
+        jac = self.closure_jacobian(values)
         cols = [self.names.index(j) for j in self.passive]
         s = np.linalg.svd(jac[:, cols], compute_uv=False)
         return float(s[rank - 1] / s[0])
 
     def generic_rank(self, values: dict[str, float]) -> int:
-        _, jac = self.residual_jacobian(values)
+        jac = self.closure_jacobian(values)
         cols = [self.names.index(j) for j in self.passive]
         s = np.linalg.svd(jac[:, cols], compute_uv=False)
         return int(np.sum(s > 1e-8 * s[0]))
@@ -266,3 +295,88 @@ def test_verdicts_agree_with_pinocchio(robot, name, reaches_singular):
     if reaches_singular:
         assert len(singular) >= 10, (robot, len(singular))
     assert len(regular) + len(singular) >= 40
+
+
+# -- the Delta: two parallelograms coupling a five-bar ------------------------------------------
+#: The Delta's rods are 4 to 6 cm long: pinocchio's translation rows in units of 5 cm.
+DELTA_LENGTH = 0.05
+
+
+@pytest.fixture(scope="module")
+def delta():
+    imp = read_urdf(ROBOTS / "robot_delta" / "robot.urdf", ROBOTS / "robot_delta" / "robot.yaml")
+    (im,) = imp.mechanisms
+    an = gasing.analyze(im.mechanism)
+    loop = PinLoop("robot_delta", im, length=DELTA_LENGTH)
+    zero = loop.solve({j: 0.0 for j in loop.names}, loop.names, iterations=400)
+    assert zero is not None
+    # pinocchio's assembled pose is on the parallelograms' branch the import models: the links
+    # it names keep their relative orientation while the motors turn (checked below)
+    loop.keep_branch(zero)
+    return im, an, loop, zero, loop.generic_rank(zero), _condition(an, im)
+
+
+def _equation(im, expr):
+    """A gasing expression (a flat parallelogram's) as a function of URDF joint values."""
+    import sympy as sp
+
+    order = [v.name for v in im.mechanism.variables]
+    f = sp.lambdify([gasing.symbol(n) for n in order], expr, "numpy")
+
+    def value(joint_values):
+        cfg = im.configuration(joint_values)
+        return float(f(*[cfg[n] for n in order]))
+
+    return value
+
+
+def _distinct(found, w, names):
+    return all(max(abs(w[j] - u[j]) for j in names) > 1e-6 for u in found)
+
+
+@pytest.mark.slow
+def test_delta_verdicts_agree_with_pinocchio(delta):
+    """robot_delta: regular where pinocchio has full rank; on gasing's singular set (the
+    five-bar's distal rods parallel: the two elbows meet) pinocchio loses rank; and where a
+    parallelogram is flat (the import's internal singular sets) pinocchio loses rank too."""
+    im, an, loop, zero, rank, cond = delta
+    assert rank == 9  # three planar closures: 9 independent rows in the 12 passive joints
+    rng = np.random.default_rng(7)
+    regular: list[dict] = []
+    while len(regular) < 30:
+        v = dict(zero)
+        for j in loop.active:
+            v[j] += rng.uniform(-0.6, 0.6)
+        v = loop.solve(v, loop.passive)
+        if v is None or loop.ratio(v, rank) < 1e-4:  # near a singularity: the searches below find those
+            continue
+        cfg = im.configuration(v)
+        assert not an.evaluate(cfg)["singular"] and not im.internal_singular(cfg), v
+        regular.append(v)
+    # gasing's condition solved with pinocchio's closures (every joint free) from scattered starts
+    singular: list[dict] = []
+    tries = 0
+    while len(singular) < 12 and tries < 40:
+        tries += 1
+        start = {j: x + rng.normal(0, 0.3) for j, x in zero.items()}
+        w = loop.solve(start, loop.names, _normalised(cond), iterations=150)
+        if w is None or not _distinct(singular, w, loop.names):
+            continue
+        assert loop.ratio(w, rank) < RANK_TOL, w  # pinocchio: rank loss on gasing's singular set
+        assert an.evaluate(im.configuration(w))["singular"], w
+        singular.append(w)
+    assert len(singular) >= 10 and len(regular) + len(singular) >= 40
+    # the flat parallelograms: singular for pinocchio, and said so by the import
+    assert len(im.internal) == 2
+    flat = 0
+    for label, expr, _ in im.internal:
+        for _ in range(2):
+            start = {j: x + rng.normal(0, 0.3) for j, x in zero.items()}
+            free = [j for j in loop.names if j != "mot1_rod1"]
+            w = loop.solve(start, free, _normalised(_equation(im, expr)), iterations=150)
+            if w is None:
+                continue
+            assert loop.ratio(w, rank) < RANK_TOL, (label, w)
+            assert label in im.internal_singular(im.configuration(w)), (label, w)
+            flat += 1
+    assert flat >= 2

@@ -102,10 +102,22 @@ class ImportedMechanism:
     closures: tuple[tuple[str, str, str], ...]  # (frame A, frame B, "3d" | "6d")
     variables: Mapping[str, tuple[tuple[str, int], ...]]  # gasing variable -> ((urdf joint, sign), ...)
     notes: tuple[str, ...]
+    coordinates: Mapping[str, PlanarPoint] = field(default_factory=dict)  # free-pose variable -> how to compute it
+    branch: tuple[tuple[str, str], ...] = ()  # links whose relative orientation is constant on the modelled branch
+    #: singular sets of the loops inside a leg, outside the condition: (label, expression, scale); singular
+    #: where |expression| / scale (a sine) is below the tolerance
+    internal: tuple[tuple[str, sp.Expr, float], ...] = ()
+
+    def internal_singular(self, config: Mapping[str, float], tol: float = 1e-7) -> list[str]:
+        """The internal loops (flat parallelograms) singular at a gasing configuration ``config``."""
+        values = {symbol(k): float(v) for k, v in config.items()}
+        return [label for label, expr, scale in self.internal if abs(float(expr.xreplace(values))) <= tol * scale]
 
     def configuration(self, joint_values: Mapping[str, float]) -> dict[str, float]:
         """gasing's configuration from URDF joint values (``{joint: value}``; missing ones are 0)."""
-        return {v: sum(s * float(joint_values.get(j, 0.0)) for j, s in terms) for v, terms in self.variables.items()}
+        out = {v: sum(s * float(joint_values.get(j, 0.0)) for j, s in terms) for v, terms in self.variables.items()}
+        out.update({v: p.value(joint_values) for v, p in self.coordinates.items()})
+        return out
 
 
 @dataclass(frozen=True)
@@ -1005,8 +1017,10 @@ def _import_multi(gname: str, loops: Sequence[Any], joints: Mapping[str, UJoint]
     where = f"{len(loops)} closures ({', '.join(lp[0] + '=' + lp[1] for lp in loops)})"
     if len(branch) != 1 or len(adjacent.get(base, ())) != len(adjacent[branch[0]]):
         bodies = ", ".join(branch[:4]) or "none"
-        raise MechanismError(f"{where}: coupled loops (bodies {bodies} join them besides the base {base!r}): not a "
-                             "platform on serial legs, not supported")
+        try:
+            return _import_parallelograms(gname, loops, joints, motors, names, robot, depth, where)
+        except MechanismError as exc:
+            raise MechanismError(f"coupled loops (bodies {bodies} join them besides the base {base!r}): {exc}") from None
     platform = branch[0]
     arcs: list[list[Item]] = []  # from the platform to the base
     for e0 in adjacent[platform]:
@@ -1071,6 +1085,415 @@ def _import_multi(gname: str, loops: Sequence[Any], joints: Mapping[str, UJoint]
                       names, f"imported from the URDF robot {robot!r}: {where}", notes)
     return ImportedMechanism(gname, built.mechanism, tuple(sorted(members)), actuated,
                              tuple((lp[0], lp[1], lp[2]) for lp in loops), built.variables, tuple(built.notes))
+
+
+# -- coupled planar loops: parallelograms as circular translations ------------------------------
+@dataclass(frozen=True)
+class PlanarPoint:
+    """A point of a link moved by the URDF joints on the tree path to it, projected on one
+    in-plane coordinate (a platform coordinate of a free pose, computed from joint values)."""
+
+    path: tuple[tuple[str, tuple[float, ...], tuple[float, ...], tuple[float, ...], str], ...]  # (joint, R, t, axis, type)
+    point: tuple[float, ...]
+    row: tuple[float, ...]
+
+    def value(self, joint_values: Mapping[str, float]) -> float:
+        import numpy as np
+
+        r, t = np.eye(3), np.zeros(3)
+        for name, rot, trans, axis, kind in self.path:
+            t = t + r @ np.array(trans)
+            r = r @ np.array(rot).reshape(3, 3)
+            q = float(joint_values.get(name, 0.0))
+            if kind == "P":
+                t = t + r @ (np.array(axis) * q)
+            elif kind == "R":
+                a = np.array(axis)
+                k = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
+                r = r @ (np.cos(q) * np.eye(3) + np.sin(q) * k + (1 - np.cos(q)) * np.outer(a, a))
+        return float(np.array(self.row) @ (t + r @ np.array(self.point)))
+
+
+class _Bodies:
+    """The links of a loop group joined into rigid bodies (fixed joints, 6d closures), each link's
+    frame in its body's frame, and the revolutes as hinges between bodies."""
+
+    def __init__(self, members: Mapping[str, UJoint], loops: Sequence[Any], joints: Mapping[str, UJoint], where: str):
+        links: set[str] = set()
+        for j in members.values():
+            links |= {j.parent, j.child}
+        adj: dict[str, list[tuple[str, Mat, Vec]]] = {n: [] for n in links}
+        for j in members.values():
+            if j.type == "fixed":
+                rt = j.rotation.T
+                adj[j.parent].append((j.child, j.rotation, j.translation))
+                adj[j.child].append((j.parent, rt, _simplify(-(rt * j.translation))))
+        for fa, fb, kind, pa, pb, top in loops:
+            a = pa[-1].child if pa else top
+            b = pb[-1].child if pb else top
+            if kind != "6d":
+                raise MechanismError(f"{where}: closure {fa}={fb} is 3d: a sphere in coupled planar loops is not supported")
+            for x in (fa, fb):
+                if x not in joints and x not in links:
+                    raise MechanismError(f"{where}: closure frame {x!r} is not a link of the group")
+            adj.setdefault(a, []).append((b, sp.eye(3), sp.zeros(3, 1)))
+            adj.setdefault(b, []).append((a, sp.eye(3), sp.zeros(3, 1)))
+        self.body: dict[str, str] = {}
+        self.frame: dict[str, tuple[Mat, Vec]] = {}
+        for start in sorted(adj):
+            if start in self.body:
+                continue
+            self.body[start], self.frame[start] = start, (sp.eye(3), sp.zeros(3, 1))
+            todo = [start]
+            while todo:
+                u = todo.pop()
+                ru, tu = self.frame[u]
+                for v, r, t in adj[u]:
+                    if v not in self.body:
+                        self.body[v] = start
+                        self.frame[v] = (_simplify(ru * r), _simplify(tu + ru * t))
+                        todo.append(v)
+        # hinges: (joint, parent body, child body, point and axis in each)
+        self.hinges: list[tuple[str, str, str, tuple[Vec, Vec], tuple[Vec, Vec]]] = []
+        for j in sorted(members.values(), key=lambda j: j.name):
+            if j.type == "fixed":
+                continue
+            if j.type not in ("revolute", "continuous"):
+                raise MechanismError(f"{where}: joint {j.name!r} ({j.type}) in coupled loops: only revolutes are supported there")
+            rp, tp = self.frame[j.parent]
+            rc, tc = self.frame[j.child]
+            self.hinges.append((j.name, self.body[j.parent], self.body[j.child],
+                                (_simplify(tp + rp * j.translation), _simplify(rp * j.rotation * j.axis)),
+                                (tc, _simplify(rc * j.axis))))
+
+
+def _coaxial(a: tuple[Vec, Vec], b: tuple[Vec, Vec]) -> bool:
+    (p, u), (q, w) = a, b
+    return _zero(u.cross(w)) and _zero((q - p).cross(u))
+
+
+def _import_parallelograms(gname: str, loops: Sequence[Any], joints: Mapping[str, UJoint], motors: set[str],
+                           names: Names, robot: str, depth: Mapping[str, int], where: str) -> ImportedMechanism:
+    """Coupled loops of a planar group whose coupling is parallelograms (a planar Delta).
+
+    A parallelogram four-bar (two opposite bodies B0, B2 joined by two rods of equal length whose
+    pins on B0 and on B2 are equally far apart) keeps B2's orientation that of B0 on its
+    parallelogram branch: B2 moves on a circular translation, a Pi joint whose coordinate is the
+    crank's angle. The follower rod (the one whose two pins carry no other body) is dropped; the
+    bodies locked to the base's orientation through such parallelograms are the candidates for
+    the platform, which is the one farthest from the base along them. The platform then only
+    translates: its pose is free (x, y), every leg is anchored, and
+
+    * a leg of two free bodies (R-R-R) is the usual crank, with the distance closure across its
+      second body;
+    * a leg of two cranks of parallelograms (Pi-Pi) has the twists n x (C - A) (the first crank,
+      pivot A, tip C) and n x (P - C) (the second, to the platform pin P) -- both translations,
+      the twists the leg's revolutes leave once its end keeps its orientation. The passive one
+      is written times sin(d1) sin(d2) (unnormalised), d_k the angle between the crank k and
+      the side of B0 it turns against: there parallelogram k is flat and, the drives locked, the
+      leg's closed chain gains a rotation (the dyad of the follower and B2 is stretched): those
+      flat configurations are singular, and they are the leg factors of the condition.
+    """
+    members = {j.name: j for lp in loops for j in lp[3] + lp[4]}
+    bodies = _Bodies(members, loops, joints, where)
+    base = bodies.body[min((lp[5] for lp in loops), key=lambda n: depth.get(n, 0))]
+    # every hinge axis of a body parallel: a planar linkage
+    for name, p, c, hp, hc in bodies.hinges:
+        for b, h in ((p, hp), (c, hc)):
+            for name2, p2, c2, hp2, hc2 in bodies.hinges:
+                h2 = hp2 if p2 == b else (hc2 if c2 == b else None)
+                if h2 is not None and not _zero(h[1].cross(h2[1])):
+                    raise MechanismError(f"{where}: coupled loops that are not planar (joints {name}, {name2}): not supported")
+    # pins: hinges coaxial on a body are one pin; a pin joins every body on it
+    keys = [(b, i) for i, (_, p, c, _, _) in enumerate(bodies.hinges) for b in (p, c)]
+    up = {k: k for k in keys}
+
+    def find(k: Any) -> Any:
+        while up[k] != k:
+            up[k] = up[up[k]]
+            k = up[k]
+        return k
+
+    line = {}
+    for i, (_, p, c, hp, hc) in enumerate(bodies.hinges):
+        line[(p, i)], line[(c, i)] = hp, hc
+        up[find((p, i))] = find((c, i))
+    for k1 in keys:
+        for k2 in keys:
+            if k1 < k2 and k1[0] == k2[0] and _coaxial(line[k1], line[k2]):
+                up[find(k1)] = find(k2)
+    pins: dict[Any, dict[str, tuple[Vec, Vec]]] = {}
+    for k in keys:
+        pins.setdefault(find(k), {}).setdefault(k[0], line[k])
+    pin_ids = {k: i for i, k in enumerate(sorted(pins, key=lambda k: (k[1], k[0])))}
+    pin = {pin_ids[k]: v for k, v in pins.items()}  # pin -> {body: (point, axis) in the body's frame}
+    on: dict[str, set[int]] = {}
+    for q, bs in pin.items():
+        for b in bs:
+            on.setdefault(b, set()).add(q)
+
+    def dist2(b: str, q1: int, q2: int) -> sp.Expr:
+        (p1, u), (p2, _) = pin[q1][b], pin[q2][b]
+        d = p2 - p1
+        return sp.nsimplify(sp.expand((d.T * d)[0] - (d.T * u)[0] ** 2))
+
+    def close(a: sp.Expr, b: sp.Expr) -> bool:
+        return abs(float(a - b)) <= 1e-9 * max(1.0, abs(float(a)), abs(float(b)))
+
+    # parallelograms: rods r1 (pins q01 on B0, q12 on B2) and r3 (q30 on B0, q23 on B2)
+    rods = sorted(b for b, qs in on.items() if len(qs) == 2 and b != base)
+    found: list[dict[str, Any]] = []
+    for i, r1 in enumerate(rods):
+        for r3 in rods[i + 1 :]:
+            for q01 in sorted(on[r1]):
+                q12 = next(q for q in on[r1] if q != q01)
+                for q30 in sorted(on[r3]):
+                    q23 = next(q for q in on[r3] if q != q30)
+                    if len({q01, q12, q30, q23}) < 4:
+                        continue
+                    for b0 in sorted(set(pin[q01]) & set(pin[q30]) - {r1, r3}):
+                        for b2 in sorted(set(pin[q12]) & set(pin[q23]) - {r1, r3, b0}):
+                            if not (close(dist2(r1, q01, q12), dist2(r3, q30, q23))
+                                    and close(dist2(b0, q01, q30), dist2(b2, q12, q23))
+                                    and float(dist2(b0, q01, q30)) > 0 and float(dist2(r1, q01, q12)) > 0):
+                                continue
+                            if all(f["rods"] != (r1, r3) for f in found):
+                                found.append({"rods": (r1, r3), "pins": (q01, q12, q23, q30), "b0": b0, "b2": b2})
+    if not found:
+        raise MechanismError(f"{where}: coupled loops without a parallelogram between them: not supported")
+
+    paras = []
+    for f in found:
+        r1, r3 = f["rods"]
+        q01, q12, q23, q30 = f["pins"]
+
+        def plain(rod: str) -> bool:  # its pins join it to one other body each (bodies that only spin aside)
+            return all(sum(len(on[b]) >= 2 for b in pin[q]) == 2 for q in on[rod]) and not any(
+                n in motors for n, p, c, _, _ in bodies.hinges if rod in (p, c))
+
+        if plain(r3) and not plain(r1):
+            crank, follower, ends = r1, r3, (q01, q12)
+        elif plain(r1) and not plain(r3):
+            crank, follower, ends = r3, r1, (q30, q23)
+        elif plain(r3):
+            crank, follower, ends = r1, r3, (q01, q12)
+        else:
+            raise MechanismError(f"{where}: parallelogram {r1}/{r3}: both rods carry other bodies (no follower to drop): "
+                                 "not supported")
+        side0 = (q01, q30) if crank == r1 else (q30, q01)  # B0's side from the crank's pivot
+        side2 = (q12, q23) if crank == r1 else (q23, q12)
+        paras.append({"crank": crank, "follower": follower, "b0": f["b0"], "b2": f["b2"], "ends": ends,
+                      "side0": side0, "side2": side2})
+    # one parallelogram per follower (the same four-bar is found from both rods at most once here)
+    followers = {para["follower"] for para in paras}
+    if len(followers) != len(paras) or any(para["crank"] in followers for para in paras):
+        raise MechanismError(f"{where}: parallelograms sharing a rod: not supported")
+    # bodies locked to the base's orientation, as a tree from the base
+    locked = {base: 0}
+    parent_para: dict[str, dict[str, Any]] = {}
+    grew = True
+    while grew:
+        grew = False
+        for para in paras:
+            for a, b in ((para["b0"], para["b2"]), (para["b2"], para["b0"])):
+                if a in locked and b not in locked:
+                    locked[b] = locked[a] + 1
+                    parent_para[b] = para if a == para["b0"] else dict(
+                        para, b0=para["b2"], b2=para["b0"], side0=para["side2"], side2=para["side0"],
+                        ends=para["ends"][::-1])
+                    grew = True
+    if len(locked) != len(paras) + 1:
+        raise MechanismError(f"{where}: a parallelogram not locked to the base's orientation: not supported")
+    deepest = max(locked.values())
+    tops = sorted(b for b, d in locked.items() if d == deepest)
+    if deepest == 0 or len(tops) != 1:
+        raise MechanismError(f"{where}: the parallelograms lock {len(tops)} bodies equally far from the base: no platform")
+    platform = tops[0]
+    # the legs: paths base -> platform through pins and bodies that are neither locked nor followers
+    free_bodies = {b for b in on if b not in locked and b not in followers}
+    legs_found: list[list[Any]] = []
+
+    def walk(path: list[Any], seen: set[str]) -> None:
+        body = path[-1]
+        for q in sorted(on[body]):
+            if q in path[1::2]:
+                continue
+            for nb in sorted(pin[q]):
+                if nb == body or nb in seen:
+                    continue
+                if nb == platform:
+                    legs_found.append(path + [q, nb])
+                elif nb in free_bodies:
+                    walk(path + [q, nb], seen | {nb})
+
+    walk([base], {base})
+    used = [b for leg in legs_found for b in leg[2:-1:2]]
+    spinning = {b for b in free_bodies if len(on[b]) < 2}  # bodies on one pin only spin (an idle freedom)
+    if len(used) != len(set(used)) or set(used) != free_bodies - spinning or len(legs_found) < 2:
+        raise MechanismError(f"{where}: after the parallelograms, not a platform ({platform!r}) on disjoint serial legs: "
+                             "not supported")
+    cranks = {para["crank"]: para for para in parent_para.values()}
+    # exact planar geometry in the base's frame: a signed permutation taking the axis to z
+    n_base = pin[next(iter(on[base]))][base][1]
+    nf = _floats(n_base)
+    ax = max(range(3), key=lambda i: abs(nf[i]))
+    if abs(abs(nf[ax]) - 1) > 1e-12 or any(n_base[i] != 0 for i in range(3) if i != ax):
+        raise MechanismError(f"{where}: planar coupled loops whose axis is not a coordinate axis of {base!r}: not supported")
+    perm = sp.Matrix({0: [[0, 0, -1], [0, 1, 0], [1, 0, 0]], 1: [[1, 0, 0], [0, 0, -1], [0, 1, 0]],
+                      2: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}[ax])
+
+    def flat(v: Vec) -> Vec:
+        w = _simplify(perm * v)
+        return sp.Matrix([w[0], w[1], 0])
+
+    def cross_z(a: Vec, b: Vec) -> sp.Expr:
+        return sp.expand(a[0] * b[1] - a[1] * b[0])
+
+    def perp(a: Vec) -> Vec:  # z x a
+        return sp.Matrix([-a[1], a[0], 0])
+
+    notes = [f"platform {platform!r} (its orientation locked to the base's by {len(paras)} parallelogram(s)), "
+             f"base {base!r}, {len(legs_found)} legs"]
+    for para in paras:
+        notes.append(f"parallelogram {para['b0']}/{para['crank']}/{para['b2']}/{para['follower']}: a circular translation (Pi) "
+                     f"driven by the crank {para['crank']!r}; the follower {para['follower']!r} is dropped; its flat configurations are "
+                     "leg factors (only its parallelogram branch is modelled)")
+
+    def direct(q: int, a: str, b: str) -> tuple[UJoint, int]:
+        """The URDF joint that hinges body ``b`` to body ``a`` at pin ``q``, and +1 when a is its parent's body."""
+        for i, (n, p, c, _, _) in enumerate(bodies.hinges):
+            if {p, c} == {a, b} and pin_ids[find((p, i))] == q:
+                return members[n], (1 if p == a else -1)
+        raise MechanismError(f"{where}: bodies {a!r} and {b!r} share pin {q} through other bodies only: not supported")
+
+    def placed(q: int, a: str, b: str, var: sp.Symbol) -> tuple[Mat, Vec]:
+        """Body b's frame in the base frame when b turns by ``var`` on its hinge to the base ``a``."""
+        j, s = direct(q, a, b)
+        rot = _rotation(j.axis, sp.cos(var), s * sp.sin(var))
+        if s == 1:
+            ra, ta = bodies.frame[j.parent]
+            rb, tb = bodies.frame[j.child]
+            r = ra * j.rotation * rot
+            t = ta + ra * j.translation
+        else:
+            ra, ta = bodies.frame[j.child]
+            rb, tb = bodies.frame[j.parent]
+            rt = j.rotation.T
+            r = ra * rot * rt
+            t = ta + r * (-(j.translation))
+        # body frame = link frame * (link in body)^-1
+        rbt = rb.T
+        return _simplify(r * rbt), _simplify(t - r * rbt * tb)
+
+    table: dict[str, tuple[tuple[str, int], ...]] = {}
+    extra: list[Variable] = []
+    internal: list[tuple[str, sp.Expr, float]] = []
+    x, y = symbol(names("x_" + platform)), symbol(names("y_" + platform))
+    P = sp.Matrix([x, y, 0])
+    legs: list[Leg] = []
+    closures: list[Any] = []
+    for leg in legs_found:
+        lb = leg[2:-1:2]
+        lq = leg[1::2]
+        kinds = ["pi" if b in cranks else "r" for b in lb]
+        label = f"{gname}: leg {'/'.join(lb)}"
+        if len(lb) != 2:
+            raise MechanismError(f"{where}: leg {'/'.join(lb)} has {len(lb)} bodies: only legs of two are supported")
+        j0, s0 = direct(lq[0], base, lb[0])
+        v0 = symbol(names("q_" + j0.name))
+        table[str(v0)] = ((j0.name, 1),)
+        extra.append(Variable(v0, "angle"))
+        r1, t1 = placed(lq[0], base, lb[0], v0)
+        a_pt = flat(pin[lq[0]][base][0])
+        c_pt = flat(t1 + r1 * pin[lq[1]][lb[0]][0])
+        length = _length(dist2(lb[1], lq[1], lq[2]), notes, label)
+        closures.append(Distance(label, tuple(c_pt), (0, 0, 0), length))
+        mid, j1_sign = direct(lq[1], lb[0], lb[1])
+        if mid.name in motors:
+            raise MechanismError(f"{where}: leg {'/'.join(lb)}: an actuated joint past the leg's first: not supported")
+        role0 = "active" if j0.name in motors else "passive"
+        if kinds == ["r", "r"]:
+            last, _ = direct(lq[2], lb[1], platform)
+            if last.name in motors:
+                raise MechanismError(f"{where}: leg {'/'.join(lb)}: the platform's joint is actuated: not supported")
+            z = (0, 0, 1)
+            legs.append(Leg(names("leg_" + j0.name), (
+                Joint("R", names(j0.name), role=role0, point=tuple(a_pt), axis=z),
+                Joint("R", names(mid.name), point=tuple(c_pt), axis=z),
+                Joint("R", names(last.name), point=(0, 0, 0), axis=z, frame="platform"))))
+        elif kinds == ["pi", "pi"]:
+            para1, para2 = cranks[lb[0]], cranks[lb[1]]
+            if not (para1["b0"] == base and para1["b2"] == para2["b0"] and para2["b2"] == platform):
+                raise MechanismError(f"{where}: leg {'/'.join(lb)}: its cranks do not lock base to platform in turn: "
+                                     "not supported")
+            # B0 sides, in the base frame: parallelogram 1's on the base; parallelogram 2's on B2 of 1,
+            # turned as the parallelogram holds it (its side 2 parallel to side 0 of parallelogram 1)
+            s01 = flat(pin[para1["side0"][1]][base][0] - pin[para1["side0"][0]][base][0])
+            mid_body = para1["b2"]
+            s21 = flat(_zero_frame(joints, bodies, base, mid_body, pin[para1["side2"][1]][mid_body][0]
+                                   - pin[para1["side2"][0]][mid_body][0]))
+            s02 = flat(_zero_frame(joints, bodies, base, mid_body, pin[para2["side0"][1]][mid_body][0]
+                                   - pin[para2["side0"][0]][mid_body][0]))
+            n2 = (s21.T * s21)[0]
+            cos_a, sin_a = sp.expand((s21.T * s01)[0] / n2), sp.expand(cross_z(s21, s01) / n2)
+            w2 = sp.Matrix([cos_a * s02[0] - sin_a * s02[1], sin_a * s02[0] + cos_a * s02[1], 0])
+            d1 = cross_z(c_pt - a_pt, s01)
+            d2 = cross_z(P - c_pt, w2)
+            role1 = "active" if mid.name in motors else "passive"
+            if role0 == role1 == "active":
+                raise MechanismError(f"{where}: leg {'/'.join(lb)}: both cranks actuated: not supported")
+            legs.append(Leg(names("leg_" + j0.name), (
+                Joint("P", names(j0.name), role=role0, axis=tuple(sp.expand(e) for e in perp(c_pt - a_pt))),
+                Joint("P", names(mid.name), role=role1, axis=tuple(sp.expand(e) for e in perp(P - c_pt))))))
+            for para, d, crank2, side in ((para1, d1, dist2(lb[0], lq[0], lq[1]), s01), (para2, d2, dist2(lb[1], lq[1], lq[2]), w2)):
+                norm = math.sqrt(float(crank2) * float(sp.expand((side.T * side)[0])))
+                label_k = f"parallelogram {para['b0']}/{para['crank']}/{para['b2']}/{para['follower']} flat"
+                internal.append((label_k, d, norm))
+                notes.append(f"{label_k} where {sp.sstr(d)} = 0: singular (the drives locked, the leg's closed chain "
+                             "gains a rotation); not in the condition, which is the parallelograms' Pi model's")
+        else:
+            raise MechanismError(f"{where}: leg {'/'.join(lb)} mixes cranks of parallelograms and free bodies: not supported")
+    chain = (Translate(axis=(1, 0, 0), variable=x), Translate(axis=(0, 1, 0), variable=y))
+    mech = Mechanism(name=gname, chain=chain, legs=tuple(legs), subspace="planar", closures=tuple(closures),
+                     extra_variables=tuple(extra),
+                     description=f"imported from the URDF robot {robot!r}: {where}, parallelograms as circular translations")
+    # the platform pin's coordinates from joint values: the tree path to a link of the platform
+    plat_pin = legs_found[0][-2]
+    link = next(n for n in sorted(bodies.body) if bodies.body[n] == platform and n in bodies.frame)
+    by_child = {j.child: j for j in joints.values()}
+    path = list(reversed(_path_to_root(by_child, link)))
+    top = next(i for i, j in enumerate(path) if bodies.body.get(j.parent) == base and bodies.body.get(j.child) != base) \
+        if bodies.body.get(link) != base else len(path)
+    path = path[top:]
+    rl, tl = bodies.frame[link]
+    pt = rl.T * (pin[plat_pin][platform][0] - tl)  # the pin in the link's frame
+    rb, tb = bodies.frame[path[0].parent] if path else (sp.eye(3), sp.zeros(3, 1))
+    steps: list[tuple[str, tuple[float, ...], tuple[float, ...], tuple[float, ...], str]] = [
+        ("", tuple(_floats(rb)), tuple(_floats(tb)), (0.0, 0.0, 0.0), "const")]
+    for j in path:
+        kind = "R" if j.type in ("revolute", "continuous") else ("P" if j.type == "prismatic" else "const")
+        steps.append((j.name, tuple(_floats(j.rotation)), tuple(_floats(j.translation)), tuple(_floats(j.axis)), kind))
+    coords = {str(x): PlanarPoint(tuple(steps), tuple(_floats(pt)), tuple(_floats(perm.row(0)))),
+              str(y): PlanarPoint(tuple(steps), tuple(_floats(pt)), tuple(_floats(perm.row(1))))}
+    branch = tuple((para["b0"], para["b2"]) for para in parent_para.values())  # bodies are named after a link of theirs
+    return ImportedMechanism(gname, mech, tuple(sorted(members)), tuple(sorted(n for n in members if n in motors)),
+                             tuple((lp[0], lp[1], lp[2]) for lp in loops), table, tuple(notes), coords, branch,
+                             tuple(internal))
+
+
+def _zero_frame(joints: Mapping[str, UJoint], bodies: _Bodies, base: str, body: str, v: Vec) -> Vec:
+    """A vector of ``body``'s frame in the base's frame with every joint at zero (its rotation
+    about the common axis differs from the assembled one by a constant angle only)."""
+    by_child = {j.child: j for j in joints.values()}
+    link = body
+    r = sp.eye(3)
+    while bodies.body.get(link) != base:
+        j = by_child[link]
+        r = j.rotation * r
+        link = j.parent
+    rl, _ = bodies.frame[link]
+    rb, _ = bodies.frame[body]
+    return _simplify(rl * r * rb.T * v)
 
 
 def read_urdf(urdf: str | Path, closures: Any = None, *, tol: float = DEFAULT_TOLERANCE, scale: float = 1,

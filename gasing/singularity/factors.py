@@ -629,7 +629,9 @@ def factorise(derivation: Derivation, evaluator: Evaluator) -> tuple[list[Factor
     factors += _parametrisation_factors(ring, kinds, derivation.parametrisation)
     merged = _merge_design_factors(factors)
     out = []
-    ratio = sp.nsimplify(ring.to_expr(ring.reduce(numbers)))
+    ratio = ring.to_expr(ring.reduce(numbers))
+    if not ratio.is_Rational:  # nsimplify rounds a rational below ~1e-30 to 0 (a layout in metres)
+        ratio = sp.nsimplify(ratio)
     if ratio != 1:
         out.append(Factor(ratio, 1, "constant", "constant"))
     # deterministic order: kind, then size, then the polynomial's own text (no sympy printing)
