@@ -202,12 +202,8 @@ def _normalised(cond):
 
 
 #: (robot, mechanism, whether the search must find >= 10 singular configurations).
-#: In the others no singular configuration is in reach of the search (a knee four-bar driven
-#: at its crank that never reaches a dead point on the assembly branch of the file's pose; the
-#: isostatic 6d five-bar, whose motors turn over 3 rad without one; digit_like_2legs_6D's left
-#: knee, written with its yaml's FIXED joint as a sphere-revolute cut, where the search finds
-#: none either — open): there every configuration
-#: found on gasing's singular set must still agree, and >= 40 regular ones must.
+#: cassie_like's knee has no singular configuration at all: certified below
+#: (test_cassie_knee_has_no_singular_configuration); there >= 40 regular ones must agree.
 CASES = [
     ("5bar_linkage", "r_5bar_linkage", True),
     ("5bar_linkage_iso3d", "r_5bar_linkage_iso3d", True),
@@ -215,12 +211,29 @@ CASES = [
     ("talos_like", "talos_like", True),
     ("digit_like", "digit_like_closedloop1_B", True),
     ("digit_like", "digit_like_closedloop2_B", True),
-    ("digit_like_2legs_6D", "digit_like_2legs_6D_closedloop6_B", False),
+    ("digit_like_2legs_6D", "digit_like_2legs_6D_closedloop6_B", True),
     ("digit_like_2legs_6D", "digit_like_2legs_6D_closedloop2_B", True),
     ("cassie_like", "cassie_like_closedloop2_A", False),
-    ("digit_like_2legs_6D", "digit_like_2legs_6D_closedloop1_B", False),
-    ("5bar_linkage_iso6d", "r_5bar_linkage_iso6d", False),
+    ("digit_like_2legs_6D", "digit_like_2legs_6D_closedloop1_B", True),
+    ("5bar_linkage_iso6d", "r_5bar_linkage_iso6d", True),
 ]
+
+
+@pytest.mark.slow
+def test_cassie_knee_has_no_singular_configuration():
+    """The knee four-bar of cassie_like, driven at its crank, never reaches a dead point: over
+    the whole torus of its two joint angles, interval enclosures prove every box free (the
+    condition's factors, essential and leg, exclude 0 there, or the loop closure does), so no
+    configuration on the closure is singular -- which is why the pinocchio search finds none."""
+    import math
+
+    imp = read_urdf(ROBOTS / "cassie_like" / "robot.urdf", ROBOTS / "cassie_like" / "robot.yaml")
+    (im,) = [m for m in imp.mechanisms if m.name == "cassie_like_closedloop2_A"]
+    an = gasing.analyze(im.mechanism)
+    box = {v.name: (-math.pi, math.pi) for v in im.mechanism.variables}
+    cert = an.certify(box, depth=30, kinds=("essential", "leg"))
+    assert cert.status == "free" and not cert.singular and not cert.undecided
+    assert cert.fractions["free"] == 1.0
 
 
 @pytest.mark.slow
@@ -280,9 +293,9 @@ def test_verdicts_agree_with_pinocchio(robot, name, reaches_singular):
                 accept(w)
             if found:
                 break
-    # and Newton on the closures with the condition as one more equation, from perturbed
-    # regular configurations (where no sign change was in reach of the continuation)
-    free = [j for j in loop.names if j not in fixed]
+    # and Newton on the closures with the condition as one more equation, every joint free (the
+    # drives too: a dead point can need both motors moved), from perturbed regular configurations
+    free = list(loop.names)
     tries = 0
     while len(singular) < 12 and tries < (60 if reaches_singular else 15):
         start = dict(regular[tries % len(regular)])

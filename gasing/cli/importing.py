@@ -68,6 +68,11 @@ class UrdfTarget(common.Target):
         else:
             names = ", ".join(m.name for m in imported.mechanisms) or "none"
             raise GasingError(f"{args.target}: {len(imported.mechanisms)} mechanisms ({names}); choose one with --group")
+        for m in imported.mechanisms:  # loops inside a leg: singular sets outside the condition, said aloud
+            if m.mechanism is self.mechanism:
+                for label, expr, _ in m.internal:
+                    stderr.write(f"gasing: {args.target}: also singular where the {label}: {expr} = 0 (not in the "
+                                 "condition below)\n")
         self.spec = None
         self.source = args.target
         self.file = args.target  # an input: -o may not name it

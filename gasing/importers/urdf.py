@@ -1056,6 +1056,7 @@ def _import_multi(gname: str, loops: Sequence[Any], joints: Mapping[str, UJoint]
     planar = all(r is not None for r in rots) and all(r == rots[0] for r in rots)
     start = rots[0] if planar else sp.eye(3)
     best = None
+    uncut: list[str] = []  # legs (their joint kinds from the base) without a supported cut
     for c, (_, cj, _items) in enumerate(grouped):
         if any(j.kind not in ("R", "P") for j in cj):
             continue
@@ -1065,6 +1066,7 @@ def _import_multi(gname: str, loops: Sequence[Any], joints: Mapping[str, UJoint]
                 continue
             cut = _leg_cut(list(reversed(oj)), planar)
             if cut is None:
+                uncut.append("-".join(j.kind for j in reversed(oj)))
                 break
             cuts.append((lead_o, list(reversed(oj)), cut[1], cut[0]))
         else:
@@ -1072,8 +1074,12 @@ def _import_multi(gname: str, loops: Sequence[Any], joints: Mapping[str, UJoint]
             if best is None or cost < best[0]:
                 best = (cost, c, cuts)
     if best is None:
-        raise MechanismError(f"{where}: no leg of revolute/prismatic joints only for the pose chain, or a leg "
-                             "without a supported cut (sphere-sphere, revolute-sphere, revolute-revolute in a plane)")
+        if not uncut:
+            kinds = ", ".join("-".join(j.kind for j in reversed(g[1])) for g in grouped)
+            raise MechanismError(f"{where}: no leg of revolute/prismatic joints only for the pose chain (legs {kinds} "
+                                 "from the base): not supported")
+        raise MechanismError(f"{where}: leg {sorted(set(uncut))[0]} (from the base) has no supported cut (sphere-sphere, "
+                             "revolute-sphere, revolute-revolute in a plane): not supported")
     _, c, cuts = best
     chain_seq = _group(_reverse(grouped[c][2]), notes)
     chain_lead = chain_seq[0].after if chain_seq and chain_seq[0].kind == "lead" else []
@@ -1159,7 +1165,7 @@ class _Bodies:
             if j.type == "fixed":
                 continue
             if j.type not in ("revolute", "continuous"):
-                raise MechanismError(f"{where}: joint {j.name!r} ({j.type}) in coupled loops: only revolutes are supported there")
+                raise MechanismError(f"{where}: joint {j.name!r} ({j.type}) in coupled loops (only revolutes there): not supported")
             rp, tp = self.frame[j.parent]
             rc, tc = self.frame[j.child]
             self.hinges.append((j.name, self.body[j.parent], self.body[j.child],
@@ -1568,7 +1574,9 @@ def to_toml(mechanism: Mechanism, header: str = "") -> str:
         lines += ["", "[extra_variables]"] + [f'{v.name} = "{v.kind}"' for v in mechanism.extra_variables]
     for el in mechanism.chain:
         lines += ["", "[[chain]]"]
-        if isinstance(el, Translate):
+        if isinstance(el, Translate) and el.variable is not None:  # a coordinate of a free pose
+            lines += ['kind = "translate"', f"axis = {_toml_vector(el.axis)}", f'variable = "{el.variable.name}"']
+        elif isinstance(el, Translate):
             lines += ['kind = "translate"', f"vector = {_toml_vector(el.vector)}"]
         elif isinstance(el, (Revolute, Prismatic)):
             kind = "R" if isinstance(el, Revolute) else "P"
