@@ -240,3 +240,17 @@ def test_exact_false_keeps_the_numbers(tmp_path):
     links = [el.vector for el in imp.mechanisms[0].mechanism.chain if getattr(el, "vector", None)]
     squares = {sp.expand(sum(c**2 for c in v)) for v in links}
     assert sp.Rational("2.0000000000000004") ** 2 + sp.Rational("1e-17") ** 2 in squares
+
+
+@pytest.mark.slow
+def test_delta_free_pose_spec_round_trip():
+    """robot_delta imports as a free pose (x, y of the effector's pin); its spec reads back to the
+    same condition, and the flat parallelograms travel with the import, not the spec."""
+    imp = _robot("robot_delta")
+    (im,) = imp.mechanisms
+    assert [v.name for v in im.mechanism.variables][:2] == ["x_effector", "y_effector"]
+    assert len(im.internal) == 2 and all("flat" in label for label, _, _ in im.internal)
+    spec = parse_spec(to_toml(im.mechanism, imp.report()), "delta.toml")
+    a = gasing.analyze(im.mechanism).condition
+    b = gasing.analyze(spec.mechanism).condition
+    assert sp.expand(a - b) == 0
