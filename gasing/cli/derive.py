@@ -168,7 +168,7 @@ def text_report(analysis: Analysis, full: bool = False) -> str:
     the essential condition (or the conditions of redundant actuation), the constraint
     singularity and the loop closures. A polynomial of more than :data:`TEXT_TERMS` terms
     is summarised by its first terms and its size unless ``full`` (``--full``)."""
-    lines = _mechanism_lines(analysis) + [""] + _factor_lines(analysis) + _condition_lines(analysis, full) + [""]
+    lines = _mechanism_lines(analysis) + [""] + _factor_lines(analysis, full) + _condition_lines(analysis, full) + [""]
     lines += _constraint_lines(analysis, full) + _closure_lines(analysis, full)
     if not full and any(_SUMMARISED in line for line in lines):
         lines.append(f"(polynomials of more than {TEXT_TERMS} terms summarised: --full prints them whole, "
@@ -224,35 +224,57 @@ def _mechanism_lines(analysis: Analysis) -> list[str]:
     return lines
 
 
-def _factor_lines(analysis: Analysis) -> list[str]:
-    """The reduced condition, factored: each factor's kind, expression (a long essential
-    factor only counted: it is printed below), multiplicity and meaning."""
-
+def _factor_lines(analysis: Analysis, full: bool = False) -> list[str]:
+    """The reduced condition, factored, as :mod:`gasing.export.factored` shows it everywhere:
+    the product with each distinct factor once (repeated ones as powers), short factors in
+    it, the others by name (g₁, g₂, ..., F); then each factor's name, kind, power and meaning,
+    and a named one in full once (summarised beyond :data:`TEXT_TERMS` terms unless
+    ``full``)."""
+    from ..export import factored
 
     if not analysis.factors:
         return ["singularity condition: no single polynomial (the conditions below vanish together)"]
-    lines = ["singularity condition (the reduced condition, factored):"]
-    width = max(len(f.kind) for f in analysis.factors)
-    for f in analysis.factors:
-        power = f"  (multiplicity {f.multiplicity})" if f.multiplicity > 1 else ""
-        exact = _factor_body(f)
-        terms = _term_count(exact)
-        if f.kind == "essential" and terms > TEXT_TERMS:
-            body = f"<{terms} terms, below>"
-        else:
-            body = polynomial_text(exact).removesuffix(" = 0")
-            if f.kind == "essential" and len(body) > LONG:
-                body = f"<{terms} terms, below>"
-        lines.append(f"  {f.kind:<{width}}  {body}{power}")
-        if f.kind != "constant":
-            lines.append(f"  {'':<{width}}  -> {one_line(f.meaning)}")
+    shown = factored.shown_factors(analysis.factors)
+    lines = ["singularity condition (the reduced condition, factored):",
+             f"  {factored.product_text(shown, _sstr)} = 0", "where"]
+    names = {id(s): "constant" if s.kind == "constant" else factored.subscript_name(s.name) if not s.inline
+             else _sstr(s.expr) for s in shown}
+    width = max(len(n) for n in names.values())
+    polys = {f.expr: _factor_body(f) for f in analysis.factors}
+    for s in shown:
+        name = names[id(s)]
+        if s.kind == "constant":
+            lines.append(f"  {name:<{width}}  a number, {_sstr(s.original)}")
+            continue
+        power = f", power {s.power}" if s.power > 1 else ""
+        size = "" if s.inline else f", {s.terms} term{'s' if s.terms != 1 else ''}"
+        what = "; ".join(one_line(factored.meaning_text(m)) for m in s.meanings)
+        lines.append(f"  {name:<{width}}  {', '.join(s.kinds)}{power}{size}: {what}")
+        if not s.inline:
+            exact = polys[s.original]
+            body = (polynomial_text(exact, full) if _term_count(exact) > TEXT_TERMS and not full
+                    else f"{_sstr(s.expr)} = 0")
+            lines.append(f"  {'':<{width}}  {name} = {body.removesuffix(' = 0')}")
     return lines
 
 
+def _sstr(expr: Any) -> str:
+    from ..export import printing
+
+    return printing.sstr(expr)
+
+
 def _condition_lines(analysis: Analysis, full: bool = False) -> list[str]:
-    """The essential condition, or for redundant actuation the conditions that vanish together."""
+    """The essential condition: the product of the essential factors by name where they
+    are named above (each polynomial is printed once), else in full; for redundant
+    actuation the conditions that vanish together."""
+    from ..export import factored
+
     condition = single_condition(analysis)
     if condition is not None:
+        named = factored.essential_text(factored.shown_factors(analysis.factors), analysis.factors, _sstr)
+        if named is not None:
+            return ["", f"essential condition ({analysis.terms()} terms, factors above): {named} = 0"]
         return ["", f"essential condition ({analysis.terms()} terms):", f"  {polynomial_text(condition, full)}"]
     lines = ["", f"singularity ({analysis.redundancy} redundancy, {analysis.terms()} terms): all vanish together"]
     return lines + [f"  {polynomial_text(c, full)}" for c in _printed(analysis, "conditions")]

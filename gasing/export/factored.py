@@ -38,15 +38,19 @@ import sympy as sp
 from ..paper import notation
 from ..singularity.factors import Factor
 
-__all__ = ["Shown", "fold_trig", "shown_factors", "product_latex", "meaning_latex", "meaning_html",
-           "name_html", "subscript_name", "label_latex", "expr_latex", "INLINE_CHARS", "MAX_FOLD_TERMS"]
+__all__ = ["Shown", "fold_trig", "shown_factors", "product_latex", "product_text", "essential_text", "meaning_latex",
+           "meaning_html", "meaning_text", "name_html", "subscript_name", "label_latex", "expr_latex", "INLINE_CHARS",
+           "MAX_FOLD_TERMS"]
 
-#: A factor whose LaTeX is at most this long (and a single term) is printed in the product.
+#: A factor of a single term whose text (``cos(theta)``, ``d3*r_b``) is at most this long is
+#: printed in the product (the text, not the LaTeX: sympy's ``\cos{\left(\theta \right)}``
+#: spends 24 characters on one cosine).
 INLINE_CHARS = 24
 #: Polynomials with more terms are shown unfolded (folding is quadratic in the terms at worst).
 MAX_FOLD_TERMS = 3000
 
 _SUBSCRIPT = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
+_SUPERSCRIPT = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
 
 
 # -- folding sin/cos sums ---------------------------------------------------------------------
@@ -191,8 +195,9 @@ def shown_factors(factors: Iterable[Factor]) -> list[Shown]:
     for expr, fs in groups.items():
         lead = fs[0].kind
         folded = fold_trig(expr) if lead != "constant" else expr
-        text = expr_latex(folded)
-        short = lead in ("constant", "design") or (len(sp.Add.make_args(expr)) == 1 and len(text) <= INLINE_CHARS)
+        one_term = len(sp.Add.make_args(expr)) == 1
+        text = expr_latex(folded) if one_term or lead in ("constant", "design") else ""
+        short = lead in ("constant", "design") or (one_term and len(sp.sstr(folded)) <= INLINE_CHARS)
         prepared.append((expr, fs, lead, folded, text, short))
     essential = sum(1 for p in prepared if p[2] == "essential" and not p[5])
     counters = {"g": 0, "F": 0}
@@ -248,6 +253,44 @@ def product_latex(shown: Sequence[Shown], full: bool = False) -> str:
             body = s.name_latex
         parts.append(_power(body, s.power))
     return sign + (r" \, ".join(parts) if parts else "1")
+
+
+def _text_factor(s: Shown, text: Callable[[sp.Expr], str]) -> str:
+    if not s.inline:
+        return subscript_name(s.name)
+    body = text(s.expr)
+    return f"({body})" if len(sp.Add.make_args(s.expr)) > 1 or (s.power > 1 and not (s.expr.is_Symbol or s.expr.is_Function)) else body
+
+
+def product_text(shown: Sequence[Shown], text: Callable[[sp.Expr], str] = sp.sstr) -> str:
+    """The product as plain text, as :func:`product_latex` writes it: ``-3*sqrt(3)/32 *
+    r_p**2 * r_b * d3 * g₁ * g₂ * g₃ * F`` (short factors in full by ``text``, the others
+    by their names, subscripted)."""
+    sign, parts = "", []
+    for s in shown:
+        if s.kind == "constant":
+            if s.original == -1:
+                sign = "-"
+            elif s.original != 1:
+                parts.append(text(s.original))
+            continue
+        parts.append(_text_factor(s, text) + (f"**{s.power}" if s.power > 1 else ""))
+    return sign + (" * ".join(parts) if parts else "1")
+
+
+def essential_text(shown: Sequence[Shown], factors: Iterable[Factor],
+                   text: Callable[[sp.Expr], str] = sp.sstr) -> str | None:
+    """The essential condition as the product of its factors' names (``d4 * F``): the
+    essential factors with their own multiplicities (a shown factor may also stand for leg
+    factors, whose powers it adds); None if there is no essential factor."""
+    by_expr = {s.original: s for s in shown}
+    parts = []
+    for f in factors:
+        if f.kind != "essential":
+            continue
+        s = by_expr[f.expr]
+        parts.append(_text_factor(s, text) + (f"**{f.multiplicity}" if f.multiplicity > 1 else ""))
+    return " * ".join(parts) if parts else None
 
 
 # -- meanings ----------------------------------------------------------------------------------
@@ -320,6 +363,17 @@ def meaning_html(meaning: str) -> str:
         last = m.end()
     pieces.append(html.escape(meaning[last:]))
     return "".join(pieces)
+
+
+def _joint_text(m: re.Match[str]) -> str:
+    sub = m.group(3) or ""
+    return m.group(1).translate(_SUPERSCRIPT) + m.group(2) + (sub.translate(_SUBSCRIPT) if sub.isdigit() else sub)
+
+
+def meaning_text(meaning: str) -> str:
+    """A factor's meaning as plain text, joint names as the paper writes them: ``2S.1`` ->
+    ²S₁, ``1S2`` -> ¹S₂ (a letter subscript, the dummy's ``d``, stays a letter: ¹Sd)."""
+    return _JOINT.sub(_joint_text, meaning)
 
 
 def subscript_name(name: str) -> str:
