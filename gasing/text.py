@@ -19,11 +19,13 @@ The escaping of *generated code* (Python, C, LaTeX, Octave) is :mod:`gasing.expo
 from __future__ import annotations
 
 import html
+import re
 from collections.abc import Callable, Iterable
 
 __all__ = [
     "MAX_ARGUMENT",
     "CELL",
+    "COLLAPSE",
     "shorten",
     "escape_char",
     "printable",
@@ -32,6 +34,8 @@ __all__ = [
     "html_row",
     "html_table",
     "html_math",
+    "html_prose",
+    "JOINT_NAME",
 ]
 
 #: Longest echo of an argument in a message (characters).
@@ -86,8 +90,11 @@ def describe(value: object) -> str:
 
 # -- HTML ------------------------------------------------------------------------
 
-#: Longest LaTeX of a formula shown in a table cell; longer ones are given by their number of terms.
-CELL = 160
+#: Most terms of a formula written out in a table cell; longer ones are given by their number
+#: of terms (and a formula of more than :data:`COLLAPSE` terms is folded away in a ``<details>``).
+CELL = 400
+#: Formulas of more terms than this are folded away in a ``<details>`` the reader opens.
+COLLAPSE = 6
 
 
 def html_row(cells: Iterable[str], header: bool = False) -> str:
@@ -103,9 +110,42 @@ def html_table(rows: Iterable[Iterable[str]], header: Iterable[str] | None = Non
     return "<table>" + "".join(out) + "</table>"
 
 
-def html_math(latex: str, terms: Callable[[], int]) -> str:
-    """A formula for a table cell: its LaTeX between ``\\(`` and ``\\)`` (for MathJax),
-    escaped, or — longer than :data:`CELL` — its number of terms, ``terms()``."""
-    if len(latex) > CELL:
-        return f"<i>{terms()} terms</i>"
-    return html.escape(rf"\({latex}\)")
+#: A joint's name in prose: leg digits, a kind letter, a subscript (``2S.1``, ``1S2``, ``1R``).
+JOINT_NAME = re.compile(r"\b(\d+)([SUPR])(?:\.?(\d+|[a-z]))?\b")
+
+
+def _joint_html(m: re.Match[str]) -> str:
+    sub = m.group(3) or ""
+    return f"<sup>{m.group(1)}</sup>{m.group(2)}" + (f"<sub>{html.escape(sub)}</sub>" if sub else "")
+
+
+def html_prose(text: str) -> str:
+    """Free text (a factor's meaning) as HTML: escaped, joint names as the paper writes them.
+
+    >>> html_prose("leg 2 singular (joints 2S.1, 1S2 dependent) & more")
+    'leg 2 singular (joints <sup>2</sup>S<sub>1</sub>, <sup>1</sup>S<sub>2</sub> dependent) &amp; more'
+    """
+    pieces, last = [], 0
+    for m in JOINT_NAME.finditer(text):
+        pieces.append(html.escape(text[last:m.start()]))
+        pieces.append(_joint_html(m))
+        last = m.end()
+    pieces.append(html.escape(text[last:]))
+    return "".join(pieces)
+
+
+def html_math(mathml: Callable[[], str], terms: int) -> str:
+    """A formula for a table cell as presentation MathML (``mathml()``: the content of a
+    ``<math>`` element), which a browser reads without MathJax (GitHub's notebook viewer, a
+    static page); folded away in a ``<details>`` beyond :data:`COLLAPSE` terms; beyond
+    :data:`CELL` terms only its number of terms (``mathml`` is not called).
+
+    >>> html_math(lambda: "<mi>x</mi>", 1)
+    '<math display="inline"><mi>x</mi></math>'
+    """
+    if terms > CELL:
+        return f"<i>{terms} terms</i>"
+    if terms <= COLLAPSE:
+        return f'<math display="inline">{mathml()}</math>'
+    formula = f'<div style="overflow-x:auto;max-width:60em"><math display="block">{mathml()}</math></div>'
+    return f"<details><summary>{terms} terms</summary>{formula}</details>"

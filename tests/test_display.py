@@ -168,3 +168,19 @@ def test_planar_platforms_are_closed_and_every_drawing_has_a_legend_and_its_conf
     legend = plot.legend(ax)
     assert {t.get_text() for t in legend.get_texts()} >= {"platform", "legs"}
     assert "x = 1.5" in ax.get_title()
+
+
+# -- a Factor's and the Conditions' own tables read without MathJax (issue #20) ----------------
+
+
+@pytest.mark.slow
+def test_factor_and_conditions_tables_are_mathml_not_tex():
+    an = gasing.analyze(models.rrprr_3sps())
+    for text in [f._repr_html_() for f in an.factors] + [an.report._repr_html_()]:
+        assert "\\(" not in text and "\\[" not in text and "\\frac" not in text and "<math" in text
+    table = an.report._repr_html_()
+    # every factor written out, the 58-term one folded away in a <details>, not counted only
+    assert table.count("<math") == len(an.factors) and "<details><summary>58 terms</summary>" in table
+    inside = table.split("<details><summary>58 terms</summary>")[1].split("</details>")[0]
+    assert inside.count("<mo>+</mo>") + inside.count("<mo>-</mo>") >= 50
+    assert "<sup>2</sup>S<sub>1</sub>" in table  # joint 2S.1 as the paper writes it

@@ -37,6 +37,7 @@ import sympy as sp
 
 from ..paper import notation
 from ..singularity.factors import Factor
+from ..text import JOINT_NAME, html_prose
 
 __all__ = ["Shown", "fold_trig", "shown_factors", "product_latex", "product_text", "essential_text", "meaning_latex",
            "meaning_html", "meaning_text", "name_html", "subscript_name", "label_latex", "expr_latex", "INLINE_CHARS",
@@ -296,7 +297,7 @@ def essential_text(shown: Sequence[Shown], factors: Iterable[Factor],
 # -- meanings ----------------------------------------------------------------------------------
 
 #: A joint name in a meaning: leg digits, a kind letter, a subscript (``2S.1``, ``1S2``, ``1R``).
-_JOINT = re.compile(r"\b(\d+)([SUPR])(?:\.?(\d+|[a-z]))?\b")
+_JOINT = JOINT_NAME
 #: "r_p = 0", "a - b = 0": the vanishing of a design factor.
 _ZERO = re.compile(r"\bwhere (.+?) = 0\b")
 
@@ -349,20 +350,10 @@ def label_latex(label: str, text: Callable[[str], str]) -> str:
     return rf"$\lvert {m.group(1)} - {m.group(2)}\rvert = {sp.latex(sp.Symbol(m.group(3)))}$"
 
 
-def _joint_html(m: re.Match[str]) -> str:
-    sub = m.group(3) or ""
-    return f"<sup>{m.group(1)}</sup>{m.group(2)}" + (f"<sub>{html.escape(sub)}</sub>" if sub else "")
-
-
 def meaning_html(meaning: str) -> str:
-    """A factor's meaning as HTML: escaped, joint names as <sup>2</sup>S<sub>1</sub>."""
-    pieces, last = [], 0
-    for m in _JOINT.finditer(meaning):
-        pieces.append(html.escape(meaning[last:m.start()]))
-        pieces.append(_joint_html(m))
-        last = m.end()
-    pieces.append(html.escape(meaning[last:]))
-    return "".join(pieces)
+    """A factor's meaning as HTML: escaped, joint names as <sup>2</sup>S<sub>1</sub>
+    (:func:`gasing.text.html_prose`)."""
+    return html_prose(meaning)
 
 
 def _joint_text(m: re.Match[str]) -> str:

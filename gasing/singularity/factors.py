@@ -30,7 +30,7 @@ import sympy as sp
 from .. import tolerances
 from ..algebra.ring import Poly as RingElement
 from ..algebra.ring import evaluate_float
-from ..text import html_math, html_table
+from ..text import html_math, html_prose, html_table
 from .numeric import null_support, real_roots, scaled_rank_gap
 
 if TYPE_CHECKING:
@@ -115,16 +115,17 @@ class Factor:
 
     def html_cells(self) -> list[str]:
         """The factor as HTML table cells: kind, expression, multiplicity, meaning (escaped)."""
-        return [html.escape(self.kind), math_cell(self.expr), str(self.multiplicity), html.escape(self.meaning)]
+        return [html.escape(self.kind), math_cell(self.expr), str(self.multiplicity), html_prose(self.meaning)]
 
     def _repr_html_(self) -> str:
         return html_table([self.html_cells()], header=self.HTML_HEADER)
 
 
 def math_cell(expr: sp.Expr) -> str:
-    """An expression for an HTML table cell: its LaTeX, or its number of terms when too
-    long to read (see :func:`gasing.text.html_math`)."""
-    return html_math(sp.latex(expr), lambda: len(sp.Add.make_args(sp.expand(expr))))
+    """An expression for an HTML table cell: presentation MathML (it reads without MathJax),
+    folded away when long, or its number of terms when too long to read (see
+    :func:`gasing.text.html_math`)."""
+    return html_math(lambda: sp.mathml(expr, printer="presentation"), len(sp.Add.make_args(sp.expand(expr))))
 
 
 def normalise(ring: TrigRing, p: Poly) -> Poly:
