@@ -166,7 +166,8 @@ def test_planar_platforms_are_closed_and_every_drawing_has_a_legend_and_its_conf
     plot.draw_planar(an, config, ax=ax, forces=False, twist=None)
     assert sum(1 for line in ax.lines if line.get_gid() == "platform") == 3  # three sides, not two
     legend = plot.legend(ax)
-    assert {t.get_text() for t in legend.get_texts()} >= {"platform", "legs"}
+    legs = {f"leg {leg.name}" for leg in an.mechanism.legs}  # each leg in its own colour, named
+    assert {t.get_text() for t in legend.get_texts()} >= {"platform", "base joint"} | legs
     assert "x = 1.5" in ax.get_title()
 
 
@@ -184,3 +185,37 @@ def test_factor_and_conditions_tables_are_mathml_not_tex():
     inside = table.split("<details><summary>58 terms</summary>")[1].split("</details>")[0]
     assert inside.count("<mo>+</mo>") + inside.count("<mo>-</mo>") >= 50
     assert "<sup>2</sup>S<sub>1</sub>" in table  # joint 2S.1 as the paper writes it
+
+
+@pytest.mark.slow
+def test_figures_of_several_panels_share_one_legend_below_equal_panels():
+    """Fig. 1a, 1b, 2 side by side (notebook 01): the three panels the same size although
+    Fig. 2's linkage is flat, one legend below them naming every kind of thing drawn, and
+    none inside a panel (a legend there covers the drawing)."""
+    pytest.importorskip("matplotlib")
+    from matplotlib.figure import Figure
+
+    from gasing import paper
+    from gasing.export import plot
+
+    an = gasing.analyze(models.four_bar())
+    configs = [paper.fig1b_configuration(an), paper.fig2_configuration(an)]
+    fig = Figure(figsize=(11, 4.4))
+    axes = fig.subplots(1, 2)
+    for ax, config in zip(axes, configs):
+        plot.draw_planar(an, config, ax=ax)
+        assert ax.get_legend() is not None
+    legend = plot.figure_legend(fig)
+    assert all(ax.get_legend() is None for ax in axes) and fig.legends == [legend]
+    names = {t.get_text() for t in legend.get_texts()}
+    assert {"leg 1", "leg 2", "platform", "base joint", "joint", "driven joint",
+            "centre of the uncontrollable twist"} <= names
+    assert any("wrench of constraint" in n for n in names)
+    fig.draw_without_rendering()
+    boxes = [ax.get_window_extent() for ax in axes]
+    assert abs(boxes[0].width - boxes[1].width) < 1 and abs(boxes[0].height - boxes[1].height) < 1
+    below = legend.get_window_extent()
+    assert all(below.y1 <= b.y0 for b in boxes)  # under the panels, on none of them
+    for ax in axes:  # equal scales: a unit is as long across as up
+        (x0, x1), (y0, y1), b = ax.get_xlim(), ax.get_ylim(), ax.get_window_extent()
+        assert abs(b.width / (x1 - x0) - b.height / (y1 - y0)) < 1e-6 * b.width

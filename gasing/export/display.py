@@ -272,16 +272,15 @@ def drawing_png(analysis: Results, config: Mapping[str, float] | None = None,
     fig = Figure(figsize=size, dpi=dpi)
     if analysis.mechanism.subspace == "planar":
         ax = fig.add_subplot(1, 1, 1)
-        plot.draw_planar(analysis, config, ax=ax, forces=False, twist=None, labels=True)
+        plot.draw_planar(analysis, config, ax=ax, forces=False, twist=None, labels=True, legend=False)
     elif analysis.mechanism.subspace == "spherical":
         ax = fig.add_subplot(1, 1, 1, projection="3d")
-        plot.draw_spherical(analysis, config, ax=ax, labels=False)
+        plot.draw_spherical(analysis, config, ax=ax, labels=False, legend=False)
     else:
         ax = fig.add_subplot(1, 1, 1, projection="3d")
-        plot.draw_spatial(analysis, config, ax=ax, twist=None, labels=False)
+        plot.draw_spatial(analysis, config, ax=ax, twist=None, labels=False, legend=False)
     ax.title.set_fontsize(8)
-    plot.legend(ax)
-    fig.tight_layout()
+    plot.figure_legend(fig, ncol=2, fontsize=7)  # below the drawing: it covers none of it
     out = io.BytesIO()
     fig.savefig(out, format="png", metadata={"Software": None})
     return out.getvalue()

@@ -29,7 +29,7 @@ test or a caller can find the data behind a picture.
 from __future__ import annotations
 
 from .planar import draw_planar
-from .primitives import STATE_COLOURS, legend
+from .primitives import STATE_COLOURS, figure_legend, legend, legend_handles
 from .scene import (
     PAPER_LABELS,
     force_line,
@@ -58,6 +58,8 @@ __all__ = [
     "draw_spatial",
     "draw_spherical",
     "legend",
+    "legend_handles",
+    "figure_legend",
     "STATE_COLOURS",
     "plot_singular_set",
 ]

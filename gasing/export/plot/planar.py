@@ -29,7 +29,7 @@ _LEG_COLOURS = ("tab:blue", "tab:green", "tab:purple", "tab:brown")
 
 def draw_planar(analysis: Results, config: Mapping[Any, float], ax: Any = None, forces: bool = True,
                 twist: bool | str | None = "auto",
-                title: str | None = None, labels: bool = True) -> Any:
+                title: str | None = None, labels: bool = True, legend: bool = True) -> Any:
     """Draw a planar mechanism (the four-bar of Figs. 1-2) at a configuration.
 
     Legs are drawn from their base pivot to their platform pivot, the platform (the
@@ -37,7 +37,10 @@ def draw_planar(analysis: Results, config: Mapping[Any, float], ax: Any = None, 
     ``forces`` draws each leg's wrench of constraint (:func:`polar_wrenches`: ¹Cd, ²Cd)
     as its line of action with an arrow on the leg; ``twist`` (``"auto"``: when
     singular) marks the instantaneous centre of the uncontrollable twist. The default
-    title says whether the configuration is regular, singular or constraint-singular.
+    title says whether the configuration is regular, singular or constraint-singular;
+    ``legend`` names what is drawn, outside the axes (:func:`~.primitives.legend`; several
+    panels share one with :func:`~.primitives.figure_legend`). The frame is square in the
+    data (equal scales) and fills the panel, so that panels side by side are the same size.
 
     Raises :class:`~gasing.errors.ConfigurationError` off the loop closure.
 
@@ -69,6 +72,8 @@ def draw_planar(analysis: Results, config: Mapping[Any, float], ax: Any = None, 
         title = f"{analysis.name}: {state} ({config_text(analysis, config)})"
     ax.set_title(title, fontsize=10)
     _frame(ax, scene, size)
+    if legend:
+        draw.legend(ax)
     return ax
 
 
@@ -79,9 +84,11 @@ def _draw_links(ax, pts, chains, label):
     ring = [(bases[i], bases[(i + 1) % len(bases)]) for i in range(len(bases))] if len(bases) >= 3 else []
     for p, q in ring or ([(bases[0], bases[-1])] if len(bases) >= 2 else []):  # a closed base polygon
         draw.segment(ax, pts[p], pts[q], "ground", color="0.55", lw=1.5, ls="--", zorder=1)
-    for k, chain in enumerate(chains.values()):
-        for p, q in zip(chain, chain[1:]):
-            draw.link(ax, pts[p], pts[q], f"link {label(p)}{label(q)}", _LEG_COLOURS[k % 4], zorder=3)
+    for k, (leg, chain) in enumerate(chains.items()):
+        for i, (p, q) in enumerate(zip(chain, chain[1:])):
+            line = draw.link(ax, pts[p], pts[q], f"link {label(p)}{label(q)}", _LEG_COLOURS[k % 4], zorder=3)
+            if i == 0:
+                line.set_label(f"leg {leg}")
     edges = list(zip(tops, tops[1:])) + ([(tops[-1], tops[0])] if len(tops) >= 3 else [])  # closed platform
     for p, q in edges:
         draw.link(ax, pts[p], pts[q], "platform", "tab:orange", width=6, zorder=2)
@@ -110,7 +117,7 @@ def _draw_forces(ax, pts, chains, wrenches, scene, size, labels):
             foot = p + u * ((mid - p) @ u)
             gid = f"force {leg}" if len(ws) == 1 else f"force {leg}.{i + 1}"
             draw.force(ax, foot, u, size, gid, f"force arrow {leg}", dashed=bool(k),
-                       label=f"wrench of constraint {leg}Cd")
+                       label=f"$^{{{leg}}}C_d$: leg {leg}'s wrench of constraint")
             if labels:
                 normal = np.array([u[1], -u[0]])
                 if normal @ (foot[:2] - scene.mean(axis=0)) < 0:  # label on the outer side of the leg
@@ -120,9 +127,14 @@ def _draw_forces(ax, pts, chains, wrenches, scene, size, labels):
 
 
 def _frame(ax, scene, size):
-    ax.set_aspect("equal")
+    """Equal scales, the panel's own size: the frame around the scene is the data limits
+    (the force lines across it do not count), and matplotlib widens them to fill the panel."""
     mid = 0.5 * (scene.min(axis=0) + scene.max(axis=0))
     half = np.maximum(0.5 * np.ptp(scene, axis=0) + 0.35 * size, [0.0, 0.4 * size])
-    ax.set_xlim(mid[0] - half[0], mid[0] + half[0])
-    ax.set_ylim(mid[1] - half[1], mid[1] + half[1])
+    ax.dataLim.set_points(np.array([mid - half, mid + half]))
+    ax.set_xmargin(0.0)
+    ax.set_ymargin(0.0)
+    ax.set_autoscale_on(True)
+    ax.autoscale_view()
+    ax.set_aspect("equal", adjustable="datalim")  # the panel keeps its size; the limits grow
     ax.grid(True, alpha=0.3)

@@ -34,6 +34,9 @@ __all__ = [
     "twist_centre",
     "markers",
     "twist_text",
+    "legend",
+    "legend_handles",
+    "figure_legend",
 ]
 
 #: A point: 2 or 3 coordinates (planar primitives read the first two).
@@ -172,27 +175,105 @@ def twist_text(tw: Any) -> str:
 #: the singular sets and the regions' plots (whose colours they are: :data:`gasing.regions.report.COLOURS`).
 STATE_COLOURS = {**REGION_COLOURS, "regular": REGION_COLOURS["free"]}
 
-#: What a legend calls an artist, by the start of its gid (the first match names it).
+#: What a legend calls an artist, by the start of its gid (the first match names it); the
+#: entry is drawn in the style of the first artist of that kind (its colour, line, marker).
 LEGEND_NAMES = (
-    ("base", "base", "0.35", "-"), ("ground", "base (ground)", "0.55", "--"), ("platform", "platform", "tab:orange", "-"),
-    ("leg", "legs", "tab:blue", "-"), ("link", "legs", "tab:blue", "-"), ("axis", "joint axes", "0.4", "--"),
-    ("force", "wrenches of constraint", "tab:red", "-"), ("twist axis", "uncontrollable twist", "tab:red", "-."),
-    ("centre", "centre", "k", "none"),
+    ("ground", "base (ground)"), ("base", "base"), ("platform", "platform"), ("link", "legs"),
+    ("leg line", "line of the prismatic joint"), ("leg", "legs"), ("axis", "joint axes"),
+    ("pivot", "joints"), ("driven", "driven joint"), ("force", "wrench of constraint (line of action)"),
+    ("wrench line", "line of a leg's wrench"), ("twist axis", "axis of the uncontrollable twist"),
+    ("twist meets legs", "where the twist axis meets a leg's line"), ("centre", "centre"),
 )
 
 
-def legend(ax: Any, loc: str = "upper right") -> Any:
-    """A legend of what the picture shows, one entry per kind of thing drawn (from the gids)."""
+def _entry_name(prefix: str, name: str, artist: Any) -> str:
+    """The entry's text; a leg's label (``"leg 2"``), a base pivot, the twist's centre."""
+    label = artist.get_label() or ""
+    if prefix in ("link", "leg", "force") and label and not label.startswith("_"):
+        return label
+    if prefix == "pivot":
+        return "base joint" if artist.get_marker() == "^" else "joint"
+    if prefix == "centre":
+        return "centre of the uncontrollable twist" if artist.get_marker() == "*" else "centre of the sphere"
+    return name
+
+
+def legend_handles(ax: Any) -> list[Any]:
+    """Proxy artists for a legend of what ``ax`` shows, one per kind of thing drawn (from the
+    gids; a leg of its own colour, a base pivot and a joint each once), in the style drawn."""
     from matplotlib.lines import Line2D
 
-    gids = [a.get_gid() or "" for a in [*ax.lines, *ax.collections, *ax.patches]]
-    handles, seen = [], set()
-    for prefix, name, colour, style in LEGEND_NAMES:
-        if name in seen or not any(g == prefix or g.startswith(prefix + " ") for g in gids):
-            continue
-        seen.add(name)
-        marker = "o" if style == "none" else None
-        handles.append(Line2D([], [], color=colour, ls=style, marker=marker, lw=2, label=name))
-    if handles:
-        return ax.legend(handles=handles, loc=loc, fontsize=7, framealpha=0.85)
+    handles: list[tuple[int, Any]] = []
+    seen: set[str] = set()
+    for artist in ax.lines:
+        gid = artist.get_gid() or ""
+        for k, (prefix, name) in enumerate(LEGEND_NAMES):
+            if not (gid == prefix or gid.startswith(prefix + " ")):
+                continue
+            text = _entry_name(prefix, name, artist)
+            if text not in seen:
+                seen.add(text)
+                handles.append((k, _proxy(artist, text, Line2D)))
+            break
+    return [h for _, h in sorted(handles, key=lambda kh: kh[0])]
+
+
+def _proxy(artist: Any, text: str, line_type: Any) -> Any:
+    """A legend entry in the style of a drawn line (its width and marker size capped)."""
+    return line_type([], [], color=artist.get_color(), ls=artist.get_linestyle(),
+                     lw=min(float(artist.get_linewidth()), 3.0), marker=artist.get_marker(),
+                     ms=min(float(artist.get_markersize()), 9.0), mfc=artist.get_markerfacecolor(),
+                     mec=artist.get_markeredgecolor(), mew=artist.get_markeredgewidth(), label=text)
+
+
+def _copied(handle: Any, text: str) -> Any:
+    """A new entry like a legend's own handle (that one belongs to the legend)."""
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    if isinstance(handle, Line2D):
+        return _proxy(handle, text, Line2D)
+    if isinstance(handle, Patch):
+        return Patch(facecolor=handle.get_facecolor(), edgecolor=handle.get_edgecolor(), label=text)
     return None
+
+
+def legend(ax: Any, loc: str = "upper left", outside: bool = True) -> Any:
+    """A legend of what the picture shows (:func:`legend_handles`): outside the axes, at
+    their right (``outside``), so that it covers nothing drawn; None if nothing is named."""
+    handles = legend_handles(ax)
+    if not handles:
+        return None
+    where = dict(loc=loc, bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0) if outside else dict(loc=loc)
+    return ax.legend(handles=handles, fontsize=7, framealpha=0.85, **where)
+
+
+def figure_legend(fig: Any, axes: Sequence[Any] | None = None, ncol: int | None = None, fontsize: float = 8) -> Any:
+    """One legend for a figure of several panels, below them: the entries of every panel's
+    legend (each panel's own is removed) and of what the drawings show (:func:`legend_handles`),
+    each once. The panels are laid out again above it (``tight_layout``), unless the figure
+    has a layout engine of its own (``layout="constrained"``: the legend goes outside)."""
+    axes = list(fig.axes if axes is None else axes)
+    handles: list[Any] = []
+    seen: set[str] = set()
+    for ax in axes:
+        own = ax.get_legend()
+        found = []
+        if own is not None:
+            found = [_copied(h, t.get_text()) for h, t in zip(own.legend_handles, own.get_texts())]
+            own.remove()
+        for h in found + legend_handles(ax):
+            if h is not None and h.get_label() not in seen:
+                seen.add(h.get_label())
+                handles.append(h)
+    if not handles:
+        return None
+    ncol = ncol or min(len(handles), 4)
+    if fig.get_layout_engine() is not None and type(fig.get_layout_engine()).__name__ == "ConstrainedLayoutEngine":
+        return fig.legend(handles=handles, loc="outside lower center", ncol=ncol, fontsize=fontsize, frameon=False)
+    leg = fig.legend(handles=handles, loc="lower center", ncol=ncol, fontsize=fontsize, frameon=False,
+                     bbox_to_anchor=(0.5, 0.0))
+    fig.draw_without_rendering()  # the legend's height, to lay the panels out above it
+    height = leg.get_window_extent().height / fig.bbox.height
+    fig.tight_layout(rect=(0.0, min(height + 0.01, 0.5), 1.0, 1.0))
+    return leg

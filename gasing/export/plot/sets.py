@@ -171,7 +171,9 @@ def plot_singular_set(analysis: Results, x: str | None = None, y: str | None = N
     together (Eq. 22), refined numerically and marked. ``points`` are configurations to
     mark (e.g. ``analysis.solve(...)``: the singular configurations on the closure).
     ``fixed`` holds values of the other variables and, for a symbolic analysis, of
-    parameters. Angles are in radians (the axes are labelled in radians).
+    parameters. Angles are in radians (the axes are labelled in radians). The ``legend``
+    is outside the axes, at their right (several panels share one below them with
+    :func:`~.primitives.figure_legend`).
 
     Gids: ``"singular set"``, ``"closure"``, ``"constraint singular"``, ``"points"``.
     """
@@ -200,8 +202,8 @@ def plot_singular_set(analysis: Results, x: str | None = None, y: str | None = N
         m.set_gid("points")
         handles.append(Line2D([], [], ls="none", marker="o", ms=8, color="k", label="singular configurations"))
     _frame(ax, analysis, x, y, xlim, ylim, fixed)
-    if legend:
-        ax.legend(handles=handles, fontsize=8, loc="upper right", framealpha=0.9)
+    if legend:  # outside the axes, at their right: it covers no curve (figure_legend: below several panels)
+        ax.legend(handles=handles, fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
     return ax
 
 

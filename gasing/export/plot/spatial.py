@@ -32,7 +32,7 @@ __all__ = ["draw_spatial"]
 
 def draw_spatial(analysis: Results, config: Mapping[Any, float], ax: Any = None, twist: bool | str | None = "auto",
                  axes: bool = True,
-                 extend_legs: bool = False, title: str | None = None, labels: bool = True) -> Any:
+                 extend_legs: bool = False, title: str | None = None, labels: bool = True, legend: bool = True) -> Any:
     """Draw a spatial mechanism (the 5-dof manipulator of Figs. 3-4) at a configuration.
 
     Base polygon through the legs' base points, platform polygon through their platform
@@ -42,7 +42,8 @@ def draw_spatial(analysis: Results, config: Mapping[Any, float], ax: Any = None,
     ``extend_legs`` draws, across the scene, the line of the wrench along each anchored
     leg (ʲC of Eq. 27, :func:`leg_wrenches` with ``roles=("passive",)``) and the line of
     the generating leg's prismatic joint; ``twist`` (``"auto"``: when singular) draws
-    the axis of the uncontrollable twist and states its kind and pitch in the title.
+    the axis of the uncontrollable twist and states its kind and pitch in the title;
+    ``legend`` names what is drawn, outside the axes (:func:`~.primitives.legend`).
 
     Gids: ``"base"``, ``"platform"``, ``"leg <name>"``, ``"axis <joint>"``,
     ``"wrench line <leg>"``, ``"leg line <leg>"``, ``"twist axis"``, ``"twist meets legs"``
@@ -74,6 +75,8 @@ def draw_spatial(analysis: Results, config: Mapping[Any, float], ax: Any = None,
         title = f"{analysis.name}: {state}\n{config_text(analysis, config)}" + (f"\n{text}" if text else "")
     ax.set_title(title, fontsize=9)
     _frame(ax, centre, size)
+    if legend:
+        draw.legend(ax)
     return ax
 
 
@@ -109,6 +112,7 @@ def _draw_body(ax, analysis, pts):
     path = np.array([pts[n] for n in chain_revolutes(analysis)] + [pts["platform"]])
     (line,) = ax.plot(*path.T, color="tab:green", lw=4)
     line.set_gid(f"leg {mech.chain_leg}")
+    line.set_label(f"leg {mech.chain_leg}, the pose's chain")
     return path
 
 
@@ -161,6 +165,10 @@ def _frame(ax, centre, size):
     ax.set_ylim(centre[1] - 0.55 * size, centre[1] + 0.55 * size)
     ax.set_zlim(centre[2] - 0.55 * size, centre[2] + 0.55 * size)
     ax.set_box_aspect((1, 1, 1))
+    from matplotlib.ticker import MaxNLocator
+
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):  # few ticks: the labels of a 3-D axis crowd
+        axis.set_major_locator(MaxNLocator(nbins=4, steps=[1, 2, 5, 10]))
     ax.set_xlabel("x")
     ax.set_ylabel("y")
     ax.set_zlabel("z")

@@ -56,8 +56,9 @@ def _arc(u: np.ndarray, v: np.ndarray, n: int = 24) -> np.ndarray:
 
 
 def draw_spherical(analysis: Results, config: Mapping[Any, float], ax: Any = None, title: str | None = None,
-                   labels: bool = True) -> Any:
-    """Draw a spherical mechanism about its centre (see the module)."""
+                   labels: bool = True, legend: bool = True) -> Any:
+    """Draw a spherical mechanism about its centre (see the module); ``legend`` names what
+    is drawn, outside the axes (:func:`~.primitives.legend`)."""
     ev = analysis.evaluate(config)
     ax = draw.new_axes(ax, projection="3d")
     centre = np.asarray([float(c) for c in analysis.mechanism.center], dtype=float)
@@ -79,6 +80,7 @@ def draw_spherical(analysis: Results, config: Mapping[Any, float], ax: Any = Non
         if path is not None:
             (line,) = ax.plot(*(centre + path).T, color=colour, lw=3)
             line.set_gid(f"leg {leg}")
+            line.set_label(f"leg {leg}")
         if axes:
             firsts.append(centre + axes[0][1])
             lasts.append(centre + axes[-1][1])
@@ -97,4 +99,6 @@ def draw_spherical(analysis: Results, config: Mapping[Any, float], ax: Any = Non
     ax.set_xlabel("x")
     ax.set_ylabel("y")
     ax.set_zlabel("z")
+    if legend:
+        draw.legend(ax)
     return ax
