@@ -246,16 +246,49 @@ def factor_section(an, name):
     return lines
 
 
+def _left_out(an, condition):
+    """The leg a maximal minor leaves out, where it says so: the one anchored leg none of whose
+    own variables (those in its joints' points, such as an elbow angle) the minor contains; or,
+    when it contains every anchored leg's, the one leg with none of its own (the pose's chain).
+    None where that does not pick exactly one leg."""
+    chain = {v.name for v in an.mechanism.variables}
+    own = {}
+    for leg in an.mechanism.legs:
+        names = {str(s) for j in leg.joints for x in (j.point or ()) for s in sp.sympify(x).free_symbols}
+        own[leg.name] = names & chain
+    used = {str(s) for s in condition.free_symbols}
+    missing = [leg for leg, names in own.items() if names and not names & used]
+    if len(missing) == 1:
+        return missing[0]
+    mute = [leg.name for leg in an.derivation.legs if leg.name not in own or not own[leg.name]]
+    return mute[0] if not missing and len(mute) == 1 else None
+
+
 def redundant_section(an, name):
-    """Redundant actuation: no single condition; every polynomial that vanishes there."""
+    """Redundant actuation: no single condition; every polynomial that vanishes there, each
+    said what it is (the minor without one leg's drive), and what their common zeros mean."""
     from gasing.export import factored
 
+    legs = an.derivation.legs
+    drives = sum(leg.roles.count("active") for leg in legs)
     lines = ["## The singularity condition", "",
-             f"Redundantly actuated ({an.redundancy}): there is no single condition. The mechanism is "
-             f"singular where all {len(an.conditions)} of these polynomials vanish together (the maximal "
-             "minors of its wrench matrix):", ""]
+             f"Redundantly actuated ({an.redundancy}): {drives} driven joints for {an.dimension} degrees of "
+             "freedom of the platform's motion space, so there is no single condition. Each driven joint "
+             "contributes a wrench the legs transmit (the polar of its dual, Eq. 14); the mechanism is "
+             f"singular where these wrenches lose rank, that is where all {len(an.conditions)} of the "
+             "polynomials below — the maximal minors of the stacked wrenches — vanish together. One of them "
+             "vanishing alone is a singularity of the mechanism with one drive fewer, and the redundant drive "
+             "removes it.", ""]
+    if an.dimension == 3 and drives == len(legs):
+        lines += ["In the plane each leg's wrench is a force along a line: the forces lose rank exactly where "
+                  "all their lines meet in one point, or are all parallel.", ""]
     for i, c in enumerate(an.conditions, 1):
         terms = len(sp.Add.make_args(c))
+        leg = _left_out(an, c)
+        if leg:
+            others = ", ".join(x.name for x in legs if x.name != leg)
+            lines += [f"$P_{{{i}}}$, the minor of legs {others}: it vanishes where the mechanism with leg {leg}'s "
+                      "drive left out (made passive) is singular.", ""]
         lines += _polynomial_block(f"$P_{{{i}}}$", factored.fold_trig(c) if terms <= 60 else c, terms, name,
                                    plain=f"P{str(i).translate(str.maketrans('0123456789', '₀₁₂₃₄₅₆₇₈₉'))}")
     return lines

@@ -217,13 +217,48 @@ def _singular(analysis: Results, config: Mapping[str, float]) -> bool:
         return True
 
 
+def _projected(analysis: Results, start: Mapping[str, float]) -> dict[str, float] | None:
+    """The configuration nearest ``start`` on the loop closures, every variable free: Gauss–
+    Newton steps of least norm (numeric Jacobian), angles wrapped to (-π, π]; None if it does
+    not reach the closures to :data:`PROJECTED` in :data:`PROJECTION_STEPS` steps."""
+    names = [v.name for v in analysis.mechanism.variables]
+    f = analysis.lambdify("closure")
+
+    def residual(q: np.ndarray) -> np.ndarray:
+        return np.array([float(x) for x in np.ravel(f(*q))])
+
+    q = np.array([start[n] for n in names], dtype=float)
+    for _ in range(PROJECTION_STEPS):
+        r = residual(q)
+        if not np.all(np.isfinite(r)):
+            return None
+        if np.max(np.abs(r)) < PROJECTED:
+            angles = [v.kind == "angle" for v in analysis.mechanism.variables]
+            q = np.where(angles, np.angle(np.exp(1j * q)), q)
+            return {n: float(x) for n, x in zip(names, q)}
+        J = np.empty((len(r), len(q)))
+        for i in range(len(q)):
+            e = np.zeros(len(q))
+            e[i] = 1e-6
+            J[:, i] = (residual(q + e) - residual(q - e)) / 2e-6
+        q = q - np.linalg.lstsq(J, r, rcond=None)[0]
+    return None
+
+
+#: Steps and residual of :func:`_projected` (the closures' values are O(1) in the lengths).
+PROJECTION_STEPS = 60
+PROJECTED = 1e-11
+
+
 def mechanism_configuration(analysis: Results) -> dict[str, float] | None:
     """A configuration to draw a mechanism at: the variables at small angles (then half
     of them, zero, then :data:`TRIES` random ones) and a length of 1.5, those the loop
     closures determine assembled from the others (the last ones, else the first), in the
     assembly nearest the start that is regular and has the platform on the working side of
     the base (:func:`working_side`; planar and spherical mechanisms: regular; any assembly
-    if none is); None if it assembles at none."""
+    if none is). Where no start assembles so (the 4-RRR: its pose chain's angles near 0
+    leave the other legs out of reach), the starts are projected onto the closures with every
+    variable free (:func:`_projected`). None if the mechanism assembles at none."""
     variables = analysis.mechanism.variables
     names = [v.name for v in variables]
     k = len(analysis.closures)
@@ -247,6 +282,12 @@ def mechanism_configuration(analysis: Results) -> dict[str, float] | None:
                     return c
             if found and fallback is None:
                 fallback = found[0]
+    if fallback is None:
+        for angles in starts:
+            start = {v.name: a if v.kind == "angle" else _LENGTH for v, a in zip(variables, angles)}
+            c = _projected(analysis, start)
+            if c is not None and working_side(analysis, c) > 0.0 and not _singular(analysis, c):
+                return c
     return fallback
 
 
@@ -272,7 +313,9 @@ def drawing_png(analysis: Results, config: Mapping[str, float] | None = None,
     fig = Figure(figsize=size, dpi=dpi)
     if analysis.mechanism.subspace == "planar":
         ax = fig.add_subplot(1, 1, 1)
-        plot.draw_planar(analysis, config, ax=ax, forces=False, twist=None, labels=True, legend=False)
+        names = [n for n in plot.joint_points(analysis, config) if n != "platform"]
+        few = len(names) <= 8 and all(len(n) <= 4 for n in names)  # more, or longer, names cover each other
+        plot.draw_planar(analysis, config, ax=ax, forces=False, twist=None, labels=few, legend=False)
     elif analysis.mechanism.subspace == "spherical":
         ax = fig.add_subplot(1, 1, 1, projection="3d")
         plot.draw_spherical(analysis, config, ax=ax, labels=False, legend=False)

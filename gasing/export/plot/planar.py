@@ -69,7 +69,9 @@ def draw_planar(analysis: Results, config: Mapping[Any, float], ax: Any = None, 
     if title is None:
         constraint_singular = wrenches_dependent([w for ws in wrenches.values() for w in ws.values()])
         state = "constraint singular" if constraint_singular else ("singular" if singular else "regular")
-        title = f"{analysis.name}: {state} ({config_text(analysis, config)})"
+        where = config_text(analysis, config)
+        title = f"{analysis.name}: {state}"  # and the configuration, on a line of its own if long
+        title += f" ({where})" if len(title) + len(where) <= 56 else f"\n{where}"
     ax.set_title(title, fontsize=10)
     _frame(ax, scene, size)
     if legend:
@@ -85,10 +87,9 @@ def _draw_links(ax, pts, chains, label):
     for p, q in ring or ([(bases[0], bases[-1])] if len(bases) >= 2 else []):  # a closed base polygon
         draw.segment(ax, pts[p], pts[q], "ground", color="0.55", lw=1.5, ls="--", zorder=1)
     for k, (leg, chain) in enumerate(chains.items()):
-        for i, (p, q) in enumerate(zip(chain, chain[1:])):
+        for p, q in zip(chain, chain[1:]):
             line = draw.link(ax, pts[p], pts[q], f"link {label(p)}{label(q)}", _LEG_COLOURS[k % 4], zorder=3)
-            if i == 0:
-                line.set_label(f"leg {leg}")
+            line.set_label(f"leg {leg}")
     edges = list(zip(tops, tops[1:])) + ([(tops[-1], tops[0])] if len(tops) >= 3 else [])  # closed platform
     for p, q in edges:
         draw.link(ax, pts[p], pts[q], "platform", "tab:orange", width=6, zorder=2)
