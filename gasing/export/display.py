@@ -285,9 +285,9 @@ def mechanism_configuration(analysis: Results) -> dict[str, float] | None:
     if fallback is None:
         for angles in starts:
             start = {v.name: a if v.kind == "angle" else _LENGTH for v, a in zip(variables, angles)}
-            c = _projected(analysis, start)
-            if c is not None and working_side(analysis, c) > 0.0 and not _singular(analysis, c):
-                return c
+            near = _projected(analysis, start)
+            if near is not None and working_side(analysis, near) > 0.0 and not _singular(analysis, near):
+                return near
     return fallback
 
 
