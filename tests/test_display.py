@@ -219,3 +219,18 @@ def test_figures_of_several_panels_share_one_legend_below_equal_panels():
     for ax in axes:  # equal scales: a unit is as long across as up
         (x0, x1), (y0, y1), b = ax.get_xlim(), ax.get_ylim(), ax.get_window_extent()
         assert abs(b.width / (x1 - x0) - b.height / (y1 - y0)) < 1e-6 * b.width
+
+
+@pytest.mark.slow
+def test_numbers_print_as_a_reader_wants_them():
+    """Issue #20: no 3.0000000000000018, no 9.85e-16 in a twist's table, its text or a
+    drawing's caption: 4 significant digits, rounding noise as 0."""
+    import re
+
+    an = gasing.analyze(models.rrprr_3sps(), numeric=True)
+    tw = an.uncontrollable_twist({"theta1": 0, "theta2": 0, "d3": 1.5, "theta4": 0, "theta5": 0})
+    for text in (tw._repr_html_(), str(tw), tw._repr_latex_()):
+        assert not re.search(r"\d\.\d{5,}", text) and not re.search(r"\de-\d", text), text
+    html_text = display.analysis_html(gasing.analyze(models.four_bar()))
+    caption = html_text.split("<figcaption>")[1].split("</figcaption>")[0]
+    assert not re.search(r"\d\.\d{5,}", caption), caption

@@ -295,3 +295,24 @@ def test_a_four_bar_path_on_the_closure_through_a_dead_position(four_bar_numeric
         lo, hi = (m, hi) if np.sign(collinear(seg(m))) == s0 else (lo, m)
     assert abs(crossings[0].t - (k + 0.5 * (lo + hi)) / (len(P) - 1)) < 1e-9
     assert abs(np.cos(crossings[0].configuration["theta1"]) + 0.25) < 1e-5  # the polyline is near the closure
+
+
+@pytest.mark.slow
+def test_scan_pictures_have_an_honest_scale_and_cross_out_sign_changes(rrprr):
+    """Issue #20: the share of free samples on 0..1 (a 98 % share is not the top of the scale),
+    distances from 0, the unit said; the designs with a sign change (a certain singularity)
+    crossed out where the data says so."""
+    pytest.importorskip("matplotlib")
+    from matplotlib.figure import Figure
+
+    result = rrprr.scan({"r_b": [1.0, 2.0, 3.0], "r_p": [0.5, 1.5]}, SCAN_BOX, samples=400, eps=1e-3)
+    for values, top in (("free_fraction", 1.0), ("min_distance", float(np.nanmax(result.min_distance)))):
+        ax = Figure().add_subplot()
+        result.plot(values, ax=ax)
+        mesh = ax.collections[0]
+        assert mesh.get_clim() == (0.0, top)
+        label = ax.figure.axes[-1].get_ylabel()  # the colour bar's
+        assert ("share" in label) if values == "free_fraction" else ("unitless" in label)
+        crossed = [line for line in ax.lines if line.get_marker() == "x"]
+        changed = np.asarray(result.sign_change).astype(bool)
+        assert (len(crossed[0].get_xdata()) if crossed else 0) == int(changed.sum())

@@ -82,6 +82,9 @@ class Twist:
         p = "" if self.point is None else f" through {_vector(self.point)}"
         return f"{self.kind}: pitch {_number(self.pitch)}, axis {_vector(self.direction)}{p}"
 
+    def __str__(self) -> str:  # print(twist): the numbers as a reader wants them (repr keeps every digit)
+        return self._sympystr()
+
     def _repr_latex_(self) -> str:
         return "$" + self._latex() + "$"
 
