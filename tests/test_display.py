@@ -28,6 +28,8 @@ def test_analysis_html_lists_every_factor_by_name_in_mathml(four_bar):
     # -b F = 0, and F in full, folded: -a sin(θ2) + d sin(θ1 + θ2)
     assert "<mi>F</mi><mo>=</mo><mn>0</mn>" in text
     assert "<mrow><msub><mi>&#952;</mi><mi>1</mi></msub><mo>+</mo><msub><mi>&#952;</mi><mi>2</mi></msub></mrow>" in text
+    # the sizes of the conditions are rows of the factor table: one table, its columns aligned
+    assert text.count("<table>") == 1 and text.index("essential condition") < text.index("</table>")
 
 
 @pytest.mark.slow

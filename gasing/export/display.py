@@ -94,9 +94,11 @@ def _factor_cell(s: factored.Shown) -> str:
     return f"<details><summary>{s.terms} terms</summary>{formula}</details>"
 
 
-def factors_html(factors: Iterable[Factor]) -> str:
+def factors_html(factors: Iterable[Factor], summary: Iterable[tuple[str, str]] = ()) -> str:
     """The factors as a table: name, the factor in full (MathML), power, kind, meaning;
-    equal factors in one row, their multiplicities added (:mod:`gasing.export.factored`)."""
+    equal factors in one row, their multiplicities added (:mod:`gasing.export.factored`);
+    then the ``summary`` rows (name, HTML), their text across the other columns, so that one
+    table's columns line up."""
     rows = []
     for s in factored.shown_factors(factors):
         if s.kind == "constant":
@@ -107,6 +109,7 @@ def factors_html(factors: Iterable[Factor]) -> str:
         rows.append(f"<tr><td>{factored.name_html(s) if not s.inline or s.kind == 'constant' else mathml(s.expr)}</td>"
                     f"<td>{cell}</td><td>{s.power}</td><td>{html.escape(', '.join(s.kinds))}</td>"
                     f"<td style='text-align:left'>{what}</td></tr>")
+    rows += [f"<tr><td>{name}</td><td colspan='4' style='text-align:left'>{text}</td></tr>" for name, text in summary]
     header = "".join(f"<th>{h}</th>" for h in ("factor", "in full", "power", "kind", "meaning"))
     return f"<table><tr>{header}</tr>{''.join(rows)}</table>"
 
@@ -152,25 +155,24 @@ def analysis_html(analysis: Results, picture: bool = True) -> str:
         params = f"<br>parameters ({state}): {params}"
     else:
         params = ""
+    constraint = (f"{len(analysis.constraint)} polynomials vanishing together"
+                  if analysis.constraint and not analysis.constraint_free else html.escape(analysis.constraint_summary))
+    closures = ", ".join(html.escape(label) for label, _ in analysis.closures) or "none"
     if analysis.condition_element is not None:
-        essential = f"{analysis.terms()} terms"
+        summary = [("essential condition", f"{analysis.terms()} terms"),
+                   ("constraint singularity (Eq. 22)", constraint), ("loop closures", closures)]
         condition = (f"<p>Singular where the reduced condition, factored, vanishes:</p>"
-                     f"{product_mathml(factored.shown_factors(analysis.factors))}{factors_html(analysis.factors)}")
+                     f"{product_mathml(factored.shown_factors(analysis.factors))}"
+                     f"{factors_html(analysis.factors, summary)}")
     else:  # redundant actuation: no single condition
         essential = f"none single: {len(analysis.conditions)} polynomials vanish together"
+        rows = [html_row(["essential condition", essential]), html_row(["constraint singularity (Eq. 22)", constraint]),
+                html_row(["loop closures", closures])]
         condition = ("<p>Redundantly actuated: singular where all of these vanish together:</p><ol>"
-                     + "".join(f"<li>{_factor_cell(_plain(c))}</li>" for c in analysis.conditions) + "</ol>")
-    summary = [
-        html_row(["essential condition", essential]),
-        html_row(["constraint singularity (Eq. 22)", f"{len(analysis.constraint)} polynomials vanishing together"
-                  if analysis.constraint and not analysis.constraint_free else html.escape(analysis.constraint_summary)]),
-        html_row(["loop closures", ", ".join(html.escape(label) for label, _ in analysis.closures) or "none"]),
-    ]
+                     + "".join(f"<li>{_factor_cell(_plain(c))}</li>" for c in analysis.conditions) + "</ol>"
+                     + f"<table>{''.join(rows)}</table>")
     figure = _picture(analysis) if picture else ""
-    return (
-        f"<div><p><b>{title}</b><br>variables: {variables}{params}</p>"
-        f"{condition}<table>{''.join(summary)}</table>{figure}</div>"
-    )
+    return f"<div><p><b>{title}</b><br>variables: {variables}{params}</p>{condition}{figure}</div>"
 
 
 def _plain(expr: sp.Expr) -> factored.Shown:
