@@ -313,7 +313,7 @@ def catalogue_page(name, out_dir):
     lines += [
         f"- **variables**: {', '.join(f'`{v.name}` ({v.kind})' for v in mechanism.variables)}",
         "- **parameters**: " + (", ".join(f"`{p.name}` = {sp.sstr(v)}" for p, v in mechanism.parameters.items()) or "none"),
-        f"- **legs**: {1 + len(mechanism.legs)}; **loop closures**: {len(an.closures)}",
+        f"- **legs**: {len(an.derivation.legs)}; **loop closures**: {len(an.closures)}",  # a free pose is no leg
         f"- **essential condition**: {essential}; **constraint singularity** (Eq. 22): "
         + an.constraint_summary,
         f"- **derived in** {derive_time:.2f} s (symbolic parameters, the constraint conditions included, "
