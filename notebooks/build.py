@@ -61,11 +61,12 @@ a = b = c = 2, d = 3 by default.
     code(r"""
 import matplotlib.pyplot as plt
 import sympy as sp
-from IPython.display import display
+from IPython.display import HTML, display
 
 import gasing
 from gasing import paper
 from gasing.export import plot
+from gasing.export.display import factors_html
 
 analysis = gasing.analyze(gasing.models.four_bar())
 equations = {eq.number: eq for eq in paper.equations(analysis)}
@@ -133,8 +134,7 @@ condition: up to the design factor b it is `analysis.condition`, whose factors a
 eq = equations["21"]
 display(eq)
 display(sp.factor(eq.value / analysis.condition))
-for factor in analysis.factors:
-    display(factor)
+display(HTML(factors_html(analysis.factors)))  # each factor named, once, its power and meaning
 """),
     md(r"""
 ## The condition for constraint singularity
@@ -247,11 +247,12 @@ r_b = 2, r_p = 1 (kept symbolic in the formulas).
 import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
-from IPython.display import display
+from IPython.display import HTML, display
 
 import gasing
 from gasing import paper
 from gasing.export import plot
+from gasing.export.display import factors_html
 
 analysis = gasing.analyze(gasing.models.rrprr_3sps())
 equations = {eq.number: eq for eq in paper.equations(analysis)}
@@ -311,8 +312,7 @@ the reduced condition, what each means, and the essential factor — the singula
     code(r"""
 print("terms of the essential condition:", analysis.terms(), "| of the reduced condition:", analysis.terms("reduced"))
 print("with r_b = 2, r_p = 1 substituted:", gasing.analyze(gasing.models.rrprr_3sps(), numeric=True).terms(), "terms")
-for factor in analysis.factors:
-    display(factor)
+display(HTML(factors_html(analysis.factors)))  # each factor named, once, its power and meaning
 """),
     code(r"""
 sp.Eq(analysis.condition, 0)

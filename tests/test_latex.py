@@ -205,3 +205,16 @@ def test_the_four_bar_condition_folds_to_a_sine_of_a_sum():
     t1, t2, a, d = sp.symbols("theta1 theta2 a d")
     expr = -a * sp.sin(t2) + d * sp.sin(t1) * sp.cos(t2) + d * sp.sin(t2) * sp.cos(t1)
     assert factored.fold_trig(expr) == -a * sp.sin(t2) + d * sp.sin(t1 + t2)
+
+
+@pytest.mark.slow
+def test_meanings_and_labels_are_math_not_text():
+    """Issue #20: "r_p = 0", "l2 = 0", "1S2" and "|C - D| = c" were printed as text."""
+    text = latex.text
+    assert factored.meaning_latex("degenerate design where r_p = 0", text) == "degenerate design where $r_{p} = 0$"
+    assert factored.meaning_latex("degenerate design where l2 = 0", text) == "degenerate design where $l_{2} = 0$"
+    assert factored.meaning_latex("leg 1 singular (joints 1S2, 2S.1 dependent)", text) == (
+        "leg 1 singular (joints ${}^{1}S_{2}$, ${}^{2}S_{1}$ dependent)")
+    assert factored.label_latex("|C - D| = c", text) == r"$\lvert C - D\rvert = c$"
+    document = latex.equations_latex(gasing.analyze(models.four_bar()))
+    assert "constant: constant" not in document and r"$\lvert C - D\rvert = c$" in document
