@@ -480,3 +480,23 @@ def test_the_slice_shows_what_the_boxes_through_its_point_are(certified_tsai):
         assert near == kinds, (p, near, kinds)
         checked += 1
     assert checked > 30
+
+
+@pytest.mark.slow
+def test_certifications_paths_and_scans_show_a_picture_in_jupyter(certified_tsai, four_bar_numeric):
+    """Issue #20: a certification, a path check and a scan each display with a picture, drawn
+    in the colours every picture shares (free, undecided, singular)."""
+    pytest.importorskip("matplotlib")
+    from gasing.export.plot import STATE_COLOURS
+    from gasing.regions.report import COLOURS
+
+    assert STATE_COLOURS["free"] == COLOURS["free"] and STATE_COLOURS["singular"] == COLOURS["singular"]
+    an = gasing.analyze(gasing.models.bundled("tsai_3upu"), numeric=True)
+    path = an.check_path([{"x": -0.2, "y": 0.1, "z": 0.3}, {"x": 0.2, "y": 0.1, "z": 0.3}])
+    scan = gasing.analyze(gasing.models.rrprr_3sps()).scan(
+        {"r_b": [1.5, 2.0], "r_p": [0.5, 1.0]},
+        {"theta1": (-0.1, 0.1), "theta2": (-0.1, 0.1), "d3": (1.4, 1.6), "theta4": (-0.1, 0.1), "theta5": (-0.1, 0.1)},
+        samples=200)
+    for result in (certified_tsai, path, scan):
+        assert result._repr_html_().count("<img src='data:image/png;base64,") + result._repr_html_().count(
+            '<img src="data:image/png;base64,') == 1, type(result).__name__
