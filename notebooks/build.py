@@ -192,7 +192,7 @@ fig, axes = plt.subplots(1, 3, figsize=(16, 4.6))
 for ax, (name, config) in zip(axes, figures.items()):
     plot.draw_planar(analysis, config, ax=ax)
     ax.set_title(f"{name} — {ax.get_title()}", fontsize=10)
-plot.figure_legend(fig)
+plot.figure_legend(fig);  # (the ; keeps the legend object out of the outputs)
 """, figure="four_bar.png"),
     code(r"""
 for name, config in figures.items():
@@ -226,7 +226,7 @@ axes[0].set_title("2S1 driven, Fig. 1b configuration: " + axes[0].get_title().sp
 singular2 = paper.fig1b_configuration(driven2)  # the largest-θ1 root of driven2.solve("theta1")
 plot.draw_planar(driven2, singular2, ax=axes[1])
 axes[1].set_title("2S1 driven, A, B, C collinear: " + axes[1].get_title().split(": ", 1)[1], fontsize=10)
-plot.figure_legend(fig)
+plot.figure_legend(fig);  # (the ; keeps the legend object out of the outputs)
 """),
 ]
 
@@ -336,7 +336,7 @@ plot.plot_singular_set(analysis, "theta2", "d3", fixed=dict(theta1=0.0, theta4=0
 plot.plot_singular_set(analysis, "theta2", "d3", fixed={k: fig4b[k] for k in ("theta1", "theta4", "theta5")},
                        ax=axes[1], points=[fig4b])
 plot.plot_singular_set(analysis, "theta4", "theta5", fixed=dict(theta1=0.0, theta2=0.0, d3=1.5), ax=axes[2], points=[fig4a])
-plot.figure_legend(fig)
+plot.figure_legend(fig);  # (the ; keeps the legend object out of the outputs)
 """),
     md(r"""
 ## Fig. 4a and Fig. 4b
@@ -356,7 +356,7 @@ for k, (name, config) in enumerate((("Fig. 4a", fig4a), ("Fig. 4b", fig4b))):
     plot.draw_spatial(analysis, config, ax=ax, extend_legs=True)
     ax.set_title(f"{name} — {ax.get_title()}", fontsize=9)
     ax.view_init(elev=18, azim=-62)
-plot.figure_legend(fig)
+plot.figure_legend(fig);  # (the ; keeps the legend object out of the outputs)
 """, figure="rrprr_3sps.png"),
     code(r"""
 twist_a = analysis.uncontrollable_twist(fig4a)
