@@ -61,11 +61,12 @@ a = b = c = 2, d = 3 by default.
     code(r"""
 import matplotlib.pyplot as plt
 import sympy as sp
-from IPython.display import display
+from IPython.display import HTML, display
 
 import gasing
 from gasing import paper
 from gasing.export import plot
+from gasing.export.display import factors_html
 
 analysis = gasing.analyze(gasing.models.four_bar())
 equations = {eq.number: eq for eq in paper.equations(analysis)}
@@ -133,8 +134,7 @@ condition: up to the design factor b it is `analysis.condition`, whose factors a
 eq = equations["21"]
 display(eq)
 display(sp.factor(eq.value / analysis.condition))
-for factor in analysis.factors:
-    display(factor)
+display(HTML(factors_html(analysis.factors)))  # each factor named, once, its power and meaning
 """),
     md(r"""
 ## The condition for constraint singularity
@@ -169,7 +169,7 @@ plot.plot_singular_set(analysis, points=analysis.solve("theta1"), ax=axes[0])
 axes[0].set_title("a = b = c = 2, d = 3")
 plot.plot_singular_set(analysis, fixed=c1, points=analysis.solve("theta1", fixed=c1), ax=axes[1])
 axes[1].set_title("a = b = 2, c = 1, d = 3 (a + b = c + d)")
-fig.tight_layout()
+plot.figure_legend(fig)  # one legend below the panels: it covers no curve
 analysis.solve("theta1")
 """),
     md(r"""
@@ -192,7 +192,7 @@ fig, axes = plt.subplots(1, 3, figsize=(16, 4.6))
 for ax, (name, config) in zip(axes, figures.items()):
     plot.draw_planar(analysis, config, ax=ax)
     ax.set_title(f"{name} — {ax.get_title()}", fontsize=10)
-fig.tight_layout()
+plot.figure_legend(fig);  # (the ; keeps the legend object out of the outputs)
 """, figure="four_bar.png"),
     code(r"""
 for name, config in figures.items():
@@ -226,7 +226,7 @@ axes[0].set_title("2S1 driven, Fig. 1b configuration: " + axes[0].get_title().sp
 singular2 = paper.fig1b_configuration(driven2)  # the largest-θ1 root of driven2.solve("theta1")
 plot.draw_planar(driven2, singular2, ax=axes[1])
 axes[1].set_title("2S1 driven, A, B, C collinear: " + axes[1].get_title().split(": ", 1)[1], fontsize=10)
-fig.tight_layout()
+plot.figure_legend(fig);  # (the ; keeps the legend object out of the outputs)
 """),
 ]
 
@@ -247,11 +247,12 @@ r_b = 2, r_p = 1 (kept symbolic in the formulas).
 import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
-from IPython.display import display
+from IPython.display import HTML, display
 
 import gasing
 from gasing import paper
 from gasing.export import plot
+from gasing.export.display import factors_html
 
 analysis = gasing.analyze(gasing.models.rrprr_3sps())
 equations = {eq.number: eq for eq in paper.equations(analysis)}
@@ -311,8 +312,7 @@ the reduced condition, what each means, and the essential factor — the singula
     code(r"""
 print("terms of the essential condition:", analysis.terms(), "| of the reduced condition:", analysis.terms("reduced"))
 print("with r_b = 2, r_p = 1 substituted:", gasing.analyze(gasing.models.rrprr_3sps(), numeric=True).terms(), "terms")
-for factor in analysis.factors:
-    display(factor)
+display(HTML(factors_html(analysis.factors)))  # each factor named, once, its power and meaning
 """),
     code(r"""
 sp.Eq(analysis.condition, 0)
@@ -336,7 +336,7 @@ plot.plot_singular_set(analysis, "theta2", "d3", fixed=dict(theta1=0.0, theta4=0
 plot.plot_singular_set(analysis, "theta2", "d3", fixed={k: fig4b[k] for k in ("theta1", "theta4", "theta5")},
                        ax=axes[1], points=[fig4b])
 plot.plot_singular_set(analysis, "theta4", "theta5", fixed=dict(theta1=0.0, theta2=0.0, d3=1.5), ax=axes[2], points=[fig4a])
-fig.tight_layout()
+plot.figure_legend(fig);  # (the ; keeps the legend object out of the outputs)
 """),
     md(r"""
 ## Fig. 4a and Fig. 4b
@@ -356,7 +356,7 @@ for k, (name, config) in enumerate((("Fig. 4a", fig4a), ("Fig. 4b", fig4b))):
     plot.draw_spatial(analysis, config, ax=ax, extend_legs=True)
     ax.set_title(f"{name} — {ax.get_title()}", fontsize=9)
     ax.view_init(elev=18, azim=-62)
-fig.tight_layout()
+plot.figure_legend(fig);  # (the ; keeps the legend object out of the outputs)
 """, figure="rrprr_3sps.png"),
     code(r"""
 twist_a = analysis.uncontrollable_twist(fig4a)

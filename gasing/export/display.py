@@ -94,9 +94,11 @@ def _factor_cell(s: factored.Shown) -> str:
     return f"<details><summary>{s.terms} terms</summary>{formula}</details>"
 
 
-def factors_html(factors: Iterable[Factor]) -> str:
+def factors_html(factors: Iterable[Factor], summary: Iterable[tuple[str, str]] = ()) -> str:
     """The factors as a table: name, the factor in full (MathML), power, kind, meaning;
-    equal factors in one row, their multiplicities added (:mod:`gasing.export.factored`)."""
+    equal factors in one row, their multiplicities added (:mod:`gasing.export.factored`);
+    then the ``summary`` rows (name, HTML), their text across the other columns, so that one
+    table's columns line up."""
     rows = []
     for s in factored.shown_factors(factors):
         if s.kind == "constant":
@@ -107,6 +109,7 @@ def factors_html(factors: Iterable[Factor]) -> str:
         rows.append(f"<tr><td>{factored.name_html(s) if not s.inline or s.kind == 'constant' else mathml(s.expr)}</td>"
                     f"<td>{cell}</td><td>{s.power}</td><td>{html.escape(', '.join(s.kinds))}</td>"
                     f"<td style='text-align:left'>{what}</td></tr>")
+    rows += [f"<tr><td>{name}</td><td colspan='4' style='text-align:left'>{text}</td></tr>" for name, text in summary]
     header = "".join(f"<th>{h}</th>" for h in ("factor", "in full", "power", "kind", "meaning"))
     return f"<table><tr>{header}</tr>{''.join(rows)}</table>"
 
@@ -152,25 +155,24 @@ def analysis_html(analysis: Results, picture: bool = True) -> str:
         params = f"<br>parameters ({state}): {params}"
     else:
         params = ""
+    constraint = (f"{len(analysis.constraint)} polynomials vanishing together"
+                  if analysis.constraint and not analysis.constraint_free else html.escape(analysis.constraint_summary))
+    closures = ", ".join(html.escape(label) for label, _ in analysis.closures) or "none"
     if analysis.condition_element is not None:
-        essential = f"{analysis.terms()} terms"
+        summary = [("essential condition", f"{analysis.terms()} terms"),
+                   ("constraint singularity (Eq. 22)", constraint), ("loop closures", closures)]
         condition = (f"<p>Singular where the reduced condition, factored, vanishes:</p>"
-                     f"{product_mathml(factored.shown_factors(analysis.factors))}{factors_html(analysis.factors)}")
+                     f"{product_mathml(factored.shown_factors(analysis.factors))}"
+                     f"{factors_html(analysis.factors, summary)}")
     else:  # redundant actuation: no single condition
         essential = f"none single: {len(analysis.conditions)} polynomials vanish together"
+        rows = [html_row(["essential condition", essential]), html_row(["constraint singularity (Eq. 22)", constraint]),
+                html_row(["loop closures", closures])]
         condition = ("<p>Redundantly actuated: singular where all of these vanish together:</p><ol>"
-                     + "".join(f"<li>{_factor_cell(_plain(c))}</li>" for c in analysis.conditions) + "</ol>")
-    summary = [
-        html_row(["essential condition", essential]),
-        html_row(["constraint singularity (Eq. 22)", f"{len(analysis.constraint)} polynomials vanishing together"
-                  if analysis.constraint and not analysis.constraint_free else html.escape(analysis.constraint_summary)]),
-        html_row(["loop closures", ", ".join(html.escape(label) for label, _ in analysis.closures) or "none"]),
-    ]
+                     + "".join(f"<li>{_factor_cell(_plain(c))}</li>" for c in analysis.conditions) + "</ol>"
+                     + f"<table>{''.join(rows)}</table>")
     figure = _picture(analysis) if picture else ""
-    return (
-        f"<div><p><b>{title}</b><br>variables: {variables}{params}</p>"
-        f"{condition}<table>{''.join(summary)}</table>{figure}</div>"
-    )
+    return f"<div><p><b>{title}</b><br>variables: {variables}{params}</p>{condition}{figure}</div>"
 
 
 def _plain(expr: sp.Expr) -> factored.Shown:
@@ -217,13 +219,48 @@ def _singular(analysis: Results, config: Mapping[str, float]) -> bool:
         return True
 
 
+def _projected(analysis: Results, start: Mapping[str, float]) -> dict[str, float] | None:
+    """The configuration nearest ``start`` on the loop closures, every variable free: Gauss–
+    Newton steps of least norm (numeric Jacobian), angles wrapped to (-π, π]; None if it does
+    not reach the closures to :data:`PROJECTED` in :data:`PROJECTION_STEPS` steps."""
+    names = [v.name for v in analysis.mechanism.variables]
+    f = analysis.lambdify("closure")
+
+    def residual(q: np.ndarray) -> np.ndarray:
+        return np.array([float(x) for x in np.ravel(f(*q))])
+
+    q = np.array([start[n] for n in names], dtype=float)
+    for _ in range(PROJECTION_STEPS):
+        r = residual(q)
+        if not np.all(np.isfinite(r)):
+            return None
+        if np.max(np.abs(r)) < PROJECTED:
+            angles = [v.kind == "angle" for v in analysis.mechanism.variables]
+            q = np.where(angles, np.angle(np.exp(1j * q)), q)
+            return {n: float(x) for n, x in zip(names, q)}
+        J = np.empty((len(r), len(q)))
+        for i in range(len(q)):
+            e = np.zeros(len(q))
+            e[i] = 1e-6
+            J[:, i] = (residual(q + e) - residual(q - e)) / 2e-6
+        q = q - np.linalg.lstsq(J, r, rcond=None)[0]
+    return None
+
+
+#: Steps and residual of :func:`_projected` (the closures' values are O(1) in the lengths).
+PROJECTION_STEPS = 60
+PROJECTED = 1e-11
+
+
 def mechanism_configuration(analysis: Results) -> dict[str, float] | None:
     """A configuration to draw a mechanism at: the variables at small angles (then half
     of them, zero, then :data:`TRIES` random ones) and a length of 1.5, those the loop
     closures determine assembled from the others (the last ones, else the first), in the
     assembly nearest the start that is regular and has the platform on the working side of
     the base (:func:`working_side`; planar and spherical mechanisms: regular; any assembly
-    if none is); None if it assembles at none."""
+    if none is). Where no start assembles so (the 4-RRR: its pose chain's angles near 0
+    leave the other legs out of reach), the starts are projected onto the closures with every
+    variable free (:func:`_projected`). None if the mechanism assembles at none."""
     variables = analysis.mechanism.variables
     names = [v.name for v in variables]
     k = len(analysis.closures)
@@ -247,6 +284,12 @@ def mechanism_configuration(analysis: Results) -> dict[str, float] | None:
                     return c
             if found and fallback is None:
                 fallback = found[0]
+    if fallback is None:
+        for angles in starts:
+            start = {v.name: a if v.kind == "angle" else _LENGTH for v, a in zip(variables, angles)}
+            near = _projected(analysis, start)
+            if near is not None and working_side(analysis, near) > 0.0 and not _singular(analysis, near):
+                return near
     return fallback
 
 
@@ -272,16 +315,17 @@ def drawing_png(analysis: Results, config: Mapping[str, float] | None = None,
     fig = Figure(figsize=size, dpi=dpi)
     if analysis.mechanism.subspace == "planar":
         ax = fig.add_subplot(1, 1, 1)
-        plot.draw_planar(analysis, config, ax=ax, forces=False, twist=None, labels=True)
+        names = [n for n in plot.joint_points(analysis, config) if n != "platform"]
+        few = len(names) <= 8 and all(len(n) <= 4 for n in names)  # more, or longer, names cover each other
+        plot.draw_planar(analysis, config, ax=ax, forces=False, twist=None, labels=few, legend=False)
     elif analysis.mechanism.subspace == "spherical":
         ax = fig.add_subplot(1, 1, 1, projection="3d")
-        plot.draw_spherical(analysis, config, ax=ax, labels=False)
+        plot.draw_spherical(analysis, config, ax=ax, labels=False, legend=False)
     else:
         ax = fig.add_subplot(1, 1, 1, projection="3d")
-        plot.draw_spatial(analysis, config, ax=ax, twist=None, labels=False)
+        plot.draw_spatial(analysis, config, ax=ax, twist=None, labels=False, legend=False)
     ax.title.set_fontsize(8)
-    plot.legend(ax)
-    fig.tight_layout()
+    plot.figure_legend(fig, ncol=2, fontsize=7)  # below the drawing: it covers none of it
     out = io.BytesIO()
     fig.savefig(out, format="png", metadata={"Software": None})
     return out.getvalue()
