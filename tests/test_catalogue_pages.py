@@ -60,3 +60,21 @@ def test_each_polynomial_of_the_4rrr_is_the_minor_its_page_says():
             det = np.linalg.det(np.delete(forces, legs.index(leg), axis=0))
             assert abs(abs(f(*q)) - abs(det)) < 1e-9 * max(1.0, abs(det)), leg
         checked += 1
+
+
+@pytest.mark.slow
+def test_every_polynomial_of_the_4rrr_is_on_its_page_in_full(tmp_path):
+    # typeset on the page, or (beyond PAGE_TERMS) a text file beside it, linked: never left out
+    import re
+
+    docs = _extension()
+    an = gasing.analyze(gasing.models.bundled("planar_4rrr"))
+    page = "\n".join(docs.redundant_section(an, "planar_4rrr", tmp_path))
+    assert "not printed here" not in page
+    files = re.findall(r"\{download\}`in full, as text <([^>]+)>`", page)
+    big = [c for c in an.conditions if len(sp.Add.make_args(c)) > docs.PAGE_TERMS]
+    assert big and len(files) == len(big)  # P4 (1103 terms) is linked, the others typeset
+    for name, c in zip(files, big):
+        text = (tmp_path / name).read_text(encoding="utf-8")  # our own output, read back in a test
+        symbols = {str(x): x for x in c.free_symbols}  # the analysis' symbols (real), not new ones
+        assert sp.expand(sp.parse_expr(text, local_dict=symbols) - c) == 0

@@ -26,10 +26,12 @@ import contextlib
 import html
 import io
 import os
+import re
 import shlex
 import shutil
 import sys
 import time
+import unicodedata
 from pathlib import Path
 
 import sympy as sp
@@ -184,8 +186,11 @@ def _plain(person):
 
 #: Polynomials of more terms than this are folded away (a <details> the reader opens).
 COLLAPSE_TERMS = 6
-#: Polynomials of more terms than this are not printed on a page (the page says how to get them).
+#: Polynomials of more terms than this are not typeset on a page: they are linked as a text file
+#: beside it, in full (MathJax would take minutes over them).
 PAGE_TERMS = 400
+#: Polynomials of more terms than this are not written out at all (the page says how to get them).
+FILE_TERMS = 50_000
 #: Width of a displayed line on the page, in points of 10 pt Computer Modern (the body is ~ 46 em).
 PAGE_WIDTH = 400.0
 
@@ -201,14 +206,21 @@ def _display(latex_text):
     return ["$$", "\\begin{aligned}", body, "\\end{aligned}", "$$"]
 
 
-def _polynomial_block(title, expr, terms, what, plain=None):
+def _polynomial_block(title, expr, terms, what, plain=None, out_dir=None):
     """A titled polynomial, in full; folded away in a <details> beyond COLLAPSE_TERMS terms
-    (whose summary is raw HTML: ``plain``, the title without math)."""
+    (whose summary is raw HTML: ``plain``, the title without math); beyond PAGE_TERMS a text
+    file beside the page (``out_dir``), linked for download, in full."""
     from gasing.export import factored
 
     if terms > PAGE_TERMS:
-        return [f"{title} ({terms} terms, not printed here: `gasing derive {what} --format json` gives it as text, "
-                "`--format latex` typeset.)", ""]
+        how = f"`gasing derive {what} --format json` gives it as text, `--format latex` typeset"
+        if out_dir is None or terms > FILE_TERMS:
+            return [f"{title} ({terms} terms, not printed here: {how}.)", ""]
+        slug = re.sub(r"[^A-Za-z0-9]+", "_", unicodedata.normalize("NFKD", plain or title)).strip("_") or "polynomial"
+        file = f"{what}-{slug}.txt"
+        (out_dir / file).write_text(sp.sstr(expr, order="lex") + "\n", encoding="utf-8")
+        return [f"{title} ({terms} terms, too long to typeset here): {{download}}`in full, as text <{file}>` "
+                f"(sympy syntax, {(out_dir / file).stat().st_size // 1024} KiB); {how}.", ""]
     body = _display(factored.expr_latex(expr))
     if terms <= COLLAPSE_TERMS:
         return [f"{title}:", "", *body, ""]
@@ -223,7 +235,7 @@ def _md_meaning(meaning):
     return factored.meaning_latex(meaning, lambda t: t.replace("|", "\\|").replace("*", "\\*"))
 
 
-def factor_section(an, name):
+def factor_section(an, name, out_dir=None):
     """The reduced condition as a product of named factors, then each factor in full, once."""
     from gasing.export import factored
 
@@ -245,7 +257,7 @@ def factor_section(an, name):
         lines += ["where", ""]
     for f in named:
         lines += _polynomial_block(f"${f.name_latex}$, {f.kinds[0]}", f.expr, f.terms, name,
-                                   plain=f"{factored.subscript_name(f.name)}, {f.kinds[0]}")
+                                   plain=f"{factored.subscript_name(f.name)}, {f.kinds[0]}", out_dir=out_dir)
     return lines
 
 
@@ -267,7 +279,7 @@ def _left_out(an, condition):
     return mute[0] if not missing and len(mute) == 1 else None
 
 
-def redundant_section(an, name):
+def redundant_section(an, name, out_dir=None):
     """Redundant actuation: no single condition; every polynomial that vanishes there, each
     said what it is (the minor without one leg's drive), and what their common zeros mean."""
     from gasing.export import factored
@@ -293,7 +305,8 @@ def redundant_section(an, name):
             lines += [f"$P_{{{i}}}$, the minor of legs {others}: it vanishes where the mechanism with leg {leg}'s "
                       "drive left out (made passive) is singular.", ""]
         lines += _polynomial_block(f"$P_{{{i}}}$", factored.fold_trig(c) if terms <= 60 else c, terms, name,
-                                   plain=f"P{str(i).translate(str.maketrans('0123456789', '₀₁₂₃₄₅₆₇₈₉'))}")
+                                   plain=f"P{str(i).translate(str.maketrans('0123456789', '₀₁₂₃₄₅₆₇₈₉'))}",
+                                   out_dir=out_dir)
     return lines
 
 
@@ -336,7 +349,7 @@ def catalogue_page(name, out_dir):
         lines += [f"```{{figure}} {name}.png", f":alt: {name} at {where}", "", f"{name} at {where}.", "```", ""]
     elif config is None:
         lines += ["*(No drawing: no assembled configuration was found near the starting angles.)*", ""]
-    lines += factor_section(an, name) if an.factors else redundant_section(an, name)
+    lines += factor_section(an, name, out_dir) if an.factors else redundant_section(an, name, out_dir)
     lines += ["## Derive it yourself", "", "```bash", f"gasing derive {name}",
               f"gasing derive {name} --format latex -o {name}.tex",
               f"gasing derive {name} --format octave -o {name}.m", "```", ""]
