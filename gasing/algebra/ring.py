@@ -227,13 +227,19 @@ class Poly:
         return int(self.p.degrees()[self.R.index(x)])
 
     def coeff_wrt(self, x: Generator, k: int) -> Poly:
-        """The coefficient of ``x**k`` (a polynomial in the other generators)."""
+        """The coefficient of ``x**k`` (a polynomial in the other generators).
+
+        Computed inside FLINT — the k-th derivative in x at x = 0, over k! — never term by term
+        in Python: a normal form of 10⁵ terms takes milliseconds, not seconds (#18)."""
         i = self.R.index(x)
-        out: dict[Monomial, flint.fmpq] = {}
-        for m, c in self.iterterms():
-            if m[i] == k:
-                out[m[:i] + (0,) + m[i + 1 :]] = c
-        return self.R.from_dict(out)
+        k = int(k)
+        q = self.p
+        if k < 0 or q.is_zero() or k > int(q.degrees()[i]):
+            return self.R.zero
+        for _ in range(k):
+            q = q.derivative(i)
+        q = q.subs({self.R._flint_names[i]: 0})
+        return Poly(q / math.factorial(k) if k > 1 else q, self.R)
 
     def evaluate(self, x: Any, value: Any = None) -> sp.Rational | Poly:
         """Substitute values for generators: ``evaluate(x, v)`` or ``evaluate([(x, v), ...])``.
@@ -268,9 +274,10 @@ class Poly:
         """``(content, primitive)`` with an integer-coefficient primitive part."""
         if not self:
             return flint.fmpq(0), self
+        # each coefficient p_i/q_i in lowest terms: the content is gcd(p_i)/lcm(q_i)
         coeffs = self.p.coeffs()
+        num = math.gcd(*(int(c.p) for c in coeffs))
         den = math.lcm(*(int(c.q) for c in coeffs))
-        num = math.gcd(*(int(c.p) * (den // int(c.q)) for c in coeffs))
         content = flint.fmpq(num, den)
         return content, Poly(self.p / content, self.R)
 

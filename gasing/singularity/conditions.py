@@ -17,9 +17,10 @@ from typing import Any
 
 import sympy as sp
 
+from ..algebra import budget
 from ..algebra.ring import Poly, TrigRing
 from ..algebra.trigpoly import TrigPoly
-from ..errors import ConfigurationError, NoSingleConditionError
+from ..errors import ConfigurationError, NoSingleConditionError, TooLargeError
 from ..text import html_table, shorten
 from .derive import Derivation
 from .factors import Factor, factor_normal_form, factorise, is_number, normalise
@@ -78,6 +79,22 @@ def no_common_zero(ring: TrigRing, elements: list[Poly]) -> bool:
     system = [e.as_expr() for e in elements] + relations
     basis = within_seconds(IDEAL_TEST_SECONDS, lambda: sp.groebner(system, *gens, order="grevlex", domain="QQ"))
     return basis is not None and list(basis.exprs) == [1]
+
+
+def expanded_within_budget(a: Poly, b: Poly, where: str) -> None:
+    """Before expanding ``a · b`` for a view (not for the derivation, which keeps its factors
+    apart): raise :class:`~gasing.errors.TooLargeError` when the product may exceed
+    :data:`~gasing.algebra.budget.TERM_LIMIT` terms (its bound, ``terms(a) × terms(b)``) — a
+    6-RUS's 328,409-term essential factor times a leg's 30-term factor grew past 14 GB before
+    (#18); its factors stay available, one by one, in ``Analysis.factors``."""
+    bound = len(a) * len(b)
+    if not (a.is_ground or b.is_ground) and bound > budget.TERM_LIMIT:
+        raise TooLargeError(
+            f"too large: {where}: the expanded product of {len(a)} and {len(b)} terms may have up to "
+            f"{bound:.3g} terms (the limit is {budget.TERM_LIMIT}); the factors are in Analysis.factors "
+            "(Factor.poly), the essential condition in Analysis.condition_poly"
+        )
+    budget.product(a, b, where)
 
 
 class _OutOfTime(Exception):
@@ -176,7 +193,8 @@ class Conditions:
         for j in sorted(d.contents):
             g = d.contents[j]
             if g is not None:
-                p = ring.reduce(p * g)
+                expanded_within_budget(p, g, f"the reduced condition of {self.name!r} with leg {d.legs[j].name}'s factor")
+                p = budget.result(ring.reduce(p * g), f"the reduced condition of {self.name!r}")
         return p
 
     @functools.cached_property
@@ -294,7 +312,8 @@ class Conditions:
 
     def terms(self, which: str = "condition") -> int:
         """Number of terms of the expanded ``"condition"`` or ``"reduced"`` polynomial."""
-        p = {"condition": self.element, "reduced": self.reduced_element}[which]
+        # only the one asked for: the reduced condition is an expanded product, formed on demand
+        p = self.element if which == "condition" else self.reduced_element
         if p is None:
             return sum(len(c) for c in self.elements)
         return len(p)

@@ -156,10 +156,7 @@ def is_number(ring: TrigRing, p: Poly) -> bool:
 
 def _used(p: Poly) -> set[int]:
     """The indices of the generators an element involves."""
-    used = set()
-    for monom in p.itermonoms():
-        used |= {i for i, e in enumerate(monom) if e}
-    return used
+    return {i for i, e in enumerate(p.degrees()) if e} if p else set()
 
 
 def partial_evaluate(ring: TrigRing, p: Poly, fixed: Mapping[int, float]) -> tuple[list[int], dict[Monomial, float]]:
@@ -632,10 +629,23 @@ def factorise(derivation: Derivation, evaluator: Evaluator) -> tuple[list[Factor
     ratio = sp.nsimplify(ring.to_expr(ring.reduce(numbers)))
     if ratio != 1:
         out.append(Factor(ratio, 1, "constant", "constant"))
-    # deterministic order: kind, then size, then the polynomial's own text (no sympy printing)
-    rest = [fac for _, fac in sorted(merged, key=lambda qf: (ORDER[qf[1].kind], len(qf[0]), str(qf[0]), qf[1].meaning))]
+    rest = [fac for _, fac in _ordered(merged)]
     essential_polys = [(f, fac.multiplicity) for f, fac in merged if fac.kind == "essential"]
     return out + rest, essential_polys
+
+
+def _ordered(merged: list[tuple[Poly, Factor]]) -> list[tuple[Poly, Factor]]:
+    """The factors in a deterministic order: kind, then size, then the polynomial's own text
+    (no sympy printing) and the meaning — the text made only where kind and size tie (the
+    FLINT text of a 10⁵-term essential factor takes seconds, and is never needed to order it)."""
+    groups: dict[tuple[int, int], list[tuple[Poly, Factor]]] = {}
+    for qf in merged:
+        groups.setdefault((ORDER[qf[1].kind], len(qf[0])), []).append(qf)
+    out: list[tuple[Poly, Factor]] = []
+    for key in sorted(groups):
+        tied = groups[key]
+        out += sorted(tied, key=lambda qf: (str(qf[0]), qf[1].meaning)) if len(tied) > 1 else tied
+    return out
 
 
 #: Largest single constraint polynomial (terms) tried as a hidden factor of the essential ones.
