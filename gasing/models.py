@@ -2,7 +2,7 @@
 
 The paper's two mechanisms (geometry exactly docs/design.md §4's) and the 3-RPS are built here in
 Python; the catalogue (:data:`CATALOGUE`: the 3-RRR, five-bar, 3-RPR, 4-RRR, Agile Eye,
-3-PRS, Tsai 3-UPU, a 3T1R, a 3-CRR, two Gough–Stewart platforms) is shipped as spec files in
+3-PRS, Tsai 3-UPU, a 3T1R, a 3-CRR, two Gough–Stewart platforms, a Hexa-type 6-RUS) is shipped as spec files in
 ``gasing/specs``, each naming its literature reference. All go through the same engine;
 nothing in it knows any of them.
 

@@ -786,6 +786,68 @@ class Translational3CRR(Model):
         return out
 
 
+class Hexa6RUS(Model):
+    """hexa_6rus: driven revolutes in pairs on the sides of a base triangle (α = 90°, 210°, 330°;
+    A = 2n ± (3/2)s, axis s), arms of length 1 to the elbows B = A + cos θ_i n + sin θ_i e_z, rods
+    of length 3 to the spheres C = n ± (1/2)s of the platform. Free pose x, y, z, Rz(ψ) Ry(θ) Rx(φ);
+    chart: the pose, each arm angle from its rod's circle (branch −1: the arm outwards, θ_i = 0 at
+    the home pose z = 2)."""
+
+    name = "hexa_6rus"
+    names = ("x", "y", "z", "psi", "theta", "phi", "theta1", "theta2", "theta3", "theta4", "theta5", "theta6")
+    dof = 6
+    branches = (-1,)
+    p_center = np.array([0.0, 0.0, 2.0, 0.0, 0.0, 0.0])
+    p_scale = np.array([0.4, 0.4, 0.4, 0.3, 0.3, 0.3])
+    rod = 3.0
+
+    def __init__(self):
+        self.A, self.n, self.s, self.C = [], [], [], []
+        for deg in (90.0, 210.0, 330.0):
+            t = np.radians(deg)
+            n, s = np.array([np.cos(t), np.sin(t), 0.0]), np.array([-np.sin(t), np.cos(t), 0.0])
+            for sign in (1.0, -1.0):
+                self.A.append(2.0 * n + sign * 1.5 * s)
+                self.C.append(n + sign * 0.5 * s)
+                self.n.append(n)
+                self.s.append(s)
+
+    def spheres(self, q):
+        R, O = pose_rzyx(*q[:6])
+        return [O + R @ c for c in self.C]
+
+    def elbows(self, q):
+        return [a + np.cos(t) * n + np.sin(t) * Z for a, n, t in zip(self.A, self.n, q[6:])]
+
+    def chart(self, p, branch=-1, near=None):
+        q = list(np.asarray(p, float))
+        for a, n, c in zip(self.A, self.n, self.spheres(np.asarray(p, float))):
+            w = c - a  # |w - cos θ n - sin θ e_z| = rod:  (w·n) cos θ + w_z sin θ = (|w|² + 1 - rod²)/2
+            k = (w @ w + 1.0 - self.rod**2) / 2.0
+            rho = np.hypot(w @ n, w[2])
+            if rho == 0 or abs(k) > rho:
+                return None
+            q.append(np.arctan2(w[2], w @ n) + branch * np.arccos(k / rho))
+        return np.array(q)
+
+    def closure(self, q):
+        return np.array([np.linalg.norm(c - b) - self.rod for b, c in zip(self.elbows(q), self.spheres(q))])
+
+    def legs(self, q):
+        out = []
+        for a, s, b, c in zip(self.A, self.s, self.elbows(q), self.spheres(q)):
+            passive = [revolute(s, b), revolute(np.cross(s, c - b), b)] + [revolute(e, c) for e in np.eye(3)]
+            out.append((np.array(passive), np.array([revolute(s, a)])))
+        return out
+
+    def rods(self, q):
+        """Plücker rows (d; b × d) of the six rods: the legs' wrenches."""
+        return np.array([np.concatenate([c - b, np.cross(b, c - b)]) for b, c in zip(self.elbows(q), self.spheres(q))])
+
+    def parametrisation_gap(self, q):
+        return pose_jacobian_gap(pose_rzyx, q[:6])
+
+
 MODELS = {
     m.name: m
     for m in (
@@ -803,5 +865,6 @@ MODELS = {
         General66(),
         ThreePRS(),
         Translational3CRR(),
+        Hexa6RUS(),
     )
 }

@@ -48,8 +48,13 @@ def params(names, table):
     ]
 
 
-#: Every bundled mechanism: the catalogue, the paper's two and the 3-RPS.
-ALL = list(BUNDLED)
+#: Mechanisms whose condition is too large for these tests' sympy functions (328,409 terms for
+#: the 6-RUS): tests/test_hexa.py checks them against their independent models with gasing's own
+#: evaluation instead.
+HEAVY = {"hexa_6rus": "tests/test_hexa.py"}
+
+#: Every bundled mechanism: the catalogue, the paper's two and the 3-RPS (the heavy ones apart).
+ALL = [n for n in BUNDLED if n not in HEAVY]
 NON_REDUNDANT = [n for n in ALL if n not in REDUNDANT]
 
 

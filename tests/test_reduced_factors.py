@@ -49,7 +49,11 @@ def _check_product(an):
 
 
 #: over a second to derive and factor: the slow (symbolic) variant covers them
-_HEAVY = {"three_prs", "general_gough_stewart", "planar_3rrr"}
+_HEAVY = {"three_prs", "general_gough_stewart", "planar_3rrr", "hexa_6rus"}
+
+#: Reduced conditions too large to expand (refused, TooLargeError: the 6-RUS's 328,409-term
+#: essential factor times its six legs' factors): tests/test_hexa.py checks the product at points.
+_UNEXPANDED = {"hexa_6rus"}
 
 
 @pytest.mark.parametrize("name", sorted(set(gasing.models.BUNDLED) - _HEAVY))
@@ -58,7 +62,7 @@ def test_reduced_is_the_product_of_the_factors(name):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", sorted(gasing.models.BUNDLED))
+@pytest.mark.parametrize("name", sorted(set(gasing.models.BUNDLED) - _UNEXPANDED))
 def test_reduced_is_the_product_of_the_factors_symbolic(name):
     _check_product(gasing.analyze(gasing.models.bundled(name)))
 

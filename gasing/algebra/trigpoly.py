@@ -24,6 +24,7 @@ context is looked up again (python-flint keeps one per set of names).
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
@@ -276,9 +277,15 @@ class TrigPoly:
         t = self._cache.get("table")
         if t is None:
             n = len(self.gens)
-            rows = list(self.terms())
-            E = np.array([m for m, _ in rows], dtype=np.int64).reshape(len(rows), n)
-            coeffs = tuple(c for _, c in rows)
+            if self and n:  # the exponents read by numpy straight from FLINT's (3× faster than tuples of ints)
+                monoms = self._p.monoms()
+                E = np.fromiter(itertools.chain.from_iterable(monoms), dtype=np.int64,
+                                count=len(monoms) * n).reshape(len(monoms), n)
+                coeffs = tuple(self._p.coeffs())
+            else:
+                rows = list(self.terms())
+                E = np.array([m for m, _ in rows], dtype=np.int64).reshape(len(rows), n)
+                coeffs = tuple(c for _, c in rows)
             fractions = tuple((int(c.p), int(c.q)) for c in coeffs)
             F = np.array([p / q for p, q in fractions], dtype=float)  # correctly rounded
             t = self._cache["table"] = Table(E, coeffs, F, fractions)
@@ -506,11 +513,42 @@ class TrigPoly:
         return rows
 
     def head(self, k: int) -> TrigPoly:
-        """The first ``k`` terms in the printed order (:meth:`ordered_rows`), as a TrigPoly."""
+        """The first ``k`` terms in the printed order (:meth:`ordered_rows`), as a TrigPoly.
+
+        A large polynomial (more than :data:`HEAD_DIRECT` terms, its rows not built yet) is not
+        sorted whole: FLINT re-orders it in a context whose lex order is the printed order of the
+        symbols (the numbers last), the terms of its first ``k`` symbolic monomials are read there,
+        and those few are ordered as :meth:`ordered_rows` orders them — the same terms, without a
+        sympy object per term (the 6-RUS's 328,409 terms: seconds, not minutes)."""
+        if len(self) > HEAD_DIRECT and "rows" not in self._cache and self.gens:
+            return self._candidates(k).head(k)
         self.ordered_rows()
         t = self.table
         chosen = self._cache["order"][:k]
         return TrigPoly.from_terms(self.gens, {tuple(int(e) for e in t.exponents[i]): t.coefficients[i] for i in chosen})
+
+    def _candidates(self, k: int) -> TrigPoly:
+        """The terms whose symbolic monomial is one of the first ``k`` in the printed order."""
+        symbolic = [i for i, g in enumerate(self.gens) if not g.is_number]
+        numbers = [i for i, g in enumerate(self.gens) if g.is_number]
+        order = sorted(symbolic, key=lambda i: sp.default_sort_key(self.gens[i].atom)) + numbers
+        names = self._p.context().names()
+        printed = flint.fmpq_mpoly_ctx.get(tuple(names[i] for i in order), "lex")
+        q = self._p.project_to_context(printed)  # by name: the same polynomial, terms re-ordered
+        seen: list[tuple[int, ...]] = []
+        terms: dict[tuple[int, ...], Any] = {}
+        width = len(symbolic)
+        for t in range(len(q)):
+            m = tuple(int(e) for e in q.monomial(t))
+            if m[:width] not in seen:
+                if len(seen) == k:
+                    break
+                seen.append(m[:width])
+            full = [0] * len(self.gens)
+            for i, e in zip(order, m):
+                full[i] = e
+            terms[tuple(full)] = q.coefficient(t)
+        return TrigPoly.from_terms(self.gens, terms)
 
     @property
     def expr(self) -> sp.Expr:
@@ -531,6 +569,10 @@ class TrigPoly:
             e = self._cache["expr"] = sp.Add(*terms)
         return e
 
+
+#: Terms beyond which :meth:`TrigPoly.head` reads the first terms from a re-ordered copy
+#: instead of sorting every row.
+HEAD_DIRECT = 5000
 
 #: Elements of the (terms × points) block evaluated at once on arrays.
 BLOCK = 1 << 20

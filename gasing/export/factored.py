@@ -32,14 +32,17 @@ import html
 import re
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import sympy as sp
 
+from ..algebra.trigpoly import TrigPoly
 from ..paper import notation
 from ..singularity.factors import Factor
 
 __all__ = ["Shown", "fold_trig", "shown_factors", "product_latex", "meaning_latex", "meaning_html",
-           "name_html", "subscript_name", "label_latex", "expr_latex", "INLINE_CHARS", "MAX_FOLD_TERMS"]
+           "name_html", "subscript_name", "label_latex", "expr_latex", "INLINE_CHARS", "MAX_FOLD_TERMS",
+           "shown_key"]
 
 #: A factor whose LaTeX is at most this long (and a single term) is printed in the product.
 INLINE_CHARS = 24
@@ -174,6 +177,8 @@ class Shown:
 
     @property
     def terms(self) -> int:
+        if isinstance(self.original, TrigPoly):
+            return len(self.original)
         return len(sp.Add.make_args(self.original))
 
 
@@ -182,14 +187,28 @@ def expr_latex(expr: sp.Expr) -> str:
     return sp.latex(expr, order="lex")
 
 
+def shown_key(f: Factor) -> sp.Expr | TrigPoly:
+    """What :func:`shown_factors` groups a factor by, and what its ``Shown.original`` is: its
+    expression, or for a factor of more than :data:`MAX_FOLD_TERMS` terms its exact polynomial
+    (its sympy expression is never built: the 6-RUS's essential factor has 328,409 terms)."""
+    if f.poly is not None and len(f.poly) > MAX_FOLD_TERMS:
+        return f.poly
+    return f.expr
+
+
 def shown_factors(factors: Iterable[Factor]) -> list[Shown]:
-    """The factors of a reduced condition, grouped and named (see the module)."""
-    groups: dict[sp.Expr, list[Factor]] = {}
+    """The factors of a reduced condition, grouped and named (see the module); a factor of more
+    than :data:`MAX_FOLD_TERMS` terms is shown by its name only, its ``expr`` and ``original``
+    the exact polynomial (a TrigPoly: printed, where at all, from its table)."""
+    groups: dict[sp.Expr | TrigPoly, list[Factor]] = {}
     for f in factors:
-        groups.setdefault(f.expr, []).append(f)
-    prepared = []
+        groups.setdefault(shown_key(f), []).append(f)
+    prepared: list[tuple[Any, list[Factor], str, Any, str, bool]] = []
     for expr, fs in groups.items():
         lead = fs[0].kind
+        if isinstance(expr, TrigPoly):
+            prepared.append((expr, fs, lead, expr, "", False))
+            continue
         folded = fold_trig(expr) if lead != "constant" else expr
         text = expr_latex(folded)
         short = lead in ("constant", "design") or (len(sp.Add.make_args(expr)) == 1 and len(text) <= INLINE_CHARS)

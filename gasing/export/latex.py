@@ -235,14 +235,21 @@ def _essential_by_name(analysis: Results, condition: sp.Expr) -> str | None:
         return None
     shown = {s.original: s for s in factored.shown_factors(analysis.factors)}
     essential = [f for f in analysis.factors if f.kind == "essential"]
-    if not essential or all(shown[f.expr].inline for f in essential):
+    if not essential or all(shown[factored.shown_key(f)].inline for f in essential):
         return None
-    product = sp.Mul(*[f.expr ** f.multiplicity for f in essential])
-    if not _same_polynomial(condition, sp.expand(product)):
-        return None
+    if any(isinstance(factored.shown_key(f), TrigPoly) for f in essential):
+        # a factor too large for sympy: compared exactly, as polynomials, when it is the only one
+        only = essential[0].poly
+        if len(essential) > 1 or essential[0].multiplicity != 1 or not isinstance(condition, TrigPoly) \
+                or only is None or condition.poly not in (only.poly, -only.poly):
+            return None
+    else:
+        product = sp.Mul(*[f.expr ** f.multiplicity for f in essential])
+        if isinstance(condition, TrigPoly) or not _same_polynomial(condition, sp.expand(product)):
+            return None
     names = []
     for f in essential:
-        s = shown[f.expr]
+        s = shown[factored.shown_key(f)]
         base = s.name_latex if not (s.inline and len(sp.Add.make_args(s.expr)) > 1) else rf"\left({s.name_latex}\right)"
         names.append(base + (f"^{{{f.multiplicity}}}" if f.multiplicity > 1 else ""))
     return r" \, ".join(names)
@@ -251,7 +258,11 @@ def _essential_by_name(analysis: Results, condition: sp.Expr) -> str | None:
 def _conditions_part(analysis: Results) -> list[str]:
     """The essential condition (where it is a named factor printed above: its name), or the
     polynomials of redundant actuation."""
-    conditions = list(analysis.conditions)
+    exact = exact_polys(analysis, "conditions")
+    if exact is not None and len(exact) == 1 and len(exact[0]) > factored.MAX_FOLD_TERMS:
+        conditions: list[Any] = exact  # compared and counted from its table: no sympy expression of it
+    else:
+        conditions = list(analysis.conditions)
     if len(conditions) == 1:
         named = _essential_by_name(analysis, conditions[0])
         if named:
