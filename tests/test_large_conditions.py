@@ -85,3 +85,40 @@ def test_generated_module_of_a_condition_deeper_than_the_recursion_limit(four_ba
     exact, size = _exact_at(big, [np.cos(t1), np.sin(t1), np.cos(t2), np.sin(t2)])
     assert abs(float(namespace["condition"](t1, t2)) - exact) <= 1e-12 * size
     assert abs(float(an.lambdify()(t1, t2)) - exact) <= 1e-12 * size
+
+
+@pytest.mark.slow
+def test_generated_c_and_octave_of_a_20000_term_condition(four_bar, tmp_path):
+    """The C header (compiled by gcc) and the Octave function of a 20,000-term condition with
+    powers up to sin³⁰⁰ (Horner nests 300 deep), against FLINT's exact value (#18: generated
+    code for conditions of 10⁵ terms and more; generating 20,000 takes ~15 s of CPU a format)."""
+    import shutil
+    import subprocess
+
+    from gasing.export.codegen import c_source
+    from gasing.export.octave import octave_source
+
+    big = _synthetic(four_bar.condition_poly.gens, 20_000, 300, seed=4)
+    an = gasing.analyze(gasing.models.four_bar(), numeric=True)
+    an.report.__dict__["condition_poly"] = big
+    an.report.__dict__["conditions_polys"] = [big]
+    t1, t2 = 0.4, -0.7
+    exact, size = _exact_at(big, [np.cos(t1), np.sin(t1), np.cos(t2), np.sin(t2)])
+    values = []
+    if shutil.which("gcc"):
+        (tmp_path / "four_bar.h").write_text(c_source(an))
+        (tmp_path / "main.c").write_text('#include <stdio.h>\n#include "four_bar.h"\n'
+                                         f'int main(void) {{ printf("%.17g\\n", four_bar_condition({t1}, {t2})); return 0; }}\n')
+        subprocess.run(["gcc", "-O0", "-std=c99", "-o", str(tmp_path / "main"), str(tmp_path / "main.c"), "-lm"],
+                       check=True, timeout=600)
+        values.append(float(subprocess.run([str(tmp_path / "main")], check=True, capture_output=True, text=True).stdout))
+    octave = shutil.which("octave-cli") or shutil.which("octave")
+    if octave:
+        (tmp_path / "four_bar.m").write_text(octave_source(an))
+        run = subprocess.run([octave, "--no-gui", "--no-init-file", "--eval", f"printf('%.17g\\n', four_bar({t1}, {t2}))"],
+                             cwd=tmp_path, check=True, capture_output=True, text=True, timeout=600)
+        values.append(float(run.stdout.strip().splitlines()[-1]))
+    if not values:
+        pytest.skip("neither gcc nor octave is installed")
+    for v in values:
+        assert abs(v - exact) <= 1e-12 * size, (v, exact)
