@@ -23,6 +23,7 @@ same names as sympy's ``PolyElement``: ``iterterms``, ``degree``, ``coeff_wrt``,
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Iterable, Iterator, Mapping, Sequence
 from fractions import Fraction
@@ -32,10 +33,11 @@ import flint
 import numpy as np
 import sympy as sp
 
+from .names import angle_names, constant_names, radical_name
 from .trigpoly import Generator as GeneratorInfo
 from .trigpoly import TrigPoly
 
-__all__ = ["TrigRing", "Poly", "unit_circle_point", "radicals_in"]
+__all__ = ["TrigRing", "Poly", "unit_circle_point", "radicals_in", "evaluate_float_scalars"]
 
 #: An exponent tuple, one entry per generator of the ring.
 Monomial: TypeAlias = tuple[int, ...]
@@ -327,6 +329,16 @@ def evaluate_float(p: Poly | Any, values: Sequence[Any]) -> Any:
     return _evaluate_on_arrays(E, C, arrays)
 
 
+def evaluate_float_scalars(p: Poly | Any, values: Sequence[float]) -> float:
+    """:func:`evaluate_float` at Python floats (the caller has checked they are): the same
+    value, without checking them again per element."""
+    if not isinstance(p, Poly):
+        return float(p)
+    if len(p.p) <= 8:
+        return _evaluate_few_terms(p, values)
+    return float(evaluate_float(p, values))
+
+
 def _evaluate_few_terms(p: Poly, values: Sequence[float]) -> float:
     """A small element at float scalars, term by term in Python (cheaper than numpy there)."""
     if p._float_terms is None:  # (coefficient, ((generator, exponent), ...)) per term, cached
@@ -429,16 +441,32 @@ class TrigRing:
         self.zero = Poly(self.ctx.constant(0), self)
         self.one = Poly(self.ctx.constant(1), self)
 
+    @classmethod
+    def shared(
+        cls,
+        angles: Iterable[sp.Symbol] = (),
+        lengths: Iterable[sp.Symbol] = (),
+        parameters: Iterable[sp.Symbol] = (),
+        radicals: Iterable[int] = (),
+        constants: Iterable[sp.Expr] = (),
+    ) -> TrigRing:
+        """The ring of these generators, one per set of them in a process (the last
+        :data:`SHARED_RINGS` kept): a ring is immutable but for its cache of converted
+        expressions, which derivations of the same mechanism then share."""
+        return _shared_ring(tuple(angles), tuple(lengths), tuple(parameters), tuple(radicals), tuple(constants))
+
     def _generators(self) -> list[tuple[str, sp.Expr]]:
         """(name, sympy atom) of every generator in the ring's order: cos and sin of each angle,
         the lengths, the parameters, √k of each radical, cos and sin of each constant angle."""
         out: list[tuple[str, sp.Expr]] = []
         for th in self.angles:
-            out += [(f"cos_{th.name}", sp.cos(th)), (f"sin_{th.name}", sp.sin(th))]
+            cos_name, sin_name = angle_names(th.name)
+            out += [(cos_name, sp.cos(th)), (sin_name, sp.sin(th))]
         out += [(v.name, v) for v in self.lengths + self.parameters]
-        out += [(f"sqrt_{k}", sp.sqrt(k)) for k in self.radicals]
+        out += [(radical_name(k), sp.sqrt(k)) for k in self.radicals]
         for i, a in enumerate(self.constants):
-            out += [(f"cosk_{i}", sp.cos(a)), (f"sink_{i}", sp.sin(a))]
+            cos_name, sin_name = constant_names(i)
+            out += [(cos_name, sp.cos(a)), (sin_name, sp.sin(a))]
         return out
 
     @property
@@ -666,3 +694,13 @@ class TrigRing:
                 q = divmod(q, rel)[1]
                 changed = True
         return Poly(q, self) if changed else p
+
+
+#: Rings kept by :meth:`TrigRing.shared` (each with its cache of converted expressions).
+SHARED_RINGS = 32
+
+
+@functools.lru_cache(maxsize=SHARED_RINGS)
+def _shared_ring(angles: tuple[sp.Symbol, ...], lengths: tuple[sp.Symbol, ...], parameters: tuple[sp.Symbol, ...],
+                 radicals: tuple[int, ...], constants: tuple[sp.Expr, ...]) -> TrigRing:
+    return TrigRing(angles, lengths, parameters, radicals, constants)

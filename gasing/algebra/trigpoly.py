@@ -24,12 +24,11 @@ context is looked up again (python-flint keeps one per set of names).
 
 from __future__ import annotations
 
-import itertools
 import math
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any
+from typing import Any, cast
 
 import flint
 import numpy as np
@@ -100,6 +99,9 @@ class Table:
     floats: np.ndarray
     #: the coefficients as (numerator, denominator) Python ints (they hash fast; an fmpq does not)
     fractions: tuple[tuple[int, int], ...] = ()
+    #: the exponents as tuples of Python ints, and the doubles as a list (what pure-Python readers read)
+    rows: tuple[tuple[int, ...], ...] = ()
+    float_list: tuple[float, ...] = ()
 
     def __len__(self) -> int:
         return len(self.coefficients)
@@ -257,10 +259,15 @@ class TrigPoly:
 
     def used(self) -> tuple[int, ...]:
         """Indices of the generators that occur."""
-        if not self:
-            return ()
-        degs = self._p.degrees()
-        return tuple(i for i in range(len(self.gens)) if int(degs[i]) > 0)
+        out = self._cache.get("used")
+        if out is None:
+            if not self:
+                out = ()
+            else:
+                degs = self._p.degrees()
+                out = tuple(i for i in range(len(self.gens)) if int(degs[i]) > 0)
+            self._cache["used"] = out
+        return out
 
     def terms(self) -> Iterator[tuple[tuple[int, ...], flint.fmpq]]:
         """``(exponents, coefficient)`` of each term, in the polynomial's (lex) order."""
@@ -268,7 +275,7 @@ class TrigPoly:
             return iter(())
         if not self.gens:
             return iter([((), self._p.leading_coefficient())])
-        return zip((tuple(int(e) for e in m) for m in self._p.monoms()), self._p.coeffs())
+        return zip((tuple(map(int, m)) for m in self._p.monoms()), self._p.coeffs())
 
     # -- the table ----------------------------------------------------------------------
     @property
@@ -277,18 +284,13 @@ class TrigPoly:
         t = self._cache.get("table")
         if t is None:
             n = len(self.gens)
-            if self and n:  # the exponents read by numpy straight from FLINT's (3× faster than tuples of ints)
-                monoms = self._p.monoms()
-                E = np.fromiter(itertools.chain.from_iterable(monoms), dtype=np.int64,
-                                count=len(monoms) * n).reshape(len(monoms), n)
-                coeffs = tuple(self._p.coeffs())
-            else:
-                rows = list(self.terms())
-                E = np.array([m for m, _ in rows], dtype=np.int64).reshape(len(rows), n)
-                coeffs = tuple(c for _, c in rows)
+            rows = list(self.terms())
+            monoms = tuple(m for m, _ in rows)
+            E = np.array(monoms, dtype=np.int64).reshape(len(rows), n)
+            coeffs = tuple(c for _, c in rows)
             fractions = tuple((int(c.p), int(c.q)) for c in coeffs)
-            F = np.array([p / q for p, q in fractions], dtype=float)  # correctly rounded
-            t = self._cache["table"] = Table(E, coeffs, F, fractions)
+            floats = tuple(p / q for p, q in fractions)  # correctly rounded
+            t = self._cache["table"] = Table(E, coeffs, np.array(floats, dtype=float), fractions, monoms, floats)
         return t
 
     def __str__(self) -> str:
@@ -404,6 +406,31 @@ class TrigPoly:
         keep = [i for i in range(len(self.gens)) if i not in subs]
         return _project(self, q, keep)
 
+    def split_generators(self, dims: Sequence[Any]) -> tuple[int, ...]:
+        """The indices of the generators of the variables or parameters ``dims`` (an angle's
+        cosine and sine, a length itself), in generator order: the key layout of :meth:`split`."""
+        idx: set[int] = set()
+        for d in dims:
+            idx.update(self._positions(d))
+        return tuple(sorted(idx))
+
+    def split(self, dims: Sequence[Any]) -> dict[tuple[int, ...], TrigPoly]:
+        """The polynomial as a polynomial in the generators of ``dims`` (variables or
+        parameters by name or Symbol) with coefficients in the others:
+        ``{exponents: coefficient}``, the exponents those of :meth:`split_generators` (in that
+        order), each coefficient a TrigPoly over the remaining generators (an angle's cosine
+        and sine leave together, so the layout holds). Exactly
+        ``self == Σ Π gᵢ^eᵢ · coefficient``; the keys in decreasing lexicographic order, the
+        zero polynomial splits into ``{}``."""
+        idx = self.split_generators(dims)
+        chosen = set(idx)
+        keep = [i for i in range(len(self.gens)) if i not in chosen]
+        gens = tuple(self.gens[i] for i in keep)
+        groups: dict[tuple[int, ...], dict[tuple[int, ...], flint.fmpq]] = {}
+        for m, c in self.terms():
+            groups.setdefault(tuple(m[i] for i in idx), {})[tuple(m[i] for i in keep)] = c
+        return {key: TrigPoly.from_terms(gens, groups[key]) for key in sorted(groups, reverse=True)}
+
     def numbers_fixed(self) -> TrigPoly:
         """The constant angles' cosines and sines substituted by the rational point of the
         circle nearest the angle (see :func:`rational_circle_point`); radicals stay exact."""
@@ -467,6 +494,50 @@ class TrigPoly:
         return total
 
     # -- printing order and the sympy view -------------------------------------------------
+    def _number_parts(self) -> tuple[list[int], dict[tuple[int, ...], tuple[sp.Expr, sp.Expr, complex]]]:
+        """The number generators, and per number part that occurs (their exponents) the
+        part as sympy folds it: ``(its rational, the rest, its complex value)``."""
+        numbers = [i for i, g in enumerate(self.gens) if g.is_number]
+        cache: dict[tuple[int, ...], tuple[sp.Expr, sp.Expr, complex]] = {}
+        if numbers:
+            keys = set(map(tuple, self.table.exponents[:, numbers].tolist()))
+        else:
+            keys = {()} if len(self) else set()
+        for nkey in keys:
+            part = sp.Mul(*(self.gens[i].atom ** e for i, e in zip(numbers, nkey) if e))
+            nr, rest = part.as_coeff_Mul()
+            cache[nkey] = (nr, rest, complex(part))
+        return numbers, cache
+
+    def printing_order(self) -> list[int]:
+        """The table's row indices in sympy's printing order (see :meth:`ordered_rows`):
+        computed from the exponents and the coefficients' values alone (no sympy term is built)."""
+        known: list[int] | None = self._cache.get("order")
+        if known is not None:
+            return known
+        t = self.table
+        order: list[int] = []
+        symbolic = [i for i, g in enumerate(self.gens) if not g.is_number]
+        by_key = sorted(symbolic, key=lambda i: sp.default_sort_key(self.gens[i].atom))
+        numbers, parts = self._number_parts()
+        if len(t):
+            # each term's coefficient as sympy ranks it: the complex value of rational × number part
+            if numbers:
+                part_keys = list(map(tuple, t.exponents[:, numbers].tolist()))
+            else:
+                part_keys = [()] * len(t)
+            values = np.empty(len(t), dtype=complex)
+            for k, ((p, q), nkey) in enumerate(zip(t.fractions, part_keys)):
+                nr, _, value = parts[nkey]
+                values[k] = value * (p / q if nr == 1 else (p * int(nr.p)) / (q * int(nr.q)))
+            # Expr._parse_order: (negated lex monomial, noncommutative part, coefficient
+            # ((is complex, imag), (real, imag))); np.lexsort is stable and takes the primary key last
+            columns = [values.real, values.imag, values.imag != 0]
+            columns += [-t.exponents[:, i] for i in reversed(by_key)]
+            order = np.lexsort(columns).tolist()
+        self._cache["order"] = order
+        return order
+
     def ordered_rows(self) -> list[tuple[tuple[sp.Rational, sp.Expr], tuple[sp.Expr, ...]]]:
         """The terms as sympy prints them: ``[((rational, number part), (factor, ...))]`` in
         sympy's lexicographic order (``as_ordered_terms(order="lex")``; the symbols sorted by
@@ -474,12 +545,15 @@ class TrigPoly:
         cosines, which sympy folds: √2·√3 is √6), factors in sympy's order. Built from the
         table, without the expression."""
         rows = self._cache.get("rows")
-        if rows is not None:
-            return rows
+        if rows is None:
+            rows = self._cache["rows"] = self._rows(self.printing_order())
+        return rows
+
+    def _rows(self, indices: Sequence[int]) -> list[tuple[tuple[sp.Rational, sp.Expr], tuple[sp.Expr, ...]]]:
+        """The printed rows of the table's rows ``indices``, in that order."""
         t = self.table
         symbolic = [i for i, g in enumerate(self.gens) if not g.is_number]
-        numbers = [i for i, g in enumerate(self.gens) if g.is_number]
-        order = sorted(symbolic, key=lambda i: sp.default_sort_key(self.gens[i].atom))
+        numbers, parts = self._number_parts()
         # every power that occurs, built once and ranked once by sympy's factor order
         powers: dict[tuple[int, int], sp.Expr] = {}
         for i in symbolic:
@@ -487,30 +561,34 @@ class TrigPoly:
                 if e:
                     powers[(i, e)] = self.gens[i].atom ** e
         ranked = sorted(powers, key=lambda ie: powers[ie].sort_key())
-        rank = {ie: r for r, ie in enumerate(ranked)}
-        number_cache: dict[tuple[int, ...], tuple[sp.Expr, sp.Expr, complex]] = {}
+        by_rank = [powers[ie] for ie in ranked]
+        # each term's factors in rank order, for all terms at once: the rank of every
+        # (generator, exponent) it has, absent ones last; argsort per row (ranks are distinct)
+        idx = np.asarray(indices, dtype=np.int64)
+        E = t.exponents[idx][:, symbolic] if len(idx) else np.zeros((0, len(symbolic)), dtype=np.int64)
+        absent = len(ranked)
+        R = np.full(E.shape, absent, dtype=np.int64)
+        for c, i in enumerate(symbolic):
+            top = int(E[:, c].max()) if len(E) else 0
+            lut = np.full(top + 1, absent, dtype=np.int64)
+            for r, (gi, e) in enumerate(ranked):
+                if gi == i:
+                    lut[e] = r
+            R[:, c] = lut[E[:, c]]
+        R.sort(axis=1)
+        counts = cast(list[int], (R < absent).sum(axis=1).tolist())
+        sorted_ranks = cast(list[list[int]], R.tolist())
         rationals: dict[tuple[int, int, tuple[int, ...]], sp.Rational] = {}
-        keyed = []
-        for k, (row, (p, q)) in enumerate(zip(t.exponents.tolist(), t.fractions)):
+        out = []
+        for k, ranks, n in zip(indices, sorted_ranks, counts):
+            row, (p, q) = t.rows[k], t.fractions[k]
             nkey = tuple(row[i] for i in numbers)
-            if nkey not in number_cache:
-                part = sp.Mul(*(self.gens[i].atom ** e for i, e in zip(numbers, nkey) if e))
-                nr, rest = part.as_coeff_Mul()
-                number_cache[nkey] = (nr, rest, complex(part))
-            nr, rest, value = number_cache[nkey]
+            nr, rest, _ = parts[nkey]
             rational = rationals.get((p, q, nkey))
             if rational is None:  # coefficients repeat: each built once
                 rational = rationals[(p, q, nkey)] = sp.Rational(p, q) * nr
-            pairs = sorted(((i, row[i]) for i in symbolic if row[i]), key=rank.__getitem__)
-            monom = tuple(-row[i] for i in order)
-            v = value * (int(rational.p) / int(rational.q))
-            keyed.append(((monom, (), ((bool(v.imag), v.imag), (v.real, v.imag))), (rational, rest),
-                          tuple(powers[ie] for ie in pairs), k))
-        keyed.sort(key=lambda r: r[0])
-        rows = [(coeff, factors) for _, coeff, factors, _ in keyed]
-        self._cache["rows"] = rows
-        self._cache["order"] = [k for *_, k in keyed]
-        return rows
+            out.append(((rational, rest), tuple(by_rank[r] for r in ranks[:n])))
+        return out
 
     def head(self, k: int) -> TrigPoly:
         """The first ``k`` terms in the printed order (:meth:`ordered_rows`), as a TrigPoly.
@@ -520,12 +598,11 @@ class TrigPoly:
         symbols (the numbers last), the terms of its first ``k`` symbolic monomials are read there,
         and those few are ordered as :meth:`ordered_rows` orders them — the same terms, without a
         sympy object per term (the 6-RUS's 328,409 terms: seconds, not minutes)."""
-        if len(self) > HEAD_DIRECT and "rows" not in self._cache and self.gens:
+        if len(self) > HEAD_DIRECT and "order" not in self._cache and self.gens:
             return self._candidates(k).head(k)
-        self.ordered_rows()
         t = self.table
-        chosen = self._cache["order"][:k]
-        return TrigPoly.from_terms(self.gens, {tuple(int(e) for e in t.exponents[i]): t.coefficients[i] for i in chosen})
+        chosen = self.printing_order()[:k]
+        return TrigPoly.from_terms(self.gens, {t.rows[i]: t.coefficients[i] for i in chosen})
 
     def _candidates(self, k: int) -> TrigPoly:
         """The terms whose symbolic monomial is one of the first ``k`` in the printed order."""

@@ -16,7 +16,7 @@ import numbers
 import weakref
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 import sympy as sp
@@ -61,7 +61,7 @@ def real(value: Any, what: str, lo: float, hi: float, open_lo: bool = True, open
     outside a :class:`RegionError`."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
         raise ArgumentTypeError(f"{what}: expected a number, got {describe(value)}")
-    x = float(value)
+    x = values.as_float(value)
     if not (x > lo if open_lo else x >= lo) or not (x < hi if open_hi else x <= hi) or math.isnan(x):
         left, right = "(" if open_lo else "[", ")" if open_hi else "]"
         raise RegionError(f"{what}: expected a number in {left}{lo:g}, {hi:g}{right}, got {x:g}")
@@ -271,7 +271,11 @@ def targets(analysis: Results, space: Space,
     kinds = check_kinds(kinds)
     out = []
     if "essential" in kinds:
-        polys = tuple(_poly(space, c, "condition", analysis) for c in conditions(analysis))
+        found = conditions(analysis)
+        if len(found) == 1 and exact_polys(analysis, "conditions") and hasattr(type(analysis), "squarefree_poly"):
+            # a square factor once (the 3-UPU wrist's det²): it changes sign where the condition only touches 0
+            found = [cast(Any, analysis).squarefree_poly]
+        polys = tuple(_poly(space, c, "condition", analysis) for c in found)
         out.append(Target("essential", "singularity", polys))
     if "leg" in kinds:
         seen = set()

@@ -20,7 +20,7 @@ import sympy as sp
 from ..algebra import budget
 from ..algebra.ring import Poly, TrigRing
 from ..algebra.trigpoly import TrigPoly
-from ..errors import ConfigurationError, NoSingleConditionError, TooLargeError
+from ..errors import ConfigurationError, NoSingleConditionError, TooLargeError, UnknownNameError
 from ..text import html_table, shorten
 from .derive import Derivation
 from .factors import Factor, factor_normal_form, factorise, is_number, normalise
@@ -138,6 +138,7 @@ class Conditions:
         self.element: Poly | None
         factors, essential = factorise(derivation, evaluator)
         self.factors = tuple(factors)
+        self._essential = essential
         product = ring.one
         for f, m in essential:
             product = product * f**m
@@ -280,6 +281,19 @@ class Conditions:
         return self.single().frozen()
 
     @functools.cached_property
+    def squarefree_poly(self) -> TrigPoly:
+        """The essential condition without its multiplicities: the product of the distinct essential
+        factors, each once (a TrigPoly; same zero set as :attr:`condition_poly`). Where a factor
+        is a square (the 3-UPU wrist's det², which never changes sign), this product changes
+        sign where the condition only touches zero: certify's witnesses need the sign change."""
+        ring = self.derivation.ring
+        self.single()
+        product = ring.one
+        for f, _ in self._essential:
+            product = product * f
+        return ring.reduce(product).frozen()
+
+    @functools.cached_property
     def conditions_polys(self) -> list[TrigPoly]:
         """:attr:`conditions` as TrigPolys."""
         if self.element is not None:
@@ -311,7 +325,10 @@ class Conditions:
         return spurious_scalar(self.derivation, contents=False)
 
     def terms(self, which: str = "condition") -> int:
-        """Number of terms of the expanded ``"condition"`` or ``"reduced"`` polynomial."""
+        """Number of terms of the expanded ``"condition"`` or ``"reduced"`` polynomial (another
+        ``which`` raises :class:`~gasing.errors.UnknownNameError`, a KeyError)."""
+        if not isinstance(which, str) or which not in ("condition", "reduced"):
+            raise UnknownNameError(f"terms: which must be 'condition' or 'reduced', got {shorten(repr(which))}")
         # only the one asked for: the reduced condition is an expanded product, formed on demand
         p = self.element if which == "condition" else self.reduced_element
         if p is None:
