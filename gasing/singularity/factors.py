@@ -985,17 +985,21 @@ def _vanishes_at_complex_zeros(ring: TrigRing, f: Poly, g: Poly, seed: int = 5) 
                 point[idx[0]] = complex(t)
             else:
                 point[idx[0]], point[idx[1]] = (1 - t * t) / (1 + t * t), 2 * t / (1 + t * t)
-            value, size = 0j, 0.0
-            for monom, coeff in f.iterterms():
-                term = complex(float(coeff))
-                for i, e in enumerate(monom):
-                    if e:
-                        term *= point[i] ** e
-                value += term
-                size += abs(term)
+            value, size = _complex_value(f, point)
             if abs(value) > tolerances.HIDDEN_FACTOR * max(size, tolerances.TINY):
                 return False
     return True
+
+
+def _complex_value(f: Poly, point: Mapping[int, complex]) -> tuple[complex, float]:
+    """``(Σ terms, Σ |terms|)`` of ``f`` at a complex point (generator index -> value), on the
+    cached float table a generator at a time (numpy), not term by term in Python: the 6-RUS's
+    328,409-term condition was screened 24 times at 3.5 s each (#18)."""
+    E, C = f.float_arrays()
+    terms = C.astype(complex)
+    for i in np.nonzero(E.any(axis=0))[0].tolist():
+        terms = terms * np.power(complex(point[i]), E[:, i])
+    return complex(terms.sum()), float(np.abs(terms).sum())
 
 
 def _complex_roots(terms: Mapping[Monomial, float], angle: bool) -> np.ndarray:
