@@ -591,10 +591,41 @@ class TrigPoly:
         return out
 
     def head(self, k: int) -> TrigPoly:
-        """The first ``k`` terms in the printed order (:meth:`ordered_rows`), as a TrigPoly."""
+        """The first ``k`` terms in the printed order (:meth:`ordered_rows`), as a TrigPoly.
+
+        A large polynomial (more than :data:`HEAD_DIRECT` terms, its rows not built yet) is not
+        sorted whole: FLINT re-orders it in a context whose lex order is the printed order of the
+        symbols (the numbers last), the terms of its first ``k`` symbolic monomials are read there,
+        and those few are ordered as :meth:`ordered_rows` orders them — the same terms, without a
+        sympy object per term (the 6-RUS's 328,409 terms: seconds, not minutes)."""
+        if len(self) > HEAD_DIRECT and "order" not in self._cache and self.gens:
+            return self._candidates(k).head(k)
         t = self.table
         chosen = self.printing_order()[:k]
         return TrigPoly.from_terms(self.gens, {t.rows[i]: t.coefficients[i] for i in chosen})
+
+    def _candidates(self, k: int) -> TrigPoly:
+        """The terms whose symbolic monomial is one of the first ``k`` in the printed order."""
+        symbolic = [i for i, g in enumerate(self.gens) if not g.is_number]
+        numbers = [i for i, g in enumerate(self.gens) if g.is_number]
+        order = sorted(symbolic, key=lambda i: sp.default_sort_key(self.gens[i].atom)) + numbers
+        names = self._p.context().names()
+        printed = flint.fmpq_mpoly_ctx.get(tuple(names[i] for i in order), "lex")
+        q = self._p.project_to_context(printed)  # by name: the same polynomial, terms re-ordered
+        seen: list[tuple[int, ...]] = []
+        terms: dict[tuple[int, ...], Any] = {}
+        width = len(symbolic)
+        for t in range(len(q)):
+            m = tuple(int(e) for e in q.monomial(t))
+            if m[:width] not in seen:
+                if len(seen) == k:
+                    break
+                seen.append(m[:width])
+            full = [0] * len(self.gens)
+            for i, e in zip(order, m):
+                full[i] = e
+            terms[tuple(full)] = q.coefficient(t)
+        return TrigPoly.from_terms(self.gens, terms)
 
     @property
     def expr(self) -> sp.Expr:
@@ -615,6 +646,10 @@ class TrigPoly:
             e = self._cache["expr"] = sp.Add(*terms)
         return e
 
+
+#: Terms beyond which :meth:`TrigPoly.head` reads the first terms from a re-ordered copy
+#: instead of sorting every row.
+HEAD_DIRECT = 5000
 
 #: Elements of the (terms × points) block evaluated at once on arrays.
 BLOCK = 1 << 20
