@@ -163,3 +163,27 @@ def test_the_factors_multiply_to_the_reduced_condition_and_its_expansion_is_refu
             if f.in_reduced:
                 product *= (float(f.expr) if f.poly is None else f.poly.evaluate(cfg)) ** f.multiplicity
         assert abs(product - reduced) <= 1e-9 * abs(reduced), (product, reduced)
+
+
+def test_the_text_and_latex_reports_name_every_factor_without_expanding_the_essential_one(hexa):
+    # the 328,409-term essential factor is shown by name (F), bounded, and never built in sympy;
+    # every other named factor is printed once with its meaning (issues #18, #20)
+    from gasing.cli.derive import text_report
+    from gasing.export import factored, latex
+
+    shown = factored.shown_factors(hexa.factors)
+    text = text_report(hexa)
+    assert len(text) < 100_000 and " * F = 0" in text
+    lines = text.splitlines()
+    for s in shown:
+        if s.kind == "constant" or s.inline:
+            continue
+        name = factored.subscript_name(s.name)
+        rows = [line for line in lines if line.split()[:1] == [name] and line.split()[1:2] != ["="]]
+        assert len(rows) == 1 and s.kinds[0] in rows[0], name  # its row: name, kind, meaning
+        printed = sum(line.strip().startswith(f"{name} = ") for line in lines)
+        assert printed == 1, name  # its polynomial once (a summary beyond the text limit)
+    (big,) = [s for s in shown if s.terms > factored.MAX_FOLD_TERMS]
+    assert big.kind == "essential" and big.terms == 328_409
+    tex = latex.document(hexa)
+    assert len(tex) < 200_000 and "328409" in tex.replace(",", "").replace("{", "").replace("}", "")

@@ -240,7 +240,7 @@ def _factor_lines(analysis: Analysis, full: bool = False) -> list[str]:
     names = {id(s): "constant" if s.kind == "constant" else factored.subscript_name(s.name) if not s.inline
              else _sstr(s.expr) for s in shown}
     width = max(len(n) for n in names.values())
-    polys = {f.expr: _factor_body(f) for f in analysis.factors}
+    polys = {factored.shown_key(f): _factor_body(f) for f in analysis.factors}  # no sympy of a huge factor
     for s in shown:
         name = names[id(s)]
         if s.kind == "constant":

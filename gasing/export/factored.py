@@ -307,7 +307,7 @@ def essential_text(shown: Sequence[Shown], factors: Iterable[Factor],
     for f in factors:
         if f.kind != "essential":
             continue
-        s = by_expr[f.expr]
+        s = by_expr[shown_key(f)]
         parts.append(_text_factor(s, text) + (f"**{f.multiplicity}" if f.multiplicity > 1 else ""))
     return " * ".join(parts) if parts else None
 
