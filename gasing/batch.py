@@ -117,10 +117,16 @@ def evaluate(task: Task) -> Row:
 
     start = time.perf_counter()
     label: int | None = None
+    note = ""
     try:
         label = _label_of(task)
         mech, label = _mechanism_of(task)
-        verdict = generic_verdict(mech, seed=task.name)
+        try:
+            verdict = generic_verdict(mech, seed=task.name)
+        except MechanismError as err:
+            if task.kind != "parroblib" or "no configuration" not in str(err):
+                raise
+            mech, verdict, note = _reseeded(task, start, err)
     except GasingError as err:
         return Row(task.name, "refused", _one_line(str(err)), seconds=time.perf_counter() - start, label=label)
     agrees = None if label is None else (verdict.platform_rank_loss if verdict.platform_rank_loss is not None
@@ -129,7 +135,8 @@ def evaluate(task: Task) -> Row:
                                   platform_rank_loss=verdict.platform_rank_loss, mobility=verdict.mobility,
                                   label=label, agrees=agrees)
     if verdict.architecture_singular:
-        return Row(task.name, "architecture singular", verdict.reason, seconds=time.perf_counter() - start, **common)
+        return Row(task.name, "architecture singular", verdict.reason + note, seconds=time.perf_counter() - start,
+                   **common)
     terms, kinds = None, ""
     if task.derive:
         from .analysis import analyze
@@ -140,8 +147,36 @@ def evaluate(task: Task) -> Row:
             kinds = " ".join(sorted({f.kind for f in an.factors}))
         except GasingError as err:
             return Row(task.name, "refused", _one_line(str(err)), seconds=time.perf_counter() - start, **common)
-    return Row(task.name, "derived" if task.derive else "regular", "", terms=terms, factor_kinds=kinds,
-               seconds=time.perf_counter() - start, **common)
+    return Row(task.name, "derived" if task.derive else "regular", note.lstrip("; "), terms=terms,
+               factor_kinds=kinds, seconds=time.perf_counter() - start, **common)
+
+
+#: Other parameter draws tried for a parroblib robot whose first draw cannot be assembled,
+#: and the time after which no further draw is started (the budget is the task's own).
+RESEEDS = 5
+RESEED_SECONDS = 30.0
+
+
+def _reseeded(task: Task, start: float, first: MechanismError) -> tuple[Mechanism, Verdict, str]:
+    """The verdict at another reproducible draw of a parroblib robot's free lengths and angles
+    (seeds ``NAME#1`` ... ``NAME#5``) when the first draw admits no assembly found from random
+    starts: the tables fix the architecture, not the dimensions, and parroblib itself labels a
+    robot at dimensions where its inverse kinematics succeeds. Raises the first error when no
+    draw assembles."""
+    import time
+
+    from .importers import parroblib
+
+    robot = parroblib.read_robot(task.name, task.source)
+    for k in range(1, RESEEDS + 1):
+        if time.perf_counter() - start > RESEED_SECONDS:
+            break
+        mech = parroblib.build(robot, seed=f"{task.name}#{k}").mechanism
+        try:
+            return mech, generic_verdict(mech, seed=task.name), f"; assembled at the dimensions of seed {task.name}#{k}"
+        except MechanismError:
+            continue
+    raise first
 
 
 def _one_line(text: str) -> str:

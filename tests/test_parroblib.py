@@ -15,7 +15,7 @@ import pytest
 import sympy as sp
 
 import gasing
-from gasing.batch import assembled, generic_verdict
+from gasing.batch import assembled, generic_verdict, screws_at
 from gasing.cli import main
 from gasing.errors import ArchitectureSingularError, SpecError
 from gasing.importers import maple, parroblib
@@ -156,11 +156,11 @@ def test_derive_a_working_robot_with_its_verdict(capsys):
 
 
 # -- the Maple inverse Jacobians (slow: a derivation each) ---------------------------------------------
-#: robot -> the names of its Jinv's pkin vector (from the file's header) and its MDH cells' symbols.
-JINV_ROBOTS = {"P3RRR1G1P1A1": ["a2", "a3", "d1", "d2", "d3"], "P3RPR1G1P1A1": ["a2", "a3", "d1", "d3"]}
+#: every Maple inverse Jacobian the test data ship (unmodified parroblib files), by robot
+JINV_FILES = {p.name[: -len("_Jinv.m")]: p for p in sorted(JINV.glob("*/hd_*/*_Jinv.m"))}
 
 
-def _jinv_inputs(built: parroblib.Built, cfg: dict, pkin_names: list[str]) -> dict:
+def _jinv_inputs(built: parroblib.Built, cfg: dict, pkin_names: tuple[str, ...]) -> dict:
     """Jinv's arguments at a configuration: xP = (x, y, φz), qJ[j, i] = joint j of leg i,
     pkin by name, koppelP the platform coupling points (P1), legFrame the XYZ Euler angles of
     the legs' base frames (G1: (0, 0, π/2 + β_i))."""
@@ -182,11 +182,15 @@ def _hadamard(J: np.ndarray) -> float:
     return abs(float(np.linalg.det(J))) / float(np.prod(np.linalg.norm(J, axis=1)))
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("name", sorted(JINV_ROBOTS))
-def test_condition_vanishes_where_the_maple_inverse_jacobian_is_singular(name):
+def _compare_with_maple(name: str, want: int) -> None:
+    """``want`` assembled configurations on gasing's singular set (the closures plus the
+    derived condition = 0) and ``want`` regular ones: Maple's inverse Jacobian is singular at
+    the first and regular at the second (relative determinant 1e-6)."""
+    path = JINV_FILES[name]
     built = parroblib.build(parroblib.read_robot(name, DATA))
-    jinv = maple.read_function(JINV / name[:6] / "hd_G1P1A1" / f"{name}_Jinv.m")
+    jinv = maple.read_function(path)
+    pkin = maple.documented_vector(path, "pkin")
+    assert pkin, f"{path.name}: no documented pkin vector"
     an = gasing.analyze(built.mechanism, numeric=True)
     f = an.lambdify()
     variables = an.variables
@@ -195,14 +199,14 @@ def test_condition_vanishes_where_the_maple_inverse_jacobian_is_singular(name):
         return [float(f(*[cfg[v] for v in variables]))]
 
     singular = regular = 0
-    for k in range(60):
-        if singular >= 10 and regular >= 10:
+    for k in range(6 * want):
+        if singular >= want and regular >= want:
             break
-        want_singular = k % 2 == 0
+        want_singular = singular < want and (k % 2 == 0 or regular >= want)
         cfg = assembled(built.mechanism, seed=f"{name}:{k}", extra=condition if want_singular else None)
         if cfg is None:
             continue
-        J = np.asarray(jinv.evaluate(**_jinv_inputs(built, cfg, JINV_ROBOTS[name])), dtype=float)
+        J = np.asarray(jinv.evaluate(**_jinv_inputs(built, cfg, pkin)), dtype=float)
         if not np.all(np.isfinite(J)):
             continue  # a leg singularity: the inverse Jacobian itself is undefined there
         verdict = an.evaluate({str(v): cfg[v] for v in variables})
@@ -214,4 +218,72 @@ def test_condition_vanishes_where_the_maple_inverse_jacobian_is_singular(name):
         else:
             assert _hadamard(J) > 1e-6, (name, cfg)
             regular += 1
-    assert singular >= 10 and regular >= 10, (singular, regular)
+    assert singular >= want and regular >= want, (singular, regular)
+
+
+def test_every_shipped_inverse_jacobian_is_read_with_its_documented_inputs():
+    assert len(JINV_FILES) == 8  # parroblib ships 8 for 2T1R (4 kinematics x 2 actuations)
+    for name, path in JINV_FILES.items():
+        f = maple.read_function(path)
+        assert f.inputs[:3] == ("xP", "qJ", "pkin") and f.output == "Jinv"
+        pkin = maple.documented_vector(path, "pkin")
+        cells = {c for cj in parroblib.read_robot(name, DATA).chain.joints for c in (cj.a, cj.d, cj.b)}
+        assert pkin and set(pkin) <= cells, (name, pkin)  # every pkin entry is an MDH length cell
+
+
+def _planar_wedge(model, v) -> float:
+    """Eq. (15) of a planar 3-leg robot with two passive joints per leg, in floats from
+    gasing's own screws: det[w_1 w_2 w_3], w_i = the wrench reciprocal to leg i's passive
+    screws (their cross product in the planar (ω_z; v_x, v_y) coordinates of the G6 screws)."""
+    legs, _ = screws_at(model, v)
+    rows = []
+    for _, screws in legs:
+        p = [s[[2, 3, 4]] if len(s) == 6 else s for role, s in screws if role == "passive"]
+        assert len(p) == 2
+        rows.append(np.cross(p[0], p[1]))
+    return float(np.linalg.det(np.array(rows)))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["P3RRR1G1P1A1", "P3PRR1G1P1A2"])
+def test_gasing_screws_and_maple_agree_without_derivation(name):
+    """The subset without a derivation (10-30 s each on the loaded 2-core machine): at assembled configurations on the zero set of
+    Eq. (15) in floats from gasing's screws, and at random ones, Maple's inverse Jacobian is
+    singular exactly where Eq. (15) vanishes (3 of each)."""
+    from gasing.singularity.architecture import _Model
+
+    path = JINV_FILES[name]
+    built = parroblib.build(parroblib.read_robot(name, DATA))
+    jinv = maple.read_function(path)
+    pkin = maple.documented_vector(path, "pkin")
+    model = _Model(built.mechanism)
+    symbols = model.variables
+
+    def wedge(cfg):
+        return [_planar_wedge(model, np.array([cfg[s] for s in symbols]))]
+
+    singular = regular = 0
+    for k in range(40):
+        if singular >= 3 and regular >= 3:
+            break
+        want_singular = singular < 3 and (k % 2 == 0 or regular >= 3)
+        cfg = assembled(built.mechanism, seed=f"fast:{name}:{k}", extra=wedge if want_singular else None)
+        if cfg is None:
+            continue
+        J = np.asarray(jinv.evaluate(**_jinv_inputs(built, cfg, pkin)), dtype=float)
+        if not np.all(np.isfinite(J)):
+            continue
+        w = abs(wedge(cfg)[0])
+        if w < 1e-9:
+            assert _hadamard(J) < 1e-6, (name, cfg)
+            singular += 1
+        elif w > 1e-3:
+            assert _hadamard(J) > 1e-6, (name, cfg)
+            regular += 1
+    assert singular >= 3 and regular >= 3, (singular, regular)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(JINV_FILES))
+def test_condition_vanishes_where_the_maple_inverse_jacobian_is_singular(name):
+    _compare_with_maple(name, 10)

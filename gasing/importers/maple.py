@@ -23,7 +23,9 @@ import numpy as np
 
 from ..errors import SpecError
 
-__all__ = ["MatlabFunction", "read_function", "parse_expression", "evaluate"]
+__all__ = ["MatlabFunction", "read_function", "parse_expression", "evaluate", "documented_vector"]
+
+_HEADER_LIMIT = 64 * 1024  # the documented inputs are in the first comment block
 
 #: The functions an expression may call, and what they compute.
 FUNCTIONS = {"sin": math.sin, "cos": math.cos, "tan": math.tan, "sqrt": math.sqrt, "atan2": math.atan2,
@@ -267,6 +269,23 @@ class MatlabFunction:
 
 _FUNCTION = re.compile(r"^function\s+(\w+)\s*=\s*(\w+)\s*\((.*)$")
 _ASSIGN = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*)\s*=\s*(.+);\s*$")
+
+
+def documented_vector(path: str | Path, name: str) -> tuple[str, ...]:
+    """The element names of an input vector as the file's header documents it
+    (``%   pkin=[a2,a3,d1]';``): read from the comment, never evaluated; ``()`` if absent."""
+    try:
+        text = Path(path).read_text(encoding="utf-8", errors="replace")[:_HEADER_LIMIT]
+    except OSError as err:
+        raise SpecError(f"{path}: cannot be read ({err.strerror})") from None
+    m = re.search(r"^%\s*" + re.escape(name) + r"\s*=\s*\[([A-Za-z0-9_,\s]*)\]'?;?\s*$", text, re.MULTILINE)
+    if not m:
+        return ()
+    names = tuple(n.strip() for n in m.group(1).split(",") if n.strip())
+    for n in names:
+        if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", n):
+            raise SpecError(f"{path}: {name} element {n[:20]!r} is not a name")
+    return names
 
 
 def read_function(path: str | Path) -> MatlabFunction:
