@@ -153,13 +153,13 @@ def evaluate(task: Task) -> Row:
 
 #: Other parameter draws tried for a parroblib robot whose first draw cannot be assembled,
 #: and the time after which no further draw is started (the budget is the task's own).
-RESEEDS = 5
-RESEED_SECONDS = 30.0
+RESEEDS = 4
+RESEED_SECONDS = 35.0
 
 
 def _reseeded(task: Task, start: float, first: MechanismError) -> tuple[Mechanism, Verdict, str]:
     """The verdict at another reproducible draw of a parroblib robot's free lengths and angles
-    (seeds ``NAME#1`` ... ``NAME#5``) when the first draw admits no assembly found from random
+    (seeds ``NAME#1`` ... ``NAME#4``, the odd ones with links in [1/16, 2]) when the first draw admits no assembly found from random
     starts: the tables fix the architecture, not the dimensions, and parroblib itself labels a
     robot at dimensions where its inverse kinematics succeeds. Raises the first error when no
     draw assembles."""
@@ -171,9 +171,11 @@ def _reseeded(task: Task, start: float, first: MechanismError) -> tuple[Mechanis
     for k in range(1, RESEEDS + 1):
         if time.perf_counter() - start > RESEED_SECONDS:
             break
-        mech = parroblib.build(robot, seed=f"{task.name}#{k}").mechanism
+        short = k % 2 == 1  # every other draw allows short links (offsets the reach cannot cover)
+        mech = parroblib.build(robot, seed=f"{task.name}#{k}", short_links=short).mechanism
         try:
-            return mech, generic_verdict(mech, seed=task.name), f"; assembled at the dimensions of seed {task.name}#{k}"
+            return mech, generic_verdict(mech, seed=task.name), (
+                f"; assembled at the dimensions of seed {task.name}#{k}" + (" (links in [1/16, 2])" if short else ""))
         except MechanismError:
             continue
     raise first

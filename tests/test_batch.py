@@ -120,3 +120,50 @@ def test_cli_usage_errors(capsys):
     assert main(["batch"]) == 2
     assert main(["batch", "parroblib:P3PRRR1G4P7A1"]) == 2  # no --data
     assert "--data" in capsys.readouterr().err
+
+
+# -- parroblib robots whose first draw of dimensions does not assemble ----------------------------
+PARROBLIB_DATA = __import__("pathlib").Path(__file__).parent / "data" / "parroblib"
+
+
+def test_short_links_are_drawn_from_the_wider_range():
+    from gasing.importers import parroblib
+
+    robot = parroblib.read_robot("P3RRR1G1P1A1", PARROBLIB_DATA)
+    normal = parroblib.build(robot, seed="s")
+    short = parroblib.build(robot, seed="s", short_links=True)
+    links = [k for k in normal.lengths if not k.endswith("radius")]
+    assert all(1 <= normal.lengths[k] <= 2 for k in links)
+    assert all(sp.Rational(1, 16) <= short.lengths[k] <= 2 for k in links)
+    assert normal.mechanism == parroblib.build(robot, seed="s").mechanism  # reproducible
+
+
+@pytest.mark.slow
+def test_a_robot_is_tried_at_other_dimensions_when_the_first_draw_does_not_assemble(monkeypatch):
+    import gasing.batch as batch
+
+    calls = []
+    real = batch.generic_verdict
+
+    def first_draw_fails(mech, seed=0, points=2):
+        calls.append(mech)
+        if len(calls) == 1:
+            raise MechanismError(f"mechanism {mech.name!r}: no configuration satisfying its 9 loop closures was found")
+        return real(mech, seed=seed, points=points)
+
+    monkeypatch.setattr(batch, "generic_verdict", first_draw_fails)
+    row = batch.evaluate(Task("P3RRR1G1P1A1", "parroblib", str(PARROBLIB_DATA), derive=False))
+    assert row.status == "regular" and row.agrees is True
+    assert row.reason == "assembled at the dimensions of seed P3RRR1G1P1A1#1 (links in [1/16, 2])"
+    assert len(calls) == 2 and calls[0] != calls[1]  # another mechanism: other lengths
+
+
+def test_no_draw_assembles_is_the_first_error(monkeypatch):
+    import gasing.batch as batch
+
+    def never(mech, seed=0, points=2):
+        raise MechanismError(f"mechanism {mech.name!r}: no configuration satisfying its loop closures was found")
+
+    monkeypatch.setattr(batch, "generic_verdict", never)
+    row = batch.evaluate(Task("P3RRR1G1P1A1", "parroblib", str(PARROBLIB_DATA), derive=False))
+    assert row.status == "refused" and "no configuration" in row.reason and row.label == 0

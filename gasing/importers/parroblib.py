@@ -340,11 +340,14 @@ class _Values:
     """The reproducible random values of a robot's symbolic parameters (seeded by its name)."""
 
     rng: random.Random
+    link_low: int = 16  # links in [link_low/16, 2]
     lengths: dict[str, sp.Rational] = field(default_factory=dict)
     angles: dict[str, _Angle] = field(default_factory=dict)
 
-    def length(self, key: str, low: int = 16, high: int = 32) -> sp.Rational:
-        """A generic length in [low/16, high/16] (links in [1, 2] by default)."""
+    def length(self, key: str, low: int | None = None, high: int = 32) -> sp.Rational:
+        """A generic length in [low/16, high/16] (links in [link_low/16, 2] by default)."""
+        if low is None:
+            low = self.link_low
         if key not in self.lengths:
             self.lengths[key] = sp.Rational(self.rng.randint(low, high), 16)
         return self.lengths[key]
@@ -517,10 +520,12 @@ class Built:
     leg_variables: tuple[tuple[sp.Symbol, ...], ...]
 
 
-def build(robot: Robot, seed: str | None = None) -> Built:
+def build(robot: Robot, seed: str | None = None, short_links: bool = False) -> Built:
     """The mechanism of a robot record; the random values are seeded by ``seed`` (default
-    the robot's name), so the same robot always gives the same mechanism."""
-    vals = _Values(random.Random(f"gasing-parroblib:{seed if seed is not None else robot.name}"))
+    the robot's name), so the same robot always gives the same mechanism. Links are drawn
+    in [1, 2], or in [1/16, 2] with ``short_links`` (offsets that a coupling's reach allows)."""
+    vals = _Values(random.Random(f"gasing-parroblib:{seed if seed is not None else robot.name}"),
+                   link_low=1 if short_links else 16)
     pose_names = CLASSES[robot.dof_class]
     pose = {n: symbol(n) for n in pose_names}
     chain: list[Translate | Rotate] = []

@@ -1,0 +1,99 @@
+"""Agreement with parroblib's labels, per class, from the label run's CSV.
+
+Reads ``benchmarks/results/parroblib_labels.csv`` (one row per robot: name, class, status,
+label, platform_rank_loss, generic_rank_loss, mobility, agrees, seconds, reason) and prints a
+Markdown table per class: robots run, verdicts, agreeing verdicts, disagreements, over budget,
+no assembly found, leg chain missing from serroblib. Optionally merges ``gasing batch`` output
+files (its own column order) into that CSV first: a robot's newer row replaces its older one.
+
+    python benchmarks/parroblib_agreement.py [--data DIR --merge batch.csv ...]
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import sys
+from collections import Counter
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+RESULTS = ROOT / "benchmarks" / "results" / "parroblib_labels.csv"
+COLUMNS = ("name", "class", "status", "label", "platform_rank_loss", "generic_rank_loss", "mobility", "agrees",
+           "seconds", "reason")
+VERDICTS = ("regular", "derived", "architecture singular")
+
+
+def _short_reason(row: dict[str, str]) -> str:
+    reason = row.get("reason", "")
+    if "no configuration satisfying" in reason:
+        return "no assembly found"
+    if "no chain" in reason:
+        return f"leg chain missing in serroblib ({reason.rsplit('no chain ', 1)[1].strip()})"
+    if row["status"] in VERDICTS and "assembled at the dimensions of seed" in reason:
+        return "dimensions of seed " + reason.rsplit("seed ", 1)[1].strip()
+    return "" if row["status"] in VERDICTS else reason[:160]
+
+
+def merge(paths: list[str], data: str) -> None:
+    from gasing.importers import parroblib
+
+    rows = {r["name"]: r for r in csv.DictReader(RESULTS.open(encoding="utf-8"))}
+    classes = {}
+    for c in ("2T1R", "3T0R", "3T1R", "3T3R"):
+        for n in parroblib.robot_names(data, c):
+            classes[n] = c
+    for p in paths:
+        for r in csv.DictReader(open(p, encoding="utf-8")):
+            rows[r["name"]] = {"name": r["name"], "class": classes.get(r["name"], ""), "status": r["status"],
+                               "label": r["label"], "platform_rank_loss": r["platform_rank_loss"],
+                               "generic_rank_loss": r["generic_rank_loss"], "mobility": r["mobility"],
+                               "agrees": r["agrees"], "seconds": r["seconds"], "reason": _short_reason(r)}
+    order = {c: i for i, c in enumerate(("2T1R", "3T0R", "3T1R", "3T3R"))}
+    with RESULTS.open("w", encoding="utf-8", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(COLUMNS)
+        for r in sorted(rows.values(), key=lambda r: (order.get(r["class"], 9), r["name"])):
+            w.writerow([r[c] for c in COLUMNS])
+
+
+def table() -> str:
+    rows = list(csv.DictReader(RESULTS.open(encoding="utf-8")))
+    out = ["| class | run | verdicts | agree | disagree | over budget | no assembly | chain missing | agree / verdicts |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    for c in ("2T1R", "3T0R", "3T1R", "3T3R"):
+        rs = [r for r in rows if r["class"] == c]
+        n = Counter()
+        for r in rs:
+            if r["status"] in VERDICTS and r["label"] != "":
+                n["verdicts"] += 1
+                n["agree" if r["agrees"] == "yes" else "disagree"] += 1
+            elif r["status"] == "over budget":
+                n["over"] += 1
+            elif "no assembly" in r["reason"]:
+                n["noasm"] += 1
+            elif "missing" in r["reason"]:
+                n["missing"] += 1
+        share = f"{100 * n['agree'] / (n['verdicts'] + n['over']):.1f} %" if n["verdicts"] + n["over"] else "-"
+        out.append(f"| {c} | {len(rs)} | {n['verdicts']} | {n['agree']} | {n['disagree']} | {n['over']} | "
+                   f"{n['noasm']} | {n['missing']} | {share} |")
+    return "\n".join(out)
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--merge", nargs="*", default=[], help="gasing batch CSV files to merge in first")
+    ap.add_argument("--data", help="the checkout the batch ran on (to classify merged rows)")
+    args = ap.parse_args()
+    if args.merge:
+        if not args.data:
+            ap.error("--merge needs --data")
+        merge(args.merge, args.data)
+    print(table())
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
