@@ -3,8 +3,10 @@
 Reads ``benchmarks/results/parroblib_labels.csv`` (one row per robot: name, class, status,
 label, platform_rank_loss, generic_rank_loss, mobility, agrees, seconds, reason) and prints a
 Markdown table per class: robots run, verdicts, agreeing verdicts, disagreements, over budget,
-no assembly found, leg chain missing from serroblib. Optionally merges ``gasing batch`` output
-files (its own column order) into that CSV first: a robot's newer row replaces its older one.
+no assembly found, leg chain missing from serroblib; the agreeing share of the verdicts
+(over budget counted as disagreeing) and of every robot that can be built from public data.
+Optionally merges ``gasing batch`` output files (its own column order) into that CSV first: a
+robot's newer row replaces its older one.
 
     python benchmarks/parroblib_agreement.py [--data DIR --merge batch.csv ...]
 """
@@ -61,8 +63,9 @@ def merge(paths: list[str], data: str) -> None:
 
 def table() -> str:
     rows = list(csv.DictReader(RESULTS.open(encoding="utf-8")))
-    out = ["| class | run | verdicts | agree | disagree | over budget | no assembly | chain missing | agree / verdicts |",
-           "|---|---|---|---|---|---|---|---|---|"]
+    out = ["| class | run | verdicts | agree | disagree | over budget | no assembly | chain missing | agree / (verdicts + over budget) "
+           "| agree / buildable |",
+           "|---|---|---|---|---|---|---|---|---|---|"]
     for c in ("2T1R", "3T0R", "3T1R", "3T3R"):
         rs = [r for r in rows if r["class"] == c]
         n = Counter()
@@ -77,8 +80,10 @@ def table() -> str:
             elif "missing" in r["reason"]:
                 n["missing"] += 1
         share = f"{100 * n['agree'] / (n['verdicts'] + n['over']):.1f} %" if n["verdicts"] + n["over"] else "-"
+        buildable = len(rs) - n["missing"]
+        whole = f"{100 * n['agree'] / buildable:.1f} %" if buildable else "-"
         out.append(f"| {c} | {len(rs)} | {n['verdicts']} | {n['agree']} | {n['disagree']} | {n['over']} | "
-                   f"{n['noasm']} | {n['missing']} | {share} |")
+                   f"{n['noasm']} | {n['missing']} | {share} | {whole} |")
     return "\n".join(out)
 
 
