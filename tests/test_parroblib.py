@@ -357,3 +357,17 @@ def test_label_one_is_the_rank_of_one_assembly_mode():
             losses[_independent_rank_loss(built, cfg)] += 1
     assert set(losses) == {0, 1} and min(losses.values()) >= 2, losses
     assert generic_verdict(built.mechanism, seed=name).generic_rank_loss == 0
+
+
+def test_p9_and_p10_have_a_generic_tilt_not_the_p3_p2_frames():
+    """align_platform_coupling: P9 = P3 followed by Rx(-φ), P10 = P2 followed by Ry(-φ); with the
+    default φ = 0 they would be P3 and P2 robots (and took their rank loss). The tilt is drawn."""
+    import dataclasses
+
+    robot = parroblib.read_robot("P3RRR1G1P1A1", DATA)
+    for tilted, plain in ((9, 3), (10, 2)):
+        a = parroblib.build(dataclasses.replace(robot, platform_method=tilted), seed="t")
+        b = parroblib.build(dataclasses.replace(robot, platform_method=plain), seed="t")
+        c, s = a.angles["platform_tilt"]
+        assert c**2 + s**2 == 1 and s != 0
+        assert a.mechanism.closures != b.mechanism.closures

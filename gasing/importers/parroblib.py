@@ -33,7 +33,9 @@ coupling methods' radii and angles symbolic: they get reproducible random ration
 seeded by the robot's name (links in [1, 2], coupling radii in [1/2, 1] so that the legs reach
 the platform; angles with rational cosine and sine). The couplings' other parameters are those
 ``parroblib_create_robot_class.m`` sets: cone and pyramid angles 30°, pair distances half the
-radius, P8's offset and P9/P10's tilt 0; and, as it does, ``phi_N_E`` is dropped (identity) for
+radius, P8's offset 0; P9/P10's tilt φ a generic angle (the dimensional synthesis that labels the
+robots chooses it; ``parroblib_create_robot_class``'s default 0 makes P9 the P3 robot and P10 the
+P2 one); and, as it does, ``phi_N_E`` is dropped (identity) for
 a leg with more than one rotational degree of freedom., so
 that what is derived is the generic robot. Angles the actuation table fixes (``p``, ``o``)
 take their fixed values.
@@ -491,10 +493,12 @@ def _platform_couplings(robot: Robot, vals: _Values) -> list[tuple[sp.Matrix, sp
             R = None
         elif m == 8:  # psi_offset 0 (parroblib_create_robot_class)
             R = _ry(sp.pi / 2)
-        elif m == 9:  # tilt 0 (parroblib_create_robot_class)
-            R = _rx(-sp.pi / 2) * _ry(-sp.pi / 2 - b)
-        else:  # m == 10, tilt 0
-            R = _rx(-sp.pi / 2) * _ry(-b) * _rz(-sp.pi / 2)
+        elif m == 9:  # a generic tilt φ (tilt 0 is P3 itself)
+            t = vals.angle("platform_tilt")
+            R = _rx(-sp.pi / 2) * _ry(-sp.pi / 2 - b) * rotation_x(t.c, -t.s)
+        else:  # m == 10, a generic tilt φ (tilt 0 is P2 itself)
+            t = vals.angle("platform_tilt")
+            R = _rx(-sp.pi / 2) * _ry(-b) * _rz(-sp.pi / 2) * rotation_y(t.c, -t.s)
         out.append((pos, R))
     return out
 
