@@ -60,6 +60,9 @@ def main() -> int:
         figures[label] = per_minute
         statuses = {s: sum(r.status == s for r in rows) for s in sorted({r.status for r in rows})}
         print(f"{label}: {len(rows)} robots in {elapsed:.1f} s = {per_minute:.1f} robots/min  {statuses}")
+    import os
+
+    print(f"machine load average (1, 5, 15 min) at the end: {', '.join(f'{x:.1f}' for x in os.getloadavg())}")
     base, fig = figures["local (1 process at a time)"], figures["dask LocalCluster, 2 workers"]
     print(f"2 workers / local: {fig / base:.2f}x (baseline {base:.1f} robots/min, figure {fig:.1f} robots/min)")
     return 0
