@@ -15,7 +15,7 @@ import pytest
 import sympy as sp
 
 import gasing
-from gasing.batch import assembled, generic_verdict
+from gasing.batch import assembled, generic_verdict, screws_at
 from gasing.cli import main
 from gasing.errors import ArchitectureSingularError, SpecError
 from gasing.importers import maple, parroblib
@@ -156,11 +156,11 @@ def test_derive_a_working_robot_with_its_verdict(capsys):
 
 
 # -- the Maple inverse Jacobians (slow: a derivation each) ---------------------------------------------
-#: robot -> the names of its Jinv's pkin vector (from the file's header) and its MDH cells' symbols.
-JINV_ROBOTS = {"P3RRR1G1P1A1": ["a2", "a3", "d1", "d2", "d3"], "P3RPR1G1P1A1": ["a2", "a3", "d1", "d3"]}
+#: every Maple inverse Jacobian the test data ship (unmodified parroblib files), by robot
+JINV_FILES = {p.name[: -len("_Jinv.m")]: p for p in sorted(JINV.glob("*/hd_*/*_Jinv.m"))}
 
 
-def _jinv_inputs(built: parroblib.Built, cfg: dict, pkin_names: list[str]) -> dict:
+def _jinv_inputs(built: parroblib.Built, cfg: dict, pkin_names: tuple[str, ...]) -> dict:
     """Jinv's arguments at a configuration: xP = (x, y, φz), qJ[j, i] = joint j of leg i,
     pkin by name, koppelP the platform coupling points (P1), legFrame the XYZ Euler angles of
     the legs' base frames (G1: (0, 0, π/2 + β_i))."""
@@ -182,11 +182,15 @@ def _hadamard(J: np.ndarray) -> float:
     return abs(float(np.linalg.det(J))) / float(np.prod(np.linalg.norm(J, axis=1)))
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("name", sorted(JINV_ROBOTS))
-def test_condition_vanishes_where_the_maple_inverse_jacobian_is_singular(name):
+def _compare_with_maple(name: str, want: int) -> None:
+    """``want`` assembled configurations on gasing's singular set (the closures plus the
+    derived condition = 0) and ``want`` regular ones: Maple's inverse Jacobian is singular at
+    the first and regular at the second (relative determinant 1e-6)."""
+    path = JINV_FILES[name]
     built = parroblib.build(parroblib.read_robot(name, DATA))
-    jinv = maple.read_function(JINV / name[:6] / "hd_G1P1A1" / f"{name}_Jinv.m")
+    jinv = maple.read_function(path)
+    pkin = maple.documented_vector(path, "pkin")
+    assert pkin, f"{path.name}: no documented pkin vector"
     an = gasing.analyze(built.mechanism, numeric=True)
     f = an.lambdify()
     variables = an.variables
@@ -195,14 +199,14 @@ def test_condition_vanishes_where_the_maple_inverse_jacobian_is_singular(name):
         return [float(f(*[cfg[v] for v in variables]))]
 
     singular = regular = 0
-    for k in range(60):
-        if singular >= 10 and regular >= 10:
+    for k in range(6 * want):
+        if singular >= want and regular >= want:
             break
-        want_singular = k % 2 == 0
+        want_singular = singular < want and (k % 2 == 0 or regular >= want)
         cfg = assembled(built.mechanism, seed=f"{name}:{k}", extra=condition if want_singular else None)
         if cfg is None:
             continue
-        J = np.asarray(jinv.evaluate(**_jinv_inputs(built, cfg, JINV_ROBOTS[name])), dtype=float)
+        J = np.asarray(jinv.evaluate(**_jinv_inputs(built, cfg, pkin)), dtype=float)
         if not np.all(np.isfinite(J)):
             continue  # a leg singularity: the inverse Jacobian itself is undefined there
         verdict = an.evaluate({str(v): cfg[v] for v in variables})
@@ -214,4 +218,156 @@ def test_condition_vanishes_where_the_maple_inverse_jacobian_is_singular(name):
         else:
             assert _hadamard(J) > 1e-6, (name, cfg)
             regular += 1
-    assert singular >= 10 and regular >= 10, (singular, regular)
+    assert singular >= want and regular >= want, (singular, regular)
+
+
+def test_every_shipped_inverse_jacobian_is_read_with_its_documented_inputs():
+    assert len(JINV_FILES) == 8  # parroblib ships 8 for 2T1R (4 kinematics x 2 actuations)
+    for name, path in JINV_FILES.items():
+        f = maple.read_function(path)
+        assert f.inputs[:3] == ("xP", "qJ", "pkin") and f.output == "Jinv"
+        pkin = maple.documented_vector(path, "pkin")
+        cells = {c for cj in parroblib.read_robot(name, DATA).chain.joints for c in (cj.a, cj.d, cj.b)}
+        assert pkin and set(pkin) <= cells, (name, pkin)  # every pkin entry is an MDH length cell
+
+
+def _planar_wedge(model, v) -> float:
+    """Eq. (15) of a planar 3-leg robot with two passive joints per leg, in floats from
+    gasing's own screws: det[w_1 w_2 w_3], w_i = the wrench reciprocal to leg i's passive
+    screws (their cross product in the planar (ω_z; v_x, v_y) coordinates of the G6 screws)."""
+    legs, _ = screws_at(model, v)
+    rows = []
+    for _, screws in legs:
+        p = [s[[2, 3, 4]] if len(s) == 6 else s for role, s in screws if role == "passive"]
+        assert len(p) == 2
+        rows.append(np.cross(p[0], p[1]))
+    return float(np.linalg.det(np.array(rows)))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["P3RRR1G1P1A1", "P3PRR1G1P1A2"])
+def test_gasing_screws_and_maple_agree_without_derivation(name):
+    """The subset without a derivation (10-30 s each on the loaded 2-core machine): at assembled configurations on the zero set of
+    Eq. (15) in floats from gasing's screws, and at random ones, Maple's inverse Jacobian is
+    singular exactly where Eq. (15) vanishes (3 of each)."""
+    from gasing.singularity.architecture import _Model
+
+    path = JINV_FILES[name]
+    built = parroblib.build(parroblib.read_robot(name, DATA))
+    jinv = maple.read_function(path)
+    pkin = maple.documented_vector(path, "pkin")
+    model = _Model(built.mechanism)
+    symbols = model.variables
+
+    def wedge(cfg):
+        return [_planar_wedge(model, np.array([cfg[s] for s in symbols]))]
+
+    singular = regular = 0
+    for k in range(40):
+        if singular >= 3 and regular >= 3:
+            break
+        want_singular = singular < 3 and (k % 2 == 0 or regular >= 3)
+        cfg = assembled(built.mechanism, seed=f"fast:{name}:{k}", extra=wedge if want_singular else None)
+        if cfg is None:
+            continue
+        J = np.asarray(jinv.evaluate(**_jinv_inputs(built, cfg, pkin)), dtype=float)
+        if not np.all(np.isfinite(J)):
+            continue
+        w = abs(wedge(cfg)[0])
+        if w < 1e-9:
+            assert _hadamard(J) < 1e-6, (name, cfg)
+            singular += 1
+        elif w > 1e-3:
+            assert _hadamard(J) > 1e-6, (name, cfg)
+            regular += 1
+    assert singular >= 3 and regular >= 3, (singular, regular)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(JINV_FILES))
+def test_condition_vanishes_where_the_maple_inverse_jacobian_is_singular(name):
+    _compare_with_maple(name, 10)
+
+
+# -- assembly modes: a label that is one mode's rank (slow) ----------------------------------------
+def _mdh_value(cell: str, built: parroblib.Built) -> float:
+    """A table cell's number for the independent model: 0, ±pi/k, or the value gasing drew."""
+    t = cell.strip()
+    if t.lstrip("-").isdigit():
+        return float(t)
+    if t.lstrip("-").startswith("pi"):
+        k = t.lstrip("-").split("/")
+        value = math.pi / (float(k[1]) if len(k) > 1 else 1.0)
+        return -value if t.startswith("-") else value
+    if t in built.lengths:
+        return float(built.lengths[t])
+    c, s = built.angles[t]
+    return math.atan2(float(s), float(c))
+
+
+def _independent_rank_loss(built: parroblib.Built, cfg: dict) -> int:
+    """6 - rank of the legs' stacked reciprocal wrenches, from plain-numpy MDH frames
+    (T_i = Rz(β) Tz(b) Rx(α) Tx(a) Rz(θ) Tz(d), base coupling G1) and tests/independent.py."""
+    from independent import prismatic, reciprocal_basis, revolute, rot
+
+    robot = built.robot
+    assert robot.base_method == 1
+    q = {str(k): v for k, v in cfg.items()}
+    r_b = float(built.lengths["base_radius"])
+    wrenches = []
+    for i in range(robot.nleg):
+        b = 2 * math.pi * i / robot.nleg
+        R, p = rot("z", math.pi / 2 + b), r_b * np.array([math.cos(b), math.sin(b), 0.0])
+        passive = []
+        for j, cj in enumerate(robot.chain.joints):
+            v = {k: _mdh_value(getattr(cj, k), built) if k not in ("theta", "d") or not getattr(cj, k).startswith("q")
+                 else 0.0 for k in ("beta", "b", "alpha", "a", "theta", "d", "offset")}
+            R = R @ rot("z", v["beta"])
+            p = p + R @ np.array([0.0, 0.0, v["b"]])
+            R = R @ rot("x", v["alpha"])
+            p = p + R @ np.array([v["a"], 0.0, 0.0])
+            qj = q[f"q{i + 1}_{j + 1}"]
+            if (j + 1) not in robot.actuation[i]:
+                passive.append(revolute(R[:, 2], p) if cj.kind == "R" else prismatic(R[:, 2]))
+            theta = qj + v["offset"] if cj.kind == "R" else v["theta"]
+            d = v["d"] if cj.kind == "R" else qj + v["offset"]
+            R = R @ rot("z", theta)
+            p = p + R @ np.array([0.0, 0.0, d])
+        wrenches.append(reciprocal_basis(passive))
+    s = np.linalg.svd(np.vstack(wrenches), compute_uv=False)
+    return 6 - int(np.sum(s > 1e-8 * s[0]))
+
+
+@pytest.mark.slow
+def test_label_one_is_the_rank_of_one_assembly_mode():
+    """P4RRPRR8G1P1A1 (label 1): gasing's verdict is regular (rank loss 0 at generic assemblies),
+    but its closure set has a second component on which the robot loses a platform degree of
+    freedom everywhere. Random starts land on both; the rank loss at each assembly is taken
+    independently (plain numpy MDH, tests/independent.py); a random start cannot land on a
+    lower-dimensional singular subset, so each value that occurs is a whole component's."""
+    import collections
+
+    name = "P4RRPRR8G1P1A1"
+    built = parroblib.build(parroblib.read_robot(name, DATA))
+    assert built.robot.rank_loss == 1
+    losses: collections.Counter = collections.Counter()
+    for k in range(16):
+        cfg = assembled(built.mechanism, seed=f"modes:{name}:{k}")
+        if cfg is not None:
+            losses[_independent_rank_loss(built, cfg)] += 1
+    assert set(losses) == {0, 1} and min(losses.values()) >= 2, losses
+    assert generic_verdict(built.mechanism, seed=name).generic_rank_loss == 0
+
+
+def test_p9_and_p10_have_a_generic_tilt_not_the_p3_p2_frames():
+    """align_platform_coupling: P9 = P3 followed by Rx(-φ), P10 = P2 followed by Ry(-φ); with the
+    default φ = 0 they would be P3 and P2 robots (and took their rank loss). The tilt is drawn."""
+    import dataclasses
+
+    robot = parroblib.read_robot("P3RRR1G1P1A1", DATA)
+    for tilted, plain in ((9, 3), (10, 2)):
+        a = parroblib.build(dataclasses.replace(robot, platform_method=tilted), seed="t")
+        b = parroblib.build(dataclasses.replace(robot, platform_method=plain), seed="t")
+        c, s = a.angles["platform_tilt"]
+        assert c**2 + s**2 == 1 and s != 0
+        assert a.mechanism.closures != b.mechanism.closures
