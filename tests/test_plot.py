@@ -445,7 +445,9 @@ def test_the_figure_shows_the_certified_volume_fractions(certified_tsai):
     from gasing.regions.report import COLOURS
 
     cert = certified_tsai
-    assert cert.fractions["free"] > 0.5 and cert.fractions["undecided"] > 0  # something to read
+    # something to read: mostly free, and another kind beside it (since the square-free condition,
+    # every box of this one is decided: the singular ones carry witnesses, none is undecided)
+    assert cert.fractions["free"] > 0.5 and cert.fractions["free"] < 1
     fig, ax, image = _rendered(cert)
     bar = next(a for a in fig.axes[0].child_axes)
     bbox = bar.get_window_extent()

@@ -6,6 +6,7 @@ from __future__ import annotations
 import io
 import os
 import pty
+import re
 import select
 import subprocess
 import sys
@@ -94,10 +95,13 @@ def _stderr_of(argv, on_terminal, seconds=120):
 @pytest.mark.slow
 def test_a_real_terminal_gets_progress_and_a_pipe_does_not():
     """A certification of rrprr_3sps takes more than PROGRESS_DELAY: the terminal is told, the pipe is not."""
-    argv = ["certify", "rrprr_3sps", "--box", *BOX, "--depth", "3"]
+    # depth 12 (about 4.5 s of certification here): the vectorised enclosures finish depth 3 or 6
+    # within PROGRESS_DELAY on an idle machine, and nothing is then announced
+    argv = ["certify", "rrprr_3sps", "--box", *BOX, "--depth", "12"]
     code, err = _stderr_of(argv, on_terminal=True)
     assert code in (cli.EXIT_OK, cli.EXIT_SINGULAR, cli.EXIT_UNDECIDED)
-    assert "gasing: certifying: level 1, " in err, err
+    # the levels as they end, and the whole (boxes, then witnesses) once it takes a while
+    assert re.search(r"^gasing: certifying: the boxes, then a witness in each box left: done in \d+\.\d s$", err, re.M), err
     code, err = _stderr_of(argv, on_terminal=False)
     assert code in (cli.EXIT_OK, cli.EXIT_SINGULAR, cli.EXIT_UNDECIDED)
     assert err == "", err

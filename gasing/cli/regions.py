@@ -268,7 +268,8 @@ def certify_box(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int
     """``gasing certify``: the box split into free, singular and undecided sub-boxes."""
     box = common.by_name(args.box, "--box")
     target, analysis = _prepare(args, stderr, box, args.param)
-    with target.explained():
+    # the levels are reported as they end; the witness search after the last one is a phase of its own
+    with target.explained(), common.progress("certifying: the boxes, then a witness in each box left", stderr):
         result = analysis.certify(box, depth=args.depth, kinds=args.kinds, progress=_reporter(stderr, "certifying"))
     if args.json:
         stdout.write(json.dumps(result.as_dict(), indent=1) + "\n")
