@@ -22,6 +22,7 @@ __all__ = [
     "MISSING_MATPLOTLIB",
     "pyplot",
     "new_axes",
+    "cube_frame",
     "segment",
     "link",
     "pivot",
@@ -61,6 +62,21 @@ def new_axes(ax: Any = None, projection: str | None = None) -> Any:
         fig = plt.figure(figsize=(6.4, 5.2) if projection else (6.0, 4.8))
         ax = fig.add_subplot(projection=projection)
     return ax
+
+
+def cube_frame(ax: Any, centre: Point, half: float) -> None:
+    """A 3-D axes framed as a cube of half-width ``half`` about ``centre``, equal scales, few
+    ticks (the labels of a 3-D axis crowd), axes labelled x, y, z."""
+    from matplotlib.ticker import MaxNLocator
+
+    for set_lim, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
+        set_lim(c - half, c + half)
+    ax.set_box_aspect((1, 1, 1))
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_major_locator(MaxNLocator(nbins=4, steps=[1, 2, 5, 10]))
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.set_zlabel("z")
 
 
 def segment(ax: Any, p: Point, q: Point, gid: str, planar: bool = True, **style: Any) -> Any:

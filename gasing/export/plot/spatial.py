@@ -74,7 +74,7 @@ def draw_spatial(analysis: Results, config: Mapping[Any, float], ax: Any = None,
         state = "singular" if singular else "regular"
         title = f"{analysis.name}: {state}\n{config_text(analysis, config)}" + (f"\n{text}" if text else "")
     ax.set_title(title, fontsize=9)
-    _frame(ax, centre, size)
+    draw.cube_frame(ax, centre, 0.55 * size)
     if legend:
         draw.legend(ax)
     return ax
@@ -160,15 +160,3 @@ def _draw_points(ax, analysis, pts, labels):
             ax.text(*p, " " + label(n), fontsize=9)
 
 
-def _frame(ax, centre, size):
-    ax.set_xlim(centre[0] - 0.55 * size, centre[0] + 0.55 * size)
-    ax.set_ylim(centre[1] - 0.55 * size, centre[1] + 0.55 * size)
-    ax.set_zlim(centre[2] - 0.55 * size, centre[2] + 0.55 * size)
-    ax.set_box_aspect((1, 1, 1))
-    from matplotlib.ticker import MaxNLocator
-
-    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):  # few ticks: the labels of a 3-D axis crowd
-        axis.set_major_locator(MaxNLocator(nbins=4, steps=[1, 2, 5, 10]))
-    ax.set_xlabel("x")
-    ax.set_ylabel("y")
-    ax.set_zlabel("z")

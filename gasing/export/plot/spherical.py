@@ -93,16 +93,7 @@ def draw_spherical(analysis: Results, config: Mapping[Any, float], ax: Any = Non
         state = "singular" if ev["singular"] else "regular"
         title = f"{analysis.name}: {state}\n{config_text(analysis, config)}"
     ax.set_title(title, fontsize=9)
-    for set_lim, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
-        set_lim(c - 1.2, c + 1.2)
-    ax.set_box_aspect((1, 1, 1))
-    from matplotlib.ticker import MaxNLocator
-
-    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):  # few ticks: the labels of a 3-D axis crowd
-        axis.set_major_locator(MaxNLocator(nbins=4, steps=[1, 2, 5, 10]))
-    ax.set_xlabel("x")
-    ax.set_ylabel("y")
-    ax.set_zlabel("z")
+    draw.cube_frame(ax, centre, 1.2)
     if legend:
         draw.legend(ax)
     return ax
