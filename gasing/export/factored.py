@@ -256,45 +256,49 @@ def product_latex(shown: Sequence[Shown], full: bool = False) -> str:
     """``-\\frac{27}{16} r_p^{3} d_1 g_{1} F`` — the product, short factors in full, the
     others by name (every factor in full with ``full``); a constant ±1 as a sign, other
     constants as numbers."""
+    def factor(s: Shown) -> str:
+        if not (s.inline or full):
+            return _power(s.name_latex, s.power)
+        body = expr_latex(s.expr)
+        return _power(r"\left(" + body + r"\right)" if _bracketed(s) else body, s.power)
+
+    return _signed_product(shown, expr_latex, factor, r" \, ")
+
+
+def _bracketed(s: Shown) -> bool:
+    """Whether a factor written in full needs parentheses in a product: a sum, or a power of
+    anything but a symbol or a function."""
+    return len(sp.Add.make_args(s.expr)) > 1 or (s.power > 1 and not (s.expr.is_Symbol or s.expr.is_Function))
+
+
+def _signed_product(shown: Sequence[Shown], number: Callable[[Any], str], factor: Callable[[Shown], str],
+                    separator: str) -> str:
+    """The product of the shown factors: a constant ±1 as a sign, other constants by
+    ``number``, every other factor by ``factor``; ``1`` when nothing is left."""
     sign, parts = "", []
     for s in shown:
-        if s.kind == "constant":
-            if s.original == -1:
-                sign = "-"
-            elif s.original != 1:
-                parts.append(expr_latex(s.original))
-            continue
-        if s.inline or full:
-            body = expr_latex(s.expr)
-            if len(sp.Add.make_args(s.expr)) > 1 or (s.power > 1 and not (s.expr.is_Symbol or s.expr.is_Function)):
-                body = r"\left(" + body + r"\right)"
-        else:
-            body = s.name_latex
-        parts.append(_power(body, s.power))
-    return sign + (r" \, ".join(parts) if parts else "1")
+        if s.kind != "constant":
+            parts.append(factor(s))
+        elif s.original == -1:
+            sign = "-"
+        elif s.original != 1:
+            parts.append(number(s.original))
+    return sign + (separator.join(parts) if parts else "1")
 
 
 def _text_factor(s: Shown, text: Callable[[sp.Expr], str]) -> str:
     if not s.inline:
         return subscript_name(s.name)
     body = text(s.expr)
-    return f"({body})" if len(sp.Add.make_args(s.expr)) > 1 or (s.power > 1 and not (s.expr.is_Symbol or s.expr.is_Function)) else body
+    return f"({body})" if _bracketed(s) else body
 
 
 def product_text(shown: Sequence[Shown], text: Callable[[sp.Expr], str] = sp.sstr) -> str:
     """The product as plain text, as :func:`product_latex` writes it: ``-3*sqrt(3)/32 *
     r_p**2 * r_b * d3 * g₁ * g₂ * g₃ * F`` (short factors in full by ``text``, the others
     by their names, subscripted)."""
-    sign, parts = "", []
-    for s in shown:
-        if s.kind == "constant":
-            if s.original == -1:
-                sign = "-"
-            elif s.original != 1:
-                parts.append(text(s.original))
-            continue
-        parts.append(_text_factor(s, text) + (f"**{s.power}" if s.power > 1 else ""))
-    return sign + (" * ".join(parts) if parts else "1")
+    return _signed_product(shown, text, lambda s: _text_factor(s, text) + (f"**{s.power}" if s.power > 1 else ""),
+                           " * ")
 
 
 def essential_text(shown: Sequence[Shown], factors: Iterable[Factor],
