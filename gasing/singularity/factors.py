@@ -880,14 +880,24 @@ def _split_hidden(derivation: Derivation, kinds: Mapping[int, tuple[str, Any]], 
             cof = divide_in_quotient(ring, q, g)
             if cof is None:
                 continue
-            entries[k] = (g, m, "essential", None)
-            rest: list[_Entry] = []
-            numbers = _classify(ring, kinds, cof, "essential", None, numbers, rest)
-            entries[k + 1:k + 1] = [(f, mf * m, kf, lf) for f, mf, kf, lf in rest]
+            numbers = _split_entry(ring, kinds, entries, k, (g, m, "essential", None), cof, numbers)
             break
         else:
             k += 1
     return _merge_entries(numbers, entries)
+
+
+def _split_entry(ring: TrigRing, kinds: Mapping[int, tuple[str, Any]], entries: list[_Entry], k: int,
+                 divisor: _Entry, cof: Poly, numbers: Poly) -> Poly:
+    """Entry ``k`` replaced by its exact divisor (the entry ``divisor``, with entry ``k``'s
+    multiplicity) and followed by the classified factors of the cofactor ``cof``, each with
+    that multiplicity; the numbers collected so far, updated."""
+    m = divisor[1]
+    entries[k] = divisor
+    rest: list[_Entry] = []
+    numbers = _classify(ring, kinds, cof, "essential", None, numbers, rest)
+    entries[k + 1:k + 1] = [(f, mf * m, kf, lf) for f, mf, kf, lf in rest]
+    return numbers
 
 
 def _axis_norms(derivation: Derivation) -> dict[Poly, tuple[int, str]]:
@@ -954,10 +964,7 @@ def _split_axis_norms(derivation: Derivation, kinds: Mapping[int, tuple[str, Any
             cof = divide_in_quotient(ring, q, g)
             if cof is None:
                 continue
-            entries[k] = (g, m, "leg", j)
-            rest: list[_Entry] = []
-            numbers = _classify(ring, kinds, cof, "essential", None, numbers, rest)
-            entries[k + 1:k + 1] = [(f, mf * m, kf, lf) for f, mf, kf, lf in rest]
+            numbers = _split_entry(ring, kinds, entries, k, (g, m, "leg", j), cof, numbers)
             break
         else:
             k += 1
