@@ -447,12 +447,8 @@ def _base_couplings(robot: Robot, vals: _Values) -> list[_Frame]:
     for i in range(n):
         b = 2 * sp.pi * i / n
         pos = _rz(b) * sp.Matrix([r, 0, 0])
-        if m == 1:
-            R = _rz(sp.pi / 2 + b)
-        elif m == 2:
-            R = euler_xyz(-sp.pi / 2, -b, -sp.pi / 2)
-        elif m == 3:
-            R = euler_xyz(-sp.pi / 2, -sp.pi / 2 - b, 0)
+        if m in (1, 2, 3):
+            R = _circle_rotation(m, b)
         elif m == 4:
             R = _rz(sp.pi / 2 + b) * _rx(-sp.pi / 6)  # cone angle 30° (parroblib_create_robot_class)
         elif m == 9:
@@ -461,6 +457,17 @@ def _base_couplings(robot: Robot, vals: _Values) -> list[_Frame]:
             R = sp.eye(3)
         out.append(_Frame(R, pos))
     return out
+
+
+def _circle_rotation(m: int, b: sp.Expr) -> sp.Matrix:
+    """The orientation of a coupling frame at angle ``b`` on the circle, for method 1, 2 or 3:
+    the same for the base (G1-G3, align_base_coupling) and the platform (P1-P3,
+    align_platform_coupling)."""
+    if m == 1:
+        return _rz(sp.pi / 2 + b)
+    if m == 2:
+        return euler_xyz(-sp.pi / 2, -b, -sp.pi / 2)
+    return euler_xyz(-sp.pi / 2, -sp.pi / 2 - b, 0)
 
 
 def _platform_couplings(robot: Robot, vals: _Values) -> list[tuple[sp.Matrix, sp.Matrix | None]]:
@@ -483,12 +490,8 @@ def _platform_couplings(robot: Robot, vals: _Values) -> list[tuple[sp.Matrix, sp
         b = 2 * sp.pi * i / n
         pos = _rz(b) * sp.Matrix([r, 0, 0])
         R: sp.Matrix | None
-        if m == 1:
-            R = _rz(sp.pi / 2 + b)
-        elif m == 2:
-            R = euler_xyz(-sp.pi / 2, -b, -sp.pi / 2)
-        elif m == 3:
-            R = euler_xyz(-sp.pi / 2, -sp.pi / 2 - b, 0)
+        if m in (1, 2, 3):
+            R = _circle_rotation(m, b)
         elif m == 7:
             R = None
         elif m == 8:  # psi_offset 0 (parroblib_create_robot_class)
