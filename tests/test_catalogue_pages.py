@@ -3,26 +3,15 @@ polynomials listed, each said what it is — the minor of the legs' wrenches wit
 drive — and that claim checked against the independent numpy model (tests/independent_catalogue.py):
 each P_i is ± the 3×3 determinant of the other three legs' forces along their distal links."""
 
-import importlib.util
-from pathlib import Path
-
 import numpy as np
 import pytest
 import sympy as sp
 from independent_catalogue import Planar4RRR
+from test_docs import docs_extension
 
 import gasing
 
 pytest.importorskip("sphinx")
-
-ROOT = Path(__file__).resolve().parent.parent
-
-
-def _extension():
-    spec = importlib.util.spec_from_file_location("gasing_docs", ROOT / "docs" / "_ext" / "gasing_docs.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def _forces(model, q):
@@ -37,7 +26,7 @@ def _forces(model, q):
 
 @pytest.mark.slow
 def test_each_polynomial_of_the_4rrr_is_the_minor_its_page_says():
-    docs = _extension()
+    docs = docs_extension()
     an = gasing.analyze(gasing.models.bundled("planar_4rrr"))
     page = "\n".join(docs.redundant_section(an, "planar_4rrr"))
     legs = [leg.name for leg in an.derivation.legs]
@@ -67,7 +56,7 @@ def test_every_polynomial_of_the_4rrr_is_on_its_page_in_full(tmp_path):
     # typeset on the page, or (beyond PAGE_TERMS) a text file beside it, linked: never left out
     import re
 
-    docs = _extension()
+    docs = docs_extension()
     an = gasing.analyze(gasing.models.bundled("planar_4rrr"))
     page = "\n".join(docs.redundant_section(an, "planar_4rrr", tmp_path))
     assert "not printed here" not in page

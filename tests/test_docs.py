@@ -14,7 +14,8 @@ pytest.importorskip("sphinx")
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def _extension():
+def docs_extension():
+    """docs/_ext/gasing_docs.py, loaded as a module (it is not a package; test_catalogue_pages reads it too)."""
     spec = importlib.util.spec_from_file_location("gasing_docs", ROOT / "docs" / "_ext" / "gasing_docs.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
@@ -22,7 +23,7 @@ def _extension():
 
 
 def test_spec_key_page_lists_every_key_the_reader_accepts():
-    page = _extension().spec_keys_page()
+    page = docs_extension().spec_keys_page()
     sections = re.split(r"^## ", page, flags=re.M)[1:]
     assert len(sections) == len(schema.key_tables())
     for section, ((table, variant), keys) in zip(sections, schema.key_tables().items()):
