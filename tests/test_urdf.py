@@ -254,3 +254,52 @@ def test_delta_free_pose_spec_round_trip():
     a = gasing.analyze(im.mechanism).condition
     b = gasing.analyze(spec.mechanism).condition
     assert sp.expand(a - b) == 0
+
+
+def _rpy_zyx(psi, theta, phi):
+    """Rz(psi) Ry(theta) Rx(phi), written out here (the free pose's documented order)."""
+    cz, sz, cy, sy, cx, sx = np.cos(psi), np.sin(psi), np.cos(theta), np.sin(theta), np.cos(phi), np.sin(phi)
+    rz = np.array([[cz, -sz, 0], [sz, cz, 0], [0, 0, 1]])
+    ry = np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]])
+    rx = np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
+    return rz @ ry @ rx
+
+
+@pytest.mark.slow
+def test_wl16_is_a_gough_stewart_free_pose():
+    """wl16_like's ankle: six S-P-S legs (spheres of three concurrent revolutes, the sliders
+    driven) from the hip to the foot, closed by five welds: a free 6-dof pose, each leg U-P-S
+    along the line of its centres. Its condition is the Gough-Stewart one: the essential factor
+    is a constant times the determinant of the six leg lines' Plücker coordinates, computed
+    here from the anchors with the pose written out independently; and the spec reads back."""
+    imp = _robot("wl16_like")
+    assert imp.refused == () and len(imp.mechanisms) == 1
+    im = imp.mechanisms[0]
+    m = im.mechanism
+    names = [v.name for v in m.variables]
+    assert names == [f"{c}_foot_part" for c in ("x", "y", "z", "psi", "theta", "phi")]
+    assert sorted(im.actuated) == [f"motor_{k}" for k in range(1, 7)]
+    assert len(m.legs) == 6 and all([j.kind for j in leg.joints] == ["U", "P", "S"] for leg in m.legs)
+    assert all(leg.joints[1].role == "active" and leg.joints[2].frame == "platform" for leg in m.legs)
+    an = gasing.analyze(m)
+    assert not an.architecture_singular and an.generic_rank_loss == 0
+    kinds = {f.kind for f in an.factors}
+    assert "essential" in kinds and "parametrisation" in kinds  # cos(theta): the Euler angles' gimbal lock
+    (essential,) = [f.expr for f in an.factors if f.kind == "essential"]
+    f = sp.lambdify([gasing.symbol(n) for n in names], essential, "numpy")
+    base = [np.array([float(c) for c in leg.base_anchor]) for leg in m.legs]
+    plat = [np.array([float(c) for c in leg.platform_anchor]) for leg in m.legs]
+    rng = np.random.default_rng(16)
+    ratios = []
+    for _ in range(12):
+        x, y, z = rng.uniform(-0.1, 0.1), rng.uniform(-0.25, -0.05), rng.uniform(-1.2, -0.9)
+        psi, theta, phi = rng.uniform(-0.4, 0.4, 3)
+        r, t = _rpy_zyx(psi, theta, phi), np.array([x, y, z])
+        lines = []
+        for b, p in zip(base, plat):
+            w = t + r @ p
+            lines.append(np.concatenate([w - b, np.cross(b, w)]))
+        ratios.append(f(x, y, z, psi, theta, phi) / np.linalg.det(np.array(lines)))
+    assert np.allclose(ratios, ratios[0], rtol=1e-8) and abs(ratios[0]) > 0
+    spec = parse_spec(to_toml(m, imp.report()), "wl16.toml")
+    assert sp.expand(an.condition - gasing.analyze(spec.mechanism).condition) == 0

@@ -37,7 +37,7 @@ RESULTS: dict[str, tuple[int, list[str]] | None] = {
     "robot_delta": (1, []),
     "talos_like": (1, []),
     "true_talos_2_legs": None,
-    "wl16_like": (0, ["no leg of revolute/prismatic joints only for the pose chain"]),
+    "wl16_like": (1, []),
 }
 
 

@@ -393,3 +393,64 @@ def test_delta_verdicts_agree_with_pinocchio(delta):
             assert label in im.internal_singular(im.configuration(w)), (label, w)
             flat += 1
     assert flat >= 2
+
+
+# -- wl16_like: a Gough-Stewart ankle, six S-P-S legs, the foot's pose free ------------------------
+#: wl16's legs are about a metre long: pinocchio's translation rows in units of 30 cm.
+WL16_LENGTH = 0.3
+
+
+@pytest.mark.slow
+def test_wl16_verdicts_agree_with_pinocchio():
+    """wl16_like imports as a free pose (the foot's x, y, z and Euler angles), computed from
+    the URDF joints. With the six sliders locked, pinocchio's five welds leave the passive
+    joints only the six rods' idle spins (generic rank 30 of 36); the foot gains a motion where
+    the rank drops. Regular configurations: the sliders moved at random, pinocchio solving the
+    rest; there gasing says regular, and gasing's slider screws lie along pinocchio's slider
+    axes (the pose and its convention checked directly). Singular ones: gasing's condition
+    solved together with pinocchio's closures (every joint free), where pinocchio must lose rank."""
+    imp = read_urdf(ROBOTS / "wl16_like" / "robot.urdf", ROBOTS / "wl16_like" / "robot.yaml")
+    (im,) = imp.mechanisms
+    an = gasing.analyze(im.mechanism)
+    loop = PinLoop("wl16_like", im, length=WL16_LENGTH)
+    assert len(loop.active) == 6 and len(loop.passive) == 36
+    zero = loop.solve({j: 0.0 for j in loop.names}, loop.names, iterations=400)
+    assert zero is not None
+    rank = loop.generic_rank(zero)
+    assert rank == 30
+    cond = _condition(an, im)
+    rng = np.random.default_rng(16)
+    regular: list[dict] = []
+    tries = 0
+    while len(regular) < 30 and tries < 100:
+        tries += 1
+        v = dict(zero)
+        for j in loop.active:
+            v[j] += rng.uniform(-0.04, 0.04)
+        v = loop.solve(v, loop.passive)
+        if v is None or loop.ratio(v, rank) < 1e-4:
+            continue
+        cfg = im.configuration(v)
+        assert not an.evaluate(cfg)["singular"], v
+        screws = an.screws_at(cfg)
+        q = loop.q_of(v)
+        pin.forwardKinematics(loop.model, loop.data, q)
+        for leg in im.mechanism.legs:
+            slider = leg.joints[1].name
+            axis = loop.data.oMi[loop.model.getJointId(slider)].rotation @ np.array([0.0, 0.0, 1.0])
+            s = screws[leg.name][slider]
+            assert np.allclose(s[:3], 0) and np.linalg.norm(np.cross(s[3:] / np.linalg.norm(s[3:]), axis)) < 1e-9
+        regular.append(v)
+    assert len(regular) >= 25
+    singular: list[dict] = []
+    tries = 0
+    while len(singular) < 12 and tries < 30:
+        start = {j: x + rng.normal(0, 0.05 if j in loop.active else 0.3) for j, x in regular[tries % len(regular)].items()}
+        tries += 1
+        w = loop.solve(start, loop.names, _normalised(cond), iterations=150)
+        if w is None or not _distinct(singular, w, loop.names):
+            continue
+        assert loop.ratio(w, rank) < RANK_TOL, w  # pinocchio: rank loss on gasing's singular set
+        assert an.evaluate(im.configuration(w))["singular"], w
+        singular.append(w)
+    assert len(singular) >= 10 and len(regular) + len(singular) >= 40

@@ -54,6 +54,7 @@ from ..mechanism.model import (
     Plane,
     Prismatic,
     Revolute,
+    Rotate,
     Translate,
     Variable,
     symbol,
@@ -102,7 +103,7 @@ class ImportedMechanism:
     closures: tuple[tuple[str, str, str], ...]  # (frame A, frame B, "3d" | "6d")
     variables: Mapping[str, tuple[tuple[str, int], ...]]  # gasing variable -> ((urdf joint, sign), ...)
     notes: tuple[str, ...]
-    coordinates: Mapping[str, PlanarPoint] = field(default_factory=dict)  # free-pose variable -> how to compute it
+    coordinates: Mapping[str, PlanarPoint | PoseCoordinate] = field(default_factory=dict)  # free-pose variable -> how to compute it
     branch: tuple[tuple[str, str], ...] = ()  # links whose relative orientation is constant on the modelled branch
     #: singular sets of the loops inside a leg, outside the condition: (label, expression, scale); singular
     #: where |expression| / scale (a sine) is below the tolerance
@@ -1076,8 +1077,11 @@ def _import_multi(gname: str, loops: Sequence[Any], joints: Mapping[str, UJoint]
     if best is None:
         if not uncut:
             kinds = ", ".join("-".join(j.kind for j in reversed(g[1])) for g in grouped)
-            raise MechanismError(f"{where}: no leg of revolute/prismatic joints only for the pose chain (legs {kinds} "
-                                 "from the base): not supported")
+            if all(_is_sps(items) for _, _, items in grouped):  # every leg S-P-S: the platform's pose is free
+                return _import_free_pose(gname, grouped, platform, base, members, joints, motors, names, robot,
+                                         where, notes, loops)
+            raise MechanismError(f"{where}: no leg of revolute/prismatic joints only for the pose chain, and not "
+                                 f"every leg S-P-S for a free pose (legs {kinds} from the base): not supported")
         raise MechanismError(f"{where}: leg {sorted(set(uncut))[0]} (from the base) has no supported cut (sphere-sphere, "
                              "revolute-sphere, revolute-revolute in a plane): not supported")
     _, c, cuts = best
@@ -1091,6 +1095,129 @@ def _import_multi(gname: str, loops: Sequence[Any], joints: Mapping[str, UJoint]
                       names, f"imported from the URDF robot {robot!r}: {where}", notes)
     return ImportedMechanism(gname, built.mechanism, tuple(sorted(members)), actuated,
                              tuple((lp[0], lp[1], lp[2]) for lp in loops), built.variables, tuple(built.notes))
+
+
+# -- S-P-S legs: the platform's pose is free ---------------------------------------------------
+def _is_sps(items: list[Item]) -> bool:
+    """Whether the leg (its items from the platform to the base) is sphere, prismatic, sphere."""
+    seq = [lj for lj in _group(_reverse(items), []) if lj.kind != "lead"]
+    return [lj.kind for lj in seq] == ["S", "P", "S"]
+
+
+@dataclass(frozen=True)
+class PoseCoordinate:
+    """One coordinate of a free 6-dof pose, computed from URDF joint values: the platform link's
+    frame in the base link's frame (both moved by the joints on their tree paths from the root),
+    ``x``, ``y``, ``z`` its origin and ``psi``, ``theta``, ``phi`` its rotation
+    ``Rz(psi) Ry(theta) Rx(phi)`` (the chain's order; ``theta`` in [-pi/2, pi/2])."""
+
+    base_path: tuple[tuple[str, tuple[float, ...], tuple[float, ...], tuple[float, ...], str], ...]
+    platform_path: tuple[tuple[str, tuple[float, ...], tuple[float, ...], tuple[float, ...], str], ...]
+    which: str  # "x", "y", "z", "psi", "theta", "phi"
+
+    def frame(self, joint_values: Mapping[str, float]) -> tuple[Any, Any]:
+        """The platform link's rotation and origin in the base link's frame."""
+        rb, tb = _walk(self.base_path, joint_values)
+        rp, tp = _walk(self.platform_path, joint_values)
+        return rb.T @ rp, rb.T @ (tp - tb)
+
+    def value(self, joint_values: Mapping[str, float]) -> float:
+        import numpy as np
+
+        r, t = self.frame(joint_values)
+        if self.which in ("x", "y", "z"):
+            return float(t["xyz".index(self.which)])
+        if self.which == "theta":
+            return float(np.arcsin(np.clip(-r[2, 0], -1.0, 1.0)))
+        if self.which == "psi":
+            return float(np.arctan2(r[1, 0], r[0, 0]))
+        return float(np.arctan2(r[2, 1], r[2, 2]))
+
+
+def _walk(path: Sequence[tuple[str, tuple[float, ...], tuple[float, ...], tuple[float, ...], str]],
+          joint_values: Mapping[str, float]) -> tuple[Any, Any]:
+    """A link's frame from the root: the joints of its tree path (name, R, t, axis, type) at ``joint_values``."""
+    import numpy as np
+
+    r, t = np.eye(3), np.zeros(3)
+    for name, rot, trans, axis, kind in path:
+        t = t + r @ np.array(trans)
+        r = r @ np.array(rot).reshape(3, 3)
+        q = float(joint_values.get(name, 0.0))
+        if kind == "P":
+            t = t + r @ (np.array(axis) * q)
+        elif kind == "R":
+            a = np.array(axis)
+            k = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
+            r = r @ (np.cos(q) * np.eye(3) + np.sin(q) * k + (1 - np.cos(q)) * np.outer(a, a))
+    return r, t
+
+
+def _tree_path(joints: Mapping[str, UJoint], link: str) -> tuple[tuple[str, tuple[float, ...], tuple[float, ...],
+                                                                         tuple[float, ...], str], ...]:
+    by_child = {j.child: j for j in joints.values()}
+    out = []
+    for j in reversed(_path_to_root(by_child, link)):
+        kind = "R" if j.type in ("revolute", "continuous") else ("P" if j.type == "prismatic" else "const")
+        out.append((j.name, tuple(_floats(j.rotation)), tuple(_floats(j.translation)), tuple(_floats(j.axis)), kind))
+    return tuple(out)
+
+
+def _import_free_pose(gname: str, grouped: Sequence[tuple[list[Item], list[LoopJoint], list[Item]]], platform: str,
+                      base: str, members: Mapping[str, UJoint], joints: Mapping[str, UJoint], motors: set[str],
+                      names: Names, robot: str, where: str, notes: list[str], loops: Sequence[Any]) -> ImportedMechanism:
+    """Legs that are all sphere - prismatic - sphere (a Gough-Stewart platform): the platform's pose
+    is free (x, y, z, then Rz(psi) Ry(theta) Rx(phi) of the platform link's frame in the base
+    link's), and each leg is U-P-S along the line of its two centres: the rod's spin about
+    itself is idle, so its first sphere is a universal joint across the rod (the U's axes are
+    LEG x e and LEG x (LEG x e), e the coordinate axis least along the leg at the zero pose),
+    and its slider is along the leg (``LEG``): no leg variable, no closure."""
+    legs: list[Leg] = []
+    for lead_p, _, items in grouped:
+        seq = _group(_reverse(items), [])
+        lead_b = seq[0].after if seq and seq[0].kind == "lead" else []
+        s_b, slider, s_p = [lj for lj in seq if lj.kind != "lead"]
+        w = Walker(sp.eye(3), sp.zeros(3, 1))
+        w.const(lead_b)
+        b_pt = _simplify(w.t)
+        w.const(s_b.after)
+        u = _simplify(w.r * slider.items[0].axis)
+        w.const(slider.after)
+        c_pt = _simplify(w.t)  # the platform-side centre at the zero pose, in the base frame
+        label = f"leg {'/'.join(s_b.names)} - {'/'.join(slider.names)} - {'/'.join(s_p.names)}"
+        d = _floats(c_pt - b_pt)
+        size = math.sqrt(sum(x * x for x in d))
+        if size < 1e-9 or any(abs(x) > 1e-9 * size for x in _floats((c_pt - b_pt).cross(u))):
+            raise MechanismError(f"{where}: {label}: the slider is not along the line of the two sphere centres: "
+                                 "not supported")
+        if not slider.active:
+            raise MechanismError(f"{where}: {label}: its slider is not actuated (an S-P-S leg without a drive "
+                                 "constrains nothing): not supported")
+        p_pt = _compose(lead_p)[1]  # the platform-side centre in the platform's frame
+        uf = _floats(u)
+        k_min = min(range(3), key=lambda i: abs(uf[i]))
+        ax1 = Cross(LEG, (int(k_min == 0), int(k_min == 1), int(k_min == 2)))
+        legs.append(Leg(names("leg_" + "_".join(slider.names)), (
+            Joint("U", names("_".join(s_b.names)), point=tuple(b_pt), axes=(ax1, Cross(LEG, ax1))),
+            Joint("P", names("_".join(slider.names)), role="active", axis=LEG),
+            Joint("S", names("_".join(s_p.names)), point=tuple(p_pt), frame="platform")),
+            base_anchor=tuple(b_pt), platform_anchor=tuple(p_pt)))
+        notes.append(f"{label}: U-P-S along the leg (the rod spins idly about itself: its first sphere is a "
+                     "universal joint across the rod)")
+    coords = ("x", "y", "z", "psi", "theta", "phi")
+    var = {c: symbol(names(f"{c}_{platform}")) for c in coords}
+    chain = (Translate(axis=(1, 0, 0), variable=var["x"]), Translate(axis=(0, 1, 0), variable=var["y"]),
+             Translate(axis=(0, 0, 1), variable=var["z"]), Rotate((0, 0, 1), variable=var["psi"]),
+             Rotate((0, 1, 0), variable=var["theta"]), Rotate((1, 0, 0), variable=var["phi"]))
+    notes.insert(0, f"platform {platform!r} on {len(legs)} S-P-S legs from the base {base!r}: a free pose "
+                    f"(its frame's origin {', '.join(str(var[c]) for c in coords[:3])}, then "
+                    f"Rz({var['psi']}) Ry({var['theta']}) Rx({var['phi']}))")
+    mech = Mechanism(name=gname, chain=chain, legs=tuple(legs), subspace="spatial",
+                     description=f"imported from the URDF robot {robot!r}: {where}, S-P-S legs, free pose")
+    base_path, plat_path = _tree_path(joints, base), _tree_path(joints, platform)
+    coordinates = {str(var[c]): PoseCoordinate(base_path, plat_path, c) for c in coords}
+    return ImportedMechanism(gname, mech, tuple(sorted(members)), tuple(sorted(n for n in members if n in motors)),
+                             tuple((lp[0], lp[1], lp[2]) for lp in loops), {}, tuple(notes), coordinates)
 
 
 # -- coupled planar loops: parallelograms as circular translations ------------------------------
@@ -1578,6 +1705,8 @@ def to_toml(mechanism: Mechanism, header: str = "") -> str:
             lines += ['kind = "translate"', f"axis = {_toml_vector(el.axis)}", f'variable = "{el.variable.name}"']
         elif isinstance(el, Translate):
             lines += ['kind = "translate"', f"vector = {_toml_vector(el.vector)}"]
+        elif isinstance(el, Rotate) and el.variable is not None:  # an angle of a free pose
+            lines += ['kind = "rotate"', f"axis = {_toml_vector(el.axis)}", f'variable = "{el.variable.name}"']
         elif isinstance(el, (Revolute, Prismatic)):
             kind = "R" if isinstance(el, Revolute) else "P"
             lines += [f'kind = "{kind}"', f"name = {_toml_string(el.name)}", f'variable = "{el.variable.name}"',
