@@ -1321,11 +1321,15 @@ def _import_parallelograms(gname: str, loops: Sequence[Any], joints: Mapping[str
       second body;
     * a leg of two cranks of parallelograms (Pi-Pi) has the twists n x (C - A) (the first crank,
       pivot A, tip C) and n x (P - C) (the second, to the platform pin P) -- both translations,
-      the twists the leg's revolutes leave once its end keeps its orientation. The passive one
-      is written times sin(d1) sin(d2) (unnormalised), d_k the angle between the crank k and
-      the side of B0 it turns against: there parallelogram k is flat and, the drives locked, the
-      leg's closed chain gains a rotation (the dyad of the follower and B2 is stretched): those
-      flat configurations are singular, and they are the leg factors of the condition.
+      the twists the leg's revolutes leave once its end keeps its orientation. Where
+      sin(d_k) = 0, d_k the angle between the crank k and the side of B0 it turns against,
+      parallelogram k is flat and, the drives locked, the leg's closed chain gains a rotation
+      (the dyad of the follower and B2 is stretched): those flat configurations are singular.
+      The Pi model cannot see them (its twists stay independent there), so they are the
+      import's internal singular sets (``internal``), beside the condition, not factors of it:
+      writing the passive twist times sin(d1) sin(d2) would put them in Eq. (15) as axis-length
+      leg factors, but the numeric verdict (``Analysis.evaluate``, unit screws) would not see
+      them, and the condition and the verdict would disagree.
     """
     members = {j.name: j for lp in loops for j in lp[3] + lp[4]}
     bodies = _Bodies(members, loops, joints, where)
