@@ -303,3 +303,50 @@ def test_wl16_is_a_gough_stewart_free_pose():
     assert np.allclose(ratios, ratios[0], rtol=1e-8) and abs(ratios[0]) > 0
     spec = parse_spec(to_toml(m, imp.report()), "wl16.toml")
     assert sp.expand(an.condition - gasing.analyze(spec.mechanism).condition) == 0
+
+
+def test_pose_coordinates_recover_a_known_pose():
+    """PoseCoordinate: the platform link's frame in the base link's, read back as x, y, z and
+    Rz(psi) Ry(theta) Rx(phi) (the matrix written out independently above). The tree: a fixed
+    joint places the base link; the platform is reached by three sliders and three revolutes
+    about z, y, x (in that order: exactly the free pose's parametrisation)."""
+    from gasing.importers.urdf import PoseCoordinate
+
+    eye = tuple(float(v) for v in np.eye(3).ravel())
+    zero = (0.0, 0.0, 0.0)
+    lift = (0.5, -1.0, 2.0)
+    base_path = (("mount", eye, lift, zero, "const"),)
+    plat_path = base_path + tuple((f"t{k}", eye, zero, tuple(float(i == k) for i in range(3)), "P") for k in range(3)) + (
+        ("rz", eye, zero, (0.0, 0.0, 1.0), "R"), ("ry", eye, zero, (0.0, 1.0, 0.0), "R"),
+        ("rx", eye, zero, (1.0, 0.0, 0.0), "R"))
+    rng = np.random.default_rng(5)
+    for _ in range(20):
+        x, y, z = rng.uniform(-1, 1, 3)
+        psi, phi = rng.uniform(-3, 3, 2)
+        theta = rng.uniform(-1.5, 1.5)
+        joints = {"t0": x, "t1": y, "t2": z, "rz": psi, "ry": theta, "rx": phi}
+        got = {c: PoseCoordinate(base_path, plat_path, c).value(joints) for c in ("x", "y", "z", "psi", "theta", "phi")}
+        assert np.allclose([got["x"], got["y"], got["z"]], [x, y, z], atol=1e-12)
+        assert np.allclose(_rpy_zyx(got["psi"], got["theta"], got["phi"]), _rpy_zyx(psi, theta, phi), atol=1e-12)
+        assert abs(got["theta"] - theta) < 1e-12  # theta in (-pi/2, pi/2): the angles themselves
+
+
+@pytest.mark.slow
+def test_sps_free_pose_refusals(tmp_path):
+    """An S-P-S leg whose slider is not driven, or not along the line of its two centres, is
+    refused in one line naming the leg (wl16_like, its yaml or one weld offset changed)."""
+    folder = ROBOTS / "wl16_like"
+    yaml = __import__("yaml").safe_load((folder / "robot.yaml").read_text())
+    yaml["name_mot"] = [m for m in yaml["name_mot"] if m != "motor_6"]
+    imp = read_urdf(folder / "robot.urdf", yaml)
+    assert not imp.mechanisms and len(imp.refused) == 1
+    reason = imp.refused[0][1]
+    assert "\n" not in reason and "motor_6" in reason and "not actuated" in reason and "not supported" in reason
+    text = (folder / "robot.urdf").read_text()
+    old = '<origin xyz="0 -5.5511151231257827021e-17 -0.098999000000000059174" rpy="3.141592653589793116 -0 0" />'
+    assert text.count(old) == 1  # the weld of closedloop1 (leg motor_4) on the foot side
+    (tmp_path / "robot.urdf").write_text(text.replace(old, old.replace('xyz="0 ', 'xyz="0.01 ')))
+    imp = read_urdf(tmp_path / "robot.urdf", folder / "robot.yaml", name="wl16_like")
+    assert not imp.mechanisms and len(imp.refused) == 1
+    reason = imp.refused[0][1]
+    assert "\n" not in reason and "motor_4" in reason and "not along the line of the two sphere centres" in reason
