@@ -146,6 +146,13 @@ class Analysis:
         assembled configuration (0 for a mechanism that is not architecturally singular)."""
         return self.verdict.generic_rank_loss
 
+    @property
+    def architecture_modes(self) -> tuple[Any, ...]:
+        """The assembly modes the verdict's assemblies fall in, the regular-most first: each a
+        :class:`~gasing.singularity.architecture.Mode` ``(generic_rank_loss, platform_rank_loss,
+        mobility_ok, assemblies)``; more than one when the ranks depend on the assembly mode."""
+        return self.verdict.modes
+
     # -- the conditions (Conditions) -------------------------------------------------
     @functools.cached_property
     def condition(self) -> sp.Expr:

@@ -26,7 +26,7 @@ from .singularity.architecture import (
 )
 
 __all__ = ["Verdict", "generic_verdict", "assemble_random", "assembled", "worker_main", "screws_at", "rank", "Task", "Row", "COLUMNS",
-           "STATUSES", "evaluate", "run_one", "run", "write_csv", "sample"]
+           "STATUSES", "evaluate", "label_agrees", "run_one", "run", "write_csv", "sample"]
 
 
 # -- catalogue runs -------------------------------------------------------------------------------
@@ -35,7 +35,7 @@ STATUSES = ("derived", "regular", "architecture singular", "refused", "over budg
 
 #: The CSV columns, in order.
 COLUMNS = ("name", "status", "reason", "generic_rank_loss", "platform_rank_loss", "mobility", "terms",
-           "factor_kinds", "seconds", "peak_mb", "label", "agrees")
+           "factor_kinds", "seconds", "peak_mb", "label", "agrees", "modes")
 
 
 @dataclass(frozen=True)
@@ -66,6 +66,7 @@ class Row:
     peak_mb: float | None = None
     label: int | None = None
     agrees: bool | None = None
+    modes: str = ""  # the verdict's assembly modes, "generic,platform×count;..." (Verdict.modes_cell)
 
     def cells(self) -> list[str]:
         """The row as CSV cells, in :data:`COLUMNS` order."""
@@ -129,11 +130,10 @@ def evaluate(task: Task) -> Row:
             mech, verdict, note = _reseeded(task, start, err)
     except GasingError as err:
         return Row(task.name, "refused", _one_line(str(err)), seconds=time.perf_counter() - start, label=label)
-    agrees = None if label is None else (verdict.platform_rank_loss if verdict.platform_rank_loss is not None
-                                         else verdict.generic_rank_loss) == label
+    agrees = None if label is None else label_agrees(verdict, label)
     common: dict[str, Any] = dict(generic_rank_loss=verdict.generic_rank_loss,
                                   platform_rank_loss=verdict.platform_rank_loss, mobility=verdict.mobility,
-                                  label=label, agrees=agrees)
+                                  label=label, agrees=agrees, modes=verdict.modes_cell())
     if verdict.architecture_singular:
         return Row(task.name, "architecture singular", verdict.reason + note, seconds=time.perf_counter() - start,
                    **common)
@@ -149,6 +149,20 @@ def evaluate(task: Task) -> Row:
             return Row(task.name, "refused", _one_line(str(err)), seconds=time.perf_counter() - start, **common)
     return Row(task.name, "derived" if task.derive else "regular", note.lstrip("; "), terms=terms,
                factor_kinds=kinds, seconds=time.perf_counter() - start, **common)
+
+
+def label_agrees(verdict: Verdict, label: int) -> bool:
+    """Whether a rank-loss label is the platform rank loss (the generic one without a free pose)
+    of one of the verdict's assembly modes: parroblib labels the mode its synthesis assembled,
+    and a robot singular in one mode and regular in another is both (the ``modes`` column says
+    which modes were found)."""
+    def loss(m: Any) -> int:
+        return m.platform_rank_loss if m.platform_rank_loss is not None else m.generic_rank_loss
+
+    if not verdict.modes:  # a verdict made without modes: its own (regular-most) ranks
+        own = verdict.platform_rank_loss if verdict.platform_rank_loss is not None else verdict.generic_rank_loss
+        return own == label
+    return any(loss(m) == label for m in verdict.modes)
 
 
 #: Other parameter draws tried for a parroblib robot whose first draw cannot be assembled,

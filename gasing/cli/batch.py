@@ -208,7 +208,11 @@ def verdict_data(verdict: object) -> dict[str, object]:
     assert isinstance(verdict, Verdict)
     return {"architecture_singular": verdict.architecture_singular, "generic_rank_loss": verdict.generic_rank_loss,
             "platform_rank_loss": verdict.platform_rank_loss, "mobility": verdict.mobility,
-            "points": verdict.points, "summary": verdict.summary()}
+            "points": verdict.points, "summary": verdict.summary(),
+            "mode_dependent": verdict.mode_dependent,
+            "modes": [{"generic_rank_loss": m.generic_rank_loss, "platform_rank_loss": m.platform_rank_loss,
+                       "mobility": "ok" if m.mobility_ok else "wrong", "singular": m.singular,
+                       "assemblies": m.assemblies} for m in verdict.modes]}
 
 
 def emit_verdict(tgt: common.Target, verdict: object, args: argparse.Namespace, stdout: TextIO) -> int:

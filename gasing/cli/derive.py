@@ -82,7 +82,16 @@ def list_mechanisms(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) ->
 
 
 def derive_conditions(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
-    """``gasing derive``: the analysis of the target rendered in ``--format``."""
+    """``gasing derive``: the analysis of the target rendered in ``--format``.
+
+    A parroblib target gets its architecture verdict first. Singular in every assembly mode:
+    the verdict in one line (or JSON), exit 3. Singular in some of its assembly modes and regular
+    in another: the derivation (the regular mode's condition, which vanishes identically on the
+    singular mode) with the verdict line naming the modes (text: above the report; JSON: under
+    ``architecture``; code and LaTeX: on stderr), or the verdict alone when the engine derives
+    nothing (its reason on stderr), and exit 3 too — a design that loses a
+    platform degree of freedom in every configuration of one of its assembly modes is a
+    singularity found (the exit-status table), whichever mode it happens to be assembled in."""
     from .output import check_output
 
     target = importing.UrdfTarget(args, stderr) if importing.is_urdf(args.target) else batch.target(args.target, args.data)
@@ -100,19 +109,34 @@ def derive_conditions(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) 
         analysis = common.analyze(target, args.numeric, stderr)
     except GasingError as err:
         found = batch.verdict_of(err)
+        if found is None and isinstance(target, batch.ParroblibTarget) and verdict.singular_modes:
+            # singular in one of its assembly modes, and the engine derives no condition for the
+            # other: the verdict is the finding, the engine's reason a note
+            stderr.write(f"gasing: note: no derivation: {one_line(str(err))}\n")
+            found = verdict
         if found is None:
             raise
         return batch.emit_verdict(target, found, args, stdout)
+    singular_mode = False
     if isinstance(target, batch.ParroblibTarget):
         analysis.__dict__["verdict"] = verdict  # known: the report includes it
+        # regular in one assembly mode, singular everywhere in another: the derivation (of the
+        # regular mode, whose condition vanishes on the other) and the verdict line; exit 3
+        singular_mode = bool(verdict.singular_modes)
     render = RENDERERS[args.format]
     with target.explained(), common.progress(f"writing {args.format}", stderr):
         if args.format == "text":
             text = text_report(analysis, args.full)
         else:
             text = render(analysis, target.source, command_line(args), args.output is not None)
+    if singular_mode:
+        line = f"{target.source}: {verdict.summary()}\n"
+        if args.format == "text":
+            text = line + "\n" + text
+        elif args.format != "json":  # generated code or LaTeX: the line is no part of the file
+            stderr.write(line)
     output.emit(text, args.output, stdout, inputs)
-    return common.EXIT_OK
+    return common.EXIT_SINGULAR if singular_mode else common.EXIT_OK
 
 
 def command_line(args: argparse.Namespace) -> str:

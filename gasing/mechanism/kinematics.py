@@ -84,6 +84,17 @@ def _compiled(terms: Terms, nvars: int) -> flint.fmpq_mpoly:
     return hit[1]
 
 
+_RATIONAL: dict[int, tuple[Terms, list[tuple[tuple[int, ...], Any]]]] = {}
+
+
+def _rational_terms(terms: Terms) -> list[tuple[tuple[int, ...], Any]]:
+    """The term list with its coefficients converted to ``QQ`` once (cached, like :func:`_compiled`)."""
+    hit = _RATIONAL.get(id(terms))
+    if hit is None:
+        hit = _RATIONAL[id(terms)] = (terms, [(tuple(m), sp.QQ.convert(c)) for m, c in terms])
+    return hit[1]
+
+
 def _instantiate(terms: Terms, values: Sequence[Any], one: Any) -> Any:
     """An entry of an action matrix at the given ring values (one composition in FLINT)."""
     ring = getattr(one, "R", None)
@@ -91,8 +102,8 @@ def _instantiate(terms: Terms, values: Sequence[Any], one: Any) -> Any:
         images = [v.p if isinstance(v, Poly) else ring.ground(v).p for v in values]
         return Poly(_compiled(terms, len(values)).compose(*images, ctx=ring.ctx), ring)
     out = 0 * one
-    for monom, coeff in terms:
-        term = one * sp.QQ.convert(coeff)
+    for monom, coeff in _rational_terms(terms):
+        term = one * coeff
         for v, e in zip(values, monom):
             if e:
                 term = term * v**e

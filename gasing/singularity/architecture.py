@@ -16,6 +16,34 @@ numerically from random starts) the largest rank is the generic one, so
 * ``mobility`` is ``"ok"`` when every leg can make every intended platform twist, else
   ``"wrong"`` (the legs leave the platform fewer degrees of freedom than its pose has).
 
+**Assembly modes.** The closure set can have several components (assembly modes) with different
+ranks: for parroblib's P4RRPRR8G1P1A1 random assemblies give (generic, platform) rank loss
+(0, 0) at 13 of 32 and (1, 1) at 19, a whole component on which the robot loses a platform
+degree of freedom everywhere. On an irreducible component the rank loss is the generic (smallest)
+one except on a proper subvariety, which an assembly from a random start meets with probability
+0; so every distinct value of (generic loss, platform loss, mobility) among the assemblies is a
+component's own, and the verdict groups the assemblies by it into :attr:`Verdict.modes` (two
+components with the same ranks are one mode here: nothing above tells them apart). The fields
+``generic_rank_loss``, ``platform_rank_loss`` and ``mobility`` are the regular-most values over
+all assemblies (the smallest losses; ``"ok"`` if any assembly is), as with one mode.
+
+**How many assemblies.** A mode whose share of the random starts is p is missed by k
+assemblies with probability (1 - p)^k. Measured on the 46 parroblib robots whose label disagreed
+with the earlier 2-assembly verdict (32 assemblies each), the minority mode's share was often
+3/32 to 6/32 (P4RPRRR8G1P3A1: 3 of 32, the first of them the 18th assembly): 8 assemblies miss
+a 10 % mode with probability 0.43, 16 with 0.19, 24 with 0.08. The verdict therefore takes
+``agreeing`` = 24 assemblies and stops there when all of them fall in one mode (a mode with a
+share over 12 % is then excluded at 95 % confidence: 0.88^24 < 0.05); when they do not, it goes
+on to ``points`` = 32 attempts, for the modes' counts. Stopping early loses no detection power
+against a fixed sample of 24 (a second mode seen by then is kept), and the rule counts
+assemblies, not seconds: the verdict is deterministic for a seed. Two attempts that assemble
+nothing end it (the caller draws other dimensions), and so do :data:`FAILURES` failed attempts
+(each costs up to 6 starts of 60 iterations); ``points`` says how many assemblies it rests on.
+Cost, at a load of about 2 on 2 cores: an assembly takes 0.02-0.1 s for the 3T0R and 3T1R robots
+and 0.2-0.45 s for the 6-legged 3T3R ones (the finite-difference Jacobian is one vectorised call),
+against 0.3-7 s to build the numeric model; ``benchmarks/verdict_modes.py`` prints the verdict's
+time at 2 assemblies and with the rule above.
+
 The screws are gasing's own, from :class:`~gasing.mechanism.Kinematics` evaluated in
 double precision at the assembled configuration; ranks are taken with a relative gap.
 """
@@ -26,7 +54,7 @@ import math
 import random
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import sympy as sp
@@ -35,11 +63,51 @@ from ..errors import MechanismError
 from ..mechanism.kinematics import Kinematics
 from ..mechanism.model import Distance, Mechanism, Plane
 
-__all__ = ["Verdict", "generic_verdict", "assemble_random", "assembled", "screws_at", "rank", "RANK_TOL", "ASSEMBLY_TOL"]
+__all__ = ["Verdict", "Mode", "generic_verdict", "assemble_random", "assembled", "screws_at", "rank", "RANK_TOL",
+           "ASSEMBLY_TOL", "ASSEMBLIES", "AGREEING", "FAILURES"]
 
 RANK_TOL = 1e-8
 #: Closure residual (relative to the geometry's scale) accepted as assembled.
 ASSEMBLY_TOL = 1e-11
+#: Attempts at an assembly the verdict makes at most, and the number of assemblies after which
+#: it stops when all of them fall in one mode (module docstring: "How many assemblies").
+ASSEMBLIES = 32
+AGREEING = 24
+#: Failed attempts after which the verdict stops (with the assemblies it has).
+FAILURES = 8
+
+
+class Mode(NamedTuple):
+    """One assembly mode: the assemblies that share their ranks (module docstring)."""
+
+    generic_rank_loss: int
+    platform_rank_loss: int | None  # None without a free pose
+    mobility_ok: bool
+    assemblies: int  # how many of the verdict's assemblies fell in this mode
+
+    @property
+    def singular(self) -> bool:
+        """Whether the mechanism is singular everywhere in this mode."""
+        return bool(self.generic_rank_loss) or not self.mobility_ok
+
+    def describe(self) -> str:
+        """The mode's ranks in words ("regular", "rank loss 1", ...)."""
+        if not self.singular:
+            return "regular"
+        parts = []
+        if self.generic_rank_loss:
+            text = f"rank loss {self.generic_rank_loss}"
+            if self.platform_rank_loss is not None and self.platform_rank_loss != self.generic_rank_loss:
+                text += f" ({self.platform_rank_loss} in the platform's degrees of freedom)"
+            parts.append(text)
+        if not self.mobility_ok:
+            parts.append("mobility wrong")
+        return ", ".join(parts)
+
+    def cell(self) -> str:
+        """The mode in a CSV cell: ``generic,platform[,wrong]×count`` ("-" for no platform loss)."""
+        platform = "-" if self.platform_rank_loss is None else str(self.platform_rank_loss)
+        return f"{self.generic_rank_loss},{platform}{'' if self.mobility_ok else ',wrong'}×{self.assemblies}"
 
 
 @dataclass(frozen=True)
@@ -53,12 +121,35 @@ class Verdict:
     dimension: int
     points: int  # assembled configurations the ranks were taken at
     reason: str
+    #: the assembly modes, the regular-most first (then the larger); their counts sum to ``points``
+    modes: tuple[Mode, ...] = ()
+
+    @property
+    def mode_dependent(self) -> bool:
+        """Whether the assemblies fall in more than one mode (the ranks depend on the mode)."""
+        return len(self.modes) > 1
+
+    @property
+    def singular_modes(self) -> tuple[Mode, ...]:
+        """The modes in which the mechanism is singular everywhere."""
+        return tuple(m for m in self.modes if m.singular)
 
     def summary(self) -> str:
-        """The verdict in one line."""
+        """The verdict in one line (naming the modes when there are several)."""
+        if self.mode_dependent:
+            singular = sorted(self.singular_modes, key=lambda m: -m.assemblies)
+            regular = [m for m in self.modes if not m.singular]
+            parts = [f"{m.describe()} at {m.assemblies} of {self.points} assemblies" for m in singular]
+            parts += [f"regular at {m.assemblies}" for m in regular]
+            return (f"architecture singular in {len(singular)} of {len(self.modes)} assembly modes: "
+                    + ", ".join(parts))
         if not self.architecture_singular:
             return f"architecture: regular (generic rank loss 0 at {self.points} assembled configurations)"
         return f"architecture singular: {self.reason}"
+
+    def modes_cell(self) -> str:
+        """The modes in a CSV cell, e.g. ``0,0×13;1,1×19``."""
+        return ";".join(m.cell() for m in self.modes)
 
 
 # -- a numeric ring for gasing's own kinematics ----------------------------------------------------
@@ -138,10 +229,16 @@ class _Model:
                 self.geometric.append(c)
             else:
                 exprs.append(sp.sympify(c[1]).xreplace(self.params))
+        compiled = _geometric_expressions(mechanism, self.geometric) if self.geometric else None
+        if compiled is not None:  # the same residuals, as expressions: one vectorised call, no kinematics
+            exprs.extend(e.xreplace(self.params) for e in compiled)
+            self.geometric = []
         self._expr_fn: Callable[..., Any] | None = None
         if exprs:
             self._expr_fn = sp.lambdify(self.variables, exprs, modules="numpy", cse=True, docstring_limit=0)
         self.n_closures = len(exprs) + len(self.geometric)
+        #: further equations on the configuration (:func:`assembled`'s ``extra``)
+        self.extra: Callable[[dict[sp.Symbol, float]], Sequence[float]] | None = None
         # the joints' coordinates, evaluated together (the numeric ring's cache is seeded with them)
         self._joint_exprs: list[sp.Expr] = []
         seen: set[sp.Expr] = set()
@@ -169,6 +266,16 @@ class _Model:
             ring.cache.update({e: _F(x) for e, x in zip(self._joint_exprs, values)})
         return Kinematics(self.mechanism, ring)  # type: ignore[arg-type]
 
+    def residual_rows(self, points: np.ndarray) -> np.ndarray | None:
+        """The residuals at each row of ``points`` (configurations × variables) in one vectorised
+        call, one row each; ``None`` where they need the kinematics (geometric closures) or an
+        extra condition (:func:`assembled`): then :meth:`residual` point by point."""
+        if self.geometric or self._expr_fn is None or self.extra is not None:
+            return None
+        m = points.shape[0]
+        out = self._expr_fn(*points.T)
+        return np.stack([np.broadcast_to(np.asarray(x, dtype=float), (m,)) for x in out], axis=1)
+
     def residual(self, v: np.ndarray) -> np.ndarray:
         out: list[float] = []
         if self._expr_fn is not None:
@@ -184,17 +291,46 @@ class _Model:
                 else:
                     n = np.array(kin.vector(c.normal, "closure"), dtype=float)
                     out.append(float((p - b) @ n))
+        if self.extra is not None:
+            out.extend(float(x) for x in self.extra(self.point(v)))
         return np.array(out, dtype=float)
 
 
-def _jacobian(f: Callable[[np.ndarray], np.ndarray], v: np.ndarray, r0: np.ndarray) -> np.ndarray:
+def _geometric_expressions(mechanism: Mechanism, closures: Sequence[Distance | Plane]) -> list[sp.Expr] | None:
+    """The Distance and Plane closures' residuals (as :meth:`_Model.residual` computes them) as
+    sympy expressions, from gasing's kinematics in the derivation's ring with the parameters
+    substituted; ``None`` where that ring cannot be built (then they are evaluated point by point)."""
+    from ..errors import GasingError
+    from .derive import build_ring
+
+    try:
+        ring, values = build_ring(mechanism, numeric=True)
+        kin = Kinematics(mechanism, ring, values)
+        out = []
+        for c in closures:
+            p = kin.platform.point(kin.vector(c.platform_point, "closure"))
+            b = kin.vector(c.base_point, "closure")
+            if isinstance(c, Distance):
+                length = kin.convert(c.length, "closure")
+                poly = sum(((x - y) ** 2 for x, y in zip(p, b)), ring.zero) - length ** 2
+            else:
+                n = kin.vector(c.normal, "closure")
+                poly = sum(((x - y) * z for x, y, z in zip(p, b, n)), ring.zero)
+            out.append(ring.to_expr(poly))
+        return out
+    except (GasingError, ValueError, TypeError):
+        return None
+
+
+def _jacobian(model: _Model, v: np.ndarray, r0: np.ndarray) -> np.ndarray:
+    """Forward differences of the residual at ``v`` (all columns in one vectorised call when the
+    closures allow it)."""
     h = 1e-7
-    cols = []
-    for i in range(len(v)):
-        w = v.copy()
-        w[i] += h
-        cols.append((f(w) - r0) / h)
-    return np.array(cols).T
+    shifted = v + h * np.eye(len(v))
+    rows = model.residual_rows(shifted)
+    if rows is not None:
+        return (rows - r0).T / h
+    return np.array([(model.residual(w) - r0) / h for w in shifted]).T
 
 
 def _random_start(model: _Model, rng: random.Random) -> np.ndarray:
@@ -217,7 +353,7 @@ def assemble_random(model: _Model, rng: random.Random, tries: int = 6, iteration
                 break
             if norm < ASSEMBLY_TOL:
                 return v
-            J = _jacobian(model.residual, v, r)
+            J = _jacobian(model, v, r)
             JtJ, g = J.T @ J, J.T @ r
             improved = False
             while lam < 1e8:
@@ -244,12 +380,7 @@ def assembled(mechanism: Mechanism, seed: int | str = 0,
     given: a singularity condition, say), found from random starts; ``None`` if none was."""
     model = _Model(mechanism)
     if extra is not None:
-        base = model.residual
-
-        def residual(v: np.ndarray) -> np.ndarray:
-            return np.concatenate([base(v), np.asarray(extra(model.point(v)), dtype=float)])
-
-        model.residual = residual  # type: ignore[method-assign]
+        model.extra = extra
         model.n_closures += 1
     v = assemble_random(model, random.Random(f"gasing-assembled:{seed}"), tries=tries)
     return None if v is None else model.point(v)
@@ -353,18 +484,31 @@ def _intersection_basis(spans: Sequence[np.ndarray], n: int) -> np.ndarray:
     return vt[k:]
 
 
-def generic_verdict(mechanism: Mechanism, seed: int | str = 0, points: int = 2) -> Verdict:
-    """The architecture verdict (module docstring): ranks at ``points`` random assembled
-    configurations, the defaults of the design parameters substituted. Raises
-    :class:`~gasing.errors.MechanismError` when no configuration on the closures is found."""
+def generic_verdict(mechanism: Mechanism, seed: int | str = 0, points: int = ASSEMBLIES,
+                    agreeing: int = AGREEING) -> Verdict:
+    """The architecture verdict (module docstring): ranks at random assembled configurations,
+    the defaults of the design parameters substituted — ``agreeing`` assemblies when they all
+    fall in one mode, else up to ``points`` attempts; grouped into assembly modes. Deterministic
+    for a ``seed``. Raises :class:`~gasing.errors.MechanismError` when no configuration on the
+    closures is found (two attempts that assemble nothing end the search)."""
     if not isinstance(mechanism, Mechanism):
         raise MechanismError(f"generic_verdict: expected a Mechanism, got {type(mechanism).__name__}")
+    if isinstance(points, bool) or not isinstance(points, int) or points < 1:
+        raise MechanismError(f"generic_verdict: points must be a positive integer, got {points!r}")
+    if isinstance(agreeing, bool) or not isinstance(agreeing, int) or agreeing < 1:
+        raise MechanismError(f"generic_verdict: agreeing must be a positive integer, got {agreeing!r}")
     rng = random.Random(f"gasing-verdict:{seed}")
     model = _Model(mechanism)
     losses: list[tuple[int, int | None, bool]] = []
+    failures = 0
     for _ in range(points):
+        if failures >= (FAILURES if losses else 2):
+            break  # two attempts found nothing: the dimensions, not the starts (the caller re-draws)
+        if len(losses) >= agreeing and len(set(losses)) == 1:
+            break
         v = assemble_random(model, rng)
         if v is None:
+            failures += 1
             continue
         losses.append(_losses(model, v))
     if not losses:
@@ -381,4 +525,15 @@ def generic_verdict(mechanism: Mechanism, seed: int | str = 0, points: int = 2) 
         reasons.append(f"generic rank loss {loss}: {loss} platform twist(s) every leg makes with its drives "
                        f"locked, in every assembled configuration (Eq. 15 vanishes identically)")
     return Verdict(bool(loss) or mobility == "wrong", loss, intended, mobility, n, len(losses),
-                   "; ".join(reasons) or "regular")
+                   "; ".join(reasons) or "regular", _modes(losses))
+
+
+def _modes(losses: Sequence[tuple[int, int | None, bool]]) -> tuple[Mode, ...]:
+    """The assemblies' (loss, intended loss, mobility ok) grouped into modes, the regular-most
+    first (mobility ok, then the smaller losses), equal ranks by their count."""
+    counts: dict[tuple[int, int | None, bool], int] = {}
+    for x in losses:
+        counts[x] = counts.get(x, 0) + 1
+    modes = [Mode(g, p, ok, c) for (g, p, ok), c in counts.items()]
+    return tuple(sorted(modes, key=lambda m: (not m.mobility_ok, m.generic_rank_loss, m.platform_rank_loss or 0,
+                                              -m.assemblies)))
