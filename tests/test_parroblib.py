@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import sympy as sp
+from parroblib_independent import independent_rank_loss
 
 import gasing
 from gasing.batch import assembled, generic_verdict, screws_at
@@ -290,54 +291,6 @@ def test_condition_vanishes_where_the_maple_inverse_jacobian_is_singular(name):
 
 
 # -- assembly modes: a label that is one mode's rank (slow) ----------------------------------------
-def _mdh_value(cell: str, built: parroblib.Built) -> float:
-    """A table cell's number for the independent model: 0, ±pi/k, or the value gasing drew."""
-    t = cell.strip()
-    if t.lstrip("-").isdigit():
-        return float(t)
-    if t.lstrip("-").startswith("pi"):
-        k = t.lstrip("-").split("/")
-        value = math.pi / (float(k[1]) if len(k) > 1 else 1.0)
-        return -value if t.startswith("-") else value
-    if t in built.lengths:
-        return float(built.lengths[t])
-    c, s = built.angles[t]
-    return math.atan2(float(s), float(c))
-
-
-def _independent_rank_loss(built: parroblib.Built, cfg: dict) -> int:
-    """6 - rank of the legs' stacked reciprocal wrenches, from plain-numpy MDH frames
-    (T_i = Rz(β) Tz(b) Rx(α) Tx(a) Rz(θ) Tz(d), base coupling G1) and tests/independent.py."""
-    from independent import prismatic, reciprocal_basis, revolute, rot
-
-    robot = built.robot
-    assert robot.base_method == 1
-    q = {str(k): v for k, v in cfg.items()}
-    r_b = float(built.lengths["base_radius"])
-    wrenches = []
-    for i in range(robot.nleg):
-        b = 2 * math.pi * i / robot.nleg
-        R, p = rot("z", math.pi / 2 + b), r_b * np.array([math.cos(b), math.sin(b), 0.0])
-        passive = []
-        for j, cj in enumerate(robot.chain.joints):
-            v = {k: _mdh_value(getattr(cj, k), built) if k not in ("theta", "d") or not getattr(cj, k).startswith("q")
-                 else 0.0 for k in ("beta", "b", "alpha", "a", "theta", "d", "offset")}
-            R = R @ rot("z", v["beta"])
-            p = p + R @ np.array([0.0, 0.0, v["b"]])
-            R = R @ rot("x", v["alpha"])
-            p = p + R @ np.array([v["a"], 0.0, 0.0])
-            qj = q[f"q{i + 1}_{j + 1}"]
-            if (j + 1) not in robot.actuation[i]:
-                passive.append(revolute(R[:, 2], p) if cj.kind == "R" else prismatic(R[:, 2]))
-            theta = qj + v["offset"] if cj.kind == "R" else v["theta"]
-            d = v["d"] if cj.kind == "R" else qj + v["offset"]
-            R = R @ rot("z", theta)
-            p = p + R @ np.array([0.0, 0.0, d])
-        wrenches.append(reciprocal_basis(passive))
-    s = np.linalg.svd(np.vstack(wrenches), compute_uv=False)
-    return 6 - int(np.sum(s > 1e-8 * s[0]))
-
-
 @pytest.mark.slow
 def test_label_one_is_the_rank_of_one_assembly_mode():
     """P4RRPRR8G1P1A1 (label 1): gasing's verdict is regular (rank loss 0 at generic assemblies),
@@ -354,7 +307,7 @@ def test_label_one_is_the_rank_of_one_assembly_mode():
     for k in range(16):
         cfg = assembled(built.mechanism, seed=f"modes:{name}:{k}")
         if cfg is not None:
-            losses[_independent_rank_loss(built, cfg)] += 1
+            losses[independent_rank_loss(built, cfg)] += 1
     assert set(losses) == {0, 1} and min(losses.values()) >= 2, losses
     assert generic_verdict(built.mechanism, seed=name).generic_rank_loss == 0
 

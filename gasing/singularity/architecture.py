@@ -123,6 +123,13 @@ class Verdict:
     reason: str
     #: the assembly modes, the regular-most first (then the larger); their counts sum to ``points``
     modes: tuple[Mode, ...] = ()
+    #: one assembled configuration of each mode (its first), ``(variable name, value)`` pairs,
+    #: in the order of ``modes``: where to look at a mode (``gasing check --at``)
+    configurations: tuple[tuple[tuple[str, float], ...], ...] = ()
+
+    def configuration(self, mode: int) -> dict[str, float]:
+        """The assembled configuration of ``modes[mode]``, variable name -> value."""
+        return dict(self.configurations[mode])
 
     @property
     def mode_dependent(self) -> bool:
@@ -500,6 +507,7 @@ def generic_verdict(mechanism: Mechanism, seed: int | str = 0, points: int = ASS
     rng = random.Random(f"gasing-verdict:{seed}")
     model = _Model(mechanism)
     losses: list[tuple[int, int | None, bool]] = []
+    configs: list[tuple[tuple[str, float], ...]] = []
     failures = 0
     for _ in range(points):
         if failures >= (FAILURES if losses else 2):
@@ -511,6 +519,7 @@ def generic_verdict(mechanism: Mechanism, seed: int | str = 0, points: int = ASS
             failures += 1
             continue
         losses.append(_losses(model, v))
+        configs.append(tuple((str(k), float(x)) for k, x in zip(model.variables, v)))
     if not losses:
         raise MechanismError(f"mechanism {mechanism.name!r}: no configuration satisfying its "
                              f"{model.n_closures} loop closures was found from random starts")
@@ -525,15 +534,18 @@ def generic_verdict(mechanism: Mechanism, seed: int | str = 0, points: int = ASS
         reasons.append(f"generic rank loss {loss}: {loss} platform twist(s) every leg makes with its drives "
                        f"locked, in every assembled configuration (Eq. 15 vanishes identically)")
     return Verdict(bool(loss) or mobility == "wrong", loss, intended, mobility, n, len(losses),
-                   "; ".join(reasons) or "regular", _modes(losses))
+                   "; ".join(reasons) or "regular", *_modes(losses, configs))
 
 
-def _modes(losses: Sequence[tuple[int, int | None, bool]]) -> tuple[Mode, ...]:
+def _modes(losses: Sequence[tuple[int, int | None, bool]], configs: Sequence[tuple[tuple[str, float], ...]]
+           ) -> tuple[tuple[Mode, ...], tuple[tuple[tuple[str, float], ...], ...]]:
     """The assemblies' (loss, intended loss, mobility ok) grouped into modes, the regular-most
-    first (mobility ok, then the smaller losses), equal ranks by their count."""
+    first (mobility ok, then the smaller losses), equal ranks by their count; and the first
+    configuration of each."""
     counts: dict[tuple[int, int | None, bool], int] = {}
-    for x in losses:
+    first: dict[tuple[int, int | None, bool], tuple[tuple[str, float], ...]] = {}
+    for x, c in zip(losses, configs):
         counts[x] = counts.get(x, 0) + 1
-    modes = [Mode(g, p, ok, c) for (g, p, ok), c in counts.items()]
-    return tuple(sorted(modes, key=lambda m: (not m.mobility_ok, m.generic_rank_loss, m.platform_rank_loss or 0,
-                                              -m.assemblies)))
+        first.setdefault(x, c)
+    keys = sorted(counts, key=lambda k: (not k[2], k[0], k[1] or 0, -counts[k]))
+    return tuple(Mode(g, p, ok, counts[(g, p, ok)]) for g, p, ok in keys), tuple(first[k] for k in keys)
