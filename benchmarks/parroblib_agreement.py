@@ -1,7 +1,8 @@
 """Agreement with parroblib's labels, per class, from the label run's CSV.
 
 Reads ``benchmarks/results/parroblib_labels.csv`` (one row per robot: name, class, status,
-label, platform_rank_loss, generic_rank_loss, mobility, agrees, seconds, reason) and prints a
+label, platform_rank_loss, generic_rank_loss, mobility, agrees, seconds, reason, modes — the
+verdict's assembly modes, ``generic,platform×count;...``, empty in rows run before it) and prints a
 Markdown table per class: robots run, verdicts, agreeing verdicts, disagreements, over budget,
 no assembly found, leg chain missing from serroblib; the agreeing share of the verdicts
 (over budget counted as disagreeing) and of every robot that can be built from public data.
@@ -24,7 +25,7 @@ sys.path.insert(0, str(ROOT))
 
 RESULTS = ROOT / "benchmarks" / "results" / "parroblib_labels.csv"
 COLUMNS = ("name", "class", "status", "label", "platform_rank_loss", "generic_rank_loss", "mobility", "agrees",
-           "seconds", "reason")
+           "seconds", "reason", "modes")
 VERDICTS = ("regular", "derived", "architecture singular")
 
 
@@ -52,13 +53,14 @@ def merge(paths: list[str], data: str) -> None:
             rows[r["name"]] = {"name": r["name"], "class": classes.get(r["name"], ""), "status": r["status"],
                                "label": r["label"], "platform_rank_loss": r["platform_rank_loss"],
                                "generic_rank_loss": r["generic_rank_loss"], "mobility": r["mobility"],
-                               "agrees": r["agrees"], "seconds": r["seconds"], "reason": _short_reason(r)}
+                               "agrees": r["agrees"], "seconds": r["seconds"], "reason": _short_reason(r),
+                               "modes": r.get("modes", "")}
     order = {c: i for i, c in enumerate(("2T1R", "3T0R", "3T1R", "3T3R"))}
     with RESULTS.open("w", encoding="utf-8", newline="") as f:
         w = csv.writer(f, lineterminator="\n")
         w.writerow(COLUMNS)
         for r in sorted(rows.values(), key=lambda r: (order.get(r["class"], 9), r["name"])):
-            w.writerow([r[c] for c in COLUMNS])
+            w.writerow([r.get(c) or "" for c in COLUMNS])  # rows from before the modes column: empty
 
 
 def table() -> str:
