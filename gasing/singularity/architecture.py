@@ -26,6 +26,11 @@ component's own, and the verdict groups the assemblies by it into :attr:`Verdict
 components with the same ranks are one mode here: nothing above tells them apart). The fields
 ``generic_rank_loss``, ``platform_rank_loss`` and ``mobility`` are the regular-most values over
 all assemblies (the smallest losses; ``"ok"`` if any assembly is), as with one mode.
+A caveat: the solver (Levenberg-Marquardt) started outside the workspace can stop on its
+boundary, where legs are singular — measure zero, yet reachable by a minimiser — and a "mode"
+found only there would be an artefact. The verdict does not test for it; measured for
+P4RRPRR8G1P1A1, the closures' Jacobian has the same rank (20) in both modes, and each of 10
+assemblies, perturbed by 1e-3 and solved again 3 times, stays in its mode.
 
 **How many assemblies.** A mode whose share of the random starts is p is missed by k
 assemblies with probability (1 - p)^k. Measured on the 46 parroblib robots whose label disagreed
