@@ -83,6 +83,49 @@ def test_the_mode_configuration_is_on_the_closures():
     assert float(np.linalg.norm(r)) < 1e-9
 
 
+def test_a_point_where_a_regular_component_loses_rank_is_not_a_mode():
+    """The perturbation test (architecture._confirmed): an assembly ON the 3-RPR's singular set
+    (Eq. 15 = 0, found by solving the closures together with the independent condition that the
+    three distal lines meet in a point) has rank loss 1, yet re-solving from perturbed starts
+    lands on generic points with loss 0: not a component of its own. A generic assembly and the
+    concurrent 3-RPR's everywhere-singular assembly pass."""
+    import random
+
+    import numpy as np
+
+    m = planar_3rpr(REGULAR_3RPR)
+    model = architecture._Model(m)  # noqa: SLF001 - the verdict's own closure model
+    names = [s.name for s in model.variables]
+
+    def concurrent(cfg):
+        # the three leg lines (base pivot -> platform pivot) through one point: det of their
+        # homogeneous line coordinates, from the configuration's pose alone (no gasing screws)
+        c = {s.name: float(v) for s, v in cfg.items()}
+        x, y, phi = c["x"], c["y"], c["phi"]
+        rows = []
+        for b, p in zip(REGULAR_3RPR, ((0, 0), (1, 0), (0, 1))):
+            px = x + np.cos(phi) * p[0] - np.sin(phi) * p[1]
+            py = y + np.sin(phi) * p[0] + np.cos(phi) * p[1]
+            rows.append(np.cross([float(b[0]), float(b[1]), 1.0], [px, py, 1.0]))
+        return [float(np.linalg.det(np.array(rows)))]
+
+    at = architecture.assembled(m, seed="on-singular", extra=concurrent)
+    assert at is not None
+    v = np.array([at[s] for s in model.variables])
+    key = architecture._losses(model, v)  # noqa: SLF001
+    assert key[0] == 1  # the uncontrolled twist exists there
+    rng = random.Random(0)
+    assert not architecture._confirmed(model, v, key, rng)  # noqa: SLF001
+    g = generic_verdict(m, seed="g", points=4, agreeing=2)
+    w = np.array([g.configuration(0)[n] for n in names])
+    assert architecture._confirmed(model, w, architecture._losses(model, w), rng)  # noqa: SLF001
+    c = planar_3rpr([(0, 0, 0)] * 3)
+    cm = architecture._Model(c)  # noqa: SLF001
+    cv = generic_verdict(c, seed="c", points=4, agreeing=2)
+    u = np.array([cv.configuration(0)[s.name] for s in cm.variables])
+    assert architecture._confirmed(cm, u, architecture._losses(cm, u), rng)  # noqa: SLF001
+
+
 def test_bad_sample_sizes_are_refused():
     m = planar_3rpr(REGULAR_3RPR)
     for kw in ({"points": 0}, {"agreeing": 0}, {"points": True}):

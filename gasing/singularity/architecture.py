@@ -26,11 +26,13 @@ component's own, and the verdict groups the assemblies by it into :attr:`Verdict
 components with the same ranks are one mode here: nothing above tells them apart). The fields
 ``generic_rank_loss``, ``platform_rank_loss`` and ``mobility`` are the regular-most values over
 all assemblies (the smallest losses; ``"ok"`` if any assembly is), as with one mode.
-A caveat: the solver (Levenberg-Marquardt) started outside the workspace can stop on its
-boundary, where legs are singular — measure zero, yet reachable by a minimiser — and a "mode"
-found only there would be an artefact. The verdict does not test for it; measured for
-P4RRPRR8G1P1A1, the closures' Jacobian has the same rank (20) in both modes, and each of 10
-assemblies, perturbed by 1e-3 and solved again 3 times, stays in its mode.
+The solver (Levenberg-Marquardt) started outside the workspace can stop on its boundary, where
+legs are singular — measure zero, yet reachable by a minimiser — and a "mode" found only there
+would be an artefact. So every mode but the regular-most one is confirmed: from its first
+assembly perturbed by 1e-3 the closures are solved again 3 times, and each solution must keep
+the mode's ranks (:func:`_confirmed`); the assemblies of a mode that fails are left out and
+counted in :attr:`Verdict.unconfirmed`. For P4RRPRR8G1P1A1 both modes pass (the closures'
+Jacobian also has the same rank, 20, in both).
 
 **How many assemblies.** A mode whose share of the random starts is p is missed by k
 assemblies with probability (1 - p)^k. Measured on the 46 parroblib robots whose label disagreed
@@ -69,7 +71,7 @@ from ..mechanism.kinematics import Kinematics
 from ..mechanism.model import Distance, Mechanism, Plane
 
 __all__ = ["Verdict", "Mode", "generic_verdict", "assemble_random", "assembled", "screws_at", "rank", "RANK_TOL",
-           "ASSEMBLY_TOL", "ASSEMBLIES", "AGREEING", "FAILURES"]
+           "ASSEMBLY_TOL", "ASSEMBLIES", "AGREEING", "FAILURES", "CONFIRMATIONS", "PERTURBATION"]
 
 RANK_TOL = 1e-8
 #: Closure residual (relative to the geometry's scale) accepted as assembled.
@@ -131,6 +133,9 @@ class Verdict:
     #: one assembled configuration of each mode (its first), ``(variable name, value)`` pairs,
     #: in the order of ``modes``: where to look at a mode (``gasing check --at``)
     configurations: tuple[tuple[tuple[str, float], ...], ...] = ()
+    #: assemblies left out because their mode failed the perturbation test (module docstring):
+    #: points where a regular component's ranks drop, not a component of their own
+    unconfirmed: int = 0
 
     def configuration(self, mode: int) -> dict[str, float]:
         """The assembled configuration of ``modes[mode]``, variable name -> value."""
@@ -350,39 +355,69 @@ def _random_start(model: _Model, rng: random.Random) -> np.ndarray:
                      for k in model.kinds])
 
 
+def _solve(model: _Model, v: np.ndarray, iterations: int = 60) -> np.ndarray | None:
+    """Damped Gauss-Newton (Levenberg-Marquardt) on the closures from ``v``: a configuration with
+    residual below :data:`ASSEMBLY_TOL` (10x that when the steps stall), or ``None``."""
+    r = model.residual(v)
+    lam = 1e-3
+    for _ in range(iterations):
+        norm = float(np.linalg.norm(r))
+        if not math.isfinite(norm):
+            return None
+        if norm < ASSEMBLY_TOL:
+            return v
+        J = _jacobian(model, v, r)
+        JtJ, g = J.T @ J, J.T @ r
+        improved = False
+        while lam < 1e8:
+            step = np.linalg.lstsq(JtJ + lam * np.eye(len(v)), g, rcond=None)[0]
+            w = v - step
+            rw = model.residual(w)
+            if float(np.linalg.norm(rw)) < norm:
+                v, r = w, rw
+                lam = max(lam / 10, 1e-12)
+                improved = True
+                break
+            lam *= 10
+        if not improved:
+            break
+    return v if float(np.linalg.norm(r)) < ASSEMBLY_TOL * 10 else None
+
+
 def assemble_random(model: _Model, rng: random.Random, tries: int = 6, iterations: int = 60) -> np.ndarray | None:
     """A configuration on the loop closures, found by damped Gauss-Newton (Levenberg-Marquardt)
     from random starts; ``None`` if none converged."""
     if model.n_closures == 0:
         return _random_start(model, rng)
     for _ in range(tries):
-        v = _random_start(model, rng)
-        r = model.residual(v)
-        lam = 1e-3
-        for _ in range(iterations):
-            norm = float(np.linalg.norm(r))
-            if not math.isfinite(norm):
-                break
-            if norm < ASSEMBLY_TOL:
-                return v
-            J = _jacobian(model, v, r)
-            JtJ, g = J.T @ J, J.T @ r
-            improved = False
-            while lam < 1e8:
-                step = np.linalg.lstsq(JtJ + lam * np.eye(len(v)), g, rcond=None)[0]
-                w = v - step
-                rw = model.residual(w)
-                if float(np.linalg.norm(rw)) < norm:
-                    v, r = w, rw
-                    lam = max(lam / 10, 1e-12)
-                    improved = True
-                    break
-                lam *= 10
-            if not improved:
-                break
-        if float(np.linalg.norm(r)) < ASSEMBLY_TOL * 10:
+        v = _solve(model, _random_start(model, rng), iterations)
+        if v is not None:
             return v
     return None
+
+
+#: Re-solves from a perturbed start that confirm a minority mode, and the perturbation's size.
+CONFIRMATIONS = 3
+PERTURBATION = 1e-3
+
+
+def _confirmed(model: _Model, v: np.ndarray, key: tuple[int, int | None, bool], rng: random.Random) -> bool:
+    """Whether the assembly ``v`` lies on a component of its own ranks: from
+    :data:`CONFIRMATIONS` starts perturbed by :data:`PERTURBATION` the closures are solved again
+    and every solution keeps the ranks ``key`` (and at least one converges). A point of a
+    regular component where the ranks drop (a proper subvariety: a workspace boundary, a folded
+    leg) fails: the nearby solutions are generic points of that component, with the smaller
+    losses."""
+    kept = 0
+    for _ in range(CONFIRMATIONS):
+        w = v + np.array([rng.gauss(0.0, PERTURBATION) for _ in v])
+        s = _solve(model, w) if model.n_closures else w
+        if s is None:
+            continue
+        if _losses(model, s) != key:
+            return False
+        kept += 1
+    return kept > 0
 
 
 def assembled(mechanism: Mechanism, seed: int | str = 0,
@@ -528,6 +563,7 @@ def generic_verdict(mechanism: Mechanism, seed: int | str = 0, points: int = ASS
     if not losses:
         raise MechanismError(f"mechanism {mechanism.name!r}: no configuration satisfying its "
                              f"{model.n_closures} loop closures was found from random starts")
+    losses, configs, unconfirmed = _drop_unconfirmed(model, losses, configs, rng)
     loss = min(x[0] for x in losses)
     intended = None if losses[0][1] is None else min(int(x[1] or 0) for x in losses)
     mobility = "ok" if any(x[2] for x in losses) else "wrong"
@@ -539,7 +575,25 @@ def generic_verdict(mechanism: Mechanism, seed: int | str = 0, points: int = ASS
         reasons.append(f"generic rank loss {loss}: {loss} platform twist(s) every leg makes with its drives "
                        f"locked, in every assembled configuration (Eq. 15 vanishes identically)")
     return Verdict(bool(loss) or mobility == "wrong", loss, intended, mobility, n, len(losses),
-                   "; ".join(reasons) or "regular", *_modes(losses, configs))
+                   "; ".join(reasons) or "regular", *_modes(losses, configs), unconfirmed)
+
+
+def _drop_unconfirmed(model: _Model, losses: list[tuple[int, int | None, bool]],
+                      configs: list[tuple[tuple[str, float], ...]], rng: random.Random
+                      ) -> tuple[list[tuple[int, int | None, bool]], list[tuple[tuple[str, float], ...]], int]:
+    """The assemblies without those of modes that fail :func:`_confirmed` at their first
+    assembly (the regular-most mode — smallest losses, mobility ok — is never tested: ranks only
+    drop on special sets), and how many were dropped."""
+    if len(set(losses)) < 2:
+        return losses, configs, 0
+    best = min(set(losses), key=lambda k: (not k[2], k[0], k[1] or 0))
+    first: dict[tuple[int, int | None, bool], tuple[tuple[str, float], ...]] = {}
+    for x, c in zip(losses, configs):
+        first.setdefault(x, c)
+    false = {k for k, c in first.items()
+             if k != best and not _confirmed(model, np.array([x for _, x in c]), k, rng)}
+    kept = [(x, c) for x, c in zip(losses, configs) if x not in false]
+    return [x for x, _ in kept], [c for _, c in kept], len(losses) - len(kept)
 
 
 def _modes(losses: Sequence[tuple[int, int | None, bool]], configs: Sequence[tuple[tuple[str, float], ...]]
