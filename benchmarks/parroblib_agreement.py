@@ -63,11 +63,22 @@ def merge(paths: list[str], data: str) -> None:
             w.writerow([r.get(c) or "" for c in COLUMNS])  # rows from before the modes column: empty
 
 
+def _via_other_mode(row: dict[str, str]) -> bool:
+    """Whether the label is matched only by a mode other than the regular-most (the first in the
+    ``modes`` cell, ``generic,platform[,wrong]×count;...``)."""
+    cells = [m for m in (row.get("modes") or "").split(";") if m]
+    if len(cells) < 2:
+        return False
+    generic, platform = cells[0].split("×")[0].split(",")[:2]
+    first = generic if platform == "-" else platform
+    return row["label"] != first
+
+
 def table() -> str:
     rows = list(csv.DictReader(RESULTS.open(encoding="utf-8")))
-    out = ["| class | run | verdicts | agree | disagree | over budget | no assembly | chain missing | agree / (verdicts + over budget) "
-           "| agree / buildable |",
-           "|---|---|---|---|---|---|---|---|---|---|"]
+    out = ["| class | run | verdicts | agree | of them via another mode | disagree | over budget | no assembly | chain missing "
+           "| agree / (verdicts + over budget) | agree / buildable |",
+           "|---|---|---|---|---|---|---|---|---|---|---|"]
     for c in ("2T1R", "3T0R", "3T1R", "3T3R"):
         rs = [r for r in rows if r["class"] == c]
         n = Counter()
@@ -75,6 +86,7 @@ def table() -> str:
             if r["status"] in VERDICTS and r["label"] != "":
                 n["verdicts"] += 1
                 n["agree" if r["agrees"] == "yes" else "disagree"] += 1
+                n["via"] += r["agrees"] == "yes" and _via_other_mode(r)
             elif r["status"] == "over budget":
                 n["over"] += 1
             elif "no assembly" in r["reason"]:
@@ -84,7 +96,7 @@ def table() -> str:
         share = f"{100 * n['agree'] / (n['verdicts'] + n['over']):.1f} %" if n["verdicts"] + n["over"] else "-"
         buildable = len(rs) - n["missing"]
         whole = f"{100 * n['agree'] / buildable:.1f} %" if buildable else "-"
-        out.append(f"| {c} | {len(rs)} | {n['verdicts']} | {n['agree']} | {n['disagree']} | {n['over']} | "
+        out.append(f"| {c} | {len(rs)} | {n['verdicts']} | {n['agree']} | {n['via']} | {n['disagree']} | {n['over']} | "
                    f"{n['noasm']} | {n['missing']} | {share} | {whole} |")
     return "\n".join(out)
 
