@@ -34,6 +34,8 @@ def _short_reason(row: dict[str, str]) -> str:
         return "no assembly found"
     if "no chain" in reason:
         return f"leg chain missing in serroblib ({reason.rsplit('no chain ', 1)[1].strip()})"
+    if row["status"] in VERDICTS and "assembled after adjusting dimensions" in reason:
+        return "assembled after adjusting dimensions" + reason.rsplit("assembled after adjusting dimensions", 1)[1]
     if row["status"] in VERDICTS and "assembled at the dimensions of seed" in reason:
         return "dimensions of seed " + reason.rsplit("seed ", 1)[1].strip()
     return "" if row["status"] in VERDICTS else reason[:160]

@@ -26,7 +26,7 @@ from .singularity.architecture import (
 )
 
 __all__ = ["Verdict", "generic_verdict", "assemble_random", "assembled", "worker_main", "screws_at", "rank", "Task", "Row", "COLUMNS",
-           "STATUSES", "evaluate", "run_one", "run", "write_csv", "sample"]
+           "STATUSES", "parroblib_verdict", "evaluate", "run_one", "run", "write_csv", "sample"]
 
 
 # -- catalogue runs -------------------------------------------------------------------------------
@@ -151,23 +151,56 @@ def evaluate(task: Task) -> Row:
                factor_kinds=kinds, seconds=time.perf_counter() - start, **common)
 
 
-#: Other parameter draws tried for a parroblib robot whose first draw cannot be assembled,
-#: and the time after which no further draw is started (the budget is the task's own).
+#: Other parameter draws tried for a parroblib robot whose first draw cannot be assembled
+#: (after the adjusted design, :func:`gasing.importers.parroblib.adjust_design`), and the time
+#: after which no further draw is started (the budget is the task's own).
 RESEEDS = 4
 RESEED_SECONDS = 35.0
 
 
+def parroblib_verdict(name: str, data: str, mechanism: Mechanism | None = None,
+                      start: float | None = None) -> tuple[Mechanism, Verdict, str]:
+    """A parroblib robot's mechanism and architecture verdict, at dimensions that assemble, and
+    a note saying which dimensions those are (empty: the drawn ones); ``mechanism`` is the
+    robot already built at the drawn dimensions, if it is. What ``gasing derive
+    parroblib:NAME`` uses, the path of ``gasing batch``'s rows. Raises the first draw's
+    :class:`~gasing.errors.MechanismError` when no dimensions were found that assemble."""
+    import time
+
+    from .importers import parroblib
+
+    if start is None:
+        start = time.perf_counter()
+    mech = mechanism if mechanism is not None else parroblib.build(parroblib.read_robot(name, data)).mechanism
+    try:
+        return mech, generic_verdict(mech, seed=name), ""
+    except MechanismError as err:
+        if "no configuration" not in str(err):
+            raise
+        mech, verdict, note = _reseeded(Task(name, "parroblib", data), start, err)
+        return mech, verdict, note.lstrip("; ")
+
+
 def _reseeded(task: Task, start: float, first: MechanismError) -> tuple[Mechanism, Verdict, str]:
-    """The verdict at another reproducible draw of a parroblib robot's free lengths and angles
-    (seeds ``NAME#1`` ... ``NAME#4``, the odd ones with links in [1/16, 2]) when the first draw admits no assembly found from random
-    starts: the tables fix the architecture, not the dimensions, and parroblib itself labels a
-    robot at dimensions where its inverse kinematics succeeds. Raises the first error when no
-    draw assembles."""
+    """The verdict at other dimensions of a parroblib robot whose drawn dimensions admit no
+    assembly found from random starts (the tables fix the architecture, not the dimensions,
+    and parroblib itself labels a robot at dimensions where its inverse kinematics succeeds):
+    first the drawn design adjusted until it assembles and snapped to small rationals
+    (:func:`gasing.importers.parroblib.adjust_design`; the note lists the changed lengths),
+    else other reproducible draws (seeds ``NAME#1`` ... ``NAME#4``, the odd ones with links in
+    [1/16, 2]). Raises the first error when none assembles."""
     import time
 
     from .importers import parroblib
 
     robot = parroblib.read_robot(task.name, task.source)
+    adjusted = parroblib.adjust_design(robot, seed=task.name)
+    if adjusted is not None:
+        try:
+            return adjusted.built.mechanism, generic_verdict(adjusted.built.mechanism, seed=task.name), (
+                "; " + adjusted.note())
+        except MechanismError:
+            pass
     for k in range(1, RESEEDS + 1):
         if time.perf_counter() - start > RESEED_SECONDS:
             break

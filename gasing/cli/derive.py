@@ -90,10 +90,13 @@ def derive_conditions(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) 
     check_output(args.output, inputs)  # before the work: -o '' or -o the spec (or URDF, closures) itself
     target.with_parameters(common.assignments(args.param, "--param"))
     if isinstance(target, batch.ParroblibTarget):  # the verdict first: cheap, and said loudly
-        from ..batch import generic_verdict
+        from ..batch import parroblib_verdict
 
         with target.explained(), common.progress(f"architecture of {target.mechanism.name}", stderr):
-            verdict = generic_verdict(target.mechanism, seed=target.mechanism.name)
+            # at dimensions that assemble: the drawn ones, else adjusted (said in one line)
+            target.mechanism, verdict, note = parroblib_verdict(target.robot.name, args.data, target.mechanism)
+        if note:
+            stderr.write(f"gasing: {target.source}: {note}\n")
         if verdict.architecture_singular:
             return batch.emit_verdict(target, verdict, args, stdout)
     try:

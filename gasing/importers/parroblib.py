@@ -47,11 +47,13 @@ Nothing read is ever executed: every table cell is parsed by the small grammar o
 from __future__ import annotations
 
 import csv
+import math
 import random
 import re
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import sympy as sp
 
@@ -73,6 +75,9 @@ __all__ = [
     "rotation_y",
     "rotation_z",
     "euler_xyz",
+    "Adjusted",
+    "adjust_design",
+    "ASSEMBLY_TOL",
 ]
 
 #: The platform's degrees of freedom of each class: the free pose, in order.
@@ -345,13 +350,17 @@ class _Values:
     link_low: int = 16  # links in [link_low/16, 2]
     lengths: dict[str, sp.Rational] = field(default_factory=dict)
     angles: dict[str, _Angle] = field(default_factory=dict)
+    design: dict[str, sp.Expr] = field(default_factory=dict)  # values replacing the drawn lengths
+    drawn: dict[str, sp.Rational] = field(default_factory=dict)  # what was drawn for every length
 
-    def length(self, key: str, low: int | None = None, high: int = 32) -> sp.Rational:
-        """A generic length in [low/16, high/16] (links in [link_low/16, 2] by default)."""
+    def length(self, key: str, low: int | None = None, high: int = 32) -> sp.Expr:
+        """A generic length in [low/16, high/16] (links in [link_low/16, 2] by default), or the
+        value ``design`` gives it (drawn all the same, so that the other draws do not move)."""
         if low is None:
             low = self.link_low
-        if key not in self.lengths:
-            self.lengths[key] = sp.Rational(self.rng.randint(low, high), 16)
+        if key not in self.drawn:
+            self.drawn[key] = sp.Rational(self.rng.randint(low, high), 16)
+            self.lengths[key] = self.design.get(key, self.drawn[key])  # type: ignore[assignment]
         return self.lengths[key]
 
     def angle(self, key: str) -> _Angle:
@@ -525,14 +534,24 @@ class Built:
     angles: dict[str, tuple[sp.Expr, sp.Expr]]
     pose: tuple[sp.Symbol, ...]
     leg_variables: tuple[tuple[sp.Symbol, ...], ...]
+    drawn: dict[str, sp.Rational] = field(default_factory=dict)  # the lengths as drawn (before ``design``)
+
+    @property
+    def adjusted(self) -> tuple[tuple[str, sp.Rational, sp.Expr], ...]:
+        """``(name, drawn, used)`` of every length whose value is not the drawn one."""
+        return tuple((k, self.drawn[k], v) for k, v in self.lengths.items() if k in self.drawn and v != self.drawn[k])
 
 
-def build(robot: Robot, seed: str | None = None, short_links: bool = False) -> Built:
+def build(robot: Robot, seed: str | None = None, short_links: bool = False,
+          design: dict[str, sp.Expr] | None = None) -> Built:
     """The mechanism of a robot record; the random values are seeded by ``seed`` (default
     the robot's name), so the same robot always gives the same mechanism. Links are drawn
-    in [1, 2], or in [1/16, 2] with ``short_links`` (offsets that a coupling's reach allows)."""
+    in [1, 2], or in [1/16, 2] with ``short_links`` (offsets that a coupling's reach allows).
+    ``design`` replaces drawn lengths by name (``"a2"``, ``"base_radius"``: the keys of
+    :attr:`Built.lengths`) with other values; a symbol there becomes a design parameter of the
+    mechanism, its default the drawn value (see :func:`adjust_design`)."""
     vals = _Values(random.Random(f"gasing-parroblib:{seed if seed is not None else robot.name}"),
-                   link_low=1 if short_links else 16)
+                   link_low=1 if short_links else 16, design=dict(design or {}))
     pose_names = CLASSES[robot.dof_class]
     pose = {n: symbol(n) for n in pose_names}
     chain: list[Translate | Rotate] = []
@@ -606,10 +625,11 @@ def build(robot: Robot, seed: str | None = None, short_links: bool = False) -> B
     # an entry that holds identically (no variable, exactly zero: a leg that keeps that
     # orientation entry by its architecture) closes nothing; a spec would be refused for it
     closures = [(label, e) for label, e in closures if e.free_symbols or not sp.simplify(e) == 0]
+    params = {v: vals.drawn[k] for k, v in vals.design.items() if isinstance(v, sp.Symbol) and k in vals.drawn}
     mech = Mechanism(name=robot.name, chain=tuple(chain), legs=tuple(legs), closures=tuple(closures),
-                     extra_variables=tuple(extra), description=desc)
+                     extra_variables=tuple(extra), description=desc, parameters=params)
     return Built(mech, robot, dict(vals.lengths), {k: (v.c, v.s) for k, v in vals.angles.items()},
-                 tuple(pose[n] for n in pose_names), tuple(leg_vars))
+                 tuple(pose[n] for n in pose_names), tuple(leg_vars), dict(vals.drawn))
 
 
 def _p7_orientation(R_end: sp.Matrix, qs: list[sp.Symbol], R_0_P: sp.Matrix, pose: dict[str, sp.Symbol],
@@ -630,3 +650,178 @@ def _p7_orientation(R_end: sp.Matrix, qs: list[sp.Symbol], R_0_P: sp.Matrix, pos
 def mechanism(name: str, data: str | Path, seed: str | None = None) -> Mechanism:
     """The mechanism of the parroblib robot ``name`` read from ``data`` (see :func:`build`)."""
     return build(read_robot(name, data), seed).mechanism
+
+
+# -- dimensions that assemble --------------------------------------------------------------------
+#: Residual norm of the closures accepted as assembled (that of gasing.singularity.architecture).
+ASSEMBLY_TOL = 1e-11
+#: The grids the adjusted lengths are snapped to, coarsest first (denominators).
+SNAP_DENOMINATORS = (16, 64, 256, 1024)
+
+
+@dataclass(frozen=True)
+class Adjusted:
+    """A robot rebuilt at dimensions that assemble (:func:`adjust_design`): the rebuilt robot
+    (its :attr:`Built.adjusted` lists the changed lengths), one configuration on its closures
+    (symbol -> float) and the closures' residual norm there."""
+
+    built: Built
+    configuration: dict[sp.Symbol, float]
+    residual: float
+
+    def note(self) -> str:
+        """The changed lengths in one line: ``assembled after adjusting dimensions: a2 17/16→…``."""
+        parts = [f"{k} {d}→{v}" for k, d, v in self.built.adjusted]
+        return "assembled after adjusting dimensions: " + (", ".join(parts) or "none")
+
+
+def _closure_function(built: Built) -> tuple[Any, list[str], list[str]]:
+    """The closures of a build whose lengths are parameters, as one numpy function of
+    (variables..., lengths...), with the variables' kinds and the lengths' names."""
+    import numpy as np
+
+    mech = built.mechanism
+    variables = [v.symbol for v in mech.variables]
+    names = [str(s.name)[len("design_"):] for s in mech.parameters]
+    exprs = [sp.sympify(c[1]) for c in mech.closures if isinstance(c, tuple)]
+    fn = sp.lambdify(variables + list(mech.parameters), exprs, modules="numpy", cse=True, docstring_limit=0)
+
+    def residual(v: Any) -> Any:
+        return np.asarray(fn(*v), dtype=float).ravel()
+
+    return residual, [v.kind for v in mech.variables], names
+
+
+def _levenberg_marquardt(residual: Any, v: Any, free: Any, iterations: int = 80) -> tuple[Any, float]:
+    """Damped Gauss–Newton on the coordinates ``free`` (a boolean mask) of ``v``, from ``v``:
+    the point reached and its residual norm."""
+    import numpy as np
+
+    r = residual(v)
+    lam, h = 1e-3, 1e-7
+    idx = np.flatnonzero(free)
+    for _ in range(iterations):
+        norm = float(np.linalg.norm(r))
+        if not np.isfinite(norm) or norm < ASSEMBLY_TOL / 10:
+            break
+        J = np.empty((len(r), len(idx)))
+        for c, i in enumerate(idx):
+            w = v.copy()
+            w[i] += h
+            J[:, c] = (residual(w) - r) / h
+        JtJ, g = J.T @ J, J.T @ r
+        while lam < 1e8:
+            step = np.linalg.lstsq(JtJ + lam * np.eye(len(idx)), g, rcond=None)[0]
+            w = v.copy()
+            w[idx] -= step
+            rw = residual(w)
+            if float(np.linalg.norm(rw)) < norm:
+                v, r = w, rw
+                lam = max(lam / 10, 1e-12)
+                break
+            lam *= 10
+        else:
+            break
+    return v, float(np.linalg.norm(r))
+
+
+def _snapped(x: float, drawn: sp.Rational, fixed: dict[str, tuple[float, sp.Rational]], den: int) -> sp.Rational:
+    """A length on the grid 1/den: its drawn value if that is as near; never 0 and never equal
+    to another length fixed so far unless the solution has them equal (it moves a step instead)."""
+    if abs(x - float(drawn)) <= 1 / (2 * den):
+        return drawn
+    q = sp.Rational(round(x * den), den)
+    step = sp.Rational(1 if x >= 0 else -1, den)
+    while q == 0 or any(q == v and abs(x - y) > 1e-6 for y, v in fixed.values()):
+        q += step
+    return q
+
+
+def adjust_design(robot: Robot, seed: str | None = None, tries: int = 6) -> Adjusted | None:
+    """The robot at dimensions that assemble, near the drawn ones: ``None`` if none was found.
+
+    The drawn lengths (coupling radii, the free MDH ``a``/``b``/``d`` cells; the angles stay)
+    become unknowns beside the configuration: the closures are solved by Levenberg–Marquardt
+    from a random configuration and the drawn lengths. The solution is pushed on past the
+    drawn design by a random factor in [1.1, 1.5] (a least-squares solution tends to lie where
+    the robot just reaches, a boundary of the assembling designs, where every assembly is a
+    singular one), each length snapped to the grid 1/16 (else 1/64, 1/256, 1/1024: exact small
+    rationals, what the derivation needs), the robot rebuilt with them and re-assembled with
+    the lengths fixed, from the configuration found, to a residual below :data:`ASSEMBLY_TOL`.
+
+    Why the result is generic among the designs that assemble: the set of (design,
+    configuration) on the closures is a variety whose projection on the designs contains an
+    open set (the designs that assemble); the random start, the random push and the snap land
+    at a point of that open set that no polynomial condition singles out (no length is made 0
+    or equal to another, lengths that need no change keep their drawn value), so a property
+    that holds there holds for almost every assembling design — the convention parroblib's
+    own labels follow (its dimensional synthesis keeps dimensions where the inverse
+    kinematics succeeds). Deterministic: every random choice is seeded by ``seed`` (default
+    the robot's name)."""
+    import numpy as np
+
+    key = seed if seed is not None else robot.name
+    first = build(robot, key)
+    if not first.drawn:
+        return None
+    design = {k: sp.Symbol(f"design_{k}") for k in first.drawn}
+    symbolic = build(robot, key, design=design)
+    residual, kinds, names = _closure_function(symbolic)
+    drawn = [float(first.drawn[k]) for k in names]
+    n = len(kinds)
+    rng = random.Random(f"gasing-parroblib-design:{key}")
+    radii = [i for i, k in enumerate(names) if k.endswith("radius")]
+    for _ in range(tries):
+        start = [rng.uniform(-math.pi, math.pi) if k == "angle" else rng.uniform(-1.0, 1.0) for k in kinds]
+        v0 = np.array(start + drawn, dtype=float)
+        # the best configuration at the drawn design first, then the least change of the design
+        v, _ = _levenberg_marquardt(residual, v0, np.arange(len(v0)) < n)
+        v, norm = _levenberg_marquardt(residual, v, np.ones(len(v0), dtype=bool))
+        push = rng.uniform(1.1, 1.5)
+        if norm > 1e-9 or not _admissible(v[n:], radii):
+            continue
+        # pushed on past the drawn design, back onto the closures (the assembling designs)
+        w = v.copy()
+        w[n:] = np.array(drawn) + push * (v[n:] - np.array(drawn))
+        w, norm = _levenberg_marquardt(residual, w, np.ones(len(w), dtype=bool))
+        if norm < 1e-9 and _admissible(w[n:], radii):
+            v = w
+        got = _snap_one_by_one(residual, v, n, names, first.drawn)
+        if got is not None:
+            snapped, w, res = got
+            built = build(robot, key, design=dict(snapped))
+            config = {s.symbol: float(x) for s, x in zip(built.mechanism.variables, w[:n])}
+            return Adjusted(built, config, res)
+    return None
+
+
+def _admissible(lengths: Any, radii: list[int]) -> bool:
+    import numpy as np
+
+    return bool(np.all(np.isfinite(lengths)) and all(lengths[i] > 0 for i in radii) and np.all(np.abs(lengths) <= 8))
+
+
+def _snap_one_by_one(residual: Any, v: Any, n: int, names: list[str],
+                     drawn: dict[str, sp.Rational]) -> tuple[dict[str, sp.Rational], Any, float] | None:
+    """The lengths of a solution ``v`` snapped one at a time, the others and the configuration
+    solved again after each (so that a relation the assembly needs between lengths, a2 = d4
+    say, survives on a common grid); the coarsest grid of :data:`SNAP_DENOMINATORS` that
+    still assembles, for each. ``(lengths, solution, residual)``, or None."""
+    import numpy as np
+
+    fixed: dict[str, tuple[float, sp.Rational]] = {}
+    free = np.ones(len(v), dtype=bool)
+    for i, k in enumerate(names):
+        free[n + i] = False
+        for den in SNAP_DENOMINATORS:
+            q = _snapped(float(v[n + i]), drawn[k], fixed, den)
+            w = v.copy()
+            w[n + i] = float(q)
+            w, res = _levenberg_marquardt(residual, w, free)
+            if res < ASSEMBLY_TOL:
+                fixed[k] = (float(v[n + i]), q)
+                v = w
+                break
+        else:
+            return None
+    return {k: q for k, (_, q) in fixed.items()}, v, res
