@@ -31,7 +31,8 @@ VERDICTS = ("regular", "derived", "architecture singular")
 def _short_reason(row: dict[str, str]) -> str:
     reason = row.get("reason", "")
     if "no configuration satisfying" in reason:
-        return "no assembly found"
+        why = reason.split("; adjusting the dimensions: ", 1)
+        return "no assembly found" + (f" (adjusting the dimensions: {why[1]})" if len(why) > 1 else "")
     if "no chain" in reason:
         return f"leg chain missing in serroblib ({reason.rsplit('no chain ', 1)[1].strip()})"
     if row["status"] in VERDICTS and "assembled after adjusting dimensions" in reason:

@@ -188,19 +188,19 @@ def _reseeded(task: Task, start: float, first: MechanismError) -> tuple[Mechanis
     first the drawn design adjusted until it assembles and snapped to small rationals
     (:func:`gasing.importers.parroblib.adjust_design`; the note lists the changed lengths),
     else other reproducible draws (seeds ``NAME#1`` ... ``NAME#4``, the odd ones with links in
-    [1/16, 2]). Raises the first error when none assembles."""
+    [1/16, 2]). Raises the first error, with why the adjustment failed, when none assembles."""
     import time
 
     from .importers import parroblib
 
     robot = parroblib.read_robot(task.name, task.source)
-    adjusted = parroblib.adjust_design(robot, seed=task.name)
-    if adjusted is not None:
-        try:
-            return adjusted.built.mechanism, generic_verdict(adjusted.built.mechanism, seed=task.name), (
-                "; " + adjusted.note())
-        except MechanismError:
-            pass
+    why = ""
+    try:
+        adjusted = parroblib.adjust_design(robot, seed=task.name)
+        return adjusted.built.mechanism, generic_verdict(adjusted.built.mechanism, seed=task.name), (
+            "; " + adjusted.note())
+    except MechanismError as err:
+        why = str(err).split(": ", 1)[-1]
     for k in range(1, RESEEDS + 1):
         if time.perf_counter() - start > RESEED_SECONDS:
             break
@@ -211,6 +211,8 @@ def _reseeded(task: Task, start: float, first: MechanismError) -> tuple[Mechanis
                 f"; assembled at the dimensions of seed {task.name}#{k}" + (" (links in [1/16, 2])" if short else ""))
         except MechanismError:
             continue
+    if why:
+        raise MechanismError(f"{first}; adjusting the dimensions: {why}") from None
     raise first
 
 

@@ -57,7 +57,7 @@ from typing import Any
 
 import sympy as sp
 
-from ..errors import SpecError
+from ..errors import MechanismError, SpecError
 from ..mechanism.model import Joint, Leg, Mechanism, Rotate, Translate, Variable, symbol
 
 __all__ = [
@@ -737,8 +737,10 @@ def _snapped(x: float, drawn: sp.Rational, fixed: dict[str, tuple[float, sp.Rati
     return q
 
 
-def adjust_design(robot: Robot, seed: str | None = None, tries: int = 6) -> Adjusted | None:
-    """The robot at dimensions that assemble, near the drawn ones: ``None`` if none was found.
+def adjust_design(robot: Robot, seed: str | None = None, tries: int = 6) -> Adjusted:
+    """The robot at dimensions that assemble, near the drawn ones; a
+    :class:`~gasing.errors.MechanismError` saying why when none was found (no solution even with
+    the lengths free, or a relation between the lengths that no small rational met).
 
     The drawn lengths (coupling radii, the free MDH ``a``/``b``/``d`` cells; the angles stay)
     become unknowns beside the configuration: the closures are solved by Levenberg–Marquardt
@@ -763,7 +765,7 @@ def adjust_design(robot: Robot, seed: str | None = None, tries: int = 6) -> Adju
     key = seed if seed is not None else robot.name
     first = build(robot, key)
     if not first.drawn:
-        return None
+        raise MechanismError(f"parroblib {robot.name}: no free lengths to adjust")
     design = {k: sp.Symbol(f"design_{k}") for k in first.drawn}
     symbolic = build(robot, key, design=design)
     residual, kinds, names = _closure_function(symbolic)
@@ -771,6 +773,8 @@ def adjust_design(robot: Robot, seed: str | None = None, tries: int = 6) -> Adju
     n = len(kinds)
     rng = random.Random(f"gasing-parroblib-design:{key}")
     radii = [i for i, k in enumerate(names) if k.endswith("radius")]
+    why: list[str] = []
+    best: list[float] = []
     for _ in range(tries):
         start = [rng.uniform(-math.pi, math.pi) if k == "angle" else rng.uniform(-1.0, 1.0) for k in kinds]
         v0 = np.array(start + drawn, dtype=float)
@@ -778,7 +782,10 @@ def adjust_design(robot: Robot, seed: str | None = None, tries: int = 6) -> Adju
         v, _ = _levenberg_marquardt(residual, v0, np.arange(len(v0)) < n)
         v, norm = _levenberg_marquardt(residual, v, np.ones(len(v0), dtype=bool))
         push = rng.uniform(1.1, 1.5)
+        best.append(norm)
         if norm > 1e-9 or not _admissible(v[n:], radii):
+            if norm <= 1e-9:
+                why.append("the solutions found need a radius ≤ 0 or a length over 8")
             continue
         # pushed on past the drawn design, back onto the closures (the assembling designs)
         w = v.copy()
@@ -787,12 +794,18 @@ def adjust_design(robot: Robot, seed: str | None = None, tries: int = 6) -> Adju
         if norm < 1e-9 and _admissible(w[n:], radii):
             v = w
         got = _snap_one_by_one(residual, v, n, names, first.drawn)
-        if got is not None:
-            snapped, w, res = got
-            built = build(robot, key, design=dict(snapped))
-            config = {s.symbol: float(x) for s, x in zip(built.mechanism.variables, w[:n])}
-            return Adjusted(built, config, res)
-    return None
+        if isinstance(got, str):
+            why.append(got)
+            continue
+        snapped, w, res = got
+        built = build(robot, key, design=dict(snapped))
+        config = {s.symbol: float(x) for s, x in zip(built.mechanism.variables, w[:n])}
+        return Adjusted(built, config, res)
+    if not why:
+        raise MechanismError(f"parroblib {robot.name}: no dimensions assemble near the drawn ones: with every "
+                             f"length free the closures keep a least-squares residual ≥ {min(best):.2g} "
+                             f"from {tries} random starts (the fixed angles forbid it)")
+    raise MechanismError(f"parroblib {robot.name}: no rational dimensions found that assemble: {why[-1]}")
 
 
 def _admissible(lengths: Any, radii: list[int]) -> bool:
@@ -802,17 +815,18 @@ def _admissible(lengths: Any, radii: list[int]) -> bool:
 
 
 def _snap_one_by_one(residual: Any, v: Any, n: int, names: list[str],
-                     drawn: dict[str, sp.Rational]) -> tuple[dict[str, sp.Rational], Any, float] | None:
+                     drawn: dict[str, sp.Rational]) -> tuple[dict[str, sp.Rational], Any, float] | str:
     """The lengths of a solution ``v`` snapped one at a time, the others and the configuration
     solved again after each (so that a relation the assembly needs between lengths, a2 = d4
     say, survives on a common grid); the coarsest grid of :data:`SNAP_DENOMINATORS` that
-    still assembles, for each. ``(lengths, solution, residual)``, or None."""
+    still assembles, for each. ``(lengths, solution, residual)``, or why not (a sentence)."""
     import numpy as np
 
     fixed: dict[str, tuple[float, sp.Rational]] = {}
     free = np.ones(len(v), dtype=bool)
     for i, k in enumerate(names):
         free[n + i] = False
+        left = []
         for den in SNAP_DENOMINATORS:
             q = _snapped(float(v[n + i]), drawn[k], fixed, den)
             w = v.copy()
@@ -822,6 +836,11 @@ def _snap_one_by_one(residual: Any, v: Any, n: int, names: list[str],
                 fixed[k] = (float(v[n + i]), q)
                 v = w
                 break
+            left.append(f"{res:.1g}")
         else:
-            return None
+            grids = f"1/{SNAP_DENOMINATORS[0]} ... 1/{SNAP_DENOMINATORS[-1]}"
+            rest = ", ".join(names[i + 1:])
+            return (f"{k} leaves residuals {', '.join(left)} on the grids {grids} with the lengths before it "
+                    "rational: the assembling designs satisfy a relation between the lengths"
+                    + (f" that {rest} do not enter" if rest else ""))
     return {k: q for k, (_, q) in fixed.items()}, v, res
