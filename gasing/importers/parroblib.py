@@ -360,7 +360,7 @@ class _Values:
             low = self.link_low
         if key not in self.drawn:
             self.drawn[key] = sp.Rational(self.rng.randint(low, high), 16)
-            self.lengths[key] = self.design.get(key, self.drawn[key])  # type: ignore[assignment]
+            self.lengths[key] = self.design.get(key, self.drawn[key])
         return self.lengths[key]
 
     def angle(self, key: str) -> _Angle:
