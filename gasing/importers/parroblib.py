@@ -350,8 +350,10 @@ class _Values:
     link_low: int = 16  # links in [link_low/16, 2]
     lengths: dict[str, sp.Rational] = field(default_factory=dict)
     angles: dict[str, _Angle] = field(default_factory=dict)
-    design: dict[str, sp.Expr] = field(default_factory=dict)  # values replacing the drawn lengths
+    design: dict[str, sp.Expr] = field(default_factory=dict)  # values replacing drawn lengths / tan(angle/2)
     drawn: dict[str, sp.Rational] = field(default_factory=dict)  # what was drawn for every length
+    drawn_tangents: dict[str, sp.Rational] = field(default_factory=dict)  # tan(angle/2) drawn for every angle
+    tangents: dict[str, sp.Expr] = field(default_factory=dict)  # tan(angle/2) used
 
     def length(self, key: str, low: int | None = None, high: int = 32) -> sp.Expr:
         """A generic length in [low/16, high/16] (links in [link_low/16, 2] by default), or the
@@ -367,7 +369,9 @@ class _Values:
         """A generic angle: cosine and sine rational, (1 - t²)/(1 + t²) and 2t/(1 + t²)."""
         if key not in self.angles:
             t = sp.Rational(self.rng.choice([-1, 1]) * self.rng.randint(1, 12), self.rng.randint(13, 17))
-            self.angles[key] = _Angle((1 - t**2) / (1 + t**2), 2 * t / (1 + t**2))
+            self.drawn_tangents[key] = t
+            u = self.tangents[key] = self.design.get(key, t)  # drawn all the same (see length)
+            self.angles[key] = _Angle((1 - u**2) / (1 + u**2), 2 * u / (1 + u**2))
         return self.angles[key]
 
 
@@ -535,11 +539,17 @@ class Built:
     pose: tuple[sp.Symbol, ...]
     leg_variables: tuple[tuple[sp.Symbol, ...], ...]
     drawn: dict[str, sp.Rational] = field(default_factory=dict)  # the lengths as drawn (before ``design``)
+    tangents: dict[str, sp.Expr] = field(default_factory=dict)  # the angles' tan(angle/2) used
+    drawn_tangents: dict[str, sp.Rational] = field(default_factory=dict)  # and as drawn
 
     @property
     def adjusted(self) -> tuple[tuple[str, sp.Rational, sp.Expr], ...]:
-        """``(name, drawn, used)`` of every length whose value is not the drawn one."""
-        return tuple((k, self.drawn[k], v) for k, v in self.lengths.items() if k in self.drawn and v != self.drawn[k])
+        """``(name, drawn, used)`` of every length whose value is not the drawn one, then of every
+        angle whose tangent of the half angle is not (named ``tan(alpha3/2)``)."""
+        out = [(k, self.drawn[k], v) for k, v in self.lengths.items() if k in self.drawn and v != self.drawn[k]]
+        out += [(f"tan({k}/2)", self.drawn_tangents[k], v) for k, v in self.tangents.items()
+                if k in self.drawn_tangents and v != self.drawn_tangents[k]]
+        return tuple(out)
 
 
 def build(robot: Robot, seed: str | None = None, short_links: bool = False,
@@ -548,8 +558,10 @@ def build(robot: Robot, seed: str | None = None, short_links: bool = False,
     the robot's name), so the same robot always gives the same mechanism. Links are drawn
     in [1, 2], or in [1/16, 2] with ``short_links`` (offsets that a coupling's reach allows).
     ``design`` replaces drawn lengths by name (``"a2"``, ``"base_radius"``: the keys of
-    :attr:`Built.lengths`) with other values; a symbol there becomes a design parameter of the
-    mechanism, its default the drawn value (see :func:`adjust_design`)."""
+    :attr:`Built.lengths`) and drawn angles by the tangent of their half angle (``"alpha3"``:
+    the keys of :attr:`Built.angles`; a rational tangent keeps cosine and sine rational) with
+    other values; a symbol there becomes a design parameter of the mechanism, its default the
+    drawn value (see :func:`adjust_design`)."""
     vals = _Values(random.Random(f"gasing-parroblib:{seed if seed is not None else robot.name}"),
                    link_low=1 if short_links else 16, design=dict(design or {}))
     pose_names = CLASSES[robot.dof_class]
@@ -625,11 +637,13 @@ def build(robot: Robot, seed: str | None = None, short_links: bool = False,
     # an entry that holds identically (no variable, exactly zero: a leg that keeps that
     # orientation entry by its architecture) closes nothing; a spec would be refused for it
     closures = [(label, e) for label, e in closures if e.free_symbols or not sp.simplify(e) == 0]
-    params = {v: vals.drawn[k] for k, v in vals.design.items() if isinstance(v, sp.Symbol) and k in vals.drawn}
+    drawn_values = {**vals.drawn_tangents, **vals.drawn}
+    params = {v: drawn_values[k] for k, v in vals.design.items() if isinstance(v, sp.Symbol) and k in drawn_values}
     mech = Mechanism(name=robot.name, chain=tuple(chain), legs=tuple(legs), closures=tuple(closures),
                      extra_variables=tuple(extra), description=desc, parameters=params)
     return Built(mech, robot, dict(vals.lengths), {k: (v.c, v.s) for k, v in vals.angles.items()},
-                 tuple(pose[n] for n in pose_names), tuple(leg_vars), dict(vals.drawn))
+                 tuple(pose[n] for n in pose_names), tuple(leg_vars), dict(vals.drawn), dict(vals.tangents),
+                 dict(vals.drawn_tangents))
 
 
 def _p7_orientation(R_end: sp.Matrix, qs: list[sp.Symbol], R_0_P: sp.Matrix, pose: dict[str, sp.Symbol],
@@ -725,14 +739,24 @@ def _levenberg_marquardt(residual: Any, v: Any, free: Any, iterations: int = 80)
     return v, float(np.linalg.norm(r))
 
 
-def _snapped(x: float, drawn: sp.Rational, fixed: dict[str, tuple[float, sp.Rational]], den: int) -> sp.Rational:
-    """A length on the grid 1/den: its drawn value if that is as near; never 0 and never equal
-    to another length fixed so far unless the solution has them equal (it moves a step instead)."""
+def _snapped(x: float, drawn: sp.Rational, fixed: dict[str, tuple[float, sp.Rational]], den: int,
+             tangent: bool = False) -> sp.Rational:
+    """A length on the grid 1/den (an angle's tan(angle/2): the nearest rational of denominator
+    at most den — the tangents of angles that differ by a right angle or add up are rational
+    functions of each other, not grid points): its drawn value if that is as near; never 0 and
+    never equal to another value fixed so far unless the solution has them so (it moves a
+    step instead)."""
     if abs(x - float(drawn)) <= 1 / (2 * den):
         return drawn
-    q = sp.Rational(round(x * den), den)
+    if tangent:
+        from fractions import Fraction
+
+        f = Fraction(x).limit_denominator(den)
+        q = sp.Rational(f.numerator, f.denominator)
+    else:
+        q = sp.Rational(round(x * den), den)
     step = sp.Rational(1 if x >= 0 else -1, den)
-    while q == 0 or any(q == v and abs(x - y) > 1e-6 for y, v in fixed.values()):
+    while (q == 0 and abs(x) > 1e-6) or any(q == v and abs(x - y) > 1e-6 for y, v in fixed.values()):
         q += step
     return q
 
@@ -740,11 +764,14 @@ def _snapped(x: float, drawn: sp.Rational, fixed: dict[str, tuple[float, sp.Rati
 def adjust_design(robot: Robot, seed: str | None = None, tries: int = 6) -> Adjusted:
     """The robot at dimensions that assemble, near the drawn ones; a
     :class:`~gasing.errors.MechanismError` saying why when none was found (no solution even with
-    the lengths free, or a relation between the lengths that no small rational met).
+    the lengths and drawn angles free, or a relation between them that no small rational met).
 
-    The drawn lengths (coupling radii, the free MDH ``a``/``b``/``d`` cells; the angles stay)
-    become unknowns beside the configuration: the closures are solved by Levenberg–Marquardt
-    from a random configuration and the drawn lengths. The solution is pushed on past the
+    The drawn lengths (coupling radii, the free MDH ``a``/``b``/``d`` cells) become unknowns
+    beside the configuration: the closures are solved by Levenberg–Marquardt from a random
+    configuration and the drawn lengths. When the lengths alone cannot close the loops, the
+    angles gasing drew (free structural angles, P9/P10's tilt, P7's leg configuration) are
+    unknowns too, as the tangent of their half angle (rational tangent, rational cosine and
+    sine); the angles the tables or the coupling methods fix never move. The solution is pushed on past the
     drawn design by a random factor in [1.1, 1.5] (a least-squares solution tends to lie where
     the robot just reaches, a boundary of the assembling designs, where every assembly is a
     singular one), each length snapped to the grid 1/16 (else 1/64, 1/256, 1/1024: exact small
@@ -755,23 +782,51 @@ def adjust_design(robot: Robot, seed: str | None = None, tries: int = 6) -> Adju
     configuration) on the closures is a variety whose projection on the designs contains an
     open set (the designs that assemble); the random start, the random push and the snap land
     at a point of that open set that no polynomial condition singles out (no length is made 0
-    or equal to another, lengths that need no change keep their drawn value), so a property
+    or equal to another, an angle 0 only where the solution has it so, values that need no
+    change keep their drawn value), so a property
     that holds there holds for almost every assembling design — the convention parroblib's
     own labels follow (its dimensional synthesis keeps dimensions where the inverse
     kinematics succeeds). Deterministic: every random choice is seeded by ``seed`` (default
     the robot's name)."""
-    import numpy as np
-
     key = seed if seed is not None else robot.name
     first = build(robot, key)
     if not first.drawn:
         raise MechanismError(f"parroblib {robot.name}: no free lengths to adjust")
-    design = {k: sp.Symbol(f"design_{k}") for k in first.drawn}
+    rng = random.Random(f"gasing-parroblib-design:{key}")
+    got = _adjusted(robot, key, first, list(first.drawn), rng, tries)
+    if isinstance(got, Adjusted):
+        return got
+    why, best = got
+    if first.drawn_tangents:
+        # no design with the lengths alone: the drawn angles (free structural angles, P9/P10's
+        # tilt, P7's leg configuration) free as well
+        again = _adjusted(robot, key, first, list(first.drawn) + list(first.drawn_tangents), rng, tries)
+        if isinstance(again, Adjusted):
+            return again
+        why, best = again
+        if not why:
+            raise MechanismError(f"parroblib {robot.name}: no dimensions assemble near the drawn ones: with every "
+                                 f"length and drawn angle free the closures keep a least-squares residual ≥ "
+                                 f"{min(best):.2g} from {tries} random starts")
+    if not why:
+        raise MechanismError(f"parroblib {robot.name}: no dimensions assemble near the drawn ones: with every "
+                             f"length free the closures keep a least-squares residual ≥ {min(best):.2g} "
+                             f"from {tries} random starts (the fixed angles forbid it)")
+    raise MechanismError(f"parroblib {robot.name}: no rational dimensions found that assemble: {why[-1]}")
+
+
+def _adjusted(robot: Robot, key: str, first: Built, free: list[str], rng: random.Random,
+              tries: int) -> Adjusted | tuple[list[str], list[float]]:
+    """:func:`adjust_design` with the values ``free`` (lengths, angles' tan(angle/2)) unknowns:
+    the robot rebuilt, or why not (the reasons of the tries and their least-squares residuals)."""
+    import numpy as np
+
+    design = {k: sp.Symbol(f"design_{k}") for k in free}
     symbolic = build(robot, key, design=design)
     residual, kinds, names = _closure_function(symbolic)
-    drawn = [float(first.drawn[k]) for k in names]
+    values = {**first.drawn_tangents, **first.drawn}
+    drawn = [float(values[k]) for k in names]
     n = len(kinds)
-    rng = random.Random(f"gasing-parroblib-design:{key}")
     radii = [i for i, k in enumerate(names) if k.endswith("radius")]
     why: list[str] = []
     best: list[float] = []
@@ -793,7 +848,7 @@ def adjust_design(robot: Robot, seed: str | None = None, tries: int = 6) -> Adju
         w, norm = _levenberg_marquardt(residual, w, np.ones(len(w), dtype=bool))
         if norm < 1e-9 and _admissible(w[n:], radii):
             v = w
-        got = _snap_one_by_one(residual, v, n, names, first.drawn)
+        got = _snap_one_by_one(residual, v, n, names, values, frozenset(first.drawn_tangents))
         if isinstance(got, str):
             why.append(got)
             continue
@@ -801,11 +856,7 @@ def adjust_design(robot: Robot, seed: str | None = None, tries: int = 6) -> Adju
         built = build(robot, key, design=dict(snapped))
         config = {s.symbol: float(x) for s, x in zip(built.mechanism.variables, w[:n])}
         return Adjusted(built, config, res)
-    if not why:
-        raise MechanismError(f"parroblib {robot.name}: no dimensions assemble near the drawn ones: with every "
-                             f"length free the closures keep a least-squares residual ≥ {min(best):.2g} "
-                             f"from {tries} random starts (the fixed angles forbid it)")
-    raise MechanismError(f"parroblib {robot.name}: no rational dimensions found that assemble: {why[-1]}")
+    return why, best
 
 
 def _admissible(lengths: Any, radii: list[int]) -> bool:
@@ -814,8 +865,8 @@ def _admissible(lengths: Any, radii: list[int]) -> bool:
     return bool(np.all(np.isfinite(lengths)) and all(lengths[i] > 0 for i in radii) and np.all(np.abs(lengths) <= 8))
 
 
-def _snap_one_by_one(residual: Any, v: Any, n: int, names: list[str],
-                     drawn: dict[str, sp.Rational]) -> tuple[dict[str, sp.Rational], Any, float] | str:
+def _snap_one_by_one(residual: Any, v: Any, n: int, names: list[str], drawn: dict[str, sp.Rational],
+                     tangents: frozenset[str] = frozenset()) -> tuple[dict[str, sp.Rational], Any, float] | str:
     """The lengths of a solution ``v`` snapped one at a time, the others and the configuration
     solved again after each (so that a relation the assembly needs between lengths, a2 = d4
     say, survives on a common grid); the coarsest grid of :data:`SNAP_DENOMINATORS` that
@@ -828,7 +879,7 @@ def _snap_one_by_one(residual: Any, v: Any, n: int, names: list[str],
         free[n + i] = False
         left = []
         for den in SNAP_DENOMINATORS:
-            q = _snapped(float(v[n + i]), drawn[k], fixed, den)
+            q = _snapped(float(v[n + i]), drawn[k], fixed, den, k in tangents)
             w = v.copy()
             w[n + i] = float(q)
             w, res = _levenberg_marquardt(residual, w, free)
@@ -841,6 +892,6 @@ def _snap_one_by_one(residual: Any, v: Any, n: int, names: list[str],
             grids = f"1/{SNAP_DENOMINATORS[0]} ... 1/{SNAP_DENOMINATORS[-1]}"
             rest = ", ".join(names[i + 1:])
             return (f"{k} leaves residuals {', '.join(left)} on the grids {grids} with the lengths before it "
-                    "rational: the assembling designs satisfy a relation between the lengths"
+                    "rational: the assembling designs satisfy a relation between these values"
                     + (f" that {rest} do not enter" if rest else ""))
     return {k: q for k, (_, q) in fixed.items()}, v, res
