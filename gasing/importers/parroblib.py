@@ -743,9 +743,9 @@ def _snapped(x: float, drawn: sp.Rational, fixed: dict[str, tuple[float, sp.Rati
              tangent: bool = False) -> sp.Rational:
     """A length on the grid 1/den (an angle's tan(angle/2): the nearest rational of denominator
     at most den — the tangents of angles that differ by a right angle or add up are rational
-    functions of each other, not grid points): its drawn value if that is as near; never 0 and
-    never equal to another value fixed so far unless the solution has them so (it moves a
-    step instead)."""
+    functions of each other, not grid points): its drawn value if that is as near; never 0 (nor
+    an angle of ±90°) and never equal to another value fixed so far unless the solution has
+    them so (it moves a step instead)."""
     if abs(x - float(drawn)) <= 1 / (2 * den):
         return drawn
     if tangent:
@@ -753,6 +753,8 @@ def _snapped(x: float, drawn: sp.Rational, fixed: dict[str, tuple[float, sp.Rati
 
         f = Fraction(x).limit_denominator(den)
         q = sp.Rational(f.numerator, f.denominator)
+        if abs(q) == 1 and abs(x - float(q)) > 1e-6:  # 90° only where the solution has it
+            q += sp.Rational(1 if x > q else -1, den)
     else:
         q = sp.Rational(round(x * den), den)
     step = sp.Rational(1 if x >= 0 else -1, den)
