@@ -10,6 +10,7 @@ parroblib_disagreements.md, section 2). Data: unmodified parroblib/serroblib tab
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from pathlib import Path
 
@@ -171,3 +172,18 @@ def test_derive_reports_the_adjusted_dimensions_in_one_line(capsys):
     lines = [line for line in err.splitlines() if "assembled after adjusting dimensions" in line]
     assert len(lines) == 1 and lines[0].startswith(f"gasing: parroblib:{name}: assembled after adjusting dimensions: ")
     assert code == 3 and "architecture singular" in out and "fewer degrees of freedom" in out
+
+
+def test_structural_codes_of_a_table_that_names_no_angle():
+    """295 actuation tables head their last column "Wertebereich freie Winkel" (naming no angle,
+    like "Wertebereich Winkel1"): the codes are the chain's free angles in table order.
+    P4RRPRR6G1P8A1's "o" fixes S5RRPRR6's θ3 at 90° (nothing drawn for it); with θ3 drawn the
+    robot assembled only where the solver drove θ3 to ±90° (benchmarks/results/
+    parroblib_disagreements.md, section 2)."""
+    robot = parroblib.read_robot("P4RRPRR6G1P8A1", DATA)
+    assert robot.structural_names == ("freie Winkel",) and robot.structural == "o"
+    assert parroblib.structural_angles(robot.chain) == ("theta3",)
+    built = parroblib.build(robot)
+    assert "theta3" not in built.angles
+    other = parroblib.build(dataclasses.replace(robot, structural="a"))
+    assert "theta3" in other.angles and other.mechanism.closures != built.mechanism.closures

@@ -390,7 +390,9 @@ def structural_angles(chain: SerialChain) -> tuple[str, ...]:
 def _structural_value(robot: Robot, name: str) -> str:
     """The admissible-value code of a free structural angle ('a' when the tables do not say)."""
     names = robot.structural_names
-    if not names or any(n.startswith("Winkel") for n in names):
+    # "Wertebereich Winkel1" and "Wertebereich freie Winkel" (295 of the tables) name no angle:
+    # the codes are then the chain's free angles in table order
+    if not names or any("Winkel" in n for n in names):
         names = structural_angles(robot.chain)
     if name in names:
         k = names.index(name)
