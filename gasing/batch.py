@@ -197,8 +197,9 @@ def _reseeded(task: Task, start: float, first: MechanismError) -> tuple[Mechanis
     why = ""
     try:
         adjusted = parroblib.adjust_design(robot, seed=task.name)
-        return adjusted.built.mechanism, generic_verdict(adjusted.built.mechanism, seed=task.name), (
-            "; " + adjusted.note())
+        if adjusted.built.adjusted:  # (unchanged: the drawn design, whose verdict just failed)
+            return adjusted.built.mechanism, generic_verdict(adjusted.built.mechanism, seed=task.name), (
+                "; " + adjusted.note())
     except MechanismError as err:
         why = str(err).split(": ", 1)[-1]
     for k in range(1, RESEEDS + 1):
