@@ -10,6 +10,7 @@ condition together with pinocchio's closures), where pinocchio must show the ran
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -113,6 +114,11 @@ class PinLoop:
         s = np.linalg.svd(jac[:, cols], compute_uv=False)
         return int(np.sum(s > 1e-8 * s[0]))
 
+    def advance(self, v: dict[str, float], free: list[str], step: np.ndarray) -> None:
+        """Move the joints ``free`` of ``v`` by ``step`` (one entry per joint velocity)."""
+        for j, d in zip(free, step):
+            v[j] += d
+
     def solve(self, values: dict[str, float], free: list[str], extra=None, iterations: int = 60):
         """Gauss-Newton on the joints ``free`` (others fixed): closures, and ``extra`` equations."""
         v = dict(values)
@@ -128,10 +134,127 @@ class PinLoop:
             step = np.linalg.lstsq(jac, -r, rcond=1e-10)[0]  # drop the rows a planar loop leaves at zero
             if np.linalg.norm(step) > 0.3:
                 step *= 0.3 / np.linalg.norm(step)
-            for j, d in zip(free, step):
-                v[j] += d
+            self.advance(v, free, step)
         r, _ = self.residual_jacobian(v)
         return v if np.linalg.norm(r) < 1e-10 and (extra is None or np.linalg.norm(extra(v, free)[0]) < 1e-10) else None
+
+
+# -- the yaml's joint replacements, in pinocchio -------------------------------------------------
+#: pinocchio's revolute joint about one axis of its own frame, by letter.
+AXIS_JOINTS = {"X": pin.JointModelRX, "Y": pin.JointModelRY, "Z": pin.JointModelRZ}
+
+
+def replaced_model(robot: str):
+    """pinocchio's model of ``robot.urdf`` with ``robot.yaml``'s joint replacements applied, as
+    the collection's own loader reads its ``joint_name`` / ``joint_type`` keys: the URDF joint
+    named ``joint_name[i]`` becomes, in its own joint frame (the URDF axis no longer counts),
+    ``SPHERICAL``: a pinocchio spherical joint; ``UJOINT_AB``: a revolute about the frame's A axis
+    (named ``<joint>_A``) carrying one about the B axis of the frame it turns (``<joint>_B``, at
+    the same origin), the child body and frames on the second; ``FIXED``: the joint locked at 0
+    (``pin.buildReducedModel`` merges its bodies). Built from the two files alone, with
+    pinocchio's URDF parser and model API: nothing of gasing's import goes in."""
+    import yaml  # type: ignore[import-untyped]
+
+    folder = ROBOTS / robot
+    data = yaml.safe_load((folder / "robot.yaml").read_text())
+    kinds = dict(zip(data.get("joint_name", []), data.get("joint_type", [])))
+    urdf = pin.buildModelFromUrdf(str(folder / "robot.urdf"))
+    assert set(kinds) <= set(urdf.names), sorted(set(kinds) - set(urdf.names))
+    model = pin.Model()
+    model.name = urdf.name
+    carrier = {0: 0}  # URDF model's joint -> the new joint its children hang from
+    lock = []
+    for i in range(1, urdf.njoints):
+        name, parent, place = urdf.names[i], carrier[urdf.parents[i]], urdf.jointPlacements[i]
+        kind = str(kinds.get(name, "")).upper()
+        if kind == "SPHERICAL":
+            jid = model.addJoint(parent, pin.JointModelSpherical(), place, name)
+        elif kind.startswith("UJOINT_"):
+            a, b = kind[-2], kind[-1]
+            first = model.addJoint(parent, AXIS_JOINTS[a](), place, f"{name}_{a}")
+            jid = model.addJoint(first, AXIS_JOINTS[b](), pin.SE3.Identity(), f"{name}_{b}")
+        else:
+            assert kind in ("", "FIXED"), kind
+            jid = model.addJoint(parent, urdf.joints[i], place, name)
+            if kind == "FIXED":
+                lock.append(jid)
+        model.appendBodyToJoint(jid, urdf.inertias[i], pin.SE3.Identity())
+        carrier[i] = jid
+    frame_of = {0: 0}
+    for k in range(1, urdf.nframes):
+        f = urdf.frames[k]
+        frame_of[k] = model.addFrame(
+            pin.Frame(f.name, carrier[f.parentJoint], frame_of[f.parentFrame], f.placement, f.type), False
+        )
+    if lock:
+        model = pin.buildReducedModel(model, lock, pin.neutral(model))
+    return model
+
+
+class ReplacedLoop(PinLoop):
+    """A loop group in pinocchio's model with the yaml's replacements (:func:`replaced_model`).
+
+    The group's joints are pinocchio's: those on the tree paths between the two frames of each
+    closure (one support but not the other). A spherical joint enters as three coordinates
+    ``<joint>[0..2]``, its rotation vector (the rotation is exp of it); its Jacobian columns are
+    pinocchio's, its angular velocity in its own frame, and a step turns it by exp of the step."""
+
+    def __init__(self, robot: str, imported, length: float = 1.0):
+        import yaml  # type: ignore[import-untyped]
+
+        self.length = length
+        self.branch_rows = False
+        self.model = replaced_model(robot)
+        self.data = self.model.createData()
+        self.imp = imported
+        self.frames = [(self.model.getFrameId(a), self.model.getFrameId(b), kind) for a, b, kind in imported.closures]
+        joints: set[int] = set()
+        for fa, fb, _ in self.frames:
+            sa = set(self.model.supports[self.model.frames[fa].parentJoint])
+            sb = set(self.model.supports[self.model.frames[fb].parentJoint])
+            joints |= sa ^ sb
+        self.index: dict[str, tuple[int | None, int]] = {}
+        self.spheres: dict[str, tuple[str, str, str]] = {}
+        for jid in sorted(joints):
+            jm, name = self.model.joints[jid], self.model.names[jid]
+            if jm.nv == 1:
+                assert jm.nq == 1, name
+                self.index[name] = (jm.idx_q, jm.idx_v)
+            else:
+                assert jm.shortname() == "JointModelSpherical", (name, jm.shortname())
+                dofs = tuple(f"{name}[{k}]" for k in range(3))
+                for k, d in enumerate(dofs):
+                    self.index[d] = (None, jm.idx_v + k)
+                self.spheres[name] = dofs
+        self.names = sorted(self.index)
+        motors = yaml.safe_load((ROBOTS / robot / "robot.yaml").read_text())["name_mot"]
+        self.active = [j for j in self.names if j in motors]
+        self.passive = [j for j in self.names if j not in motors]
+
+    def q_of(self, values: dict[str, float]) -> np.ndarray:
+        q = pin.neutral(self.model)
+        for j, (iq, _) in self.index.items():
+            if iq is not None:
+                q[iq] = values[j]
+        for name, dofs in self.spheres.items():
+            jm = self.model.joints[self.model.getJointId(name)]
+            rot = pin.exp3(np.array([values[d] for d in dofs]))
+            q[jm.idx_q : jm.idx_q + 4] = pin.Quaternion(rot).coeffs()  # x, y, z, w: pinocchio's order
+        return q
+
+    def advance(self, v: dict[str, float], free: list[str], step: np.ndarray) -> None:
+        turn: dict[str, np.ndarray] = {}
+        for j, d in zip(free, step):
+            if self.index[j][0] is not None:
+                v[j] += d
+            else:
+                name, k = j[:-3], int(j[-2])
+                turn.setdefault(name, np.zeros(3))[k] = d
+        for name, w in turn.items():
+            dofs = self.spheres[name]
+            rot = pin.exp3(np.array([v[d] for d in dofs])) @ pin.exp3(w)  # the velocity is in the joint's frame
+            for d, x in zip(dofs, pin.log3(rot)):
+                v[d] = float(x)
 
 
 def _condition(analysis, imported):
@@ -239,10 +362,21 @@ def test_cassie_knee_has_no_singular_configuration():
 @pytest.mark.slow
 @pytest.mark.parametrize("robot, name, reaches_singular", CASES)
 def test_verdicts_agree_with_pinocchio(robot, name, reaches_singular):
+    _agree(robot, name, reaches_singular, PinLoop)
+
+
+def _agree(robot, name, reaches_singular, make_loop, newton_tries=60, continuation_bases=None, wrap=False):
+    """>= 40 closure configurations of one mechanism where gasing and pinocchio agree: regular
+    ones (>= 30 tried) and, when ``reaches_singular``, >= 10 on gasing's singular set, found by
+    continuation from the first ``continuation_bases`` regular ones (None: all, until 12 are
+    found) and then by Newton from ``newton_tries`` perturbed ones. ``wrap``: singular
+    configurations count as the same when their joint angles differ by multiples of 2 pi (to
+    1e-4: Newton converges slowly on a rank-deficient set).
+    Returns the counts (regular, singular)."""
     imp = read_urdf(ROBOTS / robot / "robot.urdf", ROBOTS / robot / "robot.yaml")
     (im,) = [m for m in imp.mechanisms if m.name == name]
     an = gasing.analyze(im.mechanism)
-    loop = PinLoop(robot, im)
+    loop = make_loop(robot, im)
     rng = np.random.default_rng(17)
     zero = loop.solve({j: 0.0 for j in loop.names}, loop.names, iterations=400)  # the nearest assembled pose
     assert zero is not None
@@ -274,8 +408,11 @@ def test_verdicts_agree_with_pinocchio(robot, name, reaches_singular):
     fixed = loop.active[:-1]
     singular: list[dict] = []
 
+    def gap(a, b):
+        return abs(math.remainder(a - b, 2 * math.pi)) if wrap else abs(a - b)
+
     def accept(w):
-        if any(max(abs(w[j] - u[j]) for j in loop.names) < 1e-6 for u in singular):
+        if any(max(gap(w[j], u[j]) for j in loop.names) < (1e-4 if wrap else 1e-6) for u in singular):
             return
         ratio = loop.ratio(w, rank)
         assert ratio < RANK_TOL, (robot, w, ratio)  # pinocchio: rank loss on gasing's singular set
@@ -283,7 +420,7 @@ def test_verdicts_agree_with_pinocchio(robot, name, reaches_singular):
         singular.append(w)
 
     used = {j for terms in im.variables.values() for j, _ in terms}
-    for base in regular:
+    for base in regular[:continuation_bases]:
         if len(singular) >= 12:
             break
         for param in sorted(loop.passive, key=lambda j: (j not in used, j)):
@@ -297,7 +434,7 @@ def test_verdicts_agree_with_pinocchio(robot, name, reaches_singular):
     # drives too: a dead point can need both motors moved), from perturbed regular configurations
     free = list(loop.names)
     tries = 0
-    while len(singular) < 12 and tries < (60 if reaches_singular else 15):
+    while len(singular) < 12 and tries < (newton_tries if reaches_singular else min(newton_tries, 15)):
         start = dict(regular[tries % len(regular)])
         tries += 1
         for j in loop.names:
@@ -308,6 +445,7 @@ def test_verdicts_agree_with_pinocchio(robot, name, reaches_singular):
     if reaches_singular:
         assert len(singular) >= 10, (robot, len(singular))
     assert len(regular) + len(singular) >= 40
+    return len(regular), len(singular)
 
 
 # -- the Delta: two parallelograms coupling a five-bar ------------------------------------------
@@ -454,3 +592,88 @@ def test_wl16_verdicts_agree_with_pinocchio():
         assert an.evaluate(im.configuration(w))["singular"], w
         singular.append(w)
     assert len(singular) >= 10 and len(regular) + len(singular) >= 40
+
+
+# -- robots whose robot.yaml replaces URDF joints (SPHERICAL, UJOINT_AB, FIXED) ---------------------
+#: Checked in pinocchio's model with the yaml's replacements (:func:`replaced_model`); every one
+#: reaches its singular set (Newton on gasing's condition with pinocchio's closures finds it).
+REPLACED = [
+    ("battobot_6d", "battobot_6d_closedloop_ankle_right_1A"),
+    ("battobot_6d", "battobot_6d_closedloop_ankle_left_1A"),
+    *[("digit_like_2legs", f"digit_like_2legs_closedloop{k}_B") for k in (1, 2, 4, 6)],
+    *[("digit_like_2legs_old", f"digit_like_2legs_old_closedloop{k}_B") for k in (1, 2, 4, 6)],
+    ("digit_like_2legs_6D", "digit_like_2legs_6D_closedloop4_B"),
+]
+
+
+def test_replaced_model_follows_the_yaml():
+    """The yaml's replacements in pinocchio's model: a SPHERICAL joint has 3 velocities, a
+    UJOINT_AB is two revolutes about the joint frame's A and B axes at its origin, a FIXED joint
+    is gone (its bodies merged); every other joint is the URDF's."""
+    urdf = pin.buildModelFromUrdf(str(ROBOTS / "battobot_6d" / "robot.urdf"))
+    model = replaced_model("battobot_6d")
+    knee = model.getJointId("free_knee_left_Z")
+    assert model.joints[knee].shortname() == "JointModelRZ" and model.jointPlacements[knee].isIdentity()
+    first = model.parents[knee]
+    assert model.names[first] == "free_knee_left_Y" and model.joints[first].shortname() == "JointModelRY"
+    assert model.jointPlacements[first].isApprox(urdf.jointPlacements[urdf.getJointId("free_knee_left")])
+    assert not model.existJointName("free_knee_left")
+    sphere = model.joints[model.getJointId("transmission_knee_left")]
+    assert sphere.shortname() == "JointModelSpherical" and sphere.nq == 4 and sphere.nv == 3
+    assert model.nv == urdf.nv + 2 * 6 + 6  # 6 spheres (+2 velocities each), 6 universal joints (+1 each)
+    fixed = replaced_model("digit_like_2legs_6D")
+    urdf6 = pin.buildModelFromUrdf(str(ROBOTS / "digit_like_2legs_6D" / "robot.urdf"))
+    assert fixed.nv == urdf6.nv - 6 and not fixed.existJointName("tarsus_toe_a_1/2_rev2")
+    # the closures' frames stay where the URDF puts them (all joints at 0)
+    d, d6 = fixed.createData(), urdf6.createData()
+    pin.framesForwardKinematics(fixed, d, pin.neutral(fixed))
+    pin.framesForwardKinematics(urdf6, d6, pin.neutral(urdf6))
+    for k in range(1, 7):
+        for end in "AB":
+            f = f"closedloop{k}_{end}"
+            assert d.oMf[fixed.getFrameId(f)].isApprox(d6.oMf[urdf6.getFrameId(f)])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("robot, name", REPLACED)
+def test_replaced_joints_verdicts_agree_with_pinocchio(robot, name):
+    """As test_verdicts_agree_with_pinocchio, in pinocchio's model with the yaml's joint
+    replacements; the singular configurations found by Newton alone (the continuation along one
+    joint costs minutes in these 12- and 14-joint loops), counted distinct modulo 2 pi."""
+    regular, singular = _agree(robot, name, True, ReplacedLoop, continuation_bases=0, wrap=True)
+    assert regular >= 10 and singular >= 10 and regular + singular >= 40
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("side", ["left", "right"])
+def test_battobot_knee_singular_points(side):
+    """battobot_6d's knee is a one-dof loop (the knee motor drives it: R, U, S, R), so its
+    singular set on the closure is a set of isolated points, not the >= 10 the others give:
+    40 regular configurations agree with pinocchio, and Newton on gasing's condition with
+    pinocchio's closures, from starts scattered over the whole joint torus, finds two distinct
+    ones modulo 2 pi (the U's second angle at pi/2: cos of it is a factor of the condition),
+    where pinocchio loses rank."""
+    robot, name = "battobot_6d", f"battobot_6d_closedloop_knee_{side}_A"
+    regular, _ = _agree(robot, name, False, ReplacedLoop, newton_tries=0, wrap=True)
+    assert regular >= 40
+    imp = read_urdf(ROBOTS / robot / "robot.urdf", ROBOTS / robot / "robot.yaml")
+    (im,) = [m for m in imp.mechanisms if m.name == name]
+    an = gasing.analyze(im.mechanism)
+    loop = ReplacedLoop(robot, im)
+    assert loop.active == [f"motor_knee_{side}"]
+    zero = loop.solve({j: 0.0 for j in loop.names}, loop.names, iterations=400)
+    assert zero is not None
+    rank = loop.generic_rank(zero)
+    cond = _condition(an, im)
+    rng = np.random.default_rng(6)
+    found: list[dict] = []
+    for _ in range(30):
+        start = {j: rng.uniform(-math.pi, math.pi) for j in loop.names}
+        w = loop.solve(start, loop.names, _normalised(cond), iterations=100)
+        if w is None or any(max(abs(math.remainder(w[j] - u[j], 2 * math.pi)) for j in loop.names) < 1e-4 for u in found):
+            continue
+        assert loop.ratio(w, rank) < RANK_TOL, w  # pinocchio: rank loss on gasing's singular set
+        assert an.evaluate(im.configuration(w))["singular"], w
+        assert abs(math.cos(w[f"free_knee_{side}_Z"])) < 1e-6, w
+        found.append(w)
+    assert len(found) >= 2
