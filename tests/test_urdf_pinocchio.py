@@ -371,7 +371,7 @@ def _agree(robot, name, reaches_singular, make_loop, newton_tries=60, continuati
     continuation from the first ``continuation_bases`` regular ones (None: all, until 12 are
     found) and then by Newton from ``newton_tries`` perturbed ones. ``wrap``: singular
     configurations count as the same when their joint angles differ by multiples of 2 pi (to
-    1e-4: Newton converges slowly on a rank-deficient set).
+    1e-3: Newton converges slowly on a rank-deficient set).
     Returns the counts (regular, singular)."""
     imp = read_urdf(ROBOTS / robot / "robot.urdf", ROBOTS / robot / "robot.yaml")
     (im,) = [m for m in imp.mechanisms if m.name == name]
@@ -412,7 +412,7 @@ def _agree(robot, name, reaches_singular, make_loop, newton_tries=60, continuati
         return abs(math.remainder(a - b, 2 * math.pi)) if wrap else abs(a - b)
 
     def accept(w):
-        if any(max(gap(w[j], u[j]) for j in loop.names) < (1e-4 if wrap else 1e-6) for u in singular):
+        if any(max(gap(w[j], u[j]) for j in loop.names) < (1e-3 if wrap else 1e-6) for u in singular):
             return
         ratio = loop.ratio(w, rank)
         assert ratio < RANK_TOL, (robot, w, ratio)  # pinocchio: rank loss on gasing's singular set
@@ -650,9 +650,9 @@ def test_battobot_knee_singular_points(side):
     """battobot_6d's knee is a one-dof loop (the knee motor drives it: R, U, S, R), so its
     singular set on the closure is a set of isolated points, not the >= 10 the others give:
     40 regular configurations agree with pinocchio, and Newton on gasing's condition with
-    pinocchio's closures, from starts scattered over the whole joint torus, finds two distinct
-    ones modulo 2 pi (the U's second angle at pi/2: cos of it is a factor of the condition),
-    where pinocchio loses rank."""
+    pinocchio's closures, from starts scattered over the whole joint torus, finds two ones
+    distinct modulo 2 pi (by more than 0.01 rad: Newton converges slowly there), the U's second
+    angle at +-pi/2 (cos of it is a factor of the condition), where pinocchio loses rank."""
     robot, name = "battobot_6d", f"battobot_6d_closedloop_knee_{side}_A"
     regular, _ = _agree(robot, name, False, ReplacedLoop, newton_tries=0, wrap=True)
     assert regular >= 40
@@ -667,10 +667,12 @@ def test_battobot_knee_singular_points(side):
     cond = _condition(an, im)
     rng = np.random.default_rng(6)
     found: list[dict] = []
-    for _ in range(30):
+    for _ in range(80):
+        if len(found) >= 2:
+            break
         start = {j: rng.uniform(-math.pi, math.pi) for j in loop.names}
         w = loop.solve(start, loop.names, _normalised(cond), iterations=100)
-        if w is None or any(max(abs(math.remainder(w[j] - u[j], 2 * math.pi)) for j in loop.names) < 1e-4 for u in found):
+        if w is None or any(max(abs(math.remainder(w[j] - u[j], 2 * math.pi)) for j in loop.names) < 1e-2 for u in found):
             continue
         assert loop.ratio(w, rank) < RANK_TOL, w  # pinocchio: rank loss on gasing's singular set
         assert an.evaluate(im.configuration(w))["singular"], w
