@@ -602,7 +602,7 @@ REPLACED = [
     ("battobot_6d", "battobot_6d_closedloop_ankle_left_1A"),
     *[("digit_like_2legs", f"digit_like_2legs_closedloop{k}_B") for k in (1, 2, 4, 6)],
     *[("digit_like_2legs_old", f"digit_like_2legs_old_closedloop{k}_B") for k in (1, 2, 4, 6)],
-    ("digit_like_2legs_6D", "digit_like_2legs_6D_closedloop4_B"),
+    *[("digit_like_2legs_6D", f"digit_like_2legs_6D_closedloop{k}_B") for k in (1, 2, 4, 6)],  # 1, 2, 6: also above, FIXED free
 ]
 
 
