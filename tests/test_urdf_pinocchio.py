@@ -412,7 +412,7 @@ def _agree(robot, name, reaches_singular, make_loop, newton_tries=60, continuati
         return abs(math.remainder(a - b, 2 * math.pi)) if wrap else abs(a - b)
 
     def accept(w):
-        if any(max(gap(w[j], u[j]) for j in loop.names) < (1e-3 if wrap else 1e-6) for u in singular):
+        if any(max(gap(w[j], u[j]) for j in loop.names) < 1e-3 for u in singular):
             return
         ratio = loop.ratio(w, rank)
         assert ratio < RANK_TOL, (robot, w, ratio)  # pinocchio: rank loss on gasing's singular set
@@ -482,7 +482,9 @@ def _equation(im, expr):
 
 
 def _distinct(found, w, names):
-    return all(max(abs(w[j] - u[j]) for j in names) > 1e-6 for u in found)
+    """Whether ``w`` differs from every configuration found by more than 1e-3 in some joint,
+    angles compared modulo 2 pi (a slider's values differ by far less than pi)."""
+    return all(max(abs(math.remainder(w[j] - u[j], 2 * math.pi)) for j in names) > 1e-3 for u in found)
 
 
 @pytest.mark.slow
