@@ -63,7 +63,26 @@ def merge(paths: list[str], data: str) -> None:
         w = csv.writer(f, lineterminator="\n")
         w.writerow(COLUMNS)
         for r in sorted(rows.values(), key=lambda r: (order.get(r["class"], 9), r["name"])):
+            if r["status"] in VERDICTS and r["label"] != "":
+                r["agrees"] = "yes" if agrees(r) else "no"  # every row by the one rule
             w.writerow([r.get(c) or "" for c in COLUMNS])  # rows from before the modes column: empty
+
+
+def agrees(row: dict[str, str]) -> bool:
+    """The label against the row's modes, by :func:`gasing.batch.label_agrees`'s rule (a mode
+    with the wrong mobility never agrees), recomputed from the stored ranks so that rows written
+    before the rule are judged by it too: ``modes`` cells ``generic,platform[,wrong]×count``, or
+    for rows without modes the row's own platform loss and mobility."""
+    cells = [m for m in (row.get("modes") or "").split(";") if m]
+    if not cells:
+        own = row["platform_rank_loss"] if row["platform_rank_loss"] != "" else row["generic_rank_loss"]
+        return row["mobility"] == "ok" and own == row["label"]
+    for cell in cells:
+        parts = cell.split("×")[0].split(",")
+        loss = parts[0] if parts[1] == "-" else parts[1]
+        if "wrong" not in parts[2:] and loss == row["label"]:
+            return True
+    return False
 
 
 def _via_other_mode(row: dict[str, str]) -> bool:
@@ -88,8 +107,9 @@ def table() -> str:
         for r in rs:
             if r["status"] in VERDICTS and r["label"] != "":
                 n["verdicts"] += 1
-                n["agree" if r["agrees"] == "yes" else "disagree"] += 1
-                n["via"] += r["agrees"] == "yes" and _via_other_mode(r)
+                ok = agrees(r)
+                n["agree" if ok else "disagree"] += 1
+                n["via"] += ok and _via_other_mode(r)
             elif r["status"] == "over budget":
                 n["over"] += 1
             elif "no assembly" in r["reason"]:

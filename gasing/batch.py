@@ -153,16 +153,19 @@ def evaluate(task: Task) -> Row:
 
 def label_agrees(verdict: Verdict, label: int) -> bool:
     """Whether a rank-loss label is the platform rank loss (the generic one without a free pose)
-    of one of the verdict's assembly modes: parroblib labels the mode its synthesis assembled,
-    and a robot singular in one mode and regular in another is both (the ``modes`` column says
-    which modes were found)."""
+    of one of the verdict's assembly modes in which the legs leave the platform its intended
+    motion: parroblib labels the mode its synthesis assembled, and a robot singular in one mode
+    and regular in another is both (the ``modes`` column says which modes were found). A mode
+    with the wrong mobility never agrees: there the built robot does not have the class's
+    degrees of freedom, so the label's rank loss (of those degrees of freedom) says nothing of
+    it — label 0 against "the legs leave fewer degrees of freedom" is a disagreement."""
     def loss(m: Any) -> int:
         return m.platform_rank_loss if m.platform_rank_loss is not None else m.generic_rank_loss
 
     if not verdict.modes:  # a verdict made without modes: its own (regular-most) ranks
         own = verdict.platform_rank_loss if verdict.platform_rank_loss is not None else verdict.generic_rank_loss
-        return own == label
-    return any(loss(m) == label for m in verdict.modes)
+        return verdict.mobility == "ok" and own == label
+    return any(m.mobility_ok and loss(m) == label for m in verdict.modes)
 
 
 #: Other parameter draws tried for a parroblib robot whose first draw cannot be assembled

@@ -153,6 +153,36 @@ def test_a_label_agrees_with_any_modes_platform_loss():
     assert label_agrees(Verdict(True, 2, None, "ok", 6, 24, "x", (Mode(2, None, True, 24),)), 2)
 
 
+def test_a_mode_with_the_wrong_mobility_never_agrees():
+    """Label 0 (a working robot) against a robot whose legs leave fewer degrees of freedom than
+    its class has is a disagreement, whatever the rank loss inside them; so is any label."""
+    wrong = Verdict(True, 0, 0, "wrong", 6, 24, "x", (Mode(0, 0, False, 24),))
+    assert not label_agrees(wrong, 0) and not label_agrees(wrong, 1)
+    assert not label_agrees(Verdict(True, 0, 0, "wrong", 6, 2, "x"), 0)  # a verdict without modes
+    mixed = Verdict(False, 0, 0, "ok", 6, 32, "x", (Mode(0, 0, True, 20), Mode(2, 2, False, 12)))
+    assert label_agrees(mixed, 0) and not label_agrees(mixed, 2)
+
+
+def test_the_agreement_table_judges_stored_rows_by_the_same_rule():
+    """benchmarks/parroblib_agreement.py re-judges CSV rows from their stored cells; for every
+    combination of modes it must say what label_agrees says of the verdict."""
+    import importlib.util
+    import itertools
+
+    path = Path(__file__).parent.parent / "benchmarks" / "parroblib_agreement.py"
+    spec = importlib.util.spec_from_file_location("parroblib_agreement", path)
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    pool = [Mode(g, p, ok, 3) for g, p, ok in itertools.product((0, 1, 2), (0, 1, None), (True, False))]
+    for k in (1, 2):
+        for modes in itertools.combinations(pool, k):
+            v = Verdict(False, 0, 0, "ok", 6, 3 * k, "x", modes)
+            for label in (0, 1, 2):
+                row = {"modes": v.modes_cell(), "label": str(label), "platform_rank_loss": "", "generic_rank_loss": "",
+                       "mobility": ""}
+                assert script.agrees(row) == label_agrees(v, label), (row, modes)
+
+
 def test_mode_cells_and_words():
     assert Mode(2, 2, False, 6).cell() == "2,2,wrong×6" and Mode(1, None, True, 3).cell() == "1,-×3"
     assert Mode(1, 0, True, 26).describe() == "rank loss 1 (0 in the platform's degrees of freedom)"
