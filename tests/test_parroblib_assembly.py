@@ -187,3 +187,28 @@ def test_structural_codes_of_a_table_that_names_no_angle():
     assert "theta3" not in built.angles
     other = parroblib.build(dataclasses.replace(robot, structural="a"))
     assert "theta3" in other.angles and other.mechanism.closures != built.mechanism.closures
+
+
+# -- free structural angles that only special values make work (slow) ------------------------------
+@pytest.mark.slow
+def test_a_free_angle_drawn_at_random_is_set_where_the_legs_need_it():
+    """P3PRRRR8G2P2A1 (label 0): its chain S5PRRRR8 leaves α2 free ('a'), and at the drawn value
+    every assembly has the wrong mobility — the three legs' spans meet in a 3-D set holding only
+    2 translations. With α2 = 0 (the leg a translational P-U-U) the robot is a regular 3T0R; the
+    batch row takes that design and says so. (The independent MDH model of
+    parroblib_independent.py has base coupling G1 only, and the G1 siblings do not assemble at
+    the drawn lengths.)"""
+    from gasing.batch import Task, evaluate
+
+    name = "P3PRRRR8G2P2A1"
+    robot = parroblib.read_robot(name, DATA)
+    drawn = parroblib.build(robot)
+    assert list(drawn.angles) == ["alpha2"] and drawn.angles["alpha2"] not in ((1, 0), (0, 1))
+    v = generic_verdict(drawn.mechanism, seed=name, points=6, agreeing=6)
+    assert v.modes and not any(m.mobility_ok for m in v.modes)
+    row = evaluate(Task(name, "parroblib", str(DATA), derive=False))
+    assert row.status == "regular" and row.agrees and row.label == 0
+    assert row.reason.startswith("free angle alpha2 = 0")
+    fixed = parroblib.build(robot, design={"alpha2": sp.Integer(0)})
+    w = generic_verdict(fixed.mechanism, seed=name)
+    assert [(m.generic_rank_loss, m.mobility_ok) for m in w.modes] == [(0, True)]
