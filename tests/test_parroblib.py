@@ -47,9 +47,12 @@ def test_robot_record_is_what_the_tables_say():
 
 
 def test_class_listing():
-    names = parroblib.robot_names(DATA, "3T0R")  # the actuation tables of P3PRRR1 and P3PRRRR8V1, in order
+    names = parroblib.robot_names(DATA, "3T0R")  # the tables of P3PRRR1, P3PRRRR8, P3PRRRR8V1, in order
     assert names[:5] == ["P3PRRR1G1P1A1", "P3PRRR1G2P2A1", "P3PRRR1G3P3A1", "P3PRRR1G4P7A1", "P3PRRR1G9P7A1"]
-    assert len(names) > 5 and all(n.startswith("P3PRRRR8V1G") for n in names[5:]) and "P3PRRRR8V1G1P1A1" in names
+    rest = names[5:]
+    k = sum(n.startswith("P3PRRRR8G") for n in rest)
+    assert k and all(n.startswith("P3PRRRR8G") for n in rest[:k]) and all(n.startswith("P3PRRRR8V1G") for n in rest[k:])
+    assert "P3PRRRR8G2P2A1" in rest and "P3PRRRR8V1G1P1A1" in rest
     with pytest.raises(SpecError, match="class"):
         parroblib.robot_names(DATA, "9T9R")
 
