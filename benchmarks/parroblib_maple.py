@@ -32,7 +32,7 @@ import jinv_support  # noqa: E402
 RESULTS = ROOT / "benchmarks" / "results" / "parroblib_maple.csv"
 SUMMARY = ROOT / "benchmarks" / "results" / "parroblib_maple.md"
 COLUMNS = ("robot", "class", "singular", "regular", "constraint_only", "constraint_jinv_singular", "leg_singular",
-           "disagreements", "mismatch", "seed", "skipped", "seconds", "first_disagreement")
+           "mobility_wrong", "disagreements", "mismatch", "seed", "skipped", "seconds", "first_disagreement")
 
 
 def _class_of(path: Path) -> str:
@@ -78,11 +78,15 @@ def summary(rows: list[dict[str, str]], want: int) -> str:
             f"{sum(int(r['singular']) for r in rs)} | {sum(int(r['regular']) for r in rs)} | "
             f"{sum(int(r['constraint_only']) for r in rs)} ({sum(int(r['constraint_jinv_singular']) for r in rs)}) | "
             f"{sum(int(r['disagreements']) for r in rs)} | {len(unver)} | "
-            f"{max((float(r['mismatch']) for r in rs if r['mismatch']), default=0.0):.1e} |")
+            f"{max((float(r['mismatch']) for r in rs if r['mismatch'] and not int(r.get('mobility_wrong') or 0)), default=0.0):.1e} |")
     reasons = Counter(r["skipped"].split(":")[0] if "actuation.csv" not in r["skipped"] else "robot not in its actuation.csv"
                       for r in rows if r["skipped"])
     lines += ["", "Skipped or short (reason: robots):", ""]
     lines += [f"- {k}: {v}" for k, v in sorted(reasons.items())]
+    wrong = [r["robot"] for r in rows if int(r.get("mobility_wrong") or 0)]
+    if wrong:
+        lines += ["", "gasing's mechanism cannot make the intended motion (no Jinv to compare; mobility wrong): "
+                  + ", ".join(wrong)]
     bad = [r for r in rows if int(r["disagreements"])]
     if bad:
         lines += ["", "Disagreements (first of each robot):", ""]
@@ -116,12 +120,12 @@ def main(argv: list[str] | None = None) -> int:
                 t = time.monotonic()
                 r = jinv_support.compare(name, args.data, want=args.want, budget=args.budget)
                 row = [name, r.dof_class or cls, r.singular, r.regular, r.constraint_only, r.constraint_jinv_singular,
-                       r.leg_singular, len(r.disagreements), f"{r.mismatch:.2e}", r.seed, r.skipped,
+                       r.leg_singular, r.mobility_wrong, len(r.disagreements) - (1 if r.mobility_wrong else 0), f"{r.mismatch:.2e}", r.seed, r.skipped,
                        f"{time.monotonic() - t:.1f}", r.disagreements[0] if r.disagreements else ""]
                 w.writerow(row)
                 fh.flush()
                 done[name] = dict(zip(COLUMNS, map(str, row)))
-                print(f"[{k + 1}/{len(todo)}] " + " ".join(map(str, row[:12])), flush=True)
+                print(f"[{k + 1}/{len(todo)}] " + " ".join(map(str, row[:13])), flush=True)
     text = summary(list(done.values()), args.want)
     print(text)
     if args.out == RESULTS:

@@ -108,6 +108,7 @@ class Result:
     seed: str = ""
     leg_singular: int = 0
     derived_checked: int = 0  # configurations where gasing's derived condition was evaluated too
+    mobility_wrong: int = 0  # configurations where gasing's legs cannot make an intended platform motion
 
 
 def jinv_path(data: Path, name: str) -> Path | None:
@@ -243,7 +244,11 @@ def compare(name: str, data: Path, want: int = 10, budget: float = 240.0, starts
                 res.disagreements.append(f"{where}: derived condition says singular={ev['singular']}, constraint "
                                          f"singular={ev['constraint_singular']}; numeric rank loss {loss}, intended {intended}")
         if not mobility or resid > 1e-8:
-            res.disagreements.append(f"{where}: a leg cannot make an intended platform motion (residual {resid:.1e})")
+            # gasing's mechanism cannot make the class's motion: no inverse Jacobian to compare
+            res.mobility_wrong += 1
+            if res.mobility_wrong == 1:
+                res.disagreements.append(f"{where}: gasing's legs cannot make an intended platform motion "
+                                         f"(least-squares residual {resid:.1e}; mobility {'ok' if mobility else 'wrong'})")
         elif intended and intended >= 1:
             if h < HADAMARD_TOL:
                 res.singular += 1
@@ -260,18 +265,20 @@ def compare(name: str, data: Path, want: int = 10, budget: float = 240.0, starts
                 res.constraint_jinv_singular += 1
 
     def root(va: np.ndarray, fa: float, vb: np.ndarray, fb: float) -> np.ndarray | None:
-        """A point on the closures and on f = 0 near the bracket: Gauss-Newton (minimal-norm
-        steps) on (closures, f) from the chord's linear-interpolation point."""
+        """A point on the closures and on f = 0 near the bracket (from the chord's
+        linear-interpolation point, see :func:`newton`)."""
         s = fa / (fa - fb)
         w = _project(model, va + s * (vb - va))
-        if w is None:
-            return None
+        return None if w is None else newton(w)
+
+    def newton(w: np.ndarray) -> np.ndarray | None:
+        """Gauss-Newton (minimal-norm steps) on (closures, f) = 0 from w."""
 
         def F(x: np.ndarray) -> np.ndarray:
             return np.concatenate([model.residual(x), [f(x)]])
 
         grad = None
-        for it in range(16):
+        for it in range(10):
             rc = model.residual(w)
             fw = f(w)
             r = np.concatenate([rc, [fw]])
@@ -279,7 +286,7 @@ def compare(name: str, data: Path, want: int = 10, budget: float = 240.0, starts
                 return None
             if float(np.linalg.norm(r)) < ASSEMBLY_TOL:
                 return w
-            if grad is None or it % 5 == 4:  # f's gradient is the costly part: refreshed now and then
+            if grad is None or it % 3 == 2:  # f's gradient is the costly part: refreshed now and then
                 grad = _fd_jacobian(lambda x: np.array([f(x)]), w, np.array([fw]))
             J = np.vstack([_fd_jacobian(model.residual, w, rc), grad])
             w = w - np.linalg.lstsq(J, r, rcond=None)[0]
@@ -288,7 +295,7 @@ def compare(name: str, data: Path, want: int = 10, budget: float = 240.0, starts
         return None
 
     def done() -> bool:
-        return res.singular >= want and res.regular + res.constraint_only >= want
+        return (res.singular >= want and res.regular + res.constraint_only >= want) or res.mobility_wrong >= 3
 
     for k in range(starts * 3):
         if done() or time.monotonic() - t0 > budget:
@@ -313,12 +320,19 @@ def compare(name: str, data: Path, want: int = 10, budget: float = 240.0, starts
                 r = root(v, fv, w, fw)
                 if r is not None:
                     judge(r, f"root {k}.{j}")
+            elif res.singular < want and j % 3 == 2 and k >= 1 and math.isfinite(fw) and abs(fw) < 0.1:
+                # no sign change met on this walk: Gauss-Newton to f = 0 from the walk's point
+                r = newton(w)
+                if r is not None:
+                    judge(r, f"newton {k}.{j}")
             nd = _tangent(model, w, rng)
             if nd is not None and d is not None:  # keep walking forward, with a random turn
                 nd = nd if float(nd @ d) >= 0 else -nd
                 d = (nd + d) / np.linalg.norm(nd + d)
             v, fv = w, fw
-    if not done() and not res.skipped:
+    if res.mobility_wrong >= 3:
+        res.skipped = "gasing's mechanism cannot make the intended motion (mobility wrong)"
+    elif not done() and not res.skipped:
         res.skipped = "fewer configurations than wanted" + (f" within {budget:.0f} s"
                                                             if time.monotonic() - t0 > budget else "")
     res.seconds = time.monotonic() - t0

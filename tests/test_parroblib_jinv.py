@@ -99,10 +99,11 @@ def test_maple_matrix_is_gasings_actuated_rates(name):
 
 
 # -- the seeded sample: one robot per class and coupling family (slow) --------------------------------
-#: (robot, configurations of each kind): 2T1R G1P1; 3T0R G2P2, G3P3, G4 (cone, every legFrame
-#: entry read); 3T1R G3P1; 3T3R G1 with paired platform points P4.
-SAMPLE = [("P3RRR1G1P1A2", 10), ("P3RRRRR1V1G2P2A1", 10), ("P3RPRRR12V1G3P3A1", 10), ("P3PRRRR8V2G4P2A1", 10),
-          ("P4PRRRR1G3P1A1", 10), ("P6RRRRRR10V3G1P4A1", 4)]
+#: (robot, configurations of each kind): 2T1R G1P1; 3T0R G3P3, G4 (cone: every legFrame entry
+#: read) and G1 (all first axes vertical: constraint-singular everywhere, turning about z, which
+#: Jinv does not see); 3T1R G3P1 and G2P1; 3T3R G1 with paired platform points P4.
+SAMPLE = [("P3RRR1G1P1A2", 10), ("P3RPRRR12V1G3P3A1", 10), ("P3PRRRR8V2G4P2A1", 10), ("P3RRRRR1V1G1P1A2", 6),
+          ("P4PRRRR1G3P1A1", 10), ("P4PRRRR8V1G2P1A1", 10), ("P6RRRRRR10V3G1P4A1", 4)]
 
 
 @pytest.mark.slow
@@ -113,12 +114,14 @@ def test_maple_inverse_jacobian_is_singular_exactly_where_gasing_is(name, want):
     assert not r.skipped, r.skipped
     assert r.singular >= want and r.regular + r.constraint_only >= want, r
     assert r.mismatch < 1e-9, r.mismatch
+    if name == "P3RRRRR1V1G1P1A2":  # constraint-singular everywhere; Jinv regular there
+        assert r.regular == 0 and r.constraint_only >= want and r.constraint_jinv_singular == 0, r
 
 
 @pytest.mark.slow
 def test_the_derived_condition_agrees_too():
-    """P3RRRRR1V1G2P2A1 derives in ~10 s: at every compared configuration gasing's closed-form
+    """P3RPRRR12V1G3P3A1 derives in ~5 s: at every compared configuration gasing's closed-form
     condition (an.evaluate) says singular exactly where the numeric ranks and Maple do."""
-    r = jinv_support.compare("P3RRRRR1V1G2P2A1", DATA, want=10, budget=600, derive=True)
+    r = jinv_support.compare("P3RPRRR12V1G3P3A1", DATA, want=10, budget=600, derive=True)
     assert not r.disagreements, r.disagreements[:3]
     assert r.derived_checked >= 20 and r.singular >= 10 and r.regular + r.constraint_only >= 10, r
