@@ -272,26 +272,32 @@ def compare(name: str, data: Path, want: int = 10, budget: float = 240.0, starts
         return None if w is None else newton(w)
 
     def newton(w: np.ndarray) -> np.ndarray | None:
-        """Gauss-Newton (minimal-norm steps) on (closures, f) = 0 from w."""
+        """Damped Gauss-Newton (Levenberg-Marquardt) on (closures, f) = 0 from w."""
 
         def F(x: np.ndarray) -> np.ndarray:
             return np.concatenate([model.residual(x), [f(x)]])
 
-        grad = None
-        for it in range(10):
-            rc = model.residual(w)
-            fw = f(w)
-            r = np.concatenate([rc, [fw]])
+        r = F(w)
+        lam = 1e-3
+        for _ in range(25):
             if not np.all(np.isfinite(r)):
                 return None
-            if float(np.linalg.norm(r)) < ASSEMBLY_TOL:
+            norm = float(np.linalg.norm(r))
+            if norm < ASSEMBLY_TOL:
                 return w
-            if grad is None or it % 3 == 2:  # f's gradient is the costly part: refreshed now and then
-                grad = _fd_jacobian(lambda x: np.array([f(x)]), w, np.array([fw]))
-            J = np.vstack([_fd_jacobian(model.residual, w, rc), grad])
-            w = w - np.linalg.lstsq(J, r, rcond=None)[0]
+            J = _fd_jacobian(F, w, r)
+            JtJ, g = J.T @ J, J.T @ r
+            while lam < 1e8:
+                x = w - np.linalg.solve(JtJ + lam * np.eye(len(w)), g)
+                rx = F(x)
+                if np.all(np.isfinite(rx)) and float(np.linalg.norm(rx)) < norm:
+                    w, r, lam = x, rx, max(lam / 10, 1e-12)
+                    break
+                lam *= 10
+            else:
+                break
         if DEBUG:
-            print("root failed", float(np.linalg.norm(F(w))))
+            print("root failed", float(np.linalg.norm(r)))
         return None
 
     def done() -> bool:
@@ -306,6 +312,7 @@ def compare(name: str, data: Path, want: int = 10, budget: float = 240.0, starts
         fv = f(v)
         judge(v, f"start {k}")
         d = _tangent(model, v, rng)
+        best = (abs(fv), v) if math.isfinite(fv) else (math.inf, v)
         for j in range(steps):
             if done() or time.monotonic() - t0 > budget or d is None:
                 break
@@ -330,6 +337,13 @@ def compare(name: str, data: Path, want: int = 10, budget: float = 240.0, starts
                 nd = nd if float(nd @ d) >= 0 else -nd
                 d = (nd + d) / np.linalg.norm(nd + d)
             v, fv = w, fw
+            if math.isfinite(fw) and abs(fw) < best[0]:
+                best = (abs(fw), w)
+        if res.singular < want and not done() and time.monotonic() - t0 <= budget:
+            # the walk met too few sign changes: Gauss-Newton to f = 0 from its most nearly singular point
+            r = newton(best[1])
+            if r is not None:
+                judge(r, f"newton {k}")
     if res.mobility_wrong >= 3:
         res.skipped = "gasing's mechanism cannot make the intended motion (mobility wrong)"
     elif not done() and not res.skipped:

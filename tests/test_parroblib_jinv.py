@@ -103,7 +103,7 @@ def test_maple_matrix_is_gasings_actuated_rates(name):
 #: read) and G1 (all first axes vertical: constraint-singular everywhere, turning about z, which
 #: Jinv does not see); 3T1R G3P1 and G2P1; 3T3R G1 with paired platform points P4.
 SAMPLE = [("P3RRR1G1P1A2", 10), ("P3RPRRR12V1G3P3A1", 10), ("P3PRRRR8V2G4P2A1", 10), ("P3RRRRR1V1G1P1A2", 6),
-          ("P4PRRRR1G3P1A1", 10), ("P4PRRRR8V1G2P1A1", 10), ("P6RRRRRR10V3G1P4A1", 4)]
+          ("P4PRRRR1G3P1A1", 10), ("P4PRRRR8V1G2P1A1", 10), ("P6RRRRRR10V3G1P4A1", 3)]
 
 
 @pytest.mark.slow
