@@ -109,6 +109,7 @@ class Result:
     leg_singular: int = 0
     derived_checked: int = 0  # configurations where gasing's derived condition was evaluated too
     mobility_wrong: int = 0  # configurations where gasing's legs cannot make an intended platform motion
+    notes: list[str] = field(default_factory=list)  # constraint-only configurations where Jinv is singular
 
 
 def jinv_path(data: Path, name: str) -> Path | None:
@@ -263,6 +264,8 @@ def compare(name: str, data: Path, want: int = 10, budget: float = 240.0, starts
             res.constraint_only += 1
             if h < HADAMARD_TOL:
                 res.constraint_jinv_singular += 1
+                res.notes.append(f"{where}: rank loss {loss}, intended {intended}; Maple Hadamard {h:.1e}, "
+                                 f"gasing's actuated rates Hadamard {hadamard(G):.1e}")
 
     def root(va: np.ndarray, fa: float, vb: np.ndarray, fb: float) -> np.ndarray | None:
         """A point on the closures and on f = 0 near the bracket (from the chord's
