@@ -127,6 +127,10 @@ def main(argv: list[str] | None = None) -> int:
                 done[name] = dict(zip(COLUMNS, map(str, row)))
                 print(f"[{k + 1}/{len(todo)}] " + " ".join(map(str, row[:13])), flush=True)
     text = summary(list(done.values()), args.want)
+    missing = Counter(c for n, c in names(args.data) if n not in done)
+    if missing:
+        text += ("\nNot run yet (the run is resumable): " + ", ".join(f"{c} {k}" for c, k in sorted(missing.items()))
+                 + f" of {len(names(args.data))} shipped files.\n")
     print(text)
     if args.out == RESULTS:
         SUMMARY.write_text(text, encoding="utf-8")
