@@ -128,8 +128,8 @@ def evaluate(task: Task) -> Row:
             if task.kind != "parroblib" or "no configuration" not in str(err):
                 raise
             mech, verdict, note = _reseeded(task, start, err)
-        if task.kind == "parroblib" and not note:
-            mech, verdict, note = _free_angles_retry(task.name, task.source, mech, verdict, start)
+        if task.kind == "parroblib":
+            mech, verdict, note = _free_angles_retry(task.name, task.source, mech, verdict, start, note)
     except GasingError as err:
         return Row(task.name, "refused", _one_line(str(err)), seconds=time.perf_counter() - start, label=label)
     agrees = None if label is None else label_agrees(verdict, label)
@@ -198,16 +198,17 @@ def parroblib_verdict(name: str, data: str, mechanism: Mechanism | None = None,
         if "no configuration" not in str(err):
             raise
         mech, verdict, note = _reseeded(Task(name, "parroblib", data), start, err)
+        mech, verdict, note = _free_angles_retry(name, data, mech, verdict, start, note)
         return mech, verdict, note.lstrip("; ")
 
 
-#: Values tried for a free structural angle (the tangent of its half angle: 0 and 90 degrees)
+#: Codes tried for a free structural angle (the tables' "p", 0, and "o", 90 degrees)
 #: when the drawn angles leave the legs the wrong mobility, and how many designs at most.
-FREE_ANGLE_VALUES = (0, 1)
+FREE_ANGLE_CODES = ("p", "o")
 FREE_ANGLE_DESIGNS = 6
 
 
-def _free_angles_retry(name: str, data: str, mech: Mechanism, verdict: Verdict, start: float
+def _free_angles_retry(name: str, data: str, mech: Mechanism, verdict: Verdict, start: float, note: str = ""
                        ) -> tuple[Mechanism, Verdict, str]:
     """The verdict with a parroblib robot's free structural angles (table code ``a``, "any",
     drawn at random) set to 0 or 90 degrees, when at the drawn angles every assembly mode has
@@ -216,32 +217,41 @@ def _free_angles_retry(name: str, data: str, mech: Mechanism, verdict: Verdict, 
     them (S5PRRRR8's α2: a P-U-U leg is translational only with its first and last revolute axes
     parallel, which with α2 drawn at random they are not; α2 = 0 makes P3PRRRR8G2P2A1 a working
     3T0R). One angle is changed at a time, then pairs, at most :data:`FREE_ANGLE_DESIGNS`
-    designs within the re-draw time; the first whose verdict has a mode with the right mobility
-    is taken and the note names it. Otherwise the drawn verdict stands."""
+    designs within the re-draw time, each at the drawn dimensions or, when those do not
+    assemble, adjusted (:func:`gasing.importers.parroblib.adjust_design`); the first whose
+    verdict has a mode with the right mobility is taken and the note names it. Otherwise the
+    verdict given (and its ``note``) stands."""
     import itertools
     import time
 
     from .importers import parroblib
 
     if not verdict.modes or any(m.mobility_ok for m in verdict.modes):
-        return mech, verdict, ""
+        return mech, verdict, note
     robot = parroblib.read_robot(name, data)
-    angles = list(parroblib.build(robot).angles)
+    angles = [a for a in parroblib.build(robot).angles if a in parroblib.structural_angles(robot.chain)]
     designs = [dict(zip(combo, values)) for k in (1, 2) for combo in itertools.combinations(angles, k)
-               for values in itertools.product(FREE_ANGLE_VALUES, repeat=k)]
-    for design in designs[:FREE_ANGLE_DESIGNS]:
+               for values in itertools.product(FREE_ANGLE_CODES, repeat=k)]
+    for codes in designs[:FREE_ANGLE_DESIGNS]:
         if time.perf_counter() - start > RESEED_SECONDS:
             break
-        built = parroblib.build(robot, design={a: sp.Integer(t) for a, t in design.items()})
+        coded = parroblib.with_angle_codes(robot, codes)
+        said = ", ".join(f"{a} = {'0' if c == 'p' else '90°'}" for a, c in codes.items())
+        extra = ""
         try:
-            v = generic_verdict(built.mechanism, seed=name)
+            built = parroblib.build(coded)
+            try:
+                v = generic_verdict(built.mechanism, seed=name)
+            except MechanismError:
+                adjusted = parroblib.adjust_design(coded, seed=name)
+                built, extra = adjusted.built, "; " + adjusted.note()
+                v = generic_verdict(built.mechanism, seed=name)
         except MechanismError:
             continue
         if any(m.mobility_ok for m in v.modes):
-            said = ", ".join(f"{a} = {'0' if t == 0 else '90°'}" for a, t in design.items())
             return built.mechanism, v, (f"; free angle {said} (at the drawn value every assembly had the "
-                                        f"wrong mobility)")
-    return mech, verdict, ""
+                                        f"wrong mobility){extra}")
+    return mech, verdict, note
 
 
 def _reseeded(task: Task, start: float, first: MechanismError) -> tuple[Mechanism, Verdict, str]:

@@ -47,6 +47,7 @@ Nothing read is ever executed: every table cell is parsed by the small grammar o
 from __future__ import annotations
 
 import csv
+import dataclasses
 import math
 import random
 import re
@@ -60,7 +61,7 @@ import sympy as sp
 from ..errors import MechanismError, SpecError
 from ..mechanism.model import Joint, Leg, Mechanism, Rotate, Translate, Variable, symbol
 
-__all__ = [
+__all__ = ["with_angle_codes",
     "CLASSES",
     "ChainJoint",
     "SerialChain",
@@ -387,13 +388,31 @@ def structural_angles(chain: SerialChain) -> tuple[str, ...]:
     return tuple(out)
 
 
-def _structural_value(robot: Robot, name: str) -> str:
-    """The admissible-value code of a free structural angle ('a' when the tables do not say)."""
+def _coded_angles(robot: Robot) -> tuple[str, ...]:
+    """The angles the robot's structural codes are for, in the codes' order."""
     names = robot.structural_names
     # "Wertebereich Winkel1" and "Wertebereich freie Winkel" (295 of the tables) name no angle:
     # the codes are then the chain's free angles in table order
     if not names or any("Winkel" in n for n in names):
         names = structural_angles(robot.chain)
+    return names
+
+
+def with_angle_codes(robot: Robot, codes: dict[str, str]) -> Robot:
+    """The robot with the admissible-value codes of some free structural angles replaced
+    (``{"alpha2": "p"}``: α2 = 0; ``"o"``: 90°), the others as the tables say ('a' where they
+    say nothing)."""
+    names = _coded_angles(robot)
+    for name, code in codes.items():
+        if name not in names or code not in ("p", "o", "b", "a"):
+            raise SpecError(f"parroblib {robot.name}: no free structural angle {name[:20]!r} with code {code[:4]!r}")
+    out = "".join(codes.get(n, robot.structural[k] if k < len(robot.structural) else "a") for k, n in enumerate(names))
+    return dataclasses.replace(robot, structural=out, structural_names=names)
+
+
+def _structural_value(robot: Robot, name: str) -> str:
+    """The admissible-value code of a free structural angle ('a' when the tables do not say)."""
+    names = _coded_angles(robot)
     if name in names:
         k = names.index(name)
         if k < len(robot.structural):
