@@ -164,14 +164,16 @@ def test_verdict_at_the_adjusted_design_agrees_with_the_label(robot):
 def test_derive_reports_the_adjusted_dimensions_in_one_line(capsys):
     """``gasing derive parroblib:NAME`` takes the batch's path: P3PRRRR8V1G1P1A1 (its drawn
     legs reach 1.60 where the couplings ask 1.82) is re-dimensioned, the changed lengths are
-    said in one line, and the verdict at the adjusted design follows (its PUU legs with a
-    generic α2 leave the platform fewer than 3 translations: architecture singular, exit 3)."""
+    said in one line, and the verdict at the adjusted design follows. Its PUU legs with a
+    generic α2 leave the platform fewer than 3 translations, so α2 is set to 0 first (the same
+    line says so) and the design re-dimensioned there: architecture singular, exit 3."""
     name = "P3PRRRR8V1G1P1A1"
     code = main(["derive", f"parroblib:{name}", "--data", str(DATA)])
     out, err = capsys.readouterr()
     lines = [line for line in err.splitlines() if "assembled after adjusting dimensions" in line]
-    assert len(lines) == 1 and lines[0].startswith(f"gasing: parroblib:{name}: assembled after adjusting dimensions: ")
-    assert code == 3 and "architecture singular" in out and "fewer degrees of freedom" in out
+    assert len(lines) == 1 and lines[0].startswith(f"gasing: parroblib:{name}: ")
+    assert "free angle alpha2 = 0" in lines[0] and "assembled after adjusting dimensions: " in lines[0]
+    assert code == 3 and "architecture singular" in out
 
 
 def test_structural_codes_of_a_table_that_names_no_angle():

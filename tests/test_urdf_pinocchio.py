@@ -26,6 +26,16 @@ ROBOTS = Path(__file__).parent / "data" / "example-parallel-robots" / "robots"
 RANK_TOL = 1e-6
 
 
+def _parent_joint(frame) -> int:
+    """A frame's joint: ``parentJoint`` since pinocchio 3, ``parent`` in 2.x (CI's oldest)."""
+    return frame.parentJoint if hasattr(frame, "parentJoint") else frame.parent
+
+
+def _parent_frame(frame) -> int:
+    """A frame's parent frame: ``parentFrame`` since pinocchio 3, ``previousFrame`` in 2.x."""
+    return frame.parentFrame if hasattr(frame, "parentFrame") else frame.previousFrame
+
+
 class PinLoop:
     """One imported loop group in pinocchio: closure residual, its Jacobian, solving."""
 
@@ -184,7 +194,7 @@ def replaced_model(robot: str):
     for k in range(1, urdf.nframes):
         f = urdf.frames[k]
         frame_of[k] = model.addFrame(
-            pin.Frame(f.name, carrier[f.parentJoint], frame_of[f.parentFrame], f.placement, f.type), False
+            pin.Frame(f.name, carrier[_parent_joint(f)], frame_of[_parent_frame(f)], f.placement, f.type), False
         )
     if lock:
         model = pin.buildReducedModel(model, lock, pin.neutral(model))
@@ -210,8 +220,8 @@ class ReplacedLoop(PinLoop):
         self.frames = [(self.model.getFrameId(a), self.model.getFrameId(b), kind) for a, b, kind in imported.closures]
         joints: set[int] = set()
         for fa, fb, _ in self.frames:
-            sa = set(self.model.supports[self.model.frames[fa].parentJoint])
-            sb = set(self.model.supports[self.model.frames[fb].parentJoint])
+            sa = set(self.model.supports[_parent_joint(self.model.frames[fa])])
+            sb = set(self.model.supports[_parent_joint(self.model.frames[fb])])
             joints |= sa ^ sb
         self.index: dict[str, tuple[int | None, int]] = {}
         self.spheres: dict[str, tuple[str, str, str]] = {}
