@@ -68,32 +68,35 @@ def merge(paths: list[str], data: str) -> None:
             w.writerow([r.get(c) or "" for c in COLUMNS])  # rows from before the modes column: empty
 
 
+def _modes(row: dict[str, str]) -> tuple:
+    """The row's ``modes`` cells read back as :class:`~gasing.singularity.architecture.Mode`."""
+    from gasing.singularity.architecture import Mode
+
+    return tuple(Mode.from_cell(m) for m in (row.get("modes") or "").split(";") if m)
+
+
 def agrees(row: dict[str, str]) -> bool:
-    """The label against the row's modes, by :func:`gasing.batch.label_agrees`'s rule (a mode
-    with the wrong mobility never agrees), recomputed from the stored ranks so that rows written
-    before the rule are judged by it too: ``modes`` cells ``generic,platform[,wrong]×count``, or
-    for rows without modes the row's own platform loss and mobility."""
-    cells = [m for m in (row.get("modes") or "").split(";") if m]
-    if not cells:
-        own = row["platform_rank_loss"] if row["platform_rank_loss"] != "" else row["generic_rank_loss"]
-        return row["mobility"] == "ok" and own == row["label"]
-    for cell in cells:
-        parts = cell.split("×")[0].split(",")
-        loss = parts[0] if parts[1] == "-" else parts[1]
-        if "wrong" not in parts[2:] and loss == row["label"]:
-            return True
-    return False
+    """The label against the row's stored ranks by :func:`gasing.batch.label_agrees` itself (a
+    mode with the wrong mobility never agrees), so that rows written before that rule are judged
+    by it too; rows without modes by their own platform loss and mobility."""
+    from gasing.batch import label_agrees
+    from gasing.singularity.architecture import Verdict
+
+    def number(cell: str) -> int | None:
+        return int(cell) if cell != "" else None
+
+    generic, platform = number(row["generic_rank_loss"]), number(row["platform_rank_loss"])
+    verdict = Verdict(False, generic or 0, platform, row["mobility"], 0, 0, "", _modes(row))
+    return label_agrees(verdict, int(row["label"]))
 
 
 def _via_other_mode(row: dict[str, str]) -> bool:
-    """Whether the label is matched only by a mode other than the regular-most (the first in the
-    ``modes`` cell, ``generic,platform[,wrong]×count;...``)."""
-    cells = [m for m in (row.get("modes") or "").split(";") if m]
-    if len(cells) < 2:
+    """Whether the label is matched only by a mode other than the regular-most (the first one)."""
+    modes = _modes(row)
+    if len(modes) < 2:
         return False
-    generic, platform = cells[0].split("×")[0].split(",")[:2]
-    first = generic if platform == "-" else platform
-    return row["label"] != first
+    first = modes[0].platform_rank_loss if modes[0].platform_rank_loss is not None else modes[0].generic_rank_loss
+    return int(row["label"]) != first
 
 
 def table() -> str:

@@ -185,6 +185,10 @@ def test_the_agreement_table_judges_stored_rows_by_the_same_rule():
 
 def test_mode_cells_and_words():
     assert Mode(2, 2, False, 6).cell() == "2,2,wrong×6" and Mode(1, None, True, 3).cell() == "1,-×3"
+    for m in (Mode(2, 2, False, 6), Mode(1, None, True, 3), Mode(0, 0, True, 24)):
+        assert Mode.from_cell(m.cell()) == m
+    with pytest.raises(gasing.errors.MechanismError, match="mode cell"):
+        Mode.from_cell("1,1,odd×3")
     assert Mode(1, 0, True, 26).describe() == "rank loss 1 (0 in the platform's degrees of freedom)"
     assert Mode(0, 0, False, 4).describe() == "mobility wrong" and Mode(0, 0, True, 4).describe() == "regular"
 

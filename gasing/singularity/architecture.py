@@ -116,6 +116,15 @@ class Mode(NamedTuple):
         platform = "-" if self.platform_rank_loss is None else str(self.platform_rank_loss)
         return f"{self.generic_rank_loss},{platform}{'' if self.mobility_ok else ',wrong'}×{self.assemblies}"
 
+    @classmethod
+    def from_cell(cls, text: str) -> Mode:
+        """The mode a :meth:`cell` wrote (a ``modes`` column read back)."""
+        ranks, _, count = text.partition("×")
+        parts = ranks.split(",")
+        if len(parts) not in (2, 3) or parts[2:] not in ([], ["wrong"]) or not count.isdigit():
+            raise MechanismError(f"mode cell {text[:40]!r} is not generic,platform[,wrong]×count")
+        return cls(int(parts[0]), None if parts[1] == "-" else int(parts[1]), parts[2:] != ["wrong"], int(count))
+
 
 @dataclass(frozen=True)
 class Verdict:
