@@ -122,14 +122,11 @@ def evaluate(task: Task) -> Row:
     try:
         label = _label_of(task)
         mech, label = _mechanism_of(task)
-        try:
-            verdict = generic_verdict(mech, seed=task.name)
-        except MechanismError as err:
-            if task.kind != "parroblib" or "no configuration" not in str(err):
-                raise
-            mech, verdict, note = _reseeded(task, start, err)
         if task.kind == "parroblib":
-            mech, verdict, note = _free_angles_retry(task.name, task.source, mech, verdict, start, note)
+            mech, verdict, note = parroblib_verdict(task.name, task.source, mech, start)
+            note = f"; {note}" if note else ""
+        else:
+            verdict = generic_verdict(mech, seed=task.name)
     except GasingError as err:
         return Row(task.name, "refused", _one_line(str(err)), seconds=time.perf_counter() - start, label=label)
     agrees = None if label is None else label_agrees(verdict, label)
@@ -229,7 +226,7 @@ def _free_angles_retry(name: str, data: str, mech: Mechanism, verdict: Verdict, 
     if not verdict.modes or any(m.mobility_ok for m in verdict.modes):
         return mech, verdict, note
     robot = parroblib.read_robot(name, data)
-    angles = [a for a in parroblib.build(robot).angles if a in parroblib.structural_angles(robot.chain)]
+    angles = parroblib.drawn_angles(robot)
     designs = [dict(zip(combo, values)) for k in (1, 2) for combo in itertools.combinations(angles, k)
                for values in itertools.product(FREE_ANGLE_CODES, repeat=k)]
     for codes in designs[:FREE_ANGLE_DESIGNS]:

@@ -61,7 +61,7 @@ import sympy as sp
 from ..errors import MechanismError, SpecError
 from ..mechanism.model import Joint, Leg, Mechanism, Rotate, Translate, Variable, symbol
 
-__all__ = ["with_angle_codes",
+__all__ = ["drawn_angles", "with_angle_codes",
     "CLASSES",
     "ChainJoint",
     "SerialChain",
@@ -396,6 +396,12 @@ def _coded_angles(robot: Robot) -> tuple[str, ...]:
     if not names or any("Winkel" in n for n in names):
         names = structural_angles(robot.chain)
     return names
+
+
+def drawn_angles(robot: Robot) -> list[str]:
+    """The free structural angles :func:`build` draws at random (code ``a``, "any", or none
+    given), in table order: those :func:`with_angle_codes` can fix."""
+    return [a for a in structural_angles(robot.chain) if _structural_value(robot, a) not in ("p", "o", "b")]
 
 
 def with_angle_codes(robot: Robot, codes: dict[str, str]) -> Robot:
