@@ -587,6 +587,11 @@ def generic_verdict(mechanism: Mechanism, seed: int | str = 0, points: int = ASS
                    "; ".join(reasons) or "regular", *_modes(losses, configs), unconfirmed)
 
 
+def _regular_first(key: tuple[int, int | None, bool]) -> tuple[bool, int, int]:
+    """The order of assembly modes, the regular-most first: mobility ok, then the smaller losses."""
+    return (not key[2], key[0], key[1] or 0)
+
+
 def _drop_unconfirmed(model: _Model, losses: list[tuple[int, int | None, bool]],
                       configs: list[tuple[tuple[str, float], ...]], rng: random.Random
                       ) -> tuple[list[tuple[int, int | None, bool]], list[tuple[tuple[str, float], ...]], int]:
@@ -595,7 +600,7 @@ def _drop_unconfirmed(model: _Model, losses: list[tuple[int, int | None, bool]],
     drop on special sets), and how many were dropped."""
     if len(set(losses)) < 2:
         return losses, configs, 0
-    best = min(set(losses), key=lambda k: (not k[2], k[0], k[1] or 0))
+    best = min(set(losses), key=_regular_first)
     first: dict[tuple[int, int | None, bool], tuple[tuple[str, float], ...]] = {}
     for x, c in zip(losses, configs):
         first.setdefault(x, c)
@@ -615,5 +620,5 @@ def _modes(losses: Sequence[tuple[int, int | None, bool]], configs: Sequence[tup
     for x, c in zip(losses, configs):
         counts[x] = counts.get(x, 0) + 1
         first.setdefault(x, c)
-    keys = sorted(counts, key=lambda k: (not k[2], k[0], k[1] or 0, -counts[k]))
+    keys = sorted(counts, key=lambda k: (*_regular_first(k), -counts[k]))
     return tuple(Mode(g, p, ok, counts[(g, p, ok)]) for g, p, ok in keys), tuple(first[k] for k in keys)
